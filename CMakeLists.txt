@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(foothold VERSION 0.1.0 LANGUAGES CXX)
+
+# Contact-rich planning service: see README.md and ../shared/DESIGN.md.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(FOOTHOLD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOOTHOLD_BUILD_TESTS "Build unit and integration tests" ON)
+option(FOOTHOLD_BUILD_BENCHMARKS "Build Google Benchmark targets in tests/bench" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FootholdDefaults)
+
+find_package(Threads REQUIRED)
+find_package(absl CONFIG REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+if(FOOTHOLD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+if(FOOTHOLD_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(storage)
+add_subdirectory(proto)
+add_subdirectory(server)
+add_subdirectory(client)
+if(FOOTHOLD_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

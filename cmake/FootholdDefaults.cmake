@@ -1,0 +1,32 @@
+# Shared compile settings for Foothold's own targets (never applied to generated code).
+if(FOOTHOLD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# foothold_strict(<target>): our warning policy; every target we write calls it.
+function(foothold_strict target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
+                                           -Wno-missing-field-initializers)
+endfunction()
+
+# foothold_test(<name> SOURCES ... LIBS ...): a GoogleTest binary registered with ctest.
+function(foothold_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  foothold_strict(${name})
+  include(GoogleTest)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
+endfunction()
+
+# foothold_bench(<name> SOURCES ... LIBS ...): a Google Benchmark binary. CI smoke-runs it
+# with a tiny --benchmark_min_time through the ctest label "bench-smoke".
+function(foothold_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)
+  foothold_strict(${name})
+  add_test(NAME ${name}.smoke COMMAND ${name} --benchmark_min_time=0.001)
+  set_tests_properties(${name}.smoke PROPERTIES LABELS "bench-smoke")
+endfunction()

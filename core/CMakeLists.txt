@@ -1,0 +1,4 @@
+# core/: pure computation. No gRPC, no SQLite, no logging sinks (see DESIGN.md).
+foreach(module geometry kstep robot kinematics statics ik pim)
+  add_subdirectory(${module})
+endforeach()

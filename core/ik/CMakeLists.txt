@@ -1,0 +1,1 @@
+# core/ik: not built yet.

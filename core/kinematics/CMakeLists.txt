@@ -1,0 +1,1 @@
+# core/kinematics: not built yet.

@@ -1,0 +1,1 @@
+# core/kstep: not built yet.

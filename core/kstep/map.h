@@ -1,0 +1,93 @@
+// K-step reachability map (thesis chapter 5): actuated billiards in a room.
+//
+// The robot flies straight at constant speed and can only turn at a contact, by at most
+// theta_max off the mirror reflection. The map discretises the closed loops of a surface,
+// takes every free straight segment between two discretised points as a trajectory, and
+// assigns each the minimum number of contacts needed to reach a goal disc (k-step number),
+// with the shortest remaining path length as tie-break (the cost-to-go of section 5.6).
+//
+// A built Map is immutable: Plan() is const and safe to call from many threads at once.
+#ifndef FOOTHOLD_CORE_KSTEP_MAP_H_
+#define FOOTHOLD_CORE_KSTEP_MAP_H_
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/geometry/surface.h"
+
+namespace foothold::kstep {
+
+using geometry::Vec2;
+
+struct Goal {
+  Vec2 center = Vec2::Zero();
+  double radius = 0.0;
+};
+
+struct MapParams {
+  double ds = 0.25;  // arc-length spacing of the discretisation
+  // When set, the deviation limit used on every loop; otherwise each loop's own theta_max.
+  std::optional<double> theta_max_rad;
+  Goal goal;
+};
+
+struct BuildOptions {
+  // Called now and then with the fraction done, in [0, 1]; may be empty.
+  std::function<void(double fraction)> progress;
+  // Polled during the build; when it becomes true the build stops with kCancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  // Refuse to build a map that would need more than this many bytes (ResourceExhausted,
+  // saying how much it would need).
+  std::size_t max_bytes = std::size_t{4} << 30;
+};
+
+// Number of a trajectory that cannot reach the goal through the map (k = infinity).
+inline constexpr int32_t kUnreachable = -1;
+
+struct Trajectory {
+  int32_t from = 0;  // index into Map::points()
+  int32_t to = 0;
+  int32_t k = kUnreachable;  // contacts still needed after leaving `from`; 0: enters the goal
+  float cost_to_go = 0.0f;   // path length from `from` to the goal along the best plan
+};
+
+struct Plan {
+  bool feasible = false;
+  std::string reason;       // why not, when infeasible
+  std::vector<Vec2> points;  // start, each contact point in order, entry point into the goal
+  int contacts = 0;
+  double length = 0.0;
+};
+
+class Map {
+ public:
+  static absl::StatusOr<Map> Build(const geometry::Surface& surface, const MapParams& params,
+                                   const BuildOptions& options = {});
+
+  const MapParams& params() const;
+  const std::vector<geometry::SurfacePoint>& points() const;
+  // Every trajectory of T, sorted by (from, to).
+  const std::vector<Trajectory>& trajectories() const;
+  int num_unreachable() const;
+  int k_max() const;
+  std::size_t memory_bytes() const;
+
+  // Plan from a start position in free space flying along `direction` (any length > 0).
+  // Infeasible plans are a value (feasible = false, reason); bad input is InvalidArgument.
+  absl::StatusOr<Plan> PlanFrom(const Vec2& start, const Vec2& direction) const;
+
+  // Compact, deterministic binary form; Deserialize needs the same surface it was built on.
+  std::string Serialize() const;
+  static absl::StatusOr<Map> Deserialize(std::string_view bytes, const geometry::Surface& surface);
+};
+
+}  // namespace foothold::kstep
+
+#endif  // FOOTHOLD_CORE_KSTEP_MAP_H_

@@ -1,0 +1,1 @@
+# core/pim: not built yet.

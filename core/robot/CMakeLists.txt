@@ -1,0 +1,1 @@
+# core/robot: not built yet.

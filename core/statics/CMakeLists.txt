@@ -1,0 +1,1 @@
+# core/statics: not built yet.

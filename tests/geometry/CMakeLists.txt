@@ -1,0 +1,1 @@
+# tests/geometry: none yet.

@@ -1,0 +1,1 @@
+# tests/ik: none yet.

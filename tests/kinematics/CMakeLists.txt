@@ -1,0 +1,1 @@
+# tests/kinematics: none yet.

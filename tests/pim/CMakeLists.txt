@@ -1,0 +1,1 @@
+# tests/pim: none yet.

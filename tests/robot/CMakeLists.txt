@@ -1,0 +1,1 @@
+# tests/robot: none yet.

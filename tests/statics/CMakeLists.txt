@@ -1,0 +1,1 @@
+# tests/statics: none yet.
