@@ -25,6 +25,16 @@ find_package(Threads REQUIRED)
 find_package(absl CONFIG REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Physics: LP solver (COIN-OR Clp) and the URDF parser.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET GLOBAL clp)
+find_package(urdfdom CONFIG REQUIRED)
+# Service: wire API, store, daemon.
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 
 if(FOOTHOLD_BUILD_TESTS)
   enable_testing()
