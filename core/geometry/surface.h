@@ -38,7 +38,7 @@ struct Loop {
   bool free_inside = true;
   // Per-loop physics; the surface defaults are copied in when the input gave none.
   double friction = 0.0;
-  double theta_max_rad = 0.0;
+  double theta_max_deg = 0.0;  // degrees, as written in the surface file (kept exact for hashing)
 
   bool closed() const { return shape != LoopShape::kProfile; }
 };
@@ -80,6 +80,8 @@ class Surface {
 
   // True if p lies strictly in free space (farther than `margin` from every loop).
   bool InFreeSpace(const Vec2& p, double margin = 1e-9) const;
+  // Whether p is on the free side of one loop, ignoring the others.
+  bool OnFreeSideOf(int loop, const Vec2& p) const;
   // Signed distance to the surface: positive in free space, negative inside obstacles.
   double SignedDistance(const Vec2& p) const;
   // The surface point closest to p.
@@ -97,9 +99,12 @@ class Surface {
 
   // Friction and deviation limit of the loop a point lies on.
   double friction(int loop) const { return loops_[loop].friction; }
-  double theta_max_rad(int loop) const { return loops_[loop].theta_max_rad; }
+  double theta_max_rad(int loop) const;
 
  private:
+  // Closest point of one loop to p, and its distance.
+  SurfacePoint ClosestOnLoop(int loop, const Vec2& p, double* distance) const;
+
   std::string name_;
   std::vector<Loop> loops_;
   std::vector<double> loop_start_;  // size num_loops + 1: cumulative arc length

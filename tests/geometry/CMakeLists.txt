@@ -1,1 +1,3 @@
-# tests/geometry: none yet.
+foothold_test(geometry_tests
+  SOURCES surface_test.cc surface_json_test.cc
+  LIBS foothold::geometry)

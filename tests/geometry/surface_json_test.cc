@@ -1,0 +1,100 @@
+#include "core/geometry/surface_json.h"
+
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace foothold::geometry {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Doc(const std::string& loops, const std::string& extra = "") {
+  return R"({"name":"s","loops":[)" + loops + "]" + extra + "}";
+}
+
+void ExpectError(const std::string& doc, const std::string& message_part) {
+  absl::StatusOr<Surface> s = ParseSurfaceJson(doc);
+  ASSERT_FALSE(s.ok()) << "accepted: " << doc;
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(s.status().message()), HasSubstr(message_part)) << doc;
+}
+
+constexpr char kBox[] = R"({"polygon":[[0,0],[10,0],[10,5],[0,5]],"free":"inside"})";
+
+TEST(SurfaceJson, AcceptsTheThesisRoomWithDefaultsAndOverrides) {
+  absl::StatusOr<Surface> s = ParseSurfaceJson(Doc(
+      std::string(kBox) + R"(,{"circle":{"center":[5,2.5],"radius":1.5},"free":"outside","friction":0.2,"theta_max_deg":5})",
+      R"(,"friction":0.6,"theta_max_deg":15)"));
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_DOUBLE_EQ(s->friction(0), 0.6);
+  EXPECT_DOUBLE_EQ(s->friction(1), 0.2);
+  EXPECT_DOUBLE_EQ(s->loops()[0].theta_max_deg, 15.0);
+  EXPECT_DOUBLE_EQ(s->loops()[1].theta_max_deg, 5.0);
+}
+
+TEST(SurfaceJson, CanonicalFormIsStableAndOrderIndependent) {
+  absl::StatusOr<Surface> ccw = ParseSurfaceJson(Doc(kBox));
+  absl::StatusOr<Surface> cw =
+      ParseSurfaceJson(Doc(R"({"polygon":[[0,0],[0,5],[10,5],[10,0]],"free":"inside"})"));
+  ASSERT_TRUE(ccw.ok() && cw.ok());
+  const std::string canonical = SurfaceToJson(*ccw);
+  EXPECT_EQ(canonical, SurfaceToJson(*cw));
+  absl::StatusOr<Surface> again = ParseSurfaceJson(canonical);
+  ASSERT_TRUE(again.ok()) << again.status();
+  EXPECT_EQ(SurfaceToJson(*again), canonical);
+}
+
+TEST(SurfaceJson, RejectsMalformedDocuments) {
+  ExpectError("", "not valid JSON");
+  ExpectError("{", "not valid JSON");
+  ExpectError("[]", "must be a JSON object");
+  ExpectError(R"({"loops":[]})", "name is missing");
+  ExpectError(R"({"name":"s"})", "loops is missing");
+  ExpectError(R"({"name":"s","loops":[]})", "loops must not be empty");
+  ExpectError(R"({"name":"","loops":[)" + std::string(kBox) + "]}", "name must be");
+  ExpectError(R"({"name":"a b","loops":[)" + std::string(kBox) + "]}", "name must be");
+  ExpectError(Doc(kBox, R"(,"frction":1)"), "unknown field \"frction\"");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,1]]})"), "loops[0].free is missing");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,1]],"free":"up"})"), "loops[0].free must be");
+  ExpectError(Doc(R"({"free":"inside"})"), "exactly one of");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1,0],"x"],"free":"inside"})"), "loops[0].polygon[2] must be a point");
+  ExpectError(Doc(R"({"circle":{"center":[0,0]},"free":"inside"})"), "loops[0].circle.radius is missing");
+  ExpectError(Doc(kBox, R"(,"friction":"high")"), "surface.friction must be a number");
+}
+
+TEST(SurfaceJson, RejectsBadGeometry) {
+  ExpectError(Doc(R"({"polygon":[[0,0],[1,0]],"free":"inside"})"), "at least 3 points");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,0],[0,1]],"free":"inside"})"), "zero length");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[2,0]],"free":"inside"})"), "loops[0]");
+  ExpectError(Doc(R"({"polygon":[[0,0],[2,2],[2,0],[0,2]],"free":"inside"})"), "self-intersecting");
+  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":0},"free":"inside"})"), "radius must be positive");
+  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":-1},"free":"inside"})"), "radius must be positive");
+  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":1e400},"free":"inside"})"), "not valid JSON");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1e300,0],[1e300,1e300]],"free":"inside"})"), "farther than");
+  ExpectError(Doc(kBox, R"(,"theta_max_deg":90)"), "theta_max_deg must be in [0, 90)");
+  ExpectError(Doc(kBox, R"(,"friction":-0.1)"), "friction must be");
+}
+
+TEST(SurfaceJson, RejectsLoopsThatCrossOrTouch) {
+  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[1,1],"radius":1.5},"free":"outside"})"),
+              "loops[0] and loops[1] cross or touch");
+  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[1,1],"radius":1},"free":"outside"})"),
+              "cross or touch");
+}
+
+TEST(SurfaceJson, RejectsEmptyFreeSpace) {
+  // An obstacle that swallows the room.
+  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[5,2.5],"radius":50},"free":"outside"})"),
+              "does not border the free space");
+  // Two rooms side by side share no free space.
+  ExpectError(Doc(std::string(kBox) + R"(,{"polygon":[[20,0],[30,0],[30,5]],"free":"inside"})"),
+              "does not border the free space");
+  // An obstacle outside the room is not on the boundary of free space either.
+  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[50,2.5],"radius":1},"free":"outside"})"),
+              "loops[1] does not border the free space: it lies outside the room loops[0]");
+}
+
+}  // namespace
+}  // namespace foothold::geometry
