@@ -1,1 +1,13 @@
-# storage/: not built yet.
+# storage/: the SQLite store (schema, migrations, atomic map publish). Knows SQLite, not gRPC.
+add_library(foothold_storage STATIC
+  map_spec.cc
+  schema.cc
+  sha256.cc
+  sqlite.cc
+  store.cc)
+add_library(foothold::storage ALIAS foothold_storage)
+target_include_directories(foothold_storage PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foothold_storage
+  PUBLIC absl::status absl::statusor
+  PRIVATE SQLite::SQLite3 absl::strings nlohmann_json::nlohmann_json)
+foothold_strict(foothold_storage)

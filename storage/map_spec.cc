@@ -1,0 +1,67 @@
+#include "storage/map_spec.h"
+
+#include <nlohmann/json.hpp>
+
+#include "storage/cat.h"
+
+namespace foothold::storage {
+namespace {
+
+using nlohmann::json;
+
+// nlohmann::json keeps keys sorted and prints doubles with round-trip precision, which is
+// what makes the form canonical.
+json ToJson(const KStepSpec& s) {
+  json j;
+  j["ds"] = s.ds;
+  j["theta_max_deg"] = s.theta_max_deg ? json(*s.theta_max_deg) : json(nullptr);
+  j["goal"] = {{"x", s.goal_x}, {"y", s.goal_y}, {"radius", s.goal_radius}};
+  return j;
+}
+
+absl::StatusOr<KStepSpec> KStepFromJson(const json& j) {
+  try {
+    KStepSpec s;
+    s.ds = j.at("ds").get<double>();
+    if (!j.at("theta_max_deg").is_null()) s.theta_max_deg = j.at("theta_max_deg").get<double>();
+    const json& goal = j.at("goal");
+    s.goal_x = goal.at("x").get<double>();
+    s.goal_y = goal.at("y").get<double>();
+    s.goal_radius = goal.at("radius").get<double>();
+    return s;
+  } catch (const json::exception& e) {
+    return absl::DataLossError(Cat("stored kstep parameters are malformed: ", e.what()));
+  }
+}
+
+}  // namespace
+
+std::string_view KindName(const MapSpec& spec) {
+  struct Visitor {
+    std::string_view operator()(const KStepSpec&) const { return "kstep"; }
+  };
+  return std::visit(Visitor{}, spec);
+}
+
+std::string SpecToJson(const MapSpec& spec) {
+  return std::visit([](const auto& s) { return ToJson(s).dump(); }, spec);
+}
+
+absl::StatusOr<MapSpec> SpecFromJson(std::string_view kind, std::string_view text) {
+  json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) {
+    return absl::DataLossError(Cat("stored ", kind, " parameters are not a JSON object"));
+  }
+  if (kind == "kstep") {
+    absl::StatusOr<KStepSpec> s = KStepFromJson(j);
+    if (!s.ok()) return s.status();
+    return MapSpec(*s);
+  }
+  return absl::DataLossError(Cat("unknown stored map kind '", kind, "'"));
+}
+
+std::string BuildKey(const MapSpec& spec, std::string_view surface_hash) {
+  return Cat(KindName(spec), ";surface=", surface_hash, ";params=", SpecToJson(spec));
+}
+
+}  // namespace foothold::storage

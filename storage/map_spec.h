@@ -1,0 +1,41 @@
+// What a map is built from, as storage keeps it: one struct per map kind in a variant, a
+// canonical JSON form (stored, and part of the build key), and the kind's name. Adding a map
+// kind means adding a struct here and its two JSON cases.
+#ifndef FOOTHOLD_STORAGE_MAP_SPEC_H_
+#define FOOTHOLD_STORAGE_MAP_SPEC_H_
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "absl/status/statusor.h"
+
+namespace foothold::storage {
+
+struct KStepSpec {
+  double ds = 0.25;
+  std::optional<double> theta_max_deg;  // unset: each loop's own limit
+  double goal_x = 0.0;
+  double goal_y = 0.0;
+  double goal_radius = 0.0;
+
+  bool operator==(const KStepSpec&) const = default;
+};
+
+using MapSpec = std::variant<KStepSpec>;
+
+// "kstep", ...: the `kind` column and the CLI's --kind.
+std::string_view KindName(const MapSpec& spec);
+
+// Canonical JSON of the parameters (fixed key order, shortest round-trip numbers).
+std::string SpecToJson(const MapSpec& spec);
+absl::StatusOr<MapSpec> SpecFromJson(std::string_view kind, std::string_view json);
+
+// The build key: equal keys mean the same map. Surface (and, later, robot) enter by content
+// hash, so renaming an input does not change the key and changed content does.
+std::string BuildKey(const MapSpec& spec, std::string_view surface_hash);
+
+}  // namespace foothold::storage
+
+#endif  // FOOTHOLD_STORAGE_MAP_SPEC_H_

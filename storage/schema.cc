@@ -1,0 +1,47 @@
+#include "storage/schema.h"
+
+namespace foothold::storage {
+
+const std::vector<Migration>& DefaultMigrations() {
+  static const std::vector<Migration>* migrations = new std::vector<Migration>{
+      {"surfaces, maps and chunked map blobs",
+       R"sql(
+CREATE TABLE surfaces (
+  id           INTEGER PRIMARY KEY,
+  name         TEXT NOT NULL UNIQUE,
+  content_hash TEXT NOT NULL,   -- SHA-256 of the canonical JSON
+  json         TEXT NOT NULL,   -- canonical JSON (geometry::SurfaceToJson)
+  created_ms   INTEGER NOT NULL
+);
+CREATE TABLE maps (
+  -- AUTOINCREMENT: a map id is never reused, so caches keyed by id cannot go stale.
+  id            INTEGER PRIMARY KEY AUTOINCREMENT,
+  name          TEXT NOT NULL UNIQUE,
+  surface_id    INTEGER NOT NULL REFERENCES surfaces(id),
+  kind          TEXT NOT NULL,
+  params_json   TEXT NOT NULL,
+  build_key     TEXT NOT NULL,
+  state         TEXT NOT NULL CHECK (state IN ('building', 'ready', 'failed', 'cancelled')),
+  error         TEXT NOT NULL DEFAULT '',
+  stats_json    TEXT NOT NULL DEFAULT '{}',
+  build_seconds REAL NOT NULL DEFAULT 0,
+  blob_bytes    INTEGER NOT NULL DEFAULT 0,
+  created_ms    INTEGER NOT NULL,
+  finished_ms   INTEGER NOT NULL DEFAULT 0
+);
+-- One live (building or ready) map per build key; failed attempts may pile up until reused.
+CREATE UNIQUE INDEX maps_live_key ON maps(build_key) WHERE state IN ('building', 'ready');
+-- A map's serialised form in chunks (a tile per row for tiled kinds). Written only inside
+-- the transaction that flips the map to 'ready'.
+CREATE TABLE map_blobs (
+  map_id INTEGER NOT NULL REFERENCES maps(id) ON DELETE CASCADE,
+  seq    INTEGER NOT NULL,
+  data   BLOB NOT NULL,
+  PRIMARY KEY (map_id, seq)
+);
+)sql"},
+  };
+  return *migrations;
+}
+
+}  // namespace foothold::storage

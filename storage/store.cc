@@ -1,0 +1,430 @@
+#include "storage/store.h"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "absl/strings/numbers.h"
+#include "storage/cat.h"
+#include "storage/sha256.h"
+
+namespace foothold::storage {
+namespace {
+
+int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+absl::StatusOr<MapState> ParseState(std::string_view text) {
+  if (text == "building") return MapState::kBuilding;
+  if (text == "ready") return MapState::kReady;
+  if (text == "failed") return MapState::kFailed;
+  if (text == "cancelled") return MapState::kCancelled;
+  return absl::DataLossError(Cat("unknown stored map state '", text, "'"));
+}
+
+constexpr std::string_view kMapColumns =
+    "m.id, m.name, s.name, s.content_hash, m.kind, m.params_json, m.build_key, m.state, "
+    "m.error, m.stats_json, m.build_seconds, m.blob_bytes, m.created_ms, m.finished_ms "
+    "FROM maps m JOIN surfaces s ON s.id = m.surface_id ";
+
+absl::StatusOr<MapRow> ReadMapRow(const Stmt& st) {
+  MapRow row;
+  row.id = st.ColumnInt(0);
+  row.name = st.ColumnText(1);
+  row.surface_name = st.ColumnText(2);
+  row.surface_hash = st.ColumnText(3);
+  absl::StatusOr<MapSpec> spec = SpecFromJson(st.ColumnText(4), st.ColumnText(5));
+  if (!spec.ok()) return spec.status();
+  row.spec = *spec;
+  row.build_key = st.ColumnText(6);
+  absl::StatusOr<MapState> state = ParseState(st.ColumnText(7));
+  if (!state.ok()) return state.status();
+  row.state = *state;
+  row.error = st.ColumnText(8);
+  row.stats_json = st.ColumnText(9);
+  row.build_seconds = st.ColumnDouble(10);
+  row.blob_bytes = st.ColumnInt(11);
+  row.created_ms = st.ColumnInt(12);
+  row.finished_ms = st.ColumnInt(13);
+  return row;
+}
+
+SurfaceRow ReadSurfaceRow(const Stmt& st) {
+  return SurfaceRow{st.ColumnInt(0), st.ColumnText(1), st.ColumnText(2), st.ColumnText(3),
+                    st.ColumnInt(4)};
+}
+
+#define FH_RETURN_IF_ERROR(expr)            \
+  do {                                      \
+    absl::Status _st = (expr);              \
+    if (!_st.ok()) return _st;              \
+  } while (0)
+
+}  // namespace
+
+std::string_view MapStateName(MapState state) {
+  switch (state) {
+    case MapState::kBuilding:
+      return "building";
+    case MapState::kReady:
+      return "ready";
+    case MapState::kFailed:
+      return "failed";
+    case MapState::kCancelled:
+      return "cancelled";
+  }
+  return "unknown";
+}
+
+absl::StatusOr<std::unique_ptr<Store>> Store::Open(const std::string& path,
+                                                   const StoreOptions& options) {
+  absl::StatusOr<Db> db = Db::Open(path);
+  if (!db.ok()) return db.status();
+  std::unique_ptr<Store> store(new Store(std::move(*db), options));
+  std::lock_guard<std::mutex> lock(store->mu_);
+  FH_RETURN_IF_ERROR(store->Configure());
+  FH_RETURN_IF_ERROR(store->Migrate());
+  FH_RETURN_IF_ERROR(store->RecoverUnfinished());
+  return store;
+}
+
+absl::Status Store::Configure() {
+  // busy_timeout first, so that a concurrent reader does not fail the pragmas below.
+  FH_RETURN_IF_ERROR(db_.Exec(Cat("PRAGMA busy_timeout = ", options_.busy_timeout_ms)));
+  absl::StatusOr<std::string> mode = db_.QueryText("PRAGMA journal_mode = WAL");
+  if (!mode.ok()) return mode.status();
+  if (*mode != "wal") {
+    return absl::FailedPreconditionError(
+        Cat("database refuses WAL journal mode (got '", *mode, "')"));
+  }
+  // NORMAL is crash-safe in WAL mode (a power cut may lose the last commits, never
+  // consistency).
+  FH_RETURN_IF_ERROR(db_.Exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON"));
+  absl::StatusOr<std::string> integrity = db_.QueryText("PRAGMA integrity_check");
+  if (!integrity.ok()) return integrity.status();
+  if (*integrity != "ok") {
+    return absl::DataLossError(Cat("database integrity check failed: ", *integrity));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status Store::Migrate() {
+  absl::StatusOr<std::string> text = db_.QueryText("PRAGMA user_version");
+  if (!text.ok()) return text.status();
+  int version = 0;
+  if (!absl::SimpleAtoi(*text, &version)) return absl::DataLossError("unreadable user_version");
+  const int latest = static_cast<int>(options_.migrations.size());
+  if (version > latest) {
+    return absl::FailedPreconditionError(
+        Cat("database schema version ", version, " is newer than this build supports (",
+                     latest, "); upgrade footholdd"));
+  }
+  for (int v = version; v < latest; ++v) {
+    absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
+    if (!txn.ok()) return txn.status();
+    absl::Status status = db_.Exec(options_.migrations[v].sql);
+    if (!status.ok()) {
+      return absl::Status(status.code(),
+                          Cat("migration ", v + 1, " (", options_.migrations[v].description,
+                                       ") failed: ", status.message()));
+    }
+    // A pragma takes no bound parameters; the value is an integer we produced.
+    FH_RETURN_IF_ERROR(db_.Exec(Cat("PRAGMA user_version = ", v + 1)));
+    FH_RETURN_IF_ERROR(txn->Commit());
+  }
+  schema_version_ = latest;
+  return absl::OkStatus();
+}
+
+absl::Status Store::RecoverUnfinished() {
+  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
+  if (!txn.ok()) return txn.status();
+  absl::StatusOr<Stmt> mark = db_.Prepare(
+      "UPDATE maps SET state = 'failed', error = ?1, finished_ms = ?2 WHERE state = 'building'");
+  if (!mark.ok()) return mark.status();
+  mark->Bind(1, std::string_view("interrupted: footholdd stopped before the build finished"))
+      .Bind(2, NowMs());
+  FH_RETURN_IF_ERROR(mark->Run());
+  recovered_builds_ = db_.Changes();
+  // Belt and braces: only ready maps may own blob rows.
+  absl::StatusOr<Stmt> orphans = db_.Prepare(
+      "DELETE FROM map_blobs WHERE map_id NOT IN (SELECT id FROM maps WHERE state = 'ready')");
+  if (!orphans.ok()) return orphans.status();
+  FH_RETURN_IF_ERROR(orphans->Run());
+  return txn->Commit();
+}
+
+absl::StatusOr<PutSurfaceResult> Store::PutSurface(std::string_view name,
+                                                   std::string_view canonical_json) {
+  const std::string hash = Sha256Hex(canonical_json);
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
+  if (!txn.ok()) return txn.status();
+  absl::StatusOr<Stmt> find = db_.Prepare(
+      "SELECT id, name, content_hash, json, created_ms FROM surfaces WHERE name = ?1");
+  if (!find.ok()) return find.status();
+  find->Bind(1, name);
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (*row) {
+    SurfaceRow existing = ReadSurfaceRow(*find);
+    if (existing.content_hash != hash) {
+      return absl::AlreadyExistsError(Cat(
+          "surface name '", name, "' is taken by a different surface (content hash ",
+          existing.content_hash.substr(0, 12), ", this one ", hash.substr(0, 12), ")"));
+    }
+    return PutSurfaceResult{std::move(existing), false};
+  }
+  absl::StatusOr<Stmt> insert = db_.Prepare(
+      "INSERT INTO surfaces (name, content_hash, json, created_ms) VALUES (?1, ?2, ?3, ?4)");
+  if (!insert.ok()) return insert.status();
+  const int64_t now = NowMs();
+  insert->Bind(1, name).Bind(2, std::string_view(hash)).Bind(3, canonical_json).Bind(4, now);
+  FH_RETURN_IF_ERROR(insert->Run());
+  SurfaceRow created{db_.LastInsertId(), std::string(name), hash, std::string(canonical_json),
+                     now};
+  FH_RETURN_IF_ERROR(txn->Commit());
+  return PutSurfaceResult{std::move(created), true};
+}
+
+absl::StatusOr<SurfaceRow> Store::GetSurface(std::string_view name) {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> find = db_.Prepare(
+      "SELECT id, name, content_hash, json, created_ms FROM surfaces WHERE name = ?1");
+  if (!find.ok()) return find.status();
+  find->Bind(1, name);
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return absl::NotFoundError(Cat("surface '", name, "' is not registered"));
+  return ReadSurfaceRow(*find);
+}
+
+absl::StatusOr<std::vector<SurfaceRow>> Store::ListSurfaces() {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> list = db_.Prepare(
+      "SELECT id, name, content_hash, json, created_ms FROM surfaces ORDER BY name");
+  if (!list.ok()) return list.status();
+  std::vector<SurfaceRow> out;
+  while (true) {
+    absl::StatusOr<bool> row = list->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    out.push_back(ReadSurfaceRow(*list));
+  }
+  return out;
+}
+
+absl::StatusOr<MapRow> Store::QueryOneMap(std::string_view where, int64_t id,
+                                          std::string_view name) {
+  absl::StatusOr<Stmt> find = db_.Prepare(Cat("SELECT ", kMapColumns, where));
+  if (!find.ok()) return find.status();
+  if (name.empty()) {
+    find->Bind(1, id);
+  } else {
+    find->Bind(1, name);
+  }
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) {
+    return absl::NotFoundError(name.empty() ? Cat("map id ", id, " does not exist")
+                                            : Cat("map '", name, "' does not exist"));
+  }
+  return ReadMapRow(*find);
+}
+
+absl::StatusOr<BeginBuildResult> Store::BeginBuild(std::string_view name,
+                                                   std::string_view surface_name,
+                                                   const MapSpec& spec) {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
+  if (!txn.ok()) return txn.status();
+
+  absl::StatusOr<Stmt> surface =
+      db_.Prepare("SELECT id, content_hash FROM surfaces WHERE name = ?1");
+  if (!surface.ok()) return surface.status();
+  surface->Bind(1, surface_name);
+  absl::StatusOr<bool> found = surface->Step();
+  if (!found.ok()) return found.status();
+  if (!*found) {
+    return absl::NotFoundError(Cat("surface '", surface_name, "' is not registered"));
+  }
+  const int64_t surface_id = surface->ColumnInt(0);
+  const std::string key = BuildKey(spec, surface->ColumnText(1));
+
+  // Same inputs, live map: that map is the answer, whatever it is called.
+  absl::StatusOr<MapRow> same =
+      QueryOneMap("WHERE m.build_key = ?1 AND m.state IN ('building', 'ready')", 0, key);
+  if (same.ok()) return BeginBuildResult{*std::move(same), true};
+  if (!absl::IsNotFound(same.status())) return same.status();
+
+  absl::StatusOr<MapRow> named = QueryOneMap("WHERE m.name = ?1", 0, name);
+  if (named.ok()) {
+    if (named->state == MapState::kBuilding || named->state == MapState::kReady) {
+      return absl::AlreadyExistsError(Cat(
+          "map name '", name, "' is taken by a map with other inputs (surface '",
+          named->surface_name, "', ", KindName(named->spec), " ", SpecToJson(named->spec),
+          "); delete it first or pick another name"));
+    }
+    absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE id = ?1");
+    if (!drop.ok()) return drop.status();
+    drop->Bind(1, named->id);
+    FH_RETURN_IF_ERROR(drop->Run());
+  } else if (!absl::IsNotFound(named.status())) {
+    return named.status();
+  }
+
+  absl::StatusOr<Stmt> insert = db_.Prepare(
+      "INSERT INTO maps (name, surface_id, kind, params_json, build_key, state, created_ms) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, 'building', ?6)");
+  if (!insert.ok()) return insert.status();
+  insert->Bind(1, name)
+      .Bind(2, surface_id)
+      .Bind(3, KindName(spec))
+      .Bind(4, std::string_view(SpecToJson(spec)))
+      .Bind(5, std::string_view(key))
+      .Bind(6, NowMs());
+  FH_RETURN_IF_ERROR(insert->Run());
+  absl::StatusOr<MapRow> created = QueryOneMap("WHERE m.id = ?1", db_.LastInsertId(), "");
+  if (!created.ok()) return created.status();
+  FH_RETURN_IF_ERROR(txn->Commit());
+  return BeginBuildResult{*std::move(created), false};
+}
+
+absl::Status Store::PublishMap(int64_t map_id, std::string_view blob, std::string_view stats_json,
+                               double build_seconds) {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
+  if (!txn.ok()) return txn.status();
+  absl::StatusOr<Stmt> state = db_.Prepare("SELECT state FROM maps WHERE id = ?1");
+  if (!state.ok()) return state.status();
+  state->Bind(1, map_id);
+  absl::StatusOr<bool> row = state->Step();
+  if (!row.ok()) return row.status();
+  if (!*row || state->ColumnText(0) != "building") {
+    return absl::FailedPreconditionError(
+        Cat("map id ", map_id, " is no longer building; not published"));
+  }
+  absl::StatusOr<Stmt> insert =
+      db_.Prepare("INSERT INTO map_blobs (map_id, seq, data) VALUES (?1, ?2, ?3)");
+  if (!insert.ok()) return insert.status();
+  const std::size_t chunk = std::max<std::size_t>(1, options_.blob_chunk_bytes);
+  int64_t seq = 0;
+  for (std::size_t off = 0; off < blob.size() || (blob.empty() && seq == 0); off += chunk) {
+    insert->Reset();
+    insert->Bind(1, map_id).Bind(2, seq++).BindBlob(3, blob.substr(off, chunk));
+    FH_RETURN_IF_ERROR(insert->Run());
+    if (blob.empty()) break;
+  }
+  absl::StatusOr<Stmt> flip = db_.Prepare(
+      "UPDATE maps SET state = 'ready', stats_json = ?2, build_seconds = ?3, blob_bytes = ?4, "
+      "finished_ms = ?5, error = '' WHERE id = ?1 AND state = 'building'");
+  if (!flip.ok()) return flip.status();
+  flip->Bind(1, map_id)
+      .Bind(2, stats_json)
+      .Bind(3, build_seconds)
+      .Bind(4, static_cast<int64_t>(blob.size()))
+      .Bind(5, NowMs());
+  FH_RETURN_IF_ERROR(flip->Run());
+  if (db_.Changes() != 1) {
+    // The transaction rolls back: no blob rows survive for a map that is not building.
+    return absl::FailedPreconditionError(
+        Cat("map id ", map_id, " is no longer building; not published"));
+  }
+  return txn->Commit();
+}
+
+absl::Status Store::EndBuild(int64_t map_id, MapState state, std::string_view error,
+                             double build_seconds) {
+  if (state != MapState::kFailed && state != MapState::kCancelled) {
+    return absl::InvalidArgumentError("EndBuild takes kFailed or kCancelled");
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> end = db_.Prepare(
+      "UPDATE maps SET state = ?2, error = ?3, build_seconds = ?4, finished_ms = ?5 "
+      "WHERE id = ?1 AND state = 'building'");
+  if (!end.ok()) return end.status();
+  end->Bind(1, map_id)
+      .Bind(2, MapStateName(state))
+      .Bind(3, error)
+      .Bind(4, build_seconds)
+      .Bind(5, NowMs());
+  return end->Run();
+}
+
+absl::StatusOr<MapRow> Store::GetMap(std::string_view name) {
+  std::lock_guard<std::mutex> lock(mu_);
+  return QueryOneMap("WHERE m.name = ?1", 0, name);
+}
+
+absl::StatusOr<MapRow> Store::GetMapById(int64_t map_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  return QueryOneMap("WHERE m.id = ?1", map_id, "");
+}
+
+absl::StatusOr<std::vector<MapRow>> Store::ListMaps() {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> list = db_.Prepare(Cat("SELECT ", kMapColumns, "ORDER BY m.name"));
+  if (!list.ok()) return list.status();
+  std::vector<MapRow> out;
+  while (true) {
+    absl::StatusOr<bool> row = list->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    absl::StatusOr<MapRow> map = ReadMapRow(*list);
+    if (!map.ok()) return map.status();
+    out.push_back(*std::move(map));
+  }
+  return out;
+}
+
+absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> state = db_.Prepare("SELECT state, blob_bytes FROM maps WHERE id = ?1");
+  if (!state.ok()) return state.status();
+  state->Bind(1, map_id);
+  absl::StatusOr<bool> row = state->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return absl::NotFoundError(Cat("map id ", map_id, " does not exist"));
+  if (state->ColumnText(0) != "ready") {
+    return absl::FailedPreconditionError(
+        Cat("map id ", map_id, " is ", state->ColumnText(0), ", not ready"));
+  }
+  const int64_t expected = state->ColumnInt(1);
+  absl::StatusOr<Stmt> chunks =
+      db_.Prepare("SELECT data FROM map_blobs WHERE map_id = ?1 ORDER BY seq");
+  if (!chunks.ok()) return chunks.status();
+  chunks->Bind(1, map_id);
+  std::string blob;
+  blob.reserve(static_cast<std::size_t>(std::max<int64_t>(0, expected)));
+  while (true) {
+    absl::StatusOr<bool> next = chunks->Step();
+    if (!next.ok()) return next.status();
+    if (!*next) break;
+    blob += chunks->ColumnBlob(0);
+  }
+  if (static_cast<int64_t>(blob.size()) != expected) {
+    return absl::DataLossError(Cat("map id ", map_id, " blob has ", blob.size(),
+                                            " bytes, expected ", expected));
+  }
+  return blob;
+}
+
+absl::Status Store::DeleteMap(std::string_view name) {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE name = ?1");
+  if (!drop.ok()) return drop.status();
+  drop->Bind(1, name);
+  FH_RETURN_IF_ERROR(drop->Run());
+  if (db_.Changes() == 0) return absl::NotFoundError(Cat("map '", name, "' does not exist"));
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::string> Store::IntegrityCheck() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return db_.QueryText("PRAGMA integrity_check");
+}
+
+}  // namespace foothold::storage

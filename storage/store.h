@@ -1,0 +1,128 @@
+// The Foothold database: one SQLite file holding registered inputs and published maps.
+//
+// Maps are published atomically: BeginBuild inserts a row in state 'building' (no blob);
+// PublishMap writes the blob and flips the row to 'ready' in one transaction. A crash before
+// that commit leaves only a 'building' row, which the next Open marks failed, so a partial
+// map is never visible. Thread-safe: one connection behind a mutex (footholdd is the only
+// writer; WAL lets the sqlite3 shell read alongside).
+#ifndef FOOTHOLD_STORAGE_STORE_H_
+#define FOOTHOLD_STORAGE_STORE_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "storage/map_spec.h"
+#include "storage/schema.h"
+#include "storage/sqlite.h"
+
+namespace foothold::storage {
+
+struct SurfaceRow {
+  int64_t id = 0;
+  std::string name;
+  std::string content_hash;
+  std::string json;
+  int64_t created_ms = 0;
+};
+
+enum class MapState { kBuilding, kReady, kFailed, kCancelled };
+std::string_view MapStateName(MapState state);
+
+struct MapRow {
+  int64_t id = 0;
+  std::string name;
+  std::string surface_name;
+  std::string surface_hash;
+  MapSpec spec;
+  std::string build_key;
+  MapState state = MapState::kBuilding;
+  std::string error;
+  std::string stats_json = "{}";
+  double build_seconds = 0.0;
+  int64_t blob_bytes = 0;
+  int64_t created_ms = 0;
+  int64_t finished_ms = 0;
+};
+
+struct PutSurfaceResult {
+  SurfaceRow surface;
+  bool created = false;  // false: the identical surface was already there
+};
+
+struct BeginBuildResult {
+  MapRow map;
+  bool existing = false;  // true: a live map with the same build key, returned as is
+};
+
+struct StoreOptions {
+  std::vector<Migration> migrations = DefaultMigrations();
+  std::size_t blob_chunk_bytes = std::size_t{1} << 20;
+  int busy_timeout_ms = 5000;
+};
+
+class Store {
+ public:
+  // Opens (creating if needed), checks integrity, migrates forward, and marks builds left
+  // unfinished by a previous process as failed.
+  static absl::StatusOr<std::unique_ptr<Store>> Open(const std::string& path,
+                                                     const StoreOptions& options = {});
+
+  int schema_version() const { return schema_version_; }
+  // Builds found unfinished (and marked failed) by Open.
+  int recovered_builds() const { return recovered_builds_; }
+
+  // Registers a surface by name. The same name with the same content is idempotent; with
+  // other content it is AlreadyExists.
+  absl::StatusOr<PutSurfaceResult> PutSurface(std::string_view name,
+                                              std::string_view canonical_json);
+  absl::StatusOr<SurfaceRow> GetSurface(std::string_view name);
+  absl::StatusOr<std::vector<SurfaceRow>> ListSurfaces();
+
+  // Starts a build: the live map with the same build key if there is one, else a new
+  // 'building' row (replacing a failed or cancelled map of the same name). AlreadyExists if
+  // the name belongs to a live map with another key; NotFound if the surface is unknown.
+  absl::StatusOr<BeginBuildResult> BeginBuild(std::string_view name,
+                                              std::string_view surface_name,
+                                              const MapSpec& spec);
+  // Writes the blob and flips the map to 'ready', atomically. FailedPrecondition if the map
+  // is no longer building (cancelled or deleted meanwhile).
+  absl::Status PublishMap(int64_t map_id, std::string_view blob, std::string_view stats_json,
+                          double build_seconds);
+  // Ends a build without a map (kFailed or kCancelled).
+  absl::Status EndBuild(int64_t map_id, MapState state, std::string_view error,
+                        double build_seconds);
+
+  absl::StatusOr<MapRow> GetMap(std::string_view name);
+  absl::StatusOr<MapRow> GetMapById(int64_t map_id);
+  absl::StatusOr<std::vector<MapRow>> ListMaps();
+  // The published blob of a ready map.
+  absl::StatusOr<std::string> ReadMapBlob(int64_t map_id);
+  absl::Status DeleteMap(std::string_view name);
+
+  // PRAGMA integrity_check: "ok" when healthy.
+  absl::StatusOr<std::string> IntegrityCheck();
+
+ private:
+  Store(Db db, StoreOptions options) : db_(std::move(db)), options_(std::move(options)) {}
+  absl::Status Configure();
+  absl::Status Migrate();
+  absl::Status RecoverUnfinished();
+  absl::StatusOr<MapRow> QueryOneMap(std::string_view where, int64_t id, std::string_view name);
+
+  std::mutex mu_;
+  Db db_;
+  StoreOptions options_;
+  int schema_version_ = 0;
+  int recovered_builds_ = 0;
+};
+
+}  // namespace foothold::storage
+
+#endif  // FOOTHOLD_STORAGE_STORE_H_

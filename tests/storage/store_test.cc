@@ -1,0 +1,240 @@
+// Storage on real SQLite files in a temp dir: schema and pragmas, migrations, content
+// hashes, the idempotent build key, and atomic publish.
+#include "storage/store.h"
+
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "storage/sha256.h"
+
+namespace foothold::storage {
+namespace {
+
+namespace fs = std::filesystem;
+
+class StoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("foothold-store-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    path_ = (dir_ / "foothold.db").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::unique_ptr<Store> OpenOrDie(const StoreOptions& options = {}) {
+    absl::StatusOr<std::unique_ptr<Store>> store = Store::Open(path_, options);
+    EXPECT_TRUE(store.ok()) << store.status();
+    return store.ok() ? *std::move(store) : nullptr;
+  }
+
+  // Reads one value with the raw C API, as an outside observer (a second connection).
+  std::string Peek(const std::string& sql) {
+    sqlite3* db = nullptr;
+    EXPECT_EQ(sqlite3_open_v2(path_.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+    sqlite3_stmt* st = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << sql;
+    std::string out;
+    if (sqlite3_step(st) == SQLITE_ROW && sqlite3_column_text(st, 0) != nullptr) {
+      out = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+    }
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+    return out;
+  }
+
+  static KStepSpec Spec(double ds = 0.25) {
+    KStepSpec s;
+    s.ds = ds;
+    s.theta_max_deg = 15.0;
+    s.goal_x = 8.5;
+    s.goal_y = 1.0;
+    s.goal_radius = 0.5;
+    return s;
+  }
+
+  fs::path dir_;
+  std::string path_;
+};
+
+TEST(Sha256, KnownVectors) {
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(Sha256Hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST_F(StoreTest, OpenSetsPragmasAndSchemaVersion) {
+  auto store = OpenOrDie();
+  ASSERT_NE(store, nullptr);
+  EXPECT_EQ(store->schema_version(), static_cast<int>(DefaultMigrations().size()));
+  EXPECT_EQ(Peek("PRAGMA journal_mode"), "wal");
+  EXPECT_EQ(Peek("PRAGMA user_version"), std::to_string(DefaultMigrations().size()));
+  EXPECT_EQ(*store->IntegrityCheck(), "ok");
+  EXPECT_EQ(store->recovered_builds(), 0);
+}
+
+TEST_F(StoreTest, MigratesForwardKeepingData) {
+  {
+    auto store = OpenOrDie();
+    ASSERT_TRUE(store->PutSurface("room", "{\"a\":1}").ok());
+  }
+  // A later release appends a migration; opening the old file applies only that one.
+  StoreOptions next;
+  next.migrations.push_back({"surface notes", "ALTER TABLE surfaces ADD COLUMN note TEXT"});
+  {
+    auto store = OpenOrDie(next);
+    ASSERT_NE(store, nullptr);
+    EXPECT_EQ(store->schema_version(), static_cast<int>(next.migrations.size()));
+    ASSERT_TRUE(store->GetSurface("room").ok());
+  }
+  EXPECT_EQ(Peek("PRAGMA user_version"), std::to_string(next.migrations.size()));
+  EXPECT_EQ(Peek("SELECT count(*) FROM pragma_table_info('surfaces') WHERE name = 'note'"), "1");
+  // The old binary refuses the newer file instead of guessing.
+  absl::StatusOr<std::unique_ptr<Store>> old = Store::Open(path_);
+  ASSERT_FALSE(old.ok());
+  EXPECT_EQ(old.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_NE(old.status().message().find("newer"), std::string::npos);
+}
+
+TEST_F(StoreTest, FailedMigrationLeavesVersionUnchanged) {
+  { OpenOrDie(); }
+  StoreOptions bad;
+  bad.migrations.push_back({"broken", "ALTER TABLE nope ADD COLUMN x TEXT"});
+  absl::StatusOr<std::unique_ptr<Store>> store = Store::Open(path_, bad);
+  ASSERT_FALSE(store.ok());
+  EXPECT_NE(store.status().message().find("broken"), std::string::npos);
+  EXPECT_EQ(Peek("PRAGMA user_version"), std::to_string(DefaultMigrations().size()));
+}
+
+TEST_F(StoreTest, SurfaceContentHashAndIdempotentAdd) {
+  auto store = OpenOrDie();
+  absl::StatusOr<PutSurfaceResult> first = store->PutSurface("room", "{\"x\":1}");
+  ASSERT_TRUE(first.ok()) << first.status();
+  EXPECT_TRUE(first->created);
+  EXPECT_EQ(first->surface.content_hash, Sha256Hex("{\"x\":1}"));
+  absl::StatusOr<PutSurfaceResult> again = store->PutSurface("room", "{\"x\":1}");
+  ASSERT_TRUE(again.ok());
+  EXPECT_FALSE(again->created);
+  EXPECT_EQ(again->surface.id, first->surface.id);
+  absl::StatusOr<PutSurfaceResult> other = store->PutSurface("room", "{\"x\":2}");
+  ASSERT_FALSE(other.ok());
+  EXPECT_EQ(other.status().code(), absl::StatusCode::kAlreadyExists);
+  ASSERT_TRUE(store->PutSurface("hall", "{\"x\":2}").ok());
+  EXPECT_EQ(store->ListSurfaces()->size(), 2u);
+  EXPECT_EQ(store->GetSurface("nope").status().code(), absl::StatusCode::kNotFound);
+}
+
+TEST_F(StoreTest, BuildKeyIsIdempotent) {
+  auto store = OpenOrDie();
+  ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+  absl::StatusOr<BeginBuildResult> a = store->BeginBuild("m1", "room", Spec());
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_FALSE(a->existing);
+  EXPECT_EQ(a->map.state, MapState::kBuilding);
+  // Same inputs under any name: the live map comes back.
+  absl::StatusOr<BeginBuildResult> b = store->BeginBuild("m2", "room", Spec());
+  ASSERT_TRUE(b.ok());
+  EXPECT_TRUE(b->existing);
+  EXPECT_EQ(b->map.id, a->map.id);
+  EXPECT_EQ(b->map.name, "m1");
+  // Same name, other inputs: refused, naming the name.
+  absl::StatusOr<BeginBuildResult> c = store->BeginBuild("m1", "room", Spec(0.5));
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.status().code(), absl::StatusCode::kAlreadyExists);
+  EXPECT_NE(c.status().message().find("m1"), std::string::npos);
+  EXPECT_EQ(store->BeginBuild("m3", "nope", Spec()).status().code(),
+            absl::StatusCode::kNotFound);
+}
+
+TEST_F(StoreTest, PublishIsAtomicAndChunked) {
+  StoreOptions options;
+  options.blob_chunk_bytes = 7;  // many chunks for a small blob
+  auto store = OpenOrDie(options);
+  ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+  const int64_t id = store->BeginBuild("m", "room", Spec())->map.id;
+  EXPECT_EQ(store->ReadMapBlob(id).status().code(), absl::StatusCode::kFailedPrecondition);
+  const std::string blob = "0123456789abcdefghijklmnopqrstuvwxyz-blob";
+  ASSERT_TRUE(store->PublishMap(id, blob, "{\"k_max\":3}", 1.5).ok());
+  absl::StatusOr<MapRow> row = store->GetMap("m");
+  ASSERT_TRUE(row.ok());
+  EXPECT_EQ(row->state, MapState::kReady);
+  EXPECT_EQ(row->blob_bytes, static_cast<int64_t>(blob.size()));
+  EXPECT_DOUBLE_EQ(row->build_seconds, 1.5);
+  EXPECT_EQ(row->stats_json, "{\"k_max\":3}");
+  EXPECT_EQ(std::get<KStepSpec>(row->spec), Spec());
+  EXPECT_EQ(*store->ReadMapBlob(id), blob);
+  EXPECT_EQ(Peek("SELECT count(*) FROM map_blobs"), std::to_string((blob.size() + 6) / 7));
+  // Publishing twice is refused and leaves the first blob.
+  EXPECT_EQ(store->PublishMap(id, "other", "{}", 1).code(),
+            absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(*store->ReadMapBlob(id), blob);
+}
+
+TEST_F(StoreTest, CancelledBuildCannotPublishAndNameIsReusable) {
+  auto store = OpenOrDie();
+  ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+  const int64_t id = store->BeginBuild("m", "room", Spec())->map.id;
+  ASSERT_TRUE(store->EndBuild(id, MapState::kCancelled, "cancelled by request", 0.1).ok());
+  EXPECT_EQ(store->PublishMap(id, "blob", "{}", 1).code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(Peek("SELECT count(*) FROM map_blobs"), "0");
+  EXPECT_EQ(store->GetMap("m")->state, MapState::kCancelled);
+  // A new build of the same name and key replaces the cancelled row.
+  absl::StatusOr<BeginBuildResult> again = store->BeginBuild("m", "room", Spec());
+  ASSERT_TRUE(again.ok()) << again.status();
+  EXPECT_FALSE(again->existing);
+  EXPECT_NE(again->map.id, id);
+  EXPECT_EQ(store->ListMaps()->size(), 1u);
+}
+
+TEST_F(StoreTest, ReopenMarksUnfinishedBuildsFailed) {
+  int64_t building = 0;
+  {
+    auto store = OpenOrDie();
+    ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+    const int64_t ready = store->BeginBuild("done", "room", Spec(0.5))->map.id;
+    ASSERT_TRUE(store->PublishMap(ready, "blob", "{}", 1).ok());
+    building = store->BeginBuild("half", "room", Spec())->map.id;
+  }  // "crash": the build never finished
+  auto store = OpenOrDie();
+  EXPECT_EQ(store->recovered_builds(), 1);
+  absl::StatusOr<MapRow> half = store->GetMapById(building);
+  ASSERT_TRUE(half.ok());
+  EXPECT_EQ(half->state, MapState::kFailed);
+  EXPECT_NE(half->error.find("interrupted"), std::string::npos);
+  EXPECT_EQ(store->GetMap("done")->state, MapState::kReady);
+  EXPECT_EQ(*store->IntegrityCheck(), "ok");
+}
+
+TEST_F(StoreTest, DeleteMapRemovesBlobs) {
+  auto store = OpenOrDie();
+  ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+  const int64_t id = store->BeginBuild("m", "room", Spec())->map.id;
+  ASSERT_TRUE(store->PublishMap(id, std::string(3000000, 'x'), "{}", 1).ok());
+  ASSERT_TRUE(store->DeleteMap("m").ok());
+  EXPECT_EQ(store->DeleteMap("m").code(), absl::StatusCode::kNotFound);
+  EXPECT_EQ(Peek("SELECT count(*) FROM map_blobs"), "0");
+}
+
+TEST_F(StoreTest, RefusesAFileThatIsNotADatabase) {
+  {
+    FILE* f = std::fopen(path_.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("this is not sqlite, just text that is long enough to look like a header...", f);
+    std::fclose(f);
+  }
+  absl::StatusOr<std::unique_ptr<Store>> store = Store::Open(path_);
+  ASSERT_FALSE(store.ok());
+  EXPECT_EQ(store.status().code(), absl::StatusCode::kDataLoss) << store.status();
+}
+
+}  // namespace
+}  // namespace foothold::storage
