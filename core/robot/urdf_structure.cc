@@ -1,0 +1,124 @@
+#include "core/robot/urdf_structure.h"
+
+#include <map>
+#include <set>
+#include <string>
+
+#include <tinyxml.h>
+
+#include "absl/strings/str_cat.h"
+
+namespace foothold::robot {
+namespace {
+
+struct JointRef {
+  std::string name, parent, child;
+};
+
+absl::Status Invalid(const std::string& m) { return absl::InvalidArgumentError(m); }
+
+}  // namespace
+
+absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
+  TiXmlDocument doc;
+  doc.Parse(std::string(urdf_xml).c_str());
+  if (doc.Error()) {
+    return Invalid(absl::StrCat("malformed URDF: ", doc.ErrorDesc(), " (line ", doc.ErrorRow(),
+                                ")"));
+  }
+  const TiXmlElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string(robot->Value()) != "robot") {
+    return Invalid("malformed URDF: the root element must be <robot>");
+  }
+  UrdfChain chain;
+  if (const char* n = robot->Attribute("name")) chain.robot_name = n;
+
+  std::set<std::string> links;
+  for (const TiXmlElement* e = robot->FirstChildElement("link"); e != nullptr;
+       e = e->NextSiblingElement("link")) {
+    const char* n = e->Attribute("name");
+    if (n == nullptr) return Invalid("malformed URDF: a <link> has no name");
+    if (!links.insert(n).second) return Invalid(absl::StrCat("URDF link '", n, "' is defined twice"));
+  }
+  std::vector<JointRef> joints;
+  std::set<std::string> joint_names;
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e != nullptr;
+       e = e->NextSiblingElement("joint")) {
+    JointRef j;
+    const char* n = e->Attribute("name");
+    if (n == nullptr) return Invalid("malformed URDF: a <joint> has no name");
+    j.name = n;
+    if (!joint_names.insert(j.name).second) {
+      return Invalid(absl::StrCat("URDF joint '", j.name, "' is defined twice"));
+    }
+    const TiXmlElement* p = e->FirstChildElement("parent");
+    const TiXmlElement* c = e->FirstChildElement("child");
+    if (p == nullptr || p->Attribute("link") == nullptr || c == nullptr ||
+        c->Attribute("link") == nullptr) {
+      return Invalid(absl::StrCat("malformed URDF: joint '", j.name,
+                                  "' needs <parent link=...> and <child link=...>"));
+    }
+    j.parent = p->Attribute("link");
+    j.child = c->Attribute("link");
+    for (const std::string* l : {&j.parent, &j.child}) {
+      if (links.count(*l) == 0) {
+        return Invalid(absl::StrCat("URDF joint '", j.name, "' refers to link '", *l,
+                                    "', which does not exist"));
+      }
+    }
+    joints.push_back(j);
+  }
+  if (links.empty()) return Invalid("URDF has no links");
+  if (joints.empty()) return Invalid(absl::StrCat("robot '", chain.robot_name, "' has no joints"));
+
+  std::map<std::string, const JointRef*> parent_joint;  // child link -> joint
+  std::map<std::string, const JointRef*> child_joint;   // parent link -> joint
+  for (const JointRef& j : joints) {
+    if (j.parent == j.child) {
+      return Invalid(absl::StrCat("URDF joint '", j.name, "' connects link '", j.parent,
+                                  "' to itself (a cycle)"));
+    }
+    auto [it, fresh] = parent_joint.emplace(j.child, &j);
+    if (!fresh) {
+      return Invalid(absl::StrCat("link '", j.child, "' is the child of both joints '",
+                                  it->second->name, "' and '", j.name,
+                                  "': the links form a cycle or are not a chain"));
+    }
+    auto [it2, fresh2] = child_joint.emplace(j.parent, &j);
+    if (!fresh2) {
+      return Invalid(absl::StrCat("not a chain: link '", j.parent, "' has two child joints, '",
+                                  it2->second->name, "' and '", j.name, "'"));
+    }
+  }
+  std::vector<std::string> roots;
+  for (const std::string& l : links) {
+    if (parent_joint.count(l) == 0) roots.push_back(l);
+  }
+  if (roots.empty()) return Invalid("the URDF joints form a cycle: no link is the root");
+  if (roots.size() > 1) {
+    return Invalid(absl::StrCat("not one chain: links '", roots[0], "' and '", roots[1],
+                                "' both have no parent joint"));
+  }
+  // Walk from the root; with one parent per link and one root, anything unvisited is a cycle.
+  std::string link = roots[0];
+  chain.links.push_back(link);
+  for (auto it = child_joint.find(link); it != child_joint.end(); it = child_joint.find(link)) {
+    chain.joints.push_back(it->second->name);
+    link = it->second->child;
+    chain.links.push_back(link);
+    if (chain.links.size() > links.size()) break;
+  }
+  if (chain.links.size() != links.size()) {
+    for (const std::string& l : links) {
+      bool seen = false;
+      for (const std::string& c : chain.links) seen = seen || c == l;
+      if (!seen) {
+        return Invalid(absl::StrCat("the URDF joints form a cycle through link '", l,
+                                    "', which is not reachable from the root '", roots[0], "'"));
+      }
+    }
+  }
+  return chain;
+}
+
+}  // namespace foothold::robot
