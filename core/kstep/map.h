@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,6 +26,10 @@
 namespace foothold::kstep {
 
 using geometry::Vec2;
+
+namespace internal {
+struct MapData;  // core/kstep/map_data.h
+}  // namespace internal
 
 struct Goal {
   Vec2 center = Vec2::Zero();
@@ -72,12 +77,19 @@ class Map {
                                    const BuildOptions& options = {});
 
   const MapParams& params() const;
+  // The surface the map was built on (a copy owned by the map).
+  const geometry::Surface& surface() const;
   const std::vector<geometry::SurfacePoint>& points() const;
   // Every trajectory of T, sorted by (from, to).
   const std::vector<Trajectory>& trajectories() const;
   int num_unreachable() const;
   int k_max() const;
   std::size_t memory_bytes() const;
+  // The deviation limit in force at a discretised point (the override or its loop's).
+  double theta_at(int point) const;
+  // The trajectory a plan takes after trajectory `id`: the reachable one with k - 1 and the
+  // least cost-to-go (ties: lowest id). -1 if `id` enters the goal (k = 0) or is unreachable.
+  int BestSuccessor(int id) const;
 
   // Plan from a start position in free space flying along `direction` (any length > 0).
   // Infeasible plans are a value (feasible = false, reason); bad input is InvalidArgument.
@@ -86,6 +98,11 @@ class Map {
   // Compact, deterministic binary form; Deserialize needs the same surface it was built on.
   std::string Serialize() const;
   static absl::StatusOr<Map> Deserialize(std::string_view bytes, const geometry::Surface& surface);
+
+ private:
+  explicit Map(std::shared_ptr<const internal::MapData> data);
+  // Immutable once built; copies of a Map share it.
+  std::shared_ptr<const internal::MapData> data_;
 };
 
 }  // namespace foothold::kstep

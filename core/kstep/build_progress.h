@@ -1,0 +1,42 @@
+// Progress reporting and cancellation for a map build (BuildOptions), shared by its stages.
+#ifndef FOOTHOLD_CORE_KSTEP_BUILD_PROGRESS_H_
+#define FOOTHOLD_CORE_KSTEP_BUILD_PROGRESS_H_
+
+#include <algorithm>
+#include <atomic>
+
+#include "absl/status/status.h"
+#include "core/kstep/map.h"
+
+namespace foothold::kstep {
+
+class BuildProgress {
+ public:
+  explicit BuildProgress(const BuildOptions& options) : options_(options) {}
+
+  // A stage covering [begin, end] of the whole build reports `fraction` of itself.
+  void Report(double begin, double end, double fraction) {
+    if (!options_.progress) return;
+    const double overall = std::clamp(begin + (end - begin) * fraction, 0.0, 1.0);
+    // "Now and then": at most ~200 calls per build, always increasing.
+    if (overall < 1.0 && overall < last_reported_ + 0.005) return;
+    if (overall <= last_reported_) return;
+    last_reported_ = overall;
+    options_.progress(overall);
+  }
+
+  absl::Status CheckCancelled() const {
+    if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed)) {
+      return absl::CancelledError("k-step map build cancelled");
+    }
+    return absl::OkStatus();
+  }
+
+ private:
+  const BuildOptions& options_;
+  double last_reported_ = -1.0;
+};
+
+}  // namespace foothold::kstep
+
+#endif  // FOOTHOLD_CORE_KSTEP_BUILD_PROGRESS_H_

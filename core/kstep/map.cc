@@ -1,0 +1,154 @@
+#include "core/kstep/map.h"
+
+#include <cmath>
+#include <utility>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_format.h"
+#include "core/kstep/assignment.h"
+#include "core/kstep/discretize.h"
+#include "core/kstep/goal_disc.h"
+#include "core/kstep/map_data.h"
+#include "core/kstep/plan_query.h"
+
+namespace foothold::kstep {
+namespace internal {
+namespace {
+
+// Peak bytes per potential trajectory during a build: the trajectory set (16 + 4 + 8), its
+// exact cost (8), the successor index (8), and the assignment's temporaries (arrival order,
+// windows, skip list, ranks, layers: about 60).
+constexpr double kBuildBytesPerTrajectory = 104.0;
+constexpr double kBytesPerPoint = 128.0;
+
+std::string HumanBytes(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int unit = 0;
+  while (bytes >= 1024.0 && unit < 6) {
+    bytes /= 1024.0;
+    ++unit;
+  }
+  return absl::StrFormat("%.3g %s", bytes, units[unit]);
+}
+
+absl::Status ValidateTheta(const MapParams& params) {
+  if (!params.theta_max_rad) return absl::OkStatus();
+  const double theta = *params.theta_max_rad;
+  if (!std::isfinite(theta) || theta < 0.0 || theta >= kPi / 2) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "theta_max_rad must be in [0, pi/2), got %g", theta));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+double EstimatedBuildBytes(int64_t num_points) {
+  const double n = static_cast<double>(num_points);
+  return n * (n - 1.0) * kBuildBytesPerTrajectory + n * n / 16.0 + n * kBytesPerPoint;
+}
+
+int32_t MapData::BestSuccessor(int32_t id) const {
+  const Trajectory& t = set.trajectories[id];
+  if (t.k <= 0) return -1;
+  return successors.Best(t.to, ArrivalWindow(points, theta, t));
+}
+
+absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface& surface,
+                                                        const MapParams& params,
+                                                        std::size_t max_bytes) {
+  if (absl::Status status = ValidateTheta(params); !status.ok()) return status;
+  absl::StatusOr<std::vector<int64_t>> counts = CountPointsPerLoop(surface, params.ds);
+  if (!counts.ok()) return counts.status();
+  int64_t num_points = 0;
+  for (int64_t count : *counts) num_points += count;
+  const double needed = EstimatedBuildBytes(num_points);
+  if (needed > static_cast<double>(max_bytes)) {
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "ds=%g gives N=%d discretised points and up to N(N-1)=%.3g trajectories; building the "
+        "map would need about %s, more than max_bytes=%s",
+        params.ds, num_points, static_cast<double>(num_points) * (num_points - 1.0),
+        HumanBytes(needed), HumanBytes(static_cast<double>(max_bytes))));
+  }
+  // Trajectory ids are 32-bit.
+  if (static_cast<double>(num_points) * (num_points - 1.0) >= 2147483647.0) {
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "ds=%g gives N=%d discretised points: up to N(N-1)=%.3g trajectories, more than the "
+        "map's 32-bit trajectory ids can number",
+        params.ds, num_points, static_cast<double>(num_points) * (num_points - 1.0)));
+  }
+  if (absl::Status status = ValidateGoal(surface, params.goal); !status.ok()) return status;
+
+  auto data = std::make_unique<MapData>(surface, params);
+  data->loop_counts = *std::move(counts);
+  data->points = DiscretizeLoops(data->surface, data->loop_counts);
+  data->theta.resize(data->points.size());
+  for (size_t i = 0; i < data->points.size(); ++i) {
+    data->theta[i] = data->ThetaOfLoop(data->points[i].loop);
+  }
+  return data;
+}
+
+absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgress& progress,
+                             double begin, double end) {
+  data.set = MakeTrajectorySet(data.points, pairs);
+  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+  absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
+      data.points, data.theta, data.params.goal, data.set, progress, begin, end);
+  if (!assignment.ok()) return assignment.status();
+  data.cost_to_go = std::move(assignment->cost_to_go);
+  data.k_max = assignment->k_max;
+  data.num_unreachable = assignment->num_unreachable;
+  data.successors = SuccessorIndex(data.set, data.cost_to_go);
+  data.memory_bytes = sizeof(MapData) + data.loop_counts.capacity() * sizeof(int64_t) +
+                      data.points.capacity() * sizeof(geometry::SurfacePoint) +
+                      data.theta.capacity() * sizeof(double) + data.set.memory_bytes() +
+                      data.cost_to_go.capacity() * sizeof(double) +
+                      data.successors.memory_bytes();
+  return absl::OkStatus();
+}
+
+}  // namespace internal
+
+Map::Map(std::shared_ptr<const internal::MapData> data) : data_(std::move(data)) {}
+
+absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams& params,
+                               const BuildOptions& options) {
+  BuildProgress progress(options);
+  absl::StatusOr<std::unique_ptr<internal::MapData>> data =
+      internal::PrepareMapData(surface, params, options.max_bytes);
+  if (!data.ok()) return data.status();
+  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+  progress.Report(0.0, 1.0, 0.0);
+  // Testing segments dominates the build; the assignment takes the last slice.
+  constexpr double kPairsShare = 0.85;
+  absl::StatusOr<FreePairs> pairs =
+      FindFreePairs((*data)->surface, (*data)->points, progress, 0.0, kPairsShare);
+  if (!pairs.ok()) return pairs.status();
+  if (absl::Status status = internal::CompleteMapData(**data, *pairs, progress, kPairsShare, 1.0);
+      !status.ok()) {
+    return status;
+  }
+  progress.Report(0.0, 1.0, 1.0);
+  return Map(std::shared_ptr<const internal::MapData>(*std::move(data)));
+}
+
+const MapParams& Map::params() const { return data_->params; }
+const geometry::Surface& Map::surface() const { return data_->surface; }
+const std::vector<geometry::SurfacePoint>& Map::points() const { return data_->points; }
+const std::vector<Trajectory>& Map::trajectories() const { return data_->set.trajectories; }
+int Map::num_unreachable() const { return data_->num_unreachable; }
+int Map::k_max() const { return data_->k_max; }
+std::size_t Map::memory_bytes() const { return data_->memory_bytes; }
+double Map::theta_at(int point) const { return data_->theta[point]; }
+
+absl::StatusOr<Plan> Map::PlanFrom(const Vec2& start, const Vec2& direction) const {
+  return internal::PlanFromMap(*data_, start, direction);
+}
+
+int Map::BestSuccessor(int id) const {
+  if (id < 0 || id >= data_->set.size()) return -1;
+  return data_->BestSuccessor(id);
+}
+
+}  // namespace foothold::kstep

@@ -1,0 +1,222 @@
+#include "core/kstep/plan_query.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <tuple>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_format.h"
+#include "core/kstep/angles.h"
+#include "core/kstep/goal_disc.h"
+
+namespace foothold::kstep::internal {
+namespace {
+
+// A first contact this close to a discretised point is taken to be that point.
+constexpr double kSamePoint = 1e-10;
+// Directions tried across the cone when the length-optimal one into the goal is blocked.
+constexpr int kGoalFanSize = 16;
+
+bool IsFinite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+// One way to continue from the first contact p.
+struct Continuation {
+  enum class Kind { kIntoGoal, kFromContactPoint, kViaPoint };
+  int contacts = 0;
+  double length = 0.0;  // of the whole plan, from the start
+  Kind kind = Kind::kIntoGoal;
+  int point = -1;        // kFromContactPoint, kViaPoint: the discretised point
+  int32_t trajectory = -1;  // map trajectory taken from `point`
+  Vec2 goal_entry = Vec2::Zero();  // kIntoGoal
+  int order = 0;  // generation order: a deterministic last tie-break
+
+  bool operator<(const Continuation& other) const {
+    return std::tie(contacts, length, order) <
+           std::tie(other.contacts, other.length, other.order);
+  }
+};
+
+// Directions from p into the goal inside p's cone, shortest path first.
+void AddIntoGoal(const MapData& map, const Vec2& p, const AngleWindow& cone, double prefix,
+                 std::vector<Continuation>& out) {
+  const Goal& goal = map.params.goal;
+  const Vec2 to_center = goal.center - p;
+  const double distance = to_center.norm();
+  if (distance <= goal.radius) return;  // cannot happen: the disc is clear of the surface
+  const double half_width = std::asin(goal.radius / distance);
+  // Centre direction unrolled next to the cone.
+  double center = DirectionAngle(to_center);
+  const double cone_mid = 0.5 * (cone.lo + cone.hi);
+  if (center < cone_mid - kPi) center += kTwoPi;
+  if (center > cone_mid + kPi) center -= kTwoPi;
+  const double lo = std::max(cone.lo, center - half_width);
+  const double hi = std::min(cone.hi, center + half_width);
+  if (lo > hi) return;
+  std::vector<double> angles = {std::clamp(center, lo, hi)};
+  for (int f = 0; f < kGoalFanSize; ++f) {
+    angles.push_back(lo + (hi - lo) * (f + 0.5) / kGoalFanSize);
+  }
+  for (double angle : angles) {
+    const Vec2 direction(std::cos(angle), std::sin(angle));
+    const std::optional<double> entry = RayEntryDistance(p, direction, goal);
+    if (!entry) continue;  // grazing the disc, lost to rounding
+    Continuation c;
+    c.contacts = 1;
+    c.length = prefix + *entry;
+    c.kind = Continuation::Kind::kIntoGoal;
+    c.goal_entry = p + *entry * direction;
+    c.order = static_cast<int>(out.size());
+    out.push_back(c);
+  }
+}
+
+// Follows best successors from `id` to the goal, appending each contact and the entry point.
+absl::Status Descend(const MapData& map, int32_t id, std::vector<Vec2>& points) {
+  while (true) {
+    const Trajectory& t = map.set.trajectories[id];
+    const Vec2& from = map.points[t.from].position;
+    const Vec2& to = map.points[t.to].position;
+    if (t.k == 0) {
+      const std::optional<double> entry = SegmentEntryDistance(from, to, map.params.goal);
+      if (!entry) return absl::InternalError("k = 0 trajectory misses the goal");
+      points.push_back(from + *entry * (to - from).normalized());
+      return absl::OkStatus();
+    }
+    points.push_back(to);
+    const int32_t next = map.BestSuccessor(id);
+    if (next < 0 || map.set.trajectories[next].k != t.k - 1) {
+      return absl::InternalError(absl::StrFormat(
+          "map trajectory %d (k = %d) has no successor with k - 1", id, t.k));
+    }
+    id = next;
+  }
+}
+
+Plan FinishPlan(std::vector<Vec2> points) {
+  Plan plan;
+  plan.feasible = true;
+  plan.contacts = static_cast<int>(points.size()) - 2;
+  for (size_t i = 1; i < points.size(); ++i) plan.length += (points[i] - points[i - 1]).norm();
+  plan.points = std::move(points);
+  return plan;
+}
+
+Plan Infeasible(std::string reason) {
+  Plan plan;
+  plan.reason = std::move(reason);
+  return plan;
+}
+
+}  // namespace
+
+absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Vec2& direction) {
+  if (!IsFinite(start)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("start must be finite, got (%g, %g)", start.x(), start.y()));
+  }
+  if (!IsFinite(direction) || !(direction.norm() > 0.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "direction must be a finite non-zero vector, got (%g, %g)", direction.x(),
+        direction.y()));
+  }
+  if (!map.surface.InFreeSpace(start)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "start (%g, %g) is not in free space: it is inside an obstacle or on the surface",
+        start.x(), start.y()));
+  }
+  const Vec2 heading = direction.normalized();
+  const Goal& goal = map.params.goal;
+
+  const std::optional<geometry::RayHit> hit = map.surface.RayCast(start, heading);
+  const std::optional<double> goal_entry = RayEntryDistance(start, heading, goal);
+  if (goal_entry && (!hit || *goal_entry <= hit->distance)) {
+    return FinishPlan({start, start + *goal_entry * heading});
+  }
+  if (!hit) {
+    return Infeasible(absl::StrFormat(
+        "the start ray from (%g, %g) along (%g, %g) never meets the surface nor the goal",
+        start.x(), start.y(), heading.x(), heading.y()));
+  }
+
+  const Vec2 p = hit->point.position;
+  const Vec2 arrival = p - start;
+  const double prefix = arrival.norm();
+  const double theta_p = map.ThetaOfLoop(hit->point.loop);
+  const AngleWindow cone = ReachWindow(arrival, hit->point.normal, theta_p);
+
+  std::vector<Continuation> candidates;
+  AddIntoGoal(map, p, cone, prefix, candidates);
+
+  // Cheap dot-product filter before the exact angular test.
+  const Vec2 reflected = Reflect(arrival, hit->point.normal).normalized();
+  const double cos_filter = std::cos(std::min(theta_p + 1e-6, kPi));
+  for (int j = 0; j < static_cast<int>(map.points.size()); ++j) {
+    const Vec2& xj = map.points[j].position;
+    const Vec2 leg = xj - p;
+    const double leg_length = leg.norm();
+    if (leg_length <= kSamePoint) {
+      // The contact is this discretised point: continue on the map straight away.
+      const int32_t id =
+          map.successors.Best(j, ReachWindow(xj - start, map.points[j].normal, map.theta[j]));
+      if (id < 0) continue;
+      Continuation c;
+      c.contacts = 1 + map.set.trajectories[id].k;
+      c.length = (xj - start).norm() + map.cost_to_go[id];
+      c.kind = Continuation::Kind::kFromContactPoint;
+      c.point = j;
+      c.trajectory = id;
+      c.order = static_cast<int>(candidates.size());
+      candidates.push_back(c);
+      continue;
+    }
+    if (leg.dot(reflected) < leg_length * cos_filter) continue;
+    if (!InWindow(cone, DirectionAngle(leg))) continue;
+    Continuation c;
+    c.order = static_cast<int>(candidates.size());
+    c.point = j;
+    if (const std::optional<double> entry = SegmentEntryDistance(p, xj, goal)) {
+      c.contacts = 1;
+      c.length = prefix + *entry;
+      c.kind = Continuation::Kind::kIntoGoal;
+      c.goal_entry = p + *entry * (leg / leg_length);
+      candidates.push_back(c);
+      continue;
+    }
+    const int32_t id = map.successors.Best(j, ReachWindow(leg, map.points[j].normal, map.theta[j]));
+    if (id < 0) continue;
+    c.contacts = 2 + map.set.trajectories[id].k;
+    c.length = prefix + leg_length + map.cost_to_go[id];
+    c.kind = Continuation::Kind::kViaPoint;
+    c.trajectory = id;
+    candidates.push_back(c);
+  }
+
+  // Best first; the first whose leg from p is free wins.
+  std::sort(candidates.begin(), candidates.end());
+  for (const Continuation& c : candidates) {
+    std::vector<Vec2> points = {start};
+    switch (c.kind) {
+      case Continuation::Kind::kIntoGoal:
+        if (!map.surface.SegmentInFreeSpace(p, c.goal_entry)) continue;
+        return FinishPlan({start, p, c.goal_entry});
+      case Continuation::Kind::kFromContactPoint:
+        points.push_back(map.points[c.point].position);
+        break;
+      case Continuation::Kind::kViaPoint:
+        if (!map.surface.SegmentInFreeSpace(p, map.points[c.point].position)) continue;
+        points.push_back(p);
+        points.push_back(map.points[c.point].position);
+        break;
+    }
+    if (absl::Status status = Descend(map, c.trajectory, points); !status.ok()) return status;
+    return FinishPlan(std::move(points));
+  }
+  return Infeasible(absl::StrFormat(
+      "no trajectory from the first contact at (%.4g, %.4g) reaches the goal within "
+      "theta_max=%g°",
+      p.x(), p.y(), theta_p * 180.0 / kPi));
+}
+
+}  // namespace foothold::kstep::internal

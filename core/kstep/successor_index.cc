@@ -1,0 +1,72 @@
+#include "core/kstep/successor_index.h"
+
+#include <algorithm>
+
+namespace foothold::kstep {
+
+SuccessorIndex::SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go)
+    : set_(&set), cost_(&cost_to_go), tree_(2 * set.trajectories.size(), -1) {
+  for (int point = 0; point < set.num_points(); ++point) {
+    const int32_t base = set.out_begin[point];
+    const int32_t m = set.out_begin[point + 1] - base;
+    int32_t* tree = tree_.data() + 2 * base;
+    for (int32_t x = 0; x < m; ++x) {
+      const int32_t id = set.by_angle[base + x];
+      tree[m + x] = set.trajectories[id].k == kUnreachable ? -1 : id;
+    }
+    for (int32_t node = m - 1; node >= 1; --node) {
+      tree[node] = Better(tree[2 * node], tree[2 * node + 1]);
+    }
+  }
+}
+
+int32_t SuccessorIndex::Better(int32_t a, int32_t b) const {
+  if (a < 0) return b;
+  if (b < 0) return a;
+  const int32_t ka = set_->trajectories[a].k;
+  const int32_t kb = set_->trajectories[b].k;
+  if (ka != kb) return ka < kb ? a : b;
+  const double ca = (*cost_)[a];
+  const double cb = (*cost_)[b];
+  if (ca != cb) return ca < cb ? a : b;
+  return a < b ? a : b;
+}
+
+int32_t SuccessorIndex::BestInRange(int point, int32_t first, int32_t last) const {
+  const int32_t base = set_->out_begin[point];
+  const int32_t m = set_->out_begin[point + 1] - base;
+  const int32_t* tree = tree_.data() + 2 * base;
+  int32_t best = -1;
+  for (first += m, last += m; first < last; first >>= 1, last >>= 1) {
+    if (first & 1) best = Better(best, tree[first++]);
+    if (last & 1) best = Better(best, tree[--last]);
+  }
+  return best;
+}
+
+int32_t SuccessorIndex::Best(int point, const AngleWindow& window) const {
+  const int32_t base = set_->out_begin[point];
+  const int32_t m = set_->out_begin[point + 1] - base;
+  if (m == 0) return -1;
+  const double* angles = set_->by_angle_value.data() + base;
+  int32_t best = -1;
+  // The window may stick out of [-pi, pi]: look at each unrolled copy of the departures.
+  for (int copy = 0; copy < 3; ++copy) {
+    if (UnrolledAngle(angles[m - 1], copy) < window.lo ||
+        UnrolledAngle(angles[0], copy) > window.hi) {
+      continue;
+    }
+    const int32_t first = static_cast<int32_t>(
+        std::partition_point(angles, angles + m,
+                             [&](double a) { return UnrolledAngle(a, copy) < window.lo; }) -
+        angles);
+    const int32_t last = static_cast<int32_t>(
+        std::partition_point(angles + first, angles + m,
+                             [&](double a) { return UnrolledAngle(a, copy) <= window.hi; }) -
+        angles);
+    if (first < last) best = Better(best, BestInRange(point, first, last));
+  }
+  return best;
+}
+
+}  // namespace foothold::kstep

@@ -1,0 +1,41 @@
+// Best reachable departure from a point within an angular window, in O(log N).
+//
+// "Best" is the lexicographic minimum of (k, cost-to-go, id) over trajectories that reach
+// the goal; the id makes it a total order, so the answer never depends on evaluation order.
+// One bottom-up segment tree per point over its departures in angle order (TrajectorySet's
+// by_angle), 2 ints per trajectory.
+#ifndef FOOTHOLD_CORE_KSTEP_SUCCESSOR_INDEX_H_
+#define FOOTHOLD_CORE_KSTEP_SUCCESSOR_INDEX_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "core/kstep/angles.h"
+#include "core/kstep/trajectory_set.h"
+
+namespace foothold::kstep {
+
+class SuccessorIndex {
+ public:
+  SuccessorIndex() = default;
+  // `set` (with k assigned) and `cost_to_go` must outlive the index.
+  SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go);
+
+  // Id of the best reachable trajectory leaving `point` with its angle in `window`, or -1.
+  int32_t Best(int point, const AngleWindow& window) const;
+
+  std::size_t memory_bytes() const { return tree_.capacity() * sizeof(int32_t); }
+
+ private:
+  int32_t Better(int32_t a, int32_t b) const;
+  // Best over by_angle positions [first, last) of `point` (local positions).
+  int32_t BestInRange(int point, int32_t first, int32_t last) const;
+
+  const TrajectorySet* set_ = nullptr;
+  const std::vector<double>* cost_ = nullptr;
+  std::vector<int32_t> tree_;  // point i's tree at [2 out_begin[i], 2 out_begin[i+1])
+};
+
+}  // namespace foothold::kstep
+
+#endif  // FOOTHOLD_CORE_KSTEP_SUCCESSOR_INDEX_H_

@@ -1,0 +1,43 @@
+// The trajectory set T (thesis 5.3.1) in the layout the map works on.
+//
+// Trajectories are numbered in (from, to) order, so the ones leaving point i are the id range
+// [out_begin[i], out_begin[i+1]). For the angular queries the same range of `by_angle` lists
+// those ids again sorted by (outgoing angle, id), with their angles in `by_angle_value`.
+#ifndef FOOTHOLD_CORE_KSTEP_TRAJECTORY_SET_H_
+#define FOOTHOLD_CORE_KSTEP_TRAJECTORY_SET_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/surface.h"
+#include "core/kstep/angles.h"
+#include "core/kstep/free_pairs.h"
+#include "core/kstep/map.h"
+
+namespace foothold::kstep {
+
+struct TrajectorySet {
+  std::vector<Trajectory> trajectories;  // k and cost_to_go are filled by the assignment
+  std::vector<int32_t> out_begin;        // size N + 1
+  std::vector<int32_t> by_angle;         // trajectory ids, per point sorted by angle
+  std::vector<double> by_angle_value;    // DirectionAngle(to - from) of by_angle[x]
+
+  int num_points() const { return static_cast<int>(out_begin.size()) - 1; }
+  int32_t size() const { return static_cast<int32_t>(trajectories.size()); }
+  std::size_t memory_bytes() const;
+};
+
+// Window of outgoing angles reachable at t.to after flying along t. The one definition used
+// by the assignment and the descent, so both see exactly the same successors.
+inline AngleWindow ArrivalWindow(const std::vector<geometry::SurfacePoint>& points,
+                                 const std::vector<double>& theta, const Trajectory& t) {
+  return ReachWindow(points[t.to].position - points[t.from].position, points[t.to].normal,
+                     theta[t.to]);
+}
+
+TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& points,
+                                const FreePairs& pairs);
+
+}  // namespace foothold::kstep
+
+#endif  // FOOTHOLD_CORE_KSTEP_TRAJECTORY_SET_H_
