@@ -1,1 +1,14 @@
-# core/statics: not built yet.
+# core/statics: static equilibrium with friction cones and torque limits (thesis 4.3.1), the
+# Slidable test, and the chapter-2 two-link leg analysis. Clp is the reference LP solver; a
+# dense simplex sized for these tiny LPs is the fast path, cross-checked against Clp in tests.
+add_library(foothold_statics
+  equilibrium.cc
+  lp_clp.cc
+  lp_dense.cc
+  two_link_leg.cc)
+add_library(foothold::statics ALIAS foothold_statics)
+target_include_directories(foothold_statics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foothold_statics
+  PUBLIC foothold::kinematics Eigen3::Eigen
+  PRIVATE PkgConfig::CLP absl::strings absl::str_format)
+foothold_strict(foothold_statics)

@@ -1,0 +1,86 @@
+// The dense simplex against Clp on random statics LPs of skeleton5: random poses, contact sets,
+// normals, friction, slides and torque limits (including unlimited and zero).
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/robot/skeleton5.h"
+#include "core/statics/equilibrium.h"
+#include "core/statics/lp.h"
+
+namespace foothold::statics {
+namespace {
+
+TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnTenThousandStaticsProblems) {
+  auto model = robot::skeleton5::Load(FOOTHOLD_DEPLOY_DIR);
+  ASSERT_TRUE(model.ok()) << model.status();
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double pi = std::numbers::pi;
+  int feasible = 0, infeasible = 0, torque_limited = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    Eigen::VectorXd q(7);
+    q << u(rng) - 0.5, u(rng) - 0.5, (2 * u(rng) - 1) * pi, 0, 0, 0, 0;
+    for (int j = 0; j < 4; ++j) {
+      const auto& joint = model->joints()[j];
+      q[3 + j] = joint.lower + u(rng) * (joint.upper - joint.lower);
+    }
+    kinematics::Kinematics k(*model, q);
+    std::vector<ActiveContact> contacts;
+    for (int c = 0; c < model->num_contacts(); ++c) {
+      if (u(rng) < 0.4) {
+        const double a = (u(rng) - 0.5) * 2.4;  // normals within about 70 deg of up
+        ActiveContact ac{c, Vec2(-std::sin(a), std::cos(a)), u(rng) < 0.1 ? 0.0 : 1.2 * u(rng), 0};
+        if (u(rng) < 0.15) ac.slide = u(rng) < 0.5 ? 1 : -1;
+        contacts.push_back(ac);
+      }
+    }
+    if (contacts.empty()) contacts.push_back({0, Vec2::UnitY(), 0.6, 0});
+    Eigen::VectorXd limits(4);
+    for (int j = 0; j < 4; ++j) {
+      const double r = u(rng);
+      limits[j] = r < 0.05 ? 0.0 : r < 0.1 ? std::numeric_limits<double>::infinity() : 1 + 150 * u(rng);
+    }
+    StaticsProblem p(k, contacts);
+    const auto dense = p.Solve(limits, {LpBackend::kDenseSimplex, false});
+    const auto clp = p.Solve(limits, {LpBackend::kClp, false});
+    const bool dense_balanced = std::isfinite(dense.max_torque_ratio);
+    const bool clp_balanced = std::isfinite(clp.max_torque_ratio);
+    ASSERT_EQ(dense_balanced, clp_balanced) << "trial " << trial;
+    if (!dense_balanced) {
+      ++infeasible;
+      continue;
+    }
+    // Same optimum (the optimal forces may differ when the optimum is not unique).
+    ASSERT_NEAR(dense.max_torque_ratio, clp.max_torque_ratio,
+                1e-7 * std::max(1.0, clp.max_torque_ratio))
+        << "trial " << trial;
+    ++(dense.feasible ? feasible : torque_limited);
+    // The dense solution really balances the robot with every force in its cone.
+    Eigen::VectorXd wrench = k.GravityVector();
+    for (size_t i = 0; i < contacts.size(); ++i) {
+      const Vec2& f = dense.forces[i];
+      const Vec2 n = contacts[i].normal.normalized(), t(n.y(), -n.x());
+      const double fn = f.dot(n), ft = f.dot(t);
+      ASSERT_GE(fn, -1e-7);
+      ASSERT_LE(std::abs(ft), contacts[i].friction * fn + 1e-7);
+      if (contacts[i].slide != 0) {
+        ASSERT_NEAR(ft, -contacts[i].slide * contacts[i].friction * fn, 1e-7);
+      }
+      wrench -= k.ContactJacobian(contacts[i].contact).transpose() * f;
+    }
+    ASSERT_LT(wrench.head(3).norm(), 1e-6) << "trial " << trial;
+    ASSERT_LT((wrench.tail(4) - dense.torque).norm(), 1e-6);
+  }
+  // The sample must exercise every outcome.
+  EXPECT_GT(feasible, 300);
+  EXPECT_GT(infeasible, 300);
+  EXPECT_GT(torque_limited, 200);
+  std::printf("feasible %d, torque-limited %d, no balance %d\n", feasible, torque_limited, infeasible);
+}
+
+}  // namespace
+}  // namespace foothold::statics
