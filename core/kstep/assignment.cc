@@ -1,12 +1,30 @@
 #include "core/kstep/assignment.h"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
 
 #include "core/kstep/goal_disc.h"
 
 namespace foothold::kstep {
 namespace {
+
+// First position in [from, end) where `pred` fails, given that it holds on a prefix:
+// exponential then binary search, O(log distance).
+template <typename Pred>
+int32_t Gallop(const std::vector<double>& values, int32_t from, int32_t end, Pred pred) {
+  if (from >= end || !pred(values[from])) return from;
+  int32_t known_true = from;
+  for (int32_t step = 1;; step *= 2) {
+    const int32_t probe = known_true + step;
+    if (probe >= end || !pred(values[probe])) {
+      const auto first = values.begin() + known_true + 1;
+      const auto last = values.begin() + std::min(probe, end);
+      return static_cast<int32_t>(std::partition_point(first, last, pred) - values.begin());
+    }
+    known_true = probe;
+  }
+}
 
 // Arrivals at every point sorted by window, with a skip list over the unassigned ones.
 class Arrivals {
@@ -22,25 +40,32 @@ class Arrivals {
     std::vector<int32_t> fill(begin_.begin(), begin_.end() - 1);
     for (int32_t id = 0; id < size; ++id) id_[fill[set.trajectories[id].to]++] = id;
 
-    std::vector<AngleWindow> window(size);
-    for (int32_t id = 0; id < size; ++id) {
-      window[id] = ArrivalWindow(points, theta, set.trajectories[id]);
+    // Sorting by (lo, hi) makes both ends non-decreasing: they are the same reflected angle
+    // shifted by the point's one theta, and rounding is monotone.
+    struct Arrival {
+      double lo, hi;
+      int32_t id;
+      bool operator<(const Arrival& o) const {
+        if (lo != o.lo) return lo < o.lo;
+        if (hi != o.hi) return hi < o.hi;
+        return id < o.id;
+      }
+    };
+    std::vector<Arrival> sorted(size);
+    for (int32_t x = 0; x < size; ++x) {
+      const AngleWindow window = ArrivalWindow(points, theta, set.trajectories[id_[x]]);
+      sorted[x] = {window.lo, window.hi, id_[x]};
     }
     for (int i = 0; i < n; ++i) {
-      // Sorting by (lo, hi) makes both ends non-decreasing: they are the same reflected angle
-      // shifted by the point's one theta, and rounding is monotone.
-      std::sort(id_.begin() + begin_[i], id_.begin() + begin_[i + 1], [&](int32_t a, int32_t b) {
-        if (window[a].lo != window[b].lo) return window[a].lo < window[b].lo;
-        if (window[a].hi != window[b].hi) return window[a].hi < window[b].hi;
-        return a < b;
-      });
+      std::sort(sorted.begin() + begin_[i], sorted.begin() + begin_[i + 1]);
     }
     lo_.resize(size);
     hi_.resize(size);
     position_.resize(size);
     for (int32_t x = 0; x < size; ++x) {
-      lo_[x] = window[id_[x]].lo;
-      hi_[x] = window[id_[x]].hi;
+      id_[x] = sorted[x].id;
+      lo_[x] = sorted[x].lo;
+      hi_[x] = sorted[x].hi;
       position_[id_[x]] = x;
     }
     next_unassigned_.resize(size + 1);
@@ -53,21 +78,19 @@ class Arrivals {
   double lo(int32_t x) const { return lo_[x]; }
   double hi(int32_t x) const { return hi_[x]; }
 
-  // Arrivals at `point` whose window contains `angle`: positions [first, last).
-  std::pair<int32_t, int32_t> Containing(int point, double angle) const {
-    const int32_t b = begin_[point];
-    const int32_t e = begin_[point + 1];
-    // Cheap reject: lo and hi are non-decreasing, so these bound every window at the point.
-    if (b == e || angle < lo_[b] || angle > hi_[e - 1]) return {0, 0};
-    const int32_t first = static_cast<int32_t>(
-        std::partition_point(hi_.begin() + b, hi_.begin() + e,
-                             [&](double hi) { return hi < angle; }) -
-        hi_.begin());
-    const int32_t last = static_cast<int32_t>(
-        std::partition_point(lo_.begin() + first, lo_.begin() + e,
-                             [&](double lo) { return lo <= angle; }) -
-        lo_.begin());
-    return {first, last};
+  // Arrivals at `point` whose window contains `angle`: positions [first, last). Angles must
+  // come in non-decreasing order per point between Restart() calls: both ends only move
+  // forward, so they are found by galloping from where they were.
+  void Restart(int point) {
+    first_cursor_ = begin_[point];
+    last_cursor_ = begin_[point];
+  }
+  std::pair<int32_t, int32_t> Containing(int point, double angle) {
+    const int32_t end = begin_[point + 1];
+    first_cursor_ = Gallop(hi_, first_cursor_, end, [&](double hi) { return hi < angle; });
+    last_cursor_ = Gallop(lo_, std::max(last_cursor_, first_cursor_), end,
+                          [&](double lo) { return lo <= angle; });
+    return {first_cursor_, last_cursor_};
   }
 
   void MarkAssigned(int32_t x) { next_unassigned_[x] = x + 1; }
@@ -89,6 +112,8 @@ class Arrivals {
   std::vector<double> hi_;
   std::vector<int32_t> position_;
   std::vector<int32_t> next_unassigned_;
+  int32_t first_cursor_ = 0;
+  int32_t last_cursor_ = 0;
 };
 
 }  // namespace
@@ -103,6 +128,11 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
   std::vector<double>& cost = result.cost_to_go;
   Arrivals arrivals(points, theta, set);
 
+  // Position of every trajectory in set.by_angle. Layers are kept as sorted positions, which
+  // groups them by departure point, in angle order.
+  std::vector<int32_t> rank(size);
+  for (int32_t x = 0; x < size; ++x) rank[set.by_angle[x]] = x;
+
   std::vector<int32_t> layer;
   for (int32_t id = 0; id < size; ++id) {
     Trajectory& t = set.trajectories[id];
@@ -112,40 +142,41 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
     t.k = 0;
     cost[id] = *entry;
     arrivals.MarkAssignedById(id);
-    layer.push_back(id);
+    layer.push_back(rank[id]);
   }
-
-  // Position of every trajectory in set.by_angle: sorting a layer by it groups the layer by
-  // departure point, in angle order.
-  std::vector<int32_t> rank(size);
-  for (int32_t x = 0; x < size; ++x) rank[set.by_angle[x]] = x;
+  std::sort(layer.begin(), layer.end());
 
   int32_t assigned = static_cast<int32_t>(layer.size());
-  std::vector<int32_t> next_layer;
-  std::vector<int32_t> window_min;  // sliding-window minimum, as unrolled indices
+  // The next layer as a bitmap over by_angle positions: reading it back yields it sorted.
+  std::vector<uint64_t> next_layer((size + 63) / 64, 0);
+  int32_t next_layer_size = 0;
+  // Per group: the layer's departures unrolled three times around the circle (angle, cost),
+  // and the sliding-window minimum over them as unrolled indices.
+  std::vector<double> unrolled_angle, unrolled_cost;
+  std::vector<int32_t> window_min;
   int k = 0;
   while (!layer.empty()) {
     if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
     result.k_max = k;
-    std::sort(layer.begin(), layer.end(),
-              [&](int32_t a, int32_t b) { return rank[a] < rank[b]; });
-    next_layer.clear();
+    next_layer_size = 0;
+    int point = 0;
     for (size_t group_begin = 0; group_begin < layer.size();) {
-      const int point = set.trajectories[layer[group_begin]].from;
+      while (set.out_begin[point + 1] <= layer[group_begin]) ++point;
       size_t group_end = group_begin;
-      while (group_end < layer.size() && set.trajectories[layer[group_end]].from == point) {
-        ++group_end;
-      }
+      while (group_end < layer.size() && layer[group_end] < set.out_begin[point + 1]) ++group_end;
       const int32_t m = static_cast<int32_t>(group_end - group_begin);
       const int32_t* group = layer.data() + group_begin;
       group_begin = group_end;
       if (arrivals.begin(point) == arrivals.end(point)) continue;
 
-      // The layer's departures from `point`, unrolled three times around the circle.
-      auto unrolled_angle = [&](int32_t u) {
-        return UnrolledAngle(set.by_angle_value[rank[group[u % m]]], u / m);
-      };
-      auto unrolled_cost = [&](int32_t u) { return cost[group[u % m]]; };
+      unrolled_angle.resize(3 * m);
+      unrolled_cost.resize(3 * m);
+      for (int copy = 0; copy < 3; ++copy) {
+        for (int32_t g = 0; g < m; ++g) {
+          unrolled_angle[copy * m + g] = UnrolledAngle(set.by_angle_value[group[g]], copy);
+          unrolled_cost[copy * m + g] = cost[set.by_angle[group[g]]];
+        }
+      }
 
       int32_t next_to_add = 0;
       bool inconsistent = false;
@@ -154,15 +185,15 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
       auto assign_run = [&](int32_t first, int32_t last) {
         for (int32_t x = arrivals.NextUnassigned(first); x < last;
              x = arrivals.NextUnassigned(x + 1)) {
-          while (next_to_add < 3 * m && unrolled_angle(next_to_add) <= arrivals.hi(x)) {
+          while (next_to_add < 3 * m && unrolled_angle[next_to_add] <= arrivals.hi(x)) {
             while (window_min.size() > window_head &&
-                   unrolled_cost(window_min.back()) >= unrolled_cost(next_to_add)) {
+                   unrolled_cost[window_min.back()] >= unrolled_cost[next_to_add]) {
               window_min.pop_back();
             }
             window_min.push_back(next_to_add++);
           }
           while (window_head < window_min.size() &&
-                 unrolled_angle(window_min[window_head]) < arrivals.lo(x)) {
+                 unrolled_angle[window_min[window_head]] < arrivals.lo(x)) {
             ++window_head;
           }
           // x lies in a run, so some departure of this layer is in its window.
@@ -174,9 +205,10 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
           Trajectory& t = set.trajectories[id];
           t.k = k + 1;
           cost[id] = (points[t.to].position - points[t.from].position).norm() +
-                     unrolled_cost(window_min[window_head]);
+                     unrolled_cost[window_min[window_head]];
           arrivals.MarkAssigned(x);
-          next_layer.push_back(id);
+          next_layer[rank[id] >> 6] |= uint64_t{1} << (rank[id] & 63);
+          ++next_layer_size;
         }
       };
 
@@ -184,8 +216,9 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
       // non-decreasing order, so overlapping ones merge on the fly.
       int32_t run_first = 0;
       int32_t run_last = 0;
+      arrivals.Restart(point);
       for (int32_t u = 0; u < 3 * m; ++u) {
-        const auto [first, last] = arrivals.Containing(point, unrolled_angle(u));
+        const auto [first, last] = arrivals.Containing(point, unrolled_angle[u]);
         if (first >= last) continue;
         if (run_first < run_last && first <= run_last) {
           run_last = std::max(run_last, last);
@@ -200,9 +233,15 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
         return absl::InternalError("k-step assignment found an arrival with no successor");
       }
     }
-    assigned += static_cast<int32_t>(next_layer.size());
+    assigned += next_layer_size;
     progress.Report(begin, end, size > 0 ? static_cast<double>(assigned) / size : 1.0);
-    layer.swap(next_layer);
+    layer.clear();
+    for (size_t w = 0; w < next_layer.size(); ++w) {
+      for (uint64_t bits = next_layer[w]; bits != 0; bits &= bits - 1) {
+        layer.push_back(static_cast<int32_t>(64 * w) + std::countr_zero(bits));
+      }
+      next_layer[w] = 0;
+    }
     ++k;
   }
 
