@@ -1,1 +1,4 @@
-# tests/pim: none yet.
+foothold_test(pim_tests
+  SOURCES sampling_test.cc torque_need_test.cc
+  LIBS foothold::pim)
+target_compile_definitions(pim_tests PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")

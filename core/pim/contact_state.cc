@@ -1,0 +1,22 @@
+#include "core/pim/contact_state.h"
+
+namespace foothold::pim {
+
+std::vector<int> ActiveContacts(ContactState state) {
+  std::vector<int> active;
+  for (int i = 0; i < kMaxContacts; ++i) {
+    if (Has(state, i)) active.push_back(i);
+  }
+  return active;
+}
+
+std::string StateName(ContactState state, const std::vector<std::string>& contact_names) {
+  std::string name;
+  for (int i : ActiveContacts(state)) {
+    if (!name.empty()) name += '+';
+    name += i < static_cast<int>(contact_names.size()) ? contact_names[i] : "#" + std::to_string(i);
+  }
+  return name.empty() ? "none" : name;
+}
+
+}  // namespace foothold::pim
