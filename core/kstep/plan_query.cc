@@ -149,7 +149,11 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
   std::vector<Continuation> candidates;
   AddIntoGoal(map, p, cone, prefix, candidates);
 
-  // Cheap dot-product filter before the exact angular test.
+  // Continuations through discretised points start as lower bounds: (2 + k, length) of the
+  // point's best departure in any direction. They are made exact (the best departure inside
+  // the window) only while they could still beat the best exact candidate, so a query looks
+  // up few windows. A cheap dot-product filter comes before the exact angular test.
+  std::vector<Continuation> bounds;
   const Vec2 reflected = Reflect(arrival, hit->point.normal).normalized();
   const double cos_filter = std::cos(std::min(theta_p + 1e-6, kPi));
   for (int j = 0; j < static_cast<int>(map.points.size()); ++j) {
@@ -174,9 +178,9 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
     if (leg.dot(reflected) < leg_length * cos_filter) continue;
     if (!InWindow(cone, DirectionAngle(leg))) continue;
     Continuation c;
-    c.order = static_cast<int>(candidates.size());
     c.point = j;
     if (const std::optional<double> entry = SegmentEntryDistance(p, xj, goal)) {
+      c.order = static_cast<int>(candidates.size());
       c.contacts = 1;
       c.length = prefix + *entry;
       c.kind = Continuation::Kind::kIntoGoal;
@@ -184,18 +188,40 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
       candidates.push_back(c);
       continue;
     }
-    const int32_t id = map.successors.Best(j, ReachWindow(leg, map.points[j].normal, map.theta[j]));
-    if (id < 0) continue;
-    c.contacts = 2 + map.set.trajectories[id].k;
-    c.length = prefix + leg_length + map.cost_to_go[id];
+    const int32_t any = map.successors.BestAnyDirection(j);
+    if (any < 0) continue;
+    c.contacts = 2 + map.set.trajectories[any].k;
+    c.length = prefix + leg_length + map.cost_to_go[any];
     c.kind = Continuation::Kind::kViaPoint;
-    c.trajectory = id;
-    candidates.push_back(c);
+    c.order = static_cast<int>(map.points.size()) + j;
+    bounds.push_back(c);
   }
 
-  // Best first; the first whose leg from p is free wins.
-  std::sort(candidates.begin(), candidates.end());
-  for (const Continuation& c : candidates) {
+  // Best first; the first whose leg from p is free wins. `candidates` is a min-heap of exact
+  // continuations, refilled from `bounds` while a bound could beat its top: every bound left
+  // is then no better than the top, so the top is the true minimum.
+  auto worse = [](const Continuation& a, const Continuation& b) { return b < a; };
+  std::make_heap(candidates.begin(), candidates.end(), worse);
+  std::sort(bounds.begin(), bounds.end());
+  size_t next_bound = 0;
+  while (true) {
+    while (next_bound < bounds.size() &&
+           (candidates.empty() || bounds[next_bound] < candidates.front())) {
+      Continuation c = bounds[next_bound++];
+      const Vec2 leg = map.points[c.point].position - p;
+      const int32_t id = map.successors.Best(
+          c.point, ReachWindow(leg, map.points[c.point].normal, map.theta[c.point]));
+      if (id < 0) continue;
+      c.contacts = 2 + map.set.trajectories[id].k;
+      c.length = prefix + leg.norm() + map.cost_to_go[id];
+      c.trajectory = id;
+      candidates.push_back(c);
+      std::push_heap(candidates.begin(), candidates.end(), worse);
+    }
+    if (candidates.empty()) break;
+    std::pop_heap(candidates.begin(), candidates.end(), worse);
+    const Continuation c = candidates.back();
+    candidates.pop_back();
     std::vector<Vec2> points = {start};
     switch (c.kind) {
       case Continuation::Kind::kIntoGoal:

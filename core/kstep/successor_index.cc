@@ -44,6 +44,12 @@ int32_t SuccessorIndex::BestInRange(int point, int32_t first, int32_t last) cons
   return best;
 }
 
+int32_t SuccessorIndex::BestAnyDirection(int point) const {
+  const int32_t base = set_->out_begin[point];
+  const int32_t m = set_->out_begin[point + 1] - base;
+  return m == 0 ? -1 : tree_[2 * base + 1];  // the root (a lone leaf is its own root)
+}
+
 int32_t SuccessorIndex::Best(int point, const AngleWindow& window) const {
   const int32_t base = set_->out_begin[point];
   const int32_t m = set_->out_begin[point + 1] - base;

@@ -24,6 +24,10 @@ class SuccessorIndex {
   // Id of the best reachable trajectory leaving `point` with its angle in `window`, or -1.
   int32_t Best(int point, const AngleWindow& window) const;
 
+  // Id of the best reachable trajectory leaving `point` in any direction, or -1: a lower
+  // bound on what any window at the point can give.
+  int32_t BestAnyDirection(int point) const;
+
   std::size_t memory_bytes() const { return tree_.capacity() * sizeof(int32_t); }
 
  private:
