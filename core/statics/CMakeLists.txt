@@ -5,6 +5,7 @@ add_library(foothold_statics
   equilibrium.cc
   lp_clp.cc
   lp_dense.cc
+  minimum_torque.cc
   two_link_leg.cc)
 add_library(foothold::statics ALIAS foothold_statics)
 target_include_directories(foothold_statics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -84,6 +84,11 @@ class StaticsProblem {
   // Fast yes/no for a torque-limit mask: one LP, no explanation.
   bool FeasibleUnderLimits(const Eigen::VectorXd& limits,
                            LpBackend backend = LpBackend::kDenseSimplex) const;
+  // The least |tau_joint| over all equilibria whose other joints k stay within limits[k]
+  // (limits[joint] is ignored): what joint `joint` needs when the others may help up to their
+  // limits. +inf when no such equilibrium exists. One LP (see minimum_torque.cc).
+  double MinimumTorque(int joint, const Eigen::VectorXd& limits,
+                       LpBackend backend = LpBackend::kDenseSimplex) const;
 
  private:
   struct Edge {
