@@ -5,11 +5,12 @@ add_library(foothold_statics
   equilibrium.cc
   lp_clp.cc
   lp_dense.cc
+  surface_contacts.cc
   minimum_torque.cc
   two_link_leg.cc)
 add_library(foothold::statics ALIAS foothold_statics)
 target_include_directories(foothold_statics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_statics
-  PUBLIC foothold::kinematics Eigen3::Eigen
+  PUBLIC foothold::kinematics foothold::geometry Eigen3::Eigen
   PRIVATE PkgConfig::CLP absl::strings absl::str_format)
 foothold_strict(foothold_statics)

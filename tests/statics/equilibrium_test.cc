@@ -9,6 +9,8 @@
 
 #include "core/robot/skeleton5.h"
 #include "core/robot/urdf_import.h"
+#include "core/geometry/surface_json.h"
+#include "core/statics/surface_contacts.h"
 
 namespace foothold::statics {
 namespace {
@@ -207,6 +209,42 @@ TEST_F(Skeleton5Statics, SlidingTheToeForwardNeedsTheCentreOfMassOverTheRearHalf
   EXPECT_EQ(CheckSlidable(k, Contacts({s5::kHeel, s5::kToe}), 1, Vec2(0, 1),
                           model_.torque_limits()).verdict,
             Verdict::kInvalid);
+}
+
+}  // namespace
+}  // namespace foothold::statics
+
+namespace foothold::statics {
+namespace {
+
+TEST_F(Skeleton5Statics, UprightStandingIsMarginal) {
+  // Straight and upright with hanging arms, every centre of mass is above the heel: balanced,
+  // with all the weight on the heel and none on the toe, at the edge of the support.
+  kinematics::Kinematics k(model_, Q(0, 0, 0, 0, 0, 0, 0));
+  EXPECT_NEAR(k.CenterOfMass().x(), 0.0, 1e-12);
+  const auto r = CheckEquilibrium(k, Contacts({s5::kHeel, s5::kToe}), model_.torque_limits());
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_NEAR(r.forces[1].y(), 0.0, 1e-9);
+  EXPECT_NEAR(r.max_torque_ratio, 0.0, 1e-12);
+  // Leaning the torso back a little (hip extension, sole flat) tips it over.
+  kinematics::Kinematics back(model_, Q(0, 0, 0, 0, 0.01, 0, 0));
+  EXPECT_EQ(CheckEquilibrium(back, Contacts({s5::kHeel, s5::kToe}), model_.torque_limits()).verdict,
+            Verdict::kSupport);
+}
+
+TEST_F(Skeleton5Statics, ContactsTakeNormalAndFrictionFromTheSurface) {
+  auto room = geometry::ParseSurfaceJson(R"({"name": "r", "friction": 0.4, "loops": [
+      {"polygon": [[-2,0],[2,0],[2,3],[-2,3]], "free": "inside"}]})");
+  ASSERT_TRUE(room.ok()) << room.status();
+  // Standing at x = 0 on the floor: normals up, friction from the surface.
+  kinematics::Kinematics k(model_, Q(0, 0, 0, 0, -0.3, kPi / 2, 0));
+  const auto contacts = ContactsOnSurface(k, *room, {s5::kHeel, s5::kToe});
+  ASSERT_EQ(contacts.size(), 2u);
+  for (const auto& c : contacts) {
+    EXPECT_NEAR((c.normal - Vec2::UnitY()).norm(), 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(c.friction, 0.4);
+  }
+  EXPECT_TRUE(CheckEquilibrium(k, contacts, model_.torque_limits()).feasible);
 }
 
 }  // namespace
