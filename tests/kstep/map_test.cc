@@ -7,6 +7,8 @@
 #include <cmath>
 #include <map>
 
+#include "core/geometry/surface_json.h"
+
 #include "tests/kstep/naive_map.h"
 #include "tests/kstep/plan_checker.h"
 #include "tests/kstep/test_surfaces.h"
@@ -64,6 +66,27 @@ TEST(kstepBruteForce, TrajectorySetKAndCostMatchTheNaiveAlgorithm) {
     EXPECT_GT(reachable, 0);
     EXPECT_GE(map.k_max(), 2);  // a non-trivial instance
   }
+}
+
+TEST(kstepBruteForce, RandomRoomsMatchTheNaiveAlgorithm) {
+  int trial = 0, deep = 0;
+  for (const auto& [surface, params] : testing::RandomRooms(12, 2024)) {
+    SCOPED_TRACE("random room " + std::to_string(trial++) + ": " +
+                 geometry::SurfaceToJson(surface));
+    const Map map = BuildOrDie(surface, params);
+    deep += map.k_max() >= 3;
+    const testing::NaiveMap naive = BuildNaiveMap(surface, map);
+    ASSERT_EQ(naive.num_near_ties, 0);
+    ASSERT_EQ(map.trajectories().size(), naive.trajectories.size());
+    for (size_t e = 0; e < naive.k.size(); ++e) {
+      const Trajectory& t = map.trajectories()[e];
+      ASSERT_EQ(t.k, naive.k[e]) << "trajectory " << t.from << " -> " << t.to;
+      if (t.k != kUnreachable) {
+        EXPECT_NEAR(t.cost_to_go, naive.cost[e], 1e-5 * (1.0 + naive.cost[e]));
+      }
+    }
+  }
+  EXPECT_GE(deep, 6) << "most random rooms should need several contacts";
 }
 
 TEST(kstepBruteForce, EveryKIsTheFewestContactsOfAnEnumeratedPlan) {

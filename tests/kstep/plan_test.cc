@@ -138,6 +138,31 @@ TEST(kstepPlan, LRoomQueriesPassTheCheckerAndAreMinimal) {
   EXPECT_GT(feasible, 150);
 }
 
+TEST(kstepPlan, RandomRoomQueriesPassTheCheckerAndAreMinimal) {
+  int feasible = 0, total = 0;
+  for (const auto& [surface, params] : testing::RandomRooms(8, 77)) {
+    const Map map = BuildOrDie(surface, params);
+    for (const Query& q : RandomQueries(surface, {-5, -5}, {5, 5}, 60, 13)) {
+      ++total;
+      const absl::StatusOr<Plan> plan = map.PlanFrom(q.start, q.direction);
+      ASSERT_TRUE(plan.ok()) << plan.status();
+      const auto [contacts, length] = BruteForceBest(map, q);
+      if (!plan->feasible) {
+        EXPECT_EQ(contacts, 1 << 30) << "brute force found a plan the query missed";
+        continue;
+      }
+      ++feasible;
+      EXPECT_TRUE(CheckPlan(surface, params, q.start, q.direction, *plan));
+      if (plan->contacts == 0) continue;
+      EXPECT_LE(plan->contacts, contacts);
+      if (plan->contacts == contacts) {
+        EXPECT_LE(plan->length, length + 1e-5 * (1.0 + length));
+      }
+    }
+  }
+  EXPECT_GT(feasible, total / 2);
+}
+
 TEST(kstepPlan, StartRayIntoTheGoalIsAZeroContactPlan) {
   const MapParams params = testing::ThesisParams(0.5);
   const Map map = BuildOrDie(testing::ThesisRoom(), params);

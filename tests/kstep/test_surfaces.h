@@ -2,7 +2,10 @@
 #ifndef FOOTHOLD_TESTS_KSTEP_TEST_SURFACES_H_
 #define FOOTHOLD_TESTS_KSTEP_TEST_SURFACES_H_
 
+#include <cstdint>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/geometry/surface.h"
 #include "core/kstep/map.h"
@@ -42,6 +45,10 @@ inline Goal ThesisGoal() { return Goal{geometry::Vec2(8.5, 1.0), 0.4}; }
 inline Goal LRoomGoal() { return Goal{geometry::Vec2(1.0, 5.0), 0.35}; }
 
 MapParams ThesisParams(double ds);
+
+// Random star-shaped rooms with a triangular obstacle, random per-loop deviation limits and a
+// random goal: no symmetry, no convexity, no nice numbers. About 55 points each.
+std::vector<std::pair<geometry::Surface, MapParams>> RandomRooms(int count, uint32_t seed);
 Map BuildOrDie(const geometry::Surface& surface, const MapParams& params);
 
 }  // namespace foothold::kstep::testing
