@@ -78,4 +78,12 @@ std::vector<Eigen::VectorXd> SingularCandidates(const robot::RobotModel& model,
   return out;
 }
 
+std::vector<Eigen::VectorXd> SingularCandidatesOnSurface(const robot::RobotModel& model,
+                                                         const geometry::Surface& surface,
+                                                         const std::vector<SurfaceTarget>& targets,
+                                                         const std::vector<Eigen::VectorXd>& seeds,
+                                                         const CandidateOptions& options) {
+  return SingularCandidates(model, TargetsOnSurface(surface, targets), seeds, options);
+}
+
 }  // namespace foothold::ik

@@ -34,6 +34,13 @@ std::vector<Eigen::VectorXd> SingularCandidates(const robot::RobotModel& model,
                                                 const std::vector<Eigen::VectorXd>& seeds,
                                                 const CandidateOptions& options = {});
 
+// The same for arc-length targets on a surface.
+std::vector<Eigen::VectorXd> SingularCandidatesOnSurface(const robot::RobotModel& model,
+                                                         const geometry::Surface& surface,
+                                                         const std::vector<SurfaceTarget>& targets,
+                                                         const std::vector<Eigen::VectorXd>& seeds,
+                                                         const CandidateOptions& options = {});
+
 }  // namespace foothold::ik
 
 #endif  // FOOTHOLD_CORE_IK_SINGULAR_H_

@@ -30,8 +30,12 @@ enum class LpBackend { kDenseSimplex, kClp };
 
 LpSolution SolveLpClp(const DenseLp& lp);
 LpSolution SolveLpDense(const DenseLp& lp);
+// The dense solver hands a problem it cannot finish (a pivot-count stall, never seen in the
+// cross-check) to Clp rather than guess.
 inline LpSolution SolveLp(const DenseLp& lp, LpBackend backend) {
-  return backend == LpBackend::kClp ? SolveLpClp(lp) : SolveLpDense(lp);
+  if (backend == LpBackend::kClp) return SolveLpClp(lp);
+  LpSolution s = SolveLpDense(lp);
+  return s.status == LpStatus::kFailed ? SolveLpClp(lp) : s;
 }
 
 }  // namespace foothold::statics

@@ -134,3 +134,28 @@ TEST(Ik, AnchorSeedMovesTheBaseOnly) {
 
 }  // namespace
 }  // namespace foothold::ik
+
+namespace foothold::ik {
+namespace {
+
+TEST(Ik, HandsOnACircleAcrossItsSeam) {
+  // Standing on a floor under a hoop; both hands' targets straddle the circle's seam at (r, 0)
+  // relative to its centre, which arc lengths wrap around.
+  const auto m = testing::Skeleton();
+  const auto s = testing::Surface(R"({"name": "hoop", "loops": [
+      {"polygon": [[-3,0],[3,0],[3,3],[-3,3]], "free": "inside"},
+      {"circle": {"center": [0.3, 1.0], "radius": 0.15}, "free": "outside"}]})");
+  const double hoop = s.loop_length(1);
+  // The hand 0.02 m before the hoop's seam, the heel and toe on the floor at x = 0 and 0.12.
+  const geometry::SurfacePoint hand = s.PointOnLoop(1, hoop - 0.02);
+  const auto r = SolveIkOnSurface(m, s, {{robot::skeleton5::kHeel, 3.0},
+                                         {robot::skeleton5::kToe, 3.12},
+                                         {robot::skeleton5::kHandContact, hand.s}},
+                                  testing::Q(0, 0, 0, 0, 0, 1.8, 0.5));
+  ASSERT_TRUE(r.converged) << r.reason;
+  kinematics::Kinematics k(m, r.q);
+  EXPECT_NEAR((k.ContactPosition(robot::skeleton5::kHandContact) - hand.position).norm(), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace foothold::ik
