@@ -23,9 +23,10 @@ absl::StatusOr<std::vector<int64_t>> CountPointsPerLoop(const geometry::Surface&
     // 2^40 points would need far more memory than any machine has; the memory check
     // downstream reports the size, this only keeps the integer conversion defined.
     if (!(ratio < 0x1p40)) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "ds=%g is too small: loop %d of length %g would get more than 2^40 points", ds, loop,
-          surface.loop_length(loop)));
+      return absl::ResourceExhaustedError(absl::StrFormat(
+          "ds=%g is too small: loop %d (length %g) alone would get %.3g points and the map "
+          "about %.3g trajectories, beyond any memory",
+          ds, loop, surface.loop_length(loop), ratio, ratio * ratio));
     }
     counts[loop] = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(ratio * (1.0 - 1e-12))));
   }

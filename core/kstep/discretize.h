@@ -18,7 +18,8 @@
 namespace foothold::kstep {
 
 // Number of points per loop (0 for open profiles), without building them: callers check
-// memory before allocating. InvalidArgument for a bad ds, or a surface with no closed loop.
+// memory before allocating. InvalidArgument for a bad ds or a surface with no closed loop;
+// ResourceExhausted when ds is so small that a count would not even fit an integer.
 absl::StatusOr<std::vector<int64_t>> CountPointsPerLoop(const geometry::Surface& surface,
                                                         double ds);
 

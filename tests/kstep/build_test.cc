@@ -47,7 +47,9 @@ TEST(kstepBuild, TooFineSpacingSaysHowMuchItWouldNeed) {
   EXPECT_EQ(small.code(), absl::StatusCode::kResourceExhausted) << small;
   EXPECT_NE(small.message().find("max_bytes"), std::string::npos) << small;
   // Absurd spacing does not overflow anything.
-  EXPECT_FALSE(BuildStatus(testing::ThesisParams(1e-300)).ok());
+  const absl::Status absurd = BuildStatus(testing::ThesisParams(1e-300));
+  EXPECT_EQ(absurd.code(), absl::StatusCode::kResourceExhausted) << absurd;
+  EXPECT_NE(absurd.message().find("beyond any memory"), std::string::npos) << absurd;
 }
 
 TEST(kstepBuild, RejectsBadGoals) {
