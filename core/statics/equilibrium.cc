@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -98,6 +99,55 @@ DenseLp StaticsProblem::BuildLp(const Eigen::VectorXd& limits, bool torque_rows,
   return lp;
 }
 
+DenseLp StaticsProblem::BuildRefineLp(const Eigen::VectorXd& limits, double max_ratio) const {
+  const int nb = robot::kBaseDofs;
+  const int nj = num_joints();
+  const int nf = num_force_vars();
+  const Eigen::MatrixXd& h = generalized_;
+  std::vector<int> ratio_joint(nj, -1);  // column offset of s_j, for joints with 0 < L < inf
+  int ns = 0, rows = 0;
+  for (int j = 0; j < nj; ++j) {
+    if (!std::isfinite(limits[j])) continue;
+    rows += 2;
+    if (limits[j] > 0.0) {
+      ratio_joint[j] = ns++;
+      ++rows;
+    }
+  }
+  DenseLp lp;
+  lp.c = Eigen::VectorXd::Zero(nf + ns);
+  // A force weight far below any torque-ratio difference: it only breaks ties (squeezing).
+  const double force_weight = 1e-9 / std::max(1.0, gravity_[1]);
+  lp.c.head(nf).setConstant(force_weight);
+  lp.c.tail(ns).setOnes();
+  lp.a_eq = Eigen::MatrixXd::Zero(nb, nf + ns);
+  lp.a_eq.leftCols(nf) = h.topRows(nb);
+  lp.b_eq = gravity_.head(nb);
+  lp.a_ub = Eigen::MatrixXd::Zero(rows, nf + ns);
+  lp.b_ub = Eigen::VectorXd::Zero(rows);
+  const double cap = max_ratio * (1.0 + 1e-9) + 1e-12;
+  int r = 0;
+  for (int j = 0; j < nj; ++j) {
+    if (!std::isfinite(limits[j])) continue;
+    const int sj = ratio_joint[j];
+    // tau_j = G_j - h_j lambda;  +-tau_j <= L_j s_j  (tau_j = 0 when L_j = 0).
+    lp.a_ub.row(r).head(nf) = -h.row(nb + j);
+    lp.b_ub[r] = -gravity_[nb + j];
+    if (sj >= 0) lp.a_ub(r, nf + sj) = -limits[j];
+    ++r;
+    lp.a_ub.row(r).head(nf) = h.row(nb + j);
+    lp.b_ub[r] = gravity_[nb + j];
+    if (sj >= 0) lp.a_ub(r, nf + sj) = -limits[j];
+    ++r;
+    if (sj >= 0) {
+      lp.a_ub(r, nf + sj) = 1.0;
+      lp.b_ub[r] = cap;
+      ++r;
+    }
+  }
+  return lp;
+}
+
 EquilibriumResult StaticsProblem::Solve(const Eigen::VectorXd& limits,
                                         const EquilibriumOptions& options) const {
   EquilibriumResult out;
@@ -110,7 +160,11 @@ EquilibriumResult StaticsProblem::Solve(const Eigen::VectorXd& limits,
   const int nj = num_joints();
   const LpSolution sol = SolveLp(BuildLp(limits, true, false), options.backend);
   if (sol.status == LpStatus::kOptimal) {
-    const Eigen::VectorXd lambda = sol.x.head(num_force_vars());
+    Eigen::VectorXd lambda = sol.x.head(num_force_vars());
+    if (options.refine) {
+      const LpSolution fine = SolveLp(BuildRefineLp(limits, sol.objective), options.backend);
+      if (fine.status == LpStatus::kOptimal) lambda = fine.x.head(num_force_vars());
+    }
     out.torque = gravity_.tail(nj) - generalized_.bottomRows(nj) * lambda;
     out.required_torque = out.torque.cwiseAbs();
     out.forces.assign(contacts_.size(), Vec2::Zero());
@@ -126,7 +180,8 @@ EquilibriumResult StaticsProblem::Solve(const Eigen::VectorXd& limits,
         out.limiting_joint = j;
       }
     }
-    out.feasible = out.max_torque_ratio <= 1.0 + kRatioTolerance;
+    // Decide on the primary optimum; the refined torques match it to within the refine slack.
+    out.feasible = sol.objective <= 1.0 + kRatioTolerance;
     if (out.feasible) {
       out.verdict = Verdict::kFeasible;
     } else {

@@ -8,7 +8,8 @@
 // eliminated (tau = G - J^T f on the joint rows) and one LP minimises r, the worst torque ratio
 // max_j |tau_j| / tau_max_j. The pose is feasible iff r <= 1.
 //
-// Torque-limit masks: `required_torque` is |tau| of the min-max-ratio solution. Any limits
+// Torque-limit masks: `required_torque` is |tau| of the min-max-ratio solution (refined to the
+// least sum of ratios, see EquilibriumOptions::refine). Any limits
 // >= required_torque (per joint) are certainly feasible with that same solution, but smaller
 // limits on some joints may still be feasible with a different force distribution; when a mask
 // lowers a limit below required_torque, ask FeasibleUnderLimits (one more small LP).
@@ -67,6 +68,12 @@ struct EquilibriumOptions {
   LpBackend backend = LpBackend::kDenseSimplex;
   // On failure, spend up to two more LPs to tell support from friction from torque.
   bool explain = true;
+  // The min-max solution is rarely unique: the joints that do not set the worst ratio, and
+  // internal squeezing between contacts, are arbitrary at a vertex of the LP. With `refine`, one
+  // more LP keeps the worst ratio at its minimum and minimises the sum of the ratios (plus a
+  // negligible weight on the total force), so required_torque is as low as the worst ratio
+  // allows on every joint and the forces carry no needless squeeze.
+  bool refine = true;
 };
 
 // The LP data of one configuration and contact set, reusable across torque limits.
@@ -96,6 +103,8 @@ class StaticsProblem {
     Vec2 direction;  // force direction (unnormalised cone edge)
   };
   DenseLp BuildLp(const Eigen::VectorXd& limits, bool torque_rows, bool infinite_friction) const;
+  // Min sum of torque ratios with every ratio <= max_ratio; variables [lambda, s_j].
+  DenseLp BuildRefineLp(const Eigen::VectorXd& limits, double max_ratio) const;
   std::string JointName(int j) const;
 
   const robot::RobotModel* model_;
@@ -115,7 +124,8 @@ EquilibriumResult CheckEquilibrium(const kinematics::Kinematics& k,
 // Slidable (thesis Alg. 2): can contacts[sliding] slide quasi-statically along the surface in
 // world direction `direction` (projected on the tangent) while the other contacts stick, within
 // the limits? Kinetic friction acts on the cone edge opposing the motion. A direction with no
-// tangential component is reported as kInvalid.
+// tangential component is reported as kInvalid. When only the verdict matters (Reachable), pass
+// options with refine = false: it halves the cost.
 EquilibriumResult CheckSlidable(const kinematics::Kinematics& k,
                                 std::vector<ActiveContact> contacts, int sliding,
                                 const Vec2& direction, const Eigen::VectorXd& limits,

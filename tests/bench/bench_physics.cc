@@ -47,7 +47,7 @@ Eigen::VectorXd Kneel() {
   return q;
 }
 
-void BM_Feasibility(benchmark::State& state, statics::LpBackend backend) {
+void BM_Feasibility(benchmark::State& state, statics::LpBackend backend, bool refine) {
   const auto& m = Model();
   const Eigen::VectorXd q = Q(0, 0, 0, 0, -0.3, kPi / 2, 0);
   const auto contacts = Floor({s5::kHeel, s5::kToe});
@@ -56,16 +56,17 @@ void BM_Feasibility(benchmark::State& state, statics::LpBackend backend) {
   bool feasible = false;
   for (auto _ : state) {
     k.Update(q);  // what a caller pays per configuration: kinematics + LP
-    auto r = statics::CheckEquilibrium(k, contacts, limits, {backend, true});
+    auto r = statics::CheckEquilibrium(k, contacts, limits, {backend, true, refine});
     feasible = r.feasible;
     benchmark::DoNotOptimize(r);
   }
   state.counters["feasible"] = feasible;
 }
-BENCHMARK_CAPTURE(BM_Feasibility, dense_standing, statics::LpBackend::kDenseSimplex);
-BENCHMARK_CAPTURE(BM_Feasibility, clp_standing, statics::LpBackend::kClp);
+BENCHMARK_CAPTURE(BM_Feasibility, dense_standing, statics::LpBackend::kDenseSimplex, true);
+BENCHMARK_CAPTURE(BM_Feasibility, dense_standing_unrefined, statics::LpBackend::kDenseSimplex, false);
+BENCHMARK_CAPTURE(BM_Feasibility, clp_standing, statics::LpBackend::kClp, true);
 
-void BM_FeasibilityLying(benchmark::State& state, statics::LpBackend backend) {
+void BM_FeasibilityLying(benchmark::State& state, statics::LpBackend backend, bool refine) {
   const auto& m = Model();
   const Eigen::VectorXd q = Q(0, 0, kPi / 2, 0, 0, kPi, 0);
   const auto contacts = Floor({s5::kHeel, s5::kKneeContact, s5::kHipContact, s5::kShoulderContact,
@@ -75,14 +76,15 @@ void BM_FeasibilityLying(benchmark::State& state, statics::LpBackend backend) {
   bool feasible = false;
   for (auto _ : state) {
     k.Update(q);
-    auto r = statics::CheckEquilibrium(k, contacts, limits, {backend, true});
+    auto r = statics::CheckEquilibrium(k, contacts, limits, {backend, true, refine});
     feasible = r.feasible;
     benchmark::DoNotOptimize(r);
   }
   state.counters["feasible"] = feasible;
 }
-BENCHMARK_CAPTURE(BM_FeasibilityLying, dense_six_contacts, statics::LpBackend::kDenseSimplex);
-BENCHMARK_CAPTURE(BM_FeasibilityLying, clp_six_contacts, statics::LpBackend::kClp);
+BENCHMARK_CAPTURE(BM_FeasibilityLying, dense_six_contacts, statics::LpBackend::kDenseSimplex, true);
+BENCHMARK_CAPTURE(BM_FeasibilityLying, dense_six_contacts_unrefined, statics::LpBackend::kDenseSimplex, false);
+BENCHMARK_CAPTURE(BM_FeasibilityLying, clp_six_contacts, statics::LpBackend::kClp, true);
 
 void BM_TorqueMask(benchmark::State& state) {
   const auto& m = Model();
@@ -123,7 +125,8 @@ void BM_Slidable(benchmark::State& state) {
   bool feasible = false;
   for (auto _ : state) {
     k.Update(q);
-    auto r = statics::CheckSlidable(k, contacts, 1, robot::Vec2(1, 0), limits);
+    auto r = statics::CheckSlidable(k, contacts, 1, robot::Vec2(1, 0), limits,
+                                    {statics::LpBackend::kDenseSimplex, true, false});
     feasible = r.feasible;
     benchmark::DoNotOptimize(r);
   }

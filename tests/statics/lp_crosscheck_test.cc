@@ -21,6 +21,7 @@ TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnTenThousandStaticsProblems) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double pi = std::numbers::pi;
   int feasible = 0, infeasible = 0, torque_limited = 0;
+  int refined_lower = 0;
   for (int trial = 0; trial < 10000; ++trial) {
     Eigen::VectorXd q(7);
     q << u(rng) - 0.5, u(rng) - 0.5, (2 * u(rng) - 1) * pi, 0, 0, 0, 0;
@@ -45,8 +46,8 @@ TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnTenThousandStaticsProblems) {
       limits[j] = r < 0.05 ? 0.0 : r < 0.1 ? std::numeric_limits<double>::infinity() : 1 + 150 * u(rng);
     }
     StaticsProblem p(k, contacts);
-    const auto dense = p.Solve(limits, {LpBackend::kDenseSimplex, false});
-    const auto clp = p.Solve(limits, {LpBackend::kClp, false});
+    const auto dense = p.Solve(limits, {LpBackend::kDenseSimplex, false, false});
+    const auto clp = p.Solve(limits, {LpBackend::kClp, false, false});
     const bool dense_balanced = std::isfinite(dense.max_torque_ratio);
     const bool clp_balanced = std::isfinite(clp.max_torque_ratio);
     ASSERT_EQ(dense_balanced, clp_balanced) << "trial " << trial;
@@ -59,27 +60,47 @@ TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnTenThousandStaticsProblems) {
                 1e-7 * std::max(1.0, clp.max_torque_ratio))
         << "trial " << trial;
     ++(dense.feasible ? feasible : torque_limited);
-    // The dense solution really balances the robot with every force in its cone.
-    Eigen::VectorXd wrench = k.GravityVector();
-    for (size_t i = 0; i < contacts.size(); ++i) {
-      const Vec2& f = dense.forces[i];
-      const Vec2 n = contacts[i].normal.normalized(), t(n.y(), -n.x());
-      const double fn = f.dot(n), ft = f.dot(t);
-      ASSERT_GE(fn, -1e-7);
-      ASSERT_LE(std::abs(ft), contacts[i].friction * fn + 1e-7);
-      if (contacts[i].slide != 0) {
-        ASSERT_NEAR(ft, -contacts[i].slide * contacts[i].friction * fn, 1e-7);
+    // Refined (min sum of ratios at the min worst ratio): same worst ratio, no larger sum, and
+    // the same sum from both solvers.
+    const auto fine = p.Solve(limits, {LpBackend::kDenseSimplex, false, true});
+    const auto fine_clp = p.Solve(limits, {LpBackend::kClp, false, true});
+    auto ratio_sum = [&](const EquilibriumResult& r) {
+      double sum = 0.0;
+      for (int j = 0; j < 4; ++j) {
+        if (limits[j] > 0.0 && std::isfinite(limits[j])) sum += r.required_torque[j] / limits[j];
       }
-      wrench -= k.ContactJacobian(contacts[i].contact).transpose() * f;
+      return sum;
+    };
+    ASSERT_EQ(fine.feasible, dense.feasible) << "trial " << trial;
+    ASSERT_NEAR(fine.max_torque_ratio, dense.max_torque_ratio, 1e-7 * std::max(1.0, dense.max_torque_ratio));
+    ASSERT_LE(ratio_sum(fine), ratio_sum(dense) + 1e-7);
+    refined_lower += ratio_sum(fine) < ratio_sum(dense) - 1e-6;
+    ASSERT_NEAR(ratio_sum(fine), ratio_sum(fine_clp), 1e-6 * std::max(1.0, ratio_sum(fine_clp)))
+        << "trial " << trial;
+    // Both dense solutions really balance the robot with every force in its cone.
+    for (const EquilibriumResult* r : {&dense, &fine}) {
+      Eigen::VectorXd wrench = k.GravityVector();
+      for (size_t i = 0; i < contacts.size(); ++i) {
+        const Vec2& f = r->forces[i];
+        const Vec2 n = contacts[i].normal.normalized(), t(n.y(), -n.x());
+        const double fn = f.dot(n), ft = f.dot(t);
+        ASSERT_GE(fn, -1e-7);
+        ASSERT_LE(std::abs(ft), contacts[i].friction * fn + 1e-7);
+        if (contacts[i].slide != 0) {
+          ASSERT_NEAR(ft, -contacts[i].slide * contacts[i].friction * fn, 1e-7);
+        }
+        wrench -= k.ContactJacobian(contacts[i].contact).transpose() * f;
+      }
+      ASSERT_LT(wrench.head(3).norm(), 1e-6) << "trial " << trial;
+      ASSERT_LT((wrench.tail(4) - r->torque).norm(), 1e-6);
     }
-    ASSERT_LT(wrench.head(3).norm(), 1e-6) << "trial " << trial;
-    ASSERT_LT((wrench.tail(4) - dense.torque).norm(), 1e-6);
   }
   // The sample must exercise every outcome.
   EXPECT_GT(feasible, 300);
   EXPECT_GT(infeasible, 300);
   EXPECT_GT(torque_limited, 200);
-  std::printf("feasible %d, torque-limited %d, no balance %d\n", feasible, torque_limited, infeasible);
+  std::printf("feasible %d, torque-limited %d, no balance %d; refinement lowered the sum in %d\n",
+              feasible, torque_limited, infeasible, refined_lower);
 }
 
 }  // namespace
