@@ -2,7 +2,8 @@
 //
 // r_pi -> r_ij is reachable when the outgoing direction lies within theta of the mirror
 // reflection v - 2(v.n)n of the incoming direction v about the normal n at point i. We
-// represent a direction by its atan2 angle in [-pi, pi] and the reachable set by the window
+// represent a direction by its atan2 angle in [-pi, pi], the reflection as an angle map
+// (MirrorAngle), and the reachable set by the window
 // [reflected - theta, reflected + theta], which may stick out of [-pi, pi] by up to theta
 // (theta < pi/2), so an outgoing angle a is tested as a - 2pi, a and a + 2pi.
 //
@@ -39,11 +40,18 @@ struct AngleWindow {
 // Copy `copy` in {0, 1, 2} of an angle on the unrolled circle: a - 2pi, a, a + 2pi.
 inline double UnrolledAngle(double angle, int copy) { return angle + (copy - 1) * kTwoPi; }
 
-// Window of outgoing angles reachable when arriving along `incoming` (any length > 0) at a
-// contact with unit normal `normal` and deviation limit `theta`.
-inline AngleWindow ReachWindow(const geometry::Vec2& incoming, const geometry::Vec2& normal,
-                               double theta) {
-  const double reflected = DirectionAngle(Reflect(incoming, normal));
+// The reflection about a unit normal n maps a direction at angle a to the angle
+// MirrorAngle(n) - a (reflecting across the tangent line at angle atan2(n) - pi/2).
+inline double MirrorAngle(const geometry::Vec2& normal) {
+  return 2.0 * DirectionAngle(normal) - kPi;
+}
+
+// Window of outgoing angles reachable when arriving at angle `incoming_angle` at a contact
+// whose normal has MirrorAngle `mirror`, with deviation limit `theta`.
+inline AngleWindow ReachWindow(double incoming_angle, double mirror, double theta) {
+  double reflected = mirror - incoming_angle;  // in [-4pi, 2pi]
+  while (reflected > kPi) reflected -= kTwoPi;
+  while (reflected < -kPi) reflected += kTwoPi;
   return {reflected - theta, reflected + theta};
 }
 

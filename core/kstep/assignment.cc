@@ -29,8 +29,8 @@ int32_t Gallop(const std::vector<double>& values, int32_t from, int32_t end, Pre
 // Arrivals at every point sorted by window, with a skip list over the unassigned ones.
 class Arrivals {
  public:
-  Arrivals(const std::vector<geometry::SurfacePoint>& points, const std::vector<double>& theta,
-           const TrajectorySet& set) {
+  // `rank` is each trajectory's position in set.by_angle (where its angle is).
+  Arrivals(const BounceLimits& bounce, const TrajectorySet& set, const std::vector<int32_t>& rank) {
     const int n = set.num_points();
     const int32_t size = set.size();
     begin_.assign(n + 1, 0);
@@ -53,8 +53,10 @@ class Arrivals {
     };
     std::vector<Arrival> sorted(size);
     for (int32_t x = 0; x < size; ++x) {
-      const AngleWindow window = ArrivalWindow(points, theta, set.trajectories[id_[x]]);
-      sorted[x] = {window.lo, window.hi, id_[x]};
+      const int32_t id = id_[x];
+      const AngleWindow window =
+          ArrivalWindow(bounce, set.trajectories[id], set.by_angle_value[rank[id]]);
+      sorted[x] = {window.lo, window.hi, id};
     }
     for (int i = 0; i < n; ++i) {
       std::sort(sorted.begin() + begin_[i], sorted.begin() + begin_[i + 1]);
@@ -119,19 +121,19 @@ class Arrivals {
 }  // namespace
 
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
-                                              const std::vector<double>& theta,
+                                              const BounceLimits& bounce,
                                               const Goal& goal, TrajectorySet& set,
                                               BuildProgress& progress, double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
   result.cost_to_go.assign(size, 0.0);
   std::vector<double>& cost = result.cost_to_go;
-  Arrivals arrivals(points, theta, set);
 
   // Position of every trajectory in set.by_angle. Layers are kept as sorted positions, which
   // groups them by departure point, in angle order.
   std::vector<int32_t> rank(size);
   for (int32_t x = 0; x < size; ++x) rank[set.by_angle[x]] = x;
+  Arrivals arrivals(bounce, set, rank);
 
   std::vector<int32_t> layer;
   for (int32_t id = 0; id < size; ++id) {

@@ -33,7 +33,7 @@ struct AssignmentResult {
 
 // Fills set.trajectories[*].k and .cost_to_go (as float) and returns the exact costs.
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
-                                              const std::vector<double>& theta,
+                                              const BounceLimits& bounce,
                                               const Goal& goal, TrajectorySet& set,
                                               BuildProgress& progress, double begin, double end);
 

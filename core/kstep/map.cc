@@ -51,7 +51,8 @@ double EstimatedBuildBytes(int64_t num_points) {
 int32_t MapData::BestSuccessor(int32_t id) const {
   const Trajectory& t = set.trajectories[id];
   if (t.k <= 0) return -1;
-  return successors.Best(t.to, ArrivalWindow(points, theta, t));
+  const double angle = DirectionAngle(points[t.to].position - points[t.from].position);
+  return successors.Best(t.to, ArrivalWindow(bounce, t, angle));
 }
 
 absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface& surface,
@@ -82,9 +83,9 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
   auto data = std::make_unique<MapData>(surface, params);
   data->loop_counts = *std::move(counts);
   data->points = DiscretizeLoops(data->surface, data->loop_counts);
-  data->theta.resize(data->points.size());
-  for (size_t i = 0; i < data->points.size(); ++i) {
-    data->theta[i] = data->ThetaOfLoop(data->points[i].loop);
+  for (const geometry::SurfacePoint& point : data->points) {
+    data->bounce.mirror.push_back(MirrorAngle(point.normal));
+    data->bounce.theta.push_back(data->ThetaOfLoop(point.loop));
   }
   return data;
 }
@@ -94,7 +95,7 @@ absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgres
   data.set = MakeTrajectorySet(data.points, pairs);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
   absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
-      data.points, data.theta, data.params.goal, data.set, progress, begin, end);
+      data.points, data.bounce, data.params.goal, data.set, progress, begin, end);
   if (!assignment.ok()) return assignment.status();
   data.cost_to_go = std::move(assignment->cost_to_go);
   data.k_max = assignment->k_max;
@@ -102,7 +103,9 @@ absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgres
   data.successors = SuccessorIndex(data.set, data.cost_to_go);
   data.memory_bytes = sizeof(MapData) + data.loop_counts.capacity() * sizeof(int64_t) +
                       data.points.capacity() * sizeof(geometry::SurfacePoint) +
-                      data.theta.capacity() * sizeof(double) + data.set.memory_bytes() +
+                      (data.bounce.mirror.capacity() + data.bounce.theta.capacity()) *
+                          sizeof(double) +
+                      data.set.memory_bytes() +
                       data.cost_to_go.capacity() * sizeof(double) +
                       data.successors.memory_bytes();
   return absl::OkStatus();
@@ -140,7 +143,7 @@ const std::vector<Trajectory>& Map::trajectories() const { return data_->set.tra
 int Map::num_unreachable() const { return data_->num_unreachable; }
 int Map::k_max() const { return data_->k_max; }
 std::size_t Map::memory_bytes() const { return data_->memory_bytes; }
-double Map::theta_at(int point) const { return data_->theta[point]; }
+double Map::theta_at(int point) const { return data_->bounce.theta[point]; }
 
 absl::StatusOr<Plan> Map::PlanFrom(const Vec2& start, const Vec2& direction) const {
   return internal::PlanFromMap(*data_, start, direction);

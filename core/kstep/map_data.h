@@ -28,7 +28,7 @@ struct MapData {
   MapParams params;
   std::vector<int64_t> loop_counts;  // discretised points per loop (0 for profiles)
   std::vector<geometry::SurfacePoint> points;
-  std::vector<double> theta;  // deviation limit at each point
+  BounceLimits bounce;  // per point
   TrajectorySet set;
   std::vector<double> cost_to_go;  // exact; set.trajectories holds it rounded to float
   SuccessorIndex successors;

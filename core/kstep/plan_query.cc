@@ -29,6 +29,8 @@ struct Continuation {
   Kind kind = Kind::kIntoGoal;
   int point = -1;        // kFromContactPoint, kViaPoint: the discretised point
   int32_t trajectory = -1;  // map trajectory taken from `point`
+  double leg_angle = 0.0;    // kViaPoint: direction and length of p -> point
+  double leg_length = 0.0;
   Vec2 goal_entry = Vec2::Zero();  // kIntoGoal
   int order = 0;  // generation order: a deterministic last tie-break
 
@@ -144,7 +146,8 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
   const Vec2 arrival = p - start;
   const double prefix = arrival.norm();
   const double theta_p = map.ThetaOfLoop(hit->point.loop);
-  const AngleWindow cone = ReachWindow(arrival, hit->point.normal, theta_p);
+  const AngleWindow cone =
+      ReachWindow(DirectionAngle(arrival), MirrorAngle(hit->point.normal), theta_p);
 
   std::vector<Continuation> candidates;
   AddIntoGoal(map, p, cone, prefix, candidates);
@@ -162,8 +165,8 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
     const double leg_length = leg.norm();
     if (leg_length <= kSamePoint) {
       // The contact is this discretised point: continue on the map straight away.
-      const int32_t id =
-          map.successors.Best(j, ReachWindow(xj - start, map.points[j].normal, map.theta[j]));
+      const int32_t id = map.successors.Best(
+          j, ReachWindow(DirectionAngle(xj - start), map.bounce.mirror[j], map.bounce.theta[j]));
       if (id < 0) continue;
       Continuation c;
       c.contacts = 1 + map.set.trajectories[id].k;
@@ -176,9 +179,12 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
       continue;
     }
     if (leg.dot(reflected) < leg_length * cos_filter) continue;
-    if (!InWindow(cone, DirectionAngle(leg))) continue;
+    const double leg_angle = DirectionAngle(leg);
+    if (!InWindow(cone, leg_angle)) continue;
     Continuation c;
     c.point = j;
+    c.leg_angle = leg_angle;
+    c.leg_length = leg_length;
     if (const std::optional<double> entry = SegmentEntryDistance(p, xj, goal)) {
       c.order = static_cast<int>(candidates.size());
       c.contacts = 1;
@@ -192,6 +198,7 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
     if (any < 0) continue;
     c.contacts = 2 + map.set.trajectories[any].k;
     c.length = prefix + leg_length + map.cost_to_go[any];
+    c.trajectory = any;  // the bound's departure, replaced when made exact
     c.kind = Continuation::Kind::kViaPoint;
     c.order = static_cast<int>(map.points.size()) + j;
     bounds.push_back(c);
@@ -208,12 +215,12 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
     while (next_bound < bounds.size() &&
            (candidates.empty() || bounds[next_bound] < candidates.front())) {
       Continuation c = bounds[next_bound++];
-      const Vec2 leg = map.points[c.point].position - p;
       const int32_t id = map.successors.Best(
-          c.point, ReachWindow(leg, map.points[c.point].normal, map.theta[c.point]));
+          c.point,
+          ReachWindow(c.leg_angle, map.bounce.mirror[c.point], map.bounce.theta[c.point]));
       if (id < 0) continue;
       c.contacts = 2 + map.set.trajectories[id].k;
-      c.length = prefix + leg.norm() + map.cost_to_go[id];
+      c.length = prefix + c.leg_length + map.cost_to_go[id];
       c.trajectory = id;
       candidates.push_back(c);
       std::push_heap(candidates.begin(), candidates.end(), worse);

@@ -27,12 +27,17 @@ struct TrajectorySet {
   std::size_t memory_bytes() const;
 };
 
-// Window of outgoing angles reachable at t.to after flying along t. The one definition used
-// by the assignment and the descent, so both see exactly the same successors.
-inline AngleWindow ArrivalWindow(const std::vector<geometry::SurfacePoint>& points,
-                                 const std::vector<double>& theta, const Trajectory& t) {
-  return ReachWindow(points[t.to].position - points[t.from].position, points[t.to].normal,
-                     theta[t.to]);
+// What a bounce at each discretised point can do.
+struct BounceLimits {
+  std::vector<double> mirror;  // MirrorAngle of the point's normal
+  std::vector<double> theta;   // deviation limit
+};
+
+// Window of outgoing angles reachable at t.to after flying along t, whose direction angle is
+// `angle` (DirectionAngle(to - from)). The one definition used by the assignment and the
+// descent, so both see exactly the same successors.
+inline AngleWindow ArrivalWindow(const BounceLimits& bounce, const Trajectory& t, double angle) {
+  return ReachWindow(angle, bounce.mirror[t.to], bounce.theta[t.to]);
 }
 
 TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& points,
