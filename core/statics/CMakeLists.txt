@@ -1,8 +1,10 @@
 # core/statics: static equilibrium with friction cones and torque limits (thesis 4.3.1), the
-# Slidable test, and the chapter-2 two-link leg analysis. Clp is the reference LP solver; a
+# Slidable test, Feasible(q) (with the body check of core/ik), and the chapter-2 two-link leg
+# analysis. Clp is the reference LP solver; a
 # dense simplex sized for these tiny LPs is the fast path, cross-checked against Clp in tests.
 add_library(foothold_statics
   equilibrium.cc
+  feasible.cc
   lp_clp.cc
   lp_dense.cc
   surface_contacts.cc
@@ -11,6 +13,6 @@ add_library(foothold_statics
 add_library(foothold::statics ALIAS foothold_statics)
 target_include_directories(foothold_statics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_statics
-  PUBLIC foothold::kinematics foothold::geometry Eigen3::Eigen
+  PUBLIC foothold::kinematics foothold::geometry foothold::ik Eigen3::Eigen
   PRIVATE PkgConfig::CLP absl::strings absl::str_format)
 foothold_strict(foothold_statics)
