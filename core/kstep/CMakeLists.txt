@@ -3,6 +3,7 @@ add_library(foothold_kstep
   assignment.cc
   discretize.cc
   free_pairs.cc
+  goal_directions.cc
   goal_disc.cc
   map.cc
   plan_query.cc

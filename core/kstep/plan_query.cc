@@ -9,6 +9,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
 #include "core/kstep/angles.h"
+#include "core/kstep/goal_directions.h"
 #include "core/kstep/goal_disc.h"
 
 namespace foothold::kstep::internal {
@@ -16,8 +17,6 @@ namespace {
 
 // A first contact this close to a discretised point is taken to be that point.
 constexpr double kSamePoint = 1e-10;
-// Directions tried across the cone when the length-optimal one into the goal is blocked.
-constexpr int kGoalFanSize = 16;
 
 bool IsFinite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
@@ -40,35 +39,19 @@ struct Continuation {
   }
 };
 
-// Directions from p into the goal inside p's cone, shortest path first.
-void AddIntoGoal(const MapData& map, const Vec2& p, const AngleWindow& cone, double prefix,
-                 std::vector<Continuation>& out) {
-  const Goal& goal = map.params.goal;
-  const Vec2 to_center = goal.center - p;
-  const double distance = to_center.norm();
-  if (distance <= goal.radius) return;  // cannot happen: the disc is clear of the surface
-  const double half_width = std::asin(goal.radius / distance);
-  // Centre direction unrolled next to the cone.
-  double center = DirectionAngle(to_center);
-  const double cone_mid = 0.5 * (cone.lo + cone.hi);
-  if (center < cone_mid - kPi) center += kTwoPi;
-  if (center > cone_mid + kPi) center -= kTwoPi;
-  const double lo = std::max(cone.lo, center - half_width);
-  const double hi = std::min(cone.hi, center + half_width);
-  if (lo > hi) return;
-  std::vector<double> angles = {std::clamp(center, lo, hi)};
-  for (int f = 0; f < kGoalFanSize; ++f) {
-    angles.push_back(lo + (hi - lo) * (f + 0.5) / kGoalFanSize);
-  }
-  for (double angle : angles) {
+// Straight from the contact into the goal (see goal_directions.h).
+void AddIntoGoal(const MapData& map, const geometry::SurfacePoint& contact,
+                 const AngleWindow& cone, double prefix, std::vector<Continuation>& out) {
+  for (double angle : IntoGoalDirections(map.surface, contact, map.params.goal, cone)) {
     const Vec2 direction(std::cos(angle), std::sin(angle));
-    const std::optional<double> entry = RayEntryDistance(p, direction, goal);
+    const std::optional<double> entry =
+        RayEntryDistance(contact.position, direction, map.params.goal);
     if (!entry) continue;  // grazing the disc, lost to rounding
     Continuation c;
     c.contacts = 1;
     c.length = prefix + *entry;
     c.kind = Continuation::Kind::kIntoGoal;
-    c.goal_entry = p + *entry * direction;
+    c.goal_entry = contact.position + *entry * direction;
     c.order = static_cast<int>(out.size());
     out.push_back(c);
   }
@@ -150,7 +133,7 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
       ReachWindow(DirectionAngle(arrival), MirrorAngle(hit->point.normal), theta_p);
 
   std::vector<Continuation> candidates;
-  AddIntoGoal(map, p, cone, prefix, candidates);
+  AddIntoGoal(map, hit->point, cone, prefix, candidates);
 
   // Continuations through discretised points start as lower bounds: (2 + k, length) of the
   // point's best departure in any direction. They are made exact (the best departure inside

@@ -40,8 +40,9 @@ std::vector<Query> RandomQueries(const geometry::Surface& surface, Vec2 lo, Vec2
   return out;
 }
 
-// Best (contacts, length) over continuations through discretised points, searched by brute
-// force with a conservative angle test (so its options are a subset of the map's).
+// Best (contacts, length) over continuations straight into the goal (a dense fan) and through
+// discretised points, searched by brute force with a conservative angle test (so its options
+// are a subset of the map's, up to the fan's resolution).
 std::pair<int, double> BruteForceBest(const Map& map, const Query& query) {
   const geometry::Surface& surface = map.surface();
   const auto& points = map.points();
@@ -53,6 +54,19 @@ std::pair<int, double> BruteForceBest(const Map& map, const Query& query) {
   const double prefix = (p - query.start).norm();
   const double theta_p = map.params().theta_max_rad ? *map.params().theta_max_rad
                                                     : surface.theta_max_rad(hit->point.loop);
+  // Straight into the goal: a dense fan of directions across the cone.
+  const Vec2 in = (p - query.start).normalized();
+  const Vec2 mirror = in - 2.0 * in.dot(hit->point.normal) * hit->point.normal;
+  const double mirror_angle = std::atan2(mirror.y(), mirror.x());
+  constexpr int kFan = 4000;
+  for (int f = 0; f <= kFan; ++f) {
+    const double angle = mirror_angle + theta_p * (2.0 * f / kFan - 1.0) * (1 - 1e-9);
+    const Vec2 direction(std::cos(angle), std::sin(angle));
+    const Vec2 far = p + 100.0 * direction;
+    const auto entry = testing::NaiveDiscEntry(p, far, map.params().goal);
+    if (!entry || !surface.SegmentInFreeSpace(p, p + *entry * direction)) continue;
+    best = std::min(best, std::make_pair(1, prefix + *entry));
+  }
   for (size_t j = 0; j < points.size(); ++j) {
     const Vec2 xj = points[j].position;
     if ((xj - p).norm() < 1e-9) continue;
