@@ -1,5 +1,6 @@
 # core/kstep: the K-step reachability map (thesis chapter 5).
 add_library(foothold_kstep
+  arrivals.cc
   assignment.cc
   discretize.cc
   free_pairs.cc

@@ -8,9 +8,9 @@
 // Speed: at a point i the successors of an arrival are the outgoing trajectories whose angle
 // lies in its window [reflected - theta, reflected + theta]. Arrivals at i are sorted by
 // window (both ends are monotone in the reflected angle), outgoing ones by angle. For a
-// layer, each outgoing trajectory of that layer selects a contiguous run of arrivals (two
-// binary searches); unassigned arrivals in the union of runs are visited once through a
-// skip list, and their minimum successor cost comes from a sliding-window minimum. Total
+// layer, each outgoing trajectory of that layer selects a contiguous run of arrivals
+// (arrivals.h); unassigned arrivals in the union of runs are visited once through a skip
+// list, and their minimum successor cost comes from a sliding-window minimum. Total
 // O(|T| log N) instead of the naive O(N^3).
 #ifndef FOOTHOLD_CORE_KSTEP_ASSIGNMENT_H_
 #define FOOTHOLD_CORE_KSTEP_ASSIGNMENT_H_
