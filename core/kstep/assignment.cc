@@ -9,9 +9,9 @@
 namespace foothold::kstep {
 
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
-                                              const BounceLimits& bounce,
-                                              const Goal& goal, TrajectorySet& set,
-                                              BuildProgress& progress, double begin, double end) {
+                                              const BounceLimits& bounce, const Goal& goal,
+                                              TrajectorySet& set, BuildProgress& progress,
+                                              double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
   result.cost_to_go.assign(size, 0.0);

@@ -33,9 +33,9 @@ struct AssignmentResult {
 
 // Fills set.trajectories[*].k and .cost_to_go (as float) and returns the exact costs.
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
-                                              const BounceLimits& bounce,
-                                              const Goal& goal, TrajectorySet& set,
-                                              BuildProgress& progress, double begin, double end);
+                                              const BounceLimits& bounce, const Goal& goal,
+                                              TrajectorySet& set, BuildProgress& progress,
+                                              double begin, double end);
 
 }  // namespace foothold::kstep
 

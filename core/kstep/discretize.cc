@@ -47,8 +47,8 @@ std::vector<geometry::SurfacePoint> DiscretizeLoops(const geometry::Surface& sur
     const int64_t n = counts[loop];
     const double length = surface.loop_length(loop);
     for (int64_t m = 0; m < n; ++m) {
-      points.push_back(surface.PointOnLoop(loop, static_cast<double>(m) * length /
-                                                     static_cast<double>(n)));
+      points.push_back(
+          surface.PointOnLoop(loop, static_cast<double>(m) * length / static_cast<double>(n)));
     }
   }
   return points;

@@ -25,8 +25,7 @@ std::vector<double> IntoGoalDirections(const geometry::Surface& surface,
   const double hi = std::min(cone.hi, center + half_width);
   if (lo > hi) return {};
 
-  std::vector<double> out = {std::clamp(center, lo, hi), lo, hi, lo + kGoalNudge,
-                             hi - kGoalNudge};
+  std::vector<double> out = {std::clamp(center, lo, hi), lo, hi, lo + kGoalNudge, hi - kGoalNudge};
   auto add_critical = [&](double angle) {
     angle = near_cone(angle);
     for (double nudged : {angle - kGoalNudge, angle + kGoalNudge}) {

@@ -8,8 +8,8 @@ namespace foothold::kstep {
 
 absl::Status ValidateGoal(const geometry::Surface& surface, const Goal& goal) {
   if (!std::isfinite(goal.center.x()) || !std::isfinite(goal.center.y())) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "goal.center must be finite, got (%g, %g)", goal.center.x(), goal.center.y()));
+    return absl::InvalidArgumentError(absl::StrFormat("goal.center must be finite, got (%g, %g)",
+                                                      goal.center.x(), goal.center.y()));
   }
   if (!std::isfinite(goal.radius) || goal.radius <= 0.0) {
     return absl::InvalidArgumentError(

@@ -35,8 +35,8 @@ absl::Status ValidateTheta(const MapParams& params) {
   if (!params.theta_max_rad) return absl::OkStatus();
   const double theta = *params.theta_max_rad;
   if (!std::isfinite(theta) || theta < 0.0 || theta >= kPi / 2) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "theta_max_rad must be in [0, pi/2), got %g", theta));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("theta_max_rad must be in [0, pi/2), got %g", theta));
   }
   return absl::OkStatus();
 }
@@ -94,20 +94,19 @@ absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgres
                              double begin, double end) {
   data.set = MakeTrajectorySet(data.points, pairs);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
-  absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
-      data.points, data.bounce, data.params.goal, data.set, progress, begin, end);
+  absl::StatusOr<AssignmentResult> assignment =
+      AssignKSteps(data.points, data.bounce, data.params.goal, data.set, progress, begin, end);
   if (!assignment.ok()) return assignment.status();
   data.cost_to_go = std::move(assignment->cost_to_go);
   data.k_max = assignment->k_max;
   data.num_unreachable = assignment->num_unreachable;
   data.successors = SuccessorIndex(data.set, data.cost_to_go);
-  data.memory_bytes = sizeof(MapData) + data.loop_counts.capacity() * sizeof(int64_t) +
-                      data.points.capacity() * sizeof(geometry::SurfacePoint) +
-                      (data.bounce.mirror.capacity() + data.bounce.theta.capacity()) *
-                          sizeof(double) +
-                      data.set.memory_bytes() +
-                      data.cost_to_go.capacity() * sizeof(double) +
-                      data.successors.memory_bytes();
+  data.memory_bytes =
+      sizeof(MapData) + data.loop_counts.capacity() * sizeof(int64_t) +
+      data.points.capacity() * sizeof(geometry::SurfacePoint) +
+      (data.bounce.mirror.capacity() + data.bounce.theta.capacity()) * sizeof(double) +
+      data.set.memory_bytes() + data.cost_to_go.capacity() * sizeof(double) +
+      data.successors.memory_bytes();
   return absl::OkStatus();
 }
 

@@ -65,7 +65,7 @@ struct Trajectory {
 
 struct Plan {
   bool feasible = false;
-  std::string reason;       // why not, when infeasible
+  std::string reason;        // why not, when infeasible
   std::vector<Vec2> points;  // start, each contact point in order, entry point into the goal
   int contacts = 0;
   double length = 0.0;

@@ -26,22 +26,21 @@ struct Continuation {
   int contacts = 0;
   double length = 0.0;  // of the whole plan, from the start
   Kind kind = Kind::kIntoGoal;
-  int point = -1;        // kFromContactPoint, kViaPoint: the discretised point
+  int point = -1;           // kFromContactPoint, kViaPoint: the discretised point
   int32_t trajectory = -1;  // map trajectory taken from `point`
-  double leg_angle = 0.0;    // kViaPoint: direction and length of p -> point
+  double leg_angle = 0.0;   // kViaPoint: direction and length of p -> point
   double leg_length = 0.0;
   Vec2 goal_entry = Vec2::Zero();  // kIntoGoal
-  int order = 0;  // generation order: a deterministic last tie-break
+  int order = 0;                   // generation order: a deterministic last tie-break
 
   bool operator<(const Continuation& other) const {
-    return std::tie(contacts, length, order) <
-           std::tie(other.contacts, other.length, other.order);
+    return std::tie(contacts, length, order) < std::tie(other.contacts, other.length, other.order);
   }
 };
 
 // Straight from the contact into the goal (see goal_directions.h).
-void AddIntoGoal(const MapData& map, const geometry::SurfacePoint& contact,
-                 const AngleWindow& cone, double prefix, std::vector<Continuation>& out) {
+void AddIntoGoal(const MapData& map, const geometry::SurfacePoint& contact, const AngleWindow& cone,
+                 double prefix, std::vector<Continuation>& out) {
   for (double angle : IntoGoalDirections(map.surface, contact, map.params.goal, cone)) {
     const Vec2 direction(std::cos(angle), std::sin(angle));
     const std::optional<double> entry =
@@ -72,8 +71,8 @@ absl::Status Descend(const MapData& map, int32_t id, std::vector<Vec2>& points) 
     points.push_back(to);
     const int32_t next = map.BestSuccessor(id);
     if (next < 0 || map.set.trajectories[next].k != t.k - 1) {
-      return absl::InternalError(absl::StrFormat(
-          "map trajectory %d (k = %d) has no successor with k - 1", id, t.k));
+      return absl::InternalError(
+          absl::StrFormat("map trajectory %d (k = %d) has no successor with k - 1", id, t.k));
     }
     id = next;
   }
@@ -103,8 +102,7 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
   }
   if (!IsFinite(direction) || !(direction.norm() > 0.0)) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "direction must be a finite non-zero vector, got (%g, %g)", direction.x(),
-        direction.y()));
+        "direction must be a finite non-zero vector, got (%g, %g)", direction.x(), direction.y()));
   }
   if (!map.surface.InFreeSpace(start)) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -199,8 +197,7 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
            (candidates.empty() || bounds[next_bound] < candidates.front())) {
       Continuation c = bounds[next_bound++];
       const int32_t id = map.successors.Best(
-          c.point,
-          ReachWindow(c.leg_angle, map.bounce.mirror[c.point], map.bounce.theta[c.point]));
+          c.point, ReachWindow(c.leg_angle, map.bounce.mirror[c.point], map.bounce.theta[c.point]));
       if (id < 0) continue;
       c.contacts = 2 + map.set.trajectories[id].k;
       c.length = prefix + c.leg_length + map.cost_to_go[id];

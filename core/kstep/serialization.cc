@@ -83,8 +83,7 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
   if (!in.U32(version)) return Truncated(in, "version");
   if (version != kVersion) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "k-step map format version %d is not supported (this build reads %d)", version,
-        kVersion));
+        "k-step map format version %d is not supported (this build reads %d)", version, kVersion));
   }
   MapParams params;
   uint8_t has_theta = 0;
@@ -105,9 +104,9 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
   uint32_t num_loops = 0;
   if (!in.U32(num_loops)) return Truncated(in, "loop count");
   if (num_loops != prepared.loop_counts.size()) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "k-step map was built on another surface: it has %d loops, this surface %d", num_loops,
-        prepared.loop_counts.size()));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("k-step map was built on another surface: it has %d loops, this surface %d",
+                        num_loops, prepared.loop_counts.size()));
   }
   for (uint32_t loop = 0; loop < num_loops; ++loop) {
     uint64_t count = 0;
@@ -140,9 +139,9 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
   if (!in.U64(num_free) || !in.U64(num_words)) return Truncated(in, "trajectory set size");
   FreePairs pairs(static_cast<int>(num_points));
   if (num_words != pairs.words().size()) {
-    return absl::DataLossError(absl::StrFormat(
-        "k-step map trajectory set has %d words, %d points need %d", num_words, num_points,
-        pairs.words().size()));
+    return absl::DataLossError(
+        absl::StrFormat("k-step map trajectory set has %d words, %d points need %d", num_words,
+                        num_points, pairs.words().size()));
   }
   for (uint64_t& word : pairs.mutable_words()) {
     if (!in.U64(word)) return Truncated(in, "trajectory set");

@@ -71,7 +71,8 @@ void BM_Build(benchmark::State& state) {
   state.counters["MiB"] = static_cast<double>(memory) / (1 << 20);
   state.counters["serialized_KiB"] = static_cast<double>(bytes) / 1024;
 }
-BENCHMARK(BM_Build)->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Build)->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Unit(
+    benchmark::kMillisecond);
 
 const Map& CachedMap(double ds) {
   static std::map<double, std::unique_ptr<Map>> maps;
@@ -114,7 +115,8 @@ void BM_Query(benchmark::State& state) {
   state.counters["feasible_pct"] = 100.0 * feasible / static_cast<double>(i);
   state.counters["mean_contacts"] = feasible ? contacts / static_cast<double>(feasible) : 0.0;
 }
-BENCHMARK(BM_Query)->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Query)->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Unit(
+    benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace foothold::kstep

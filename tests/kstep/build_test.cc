@@ -58,10 +58,10 @@ TEST(kstepBuild, RejectsBadGoals) {
     std::string mention;
   };
   const std::vector<Case> cases = {
-      {{Vec2(5, 2.5), 0.3}, "free space"},         // inside the obstacle
-      {{Vec2(5, 0.9), 0.3}, "free space"},         // overlapping the obstacle
-      {{Vec2(0.2, 2.5), 0.3}, "free space"},       // overlapping the wall
-      {{Vec2(12, 2.5), 0.3}, "free space"},        // outside the room
+      {{Vec2(5, 2.5), 0.3}, "free space"},    // inside the obstacle
+      {{Vec2(5, 0.9), 0.3}, "free space"},    // overlapping the obstacle
+      {{Vec2(0.2, 2.5), 0.3}, "free space"},  // overlapping the wall
+      {{Vec2(12, 2.5), 0.3}, "free space"},   // outside the room
       {{Vec2(8, 1), 0.0}, "goal.radius"},          {{Vec2(8, 1), -1.0}, "goal.radius"},
       {{Vec2(8, 1), std::nan("")}, "goal.radius"}, {{Vec2(std::nan(""), 1), 0.3}, "goal.center"},
   };
@@ -111,8 +111,7 @@ TEST(kstepBuild, CancellationStopsTheBuild) {
   std::atomic<bool> cancel{true};
   BuildOptions before;
   before.cancel = &cancel;
-  EXPECT_EQ(BuildStatus(testing::ThesisParams(0.25), before).code(),
-            absl::StatusCode::kCancelled);
+  EXPECT_EQ(BuildStatus(testing::ThesisParams(0.25), before).code(), absl::StatusCode::kCancelled);
 
   // Cancelled from the progress callback part way through.
   std::atomic<bool> midway{false};
@@ -123,8 +122,7 @@ TEST(kstepBuild, CancellationStopsTheBuild) {
     last = f;
     if (f > 0.3) midway = true;
   };
-  EXPECT_EQ(BuildStatus(testing::ThesisParams(0.1), during).code(),
-            absl::StatusCode::kCancelled);
+  EXPECT_EQ(BuildStatus(testing::ThesisParams(0.1), during).code(), absl::StatusCode::kCancelled);
   EXPECT_LT(last, 0.5);
 }
 

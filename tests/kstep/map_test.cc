@@ -1,5 +1,4 @@
 // The map against a brute-force reference, and the properties the thesis proves about it.
-#include "core/kstep/angles.h"
 #include "core/kstep/map.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +7,7 @@
 #include <map>
 
 #include "core/geometry/surface_json.h"
-
+#include "core/kstep/angles.h"
 #include "tests/kstep/naive_map.h"
 #include "tests/kstep/plan_checker.h"
 #include "tests/kstep/test_surfaces.h"
@@ -29,8 +28,8 @@ struct Instance {
 std::vector<Instance> SmallInstances() {
   std::vector<Instance> out;
   for (double ds : {1.0, 0.7, 0.5}) {
-    out.push_back({"thesis ds=" + std::to_string(ds), &testing::ThesisRoom(),
-                   testing::ThesisParams(ds)});
+    out.push_back(
+        {"thesis ds=" + std::to_string(ds), &testing::ThesisRoom(), testing::ThesisParams(ds)});
   }
   MapParams narrow = testing::ThesisParams(0.6);
   narrow.theta_max_rad = 4.0 * kPi / 180.0;  // overrides the room's 15 degrees
@@ -101,8 +100,7 @@ TEST(kstepBruteForce, EveryKIsTheFewestContactsOfAnEnumeratedPlan) {
   for (int o = 0; o < size; ++o) leaving[trajectories[o].from].push_back(o);
   auto enters_goal = [&](int e) {
     return testing::NaiveDiscEntry(points[trajectories[e].from].position,
-                                   points[trajectories[e].to].position,
-                                   map.params().goal)
+                                   points[trajectories[e].to].position, map.params().goal)
         .has_value();
   };
   const int depth_limit = map.k_max() + 2;

@@ -21,8 +21,7 @@ double DeviationFromReflection(const Vec2& incoming, const Vec2& normal, const V
 }
 
 ::testing::AssertionResult CheckPlan(const geometry::Surface& surface, const MapParams& params,
-                                     const Vec2& start, const Vec2& direction,
-                                     const Plan& plan) {
+                                     const Vec2& start, const Vec2& direction, const Plan& plan) {
   auto fail = [&]() {
     ::testing::AssertionResult result = ::testing::AssertionFailure();
     result << "plan from " << Str(start) << " along " << Str(direction) << ": ";

@@ -23,8 +23,8 @@ double DeviationFromReflection(const geometry::Vec2& incoming, const geometry::V
 // reflection; keep every segment in free space; end inside or on the goal disc; and report
 // contacts == points - 2 and length == the sum of its segment lengths.
 ::testing::AssertionResult CheckPlan(const geometry::Surface& surface, const MapParams& params,
-                                     const geometry::Vec2& start,
-                                     const geometry::Vec2& direction, const Plan& plan);
+                                     const geometry::Vec2& start, const geometry::Vec2& direction,
+                                     const Plan& plan);
 
 }  // namespace foothold::kstep::testing
 

@@ -28,8 +28,7 @@ struct Query {
 std::vector<Query> RandomQueries(const geometry::Surface& surface, Vec2 lo, Vec2 hi, int count,
                                  uint32_t seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> x(lo.x(), hi.x()), y(lo.y(), hi.y()),
-      angle(-kPi, kPi);
+  std::uniform_real_distribution<double> x(lo.x(), hi.x()), y(lo.y(), hi.y()), angle(-kPi, kPi);
   std::vector<Query> out;
   while (static_cast<int>(out.size()) < count) {
     const Vec2 start(x(rng), y(rng));
@@ -81,8 +80,7 @@ std::pair<int, double> BruteForceBest(const Map& map, const Query& query) {
     }
     for (const Trajectory& t : trajectories) {
       if (t.from != static_cast<int>(j) || t.k == kUnreachable) continue;
-      if (testing::DeviationFromReflection(xj - p, points[j].normal,
-                                           points[t.to].position - xj) >
+      if (testing::DeviationFromReflection(xj - p, points[j].normal, points[t.to].position - xj) >
           map.theta_at(static_cast<int>(j)) - 1e-9) {
         continue;
       }
@@ -262,12 +260,14 @@ TEST(kstepPlan, BadInputsAreInvalidArgumentNamingTheField) {
   };
   const double nan = std::nan("");
   const std::vector<Case> cases = {
-      {{nan, 1}, {1, 0}, "start"},        {{1, INFINITY}, {1, 0}, "start"},
-      {{5, 2.5}, {1, 0}, "start"},        // inside the obstacle
-      {{5, 1.0}, {1, 0}, "start"},        // on the circle
-      {{0, 2}, {1, 0}, "start"},          // on the wall
-      {{-1, 2}, {1, 0}, "start"},         // outside the room
-      {{1, 1}, {0, 0}, "direction"},      {{1, 1}, {nan, 1}, "direction"},
+      {{nan, 1}, {1, 0}, "start"},
+      {{1, INFINITY}, {1, 0}, "start"},
+      {{5, 2.5}, {1, 0}, "start"},  // inside the obstacle
+      {{5, 1.0}, {1, 0}, "start"},  // on the circle
+      {{0, 2}, {1, 0}, "start"},    // on the wall
+      {{-1, 2}, {1, 0}, "start"},   // outside the room
+      {{1, 1}, {0, 0}, "direction"},
+      {{1, 1}, {nan, 1}, "direction"},
       {{1, 1}, {INFINITY, 0}, "direction"},
   };
   for (const Case& c : cases) {

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
-
 #include <random>
 
 #include "absl/strings/str_format.h"
@@ -32,9 +31,9 @@ std::vector<std::pair<geometry::Surface, MapParams>> RandomRooms(int count, uint
     for (int c = 0; c < 3; ++c) {
       const double angle = 2 * kPi * (c + 0.2 * unit(rng)) / 3;
       const double radius = 0.5 + 0.5 * unit(rng);
-      obstacle += absl::StrFormat("%s[%.6f,%.6f]", c ? "," : "",
-                                  centre.x() + radius * std::cos(angle),
-                                  centre.y() + radius * std::sin(angle));
+      obstacle +=
+          absl::StrFormat("%s[%.6f,%.6f]", c ? "," : "", centre.x() + radius * std::cos(angle),
+                          centre.y() + radius * std::sin(angle));
     }
     const std::string json = absl::StrFormat(
         R"({"name": "random", "friction": 0.5, "theta_max_deg": %.4f, "loops": [
