@@ -74,11 +74,12 @@ std::string CheckReach(const robot::RobotModel& model, const std::vector<PointTa
       const robot::ContactPoint& b = model.contacts()[targets[j].contact];
       const double want = (targets[i].position - targets[j].position).norm();
       const double reach = ChainLength(model, a, b);
-      if (a.link == b.link && std::abs(want - reach) > tolerance) {
+      // Each contact may miss its target by `tolerance`, so a rigid pair by twice that.
+      if (a.link == b.link && std::abs(want - reach) > 2 * tolerance) {
         return absl::StrFormat("%s and %s are %.4f m apart on one link; their targets are %.4f m apart",
                                a.name, b.name, reach, want);
       }
-      if (want > reach + tolerance) {
+      if (want > reach + 2 * tolerance) {
         return absl::StrFormat("targets of %s and %s are %.4f m apart; the chain between them reaches %.4f m",
                                a.name, b.name, want, reach);
       }
