@@ -99,6 +99,78 @@ TEST(kstepSerialize, EveryFlippedByteIsRejected) {
             absl::StatusCode::kInvalidArgument);
 }
 
+// Re-seals edited bytes with a fresh checksum (FNV-1a 64 over all but the last 8 bytes), so
+// the structural checks behind the checksum get exercised.
+std::string Reseal(std::string bytes) {
+  uint64_t hash = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i + 8 < bytes.size(); ++i) {
+    hash ^= static_cast<uint8_t>(bytes[i]);
+    hash *= 0x100000001b3ull;
+  }
+  for (int b = 0; b < 8; ++b) bytes[bytes.size() - 8 + b] = static_cast<char>(hash >> (8 * b));
+  return bytes;
+}
+
+void PutU32(std::string& bytes, size_t at, uint32_t v) {
+  for (int b = 0; b < 4; ++b) bytes[at + b] = static_cast<char>(v >> (8 * b));
+}
+
+TEST(kstepSerialize, ResealedCorruptionIsStillRejected) {
+  const Map map = BuildOrDie(testing::ThesisRoom(), testing::ThesisParams(1.0));
+  const std::string bytes = map.Serialize();
+  ASSERT_TRUE(Map::Deserialize(Reseal(bytes), testing::ThesisRoom()).ok());
+  // Offsets: magic 8, version 4, ds 8, theta flag 1 + 8, goal 24, loops 4, 2 counts x 8,
+  // N 4, 40 points x 16, free-pair count 8, word count 8, words.
+  const size_t version_at = 8, theta_flag_at = 20, ds_at = 12, loops_at = 53;
+  const size_t words_count_at = loops_at + 4 + 16 + 4 + 40 * 16 + 8;
+  struct Case {
+    std::string name;
+    std::string bytes;
+    absl::StatusCode code;
+  };
+  std::vector<Case> cases;
+  {
+    std::string b = bytes;
+    PutU32(b, version_at, 2);
+    cases.push_back({"version", Reseal(b), absl::StatusCode::kInvalidArgument});
+  }
+  {
+    std::string b = bytes;
+    b[theta_flag_at] = 2;
+    cases.push_back({"theta flag", Reseal(b), absl::StatusCode::kDataLoss});
+  }
+  {
+    std::string b = bytes;
+    b[ds_at + 7] = static_cast<char>(0xff);  // ds becomes NaN
+    cases.push_back({"ds", Reseal(b), absl::StatusCode::kInvalidArgument});
+  }
+  {
+    std::string b = bytes;
+    PutU32(b, loops_at, 3);
+    cases.push_back({"loop count", Reseal(b), absl::StatusCode::kInvalidArgument});
+  }
+  {
+    std::string b = bytes;
+    b[words_count_at] = static_cast<char>(b[words_count_at] + 1);
+    cases.push_back({"word count", Reseal(b), absl::StatusCode::kDataLoss});
+  }
+  {
+    std::string b = bytes;
+    b[b.size() - 9] = static_cast<char>(0x80);  // a padding bit past the last pair
+    cases.push_back({"padding", Reseal(b), absl::StatusCode::kDataLoss});
+  }
+  {
+    std::string b = bytes;
+    b[words_count_at + 8] = static_cast<char>(b[words_count_at + 8] ^ 1);  // one pair flipped
+    cases.push_back({"pair count", Reseal(b), absl::StatusCode::kDataLoss});
+  }
+  for (const Case& c : cases) {
+    const absl::StatusOr<Map> loaded = Map::Deserialize(c.bytes, testing::ThesisRoom());
+    ASSERT_FALSE(loaded.ok()) << c.name;
+    EXPECT_EQ(loaded.status().code(), c.code) << c.name << ": " << loaded.status();
+  }
+}
+
 TEST(kstepSerialize, AnotherSurfaceIsRejected) {
   const Map map = BuildOrDie(testing::ThesisRoom(), testing::ThesisParams(0.5));
   const geometry::Surface moved = testing::ParseOrDie(R"({
