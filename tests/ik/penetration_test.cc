@@ -1,6 +1,7 @@
 #include "core/ik/penetration.h"
 
 #include <numbers>
+#include <random>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -79,6 +80,48 @@ TEST(Penetration, ACircleObstacleIsRespected) {
   kinematics::Kinematics down(m, Q(0, 0, 0, 0, 0, kPi / 2 - 0.4, 0));  // arm lowered through it
   const auto r = CheckBodyAgainstSurface(down, room, {s5::kHeel, s5::kToe});
   EXPECT_FALSE(r.ok) << "arm crosses the circle";
+}
+
+}  // namespace
+}  // namespace foothold::ik
+
+namespace foothold::ik {
+namespace {
+
+TEST(Penetration, AgreesWithDenseSamplingOnRandomPoses) {
+  // Random poses over a bumpy profile and around a circular obstacle, no active contacts: the
+  // exact check must fail whenever dense sampling finds a point clearly inside, and pass when
+  // every sample is clearly outside. Samples are at most 1.25 mm apart and signed distance is
+  // 1-Lipschitz, so "every sample > 1 mm" really means the segment is clear.
+  const auto m = testing::Skeleton();
+  const auto s = testing::Surface(R"({"name": "bumps", "loops": [
+      {"polygon": [[-4,-1],[4,-1],[4,3],[-4,3]], "free": "inside"},
+      {"polygon": [[-0.6,-0.2],[-0.2,0.3],[0.1,-0.1],[0.5,0.4],[0.8,-0.3]], "free": "outside"},
+      {"circle": {"center": [0.0, 1.2], "radius": 0.25}, "free": "outside"}]})");
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int inside = 0, clear = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Eigen::VectorXd q(7);
+    q << 2.4 * u(rng) - 1.2, 1.6 * u(rng) - 0.4, 2 * kPi * u(rng), 0, 0, 0, 0;
+    for (int j = 0; j < 4; ++j) q[3 + j] = m.joints()[j].lower + u(rng) * (m.joints()[j].upper - m.joints()[j].lower);
+    kinematics::Kinematics k(m, q);
+    double min_d = 1e9;
+    for (const robot::BodySegment& seg : m.body_segments()) {
+      const robot::Vec2 a = k.Point(seg.link, seg.a), b = k.Point(seg.link, seg.b);
+      for (int i = 0; i <= 400; ++i) min_d = std::min(min_d, s.SignedDistance(a + (b - a) * (i / 400.0)));
+    }
+    const auto r = CheckBodyAgainstSurface(k, s, {});
+    if (min_d < -1e-3) {
+      ++inside;
+      EXPECT_FALSE(r.ok) << "trial " << trial;
+    } else if (min_d > 1e-3) {
+      ++clear;
+      EXPECT_TRUE(r.ok) << "trial " << trial << " " << r.reason;
+    }
+  }
+  EXPECT_GT(inside, 300);
+  EXPECT_GT(clear, 300);
 }
 
 }  // namespace
