@@ -7,6 +7,7 @@
 #include "core/geometry/surface_json.h"
 #include "core/ik/ik.h"
 #include "core/ik/penetration.h"
+#include "core/ik/singular.h"
 #include "core/robot/skeleton5.h"
 #include "core/statics/equilibrium.h"
 
@@ -114,6 +115,41 @@ void BM_IkSolve(benchmark::State& state) {
   state.counters["iterations"] = iterations;
 }
 BENCHMARK(BM_IkSolve);
+
+void BM_IkUnreachable(benchmark::State& state) {
+  // Within the chain's reach but only with a hyperextended knee: the solver has to give up.
+  const auto& m = Model();
+  const std::vector<ik::PointTarget> targets = {{s5::kHeel, robot::Vec2(0, 0)},
+                                                {s5::kToe, robot::Vec2(0.12, 0)},
+                                                {s5::kHipContact, robot::Vec2(0.2, 0.4)}};
+  const Eigen::VectorXd seed = Q(0, 0, 0, 0.3, 0, 0, 0);
+  int iterations = 0;
+  for (auto _ : state) {
+    auto r = ik::SolveIk(m, targets, seed);
+    iterations = r.iterations;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_IkUnreachable);
+
+void BM_SingularCandidates(benchmark::State& state) {
+  // SelectOptimal's candidate set for the kneeling sample from two seeds (up to 10 IK solves
+  // per seed: 4 straightenable joints, 1 or 2 at a time).
+  const auto& m = Model();
+  kinematics::Kinematics k(m, Kneel());
+  const std::vector<ik::PointTarget> targets = {{s5::kKneeContact, k.ContactPosition(s5::kKneeContact)},
+                                                {s5::kHandContact, k.ContactPosition(s5::kHandContact)}};
+  const std::vector<Eigen::VectorXd> seeds = {Kneel(), Kneel().array() + 0.2};
+  size_t found = 0;
+  for (auto _ : state) {
+    auto c = ik::SingularCandidates(m, targets, seeds);
+    found = c.size();
+    benchmark::DoNotOptimize(c);
+  }
+  state.counters["candidates"] = static_cast<double>(found);
+}
+BENCHMARK(BM_SingularCandidates);
 
 void BM_Slidable(benchmark::State& state) {
   const auto& m = Model();
