@@ -82,8 +82,11 @@ class Map {
   const std::vector<geometry::SurfacePoint>& points() const;
   // Every trajectory of T, sorted by (from, to).
   const std::vector<Trajectory>& trajectories() const;
+  // Trajectories that cannot reach the goal through the map (k = kUnreachable).
   int num_unreachable() const;
+  // The largest finite k; -1 when no trajectory reaches the goal.
   int k_max() const;
+  // Bytes the built map holds (its arrays; the surface copy aside).
   std::size_t memory_bytes() const;
   // The deviation limit in force at a discretised point (the override or its loop's).
   double theta_at(int point) const;
