@@ -71,12 +71,14 @@ struct EquilibriumOptions {
   // The min-max solution is rarely unique: the joints that do not set the worst ratio, and
   // internal squeezing between contacts, are arbitrary at a vertex of the LP. With `refine`, one
   // more LP keeps the worst ratio at its minimum and minimises the sum of the ratios (plus a
-  // negligible weight on the total force), so required_torque is as low as the worst ratio
-  // allows on every joint and the forces carry no needless squeeze.
+  // negligible weight on the total force). That lowers the joints that do not set the worst
+  // ratio and removes needless squeeze from the forces; a single joint is not necessarily at
+  // its own least torque (MinimumTorque answers that).
   bool refine = true;
 };
 
-// The LP data of one configuration and contact set, reusable across torque limits.
+// The LP data of one configuration and contact set, reusable across torque limits. It keeps a
+// pointer to the model (k.model()), which must outlive it; limit vectors have num_joints entries.
 class StaticsProblem {
  public:
   StaticsProblem(const kinematics::Kinematics& k, std::vector<ActiveContact> contacts);
