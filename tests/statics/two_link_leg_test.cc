@@ -1,6 +1,7 @@
 #include "core/statics/two_link_leg.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -85,6 +86,23 @@ TEST(TwoLinkLeg, ForceRegionIsTheStripIntersection) {
   }
   EXPECT_TRUE(ForceFeasible(leg, ground, Vec2::Zero()));
   EXPECT_FALSE(ForceFeasible(leg, ground, Vec2(0, -1)));
+}
+
+TEST(TwoLinkLeg, FixingAJointNeverShrinksTheRegion) {
+  // Proposition 1: a leg with a joint structurally fixed (here: the knee carries any torque, as
+  // a knee cap does) can hold every force the free leg can, and more.
+  const LegPose leg = MakeLegPose(0.5, 0.5, 1.7, -0.8);
+  ForceLimits free_knee{20.0, 30.0, 0.7};
+  ForceLimits fixed_knee = free_knee;
+  fixed_knee.knee_torque = std::numeric_limits<double>::infinity();
+  const ForceRegion small = FeasibleForceRegion(leg, free_knee);
+  ASSERT_TRUE(small.bounded);
+  for (const Vec2& v : small.vertices) EXPECT_TRUE(ForceFeasible(leg, fixed_knee, v));
+  // A force along the line from the contact to the hip needs no hip torque and only knee
+  // torque: out of reach with the free knee, held with the fixed one.
+  const Vec2 along_hip = 1e4 * leg.hip.normalized();
+  EXPECT_FALSE(ForceFeasible(leg, free_knee, along_hip));
+  EXPECT_TRUE(ForceFeasible(leg, fixed_knee, along_hip));
 }
 
 TEST(TwoLinkLeg, SingularLegHoldsForcesAlongItselfWithoutTorque) {
