@@ -105,3 +105,60 @@ TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnTenThousandStaticsProblems) {
 
 }  // namespace
 }  // namespace foothold::statics
+
+namespace foothold::statics {
+namespace {
+
+TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnRandomSmallLps) {
+  // Generic LPs (not statics): random dense equality and inequality rows, some with negative
+  // right-hand sides, degenerate zeros, and objectives of either sign. A last row bounds the sum
+  // of x: Clp 1.17 reports some unbounded LPs as primal infeasible, and statics LPs are always
+  // bounded (min r, r >= 0), so the comparison is on infeasible versus optimal.
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int counts[3] = {0, 0, 0};
+  for (int trial = 0; trial < 5000; ++trial) {
+    const int n = 2 + static_cast<int>(rng() % 8), me = static_cast<int>(rng() % 3),
+              mu = static_cast<int>(rng() % 8);
+    DenseLp lp;
+    lp.c = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+    lp.a_eq = Eigen::MatrixXd::NullaryExpr(me, n, [&] { return u(rng) < -0.6 ? 0.0 : u(rng); });
+    lp.b_eq = Eigen::VectorXd::NullaryExpr(me, [&] { return u(rng) < -0.5 ? 0.0 : u(rng); });
+    lp.a_ub = Eigen::MatrixXd::NullaryExpr(mu, n, [&] { return u(rng) < -0.6 ? 0.0 : u(rng); });
+    lp.b_ub = Eigen::VectorXd::NullaryExpr(mu + 1, [&] { return u(rng) < -0.5 ? 0.0 : u(rng); });
+    lp.a_ub.conservativeResize(mu + 1, n);
+    lp.a_ub.row(mu).setOnes();
+    lp.b_ub[mu] = 10.0;
+    const LpSolution d = SolveLpDense(lp), c = SolveLpClp(lp);
+    ASSERT_NE(d.status, LpStatus::kFailed) << "trial " << trial;
+    ASSERT_EQ(d.status, c.status) << "trial " << trial;
+    ++counts[static_cast<int>(d.status)];
+    if (d.status != LpStatus::kOptimal) continue;
+    ASSERT_NEAR(d.objective, c.objective, 1e-7 * std::max(1.0, std::abs(c.objective))) << "trial " << trial;
+    ASSERT_GE(d.x.minCoeff(), 0.0);
+    if (me > 0) {
+      ASSERT_LT((lp.a_eq * d.x - lp.b_eq).cwiseAbs().maxCoeff(), 1e-8);
+    }
+    ASSERT_LT((lp.a_ub * d.x - lp.b_ub).maxCoeff(), 1e-8);
+  }
+  EXPECT_GT(counts[static_cast<int>(LpStatus::kOptimal)], 500);
+  EXPECT_GT(counts[static_cast<int>(LpStatus::kInfeasible)], 200);
+}
+
+TEST(LpCrossCheck, DenseSimplexReportsUnboundedAndInfeasible) {
+  DenseLp lp;  // min -x0 - x1  s.t.  x0 - x1 <= 1: unbounded along x0 = x1
+  lp.c = Eigen::Vector2d(-1, -1);
+  lp.a_eq.resize(0, 2);
+  lp.b_eq.resize(0);
+  lp.a_ub = Eigen::RowVector2d(1, -1);
+  lp.b_ub = Eigen::VectorXd::Constant(1, 1.0);
+  EXPECT_EQ(SolveLpDense(lp).status, LpStatus::kUnbounded);
+  lp.c = Eigen::Vector2d(1, 1);
+  lp.a_eq = Eigen::RowVector2d(1, 1);
+  lp.b_eq = Eigen::VectorXd::Constant(1, -1.0);  // x0 + x1 = -1 with x >= 0
+  EXPECT_EQ(SolveLpDense(lp).status, LpStatus::kInfeasible);
+  EXPECT_EQ(SolveLpClp(lp).status, LpStatus::kInfeasible);
+}
+
+}  // namespace
+}  // namespace foothold::statics
