@@ -171,6 +171,27 @@ TEST(kstepSerialize, ResealedCorruptionIsStillRejected) {
   }
 }
 
+TEST(kstepSerialize, RandomResealedMutationsNeverCrash) {
+  const Map map = BuildOrDie(testing::ThesisRoom(), testing::ThesisParams(1.0));
+  const std::string bytes = map.Serialize();
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<size_t> where(0, bytes.size() - 9);
+  std::uniform_int_distribution<int> value(0, 255), count(1, 4);
+  int loaded = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string b = bytes;
+    for (int m = count(rng); m > 0; --m) b[where(rng)] = static_cast<char>(value(rng));
+    if (trial % 10 == 0) b.resize(where(rng) + 8);  // truncated, then resealed
+    const absl::StatusOr<Map> result = Map::Deserialize(Reseal(b), testing::ThesisRoom());
+    if (!result.ok()) continue;
+    // Whatever loads is a consistent map (k is recomputed): its plans still pass basic sanity.
+    ++loaded;
+    const absl::StatusOr<Plan> plan = result->PlanFrom(Vec2(2, 1), Vec2(1, 0.2));
+    ASSERT_TRUE(plan.ok()) << plan.status();
+  }
+  EXPECT_LT(loaded, 2000);
+}
+
 TEST(kstepSerialize, AnotherSurfaceIsRejected) {
   const Map map = BuildOrDie(testing::ThesisRoom(), testing::ThesisParams(0.5));
   const geometry::Surface moved = testing::ParseOrDie(R"({
