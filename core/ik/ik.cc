@@ -108,19 +108,23 @@ IkResult SolveIk(const robot::RobotModel& model, const std::vector<PointTarget>&
   out.error = WorstError(r.e());
   double cost = r.e().squaredNorm();
   double lambda = options.initial_damping;
-  Eigen::MatrixXd J(m, n);
+  Eigen::MatrixXd J(m, n), J_here(m, n);
   Eigen::MatrixXd A(m, m);
-  Eigen::VectorXd dq(n), candidate(n);
+  Eigen::VectorXd e = r.e(), dq(n), candidate(n);
+  bool moved = true;  // the Jacobian is recomputed only after an accepted step
   for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
     if (out.error <= options.tolerance) {
       out.converged = true;
       return out;
     }
-    r.Jacobian(J);
-    for (int i = 0; i < n; ++i) {
-      if (locked[i]) J.col(i).setZero();
+    if (moved) {
+      r.Jacobian(J_here);
+      for (int i = 0; i < n; ++i) {
+        if (locked[i]) J_here.col(i).setZero();
+      }
+      moved = false;
     }
-    const Eigen::VectorXd e = r.e();
+    J = J_here;
     // Two passes: the second drops joints that sit on a limit and would be pushed past it.
     for (int pass = 0; pass < 2; ++pass) {
       A.noalias() = J * J.transpose();
@@ -146,10 +150,11 @@ IkResult SolveIk(const robot::RobotModel& model, const std::vector<PointTarget>&
     if (next < cost) {
       out.q = candidate;
       cost = next;
-      out.error = WorstError(r.e());
+      e = r.e();
+      out.error = WorstError(e);
       lambda = std::max(kMinDamping, lambda * 0.5);
+      moved = true;
     } else {
-      r.Evaluate(out.q);  // restore the residual of the current iterate
       lambda *= 4.0;
       if (lambda > kMaxDamping) {
         out.reason = absl::StrFormat("stalled %.3g m from the targets (joint limits or a local "
