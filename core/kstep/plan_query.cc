@@ -100,7 +100,8 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
     return absl::InvalidArgumentError(
         absl::StrFormat("start must be finite, got (%g, %g)", start.x(), start.y()));
   }
-  if (!IsFinite(direction) || !(direction.norm() > 0.0)) {
+  const double direction_scale = direction.cwiseAbs().maxCoeff();
+  if (!IsFinite(direction) || !(direction_scale > 0.0)) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "direction must be a finite non-zero vector, got (%g, %g)", direction.x(), direction.y()));
   }
@@ -109,7 +110,8 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
         "start (%g, %g) is not in free space: it is inside an obstacle or on the surface",
         start.x(), start.y()));
   }
-  const Vec2 heading = direction.normalized();
+  // Scaled first so that huge or tiny directions normalise without overflow.
+  const Vec2 heading = (direction / direction_scale).normalized();
   const Goal& goal = map.params.goal;
 
   const std::optional<geometry::RayHit> hit = map.surface.RayCast(start, heading);

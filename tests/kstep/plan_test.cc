@@ -278,6 +278,20 @@ TEST(kstepPlan, BadInputsAreInvalidArgumentNamingTheField) {
   }
 }
 
+TEST(kstepPlan, DirectionLengthDoesNotMatter) {
+  const MapParams params = testing::ThesisParams(0.5);
+  const Map map = BuildOrDie(testing::ThesisRoom(), params);
+  const Vec2 start(1.3, 3.7);
+  const Plan unit = *map.PlanFrom(start, Vec2(0.6, -0.8));
+  ASSERT_TRUE(CheckPlan(map.surface(), params, start, Vec2(0.6, -0.8), unit));
+  for (double scale : {1e-300, 1e-5, 7.0, 1e300}) {
+    const absl::StatusOr<Plan> plan = map.PlanFrom(start, scale * Vec2(0.6, -0.8));
+    ASSERT_TRUE(plan.ok()) << scale << ": " << plan.status();
+    EXPECT_EQ(plan->contacts, unit.contacts) << scale;
+    EXPECT_NEAR(plan->length, unit.length, 1e-9) << scale;
+  }
+}
+
 TEST(kstepPlan, ContactExactlyOnADiscretisedPoint) {
   // Aim at the floor point (3, 0), which is discretised at ds = 0.5.
   const MapParams params = testing::ThesisParams(0.5);
