@@ -1,1 +1,37 @@
-# client/: not built yet.
+# client/: libfoothold-client (foothold::client) over the generated stubs, and the `foothold`
+# CLI on top. Installed with a CMake package so other projects can find_package(foothold).
+add_library(foothold_client STATIC client.cc)
+add_library(foothold::client ALIAS foothold_client)
+set_target_properties(foothold_client PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME client
+                                                 OUTPUT_NAME foothold-client)
+target_include_directories(foothold_client PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(foothold_client PUBLIC foothold_proto gRPC::grpc++ absl::status absl::statusor)
+foothold_strict(foothold_client)
+
+add_executable(foothold
+  cli/args.cc
+  cli/batch.cc
+  cli/commands.cc
+  cli/main.cc
+  cli/output.cc
+  cli/progress.cc)
+target_link_libraries(foothold PRIVATE foothold_client nlohmann_json::nlohmann_json Threads::Threads)
+foothold_strict(foothold)
+
+# Package: headers, libraries, CLI, and footholdConfig.cmake.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS foothold_client EXPORT footholdTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS foothold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT footholdTargets NAMESPACE foothold:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foothold)
+configure_package_config_file(footholdConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/footholdConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foothold)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/footholdConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/footholdConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/footholdConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foothold)

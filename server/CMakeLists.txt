@@ -1,1 +1,32 @@
-# server/: not built yet.
+# server/: footholdd, the daemon (gRPC callback API, map cache, build pool, signals, config).
+if(NOT TARGET foothold::kstep)
+  message(STATUS "server: core/kstep is not built yet; footholdd skipped")
+  return()
+endif()
+add_library(foothold_server STATIC
+  build_job.cc
+  build_watch_reactor.cc
+  config.cc
+  daemon.cc
+  kstep_kind.cc
+  map_cache.cc
+  map_kinds.cc
+  map_manager.cc
+  maps_service.cc
+  planner_service.cc
+  records.cc
+  registry_service.cc
+  validate.cc)
+target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foothold_server
+  PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep
+         gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog Boost::headers Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+# Boost.Asio headers only; no separately built Boost.System needed.
+target_compile_definitions(foothold_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
+foothold_strict(foothold_server)
+
+add_executable(footholdd main.cc)
+target_link_libraries(footholdd PRIVATE foothold_server)
+foothold_strict(footholdd)
+install(TARGETS footholdd RUNTIME DESTINATION bin)

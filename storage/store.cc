@@ -354,6 +354,14 @@ absl::Status Store::EndBuild(int64_t map_id, MapState state, std::string_view er
   return end->Run();
 }
 
+absl::StatusOr<MapRow> Store::FindLiveMap(std::string_view surface_name, const MapSpec& spec) {
+  absl::StatusOr<SurfaceRow> surface = GetSurface(surface_name);
+  if (!surface.ok()) return surface.status();
+  std::lock_guard<std::mutex> lock(mu_);
+  return QueryOneMap("WHERE m.build_key = ?1 AND m.state IN ('building', 'ready')", 0,
+                     BuildKey(spec, surface->content_hash));
+}
+
 absl::StatusOr<MapRow> Store::GetMap(std::string_view name) {
   std::lock_guard<std::mutex> lock(mu_);
   return QueryOneMap("WHERE m.name = ?1", 0, name);

@@ -99,6 +99,8 @@ class Store {
   absl::Status EndBuild(int64_t map_id, MapState state, std::string_view error,
                         double build_seconds);
 
+  // The live (building or ready) map with these inputs; NotFound if there is none.
+  absl::StatusOr<MapRow> FindLiveMap(std::string_view surface_name, const MapSpec& spec);
   absl::StatusOr<MapRow> GetMap(std::string_view name);
   absl::StatusOr<MapRow> GetMapById(int64_t map_id);
   absl::StatusOr<std::vector<MapRow>> ListMaps();

@@ -1,1 +1,16 @@
-# tests/server: none yet.
+# tests/server: footholdd integration through the client library (real daemon, real DB).
+if(NOT TARGET footholdd)
+  return()
+endif()
+add_library(foothold_test_process STATIC testing/process.cc)
+target_include_directories(foothold_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(foothold_test_process PUBLIC
+  FOOTHOLDD_PATH="$<TARGET_FILE:footholdd>"
+  FOOTHOLD_CLI_PATH="$<TARGET_FILE:foothold>"
+  FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+foothold_strict(foothold_test_process)
+# The binaries the tests spawn must be built first.
+add_dependencies(foothold_test_process footholdd foothold)
+
+foothold_test(server_test SOURCES server_test.cc LIBS foothold_client foothold_test_process)
+set_tests_properties(${server_test_TESTS} PROPERTIES TIMEOUT 300)

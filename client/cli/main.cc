@@ -1,0 +1,92 @@
+// foothold: the command-line client of footholdd.
+#include <cstdlib>
+#include <iostream>
+#include <map>
+
+#include "args.h"
+#include "commands.h"
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [--timeout S] COMMAND ...
+
+  health
+  surfaces add FILE.json [--name NAME]
+  surfaces list
+  maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME [--detach]
+  maps list
+  maps show NAME
+  maps delete NAME
+  maps cancel NAME
+  maps export NAME --json
+  plan --map NAME --start X,Y --direction DX,DY
+  plan-batch --map NAME [FILE|-]       JSON lines in and out
+
+The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051. Output is for people unless
+--json. Exit code 0 on success, 1 when the server refused or could not be reached, 2 for a bad
+command line.
+)";
+
+using Command = int (*)(foothold::cli::Context&, const foothold::cli::Args&);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace foothold::cli;
+  std::vector<std::string> argv_vec(argv + 1, argv + argc);
+  absl::StatusOr<Args> parsed = Args::Parse(argv_vec, {"json", "help", "detach"});
+  if (!parsed.ok()) {
+    std::cerr << "foothold: " << parsed.status().message() << "\n";
+    return kUsage;
+  }
+  const Args& args = *parsed;
+  const std::vector<std::string>& pos = args.positionals();
+  if (args.Has("help") || pos.empty()) {
+    (pos.empty() && !args.Has("help") ? std::cerr : std::cout) << kHelp;
+    return pos.empty() && !args.Has("help") ? kUsage : kOk;
+  }
+
+  static const std::map<std::string, Command> kOne = {{"health", Health},
+                                                      {"plan", Plan},
+                                                      {"plan-batch", PlanBatch}};
+  static const std::map<std::string, Command> kTwo = {
+      {"surfaces add", SurfacesAdd}, {"surfaces list", SurfacesList}, {"maps build", MapsBuild},
+      {"maps list", MapsList},       {"maps show", MapsShow},         {"maps delete", MapsDelete},
+      {"maps cancel", MapsCancel},   {"maps export", MapsExport}};
+  Command command = nullptr;
+  std::size_t words = 0;
+  if (auto it = kOne.find(pos[0]); it != kOne.end()) {
+    command = it->second;
+    words = 1;
+  } else if (pos.size() >= 2) {
+    if (auto it2 = kTwo.find(pos[0] + " " + pos[1]); it2 != kTwo.end()) {
+      command = it2->second;
+      words = 2;
+    }
+  }
+  if (command == nullptr) {
+    std::cerr << "foothold: unknown command '" << pos[0] << (pos.size() > 1 ? " " + pos[1] : "")
+              << "' (see foothold --help)\n";
+    return kUsage;
+  }
+
+  std::string server = "127.0.0.1:50051";
+  if (const char* env = std::getenv("FOOTHOLD_SERVER"); env != nullptr && *env != '\0') server = env;
+  if (args.Has("server")) server = *args.Get("server");
+  foothold::ClientOptions options;
+  if (args.Has("timeout")) {
+    absl::StatusOr<double> t = ParseNumber("--timeout", *args.Get("timeout"));
+    if (!t.ok() || *t <= 0 || *t > 86400) {
+      std::cerr << "foothold: --timeout must be seconds in (0, 86400]\n";
+      return kUsage;
+    }
+    options.timeout = std::chrono::milliseconds(static_cast<long>(*t * 1000));
+  }
+  absl::StatusOr<std::unique_ptr<foothold::Client>> client =
+      foothold::Client::Connect(server, options);
+  if (!client.ok()) return ReportError(client.status());
+
+  // The command sees its own words stripped off.
+  Context ctx{client->get(), args.Has("json"), server};
+  return command(ctx, args.Shifted(words));
+}

@@ -1,0 +1,316 @@
+#include "foothold/client.h"
+
+#include <grpcpp/grpcpp.h>
+
+#include <thread>
+
+namespace foothold {
+namespace {
+
+void SetDeadline(grpc::ClientContext& ctx, std::chrono::milliseconds timeout) {
+  ctx.set_deadline(std::chrono::system_clock::now() + timeout);
+}
+
+}  // namespace
+
+absl::Status FromGrpc(const grpc::Status& status) {
+  if (status.ok()) return absl::OkStatus();
+  return absl::Status(static_cast<absl::StatusCode>(status.error_code()), status.error_message());
+}
+
+std::string MapStateName(v1::MapState state) {
+  switch (state) {
+    case v1::MAP_STATE_QUEUED:
+      return "QUEUED";
+    case v1::MAP_STATE_BUILDING:
+      return "BUILDING";
+    case v1::MAP_STATE_READY:
+      return "READY";
+    case v1::MAP_STATE_FAILED:
+      return "FAILED";
+    case v1::MAP_STATE_CANCELLED:
+      return "CANCELLED";
+    default:
+      return "UNSPECIFIED";
+  }
+}
+
+absl::StatusOr<std::unique_ptr<Client>> Client::Connect(const std::string& address,
+                                                        ClientOptions options) {
+  if (address.empty()) return absl::InvalidArgumentError("server address is empty");
+  if (options.max_attempts < 1) return absl::InvalidArgumentError("max_attempts must be >= 1");
+  grpc::ChannelArguments args;
+  args.SetMaxReceiveMessageSize(512 << 20);
+  args.SetMaxSendMessageSize(16 << 20);
+  if (options.own_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  std::shared_ptr<grpc::Channel> channel =
+      grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
+  if (!channel) return absl::InvalidArgumentError("cannot create a channel to " + address);
+  return std::unique_ptr<Client>(new Client(address, options, std::move(channel)));
+}
+
+Client::Client(std::string address, ClientOptions options, std::shared_ptr<grpc::Channel> channel)
+    : address_(std::move(address)),
+      options_(options),
+      channel_(std::move(channel)),
+      health_(grpc::health::v1::Health::NewStub(channel_)),
+      registry_(v1::Registry::NewStub(channel_)),
+      maps_(v1::Maps::NewStub(channel_)),
+      planner_(v1::Planner::NewStub(channel_)) {}
+
+template <typename Call>
+absl::Status Client::WithRetries(const Call& call,
+                                 std::optional<std::chrono::milliseconds> timeout) {
+  std::chrono::milliseconds backoff = options_.initial_backoff;
+  grpc::Status status;
+  for (int attempt = 1;; ++attempt) {
+    grpc::ClientContext ctx;
+    SetDeadline(ctx, timeout.value_or(options_.timeout));
+    status = call(ctx);
+    if (status.error_code() != grpc::StatusCode::UNAVAILABLE || attempt >= options_.max_attempts) {
+      break;
+    }
+    std::this_thread::sleep_for(backoff);
+    backoff *= 2;
+  }
+  if (status.error_code() == grpc::StatusCode::UNAVAILABLE) {
+    return absl::UnavailableError("cannot reach footholdd at " + address_ + ": " +
+                                  status.error_message());
+  }
+  if (status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED) {
+    return absl::DeadlineExceededError("footholdd at " + address_ +
+                                       " did not answer before the deadline");
+  }
+  return FromGrpc(status);
+}
+
+absl::Status Client::Health() {
+  grpc::health::v1::HealthCheckResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) {
+        grpc::health::v1::HealthCheckRequest request;
+        return health_->Check(&ctx, request, &response);
+      },
+      std::nullopt);
+  if (!status.ok()) return status;
+  if (response.status() != grpc::health::v1::HealthCheckResponse::SERVING) {
+    return absl::UnavailableError("footholdd at " + address_ + " is not serving");
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<v1::AddSurfaceResponse> Client::AddSurface(const std::string& json,
+                                                          const std::string& name) {
+  v1::AddSurfaceRequest request;
+  request.set_json(json);
+  request.set_name(name);
+  v1::AddSurfaceResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return registry_->AddSurface(&ctx, request, &response); },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<v1::Surface> Client::GetSurface(const std::string& name) {
+  v1::GetSurfaceRequest request;
+  request.set_name(name);
+  v1::Surface response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return registry_->GetSurface(&ctx, request, &response); },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<std::vector<v1::Surface>> Client::ListSurfaces() {
+  v1::ListSurfacesResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) {
+        return registry_->ListSurfaces(&ctx, v1::ListSurfacesRequest(), &response);
+      },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return std::vector<v1::Surface>(response.surfaces().begin(), response.surfaces().end());
+}
+
+absl::StatusOr<v1::BuildMapEvent> Client::Follow(
+    const std::function<std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>>(
+        grpc::ClientContext*)>& open,
+    const BuildCallback& on_event, std::optional<std::chrono::milliseconds> timeout,
+    bool first_only) {
+  std::chrono::milliseconds backoff = options_.initial_backoff;
+  for (int attempt = 1;; ++attempt) {
+    grpc::ClientContext ctx;
+    if (timeout) SetDeadline(ctx, *timeout);
+    if (first_only) SetDeadline(ctx, timeout.value_or(options_.timeout));
+    std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>> reader = open(&ctx);
+    v1::BuildMapEvent event;
+    std::optional<v1::BuildMapEvent> last;
+    while (reader->Read(&event)) {
+      if (on_event) on_event(event);
+      last = event;
+      if (first_only) {
+        ctx.TryCancel();
+        break;
+      }
+    }
+    grpc::Status status = reader->Finish();
+    if (first_only && last) return *last;
+    // Only a stream that never got through is retried; a broken one reports its status.
+    if (status.error_code() == grpc::StatusCode::UNAVAILABLE && !last &&
+        attempt < options_.max_attempts) {
+      std::this_thread::sleep_for(backoff);
+      backoff *= 2;
+      continue;
+    }
+    if (!status.ok()) {
+      if (status.error_code() == grpc::StatusCode::UNAVAILABLE) {
+        return absl::UnavailableError("cannot reach footholdd at " + address_ + ": " +
+                                      status.error_message());
+      }
+      return FromGrpc(status);
+    }
+    if (!last) return absl::InternalError("the build stream ended without a record");
+    return *last;
+  }
+}
+
+absl::StatusOr<v1::BuildMapEvent> Client::BuildMap(const v1::BuildMapRequest& request,
+                                                   const BuildCallback& on_event,
+                                                   std::optional<std::chrono::milliseconds> timeout) {
+  return Follow([&](grpc::ClientContext* ctx) { return maps_->BuildMap(ctx, request); }, on_event,
+                timeout, false);
+}
+
+absl::StatusOr<v1::BuildMapEvent> Client::StartBuild(const v1::BuildMapRequest& request) {
+  return Follow([&](grpc::ClientContext* ctx) { return maps_->BuildMap(ctx, request); }, {},
+                std::nullopt, true);
+}
+
+absl::StatusOr<v1::BuildMapEvent> Client::WatchMap(const std::string& name,
+                                                   const BuildCallback& on_event,
+                                                   std::optional<std::chrono::milliseconds> timeout) {
+  v1::MapRef ref;
+  ref.set_name(name);
+  return Follow([&](grpc::ClientContext* ctx) { return maps_->WatchMap(ctx, ref); }, on_event,
+                timeout, false);
+}
+
+absl::StatusOr<v1::MapRecord> Client::GetMap(const std::string& name) {
+  v1::MapRef ref;
+  ref.set_name(name);
+  v1::MapRecord response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return maps_->GetMap(&ctx, ref, &response); }, std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<std::vector<v1::MapRecord>> Client::ListMaps() {
+  v1::ListMapsResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) {
+        return maps_->ListMaps(&ctx, v1::ListMapsRequest(), &response);
+      },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return std::vector<v1::MapRecord>(response.maps().begin(), response.maps().end());
+}
+
+absl::StatusOr<v1::ExportMapResponse> Client::ExportMap(const std::string& name) {
+  v1::MapRef ref;
+  ref.set_name(name);
+  v1::ExportMapResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return maps_->ExportMap(&ctx, ref, &response); },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::Status Client::DeleteMap(const std::string& name) {
+  v1::MapRef ref;
+  ref.set_name(name);
+  v1::DeleteMapResponse response;
+  return WithRetries(
+      [&](grpc::ClientContext& ctx) { return maps_->DeleteMap(&ctx, ref, &response); },
+      std::nullopt);
+}
+
+absl::StatusOr<v1::MapRecord> Client::CancelBuild(const std::string& name) {
+  v1::MapRef ref;
+  ref.set_name(name);
+  v1::MapRecord response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return maps_->CancelBuild(&ctx, ref, &response); },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<v1::PlanResponse> Client::Plan(const v1::PlanRequest& request,
+                                              std::optional<std::chrono::milliseconds> timeout) {
+  v1::PlanResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return planner_->Plan(&ctx, request, &response); }, timeout);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<v1::KStepPlan> Client::PlanKStep(const std::string& map, Point2 start,
+                                                Point2 direction,
+                                                std::optional<std::chrono::milliseconds> timeout) {
+  v1::PlanRequest request;
+  request.set_map(map);
+  request.mutable_kstep()->mutable_start()->set_x(start.x);
+  request.mutable_kstep()->mutable_start()->set_y(start.y);
+  request.mutable_kstep()->mutable_direction()->set_x(direction.x);
+  request.mutable_kstep()->mutable_direction()->set_y(direction.y);
+  absl::StatusOr<v1::PlanResponse> response = Plan(request, timeout);
+  if (!response.ok()) return response.status();
+  if (!response->has_kstep()) {
+    return absl::InternalError("the server answered a kstep query with another plan kind");
+  }
+  return response->kstep();
+}
+
+std::unique_ptr<PlanBatchStream> Client::OpenPlanBatch() {
+  std::unique_ptr<PlanBatchStream> s(new PlanBatchStream());
+  s->context_ = std::make_unique<grpc::ClientContext>();
+  s->stream_ = planner_->PlanBatch(s->context_.get());
+  return s;
+}
+
+absl::Status Client::PlanBatch(const std::vector<v1::PlanBatchItem>& items,
+                               const std::function<void(const v1::PlanBatchResult&)>& on_result) {
+  std::unique_ptr<PlanBatchStream> stream = OpenPlanBatch();
+  std::thread writer([&] {
+    for (const v1::PlanBatchItem& item : items) {
+      if (!stream->Send(item)) break;
+    }
+    stream->CloseSend();
+  });
+  v1::PlanBatchResult result;
+  while (stream->Receive(&result)) on_result(result);
+  writer.join();
+  return stream->Finish();
+}
+
+PlanBatchStream::~PlanBatchStream() {
+  if (!finished_ && context_) {
+    context_->TryCancel();
+    (void)stream_->Finish();
+  }
+}
+
+bool PlanBatchStream::Send(const v1::PlanBatchItem& item) { return stream_->Write(item); }
+void PlanBatchStream::CloseSend() { stream_->WritesDone(); }
+bool PlanBatchStream::Receive(v1::PlanBatchResult* result) { return stream_->Read(result); }
+
+absl::Status PlanBatchStream::Finish() {
+  finished_ = true;
+  return FromGrpc(stream_->Finish());
+}
+
+}  // namespace foothold

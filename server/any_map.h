@@ -1,0 +1,32 @@
+// A built map of any kind, as the server holds it in memory. A new map kind adds an
+// alternative here and its cases in map_kinds.cc.
+#ifndef FOOTHOLD_SERVER_ANY_MAP_H_
+#define FOOTHOLD_SERVER_ANY_MAP_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "core/geometry/surface.h"
+#include "core/kstep/map.h"
+#include "storage/map_spec.h"
+
+namespace foothold::server {
+
+using AnyMap = std::variant<kstep::Map>;
+
+// A ready map loaded into the cache; immutable and shared by every plan that uses it.
+struct LoadedMap {
+  int64_t id = 0;
+  std::string name;
+  std::shared_ptr<const geometry::Surface> surface;
+  AnyMap map;
+  std::size_t bytes = 0;  // what the cache charges for it
+  // (No default member for `map`: a map kind need not be default-constructible.)
+};
+
+}  // namespace foothold::server
+
+#endif  // FOOTHOLD_SERVER_ANY_MAP_H_

@@ -1,0 +1,159 @@
+#include "server/config.h"
+
+#include <fmt/format.h>
+
+#include "server/fmt_absl.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace foothold::server {
+namespace {
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+template <typename T>
+absl::Status ParseNumber(const std::string& key, const std::string& value, T min, T max, T* out) {
+  T v{};
+  const char* end = value.data() + value.size();
+  auto [ptr, ec] = std::from_chars(value.data(), end, v);
+  if (ec != std::errc() || ptr != end || value.empty() || !(v >= min && v <= max)) {
+    return absl::InvalidArgumentError(
+        fmt::format("{} must be a number in [{}, {}], got '{}'", key, min, max, value));
+  }
+  *out = v;
+  return absl::OkStatus();
+}
+
+absl::Status Set(Config& c, const std::string& key, const std::string& value) {
+  if (key == "db") {
+    if (value.empty()) return absl::InvalidArgumentError("db must not be empty");
+    c.db = value;
+  } else if (key == "listen") {
+    if (value.find(':') == std::string::npos) {
+      return absl::InvalidArgumentError(
+          fmt::format("listen must be HOST:PORT (port 0 picks a free one), got '{}'", value));
+    }
+    c.listen = value;
+  } else if (key == "port-file") {
+    c.port_file = value;
+  } else if (key == "build-threads") {
+    return ParseNumber(key, value, 1, 64, &c.build_threads);
+  } else if (key == "max-queued-builds") {
+    return ParseNumber(key, value, 0, 1000, &c.max_queued_builds);
+  } else if (key == "cache-mb") {
+    return ParseNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.cache_mb);
+  } else if (key == "map-max-mb") {
+    return ParseNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.map_max_mb);
+  } else if (key == "grace-seconds") {
+    double g = 0;
+    absl::Status st = ParseNumber(key, value, 0.0, 3600.0, &g);
+    if (st.ok()) c.grace_seconds = g;
+    return st;
+  } else if (key == "log-level") {
+    if (value != "trace" && value != "debug" && value != "info" && value != "warn" &&
+        value != "error") {
+      return absl::InvalidArgumentError(
+          fmt::format("log-level must be trace, debug, info, warn or error, got '{}'", value));
+    }
+    c.log_level = value;
+  } else {
+    return absl::InvalidArgumentError(fmt::format("unknown option '{}' (see --help)", key));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status LoadFile(Config& c, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return absl::NotFoundError(fmt::format("cannot read config file '{}'", path));
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    line = Trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) {
+      return absl::InvalidArgumentError(
+          fmt::format("{}:{}: expected `key = value`, got '{}'", path, lineno, line));
+    }
+    absl::Status st = Set(c, Trim(line.substr(0, eq)), Trim(line.substr(eq + 1)));
+    if (!st.ok()) {
+      return absl::InvalidArgumentError(fmt::format("{}:{}: {}", path, lineno, st.message()));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+std::string Usage() {
+  return R"(usage: footholdd [--db PATH] [--listen HOST:PORT] [options]
+
+Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflection).
+
+  --db PATH               SQLite database (created if missing)       [foothold.db]
+  --listen HOST:PORT      address to bind; port 0 picks a free port  [127.0.0.1:50051]
+  --port-file PATH        write the bound HOST:PORT here once listening
+  --config FILE           read `key = value` lines (keys as the long flags) first
+  --build-threads N       concurrent map builds                      [1]
+  --max-queued-builds N   builds waiting beyond those; then RESOURCE_EXHAUSTED [4]
+  --cache-mb N            memory budget for loaded maps (LRU)        [512]
+  --map-max-mb N          refuse to build a map bigger than this     [2048]
+  --grace-seconds S       on SIGTERM/SIGINT, time running RPCs get   [10]
+  --log-level LEVEL       trace|debug|info|warn|error                [info]
+
+On start footholdd prints one line `listening HOST:PORT` to stdout.
+)";
+}
+
+absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
+  Config c;
+  // The config file first, wherever --config appears, so that flags override it.
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string value;
+    if (args[i] == "--config") {
+      if (i + 1 >= args.size()) return absl::InvalidArgumentError("--config needs a FILE");
+      value = args[i + 1];
+    } else if (args[i].rfind("--config=", 0) == 0) {
+      value = args[i].substr(9);
+    } else {
+      continue;
+    }
+    absl::Status st = LoadFile(c, value);
+    if (!st.ok()) return st;
+  }
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      c.help = true;
+      continue;
+    }
+    if (a.rfind("--", 0) != 0) {
+      return absl::InvalidArgumentError(fmt::format("unexpected argument '{}' (see --help)", a));
+    }
+    std::string key = a.substr(2);
+    std::string value;
+    const auto eq = key.find('=');
+    if (eq != std::string::npos) {
+      value = key.substr(eq + 1);
+      key = key.substr(0, eq);
+    } else {
+      if (i + 1 >= args.size()) return absl::InvalidArgumentError(fmt::format("{} needs a value", a));
+      value = args[++i];
+    }
+    if (key == "config") continue;
+    absl::Status st = Set(c, key, value);
+    if (!st.ok()) return absl::InvalidArgumentError(fmt::format("--{}", st.message()));
+  }
+  return c;
+}
+
+}  // namespace foothold::server

@@ -1,0 +1,32 @@
+// footholdd settings: defaults, then an optional config file (--config FILE, lines of
+// `key = value`, '#' comments; keys are the long flag names), then flags, last one wins.
+#ifndef FOOTHOLD_SERVER_CONFIG_H_
+#define FOOTHOLD_SERVER_CONFIG_H_
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+
+namespace foothold::server {
+
+struct Config {
+  std::string db = "foothold.db";
+  std::string listen = "127.0.0.1:50051";
+  std::string port_file;  // written with the bound address once listening
+  int build_threads = 1;
+  int max_queued_builds = 4;
+  std::size_t cache_mb = 512;
+  std::size_t map_max_mb = 2048;
+  double grace_seconds = 10.0;
+  std::string log_level = "info";
+  bool help = false;
+};
+
+absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args);
+std::string Usage();
+
+}  // namespace foothold::server
+
+#endif  // FOOTHOLD_SERVER_CONFIG_H_

@@ -1,0 +1,81 @@
+#include "server/daemon.h"
+
+#include <fmt/format.h>
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/spdlog.h>
+
+namespace foothold::server {
+
+absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
+  std::unique_ptr<Daemon> d(new Daemon());
+  absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
+  if (!store.ok()) return store.status();
+  d->store_ = *std::move(store);
+  if (d->store_->recovered_builds() > 0) {
+    spdlog::warn("{} build(s) left unfinished by a previous run were marked failed",
+                 d->store_->recovered_builds());
+  }
+
+  MapManagerOptions options;
+  options.build_threads = config.build_threads;
+  options.max_queued_builds = config.max_queued_builds;
+  options.cache_bytes = config.cache_mb << 20;
+  options.map_max_bytes = config.map_max_mb << 20;
+  d->maps_ = std::make_unique<MapManager>(*d->store_, options);
+  absl::Status init = d->maps_->Init();
+  if (!init.ok()) return init;
+
+  d->registry_service_ = std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_);
+  d->maps_service_ = std::make_unique<MapsService>(*d->maps_, d->gate_);
+  d->planner_service_ = std::make_unique<PlannerService>(*d->maps_, d->gate_);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(config.listen, grpc::InsecureServerCredentials(), &port);
+  builder.SetMaxReceiveMessageSize(16 << 20);
+  builder.SetMaxSendMessageSize(512 << 20);  // exports of big maps
+  builder.RegisterService(d->registry_service_.get());
+  builder.RegisterService(d->maps_service_.get());
+  builder.RegisterService(d->planner_service_.get());
+  d->server_ = builder.BuildAndStart();
+  if (!d->server_ || port == 0) {
+    return absl::UnavailableError(fmt::format("cannot listen on {}", config.listen));
+  }
+  const std::string host = config.listen.substr(0, config.listen.rfind(':'));
+  d->address_ = fmt::format("{}:{}", host, port);
+  d->server_->GetHealthCheckService()->SetServingStatus(true);
+  spdlog::info("footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s))",
+               config.db, d->address_, d->store_->schema_version(), config.cache_mb,
+               config.build_threads);
+  return d;
+}
+
+void Daemon::Shutdown(std::chrono::milliseconds grace) {
+  if (stopped_) return;
+  stopped_ = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  server_->GetHealthCheckService()->SetServingStatus(false);
+  gate_.Close();  // new RPCs: UNAVAILABLE
+  maps_->CancelAll("footholdd is shutting down");  // build streams end with CANCELLED
+  const bool drained = gate_.WaitIdle(t0 + grace);
+  if (!drained) {
+    spdlog::warn("{} RPC(s) still running after the {} ms grace period; cancelling them",
+                 gate_.in_flight(), grace.count());
+  }
+  // Nothing of ours is running now: close listeners and connections at once.
+  server_->Shutdown(std::chrono::system_clock::now());
+  maps_->Join();
+  server_->Wait();
+  spdlog::info("drained in {:.0f} ms", std::chrono::duration<double, std::milli>(
+                                           std::chrono::steady_clock::now() - t0)
+                                           .count());
+}
+
+Daemon::~Daemon() {
+  if (server_) Shutdown(std::chrono::milliseconds(0));
+}
+
+}  // namespace foothold::server

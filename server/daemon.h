@@ -1,0 +1,48 @@
+// footholdd assembled: store, map manager, the three services, health and reflection, bound
+// to its address. Shutdown drains: health goes NOT_SERVING, builds are cancelled (and
+// recorded as cancelled), running RPCs get the grace period, then the store is closed.
+#ifndef FOOTHOLD_SERVER_DAEMON_H_
+#define FOOTHOLD_SERVER_DAEMON_H_
+
+#include <grpcpp/grpcpp.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "server/config.h"
+#include "server/maps_service.h"
+#include "server/planner_service.h"
+#include "server/registry_service.h"
+#include "server/rpc_gate.h"
+#include "storage/store.h"
+
+namespace foothold::server {
+
+class Daemon {
+ public:
+  static absl::StatusOr<std::unique_ptr<Daemon>> Start(const Config& config);
+  ~Daemon();
+
+  // HOST:PORT actually bound (the port resolved when 0 was asked for).
+  const std::string& address() const { return address_; }
+  void Shutdown(std::chrono::milliseconds grace);
+
+ private:
+  Daemon() = default;
+
+  std::unique_ptr<storage::Store> store_;
+  std::unique_ptr<MapManager> maps_;
+  RpcGate gate_;
+  std::unique_ptr<RegistryService> registry_service_;
+  std::unique_ptr<MapsService> maps_service_;
+  std::unique_ptr<PlannerService> planner_service_;
+  std::unique_ptr<grpc::Server> server_;
+  std::string address_;
+  bool stopped_ = false;
+};
+
+}  // namespace foothold::server
+
+#endif  // FOOTHOLD_SERVER_DAEMON_H_

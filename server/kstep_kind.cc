@@ -1,0 +1,167 @@
+#include "server/kstep_kind.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "server/validate.h"
+
+namespace foothold::server::kstep_kind {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+kstep::MapParams ToParams(const storage::KStepSpec& spec) {
+  kstep::MapParams p;
+  p.ds = spec.ds;
+  if (spec.theta_max_deg) p.theta_max_rad = *spec.theta_max_deg * kDeg;
+  p.goal.center = geometry::Vec2(spec.goal_x, spec.goal_y);
+  p.goal.radius = spec.goal_radius;
+  return p;
+}
+
+}  // namespace
+
+absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
+                                                 const geometry::Surface& surface) {
+  storage::KStepSpec spec;
+  if (!std::isfinite(params.ds()) || params.ds() <= 0) {
+    return absl::InvalidArgumentError(
+        fmt::format("spec.kstep.ds must be a finite number > 0, got {}", params.ds()));
+  }
+  const double points = surface.total_length() / params.ds();
+  if (points > kMaxPoints) {
+    return absl::InvalidArgumentError(fmt::format(
+        "spec.kstep.ds = {} is too fine for surface '{}' (length {:.3f}): {:.0f} points, at most "
+        "{:.0f}",
+        params.ds(), surface.name(), surface.total_length(), points, kMaxPoints));
+  }
+  spec.ds = params.ds();
+  if (params.has_theta_max_deg()) {
+    const double t = params.theta_max_deg();
+    if (!std::isfinite(t) || t < 0 || t >= 90) {
+      return absl::InvalidArgumentError(
+          fmt::format("spec.kstep.theta_max_deg must be in [0, 90), got {}", t));
+    }
+    spec.theta_max_deg = t;
+  }
+  if (!params.has_goal()) return absl::InvalidArgumentError("spec.kstep.goal is missing");
+  absl::Status center = ValidateVec2("spec.kstep.goal.center", params.goal().center());
+  if (!center.ok()) return center;
+  const double r = params.goal().radius();
+  if (!std::isfinite(r) || r <= 0) {
+    return absl::InvalidArgumentError(
+        fmt::format("spec.kstep.goal.radius must be a finite number > 0, got {}", r));
+  }
+  spec.goal_x = params.goal().center().x();
+  spec.goal_y = params.goal().center().y();
+  spec.goal_radius = r;
+  if (!surface.InFreeSpace(geometry::Vec2(spec.goal_x, spec.goal_y))) {
+    return absl::InvalidArgumentError(fmt::format(
+        "spec.kstep.goal.center ({}, {}) is not in the free space of surface '{}'", spec.goal_x,
+        spec.goal_y, surface.name()));
+  }
+  return spec;
+}
+
+void SpecToProto(const storage::KStepSpec& spec, v1::KStepParams* out) {
+  out->set_ds(spec.ds);
+  if (spec.theta_max_deg) out->set_theta_max_deg(*spec.theta_max_deg);
+  out->mutable_goal()->mutable_center()->set_x(spec.goal_x);
+  out->mutable_goal()->mutable_center()->set_y(spec.goal_y);
+  out->mutable_goal()->set_radius(spec.goal_radius);
+}
+
+absl::StatusOr<BuiltMap> Build(const geometry::Surface& surface, const storage::KStepSpec& spec,
+                               const BuildControl& control) {
+  kstep::BuildOptions options;
+  options.progress = control.progress;
+  options.cancel = control.cancel;
+  if (control.max_bytes > 0) options.max_bytes = control.max_bytes;
+  absl::StatusOr<kstep::Map> map = kstep::Map::Build(surface, ToParams(spec), options);
+  if (!map.ok()) return map.status();
+  nlohmann::json stats = {{"num_points", map->points().size()},
+                          {"num_trajectories", map->trajectories().size()},
+                          {"num_unreachable", map->num_unreachable()},
+                          {"k_max", map->k_max()}};
+  std::string blob = map->Serialize();
+  return BuiltMap{AnyMap(std::in_place_type<kstep::Map>, *std::move(map)), std::move(blob),
+                  stats.dump()};
+}
+
+absl::StatusOr<kstep::Map> Load(std::string_view blob, const geometry::Surface& surface) {
+  return kstep::Map::Deserialize(blob, surface);
+}
+
+absl::StatusOr<v1::PlanResponse> Plan(const kstep::Map& map, const v1::PlanRequest& request) {
+  if (request.query_case() != v1::PlanRequest::kKstep) {
+    return absl::InvalidArgumentError(fmt::format(
+        "query must be kstep for map '{}' (a kstep map), got {}", request.map(),
+        request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
+  }
+  const v1::KStepQuery& q = request.kstep();
+  if (!q.has_start()) return absl::InvalidArgumentError("kstep.start is missing");
+  if (!q.has_direction()) return absl::InvalidArgumentError("kstep.direction is missing");
+  absl::Status ok = ValidateVec2("kstep.start", q.start());
+  if (ok.ok()) ok = ValidateVec2("kstep.direction", q.direction());
+  if (!ok.ok()) return ok;
+  const geometry::Vec2 dir(q.direction().x(), q.direction().y());
+  if (!(dir.norm() > 1e-12)) {
+    return absl::InvalidArgumentError(
+        fmt::format("kstep.direction must be non-zero, got ({}, {})", dir.x(), dir.y()));
+  }
+  absl::StatusOr<kstep::Plan> plan =
+      map.PlanFrom(geometry::Vec2(q.start().x(), q.start().y()), dir);
+  if (!plan.ok()) return plan.status();
+  v1::PlanResponse response;
+  v1::KStepPlan* out = response.mutable_kstep();
+  out->set_feasible(plan->feasible);
+  out->set_reason(plan->reason);
+  out->set_contacts(plan->contacts);
+  out->set_length(plan->length);
+  for (const geometry::Vec2& p : plan->points) {
+    v1::Vec2* v = out->add_points();
+    v->set_x(p.x());
+    v->set_y(p.y());
+  }
+  return response;
+}
+
+void Export(const kstep::Map& map, v1::KStepExport* out) {
+  const kstep::MapParams& p = map.params();
+  v1::KStepParams* params = out->mutable_params();
+  params->set_ds(p.ds);
+  if (p.theta_max_rad) params->set_theta_max_deg(*p.theta_max_rad / kDeg);
+  params->mutable_goal()->mutable_center()->set_x(p.goal.center.x());
+  params->mutable_goal()->mutable_center()->set_y(p.goal.center.y());
+  params->mutable_goal()->set_radius(p.goal.radius);
+  out->mutable_points()->Reserve(static_cast<int>(map.points().size()));
+  for (const geometry::SurfacePoint& sp : map.points()) {
+    v1::KStepPoint* pt = out->add_points();
+    pt->set_x(sp.position.x());
+    pt->set_y(sp.position.y());
+    pt->set_nx(sp.normal.x());
+    pt->set_ny(sp.normal.y());
+  }
+  out->mutable_trajectories()->Reserve(static_cast<int>(map.trajectories().size()));
+  for (const kstep::Trajectory& t : map.trajectories()) {
+    v1::KStepTrajectory* tr = out->add_trajectories();
+    tr->set_from(t.from);
+    tr->set_to(t.to);
+    if (t.k != kstep::kUnreachable) tr->set_k(t.k);
+  }
+}
+
+void StatsToRecord(std::string_view stats_json, v1::MapRecord* out) {
+  nlohmann::json j = nlohmann::json::parse(stats_json, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return;
+  v1::KStepStats* s = out->mutable_kstep_stats();
+  s->set_num_points(j.value("num_points", 0));
+  s->set_num_trajectories(j.value("num_trajectories", 0));
+  s->set_num_unreachable(j.value("num_unreachable", 0));
+  s->set_k_max(j.value("k_max", 0));
+}
+
+}  // namespace foothold::server::kstep_kind

@@ -1,0 +1,92 @@
+// The server's maps: which are ready (an in-memory index over the store), the LRU cache of
+// loaded maps, and the builds in flight on a Boost.Asio thread pool with a bounded queue.
+// footholdd is the only writer of its database, so the index stays in step with the store.
+#ifndef FOOTHOLD_SERVER_MAP_MANAGER_H_
+#define FOOTHOLD_SERVER_MAP_MANAGER_H_
+
+#include <cstddef>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <boost/asio/thread_pool.hpp>
+
+#include "absl/status/statusor.h"
+#include "core/geometry/surface.h"
+#include "foothold/v1/maps.pb.h"
+#include "server/any_map.h"
+#include "server/build_job.h"
+#include "server/map_cache.h"
+#include "storage/store.h"
+
+namespace foothold::server {
+
+struct MapManagerOptions {
+  int build_threads = 1;
+  // Builds waiting for a thread beyond the running ones; more is RESOURCE_EXHAUSTED.
+  int max_queued_builds = 4;
+  std::size_t cache_bytes = std::size_t{512} << 20;
+  std::size_t map_max_bytes = std::size_t{2} << 30;
+};
+
+class MapManager {
+ public:
+  MapManager(storage::Store& store, MapManagerOptions options);
+  ~MapManager();
+
+  // Reads the ready maps from the store.
+  absl::Status Init();
+
+  struct Started {
+    v1::MapRecord record;
+    bool existing = false;
+    std::shared_ptr<BuildJob> job;  // set while the build is in flight
+  };
+  absl::StatusOr<Started> StartBuild(const v1::BuildMapRequest& request);
+  absl::StatusOr<Started> Watch(std::string_view name);
+  absl::StatusOr<v1::MapRecord> Get(std::string_view name);
+  absl::StatusOr<std::vector<v1::MapRecord>> List();
+  absl::Status Delete(std::string_view name);
+  absl::StatusOr<v1::MapRecord> Cancel(std::string_view name);
+
+  // A ready map, from the cache or loaded from the store (once, however many ask at once).
+  // FailedPrecondition while it builds or if it failed; NotFound if there is no such map.
+  absl::StatusOr<std::shared_ptr<const LoadedMap>> Acquire(std::string_view name);
+
+  // Registered surfaces, parsed once (they are immutable once registered).
+  absl::StatusOr<std::shared_ptr<const geometry::Surface>> SurfaceFor(std::string_view name);
+
+  // Shutdown: refuse new builds and cancel running ones; Join waits for the pool.
+  void CancelAll(const std::string& reason);
+  void Join();
+
+  const MapCache& cache() const { return cache_; }
+
+ private:
+  using LoadResult = absl::StatusOr<std::shared_ptr<const LoadedMap>>;
+  void Run(const std::shared_ptr<BuildJob>& job);
+  void FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::Status status,
+                          double seconds);
+  LoadResult LoadFromStore(int64_t id, const std::string& name);
+  absl::Status NotReady(std::string_view name);
+
+  storage::Store& store_;
+  const MapManagerOptions options_;
+  MapCache cache_;
+  boost::asio::thread_pool pool_;
+
+  std::mutex mu_;
+  bool stopping_ = false;
+  std::unordered_map<std::string, int64_t> ready_;  // name -> id
+  std::unordered_map<std::string, std::shared_ptr<BuildJob>> jobs_;
+  std::unordered_map<int64_t, std::shared_future<LoadResult>> loading_;
+  std::unordered_map<std::string, std::shared_ptr<const geometry::Surface>> surfaces_;
+};
+
+}  // namespace foothold::server
+
+#endif  // FOOTHOLD_SERVER_MAP_MANAGER_H_

@@ -1,0 +1,89 @@
+#include "server/registry_service.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "core/geometry/surface_json.h"
+#include "server/records.h"
+#include "server/rpc_log.h"
+#include "server/status.h"
+#include "server/validate.h"
+
+namespace foothold::server {
+namespace {
+
+grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* ctx, std::string_view rpc,
+                                const absl::Status& status) {
+  LogRpcError(rpc, status);
+  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
+  reactor->Finish(ToGrpc(status));
+  return reactor;
+}
+
+}  // namespace
+
+grpc::ServerUnaryReactor* RegistryService::AddSurface(grpc::CallbackServerContext* ctx,
+                                                      const v1::AddSurfaceRequest* request,
+                                                      v1::AddSurfaceResponse* response) {
+  const std::string rpc = "AddSurface";
+  GatePass pass(gate_);
+  if (!pass.entered()) return Reply(ctx, rpc, RpcGate::ClosedStatus());
+  if (request->json().empty()) return Reply(ctx, rpc, absl::InvalidArgumentError("json is empty"));
+  absl::StatusOr<geometry::Surface> surface = geometry::ParseSurfaceJson(request->json());
+  if (!surface.ok()) {
+    return Reply(ctx, rpc,
+                 absl::Status(surface.status().code(),
+                              fmt::format("json: {}", surface.status().message())));
+  }
+  if (!request->name().empty()) {
+    absl::Status name = ValidateName("name", request->name());
+    if (!name.ok()) return Reply(ctx, rpc, name);
+    surface = geometry::MakeSurface(request->name(), surface->loops());
+    if (!surface.ok()) return Reply(ctx, rpc, surface.status());
+  } else {
+    absl::Status name = ValidateName("json.name", surface->name());
+    if (!name.ok()) return Reply(ctx, rpc, name);
+  }
+  absl::StatusOr<storage::PutSurfaceResult> put =
+      store_.PutSurface(surface->name(), geometry::SurfaceToJson(*surface));
+  if (!put.ok()) return Reply(ctx, rpc, put.status());
+  *response->mutable_surface() = SurfaceFromRow(put->surface, *surface);
+  response->set_created(put->created);
+  if (put->created) {
+    spdlog::info("surface '{}' registered (sha256 {})", put->surface.name,
+                 put->surface.content_hash.substr(0, 12));
+  }
+  return Reply(ctx, rpc, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* RegistryService::GetSurface(grpc::CallbackServerContext* ctx,
+                                                      const v1::GetSurfaceRequest* request,
+                                                      v1::Surface* response) {
+  GatePass pass(gate_);
+  if (!pass.entered()) return Reply(ctx, "GetSurface", RpcGate::ClosedStatus());
+  absl::Status name = ValidateName("name", request->name());
+  if (!name.ok()) return Reply(ctx, "GetSurface", name);
+  absl::StatusOr<storage::SurfaceRow> row = store_.GetSurface(request->name());
+  if (!row.ok()) return Reply(ctx, "GetSurface", row.status());
+  absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = maps_.SurfaceFor(row->name);
+  if (!surface.ok()) return Reply(ctx, "GetSurface", surface.status());
+  *response = SurfaceFromRow(*row, **surface);
+  return Reply(ctx, "GetSurface", absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* RegistryService::ListSurfaces(grpc::CallbackServerContext* ctx,
+                                                        const v1::ListSurfacesRequest*,
+                                                        v1::ListSurfacesResponse* response) {
+  GatePass pass(gate_);
+  if (!pass.entered()) return Reply(ctx, "ListSurfaces", RpcGate::ClosedStatus());
+  absl::StatusOr<std::vector<storage::SurfaceRow>> rows = store_.ListSurfaces();
+  if (!rows.ok()) return Reply(ctx, "ListSurfaces", rows.status());
+  for (const storage::SurfaceRow& row : *rows) {
+    absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = maps_.SurfaceFor(row.name);
+    if (!surface.ok()) return Reply(ctx, "ListSurfaces", surface.status());
+    *response->add_surfaces() = SurfaceFromRow(row, **surface);
+  }
+  return Reply(ctx, "ListSurfaces", absl::OkStatus());
+}
+
+}  // namespace foothold::server

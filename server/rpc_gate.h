@@ -1,0 +1,72 @@
+// Counts RPCs in flight so that shutdown can drain them. gRPC's own Server::Shutdown(deadline)
+// waits for client connections to go away, which idle clients never do, so it always took the
+// whole grace period. Instead: close the gate (new RPCs get UNAVAILABLE), wait until the RPCs
+// in flight are done or the grace period ends, then shut the server down at once.
+#ifndef FOOTHOLD_SERVER_RPC_GATE_H_
+#define FOOTHOLD_SERVER_RPC_GATE_H_
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+
+#include "absl/status/status.h"
+
+namespace foothold::server {
+
+class RpcGate {
+ public:
+  // False once closed; a true Enter must be paired with one Exit.
+  bool Enter() {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (closed_) return false;
+    ++in_flight_;
+    return true;
+  }
+  void Exit() {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (--in_flight_ == 0) idle_.notify_all();
+  }
+  void Close() {
+    std::lock_guard<std::mutex> lock(mu_);
+    closed_ = true;
+  }
+  // True if every RPC finished before the deadline.
+  bool WaitIdle(std::chrono::steady_clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mu_);
+    return idle_.wait_until(lock, deadline, [&] { return in_flight_ == 0; });
+  }
+  int in_flight() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return in_flight_;
+  }
+
+  static absl::Status ClosedStatus() {
+    return absl::UnavailableError("footholdd is shutting down; retry on another server");
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable idle_;
+  bool closed_ = false;
+  int in_flight_ = 0;
+};
+
+// Scoped Enter/Exit for a handler that finishes before it returns.
+class GatePass {
+ public:
+  explicit GatePass(RpcGate& gate) : gate_(gate), entered_(gate.Enter()) {}
+  ~GatePass() {
+    if (entered_) gate_.Exit();
+  }
+  bool entered() const { return entered_; }
+  GatePass(const GatePass&) = delete;
+  GatePass& operator=(const GatePass&) = delete;
+
+ private:
+  RpcGate& gate_;
+  const bool entered_;
+};
+
+}  // namespace foothold::server
+
+#endif  // FOOTHOLD_SERVER_RPC_GATE_H_

@@ -1,0 +1,30 @@
+// One log line per RPC that ends in an error (codes that are the caller's fault at info
+// level: they are answers, not faults of the server).
+#ifndef FOOTHOLD_SERVER_RPC_LOG_H_
+#define FOOTHOLD_SERVER_RPC_LOG_H_
+
+#include <spdlog/spdlog.h>
+
+#include <string_view>
+
+#include "server/fmt_absl.h"
+#include "absl/status/status.h"
+
+namespace foothold::server {
+
+inline void LogRpcError(std::string_view rpc, const absl::Status& status) {
+  if (status.ok()) return;
+  switch (status.code()) {
+    case absl::StatusCode::kInternal:
+    case absl::StatusCode::kDataLoss:
+    case absl::StatusCode::kUnknown:
+      spdlog::error("rpc {}: {}", rpc, status.ToString());
+      break;
+    default:
+      spdlog::info("rpc {}: {}", rpc, status.ToString());
+  }
+}
+
+}  // namespace foothold::server
+
+#endif  // FOOTHOLD_SERVER_RPC_LOG_H_

@@ -1,0 +1,269 @@
+// The real `foothold` binary against a real footholdd: exit codes, stderr lines and JSON.
+#include <nlohmann/json.hpp>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "testing/process.h"
+
+namespace foothold {
+namespace {
+
+using ::testing::HasSubstr;
+using nlohmann::json;
+using testing::RunResult;
+
+class CliTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir("cli");
+    daemon_ = new testing::Daemon(dir_->File("foothold.db"), dir_->path().string());
+    surface_ = dir_->File("room.json");
+    testing::WriteFile(surface_, testing::ThesisRoomJson());
+    RunResult add = Cli({"surfaces", "add", surface_});
+    ASSERT_EQ(add.exit_code, 0) << add.err;
+    RunResult build = Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds",
+                           "0.25", "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room",
+                           "--json"});
+    ASSERT_EQ(build.exit_code, 0) << build.err;
+    first_build_ = new json(json::parse(build.out));
+  }
+  static void TearDownTestSuite() {
+    delete first_build_;
+    delete daemon_;
+    delete dir_;
+  }
+
+  // Runs the CLI with --server pointing at the daemon.
+  static RunResult Cli(std::vector<std::string> args, const std::string& input = "") {
+    args.insert(args.begin(), {FOOTHOLD_CLI_PATH, "--server", daemon_->address()});
+    return testing::Run(args, input);
+  }
+  static json Json(const RunResult& r) {
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    json j = json::parse(r.out, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << r.out;
+    return j;
+  }
+  // Exactly one line on stderr, and nothing on stdout.
+  static void ExpectOneErrorLine(const RunResult& r, const std::string& mentions) {
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(mentions));
+    EXPECT_EQ(r.out, "");
+  }
+
+  static testing::TempDir* dir_;
+  static testing::Daemon* daemon_;
+  static std::string surface_;
+  static json* first_build_;
+};
+
+testing::TempDir* CliTest::dir_ = nullptr;
+testing::Daemon* CliTest::daemon_ = nullptr;
+std::string CliTest::surface_;
+json* CliTest::first_build_ = nullptr;
+
+TEST_F(CliTest, Health) {
+  RunResult r = Cli({"health"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("SERVING"));
+  EXPECT_EQ(Json(Cli({"health", "--json"}))["status"], "SERVING");
+  // The environment variable is the fallback for --server.
+  RunResult env = testing::Run({FOOTHOLD_CLI_PATH, "health"}, "",
+                               {{"FOOTHOLD_SERVER", daemon_->address()}});
+  EXPECT_EQ(env.exit_code, 0) << env.err;
+}
+
+TEST_F(CliTest, UnreachableServerIsOneLineExitOne) {
+  RunResult r = testing::Run({FOOTHOLD_CLI_PATH, "--server", "127.0.0.1:1", "health"});
+  EXPECT_EQ(r.exit_code, 1);
+  ExpectOneErrorLine(r, "127.0.0.1:1");
+}
+
+TEST_F(CliTest, BuildRecordHasBuildSecondsAndReuses) {
+  const json& b = *first_build_;
+  EXPECT_EQ(b["name"], "room");
+  EXPECT_EQ(b["state"], "ready");
+  EXPECT_EQ(b["kind"], "kstep");
+  EXPECT_GT(b["build_seconds"].get<double>(), 0.0);
+  EXPECT_EQ(b["params"]["ds"], 0.25);
+  EXPECT_EQ(b["existing"], false);
+  json again = Json(Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds",
+                         "0.25", "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room",
+                         "--json"}));
+  EXPECT_EQ(again["existing"], true);
+  EXPECT_EQ(again["id"], b["id"]);
+  RunResult human = Cli({"maps", "build", "--surface", "thesis-room", "--ds", "0.25",
+                         "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room"});
+  EXPECT_EQ(human.exit_code, 0);
+  EXPECT_THAT(human.out, HasSubstr("already exists"));
+}
+
+TEST_F(CliTest, SurfacesAndMapsListAndShow) {
+  json surfaces = Json(Cli({"surfaces", "list", "--json"}));
+  ASSERT_EQ(surfaces["surfaces"].size(), 1u);
+  EXPECT_EQ(surfaces["surfaces"][0]["name"], "thesis-room");
+  EXPECT_EQ(surfaces["surfaces"][0]["content_hash"].get<std::string>().size(), 64u);
+  RunResult again = Cli({"surfaces", "add", surface_, "--json"});
+  EXPECT_EQ(Json(again)["created"], false);
+  json maps = Json(Cli({"maps", "list", "--json"}));
+  ASSERT_GE(maps["maps"].size(), 1u);
+  json show = Json(Cli({"maps", "show", "room", "--json"}));
+  EXPECT_EQ(show["state"], "ready");
+  EXPECT_GT(show["stats"]["num_trajectories"].get<int>(), 0);
+  RunResult human = Cli({"maps", "show", "room"});
+  EXPECT_THAT(human.out, HasSubstr("ready"));
+  ExpectOneErrorLine(Cli({"maps", "show", "nope"}), "nope");
+  EXPECT_EQ(Cli({"maps", "show", "nope"}).exit_code, 1);
+}
+
+TEST_F(CliTest, ExportFormat) {
+  RunResult r = Cli({"maps", "export", "room", "--json"});
+  json e = Json(r);
+  EXPECT_EQ(e["kind"], "kstep");
+  EXPECT_EQ(e["ds"], 0.25);
+  EXPECT_EQ(e["theta_max_deg"], 15.0);
+  EXPECT_EQ(e["goal"]["center"], json({8.5, 1.0}));
+  EXPECT_EQ(e["goal"]["radius"], 0.5);
+  const json& points = e["points"];
+  const json& trajectories = e["trajectories"];
+  ASSERT_GT(points.size(), 10u);
+  EXPECT_EQ(static_cast<int>(trajectories.size()),
+            (*first_build_)["stats"]["num_trajectories"].get<int>());
+  for (const char* k : {"x", "y", "nx", "ny"}) EXPECT_TRUE(points[0].contains(k)) << k;
+  int unreachable = 0;
+  for (const json& t : trajectories) {
+    ASSERT_LT(t["from"].get<std::size_t>(), points.size());
+    ASSERT_LT(t["to"].get<std::size_t>(), points.size());
+    ASSERT_TRUE(t["k"].is_null() || t["k"].is_number_integer());
+    unreachable += t["k"].is_null();
+  }
+  EXPECT_EQ(unreachable, (*first_build_)["stats"]["num_unreachable"].get<int>());
+}
+
+TEST_F(CliTest, PlanJsonAndHuman) {
+  json p = Json(Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3", "--json"}));
+  ASSERT_TRUE(p.contains("feasible"));
+  if (p["feasible"].get<bool>()) {
+    EXPECT_GE(p["contacts"].get<int>(), 0);
+    EXPECT_GT(p["length"].get<double>(), 0.0);
+    EXPECT_EQ(p["points"][0], json({1.0, 1.0}));
+  } else {
+    EXPECT_TRUE(p["reason"].is_string());
+  }
+  RunResult human = Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3"});
+  EXPECT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_THAT(human.out, ::testing::AnyOf(HasSubstr("feasible"), HasSubstr("infeasible")));
+}
+
+TEST_F(CliTest, BadCommandLines) {
+  struct Case {
+    std::vector<std::string> args;
+    int code;
+    std::string mentions;
+  };
+  const std::vector<Case> cases = {
+      {{"plan", "--map", "room", "--start", "nan,1", "--direction", "1,0"}, 2, "--start"},
+      {{"plan", "--map", "room", "--start", "1", "--direction", "1,0"}, 2, "--start"},
+      {{"plan", "--map", "room", "--start", "1,1,1", "--direction", "1,0"}, 2, "--start"},
+      {{"plan", "--map", "room", "--start", "1,1", "--direction", "1e999,0"}, 2, "--direction"},
+      {{"plan", "--map", "room", "--start", ",", "--direction", "1,0"}, 2, "--start"},
+      {{"plan", "--map", "room", "--start", "1,1"}, 2, "--direction"},
+      {{"plan", "--map", "room", "--start", "1,1", "--direction", "0,0"}, 1, "direction"},
+      {{"plan", "--map", "room", "--start", "5,2.5", "--direction", "1,0"}, 1, ""},
+      {{"plan", "--map", "nope", "--start", "1,1", "--direction", "1,0"}, 1, "nope"},
+      {{"plan", "--map", "", "--start", "1,1", "--direction", "1,0"}, 1, "map"},
+      {{"maps", "build", "--surface", "thesis-room", "--ds", "abc", "--goal", "1,1,1", "--name",
+        "x"},
+       2, "--ds"},
+      {{"maps", "build", "--surface", "thesis-room", "--ds", "-1", "--goal", "8.5,1,0.5",
+        "--name", "x"},
+       1, "ds"},
+      {{"maps", "build", "--kind", "pim", "--surface", "s", "--goal", "1,1,1", "--name", "x"}, 2,
+       "--kind"},
+      {{"maps", "build", "--surface", "nope", "--goal", "8.5,1,0.5", "--name", "x"}, 1, "nope"},
+      {{"maps", "build", "--surface", "thesis-room", "--goal", "8.5,1,0.5"}, 2, "--name"},
+      {{"maps", "frobnicate"}, 2, "unknown command"},
+      {{"frobnicate"}, 2, "unknown command"},
+      {{"plan", "--map", "room", "--start", "1,1", "--direction", "1,0", "--bogus", "1"}, 2,
+       "--bogus"},
+      {{"surfaces", "add", "/nonexistent.json"}, 1, "/nonexistent.json"},
+      {{"maps", "delete", "nope"}, 1, "nope"},
+  };
+  for (const Case& k : cases) {
+    RunResult r = Cli(k.args);
+    std::string joined;
+    for (const std::string& a : k.args) joined += a + " ";
+    EXPECT_EQ(r.exit_code, k.code) << joined << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << joined << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(k.mentions)) << joined;
+  }
+}
+
+TEST_F(CliTest, BadSurfaceFiles) {
+  const std::string empty = dir_->File("empty.json");
+  testing::WriteFile(empty, "");
+  ExpectOneErrorLine(Cli({"surfaces", "add", empty}), "empty");
+  const std::string broken = dir_->File("broken.json");
+  testing::WriteFile(broken, "{\"name\": \"x\", \"loops\": [");
+  ExpectOneErrorLine(Cli({"surfaces", "add", broken}), "json");
+  const std::string huge = dir_->File("huge.json");
+  testing::WriteFile(huge, std::string(5 << 20, ' '));
+  ExpectOneErrorLine(Cli({"surfaces", "add", huge}), "4 MiB");
+}
+
+TEST_F(CliTest, PlanBatchInOrderWithBadLines) {
+  const std::string input =
+      "{\"id\":\"q1\",\"start\":[1,1],\"direction\":[1,0.3]}\n"
+      "not json\n"
+      "\n"
+      "{\"id\":\"q3\",\"start\":[NaN,1],\"direction\":[1,0]}\n"
+      "{\"id\":\"q4\",\"start\":[5,2.5],\"direction\":[1,0]}\n"
+      "{\"id\":7,\"start\":[2,4],\"direction\":[0.5,-1]}\n"
+      "{\"start\":[2,4],\"direction\":[0.5,-1]}\n"
+      "{\"id\":\"q8\",\"start\":[2,4],\"direction\":[0,0]}\n"
+      "{\"id\":\"q9\",\"start\":[9,4],\"direction\":[-1,-0.2]}\n";
+  RunResult r = Cli({"plan-batch", "--map", "room", "-"}, input);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::vector<json> lines;
+  std::istringstream out(r.out);
+  for (std::string line; std::getline(out, line);) lines.push_back(json::parse(line));
+  ASSERT_EQ(lines.size(), 8u) << r.out;
+  EXPECT_EQ(lines[0]["id"], "q1");
+  EXPECT_TRUE(lines[0].contains("feasible"));
+  EXPECT_TRUE(lines[1]["id"].is_null());
+  EXPECT_THAT(lines[1]["error"].get<std::string>(), HasSubstr("not valid JSON"));
+  EXPECT_EQ(lines[2]["id"], nullptr);  // NaN is not JSON: the whole line is bad
+  EXPECT_EQ(lines[3]["id"], "q4");
+  EXPECT_TRUE(lines[3].contains("error"));  // start inside the obstacle
+  EXPECT_EQ(lines[4]["id"], 7);
+  EXPECT_TRUE(lines[4].contains("feasible"));
+  EXPECT_THAT(lines[5]["error"].get<std::string>(), HasSubstr("id"));
+  EXPECT_EQ(lines[6]["id"], "q8");
+  EXPECT_THAT(lines[6]["error"].get<std::string>(), HasSubstr("direction"));
+  EXPECT_EQ(lines[7]["id"], "q9");
+  EXPECT_TRUE(lines[7].contains("feasible"));
+  // All good lines from a file: exit 0.
+  const std::string file = dir_->File("batch.jsonl");
+  std::string good;
+  for (int i = 0; i < 500; ++i) {
+    good += "{\"id\":\"g" + std::to_string(i) + "\",\"start\":[" + std::to_string(1 + i % 8) +
+            ",4.5],\"direction\":[1," + std::to_string(0.1 * (i % 9) + 0.05) + "]}\n";
+  }
+  testing::WriteFile(file, good);
+  RunResult ok = Cli({"plan-batch", "--map", "room", file});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(std::count(ok.out.begin(), ok.out.end(), '\n'), 500);
+  EXPECT_EQ(json::parse(ok.out.substr(0, ok.out.find('\n')))["id"], "g0");
+}
+
+TEST_F(CliTest, DeleteThenGone) {
+  RunResult b = Cli({"maps", "build", "--surface", "thesis-room", "--ds", "0.5", "--goal",
+                     "8.5,1,0.5", "--name", "tmp", "--json"});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(Cli({"maps", "delete", "tmp"}).exit_code, 0);
+  EXPECT_EQ(Cli({"maps", "show", "tmp"}).exit_code, 1);
+}
+
+}  // namespace
+}  // namespace foothold

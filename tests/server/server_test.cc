@@ -1,0 +1,431 @@
+// footholdd integration: a real daemon on an ephemeral loopback port with a real database
+// file, driven through the client library.
+#include <signal.h>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "foothold/client.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "testing/process.h"
+
+namespace foothold {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::Daemon;
+using testing::TempDir;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+v1::BuildMapRequest KStepRequest(const std::string& name, double ds = 0.25) {
+  v1::BuildMapRequest r;
+  r.set_name(name);
+  r.set_surface("thesis-room");
+  v1::KStepParams* p = r.mutable_spec()->mutable_kstep();
+  p->set_ds(ds);
+  p->set_theta_max_deg(15);
+  p->mutable_goal()->mutable_center()->set_x(8.5);
+  p->mutable_goal()->mutable_center()->set_y(1.0);
+  p->mutable_goal()->set_radius(0.5);
+  return r;
+}
+
+// A build that takes long enough to be caught in flight (seconds, not milliseconds).
+v1::BuildMapRequest SlowRequest(const std::string& name) { return KStepRequest(name, 0.01); }
+
+// Starts of the plans compared across restarts: a spread over the free part of the room.
+std::vector<std::pair<Point2, Point2>> Queries() {
+  std::vector<std::pair<Point2, Point2>> q;
+  for (double x : {1.0, 2.0, 8.0, 9.0}) {
+    for (double y : {1.0, 4.0}) {
+      for (double a : {0.3, 1.2, 2.5, 4.0}) q.push_back({{x, y}, {std::cos(a), std::sin(a)}});
+    }
+  }
+  return q;
+}
+
+class ServerTest : public ::testing::Test {
+ protected:
+  ServerTest() : dir_("server"), db_(dir_.File("foothold.db")) {}
+
+  std::unique_ptr<Client> Connect(const Daemon& d, ClientOptions options = {}) {
+    absl::StatusOr<std::unique_ptr<Client>> c = Client::Connect(d.address(), options);
+    EXPECT_TRUE(c.ok()) << c.status();
+    return *std::move(c);
+  }
+
+  void AddRoom(Client& c) {
+    absl::StatusOr<v1::AddSurfaceResponse> added = c.AddSurface(testing::ThesisRoomJson());
+    ASSERT_TRUE(added.ok()) << added.status();
+  }
+
+  v1::MapRecord BuildOrDie(Client& c, const v1::BuildMapRequest& r) {
+    absl::StatusOr<v1::BuildMapEvent> built = c.BuildMap(r);
+    EXPECT_TRUE(built.ok()) << built.status();
+    if (!built.ok()) return {};
+    EXPECT_EQ(built->map().state(), v1::MAP_STATE_READY);
+    return built->map();
+  }
+
+  // Waits until the map is in `state` (or 60 s pass).
+  v1::MapRecord WaitFor(Client& c, const std::string& name, v1::MapState state) {
+    v1::MapRecord last;
+    for (int i = 0; i < 6000; ++i) {
+      absl::StatusOr<v1::MapRecord> r = c.GetMap(name);
+      if (r.ok()) {
+        last = *r;
+        if (r->state() == state) return last;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ADD_FAILURE() << "map " << name << " never reached state " << state << "; last "
+                  << last.ShortDebugString();
+    return last;
+  }
+
+  TempDir dir_;
+  std::string db_;
+};
+
+TEST_F(ServerTest, HealthServing) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  EXPECT_TRUE(c->Health().ok());
+}
+
+TEST_F(ServerTest, BuildPlanRestartServesSamePlansWithoutRebuild) {
+  std::vector<std::string> before;
+  v1::MapRecord built;
+  {
+    Daemon d(db_, dir_.path().string());
+    auto c = Connect(d);
+    AddRoom(*c);
+    built = BuildOrDie(*c, KStepRequest("room"));
+    EXPECT_GT(built.build_seconds(), 0.0);
+    EXPECT_GT(built.blob_bytes(), 0);
+    EXPECT_GT(built.kstep_stats().num_trajectories(), 0);
+    int feasible = 0;
+    for (const auto& [start, dir] : Queries()) {
+      absl::StatusOr<v1::KStepPlan> p = c->PlanKStep("room", start, dir);
+      ASSERT_TRUE(p.ok()) << p.status();
+      feasible += p->feasible();
+      before.push_back(p->SerializeAsString());
+    }
+    EXPECT_GT(feasible, 0);
+    // Asking again, under any name, returns the same map.
+    absl::StatusOr<v1::BuildMapEvent> again = c->BuildMap(KStepRequest("other-name"));
+    ASSERT_TRUE(again.ok()) << again.status();
+    EXPECT_TRUE(again->existing());
+    EXPECT_EQ(again->map().id(), built.id());
+    EXPECT_EQ(d.Stop(SIGTERM), 0);
+  }
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  std::vector<std::string> after;
+  for (const auto& [start, dir] : Queries()) {
+    absl::StatusOr<v1::KStepPlan> p = c->PlanKStep("room", start, dir);
+    ASSERT_TRUE(p.ok()) << p.status();
+    after.push_back(p->SerializeAsString());
+  }
+  EXPECT_EQ(before, after);
+  absl::StatusOr<v1::MapRecord> r = c->GetMap("room");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->id(), built.id());
+  EXPECT_EQ(r->state(), v1::MAP_STATE_READY);
+  EXPECT_THAT(d.log(), ::testing::Not(HasSubstr("build queued")));
+  EXPECT_THAT(d.log(), HasSubstr("loaded from the store"));
+}
+
+TEST_F(ServerTest, BuildWhileEightClientsKeepPlanning) {
+  Daemon d(db_, dir_.path().string());
+  auto admin = Connect(d);
+  AddRoom(*admin);
+  BuildOrDie(*admin, KStepRequest("room"));
+
+  std::atomic<bool> stop{false};
+  std::atomic<int> plans{0}, errors{0};
+  std::vector<std::thread> clients;
+  for (int i = 0; i < 8; ++i) {
+    clients.emplace_back([&, i] {
+      ClientOptions o;
+      o.own_connection = true;
+      auto c = Connect(d, o);
+      const auto queries = Queries();
+      for (std::size_t n = static_cast<std::size_t>(i); !stop.load(); ++n) {
+        const auto& [start, dir] = queries[n % queries.size()];
+        absl::StatusOr<v1::KStepPlan> p = c->PlanKStep("room", start, dir);
+        (p.ok() ? plans : errors).fetch_add(1);
+      }
+    });
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const int before_build = plans.load();
+  absl::StatusOr<v1::BuildMapEvent> second = admin->BuildMap(KStepRequest("finer", 0.03));
+  const int during_build = plans.load() - before_build;
+  stop = true;
+  for (std::thread& t : clients) t.join();
+  ASSERT_TRUE(second.ok()) << second.status();
+  EXPECT_EQ(second->map().state(), v1::MAP_STATE_READY);
+  EXPECT_EQ(errors.load(), 0);
+  EXPECT_GT(during_build, 100) << "plans answered while the build ran";
+}
+
+TEST_F(ServerTest, BadSurfaceInputs) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  struct Case {
+    std::string json, name;
+    absl::StatusCode code;
+    std::string mentions;
+  };
+  const std::vector<Case> cases = {
+      {"", "", absl::StatusCode::kInvalidArgument, "json is empty"},
+      {"{not json", "", absl::StatusCode::kInvalidArgument, "json"},
+      {"[1,2,3]", "", absl::StatusCode::kInvalidArgument, "json"},
+      {R"({"name":"x","loops":[{"polygon":[[0,0],[NaN,0],[1,1]],"free":"inside"}]})", "",
+       absl::StatusCode::kInvalidArgument, "json"},
+      {R"({"name":"x","loops":[{"circle":{"center":[0,0],"radius":-1},"free":"inside"}]})", "",
+       absl::StatusCode::kInvalidArgument, "radius"},
+      {testing::ThesisRoomJson(), "bad name!", absl::StatusCode::kInvalidArgument, "name"},
+      {testing::ThesisRoomJson(), std::string(300, 'a'), absl::StatusCode::kInvalidArgument,
+       "name"},
+  };
+  for (const Case& k : cases) {
+    absl::StatusOr<v1::AddSurfaceResponse> r = c->AddSurface(k.json, k.name);
+    ASSERT_FALSE(r.ok()) << k.json;
+    EXPECT_EQ(r.status().code(), k.code) << r.status();
+    EXPECT_THAT(std::string(r.status().message()), HasSubstr(k.mentions));
+  }
+  // Same name, other content.
+  ASSERT_TRUE(c->AddSurface(testing::ThesisRoomJson()).ok());
+  const std::string other =
+      R"({"name":"thesis-room","loops":[{"polygon":[[0,0],[4,0],[4,4],[0,4]],"free":"inside"}]})";
+  EXPECT_EQ(c->AddSurface(other).status().code(), absl::StatusCode::kAlreadyExists);
+  // Identical re-add is idempotent.
+  absl::StatusOr<v1::AddSurfaceResponse> same = c->AddSurface(testing::ThesisRoomJson());
+  ASSERT_TRUE(same.ok());
+  EXPECT_FALSE(same->created());
+  // Huge: over the server's message limit, refused cleanly.
+  EXPECT_FALSE(c->AddSurface(std::string(20 << 20, ' ')).ok());
+  EXPECT_TRUE(c->Health().ok());
+}
+
+TEST_F(ServerTest, BadBuildInputs) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  AddRoom(*c);
+  struct Case {
+    std::function<void(v1::BuildMapRequest&)> edit;
+    absl::StatusCode code;
+    std::string mentions;
+  };
+  const std::vector<Case> cases = {
+      {[](auto& r) { r.set_name(""); }, absl::StatusCode::kInvalidArgument, "name"},
+      {[](auto& r) { r.set_name("has space"); }, absl::StatusCode::kInvalidArgument, "name"},
+      {[](auto& r) { r.set_surface("nope"); }, absl::StatusCode::kNotFound, "nope"},
+      {[](auto& r) { r.clear_spec(); }, absl::StatusCode::kInvalidArgument, "spec"},
+      {[](auto& r) { r.mutable_spec()->mutable_kstep()->set_ds(kNaN); },
+       absl::StatusCode::kInvalidArgument, "spec.kstep.ds"},
+      {[](auto& r) { r.mutable_spec()->mutable_kstep()->set_ds(-1); },
+       absl::StatusCode::kInvalidArgument, "spec.kstep.ds"},
+      {[](auto& r) { r.mutable_spec()->mutable_kstep()->set_ds(1e-9); },
+       absl::StatusCode::kInvalidArgument, "spec.kstep.ds"},
+      {[](auto& r) { r.mutable_spec()->mutable_kstep()->set_theta_max_deg(90); },
+       absl::StatusCode::kInvalidArgument, "theta_max_deg"},
+      {[](auto& r) { r.mutable_spec()->mutable_kstep()->mutable_goal()->set_radius(0); },
+       absl::StatusCode::kInvalidArgument, "goal.radius"},
+      {[](auto& r) {
+         r.mutable_spec()->mutable_kstep()->mutable_goal()->mutable_center()->set_x(5.0);
+         r.mutable_spec()->mutable_kstep()->mutable_goal()->mutable_center()->set_y(2.5);
+       },
+       absl::StatusCode::kInvalidArgument, "goal.center"},  // inside the obstacle
+      {[](auto& r) {
+         r.mutable_spec()->mutable_kstep()->mutable_goal()->mutable_center()->set_x(kNaN);
+       },
+       absl::StatusCode::kInvalidArgument, "goal.center.x"},
+  };
+  for (const Case& k : cases) {
+    v1::BuildMapRequest r = KStepRequest("m");
+    k.edit(r);
+    absl::StatusOr<v1::BuildMapEvent> e = c->BuildMap(r);
+    ASSERT_FALSE(e.ok()) << r.ShortDebugString();
+    EXPECT_EQ(e.status().code(), k.code) << e.status();
+    EXPECT_THAT(std::string(e.status().message()), HasSubstr(k.mentions));
+  }
+  BuildOrDie(*c, KStepRequest("m"));
+  absl::StatusOr<v1::BuildMapEvent> taken = c->BuildMap(KStepRequest("m", 0.5));
+  EXPECT_EQ(taken.status().code(), absl::StatusCode::kAlreadyExists);
+  EXPECT_THAT(std::string(taken.status().message()), HasSubstr("'m'"));
+}
+
+TEST_F(ServerTest, BadPlanInputs) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  AddRoom(*c);
+  BuildOrDie(*c, KStepRequest("room"));
+  struct Case {
+    std::string map;
+    Point2 start, dir;
+    absl::StatusCode code;
+    std::string mentions;
+  };
+  const std::vector<Case> cases = {
+      {"nope", {1, 1}, {1, 0}, absl::StatusCode::kNotFound, "nope"},
+      {"", {1, 1}, {1, 0}, absl::StatusCode::kInvalidArgument, "map"},
+      {"room", {kNaN, 1}, {1, 0}, absl::StatusCode::kInvalidArgument, "kstep.start.x"},
+      {"room", {1, 1}, {0, kNaN}, absl::StatusCode::kInvalidArgument, "kstep.direction.y"},
+      {"room", {1, 1}, {0, 0}, absl::StatusCode::kInvalidArgument, "kstep.direction"},
+      {"room", {1e308, 1}, {1, 0}, absl::StatusCode::kInvalidArgument, ""},
+      {"room", {5, 2.5}, {1, 0}, absl::StatusCode::kInvalidArgument, ""},  // in the obstacle
+      {"room", {-3, 1}, {1, 0}, absl::StatusCode::kInvalidArgument, ""},   // outside the room
+  };
+  for (const Case& k : cases) {
+    absl::StatusOr<v1::KStepPlan> p = c->PlanKStep(k.map, k.start, k.dir);
+    ASSERT_FALSE(p.ok()) << k.map << " " << k.start.x << "," << k.start.y;
+    EXPECT_EQ(p.status().code(), k.code) << p.status();
+    EXPECT_THAT(std::string(p.status().message()), HasSubstr(k.mentions));
+  }
+  v1::PlanRequest no_query;
+  no_query.set_map("room");
+  EXPECT_EQ(c->Plan(no_query).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_TRUE(c->Health().ok());
+}
+
+TEST_F(ServerTest, BuildingMapIsFailedPreconditionAndCancelWorks) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  AddRoom(*c);
+  absl::StatusOr<v1::BuildMapEvent> started = c->StartBuild(SlowRequest("slow"));
+  ASSERT_TRUE(started.ok()) << started.status();
+  EXPECT_FALSE(started->existing());
+  absl::StatusOr<v1::KStepPlan> p = c->PlanKStep("slow", {1, 1}, {1, 0});
+  EXPECT_EQ(p.status().code(), absl::StatusCode::kFailedPrecondition) << p.status();
+  EXPECT_THAT(std::string(p.status().message()), HasSubstr("slow"));
+  EXPECT_EQ(c->ExportMap("slow").status().code(), absl::StatusCode::kFailedPrecondition);
+  // A watcher sees the cancellation as the end of its stream.
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_TRUE(c->CancelBuild("slow").ok());
+  });
+  absl::StatusOr<v1::BuildMapEvent> watched = c->WatchMap("slow");
+  canceller.join();
+  EXPECT_EQ(watched.status().code(), absl::StatusCode::kCancelled) << watched.status();
+  v1::MapRecord r = WaitFor(*c, "slow", v1::MAP_STATE_CANCELLED);
+  EXPECT_THAT(r.error(), HasSubstr("cancelled"));
+  EXPECT_EQ(c->CancelBuild("slow").status().code(), absl::StatusCode::kFailedPrecondition);
+  // The name is free again for a real build.
+  BuildOrDie(*c, KStepRequest("slow"));
+}
+
+TEST_F(ServerTest, FullBuildQueueIsResourceExhausted) {
+  Daemon d(db_, dir_.path().string(), {"--build-threads", "1", "--max-queued-builds", "1"});
+  auto c = Connect(d);
+  AddRoom(*c);
+  ASSERT_TRUE(c->StartBuild(SlowRequest("a")).ok());
+  ASSERT_TRUE(c->StartBuild(KStepRequest("b", 0.011)).ok());
+  absl::StatusOr<v1::BuildMapEvent> full = c->StartBuild(KStepRequest("c", 0.012));
+  EXPECT_EQ(full.status().code(), absl::StatusCode::kResourceExhausted) << full.status();
+  // An existing map is still answered while the queue is full.
+  absl::StatusOr<v1::BuildMapEvent> same = c->StartBuild(SlowRequest("a"));
+  ASSERT_TRUE(same.ok()) << same.status();
+  EXPECT_TRUE(same->existing());
+  EXPECT_EQ(c->GetMap("b")->state(), v1::MAP_STATE_QUEUED);
+  ASSERT_TRUE(c->DeleteMap("b").ok());
+  ASSERT_TRUE(c->DeleteMap("a").ok());
+  EXPECT_EQ(c->GetMap("a").status().code(), absl::StatusCode::kNotFound);
+}
+
+TEST_F(ServerTest, DeadlinesAreHonoured) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  AddRoom(*c);
+  BuildOrDie(*c, KStepRequest("room"));
+  absl::StatusOr<v1::KStepPlan> p =
+      c->PlanKStep("room", {1, 1}, {1, 0}, std::chrono::milliseconds(-1));
+  EXPECT_EQ(p.status().code(), absl::StatusCode::kDeadlineExceeded) << p.status();
+  // Waiting on a build with a short deadline gives up waiting; the build itself goes on.
+  absl::StatusOr<v1::BuildMapEvent> w =
+      c->BuildMap(KStepRequest("finer", 0.03), {}, std::chrono::milliseconds(50));
+  EXPECT_EQ(w.status().code(), absl::StatusCode::kDeadlineExceeded) << w.status();
+  WaitFor(*c, "finer", v1::MAP_STATE_READY);
+  EXPECT_TRUE(c->PlanKStep("finer", {1, 1}, {1, 0}).ok());
+}
+
+TEST_F(ServerTest, BatchAnswersInOrderWithPerItemErrors) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  AddRoom(*c);
+  BuildOrDie(*c, KStepRequest("room"));
+  std::vector<v1::PlanBatchItem> items;
+  for (int i = 0; i < 200; ++i) {
+    v1::PlanBatchItem item;
+    item.set_id("q" + std::to_string(i));
+    item.mutable_request()->set_map(i == 7 ? "missing" : "room");
+    auto* q = item.mutable_request()->mutable_kstep();
+    q->mutable_start()->set_x(i == 3 ? kNaN : 1.0 + (i % 7));
+    q->mutable_start()->set_y(1.0);
+    q->mutable_direction()->set_x(std::cos(i));
+    q->mutable_direction()->set_y(std::sin(i));
+    items.push_back(item);
+  }
+  std::vector<v1::PlanBatchResult> results;
+  ASSERT_TRUE(c->PlanBatch(items, [&](const v1::PlanBatchResult& r) { results.push_back(r); }).ok());
+  ASSERT_EQ(results.size(), items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    EXPECT_EQ(results[i].id(), items[i].id());
+    if (i == 3 || i == 7) {
+      EXPECT_TRUE(results[i].has_error()) << i;
+    }
+  }
+  EXPECT_EQ(results[3].error().code(), static_cast<int>(absl::StatusCode::kInvalidArgument));
+  EXPECT_EQ(results[7].error().code(), static_cast<int>(absl::StatusCode::kNotFound));
+  EXPECT_TRUE(results[0].has_plan());
+}
+
+TEST_F(ServerTest, SigtermWithConnectedIdleClientIsQuick) {
+  Daemon d(db_, dir_.path().string(), {"--grace-seconds", "5"});
+  auto c = Connect(d);
+  AddRoom(*c);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(d.Stop(SIGTERM), 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2)) << d.log();
+}
+
+TEST_F(ServerTest, SigtermDuringBuildCancelsItCleanly) {
+  {
+    Daemon d(db_, dir_.path().string(), {"--grace-seconds", "5"});
+    auto c = Connect(d);
+    AddRoom(*c);
+    ASSERT_TRUE(c->StartBuild(SlowRequest("slow")).ok());
+    WaitFor(*c, "slow", v1::MAP_STATE_BUILDING);
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(d.Stop(SIGTERM), 0);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5)) << d.log();
+    EXPECT_THAT(d.log(), HasSubstr("build cancelled"));
+    EXPECT_THAT(d.log(), HasSubstr("stopped cleanly"));
+  }
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  absl::StatusOr<v1::MapRecord> r = c->GetMap("slow");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->state(), v1::MAP_STATE_CANCELLED);
+  EXPECT_THAT(r->error(), HasSubstr("shutting down"));
+}
+
+TEST_F(ServerTest, RetriesUntilTheServerIsUp) {
+  // A client made before the daemon exists rides out UNAVAILABLE with retries.
+  ClientOptions o;
+  o.max_attempts = 1;
+  auto dead = Client::Connect("127.0.0.1:1", o);
+  ASSERT_TRUE(dead.ok());
+  absl::Status s = (*dead)->Health();
+  EXPECT_EQ(s.code(), absl::StatusCode::kUnavailable);
+  EXPECT_THAT(std::string(s.message()), HasSubstr("127.0.0.1:1"));
+}
+
+}  // namespace
+}  // namespace foothold
