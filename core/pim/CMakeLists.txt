@@ -3,10 +3,17 @@ add_library(foothold_pim
   contact_state.cc
   torque_need.cc
   roadmap.cc
-  sampling.cc)
+  sampling.cc
+  placement.cc
+  pose_check.cc
+  reachable.cc
+  pseudo_inverse.cc
+  builder.cc
+  query.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim
-  PUBLIC foothold::geometry foothold::robot Eigen3::Eigen absl::status absl::statusor
-  PRIVATE absl::strings)
+  PUBLIC foothold::geometry foothold::robot foothold::kinematics foothold::statics foothold::ik
+         Eigen3::Eigen absl::status absl::statusor Threads::Threads
+  PRIVATE absl::strings absl::str_format)
 foothold_strict(foothold_pim)

@@ -126,7 +126,7 @@ std::string Roadmap::Serialize() const {
     w.U8(static_cast<std::uint8_t>(e.kind));
     w.U8(static_cast<std::uint8_t>(e.contact));
     w.F32(e.travel);
-    w.F32(e.shift);
+    w.F64(e.shift);
     WriteNeed(w, e.need);
     w.U32(static_cast<std::uint32_t>(e.path.size()));
     for (const Eigen::VectorXd& q : e.path) {
@@ -194,7 +194,7 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
     std::uint32_t from = 0, to = 0, steps = 0;
     std::uint8_t kind = 0, contact = 0;
     if (!r.U32(from) || !r.U32(to) || !r.U8(kind) || !r.U8(contact) || !r.F32(e.travel) ||
-        !r.F32(e.shift) || !ReadNeed(r, e.need, static_cast<int>(joints)) || !r.U32(steps)) {
+        !r.F64(e.shift) || !ReadNeed(r, e.need, static_cast<int>(joints)) || !r.U32(steps)) {
       return corrupt("edge");
     }
     if (from >= num_vertices || to >= num_vertices || kind > 3 || steps > 4096) {

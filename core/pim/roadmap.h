@@ -42,7 +42,7 @@ struct Edge {
   float travel = 0.0f;          // the most any designated point moves along the edge, metres
   // Translation along a straight ground profile from `from`'s frame to `to`'s (the map of a
   // straight profile stores poses modulo translation along it; see builder.h). 0 on curves.
-  float shift = 0.0f;
+  double shift = 0.0;
   TorqueNeed need;              // over every pose of the motion, endpoints included
   // The intermediate poses that were checked, in order from `from` to `to` (in `from`'s frame).
   std::vector<Eigen::VectorXd> path;

@@ -4,6 +4,9 @@
 #include <cmath>
 
 namespace foothold::pim {
+
+double AnchorHome(const geometry::Surface& surface) { return 0.5 * surface.total_length(); }
+
 namespace {
 
 constexpr double kSamePoint = 1e-9;
@@ -11,7 +14,7 @@ constexpr double kSamePoint = 1e-9;
 // Arc-length origin of the lattice: the middle of a straight profile (the anchor's home), or
 // the start of a curved one.
 double LatticeOrigin(const geometry::Surface& surface, bool straight) {
-  return straight ? 0.5 * surface.total_length() : 0.0;
+  return straight ? AnchorHome(surface) : 0.0;
 }
 
 }  // namespace
@@ -214,6 +217,11 @@ LatticeIndex::LatticeIndex(const std::vector<Sample>& samples) : samples_(&sampl
   for (int i = 0; i < static_cast<int>(samples.size()); ++i) {
     index_[{samples[i].lattice, samples[i].side}] = i;
   }
+}
+
+int LatticeIndex::Find(const std::vector<int>& lattice, const std::vector<std::int8_t>& side) const {
+  auto it = index_.find({lattice, side});
+  return it == index_.end() ? -1 : it->second;
 }
 
 std::vector<std::pair<int, int>> LatticeIndex::Neighbours(int a) const {

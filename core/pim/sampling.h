@@ -68,6 +68,9 @@ bool IsStraightProfile(const geometry::Surface& surface);
 // (+1: increasing s), or nullopt past the profile's end.
 std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, double d, int side);
 
+// Arc length of the anchor's home on a straight profile (the lattice origin there).
+double AnchorHome(const geometry::Surface& surface);
+
 // Every sample of one contact state, in a deterministic order.
 std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geometry,
                                 const geometry::Surface& surface, const SamplingParams& params);
@@ -79,6 +82,8 @@ class LatticeIndex {
   explicit LatticeIndex(const std::vector<Sample>& samples);
   // (neighbour index, position of the coordinate that differs) for sample a.
   std::vector<std::pair<int, int>> Neighbours(int a) const;
+  // The sample with exactly these lattice indices and sides, or -1.
+  int Find(const std::vector<int>& lattice, const std::vector<std::int8_t>& side) const;
 
  private:
   const std::vector<Sample>* samples_;

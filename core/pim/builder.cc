@@ -1,0 +1,468 @@
+#include "core/pim/builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "core/kinematics/kinematics.h"
+
+namespace foothold::pim {
+namespace {
+
+// An edge before vertices have global ids: endpoints are indices within one state's list.
+struct LocalEdge {
+  int from = 0;
+  int to = 0;
+  EdgeKind kind = EdgeKind::kSlide;
+  int contact = -1;
+  double shift = 0.0;
+  Motion motion;
+};
+
+struct StateWork {
+  ContactState state = 0;
+  std::vector<Sample> samples;
+  // The state's vertices: lattice configurations first (several may share a sample), then
+  // transition vertices (sample_of = -1).
+  std::vector<Eigen::VectorXd> q;
+  std::vector<Placement> placements;
+  std::vector<TorqueNeed> needs;
+  std::vector<int> sample_of;
+  std::vector<LocalEdge> edges;
+  int first_vertex = 0;  // global id of q[0]
+};
+
+// Runs fn(i) for every i in [0, n) on `threads` threads, the longest items first when `order`
+// is given. fn must not touch shared state except through its own index.
+void ParallelFor(int n, int threads, const std::vector<int>& order,
+                 const std::function<void(int)>& fn, const std::atomic<bool>* cancel,
+                 const std::function<void()>& tick) {
+  std::atomic<int> next{0};
+  std::mutex tick_mutex;
+  auto worker = [&] {
+    for (;;) {
+      if (cancel && cancel->load()) return;
+      const int k = next.fetch_add(1);
+      if (k >= n) return;
+      fn(order.empty() ? k : order[k]);
+      std::lock_guard<std::mutex> lock(tick_mutex);
+      tick();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+std::vector<double> ContactArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
+                                      ContactState state) {
+  const kinematics::Kinematics k(poses.model(), q);
+  std::vector<double> s;
+  for (int c : ActiveContacts(state)) s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
+  return s;
+}
+
+std::vector<int> LongestFirst(const std::vector<std::size_t>& sizes) {
+  std::vector<int> order(sizes.size());
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sizes[a] > sizes[b]; });
+  return order;
+}
+
+class Builder {
+ public:
+  Builder(const robot::RobotModel& model, const geometry::Surface& surface,
+          const RecoveryBuildParams& params, const RecoveryBuildOptions& options,
+          Eigen::VectorXd limits)
+      : model_(model),
+        surface_(surface),
+        params_(params),
+        options_(options),
+        geometry_(model),
+        poses_(model, surface, std::move(limits)),
+        motions_(poses_, params.reach),
+        inverse_(poses_, geometry_, params.select, params.seed),
+        straight_(IsStraightProfile(surface)),
+        threads_(params.threads > 0 ? params.threads
+                                    : std::max(1u, std::thread::hardware_concurrency())) {}
+
+  absl::StatusOr<Roadmap> Run();
+
+ private:
+  void SolveState(StateWork& work) const;
+  void LatticeEdges(StateWork& work) const;
+  void ConnectTransitions(StateWork& work, int first_transition) const;
+  void Progress(double fraction, const std::string& stage) const {
+    if (options_.progress) options_.progress(fraction, stage);
+  }
+  bool cancelled() const { return options_.cancel && options_.cancel->load(); }
+
+  const robot::RobotModel& model_;
+  const geometry::Surface& surface_;
+  const RecoveryBuildParams& params_;
+  const RecoveryBuildOptions& options_;
+  const ContactGeometry geometry_;
+  const PoseChecker poses_;
+  const MotionChecker motions_;
+  const PseudoInverse inverse_;
+  const bool straight_;
+  const int threads_;
+};
+
+void Builder::SolveState(StateWork& work) const {
+  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling);
+  const std::vector<std::vector<Eigen::VectorXd>> solved = inverse_.Solve(work.samples);
+  for (int i = 0; i < static_cast<int>(solved.size()); ++i) {
+    for (const Eigen::VectorXd& q : solved[i]) {
+      const PoseVerdict v = poses_.Check(q, work.state);
+      if (!v.feasible) continue;  // cannot differ from the pseudo-inverse's verdict; kept safe
+      work.q.push_back(q);
+      work.placements.push_back(PlacementOf(work.samples[i], geometry_));
+      work.needs.push_back(v.need);
+      work.sample_of.push_back(i);
+    }
+  }
+}
+
+void Builder::LatticeEdges(StateWork& work) const {
+  const LatticeIndex index(work.samples);
+  std::vector<std::vector<int>> vertices_of(work.samples.size());
+  for (int v = 0; v < static_cast<int>(work.sample_of.size()); ++v) vertices_of[work.sample_of[v]].push_back(v);
+
+  auto has_dependents = [](const Placement& p, int coordinate) {
+    for (int parent : p.parent) {
+      if (parent == coordinate) return true;
+    }
+    return false;
+  };
+  auto add = [&](int from, int to, EdgeKind kind, Slide slide, const Placement& a,
+                 const Placement& b, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
+                 double shift) {
+    LocalEdge e;
+    if (!motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
+    e.from = from;
+    e.to = to;
+    e.kind = kind;
+    e.contact = slide.contact;
+    e.shift = shift;
+    work.edges.push_back(std::move(e));
+    return true;
+  };
+
+  for (int i = 0; i < static_cast<int>(work.samples.size()); ++i) {
+    if (cancelled()) return;  // Run() reports it
+    const std::vector<int>& here = vertices_of[i];
+    if (here.empty()) continue;
+    const Placement& pi = work.placements[here[0]];
+    // Postures of one sample: contacts fixed, the body moves (symmetric without sliding).
+    for (std::size_t a = 0; a < here.size(); ++a) {
+      for (std::size_t b = a + 1; b < here.size(); ++b) {
+        if (add(here[a], here[b], EdgeKind::kPosture, {}, pi, pi, work.q[here[a]], work.q[here[b]], 0.0)) {
+          LocalEdge back = work.edges.back();
+          std::swap(back.from, back.to);
+          std::reverse(back.motion.path.begin(), back.motion.path.end());
+          work.edges.push_back(std::move(back));
+        }
+      }
+    }
+    // One independent contact moves one lattice step; the others stick.
+    for (const auto& [n, coordinate] : index.Neighbours(i)) {
+      if (n < i || vertices_of[n].empty() || has_dependents(pi, coordinate)) continue;
+      const Placement& pn = work.placements[vertices_of[n][0]];
+      const int contact = pi.contacts[coordinate];
+      const int direction = pn.s[coordinate] > pi.s[coordinate] ? 1 : -1;
+      for (int v : here) {
+        for (int u : vertices_of[n]) {
+          add(v, u, EdgeKind::kSlide, {contact, direction}, pi, pn, work.q[v], work.q[u], 0.0);
+          add(u, v, EdgeKind::kSlide, {contact, -direction}, pn, pi, work.q[u], work.q[v], 0.0);
+        }
+      }
+    }
+    // On a straight profile the anchor slides too: the others shift one step back on the
+    // lattice of the canonical frame, which is the anchor moving one step forward.
+    if (!straight_ || has_dependents(pi, 0)) continue;
+    std::vector<int> key = work.samples[i].lattice;
+    bool moved = false;
+    for (std::size_t c = 1; c < key.size(); ++c) {
+      if (key[c] == kDependent) continue;
+      --key[c];
+      moved = true;
+    }
+    const int n = moved ? index.Find(key, work.samples[i].side) : -1;
+    if (n < 0 || vertices_of[n].empty()) continue;
+    const double h = work.samples[i].step;
+    const Placement& pn = work.placements[vertices_of[n][0]];
+    Placement forward = pn;
+    for (double& s : forward.s) s += h;
+    Placement back = pi;
+    for (double& s : back.s) s -= h;
+    const int anchor = pi.contacts[0];
+    for (int v : here) {
+      for (int u : vertices_of[n]) {
+        add(v, u, EdgeKind::kSlide, {anchor, +1}, pi, forward, work.q[v],
+            TranslateAlong(surface_, work.q[u], h), h);
+        add(u, v, EdgeKind::kSlide, {anchor, -1}, pn, back, work.q[u],
+            TranslateAlong(surface_, work.q[v], -h), -h);
+      }
+    }
+  }
+}
+
+// Joins each transition vertex of one state to the vertices holding the same contacts, or the
+// same but one moved at most a lattice step.
+void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
+  const int count = static_cast<int>(work.q.size());
+  const double step = params_.sampling.step * 1.01;
+  constexpr double kSame = 1e-6;
+  for (int u = first_transition; u < count; ++u) {
+    if (cancelled()) return;  // Run() reports it
+    const Placement& pu = work.placements[u];
+    struct Partner {
+      double distance;
+      int w;
+      int coordinate;  // -1: posture change at fixed contacts
+    };
+    std::vector<Partner> partners;
+    for (int w = 0; w < count; ++w) {
+      // Pairs of transition vertices are checked once, from the lower index.
+      if (w == u || (w >= first_transition && w < u)) continue;
+      const Placement& pw = work.placements[w];
+      const int moving = MovingContact(pu, pw, kSame);
+      if (moving == -2) continue;
+      if (moving >= 0 && std::abs(pu.s[moving] - pw.s[moving]) > step) continue;
+      partners.push_back({poses_.Travel(work.q[u], work.q[w]), w, moving});
+    }
+    std::sort(partners.begin(), partners.end(), [](const Partner& a, const Partner& b) {
+      return a.distance < b.distance || (a.distance == b.distance && a.w < b.w);
+    });
+    if (static_cast<int>(partners.size()) > params_.transition_links) {
+      partners.resize(params_.transition_links);
+    }
+    for (const Partner& p : partners) {
+      const Placement& pw = work.placements[p.w];
+      if (p.coordinate < 0) {
+        LocalEdge e;
+        if (!motions_.Reachable(pu, pw, work.q[u], work.q[p.w], {}, &e.motion)) continue;
+        e.kind = EdgeKind::kPosture;
+        LocalEdge back = e;
+        std::reverse(back.motion.path.begin(), back.motion.path.end());
+        e.from = u;
+        e.to = p.w;
+        back.from = p.w;
+        back.to = u;
+        work.edges.push_back(std::move(e));
+        work.edges.push_back(std::move(back));
+        continue;
+      }
+      bool dependents = false;
+      for (int parent : pu.parent) dependents = dependents || parent == p.coordinate;
+      if (dependents) continue;
+      const int contact = pu.contacts[p.coordinate];
+      const int direction = pw.s[p.coordinate] > pu.s[p.coordinate] ? 1 : -1;
+      for (const auto& [a, b, dir] : {std::tuple{u, p.w, direction}, std::tuple{p.w, u, -direction}}) {
+        LocalEdge e;
+        if (!motions_.Reachable(work.placements[a], work.placements[b], work.q[a], work.q[b],
+                                Slide{contact, dir}, &e.motion)) {
+          continue;
+        }
+        e.from = a;
+        e.to = b;
+        e.kind = EdgeKind::kSlide;
+        e.contact = contact;
+        work.edges.push_back(std::move(e));
+      }
+    }
+  }
+}
+
+absl::StatusOr<Roadmap> Builder::Run() {
+  const int n = model_.num_contacts();
+  if (n < 1 || n > kMaxContacts) {
+    return absl::InvalidArgumentError(absl::StrCat("the robot has ", n, " contact points; 1 to ",
+                                                   kMaxContacts, " are supported"));
+  }
+  const int num_states = (1 << n) - 1;
+  std::vector<StateWork> work(num_states);
+  for (int i = 0; i < num_states; ++i) work[i].state = static_cast<ContactState>(i + 1);
+
+  const absl::Status cancelled_status = absl::CancelledError("recovery map build cancelled");
+  {
+    // 1 + 2: every state on its own.
+    std::vector<std::size_t> sizes(num_states);
+    for (int i = 0; i < num_states; ++i) {
+      sizes[i] = SampleState(work[i].state, geometry_, surface_, params_.sampling).size();
+    }
+    int done = 0;
+    ParallelFor(num_states, threads_, LongestFirst(sizes), [&](int i) {
+      SolveState(work[i]);
+      LatticeEdges(work[i]);
+    }, options_.cancel, [&] { Progress(0.7 * ++done / num_states, "contact states"); });
+    if (cancelled()) return cancelled_status;
+
+    // 3a: which lattice poses stay feasible with one contact unloaded.
+    struct Transition {
+      int state_index;   // of the smaller state
+      int from_state;    // of the larger one
+      int from_vertex;   // local index in the larger state
+      int contact;
+      double shift;
+      Eigen::VectorXd q;
+      TorqueNeed need;
+    };
+    std::vector<std::pair<int, int>> lattice_vertices;
+    for (int i = 0; i < num_states; ++i) {
+      for (int v = 0; v < static_cast<int>(work[i].q.size()); ++v) lattice_vertices.emplace_back(i, v);
+    }
+    std::vector<std::vector<Transition>> found(lattice_vertices.size());
+    done = 0;
+    ParallelFor(static_cast<int>(lattice_vertices.size()), threads_, {}, [&](int k) {
+      const auto [i, v] = lattice_vertices[k];
+      const ContactState big = work[i].state;
+      if (NumActive(big) < 2) return;
+      for (int c : ActiveContacts(big)) {
+        const ContactState small = Without(big, c);
+        const Eigen::VectorXd& q = work[i].q[v];
+        if (!poses_.Feasible(q, small)) continue;
+        double shift = 0.0;
+        if (straight_) {
+          shift = ContactArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
+        }
+        Transition t{static_cast<int>(small) - 1, i, v, c, shift, TranslateAlong(surface_, q, -shift), {}};
+        const PoseVerdict verdict = poses_.Check(t.q, small);
+        if (!verdict.feasible) continue;
+        t.need = verdict.need;
+        found[k].push_back(std::move(t));
+      }
+    }, options_.cancel, [&] {
+      if (++done % 256 == 0) Progress(0.7 + 0.1 * done / lattice_vertices.size(), "transitions");
+    });
+    if (cancelled()) return cancelled_status;
+
+    // 3b: transition vertices join their smaller state (deterministic: lattice order).
+    std::vector<int> first_transition(num_states);
+    for (int i = 0; i < num_states; ++i) first_transition[i] = static_cast<int>(work[i].q.size());
+    struct CrossEdge {
+      int big_state, big_vertex, small_state, small_vertex, contact;
+      double shift;
+      TorqueNeed need;
+    };
+    std::vector<CrossEdge> cross;
+    for (const std::vector<Transition>& list : found) {
+      for (const Transition& t : list) {
+        StateWork& small = work[t.state_index];
+        small.q.push_back(t.q);
+        small.placements.push_back(PlacementAt(small.state, ContactArcLengths(poses_, t.q, small.state), geometry_));
+        small.needs.push_back(t.need);
+        small.sample_of.push_back(-1);
+        TorqueNeed need = t.need;
+        need.Absorb(work[t.from_state].needs[t.from_vertex]);
+        cross.push_back({t.from_state, t.from_vertex, t.state_index,
+                         static_cast<int>(small.q.size()) - 1, t.contact, t.shift, std::move(need)});
+      }
+    }
+
+    // 3c: transition vertices into their state's graph.
+    std::vector<std::size_t> transition_counts(num_states);
+    for (int i = 0; i < num_states; ++i) transition_counts[i] = work[i].q.size() - first_transition[i];
+    done = 0;
+    ParallelFor(num_states, threads_, LongestFirst(transition_counts), [&](int i) {
+      ConnectTransitions(work[i], first_transition[i]);
+    }, options_.cancel, [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
+    if (cancelled()) return cancelled_status;
+
+    // Assemble with global ids: states in order, lattice vertices then transition vertices.
+    std::vector<Vertex> vertices;
+    for (StateWork& w : work) {
+      w.first_vertex = static_cast<int>(vertices.size());
+      for (std::size_t v = 0; v < w.q.size(); ++v) {
+        vertices.push_back({w.state, w.q[v], w.needs[v], w.sample_of[v] >= 0});
+      }
+    }
+    std::vector<Edge> edges;
+    auto to_edge = [](int from, int to, EdgeKind kind, int contact, double shift, double travel,
+                      TorqueNeed need, std::vector<Eigen::VectorXd> path) {
+      Edge e;
+      e.from = from;
+      e.to = to;
+      e.kind = kind;
+      e.contact = static_cast<std::int8_t>(contact);
+      e.shift = shift;
+      e.travel = RoundUp(travel);
+      e.need = std::move(need);
+      e.path = std::move(path);
+      return e;
+    };
+    for (StateWork& w : work) {
+      for (LocalEdge& e : w.edges) {
+        edges.push_back(to_edge(w.first_vertex + e.from, w.first_vertex + e.to, e.kind, e.contact,
+                                e.shift, e.motion.travel, std::move(e.motion.need),
+                                std::move(e.motion.path)));
+      }
+    }
+    for (const CrossEdge& c : cross) {
+      const int big = work[c.big_state].first_vertex + c.big_vertex;
+      const int small = work[c.small_state].first_vertex + c.small_vertex;
+      edges.push_back(to_edge(big, small, EdgeKind::kBreak, c.contact, c.shift, 0.0, c.need, {}));
+      edges.push_back(to_edge(small, big, EdgeKind::kMake, c.contact, -c.shift, 0.0, c.need, {}));
+    }
+
+    RoadmapInfo info;
+    info.robot = model_.name();
+    info.surface = surface_.name();
+    info.build_limits = poses_.build_limits();
+    info.lattice_step = params_.sampling.step;
+    info.resolution = params_.reach.resolution;
+    info.translation_invariant = straight_;
+    info.seed = params_.seed;
+    Progress(1.0, "done");
+    return Roadmap(std::move(info), std::move(vertices), std::move(edges));
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXd TranslateAlong(const geometry::Surface& surface, const Eigen::VectorXd& q,
+                               double shift) {
+  if (shift == 0.0) return q;
+  Eigen::VectorXd out = q;
+  const Eigen::Vector2d t = surface.PointAt(0.0).tangent;
+  out[0] += shift * t.x();
+  out[1] += shift * t.y();
+  return out;
+}
+
+absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
+                                     const geometry::Surface& surface,
+                                     const RecoveryBuildParams& params,
+                                     const RecoveryBuildOptions& options) {
+  if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
+    return absl::InvalidArgumentError(
+        "surface: a recovery map needs a single open ground profile ({\"profile\": ...})");
+  }
+  if (!(params.sampling.step > 0.0) || !std::isfinite(params.sampling.step)) {
+    return absl::InvalidArgumentError("lattice step must be a positive number of metres");
+  }
+  if (!(params.reach.resolution > 0.0) || !std::isfinite(params.reach.resolution)) {
+    return absl::InvalidArgumentError("resolution must be a positive number of metres");
+  }
+  Eigen::VectorXd limits = params.build_limits.size() == 0 ? model.torque_limits() : params.build_limits;
+  if (limits.size() != model.num_joints()) {
+    return absl::InvalidArgumentError(absl::StrCat("build limits: expected ", model.num_joints(),
+                                                   " values, got ", limits.size()));
+  }
+  for (int j = 0; j < limits.size(); ++j) {
+    if (!(limits[j] > 0.0) || !std::isfinite(limits[j])) {
+      return absl::InvalidArgumentError(absl::StrCat("build limit of joint ", model.joints()[j].name,
+                                                     " must be positive and finite"));
+    }
+  }
+  Builder builder(model, surface, params, options, std::move(limits));
+  return builder.Run();
+}
+
+}  // namespace foothold::pim

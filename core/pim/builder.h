@@ -1,0 +1,65 @@
+// Building the global pseudo-inverse map of a robot on a ground profile (thesis chapter 3,
+// specialised for recovery in chapter 4):
+//
+//  1. Per contact state (in parallel): sample it (sampling.h) and solve its pseudo-inverse
+//     (pseudo_inverse.h, Alg. 1 lines 1-9).
+//  2. Per contact state (in parallel): edges between lattice neighbours with Reachable in both
+//     directions (Alg. 1 lines 10-14, Alg. 2): the moving contact slides, the others stick. On a
+//     straight profile also the anchor's own slides (the other contacts shift on the lattice).
+//  3. Connectivity between adjacent states (thesis 3.5), quasi-statically: a pose of state C + c
+//     that is also feasible with c unloaded is copied into state C (a "transition" vertex; the
+//     make/break edge between the two is the load moving on or off c, which is feasible
+//     throughout because the equilibria of one pose form a convex set). Each transition vertex
+//     is then joined to the vertices of C that hold the same contacts (a posture change at fixed
+//     contacts, Reachable with w = w') or the same but one, at most one lattice step away (a
+//     slide), keeping the `transition_links` nearest in configuration.
+//
+// Built with the build limits (the robot's unless given); every vertex and edge records its
+// TorqueNeed so queries mask instead of rebuilding. Same inputs and seed, same bytes.
+#ifndef FOOTHOLD_CORE_PIM_BUILDER_H_
+#define FOOTHOLD_CORE_PIM_BUILDER_H_
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "core/geometry/surface.h"
+#include "core/pim/pseudo_inverse.h"
+#include "core/pim/reachable.h"
+#include "core/pim/roadmap.h"
+#include "core/pim/sampling.h"
+#include "core/robot/model.h"
+
+namespace foothold::pim {
+
+struct RecoveryBuildParams {
+  SamplingParams sampling;
+  ReachParams reach;
+  SelectParams select;
+  Eigen::VectorXd build_limits;  // per joint, Nm; empty: the robot's torque limits
+  std::uint64_t seed = 1;
+  int transition_links = 4;
+  int threads = 0;  // 0: every hardware thread
+};
+
+struct RecoveryBuildOptions {
+  std::function<void(double fraction, const std::string& stage)> progress;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
+                                     const geometry::Surface& surface,
+                                     const RecoveryBuildParams& params,
+                                     const RecoveryBuildOptions& options = {});
+
+// A pose moved along a straight profile by arc length `shift` (the profile's direction).
+Eigen::VectorXd TranslateAlong(const geometry::Surface& surface, const Eigen::VectorXd& q,
+                               double shift);
+
+}  // namespace foothold::pim
+
+#endif  // FOOTHOLD_CORE_PIM_BUILDER_H_

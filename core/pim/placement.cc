@@ -1,0 +1,71 @@
+#include "core/pim/placement.h"
+
+#include <cmath>
+
+namespace foothold::pim {
+
+std::vector<ik::SurfaceTarget> Placement::Targets() const {
+  std::vector<ik::SurfaceTarget> targets;
+  targets.reserve(contacts.size());
+  for (std::size_t i = 0; i < contacts.size(); ++i) targets.push_back({contacts[i], s[i]});
+  return targets;
+}
+
+Placement PlacementAt(ContactState state, const std::vector<double>& s,
+                      const ContactGeometry& geometry) {
+  Placement p;
+  p.state = state;
+  p.contacts = ActiveContacts(state);
+  p.s = s;
+  const std::size_t n = p.contacts.size();
+  p.parent.assign(n, -1);
+  p.chord.assign(n, 0.0);
+  p.side.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (auto d = geometry.RigidDistance(p.contacts[j], p.contacts[i])) {
+        p.parent[i] = static_cast<int>(j);
+        p.chord[i] = *d;
+        p.side[i] = s[i] >= s[j] ? 1 : -1;
+        break;
+      }
+    }
+  }
+  return p;
+}
+
+Placement PlacementOf(const Sample& sample, const ContactGeometry& geometry) {
+  return PlacementAt(sample.state, sample.s, geometry);
+}
+
+std::optional<Placement> Midpoint(const Placement& a, const Placement& b,
+                                  const geometry::Surface& surface) {
+  Placement m = a;
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+    if (a.parent[i] < 0) {
+      m.s[i] = 0.5 * (a.s[i] + b.s[i]);
+      continue;
+    }
+    if (a.side[i] != b.side[i]) return std::nullopt;
+    const std::optional<double> s = ChordPoint(surface, m.s[a.parent[i]], a.chord[i], a.side[i]);
+    if (!s) return std::nullopt;
+    m.s[i] = *s;
+  }
+  return m;
+}
+
+int MovingContact(const Placement& a, const Placement& b, double tol) {
+  int moving = -1;
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+    if (a.parent[i] >= 0) {
+      if (a.side[i] != b.side[i]) return -2;
+      continue;
+    }
+    if (std::abs(a.s[i] - b.s[i]) <= tol) continue;
+    if (moving != -1) return -2;
+    moving = static_cast<int>(i);
+  }
+  return moving;
+}
+
+}  // namespace foothold::pim

@@ -1,0 +1,98 @@
+// The recovery query (thesis 3.3 and 4.3): from a start configuration to a goal, under per-joint
+// torque limits no higher than the map's build limits.
+//
+//  1. Steer the start onto the map: within its own contact state (slide its free contacts one
+//     by one onto a vertex's placement, then change posture at fixed contacts), or, failing
+//     that, after breaking one of its contacts (thesis 3.3).
+//  2. The goal is "standing" (a predicate on vertices) or a configuration, steered likewise.
+//  3. Search the masked map (Dijkstra): vertices and edges the mask rules out are skipped, those
+//     its summaries cannot decide are re-solved exactly (torque_need.h). Edge cost: the most any
+//     designated point travels (m) + `contact_change_cost` per contact made or broken +
+//     `effort_weight` x travel x the edge's worst torque ratio under the mask.
+//  4. The motion is densified so that no designated point moves more than `resolution` between
+//     waypoints; every inserted pose is checked under the query's limits (an edge that fails at
+//     the finer resolution is dropped and the search repeated), and every waypoint carries its
+//     contact state, joint torques and contact forces.
+#ifndef FOOTHOLD_CORE_PIM_QUERY_H_
+#define FOOTHOLD_CORE_PIM_QUERY_H_
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "core/geometry/surface.h"
+#include "core/pim/roadmap.h"
+#include "core/robot/model.h"
+
+namespace foothold::pim {
+
+// "Standing": only the feet in contact, one link upright, one point high enough.
+struct StandingGoal {
+  ContactState feet = 0;
+  int upright_link = 0;              // its frame's +z must point up within the tolerance
+  double upright_tolerance = 0.1745;  // rad (10 deg)
+  int height_point = 0;              // a contact index whose height above the ground is tested
+  double min_height = 0.4;           // m
+};
+
+// The standing goal of a robot with contacts "heel", "toe", "hip" and a link "torso".
+absl::StatusOr<StandingGoal> StandingFor(const robot::RobotModel& model);
+
+struct QueryParams {
+  Eigen::VectorXd limits;             // per joint, Nm; empty: the build limits
+  double resolution = 0.02;           // m
+  double contact_change_cost = 0.1;   // m of travel a contact change is worth
+  double effort_weight = 0.2;
+  int steer_candidates = 8;           // vertices tried when steering a pose onto the map
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+};
+
+struct Waypoint {
+  Eigen::VectorXd q;
+  ContactState state = 0;
+  Eigen::VectorXd torque;             // per joint, Nm
+  std::vector<int> contacts;          // active contacts, as in `forces`
+  std::vector<Eigen::Vector2d> forces;  // world force on the robot at each active contact, N
+  double torque_ratio = 0.0;          // max_j |torque_j| / limit_j
+};
+
+enum class Failure { kNone, kStart, kGoal, kNoPath };
+
+struct RecoveryPlan {
+  bool feasible = false;
+  Failure failure = Failure::kNone;
+  std::string reason;
+  std::vector<Waypoint> waypoints;
+  std::vector<ContactState> states;   // the contact-state sequence, repeats removed
+  int contact_changes = 0;
+  double length = 0.0;                // sum of the most-travelled point's moves, m
+  Eigen::VectorXd peak_ratio;         // per joint, max over waypoints of |tau_j| / limit_j
+  int exact_checks = 0;               // mask decisions that needed an LP
+};
+
+class RecoveryPlanner {
+ public:
+  // All three must outlive the planner.
+  RecoveryPlanner(const Roadmap& map, const robot::RobotModel& model,
+                  const geometry::Surface& surface);
+
+  absl::StatusOr<RecoveryPlan> Plan(const Eigen::VectorXd& start,
+                                    const std::optional<Eigen::VectorXd>& goal_configuration,
+                                    const StandingGoal& standing, const QueryParams& params) const;
+
+  // Whether vertex v satisfies the standing predicate (pose only; the mask is separate).
+  bool IsStanding(int v, const StandingGoal& standing) const;
+
+ private:
+  const Roadmap* map_;
+  const robot::RobotModel* model_;
+  const geometry::Surface* surface_;
+};
+
+}  // namespace foothold::pim
+
+#endif  // FOOTHOLD_CORE_PIM_QUERY_H_

@@ -1,0 +1,49 @@
+#include "core/pim/reachable.h"
+
+#include <algorithm>
+
+#include "core/ik/ik.h"
+
+namespace foothold::pim {
+
+bool MotionChecker::Reachable(const Placement& a, const Placement& b, const Eigen::VectorXd& qa,
+                              const Eigen::VectorXd& qb, Slide slide, Motion* motion) const {
+  motion->path.clear();
+  motion->need = TorqueNeed();
+  motion->travel = poses_->Travel(qa, qb);
+  // The end poses, in motion: a sliding contact already slides there.
+  for (const Eigen::VectorXd* q : {&qa, &qb}) {
+    if (!Feasible(*q, a.state, slide, motion)) return false;
+  }
+  return Bisect(a, b, qa, qb, slide, 0, motion);
+}
+
+bool MotionChecker::Feasible(const Eigen::VectorXd& q, ContactState state, Slide slide,
+                             Motion* motion) const {
+  if (!params_.record_needs) return poses_->Feasible(q, state, slide);
+  const PoseVerdict verdict = poses_->Check(q, state, slide);
+  if (verdict.feasible) motion->need.Absorb(verdict.need);
+  return verdict.feasible;
+}
+
+bool MotionChecker::Bisect(const Placement& a, const Placement& b, const Eigen::VectorXd& qa,
+                           const Eigen::VectorXd& qb, Slide slide, int depth,
+                           Motion* motion) const {
+  const double d = poses_->Travel(qa, qb);
+  if (d <= params_.resolution) return true;
+  if (depth >= params_.max_depth) return false;
+  const std::optional<Placement> m = Midpoint(a, b, poses_->surface());
+  if (!m) return false;
+  const ik::IkResult ik =
+      ik::SolveIkOnSurface(poses_->model(), poses_->surface(), m->Targets(), 0.5 * (qa + qb));
+  if (!ik.converged) return false;
+  if (std::max(poses_->Travel(ik.q, qa), poses_->Travel(ik.q, qb)) > params_.contraction * d) {
+    return false;
+  }
+  if (!Feasible(ik.q, a.state, slide, motion)) return false;
+  if (!Bisect(a, *m, qa, ik.q, slide, depth + 1, motion)) return false;
+  motion->path.push_back(ik.q);
+  return Bisect(*m, b, ik.q, qb, slide, depth + 1, motion);
+}
+
+}  // namespace foothold::pim

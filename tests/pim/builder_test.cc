@@ -1,0 +1,58 @@
+#include "core/pim/builder.h"
+
+#include <atomic>
+
+#include <gtest/gtest.h>
+
+#include "tests/pim/test_data.h"
+
+namespace foothold::pim {
+namespace {
+
+TEST(Builder, RejectsWhatItCannotBuild) {
+  const robot::RobotModel model = LoadSkeleton5();
+  absl::StatusOr<geometry::Surface> room = geometry::ParseSurfaceJson(
+      R"({"name":"box","loops":[{"polygon":[[0,0],[4,0],[4,3],[0,3]],"free":"inside"}]})");
+  ASSERT_TRUE(room.ok());
+  EXPECT_EQ(BuildRoadmap(model, *room, {}).status().code(), absl::StatusCode::kInvalidArgument);
+  const geometry::Surface flat = LoadGround("flat");
+  RecoveryBuildParams params;
+  params.sampling.step = 0.0;
+  EXPECT_EQ(BuildRoadmap(model, flat, params).status().code(), absl::StatusCode::kInvalidArgument);
+  params.sampling.step = std::nan("");
+  EXPECT_EQ(BuildRoadmap(model, flat, params).status().code(), absl::StatusCode::kInvalidArgument);
+  params = {};
+  params.build_limits = Eigen::VectorXd::Constant(3, 100.0);
+  EXPECT_EQ(BuildRoadmap(model, flat, params).status().code(), absl::StatusCode::kInvalidArgument);
+  params.build_limits = Eigen::VectorXd::Constant(4, -1.0);
+  EXPECT_EQ(BuildRoadmap(model, flat, params).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(Builder, ReportsProgressAndCanBeCancelled) {
+  const robot::RobotModel model = LoadSkeleton5();
+  const geometry::Surface flat = LoadGround("flat");
+  RecoveryBuildParams params;
+  params.sampling.step = 0.4;
+  params.select.per_sample = 1;
+  params.threads = 2;
+  double last = -1.0;
+  bool monotone = true;
+  RecoveryBuildOptions options;
+  options.progress = [&](double f, const std::string&) {
+    monotone = monotone && f >= last;
+    last = f;
+  };
+  ASSERT_TRUE(BuildRoadmap(model, flat, params, options).ok());
+  EXPECT_TRUE(monotone);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  options.progress = [&](double f, const std::string&) {
+    if (f > 0.1) cancel = true;
+  };
+  EXPECT_EQ(BuildRoadmap(model, flat, params, options).status().code(), absl::StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace foothold::pim

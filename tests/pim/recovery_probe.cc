@@ -1,0 +1,82 @@
+// Development probe (not a test): builds a flat-ground map and reports its connectivity and the
+// supine-to-standing queries at several uniform limits. PIM_STEP, PIM_K, PIM_LINKS, PIM_RAND
+// override the build parameters.
+#include <chrono>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "core/pim/builder.h"
+#include "core/pim/pose_check.h"
+#include "core/pim/query.h"
+#include "tests/pim/test_data.h"
+
+using namespace foothold;
+using namespace foothold::pim;
+
+int main() {
+  const robot::RobotModel model = LoadSkeleton5();
+  const geometry::Surface flat = LoadGround("flat");
+  RecoveryBuildParams params;
+  params.sampling.step = std::getenv("PIM_STEP") ? std::atof(std::getenv("PIM_STEP")) : 0.2;
+  params.threads = 2;
+  if (std::getenv("PIM_K")) params.select.per_sample = std::atoi(std::getenv("PIM_K"));
+  if (std::getenv("PIM_LINKS")) params.transition_links = std::atoi(std::getenv("PIM_LINKS"));
+  if (std::getenv("PIM_RAND")) params.select.random_candidates = std::atoi(std::getenv("PIM_RAND"));
+  const auto t0 = std::chrono::steady_clock::now();
+  absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params);
+  if (!map.ok()) {
+    std::cerr << map.status() << "\n";
+    return 1;
+  }
+  std::cout << "built " << map->vertices().size() << " vertices, " << map->edges().size() << " edges in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s, "
+            << map->memory_bytes() / 1e6 << " MB\n";
+  std::vector<std::string> names;
+  for (const auto& c : model.contacts()) names.push_back(c.name);
+  Eigen::VectorXd supine(7);
+  supine << 10.0, 0.0, std::numbers::pi / 2, 0.0, 0.0, std::numbers::pi, 0.0;
+  const PoseChecker poses(model, flat, model.torque_limits());
+  const RecoveryPlanner planner(*map, model, flat);
+  const StandingGoal standing = *StandingFor(model);
+
+  std::map<ContactState, std::vector<int>> members;
+  for (int v = 0; v < static_cast<int>(map->vertices().size()); ++v) members[map->vertices()[v].state].push_back(v);
+  for (auto& [st, vs] : members) {
+    std::map<int, int> parent;
+    for (int v : vs) parent[v] = v;
+    std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+    int intra = 0;
+    for (int v : vs) {
+      auto [lo, hi] = map->OutEdges(v);
+      for (int i = lo; i < hi; ++i) {
+        const Edge& e = map->edges()[i];
+        if (map->vertices()[e.to].state != st) continue;
+        ++intra;
+        parent[find(e.from)] = find(e.to);
+      }
+    }
+    std::set<int> roots;
+    for (int v : vs) roots.insert(find(v));
+    std::cout << "state " << StateName(st, names) << ": " << vs.size() << " vertices, " << intra
+              << " intra edges, " << roots.size() << " components\n";
+  }
+  for (double limit : {100.0, 50.0, 30.0, 20.0}) {
+    QueryParams q;
+    q.limits = Eigen::VectorXd::Constant(4, limit);
+    const auto t1 = std::chrono::steady_clock::now();
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(supine, std::nullopt, standing, q);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    if (!plan.ok()) {
+      std::cout << limit << " Nm: error " << plan.status() << "\n";
+      continue;
+    }
+    std::cout << limit << " Nm: " << (plan->feasible ? "feasible" : "infeasible: " + plan->reason) << " in "
+              << ms << " ms, " << plan->waypoints.size() << " waypoints\n";
+    for (ContactState s : plan->states) std::cout << "   " << StateName(s, names) << "\n";
+  }
+  return 0;
+}
