@@ -8,6 +8,7 @@ add_library(foothold_pim
   pose_check.cc
   reachable.cc
   pseudo_inverse.cc
+  balance.cc
   builder.cc
   query.cc)
 add_library(foothold::pim ALIAS foothold_pim)

@@ -85,6 +85,7 @@ bool PoseChecker::Feasible(const Eigen::VectorXd& q, ContactState state, Slide s
   if (why.empty()) {
     statics::EquilibriumOptions options;
     options.explain = reason != nullptr;
+    options.refine = false;  // a yes/no answer: the torques themselves are not kept
     const statics::EquilibriumResult eq =
         statics::StaticsProblem(k, ActiveContacts(k, state, slide)).Solve(build_limits_, options);
     if (eq.feasible) {

@@ -1,11 +1,13 @@
 #include "core/pim/pseudo_inverse.h"
 
+#include <algorithm>
 #include <limits>
 #include <numbers>
 #include <random>
 
 #include "core/ik/ik.h"
 #include "core/ik/singular.h"
+#include "core/pim/balance.h"
 
 namespace foothold::pim {
 
@@ -69,6 +71,24 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
   const std::vector<Eigen::VectorXd> reached = candidates;
   for (Eigen::VectorXd& q : ik::SingularCandidates(model, points, reached, singular)) {
     candidates.push_back(std::move(q));
+  }
+  // Balanced candidates: the centre of mass over the support that remains when one contact
+  // lets go (the middle of the others' horizontal extent), from the best plain solution.
+  if (points.size() >= 2) {
+    for (std::size_t drop = 0; drop < points.size(); ++drop) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        if (i == drop) continue;
+        lo = std::min(lo, points[i].position.x());
+        hi = std::max(hi, points[i].position.x());
+      }
+      for (const Eigen::VectorXd& from : reached) {
+        if (std::optional<Eigen::VectorXd> q = BalanceOver(model, points, from, 0.5 * (lo + hi))) {
+          candidates.push_back(*std::move(q));
+          break;
+        }
+      }
+    }
   }
 
   std::vector<std::pair<double, int>> ranked;
