@@ -39,6 +39,12 @@ void PrintJson(const nlohmann::json& j) { std::cout << j.dump() << "\n"; }
 
 constexpr std::size_t kMaxSurfaceBytes = 4 << 20;
 
+std::string Seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", s);
+  return buf;
+}
+
 }  // namespace
 
 int ReportError(const absl::Status& status) {
@@ -155,14 +161,13 @@ int MapsBuild(Context& ctx, const Args& args) {
     PrintJson(j);
   } else if (result->existing()) {
     std::cout << "map '" << result->map().name() << "' with these parameters already exists ("
-              << MapStateName(result->map().state()) << ", built in "
-              << result->map().build_seconds() << " s); reusing it\n";
+              << Seconds(result->map().build_seconds()) << " build); reusing it\n";
   } else if (args.Has("detach")) {
     std::cout << "build of map '" << result->map().name() << "' started (id " << result->map().id()
               << "); follow it with `foothold maps show " << result->map().name() << "`\n";
   } else {
-    std::cout << "built map '" << result->map().name() << "' in " << result->map().build_seconds()
-              << " s\n"
+    std::cout << "built map '" << result->map().name() << "' in "
+              << Seconds(result->map().build_seconds()) << "\n"
               << MapDetails(result->map());
   }
   return kOk;

@@ -155,7 +155,7 @@ std::string MapDetails(const v1::MapRecord& r) {
       << "surface:     " << r.surface() << " (sha256 " << r.surface_hash().substr(0, 12) << ")\n"
       << "parameters:  " << SpecSummary(r.spec()) << "\n";
   if (r.state() == v1::MAP_STATE_READY) {
-    out << "build:       " << Fmt("%.2f s", r.build_seconds()) << ", " << r.blob_bytes()
+    out << "build:       " << Fmt("%.3f s", r.build_seconds()) << ", " << r.blob_bytes()
         << " bytes stored\n";
   }
   if (r.has_kstep_stats()) {

@@ -3,3 +3,11 @@ if(NOT TARGET footholdd)
   return()
 endif()
 foothold_test(cli_test SOURCES cli_test.cc LIBS foothold_test_process nlohmann_json::nlohmann_json)
+
+# The installed CMake package works from another project.
+add_test(NAME client_package_test
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
+set_tests_properties(client_package_test PROPERTIES LABELS "package" TIMEOUT 300)

@@ -416,6 +416,36 @@ TEST_F(ServerTest, SigtermDuringBuildCancelsItCleanly) {
   EXPECT_THAT(r->error(), HasSubstr("shutting down"));
 }
 
+TEST_F(ServerTest, SigtermLetsARunningBatchFinish) {
+  Daemon d(db_, dir_.path().string(), {"--grace-seconds", "10"});
+  auto c = Connect(d);
+  AddRoom(*c);
+  BuildOrDie(*c, KStepRequest("room"));
+  std::unique_ptr<PlanBatchStream> stream = c->OpenPlanBatch();
+  v1::PlanBatchItem item;
+  item.set_id("a");
+  item.mutable_request()->set_map("room");
+  item.mutable_request()->mutable_kstep()->mutable_start()->set_x(1);
+  item.mutable_request()->mutable_kstep()->mutable_start()->set_y(1);
+  item.mutable_request()->mutable_kstep()->mutable_direction()->set_x(1);
+  ASSERT_TRUE(stream->Send(item));
+  v1::PlanBatchResult result;
+  ASSERT_TRUE(stream->Receive(&result));
+  ::kill(d.pid(), SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // New calls are refused while the batch in flight is still served.
+  EXPECT_EQ(c->PlanKStep("room", {1, 1}, {1, 0}).status().code(), absl::StatusCode::kUnavailable);
+  item.set_id("b");
+  ASSERT_TRUE(stream->Send(item));
+  ASSERT_TRUE(stream->Receive(&result));
+  EXPECT_EQ(result.id(), "b");
+  EXPECT_TRUE(result.has_plan());
+  stream->CloseSend();
+  EXPECT_FALSE(stream->Receive(&result));
+  EXPECT_TRUE(stream->Finish().ok());
+  EXPECT_EQ(d.Stop(0), 0);  // already exiting: just reap it
+}
+
 TEST_F(ServerTest, RetriesUntilTheServerIsUp) {
   // A client made before the daemon exists rides out UNAVAILABLE with retries.
   ClientOptions o;

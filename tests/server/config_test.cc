@@ -1,0 +1,77 @@
+// footholdd settings: defaults, config file, flags overriding the file, and bad values.
+#include "server/config.h"
+
+#include <fstream>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "testing/process.h"
+
+namespace foothold::server {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(ConfigTest, Defaults) {
+  absl::StatusOr<Config> c = ParseConfig({});
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c->listen, "127.0.0.1:50051");
+  EXPECT_EQ(c->build_threads, 1);
+}
+
+TEST(ConfigTest, FileThenFlags) {
+  testing::TempDir dir("config");
+  const std::string path = dir.File("footholdd.conf");
+  testing::WriteFile(path,
+                     "# comment\n db = /var/lib/x.db \nlisten=0.0.0.0:1\ncache-mb = 64 # inline\n");
+  absl::StatusOr<Config> c = ParseConfig({"--listen", "127.0.0.1:0", "--config", path});
+  ASSERT_TRUE(c.ok()) << c.status();
+  EXPECT_EQ(c->db, "/var/lib/x.db");
+  EXPECT_EQ(c->listen, "127.0.0.1:0");  // the flag wins wherever it is
+  EXPECT_EQ(c->cache_mb, 64u);
+}
+
+TEST(ConfigTest, BadValuesNameTheKey) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string mentions;
+  };
+  const std::vector<Case> cases = {
+      {{"--build-threads", "0"}, "build-threads"},
+      {{"--build-threads", "two"}, "build-threads"},
+      {{"--cache-mb", "-5"}, "cache-mb"},
+      {{"--grace-seconds", "nan"}, "grace-seconds"},
+      {{"--listen", "nowhere"}, "listen"},
+      {{"--log-level", "loud"}, "log-level"},
+      {{"--frobnicate", "1"}, "frobnicate"},
+      {{"--db"}, "--db"},
+      {{"stray"}, "stray"},
+      {{"--config", "/nonexistent.conf"}, "/nonexistent.conf"},
+  };
+  for (const Case& k : cases) {
+    absl::StatusOr<Config> c = ParseConfig(k.args);
+    ASSERT_FALSE(c.ok()) << k.args[0];
+    EXPECT_THAT(std::string(c.status().message()), HasSubstr(k.mentions));
+  }
+}
+
+TEST(ConfigTest, DaemonRejectsBadFlagsWithExitTwo) {
+  testing::RunResult r = testing::Run({FOOTHOLDD_PATH, "--build-threads", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("build-threads"));
+  testing::RunResult help = testing::Run({FOOTHOLDD_PATH, "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_THAT(help.out, HasSubstr("--db"));
+}
+
+TEST(ConfigTest, DaemonRefusesAnUnusableDatabase) {
+  testing::TempDir dir("baddb");
+  const std::string db = dir.File("not-a.db");
+  testing::WriteFile(db, std::string(4096, 'x'));
+  testing::RunResult r = testing::Run({FOOTHOLDD_PATH, "--db", db, "--listen", "127.0.0.1:0"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("cannot start"));
+}
+
+}  // namespace
+}  // namespace foothold::server
