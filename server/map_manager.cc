@@ -21,6 +21,12 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// "kstep on 'thesis-room' {params}" for the one log line of a build.
+std::string Describe(const BuildJob& job) {
+  return fmt::format("{} on '{}' {}", storage::KindName(job.spec()), job.surface().name(),
+                     storage::SpecToJson(job.spec()));
+}
+
 }  // namespace
 
 MapManager::MapManager(storage::Store& store, MapManagerOptions options)
@@ -101,9 +107,8 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
   }
   auto job = std::make_shared<BuildJob>(RecordFromRow(begin->map), *surface, *spec);
   jobs_[job->name()] = job;
-  spdlog::info("build queued: map '{}' (id {}) kind {} on surface '{}' params {}", job->name(),
-               job->id(), storage::KindName(*spec), request.surface(),
-               storage::SpecToJson(*spec));
+  // The info line comes when the build ends (one line per build).
+  spdlog::debug("build queued: map '{}' (id {})", job->name(), job->id());
   boost::asio::post(pool_, [this, job] { Run(job); });
   return Started{job->snapshot().record, false, job};
 }
@@ -158,8 +163,8 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
     auto it = jobs_.find(job->name());
     if (it != jobs_.end() && it->second == job) jobs_.erase(it);
   }
-  spdlog::info("build ready: map '{}' (id {}) in {:.2f} s, {} bytes stored, {} bytes in memory",
-               job->name(), job->id(), seconds, blob_bytes, loaded->bytes);
+  spdlog::info("build ready: map '{}' (id {}) {} in {:.3f} s, {} bytes stored, {} bytes in memory",
+               job->name(), job->id(), Describe(*job), seconds, blob_bytes, loaded->bytes);
   job->Finish(std::move(record), absl::OkStatus());
 }
 
@@ -186,12 +191,12 @@ void MapManager::FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::
   record.set_error(reason);
   record.set_build_seconds(seconds);
   if (cancelled) {
-    spdlog::info("build cancelled: map '{}' (id {}) after {:.2f} s: {}", job->name(), job->id(),
-                 seconds, reason);
+    spdlog::info("build cancelled: map '{}' (id {}) {} after {:.3f} s: {}", job->name(),
+                 job->id(), Describe(*job), seconds, reason);
     status = absl::CancelledError(fmt::format("build of map '{}' cancelled: {}", job->name(), reason));
   } else {
-    spdlog::error("build failed: map '{}' (id {}) after {:.2f} s: {}", job->name(), job->id(),
-                  seconds, reason);
+    spdlog::error("build failed: map '{}' (id {}) {} after {:.3f} s: {}", job->name(), job->id(),
+                  Describe(*job), seconds, reason);
     status = absl::Status(status.code(),
                           fmt::format("build of map '{}' failed: {}", job->name(), reason));
   }

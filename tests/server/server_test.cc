@@ -7,6 +7,9 @@
 #include <limits>
 #include <thread>
 
+#include <grpcpp/generic/generic_stub.h>
+#include <grpcpp/grpcpp.h>
+
 #include "foothold/client.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -97,6 +100,55 @@ TEST_F(ServerTest, HealthServing) {
   EXPECT_TRUE(c->Health().ok());
 }
 
+// Server reflection answers list_services (request field 7) with our services. The
+// reflection .proto is not installed on Debian, so the call is made with raw bytes.
+TEST_F(ServerTest, ReflectionListsServices) {
+  Daemon d(db_, dir_.path().string());
+  auto channel = grpc::CreateChannel(d.address(), grpc::InsecureChannelCredentials());
+  grpc::GenericStub stub(channel);
+  grpc::CompletionQueue cq;
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  auto call = stub.PrepareCall(
+      &ctx, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
+  auto await = [&](intptr_t want) {
+    void* tag = nullptr;
+    bool ok = false;
+    EXPECT_TRUE(cq.Next(&tag, &ok));
+    EXPECT_EQ(reinterpret_cast<intptr_t>(tag), want);
+    return ok;
+  };
+  call->StartCall(reinterpret_cast<void*>(1));
+  ASSERT_TRUE(await(1));
+  const std::string request("\x3a\x00", 2);  // list_services: ""
+  grpc::Slice slice(request);
+  grpc::ByteBuffer out(&slice, 1);
+  call->Write(out, reinterpret_cast<void*>(2));
+  ASSERT_TRUE(await(2));
+  call->WritesDone(reinterpret_cast<void*>(3));
+  ASSERT_TRUE(await(3));
+  grpc::ByteBuffer in;
+  call->Read(&in, reinterpret_cast<void*>(4));
+  ASSERT_TRUE(await(4));
+  grpc::Status status;
+  call->Finish(&status, reinterpret_cast<void*>(5));
+  await(5);
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  std::vector<grpc::Slice> slices;
+  ASSERT_TRUE(in.Dump(&slices).ok());
+  std::string text;
+  for (const grpc::Slice& s : slices) text.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  for (const char* service : {"foothold.v1.Registry", "foothold.v1.Maps", "foothold.v1.Planner",
+                              "grpc.health.v1.Health"}) {
+    EXPECT_THAT(text, HasSubstr(service));
+  }
+  cq.Shutdown();
+  void* tag;
+  bool ok;
+  while (cq.Next(&tag, &ok)) {
+  }
+}
+
 TEST_F(ServerTest, BuildPlanRestartServesSamePlansWithoutRebuild) {
   std::vector<std::string> before;
   v1::MapRecord built;
@@ -136,7 +188,7 @@ TEST_F(ServerTest, BuildPlanRestartServesSamePlansWithoutRebuild) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->id(), built.id());
   EXPECT_EQ(r->state(), v1::MAP_STATE_READY);
-  EXPECT_THAT(d.log(), ::testing::Not(HasSubstr("build queued")));
+  EXPECT_THAT(d.log(), ::testing::Not(HasSubstr("build ready")));
   EXPECT_THAT(d.log(), HasSubstr("loaded from the store"));
 }
 
@@ -349,7 +401,7 @@ TEST_F(ServerTest, DeadlinesAreHonoured) {
   EXPECT_EQ(p.status().code(), absl::StatusCode::kDeadlineExceeded) << p.status();
   // Waiting on a build with a short deadline gives up waiting; the build itself goes on.
   absl::StatusOr<v1::BuildMapEvent> w =
-      c->BuildMap(KStepRequest("finer", 0.03), {}, std::chrono::milliseconds(50));
+      c->BuildMap(KStepRequest("finer", 0.02), {}, std::chrono::milliseconds(50));
   EXPECT_EQ(w.status().code(), absl::StatusCode::kDeadlineExceeded) << w.status();
   WaitFor(*c, "finer", v1::MAP_STATE_READY);
   EXPECT_TRUE(c->PlanKStep("finer", {1, 1}, {1, 0}).ok());
