@@ -15,7 +15,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
-#include "core/kstep/byte_io.h"
+#include "core/common/byte_io.h"
 #include "core/kstep/map.h"
 #include "core/kstep/map_data.h"
 
