@@ -11,8 +11,9 @@ namespace foothold::pim {
 
 std::optional<Eigen::VectorXd> BalanceOver(const robot::RobotModel& model,
                                            const std::vector<ik::PointTarget>& targets,
-                                           const Eigen::VectorXd& q0, double com_x,
-                                           double tolerance) {
+                                           const Eigen::VectorXd& q0, double lo_x,
+                                           double hi_x) {
+  const double com_x = 0.5 * (lo_x + hi_x);
   const int n = model.num_dofs();
   const int m = 2 * static_cast<int>(targets.size());
   const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
@@ -27,7 +28,8 @@ std::optional<Eigen::VectorXd> BalanceOver(const robot::RobotModel& model,
       ec.segment(2 * i, 2) = targets[i].position - k.ContactPosition(targets[i].contact);
     }
     const double ex = com_x - k.CenterOfMass().x();
-    if (std::abs(ex) <= tolerance && ec.cwiseAbs().maxCoeff() <= 1e-9) return q;
+    const double x = k.CenterOfMass().x();
+    if (x >= lo_x && x <= hi_x && ec.cwiseAbs().maxCoeff() <= 1e-9) return q;
     // Primary: hold the contacts (damped pseudo-inverse); secondary: the centre of mass, in
     // the primary's null space.
     const Eigen::MatrixXd jjt = jc * jc.transpose() + kDamping * Eigen::MatrixXd::Identity(m, m);

@@ -16,13 +16,12 @@
 
 namespace foothold::pim {
 
-// From q (contacts already on their targets), iterate towards centre-of-mass x = com_x with
-// every target held. Nullopt if it does not get within `tolerance` (m) of com_x, or the
-// contacts drift off their targets.
+// From q (contacts already on their targets), move the centre of mass towards the middle of
+// [lo, hi] with every target held, and stop once it is inside. Nullopt if it never gets there
+// (the contacts leave it too little freedom) or the contacts drift off their targets.
 std::optional<Eigen::VectorXd> BalanceOver(const robot::RobotModel& model,
                                            const std::vector<ik::PointTarget>& targets,
-                                           const Eigen::VectorXd& q, double com_x,
-                                           double tolerance = 1e-4);
+                                           const Eigen::VectorXd& q, double lo, double hi);
 
 }  // namespace foothold::pim
 

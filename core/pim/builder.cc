@@ -1,6 +1,7 @@
 #include "core/pim/builder.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -19,6 +20,7 @@ struct LocalEdge {
   int to = 0;
   EdgeKind kind = EdgeKind::kSlide;
   int contact = -1;
+  Slide slide;
   double shift = 0.0;
   Motion motion;
 };
@@ -134,12 +136,6 @@ void Builder::LatticeEdges(StateWork& work) const {
   std::vector<std::vector<int>> vertices_of(work.samples.size());
   for (int v = 0; v < static_cast<int>(work.sample_of.size()); ++v) vertices_of[work.sample_of[v]].push_back(v);
 
-  auto has_dependents = [](const Placement& p, int coordinate) {
-    for (int parent : p.parent) {
-      if (parent == coordinate) return true;
-    }
-    return false;
-  };
   auto add = [&](int from, int to, EdgeKind kind, Slide slide, const Placement& a,
                  const Placement& b, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                  double shift) {
@@ -148,7 +144,8 @@ void Builder::LatticeEdges(StateWork& work) const {
     e.from = from;
     e.to = to;
     e.kind = kind;
-    e.contact = slide.contact;
+    e.slide = slide;
+    e.contact = slide.contacts ? std::countr_zero(slide.contacts) : -1;
     e.shift = shift;
     work.edges.push_back(std::move(e));
     return true;
@@ -172,20 +169,19 @@ void Builder::LatticeEdges(StateWork& work) const {
     }
     // One independent contact moves one lattice step; the others stick.
     for (const auto& [n, coordinate] : index.Neighbours(i)) {
-      if (n < i || vertices_of[n].empty() || has_dependents(pi, coordinate)) continue;
+      if (n < i || vertices_of[n].empty()) continue;
       const Placement& pn = work.placements[vertices_of[n][0]];
-      const int contact = pi.contacts[coordinate];
-      const int direction = pn.s[coordinate] > pi.s[coordinate] ? 1 : -1;
+      const Slide slide{MovingGroup(pi, coordinate), pn.s[coordinate] > pi.s[coordinate] ? 1 : -1};
       for (int v : here) {
         for (int u : vertices_of[n]) {
-          add(v, u, EdgeKind::kSlide, {contact, direction}, pi, pn, work.q[v], work.q[u], 0.0);
-          add(u, v, EdgeKind::kSlide, {contact, -direction}, pn, pi, work.q[u], work.q[v], 0.0);
+          add(v, u, EdgeKind::kSlide, slide, pi, pn, work.q[v], work.q[u], 0.0);
+          add(u, v, EdgeKind::kSlide, slide.Reversed(), pn, pi, work.q[u], work.q[v], 0.0);
         }
       }
     }
     // On a straight profile the anchor slides too: the others shift one step back on the
     // lattice of the canonical frame, which is the anchor moving one step forward.
-    if (!straight_ || has_dependents(pi, 0)) continue;
+    if (!straight_) continue;
     std::vector<int> key = work.samples[i].lattice;
     bool moved = false;
     for (std::size_t c = 1; c < key.size(); ++c) {
@@ -201,12 +197,12 @@ void Builder::LatticeEdges(StateWork& work) const {
     for (double& s : forward.s) s += h;
     Placement back = pi;
     for (double& s : back.s) s -= h;
-    const int anchor = pi.contacts[0];
+    const Slide slide{MovingGroup(pi, 0), +1};
     for (int v : here) {
       for (int u : vertices_of[n]) {
-        add(v, u, EdgeKind::kSlide, {anchor, +1}, pi, forward, work.q[v],
+        add(v, u, EdgeKind::kSlide, slide, pi, forward, work.q[v],
             TranslateAlong(surface_, work.q[u], h), h);
-        add(u, v, EdgeKind::kSlide, {anchor, -1}, pn, back, work.q[u],
+        add(u, v, EdgeKind::kSlide, slide.Reversed(), pn, back, work.q[u],
             TranslateAlong(surface_, work.q[v], -h), -h);
       }
     }
@@ -259,21 +255,17 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
         work.edges.push_back(std::move(back));
         continue;
       }
-      bool dependents = false;
-      for (int parent : pu.parent) dependents = dependents || parent == p.coordinate;
-      if (dependents) continue;
-      const int contact = pu.contacts[p.coordinate];
-      const int direction = pw.s[p.coordinate] > pu.s[p.coordinate] ? 1 : -1;
-      for (const auto& [a, b, dir] : {std::tuple{u, p.w, direction}, std::tuple{p.w, u, -direction}}) {
+      const Slide slide{MovingGroup(pu, p.coordinate), pw.s[p.coordinate] > pu.s[p.coordinate] ? 1 : -1};
+      for (const auto& [a, b, s] : {std::tuple{u, p.w, slide}, std::tuple{p.w, u, slide.Reversed()}}) {
         LocalEdge e;
-        if (!motions_.Reachable(work.placements[a], work.placements[b], work.q[a], work.q[b],
-                                Slide{contact, dir}, &e.motion)) {
+        if (!motions_.Reachable(work.placements[a], work.placements[b], work.q[a], work.q[b], s, &e.motion)) {
           continue;
         }
         e.from = a;
         e.to = b;
         e.kind = EdgeKind::kSlide;
-        e.contact = contact;
+        e.slide = s;
+        e.contact = std::countr_zero(s.contacts);
         work.edges.push_back(std::move(e));
       }
     }
@@ -399,9 +391,11 @@ absl::StatusOr<Roadmap> Builder::Run() {
     };
     for (StateWork& w : work) {
       for (LocalEdge& e : w.edges) {
-        edges.push_back(to_edge(w.first_vertex + e.from, w.first_vertex + e.to, e.kind, e.contact,
-                                e.shift, e.motion.travel, std::move(e.motion.need),
-                                std::move(e.motion.path)));
+        Edge& out = edges.emplace_back(to_edge(w.first_vertex + e.from, w.first_vertex + e.to, e.kind,
+                                               e.contact, e.shift, e.motion.travel,
+                                               std::move(e.motion.need), std::move(e.motion.path)));
+        out.sliding = e.slide.contacts;
+        out.direction = static_cast<std::int8_t>(e.slide.direction);
       }
     }
     for (const CrossEdge& c : cross) {

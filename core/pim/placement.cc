@@ -54,6 +54,15 @@ std::optional<Placement> Midpoint(const Placement& a, const Placement& b,
   return m;
 }
 
+ContactState MovingGroup(const Placement& p, int coordinate) {
+  ContactState group = With(0, p.contacts[coordinate]);
+  // Parents come before their dependents, so one pass in order closes the group.
+  for (std::size_t i = coordinate + 1; i < p.contacts.size(); ++i) {
+    if (p.parent[i] >= 0 && Has(group, p.contacts[p.parent[i]])) group = With(group, p.contacts[i]);
+  }
+  return group;
+}
+
 int MovingContact(const Placement& a, const Placement& b, double tol) {
   int moving = -1;
   for (std::size_t i = 0; i < a.contacts.size(); ++i) {

@@ -37,6 +37,9 @@ Placement PlacementAt(ContactState state, const std::vector<double>& s,
 std::optional<Placement> Midpoint(const Placement& a, const Placement& b,
                                   const geometry::Surface& surface);
 
+// The contacts that move with independent contact `coordinate`: itself and its dependents.
+ContactState MovingGroup(const Placement& p, int coordinate);
+
 // The independent contact that moves from a to b when exactly one does (by more than tol),
 // -1 if none moves, -2 if more than one does or a dependent changes side.
 int MovingContact(const Placement& a, const Placement& b, double tol);

@@ -46,7 +46,7 @@ std::vector<statics::ActiveContact> PoseChecker::ActiveContacts(const kinematics
                                                                 Slide slide) const {
   std::vector<statics::ActiveContact> out =
       statics::ContactsOnSurface(k, *surface_, pim::ActiveContacts(state));
-  for (statics::ActiveContact& a : out) a.slide = a.contact == slide.contact ? slide.direction : 0;
+  for (statics::ActiveContact& a : out) a.slide = Has(slide.contacts, a.contact) ? slide.direction : 0;
   return out;
 }
 

@@ -20,9 +20,12 @@
 namespace foothold::pim {
 
 // A contact sliding along the surface during a motion (kinetic friction, thesis Alg. 2).
+// Several contacts slide together when they are fixed on one link (the heel and toe of a foot).
 struct Slide {
-  int contact = -1;   // -1: nothing slides
-  int direction = 0;  // +1: towards increasing arc length, -1: decreasing
+  ContactState contacts = 0;  // 0: nothing slides
+  int direction = 0;          // +1: towards increasing arc length, -1: decreasing
+
+  Slide Reversed() const { return {contacts, -direction}; }
 };
 
 struct PoseVerdict {

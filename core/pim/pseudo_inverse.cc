@@ -83,9 +83,10 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
         hi = std::max(hi, points[i].position.x());
       }
       for (const Eigen::VectorXd& from : reached) {
-        if (std::optional<Eigen::VectorXd> q = BalanceOver(model, points, from, 0.5 * (lo + hi))) {
+        // Inside the support, clear of its edges by a tenth of its width.
+        const double margin = 0.1 * (hi - lo);
+        if (std::optional<Eigen::VectorXd> q = BalanceOver(model, points, from, lo + margin, hi - margin)) {
           candidates.push_back(*std::move(q));
-          break;
         }
       }
     }
@@ -119,14 +120,18 @@ std::vector<std::vector<Eigen::VectorXd>> PseudoInverse::Solve(
   std::vector<std::vector<Eigen::VectorXd>> q(samples.size());
   for (int i = 0; i < static_cast<int>(samples.size()); ++i) {
     const Placement placement = PlacementOf(samples[i], *geometry_);
-    // Alg. 1 lines 3-7: the first feasible IK seeded by a neighbour solved so far.
+    // Alg. 1 lines 3-7: IK seeded by the neighbours solved so far. The thesis keeps the first
+    // feasible one; we keep every distinct one (up to per_sample), so that each branch of the
+    // redundancy resolution continues across the lattice instead of only the first.
     for (const auto& [n, coordinate] : index.Neighbours(i)) {
-      if (n >= i || q[n].empty()) continue;
-      const ik::IkResult r = ik::SolveIkOnSurface(poses_->model(), poses_->surface(),
-                                                  placement.Targets(), q[n][0]);
-      if (r.converged && poses_->Feasible(r.q, placement.state)) {
-        q[i].push_back(r.q);
-        break;
+      if (n >= i) continue;
+      for (const Eigen::VectorXd& seed : q[n]) {
+        if (static_cast<int>(q[i].size()) >= params_.per_sample) break;
+        const ik::IkResult r =
+            ik::SolveIkOnSurface(poses_->model(), poses_->surface(), placement.Targets(), seed);
+        if (r.converged && IsDistinct(r.q, q[i]) && poses_->Feasible(r.q, placement.state)) {
+          q[i].push_back(r.q);
+        }
       }
     }
     // Line 8, SelectOptimal, for the first configuration when no neighbour gave one, and for

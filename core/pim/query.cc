@@ -78,14 +78,8 @@ class Search {
     return vertex_ok_[v] == 1;
   }
 
-  Slide SlideOf(const Edge& e) const {
-    if (e.kind != EdgeKind::kSlide) return {};
-    const Vertex& from = map_.vertices()[e.from];
-    const Eigen::VectorXd to = TranslateAlong(poses_.surface(), map_.vertices()[e.to].q, e.shift);
-    const kinematics::Kinematics ka(poses_.model(), from.q), kb(poses_.model(), to);
-    const double sa = poses_.surface().ClosestPoint(ka.ContactPosition(e.contact)).s;
-    const double sb = poses_.surface().ClosestPoint(kb.ContactPosition(e.contact)).s;
-    return {e.contact, sb > sa ? 1 : -1};
+  static Slide SlideOf(const Edge& e) {
+    return e.kind == EdgeKind::kSlide ? Slide{e.sliding, e.direction} : Slide{};
   }
 
   bool EdgeOk(int index) {
@@ -164,10 +158,10 @@ class Search {
                       const Eigen::VectorXd& qb, Slide slide) -> bool {
       Motion motion;
       const bool ok = forward ? motions_.Reachable(a, b, qa, qb, slide, &motion)
-                              : motions_.Reachable(b, a, qb, qa, Slide{slide.contact, -slide.direction}, &motion);
+                              : motions_.Reachable(b, a, qb, qa, slide.Reversed(), &motion);
       if (!ok) return false;
       if (!forward) std::reverse(motion.path.begin(), motion.path.end());
-      const Slide used = forward ? slide : Slide{slide.contact, -slide.direction};
+      const Slide used = forward ? slide : slide.Reversed();
       for (Eigen::VectorXd& p : motion.path) out.steps.push_back({std::move(p), state, used, -1});
       out.cost += motion.travel;
       return true;
@@ -188,7 +182,7 @@ class Search {
       if (!placed) return std::nullopt;
       const ik::IkResult ik = ik::SolveIkOnSurface(poses_.model(), poses_.surface(), next.Targets(), current);
       if (!ik.converged || !poses_.Feasible(ik.q, state)) return std::nullopt;
-      const Slide slide{here.contacts[i], next.s[i] > here.s[i] ? 1 : -1};
+      const Slide slide{MovingGroup(here, static_cast<int>(i)), next.s[i] > here.s[i] ? 1 : -1};
       if (!append(here, next, current, ik.q, slide)) return std::nullopt;
       out.steps.push_back({ik.q, state, slide, -1});
       current = ik.q;
@@ -418,7 +412,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
       const Edge& e = map_->edges()[ei];
       const Slide slide = search.SlideOf(e);
       const ContactState state = map_->vertices()[e.from].state;
-      if (slide.contact >= 0) steps.back().slide = slide;  // it starts sliding from there
+      if (slide.contacts) steps.back().slide = slide;  // it starts sliding from there
       for (const Eigen::VectorXd& q : e.path) steps.push_back({TranslateAlong(*surface_, q, offset), state, slide, ei});
       offset += e.shift;
       const Vertex& to = map_->vertices()[e.to];

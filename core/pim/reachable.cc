@@ -1,10 +1,19 @@
 #include "core/pim/reachable.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "core/ik/ik.h"
 
 namespace foothold::pim {
+
+Eigen::VectorXd Halfway(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  Eigen::VectorXd d = b - a;
+  // The base pitch is an angle: turn the short way round (the IK leaves it unwrapped).
+  d[2] = std::remainder(d[2], 2.0 * std::numbers::pi);
+  return a + 0.5 * d;
+}
 
 bool MotionChecker::Reachable(const Placement& a, const Placement& b, const Eigen::VectorXd& qa,
                               const Eigen::VectorXd& qb, Slide slide, Motion* motion) const {
@@ -35,7 +44,7 @@ bool MotionChecker::Bisect(const Placement& a, const Placement& b, const Eigen::
   const std::optional<Placement> m = Midpoint(a, b, poses_->surface());
   if (!m) return false;
   const ik::IkResult ik =
-      ik::SolveIkOnSurface(poses_->model(), poses_->surface(), m->Targets(), 0.5 * (qa + qb));
+      ik::SolveIkOnSurface(poses_->model(), poses_->surface(), m->Targets(), Halfway(qa, qb));
   if (!ik.converged) return false;
   if (std::max(poses_->Travel(ik.q, qa), poses_->Travel(ik.q, qb)) > params_.contraction * d) {
     return false;

@@ -33,6 +33,9 @@ struct Motion {
   double travel = 0.0;                // the most any designated point moves overall
 };
 
+// The mean of two configurations, the base pitch taken the short way round.
+Eigen::VectorXd Halfway(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+
 class MotionChecker {
  public:
   MotionChecker(const PoseChecker& poses, ReachParams params) : poses_(&poses), params_(params) {}

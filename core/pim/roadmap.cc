@@ -125,6 +125,8 @@ std::string Roadmap::Serialize() const {
     w.U32(static_cast<std::uint32_t>(e.to));
     w.U8(static_cast<std::uint8_t>(e.kind));
     w.U8(static_cast<std::uint8_t>(e.contact));
+    w.U32(e.sliding);
+    w.U8(static_cast<std::uint8_t>(e.direction));
     w.F32(e.travel);
     w.F64(e.shift);
     WriteNeed(w, e.need);
@@ -192,8 +194,9 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
   std::vector<Edge> edges(num_edges);
   for (Edge& e : edges) {
     std::uint32_t from = 0, to = 0, steps = 0;
-    std::uint8_t kind = 0, contact = 0;
-    if (!r.U32(from) || !r.U32(to) || !r.U8(kind) || !r.U8(contact) || !r.F32(e.travel) ||
+    std::uint8_t kind = 0, contact = 0, direction = 0;
+    if (!r.U32(from) || !r.U32(to) || !r.U8(kind) || !r.U8(contact) || !r.U32(e.sliding) ||
+        !r.U8(direction) || !r.F32(e.travel) ||
         !r.F64(e.shift) || !ReadNeed(r, e.need, static_cast<int>(joints)) || !r.U32(steps)) {
       return corrupt("edge");
     }
@@ -204,6 +207,7 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
     e.to = static_cast<std::int32_t>(to);
     e.kind = static_cast<EdgeKind>(kind);
     e.contact = static_cast<std::int8_t>(contact);
+    e.direction = static_cast<std::int8_t>(direction);
     e.path.resize(steps);
     for (Eigen::VectorXd& q : e.path) {
       q.resize(dofs);

@@ -38,7 +38,9 @@ struct Edge {
   std::int32_t from = 0;
   std::int32_t to = 0;
   EdgeKind kind = EdgeKind::kPosture;
-  std::int8_t contact = -1;     // the sliding / made / broken contact, or -1
+  std::int8_t contact = -1;     // the made / broken contact, or the sliding one that leads
+  ContactState sliding = 0;     // kSlide: every contact that slides (a link's worth)
+  std::int8_t direction = 0;    // kSlide: +1 towards increasing arc length, -1 decreasing
   float travel = 0.0f;          // the most any designated point moves along the edge, metres
   // Translation along a straight ground profile from `from`'s frame to `to`'s (the map of a
   // straight profile stores poses modulo translation along it; see builder.h). 0 on curves.

@@ -25,6 +25,7 @@ int main() {
   params.threads = 2;
   if (std::getenv("PIM_K")) params.select.per_sample = std::atoi(std::getenv("PIM_K"));
   if (std::getenv("PIM_LINKS")) params.transition_links = std::atoi(std::getenv("PIM_LINKS"));
+  if (std::getenv("PIM_C")) params.reach.contraction = std::atof(std::getenv("PIM_C"));
   if (std::getenv("PIM_RAND")) params.select.random_candidates = std::atoi(std::getenv("PIM_RAND"));
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params);

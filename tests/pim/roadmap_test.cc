@@ -92,10 +92,18 @@ TEST_F(SmallMap, EveryVertexAndEdgeReverifies) {
     EXPECT_EQ(from.state, to.state);
     Slide slide;
     if (e.kind == EdgeKind::kSlide) {
+      // The sliding contacts really move that way, and every other contact stays put.
       const kinematics::Kinematics ka(*model_, from.q), kb(*model_, end);
-      const double sa = flat_->ClosestPoint(ka.ContactPosition(e.contact)).s;
-      const double sb = flat_->ClosestPoint(kb.ContactPosition(e.contact)).s;
-      slide = {e.contact, sb > sa ? 1 : -1};
+      for (int c : ActiveContacts(from.state)) {
+        const double sa = flat_->ClosestPoint(ka.ContactPosition(c)).s;
+        const double sb = flat_->ClosestPoint(kb.ContactPosition(c)).s;
+        if (Has(e.sliding, c)) {
+          EXPECT_GT((sb - sa) * e.direction, 0.0);
+        } else {
+          EXPECT_NEAR(sa, sb, 1e-6);
+        }
+      }
+      slide = {e.sliding, e.direction};
     }
     std::vector<Eigen::VectorXd> chain = {from.q};
     chain.insert(chain.end(), e.path.begin(), e.path.end());
