@@ -154,14 +154,24 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
   auto loaded = std::make_shared<const LoadedMap>(
       LoadedMap{job->id(), job->name(), job->surface_ptr(), std::move(built->map), bytes});
   const std::size_t blob_bytes = built->blob.size();
-  cache_.Put(loaded);
   absl::StatusOr<storage::MapRow> row = store_.GetMapById(job->id());
   v1::MapRecord record = row.ok() ? RecordFromRow(*row) : job->snapshot().record;
+  bool deleted = false;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    ready_[job->name()] = job->id();
     auto it = jobs_.find(job->name());
-    if (it != jobs_.end() && it->second == job) jobs_.erase(it);
+    // Delete unregisters the job first: a map deleted right after it was published must not
+    // come back through the index.
+    deleted = it == jobs_.end() || it->second != job;
+    if (!deleted) {
+      jobs_.erase(it);
+      ready_[job->name()] = job->id();
+      cache_.Put(loaded);
+    }
+  }
+  if (deleted) {
+    FinishUnsuccessful(job, absl::CancelledError("the map was deleted during the build"), seconds);
+    return;
   }
   spdlog::info("build ready: map '{}' (id {}) {} in {:.3f} s, {} bytes stored, {} bytes in memory",
                job->name(), job->id(), Describe(*job), seconds, blob_bytes, loaded->bytes);

@@ -22,6 +22,9 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   plan --map NAME --start X,Y --direction DX,DY
   plan-batch --map NAME [FILE|-]       JSON lines in and out
 
+`maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
+goes on in footholdd; stop it with `maps cancel NAME`).
+
 The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051. Output is for people unless
 --json. Exit code 0 on success, 1 when the server refused or could not be reached, 2 for a bad
 command line.
