@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "gtest/gtest.h"
 #include "storage/sha256.h"
@@ -222,6 +224,27 @@ TEST_F(StoreTest, DeleteMapRemovesBlobs) {
   ASSERT_TRUE(store->DeleteMap("m").ok());
   EXPECT_EQ(store->DeleteMap("m").code(), absl::StatusCode::kNotFound);
   EXPECT_EQ(Peek("SELECT count(*) FROM map_blobs"), "0");
+}
+
+TEST_F(StoreTest, ManyThreadsShareOneStore) {
+  auto store = OpenOrDie();
+  ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 20; ++i) {
+        const std::string name = "m" + std::to_string(t) + "-" + std::to_string(i);
+        absl::StatusOr<BeginBuildResult> b = store->BeginBuild(name, "room", Spec(0.1 + t + i * 0.01));
+        ASSERT_TRUE(b.ok()) << b.status();
+        ASSERT_TRUE(store->PublishMap(b->map.id, std::string(100 + i, 'b'), "{}", 0.1).ok());
+        ASSERT_TRUE(store->ReadMapBlob(b->map.id).ok());
+        ASSERT_TRUE(store->ListMaps().ok());
+      }
+    });
+  }
+  for (std::thread& th : threads) th.join();
+  EXPECT_EQ(store->ListMaps()->size(), 160u);
+  EXPECT_EQ(*store->IntegrityCheck(), "ok");
 }
 
 TEST_F(StoreTest, RefusesAFileThatIsNotADatabase) {
