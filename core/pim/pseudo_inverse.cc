@@ -107,6 +107,20 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
   return chosen;
 }
 
+std::optional<Eigen::VectorXd> PseudoInverse::BalanceInside(const Placement& placement,
+                                                            const Eigen::VectorXd& q) const {
+  const std::vector<ik::PointTarget> points =
+      ik::TargetsOnSurface(poses_->surface(), placement.Targets());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const ik::PointTarget& p : points) {
+    lo = std::min(lo, p.position.x());
+    hi = std::max(hi, p.position.x());
+  }
+  if (!(hi > lo)) return std::nullopt;
+  const double margin = 0.1 * (hi - lo);
+  return BalanceOver(poses_->model(), points, q, lo + margin, hi - margin);
+}
+
 bool PseudoInverse::IsDistinct(const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& others) const {
   for (const Eigen::VectorXd& o : others) {
     if (poses_->Travel(q, o) <= params_.distinct) return false;
@@ -129,9 +143,16 @@ std::vector<std::vector<Eigen::VectorXd>> PseudoInverse::Solve(
         if (static_cast<int>(q[i].size()) >= params_.per_sample) break;
         const ik::IkResult r =
             ik::SolveIkOnSurface(poses_->model(), poses_->surface(), placement.Targets(), seed);
-        if (r.converged && IsDistinct(r.q, q[i]) && poses_->Feasible(r.q, placement.state)) {
-          q[i].push_back(r.q);
+        if (!r.converged) continue;
+        Eigen::VectorXd next = r.q;
+        if (!poses_->Feasible(next, placement.state)) {
+          // The branch continues, but the support moved under it: shift the centre of mass
+          // back inside the support, contacts held, and try again.
+          std::optional<Eigen::VectorXd> balanced = BalanceInside(placement, next);
+          if (!balanced || !poses_->Feasible(*balanced, placement.state)) continue;
+          next = *std::move(balanced);
         }
+        if (IsDistinct(next, q[i])) q[i].push_back(std::move(next));
       }
     }
     // Line 8, SelectOptimal, for the first configuration when no neighbour gave one, and for

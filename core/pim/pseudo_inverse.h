@@ -7,6 +7,7 @@
 #define FOOTHOLD_CORE_PIM_PSEUDO_INVERSE_H_
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,6 +48,9 @@ class PseudoInverse {
                                              int count) const;
 
  private:
+  // q with its centre of mass moved inside the horizontal extent of the placement's contacts.
+  std::optional<Eigen::VectorXd> BalanceInside(const Placement& placement,
+                                               const Eigen::VectorXd& q) const;
   bool IsDistinct(const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& others) const;
   std::vector<Eigen::VectorXd> Seeds(const Placement& placement, std::uint64_t stream) const;
 

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <numbers>
 
 #include "core/ik/ik.h"
+#include "core/pim/balance.h"
 
 namespace foothold::pim {
 
@@ -46,13 +49,29 @@ bool MotionChecker::Bisect(const Placement& a, const Placement& b, const Eigen::
   const ik::IkResult ik =
       ik::SolveIkOnSurface(poses_->model(), poses_->surface(), m->Targets(), Halfway(qa, qb));
   if (!ik.converged) return false;
-  if (std::max(poses_->Travel(ik.q, qa), poses_->Travel(ik.q, qb)) > params_.contraction * d) {
+  Eigen::VectorXd mid = ik.q;
+  if (!poses_->Feasible(mid, a.state, slide)) {
+    // The mean pose has its centre of mass off the support: a quasi-static motion would keep
+    // it over the support, so move it there within the self-motion manifold and retry.
+    const std::vector<ik::PointTarget> points = ik::TargetsOnSurface(poses_->surface(), m->Targets());
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const ik::PointTarget& p : points) {
+      lo = std::min(lo, p.position.x());
+      hi = std::max(hi, p.position.x());
+    }
+    if (!(hi > lo)) return false;
+    const double margin = 0.1 * (hi - lo);
+    std::optional<Eigen::VectorXd> balanced = BalanceOver(poses_->model(), points, mid, lo + margin, hi - margin);
+    if (!balanced) return false;
+    mid = *std::move(balanced);
+  }
+  if (std::max(poses_->Travel(mid, qa), poses_->Travel(mid, qb)) > params_.contraction * d) {
     return false;
   }
-  if (!Feasible(ik.q, a.state, slide, motion)) return false;
-  if (!Bisect(a, *m, qa, ik.q, slide, depth + 1, motion)) return false;
-  motion->path.push_back(ik.q);
-  return Bisect(*m, b, ik.q, qb, slide, depth + 1, motion);
+  if (!Feasible(mid, a.state, slide, motion)) return false;
+  if (!Bisect(a, *m, qa, mid, slide, depth + 1, motion)) return false;
+  motion->path.push_back(mid);
+  return Bisect(*m, b, mid, qb, slide, depth + 1, motion);
 }
 
 }  // namespace foothold::pim
