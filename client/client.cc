@@ -58,6 +58,10 @@ Client::Client(std::string address, ClientOptions options, std::shared_ptr<grpc:
       maps_(v1::Maps::NewStub(channel_)),
       planner_(v1::Planner::NewStub(channel_)) {}
 
+void Client::Prepare(grpc::ClientContext& ctx) const {
+  if (!options_.token.empty()) ctx.AddMetadata("authorization", "Bearer " + options_.token);
+}
+
 template <typename Call>
 absl::Status Client::WithRetries(const Call& call,
                                  std::optional<std::chrono::milliseconds> timeout) {
@@ -65,6 +69,7 @@ absl::Status Client::WithRetries(const Call& call,
   grpc::Status status;
   for (int attempt = 1;; ++attempt) {
     grpc::ClientContext ctx;
+    Prepare(ctx);
     SetDeadline(ctx, timeout.value_or(options_.timeout));
     status = call(ctx);
     if (status.error_code() != grpc::StatusCode::UNAVAILABLE || attempt >= options_.max_attempts) {
@@ -142,6 +147,7 @@ absl::StatusOr<v1::BuildMapEvent> Client::Follow(
   std::chrono::milliseconds backoff = options_.initial_backoff;
   for (int attempt = 1;; ++attempt) {
     grpc::ClientContext ctx;
+    Prepare(ctx);
     if (timeout) SetDeadline(ctx, *timeout);
     if (first_only) SetDeadline(ctx, timeout.value_or(options_.timeout));
     std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>> reader = open(&ctx);
@@ -278,6 +284,7 @@ absl::StatusOr<v1::KStepPlan> Client::PlanKStep(const std::string& map, Point2 s
 std::unique_ptr<PlanBatchStream> Client::OpenPlanBatch() {
   std::unique_ptr<PlanBatchStream> s(new PlanBatchStream());
   s->context_ = std::make_unique<grpc::ClientContext>();
+  Prepare(*s->context_);
   s->stream_ = planner_->PlanBatch(s->context_.get());
   return s;
 }

@@ -4,6 +4,7 @@ if(NOT TARGET foothold::kstep)
   return()
 endif()
 add_library(foothold_server STATIC
+  auth.cc
   build_job.cc
   build_watch_reactor.cc
   config.cc

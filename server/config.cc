@@ -42,6 +42,9 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
           fmt::format("listen must be HOST:PORT (port 0 picks a free one), got '{}'", value));
     }
     c.listen = value;
+  } else if (key == "token-file") {
+    if (value.empty()) return absl::InvalidArgumentError("token-file must not be empty");
+    c.token_file = value;
   } else if (key == "port-file") {
     c.port_file = value;
   } else if (key == "build-threads") {
@@ -109,6 +112,8 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --map-max-mb N          refuse to build a map bigger than this     [2048]
   --grace-seconds S       on SIGTERM/SIGINT, time running RPCs get   [10]
   --log-level LEVEL       trace|debug|info|warn|error                [info]
+  --token-file PATH       require the token in PATH (first line) for calls that change
+                          state: surfaces add, maps build/delete/cancel
 
 On start footholdd prints one line `listening HOST:PORT` to stdout.
 )";

@@ -21,6 +21,7 @@ struct Config {
   std::size_t map_max_mb = 2048;
   double grace_seconds = 10.0;
   std::string log_level = "info";
+  std::string token_file;  // when set, state-changing RPCs need this token
   bool help = false;
 };
 

@@ -5,10 +5,34 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
 
+#include <cctype>
+#include <fstream>
+
 namespace foothold::server {
+namespace {
+
+// The first line of the file, trimmed; it must not be empty.
+absl::StatusOr<std::string> ReadToken(const std::string& path) {
+  std::ifstream in(path);
+  std::string token;
+  if (!in || !std::getline(in, token)) {
+    return absl::FailedPreconditionError(fmt::format("cannot read token file {}", path));
+  }
+  while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) token.pop_back();
+  while (!token.empty() && std::isspace(static_cast<unsigned char>(token.front()))) token.erase(0, 1);
+  if (token.empty()) return absl::FailedPreconditionError(fmt::format("token file {} is empty", path));
+  return token;
+}
+
+}  // namespace
 
 absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   std::unique_ptr<Daemon> d(new Daemon());
+  if (!config.token_file.empty()) {
+    absl::StatusOr<std::string> token = ReadToken(config.token_file);
+    if (!token.ok()) return token.status();
+    d->auth_ = Authorizer(*std::move(token));
+  }
   absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
   if (!store.ok()) return store.status();
   d->store_ = *std::move(store);
@@ -26,8 +50,8 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   absl::Status init = d->maps_->Init();
   if (!init.ok()) return init;
 
-  d->registry_service_ = std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_);
-  d->maps_service_ = std::make_unique<MapsService>(*d->maps_, d->gate_);
+  d->registry_service_ = std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_, d->auth_);
+  d->maps_service_ = std::make_unique<MapsService>(*d->maps_, d->gate_, d->auth_);
   d->planner_service_ = std::make_unique<PlannerService>(*d->maps_, d->gate_);
 
   grpc::EnableDefaultHealthCheckService(true);
@@ -47,9 +71,9 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   d->address_ = fmt::format("{}:{}", host, port);
   d->server_->GetHealthCheckService()->SetServingStatus(true);
-  spdlog::info("footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s))",
+  spdlog::info("footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s){})",
                config.db, d->address_, d->store_->schema_version(), config.cache_mb,
-               config.build_threads);
+               config.build_threads, d->auth_.enabled() ? ", token required to change state" : "");
   return d;
 }
 

@@ -35,6 +35,7 @@ class Daemon {
   std::unique_ptr<storage::Store> store_;
   std::unique_ptr<MapManager> maps_;
   RpcGate gate_;
+  Authorizer auth_;
   std::unique_ptr<RegistryService> registry_service_;
   std::unique_ptr<MapsService> maps_service_;
   std::unique_ptr<PlannerService> planner_service_;

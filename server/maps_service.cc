@@ -39,7 +39,11 @@ grpc::ServerWriteReactor<v1::BuildMapEvent>* Stream(std::string_view rpc, RpcGat
 }  // namespace
 
 grpc::ServerWriteReactor<v1::BuildMapEvent>* MapsService::BuildMap(
-    grpc::CallbackServerContext*, const v1::BuildMapRequest* request) {
+    grpc::CallbackServerContext* ctx, const v1::BuildMapRequest* request) {
+  if (absl::Status auth = auth_.Check(*ctx, "BuildMap"); !auth.ok()) {
+    LogRpcError("BuildMap", auth);
+    return new ErrorWriter(auth);
+  }
   if (!gate_.Enter()) return new ErrorWriter(RpcGate::ClosedStatus());
   return Stream("BuildMap", gate_, maps_.StartBuild(*request));
 }
@@ -99,6 +103,9 @@ grpc::ServerUnaryReactor* MapsService::DeleteMap(grpc::CallbackServerContext* ct
                                                  const v1::MapRef* request, v1::DeleteMapResponse*) {
   GatePass pass(gate_);
   if (!pass.entered()) return Reply(ctx, "DeleteMap", RpcGate::ClosedStatus());
+  if (absl::Status auth = auth_.Check(*ctx, "DeleteMap"); !auth.ok()) {
+    return Reply(ctx, "DeleteMap", auth);
+  }
   absl::Status name = ValidateName("name", request->name());
   if (!name.ok()) return Reply(ctx, "DeleteMap", name);
   return Reply(ctx, "DeleteMap", maps_.Delete(request->name()));
@@ -109,6 +116,9 @@ grpc::ServerUnaryReactor* MapsService::CancelBuild(grpc::CallbackServerContext* 
                                                    v1::MapRecord* response) {
   GatePass pass(gate_);
   if (!pass.entered()) return Reply(ctx, "CancelBuild", RpcGate::ClosedStatus());
+  if (absl::Status auth = auth_.Check(*ctx, "CancelBuild"); !auth.ok()) {
+    return Reply(ctx, "CancelBuild", auth);
+  }
   absl::Status name = ValidateName("name", request->name());
   if (!name.ok()) return Reply(ctx, "CancelBuild", name);
   absl::StatusOr<v1::MapRecord> record = maps_.Cancel(request->name());

@@ -3,6 +3,7 @@
 #define FOOTHOLD_SERVER_MAPS_SERVICE_H_
 
 #include "foothold/v1/maps.grpc.pb.h"
+#include "server/auth.h"
 #include "server/map_manager.h"
 #include "server/rpc_gate.h"
 
@@ -10,7 +11,8 @@ namespace foothold::server {
 
 class MapsService final : public v1::Maps::CallbackService {
  public:
-  MapsService(MapManager& maps, RpcGate& gate) : maps_(maps), gate_(gate) {}
+  MapsService(MapManager& maps, RpcGate& gate, const Authorizer& auth)
+      : maps_(maps), gate_(gate), auth_(auth) {}
 
   grpc::ServerWriteReactor<v1::BuildMapEvent>* BuildMap(
       grpc::CallbackServerContext* ctx, const v1::BuildMapRequest* request) override;
@@ -32,6 +34,7 @@ class MapsService final : public v1::Maps::CallbackService {
  private:
   MapManager& maps_;
   RpcGate& gate_;
+  const Authorizer& auth_;
 };
 
 }  // namespace foothold::server

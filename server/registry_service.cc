@@ -28,6 +28,7 @@ grpc::ServerUnaryReactor* RegistryService::AddSurface(grpc::CallbackServerContex
   const std::string rpc = "AddSurface";
   GatePass pass(gate_);
   if (!pass.entered()) return Reply(ctx, rpc, RpcGate::ClosedStatus());
+  if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return Reply(ctx, rpc, auth);
   if (request->json().empty()) return Reply(ctx, rpc, absl::InvalidArgumentError("json is empty"));
   absl::StatusOr<geometry::Surface> surface = geometry::ParseSurfaceJson(request->json());
   if (!surface.ok()) {

@@ -4,6 +4,7 @@
 #define FOOTHOLD_SERVER_REGISTRY_SERVICE_H_
 
 #include "foothold/v1/registry.grpc.pb.h"
+#include "server/auth.h"
 #include "server/map_manager.h"
 #include "server/rpc_gate.h"
 #include "storage/store.h"
@@ -12,8 +13,8 @@ namespace foothold::server {
 
 class RegistryService final : public v1::Registry::CallbackService {
  public:
-  RegistryService(storage::Store& store, MapManager& maps, RpcGate& gate)
-      : store_(store), maps_(maps), gate_(gate) {}
+  RegistryService(storage::Store& store, MapManager& maps, RpcGate& gate, const Authorizer& auth)
+      : store_(store), maps_(maps), gate_(gate), auth_(auth) {}
 
   grpc::ServerUnaryReactor* AddSurface(grpc::CallbackServerContext* ctx,
                                        const v1::AddSurfaceRequest* request,
@@ -29,6 +30,7 @@ class RegistryService final : public v1::Registry::CallbackService {
   storage::Store& store_;
   MapManager& maps_;
   RpcGate& gate_;
+  const Authorizer& auth_;
 };
 
 }  // namespace foothold::server

@@ -1,6 +1,5 @@
 #include "commands.h"
 
-#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -15,7 +14,7 @@ namespace {
 
 // Common flags every command accepts (the dispatcher already handled them).
 std::set<std::string> WithCommon(std::set<std::string> flags) {
-  flags.insert({"server", "json", "timeout", "help"});
+  flags.insert({"server", "json", "timeout", "help", "token"});
   return flags;
 }
 

@@ -8,7 +8,7 @@
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [--timeout S] COMMAND ...
+constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [--timeout S] [--token T] COMMAND ...
 
   health
   surfaces add FILE.json [--name NAME]
@@ -25,7 +25,8 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).
 
-The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051. Output is for people unless
+The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051. A server started with
+--token-file wants --token (or $FOOTHOLD_TOKEN) for surfaces add and maps build/delete/cancel. Output is for people unless
 --json. Exit code 0 on success, 1 when the server refused or could not be reached, 2 for a bad
 command line.
 )";
@@ -77,6 +78,8 @@ int main(int argc, char** argv) {
   if (const char* env = std::getenv("FOOTHOLD_SERVER"); env != nullptr && *env != '\0') server = env;
   if (args.Has("server")) server = *args.Get("server");
   foothold::ClientOptions options;
+  if (const char* env = std::getenv("FOOTHOLD_TOKEN"); env != nullptr) options.token = env;
+  if (args.Has("token")) options.token = *args.Get("token");
   if (args.Has("timeout")) {
     absl::StatusOr<double> t = ParseNumber("--timeout", *args.Get("timeout"));
     if (!t.ok() || *t <= 0 || *t > 86400) {

@@ -265,5 +265,29 @@ TEST_F(CliTest, DeleteThenGone) {
   EXPECT_EQ(Cli({"maps", "show", "tmp"}).exit_code, 1);
 }
 
+TEST(CliTokenTest, TokenFromFlagOrEnvironment) {
+  testing::TempDir dir("cli-token");
+  testing::WriteFile(dir.File("token"), "letmein");
+  testing::Daemon d(dir.File("foothold.db"), dir.path().string(), {"--token-file", dir.File("token")});
+  const std::string surface = dir.File("room.json");
+  testing::WriteFile(surface, testing::ThesisRoomJson());
+  testing::RunResult refused =
+      testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "surfaces", "add", surface});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_THAT(refused.err, HasSubstr("UNAUTHENTICATED"));
+  testing::RunResult by_flag = testing::Run(
+      {FOOTHOLD_CLI_PATH, "--server", d.address(), "--token", "letmein", "surfaces", "add", surface});
+  EXPECT_EQ(by_flag.exit_code, 0) << by_flag.err;
+  testing::RunResult by_env = testing::Run(
+      {FOOTHOLD_CLI_PATH, "--server", d.address(), "maps", "build", "--surface", "thesis-room",
+       "--ds", "0.5", "--goal", "8.5,1,0.5", "--name", "m"},
+      "", {{"FOOTHOLD_TOKEN", "letmein"}});
+  EXPECT_EQ(by_env.exit_code, 0) << by_env.err;
+  EXPECT_EQ(testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "plan", "--map", "m",
+                          "--start", "1,1", "--direction", "1,0.3"})
+                .exit_code,
+            0);
+}
+
 }  // namespace
 }  // namespace foothold

@@ -13,6 +13,5 @@ foothold_strict(foothold_test_process)
 add_dependencies(foothold_test_process footholdd foothold)
 
 foothold_test(server_test SOURCES server_test.cc LIBS foothold_client foothold_test_process)
-set_tests_properties(${server_test_TESTS} PROPERTIES TIMEOUT 300)
 foothold_test(server_config_test SOURCES config_test.cc LIBS foothold_server foothold_test_process)
 foothold_test(server_map_cache_test SOURCES map_cache_test.cc LIBS foothold_server foothold_test_process)

@@ -47,6 +47,7 @@ TEST(ConfigTest, BadValuesNameTheKey) {
       {{"--db"}, "--db"},
       {{"stray"}, "stray"},
       {{"--config", "/nonexistent.conf"}, "/nonexistent.conf"},
+      {{"--token-file", ""}, "token-file"},
   };
   for (const Case& k : cases) {
     absl::StatusOr<Config> c = ParseConfig(k.args);

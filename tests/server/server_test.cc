@@ -498,6 +498,32 @@ TEST_F(ServerTest, SigtermLetsARunningBatchFinish) {
   EXPECT_EQ(d.Stop(0), 0);  // already exiting: just reap it
 }
 
+TEST_F(ServerTest, TokenGuardsCallsThatChangeState) {
+  testing::WriteFile(dir_.File("token"), "s3cret\n");
+  Daemon d(db_, dir_.path().string(), {"--token-file", dir_.File("token")});
+  auto anonymous = Connect(d);
+  absl::StatusOr<v1::AddSurfaceResponse> refused = anonymous->AddSurface(testing::ThesisRoomJson());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kUnauthenticated) << refused.status();
+  EXPECT_THAT(std::string(refused.status().message()), HasSubstr("token"));
+  ClientOptions wrong;
+  wrong.token = "guess";
+  EXPECT_EQ(Connect(d, wrong)->AddSurface(testing::ThesisRoomJson()).status().code(),
+            absl::StatusCode::kUnauthenticated);
+  ClientOptions right;
+  right.token = "s3cret";
+  auto admin = Connect(d, right);
+  AddRoom(*admin);
+  EXPECT_EQ(anonymous->BuildMap(KStepRequest("room")).status().code(),
+            absl::StatusCode::kUnauthenticated);
+  BuildOrDie(*admin, KStepRequest("room"));
+  // Reads and plans need no token.
+  EXPECT_TRUE(anonymous->Health().ok());
+  EXPECT_TRUE(anonymous->ListMaps().ok());
+  EXPECT_TRUE(anonymous->PlanKStep("room", {1, 1}, {1, 0.3}).ok());
+  EXPECT_EQ(anonymous->DeleteMap("room").code(), absl::StatusCode::kUnauthenticated);
+  EXPECT_TRUE(admin->DeleteMap("room").ok());
+}
+
 TEST_F(ServerTest, RetriesUntilTheServerIsUp) {
   // A client made before the daemon exists rides out UNAVAILABLE with retries.
   ClientOptions o;

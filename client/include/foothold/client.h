@@ -31,6 +31,9 @@ struct ClientOptions {
   // Attempts for a call that fails with UNAVAILABLE (the server restarting, not yet up).
   int max_attempts = 4;
   std::chrono::milliseconds initial_backoff{100};
+  // Sent with every call (`authorization: Bearer ...`) when not empty: a footholdd started with
+  // --token-file wants it for calls that change state.
+  std::string token;
   // Own TCP connection instead of gRPC's shared subchannel pool (load tests: one per client).
   bool own_connection = false;
 };
@@ -109,6 +112,7 @@ class Client {
  private:
   Client(std::string address, ClientOptions options, std::shared_ptr<grpc::Channel> channel);
 
+  void Prepare(grpc::ClientContext& ctx) const;
   template <typename Call>
   absl::Status WithRetries(const Call& call, std::optional<std::chrono::milliseconds> timeout);
   absl::StatusOr<v1::BuildMapEvent> Follow(
