@@ -20,13 +20,14 @@ function(foothold_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
 endfunction()
 
-# foothold_bench(<name> SOURCES ... LIBS ...): a Google Benchmark binary. CI smoke-runs it
-# with a tiny --benchmark_min_time through the ctest label "bench-smoke".
+# foothold_bench(<name> SOURCES ... LIBS ... [SMOKE_ARGS ...]): a Google Benchmark binary. CI
+# smoke-runs it with a tiny --benchmark_min_time (plus SMOKE_ARGS, e.g. a filter that leaves
+# out the heavy cases) through the ctest label "bench-smoke".
 function(foothold_bench name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;SMOKE_ARGS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)
   foothold_strict(${name})
-  add_test(NAME ${name}.smoke COMMAND ${name} --benchmark_min_time=0.001)
+  add_test(NAME ${name}.smoke COMMAND ${name} --benchmark_min_time=0.001 ${ARG_SMOKE_ARGS})
   set_tests_properties(${name}.smoke PROPERTIES LABELS "bench-smoke")
 endfunction()
