@@ -524,6 +524,42 @@ TEST_F(ServerTest, TokenGuardsCallsThatChangeState) {
   EXPECT_TRUE(admin->DeleteMap("room").ok());
 }
 
+TEST_F(ServerTest, TooBigAMapFailsTheBuildWithResourceExhausted) {
+  Daemon d(db_, dir_.path().string(), {"--map-max-mb", "1"});
+  auto c = Connect(d);
+  AddRoom(*c);
+  absl::StatusOr<v1::BuildMapEvent> big = c->BuildMap(KStepRequest("big", 0.02));
+  EXPECT_EQ(big.status().code(), absl::StatusCode::kResourceExhausted) << big.status();
+  absl::StatusOr<v1::MapRecord> r = c->GetMap("big");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->state(), v1::MAP_STATE_FAILED);
+  EXPECT_FALSE(r->error().empty());
+  EXPECT_THAT(d.log(), HasSubstr("build failed"));
+  // The daemon is fine and the name can be used again.
+  BuildOrDie(*c, KStepRequest("big", 0.5));
+}
+
+TEST_F(ServerTest, CacheBudgetEvictsAndReloads) {
+  // Two maps of ~10 MiB each in a 12 MiB cache: asking them in turn reloads each time.
+  Daemon d(db_, dir_.path().string(), {"--cache-mb", "12"});
+  auto c = Connect(d);
+  AddRoom(*c);
+  BuildOrDie(*c, KStepRequest("a", 0.05));
+  BuildOrDie(*c, KStepRequest("b", 0.051));
+  for (int i = 0; i < 3; ++i) {
+    for (const char* map : {"a", "b"}) {
+      absl::StatusOr<v1::KStepPlan> p = c->PlanKStep(map, {1, 1}, {1, 0.3});
+      ASSERT_TRUE(p.ok()) << p.status();
+    }
+  }
+  const std::string log = d.log();
+  std::size_t loads = 0;
+  for (std::size_t at = 0; (at = log.find("loaded from the store", at)) != std::string::npos; ++at) {
+    ++loads;
+  }
+  EXPECT_GE(loads, 4u) << log;
+}
+
 TEST_F(ServerTest, RetriesUntilTheServerIsUp) {
   // A client made before the daemon exists rides out UNAVAILABLE with retries.
   ClientOptions o;
