@@ -45,6 +45,9 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
   } else if (key == "token-file") {
     if (value.empty()) return absl::InvalidArgumentError("token-file must not be empty");
     c.token_file = value;
+  } else if (key == "tls-cert" || key == "tls-key") {
+    if (value.empty()) return absl::InvalidArgumentError(fmt::format("{} must not be empty", key));
+    (key == "tls-cert" ? c.tls_cert : c.tls_key) = value;
   } else if (key == "port-file") {
     c.port_file = value;
   } else if (key == "build-threads") {
@@ -112,6 +115,8 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --map-max-mb N          refuse to build a map bigger than this     [2048]
   --grace-seconds S       on SIGTERM/SIGINT, time running RPCs get   [10]
   --log-level LEVEL       trace|debug|info|warn|error                [info]
+  --tls-cert PEM --tls-key PEM
+                          serve TLS with this certificate chain and private key
   --token-file PATH       require the token in PATH (first line) for calls that change
                           state: surfaces add, maps build/delete/cancel
 
@@ -157,6 +162,9 @@ absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
     if (key == "config") continue;
     absl::Status st = Set(c, key, value);
     if (!st.ok()) return absl::InvalidArgumentError(fmt::format("--{}", st.message()));
+  }
+  if (c.tls_cert.empty() != c.tls_key.empty()) {
+    return absl::InvalidArgumentError("tls-cert and tls-key go together: give both or neither");
   }
   return c;
 }

@@ -22,6 +22,9 @@ struct Config {
   double grace_seconds = 10.0;
   std::string log_level = "info";
   std::string token_file;  // when set, state-changing RPCs need this token
+  // TLS: both or neither (PEM files).
+  std::string tls_cert;
+  std::string tls_key;
   bool help = false;
 };
 

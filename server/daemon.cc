@@ -7,9 +7,30 @@
 
 #include <cctype>
 #include <fstream>
+#include <sstream>
 
 namespace foothold::server {
 namespace {
+
+absl::StatusOr<std::string> ReadAll(const std::string& what, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::FailedPreconditionError(fmt::format("cannot read {} {}", what, path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Plaintext unless a certificate and key are configured.
+absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> Credentials(const Config& config) {
+  if (config.tls_cert.empty()) return grpc::InsecureServerCredentials();
+  absl::StatusOr<std::string> cert = ReadAll("TLS certificate", config.tls_cert);
+  if (!cert.ok()) return cert.status();
+  absl::StatusOr<std::string> key = ReadAll("TLS key", config.tls_key);
+  if (!key.ok()) return key.status();
+  grpc::SslServerCredentialsOptions options;
+  options.pem_key_cert_pairs.push_back({*key, *cert});
+  return grpc::SslServerCredentials(options);
+}
 
 // The first line of the file, trimmed; it must not be empty.
 absl::StatusOr<std::string> ReadToken(const std::string& path) {
@@ -58,7 +79,9 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(config.listen, grpc::InsecureServerCredentials(), &port);
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials = Credentials(config);
+  if (!credentials.ok()) return credentials.status();
+  builder.AddListeningPort(config.listen, *credentials, &port);
   builder.SetMaxReceiveMessageSize(16 << 20);
   builder.SetMaxSendMessageSize(512 << 20);  // exports of big maps
   builder.RegisterService(d->registry_service_.get());
@@ -71,9 +94,10 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   d->address_ = fmt::format("{}:{}", host, port);
   d->server_->GetHealthCheckService()->SetServingStatus(true);
-  spdlog::info("footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s){})",
+  spdlog::info("footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s){}{})",
                config.db, d->address_, d->store_->schema_version(), config.cache_mb,
-               config.build_threads, d->auth_.enabled() ? ", token required to change state" : "");
+               config.build_threads, d->auth_.enabled() ? ", token required to change state" : "",
+               config.tls_cert.empty() ? "" : ", TLS");
   return d;
 }
 

@@ -109,7 +109,7 @@ void PrintLine(const ordered& j) { std::cout << j.dump() << "\n"; }
 }  // namespace
 
 int PlanBatch(Context& ctx, const Args& args) {
-  absl::Status known = args.CheckKnown({"server", "json", "timeout", "help", "token", "map"});
+  absl::Status known = args.CheckKnown({"server", "json", "timeout", "help", "token", "tls-ca", "map"});
   if (!known.ok() || args.positionals().size() > 1 || !args.Has("map")) {
     std::cerr << "foothold: " << (known.ok() ? "usage: foothold plan-batch --map NAME [FILE|-]"
                                              : std::string(known.message()))

@@ -14,7 +14,7 @@ namespace {
 
 // Common flags every command accepts (the dispatcher already handled them).
 std::set<std::string> WithCommon(std::set<std::string> flags) {
-  flags.insert({"server", "json", "timeout", "help", "token"});
+  flags.insert({"server", "json", "timeout", "help", "token", "tls-ca"});
   return flags;
 }
 

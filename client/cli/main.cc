@@ -1,14 +1,16 @@
 // foothold: the command-line client of footholdd.
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "args.h"
 #include "commands.h"
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [--timeout S] [--token T] COMMAND ...
+constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [--timeout S] [--token T] [--tls-ca PEM] COMMAND ...
 
   health
   surfaces add FILE.json [--name NAME]
@@ -26,7 +28,8 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
 goes on in footholdd; stop it with `maps cancel NAME`).
 
 The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051. A server started with
---token-file wants --token (or $FOOTHOLD_TOKEN) for surfaces add and maps build/delete/cancel. Output is for people unless
+--token-file wants --token (or $FOOTHOLD_TOKEN) for surfaces add and maps build/delete/cancel;
+one started with --tls-cert wants --tls-ca (or $FOOTHOLD_TLS_CA), the CA that signed it. Output is for people unless
 --json. Exit code 0 on success, 1 when the server refused or could not be reached, 2 for a bad
 command line.
 )";
@@ -80,6 +83,19 @@ int main(int argc, char** argv) {
   foothold::ClientOptions options;
   if (const char* env = std::getenv("FOOTHOLD_TOKEN"); env != nullptr) options.token = env;
   if (args.Has("token")) options.token = *args.Get("token");
+  std::string tls_ca;
+  if (const char* env = std::getenv("FOOTHOLD_TLS_CA"); env != nullptr) tls_ca = env;
+  if (args.Has("tls-ca")) tls_ca = *args.Get("tls-ca");
+  if (!tls_ca.empty()) {
+    std::ifstream in(tls_ca, std::ios::binary);
+    std::ostringstream pem;
+    pem << in.rdbuf();
+    if (!in || pem.str().empty()) {
+      std::cerr << "foothold: cannot read --tls-ca " << tls_ca << "\n";
+      return kUsage;
+    }
+    options.tls_root_pem = pem.str();
+  }
   if (args.Has("timeout")) {
     absl::StatusOr<double> t = ParseNumber("--timeout", *args.Get("timeout"));
     if (!t.ok() || *t <= 0 || *t > 86400) {

@@ -1,4 +1,6 @@
 // The real `foothold` binary against a real footholdd: exit codes, stderr lines and JSON.
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "gmock/gmock.h"
@@ -287,6 +289,30 @@ TEST(CliTokenTest, TokenFromFlagOrEnvironment) {
                           "--start", "1,1", "--direction", "1,0.3"})
                 .exit_code,
             0);
+}
+
+TEST(CliTlsTest, TrustsTheGivenCa) {
+  if (::access("/usr/bin/openssl", X_OK) != 0) GTEST_SKIP() << "no openssl to make a certificate";
+  testing::TempDir dir("cli-tls");
+  const std::string cert = dir.File("cert.pem"), key = dir.File("key.pem");
+  ASSERT_EQ(testing::Run({"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes",
+                          "-keyout", key, "-out", cert, "-days", "2", "-subj", "/CN=localhost",
+                          "-addext", "subjectAltName=IP:127.0.0.1"})
+                .exit_code,
+            0);
+  testing::Daemon d(dir.File("foothold.db"), dir.path().string(),
+                    {"--tls-cert", cert, "--tls-key", key});
+  testing::RunResult ok =
+      testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "--tls-ca", cert, "health"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  testing::RunResult env = testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "health"}, "",
+                                        {{"FOOTHOLD_TLS_CA", cert}});
+  EXPECT_EQ(env.exit_code, 0) << env.err;
+  EXPECT_EQ(testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "health"}).exit_code, 1);
+  EXPECT_EQ(testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "--tls-ca",
+                          dir.File("missing.pem"), "health"})
+                .exit_code,
+            2);
 }
 
 }  // namespace

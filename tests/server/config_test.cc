@@ -48,6 +48,7 @@ TEST(ConfigTest, BadValuesNameTheKey) {
       {{"stray"}, "stray"},
       {{"--config", "/nonexistent.conf"}, "/nonexistent.conf"},
       {{"--token-file", ""}, "token-file"},
+      {{"--tls-cert", "c.pem"}, "tls-key"},
   };
   for (const Case& k : cases) {
     absl::StatusOr<Config> c = ParseConfig(k.args);

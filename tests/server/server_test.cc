@@ -1,6 +1,7 @@
 // footholdd integration: a real daemon on an ephemeral loopback port with a real database
 // file, driven through the client library.
 #include <signal.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
@@ -558,6 +559,25 @@ TEST_F(ServerTest, CacheBudgetEvictsAndReloads) {
     ++loads;
   }
   EXPECT_GE(loads, 4u) << log;
+}
+
+TEST_F(ServerTest, ServesTlsWhenConfigured) {
+  if (::access("/usr/bin/openssl", X_OK) != 0) GTEST_SKIP() << "no openssl to make a certificate";
+  const std::string cert = dir_.File("cert.pem"), key = dir_.File("key.pem");
+  testing::RunResult made = testing::Run(
+      {"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", key, "-out",
+       cert, "-days", "2", "-subj", "/CN=localhost", "-addext",
+       "subjectAltName=IP:127.0.0.1,DNS:localhost"});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  Daemon d(db_, dir_.path().string(), {"--tls-cert", cert, "--tls-key", key});
+  ClientOptions tls;
+  tls.tls_root_pem = testing::ReadFile(cert);
+  auto secure = Connect(d, tls);
+  EXPECT_TRUE(secure->Health().ok());
+  AddRoom(*secure);
+  ClientOptions plain;
+  plain.max_attempts = 1;
+  EXPECT_EQ(Connect(d, plain)->Health().code(), absl::StatusCode::kUnavailable);
 }
 
 TEST_F(ServerTest, RetriesUntilTheServerIsUp) {

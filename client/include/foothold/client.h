@@ -34,6 +34,8 @@ struct ClientOptions {
   // Sent with every call (`authorization: Bearer ...`) when not empty: a footholdd started with
   // --token-file wants it for calls that change state.
   std::string token;
+  // PEM root certificates to trust: when not empty the channel uses TLS.
+  std::string tls_root_pem;
   // Own TCP connection instead of gRPC's shared subchannel pool (load tests: one per client).
   bool own_connection = false;
 };
