@@ -65,6 +65,65 @@ int main() {
     std::cout << "state " << StateName(st, names) << ": " << vs.size() << " vertices, " << intra
               << " intra edges, " << roots.size() << " components\n";
   }
+  // Which vertices the supine pose reaches (F) and which reach a standing vertex (R), ignoring
+  // masks: where the two sets meet nowhere, the map has no path whatever the limits.
+  {
+    const int n = static_cast<int>(map->vertices().size());
+    int start = -1;
+    double nearest = 1e9;
+    const double offset = 0.5 * flat.total_length() - flat.ClosestPoint(Eigen::Vector2d(supine[0], supine[1])).s;
+    const Eigen::VectorXd canonical = TranslateAlong(flat, supine, offset);
+    for (int v : map->VerticesIn(poses.Touching(supine))) {
+      const double d = poses.Travel(map->vertices()[v].q, canonical);
+      if (d < nearest) {
+        nearest = d;
+        start = v;
+      }
+    }
+    std::vector<std::vector<int>> into(n);
+    for (const Edge& e : map->edges()) into[e.to].push_back(e.from);
+    auto flood = [&](std::vector<int> open, bool forward) {
+      std::vector<char> seen(n, 0);
+      for (int v : open) seen[v] = 1;
+      while (!open.empty()) {
+        const int v = open.back();
+        open.pop_back();
+        std::vector<int> next;
+        if (forward) {
+          auto [lo, hi] = map->OutEdges(v);
+          for (int i = lo; i < hi; ++i) next.push_back(map->edges()[i].to);
+        } else {
+          next = into[v];
+        }
+        for (int u : next) {
+          if (!seen[u]) {
+            seen[u] = 1;
+            open.push_back(u);
+          }
+        }
+      }
+      return seen;
+    };
+    std::vector<int> goals;
+    for (int v : map->VerticesIn(standing.feet)) {
+      if (planner.IsStanding(v, standing)) goals.push_back(v);
+    }
+    std::cout << "supine's nearest vertex " << start << " (" << nearest << " m away), " << goals.size()
+              << " standing vertices\n";
+    if (start >= 0) {
+      const std::vector<char> from_start = flood({start}, true), to_goal = flood(goals, false);
+      for (const auto& [st, vs] : members) {
+        int f = 0, r = 0, both = 0;
+        for (int v : vs) {
+          f += from_start[v];
+          r += to_goal[v];
+          both += from_start[v] && to_goal[v];
+        }
+        std::cout << "reach " << StateName(st, names) << ": from supine " << f << ", to standing " << r
+                  << ", both " << both << " of " << vs.size() << "\n";
+      }
+    }
+  }
   for (double limit : {100.0, 50.0, 30.0, 20.0}) {
     QueryParams q;
     q.limits = Eigen::VectorXd::Constant(4, limit);
