@@ -2,6 +2,7 @@
 // supine-to-standing queries at several uniform limits. PIM_STEP, PIM_K, PIM_LINKS, PIM_RAND
 // override the build parameters.
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <numbers>
 #include <set>
 
+#include "core/ik/ik.h"
 #include "core/pim/builder.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/query.h"
@@ -124,11 +126,35 @@ int main() {
       }
     }
   }
-  for (double limit : {100.0, 50.0, 30.0, 20.0}) {
+  // Prone: face down, toes tucked (toe and knee on the ground), arm stretched beyond the head.
+  Eigen::VectorXd prone = supine;
+  {
+    const double s0 = 10.0, knee_toe = std::hypot(0.12, 0.25);
+    std::vector<ik::SurfaceTarget> targets = {{1, s0}, {2, s0 + knee_toe}, {3, s0 + knee_toe + 0.25},
+                                              {4, s0 + knee_toe + 0.75}, {5, s0 + knee_toe + 1.0},
+                                              {6, s0 + knee_toe + 1.25}};
+    Eigen::VectorXd seed(7);
+    seed << 0.0, 0.12, -std::numbers::pi / 2 + 0.4, 0.0, 0.0, std::numbers::pi, 0.0;
+    seed = ik::AnchorSeed(model, seed, 1, flat.PointAt(s0).position);
+    const ik::IkResult r = ik::SolveIkOnSurface(model, flat, targets, seed);
+    std::string why;
+    std::cout << "prone IK " << (r.converged ? "ok" : r.reason) << ", touches "
+              << StateName(poses.Touching(r.q), names) << ", feasible "
+              << poses.Feasible(r.q, poses.Touching(r.q), {}, nullptr, &why) << " " << why << "\n";
+    prone = r.q;
+  }
+  for (const auto& [label, start] : {std::pair{"supine", supine}, std::pair{"prone", prone}})
+  for (double limit : {100.0, 50.0, 40.0, 30.0, -50.0}) {
+    std::cout << label << " ";
     QueryParams q;
-    q.limits = Eigen::VectorXd::Constant(4, limit);
+    // A negative entry means: that uniform limit with the elbow at a quarter of it.
+    q.limits = Eigen::VectorXd::Constant(4, std::abs(limit));
+    if (limit < 0) {
+      q.limits[3] = std::abs(limit) / 4;
+      std::cout << "(elbow " << q.limits[3] << ") ";
+    }
     const auto t1 = std::chrono::steady_clock::now();
-    absl::StatusOr<RecoveryPlan> plan = planner.Plan(supine, std::nullopt, standing, q);
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     if (!plan.ok()) {
       std::cout << limit << " Nm: error " << plan.status() << "\n";
@@ -137,6 +163,11 @@ int main() {
     std::cout << limit << " Nm: " << (plan->feasible ? "feasible" : "infeasible: " + plan->reason) << " in "
               << ms << " ms, " << plan->waypoints.size() << " waypoints\n";
     for (ContactState s : plan->states) std::cout << "   " << StateName(s, names) << "\n";
+    if (plan->feasible) {
+      std::cout << "   peak torque ratio per joint:";
+      for (int j = 0; j < plan->peak_ratio.size(); ++j) std::cout << " " << model.joints()[j].name << " " << plan->peak_ratio[j];
+      std::cout << "; length " << plan->length << " m, " << plan->exact_checks << " exact checks\n";
+    }
   }
   return 0;
 }

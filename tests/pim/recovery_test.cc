@@ -1,0 +1,164 @@
+// Recovery queries on a flat-ground map, every plan re-checked by an independent checker that
+// uses only kinematics: the static equation with the plan's own torques and forces, friction
+// cones, torque limits, contacts on the ground, no penetration, one contact change at a time,
+// and the stated resolution.
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/ik/ik.h"
+#include "core/ik/penetration.h"
+#include "core/kinematics/kinematics.h"
+#include "core/pim/builder.h"
+#include "core/pim/pose_check.h"
+#include "core/pim/query.h"
+#include "tests/pim/test_data.h"
+
+namespace foothold::pim {
+namespace {
+
+// Face down, toes tucked, the arm stretched beyond the head: every designated point but the
+// heel on the ground.
+Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& flat) {
+  const double s0 = 10.0, knee_toe = std::hypot(0.12, 0.25);
+  const std::vector<ik::SurfaceTarget> targets = {
+      {1, s0}, {2, s0 + knee_toe}, {3, s0 + knee_toe + 0.25}, {4, s0 + knee_toe + 0.75},
+      {5, s0 + knee_toe + 1.0}, {6, s0 + knee_toe + 1.25}};
+  Eigen::VectorXd seed(7);
+  seed << 0.0, 0.12, -std::numbers::pi / 2 + 0.4, 0.0, 0.0, std::numbers::pi, 0.0;
+  seed = ik::AnchorSeed(model, seed, 1, flat.PointAt(s0).position);
+  const ik::IkResult r = ik::SolveIkOnSurface(model, flat, targets, seed);
+  EXPECT_TRUE(r.converged) << r.reason;
+  return r.q;
+}
+
+void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const geometry::Surface& ground,
+               const Eigen::VectorXd& start, const Eigen::VectorXd& limits, double resolution) {
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  ASSERT_GE(plan.waypoints.size(), 2u);
+  const PoseChecker poses(model, ground, limits);
+  EXPECT_LT(poses.Travel(plan.waypoints.front().q, start), 1e-9);
+  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
+    const Waypoint& w = plan.waypoints[i];
+    const kinematics::Kinematics k(model, w.q);
+    // G(q) = tau + sum J^T f, with the plan's own numbers.
+    Eigen::VectorXd residual = k.GravityVector();
+    residual.tail(model.num_joints()) -= w.torque;
+    ASSERT_EQ(w.contacts, ActiveContacts(w.state));
+    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+      residual -= k.ContactJacobian(w.contacts[c]).transpose() * w.forces[c];
+      const geometry::SurfacePoint p = ground.ClosestPoint(k.ContactPosition(w.contacts[c]));
+      EXPECT_LT((p.position - k.ContactPosition(w.contacts[c])).norm(), 1e-6) << "waypoint " << i;
+      const double fn = w.forces[c].dot(p.normal), ft = w.forces[c].dot(p.tangent);
+      EXPECT_GE(fn, -1e-6) << "waypoint " << i << ": the ground pulls";
+      EXPECT_LE(std::abs(ft), ground.friction(p.loop) * fn + 1e-6) << "waypoint " << i << ": outside the cone";
+    }
+    EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-6) << "waypoint " << i << " is not in equilibrium";
+    for (int j = 0; j < model.num_joints(); ++j) {
+      EXPECT_LE(std::abs(w.torque[j]), limits[j] * (1 + 1e-9) + 1e-9) << "waypoint " << i << " joint " << j;
+    }
+    std::vector<int> touching;
+    for (int c = 0; c < model.num_contacts(); ++c) {
+      if (std::abs(ground.SignedDistance(k.ContactPosition(c))) <= 1e-6) touching.push_back(c);
+    }
+    const ik::BodyCheck body = ik::CheckBodyAgainstSurface(k, ground, touching, 1e-6);
+    EXPECT_TRUE(body.ok) << "waypoint " << i << ": " << body.reason;
+    if (i == 0) continue;
+    const Waypoint& prev = plan.waypoints[i - 1];
+    if (prev.state == w.state) {
+      EXPECT_LE(poses.Travel(prev.q, w.q), resolution * (1 + 1e-9)) << "waypoint " << i;
+    } else {
+      EXPECT_EQ(NumActive(prev.state ^ w.state), 1) << "waypoint " << i << " changes two contacts";
+      EXPECT_LT(poses.Travel(prev.q, w.q), 1e-9) << "a contact changes while moving";
+    }
+  }
+  // It ends standing: feet only, torso upright, hip up.
+  const Waypoint& last = plan.waypoints.back();
+  const kinematics::Kinematics k(model, last.q);
+  EXPECT_EQ(last.state, (1u << 0) | (1u << 1));
+  const int torso = *model.FindLink("torso");
+  EXPECT_LT(std::abs(std::remainder(k.link_frame(torso).angle, 2 * std::numbers::pi)), 0.1746);
+  EXPECT_GE(k.ContactPosition(3).y(), 0.4);
+}
+
+class RecoveryOnFlat : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = new robot::RobotModel(LoadSkeleton5());
+    flat_ = new geometry::Surface(LoadGround("flat"));
+    RecoveryBuildParams params;
+    params.sampling.step = 0.3;
+    params.threads = 2;
+    absl::StatusOr<Roadmap> map = BuildRoadmap(*model_, *flat_, params);
+    ASSERT_TRUE(map.ok()) << map.status();
+    map_ = new Roadmap(*std::move(map));
+  }
+  static void TearDownTestSuite() {
+    delete map_;
+    delete flat_;
+    delete model_;
+  }
+  absl::StatusOr<RecoveryPlan> Plan(const Eigen::VectorXd& start, const Eigen::VectorXd& limits) const {
+    QueryParams q;
+    q.limits = limits;
+    return RecoveryPlanner(*map_, *model_, *flat_).Plan(start, std::nullopt, *StandingFor(*model_), q);
+  }
+  static robot::RobotModel* model_;
+  static geometry::Surface* flat_;
+  static Roadmap* map_;
+};
+robot::RobotModel* RecoveryOnFlat::model_ = nullptr;
+geometry::Surface* RecoveryOnFlat::flat_ = nullptr;
+Roadmap* RecoveryOnFlat::map_ = nullptr;
+
+TEST_F(RecoveryOnFlat, ProneGetsUpAtFullTorque) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  const Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 100.0);
+  absl::StatusOr<RecoveryPlan> plan = Plan(prone, limits);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  CheckPlan(*plan, *model_, *flat_, prone, limits, 0.02);
+  EXPECT_GE(plan->contact_changes, 3);
+}
+
+TEST_F(RecoveryOnFlat, AWeakElbowIsMaskedNotRebuilt) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 50.0);
+  limits[3] = 12.5;  // the elbow motor at a quarter
+  absl::StatusOr<RecoveryPlan> plan = Plan(prone, limits);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  CheckPlan(*plan, *model_, *flat_, prone, limits, 0.02);
+}
+
+TEST_F(RecoveryOnFlat, TooWeakToStandIsAnAnswerWithAReason) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  const auto t0 = std::chrono::steady_clock::now();
+  absl::StatusOr<RecoveryPlan> plan = Plan(prone, Eigen::VectorXd::Constant(4, 5.0));
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_FALSE(plan->feasible);
+  EXPECT_NE(plan->failure, Failure::kNone);
+  EXPECT_FALSE(plan->reason.empty());
+  EXPECT_LT(ms, 200.0);
+}
+
+TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  Eigen::VectorXd nan = prone;
+  nan[4] = std::nan("");
+  EXPECT_EQ(Plan(nan, Eigen::VectorXd::Constant(4, 100.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  absl::StatusOr<RecoveryPlan> above = Plan(prone, Eigen::VectorXd::Constant(4, 150.0));
+  ASSERT_EQ(above.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(std::string(above.status().message()).find("knee"), std::string::npos);
+  EXPECT_EQ(Plan(prone, Eigen::VectorXd::Constant(3, 50.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  Eigen::VectorXd floating = prone;
+  floating[1] += 1.0;  // nothing touches the ground
+  EXPECT_EQ(Plan(floating, Eigen::VectorXd::Constant(4, 100.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  Eigen::VectorXd sunk = prone;
+  sunk[1] -= 0.05;  // through the floor
+  EXPECT_EQ(Plan(sunk, Eigen::VectorXd::Constant(4, 100.0)).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace foothold::pim
