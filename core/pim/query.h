@@ -17,6 +17,7 @@
 #define FOOTHOLD_CORE_PIM_QUERY_H_
 
 #include <chrono>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,7 +35,7 @@ namespace foothold::pim {
 struct StandingGoal {
   ContactState feet = 0;
   int upright_link = 0;              // its frame's +z must point up within the tolerance
-  double upright_tolerance = 0.1745;  // rad (10 deg)
+  double upright_tolerance = 10.0 * std::numbers::pi / 180.0;  // rad
   int height_point = 0;              // a contact index whose height above the ground is tested
   double min_height = 0.4;           // m
 };

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "core/ik/ik.h"
+#include "core/kinematics/kinematics.h"
 #include "core/pim/builder.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/query.h"
@@ -21,7 +22,7 @@ using namespace foothold::pim;
 
 int main() {
   const robot::RobotModel model = LoadSkeleton5();
-  const geometry::Surface flat = LoadGround("flat");
+  const geometry::Surface flat = LoadGround(std::getenv("PIM_SURFACE") ? std::getenv("PIM_SURFACE") : "flat");
   RecoveryBuildParams params;
   params.sampling.step = std::getenv("PIM_STEP") ? std::atof(std::getenv("PIM_STEP")) : 0.2;
   params.threads = 2;
@@ -41,7 +42,14 @@ int main() {
   std::vector<std::string> names;
   for (const auto& c : model.contacts()) names.push_back(c.name);
   Eigen::VectorXd supine(7);
-  supine << 10.0, 0.0, std::numbers::pi / 2, 0.0, 0.0, std::numbers::pi, 0.0;
+  supine << 0.0, 0.0, std::numbers::pi / 2, 0.0, 0.0, std::numbers::pi, 0.0;
+  {
+    // Lay it on the ground wherever the ground is: heel, knee, hip, shoulder, elbow, hand.
+    const double s0 = 0.5 * flat.total_length();
+    std::vector<ik::SurfaceTarget> targets = {{0, s0}, {2, s0 - 0.25}, {3, s0 - 0.5}, {4, s0 - 1.0}, {5, s0 - 1.25}, {6, s0 - 1.5}};
+    const ik::IkResult r = ik::SolveIkOnSurface(model, flat, targets, ik::AnchorSeed(model, supine, 0, flat.PointAt(s0).position));
+    if (r.converged) supine = r.q;
+  }
   const PoseChecker poses(model, flat, model.torque_limits());
   const RecoveryPlanner planner(*map, model, flat);
   const StandingGoal standing = *StandingFor(model);
@@ -66,6 +74,13 @@ int main() {
     for (int v : vs) roots.insert(find(v));
     std::cout << "state " << StateName(st, names) << ": " << vs.size() << " vertices, " << intra
               << " intra edges, " << roots.size() << " components\n";
+  }
+  for (int v : map->VerticesIn(standing.feet)) {
+    const kinematics::Kinematics k(model, map->vertices()[v].q);
+    std::cout << "feet vertex " << v << ": torso tilt "
+              << std::remainder(k.link_frame(standing.upright_link).angle, 2 * std::numbers::pi) * 180 / std::numbers::pi
+              << " deg, hip height " << flat.SignedDistance(k.ContactPosition(standing.height_point)) << " m"
+              << (planner.IsStanding(v, standing) ? " (standing)" : "") << "\n";
   }
   // Which vertices the supine pose reaches (F) and which reach a standing vertex (R), ignoring
   // masks: where the two sets meet nowhere, the map has no path whatever the limits.
@@ -129,7 +144,7 @@ int main() {
   // Prone: face down, toes tucked (toe and knee on the ground), arm stretched beyond the head.
   Eigen::VectorXd prone = supine;
   {
-    const double s0 = 10.0, knee_toe = std::hypot(0.12, 0.25);
+    const double s0 = 0.5 * flat.total_length(), knee_toe = std::hypot(0.12, 0.25);
     std::vector<ik::SurfaceTarget> targets = {{1, s0}, {2, s0 + knee_toe}, {3, s0 + knee_toe + 0.25},
                                               {4, s0 + knee_toe + 0.75}, {5, s0 + knee_toe + 1.0},
                                               {6, s0 + knee_toe + 1.25}};
