@@ -9,6 +9,7 @@ add_library(foothold_server STATIC
   build_watch_reactor.cc
   config.cc
   daemon.cc
+  db_lock.cc
   kstep_kind.cc
   map_cache.cc
   map_kinds.cc

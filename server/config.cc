@@ -37,9 +37,16 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     if (value.empty()) return absl::InvalidArgumentError("db must not be empty");
     c.db = value;
   } else if (key == "listen") {
-    if (value.find(':') == std::string::npos) {
+    const std::size_t colon = value.rfind(':');
+    if (colon == std::string::npos) {
       return absl::InvalidArgumentError(
           fmt::format("listen must be HOST:PORT (port 0 picks a free one), got '{}'", value));
+    }
+    const std::string port = value.substr(colon + 1);
+    if (port.empty() || port.size() > 5 ||
+        port.find_first_not_of("0123456789") != std::string::npos || std::stoi(port) > 65535) {
+      return absl::InvalidArgumentError(
+          fmt::format("listen port must be a number from 0 to 65535, got '{}'", port));
     }
     c.listen = value;
   } else if (key == "token-file") {

@@ -54,6 +54,9 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
     if (!token.ok()) return token.status();
     d->auth_ = Authorizer(*std::move(token));
   }
+  absl::StatusOr<std::unique_ptr<DbLock>> lock = DbLock::Acquire(config.db);
+  if (!lock.ok()) return lock.status();
+  d->lock_ = *std::move(lock);
   absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
   if (!store.ok()) return store.status();
   d->store_ = *std::move(store);
@@ -81,6 +84,8 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   int port = 0;
   absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials = Credentials(config);
   if (!credentials.ok()) return credentials.status();
+  // No SO_REUSEPORT: a second daemon on a port in use must fail, not share its traffic.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(config.listen, *credentials, &port);
   builder.SetMaxReceiveMessageSize(16 << 20);
   builder.SetMaxSendMessageSize(512 << 20);  // exports of big maps

@@ -12,6 +12,7 @@
 
 #include "absl/status/statusor.h"
 #include "server/config.h"
+#include "server/db_lock.h"
 #include "server/maps_service.h"
 #include "server/planner_service.h"
 #include "server/registry_service.h"
@@ -32,6 +33,7 @@ class Daemon {
  private:
   Daemon() = default;
 
+  std::unique_ptr<DbLock> lock_;  // first in, last out: held while the store is open
   std::unique_ptr<storage::Store> store_;
   std::unique_ptr<MapManager> maps_;
   RpcGate gate_;

@@ -75,5 +75,29 @@ TEST(ConfigTest, DaemonRefusesAnUnusableDatabase) {
   EXPECT_THAT(r.err, HasSubstr("cannot start"));
 }
 
+TEST(ConfigTest, PortMustBeInRange) {
+  testing::RunResult r = testing::Run({FOOTHOLDD_PATH, "--listen", "127.0.0.1:99999"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("0 to 65535"));
+}
+
+TEST(ConfigTest, OneDaemonPerDatabase) {
+  testing::TempDir dir("onedb");
+  const std::string db = dir.File("f.db");
+  testing::Daemon first(db, dir.path().string());
+  testing::RunResult second = testing::Run({FOOTHOLDD_PATH, "--db", db, "--listen", "127.0.0.1:0"});
+  EXPECT_EQ(second.exit_code, 1);
+  EXPECT_THAT(second.err, HasSubstr("already served by another footholdd (pid " + std::to_string(first.pid())));
+}
+
+TEST(ConfigTest, APortInUseIsNotShared) {
+  testing::TempDir dir("busyport");
+  testing::Daemon first(dir.File("a.db"), dir.path().string());
+  testing::RunResult second =
+      testing::Run({FOOTHOLDD_PATH, "--db", dir.File("b.db"), "--listen", first.address()});
+  EXPECT_EQ(second.exit_code, 1);
+  EXPECT_THAT(second.err, HasSubstr("cannot listen"));
+}
+
 }  // namespace
 }  // namespace foothold::server
