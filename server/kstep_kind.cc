@@ -25,18 +25,12 @@ kstep::MapParams ToParams(const storage::KStepSpec& spec) {
 }  // namespace
 
 absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
-                                                 const geometry::Surface& surface) {
+                                                 const geometry::Surface& surface,
+                                                 std::size_t max_bytes) {
   storage::KStepSpec spec;
   if (!std::isfinite(params.ds()) || params.ds() <= 0) {
     return absl::InvalidArgumentError(
         fmt::format("spec.kstep.ds must be a finite number > 0, got {}", params.ds()));
-  }
-  const double points = surface.total_length() / params.ds();
-  if (points > kMaxPoints) {
-    return absl::InvalidArgumentError(fmt::format(
-        "spec.kstep.ds = {} is too fine for surface '{}' (length {:.3f}): {:.0f} points, at most "
-        "{:.0f}",
-        params.ds(), surface.name(), surface.total_length(), points, kMaxPoints));
   }
   spec.ds = params.ds();
   if (params.has_theta_max_deg()) {
@@ -62,6 +56,17 @@ absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
     return absl::InvalidArgumentError(fmt::format(
         "spec.kstep.goal.center ({}, {}) is not in the free space of surface '{}'", spec.goal_x,
         spec.goal_y, surface.name()));
+  }
+  // The rest of what a build would reject (a goal disc reaching a wall, no closed loop, a map
+  // too big for max_bytes, saying how much it would need), before any record is made.
+  if (absl::Status check = kstep::Map::Check(surface, ToParams(spec), max_bytes); !check.ok()) {
+    if (absl::IsInvalidArgument(check)) {
+      return absl::InvalidArgumentError(fmt::format("spec.kstep: {}", check.message()));
+    }
+    if (absl::IsResourceExhausted(check)) {  // the size follows from ds
+      return absl::ResourceExhaustedError(fmt::format("spec.kstep.ds: {}", check.message()));
+    }
+    return check;
   }
   return spec;
 }

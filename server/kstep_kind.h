@@ -15,12 +15,11 @@
 
 namespace foothold::server::kstep_kind {
 
-// Most points the discretisation may produce; ds below total_length / kMaxPoints is refused
-// up front (the map grows with the square of the point count).
-inline constexpr double kMaxPoints = 20000;
-
+// Validates fully (kstep::Map::Check, with max_bytes), so a build that is accepted only fails
+// for reasons that appear while building.
 absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
-                                                 const geometry::Surface& surface);
+                                                 const geometry::Surface& surface,
+                                                 std::size_t max_bytes);
 void SpecToProto(const storage::KStepSpec& spec, v1::KStepParams* out);
 absl::StatusOr<BuiltMap> Build(const geometry::Surface& surface, const storage::KStepSpec& spec,
                                const BuildControl& control);

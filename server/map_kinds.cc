@@ -5,10 +5,11 @@
 namespace foothold::server {
 
 absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec,
-                                               const geometry::Surface& surface) {
+                                               const geometry::Surface& surface,
+                                               std::size_t max_bytes) {
   switch (spec.kind_case()) {
     case v1::MapSpec::kKstep: {
-      absl::StatusOr<storage::KStepSpec> s = kstep_kind::SpecFromProto(spec.kstep(), surface);
+      absl::StatusOr<storage::KStepSpec> s = kstep_kind::SpecFromProto(spec.kstep(), surface, max_bytes);
       if (!s.ok()) return s.status();
       return storage::MapSpec(*s);
     }

@@ -20,7 +20,8 @@ namespace foothold::server {
 
 // Validates the wire parameters against the surface they will be built on.
 absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec,
-                                               const geometry::Surface& surface);
+                                               const geometry::Surface& surface,
+                                               std::size_t max_bytes);
 void SpecToProto(const storage::MapSpec& spec, v1::MapSpec* out);
 
 struct BuildControl {

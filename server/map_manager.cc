@@ -76,7 +76,7 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
   if (!ok.ok()) return ok;
   absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = SurfaceFor(request.surface());
   if (!surface.ok()) return surface.status();
-  absl::StatusOr<storage::MapSpec> spec = SpecFromProto(request.spec(), **surface);
+  absl::StatusOr<storage::MapSpec> spec = SpecFromProto(request.spec(), **surface, options_.map_max_bytes);
   if (!spec.ok()) return spec.status();
 
   std::lock_guard<std::mutex> lock(mu_);

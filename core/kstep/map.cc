@@ -114,6 +114,11 @@ absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgres
 
 Map::Map(std::shared_ptr<const internal::MapData> data) : data_(std::move(data)) {}
 
+absl::Status Map::Check(const geometry::Surface& surface, const MapParams& params,
+                        std::size_t max_bytes) {
+  return internal::PrepareMapData(surface, params, max_bytes).status();
+}
+
 absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams& params,
                                const BuildOptions& options) {
   BuildProgress progress(options);

@@ -75,6 +75,11 @@ class Map {
  public:
   static absl::StatusOr<Map> Build(const geometry::Surface& surface, const MapParams& params,
                                    const BuildOptions& options = {});
+  // Everything Build would reject before its expensive part (bad parameters, a goal outside
+  // free space, no closed loop, more than max_bytes): milliseconds, so a service can answer
+  // a bad request at once instead of failing a queued build.
+  static absl::Status Check(const geometry::Surface& surface, const MapParams& params,
+                            std::size_t max_bytes = BuildOptions{}.max_bytes);
 
   const MapParams& params() const;
   // The surface the map was built on (a copy owned by the map).

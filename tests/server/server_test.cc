@@ -286,7 +286,9 @@ TEST_F(ServerTest, BadBuildInputs) {
       {[](auto& r) { r.mutable_spec()->mutable_kstep()->set_ds(-1); },
        absl::StatusCode::kInvalidArgument, "spec.kstep.ds"},
       {[](auto& r) { r.mutable_spec()->mutable_kstep()->set_ds(1e-9); },
-       absl::StatusCode::kInvalidArgument, "spec.kstep.ds"},
+       absl::StatusCode::kResourceExhausted, "would need about"},
+      {[](auto& r) { r.mutable_spec()->mutable_kstep()->mutable_goal()->set_radius(100); },
+       absl::StatusCode::kInvalidArgument, "spec.kstep: goal disc"},
       {[](auto& r) { r.mutable_spec()->mutable_kstep()->set_theta_max_deg(90); },
        absl::StatusCode::kInvalidArgument, "theta_max_deg"},
       {[](auto& r) { r.mutable_spec()->mutable_kstep()->mutable_goal()->set_radius(0); },
@@ -525,17 +527,16 @@ TEST_F(ServerTest, TokenGuardsCallsThatChangeState) {
   EXPECT_TRUE(admin->DeleteMap("room").ok());
 }
 
-TEST_F(ServerTest, TooBigAMapFailsTheBuildWithResourceExhausted) {
+TEST_F(ServerTest, TooBigAMapIsRefusedUpFrontWithResourceExhausted) {
   Daemon d(db_, dir_.path().string(), {"--map-max-mb", "1"});
   auto c = Connect(d);
   AddRoom(*c);
   absl::StatusOr<v1::BuildMapEvent> big = c->BuildMap(KStepRequest("big", 0.02));
   EXPECT_EQ(big.status().code(), absl::StatusCode::kResourceExhausted) << big.status();
-  absl::StatusOr<v1::MapRecord> r = c->GetMap("big");
-  ASSERT_TRUE(r.ok());
-  EXPECT_EQ(r->state(), v1::MAP_STATE_FAILED);
-  EXPECT_FALSE(r->error().empty());
-  EXPECT_THAT(d.log(), HasSubstr("build failed"));
+  EXPECT_THAT(std::string(big.status().message()), HasSubstr("spec.kstep.ds"));
+  EXPECT_THAT(std::string(big.status().message()), HasSubstr("would need about"));
+  // Refused before any record was made: nothing failed is left behind.
+  EXPECT_EQ(c->GetMap("big").status().code(), absl::StatusCode::kNotFound);
   // The daemon is fine and the name can be used again.
   BuildOrDie(*c, KStepRequest("big", 0.5));
 }
