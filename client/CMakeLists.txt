@@ -16,7 +16,8 @@ add_executable(foothold
   cli/commands.cc
   cli/main.cc
   cli/output.cc
-  cli/progress.cc)
+  cli/progress.cc
+  cli/text.cc)
 target_link_libraries(foothold PRIVATE foothold_client nlohmann_json::nlohmann_json Threads::Threads)
 foothold_strict(foothold)
 

@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "output.h"
+#include "text.h"
 
 namespace foothold::cli {
 namespace {
@@ -119,6 +120,7 @@ int PlanBatch(Context& ctx, const Args& args) {
   const std::string path = args.positionals().empty() ? "-" : args.positionals()[0];
   std::ifstream file;
   if (path != "-") {
+    if (absl::Status readable = CheckInputFile(path); !readable.ok()) return ReportError(readable);
     file.open(path);
     if (!file) return ReportError(absl::NotFoundError("cannot read " + path));
   }
@@ -136,7 +138,9 @@ int PlanBatch(Context& ctx, const Args& args) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
       Pending p;
       v1::PlanBatchItem item;
-      absl::Status parsed = ParseLine(line, map, lineno, &item, &p.id);
+      absl::Status parsed = IsUtf8(line) ? ParseLine(line, map, lineno, &item, &p.id)
+                                         : absl::InvalidArgumentError(
+                                               "line " + std::to_string(lineno) + " is not valid UTF-8 text");
       if (!parsed.ok()) {
         p.error = std::string(parsed.message());
       } else if (stream_ok && stream->Send(item)) {

@@ -8,6 +8,7 @@
 
 #include "output.h"
 #include "progress.h"
+#include "text.h"
 
 namespace foothold::cli {
 namespace {
@@ -69,12 +70,14 @@ int SurfacesAdd(Context& ctx, const Args& args) {
     return UsageError(s);
   }
   const std::string& path = args.positionals()[0];
+  if (absl::Status readable = CheckInputFile(path); !readable.ok()) return ReportError(readable);
   std::ifstream in(path, std::ios::binary);
   if (!in) return ReportError(absl::NotFoundError("cannot read " + path));
   std::ostringstream text;
   text << in.rdbuf();
   const std::string json = text.str();
   if (json.empty()) return ReportError(absl::InvalidArgumentError(path + " is empty"));
+  if (!IsUtf8(json)) return ReportError(absl::InvalidArgumentError(path + " is not UTF-8 text"));
   if (json.size() > kMaxSurfaceBytes) {
     return ReportError(absl::InvalidArgumentError(path + " is " + std::to_string(json.size()) +
                                                   " bytes; surfaces over 4 MiB are refused"));

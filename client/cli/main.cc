@@ -7,6 +7,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "text.h"
 
 namespace {
 
@@ -41,6 +42,12 @@ using Command = int (*)(foothold::cli::Context&, const foothold::cli::Args&);
 int main(int argc, char** argv) {
   using namespace foothold::cli;
   std::vector<std::string> argv_vec(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < argv_vec.size(); ++i) {
+    if (!foothold::cli::IsUtf8(argv_vec[i])) {
+      std::cerr << "foothold: argument " << i + 1 << " is not valid UTF-8 text\n";
+      return 2;
+    }
+  }
   absl::StatusOr<Args> parsed = Args::Parse(argv_vec, {"json", "help", "detach"});
   if (!parsed.ok()) {
     std::cerr << "foothold: " << parsed.status().message() << "\n";

@@ -212,6 +212,14 @@ TEST_F(CliTest, BadSurfaceFiles) {
   const std::string huge = dir_->File("huge.json");
   testing::WriteFile(huge, std::string(5 << 20, ' '));
   ExpectOneErrorLine(Cli({"surfaces", "add", huge}), "4 MiB");
+  const std::string latin1 = dir_->File("latin1.json");
+  testing::WriteFile(latin1, "{\"name\": \"caf\xe9\"}");
+  ExpectOneErrorLine(Cli({"surfaces", "add", latin1}), "not UTF-8");
+  ExpectOneErrorLine(Cli({"surfaces", "add", dir_->path().string()}), "is a directory");
+  ExpectOneErrorLine(Cli({"plan-batch", "--map", "room", dir_->path().string()}), "is a directory");
+  RunResult bad_name = Cli({"maps", "show", "\xff\xfe"});
+  EXPECT_EQ(bad_name.exit_code, 2);
+  EXPECT_THAT(bad_name.err, HasSubstr("not valid UTF-8"));
 }
 
 TEST_F(CliTest, PlanBatchInOrderWithBadLines) {
