@@ -163,7 +163,13 @@ int MapsBuild(Context& ctx, const Args& args) {
     PrintJson(j);
   } else if (result->existing()) {
     std::cout << "map '" << result->map().name() << "' with these parameters already exists ("
-              << Seconds(result->map().build_seconds()) << " build); reusing it\n";
+              << Seconds(result->map().build_seconds()) << " build); reusing it";
+    // The store keys maps by their inputs, so a second name for the same map is not made.
+    if (result->map().name() != request.name()) {
+      std::cout << " — no map named '" << request.name() << "' was created; plan with --map "
+                << result->map().name();
+    }
+    std::cout << "\n";
   } else if (args.Has("detach")) {
     std::cout << "build of map '" << result->map().name() << "' started (id " << result->map().id()
               << "); follow it with `foothold maps show " << result->map().name() << "`\n";

@@ -1,3 +1,5 @@
+#include <cmath>
+#include <cstdlib>
 #include "output.h"
 
 #include <cstdio>
@@ -6,6 +8,17 @@
 #include "foothold/client.h"
 
 namespace foothold::cli {
+
+double Clean(double x) {
+  // 12 significant digits and nothing below a nanometre: far below any planner's resolution,
+  // and free of the last-bit noise of trigonometry (8.000000000000641, -1.4e-15, -0.0).
+  if (!std::isfinite(x)) return x;
+  if (std::abs(x) < 1e-9) return 0.0;  // a nanometre: rounding noise around zero
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.12g", x);
+  const double r = std::strtod(text, nullptr);
+  return r == 0.0 ? 0.0 : r;
+}
 namespace {
 
 using nlohmann::json;
@@ -95,7 +108,7 @@ json ExportJson(const v1::ExportMapResponse& e) {
                  {"radius", k.params().goal().radius()}};
     json points = json::array();
     for (const v1::KStepPoint& p : k.points()) {
-      points.push_back({{"x", p.x()}, {"y", p.y()}, {"nx", p.nx()}, {"ny", p.ny()}});
+      points.push_back({{"x", Clean(p.x())}, {"y", Clean(p.y())}, {"nx", Clean(p.nx())}, {"ny", Clean(p.ny())}});
     }
     json trajectories = json::array();
     for (const v1::KStepTrajectory& t : k.trajectories()) {
@@ -112,9 +125,9 @@ json KStepPlanJson(const v1::KStepPlan& p) {
   json j{{"feasible", p.feasible()}};
   if (p.feasible()) {
     j["contacts"] = p.contacts();
-    j["length"] = p.length();
+    j["length"] = Clean(p.length());
     json points = json::array();
-    for (const v1::Vec2& v : p.points()) points.push_back({v.x(), v.y()});
+    for (const v1::Vec2& v : p.points()) points.push_back({Clean(v.x()), Clean(v.y())});
     j["points"] = std::move(points);
   } else {
     j["reason"] = p.reason();

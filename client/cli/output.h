@@ -12,6 +12,9 @@
 
 namespace foothold::cli {
 
+// A coordinate as scripts should see it: 12 significant digits, 0 below a nanometre.
+double Clean(double x);
+
 nlohmann::json SurfaceJson(const v1::Surface& s);
 nlohmann::json MapRecordJson(const v1::MapRecord& r);
 // The export format of the issue: kind, ds, theta_max_deg, goal, points, trajectories.
