@@ -85,33 +85,21 @@ void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const g
 
 class RecoveryOnFlat : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new robot::RobotModel(LoadSkeleton5());
-    flat_ = new geometry::Surface(LoadGround("flat"));
-    RecoveryBuildParams params;
-    params.sampling.step = 0.3;
-    params.threads = 2;
-    absl::StatusOr<Roadmap> map = BuildRoadmap(*model_, *flat_, params);
-    ASSERT_TRUE(map.ok()) << map.status();
-    map_ = new Roadmap(*std::move(map));
-  }
-  static void TearDownTestSuite() {
-    delete map_;
-    delete flat_;
-    delete model_;
+  void SetUp() override {
+    const FlatWorld& world = SharedFlatWorld(0.3, SelectParams{}.per_sample);
+    model_ = &world.model;
+    flat_ = &world.flat;
+    map_ = &world.map;
   }
   absl::StatusOr<RecoveryPlan> Plan(const Eigen::VectorXd& start, const Eigen::VectorXd& limits) const {
     QueryParams q;
     q.limits = limits;
     return RecoveryPlanner(*map_, *model_, *flat_).Plan(start, std::nullopt, *StandingFor(*model_), q);
   }
-  static robot::RobotModel* model_;
-  static geometry::Surface* flat_;
-  static Roadmap* map_;
+  const robot::RobotModel* model_ = nullptr;
+  const geometry::Surface* flat_ = nullptr;
+  const Roadmap* map_ = nullptr;
 };
-robot::RobotModel* RecoveryOnFlat::model_ = nullptr;
-geometry::Surface* RecoveryOnFlat::flat_ = nullptr;
-Roadmap* RecoveryOnFlat::map_ = nullptr;
 
 TEST_F(RecoveryOnFlat, ProneGetsUpAtFullTorque) {
   const Eigen::VectorXd prone = Prone(*model_, *flat_);

@@ -15,29 +15,16 @@ namespace {
 
 class SmallMap : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new robot::RobotModel(LoadSkeleton5());
-    flat_ = new geometry::Surface(LoadGround("flat"));
-    RecoveryBuildParams params;
-    params.sampling.step = 0.3;
-    params.select.per_sample = 2;
-    params.threads = 2;
-    absl::StatusOr<Roadmap> map = BuildRoadmap(*model_, *flat_, params);
-    ASSERT_TRUE(map.ok()) << map.status();
-    map_ = new Roadmap(*std::move(map));
+  void SetUp() override {
+    const FlatWorld& world = SharedFlatWorld(0.3, 2);
+    model_ = &world.model;
+    flat_ = &world.flat;
+    map_ = &world.map;
   }
-  static void TearDownTestSuite() {
-    delete map_;
-    delete flat_;
-    delete model_;
-  }
-  static robot::RobotModel* model_;
-  static geometry::Surface* flat_;
-  static Roadmap* map_;
+  const robot::RobotModel* model_ = nullptr;
+  const geometry::Surface* flat_ = nullptr;
+  const Roadmap* map_ = nullptr;
 };
-robot::RobotModel* SmallMap::model_ = nullptr;
-geometry::Surface* SmallMap::flat_ = nullptr;
-Roadmap* SmallMap::map_ = nullptr;
 
 TEST_F(SmallMap, HasVerticesAndEveryKindOfEdge) {
   ASSERT_GT(map_->vertices().size(), 100u);
