@@ -10,7 +10,8 @@ add_library(foothold_pim
   pseudo_inverse.cc
   balance.cc
   builder.cc
-  query.cc)
+  query.cc
+  standing.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim

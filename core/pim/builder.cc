@@ -358,7 +358,23 @@ absl::StatusOr<Roadmap> Builder::Run() {
       }
     }
 
-    // 3c: transition vertices into their state's graph.
+    // Extra poses join their states the same way.
+    for (const Eigen::VectorXd& pose : params_.extra_poses) {
+      if (pose.size() != model_.num_dofs() || !pose.allFinite()) continue;
+      const ContactState state = poses_.Touching(pose);
+      if (state == 0) continue;
+      const double shift = straight_ ? ContactArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
+      const Eigen::VectorXd q = TranslateAlong(surface_, pose, -shift);
+      const PoseVerdict verdict = poses_.Check(q, state);
+      if (!verdict.feasible) continue;
+      StateWork& w = work[state - 1];
+      w.q.push_back(q);
+      w.placements.push_back(PlacementAt(state, ContactArcLengths(poses_, q, state), geometry_));
+      w.needs.push_back(verdict.need);
+      w.sample_of.push_back(-1);
+    }
+
+    // 3c: transition (and extra) vertices into their state's graph.
     std::vector<std::size_t> transition_counts(num_states);
     for (int i = 0; i < num_states; ++i) transition_counts[i] = work[i].q.size() - first_transition[i];
     done = 0;

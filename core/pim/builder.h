@@ -43,6 +43,10 @@ struct RecoveryBuildParams {
   Eigen::VectorXd build_limits;  // per joint, Nm; empty: the robot's torque limits
   std::uint64_t seed = 1;
   int transition_links = 4;
+  // Poses the map must hold (for example the standing poses of standing.h): each becomes a
+  // vertex of the contact state it touches (canonical frame on a straight profile) and is
+  // joined to that state like a transition vertex. Infeasible ones are skipped.
+  std::vector<Eigen::VectorXd> extra_poses;
   int threads = 0;  // 0: every hardware thread
 };
 

@@ -15,6 +15,7 @@
 #include "core/pim/pose_check.h"
 #include "core/pim/reachable.h"
 #include "core/pim/sampling.h"
+#include "core/pim/standing.h"
 
 namespace foothold::pim {
 namespace {
@@ -204,11 +205,6 @@ class Search {
   int exact_checks_ = 0;
 };
 
-double TiltFromUp(const kinematics::Kinematics& k, int link) {
-  // The link frame's +z in the world is (-sin a, cos a).
-  const double a = k.link_frame(link).angle;
-  return std::abs(std::remainder(a, 2.0 * std::numbers::pi));
-}
 
 }  // namespace
 
@@ -234,11 +230,7 @@ RecoveryPlanner::RecoveryPlanner(const Roadmap& map, const robot::RobotModel& mo
 
 bool RecoveryPlanner::IsStanding(int v, const StandingGoal& standing) const {
   const Vertex& x = map_->vertices()[v];
-  if (x.state != standing.feet) return false;
-  const kinematics::Kinematics k(*model_, x.q);
-  if (TiltFromUp(k, standing.upright_link) > standing.upright_tolerance) return false;
-  const Eigen::Vector2d p = k.ContactPosition(standing.height_point);
-  return surface_->SignedDistance(p) >= standing.min_height;
+  return x.state == standing.feet && UprightAndHigh(*model_, *surface_, standing, x.q);
 }
 
 absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(

@@ -15,6 +15,7 @@
 #include "core/pim/builder.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/query.h"
+#include "core/pim/standing.h"
 #include "tests/pim/test_data.h"
 
 using namespace foothold;
@@ -30,6 +31,12 @@ int main() {
   if (std::getenv("PIM_LINKS")) params.transition_links = std::atoi(std::getenv("PIM_LINKS"));
   if (std::getenv("PIM_C")) params.reach.contraction = std::atof(std::getenv("PIM_C"));
   if (std::getenv("PIM_RAND")) params.select.random_candidates = std::atoi(std::getenv("PIM_RAND"));
+  StandingGoal standing = *StandingFor(model);
+  if (std::getenv("PIM_TILT_DEG")) standing.upright_tolerance = std::atof(std::getenv("PIM_TILT_DEG")) * std::numbers::pi / 180;
+  if (!std::getenv("PIM_NO_STANDING")) {
+    params.extra_poses = StandingPoses(model, flat, standing, params.sampling.step);
+    std::cout << params.extra_poses.size() << " upright standing poses added\n";
+  }
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params);
   if (!map.ok()) {
@@ -52,7 +59,6 @@ int main() {
   }
   const PoseChecker poses(model, flat, model.torque_limits());
   const RecoveryPlanner planner(*map, model, flat);
-  const StandingGoal standing = *StandingFor(model);
 
   std::map<ContactState, std::vector<int>> members;
   for (int v = 0; v < static_cast<int>(map->vertices().size()); ++v) members[map->vertices()[v].state].push_back(v);

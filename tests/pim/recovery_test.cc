@@ -14,6 +14,7 @@
 #include "core/pim/builder.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/query.h"
+#include "core/pim/standing.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::pim {
@@ -22,7 +23,7 @@ namespace {
 // Face down, toes tucked, the arm stretched beyond the head: every designated point but the
 // heel on the ground.
 Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& flat) {
-  const double s0 = 10.0, knee_toe = std::hypot(0.12, 0.25);
+  const double s0 = 0.5 * flat.total_length(), knee_toe = std::hypot(0.12, 0.25);
   const std::vector<ik::SurfaceTarget> targets = {
       {1, s0}, {2, s0 + knee_toe}, {3, s0 + knee_toe + 0.25}, {4, s0 + knee_toe + 0.75},
       {5, s0 + knee_toe + 1.0}, {6, s0 + knee_toe + 1.25}};
@@ -35,7 +36,8 @@ Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& f
 }
 
 void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const geometry::Surface& ground,
-               const Eigen::VectorXd& start, const Eigen::VectorXd& limits, double resolution) {
+               const Eigen::VectorXd& start, const Eigen::VectorXd& limits, double resolution,
+               double upright_tolerance = 10.0 * std::numbers::pi / 180.0) {
   ASSERT_TRUE(plan.feasible) << plan.reason;
   ASSERT_GE(plan.waypoints.size(), 2u);
   const PoseChecker poses(model, ground, limits);
@@ -79,16 +81,16 @@ void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const g
   const kinematics::Kinematics k(model, last.q);
   EXPECT_EQ(last.state, (1u << 0) | (1u << 1));
   const int torso = *model.FindLink("torso");
-  EXPECT_LT(std::abs(std::remainder(k.link_frame(torso).angle, 2 * std::numbers::pi)), 0.1746);
-  EXPECT_GE(k.ContactPosition(3).y(), 0.4);
+  EXPECT_LE(std::abs(std::remainder(k.link_frame(torso).angle, 2 * std::numbers::pi)), upright_tolerance + 1e-12);
+  EXPECT_GE(ground.SignedDistance(k.ContactPosition(3)), 0.4);
 }
 
 class RecoveryOnFlat : public ::testing::Test {
  protected:
   void SetUp() override {
-    const FlatWorld& world = SharedFlatWorld(0.3, SelectParams{}.per_sample);
+    const World& world = SharedWorld("flat", 0.3, SelectParams{}.per_sample);
     model_ = &world.model;
-    flat_ = &world.flat;
+    flat_ = &world.ground;
     map_ = &world.map;
   }
   absl::StatusOr<RecoveryPlan> Plan(const Eigen::VectorXd& start, const Eigen::VectorXd& limits) const {
@@ -146,6 +148,31 @@ TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
   Eigen::VectorXd sunk = prone;
   sunk[1] -= 0.05;  // through the floor
   EXPECT_EQ(Plan(sunk, Eigen::VectorXd::Constant(4, 100.0)).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+// Without an ankle the shin stands square to the ground: on a 10 degree slope, facing uphill
+// (a planar robot cannot turn round), it leans 10 degrees back, knee flexion only moves the hip
+// further back, so an upright torso puts the centre of mass behind the heel. No pose stands
+// within 10 degrees of upright there; on flat ground several do.
+TEST(Standing, UprightIsImpossibleOnTheInclineWithoutAnAnkle) {
+  const robot::RobotModel model = LoadSkeleton5();
+  const StandingGoal standing = *StandingFor(model);
+  EXPECT_FALSE(StandingPoses(model, LoadGround("flat"), standing, 0.3).empty());
+  EXPECT_TRUE(StandingPoses(model, LoadGround("incline10"), standing, 0.3).empty());
+}
+
+// Leaning into the slope (the torso within 35 degrees of upright) it gets up from prone.
+TEST(Recovery, ProneGetsUpOnTheIncline) {
+  const World& world = SharedWorld("incline10", 0.3, SelectParams{}.per_sample);
+  StandingGoal standing = *StandingFor(world.model);
+  standing.upright_tolerance = 35.0 * std::numbers::pi / 180.0;
+  const Eigen::VectorXd prone = Prone(world.model, world.ground);
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, 100.0);
+  absl::StatusOr<RecoveryPlan> plan =
+      RecoveryPlanner(world.map, world.model, world.ground).Plan(prone, std::nullopt, standing, q);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  CheckPlan(*plan, world.model, world.ground, prone, q.limits, 0.02, standing.upright_tolerance);
 }
 
 }  // namespace

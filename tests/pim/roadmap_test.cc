@@ -16,9 +16,9 @@ namespace {
 class SmallMap : public ::testing::Test {
  protected:
   void SetUp() override {
-    const FlatWorld& world = SharedFlatWorld(0.3, 2);
+    const World& world = SharedWorld("flat", 0.3, 2);
     model_ = &world.model;
-    flat_ = &world.flat;
+    flat_ = &world.ground;
     map_ = &world.map;
   }
   const robot::RobotModel* model_ = nullptr;

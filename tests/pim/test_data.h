@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <tuple>
 #include <sstream>
 #include <string>
 
@@ -32,27 +33,27 @@ inline robot::RobotModel LoadSkeleton5() {
   return *std::move(m);
 }
 
-// The default robot and flat ground, and a map of them built once per test binary for each
-// (lattice step, postures per sample): the fixtures that need a real map share it.
-struct FlatWorld {
+// The default robot on one of the shipped grounds, and a map of them built once per test
+// binary for each (ground, lattice step, postures per sample): fixtures share it.
+struct World {
   robot::RobotModel model;
-  geometry::Surface flat;
+  geometry::Surface ground;
   Roadmap map;
 };
 
-inline const FlatWorld& SharedFlatWorld(double step, int per_sample) {
-  static std::map<std::pair<double, int>, std::unique_ptr<FlatWorld>> worlds;
-  std::unique_ptr<FlatWorld>& world = worlds[{step, per_sample}];
+inline const World& SharedWorld(const std::string& ground, double step, int per_sample) {
+  static std::map<std::tuple<std::string, double, int>, std::unique_ptr<World>> worlds;
+  std::unique_ptr<World>& world = worlds[{ground, step, per_sample}];
   if (!world) {
     robot::RobotModel model = LoadSkeleton5();
-    geometry::Surface flat = LoadGround("flat");
+    geometry::Surface surface = LoadGround(ground);
     RecoveryBuildParams params;
     params.sampling.step = step;
     params.select.per_sample = per_sample;
     params.threads = 2;
-    absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params);
+    absl::StatusOr<Roadmap> map = BuildRoadmap(model, surface, params);
     EXPECT_TRUE(map.ok()) << map.status();
-    world.reset(new FlatWorld{std::move(model), std::move(flat), map.ok() ? *std::move(map) : Roadmap()});
+    world.reset(new World{std::move(model), std::move(surface), map.ok() ? *std::move(map) : Roadmap()});
   }
   return *world;
 }
