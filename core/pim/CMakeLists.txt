@@ -11,7 +11,8 @@ add_library(foothold_pim
   balance.cc
   builder.cc
   query.cc
-  standing.cc)
+  standing.cc
+  named_poses.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim

@@ -15,6 +15,7 @@
 #include "core/kinematics/kinematics.h"
 #include "core/pim/builder.h"
 #include "core/pim/pose_check.h"
+#include "core/pim/named_poses.h"
 #include "core/pim/query.h"
 #include "core/pim/standing.h"
 #include "tests/pim/test_data.h"
@@ -22,19 +23,24 @@
 namespace foothold::pim {
 namespace {
 
-// Face down, toes tucked, the arm stretched beyond the head: every designated point but the
-// heel on the ground.
-Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& flat) {
-  const double s0 = 0.5 * flat.total_length(), knee_toe = std::hypot(0.12, 0.25);
-  const std::vector<ik::SurfaceTarget> targets = {
-      {1, s0}, {2, s0 + knee_toe}, {3, s0 + knee_toe + 0.25}, {4, s0 + knee_toe + 0.75},
-      {5, s0 + knee_toe + 1.0}, {6, s0 + knee_toe + 1.25}};
-  Eigen::VectorXd seed(7);
-  seed << 0.0, 0.12, -std::numbers::pi / 2 + 0.4, 0.0, 0.0, std::numbers::pi, 0.0;
-  seed = ik::AnchorSeed(model, seed, 1, flat.PointAt(s0).position);
-  const ik::IkResult r = ik::SolveIkOnSurface(model, flat, targets, seed);
-  EXPECT_TRUE(r.converged) << r.reason;
-  return r.q;
+Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& ground) {
+  absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, ground, "prone");
+  EXPECT_TRUE(q.ok()) << q.status();
+  return q.ok() ? *q : Eigen::VectorXd::Zero(model.num_dofs());
+}
+
+TEST(NamedPoses, RestOnFlatAndInclinedGround) {
+  const robot::RobotModel model = LoadSkeleton5();
+  for (const char* ground : {"flat", "incline10"}) {
+    const geometry::Surface g = LoadGround(ground);
+    const PoseChecker poses(model, g, model.torque_limits());
+    for (const std::string& name : PoseNames()) {
+      absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, g, name);
+      ASSERT_TRUE(q.ok()) << ground << " " << name << ": " << q.status();
+      EXPECT_GE(NumActive(poses.Touching(*q)), 5) << ground << " " << name;
+    }
+  }
+  EXPECT_EQ(NamedPose(model, LoadGround("flat"), "sideways").status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const geometry::Surface& ground,
