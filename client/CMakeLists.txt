@@ -17,6 +17,9 @@ add_executable(foothold
   cli/main.cc
   cli/output.cc
   cli/progress.cc
+  cli/recovery_commands.cc
+  cli/recovery_output.cc
+  cli/recovery_query.cc
   cli/text.cc)
 target_link_libraries(foothold PRIVATE foothold_client nlohmann_json::nlohmann_json Threads::Threads)
 foothold_strict(foothold)

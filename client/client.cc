@@ -144,6 +144,41 @@ absl::StatusOr<std::vector<v1::Surface>> Client::ListSurfaces() {
   return std::vector<v1::Surface>(response.surfaces().begin(), response.surfaces().end());
 }
 
+absl::StatusOr<v1::AddRobotResponse> Client::AddRobot(const std::string& urdf,
+                                                      const std::string& contacts_json) {
+  v1::AddRobotRequest request;
+  request.set_urdf(urdf);
+  request.set_contacts_json(contacts_json);
+  v1::AddRobotResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return registry_->AddRobot(&ctx, request, &response); },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<v1::Robot> Client::GetRobot(const std::string& name) {
+  v1::GetRobotRequest request;
+  request.set_name(name);
+  v1::Robot response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) { return registry_->GetRobot(&ctx, request, &response); },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<std::vector<v1::Robot>> Client::ListRobots() {
+  v1::ListRobotsResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx) {
+        return registry_->ListRobots(&ctx, v1::ListRobotsRequest(), &response);
+      },
+      std::nullopt);
+  if (!status.ok()) return status;
+  return std::vector<v1::Robot>(response.robots().begin(), response.robots().end());
+}
+
 absl::StatusOr<v1::BuildMapEvent> Client::Follow(
     const std::function<std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>>(
         grpc::ClientContext*)>& open,

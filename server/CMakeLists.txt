@@ -17,15 +17,20 @@ add_library(foothold_server STATIC
   maps_service.cc
   planner_service.cc
   records.cc
+  recovery_kind.cc
+  recovery_plan.cc
   registry_service.cc
+  robots.cc
   validate.cc)
 target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_server
-  PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep
+  PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep foothold::pim
+         foothold::robot foothold::kinematics
          gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 # Boost.Asio headers only; no separately built Boost.System needed.
-target_compile_definitions(foothold_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
+target_compile_definitions(foothold_server PUBLIC BOOST_ASIO_NO_DEPRECATED
+  FOOTHOLD_DEFAULT_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 foothold_strict(foothold_server)
 
 add_executable(footholdd main.cc)

@@ -11,11 +11,21 @@
 
 #include "core/geometry/surface.h"
 #include "core/kstep/map.h"
+#include "core/pim/roadmap.h"
+#include "core/robot/model.h"
 #include "storage/map_spec.h"
 
 namespace foothold::server {
 
-using AnyMap = std::variant<kstep::Map>;
+// A recovery map with what planning on it needs: the robot and the ground it was built for.
+struct RecoveryMap {
+  pim::Roadmap roadmap;
+  std::shared_ptr<const robot::RobotModel> model;
+  std::shared_ptr<const geometry::Surface> surface;
+  std::size_t memory_bytes() const { return roadmap.memory_bytes() + 4096; }
+};
+
+using AnyMap = std::variant<kstep::Map, RecoveryMap>;
 
 // A ready map loaded into the cache; immutable and shared by every plan that uses it.
 struct LoadedMap {

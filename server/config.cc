@@ -55,6 +55,9 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
   } else if (key == "tls-cert" || key == "tls-key") {
     if (value.empty()) return absl::InvalidArgumentError(fmt::format("{} must not be empty", key));
     (key == "tls-cert" ? c.tls_cert : c.tls_key) = value;
+  } else if (key == "deploy-dir") {
+    if (value.empty()) return absl::InvalidArgumentError("deploy-dir must not be empty");
+    c.deploy_dir = value;
   } else if (key == "port-file") {
     c.port_file = value;
   } else if (key == "build-threads") {
@@ -115,6 +118,8 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --db PATH               SQLite database (created if missing)       [foothold.db]
   --listen HOST:PORT      address to bind; port 0 picks a free port  [127.0.0.1:50051]
   --port-file PATH        write the bound HOST:PORT here once listening
+  --deploy-dir DIR        default robot (skeleton5) and surfaces (flat, incline10, curved)
+                          registered on start if absent     [the source tree's deploy/]
   --config FILE           read `key = value` lines (keys as the long flags) first
   --build-threads N       concurrent map builds                      [1]
   --max-queued-builds N   builds waiting beyond those; then RESOURCE_EXHAUSTED [4]
@@ -125,7 +130,7 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --tls-cert PEM --tls-key PEM
                           serve TLS with this certificate chain and private key
   --token-file PATH       require the token in PATH (first line) for calls that change
-                          state: surfaces add, maps build/delete/cancel
+                          state: surfaces/robots add, maps build/delete/cancel
 
 On start footholdd prints one line `listening HOST:PORT` to stdout.
 )";

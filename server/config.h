@@ -14,7 +14,9 @@ namespace foothold::server {
 struct Config {
   std::string db = "foothold.db";
   std::string listen = "127.0.0.1:50051";
-  std::string port_file;  // written with the bound address once listening
+  std::string port_file;
+  // Default robots and surfaces registered on start if absent (robots/, surfaces/ under it).
+  std::string deploy_dir = FOOTHOLD_DEFAULT_DEPLOY_DIR;  // written with the bound address once listening
   int build_threads = 1;
   int max_queued_builds = 4;
   std::size_t cache_mb = 512;

@@ -9,6 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "server/fmt_absl.h"
+#include "server/robots.h"
+
 namespace foothold::server {
 namespace {
 
@@ -63,6 +66,11 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   if (d->store_->recovered_builds() > 0) {
     spdlog::warn("{} build(s) left unfinished by a previous run were marked failed",
                  d->store_->recovered_builds());
+  }
+
+  if (absl::Status defaults = RegisterDefaults(*d->store_, config.deploy_dir); !defaults.ok()) {
+    return absl::Status(defaults.code(), fmt::format("--deploy-dir {}: {}", config.deploy_dir,
+                                                     defaults.message()));
   }
 
   MapManagerOptions options;

@@ -1,61 +1,103 @@
 #include "server/map_kinds.h"
 
 #include "server/kstep_kind.h"
+#include "server/recovery_kind.h"
 
 namespace foothold::server {
 
-absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec,
-                                               const geometry::Surface& surface,
+absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec, const KindInputs& inputs,
                                                std::size_t max_bytes) {
   switch (spec.kind_case()) {
     case v1::MapSpec::kKstep: {
-      absl::StatusOr<storage::KStepSpec> s = kstep_kind::SpecFromProto(spec.kstep(), surface, max_bytes);
+      absl::StatusOr<storage::KStepSpec> s =
+          kstep_kind::SpecFromProto(spec.kstep(), *inputs.surface, max_bytes);
+      if (!s.ok()) return s.status();
+      return storage::MapSpec(*s);
+    }
+    case v1::MapSpec::kRecovery: {
+      absl::StatusOr<storage::RecoverySpec> s =
+          recovery_kind::SpecFromProto(spec.recovery(), inputs);
       if (!s.ok()) return s.status();
       return storage::MapSpec(*s);
     }
     case v1::MapSpec::KIND_NOT_SET:
       break;
   }
-  return absl::InvalidArgumentError("spec must set a map kind (spec.kstep)");
+  return absl::InvalidArgumentError("spec must set a map kind (spec.kstep or spec.recovery)");
 }
 
 void SpecToProto(const storage::MapSpec& spec, v1::MapSpec* out) {
   if (const auto* k = std::get_if<storage::KStepSpec>(&spec)) {
     kstep_kind::SpecToProto(*k, out->mutable_kstep());
+  } else if (const auto* r = std::get_if<storage::RecoverySpec>(&spec)) {
+    recovery_kind::SpecToProto(*r, out->mutable_recovery());
   }
 }
 
-absl::StatusOr<BuiltMap> BuildMap(const geometry::Surface& surface, const storage::MapSpec& spec,
+absl::StatusOr<BuiltMap> BuildMap(const KindInputs& inputs, const storage::MapSpec& spec,
                                   const BuildControl& control) {
-  return std::visit(
-      [&](const storage::KStepSpec& s) { return kstep_kind::Build(surface, s, control); }, spec);
+  struct Visitor {
+    const KindInputs& inputs;
+    const BuildControl& control;
+    absl::StatusOr<BuiltMap> operator()(const storage::KStepSpec& s) const {
+      return kstep_kind::Build(*inputs.surface, s, control);
+    }
+    absl::StatusOr<BuiltMap> operator()(const storage::RecoverySpec& s) const {
+      return recovery_kind::Build(inputs, s, control);
+    }
+  };
+  return std::visit(Visitor{inputs, control}, spec);
 }
 
 absl::StatusOr<AnyMap> LoadMap(const storage::MapSpec& spec, std::string_view blob,
-                               const geometry::Surface& surface) {
-  return std::visit(
-      [&](const storage::KStepSpec&) -> absl::StatusOr<AnyMap> {
-        absl::StatusOr<kstep::Map> map = kstep_kind::Load(blob, surface);
-        if (!map.ok()) return map.status();
-        return AnyMap(std::in_place_type<kstep::Map>, *std::move(map));
-      },
-      spec);
+                               const KindInputs& inputs) {
+  struct Visitor {
+    std::string_view blob;
+    const KindInputs& inputs;
+    absl::StatusOr<AnyMap> operator()(const storage::KStepSpec&) const {
+      absl::StatusOr<kstep::Map> map = kstep_kind::Load(blob, *inputs.surface);
+      if (!map.ok()) return map.status();
+      return AnyMap(std::in_place_type<kstep::Map>, *std::move(map));
+    }
+    absl::StatusOr<AnyMap> operator()(const storage::RecoverySpec& s) const {
+      absl::StatusOr<RecoveryMap> map = recovery_kind::Load(blob, s, inputs);
+      if (!map.ok()) return map.status();
+      return AnyMap(std::in_place_type<RecoveryMap>, *std::move(map));
+    }
+  };
+  return std::visit(Visitor{blob, inputs}, spec);
 }
 
 std::size_t MemoryBytes(const AnyMap& map) {
   return std::visit([](const auto& m) { return m.memory_bytes(); }, map);
 }
 
-absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request) {
-  return std::visit([&](const kstep::Map& m) { return kstep_kind::Plan(m, request); }, map);
+absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request,
+                                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+  struct Visitor {
+    const v1::PlanRequest& request;
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    absl::StatusOr<v1::PlanResponse> operator()(const kstep::Map& m) const {
+      return kstep_kind::Plan(m, request);
+    }
+    absl::StatusOr<v1::PlanResponse> operator()(const RecoveryMap& m) const {
+      return recovery_kind::Plan(m, request, deadline);
+    }
+  };
+  return std::visit(Visitor{request, deadline}, map);
 }
 
 void Export(const AnyMap& map, v1::ExportMapResponse* out) {
-  std::visit([&](const kstep::Map& m) { kstep_kind::Export(m, out->mutable_kstep()); }, map);
+  if (const auto* k = std::get_if<kstep::Map>(&map)) kstep_kind::Export(*k, out->mutable_kstep());
+  // Recovery maps: the record (with its statistics) only, for now.
 }
 
 void StatsToRecord(const storage::MapSpec& spec, std::string_view stats_json, v1::MapRecord* out) {
-  std::visit([&](const storage::KStepSpec&) { kstep_kind::StatsToRecord(stats_json, out); }, spec);
+  if (std::holds_alternative<storage::KStepSpec>(spec)) {
+    kstep_kind::StatsToRecord(stats_json, out);
+  } else {
+    recovery_kind::StatsToRecord(stats_json, out);
+  }
 }
 
 }  // namespace foothold::server

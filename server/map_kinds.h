@@ -4,6 +4,9 @@
 #define FOOTHOLD_SERVER_MAP_KINDS_H_
 
 #include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -11,6 +14,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/robot/model.h"
 #include "foothold/v1/maps.pb.h"
 #include "foothold/v1/planner.pb.h"
 #include "server/any_map.h"
@@ -18,9 +22,16 @@
 
 namespace foothold::server {
 
-// Validates the wire parameters against the surface they will be built on.
-absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec,
-                                               const geometry::Surface& surface,
+// The registered inputs of a map: its surface, and robots by name (NotFound naming it).
+using RobotLookup =
+    std::function<absl::StatusOr<std::shared_ptr<const robot::RobotModel>>(std::string_view)>;
+struct KindInputs {
+  std::shared_ptr<const geometry::Surface> surface;
+  RobotLookup robot;
+};
+
+// Validates the wire parameters against the inputs they will be built from.
+absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec, const KindInputs& inputs,
                                                std::size_t max_bytes);
 void SpecToProto(const storage::MapSpec& spec, v1::MapSpec* out);
 
@@ -36,14 +47,17 @@ struct BuiltMap {
   std::string stats_json;  // kind-specific statistics, stored with the map
 };
 
-absl::StatusOr<BuiltMap> BuildMap(const geometry::Surface& surface, const storage::MapSpec& spec,
+absl::StatusOr<BuiltMap> BuildMap(const KindInputs& inputs, const storage::MapSpec& spec,
                                   const BuildControl& control);
 absl::StatusOr<AnyMap> LoadMap(const storage::MapSpec& spec, std::string_view blob,
-                               const geometry::Surface& surface);
+                               const KindInputs& inputs);
 std::size_t MemoryBytes(const AnyMap& map);
 
 // Bad queries are InvalidArgument naming the field; an infeasible plan is a value.
-absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request);
+// `deadline`: the caller's (kinds that can run long honour it).
+absl::StatusOr<v1::PlanResponse> Plan(
+    const AnyMap& map, const v1::PlanRequest& request,
+    std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 void Export(const AnyMap& map, v1::ExportMapResponse* out);
 // Fills the record's stats oneof from the stored statistics.
 void StatsToRecord(const storage::MapSpec& spec, std::string_view stats_json, v1::MapRecord* out);

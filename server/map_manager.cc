@@ -10,6 +10,7 @@
 #include <new>
 
 #include "core/geometry/surface_json.h"
+#include "core/robot/urdf_import.h"
 #include "server/map_kinds.h"
 #include "server/records.h"
 #include "server/validate.h"
@@ -70,13 +71,38 @@ absl::StatusOr<std::shared_ptr<const geometry::Surface>> MapManager::SurfaceFor(
   return shared;
 }
 
+absl::StatusOr<std::shared_ptr<const robot::RobotModel>> MapManager::RobotFor(
+    std::string_view name) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = robots_.find(std::string(name));
+    if (it != robots_.end()) return it->second;
+  }
+  absl::StatusOr<storage::RobotRow> row = store_.GetRobot(name);
+  if (!row.ok()) return row.status();
+  absl::StatusOr<robot::RobotModel> model = robot::ParseRobot(row->urdf, row->contacts_json);
+  if (!model.ok()) {
+    return absl::DataLossError(fmt::format("stored robot '{}' no longer parses: {}", name,
+                                           model.status().message()));
+  }
+  auto shared = std::make_shared<const robot::RobotModel>(*std::move(model));
+  std::lock_guard<std::mutex> lock(mu_);
+  robots_.emplace(std::string(name), shared);
+  return shared;
+}
+
+KindInputs MapManager::Inputs(std::shared_ptr<const geometry::Surface> surface) {
+  return KindInputs{std::move(surface), [this](std::string_view robot) { return RobotFor(robot); }};
+}
+
 absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapRequest& request) {
   absl::Status ok = ValidateName("name", request.name());
   if (ok.ok()) ok = ValidateName("surface", request.surface());
   if (!ok.ok()) return ok;
   absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = SurfaceFor(request.surface());
   if (!surface.ok()) return surface.status();
-  absl::StatusOr<storage::MapSpec> spec = SpecFromProto(request.spec(), **surface, options_.map_max_bytes);
+  absl::StatusOr<storage::MapSpec> spec =
+      SpecFromProto(request.spec(), Inputs(*surface), options_.map_max_bytes);
   if (!spec.ok()) return spec.status();
 
   std::lock_guard<std::mutex> lock(mu_);
@@ -126,7 +152,7 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
   control.max_bytes = options_.map_max_bytes;
   absl::StatusOr<BuiltMap> built = absl::InternalError("build did not run");
   try {
-    built = BuildMap(job->surface(), job->spec(), control);
+    built = BuildMap(Inputs(job->surface_ptr()), job->spec(), control);
   } catch (const std::bad_alloc&) {
     built = absl::ResourceExhaustedError("out of memory while building");
   } catch (const std::exception& e) {
@@ -354,7 +380,7 @@ MapManager::LoadResult MapManager::LoadFromStore(int64_t id, const std::string& 
   if (!surface.ok()) return surface.status();
   absl::StatusOr<std::string> blob = store_.ReadMapBlob(id);
   if (!blob.ok()) return blob.status();
-  absl::StatusOr<AnyMap> map = LoadMap(row->spec, *blob, **surface);
+  absl::StatusOr<AnyMap> map = LoadMap(row->spec, *blob, Inputs(*surface));
   if (!map.ok()) {
     spdlog::error("map '{}' (id {}) failed to load: {}", name, id, map.status().message());
     return absl::DataLossError(

@@ -17,10 +17,12 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/robot/model.h"
 #include "foothold/v1/maps.pb.h"
 #include "server/any_map.h"
 #include "server/build_job.h"
 #include "server/map_cache.h"
+#include "server/map_kinds.h"
 #include "storage/store.h"
 
 namespace foothold::server {
@@ -60,6 +62,9 @@ class MapManager {
   // Registered surfaces, parsed once (they are immutable once registered).
   absl::StatusOr<std::shared_ptr<const geometry::Surface>> SurfaceFor(std::string_view name);
 
+  // Registered robots, parsed once (immutable once registered).
+  absl::StatusOr<std::shared_ptr<const robot::RobotModel>> RobotFor(std::string_view name);
+
   // Shutdown: refuse new builds and cancel running ones; Join waits for the pool.
   void CancelAll(const std::string& reason);
   void Join();
@@ -73,6 +78,7 @@ class MapManager {
                           double seconds);
   LoadResult LoadFromStore(int64_t id, const std::string& name);
   absl::Status NotReady(std::string_view name);
+  KindInputs Inputs(std::shared_ptr<const geometry::Surface> surface);
 
   storage::Store& store_;
   const MapManagerOptions options_;
@@ -85,6 +91,7 @@ class MapManager {
   std::unordered_map<std::string, std::shared_ptr<BuildJob>> jobs_;
   std::unordered_map<int64_t, std::shared_future<LoadResult>> loading_;
   std::unordered_map<std::string, std::shared_ptr<const geometry::Surface>> surfaces_;
+  std::unordered_map<std::string, std::shared_ptr<const robot::RobotModel>> robots_;
 };
 
 }  // namespace foothold::server

@@ -10,6 +10,16 @@
 namespace foothold::server {
 namespace {
 
+// The client's deadline on the steady clock (none when the client set none).
+std::optional<std::chrono::steady_clock::time_point> SteadyDeadline(
+    const grpc::ServerContextBase& ctx) {
+  const auto deadline = ctx.deadline();
+  if (deadline >= std::chrono::system_clock::time_point::max() - std::chrono::hours(24 * 365)) {
+    return std::nullopt;
+  }
+  return std::chrono::steady_clock::now() + (deadline - std::chrono::system_clock::now());
+}
+
 // Reads an item, answers it, writes the answer, reads the next: answers stay in order and
 // at most one item is buffered per stream (backpressure for huge batches).
 class PlanBatchReactor final
@@ -31,7 +41,7 @@ class PlanBatchReactor final
     }
     result_.Clear();
     result_.set_id(item_.id());
-    absl::StatusOr<v1::PlanResponse> plan = planner_.PlanOne(item_.request());
+    absl::StatusOr<v1::PlanResponse> plan = planner_.PlanOne(item_.request(), *ctx_);
     if (plan.ok()) {
       *result_.mutable_plan() = *std::move(plan);
     } else {
@@ -72,12 +82,13 @@ class RefusedBatch final : public grpc::ServerBidiReactor<v1::PlanBatchItem, v1:
 
 }  // namespace
 
-absl::StatusOr<v1::PlanResponse> PlannerService::PlanOne(const v1::PlanRequest& request) {
+absl::StatusOr<v1::PlanResponse> PlannerService::PlanOne(const v1::PlanRequest& request,
+                                                         const grpc::ServerContextBase& ctx) {
   absl::Status name = ValidateName("map", request.map());
   if (!name.ok()) return name;
   absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request.map());
   if (!map.ok()) return map.status();
-  return server::Plan((*map)->map, request);
+  return server::Plan((*map)->map, request, SteadyDeadline(ctx));
 }
 
 grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
@@ -89,7 +100,7 @@ grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
   }
-  absl::StatusOr<v1::PlanResponse> plan = PlanOne(*request);
+  absl::StatusOr<v1::PlanResponse> plan = PlanOne(*request, *ctx);
   if (plan.ok()) {
     *response = *std::move(plan);
     reactor->Finish(grpc::Status::OK);

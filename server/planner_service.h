@@ -21,7 +21,9 @@ class PlannerService final : public v1::Planner::CallbackService {
       grpc::CallbackServerContext* ctx) override;
 
   // Shared by both RPCs.
-  absl::StatusOr<v1::PlanResponse> PlanOne(const v1::PlanRequest& request);
+  // `ctx` gives the deadline the plan honours.
+  absl::StatusOr<v1::PlanResponse> PlanOne(const v1::PlanRequest& request,
+                                           const grpc::ServerContextBase& ctx);
 
  private:
   MapManager& maps_;

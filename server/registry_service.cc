@@ -5,6 +5,7 @@
 
 #include "core/geometry/surface_json.h"
 #include "server/records.h"
+#include "server/robots.h"
 #include "server/rpc_log.h"
 #include "server/status.h"
 #include "server/validate.h"
@@ -85,6 +86,55 @@ grpc::ServerUnaryReactor* RegistryService::ListSurfaces(grpc::CallbackServerCont
     *response->add_surfaces() = SurfaceFromRow(row, **surface);
   }
   return Reply(ctx, "ListSurfaces", absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* RegistryService::AddRobot(grpc::CallbackServerContext* ctx,
+                                                    const v1::AddRobotRequest* request,
+                                                    v1::AddRobotResponse* response) {
+  const std::string rpc = "AddRobot";
+  GatePass pass(gate_);
+  if (!pass.entered()) return Reply(ctx, rpc, RpcGate::ClosedStatus());
+  if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return Reply(ctx, rpc, auth);
+  absl::StatusOr<RegisteredRobot> added =
+      RegisterRobot(store_, request->urdf(), request->contacts_json());
+  if (!added.ok()) return Reply(ctx, rpc, added.status());
+  *response->mutable_robot() = RobotFromRow(added->put.robot, added->model);
+  response->set_created(added->put.created);
+  if (added->put.created) {
+    spdlog::info("robot '{}' registered (sha256 {})", added->put.robot.name,
+                 added->put.robot.content_hash.substr(0, 12));
+  }
+  return Reply(ctx, rpc, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* RegistryService::GetRobot(grpc::CallbackServerContext* ctx,
+                                                    const v1::GetRobotRequest* request,
+                                                    v1::Robot* response) {
+  GatePass pass(gate_);
+  if (!pass.entered()) return Reply(ctx, "GetRobot", RpcGate::ClosedStatus());
+  absl::Status name = ValidateName("name", request->name());
+  if (!name.ok()) return Reply(ctx, "GetRobot", name);
+  absl::StatusOr<storage::RobotRow> row = store_.GetRobot(request->name());
+  if (!row.ok()) return Reply(ctx, "GetRobot", row.status());
+  absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = maps_.RobotFor(row->name);
+  if (!model.ok()) return Reply(ctx, "GetRobot", model.status());
+  *response = RobotFromRow(*row, **model);
+  return Reply(ctx, "GetRobot", absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* RegistryService::ListRobots(grpc::CallbackServerContext* ctx,
+                                                      const v1::ListRobotsRequest*,
+                                                      v1::ListRobotsResponse* response) {
+  GatePass pass(gate_);
+  if (!pass.entered()) return Reply(ctx, "ListRobots", RpcGate::ClosedStatus());
+  absl::StatusOr<std::vector<storage::RobotRow>> rows = store_.ListRobots();
+  if (!rows.ok()) return Reply(ctx, "ListRobots", rows.status());
+  for (const storage::RobotRow& row : *rows) {
+    absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = maps_.RobotFor(row.name);
+    if (!model.ok()) return Reply(ctx, "ListRobots", model.status());
+    *response->add_robots() = RobotFromRow(row, **model);
+  }
+  return Reply(ctx, "ListRobots", absl::OkStatus());
 }
 
 }  // namespace foothold::server

@@ -1,5 +1,5 @@
-// foothold.v1.Registry over the store: surfaces validated by core/geometry, stored in their
-// canonical form with a content hash.
+// foothold.v1.Registry over the store: surfaces validated by core/geometry and robots by
+// core/robot, stored in their canonical form with a content hash.
 #ifndef FOOTHOLD_SERVER_REGISTRY_SERVICE_H_
 #define FOOTHOLD_SERVER_REGISTRY_SERVICE_H_
 
@@ -25,6 +25,15 @@ class RegistryService final : public v1::Registry::CallbackService {
   grpc::ServerUnaryReactor* ListSurfaces(grpc::CallbackServerContext* ctx,
                                          const v1::ListSurfacesRequest* request,
                                          v1::ListSurfacesResponse* response) override;
+  grpc::ServerUnaryReactor* AddRobot(grpc::CallbackServerContext* ctx,
+                                     const v1::AddRobotRequest* request,
+                                     v1::AddRobotResponse* response) override;
+  grpc::ServerUnaryReactor* GetRobot(grpc::CallbackServerContext* ctx,
+                                     const v1::GetRobotRequest* request,
+                                     v1::Robot* response) override;
+  grpc::ServerUnaryReactor* ListRobots(grpc::CallbackServerContext* ctx,
+                                       const v1::ListRobotsRequest* request,
+                                       v1::ListRobotsResponse* response) override;
 
  private:
   storage::Store& store_;

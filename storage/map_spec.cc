@@ -34,11 +34,39 @@ absl::StatusOr<KStepSpec> KStepFromJson(const json& j) {
   }
 }
 
+json ToJson(const RecoverySpec& s) {
+  json j;
+  j["robot"] = s.robot;
+  j["lattice_step"] = s.lattice_step;
+  j["build_limits"] = s.build_limits;
+  j["seed"] = s.seed;
+  return j;
+}
+
+absl::StatusOr<RecoverySpec> RecoveryFromJson(const json& j) {
+  try {
+    RecoverySpec s;
+    s.robot = j.at("robot").get<std::string>();
+    s.lattice_step = j.at("lattice_step").get<double>();
+    s.build_limits = j.at("build_limits").get<std::map<std::string, double>>();
+    s.seed = j.at("seed").get<std::uint64_t>();
+    return s;
+  } catch (const json::exception& e) {
+    return absl::DataLossError(Cat("stored recovery parameters are malformed: ", e.what()));
+  }
+}
+
 }  // namespace
+
+std::string RobotOf(const MapSpec& spec) {
+  if (const auto* r = std::get_if<RecoverySpec>(&spec)) return r->robot;
+  return "";
+}
 
 std::string_view KindName(const MapSpec& spec) {
   struct Visitor {
     std::string_view operator()(const KStepSpec&) const { return "kstep"; }
+    std::string_view operator()(const RecoverySpec&) const { return "recovery"; }
   };
   return std::visit(Visitor{}, spec);
 }
@@ -57,10 +85,22 @@ absl::StatusOr<MapSpec> SpecFromJson(std::string_view kind, std::string_view tex
     if (!s.ok()) return s.status();
     return MapSpec(*s);
   }
+  if (kind == "recovery") {
+    absl::StatusOr<RecoverySpec> s = RecoveryFromJson(j);
+    if (!s.ok()) return s.status();
+    return MapSpec(*s);
+  }
   return absl::DataLossError(Cat("unknown stored map kind '", kind, "'"));
 }
 
-std::string BuildKey(const MapSpec& spec, std::string_view surface_hash) {
+std::string BuildKey(const MapSpec& spec, std::string_view surface_hash,
+                     std::string_view robot_hash) {
+  if (const auto* r = std::get_if<RecoverySpec>(&spec)) {
+    json params = ToJson(*r);
+    params.erase("robot");  // the robot enters by content
+    return Cat(KindName(spec), ";robot=", robot_hash, ";surface=", surface_hash,
+               ";params=", params.dump());
+  }
   return Cat(KindName(spec), ";surface=", surface_hash, ";params=", SpecToJson(spec));
 }
 

@@ -4,6 +4,8 @@
 #ifndef FOOTHOLD_STORAGE_MAP_SPEC_H_
 #define FOOTHOLD_STORAGE_MAP_SPEC_H_
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,7 +25,20 @@ struct KStepSpec {
   bool operator==(const KStepSpec&) const = default;
 };
 
-using MapSpec = std::variant<KStepSpec>;
+// A recovery map (core/pim). The robot enters the build key by content hash, not by name.
+struct RecoverySpec {
+  std::string robot;
+  double lattice_step = 0.3;
+  std::map<std::string, double> build_limits;  // per joint name, Nm (resolved: every joint)
+  std::uint64_t seed = 1;
+
+  bool operator==(const RecoverySpec&) const = default;
+};
+
+using MapSpec = std::variant<KStepSpec, RecoverySpec>;
+
+// The registered robot a spec is built from, if its kind has one ("" otherwise).
+std::string RobotOf(const MapSpec& spec);
 
 // "kstep", ...: the `kind` column and the CLI's --kind.
 std::string_view KindName(const MapSpec& spec);
@@ -32,9 +47,10 @@ std::string_view KindName(const MapSpec& spec);
 std::string SpecToJson(const MapSpec& spec);
 absl::StatusOr<MapSpec> SpecFromJson(std::string_view kind, std::string_view json);
 
-// The build key: equal keys mean the same map. Surface (and, later, robot) enter by content
-// hash, so renaming an input does not change the key and changed content does.
-std::string BuildKey(const MapSpec& spec, std::string_view surface_hash);
+// The build key: equal keys mean the same map. Surface and robot enter by content hash, so
+// renaming an input does not change the key and changed content does.
+std::string BuildKey(const MapSpec& spec, std::string_view surface_hash,
+                     std::string_view robot_hash = "");
 
 }  // namespace foothold::storage
 

@@ -40,6 +40,17 @@ CREATE TABLE map_blobs (
   PRIMARY KEY (map_id, seq)
 );
 )sql"},
+      {"robots (URDF + contact sidecar)",
+       R"sql(
+CREATE TABLE robots (
+  id            INTEGER PRIMARY KEY,
+  name          TEXT NOT NULL UNIQUE,
+  content_hash  TEXT NOT NULL,   -- SHA-256 of urdf, a newline, contacts_json
+  urdf          TEXT NOT NULL,   -- as given
+  contacts_json TEXT NOT NULL,   -- canonical sidecar JSON (sorted keys)
+  created_ms    INTEGER NOT NULL
+);
+)sql"},
   };
   return *migrations;
 }

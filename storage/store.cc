@@ -57,6 +57,14 @@ SurfaceRow ReadSurfaceRow(const Stmt& st) {
                     st.ColumnInt(4)};
 }
 
+RobotRow ReadRobotRow(const Stmt& st) {
+  return RobotRow{st.ColumnInt(0), st.ColumnText(1), st.ColumnText(2), st.ColumnText(3),
+                  st.ColumnText(4), st.ColumnInt(5)};
+}
+
+constexpr std::string_view kRobotColumns =
+    "SELECT id, name, content_hash, urdf, contacts_json, created_ms FROM robots ";
+
 #define FH_RETURN_IF_ERROR(expr)            \
   do {                                      \
     absl::Status _st = (expr);              \
@@ -217,6 +225,76 @@ absl::StatusOr<std::vector<SurfaceRow>> Store::ListSurfaces() {
   return out;
 }
 
+absl::StatusOr<PutRobotResult> Store::PutRobot(std::string_view name, std::string_view urdf,
+                                               std::string_view contacts_json) {
+  const std::string hash = Sha256Hex(Cat(urdf, "\n", contacts_json));
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
+  if (!txn.ok()) return txn.status();
+  absl::StatusOr<Stmt> find = db_.Prepare(Cat(kRobotColumns, "WHERE name = ?1"));
+  if (!find.ok()) return find.status();
+  find->Bind(1, name);
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (*row) {
+    RobotRow existing = ReadRobotRow(*find);
+    if (existing.content_hash != hash) {
+      return absl::AlreadyExistsError(Cat(
+          "robot name '", name, "' is taken by a different robot (content hash ",
+          existing.content_hash.substr(0, 12), ", this one ", hash.substr(0, 12), ")"));
+    }
+    return PutRobotResult{std::move(existing), false};
+  }
+  absl::StatusOr<Stmt> insert = db_.Prepare(
+      "INSERT INTO robots (name, content_hash, urdf, contacts_json, created_ms) "
+      "VALUES (?1, ?2, ?3, ?4, ?5)");
+  if (!insert.ok()) return insert.status();
+  const int64_t now = NowMs();
+  insert->Bind(1, name).Bind(2, std::string_view(hash)).Bind(3, urdf).Bind(4, contacts_json).Bind(5, now);
+  FH_RETURN_IF_ERROR(insert->Run());
+  RobotRow created{db_.LastInsertId(), std::string(name), hash, std::string(urdf),
+                   std::string(contacts_json), now};
+  FH_RETURN_IF_ERROR(txn->Commit());
+  return PutRobotResult{std::move(created), true};
+}
+
+absl::StatusOr<RobotRow> Store::GetRobot(std::string_view name) {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> find = db_.Prepare(Cat(kRobotColumns, "WHERE name = ?1"));
+  if (!find.ok()) return find.status();
+  find->Bind(1, name);
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return absl::NotFoundError(Cat("robot '", name, "' is not registered"));
+  return ReadRobotRow(*find);
+}
+
+absl::StatusOr<std::vector<RobotRow>> Store::ListRobots() {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Stmt> list = db_.Prepare(Cat(kRobotColumns, "ORDER BY name"));
+  if (!list.ok()) return list.status();
+  std::vector<RobotRow> out;
+  while (true) {
+    absl::StatusOr<bool> row = list->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    out.push_back(ReadRobotRow(*list));
+  }
+  return out;
+}
+
+absl::StatusOr<std::string> Store::RobotHashLocked(const MapSpec& spec) {
+  const std::string robot = RobotOf(spec);
+  if (robot.empty()) return std::string();
+  absl::StatusOr<Stmt> find = db_.Prepare("SELECT content_hash FROM robots WHERE name = ?1");
+  if (!find.ok()) return find.status();
+  find->Bind(1, std::string_view(robot));
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return absl::NotFoundError(Cat("robot '", robot, "' is not registered"));
+  return find->ColumnText(0);
+}
+
 absl::StatusOr<MapRow> Store::QueryOneMap(std::string_view where, int64_t id,
                                           std::string_view name) {
   absl::StatusOr<Stmt> find = db_.Prepare(Cat("SELECT ", kMapColumns, where));
@@ -252,7 +330,9 @@ absl::StatusOr<BeginBuildResult> Store::BeginBuild(std::string_view name,
     return absl::NotFoundError(Cat("surface '", surface_name, "' is not registered"));
   }
   const int64_t surface_id = surface->ColumnInt(0);
-  const std::string key = BuildKey(spec, surface->ColumnText(1));
+  absl::StatusOr<std::string> robot_hash = RobotHashLocked(spec);
+  if (!robot_hash.ok()) return robot_hash.status();
+  const std::string key = BuildKey(spec, surface->ColumnText(1), *robot_hash);
 
   // Same inputs, live map: that map is the answer, whatever it is called.
   absl::StatusOr<MapRow> same =
@@ -358,8 +438,10 @@ absl::StatusOr<MapRow> Store::FindLiveMap(std::string_view surface_name, const M
   absl::StatusOr<SurfaceRow> surface = GetSurface(surface_name);
   if (!surface.ok()) return surface.status();
   std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<std::string> robot_hash = RobotHashLocked(spec);
+  if (!robot_hash.ok()) return robot_hash.status();
   return QueryOneMap("WHERE m.build_key = ?1 AND m.state IN ('building', 'ready')", 0,
-                     BuildKey(spec, surface->content_hash));
+                     BuildKey(spec, surface->content_hash, *robot_hash));
 }
 
 absl::StatusOr<MapRow> Store::GetMap(std::string_view name) {

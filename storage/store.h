@@ -32,6 +32,20 @@ struct SurfaceRow {
   int64_t created_ms = 0;
 };
 
+struct RobotRow {
+  int64_t id = 0;
+  std::string name;
+  std::string content_hash;
+  std::string urdf;
+  std::string contacts_json;
+  int64_t created_ms = 0;
+};
+
+struct PutRobotResult {
+  RobotRow robot;
+  bool created = false;  // false: the identical robot was already there
+};
+
 enum class MapState { kBuilding, kReady, kFailed, kCancelled };
 std::string_view MapStateName(MapState state);
 
@@ -85,6 +99,14 @@ class Store {
   absl::StatusOr<SurfaceRow> GetSurface(std::string_view name);
   absl::StatusOr<std::vector<SurfaceRow>> ListSurfaces();
 
+  // Registers a robot by name (the caller has parsed it; contacts_json is canonical). Content
+  // hash: SHA-256 of urdf + "\n" + contacts_json. Same name, same content: idempotent; other
+  // content: AlreadyExists.
+  absl::StatusOr<PutRobotResult> PutRobot(std::string_view name, std::string_view urdf,
+                                          std::string_view contacts_json);
+  absl::StatusOr<RobotRow> GetRobot(std::string_view name);
+  absl::StatusOr<std::vector<RobotRow>> ListRobots();
+
   // Starts a build: the live map with the same build key if there is one, else a new
   // 'building' row (replacing a failed or cancelled map of the same name). AlreadyExists if
   // the name belongs to a live map with another key; NotFound if the surface is unknown.
@@ -117,6 +139,8 @@ class Store {
   absl::Status Migrate();
   absl::Status RecoverUnfinished();
   absl::StatusOr<MapRow> QueryOneMap(std::string_view where, int64_t id, std::string_view name);
+  // The spec's robot content hash ("" for kinds without a robot); NotFound if unregistered.
+  absl::StatusOr<std::string> RobotHashLocked(const MapSpec& spec);
 
   std::mutex mu_;
   Db db_;

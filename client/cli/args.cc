@@ -41,8 +41,14 @@ absl::StatusOr<Args> Args::Parse(const std::vector<std::string>& argv,
     }
     if (name.empty()) return absl::InvalidArgumentError("empty option name '--'");
     args.flags_[name] = value;
+    args.all_[name].push_back(value);
   }
   return args;
+}
+
+std::vector<std::string> Args::GetAll(const std::string& flag) const {
+  auto it = all_.find(flag);
+  return it == all_.end() ? std::vector<std::string>{} : it->second;
 }
 
 Args Args::Shifted(std::size_t n) const {

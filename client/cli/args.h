@@ -24,12 +24,15 @@ class Args {
   Args Shifted(std::size_t n) const;
   bool Has(const std::string& flag) const { return flags_.count(flag) > 0; }
   std::optional<std::string> Get(const std::string& flag) const;
+  // Every value of a flag given more than once, in order (Get gives the last).
+  std::vector<std::string> GetAll(const std::string& flag) const;
   // Flags given that are not in `known`: each command calls this to reject typos.
   absl::Status CheckKnown(const std::set<std::string>& known) const;
 
  private:
   std::vector<std::string> positionals_;
   std::map<std::string, std::string> flags_;
+  std::map<std::string, std::vector<std::string>> all_;
 };
 
 // A finite number, the whole text ("1e3", "-2.5"); the message names `what`.

@@ -1,4 +1,5 @@
-// foothold plan-batch: JSON lines in, JSON lines out, in order. Good lines are streamed to
+// foothold plan-batch: JSON lines in, JSON lines out, in order. A line with "direction" is a
+// K-step query, one without a recovery query (recovery_query.h). Good lines are streamed to
 // the server as they are read (one bidirectional stream); bad lines are answered locally
 // with {"id":..,"error":".."} in their place, and make the exit code 1.
 #include <condition_variable>
@@ -11,6 +12,8 @@
 
 #include "commands.h"
 #include "output.h"
+#include "recovery_output.h"
+#include "recovery_query.h"
 #include "text.h"
 
 namespace foothold::cli {
@@ -67,6 +70,12 @@ absl::Status ParseLine(const std::string& line, const std::string& map, std::siz
   if (doc.contains("id")) *id = doc["id"];
   if (!doc.contains("id") || !(id->is_string() || id->is_number_integer())) {
     return absl::InvalidArgumentError("id must be a string or an integer");
+  }
+  item->set_id(id->is_string() ? id->get<std::string>() : id->dump());
+  item->mutable_request()->set_map(map);
+  // A recovery query has no direction (its start is a named pose or a configuration).
+  if (!doc.contains("direction")) {
+    return RecoveryQueryFromJson(doc, item->mutable_request()->mutable_recovery());
   }
   for (const auto& [key, value] : doc.items()) {
     if (key != "id" && key != "start" && key != "direction") {
@@ -177,6 +186,9 @@ int PlanBatch(Context& ctx, const Args& args) {
       ++bad;
     } else if (result.plan().has_kstep()) {
       const json plan = KStepPlanJson(result.plan().kstep());
+      for (const auto& [key, value] : plan.items()) out[key] = value;
+    } else if (result.plan().has_recovery()) {
+      const json plan = RecoveryPlanJson(result.plan().recovery());
       for (const auto& [key, value] : plan.items()) out[key] = value;
     } else {
       out["error"] = "the server answered with another plan kind";

@@ -19,8 +19,10 @@ std::set<std::string> WithCommon(std::set<std::string> flags) {
   return flags;
 }
 
+}  // namespace
+
 absl::Status Expect(const Args& args, std::size_t positionals, const std::string& usage,
-                    std::set<std::string> flags = {}) {
+                    std::set<std::string> flags) {
   absl::Status known = args.CheckKnown(WithCommon(std::move(flags)));
   if (!known.ok()) return known;
   if (args.positionals().size() != positionals) {
@@ -34,8 +36,9 @@ int UsageError(const absl::Status& status) {
   return kUsage;
 }
 
-// One line: --json output is for scripts.
 void PrintJson(const nlohmann::json& j) { std::cout << j.dump() << "\n"; }
+
+namespace {
 
 constexpr std::size_t kMaxSurfaceBytes = 4 << 20;
 
@@ -112,6 +115,8 @@ int SurfacesList(Context& ctx, const Args& args) {
 }
 
 int MapsBuild(Context& ctx, const Args& args) {
+  const std::string kind = args.Get("kind").value_or("kstep");
+  if (kind == "recovery") return MapsBuildRecovery(ctx, args);
   const std::string usage =
       "maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME "
       "[--detach]";
@@ -120,9 +125,9 @@ int MapsBuild(Context& ctx, const Args& args) {
       !s.ok()) {
     return UsageError(s);
   }
-  const std::string kind = args.Get("kind").value_or("kstep");
   if (kind != "kstep") {
-    return UsageError(absl::InvalidArgumentError("--kind must be kstep, got '" + kind + "'"));
+    return UsageError(
+        absl::InvalidArgumentError("--kind must be kstep or recovery, got '" + kind + "'"));
   }
   for (const char* required : {"surface", "goal", "name"}) {
     if (!args.Has(required)) {
@@ -147,7 +152,10 @@ int MapsBuild(Context& ctx, const Args& args) {
   params->mutable_goal()->mutable_center()->set_x((*goal)[0]);
   params->mutable_goal()->mutable_center()->set_y((*goal)[1]);
   params->mutable_goal()->set_radius((*goal)[2]);
+  return RunBuild(ctx, args, request);
+}
 
+int RunBuild(Context& ctx, const Args& args, const v1::BuildMapRequest& request) {
   absl::StatusOr<v1::BuildMapEvent> result;
   if (args.Has("detach")) {
     result = ctx.client->StartBuild(request);
@@ -241,6 +249,7 @@ int MapsExport(Context& ctx, const Args& args) {
 }
 
 int Plan(Context& ctx, const Args& args) {
+  if (!args.Has("direction")) return PlanRecovery(ctx, args);
   const std::string usage = "plan --map NAME --start X,Y --direction DX,DY [--json]";
   if (absl::Status s = Expect(args, 0, usage, {"map", "start", "direction"}); !s.ok()) {
     return UsageError(s);

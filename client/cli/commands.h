@@ -3,6 +3,8 @@
 #ifndef FOOTHOLD_CLIENT_CLI_COMMANDS_H_
 #define FOOTHOLD_CLIENT_CLI_COMMANDS_H_
 
+#include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "absl/status/status.h"
@@ -23,6 +25,15 @@ inline constexpr int kFailed = 1;  // the server said no, or could not be reache
 inline constexpr int kUsage = 2;   // the command line is wrong
 
 int ReportError(const absl::Status& status);
+// Usage errors: one stderr line, exit code 2.
+int UsageError(const absl::Status& status);
+// Checks the flags (the common ones are always allowed) and the positional count.
+absl::Status Expect(const Args& args, std::size_t positionals, const std::string& usage,
+                    std::set<std::string> flags = {});
+// One line: --json output is for scripts.
+void PrintJson(const nlohmann::json& j);
+// Starts a build and follows it (progress bar), or only starts it with --detach; prints.
+int RunBuild(Context& ctx, const Args& args, const v1::BuildMapRequest& request);
 
 int Health(Context& ctx, const Args& args);
 int SurfacesAdd(Context& ctx, const Args& args);
@@ -35,6 +46,11 @@ int MapsCancel(Context& ctx, const Args& args);
 int MapsExport(Context& ctx, const Args& args);
 int Plan(Context& ctx, const Args& args);
 int PlanBatch(Context& ctx, const Args& args);  // batch.cc
+// recovery_commands.cc
+int RobotsAdd(Context& ctx, const Args& args);
+int RobotsList(Context& ctx, const Args& args);
+int MapsBuildRecovery(Context& ctx, const Args& args);
+int PlanRecovery(Context& ctx, const Args& args);
 
 }  // namespace foothold::cli
 

@@ -16,20 +16,26 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   health
   surfaces add FILE.json [--name NAME]
   surfaces list
+  robots add FILE.urdf --contacts FILE.json
+  robots list
   maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME [--detach]
+  maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N]
+             [--build-limit JOINT=NM ...] [--detach]
   maps list
   maps show NAME
   maps delete NAME
   maps cancel NAME
   maps export NAME --json
-  plan --map NAME --start X,Y --direction DX,DY
-  plan-batch --map NAME [FILE|-]       JSON lines in and out
+  plan --map NAME --start X,Y --direction DX,DY                       (kstep map)
+  plan --map NAME --start prone|supine|FILE [--goal standing|FILE]
+       [--torque-limit JOINT=NM ...] [--resolution M]                 (recovery map)
+  plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep or recovery queries)
 
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).
 
 The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051. A server started with
---token-file wants --token (or $FOOTHOLD_TOKEN) for surfaces add and maps build/delete/cancel;
+--token-file wants --token (or $FOOTHOLD_TOKEN) for surfaces/robots add and maps build/delete/cancel;
 one started with --tls-cert wants --tls-ca (or $FOOTHOLD_TLS_CA), the CA that signed it. Output is for people unless
 --json. Exit code 0 on success, 1 when the server refused or could not be reached, 2 for a bad
 command line.
@@ -66,7 +72,8 @@ int main(int argc, char** argv) {
   static const std::map<std::string, Command> kTwo = {
       {"surfaces add", SurfacesAdd}, {"surfaces list", SurfacesList}, {"maps build", MapsBuild},
       {"maps list", MapsList},       {"maps show", MapsShow},         {"maps delete", MapsDelete},
-      {"maps cancel", MapsCancel},   {"maps export", MapsExport}};
+      {"maps cancel", MapsCancel},   {"maps export", MapsExport},     {"robots add", RobotsAdd},
+      {"robots list", RobotsList}};
   Command command = nullptr;
   std::size_t words = 0;
   if (auto it = kOne.find(pos[0]); it != kOne.end()) {

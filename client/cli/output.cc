@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "foothold/client.h"
+#include "recovery_output.h"
 
 namespace foothold::cli {
 
@@ -66,6 +67,12 @@ std::string SpecSummary(const v1::MapSpec& spec) {
         << p.goal().radius();
     return out.str();
   }
+  if (spec.has_recovery()) {
+    const v1::RecoveryParams& p = spec.recovery();
+    std::ostringstream out;
+    out << "recovery robot=" << p.robot() << " step=" << p.lattice_step() << " seed=" << p.seed();
+    return out.str();
+  }
   return "unknown";
 }
 
@@ -84,7 +91,11 @@ json MapRecordJson(const v1::MapRecord& r) {
   if (r.spec().has_kstep()) {
     j["kind"] = "kstep";
     j["params"] = KStepParamsJson(r.spec().kstep());
+  } else if (r.spec().has_recovery()) {
+    j["kind"] = "recovery";
+    j["params"] = RecoveryParamsJson(r.spec().recovery());
   }
+  if (r.has_recovery_stats()) j["stats"] = RecoveryStatsJson(r.recovery_stats());
   if (r.has_kstep_stats()) {
     const v1::KStepStats& s = r.kstep_stats();
     j["stats"] = {{"num_points", s.num_points()},
@@ -176,6 +187,11 @@ std::string MapDetails(const v1::MapRecord& r) {
     out << "points:      " << s.num_points() << "\n"
         << "trajectories: " << s.num_trajectories() << " (" << s.num_unreachable()
         << " cannot reach the goal), k_max " << s.k_max() << "\n";
+  }
+  if (r.has_recovery_stats()) {
+    const v1::RecoveryStats& s = r.recovery_stats();
+    out << "vertices:    " << s.num_vertices() << " in " << s.num_states() << " contact states, "
+        << s.num_edges() << " edges\n";
   }
   if (!r.error().empty()) out << "error:       " << r.error() << "\n";
   out << "id:          " << r.id() << "\n";

@@ -102,10 +102,14 @@ TEST_F(CliTest, BuildRecordHasBuildSecondsAndReuses) {
 }
 
 TEST_F(CliTest, SurfacesAndMapsListAndShow) {
+  // The room added by the suite, and the default grounds footholdd registers itself.
   json surfaces = Json(Cli({"surfaces", "list", "--json"}));
-  ASSERT_EQ(surfaces["surfaces"].size(), 1u);
-  EXPECT_EQ(surfaces["surfaces"][0]["name"], "thesis-room");
-  EXPECT_EQ(surfaces["surfaces"][0]["content_hash"].get<std::string>().size(), 64u);
+  std::vector<std::string> names;
+  for (const json& s : surfaces["surfaces"]) {
+    names.push_back(s["name"]);
+    EXPECT_EQ(s["content_hash"].get<std::string>().size(), 64u);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"curved", "flat", "incline10", "thesis-room"}));
   RunResult again = Cli({"surfaces", "add", surface_, "--json"});
   EXPECT_EQ(Json(again)["created"], false);
   json maps = Json(Cli({"maps", "list", "--json"}));

@@ -79,6 +79,12 @@ class Client {
   absl::StatusOr<v1::Surface> GetSurface(const std::string& name);
   absl::StatusOr<std::vector<v1::Surface>> ListSurfaces();
 
+  // A URDF and its contact sidecar (core/robot/urdf_import.h), named by the URDF.
+  absl::StatusOr<v1::AddRobotResponse> AddRobot(const std::string& urdf,
+                                                const std::string& contacts_json);
+  absl::StatusOr<v1::Robot> GetRobot(const std::string& name);
+  absl::StatusOr<std::vector<v1::Robot>> ListRobots();
+
   using BuildCallback = std::function<void(const v1::BuildMapEvent&)>;
   // Starts (or finds) a build and follows it to the end; `on_event` sees every update. The
   // result is the final event: map ready (or `existing`). A failed or cancelled build is its

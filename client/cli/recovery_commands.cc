@@ -1,0 +1,161 @@
+// foothold robots add/list, maps build --kind recovery, and plan on a recovery map.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "recovery_output.h"
+#include "recovery_query.h"
+#include "text.h"
+
+namespace foothold::cli {
+namespace {
+
+constexpr std::size_t kMaxRobotBytes = 4 << 20;
+
+absl::StatusOr<std::string> ReadTextFile(const std::string& what, const std::string& path) {
+  if (absl::Status readable = CheckInputFile(path); !readable.ok()) return readable;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::NotFoundError("cannot read " + what + " " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  if (s.empty()) return absl::InvalidArgumentError(what + " " + path + " is empty");
+  if (!IsUtf8(s)) return absl::InvalidArgumentError(what + " " + path + " is not UTF-8 text");
+  if (s.size() > kMaxRobotBytes) {
+    return absl::InvalidArgumentError(what + " " + path + " is over 4 MiB");
+  }
+  return s;
+}
+
+std::string Required(const Args& args, const std::string& usage,
+                     std::initializer_list<const char*> flags) {
+  for (const char* f : flags) {
+    if (!args.Has(f)) return std::string("--") + f + " is required; usage: foothold " + usage;
+  }
+  return "";
+}
+
+}  // namespace
+
+int RobotsAdd(Context& ctx, const Args& args) {
+  const std::string usage = "robots add FILE.urdf --contacts FILE.json";
+  if (absl::Status s = Expect(args, 1, usage, {"contacts"}); !s.ok()) return UsageError(s);
+  if (std::string missing = Required(args, usage, {"contacts"}); !missing.empty()) {
+    return UsageError(absl::InvalidArgumentError(missing));
+  }
+  absl::StatusOr<std::string> urdf = ReadTextFile("URDF", args.positionals()[0]);
+  if (!urdf.ok()) return ReportError(urdf.status());
+  absl::StatusOr<std::string> contacts = ReadTextFile("--contacts", *args.Get("contacts"));
+  if (!contacts.ok()) return ReportError(contacts.status());
+  absl::StatusOr<v1::AddRobotResponse> added = ctx.client->AddRobot(*urdf, *contacts);
+  if (!added.ok()) return ReportError(added.status());
+  if (ctx.json) {
+    nlohmann::json j = RobotJson(added->robot());
+    j["created"] = added->created();
+    PrintJson(j);
+  } else {
+    std::cout << (added->created() ? "registered" : "already registered") << " robot '"
+              << added->robot().name() << "' (" << added->robot().joints_size() << " joints, "
+              << added->robot().contacts_size() << " contacts, sha256 "
+              << added->robot().content_hash().substr(0, 12) << ")\n";
+  }
+  return kOk;
+}
+
+int RobotsList(Context& ctx, const Args& args) {
+  if (absl::Status s = Expect(args, 0, "robots list"); !s.ok()) return UsageError(s);
+  absl::StatusOr<std::vector<v1::Robot>> robots = ctx.client->ListRobots();
+  if (!robots.ok()) return ReportError(robots.status());
+  if (ctx.json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const v1::Robot& r : *robots) list.push_back(RobotJson(r));
+    PrintJson({{"robots", list}});
+  } else {
+    std::cout << RobotTable(*robots);
+  }
+  return kOk;
+}
+
+int MapsBuildRecovery(Context& ctx, const Args& args) {
+  const std::string usage =
+      "maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N] "
+      "[--build-limit JOINT=NM ...] [--detach]";
+  if (absl::Status s = Expect(args, 0, usage, {"kind", "robot", "surface", "name", "step", "seed",
+                                               "build-limit", "detach"});
+      !s.ok()) {
+    return UsageError(s);
+  }
+  if (std::string missing = Required(args, usage, {"robot", "surface", "name"}); !missing.empty()) {
+    return UsageError(absl::InvalidArgumentError(missing));
+  }
+  v1::BuildMapRequest request;
+  request.set_name(*args.Get("name"));
+  request.set_surface(*args.Get("surface"));
+  v1::RecoveryParams* params = request.mutable_spec()->mutable_recovery();
+  params->set_robot(*args.Get("robot"));
+  if (args.Has("step")) {
+    absl::StatusOr<double> step = ParseNumber("--step", *args.Get("step"));
+    if (!step.ok()) return UsageError(step.status());
+    params->set_lattice_step(*step);
+  }
+  if (args.Has("seed")) {
+    const std::string text = *args.Get("seed");
+    if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos) {
+      return UsageError(absl::InvalidArgumentError("--seed must be a non-negative integer, got '" +
+                                                   text + "'"));
+    }
+    params->set_seed(std::stoull(text));
+  }
+  for (const std::string& b : args.GetAll("build-limit")) {
+    const std::size_t eq = b.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      return UsageError(absl::InvalidArgumentError("--build-limit must be JOINT=NM, got '" + b + "'"));
+    }
+    absl::StatusOr<double> nm = ParseNumber("--build-limit " + b.substr(0, eq), b.substr(eq + 1));
+    if (!nm.ok()) return UsageError(nm.status());
+    (*params->mutable_build_limits())[b.substr(0, eq)] = *nm;
+  }
+  return RunBuild(ctx, args, request);
+}
+
+int PlanRecovery(Context& ctx, const Args& args) {
+  const std::string usage =
+      "plan --map NAME --start prone|supine|FILE [--goal standing|FILE] "
+      "[--torque-limit JOINT=NM ...] [--resolution M] [--json]";
+  if (absl::Status s =
+          Expect(args, 0, usage, {"map", "start", "goal", "torque-limit", "resolution"});
+      !s.ok()) {
+    return UsageError(s);
+  }
+  if (std::string missing = Required(args, usage, {"map", "start"}); !missing.empty()) {
+    return UsageError(absl::InvalidArgumentError(missing));
+  }
+  if (args.Get("start")->find(',') != std::string::npos) {
+    return UsageError(absl::InvalidArgumentError(
+        "--direction is required for a kstep plan (--start X,Y --direction DX,DY); a recovery "
+        "plan takes --start prone|supine|FILE"));
+  }
+  v1::PlanRequest request;
+  request.set_map(*args.Get("map"));
+  const std::optional<std::string> resolution = args.Get("resolution");
+  absl::Status parsed = RecoveryQueryFromFlags(
+      *args.Get("start"), args.Get("goal").value_or("standing"), args.GetAll("torque-limit"),
+      resolution ? &*resolution : nullptr, request.mutable_recovery());
+  if (!parsed.ok()) return UsageError(parsed);
+  absl::StatusOr<v1::PlanResponse> plan = ctx.client->Plan(request);
+  if (!plan.ok()) return ReportError(plan.status());
+  if (!plan->has_recovery()) {
+    return ReportError(absl::InvalidArgumentError(
+        "map '" + request.map() + "' answered with another plan kind; for a kstep map give "
+        "--start X,Y --direction DX,DY"));
+  }
+  if (ctx.json) {
+    PrintJson(RecoveryPlanJson(plan->recovery()));
+  } else {
+    std::cout << RecoveryPlanText(plan->recovery());
+  }
+  return kOk;
+}
+
+}  // namespace foothold::cli

@@ -1,0 +1,128 @@
+#include "recovery_output.h"
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "output.h"
+
+namespace foothold::cli {
+namespace {
+
+using nlohmann::json;
+
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// Proto maps have no order; the output is sorted by name.
+template <typename V, typename F>
+json NamedMap(const google::protobuf::Map<std::string, V>& m, const F& value) {
+  std::map<std::string, json> sorted;
+  for (const auto& [k, v] : m) sorted[k] = value(v);
+  json j = json::object();
+  for (auto& [k, v] : sorted) j[k] = std::move(v);
+  return j;
+}
+
+json Xz(const v1::Vec2& v) { return json::array({Clean(v.x()), Clean(v.y())}); }
+
+}  // namespace
+
+json RobotJson(const v1::Robot& r) {
+  json limits = json::object();
+  for (int j = 0; j < r.joints_size() && j < r.torque_limits_size(); ++j) {
+    limits[r.joints(j)] = r.torque_limits(j);
+  }
+  return json{{"name", r.name()},
+              {"content_hash", r.content_hash()},
+              {"joints", json(std::vector<std::string>(r.joints().begin(), r.joints().end()))},
+              {"torque_limits", limits},
+              {"contacts", json(std::vector<std::string>(r.contacts().begin(), r.contacts().end()))},
+              {"created_unix_ms", r.created_unix_ms()}};
+}
+
+std::string RobotTable(const std::vector<v1::Robot>& robots) {
+  if (robots.empty()) return "no robots registered\n";
+  std::ostringstream out;
+  out << "NAME                    JOINTS CONTACTS SHA256\n";
+  for (const v1::Robot& r : robots) {
+    std::string name = r.name();
+    name.resize(std::max<std::size_t>(name.size() + 1, 24), ' ');
+    std::string joints = std::to_string(r.joints_size());
+    joints.resize(7, ' ');
+    std::string contacts = std::to_string(r.contacts_size());
+    contacts.resize(9, ' ');
+    out << name << joints << contacts << r.content_hash().substr(0, 12) << "\n";
+  }
+  return out.str();
+}
+
+json RecoveryParamsJson(const v1::RecoveryParams& p) {
+  return json{{"robot", p.robot()},
+              {"lattice_step", p.lattice_step()},
+              {"build_limits", NamedMap(p.build_limits(), [](double v) { return json(v); })},
+              {"seed", p.seed()}};
+}
+
+json RecoveryStatsJson(const v1::RecoveryStats& s) {
+  return json{{"num_vertices", s.num_vertices()},
+              {"num_edges", s.num_edges()},
+              {"num_states", s.num_states()},
+              {"lattice_step", s.lattice_step()},
+              {"build_limits", NamedMap(s.build_limits(), [](double v) { return json(v); })}};
+}
+
+json RecoveryPlanJson(const v1::RecoveryPlan& p) {
+  json j{{"feasible", p.feasible()},
+         {"contact_changes", p.contact_changes()},
+         {"states", json(std::vector<std::string>(p.states().begin(), p.states().end()))},
+         {"length", Clean(p.length())},
+         {"peak_ratio", NamedMap(p.peak_ratio(), [](double v) { return json(Clean(v)); })},
+         {"torque_limits", NamedMap(p.torque_limits(), [](double v) { return json(v); })}};
+  if (!p.feasible()) {
+    j["failure"] = p.failure();
+    j["reason"] = p.reason();
+  }
+  json waypoints = json::array();
+  for (const v1::RecoveryWaypoint& w : p.waypoints()) {
+    json q = json::array();
+    for (double v : w.q()) q.push_back(Clean(v));
+    waypoints.push_back(
+        {{"q", q},
+         {"state", w.state()},
+         {"contacts", json(std::vector<std::string>(w.contacts().begin(), w.contacts().end()))},
+         {"points", NamedMap(w.points(), Xz)},
+         {"tau", NamedMap(w.tau(), [](double v) { return json(Clean(v)); })},
+         {"forces", NamedMap(w.forces(), Xz)},
+         {"torque_ratio", Clean(w.torque_ratio())}});
+  }
+  j["waypoints"] = std::move(waypoints);
+  return j;
+}
+
+std::string RecoveryPlanText(const v1::RecoveryPlan& p) {
+  std::ostringstream out;
+  if (!p.feasible()) {
+    out << "infeasible (" << p.failure() << "): " << p.reason() << "\n";
+    return out.str();
+  }
+  out << "feasible: " << p.contact_changes() << " contact change"
+      << (p.contact_changes() == 1 ? "" : "s") << ", length " << Fmt("%.3f m", p.length()) << ", "
+      << p.waypoints_size() << " waypoints\n";
+  out << "states:\n";
+  for (const std::string& s : p.states()) out << "  " << s << "\n";
+  out << "peak torque ratio per joint (limit):\n";
+  std::map<std::string, double> peaks(p.peak_ratio().begin(), p.peak_ratio().end());
+  for (const auto& [joint, ratio] : peaks) {
+    auto limit = p.torque_limits().find(joint);
+    out << "  " << joint << " " << Fmt("%.3f", ratio);
+    if (limit != p.torque_limits().end()) out << " (" << Fmt("%g Nm", limit->second) << ")";
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace foothold::cli

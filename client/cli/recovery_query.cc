@@ -1,0 +1,129 @@
+#include "recovery_query.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "args.h"
+#include "text.h"
+
+namespace foothold::cli {
+namespace {
+
+using nlohmann::json;
+
+absl::Status Numbers(const json& arr, const std::string& field, v1::Configuration* out) {
+  if (!arr.is_array() || arr.empty()) {
+    return absl::InvalidArgumentError(field + " must be an array of numbers [x, z, pitch, q...]");
+  }
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    if (!arr[i].is_number() || !std::isfinite(arr[i].get<double>())) {
+      return absl::InvalidArgumentError(field + "[" + std::to_string(i) + "] must be a finite number");
+    }
+    out->add_q(arr[i].get<double>());
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ConfigurationFile(const std::string& flag, const std::string& path,
+                               v1::Configuration* out) {
+  if (absl::Status readable = CheckInputFile(path); !readable.ok()) {
+    return absl::InvalidArgumentError(flag + ": " + std::string(readable.message()));
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  json doc = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) return absl::InvalidArgumentError(flag + ": " + path + " is not JSON");
+  if (doc.is_object() && doc.contains("q")) doc = doc["q"];
+  return Numbers(doc, flag + " " + path, out);
+}
+
+absl::Status Limit(const std::string& joint, double nm, const std::string& field,
+                   v1::RecoveryQuery* out) {
+  if (joint.empty()) return absl::InvalidArgumentError(field + ": the joint name is empty");
+  if (out->torque_limits().count(joint)) {
+    return absl::InvalidArgumentError(field + ": joint '" + joint + "' is given twice");
+  }
+  (*out->mutable_torque_limits())[joint] = nm;
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string& goal,
+                                    const std::vector<std::string>& torque_limits,
+                                    const std::string* resolution, v1::RecoveryQuery* out) {
+  // A name is letters only; anything else is a configuration file.
+  const bool named = !start.empty() && start.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyz_") == std::string::npos;
+  if (named) {
+    out->set_start_named(start);
+  } else if (absl::Status s = ConfigurationFile("--start", start, out->mutable_start_q()); !s.ok()) {
+    return s;
+  }
+  if (goal != "standing") {
+    if (absl::Status s = ConfigurationFile("--goal", goal, out->mutable_goal_q()); !s.ok()) return s;
+  }
+  for (const std::string& t : torque_limits) {
+    const std::size_t eq = t.find('=');
+    if (eq == std::string::npos) {
+      return absl::InvalidArgumentError("--torque-limit must be JOINT=NM, got '" + t + "'");
+    }
+    absl::StatusOr<double> nm = ParseNumber("--torque-limit " + t.substr(0, eq), t.substr(eq + 1));
+    if (!nm.ok()) return nm.status();
+    if (absl::Status s = Limit(t.substr(0, eq), *nm, "--torque-limit", out); !s.ok()) return s;
+  }
+  if (resolution != nullptr) {
+    absl::StatusOr<double> r = ParseNumber("--resolution", *resolution);
+    if (!r.ok()) return r.status();
+    out->set_resolution(*r);
+  }
+  return absl::OkStatus();
+}
+
+absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
+  for (const auto& [key, value] : doc.items()) {
+    if (key != "id" && key != "start" && key != "goal" && key != "torque_limits" &&
+        key != "resolution") {
+      return absl::InvalidArgumentError("unknown field '" + key.substr(0, 40) +
+                                        "' (expected id, start, goal, torque_limits, resolution)");
+    }
+  }
+  if (!doc.contains("start")) return absl::InvalidArgumentError("start is missing");
+  const json& start = doc["start"];
+  if (start.is_string()) {
+    out->set_start_named(start.get<std::string>());
+  } else if (absl::Status s = Numbers(start, "start", out->mutable_start_q()); !s.ok()) {
+    return s;
+  }
+  if (doc.contains("goal")) {
+    const json& goal = doc["goal"];
+    if (goal.is_string()) {
+      if (goal.get<std::string>() != "standing") {
+        return absl::InvalidArgumentError("goal must be \"standing\" or [q...]");
+      }
+    } else if (absl::Status s = Numbers(goal, "goal", out->mutable_goal_q()); !s.ok()) {
+      return s;
+    }
+  }
+  if (doc.contains("torque_limits")) {
+    const json& limits = doc["torque_limits"];
+    if (!limits.is_object()) {
+      return absl::InvalidArgumentError("torque_limits must be an object {\"joint\": Nm}");
+    }
+    for (const auto& [joint, nm] : limits.items()) {
+      if (!nm.is_number()) {
+        return absl::InvalidArgumentError("torque_limits." + joint.substr(0, 40) + " must be a number");
+      }
+      if (absl::Status s = Limit(joint, nm.get<double>(), "torque_limits", out); !s.ok()) return s;
+    }
+  }
+  if (doc.contains("resolution")) {
+    if (!doc["resolution"].is_number()) return absl::InvalidArgumentError("resolution must be a number");
+    out->set_resolution(doc["resolution"].get<double>());
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace foothold::cli

@@ -1,0 +1,140 @@
+#include "server/recovery_kind.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/pim/builder.h"
+#include "server/fmt_absl.h"
+#include "server/validate.h"
+
+namespace foothold::server::recovery_kind {
+namespace {
+
+int NumStates(const pim::Roadmap& map, int num_contacts) {
+  int n = 0;
+  for (pim::ContactState s = 0; s < (pim::ContactState{1} << num_contacts); ++s) {
+    if (!map.VerticesIn(s).empty()) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& params,
+                                                    const KindInputs& inputs) {
+  if (absl::Status name = ValidateName("spec.recovery.robot", params.robot()); !name.ok()) {
+    return name;
+  }
+  absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(params.robot());
+  if (!model.ok()) return model.status();
+  const geometry::Surface& surface = *inputs.surface;
+  if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
+    return absl::InvalidArgumentError(fmt::format(
+        "surface '{}' must be a single ground profile for a recovery map (it has {} loop(s){})",
+        surface.name(), surface.num_loops(),
+        surface.num_loops() == 1 ? ", a closed one" : ""));
+  }
+  storage::RecoverySpec spec;
+  spec.robot = params.robot();
+  if (params.has_lattice_step()) {
+    const double step = params.lattice_step();
+    if (!std::isfinite(step) || step < kMinStep || step > kMaxStep) {
+      return absl::InvalidArgumentError(fmt::format(
+          "spec.recovery.lattice_step must be in [{}, {}] m, got {}", kMinStep, kMaxStep, step));
+    }
+    spec.lattice_step = step;
+  } else {
+    spec.lattice_step = kDefaultStep;
+  }
+  for (const robot::Joint& j : (*model)->joints()) spec.build_limits[j.name] = j.torque_limit;
+  for (const auto& [joint, limit] : params.build_limits()) {
+    if (!(*model)->FindJoint(joint)) {
+      return absl::InvalidArgumentError(fmt::format(
+          "spec.recovery.build_limits: robot '{}' has no joint {}", spec.robot, Quote(joint)));
+    }
+    if (!std::isfinite(limit) || limit <= 0) {
+      return absl::InvalidArgumentError(fmt::format(
+          "spec.recovery.build_limits[{}] must be a finite number > 0, got {}", joint, limit));
+    }
+    spec.build_limits[joint] = limit;
+  }
+  spec.seed = params.has_seed() ? params.seed() : 1;
+  return spec;
+}
+
+void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out) {
+  out->set_robot(spec.robot);
+  out->set_lattice_step(spec.lattice_step);
+  for (const auto& [joint, limit] : spec.build_limits) (*out->mutable_build_limits())[joint] = limit;
+  out->set_seed(spec.seed);
+}
+
+absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
+                               const BuildControl& control) {
+  absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
+  if (!model.ok()) return model.status();
+  const robot::RobotModel& m = **model;
+  pim::RecoveryBuildParams params;
+  params.sampling.step = spec.lattice_step;
+  params.seed = spec.seed;
+  params.build_limits = m.torque_limits();
+  for (int j = 0; j < m.num_joints(); ++j) {
+    auto it = spec.build_limits.find(m.joints()[j].name);
+    if (it != spec.build_limits.end()) params.build_limits[j] = it->second;
+  }
+  pim::RecoveryBuildOptions options;
+  if (control.progress) {
+    options.progress = [&control](double f, const std::string&) { control.progress(f); };
+  }
+  options.cancel = control.cancel;
+  absl::StatusOr<pim::Roadmap> roadmap = pim::BuildRoadmap(m, *inputs.surface, params, options);
+  if (!roadmap.ok()) return roadmap.status();
+  if (control.max_bytes > 0 && roadmap->memory_bytes() > control.max_bytes) {
+    return absl::ResourceExhaustedError(fmt::format(
+        "the recovery map needs {} bytes in memory, over the {} byte limit (--map-max-mb); use a "
+        "larger lattice_step",
+        roadmap->memory_bytes(), control.max_bytes));
+  }
+  nlohmann::json stats = {{"num_vertices", roadmap->vertices().size()},
+                          {"num_edges", roadmap->edges().size()},
+                          {"num_states", NumStates(*roadmap, m.num_contacts())},
+                          {"lattice_step", spec.lattice_step},
+                          {"build_limits", spec.build_limits}};
+  std::string blob = roadmap->Serialize();
+  RecoveryMap map{*std::move(roadmap), *model, inputs.surface};
+  return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, std::move(map)), std::move(blob),
+                  stats.dump()};
+}
+
+absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,
+                                 const KindInputs& inputs) {
+  absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
+  if (!model.ok()) return model.status();
+  absl::StatusOr<pim::Roadmap> roadmap = pim::Roadmap::Deserialize(blob);
+  if (!roadmap.ok()) return roadmap.status();
+  if (roadmap->info().build_limits.size() != (*model)->num_joints()) {
+    return absl::DataLossError(fmt::format("stored map has {} build limits, robot '{}' {} joints",
+                                           roadmap->info().build_limits.size(), spec.robot,
+                                           (*model)->num_joints()));
+  }
+  return RecoveryMap{*std::move(roadmap), *model, inputs.surface};
+}
+
+void StatsToRecord(std::string_view stats_json, v1::MapRecord* out) {
+  nlohmann::json j = nlohmann::json::parse(stats_json, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return;
+  v1::RecoveryStats* s = out->mutable_recovery_stats();
+  s->set_num_vertices(j.value("num_vertices", 0));
+  s->set_num_edges(j.value("num_edges", 0));
+  s->set_num_states(j.value("num_states", 0));
+  s->set_lattice_step(j.value("lattice_step", 0.0));
+  if (j.contains("build_limits") && j["build_limits"].is_object()) {
+    for (const auto& [joint, limit] : j["build_limits"].items()) {
+      if (limit.is_number()) (*s->mutable_build_limits())[joint] = limit.get<double>();
+    }
+  }
+}
+
+}  // namespace foothold::server::recovery_kind

@@ -1,0 +1,38 @@
+// The recovery map (global pseudo-inverse map, core/pim) as a server map kind: parameters,
+// build, load, statistics (this file) and the plan RPC (recovery_plan.cc).
+#ifndef FOOTHOLD_SERVER_RECOVERY_KIND_H_
+#define FOOTHOLD_SERVER_RECOVERY_KIND_H_
+
+#include <chrono>
+#include <optional>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "foothold/v1/maps.pb.h"
+#include "foothold/v1/planner.pb.h"
+#include "server/map_kinds.h"
+#include "storage/map_spec.h"
+
+namespace foothold::server::recovery_kind {
+
+inline constexpr double kDefaultStep = 0.3;
+inline constexpr double kMinStep = 0.05, kMaxStep = 2.0;
+
+// Unknown robot: NotFound naming it. The surface must be one open profile, the step in
+// [kMinStep, kMaxStep], build limits named by joint and > 0 (the rest: the robot's).
+absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& params,
+                                                    const KindInputs& inputs);
+void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out);
+absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
+                               const BuildControl& control);
+absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,
+                                 const KindInputs& inputs);
+void StatsToRecord(std::string_view stats_json, v1::MapRecord* out);
+
+// recovery_plan.cc
+absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
+                                      std::optional<std::chrono::steady_clock::time_point> deadline);
+
+}  // namespace foothold::server::recovery_kind
+
+#endif  // FOOTHOLD_SERVER_RECOVERY_KIND_H_

@@ -1,0 +1,216 @@
+// The recovery plan RPC: a RecoveryQuery checked field by field, answered by
+// pim::RecoveryPlanner on the cached map, every waypoint given with named points, torques and
+// forces so that a client can draw or check it without the robot model.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/kinematics/kinematics.h"
+#include "core/pim/contact_state.h"
+#include "core/pim/named_poses.h"
+#include "core/pim/query.h"
+#include "server/fmt_absl.h"
+#include "server/recovery_kind.h"
+#include "server/validate.h"
+
+namespace foothold::server::recovery_kind {
+namespace {
+
+std::vector<std::string> ContactNames(const robot::RobotModel& model) {
+  std::vector<std::string> names;
+  for (const robot::ContactPoint& c : model.contacts()) names.push_back(c.name);
+  return names;
+}
+
+std::string JointList(const robot::RobotModel& model) {
+  std::string out;
+  for (const robot::Joint& j : model.joints()) out += (out.empty() ? "" : ", ") + j.name;
+  return out;
+}
+
+absl::StatusOr<Eigen::VectorXd> Configuration(std::string_view field, const v1::Configuration& c,
+                                              const robot::RobotModel& model) {
+  if (c.q_size() != model.num_dofs()) {
+    return absl::InvalidArgumentError(fmt::format(
+        "{} must have {} values (x, z, pitch, then {}), got {}", field, model.num_dofs(),
+        JointList(model), c.q_size()));
+  }
+  Eigen::VectorXd q(model.num_dofs());
+  for (int i = 0; i < c.q_size(); ++i) {
+    if (!std::isfinite(c.q(i))) {
+      return absl::InvalidArgumentError(fmt::format("{}[{}] must be finite, got {}", field, i, c.q(i)));
+    }
+    q[i] = c.q(i);
+  }
+  return q;
+}
+
+absl::StatusOr<Eigen::VectorXd> Limits(const v1::RecoveryQuery& query, const RecoveryMap& map) {
+  const robot::RobotModel& model = *map.model;
+  const Eigen::VectorXd& build = map.roadmap.info().build_limits;
+  Eigen::VectorXd limits = build;
+  for (const auto& [joint, limit] : query.torque_limits()) {
+    std::optional<int> j = model.FindJoint(joint);
+    if (!j) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.torque_limits: robot '{}' has no joint {} (joints: {})", model.name(),
+          Quote(joint), JointList(model)));
+    }
+    if (!std::isfinite(limit) || limit <= 0) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.torque_limits[{}] must be a finite number > 0 Nm, got {}", joint, limit));
+    }
+    if (limit > build[*j] * (1 + 1e-12)) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.torque_limits[{}] = {} Nm is above the map's build limit {} Nm for that joint",
+          joint, limit, build[*j]));
+    }
+    limits[*j] = limit;
+  }
+  return limits;
+}
+
+std::string FailureName(pim::Failure f) {
+  switch (f) {
+    case pim::Failure::kNone:
+      return "";
+    case pim::Failure::kStart:
+      return "start";
+    case pim::Failure::kGoal:
+      return "goal";
+    case pim::Failure::kNoPath:
+      return "no path";
+  }
+  return "unknown";
+}
+
+void SetVec(v1::Vec2* out, const Eigen::Vector2d& v) {
+  out->set_x(v.x());
+  out->set_y(v.y());
+}
+
+// Joints, the chain's two ends and the contact points. A contact named like a joint at the
+// same place is one point; at another place the joint is "<name>_joint".
+void Points(const robot::RobotModel& model, const Eigen::VectorXd& q,
+            google::protobuf::Map<std::string, v1::Vec2>* out) {
+  const kinematics::Kinematics k(model, q);
+  SetVec(&(*out)["base"], k.link_frame(0).origin);
+  const int last = model.num_links() - 1;
+  SetVec(&(*out)["end"], k.Point(last, model.distal_point(last)));
+  for (int c = 0; c < model.num_contacts(); ++c) {
+    SetVec(&(*out)[model.contacts()[c].name], k.ContactPosition(c));
+  }
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const std::string& name = model.joints()[j].name;
+    const Eigen::Vector2d p = k.JointPosition(j);
+    auto it = out->find(name);
+    if (it != out->end()) {
+      if ((Eigen::Vector2d(it->second.x(), it->second.y()) - p).norm() < 1e-9) continue;
+      SetVec(&(*out)[name + "_joint"], p);
+    } else {
+      SetVec(&(*out)[name], p);
+    }
+  }
+}
+
+}  // namespace
+
+absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
+                                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+  if (request.query_case() != v1::PlanRequest::kRecovery) {
+    return absl::InvalidArgumentError(fmt::format(
+        "query must be recovery for map '{}' (a recovery map), got {}", request.map(),
+        request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
+  }
+  const v1::RecoveryQuery& query = request.recovery();
+  const robot::RobotModel& model = *map.model;
+  const geometry::Surface& ground = *map.surface;
+
+  Eigen::VectorXd start;
+  switch (query.start_case()) {
+    case v1::RecoveryQuery::kStartNamed: {
+      absl::StatusOr<Eigen::VectorXd> q = pim::NamedPose(model, ground, query.start_named());
+      if (!q.ok()) {
+        std::string names;
+        for (const std::string& n : pim::PoseNames()) names += (names.empty() ? "" : ", ") + n;
+        return absl::Status(q.status().code(),
+                            fmt::format("recovery.start_named {}: {} (named poses: {})",
+                                        Quote(query.start_named()), q.status().message(), names));
+      }
+      start = *q;
+      break;
+    }
+    case v1::RecoveryQuery::kStartQ: {
+      absl::StatusOr<Eigen::VectorXd> q = Configuration("recovery.start_q.q", query.start_q(), model);
+      if (!q.ok()) return q.status();
+      start = *q;
+      break;
+    }
+    case v1::RecoveryQuery::START_NOT_SET:
+      return absl::InvalidArgumentError("recovery.start is missing (start_named or start_q)");
+  }
+  std::optional<Eigen::VectorXd> goal;
+  if (query.has_goal_q()) {
+    absl::StatusOr<Eigen::VectorXd> q = Configuration("recovery.goal_q.q", query.goal_q(), model);
+    if (!q.ok()) return q.status();
+    goal = *q;
+  }
+  absl::StatusOr<Eigen::VectorXd> limits = Limits(query, map);
+  if (!limits.ok()) return limits.status();
+  pim::QueryParams params;
+  params.limits = *limits;
+  if (query.has_resolution()) {
+    const double r = query.resolution();
+    if (!std::isfinite(r) || r < 0.001 || r > 1.0) {
+      return absl::InvalidArgumentError(
+          fmt::format("recovery.resolution must be in [0.001, 1] m, got {}", r));
+    }
+    params.resolution = r;
+  }
+  params.deadline = deadline;
+  absl::StatusOr<pim::StandingGoal> standing = pim::StandingFor(model);
+  if (!standing.ok()) {
+    return absl::FailedPreconditionError(fmt::format(
+        "robot '{}' has no standing goal: {}", model.name(), standing.status().message()));
+  }
+  absl::StatusOr<pim::RecoveryPlan> plan =
+      pim::RecoveryPlanner(map.roadmap, model, ground).Plan(start, goal, *standing, params);
+  if (!plan.ok()) return plan.status();
+
+  const std::vector<std::string> contact_names = ContactNames(model);
+  v1::PlanResponse response;
+  v1::RecoveryPlan* out = response.mutable_recovery();
+  out->set_feasible(plan->feasible);
+  out->set_failure(FailureName(plan->failure));
+  out->set_reason(plan->reason);
+  out->set_contact_changes(plan->contact_changes);
+  for (pim::ContactState s : plan->states) out->add_states(pim::StateName(s, contact_names));
+  out->set_length(plan->length);
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const std::string& name = model.joints()[j].name;
+    (*out->mutable_torque_limits())[name] = (*limits)[j];
+    if (plan->peak_ratio.size() == model.num_joints()) {
+      (*out->mutable_peak_ratio())[name] = plan->peak_ratio[j];
+    }
+  }
+  for (const pim::Waypoint& w : plan->waypoints) {
+    v1::RecoveryWaypoint* wp = out->add_waypoints();
+    for (int i = 0; i < w.q.size(); ++i) wp->add_q(w.q[i]);
+    wp->set_state(pim::StateName(w.state, contact_names));
+    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+      const std::string& name = contact_names[w.contacts[c]];
+      wp->add_contacts(name);
+      if (c < w.forces.size()) SetVec(&(*wp->mutable_forces())[name], w.forces[c]);
+    }
+    Points(model, w.q, wp->mutable_points());
+    for (int j = 0; j < model.num_joints() && j < w.torque.size(); ++j) {
+      (*wp->mutable_tau())[model.joints()[j].name] = w.torque[j];
+    }
+    wp->set_torque_ratio(w.torque_ratio);
+  }
+  return response;
+}
+
+}  // namespace foothold::server::recovery_kind
