@@ -11,3 +11,7 @@ add_test(NAME client_package_test
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
 set_tests_properties(client_package_test PROPERTIES LABELS "package" TIMEOUT 300)
+
+# Recovery maps end to end (robots, recovery build, masked plans, batch, restart).
+foothold_test(recovery_cli_test SOURCES recovery_cli_test.cc
+              LIBS foothold_test_process nlohmann_json::nlohmann_json)

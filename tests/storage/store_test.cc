@@ -157,6 +157,84 @@ TEST_F(StoreTest, BuildKeyIsIdempotent) {
             absl::StatusCode::kNotFound);
 }
 
+TEST_F(StoreTest, RobotContentHashAndIdempotentAdd) {
+  auto store = OpenOrDie();
+  absl::StatusOr<PutRobotResult> first = store->PutRobot("bot", "<robot/>", "{\"c\":1}");
+  ASSERT_TRUE(first.ok()) << first.status();
+  EXPECT_TRUE(first->created);
+  EXPECT_EQ(first->robot.content_hash, Sha256Hex("<robot/>\n{\"c\":1}"));
+  absl::StatusOr<PutRobotResult> again = store->PutRobot("bot", "<robot/>", "{\"c\":1}");
+  ASSERT_TRUE(again.ok());
+  EXPECT_FALSE(again->created);
+  EXPECT_EQ(again->robot.id, first->robot.id);
+  absl::StatusOr<PutRobotResult> other = store->PutRobot("bot", "<robot/>", "{\"c\":2}");
+  ASSERT_FALSE(other.ok());
+  EXPECT_EQ(other.status().code(), absl::StatusCode::kAlreadyExists);
+  EXPECT_NE(other.status().message().find("bot"), std::string::npos);
+  ASSERT_TRUE(store->PutRobot("alpha", "<robot/>", "{}").ok());
+  absl::StatusOr<std::vector<RobotRow>> list = store->ListRobots();
+  ASSERT_TRUE(list.ok());
+  ASSERT_EQ(list->size(), 2u);
+  EXPECT_EQ((*list)[0].name, "alpha");
+  EXPECT_EQ(store->GetRobot("bot")->contacts_json, "{\"c\":1}");
+  EXPECT_EQ(store->GetRobot("nope").status().code(), absl::StatusCode::kNotFound);
+}
+
+// A recovery map is keyed by the robot's content, not its name, and its spec round-trips.
+TEST_F(StoreTest, RecoveryKeyUsesTheRobotsContent) {
+  auto store = OpenOrDie();
+  ASSERT_TRUE(store->PutSurface("flat", "{}").ok());
+  ASSERT_TRUE(store->PutRobot("bot", "<robot/>", "{}").ok());
+  ASSERT_TRUE(store->PutRobot("twin", "<robot/>", "{}").ok());
+  ASSERT_TRUE(store->PutRobot("other", "<robot name='o'/>", "{}").ok());
+  RecoverySpec spec;
+  spec.robot = "bot";
+  spec.lattice_step = 0.25;
+  spec.build_limits = {{"knee", 100.0}, {"elbow", 12.5}};
+  spec.seed = 7;
+  absl::StatusOr<BeginBuildResult> a = store->BeginBuild("r1", "flat", spec);
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_FALSE(a->existing);
+  EXPECT_EQ(std::get<RecoverySpec>(a->map.spec), spec);
+  EXPECT_EQ(KindName(a->map.spec), "recovery");
+  RecoverySpec twin = spec;
+  twin.robot = "twin";
+  absl::StatusOr<BeginBuildResult> b = store->BeginBuild("r2", "flat", twin);
+  ASSERT_TRUE(b.ok());
+  EXPECT_TRUE(b->existing);
+  EXPECT_EQ(b->map.id, a->map.id);
+  RecoverySpec other = spec;
+  other.robot = "other";
+  absl::StatusOr<BeginBuildResult> c = store->BeginBuild("r3", "flat", other);
+  ASSERT_TRUE(c.ok());
+  EXPECT_FALSE(c->existing);
+  RecoverySpec seeded = spec;
+  seeded.seed = 8;
+  EXPECT_FALSE(store->BeginBuild("r4", "flat", seeded)->existing);
+  RecoverySpec missing = spec;
+  missing.robot = "ghost";
+  absl::StatusOr<BeginBuildResult> d = store->BeginBuild("r5", "flat", missing);
+  EXPECT_EQ(d.status().code(), absl::StatusCode::kNotFound);
+  EXPECT_NE(d.status().message().find("ghost"), std::string::npos);
+  EXPECT_TRUE(store->FindLiveMap("flat", twin).ok());
+  EXPECT_EQ(std::get<RecoverySpec>(store->GetMap("r1")->spec), spec);
+}
+
+// A database made before robots existed gains the table and keeps its data.
+TEST_F(StoreTest, MigrationTwoAddsRobotsToAnOldFile) {
+  {
+    StoreOptions v1;
+    v1.migrations = {DefaultMigrations()[0]};
+    auto store = OpenOrDie(v1);
+    ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+  }
+  EXPECT_EQ(Peek("PRAGMA user_version"), "1");
+  auto store = OpenOrDie();
+  EXPECT_EQ(store->schema_version(), 2);
+  EXPECT_TRUE(store->GetSurface("room").ok());
+  EXPECT_TRUE(store->PutRobot("bot", "<robot/>", "{}").ok());
+}
+
 TEST_F(StoreTest, PublishIsAtomicAndChunked) {
   StoreOptions options;
   options.blob_chunk_bytes = 7;  // many chunks for a small blob

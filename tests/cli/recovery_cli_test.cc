@@ -1,0 +1,305 @@
+// Recovery maps end to end through the real `foothold` binary and a real footholdd on a real
+// database: the default robot and grounds, a recovery map built on flat ground, plans from
+// prone at full torque and under a torque mask, bad masks, a batch with good and bad lines,
+// and a restart that serves the same plan without a rebuild.
+#include <signal.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "testing/process.h"
+
+namespace foothold {
+namespace {
+
+using ::testing::HasSubstr;
+using nlohmann::json;
+using testing::RunResult;
+
+const std::vector<std::string> kContacts = {"heel", "toe", "knee", "hip", "shoulder", "elbow", "hand"};
+const std::vector<std::string> kJoints = {"knee", "hip", "shoulder", "elbow"};
+
+class RecoveryCliTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir("recovery-cli");
+    daemon_ = new testing::Daemon(dir_->File("foothold.db"), dir_->path().string());
+    RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
+                           "--surface", "flat", "--name", "getup", "--step", "0.3", "--json"});
+    ASSERT_EQ(build.exit_code, 0) << build.err;
+    build_ = new json(json::parse(build.out));
+  }
+  static void TearDownTestSuite() {
+    delete build_;
+    delete daemon_;
+    delete dir_;
+  }
+
+  static RunResult Cli(std::vector<std::string> args, const std::string& input = "") {
+    args.insert(args.begin(), {FOOTHOLD_CLI_PATH, "--server", daemon_->address()});
+    return testing::Run(args, input);
+  }
+  static json Json(const RunResult& r) {
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    json j = json::parse(r.out, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << r.out;
+    return j;
+  }
+  static void ExpectOneErrorLine(const RunResult& r, int code, const std::string& mentions) {
+    EXPECT_EQ(r.exit_code, code) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(mentions));
+    EXPECT_EQ(r.out, "");
+  }
+  static std::string Deploy(const std::string& file) {
+    return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file;
+  }
+  // Every waypoint within the limits, in equilibrium-shaped output: named points, torques by
+  // joint, a force per active contact.
+  static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit) {
+    ASSERT_TRUE(plan["feasible"].get<bool>()) << plan.dump().substr(0, 400);
+    EXPECT_GE(plan["contact_changes"].get<int>(), 3);
+    ASSERT_GE(plan["waypoints"].size(), 2u);
+    EXPECT_EQ(plan["states"].back(), "heel+toe");
+    EXPECT_GT(plan["length"].get<double>(), 0.0);
+    for (const std::string& j : kJoints) {
+      EXPECT_GT(plan["peak_ratio"][j].get<double>(), 0.0) << j;
+      EXPECT_LE(plan["peak_ratio"][j].get<double>(), 1.0 + 1e-9) << j;
+    }
+    for (const json& w : plan["waypoints"]) {
+      ASSERT_EQ(w["q"].size(), 7u);
+      for (const std::string& name : kContacts) {
+        ASSERT_TRUE(w["points"].contains(name)) << name;
+        EXPECT_EQ(w["points"][name].size(), 2u);
+      }
+      EXPECT_TRUE(w["points"].contains("base"));
+      EXPECT_TRUE(w["points"].contains("end"));
+      ASSERT_EQ(w["tau"].size(), 4u);
+      for (const std::string& j : kJoints) {
+        const double limit = j == "elbow" ? elbow_limit : other_limit;
+        EXPECT_LE(std::abs(w["tau"][j].get<double>()), limit * (1 + 1e-9) + 1e-9) << j;
+      }
+      ASSERT_FALSE(w["contacts"].empty());
+      EXPECT_EQ(w["forces"].size(), w["contacts"].size());
+      for (const json& c : w["contacts"]) {
+        ASSERT_TRUE(w["forces"].contains(c.get<std::string>()));
+        // A contact point in contact is on the flat ground (z = 0) and pushed, not pulled.
+        EXPECT_NEAR(w["points"][c.get<std::string>()][1].get<double>(), 0.0, 1e-6);
+        EXPECT_GE(w["forces"][c.get<std::string>()][1].get<double>(), -1e-6);
+      }
+    }
+    EXPECT_EQ(plan["waypoints"].back()["contacts"], json({"heel", "toe"}));
+  }
+
+  static testing::TempDir* dir_;
+  static testing::Daemon* daemon_;
+  static json* build_;
+};
+
+testing::TempDir* RecoveryCliTest::dir_ = nullptr;
+testing::Daemon* RecoveryCliTest::daemon_ = nullptr;
+json* RecoveryCliTest::build_ = nullptr;
+
+TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
+  json robots = Json(Cli({"robots", "list", "--json"}));
+  ASSERT_EQ(robots["robots"].size(), 1u);
+  const json& r = robots["robots"][0];
+  EXPECT_EQ(r["name"], "skeleton5");
+  EXPECT_EQ(r["joints"], json(kJoints));
+  EXPECT_EQ(r["contacts"], json(kContacts));
+  EXPECT_EQ(r["torque_limits"]["elbow"], 100.0);
+  EXPECT_EQ(r["content_hash"].get<std::string>().size(), 64u);
+  EXPECT_THAT(Cli({"robots", "list"}).out, HasSubstr("skeleton5"));
+  json surfaces = Json(Cli({"surfaces", "list", "--json"}));
+  std::vector<std::string> names;
+  for (const json& s : surfaces["surfaces"]) names.push_back(s["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"curved", "flat", "incline10"}));
+  // Adding the same files again is idempotent, with the same hash.
+  json again = Json(Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts",
+                         Deploy("robots/skeleton5.contacts.json"), "--json"}));
+  EXPECT_EQ(again["created"], false);
+  EXPECT_EQ(again["content_hash"], r["content_hash"]);
+}
+
+TEST_F(RecoveryCliTest, BadRobotsAreOneLineWithTheParsersMessage) {
+  const std::string urdf = dir_->File("bad.urdf");
+  testing::WriteFile(urdf, "<robot name=\"broken\"><link name=\"a\"/></robot>");
+  RunResult bad = Cli({"robots", "add", urdf, "--contacts", Deploy("robots/skeleton5.contacts.json")});
+  ExpectOneErrorLine(bad, 1, "INVALID_ARGUMENT");
+  EXPECT_THAT(bad.err, HasSubstr("robot: "));
+  const std::string contacts = dir_->File("bad.contacts.json");
+  testing::WriteFile(contacts, R"({"contacts": [{"name": "heel", "link": "no_such_link", "position": [0, 0]}]})");
+  RunResult bad_contacts = Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", contacts});
+  ExpectOneErrorLine(bad_contacts, 1, "no_such_link");
+  ExpectOneErrorLine(Cli({"robots", "add", Deploy("robots/skeleton5.urdf")}), 2, "--contacts");
+  EXPECT_EQ(Json(Cli({"robots", "list", "--json"}))["robots"].size(), 1u);
+}
+
+TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
+  EXPECT_EQ((*build_)["state"], "ready");
+  EXPECT_EQ((*build_)["kind"], "recovery");
+  EXPECT_EQ((*build_)["params"]["robot"], "skeleton5");
+  EXPECT_EQ((*build_)["params"]["lattice_step"], 0.3);
+  EXPECT_EQ((*build_)["params"]["build_limits"]["knee"], 100.0);
+  EXPECT_GT((*build_)["stats"]["num_vertices"].get<int>(), 100);
+  EXPECT_GT((*build_)["stats"]["num_edges"].get<int>(), 100);
+  EXPECT_GT((*build_)["blob_bytes"].get<int64_t>(), 0);
+  // Same inputs under another name: the existing map, no second build.
+  json again = Json(Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+                         "flat", "--name", "other", "--json"}));
+  EXPECT_EQ(again["existing"], true);
+  EXPECT_EQ(again["name"], "getup");
+  EXPECT_EQ(again["id"], (*build_)["id"]);
+  EXPECT_THAT(Cli({"maps", "show", "getup"}).out, HasSubstr("contact states"));
+}
+
+TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
+  auto build = [](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"maps", "build", "--kind", "recovery", "--name", "bad"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Cli(args);
+  };
+  RunResult robot = build({"--robot", "nobot", "--surface", "flat"});
+  ExpectOneErrorLine(robot, 1, "robot 'nobot' is not registered");
+  EXPECT_THAT(robot.err, HasSubstr("NOT_FOUND"));
+  const std::string room = dir_->File("room.json");
+  testing::WriteFile(room, testing::ThesisRoomJson());
+  ASSERT_EQ(Cli({"surfaces", "add", room}).exit_code, 0);
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "thesis-room"}), 1,
+                     "single ground profile");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--step", "0"}), 1,
+                     "lattice_step");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "wrist=5"}),
+                     1, "wrist");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "knee=-5"}),
+                     1, "build_limits[knee]");
+  ExpectOneErrorLine(build({"--robot", "skeleton5"}), 2, "--surface");
+  // Nothing was recorded for the refused builds.
+  for (const json& m : Json(Cli({"maps", "list", "--json"}))["maps"]) EXPECT_NE(m["name"], "bad");
+}
+
+TEST_F(RecoveryCliTest, ProneGetsUpAtFullTorque) {
+  json plan = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", "standing", "--json"}));
+  CheckPlanJson(plan, 100.0, 100.0);
+  RunResult human = Cli({"plan", "--map", "getup", "--start", "prone"});
+  EXPECT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_THAT(human.out, HasSubstr("heel+toe\n"));
+  EXPECT_THAT(human.out, HasSubstr("waypoints"));
+  EXPECT_THAT(human.out, HasSubstr("elbow"));
+}
+
+TEST_F(RecoveryCliTest, AWeakElbowIsAMaskOnTheSameMap) {
+  RunResult r = Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5",
+                     "--torque-limit", "knee=50", "--torque-limit", "hip=50", "--torque-limit",
+                     "shoulder=50", "--json"});
+  json plan = Json(r);
+  CheckPlanJson(plan, 12.5, 50.0);
+  EXPECT_EQ(plan["torque_limits"]["elbow"], 12.5);
+}
+
+// 3 Nm binds: the full-torque plan uses more at the elbow, the masked one finds another way.
+TEST_F(RecoveryCliTest, ABindingMaskChangesThePlan) {
+  auto max_elbow = [](const json& plan) {
+    double m = 0;
+    for (const json& w : plan["waypoints"]) m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
+    return m;
+  };
+  json full = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  ASSERT_GT(max_elbow(full), 3.0);
+  json masked = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit",
+                          "elbow=3", "--json"}));
+  CheckPlanJson(masked, 3.0, 100.0);
+  EXPECT_LE(max_elbow(masked), 3.0 * (1 + 1e-9));
+}
+
+// Too weak a hip to stand: an answer (exit 0) that says why, not an error.
+TEST_F(RecoveryCliTest, TooWeakIsAnAnswerWithAReason) {
+  RunResult r = Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "hip=20"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("infeasible (no path)"));
+}
+
+TEST_F(RecoveryCliTest, BadMasksNameTheJoint) {
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "wrist=3"}),
+                     1, "wrist");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=150"}),
+                     1, "build limit");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=-1"}),
+                     1, "torque_limits[elbow]");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow"}),
+                     2, "JOINT=NM");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "sideways"}), 1, "sideways");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", dir_->File("missing.json")}), 2,
+                     "missing.json");
+}
+
+TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
+  json plan = Json(Cli({"plan", "--map", "getup", "--start", "supine", "--json"}));
+  EXPECT_FALSE(plan["feasible"].get<bool>());
+  EXPECT_FALSE(plan["failure"].get<std::string>().empty());
+  EXPECT_FALSE(plan["reason"].get<std::string>().empty());
+}
+
+TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
+  json prone = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  const std::string file = dir_->File("start.json");
+  testing::WriteFile(file, prone["waypoints"][0]["q"].dump());
+  json plan = Json(Cli({"plan", "--map", "getup", "--start", file, "--json"}));
+  CheckPlanJson(plan, 100.0, 100.0);
+  testing::WriteFile(file, "[1, 2, 3]");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", file}), 1, "7 values");
+}
+
+TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
+  json prone = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  const std::string input =
+      R"({"id":"a","start":"prone"})" "\n"
+      R"({"id":"b","start":"prone","torque_limits":{"elbow":12.5,"knee":50,"hip":50,"shoulder":50}})" "\n"
+      R"({"id":"c","start":"prone","torque_limits":{"wrist":3}})" "\n"
+      "not json\n"
+      R"({"id":"e","start":)" + prone["waypoints"][0]["q"].dump() + "}\n" +
+      R"({"id":"f","start":"supine"})" "\n";
+  RunResult r = Cli({"plan-batch", "--map", "getup", "-"}, input);
+  EXPECT_EQ(r.exit_code, 1);
+  std::vector<json> lines;
+  std::istringstream out(r.out);
+  for (std::string line; std::getline(out, line);) lines.push_back(json::parse(line));
+  ASSERT_EQ(lines.size(), 6u) << r.out;
+  EXPECT_EQ(lines[0]["id"], "a");
+  CheckPlanJson(lines[0], 100.0, 100.0);
+  EXPECT_EQ(lines[1]["id"], "b");
+  CheckPlanJson(lines[1], 12.5, 50.0);
+  EXPECT_EQ(lines[2]["id"], "c");
+  EXPECT_THAT(lines[2]["error"].get<std::string>(), HasSubstr("wrist"));
+  EXPECT_TRUE(lines[3].contains("error"));
+  EXPECT_EQ(lines[4]["id"], "e");
+  EXPECT_TRUE(lines[4]["feasible"].get<bool>());
+  EXPECT_EQ(lines[5]["id"], "f");
+  EXPECT_FALSE(lines[5]["feasible"].get<bool>());
+  EXPECT_THAT(r.err, HasSubstr("2 lines"));
+}
+
+// Last: it restarts the suite's daemon on the same database.
+TEST_F(RecoveryCliTest, ZRestartServesTheSamePlanWithoutARebuild) {
+  const std::string before =
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"}).out;
+  ASSERT_FALSE(before.empty());
+  ASSERT_EQ(daemon_->Stop(SIGTERM), 0);
+  delete daemon_;
+  daemon_ = new testing::Daemon(dir_->File("foothold.db"), dir_->path().string());
+  json show = Json(Cli({"maps", "show", "getup", "--json"}));
+  EXPECT_EQ(show["state"], "ready");
+  EXPECT_EQ(show["id"], (*build_)["id"]);
+  const std::string after =
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"}).out;
+  EXPECT_EQ(after, before);
+  EXPECT_THAT(daemon_->log(), HasSubstr("loaded from the store"));
+  EXPECT_THAT(daemon_->log(), ::testing::Not(HasSubstr("build ready")));
+  // The defaults are not registered twice.
+  EXPECT_THAT(daemon_->log(), ::testing::Not(HasSubstr("default robot 'skeleton5' registered")));
+}
+
+}  // namespace
+}  // namespace foothold
