@@ -58,6 +58,7 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
   } else if (key == "deploy-dir") {
     if (value.empty()) return absl::InvalidArgumentError("deploy-dir must not be empty");
     c.deploy_dir = value;
+    c.deploy_dir_given = true;
   } else if (key == "port-file") {
     c.port_file = value;
   } else if (key == "build-threads") {

@@ -16,7 +16,9 @@ struct Config {
   std::string listen = "127.0.0.1:50051";
   std::string port_file;
   // Default robots and surfaces registered on start if absent (robots/, surfaces/ under it).
-  std::string deploy_dir = FOOTHOLD_DEFAULT_DEPLOY_DIR;  // written with the bound address once listening
+  std::string deploy_dir = FOOTHOLD_DEFAULT_DEPLOY_DIR;
+  // Given explicitly: then a missing default input stops the start (else it is a warning).
+  bool deploy_dir_given = false;  // written with the bound address once listening
   int build_threads = 1;
   int max_queued_builds = 4;
   std::size_t cache_mb = 512;

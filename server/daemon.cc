@@ -69,8 +69,13 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   }
 
   if (absl::Status defaults = RegisterDefaults(*d->store_, config.deploy_dir); !defaults.ok()) {
-    return absl::Status(defaults.code(), fmt::format("--deploy-dir {}: {}", config.deploy_dir,
-                                                     defaults.message()));
+    if (config.deploy_dir_given) {
+      return absl::Status(defaults.code(), fmt::format("--deploy-dir {}: {}", config.deploy_dir,
+                                                       defaults.message()));
+    }
+    // The built-in default is the source tree, which an installed binary may not have.
+    spdlog::warn("default robot and surfaces not registered ({}); pass --deploy-dir",
+                 defaults.message());
   }
 
   MapManagerOptions options;

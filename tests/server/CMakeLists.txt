@@ -15,3 +15,5 @@ add_dependencies(foothold_test_process footholdd foothold)
 foothold_test(server_test SOURCES server_test.cc LIBS foothold_client foothold_test_process)
 foothold_test(server_config_test SOURCES config_test.cc LIBS foothold_server foothold_test_process)
 foothold_test(server_map_cache_test SOURCES map_cache_test.cc LIBS foothold_server foothold_test_process)
+foothold_test(recovery_server_test SOURCES recovery_server_test.cc
+              LIBS foothold_client foothold_test_process)

@@ -1,0 +1,144 @@
+// Robots and recovery maps through the client library against a real footholdd: the registry's
+// robot RPCs, start-up with the deploy directory, and masked replans over RPC (their latency
+// is printed: the replan-after-failure number).
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "foothold/client.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "testing/process.h"
+
+namespace foothold {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::Daemon;
+using testing::TempDir;
+
+std::string DeployFile(const std::string& name) {
+  return testing::ReadFile(std::string(FOOTHOLD_DEPLOY_DIR) + "/" + name);
+}
+
+class RecoveryServerTest : public ::testing::Test {
+ protected:
+  RecoveryServerTest() : dir_("recovery-server"), db_(dir_.File("foothold.db")) {}
+  std::unique_ptr<Client> Connect(const Daemon& d, ClientOptions options = {}) {
+    absl::StatusOr<std::unique_ptr<Client>> c = Client::Connect(d.address(), options);
+    EXPECT_TRUE(c.ok()) << c.status();
+    return *std::move(c);
+  }
+  TempDir dir_;
+  std::string db_;
+};
+
+TEST_F(RecoveryServerTest, RobotRegistry) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  absl::StatusOr<v1::Robot> robot = c->GetRobot("skeleton5");
+  ASSERT_TRUE(robot.ok()) << robot.status();
+  EXPECT_EQ(robot->joints_size(), 4);
+  EXPECT_EQ(robot->contacts_size(), 7);
+  EXPECT_EQ(robot->torque_limits(3), 100.0);
+  EXPECT_THAT(robot->urdf(), HasSubstr("skeleton5"));
+  EXPECT_EQ(c->GetRobot("nope").status().code(), absl::StatusCode::kNotFound);
+  EXPECT_EQ(c->GetRobot("../x").status().code(), absl::StatusCode::kInvalidArgument);
+  absl::StatusOr<v1::AddRobotResponse> empty = c->AddRobot("", "{}");
+  EXPECT_EQ(empty.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(empty.status().message()), HasSubstr("urdf"));
+  absl::StatusOr<v1::AddRobotResponse> bad_json =
+      c->AddRobot(DeployFile("robots/skeleton5.urdf"), "{not json");
+  EXPECT_EQ(bad_json.status().code(), absl::StatusCode::kInvalidArgument);
+  // The sidecar is stored canonically: whitespace does not make another robot.
+  absl::StatusOr<v1::AddRobotResponse> spaced = c->AddRobot(
+      DeployFile("robots/skeleton5.urdf"), "\n\n" + DeployFile("robots/skeleton5.contacts.json"));
+  ASSERT_TRUE(spaced.ok()) << spaced.status();
+  EXPECT_FALSE(spaced->created());
+  EXPECT_EQ(spaced->robot().content_hash(), robot->content_hash());
+  absl::StatusOr<std::vector<v1::Robot>> list = c->ListRobots();
+  ASSERT_TRUE(list.ok());
+  EXPECT_EQ(list->size(), 1u);
+}
+
+TEST_F(RecoveryServerTest, AddRobotNeedsTheToken) {
+  testing::WriteFile(dir_.File("token"), "s3cret\n");
+  Daemon d(db_, dir_.path().string(), {"--token-file", dir_.File("token")});
+  auto c = Connect(d);
+  absl::StatusOr<v1::AddRobotResponse> refused = c->AddRobot(
+      DeployFile("robots/skeleton5.urdf"), DeployFile("robots/skeleton5.contacts.json"));
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kUnauthenticated) << refused.status();
+  ClientOptions right;
+  right.token = "s3cret";
+  EXPECT_TRUE(Connect(d, right)->AddRobot(DeployFile("robots/skeleton5.urdf"),
+                                         DeployFile("robots/skeleton5.contacts.json")).ok());
+}
+
+TEST_F(RecoveryServerTest, AnExplicitDeployDirMustHoldTheDefaults) {
+  testing::RunResult r = testing::Run({FOOTHOLDD_PATH, "--db", db_, "--listen", "127.0.0.1:0",
+                                       "--deploy-dir", dir_.File("nowhere")});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("--deploy-dir"));
+  EXPECT_THAT(r.err, HasSubstr("skeleton5.urdf"));
+}
+
+// A motor weakens, the operator asks again: the same map, a new mask, one RPC each.
+TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  v1::BuildMapRequest build;
+  build.set_name("getup");
+  build.set_surface("flat");
+  build.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
+  absl::StatusOr<v1::BuildMapEvent> built = c->BuildMap(build);
+  ASSERT_TRUE(built.ok()) << built.status();
+  ASSERT_EQ(built->map().state(), v1::MAP_STATE_READY);
+  EXPECT_GT(built->map().recovery_stats().num_vertices(), 0);
+
+  std::vector<double> ms;
+  int feasible = 0;
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    v1::PlanRequest request;
+    request.set_map("getup");
+    request.mutable_recovery()->set_start_named("prone");
+    const double elbow = 3.0 + 97.0 * (i % 50) / 49.0;
+    (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = elbow;
+    const auto t0 = std::chrono::steady_clock::now();
+    absl::StatusOr<v1::PlanResponse> plan = c->Plan(request);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ASSERT_TRUE(plan.ok()) << plan.status();
+    ASSERT_TRUE(plan->has_recovery());
+    if (plan->recovery().feasible()) {
+      ++feasible;
+      for (const v1::RecoveryWaypoint& w : plan->recovery().waypoints()) {
+        ASSERT_LE(std::abs(w.tau().at("elbow")), elbow * (1 + 1e-9) + 1e-9);
+      }
+    }
+  }
+  EXPECT_EQ(feasible, n);
+  std::sort(ms.begin(), ms.end());
+  const double median = ms[n / 2], p99 = ms[(n * 99) / 100];
+  std::cout << "masked replan over RPC (prone, elbow 3..100 Nm, " << n << " plans): median "
+            << median << " ms, p99 " << p99 << " ms\n";
+  EXPECT_LT(p99, 2000.0);
+
+  // A deadline already passed is DEADLINE_EXCEEDED, not a plan.
+  v1::PlanRequest late;
+  late.set_map("getup");
+  late.mutable_recovery()->set_start_named("prone");
+  EXPECT_EQ(c->Plan(late, std::chrono::milliseconds(-1)).status().code(),
+            absl::StatusCode::kDeadlineExceeded);
+  // A kstep query on a recovery map names the kind.
+  v1::PlanRequest wrong;
+  wrong.set_map("getup");
+  wrong.mutable_kstep()->mutable_start()->set_x(1);
+  absl::StatusOr<v1::PlanResponse> w = c->Plan(wrong);
+  EXPECT_EQ(w.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(w.status().message()), HasSubstr("recovery"));
+}
+
+}  // namespace
+}  // namespace foothold
