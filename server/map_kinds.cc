@@ -88,8 +88,11 @@ absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& 
 }
 
 void Export(const AnyMap& map, v1::ExportMapResponse* out) {
-  if (const auto* k = std::get_if<kstep::Map>(&map)) kstep_kind::Export(*k, out->mutable_kstep());
-  // Recovery maps: the record (with its statistics) only, for now.
+  if (const auto* k = std::get_if<kstep::Map>(&map)) {
+    kstep_kind::Export(*k, out->mutable_kstep());
+  } else if (const auto* r = std::get_if<RecoveryMap>(&map)) {
+    recovery_kind::Export(*r, out->mutable_recovery());
+  }
 }
 
 void StatsToRecord(const storage::MapSpec& spec, std::string_view stats_json, v1::MapRecord* out) {

@@ -122,6 +122,37 @@ absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoveryS
   return RecoveryMap{*std::move(roadmap), *model, inputs.surface};
 }
 
+void Export(const RecoveryMap& map, v1::RecoveryExport* out) {
+  const pim::RoadmapInfo& info = map.roadmap.info();
+  const robot::RobotModel& model = *map.model;
+  out->set_robot(model.name());
+  out->set_surface(map.surface->name());
+  out->set_lattice_step(info.lattice_step);
+  out->set_seed(info.seed);
+  for (int j = 0; j < model.num_joints() && j < info.build_limits.size(); ++j) {
+    (*out->mutable_build_limits())[model.joints()[j].name] = info.build_limits[j];
+  }
+  out->set_resolution(info.resolution);
+  out->set_translation_invariant(info.translation_invariant);
+  out->set_num_vertices(static_cast<int>(map.roadmap.vertices().size()));
+  out->set_num_edges(static_cast<int>(map.roadmap.edges().size()));
+  std::vector<std::string> names;
+  for (const robot::ContactPoint& c : model.contacts()) names.push_back(c.name);
+  for (pim::ContactState s = 0; s < (pim::ContactState{1} << model.num_contacts()); ++s) {
+    const std::vector<int>& vertices = map.roadmap.VerticesIn(s);
+    if (vertices.empty()) continue;
+    int edges = 0;
+    for (int v : vertices) {
+      const auto [begin, end] = map.roadmap.OutEdges(v);
+      edges += end - begin;
+    }
+    v1::RecoveryStateSummary* state = out->add_states();
+    state->set_state(pim::StateName(s, names));
+    state->set_vertices(static_cast<int>(vertices.size()));
+    state->set_edges(edges);
+  }
+}
+
 void StatsToRecord(std::string_view stats_json, v1::MapRecord* out) {
   nlohmann::json j = nlohmann::json::parse(stats_json, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) return;

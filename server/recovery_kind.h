@@ -28,6 +28,7 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
 absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,
                                  const KindInputs& inputs);
 void StatsToRecord(std::string_view stats_json, v1::MapRecord* out);
+void Export(const RecoveryMap& map, v1::RecoveryExport* out);
 
 // recovery_plan.cc
 absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,

@@ -107,6 +107,7 @@ json MapRecordJson(const v1::MapRecord& r) {
 }
 
 json ExportJson(const v1::ExportMapResponse& e) {
+  if (e.has_recovery()) return RecoveryExportJson(e.map().name(), e.recovery());
   json j;
   if (e.has_kstep()) {
     const v1::KStepExport& k = e.kstep();

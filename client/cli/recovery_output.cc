@@ -75,6 +75,25 @@ json RecoveryStatsJson(const v1::RecoveryStats& s) {
               {"build_limits", NamedMap(s.build_limits(), [](double v) { return json(v); })}};
 }
 
+json RecoveryExportJson(const std::string& name, const v1::RecoveryExport& e) {
+  json states = json::array();
+  for (const v1::RecoveryStateSummary& s : e.states()) {
+    states.push_back({{"state", s.state()}, {"vertices", s.vertices()}, {"edges", s.edges()}});
+  }
+  return json{{"kind", "recovery"},
+              {"name", name},
+              {"robot", e.robot()},
+              {"surface", e.surface()},
+              {"lattice_step", e.lattice_step()},
+              {"seed", e.seed()},
+              {"build_limits", NamedMap(e.build_limits(), [](double v) { return json(v); })},
+              {"resolution", e.resolution()},
+              {"translation_invariant", e.translation_invariant()},
+              {"num_vertices", e.num_vertices()},
+              {"num_edges", e.num_edges()},
+              {"states", std::move(states)}};
+}
+
 json RecoveryPlanJson(const v1::RecoveryPlan& p) {
   json j{{"feasible", p.feasible()},
          {"contact_changes", p.contact_changes()},

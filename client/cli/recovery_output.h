@@ -16,6 +16,10 @@ nlohmann::json RobotJson(const v1::Robot& r);
 std::string RobotTable(const std::vector<v1::Robot>& robots);
 nlohmann::json RecoveryParamsJson(const v1::RecoveryParams& p);
 nlohmann::json RecoveryStatsJson(const v1::RecoveryStats& s);
+// {"kind":"recovery","name":..,"robot":..,"surface":..,"lattice_step":..,"seed":..,
+//  "build_limits":{..},"resolution":..,"num_vertices":..,"num_edges":..,
+//  "states":[{"state":"heel+toe","vertices":..,"edges":..},..]}
+nlohmann::json RecoveryExportJson(const std::string& name, const v1::RecoveryExport& e);
 // {"feasible":..,"contact_changes":..,"states":[..],"length":..,"peak_ratio":{..},
 //  "waypoints":[{"q":[..],"state":..,"contacts":[..],"points":{name:[x,z]},"tau":{..},
 //  "forces":{name:[fx,fz]}}]} (+ "failure", "reason" when infeasible).

@@ -180,6 +180,28 @@ TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
   for (const json& m : Json(Cli({"maps", "list", "--json"}))["maps"]) EXPECT_NE(m["name"], "bad");
 }
 
+TEST_F(RecoveryCliTest, ExportIsASummaryPerContactState) {
+  json e = Json(Cli({"maps", "export", "getup", "--json"}));
+  EXPECT_EQ(e["kind"], "recovery");
+  EXPECT_EQ(e["robot"], "skeleton5");
+  EXPECT_EQ(e["surface"], "flat");
+  EXPECT_EQ(e["lattice_step"], 0.3);
+  EXPECT_EQ(e["build_limits"]["elbow"], 100.0);
+  EXPECT_EQ(e["num_vertices"], (*build_)["stats"]["num_vertices"]);
+  EXPECT_EQ(e["num_edges"], (*build_)["stats"]["num_edges"]);
+  ASSERT_EQ(e["states"].size(), (*build_)["stats"]["num_states"].get<std::size_t>());
+  int vertices = 0, edges = 0;
+  bool standing_state = false;
+  for (const json& s : e["states"]) {
+    vertices += s["vertices"].get<int>();
+    edges += s["edges"].get<int>();
+    standing_state = standing_state || s["state"] == "heel+toe";
+  }
+  EXPECT_EQ(vertices, e["num_vertices"].get<int>());
+  EXPECT_EQ(edges, e["num_edges"].get<int>());
+  EXPECT_TRUE(standing_state);
+}
+
 TEST_F(RecoveryCliTest, ProneGetsUpAtFullTorque) {
   json plan = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", "standing", "--json"}));
   CheckPlanJson(plan, 100.0, 100.0);
