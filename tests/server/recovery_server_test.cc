@@ -6,6 +6,9 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
+
+#include <signal.h>
 
 #include "foothold/client.h"
 #include "gmock/gmock.h"
@@ -138,6 +141,81 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   absl::StatusOr<v1::PlanResponse> w = c->Plan(wrong);
   EXPECT_EQ(w.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(w.status().message()), HasSubstr("recovery"));
+}
+
+v1::BuildMapRequest RecoveryRequest(const std::string& name, double step) {
+  v1::BuildMapRequest build;
+  build.set_name(name);
+  build.set_surface("flat");
+  build.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
+  build.mutable_spec()->mutable_recovery()->set_lattice_step(step);
+  return build;
+}
+
+// The build streams its progress, and a restarted daemon loads the stored map well under a
+// second.
+TEST_F(RecoveryServerTest, BuildStreamsProgressAndReloadsQuickly) {
+  {
+    Daemon d(db_, dir_.path().string());
+    auto c = Connect(d);
+    std::vector<double> progress;
+    absl::StatusOr<v1::BuildMapEvent> built = c->BuildMap(
+        RecoveryRequest("getup", 0.3), [&](const v1::BuildMapEvent& e) { progress.push_back(e.map().progress()); });
+    ASSERT_TRUE(built.ok()) << built.status();
+    EXPECT_TRUE(std::any_of(progress.begin(), progress.end(), [](double p) { return p > 0 && p < 1; }))
+        << progress.size() << " events";
+    EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+    ASSERT_EQ(d.Stop(SIGTERM), 0);
+  }
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  v1::PlanRequest request;
+  request.set_map("getup");
+  request.mutable_recovery()->set_start_named("prone");
+  const auto t0 = std::chrono::steady_clock::now();
+  absl::StatusOr<v1::PlanResponse> plan = c->Plan(request);
+  const double first_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_TRUE(plan->recovery().feasible());
+  std::cout << "first plan after a restart (load from the store + plan): " << first_ms << " ms\n";
+  EXPECT_LT(first_ms, 1000.0);
+  EXPECT_THAT(d.log(), HasSubstr("loaded from the store"));
+}
+
+// CancelBuild stops a recovery build (core's cancel flag) and records it cancelled.
+TEST_F(RecoveryServerTest, CancelStopsARecoveryBuild) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  absl::StatusOr<v1::BuildMapEvent> started = c->StartBuild(RecoveryRequest("fine", 0.1));
+  ASSERT_TRUE(started.ok()) << started.status();
+  // Under way (not merely queued), so that the build itself has to stop.
+  for (int i = 0; i < 3000; ++i) {
+    absl::StatusOr<v1::MapRecord> r = c->GetMap("fine");
+    ASSERT_TRUE(r.ok()) << r.status();
+    if (r->state() == v1::MAP_STATE_BUILDING && r->progress() > 0) break;
+    ASSERT_NE(r->state(), v1::MAP_STATE_READY) << "built before it could be cancelled";
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  absl::StatusOr<v1::MapRecord> cancel = c->CancelBuild("fine");
+  ASSERT_TRUE(cancel.ok()) << cancel.status();
+  const auto t0 = std::chrono::steady_clock::now();
+  v1::MapRecord last;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    absl::StatusOr<v1::MapRecord> r = c->GetMap("fine");
+    ASSERT_TRUE(r.ok()) << r.status();
+    last = *r;
+    if (last.state() == v1::MAP_STATE_CANCELLED) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(last.state(), v1::MAP_STATE_CANCELLED) << last.ShortDebugString();
+  std::cout << "recovery build cancelled after "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+            << " s\n";
+  v1::PlanRequest request;
+  request.set_map("fine");
+  request.mutable_recovery()->set_start_named("prone");
+  EXPECT_EQ(c->Plan(request).status().code(), absl::StatusCode::kFailedPrecondition);
 }
 
 }  // namespace
