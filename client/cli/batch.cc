@@ -73,8 +73,10 @@ absl::Status ParseLine(const std::string& line, const std::string& map, std::siz
   }
   item->set_id(id->is_string() ? id->get<std::string>() : id->dump());
   item->mutable_request()->set_map(map);
-  // A recovery query has no direction (its start is a named pose or a configuration).
-  if (!doc.contains("direction")) {
+  // A recovery query has no direction (its start is a named pose or a configuration, which
+  // has more than two numbers: a two-number start is a K-step point missing its direction).
+  const bool kstep_start = doc.contains("start") && doc["start"].is_array() && doc["start"].size() == 2;
+  if (!doc.contains("direction") && !kstep_start) {
     return RecoveryQueryFromJson(doc, item->mutable_request()->mutable_recovery());
   }
   for (const auto& [key, value] : doc.items()) {
@@ -83,8 +85,6 @@ absl::Status ParseLine(const std::string& line, const std::string& map, std::siz
                                         "' (expected id, start, direction)");
     }
   }
-  item->set_id(id->is_string() ? id->get<std::string>() : id->dump());
-  item->mutable_request()->set_map(map);
   v1::KStepQuery* q = item->mutable_request()->mutable_kstep();
   absl::Status s = ParseVec(doc, "start", q->mutable_start());
   if (s.ok()) s = ParseVec(doc, "direction", q->mutable_direction());

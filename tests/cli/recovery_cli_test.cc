@@ -282,13 +282,14 @@ TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
       R"({"id":"c","start":"prone","torque_limits":{"wrist":3}})" "\n"
       "not json\n"
       R"({"id":"e","start":)" + prone["waypoints"][0]["q"].dump() + "}\n" +
-      R"({"id":"f","start":"supine"})" "\n";
+      R"({"id":"f","start":"supine"})" "\n"
+      R"({"id":"g","start":[1,1]})" "\n";
   RunResult r = Cli({"plan-batch", "--map", "getup", "-"}, input);
   EXPECT_EQ(r.exit_code, 1);
   std::vector<json> lines;
   std::istringstream out(r.out);
   for (std::string line; std::getline(out, line);) lines.push_back(json::parse(line));
-  ASSERT_EQ(lines.size(), 6u) << r.out;
+  ASSERT_EQ(lines.size(), 7u) << r.out;
   EXPECT_EQ(lines[0]["id"], "a");
   CheckPlanJson(lines[0], 100.0, 100.0);
   EXPECT_EQ(lines[1]["id"], "b");
@@ -300,7 +301,9 @@ TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
   EXPECT_TRUE(lines[4]["feasible"].get<bool>());
   EXPECT_EQ(lines[5]["id"], "f");
   EXPECT_FALSE(lines[5]["feasible"].get<bool>());
-  EXPECT_THAT(r.err, HasSubstr("2 lines"));
+  EXPECT_EQ(lines[6]["id"], "g");
+  EXPECT_THAT(lines[6]["error"].get<std::string>(), HasSubstr("direction"));
+  EXPECT_THAT(r.err, HasSubstr("3 lines"));
 }
 
 // Last: it restarts the suite's daemon on the same database.

@@ -2,6 +2,7 @@
 // robot RPCs, start-up with the deploy directory, and masked replans over RPC (their latency
 // is printed: the replan-after-failure number).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -127,6 +128,32 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   std::cout << "masked replan over RPC (prone, elbow 3..100 Nm, " << n << " plans): median "
             << median << " ms, p99 " << p99 << " ms\n";
   EXPECT_LT(p99, 2000.0);
+
+  // Eight clients replanning at once (each its own connection).
+  const int clients = 8, each = 25;
+  std::vector<std::thread> threads;
+  std::atomic<int> ok{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < clients; ++k) {
+    threads.emplace_back([&, k] {
+      ClientOptions own;
+      own.own_connection = true;
+      absl::StatusOr<std::unique_ptr<Client>> client = Client::Connect(d.address(), own);
+      if (!client.ok()) return;
+      for (int i = 0; i < each; ++i) {
+        v1::PlanRequest request;
+        request.set_map("getup");
+        request.mutable_recovery()->set_start_named("prone");
+        (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = 3.0 + (k * each + i) % 97;
+        absl::StatusOr<v1::PlanResponse> plan = (*client)->Plan(request);
+        if (plan.ok() && plan->recovery().feasible()) ++ok;
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(ok.load(), clients * each);
+  std::cout << "8 clients: " << clients * each / seconds << " recovery plans/s\n";
 
   // A deadline already passed is DEADLINE_EXCEEDED, not a plan.
   v1::PlanRequest late;
