@@ -270,6 +270,15 @@ TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
   testing::WriteFile(file, prone["waypoints"][0]["q"].dump());
   json plan = Json(Cli({"plan", "--map", "getup", "--start", file, "--json"}));
   CheckPlanJson(plan, 100.0, 100.0);
+  // A goal configuration: the prone plan's standing pose, reached exactly.
+  const std::string goal = dir_->File("goal.json");
+  testing::WriteFile(goal, json{{"q", prone["waypoints"].back()["q"]}}.dump());
+  json to_goal = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
+  ASSERT_TRUE(to_goal["feasible"].get<bool>());
+  const json& end = to_goal["waypoints"].back()["q"];
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    EXPECT_NEAR(end[i].get<double>(), prone["waypoints"].back()["q"][i].get<double>(), 1e-9) << i;
+  }
   testing::WriteFile(file, "[1, 2, 3]");
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", file}), 1, "7 values");
 }
