@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -174,6 +175,14 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
   if (!standing.ok()) {
     return absl::FailedPreconditionError(fmt::format(
         "robot '{}' has no standing goal: {}", model.name(), standing.status().message()));
+  }
+  if (query.has_upright_tolerance_deg()) {
+    const double deg = query.upright_tolerance_deg();
+    if (!std::isfinite(deg) || deg <= 0 || deg >= 90) {
+      return absl::InvalidArgumentError(
+          fmt::format("recovery.upright_tolerance_deg must be in (0, 90), got {}", deg));
+    }
+    standing->upright_tolerance = deg * std::numbers::pi / 180.0;
   }
   absl::StatusOr<pim::RecoveryPlan> plan =
       pim::RecoveryPlanner(map.roadmap, model, ground).Plan(start, goal, *standing, params);

@@ -28,7 +28,7 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   maps export NAME --json
   plan --map NAME --start X,Y --direction DX,DY                       (kstep map)
   plan --map NAME --start prone|supine|FILE [--goal standing|FILE]
-       [--torque-limit JOINT=NM ...] [--resolution M]                 (recovery map)
+       [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]  (recovery map)
   plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep or recovery queries)
 
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that

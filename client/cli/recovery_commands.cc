@@ -122,9 +122,10 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
 int PlanRecovery(Context& ctx, const Args& args) {
   const std::string usage =
       "plan --map NAME --start prone|supine|FILE [--goal standing|FILE] "
-      "[--torque-limit JOINT=NM ...] [--resolution M] [--json]";
-  if (absl::Status s =
-          Expect(args, 0, usage, {"map", "start", "goal", "torque-limit", "resolution"});
+      "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] [--json]";
+  if (absl::Status s = Expect(args, 0, usage,
+                              {"map", "start", "goal", "torque-limit", "resolution",
+                               "upright-tolerance"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -139,9 +140,11 @@ int PlanRecovery(Context& ctx, const Args& args) {
   v1::PlanRequest request;
   request.set_map(*args.Get("map"));
   const std::optional<std::string> resolution = args.Get("resolution");
+  const std::optional<std::string> upright = args.Get("upright-tolerance");
   absl::Status parsed = RecoveryQueryFromFlags(
       *args.Get("start"), args.Get("goal").value_or("standing"), args.GetAll("torque-limit"),
-      resolution ? &*resolution : nullptr, request.mutable_recovery());
+      resolution ? &*resolution : nullptr, upright ? &*upright : nullptr,
+      request.mutable_recovery());
   if (!parsed.ok()) return UsageError(parsed);
   absl::StatusOr<v1::PlanResponse> plan = ctx.client->Plan(request);
   if (!plan.ok()) return ReportError(plan.status());

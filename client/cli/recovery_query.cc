@@ -53,7 +53,8 @@ absl::Status Limit(const std::string& joint, double nm, const std::string& field
 
 absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string& goal,
                                     const std::vector<std::string>& torque_limits,
-                                    const std::string* resolution, v1::RecoveryQuery* out) {
+                                    const std::string* resolution,
+                                    const std::string* upright_tolerance, v1::RecoveryQuery* out) {
   // A name is letters only; anything else is a configuration file.
   const bool named = !start.empty() && start.find_first_not_of(
                                            "abcdefghijklmnopqrstuvwxyz_") == std::string::npos;
@@ -79,15 +80,21 @@ absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string&
     if (!r.ok()) return r.status();
     out->set_resolution(*r);
   }
+  if (upright_tolerance != nullptr) {
+    absl::StatusOr<double> deg = ParseNumber("--upright-tolerance", *upright_tolerance);
+    if (!deg.ok()) return deg.status();
+    out->set_upright_tolerance_deg(*deg);
+  }
   return absl::OkStatus();
 }
 
 absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
   for (const auto& [key, value] : doc.items()) {
     if (key != "id" && key != "start" && key != "goal" && key != "torque_limits" &&
-        key != "resolution") {
-      return absl::InvalidArgumentError("unknown field '" + key.substr(0, 40) +
-                                        "' (expected id, start, goal, torque_limits, resolution)");
+        key != "resolution" && key != "upright_tolerance_deg") {
+      return absl::InvalidArgumentError(
+          "unknown field '" + key.substr(0, 40) +
+          "' (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg)");
     }
   }
   if (!doc.contains("start")) return absl::InvalidArgumentError("start is missing");
@@ -122,6 +129,12 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
   if (doc.contains("resolution")) {
     if (!doc["resolution"].is_number()) return absl::InvalidArgumentError("resolution must be a number");
     out->set_resolution(doc["resolution"].get<double>());
+  }
+  if (doc.contains("upright_tolerance_deg")) {
+    if (!doc["upright_tolerance_deg"].is_number()) {
+      return absl::InvalidArgumentError("upright_tolerance_deg must be a number");
+    }
+    out->set_upright_tolerance_deg(doc["upright_tolerance_deg"].get<double>());
   }
   return absl::OkStatus();
 }

@@ -13,13 +13,15 @@
 namespace foothold::cli {
 
 // --start NAME|FILE, --goal standing|FILE, --torque-limit JOINT=NM (repeatable),
-// --resolution M. A FILE holds a configuration: [x, z, pitch, q...] or {"q": [...]}.
+// --resolution M, --upright-tolerance DEG. A FILE holds a configuration: [x, z, pitch, q...]
+// or {"q": [...]}.
 absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string& goal,
                                     const std::vector<std::string>& torque_limits,
-                                    const std::string* resolution, v1::RecoveryQuery* out);
+                                    const std::string* resolution,
+                                    const std::string* upright_tolerance, v1::RecoveryQuery* out);
 
 // {"id":..,"start":"prone"|[q...],"goal":"standing"|[q...],"torque_limits":{"elbow":5},
-//  "resolution":0.02}; `id` is handled by the caller.
+//  "resolution":0.02,"upright_tolerance_deg":35}; `id` is handled by the caller.
 absl::Status RecoveryQueryFromJson(const nlohmann::json& doc, v1::RecoveryQuery* out);
 
 }  // namespace foothold::cli

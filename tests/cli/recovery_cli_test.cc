@@ -315,6 +315,22 @@ TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
   EXPECT_THAT(r.err, HasSubstr("3 lines"));
 }
 
+// On the 10 degree incline an ankle-less robot cannot stand within 10 degrees of upright; leaning
+// into the slope (35 degrees) it gets up from prone, on a map of its own.
+TEST_F(RecoveryCliTest, InclineNeedsALeaningStandingGoal) {
+  RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+                         "incline10", "--name", "slope", "--json"});
+  ASSERT_EQ(build.exit_code, 0) << build.err;
+  json upright = Json(Cli({"plan", "--map", "slope", "--start", "prone", "--json"}));
+  EXPECT_FALSE(upright["feasible"].get<bool>());
+  json leaning = Json(Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance",
+                           "35", "--json"}));
+  ASSERT_TRUE(leaning["feasible"].get<bool>()) << leaning.dump().substr(0, 300);
+  EXPECT_EQ(leaning["waypoints"].back()["contacts"], json({"heel", "toe"}));
+  ExpectOneErrorLine(Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance", "90"}),
+                     1, "upright_tolerance_deg");
+}
+
 // Last: it restarts the suite's daemon on the same database.
 TEST_F(RecoveryCliTest, ZRestartServesTheSamePlanWithoutARebuild) {
   const std::string before =
