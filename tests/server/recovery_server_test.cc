@@ -138,6 +138,9 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
     threads.emplace_back([&, k] {
       ClientOptions own;
       own.own_connection = true;
+      // Correctness, not latency, is asserted here: on a loaded CI machine (ctest -j2 beside
+      // other heavy tests) a call may wait well past the default 10 s in the queue.
+      own.timeout = std::chrono::seconds(120);
       absl::StatusOr<std::unique_ptr<Client>> client = Client::Connect(d.address(), own);
       if (!client.ok()) return;
       for (int i = 0; i < each; ++i) {
