@@ -2,7 +2,7 @@
 if(NOT TARGET footholdd)
   return()
 endif()
-foothold_test(cli_test SOURCES cli_test.cc LIBS foothold_test_process nlohmann_json::nlohmann_json)
+foothold_test(cli_test SOURCES cli_test.cc LIBS foothold_test_cli)
 
 # The installed CMake package works from another project.
 add_test(NAME client_package_test
@@ -13,5 +13,4 @@ add_test(NAME client_package_test
 set_tests_properties(client_package_test PROPERTIES LABELS "package" TIMEOUT 300)
 
 # Recovery maps end to end (robots, recovery build, masked plans, batch, restart).
-foothold_test(recovery_cli_test SOURCES recovery_cli_test.cc
-              LIBS foothold_test_process nlohmann_json::nlohmann_json)
+foothold_test(recovery_cli_test SOURCES recovery_cli_test.cc LIBS foothold_test_cli)

@@ -5,21 +5,22 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "testing/process.h"
+#include "testing/cli_daemon.h"
 
 namespace foothold {
 namespace {
 
 using ::testing::HasSubstr;
 using nlohmann::json;
+using testing::CliJson;
+using testing::ExpectOneErrorLine;
 using testing::RunResult;
 
 class CliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new testing::TempDir("cli");
-    daemon_ = new testing::Daemon(dir_->File("foothold.db"), dir_->path().string());
-    surface_ = dir_->File("room.json");
+    env_ = new testing::CliDaemon("cli");
+    surface_ = env_->File("room.json");
     testing::WriteFile(surface_, testing::ThesisRoomJson());
     RunResult add = Cli({"surfaces", "add", surface_});
     ASSERT_EQ(add.exit_code, 0) << add.err;
@@ -31,37 +32,18 @@ class CliTest : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     delete first_build_;
-    delete daemon_;
-    delete dir_;
+    delete env_;
   }
-
-  // Runs the CLI with --server pointing at the daemon.
   static RunResult Cli(std::vector<std::string> args, const std::string& input = "") {
-    args.insert(args.begin(), {FOOTHOLD_CLI_PATH, "--server", daemon_->address()});
-    return testing::Run(args, input);
-  }
-  static json Json(const RunResult& r) {
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    json j = json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << r.out;
-    return j;
-  }
-  // Exactly one line on stderr, and nothing on stdout.
-  static void ExpectOneErrorLine(const RunResult& r, const std::string& mentions) {
-    EXPECT_NE(r.exit_code, 0);
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_THAT(r.err, HasSubstr(mentions));
-    EXPECT_EQ(r.out, "");
+    return env_->Cli(std::move(args), input);
   }
 
-  static testing::TempDir* dir_;
-  static testing::Daemon* daemon_;
+  static testing::CliDaemon* env_;
   static std::string surface_;
   static json* first_build_;
 };
 
-testing::TempDir* CliTest::dir_ = nullptr;
-testing::Daemon* CliTest::daemon_ = nullptr;
+testing::CliDaemon* CliTest::env_ = nullptr;
 std::string CliTest::surface_;
 json* CliTest::first_build_ = nullptr;
 
@@ -69,10 +51,10 @@ TEST_F(CliTest, Health) {
   RunResult r = Cli({"health"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("SERVING"));
-  EXPECT_EQ(Json(Cli({"health", "--json"}))["status"], "SERVING");
+  EXPECT_EQ(CliJson(Cli({"health", "--json"}))["status"], "SERVING");
   // The environment variable is the fallback for --server.
   RunResult env = testing::Run({FOOTHOLD_CLI_PATH, "health"}, "",
-                               {{"FOOTHOLD_SERVER", daemon_->address()}});
+                               {{"FOOTHOLD_SERVER", env_->address()}});
   EXPECT_EQ(env.exit_code, 0) << env.err;
 }
 
@@ -90,7 +72,7 @@ TEST_F(CliTest, BuildRecordHasBuildSecondsAndReuses) {
   EXPECT_GT(b["build_seconds"].get<double>(), 0.0);
   EXPECT_EQ(b["params"]["ds"], 0.25);
   EXPECT_EQ(b["existing"], false);
-  json again = Json(Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds",
+  json again = CliJson(Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds",
                          "0.25", "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room",
                          "--json"}));
   EXPECT_EQ(again["existing"], true);
@@ -103,7 +85,7 @@ TEST_F(CliTest, BuildRecordHasBuildSecondsAndReuses) {
 
 TEST_F(CliTest, SurfacesAndMapsListAndShow) {
   // The room added by the suite, and the default grounds footholdd registers itself.
-  json surfaces = Json(Cli({"surfaces", "list", "--json"}));
+  json surfaces = CliJson(Cli({"surfaces", "list", "--json"}));
   std::vector<std::string> names;
   for (const json& s : surfaces["surfaces"]) {
     names.push_back(s["name"]);
@@ -111,10 +93,10 @@ TEST_F(CliTest, SurfacesAndMapsListAndShow) {
   }
   EXPECT_EQ(names, (std::vector<std::string>{"curved", "flat", "incline10", "thesis-room"}));
   RunResult again = Cli({"surfaces", "add", surface_, "--json"});
-  EXPECT_EQ(Json(again)["created"], false);
-  json maps = Json(Cli({"maps", "list", "--json"}));
+  EXPECT_EQ(CliJson(again)["created"], false);
+  json maps = CliJson(Cli({"maps", "list", "--json"}));
   ASSERT_GE(maps["maps"].size(), 1u);
-  json show = Json(Cli({"maps", "show", "room", "--json"}));
+  json show = CliJson(Cli({"maps", "show", "room", "--json"}));
   EXPECT_EQ(show["state"], "ready");
   EXPECT_GT(show["stats"]["num_trajectories"].get<int>(), 0);
   RunResult human = Cli({"maps", "show", "room"});
@@ -125,7 +107,7 @@ TEST_F(CliTest, SurfacesAndMapsListAndShow) {
 
 TEST_F(CliTest, ExportFormat) {
   RunResult r = Cli({"maps", "export", "room", "--json"});
-  json e = Json(r);
+  json e = CliJson(r);
   EXPECT_EQ(e["kind"], "kstep");
   EXPECT_EQ(e["ds"], 0.25);
   EXPECT_EQ(e["theta_max_deg"], 15.0);
@@ -148,7 +130,7 @@ TEST_F(CliTest, ExportFormat) {
 }
 
 TEST_F(CliTest, PlanJsonAndHuman) {
-  json p = Json(Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3", "--json"}));
+  json p = CliJson(Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3", "--json"}));
   ASSERT_TRUE(p.contains("feasible"));
   if (p["feasible"].get<bool>()) {
     EXPECT_GE(p["contacts"].get<int>(), 0);
@@ -207,20 +189,20 @@ TEST_F(CliTest, BadCommandLines) {
 }
 
 TEST_F(CliTest, BadSurfaceFiles) {
-  const std::string empty = dir_->File("empty.json");
+  const std::string empty = env_->File("empty.json");
   testing::WriteFile(empty, "");
   ExpectOneErrorLine(Cli({"surfaces", "add", empty}), "empty");
-  const std::string broken = dir_->File("broken.json");
+  const std::string broken = env_->File("broken.json");
   testing::WriteFile(broken, "{\"name\": \"x\", \"loops\": [");
   ExpectOneErrorLine(Cli({"surfaces", "add", broken}), "json");
-  const std::string huge = dir_->File("huge.json");
+  const std::string huge = env_->File("huge.json");
   testing::WriteFile(huge, std::string(5 << 20, ' '));
   ExpectOneErrorLine(Cli({"surfaces", "add", huge}), "4 MiB");
-  const std::string latin1 = dir_->File("latin1.json");
+  const std::string latin1 = env_->File("latin1.json");
   testing::WriteFile(latin1, "{\"name\": \"caf\xe9\"}");
   ExpectOneErrorLine(Cli({"surfaces", "add", latin1}), "not UTF-8");
-  ExpectOneErrorLine(Cli({"surfaces", "add", dir_->path().string()}), "is a directory");
-  ExpectOneErrorLine(Cli({"plan-batch", "--map", "room", dir_->path().string()}), "is a directory");
+  ExpectOneErrorLine(Cli({"surfaces", "add", env_->dir().path().string()}), "is a directory");
+  ExpectOneErrorLine(Cli({"plan-batch", "--map", "room", env_->dir().path().string()}), "is a directory");
   RunResult bad_name = Cli({"maps", "show", "\xff\xfe"});
   EXPECT_EQ(bad_name.exit_code, 2);
   EXPECT_THAT(bad_name.err, HasSubstr("not valid UTF-8"));
@@ -258,7 +240,7 @@ TEST_F(CliTest, PlanBatchInOrderWithBadLines) {
   EXPECT_EQ(lines[7]["id"], "q9");
   EXPECT_TRUE(lines[7].contains("feasible"));
   // All good lines from a file: exit 0.
-  const std::string file = dir_->File("batch.jsonl");
+  const std::string file = env_->File("batch.jsonl");
   std::string good;
   for (int i = 0; i < 500; ++i) {
     good += "{\"id\":\"g" + std::to_string(i) + "\",\"start\":[" + std::to_string(1 + i % 8) +

@@ -2,20 +2,20 @@
 // database: the default robot and grounds, a recovery map built on flat ground, plans from
 // prone at full torque and under a torque mask, bad masks, a batch with good and bad lines,
 // and a restart that serves the same plan without a rebuild.
-#include <signal.h>
-
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "testing/process.h"
+#include "testing/cli_daemon.h"
 
 namespace foothold {
 namespace {
 
 using ::testing::HasSubstr;
 using nlohmann::json;
+using testing::CliJson;
+using testing::ExpectOneErrorLine;
 using testing::RunResult;
 
 const std::vector<std::string> kContacts = {"heel", "toe", "knee", "hip", "shoulder", "elbow", "hand"};
@@ -24,8 +24,7 @@ const std::vector<std::string> kJoints = {"knee", "hip", "shoulder", "elbow"};
 class RecoveryCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new testing::TempDir("recovery-cli");
-    daemon_ = new testing::Daemon(dir_->File("foothold.db"), dir_->path().string());
+    env_ = new testing::CliDaemon("recovery-cli");
     RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
                            "--surface", "flat", "--name", "getup", "--step", "0.3", "--json"});
     ASSERT_EQ(build.exit_code, 0) << build.err;
@@ -33,25 +32,10 @@ class RecoveryCliTest : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     delete build_;
-    delete daemon_;
-    delete dir_;
+    delete env_;
   }
-
   static RunResult Cli(std::vector<std::string> args, const std::string& input = "") {
-    args.insert(args.begin(), {FOOTHOLD_CLI_PATH, "--server", daemon_->address()});
-    return testing::Run(args, input);
-  }
-  static json Json(const RunResult& r) {
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    json j = json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << r.out;
-    return j;
-  }
-  static void ExpectOneErrorLine(const RunResult& r, int code, const std::string& mentions) {
-    EXPECT_EQ(r.exit_code, code) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_THAT(r.err, HasSubstr(mentions));
-    EXPECT_EQ(r.out, "");
+    return env_->Cli(std::move(args), input);
   }
   static std::string Deploy(const std::string& file) {
     return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file;
@@ -93,17 +77,15 @@ class RecoveryCliTest : public ::testing::Test {
     EXPECT_EQ(plan["waypoints"].back()["contacts"], json({"heel", "toe"}));
   }
 
-  static testing::TempDir* dir_;
-  static testing::Daemon* daemon_;
+  static testing::CliDaemon* env_;
   static json* build_;
 };
 
-testing::TempDir* RecoveryCliTest::dir_ = nullptr;
-testing::Daemon* RecoveryCliTest::daemon_ = nullptr;
+testing::CliDaemon* RecoveryCliTest::env_ = nullptr;
 json* RecoveryCliTest::build_ = nullptr;
 
 TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
-  json robots = Json(Cli({"robots", "list", "--json"}));
+  json robots = CliJson(Cli({"robots", "list", "--json"}));
   ASSERT_EQ(robots["robots"].size(), 1u);
   const json& r = robots["robots"][0];
   EXPECT_EQ(r["name"], "skeleton5");
@@ -112,29 +94,29 @@ TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
   EXPECT_EQ(r["torque_limits"]["elbow"], 100.0);
   EXPECT_EQ(r["content_hash"].get<std::string>().size(), 64u);
   EXPECT_THAT(Cli({"robots", "list"}).out, HasSubstr("skeleton5"));
-  json surfaces = Json(Cli({"surfaces", "list", "--json"}));
+  json surfaces = CliJson(Cli({"surfaces", "list", "--json"}));
   std::vector<std::string> names;
   for (const json& s : surfaces["surfaces"]) names.push_back(s["name"]);
   EXPECT_EQ(names, (std::vector<std::string>{"curved", "flat", "incline10"}));
   // Adding the same files again is idempotent, with the same hash.
-  json again = Json(Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts",
+  json again = CliJson(Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts",
                          Deploy("robots/skeleton5.contacts.json"), "--json"}));
   EXPECT_EQ(again["created"], false);
   EXPECT_EQ(again["content_hash"], r["content_hash"]);
 }
 
 TEST_F(RecoveryCliTest, BadRobotsAreOneLineWithTheParsersMessage) {
-  const std::string urdf = dir_->File("bad.urdf");
+  const std::string urdf = env_->File("bad.urdf");
   testing::WriteFile(urdf, "<robot name=\"broken\"><link name=\"a\"/></robot>");
   RunResult bad = Cli({"robots", "add", urdf, "--contacts", Deploy("robots/skeleton5.contacts.json")});
   ExpectOneErrorLine(bad, 1, "INVALID_ARGUMENT");
   EXPECT_THAT(bad.err, HasSubstr("robot: "));
-  const std::string contacts = dir_->File("bad.contacts.json");
+  const std::string contacts = env_->File("bad.contacts.json");
   testing::WriteFile(contacts, R"({"contacts": [{"name": "heel", "link": "no_such_link", "position": [0, 0]}]})");
   RunResult bad_contacts = Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", contacts});
   ExpectOneErrorLine(bad_contacts, 1, "no_such_link");
   ExpectOneErrorLine(Cli({"robots", "add", Deploy("robots/skeleton5.urdf")}), 2, "--contacts");
-  EXPECT_EQ(Json(Cli({"robots", "list", "--json"}))["robots"].size(), 1u);
+  EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 1u);
 }
 
 TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
@@ -147,7 +129,7 @@ TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
   EXPECT_GT((*build_)["stats"]["num_edges"].get<int>(), 100);
   EXPECT_GT((*build_)["blob_bytes"].get<int64_t>(), 0);
   // Same inputs under another name: the existing map, no second build.
-  json again = Json(Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+  json again = CliJson(Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
                          "flat", "--name", "other", "--json"}));
   EXPECT_EQ(again["existing"], true);
   EXPECT_EQ(again["name"], "getup");
@@ -164,7 +146,7 @@ TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
   RunResult robot = build({"--robot", "nobot", "--surface", "flat"});
   ExpectOneErrorLine(robot, 1, "robot 'nobot' is not registered");
   EXPECT_THAT(robot.err, HasSubstr("NOT_FOUND"));
-  const std::string room = dir_->File("room.json");
+  const std::string room = env_->File("room.json");
   testing::WriteFile(room, testing::ThesisRoomJson());
   ASSERT_EQ(Cli({"surfaces", "add", room}).exit_code, 0);
   ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "thesis-room"}), 1,
@@ -177,11 +159,11 @@ TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
                      1, "build_limits[knee]");
   ExpectOneErrorLine(build({"--robot", "skeleton5"}), 2, "--surface");
   // Nothing was recorded for the refused builds.
-  for (const json& m : Json(Cli({"maps", "list", "--json"}))["maps"]) EXPECT_NE(m["name"], "bad");
+  for (const json& m : CliJson(Cli({"maps", "list", "--json"}))["maps"]) EXPECT_NE(m["name"], "bad");
 }
 
 TEST_F(RecoveryCliTest, ExportIsASummaryPerContactState) {
-  json e = Json(Cli({"maps", "export", "getup", "--json"}));
+  json e = CliJson(Cli({"maps", "export", "getup", "--json"}));
   EXPECT_EQ(e["kind"], "recovery");
   EXPECT_EQ(e["robot"], "skeleton5");
   EXPECT_EQ(e["surface"], "flat");
@@ -203,7 +185,7 @@ TEST_F(RecoveryCliTest, ExportIsASummaryPerContactState) {
 }
 
 TEST_F(RecoveryCliTest, ProneGetsUpAtFullTorque) {
-  json plan = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", "standing", "--json"}));
+  json plan = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", "standing", "--json"}));
   CheckPlanJson(plan, 100.0, 100.0);
   RunResult human = Cli({"plan", "--map", "getup", "--start", "prone"});
   EXPECT_EQ(human.exit_code, 0) << human.err;
@@ -216,7 +198,7 @@ TEST_F(RecoveryCliTest, AWeakElbowIsAMaskOnTheSameMap) {
   RunResult r = Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5",
                      "--torque-limit", "knee=50", "--torque-limit", "hip=50", "--torque-limit",
                      "shoulder=50", "--json"});
-  json plan = Json(r);
+  json plan = CliJson(r);
   CheckPlanJson(plan, 12.5, 50.0);
   EXPECT_EQ(plan["torque_limits"]["elbow"], 12.5);
 }
@@ -228,9 +210,9 @@ TEST_F(RecoveryCliTest, ABindingMaskChangesThePlan) {
     for (const json& w : plan["waypoints"]) m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
     return m;
   };
-  json full = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  json full = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
   ASSERT_GT(max_elbow(full), 3.0);
-  json masked = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit",
+  json masked = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit",
                           "elbow=3", "--json"}));
   CheckPlanJson(masked, 3.0, 100.0);
   EXPECT_LE(max_elbow(masked), 3.0 * (1 + 1e-9));
@@ -253,27 +235,27 @@ TEST_F(RecoveryCliTest, BadMasksNameTheJoint) {
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow"}),
                      2, "JOINT=NM");
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "sideways"}), 1, "sideways");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", dir_->File("missing.json")}), 2,
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", env_->File("missing.json")}), 2,
                      "missing.json");
 }
 
 TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
-  json plan = Json(Cli({"plan", "--map", "getup", "--start", "supine", "--json"}));
+  json plan = CliJson(Cli({"plan", "--map", "getup", "--start", "supine", "--json"}));
   EXPECT_FALSE(plan["feasible"].get<bool>());
   EXPECT_FALSE(plan["failure"].get<std::string>().empty());
   EXPECT_FALSE(plan["reason"].get<std::string>().empty());
 }
 
 TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
-  json prone = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
-  const std::string file = dir_->File("start.json");
+  json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  const std::string file = env_->File("start.json");
   testing::WriteFile(file, prone["waypoints"][0]["q"].dump());
-  json plan = Json(Cli({"plan", "--map", "getup", "--start", file, "--json"}));
+  json plan = CliJson(Cli({"plan", "--map", "getup", "--start", file, "--json"}));
   CheckPlanJson(plan, 100.0, 100.0);
   // A goal configuration: the prone plan's standing pose, reached exactly.
-  const std::string goal = dir_->File("goal.json");
+  const std::string goal = env_->File("goal.json");
   testing::WriteFile(goal, json{{"q", prone["waypoints"].back()["q"]}}.dump());
-  json to_goal = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
+  json to_goal = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
   ASSERT_TRUE(to_goal["feasible"].get<bool>());
   const json& end = to_goal["waypoints"].back()["q"];
   for (std::size_t i = 0; i < end.size(); ++i) {
@@ -284,7 +266,7 @@ TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
 }
 
 TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
-  json prone = Json(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
   const std::string input =
       R"({"id":"a","start":"prone"})" "\n"
       R"({"id":"b","start":"prone","torque_limits":{"elbow":12.5,"knee":50,"hip":50,"shoulder":50}})" "\n"
@@ -321,9 +303,9 @@ TEST_F(RecoveryCliTest, InclineNeedsALeaningStandingGoal) {
   RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
                          "incline10", "--name", "slope", "--json"});
   ASSERT_EQ(build.exit_code, 0) << build.err;
-  json upright = Json(Cli({"plan", "--map", "slope", "--start", "prone", "--json"}));
+  json upright = CliJson(Cli({"plan", "--map", "slope", "--start", "prone", "--json"}));
   EXPECT_FALSE(upright["feasible"].get<bool>());
-  json leaning = Json(Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance",
+  json leaning = CliJson(Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance",
                            "35", "--json"}));
   ASSERT_TRUE(leaning["feasible"].get<bool>()) << leaning.dump().substr(0, 300);
   EXPECT_EQ(leaning["waypoints"].back()["contacts"], json({"heel", "toe"}));
@@ -336,19 +318,17 @@ TEST_F(RecoveryCliTest, ZRestartServesTheSamePlanWithoutARebuild) {
   const std::string before =
       Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"}).out;
   ASSERT_FALSE(before.empty());
-  ASSERT_EQ(daemon_->Stop(SIGTERM), 0);
-  delete daemon_;
-  daemon_ = new testing::Daemon(dir_->File("foothold.db"), dir_->path().string());
-  json show = Json(Cli({"maps", "show", "getup", "--json"}));
+  ASSERT_EQ(env_->Restart(), 0);
+  json show = CliJson(Cli({"maps", "show", "getup", "--json"}));
   EXPECT_EQ(show["state"], "ready");
   EXPECT_EQ(show["id"], (*build_)["id"]);
   const std::string after =
       Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"}).out;
   EXPECT_EQ(after, before);
-  EXPECT_THAT(daemon_->log(), HasSubstr("loaded from the store"));
-  EXPECT_THAT(daemon_->log(), ::testing::Not(HasSubstr("build ready")));
+  EXPECT_THAT(env_->daemon().log(), HasSubstr("loaded from the store"));
+  EXPECT_THAT(env_->daemon().log(), ::testing::Not(HasSubstr("build ready")));
   // The defaults are not registered twice.
-  EXPECT_THAT(daemon_->log(), ::testing::Not(HasSubstr("default robot 'skeleton5' registered")));
+  EXPECT_THAT(env_->daemon().log(), ::testing::Not(HasSubstr("default robot 'skeleton5' registered")));
 }
 
 }  // namespace

@@ -11,6 +11,11 @@ target_compile_definitions(foothold_test_process PUBLIC
 foothold_strict(foothold_test_process)
 # The binaries the tests spawn must be built first.
 add_dependencies(foothold_test_process footholdd foothold)
+# The CLI end-to-end fixture (a daemon on a fresh database + the CLI aimed at it).
+add_library(foothold_test_cli STATIC testing/cli_daemon.cc)
+target_link_libraries(foothold_test_cli PUBLIC foothold_test_process nlohmann_json::nlohmann_json
+                                               GTest::gtest GTest::gmock)
+foothold_strict(foothold_test_cli)
 
 foothold_test(server_test SOURCES server_test.cc LIBS foothold_client foothold_test_process)
 foothold_test(server_config_test SOURCES config_test.cc LIBS foothold_server foothold_test_process)
