@@ -10,8 +10,12 @@ add_library(foothold_pim
   pseudo_inverse.cc
   balance.cc
   builder.cc
+  densify.cc
+  frontier.cc
+  masked_map.cc
   query.cc
   standing.cc
+  steering.cc
   named_poses.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,85 @@
+#include "core/pim/steering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/ik/ik.h"
+#include "core/kinematics/kinematics.h"
+#include "core/pim/placement.h"
+
+namespace foothold::pim {
+namespace {
+
+constexpr double kSamePlace = 1e-6;  // m of arc length
+
+}  // namespace
+
+std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q, ContactState state) {
+  const kinematics::Kinematics k(poses.model(), q);
+  std::vector<double> s;
+  for (int c : ActiveContacts(state)) s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
+  return s;
+}
+
+std::vector<int> Steering::NearestFirst(const Eigen::VectorXd& q, ContactState state) const {
+  const Roadmap& map = mask_->map();
+  std::vector<std::pair<double, int>> nearest;
+  for (int v : map.VerticesIn(state)) nearest.emplace_back(mask_->poses().Travel(q, map.vertices()[v].q), v);
+  std::sort(nearest.begin(), nearest.end());
+  std::vector<int> order;
+  order.reserve(nearest.size());
+  for (const auto& [distance, v] : nearest) order.push_back(v);
+  return order;
+}
+
+std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
+                                            bool forward) const {
+  const PoseChecker& poses = mask_->poses();
+  const Vertex& target = mask_->map().vertices()[v];
+  const Placement goal = PlacementAt(state, ArcLengths(poses, target.q, state), *geometry_);
+  Placement here = PlacementAt(state, ArcLengths(poses, q, state), *geometry_);
+  for (std::size_t i = 0; i < here.contacts.size(); ++i) {
+    if (here.side[i] != goal.side[i] || here.parent[i] != goal.parent[i]) return std::nullopt;
+  }
+  Connection out;
+  out.vertex = v;
+  Eigen::VectorXd current = q;
+  auto append = [&](const Placement& a, const Placement& b, const Eigen::VectorXd& qa,
+                    const Eigen::VectorXd& qb, Slide slide) -> bool {
+    Motion motion;
+    const bool ok = forward ? motions_->Reachable(a, b, qa, qb, slide, &motion)
+                            : motions_->Reachable(b, a, qb, qa, slide.Reversed(), &motion);
+    if (!ok) return false;
+    if (!forward) std::reverse(motion.path.begin(), motion.path.end());
+    const Slide used = forward ? slide : slide.Reversed();
+    for (Eigen::VectorXd& p : motion.path) out.steps.push_back({std::move(p), state, used, -1});
+    out.cost += motion.travel;
+    return true;
+  };
+  // Slide the free contacts onto the vertex's placement one at a time.
+  for (std::size_t i = 0; i < here.contacts.size(); ++i) {
+    if (here.parent[i] >= 0 || std::abs(here.s[i] - goal.s[i]) <= kSamePlace) continue;
+    Placement next = here;
+    next.s[i] = goal.s[i];
+    for (std::size_t j = i + 1; j < next.contacts.size(); ++j) {
+      if (next.parent[j] < 0) continue;
+      const std::optional<double> s =
+          ChordPoint(poses.surface(), next.s[next.parent[j]], next.chord[j], next.side[j]);
+      if (!s) return std::nullopt;
+      next.s[j] = *s;
+    }
+    const ik::IkResult ik = ik::SolveIkOnSurface(poses.model(), poses.surface(), next.Targets(), current);
+    if (!ik.converged || !poses.Feasible(ik.q, state)) return std::nullopt;
+    const Slide slide{MovingGroup(here, static_cast<int>(i)), next.s[i] > here.s[i] ? 1 : -1};
+    if (!append(here, next, current, ik.q, slide)) return std::nullopt;
+    out.steps.push_back({ik.q, state, slide, -1});
+    current = ik.q;
+    here = next;
+  }
+  // Then the posture change at fixed contacts.
+  if (!append(here, goal, current, target.q, {})) return std::nullopt;
+  return out;
+}
+
+}  // namespace foothold::pim
