@@ -13,13 +13,23 @@
 namespace foothold::pim {
 namespace {
 
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Arc length from the knees to the elbow in the curled pose: the forearm lies just in front of
+// the knees, as far as the folded torso and upper arm reach.
+constexpr double kCurledKneeToElbow = 0.15;
+
 struct Layout {
   std::vector<std::string> contacts;  // in order along the ground
   std::vector<int> side;              // direction of each step along the ground
+  // Per step: the arc length between the two contacts, or kRigid when they share a link (then
+  // their distance is fixed and the step is a chord).
+  std::vector<double> gap;
   Eigen::VectorXd seed_joints;        // knee, hip, shoulder, elbow
   double seed_pitch = 0.0;
   double seed_height = 0.0;
 };
+
+constexpr double kRigid = -1.0;
 
 absl::StatusOr<Layout> LayoutOf(const std::string& name) {
   Layout l;
@@ -27,6 +37,18 @@ absl::StatusOr<Layout> LayoutOf(const std::string& name) {
   if (name == "prone") {
     l.contacts = {"toe", "knee", "hip", "shoulder", "elbow", "hand"};
     l.side = {+1, +1, +1, +1, +1};
+    l.gap.assign(5, kRigid);
+    l.seed_pitch = -std::numbers::pi / 2 + 0.4;
+    l.seed_height = 0.12;
+    return l;
+  }
+  if (name == "curled") {
+    // Folded face down on the knees ("turtle"): shins on the ground, hips over the heels, the
+    // torso on the thighs and the forearm flat in front of the knees.
+    l.contacts = {"toe", "knee", "elbow", "hand"};
+    l.side = {+1, +1, +1};
+    l.gap = {kRigid, kCurledKneeToElbow, kRigid};
+    l.seed_joints = Eigen::Vector4d(150 * kDeg, -140 * kDeg, 100 * kDeg, 30 * kDeg);
     l.seed_pitch = -std::numbers::pi / 2 + 0.4;
     l.seed_height = 0.12;
     return l;
@@ -34,8 +56,14 @@ absl::StatusOr<Layout> LayoutOf(const std::string& name) {
   if (name == "supine") {
     l.contacts = {"heel", "knee", "hip", "shoulder", "elbow", "hand"};
     l.side = {-1, -1, -1, -1, -1};
+    l.gap.assign(5, kRigid);
     l.seed_pitch = std::numbers::pi / 2;
     return l;
+  }
+  if (name == "side") {
+    return absl::InvalidArgumentError(
+        "start pose 'side': a planar robot moves in its sagittal plane and cannot lie on its side; "
+        "the nearest planar pose is 'curled' (folded on the knees); give another pose or a configuration");
   }
   return absl::InvalidArgumentError(absl::StrCat("start pose '", name, "' is not one of: ",
                                                  absl::StrJoin(PoseNames(), ", ")));
@@ -43,7 +71,7 @@ absl::StatusOr<Layout> LayoutOf(const std::string& name) {
 
 }  // namespace
 
-std::vector<std::string> PoseNames() { return {"prone", "supine"}; }
+std::vector<std::string> PoseNames() { return {"prone", "supine", "curled"}; }
 
 absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model,
                                           const geometry::Surface& ground,
@@ -65,9 +93,15 @@ absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model,
   const ContactGeometry geometry(model);
   std::vector<ik::SurfaceTarget> targets = {{ids[0], 0.5 * ground.total_length()}};
   for (std::size_t i = 1; i < ids.size(); ++i) {
-    const std::optional<double> d = geometry.RigidDistance(ids[i - 1], ids[i]);
-    const std::optional<double> s =
-        d ? ChordPoint(ground, targets.back().s, *d, layout->side[i - 1]) : std::nullopt;
+    const double gap = layout->gap[i - 1];
+    std::optional<double> s;
+    if (gap == kRigid) {
+      const std::optional<double> d = geometry.RigidDistance(ids[i - 1], ids[i]);
+      if (d) s = ChordPoint(ground, targets.back().s, *d, layout->side[i - 1]);
+    } else {
+      s = targets.back().s + layout->side[i - 1] * gap;
+      if (*s < 0.0 || *s > ground.total_length()) s.reset();
+    }
     if (!s) return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' does not fit on ground ", ground.name()));
     targets.push_back({ids[i], *s});
   }

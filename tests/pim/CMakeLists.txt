@@ -9,3 +9,10 @@ add_executable(pim_probe recovery_probe.cc)
 target_link_libraries(pim_probe PRIVATE foothold::pim GTest::gtest)
 target_compile_definitions(pim_probe PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 foothold_strict(pim_probe)
+
+# The thesis's recovery experiments on one map per ground (not run by ctest; numbers for the README).
+add_executable(pim_experiments thesis_experiments.cc)
+target_link_libraries(pim_experiments PRIVATE foothold::pim GTest::gtest)
+target_compile_definitions(pim_experiments PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+foothold_strict(pim_experiments)
+

@@ -4,6 +4,7 @@
 // and the stated resolution.
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -14,6 +15,7 @@
 #include "core/ik/penetration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/pim/builder.h"
+#include "core/pim/frontier.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
@@ -34,13 +36,27 @@ TEST(NamedPoses, RestOnFlatAndInclinedGround) {
   for (const char* ground : {"flat", "incline10"}) {
     const geometry::Surface g = LoadGround(ground);
     const PoseChecker poses(model, g, model.torque_limits());
+    // Each pose rests on (at least) the contacts its layout puts on the ground.
+    const std::map<std::string, std::vector<std::string>> lying_on = {
+        {"prone", {"toe", "knee", "hip", "shoulder", "elbow", "hand"}},
+        {"supine", {"heel", "knee", "hip", "shoulder", "elbow", "hand"}},
+        {"curled", {"toe", "knee", "elbow", "hand"}}};
+    ASSERT_EQ(PoseNames().size(), lying_on.size());
     for (const std::string& name : PoseNames()) {
       absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, g, name);
       ASSERT_TRUE(q.ok()) << ground << " " << name << ": " << q.status();
-      EXPECT_GE(NumActive(poses.Touching(*q)), 5) << ground << " " << name;
+      const ContactState touching = poses.Touching(*q);
+      for (const std::string& c : lying_on.at(name)) {
+        EXPECT_TRUE(Has(touching, *model.FindContact(c))) << ground << " " << name << " " << c;
+      }
+      EXPECT_TRUE(poses.Feasible(*q, touching)) << ground << " " << name;
     }
   }
   EXPECT_EQ(NamedPose(model, LoadGround("flat"), "sideways").status().code(), absl::StatusCode::kInvalidArgument);
+  // A planar robot has no side to lie on: a clear error that names the nearest pose it has.
+  const absl::Status side = NamedPose(model, LoadGround("flat"), "side").status();
+  EXPECT_EQ(side.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(side.message().find("curled"), std::string_view::npos) << side;
 }
 
 void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const geometry::Surface& ground,
@@ -138,6 +154,66 @@ TEST_F(RecoveryOnFlat, TooWeakToStandIsAnAnswerWithAReason) {
   EXPECT_FALSE(plan->feasible);
   EXPECT_NE(plan->failure, Failure::kNone);
   EXPECT_FALSE(plan->reason.empty());
+  EXPECT_LT(ms, 200.0);
+}
+
+// The thesis's experiments 2-4 (4.4) on this robot: the lowest uniform limit at which the map
+// plans, that limit with a damaged elbow (the same map, masked), and just below it.
+TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAllOfIt) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  const RecoveryPlanner planner(*map_, *model_, *flat_);
+  const StandingGoal standing = *StandingFor(*model_);
+  const double tolerance = 0.0025;
+  absl::StatusOr<UniformFrontier> f =
+      FindUniformFrontier(planner, map_->info().build_limits, prone, std::nullopt, standing, {}, tolerance);
+  ASSERT_TRUE(f.ok()) << f.status();
+  ASSERT_TRUE(f->exists) << f->at.reason;
+  // Well below the 100 Nm build limits, well above nothing (this robot must lift its torso).
+  EXPECT_GT(f->fraction, 0.1);
+  EXPECT_LT(f->fraction, 0.6);
+  CheckPlan(f->at, *model_, *flat_, prone, f->limits, 0.02);
+  // At the frontier some waypoint needs (nearly) all of its joint's limit: otherwise a lower
+  // limit would have planned too.
+  const Waypoint& worst = f->at.waypoints[f->bottleneck_waypoint];
+  EXPECT_GT(std::abs(worst.torque[f->bottleneck_joint]) / f->limits[f->bottleneck_joint], 1.0 - 2 * tolerance / f->fraction);
+  // Just below: no plan, and the reason says which part failed.
+  EXPECT_FALSE(f->below.feasible);
+  EXPECT_EQ(f->below.failure, Failure::kNoPath) << f->below.reason;
+  absl::StatusOr<RecoveryPlan> lower = Plan(prone, 0.9 * f->limits);
+  ASSERT_TRUE(lower.ok());
+  EXPECT_FALSE(lower->feasible);
+
+  // The damaged elbow: a quarter of the frontier, from the same map. The plan may need more of
+  // the other joints but holds the elbow within its quarter.
+  Eigen::VectorXd weak = f->limits;
+  weak[3] /= 4.0;
+  absl::StatusOr<RecoveryPlan> damaged = Plan(prone, weak);
+  ASSERT_TRUE(damaged.ok()) << damaged.status();
+  CheckPlan(*damaged, *model_, *flat_, prone, weak, 0.02);
+  double elbow_peak = 0.0, elbow_peak_before = 0.0;
+  for (const Waypoint& w : damaged->waypoints) elbow_peak = std::max(elbow_peak, std::abs(w.torque[3]));
+  for (const Waypoint& w : f->at.waypoints) elbow_peak_before = std::max(elbow_peak_before, std::abs(w.torque[3]));
+  EXPECT_LE(elbow_peak, weak[3] * (1 + 1e-9));
+  EXPECT_LT(elbow_peak, elbow_peak_before);
+}
+
+TEST_F(RecoveryOnFlat, CurledGetsUpAndSupineFindsNoPath) {
+  absl::StatusOr<Eigen::VectorXd> curled = NamedPose(*model_, *flat_, "curled");
+  ASSERT_TRUE(curled.ok()) << curled.status();
+  const Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 100.0);
+  absl::StatusOr<RecoveryPlan> plan = Plan(*curled, limits);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  CheckPlan(*plan, *model_, *flat_, *curled, limits, 0.02);
+  // Supine: the map holds the supine side and the standing side but no motion between them
+  // (see README, "Supine"); the answer is "no path", quickly, not an error.
+  absl::StatusOr<Eigen::VectorXd> supine = NamedPose(*model_, *flat_, "supine");
+  ASSERT_TRUE(supine.ok()) << supine.status();
+  const auto t0 = std::chrono::steady_clock::now();
+  absl::StatusOr<RecoveryPlan> none = Plan(*supine, limits);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(none.ok()) << none.status();
+  EXPECT_FALSE(none->feasible);
+  EXPECT_EQ(none->failure, Failure::kNoPath) << none->reason;
   EXPECT_LT(ms, 200.0);
 }
 

@@ -1,0 +1,63 @@
+#include "core/pim/frontier.h"
+
+#include <cmath>
+
+namespace foothold::pim {
+
+absl::StatusOr<UniformFrontier> FindUniformFrontier(
+    const RecoveryPlanner& planner, const Eigen::VectorXd& build_limits,
+    const Eigen::VectorXd& start, const std::optional<Eigen::VectorXd>& goal_configuration,
+    const StandingGoal& standing, const QueryParams& params, double tolerance) {
+  if (!(tolerance > 0.0) || tolerance >= 1.0) {
+    return absl::InvalidArgumentError("frontier tolerance must be in (0, 1)");
+  }
+  UniformFrontier out;
+  auto plan_at = [&](double c) -> absl::StatusOr<RecoveryPlan> {
+    QueryParams p = params;
+    p.limits = c * build_limits;
+    ++out.probes;
+    return planner.Plan(start, goal_configuration, standing, p);
+  };
+  absl::StatusOr<RecoveryPlan> full = plan_at(1.0);
+  if (!full.ok()) return full.status();
+  if (!full->feasible) {
+    out.at = *std::move(full);
+    return out;
+  }
+  // Invariant: a plan at `hi`, none at `lo`.
+  double lo = 0.0, hi = 1.0;
+  RecoveryPlan best = *std::move(full), worse;
+  worse.reason = "no plan with every limit at zero";
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    absl::StatusOr<RecoveryPlan> p = plan_at(mid);
+    if (!p.ok()) return p.status();
+    if (p->feasible) {
+      hi = mid;
+      best = *std::move(p);
+    } else {
+      lo = mid;
+      worse = *std::move(p);
+    }
+  }
+  out.exists = true;
+  out.fraction = hi;
+  out.limits = hi * build_limits;
+  out.at = std::move(best);
+  out.below = std::move(worse);
+  double peak = -1.0;
+  for (int i = 0; i < static_cast<int>(out.at.waypoints.size()); ++i) {
+    const Waypoint& w = out.at.waypoints[i];
+    for (int j = 0; j < w.torque.size(); ++j) {
+      const double r = out.limits[j] > 0.0 ? std::abs(w.torque[j]) / out.limits[j] : 0.0;
+      if (r > peak) {
+        peak = r;
+        out.bottleneck_waypoint = i;
+        out.bottleneck_joint = j;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace foothold::pim

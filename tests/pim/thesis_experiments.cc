@@ -1,0 +1,112 @@
+// The thesis's recovery experiments (4.4; issue 5), reproduced on one map per ground:
+//   pim_experiments [ground] [lattice step] [per_sample]
+// For every named fallen pose: a plan at the build limits (100 Nm), the lowest uniform limit at
+// which the map plans (the frontier) with the pose that needs it, that limit with the elbow at a
+// quarter of it (from the same map, by masking), and the answer just below the frontier. Each
+// line gives the contact-state sequence, the peak torque ratio per joint, the plan length and the
+// query time. Not a test: the numbers go in the README; recovery_test.cc asserts the shape.
+#include <chrono>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+#include "core/pim/builder.h"
+#include "core/pim/frontier.h"
+#include "core/pim/named_poses.h"
+#include "core/pim/query.h"
+#include "tests/pim/test_data.h"
+
+using namespace foothold;
+using namespace foothold::pim;
+
+namespace {
+
+std::vector<std::string> ContactNames(const robot::RobotModel& model) {
+  std::vector<std::string> names;
+  for (const auto& c : model.contacts()) names.push_back(c.name);
+  return names;
+}
+
+void Print(const std::string& label, const robot::RobotModel& model, const RecoveryPlan& plan, double ms) {
+  std::cout << "  " << std::left << std::setw(34) << label << std::right;
+  if (!plan.feasible) {
+    std::cout << "infeasible in " << std::setprecision(3) << ms << " ms: " << plan.reason << "\n";
+    return;
+  }
+  std::cout << "plan in " << std::setprecision(3) << ms << " ms, " << plan.contact_changes
+            << " contact changes, length " << std::setprecision(3) << plan.length << " m, "
+            << plan.waypoints.size() << " waypoints; peak ratio";
+  for (int j = 0; j < plan.peak_ratio.size(); ++j) {
+    std::cout << " " << model.joints()[j].name << " " << std::setprecision(2) << plan.peak_ratio[j];
+  }
+  std::cout << "\n    states:";
+  for (ContactState s : plan.states) std::cout << " [" << StateName(s, ContactNames(model)) << "]";
+  std::cout << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string ground_name = argc > 1 ? argv[1] : "flat";
+  const robot::RobotModel model = LoadSkeleton5();
+  const geometry::Surface ground = LoadGround(ground_name);
+  RecoveryBuildParams params;
+  params.sampling.step = argc > 2 ? std::atof(argv[2]) : 0.2;
+  if (argc > 3) params.select.per_sample = std::atoi(argv[3]);
+  params.threads = 2;
+  const auto t0 = std::chrono::steady_clock::now();
+  absl::StatusOr<Roadmap> map = BuildRoadmap(model, ground, params);
+  if (!map.ok()) {
+    std::cerr << map.status() << "\n";
+    return 1;
+  }
+  std::cout << ground_name << ", step " << params.sampling.step << ": " << map->vertices().size()
+            << " vertices, " << map->edges().size() << " edges, built in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+  const RecoveryPlanner planner(*map, model, ground);
+  StandingGoal standing = *StandingFor(model);
+  if (const char* tilt = std::getenv("PIM_TILT_DEG")) standing.upright_tolerance = std::atof(tilt) * 3.14159265358979 / 180;
+  const Eigen::VectorXd build = map->info().build_limits;
+  for (const std::string& name : PoseNames()) {
+    absl::StatusOr<Eigen::VectorXd> start = NamedPose(model, ground, name);
+    std::cout << name << ":\n";
+    if (!start.ok()) {
+      std::cout << "  no such pose on this ground: " << start.status().message() << "\n";
+      continue;
+    }
+    auto timed = [&](const Eigen::VectorXd& limits, const std::string& label) {
+      QueryParams q;
+      q.limits = limits;
+      const auto t = std::chrono::steady_clock::now();
+      absl::StatusOr<RecoveryPlan> plan = planner.Plan(*start, std::nullopt, standing, q);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+      if (!plan.ok()) std::cout << "  " << label << ": error " << plan.status() << "\n";
+      else Print(label, model, *plan, ms);
+    };
+    timed(build, "build limits (100 Nm)");
+    const auto tf = std::chrono::steady_clock::now();
+    absl::StatusOr<UniformFrontier> frontier = FindUniformFrontier(planner, build, *start, std::nullopt, standing, {});
+    const double fms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tf).count();
+    if (!frontier.ok() || !frontier->exists) {
+      std::cout << "  no frontier: " << (frontier.ok() ? frontier->at.reason : std::string(frontier.status().message())) << "\n";
+      continue;
+    }
+    const Waypoint& worst = frontier->at.waypoints[frontier->bottleneck_waypoint];
+    std::cout << "  frontier " << std::setprecision(4) << frontier->limits[0] << " Nm (" << frontier->probes
+              << " queries, " << std::setprecision(3) << fms << " ms); bottleneck: "
+              << model.joints()[frontier->bottleneck_joint].name << " at "
+              << std::setprecision(3) << std::abs(worst.torque[frontier->bottleneck_joint]) << " Nm in ["
+              << StateName(worst.state, ContactNames(model)) << "], waypoint " << frontier->bottleneck_waypoint
+              << " of " << frontier->at.waypoints.size() << "\n";
+    timed(frontier->limits, "at the frontier");
+    Eigen::VectorXd weak = frontier->limits;
+    weak[3] /= 4.0;
+    timed(weak, "frontier, elbow at a quarter");
+    Eigen::VectorXd weak_elbow = build;
+    weak_elbow[3] /= 4.0;
+    timed(weak_elbow, "100 Nm, elbow at 25 Nm");
+    timed(frontier->limits * 0.9, "90% of the frontier");
+  }
+  return 0;
+}
