@@ -1,14 +1,24 @@
-// Recovery map (core/pim): build time and size per lattice step, mask decisions, and the query.
-// The map build is the expensive part; the smoke run in CI only builds the coarsest map.
+// Recovery map (core/pim), the numbers issue 5 asks for:
+//  * BM_Build/<step cm>: build time, samples (the thesis's unit of map size: 500 took an hour
+//    on one 2.2 GHz core), vertices, edges and memory per lattice step;
+//  * BM_Query/<limit Nm>: prone to standing on the step-0.2 map, uniform limits and the weak
+//    elbow (limit < 0: that uniform limit with the elbow at a quarter);
+//  * BM_MaskedReplanVsRebuild: a replan after a motor failure by masking, against rebuilding
+//    the map with the new limits (the point of masks is the ratio);
+//  * BM_MaskClassify: one mask decision per vertex.
+// The smoke run in CI builds only the coarsest map.
+#include <chrono>
 #include <fstream>
-#include <numbers>
+#include <map>
 #include <sstream>
 
 #include <benchmark/benchmark.h>
 
 #include "core/geometry/surface_json.h"
 #include "core/pim/builder.h"
+#include "core/pim/named_poses.h"
 #include "core/pim/query.h"
+#include "core/pim/sampling.h"
 #include "core/robot/skeleton5.h"
 
 namespace foothold::pim {
@@ -36,9 +46,21 @@ RecoveryBuildParams Params(double step) {
   return p;
 }
 
-const Roadmap& CoarseMap() {
-  static const Roadmap map = *BuildRoadmap(Model(), Flat(), Params(0.4));
-  return map;
+const Roadmap& MapAt(double step) {
+  static std::map<double, Roadmap> maps;
+  auto it = maps.find(step);
+  if (it == maps.end()) it = maps.emplace(step, *BuildRoadmap(Model(), Flat(), Params(step))).first;
+  return it->second;
+}
+
+// Samples over every contact state, as the builder draws them.
+std::size_t SampleCount(double step) {
+  const ContactGeometry geometry(Model());
+  std::size_t n = 0;
+  for (ContactState s = 1; s < (ContactState{1} << Model().num_contacts()); ++s) {
+    n += SampleState(s, geometry, Flat(), Params(step).sampling).size();
+  }
+  return n;
 }
 
 void BM_Build(benchmark::State& state) {
@@ -50,22 +72,76 @@ void BM_Build(benchmark::State& state) {
     edges = map->edges().size();
     bytes = map->memory_bytes();
   }
+  state.counters["samples"] = static_cast<double>(SampleCount(step));
   state.counters["vertices"] = static_cast<double>(vertices);
   state.counters["edges"] = static_cast<double>(edges);
   state.counters["MB"] = bytes / 1e6;
 }
-BENCHMARK(BM_Build)->Arg(40)->Arg(20)->Arg(10)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Build)->Arg(40)->Arg(20)->Arg(10)->Arg(5)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-// One mask decision per vertex of the map: what a masked query pays instead of a rebuild.
+QueryParams Limits(double uniform) {
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, std::abs(uniform));
+  if (uniform < 0) q.limits[3] /= 4.0;
+  return q;
+}
+
+void BM_Query(benchmark::State& state) {
+  const double step = state.range(1) / 100.0;
+  const Roadmap& map = MapAt(step);
+  const RecoveryPlanner planner(map, Model(), Flat());
+  const StandingGoal standing = *StandingFor(Model());
+  const Eigen::VectorXd prone = *NamedPose(Model(), Flat(), "prone");
+  const QueryParams params = Limits(static_cast<double>(state.range(0)));
+  bool feasible = false;
+  for (auto _ : state) {
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, standing, params);
+    feasible = plan.ok() && plan->feasible;
+  }
+  state.counters["feasible"] = feasible;
+  state.counters["vertices"] = static_cast<double>(map.vertices().size());
+}
+BENCHMARK(BM_Query)
+    ->Args({100, 20})->Args({40, 20})->Args({-40, 20})->Args({25, 20})
+    ->Args({100, 10})->Args({-40, 10})
+    ->Unit(benchmark::kMillisecond);
+
+// After a motor failure (elbow at a quarter of 40 Nm): mask the map, or rebuild it.
+void BM_MaskedReplanVsRebuild(benchmark::State& state) {
+  const double step = state.range(0) / 100.0;
+  const Roadmap& map = MapAt(step);
+  const RecoveryPlanner planner(map, Model(), Flat());
+  const StandingGoal standing = *StandingFor(Model());
+  const Eigen::VectorXd prone = *NamedPose(Model(), Flat(), "prone");
+  const QueryParams weak = Limits(-40);
+  double rebuild_s = 0.0;
+  {
+    RecoveryBuildParams p = Params(step);
+    p.build_limits = weak.limits;
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(BuildRoadmap(Model(), Flat(), p));
+    rebuild_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  double total = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(planner.Plan(prone, std::nullopt, standing, weak));
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  const double masked_s = total / static_cast<double>(state.iterations());
+  state.counters["rebuild_s"] = rebuild_s;
+  state.counters["rebuild_over_masked"] = rebuild_s / masked_s;
+}
+BENCHMARK(BM_MaskedReplanVsRebuild)->Arg(40)->Arg(20)->Unit(benchmark::kMillisecond);
+
 void BM_MaskClassify(benchmark::State& state) {
-  const Roadmap& map = CoarseMap();
-  Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 20.0);
-  limits[3] = 5.0;  // elbow at a quarter
+  const Roadmap& map = MapAt(0.4);
+  const QueryParams weak = Limits(-20);
   int feasible = 0;
   for (auto _ : state) {
     feasible = 0;
     for (const Vertex& v : map.vertices()) {
-      feasible += Classify(v.need, limits, map.info().build_limits) == MaskVerdict::kFeasible;
+      feasible += Classify(v.need, weak.limits, map.info().build_limits) == MaskVerdict::kFeasible;
     }
     benchmark::DoNotOptimize(feasible);
   }
@@ -73,23 +149,6 @@ void BM_MaskClassify(benchmark::State& state) {
   state.counters["feasible"] = feasible;
 }
 BENCHMARK(BM_MaskClassify);
-
-void BM_QuerySupine(benchmark::State& state) {
-  const Roadmap& map = CoarseMap();
-  const RecoveryPlanner planner(map, Model(), Flat());
-  const StandingGoal standing = *StandingFor(Model());
-  Eigen::VectorXd supine(7);
-  supine << 10.0, 0.0, std::numbers::pi / 2, 0.0, 0.0, std::numbers::pi, 0.0;
-  QueryParams params;
-  params.limits = Eigen::VectorXd::Constant(4, static_cast<double>(state.range(0)));
-  bool feasible = false;
-  for (auto _ : state) {
-    absl::StatusOr<RecoveryPlan> plan = planner.Plan(supine, std::nullopt, standing, params);
-    feasible = plan.ok() && plan->feasible;
-  }
-  state.counters["feasible"] = feasible;
-}
-BENCHMARK(BM_QuerySupine)->Arg(100)->Arg(20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace foothold::pim
