@@ -3,6 +3,7 @@
 // prone at full torque and under a torque mask, bad masks, a batch with good and bad lines,
 // and a restart that serves the same plan without a rebuild.
 #include <cmath>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "gmock/gmock.h"
@@ -58,8 +59,13 @@ class RecoveryCliTest : public ::testing::Test {
         ASSERT_TRUE(w["points"].contains(name)) << name;
         EXPECT_EQ(w["points"][name].size(), 2u);
       }
-      EXPECT_TRUE(w["points"].contains("base"));
-      EXPECT_TRUE(w["points"].contains("end"));
+      // Every joint, chain end and contact once: the foot (base end, at the heel), the four
+      // joints (each the contact of its name), the hand (distal end), the heel and the toe.
+      std::vector<std::string> names;
+      for (const auto& [name, p] : w["points"].items()) names.push_back(name);
+      EXPECT_THAT(names, ::testing::UnorderedElementsAre("foot", "knee", "hip", "shoulder",
+                                                         "elbow", "hand", "heel", "toe"));
+      EXPECT_EQ(w["points"]["foot"], w["points"]["heel"]);
       ASSERT_EQ(w["tau"].size(), 4u);
       for (const std::string& j : kJoints) {
         const double limit = j == "elbow" ? elbow_limit : other_limit;
@@ -244,6 +250,49 @@ TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
   EXPECT_FALSE(plan["feasible"].get<bool>());
   EXPECT_FALSE(plan["failure"].get<std::string>().empty());
   EXPECT_FALSE(plan["reason"].get<std::string>().empty());
+}
+
+// The thesis's experiments (4.4), from prone on the one stored map, through the CLI: full
+// torque; the lowest uniform limit that plans (found by bisection over RPC); that limit with the
+// elbow at a quarter (a mask on the same map); and below it, a quick answer with the reason.
+TEST_F(RecoveryCliTest, ThesisExperimentsFromOneStoredMap) {
+  auto uniform = [](double nm, double elbow) {
+    std::vector<std::string> args = {"plan", "--map", "getup", "--start", "prone", "--json"};
+    for (const std::string& j : kJoints) {
+      args.push_back("--torque-limit");
+      args.push_back(j + "=" + std::to_string(j == "elbow" ? elbow : nm));
+    }
+    return args;
+  };
+  CheckPlanJson(CliJson(Cli(uniform(100, 100))), 100, 100);
+  double lo = 0, hi = 100;
+  while (hi - lo > 0.5) {
+    const double mid = 0.5 * (lo + hi);
+    json plan = CliJson(Cli(uniform(mid, mid)));
+    (plan["feasible"].get<bool>() ? hi : lo) = mid;
+  }
+  EXPECT_GT(hi, 10.0);
+  EXPECT_LT(hi, 60.0);
+  json frontier = CliJson(Cli(uniform(hi, hi)));
+  CheckPlanJson(frontier, hi, hi);
+  json damaged = CliJson(Cli(uniform(hi, hi / 4)));
+  CheckPlanJson(damaged, hi / 4, hi);
+  auto peak_elbow = [](const json& plan) {
+    double m = 0;
+    for (const json& w : plan["waypoints"]) m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
+    return m;
+  };
+  EXPECT_LT(peak_elbow(damaged), peak_elbow(frontier));
+  json below = CliJson(Cli(uniform(0.9 * lo, 0.9 * lo)));
+  EXPECT_FALSE(below["feasible"].get<bool>());
+  EXPECT_EQ(below["failure"], "no path") << below.dump();
+  std::cout << "frontier over RPC: " << hi << " Nm; elbow peak " << peak_elbow(frontier) << " Nm, damaged "
+            << peak_elbow(damaged) << " Nm\n";
+}
+
+TEST_F(RecoveryCliTest, CurledGetsUpAndSideIsRefusedWithTheReason) {
+  CheckPlanJson(CliJson(Cli({"plan", "--map", "getup", "--start", "curled", "--json"})), 100, 100);
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "side"}), 1, "cannot lie on its side");
 }
 
 TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {

@@ -3,6 +3,9 @@ foothold_test(pim_tests
           recovery_test.cc
   LIBS foothold::pim foothold::statics)
 target_compile_definitions(pim_tests PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+# The pre-build size estimate against real maps (two small builds).
+foothold_test(pim_build_estimate_test SOURCES build_estimate_test.cc LIBS foothold::pim)
+target_compile_definitions(pim_build_estimate_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 
 # Development probe for map connectivity (not run by ctest).
 add_executable(pim_probe recovery_probe.cc)
@@ -16,3 +19,9 @@ target_link_libraries(pim_experiments PRIVATE foothold::pim GTest::gtest)
 target_compile_definitions(pim_experiments PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 foothold_strict(pim_experiments)
 
+
+# Masked against rebuilt maps over many starts and limits (not run by ctest; README numbers).
+add_executable(pim_completeness mask_completeness.cc)
+target_link_libraries(pim_completeness PRIVATE foothold::pim GTest::gtest)
+target_compile_definitions(pim_completeness PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+foothold_strict(pim_completeness)

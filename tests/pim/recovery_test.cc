@@ -239,39 +239,19 @@ TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
 // the ground and kept only if it is a real resting pose (contacts down, in equilibrium, nothing
 // through the floor). The success rate is the share of them the planner gets up.
 TEST_F(RecoveryOnFlat, SuccessRateFromPerturbedProneStarts) {
-  std::mt19937 rng(2026);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const PoseChecker poses(*model_, *flat_, model_->torque_limits());
-  const Eigen::VectorXd prone = Prone(*model_, *flat_);
-  const double s0 = 0.5 * flat_->total_length(), knee_toe = std::hypot(0.12, 0.25);
-  int tried = 0, valid = 0, planned = 0;
-  while (valid < 60 && tried < 2000) {
-    ++tried;
-    // Toe, knee and hip stay down (the legs lie; their spacing is fixed by the links). The
-    // torso lies too, or is propped up on the hand somewhere ahead of the hip.
-    std::vector<ik::SurfaceTarget> targets = {{1, s0}, {2, s0 + knee_toe}, {3, s0 + knee_toe + 0.25}};
-    if (unit(rng) > 0.0) {
-      targets.push_back({4, s0 + knee_toe + 0.75});
-    } else {
-      targets.push_back({6, s0 + knee_toe + 0.25 + 0.6 + 0.35 * unit(rng)});
-    }
-    Eigen::VectorXd seed = prone;
-    for (int d = robot::kBaseDofs; d < model_->num_dofs(); ++d) seed[d] += 0.6 * unit(rng);
-    const ik::IkResult r = ik::SolveIkOnSurface(*model_, *flat_, targets, seed);
-    if (!r.converged) continue;
-    const ContactState state = poses.Touching(r.q);
-    if (!poses.Feasible(r.q, state)) continue;
-    ++valid;
-    absl::StatusOr<RecoveryPlan> plan = Plan(r.q, Eigen::VectorXd::Constant(4, 100.0));
+  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(*model_, *flat_, Prone(*model_, *flat_), 60, 2026);
+  ASSERT_GE(starts.size(), 50u) << "could not make 50 resting poses";
+  int planned = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    absl::StatusOr<RecoveryPlan> plan = Plan(start, Eigen::VectorXd::Constant(4, 100.0));
     ASSERT_TRUE(plan.ok()) << plan.status();
     if (plan->feasible) {
       ++planned;
-      CheckPlan(*plan, *model_, *flat_, r.q, Eigen::VectorXd::Constant(4, 100.0), 0.02);
+      CheckPlan(*plan, *model_, *flat_, start, Eigen::VectorXd::Constant(4, 100.0), 0.02);
     }
   }
-  ASSERT_GE(valid, 50) << "could not make 50 resting poses in " << tried << " tries";
-  const double rate = static_cast<double>(planned) / valid;
-  std::cout << "success rate from perturbed prone starts: " << planned << " / " << valid << " = " << rate << "\n";
+  const double rate = static_cast<double>(planned) / starts.size();
+  std::cout << "success rate from perturbed prone starts: " << planned << " / " << starts.size() << " = " << rate << "\n";
   EXPECT_GE(rate, 0.9);  // measured: 60 of 60 on the step-0.3 map
 }
 

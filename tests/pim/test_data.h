@@ -2,17 +2,22 @@
 #ifndef FOOTHOLD_TESTS_PIM_TEST_DATA_H_
 #define FOOTHOLD_TESTS_PIM_TEST_DATA_H_
 
+#include <cmath>
 #include <fstream>
+#include <random>
 #include <map>
 #include <memory>
 #include <tuple>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/geometry/surface_json.h"
+#include "core/ik/ik.h"
 #include "core/pim/builder.h"
+#include "core/pim/pose_check.h"
 #include "core/pim/roadmap.h"
 #include "core/robot/skeleton5.h"
 
@@ -56,6 +61,37 @@ inline const World& SharedWorld(const std::string& ground, double step, int per_
     world.reset(new World{std::move(model), std::move(surface), map.ok() ? *std::move(map) : Roadmap()});
   }
   return *world;
+}
+
+
+// Fallen poses around prone, settled on a flat ground by IK and checked to rest under the
+// robot's limits: toe, knee and hip stay down (the legs lie; their spacing is fixed by the
+// links), the torso lies too or is propped on the hand somewhere ahead of the hip, and the
+// joints are perturbed by up to 0.6 rad. Deterministic for a seed.
+inline std::vector<Eigen::VectorXd> PerturbedProneStarts(const robot::RobotModel& model,
+                                                         const geometry::Surface& flat,
+                                                         const Eigen::VectorXd& prone, int count,
+                                                         unsigned seed, int max_tries = 2000) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const PoseChecker poses(model, flat, model.torque_limits());
+  const double s0 = 0.5 * flat.total_length(), knee_toe = std::hypot(0.12, 0.25);
+  std::vector<Eigen::VectorXd> starts;
+  for (int tried = 0; static_cast<int>(starts.size()) < count && tried < max_tries; ++tried) {
+    std::vector<ik::SurfaceTarget> targets = {{1, s0}, {2, s0 + knee_toe}, {3, s0 + knee_toe + 0.25}};
+    if (unit(rng) > 0.0) {
+      targets.push_back({4, s0 + knee_toe + 0.75});
+    } else {
+      targets.push_back({6, s0 + knee_toe + 0.25 + 0.6 + 0.35 * unit(rng)});
+    }
+    Eigen::VectorXd q = prone;
+    for (int d = robot::kBaseDofs; d < model.num_dofs(); ++d) q[d] += 0.6 * unit(rng);
+    const ik::IkResult r = ik::SolveIkOnSurface(model, flat, targets, q);
+    if (!r.converged) continue;
+    if (!poses.Feasible(r.q, poses.Touching(r.q))) continue;
+    starts.push_back(r.q);
+  }
+  return starts;
 }
 
 }  // namespace foothold::pim
