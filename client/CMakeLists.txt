@@ -10,18 +10,37 @@ target_include_directories(foothold_client PUBLIC
 target_link_libraries(foothold_client PUBLIC foothold_proto gRPC::grpc++ absl::status absl::statusor)
 foothold_strict(foothold_client)
 
+# Pictures of plans and maps (SVG, self-contained HTML), from the proto messages alone.
+add_library(foothold_render STATIC
+  render/html_page.cc
+  render/kstep_figure.cc
+  render/kstep_player.cc
+  render/recovery_figure.cc
+  render/recovery_map_figure.cc
+  render/recovery_player.cc
+  render/stick_figure.cc
+  render/surface_shape.cc
+  render/svg.cc)
+target_include_directories(foothold_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foothold_render PUBLIC foothold_proto nlohmann_json::nlohmann_json absl::status
+                                             absl::statusor)
+foothold_strict(foothold_render)
+
 add_executable(foothold
   cli/args.cc
   cli/batch.cc
   cli/commands.cc
   cli/main.cc
   cli/output.cc
+  cli/output_file.cc
+  cli/pictures.cc
   cli/progress.cc
   cli/recovery_commands.cc
   cli/recovery_output.cc
   cli/recovery_query.cc
   cli/text.cc)
-target_link_libraries(foothold PRIVATE foothold_client nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(foothold PRIVATE foothold_client foothold_render nlohmann_json::nlohmann_json
+                                       Threads::Threads)
 foothold_strict(foothold)
 
 # Package: headers, libraries, CLI, and footholdConfig.cmake.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "output.h"
+#include "pictures.h"
 #include "progress.h"
 #include "text.h"
 
@@ -250,8 +251,10 @@ int MapsExport(Context& ctx, const Args& args) {
 
 int Plan(Context& ctx, const Args& args) {
   if (!args.Has("direction")) return PlanRecovery(ctx, args);
-  const std::string usage = "plan --map NAME --start X,Y --direction DX,DY [--json]";
-  if (absl::Status s = Expect(args, 0, usage, {"map", "start", "direction"}); !s.ok()) {
+  const std::string usage =
+      "plan --map NAME --start X,Y --direction DX,DY [--json] [--svg FILE] [--html FILE]";
+  if (absl::Status s = Expect(args, 0, usage, {"map", "start", "direction", "svg", "html"});
+      !s.ok()) {
     return UsageError(s);
   }
   for (const char* required : {"map", "start", "direction"}) {
@@ -264,6 +267,8 @@ int Plan(Context& ctx, const Args& args) {
   if (!start.ok()) return UsageError(start.status());
   absl::StatusOr<std::vector<double>> dir = ParseTuple("--direction", *args.Get("direction"), 2);
   if (!dir.ok()) return UsageError(dir.status());
+  absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
+  if (!pictures.ok()) return ReportError(pictures.status());
   absl::StatusOr<v1::KStepPlan> plan = ctx.client->PlanKStep(
       *args.Get("map"), {(*start)[0], (*start)[1]}, {(*dir)[0], (*dir)[1]});
   if (!plan.ok()) return ReportError(plan.status());
@@ -272,6 +277,9 @@ int Plan(Context& ctx, const Args& args) {
   } else {
     std::cout << KStepPlanText(*plan);
   }
+  absl::Status drawn = WriteKStepPlanPictures(ctx, *pictures, *args.Get("map"),
+                                              {(*start)[0], (*start)[1]}, {(*dir)[0], (*dir)[1]}, *plan);
+  if (!drawn.ok()) return ReportError(drawn);
   return kOk;
 }
 

@@ -51,6 +51,8 @@ int RobotsAdd(Context& ctx, const Args& args);
 int RobotsList(Context& ctx, const Args& args);
 int MapsBuildRecovery(Context& ctx, const Args& args);
 int PlanRecovery(Context& ctx, const Args& args);
+// pictures.cc
+int MapsRender(Context& ctx, const Args& args);
 
 }  // namespace foothold::cli
 

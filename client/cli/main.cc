@@ -26,10 +26,15 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   maps delete NAME
   maps cancel NAME
   maps export NAME --json
-  plan --map NAME --start X,Y --direction DX,DY                       (kstep map)
+  maps render NAME [--svg FILE] [--html FILE]
+  plan --map NAME --start X,Y --direction DX,DY [--svg FILE] [--html FILE]   (kstep map)
   plan --map NAME --start prone|supine|FILE [--goal standing|FILE]
-       [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]  (recovery map)
+       [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]
+       [--svg FILE] [--html FILE]                                  (recovery map)
   plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep or recovery queries)
+
+--svg writes a picture (a recovery plan: a strip of key frames), --html a self-contained page
+that animates the plan (every waypoint) or explores the map.
 
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).
@@ -72,7 +77,8 @@ int main(int argc, char** argv) {
   static const std::map<std::string, Command> kTwo = {
       {"surfaces add", SurfacesAdd}, {"surfaces list", SurfacesList}, {"maps build", MapsBuild},
       {"maps list", MapsList},       {"maps show", MapsShow},         {"maps delete", MapsDelete},
-      {"maps cancel", MapsCancel},   {"maps export", MapsExport},     {"robots add", RobotsAdd},
+      {"maps cancel", MapsCancel},   {"maps export", MapsExport},     {"maps render", MapsRender},
+      {"robots add", RobotsAdd},
       {"robots list", RobotsList}};
   Command command = nullptr;
   std::size_t words = 0;

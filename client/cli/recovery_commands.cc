@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "pictures.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
 #include "text.h"
@@ -122,10 +123,11 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
 int PlanRecovery(Context& ctx, const Args& args) {
   const std::string usage =
       "plan --map NAME --start prone|supine|FILE [--goal standing|FILE] "
-      "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] [--json]";
+      "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] [--json] "
+      "[--svg FILE] [--html FILE]";
   if (absl::Status s = Expect(args, 0, usage,
                               {"map", "start", "goal", "torque-limit", "resolution",
-                               "upright-tolerance"});
+                               "upright-tolerance", "svg", "html"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -146,6 +148,8 @@ int PlanRecovery(Context& ctx, const Args& args) {
       resolution ? &*resolution : nullptr, upright ? &*upright : nullptr,
       request.mutable_recovery());
   if (!parsed.ok()) return UsageError(parsed);
+  absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
+  if (!pictures.ok()) return ReportError(pictures.status());
   absl::StatusOr<v1::PlanResponse> plan = ctx.client->Plan(request);
   if (!plan.ok()) return ReportError(plan.status());
   if (!plan->has_recovery()) {
@@ -158,6 +162,9 @@ int PlanRecovery(Context& ctx, const Args& args) {
   } else {
     std::cout << RecoveryPlanText(plan->recovery());
   }
+  absl::Status drawn = WriteRecoveryPictures(ctx, *pictures, request.map(), request.recovery(),
+                                             plan->recovery());
+  if (!drawn.ok()) return ReportError(drawn);
   return kOk;
 }
 

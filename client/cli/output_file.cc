@@ -1,0 +1,60 @@
+#include "output_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace foothold::cli {
+namespace fs = std::filesystem;
+
+absl::Status CheckOutputFile(const std::string& flag, const std::string& path) {
+  const std::string what = "cannot write " + flag + " " + path;
+  if (path.empty()) return absl::InvalidArgumentError(flag + " needs a file name");
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) return absl::InvalidArgumentError(what + ": it is a directory");
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    return absl::InvalidArgumentError(what + ": not a regular file");
+  }
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  const fs::file_status dir = fs::status(parent, ec);
+  if (!fs::exists(dir)) return absl::NotFoundError(what + ": no directory " + parent.string());
+  if (!fs::is_directory(dir)) {
+    return absl::InvalidArgumentError(what + ": " + parent.string() + " is not a directory");
+  }
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    return absl::PermissionDeniedError(what + ": " + std::strerror(errno));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status WriteOutputFile(const std::string& flag, const std::string& path,
+                             const std::string& content) {
+  if (absl::Status ok = CheckOutputFile(flag, path); !ok.ok()) return ok;
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return absl::PermissionDeniedError("cannot write " + flag + " " + path + ": " +
+                                                 std::strerror(errno));
+    out << content;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      return absl::DataLossError("cannot write " + flag + " " + path + ": " + std::strerror(errno));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return absl::PermissionDeniedError("cannot write " + flag + " " + path + ": " + ec.message());
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace foothold::cli
