@@ -2,8 +2,8 @@
 # Foothold quick start: install what is missing, build footholdd and the foothold CLI, start the
 # daemon on the embedded default database under a state directory, register the default
 # surface (the thesis room), build the default K-step map unless it is already there, print a
-# few plans through the CLI, and stop the daemon cleanly. Run it twice: the second run reuses
-# the stored map.
+# few plans through the CLI, draw pictures of plans and maps into the state directory, and stop
+# the daemon cleanly. Run it twice: the second run reuses the stored maps.
 #
 #   FOOTHOLD_STATE_DIR  state directory (database, logs)        [<repo>/.state]
 #   FOOTHOLD_BUILD_DIR  build directory                         [<repo>/build]
@@ -88,6 +88,19 @@ printf '%s\n' \
   '{"id":"q2","start":[9.5,4.5],"direction":[-1,-0.1]}' \
   '{"id":"q3","start":[3,2.5],"direction":[0,1]}' |
   "$foothold" plan-batch --map "$map"
+
+say "pictures (in $state)"
+# A K-step plan and the map it was made on (SVG pictures and self-contained HTML pages).
+"$foothold" plan --map "$map" --start 1,1 --direction 1,0.3 \
+  --svg "$state/kstep-plan.svg" --html "$state/kstep-plan.html" | tail -n 2
+"$foothold" maps render "$map" --svg "$state/kstep-map.svg" --html "$state/kstep-map.html"
+# A recovery plan: skeleton5 gets up from prone on flat ground (the map builds in a few seconds
+# the first time): a strip of key frames and a page that animates every waypoint.
+if ! "$foothold" maps show getup --json 2>/dev/null | grep -q '"state":"ready"'; then
+  "$foothold" maps build --kind recovery --robot skeleton5 --surface flat --step 0.3 --name getup
+fi
+"$foothold" plan --map getup --start prone --svg "$state/getup.svg" --html "$state/getup.html" |
+  tail -n 2
 
 say "stop footholdd"
 stop_daemon
