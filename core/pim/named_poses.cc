@@ -1,5 +1,6 @@
 #include "core/pim/named_poses.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -89,9 +90,17 @@ absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model,
     if (!id) return absl::FailedPreconditionError(absl::StrCat("robot ", model.name(), " has no contact '", c, "'"));
     ids.push_back(*id);
   }
-  // Consecutive contacts share a link, so their distance is fixed: walk the ground by chords.
+  // Consecutive contacts share a link, so their distance is fixed: walk the ground by chords
+  // (or by the layout's gap), from a first contact placed so that the pose is centred on the
+  // middle of the profile.
   const ContactGeometry geometry(model);
-  std::vector<ik::SurfaceTarget> targets = {{ids[0], 0.5 * ground.total_length()}};
+  double span = 0.0;
+  for (std::size_t i = 1; i < ids.size(); ++i) {
+    const double gap = layout->gap[i - 1];
+    span += gap == kRigid ? geometry.RigidDistance(ids[i - 1], ids[i]).value_or(0.0) : gap;
+  }
+  const double s0 = 0.5 * ground.total_length() - 0.5 * layout->side[0] * span;
+  std::vector<ik::SurfaceTarget> targets = {{ids[0], std::clamp(s0, 0.0, ground.total_length())}};
   for (std::size_t i = 1; i < ids.size(); ++i) {
     const double gap = layout->gap[i - 1];
     std::optional<double> s;
@@ -110,16 +119,32 @@ absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model,
   seed[2] = layout->seed_pitch;
   seed.tail(4) = layout->seed_joints;
   seed = ik::AnchorSeed(model, seed, ids[0], ground.PointAt(targets[0].s).position);
-  const ik::IkResult r = ik::SolveIkOnSurface(model, ground, targets, seed);
-  if (!r.converged) {
-    return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' cannot lie on ground ", ground.name(), ": ", r.reason));
-  }
+  // On a curved ground the joints may not bend the way the ground does (a knee does not
+  // hyperextend into a valley, an arm overhead does not reach past 180 degrees): then the pose
+  // settles with one or two of its contacts off the ground.
   const PoseChecker poses(model, ground, model.torque_limits());
-  std::string why;
-  if (!poses.Feasible(r.q, poses.Touching(r.q), {}, nullptr, &why)) {
-    return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' does not rest on ground ", ground.name(), ": ", why));
+  std::string why = "no layout converged";
+  // Layouts to try: all contacts, then without one of them, then without two (the first,
+  // where the pose is anchored, always stays).
+  std::vector<std::vector<std::size_t>> drops = {{}};
+  for (std::size_t a = 1; a < targets.size(); ++a) drops.push_back({a});
+  for (std::size_t a = 1; a < targets.size(); ++a) {
+    for (std::size_t b = a + 1; b < targets.size(); ++b) drops.push_back({b, a});
   }
-  return r.q;
+  for (const std::vector<std::size_t>& drop : drops) {
+    std::vector<ik::SurfaceTarget> held = targets;
+    for (std::size_t i : drop) held.erase(held.begin() + static_cast<std::ptrdiff_t>(i));
+    const ik::IkResult r = ik::SolveIkOnSurface(model, ground, held, seed);
+    if (!r.converged) {
+      if (drop.empty()) why = r.reason;
+      continue;
+    }
+    std::string bad;
+    if (poses.Feasible(r.q, poses.Touching(r.q), {}, nullptr, &bad)) return r.q;
+    if (drop.empty()) why = bad;
+  }
+  return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' cannot rest on ground ", ground.name(), ": ", why));
 }
+
 
 }  // namespace foothold::pim

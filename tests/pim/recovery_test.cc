@@ -33,7 +33,7 @@ Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& g
 
 TEST(NamedPoses, RestOnFlatAndInclinedGround) {
   const robot::RobotModel model = LoadSkeleton5();
-  for (const char* ground : {"flat", "incline10"}) {
+  for (const std::string ground : {"flat", "incline10", "curved"}) {
     const geometry::Surface g = LoadGround(ground);
     const PoseChecker poses(model, g, model.torque_limits());
     // Each pose rests on (at least) the contacts its layout puts on the ground.
@@ -44,11 +44,19 @@ TEST(NamedPoses, RestOnFlatAndInclinedGround) {
     ASSERT_EQ(PoseNames().size(), lying_on.size());
     for (const std::string& name : PoseNames()) {
       absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, g, name);
+      if (ground == "curved" && name == "supine") {
+        // Measured: no layout of the supine pose (all contacts, or one or two off the ground)
+        // converges in the curved valley; the answer is an error that says so.
+        EXPECT_EQ(q.status().code(), absl::StatusCode::kFailedPrecondition) << q.status();
+        continue;
+      }
       ASSERT_TRUE(q.ok()) << ground << " " << name << ": " << q.status();
       const ContactState touching = poses.Touching(*q);
-      for (const std::string& c : lying_on.at(name)) {
-        EXPECT_TRUE(Has(touching, *model.FindContact(c))) << ground << " " << name << " " << c;
-      }
+      int missing = 0;
+      for (const std::string& c : lying_on.at(name)) missing += !Has(touching, *model.FindContact(c));
+      // A curved ground may leave inner contacts off the ground (the knee cannot bend into a
+      // valley); straight ones none.
+      EXPECT_LE(missing, ground == "curved" ? 2 : 0) << ground << " " << name;
       EXPECT_TRUE(poses.Feasible(*q, touching)) << ground << " " << name;
     }
   }

@@ -23,8 +23,11 @@
 
 namespace foothold::pim {
 
+// A shipped ground by name (deploy/surfaces/NAME.json), or a file path (anything with a '/').
 inline geometry::Surface LoadGround(const std::string& name) {
-  std::ifstream f(std::string(FOOTHOLD_DEPLOY_DIR) + "/surfaces/" + name + ".json");
+  std::ifstream f(name.find('/') != std::string::npos
+                      ? name
+                      : std::string(FOOTHOLD_DEPLOY_DIR) + "/surfaces/" + name + ".json");
   std::stringstream ss;
   ss << f.rdbuf();
   absl::StatusOr<geometry::Surface> s = geometry::ParseSurfaceJson(ss.str());
