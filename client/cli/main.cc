@@ -28,7 +28,7 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   maps export NAME --json
   maps render NAME [--svg FILE] [--html FILE]
   plan --map NAME --start X,Y --direction DX,DY [--svg FILE] [--html FILE]   (kstep map)
-  plan --map NAME --start prone|supine|FILE [--goal standing|FILE]
+  plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE]
        [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]
        [--svg FILE] [--html FILE]                                  (recovery map)
   plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep or recovery queries)

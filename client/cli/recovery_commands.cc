@@ -122,7 +122,7 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
 
 int PlanRecovery(Context& ctx, const Args& args) {
   const std::string usage =
-      "plan --map NAME --start prone|supine|FILE [--goal standing|FILE] "
+      "plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE] "
       "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] [--json] "
       "[--svg FILE] [--html FILE]";
   if (absl::Status s = Expect(args, 0, usage,
@@ -137,7 +137,7 @@ int PlanRecovery(Context& ctx, const Args& args) {
   if (args.Get("start")->find(',') != std::string::npos) {
     return UsageError(absl::InvalidArgumentError(
         "--direction is required for a kstep plan (--start X,Y --direction DX,DY); a recovery "
-        "plan takes --start prone|supine|FILE"));
+        "plan takes --start prone|supine|curled|FILE"));
   }
   v1::PlanRequest request;
   request.set_map(*args.Get("map"));
