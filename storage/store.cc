@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <utility>
 
 #include "absl/strings/numbers.h"
@@ -65,11 +66,53 @@ RobotRow ReadRobotRow(const Stmt& st) {
 constexpr std::string_view kRobotColumns =
     "SELECT id, name, content_hash, urdf, contacts_json, created_ms FROM robots ";
 
+constexpr std::string_view kSurfaceColumns =
+    "SELECT id, name, content_hash, json, created_ms FROM surfaces ";
+
 #define FH_RETURN_IF_ERROR(expr)            \
   do {                                      \
     absl::Status _st = (expr);              \
     if (!_st.ok()) return _st;              \
   } while (0)
+
+// A registered input (surface, robot): how to find it by name and how to add it.
+template <typename Row>
+struct NamedTable {
+  std::string_view what;     // "surface", "robot": for messages
+  std::string_view columns;  // "SELECT ... FROM table " in ReadRow's order
+  Row (*read)(const Stmt&);
+  // Inserts the row (name and hash given) and returns it with its id.
+  std::function<absl::StatusOr<Row>(std::string_view name, const std::string& hash)> insert;
+};
+
+// The one name-keyed put of both: in one transaction, the row of that name when its content
+// hash is `hash` (created = false); ALREADY_EXISTS when other content holds the name; else the
+// new row (created = true).
+template <typename Row>
+absl::StatusOr<std::pair<Row, bool>> PutByName(Db& db, const NamedTable<Row>& table,
+                                               std::string_view name, const std::string& hash) {
+  absl::StatusOr<Transaction> txn = Transaction::Begin(db);
+  if (!txn.ok()) return txn.status();
+  absl::StatusOr<Stmt> find = db.Prepare(Cat(table.columns, "WHERE name = ?1"));
+  if (!find.ok()) return find.status();
+  find->Bind(1, name);
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (*row) {
+    Row existing = table.read(*find);
+    if (existing.content_hash != hash) {
+      return absl::AlreadyExistsError(Cat(
+          table.what, " name '", name, "' is taken by a different ", table.what,
+          " (content hash ", existing.content_hash.substr(0, 12), ", this one ",
+          hash.substr(0, 12), ")"));
+    }
+    return std::pair{std::move(existing), false};
+  }
+  absl::StatusOr<Row> created = table.insert(name, hash);
+  if (!created.ok()) return created.status();
+  FH_RETURN_IF_ERROR(txn->Commit());
+  return std::pair{*std::move(created), true};
+}
 
 }  // namespace
 
@@ -167,41 +210,27 @@ absl::Status Store::RecoverUnfinished() {
 
 absl::StatusOr<PutSurfaceResult> Store::PutSurface(std::string_view name,
                                                    std::string_view canonical_json) {
-  const std::string hash = Sha256Hex(canonical_json);
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
-  if (!txn.ok()) return txn.status();
-  absl::StatusOr<Stmt> find = db_.Prepare(
-      "SELECT id, name, content_hash, json, created_ms FROM surfaces WHERE name = ?1");
-  if (!find.ok()) return find.status();
-  find->Bind(1, name);
-  absl::StatusOr<bool> row = find->Step();
-  if (!row.ok()) return row.status();
-  if (*row) {
-    SurfaceRow existing = ReadSurfaceRow(*find);
-    if (existing.content_hash != hash) {
-      return absl::AlreadyExistsError(Cat(
-          "surface name '", name, "' is taken by a different surface (content hash ",
-          existing.content_hash.substr(0, 12), ", this one ", hash.substr(0, 12), ")"));
-    }
-    return PutSurfaceResult{std::move(existing), false};
-  }
-  absl::StatusOr<Stmt> insert = db_.Prepare(
-      "INSERT INTO surfaces (name, content_hash, json, created_ms) VALUES (?1, ?2, ?3, ?4)");
-  if (!insert.ok()) return insert.status();
-  const int64_t now = NowMs();
-  insert->Bind(1, name).Bind(2, std::string_view(hash)).Bind(3, canonical_json).Bind(4, now);
-  FH_RETURN_IF_ERROR(insert->Run());
-  SurfaceRow created{db_.LastInsertId(), std::string(name), hash, std::string(canonical_json),
-                     now};
-  FH_RETURN_IF_ERROR(txn->Commit());
-  return PutSurfaceResult{std::move(created), true};
+  const NamedTable<SurfaceRow> table{
+      "surface", kSurfaceColumns, ReadSurfaceRow,
+      [&](std::string_view n, const std::string& hash) -> absl::StatusOr<SurfaceRow> {
+        absl::StatusOr<Stmt> insert = db_.Prepare(
+            "INSERT INTO surfaces (name, content_hash, json, created_ms) VALUES (?1, ?2, ?3, ?4)");
+        if (!insert.ok()) return insert.status();
+        const int64_t now = NowMs();
+        insert->Bind(1, n).Bind(2, std::string_view(hash)).Bind(3, canonical_json).Bind(4, now);
+        FH_RETURN_IF_ERROR(insert->Run());
+        return SurfaceRow{db_.LastInsertId(), std::string(n), hash, std::string(canonical_json), now};
+      }};
+  absl::StatusOr<std::pair<SurfaceRow, bool>> put =
+      PutByName(db_, table, name, Sha256Hex(canonical_json));
+  if (!put.ok()) return put.status();
+  return PutSurfaceResult{std::move(put->first), put->second};
 }
 
 absl::StatusOr<SurfaceRow> Store::GetSurface(std::string_view name) {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> find = db_.Prepare(
-      "SELECT id, name, content_hash, json, created_ms FROM surfaces WHERE name = ?1");
+  absl::StatusOr<Stmt> find = db_.Prepare(Cat(kSurfaceColumns, "WHERE name = ?1"));
   if (!find.ok()) return find.status();
   find->Bind(1, name);
   absl::StatusOr<bool> row = find->Step();
@@ -212,8 +241,7 @@ absl::StatusOr<SurfaceRow> Store::GetSurface(std::string_view name) {
 
 absl::StatusOr<std::vector<SurfaceRow>> Store::ListSurfaces() {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> list = db_.Prepare(
-      "SELECT id, name, content_hash, json, created_ms FROM surfaces ORDER BY name");
+  absl::StatusOr<Stmt> list = db_.Prepare(Cat(kSurfaceColumns, "ORDER BY name"));
   if (!list.ok()) return list.status();
   std::vector<SurfaceRow> out;
   while (true) {
@@ -227,35 +255,24 @@ absl::StatusOr<std::vector<SurfaceRow>> Store::ListSurfaces() {
 
 absl::StatusOr<PutRobotResult> Store::PutRobot(std::string_view name, std::string_view urdf,
                                                std::string_view contacts_json) {
-  const std::string hash = Sha256Hex(Cat(urdf, "\n", contacts_json));
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
-  if (!txn.ok()) return txn.status();
-  absl::StatusOr<Stmt> find = db_.Prepare(Cat(kRobotColumns, "WHERE name = ?1"));
-  if (!find.ok()) return find.status();
-  find->Bind(1, name);
-  absl::StatusOr<bool> row = find->Step();
-  if (!row.ok()) return row.status();
-  if (*row) {
-    RobotRow existing = ReadRobotRow(*find);
-    if (existing.content_hash != hash) {
-      return absl::AlreadyExistsError(Cat(
-          "robot name '", name, "' is taken by a different robot (content hash ",
-          existing.content_hash.substr(0, 12), ", this one ", hash.substr(0, 12), ")"));
-    }
-    return PutRobotResult{std::move(existing), false};
-  }
-  absl::StatusOr<Stmt> insert = db_.Prepare(
-      "INSERT INTO robots (name, content_hash, urdf, contacts_json, created_ms) "
-      "VALUES (?1, ?2, ?3, ?4, ?5)");
-  if (!insert.ok()) return insert.status();
-  const int64_t now = NowMs();
-  insert->Bind(1, name).Bind(2, std::string_view(hash)).Bind(3, urdf).Bind(4, contacts_json).Bind(5, now);
-  FH_RETURN_IF_ERROR(insert->Run());
-  RobotRow created{db_.LastInsertId(), std::string(name), hash, std::string(urdf),
-                   std::string(contacts_json), now};
-  FH_RETURN_IF_ERROR(txn->Commit());
-  return PutRobotResult{std::move(created), true};
+  const NamedTable<RobotRow> table{
+      "robot", kRobotColumns, ReadRobotRow,
+      [&](std::string_view n, const std::string& hash) -> absl::StatusOr<RobotRow> {
+        absl::StatusOr<Stmt> insert = db_.Prepare(
+            "INSERT INTO robots (name, content_hash, urdf, contacts_json, created_ms) "
+            "VALUES (?1, ?2, ?3, ?4, ?5)");
+        if (!insert.ok()) return insert.status();
+        const int64_t now = NowMs();
+        insert->Bind(1, n).Bind(2, std::string_view(hash)).Bind(3, urdf).Bind(4, contacts_json).Bind(5, now);
+        FH_RETURN_IF_ERROR(insert->Run());
+        return RobotRow{db_.LastInsertId(), std::string(n), hash, std::string(urdf),
+                        std::string(contacts_json), now};
+      }};
+  absl::StatusOr<std::pair<RobotRow, bool>> put =
+      PutByName(db_, table, name, Sha256Hex(Cat(urdf, "\n", contacts_json)));
+  if (!put.ok()) return put.status();
+  return PutRobotResult{std::move(put->first), put->second};
 }
 
 absl::StatusOr<RobotRow> Store::GetRobot(std::string_view name) {
