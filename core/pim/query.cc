@@ -190,9 +190,11 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
     }
   }
   if (starts.empty()) {
+    std::vector<std::string> names;
+    for (const robot::ContactPoint& c : model_->contacts()) names.push_back(c.name);
     return fail(Failure::kStart, absl::StrCat("start not steerable: no map vertex of contact state ",
-                                              StateName(start_state, {}), " (or of a state with one contact "
-                                              "broken) can be reached from the start pose under these limits"));
+                                              StateName(start_state, names), " (or of a state with one contact "
+                                              "let go) can be reached from the start pose under these limits"));
   }
 
   // The goal set.

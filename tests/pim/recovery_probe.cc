@@ -13,6 +13,8 @@
 #include "core/ik/ik.h"
 #include "core/kinematics/kinematics.h"
 #include "core/pim/builder.h"
+#include "core/pim/placement.h"
+#include "core/pim/reachable.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/query.h"
 #include "core/pim/standing.h"
@@ -135,6 +137,55 @@ int main() {
               << " standing vertices\n";
     if (start >= 0) {
       const std::vector<char> from_start = flood({start}, true), to_goal = flood(goals, false);
+      if (std::getenv("PIM_MAKE")) {
+        // Contact-making moves grown from every vertex the start reaches: bring one more point
+        // down where it is nearest the ground, contacts held; does that reach the goal side?
+        const ContactGeometry geometry(model);
+        const MotionChecker motions(poses, ReachParams{});
+        std::map<ContactState, int> made, joined;
+        for (int v = 0; v < n; ++v) {
+          if (!from_start[v]) continue;
+          const Vertex& x = map->vertices()[v];
+          const kinematics::Kinematics k(model, x.q);
+          std::vector<double> sl;
+          for (int c : ActiveContacts(x.state)) sl.push_back(flat.ClosestPoint(k.ContactPosition(c)).s);
+          const Placement here = PlacementAt(x.state, sl, geometry);
+          for (int c = 0; c < model.num_contacts(); ++c) {
+            if (Has(x.state, c)) continue;
+            const Eigen::Vector2d pc = k.ContactPosition(c);
+            if (flat.SignedDistance(pc) > 0.3) continue;
+            std::vector<ik::PointTarget> targets = ik::TargetsOnSurface(flat, here.Targets());
+            targets.push_back({c, flat.ClosestPoint(pc).position});
+            const ik::IkResult r = ik::SolveIk(model, targets, x.q);
+            const ContactState more = With(x.state, c);
+            if (!r.converged || !poses.Feasible(r.q, x.state) || !poses.Feasible(r.q, more)) continue;
+            Motion m;
+            if (!motions.Reachable(here, here, x.q, r.q, {}, &m)) continue;
+            ++made[more];
+            // Posture edges to goal-side vertices of the larger state at the same placement.
+            std::vector<double> sm;
+            const kinematics::Kinematics km(model, r.q);
+            for (int a : ActiveContacts(more)) sm.push_back(flat.ClosestPoint(km.ContactPosition(a)).s);
+            const Placement pm = PlacementAt(more, sm, geometry);
+            for (int u : map->VerticesIn(more)) {
+              if (!to_goal[u]) continue;
+              const kinematics::Kinematics ku(model, map->vertices()[u].q);
+              bool same = true;
+              std::size_t i = 0;
+              for (int a : ActiveContacts(more)) same = same && std::abs(flat.ClosestPoint(ku.ContactPosition(a)).s - sm[i++]) < 1e-6;
+              if (!same) continue;
+              Motion mu;
+              if (motions.Reachable(pm, pm, r.q, map->vertices()[u].q, {}, &mu)) {
+                ++joined[more];
+                break;
+              }
+            }
+          }
+        }
+        for (const auto& [st, count] : made) {
+          std::cout << "made " << StateName(st, names) << ": " << count << " poses, joined to the goal side " << joined[st] << "\n";
+        }
+      }
       for (const auto& [st, vs] : members) {
         int f = 0, r = 0, both = 0;
         for (int v : vs) {
