@@ -19,6 +19,7 @@ add_library(foothold_server STATIC
   records.cc
   recovery_kind.cc
   recovery_plan.cc
+  recovery_points.cc
   registry_service.cc
   robots.cc
   validate.cc)

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "core/kinematics/kinematics.h"
 #include "core/pim/contact_state.h"
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
 #include "server/fmt_absl.h"
 #include "server/recovery_kind.h"
+#include "server/recovery_points.h"
 #include "server/validate.h"
 
 namespace foothold::server::recovery_kind {
@@ -92,30 +92,6 @@ void SetVec(v1::Vec2* out, const Eigen::Vector2d& v) {
   out->set_y(v.y());
 }
 
-// Joints, the chain's two ends and the contact points. A contact named like a joint at the
-// same place is one point; at another place the joint is "<name>_joint".
-void Points(const robot::RobotModel& model, const Eigen::VectorXd& q,
-            google::protobuf::Map<std::string, v1::Vec2>* out) {
-  const kinematics::Kinematics k(model, q);
-  SetVec(&(*out)["base"], k.link_frame(0).origin);
-  const int last = model.num_links() - 1;
-  SetVec(&(*out)["end"], k.Point(last, model.distal_point(last)));
-  for (int c = 0; c < model.num_contacts(); ++c) {
-    SetVec(&(*out)[model.contacts()[c].name], k.ContactPosition(c));
-  }
-  for (int j = 0; j < model.num_joints(); ++j) {
-    const std::string& name = model.joints()[j].name;
-    const Eigen::Vector2d p = k.JointPosition(j);
-    auto it = out->find(name);
-    if (it != out->end()) {
-      if ((Eigen::Vector2d(it->second.x(), it->second.y()) - p).norm() < 1e-9) continue;
-      SetVec(&(*out)[name + "_joint"], p);
-    } else {
-      SetVec(&(*out)[name], p);
-    }
-  }
-}
-
 }  // namespace
 
 absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
@@ -189,6 +165,7 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
   if (!plan.ok()) return plan.status();
 
   const std::vector<std::string> contact_names = ContactNames(model);
+  const RecoveryPoints points(model);
   v1::PlanResponse response;
   v1::RecoveryPlan* out = response.mutable_recovery();
   out->set_feasible(plan->feasible);
@@ -213,7 +190,7 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
       wp->add_contacts(name);
       if (c < w.forces.size()) SetVec(&(*wp->mutable_forces())[name], w.forces[c]);
     }
-    Points(model, w.q, wp->mutable_points());
+    points.Fill(w.q, wp->mutable_points());
     for (int j = 0; j < model.num_joints() && j < w.torque.size(); ++j) {
       (*wp->mutable_tau())[model.joints()[j].name] = w.torque[j];
     }

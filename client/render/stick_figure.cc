@@ -19,9 +19,9 @@ double Distance(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 absl::StatusOr<std::vector<Point>> ChainPoints(const v1::RecoveryWaypoint& w, int index,
                                                const std::vector<std::string>& joints) {
-  std::vector<std::string> names = {"base"};
+  std::vector<std::string> names = {"foot"};
   for (const std::string& j : joints) names.push_back(w.points().contains(j + "_joint") ? j + "_joint" : j);
-  names.push_back("end");
+  names.push_back("hand");
   std::vector<Point> chain;
   for (const std::string& n : names) {
     auto it = w.points().find(n);

@@ -1,5 +1,5 @@
 // One recovery waypoint as a stick figure, from the named world points the plan carries
-// (RecoveryWaypoint.points): the chain base -> joints in chain order -> end, every other point
+// (RecoveryWaypoint.points): the chain foot -> joints in chain order -> hand, every other point
 // (a toe, say) joined to the nearest point of the chain, and the contacts of the waypoint's
 // state marked. No robot model is needed, only the joint order.
 #ifndef FOOTHOLD_CLIENT_RENDER_STICK_FIGURE_H_
@@ -14,8 +14,8 @@
 
 namespace foothold::render {
 
-// The chain's points in order: "base", each joint ("<joint>_joint" when the plan has it, i.e.
-// a contact of the same name sits elsewhere; else "<joint>"), "end". InvalidArgument naming
+// The chain's points in order: "foot", each joint ("<joint>_joint" when the plan has it, i.e.
+// a contact of the same name sits elsewhere; else "<joint>"), "hand" (server/recovery_points.h). InvalidArgument naming
 // the waypoint and the point when one is missing.
 absl::StatusOr<std::vector<Point>> ChainPoints(const v1::RecoveryWaypoint& w, int index,
                                                const std::vector<std::string>& joints);

@@ -51,10 +51,10 @@ v1::RecoveryPlan SittingUp(int n) {
     w->set_state(lying ? "heel+" + kNastyContact : "heel");
     w->add_contacts("heel");
     if (lying) w->add_contacts(kNastyContact);
-    SetPoint(w, "base", 0, 0);
+    SetPoint(w, "foot", 0, 0);
     SetPoint(w, "heel", 0, 0);
     SetPoint(w, kNastyJoint, 0.5, 0);
-    SetPoint(w, "end", 0.5 + 0.5 * std::cos(a), 0.5 * std::sin(a));
+    SetPoint(w, "hand", 0.5 + 0.5 * std::cos(a), 0.5 * std::sin(a));
     SetPoint(w, kNastyContact, 0.5 + 0.5 * std::cos(a), 0.5 * std::sin(a));
     SetPoint(w, "toe", 0.0, 0.1);  // off the chain: hangs on the base
     (*w->mutable_tau())[kNastyJoint] = 40.0 * std::cos(a);
@@ -160,10 +160,10 @@ TEST(RecoveryStrip, IsWellFormedAndDrawsTheFramesItNames) {
 
 TEST(RecoveryStrip, MissingChainPointIsAnErrorNamingIt) {
   v1::RecoveryPlan plan = SittingUp(5);
-  plan.mutable_waypoints(3)->mutable_points()->erase("end");
+  plan.mutable_waypoints(3)->mutable_points()->erase("hand");
   absl::StatusOr<std::string> svg = RecoveryStripSvg(Flat(), plan);
   ASSERT_FALSE(svg.ok());
-  EXPECT_THAT(svg.status().message(), HasSubstr("waypoint 3 has no point 'end'"));
+  EXPECT_THAT(svg.status().message(), HasSubstr("waypoint 3 has no point 'hand'"));
 }
 
 TEST(RecoveryPlayer, OneFramePerWaypointAndAScriptThatCannotBreakOut) {
