@@ -16,7 +16,7 @@ absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec, const Ki
     }
     case v1::MapSpec::kRecovery: {
       absl::StatusOr<storage::RecoverySpec> s =
-          recovery_kind::SpecFromProto(spec.recovery(), inputs);
+          recovery_kind::SpecFromProto(spec.recovery(), inputs, max_bytes);
       if (!s.ok()) return s.status();
       return storage::MapSpec(*s);
     }

@@ -5,12 +5,26 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/pim/build_estimate.h"
 #include "core/pim/builder.h"
 #include "server/fmt_absl.h"
 #include "server/validate.h"
 
 namespace foothold::server::recovery_kind {
 namespace {
+
+// The core's build parameters for a spec (shared by the size check and the build).
+pim::RecoveryBuildParams BuildParams(const storage::RecoverySpec& spec, const robot::RobotModel& m) {
+  pim::RecoveryBuildParams params;
+  params.sampling.step = spec.lattice_step;
+  params.seed = spec.seed;
+  params.build_limits = m.torque_limits();
+  for (int j = 0; j < m.num_joints(); ++j) {
+    auto it = spec.build_limits.find(m.joints()[j].name);
+    if (it != spec.build_limits.end()) params.build_limits[j] = it->second;
+  }
+  return params;
+}
 
 int NumStates(const pim::Roadmap& map, int num_contacts) {
   int n = 0;
@@ -23,7 +37,8 @@ int NumStates(const pim::Roadmap& map, int num_contacts) {
 }  // namespace
 
 absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& params,
-                                                    const KindInputs& inputs) {
+                                                    const KindInputs& inputs,
+                                                    std::size_t max_bytes) {
   if (absl::Status name = ValidateName("spec.recovery.robot", params.robot()); !name.ok()) {
     return name;
   }
@@ -61,6 +76,12 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
     spec.build_limits[joint] = limit;
   }
   spec.seed = params.has_seed() ? params.seed() : 1;
+  // Before any record exists: a too-fine step is refused with the size it could reach.
+  if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model), max_bytes);
+      !size.ok()) {
+    return absl::Status(size.code(), fmt::format("spec.recovery.lattice_step: {} (--map-max-mb)",
+                                                 size.message()));
+  }
   return spec;
 }
 
@@ -76,14 +97,7 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
   if (!model.ok()) return model.status();
   const robot::RobotModel& m = **model;
-  pim::RecoveryBuildParams params;
-  params.sampling.step = spec.lattice_step;
-  params.seed = spec.seed;
-  params.build_limits = m.torque_limits();
-  for (int j = 0; j < m.num_joints(); ++j) {
-    auto it = spec.build_limits.find(m.joints()[j].name);
-    if (it != spec.build_limits.end()) params.build_limits[j] = it->second;
-  }
+  const pim::RecoveryBuildParams params = BuildParams(spec, m);
   pim::RecoveryBuildOptions options;
   if (control.progress) {
     options.progress = [&control](double f, const std::string&) { control.progress(f); };

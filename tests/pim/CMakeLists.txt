@@ -4,6 +4,8 @@ foothold_test(pim_tests
   LIBS foothold::pim foothold::statics)
 target_compile_definitions(pim_tests PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 # The pre-build size estimate against real maps (two small builds).
+foothold_test(pim_build_estimate_test SOURCES build_estimate_test.cc LIBS foothold::pim)
+target_compile_definitions(pim_build_estimate_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 
 # Development probe for map connectivity (not run by ctest).
 add_executable(pim_probe recovery_probe.cc)
