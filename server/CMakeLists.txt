@@ -15,6 +15,7 @@ add_library(foothold_server STATIC
   map_kinds.cc
   map_manager.cc
   maps_service.cc
+  plan_pool.cc
   planner_service.cc
   records.cc
   recovery_kind.cc

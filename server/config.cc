@@ -65,6 +65,10 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     return ParseNumber(key, value, 1, 64, &c.build_threads);
   } else if (key == "max-queued-builds") {
     return ParseNumber(key, value, 0, 1000, &c.max_queued_builds);
+  } else if (key == "plan-threads") {
+    return ParseNumber(key, value, 0, 256, &c.plan_threads);
+  } else if (key == "max-queued-plans") {
+    return ParseNumber(key, value, 0, 100000, &c.max_queued_plans);
   } else if (key == "cache-mb") {
     return ParseNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.cache_mb);
   } else if (key == "map-max-mb") {
@@ -124,6 +128,9 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --config FILE           read `key = value` lines (keys as the long flags) first
   --build-threads N       concurrent map builds                      [1]
   --max-queued-builds N   builds waiting beyond those; then RESOURCE_EXHAUSTED [4]
+  --plan-threads N        threads for recovery plans; 0: one per core  [0]
+  --max-queued-plans N    recovery plans waiting beyond those; then
+                          RESOURCE_EXHAUSTED                         [64]
   --cache-mb N            memory budget for loaded maps (LRU)        [512]
   --map-max-mb N          refuse to build a map bigger than this     [2048]
   --grace-seconds S       on SIGTERM/SIGINT, time running RPCs get   [10]

@@ -21,6 +21,8 @@ struct Config {
   bool deploy_dir_given = false;  // written with the bound address once listening
   int build_threads = 1;
   int max_queued_builds = 4;
+  int plan_threads = 0;       // recovery planning threads; 0: one per core
+  int max_queued_plans = 64;  // recovery plans waiting for a thread; then RESOURCE_EXHAUSTED
   std::size_t cache_mb = 512;
   std::size_t map_max_mb = 2048;
   double grace_seconds = 10.0;

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "server/fmt_absl.h"
 #include "server/robots.h"
@@ -89,7 +90,11 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
 
   d->registry_service_ = std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_, d->auth_);
   d->maps_service_ = std::make_unique<MapsService>(*d->maps_, d->gate_, d->auth_);
-  d->planner_service_ = std::make_unique<PlannerService>(*d->maps_, d->gate_);
+  const int plan_threads = config.plan_threads > 0
+                               ? config.plan_threads
+                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  d->plan_pool_ = std::make_unique<PlanPool>(plan_threads, config.max_queued_plans);
+  d->planner_service_ = std::make_unique<PlannerService>(*d->maps_, d->gate_, *d->plan_pool_);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -112,10 +117,12 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   d->address_ = fmt::format("{}:{}", host, port);
   d->server_->GetHealthCheckService()->SetServingStatus(true);
-  spdlog::info("footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s){}{})",
-               config.db, d->address_, d->store_->schema_version(), config.cache_mb,
-               config.build_threads, d->auth_.enabled() ? ", token required to change state" : "",
-               config.tls_cert.empty() ? "" : ", TLS");
+  spdlog::info(
+      "footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s), {} planning "
+      "thread(s){}{})",
+      config.db, d->address_, d->store_->schema_version(), config.cache_mb, config.build_threads,
+      plan_threads, d->auth_.enabled() ? ", token required to change state" : "",
+      config.tls_cert.empty() ? "" : ", TLS");
   return d;
 }
 

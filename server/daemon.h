@@ -14,6 +14,7 @@
 #include "server/config.h"
 #include "server/db_lock.h"
 #include "server/maps_service.h"
+#include "server/plan_pool.h"
 #include "server/planner_service.h"
 #include "server/registry_service.h"
 #include "server/rpc_gate.h"
@@ -40,6 +41,8 @@ class Daemon {
   Authorizer auth_;
   std::unique_ptr<RegistryService> registry_service_;
   std::unique_ptr<MapsService> maps_service_;
+  // Outlives the server (declared before it): Shutdown's Wait needs queued plans answered.
+  std::unique_ptr<PlanPool> plan_pool_;
   std::unique_ptr<PlannerService> planner_service_;
   std::unique_ptr<grpc::Server> server_;
   std::string address_;

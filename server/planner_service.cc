@@ -1,6 +1,6 @@
 #include "server/planner_service.h"
 
-#include <mutex>
+#include <variant>
 
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
@@ -41,15 +41,18 @@ class PlanBatchReactor final
     }
     result_.Clear();
     result_.set_id(item_.id());
-    absl::StatusOr<v1::PlanResponse> plan = planner_.PlanOne(item_.request(), *ctx_);
-    if (plan.ok()) {
-      *result_.mutable_plan() = *std::move(plan);
-    } else {
-      LogRpcError("PlanBatch item", plan.status());
-      result_.mutable_error()->set_code(static_cast<int>(plan.status().code()));
-      result_.mutable_error()->set_message(std::string(plan.status().message()));
-    }
-    StartWrite(&result_);
+    // The answer may come from a planning thread; the next read waits for its write.
+    planner_.PlanOne(item_.request(), ctx_, /*unbounded=*/true,
+                     [this](absl::StatusOr<v1::PlanResponse> plan) {
+                       if (plan.ok()) {
+                         *result_.mutable_plan() = *std::move(plan);
+                       } else {
+                         LogRpcError("PlanBatch item", plan.status());
+                         result_.mutable_error()->set_code(static_cast<int>(plan.status().code()));
+                         result_.mutable_error()->set_message(std::string(plan.status().message()));
+                       }
+                       StartWrite(&result_);
+                     });
   }
 
   void OnWriteDone(bool ok) override {
@@ -82,32 +85,43 @@ class RefusedBatch final : public grpc::ServerBidiReactor<v1::PlanBatchItem, v1:
 
 }  // namespace
 
-absl::StatusOr<v1::PlanResponse> PlannerService::PlanOne(const v1::PlanRequest& request,
-                                                         const grpc::ServerContextBase& ctx) {
-  absl::Status name = ValidateName("map", request.map());
-  if (!name.ok()) return name;
+void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServerContext* ctx,
+                             bool unbounded, Done done) {
+  if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return done(name);
   absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request.map());
-  if (!map.ok()) return map.status();
-  return server::Plan((*map)->map, request, SteadyDeadline(ctx));
+  if (!map.ok()) return done(map.status());
+  if (!std::holds_alternative<RecoveryMap>((*map)->map)) {
+    return done(server::Plan((*map)->map, request, SteadyDeadline(*ctx)));
+  }
+  auto job = [map = *map, &request, ctx, done](absl::Status admitted) {
+    if (!admitted.ok()) return done(admitted);
+    done(server::Plan(map->map, request, SteadyDeadline(*ctx)));
+  };
+  absl::Status queued = pool_.Submit(std::move(job), SteadyDeadline(*ctx),
+                                     [ctx] { return ctx->IsCancelled(); }, unbounded);
+  if (!queued.ok()) done(queued);
 }
 
 grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
                                                const v1::PlanRequest* request,
                                                v1::PlanResponse* response) {
-  GatePass pass(gate_);
   grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
-  if (!pass.entered()) {
+  if (!gate_.Enter()) {
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
   }
-  absl::StatusOr<v1::PlanResponse> plan = PlanOne(*request, *ctx);
-  if (plan.ok()) {
-    *response = *std::move(plan);
-    reactor->Finish(grpc::Status::OK);
-  } else {
-    LogRpcError("Plan", plan.status());
-    reactor->Finish(ToGrpc(plan.status()));
-  }
+  // The gate stays entered until the answer is sent, wherever it is computed.
+  PlanOne(*request, ctx, /*unbounded=*/false,
+          [this, reactor, response](absl::StatusOr<v1::PlanResponse> plan) {
+            if (plan.ok()) {
+              *response = *std::move(plan);
+              reactor->Finish(grpc::Status::OK);
+            } else {
+              LogRpcError("Plan", plan.status());
+              reactor->Finish(ToGrpc(plan.status()));
+            }
+            gate_.Exit();
+          });
   return reactor;
 }
 

@@ -1,18 +1,24 @@
-// foothold.v1.Planner: plans answered inline on gRPC's callback threads (a plan is
-// microseconds; the map comes from the cache).
+// foothold.v1.Planner. K-step plans (microseconds) are answered inline on gRPC's callback
+// threads; recovery plans (milliseconds) go to the PlanPool, so that they neither hold the
+// threads that poll the sockets nor pile up without bound (plan_pool.h). Batches keep their
+// order: one item in flight per stream.
 #ifndef FOOTHOLD_SERVER_PLANNER_SERVICE_H_
 #define FOOTHOLD_SERVER_PLANNER_SERVICE_H_
+
+#include <memory>
 
 #include "absl/status/statusor.h"
 #include "foothold/v1/planner.grpc.pb.h"
 #include "server/map_manager.h"
+#include "server/plan_pool.h"
 #include "server/rpc_gate.h"
 
 namespace foothold::server {
 
 class PlannerService final : public v1::Planner::CallbackService {
  public:
-  PlannerService(MapManager& maps, RpcGate& gate) : maps_(maps), gate_(gate) {}
+  PlannerService(MapManager& maps, RpcGate& gate, PlanPool& pool)
+      : maps_(maps), gate_(gate), pool_(pool) {}
   RpcGate& gate() { return gate_; }
 
   grpc::ServerUnaryReactor* Plan(grpc::CallbackServerContext* ctx, const v1::PlanRequest* request,
@@ -20,14 +26,17 @@ class PlannerService final : public v1::Planner::CallbackService {
   grpc::ServerBidiReactor<v1::PlanBatchItem, v1::PlanBatchResult>* PlanBatch(
       grpc::CallbackServerContext* ctx) override;
 
-  // Shared by both RPCs.
-  // `ctx` gives the deadline the plan honours.
-  absl::StatusOr<v1::PlanResponse> PlanOne(const v1::PlanRequest& request,
-                                           const grpc::ServerContextBase& ctx);
+  using Done = std::function<void(absl::StatusOr<v1::PlanResponse>)>;
+  // Answers `request` (with the deadline of `ctx`) and calls `done` exactly once: inline for a
+  // K-step map or an error found at once, else from a planning thread. `ctx` and `request`
+  // must stay valid until then. `unbounded`: wait in the pool's queue even when it is full.
+  void PlanOne(const v1::PlanRequest& request, grpc::CallbackServerContext* ctx, bool unbounded,
+               Done done);
 
  private:
   MapManager& maps_;
   RpcGate& gate_;
+  PlanPool& pool_;
 };
 
 }  // namespace foothold::server

@@ -24,3 +24,5 @@ foothold_test(recovery_points_test SOURCES recovery_points_test.cc LIBS foothold
 target_compile_definitions(recovery_points_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 foothold_test(recovery_server_test SOURCES recovery_server_test.cc
               LIBS foothold_client foothold_test_process)
+foothold_test(recovery_limits_test SOURCES recovery_limits_test.cc
+              LIBS foothold_client foothold_test_process)

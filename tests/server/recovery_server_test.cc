@@ -15,6 +15,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "testing/process.h"
+#include "testing/recovery_requests.h"
 
 namespace foothold {
 namespace {
@@ -173,15 +174,6 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   EXPECT_THAT(std::string(w.status().message()), HasSubstr("recovery"));
 }
 
-v1::BuildMapRequest RecoveryRequest(const std::string& name, double step) {
-  v1::BuildMapRequest build;
-  build.set_name(name);
-  build.set_surface("flat");
-  build.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
-  build.mutable_spec()->mutable_recovery()->set_lattice_step(step);
-  return build;
-}
-
 // The build streams its progress, and a restarted daemon loads the stored map well under a
 // second.
 TEST_F(RecoveryServerTest, BuildStreamsProgressAndReloadsQuickly) {
@@ -190,7 +182,7 @@ TEST_F(RecoveryServerTest, BuildStreamsProgressAndReloadsQuickly) {
     auto c = Connect(d);
     std::vector<double> progress;
     absl::StatusOr<v1::BuildMapEvent> built = c->BuildMap(
-        RecoveryRequest("getup", 0.3), [&](const v1::BuildMapEvent& e) { progress.push_back(e.map().progress()); });
+        testing::RecoveryBuild("getup", 0.3), [&](const v1::BuildMapEvent& e) { progress.push_back(e.map().progress()); });
     ASSERT_TRUE(built.ok()) << built.status();
     EXPECT_TRUE(std::any_of(progress.begin(), progress.end(), [](double p) { return p > 0 && p < 1; }))
         << progress.size() << " events";
@@ -217,7 +209,7 @@ TEST_F(RecoveryServerTest, BuildStreamsProgressAndReloadsQuickly) {
 TEST_F(RecoveryServerTest, CancelStopsARecoveryBuild) {
   Daemon d(db_, dir_.path().string());
   auto c = Connect(d);
-  absl::StatusOr<v1::BuildMapEvent> started = c->StartBuild(RecoveryRequest("fine", 0.1));
+  absl::StatusOr<v1::BuildMapEvent> started = c->StartBuild(testing::RecoveryBuild("fine", 0.1));
   ASSERT_TRUE(started.ok()) << started.status();
   // Under way (not merely queued), so that the build itself has to stop.
   for (int i = 0; i < 3000; ++i) {
