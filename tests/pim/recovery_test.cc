@@ -288,5 +288,22 @@ TEST(Recovery, ProneGetsUpOnTheIncline) {
   CheckPlan(*plan, world.model, world.ground, prone, q.limits, 0.02, standing.upright_tolerance);
 }
 
+// The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
+// invariance, so the anchor runs over the whole profile): prone in the middle valley gets up,
+// moving to where the valley is flat enough to stand upright (measured: step 0.3, 15 251
+// vertices, 94 s to build on 2 threads).
+TEST(Recovery, ProneGetsUpOnCurvedGround) {
+  const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample);
+  EXPECT_FALSE(world.map.info().translation_invariant);
+  const StandingGoal standing = *StandingFor(world.model);
+  const Eigen::VectorXd prone = Prone(world.model, world.ground);
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, 100.0);
+  absl::StatusOr<RecoveryPlan> plan =
+      RecoveryPlanner(world.map, world.model, world.ground).Plan(prone, std::nullopt, standing, q);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  CheckPlan(*plan, world.model, world.ground, prone, q.limits, 0.02, standing.upright_tolerance);
+}
+
 }  // namespace
 }  // namespace foothold::pim
