@@ -275,10 +275,8 @@ TEST(Standing, UprightIsImpossibleOnTheInclineWithoutAnAnkle) {
 }
 
 // Leaning into the slope (the torso within 35 degrees of upright) it gets up from prone.
-TEST(Recovery, ProneGetsUpOnTheIncline) {
-  const World& world = SharedWorld("incline10", 0.3, SelectParams{}.per_sample);
-  StandingGoal standing = *StandingFor(world.model);
-  standing.upright_tolerance = 35.0 * std::numbers::pi / 180.0;
+// Prone, at the build limits, to `standing` on the world's map; the plan checked independently.
+void ExpectProneGetsUp(const World& world, const StandingGoal& standing) {
   const Eigen::VectorXd prone = Prone(world.model, world.ground);
   QueryParams q;
   q.limits = Eigen::VectorXd::Constant(4, 100.0);
@@ -288,6 +286,13 @@ TEST(Recovery, ProneGetsUpOnTheIncline) {
   CheckPlan(*plan, world.model, world.ground, prone, q.limits, 0.02, standing.upright_tolerance);
 }
 
+TEST(Recovery, ProneGetsUpOnTheIncline) {
+  const World& world = SharedWorld("incline10", 0.3, SelectParams{}.per_sample);
+  StandingGoal standing = *StandingFor(world.model);
+  standing.upright_tolerance = 35.0 * std::numbers::pi / 180.0;
+  ExpectProneGetsUp(world, standing);
+}
+
 // The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
 // invariance, so the anchor runs over the whole profile): prone in the middle valley gets up,
 // moving to where the valley is flat enough to stand upright (measured: step 0.3, 15 251
@@ -295,14 +300,7 @@ TEST(Recovery, ProneGetsUpOnTheIncline) {
 TEST(Recovery, ProneGetsUpOnCurvedGround) {
   const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample);
   EXPECT_FALSE(world.map.info().translation_invariant);
-  const StandingGoal standing = *StandingFor(world.model);
-  const Eigen::VectorXd prone = Prone(world.model, world.ground);
-  QueryParams q;
-  q.limits = Eigen::VectorXd::Constant(4, 100.0);
-  absl::StatusOr<RecoveryPlan> plan =
-      RecoveryPlanner(world.map, world.model, world.ground).Plan(prone, std::nullopt, standing, q);
-  ASSERT_TRUE(plan.ok()) << plan.status();
-  CheckPlan(*plan, world.model, world.ground, prone, q.limits, 0.02, standing.upright_tolerance);
+  ExpectProneGetsUp(world, *StandingFor(world.model));
 }
 
 }  // namespace
