@@ -7,6 +7,8 @@
 // query time. Not a test: the numbers go in the README; recovery_test.cc asserts the shape.
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -56,7 +58,17 @@ int main(int argc, char** argv) {
   if (argc > 3) params.select.per_sample = std::atoi(argv[3]);
   params.threads = 2;
   const auto t0 = std::chrono::steady_clock::now();
-  absl::StatusOr<Roadmap> map = BuildRoadmap(model, ground, params);
+  // PIM_CACHE=FILE: load the map from FILE if it is there, else build it and save it there.
+  const char* cache = std::getenv("PIM_CACHE");
+  absl::StatusOr<Roadmap> map = absl::NotFoundError("no cache");
+  if (cache) {
+    std::ifstream in(cache, std::ios::binary);
+    if (in) map = Roadmap::Deserialize(std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  if (!map.ok()) {
+    map = BuildRoadmap(model, ground, params);
+    if (map.ok() && cache) std::ofstream(cache, std::ios::binary) << map->Serialize();
+  }
   if (!map.ok()) {
     std::cerr << map.status() << "\n";
     return 1;
