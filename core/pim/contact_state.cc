@@ -14,7 +14,13 @@ std::string StateName(ContactState state, const std::vector<std::string>& contac
   std::string name;
   for (int i : ActiveContacts(state)) {
     if (!name.empty()) name += '+';
-    name += i < static_cast<int>(contact_names.size()) ? contact_names[i] : "#" + std::to_string(i);
+    // Appended piecewise: GCC 12 at -O3 warns (-Wrestrict, falsely) on operator+ of a literal.
+    if (i < static_cast<int>(contact_names.size())) {
+      name += contact_names[i];
+    } else {
+      name += '#';
+      name += std::to_string(i);
+    }
   }
   return name.empty() ? "none" : name;
 }
