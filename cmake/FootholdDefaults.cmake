@@ -5,9 +5,14 @@ if(FOOTHOLD_SANITIZE)
 endif()
 
 # foothold_strict(<target>): our warning policy; every target we write calls it.
+# GCC 12 at -O3 reports std::string concatenation inside libstdc++ as overlapping memcpy
+# (-Wrestrict, GCC bug 105329, a false positive): it stays a warning there, not an error.
 function(foothold_strict target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
                                            -Wno-missing-field-initializers)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-error=restrict)
+  endif()
 endfunction()
 
 # foothold_test(<name> SOURCES ... LIBS ...): a GoogleTest binary registered with ctest.
