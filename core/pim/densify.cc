@@ -27,7 +27,8 @@ bool AddWaypoint(const PoseChecker& poses, const Step& s, std::vector<Waypoint>&
 }  // namespace
 
 Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
-                  const ContactGeometry& geometry, double resolution) {
+                  const ContactGeometry& geometry, double resolution,
+                  const std::function<bool()>& give_up) {
   const MotionChecker dense(poses, ReachParams{resolution, 0.9, 12, false});
   Densified out;
   if (steps.empty()) return out;
@@ -36,6 +37,10 @@ Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
     return out;
   }
   for (std::size_t i = 1; i < steps.size(); ++i) {
+    if (give_up()) {
+      out.failed_edge = Densified::kGaveUp;
+      return out;
+    }
     const Step& a = steps[i - 1];
     const Step& b = steps[i];
     if (a.state == b.state && poses.Travel(a.q, b.q) > resolution) {

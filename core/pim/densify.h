@@ -5,6 +5,7 @@
 #ifndef FOOTHOLD_CORE_PIM_DENSIFY_H_
 #define FOOTHOLD_CORE_PIM_DENSIFY_H_
 
+#include <functional>
 #include <vector>
 
 #include "core/pim/pose_check.h"
@@ -17,14 +18,16 @@ namespace foothold::pim {
 struct Densified {
   static constexpr int kOk = -2;
   static constexpr int kStartFails = -1;
-  // kOk, kStartFails, or the map edge whose motion failed at this resolution.
+  static constexpr int kGaveUp = -3;  // `give_up` said stop (a deadline)
+  // kOk, kStartFails, kGaveUp, or the map edge whose motion failed at this resolution.
   int failed_edge = kOk;
   std::vector<Waypoint> waypoints;
 };
 
-// `poses` checks under the query's limits.
+// `poses` checks under the query's limits; `give_up` is polled between steps.
 Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
-                  const ContactGeometry& geometry, double resolution);
+                  const ContactGeometry& geometry, double resolution,
+                  const std::function<bool()>& give_up);
 
 // The plan's summary from its waypoints: the contact-state sequence, contact changes, length
 // and peak torque ratio per joint under `limits`.

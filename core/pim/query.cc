@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <utility>
@@ -52,8 +53,10 @@ absl::Status ValidateQuery(const robot::RobotModel& model, const RoadmapInfo& in
 
 // Dijkstra over the masked map from one entry vertex to the cheapest goal (vertex cost + exit
 // cost); the map edges of the path in order, or nullopt.
+// Polls `give_up` every few hundred vertices (a deadline); gives up with nullopt.
 std::optional<std::vector<int>> CheapestPath(MaskedMap& mask, const Connection& entry,
-                                             const std::vector<double>& goal_cost) {
+                                             const std::vector<double>& goal_cost,
+                                             const std::function<bool()>& give_up) {
   const Roadmap& map = mask.map();
   const int nv = static_cast<int>(map.vertices().size());
   std::vector<double> dist(nv, kInf);
@@ -66,7 +69,8 @@ std::optional<std::vector<int>> CheapestPath(MaskedMap& mask, const Connection& 
   }
   int reached = -1;
   double best = kInf;
-  while (!open.empty()) {
+  for (int popped = 0; !open.empty(); ++popped) {
+    if (popped % 256 == 255 && give_up()) return std::nullopt;
     const auto [d, v] = open.top();
     open.pop();
     if (d > dist[v]) continue;
@@ -189,6 +193,9 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
       }
     }
   }
+  // A steering cut short by the deadline says nothing about feasibility.
+  const absl::Status late = absl::DeadlineExceededError("recovery query deadline exceeded");
+  if (deadline_passed()) return late;
   if (starts.empty()) {
     std::vector<std::string> names;
     for (const robot::ContactPoint& c : model_->contacts()) names.push_back(c.name);
@@ -208,6 +215,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
                                                "under these limits (", why, ")"));
     }
     try_steer(*goal_configuration, goal_state, false, goals);
+    if (deadline_passed()) return late;
     if (goals.empty()) return fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
     goal_cost[goals[0].second.vertex] = goals[0].second.cost;
   } else {
@@ -228,8 +236,9 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
   // the mask and the search repeated.
   const Connection& entry = starts[0].second;
   for (int attempt = 0; attempt < 32; ++attempt) {
-    if (deadline_passed()) return absl::DeadlineExceededError("recovery query deadline exceeded");
-    const std::optional<std::vector<int>> chain = CheapestPath(mask, entry, goal_cost);
+    if (deadline_passed()) return late;
+    const std::optional<std::vector<int>> chain = CheapestPath(mask, entry, goal_cost, deadline_passed);
+    if (deadline_passed()) return late;
     if (!chain) {
       return fail(Failure::kNoPath, absl::StrCat(
           "no path under these limits: the start connects to the map but no standing pose is reachable "
@@ -261,7 +270,8 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
                        poses.Touching(*goal_configuration), {}, -1});
     }
 
-    Densified dense = Densify(steps, poses, geometry, params.resolution);
+    Densified dense = Densify(steps, poses, geometry, params.resolution, deadline_passed);
+    if (dense.failed_edge == Densified::kGaveUp) return late;
     if (dense.failed_edge >= 0) {
       mask.Reject(dense.failed_edge);
       continue;

@@ -225,6 +225,28 @@ TEST_F(RecoveryOnFlat, CurledGetsUpAndSupineFindsNoPath) {
   EXPECT_LT(ms, 200.0);
 }
 
+// Onboard callers have deadlines: a deadline that passes is DEADLINE_EXCEEDED, never an
+// "infeasible" answer (a steering cut short proves nothing), and the query stops soon after it.
+TEST_F(RecoveryOnFlat, APassedDeadlineIsAnErrorNotAnAnswer) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  const RecoveryPlanner planner(*map_, *model_, *flat_);
+  QueryParams q;
+  q.deadline = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
+  absl::StatusOr<RecoveryPlan> late = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
+  EXPECT_EQ(late.status().code(), absl::StatusCode::kDeadlineExceeded) << late.status();
+  for (int i = 0; i < 20; ++i) {
+    q.deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(50 * i);
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
+    const auto after = std::chrono::steady_clock::now() - *q.deadline;
+    if (plan.ok()) {
+      EXPECT_TRUE(plan->feasible) << plan->reason;  // in time: the real answer
+    } else {
+      EXPECT_EQ(plan.status().code(), absl::StatusCode::kDeadlineExceeded) << plan.status();
+      EXPECT_LT(after, std::chrono::milliseconds(20));  // polled between steps, not at the end
+    }
+  }
+}
+
 TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
   const Eigen::VectorXd prone = Prone(*model_, *flat_);
   Eigen::VectorXd nan = prone;
