@@ -86,9 +86,17 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     }
     c.log_level = value;
   } else {
-    return absl::InvalidArgumentError(fmt::format("unknown option '{}' (see --help)", key));
+    // NOT_FOUND, not INVALID_ARGUMENT: callers tell "no such option" from "bad value".
+    return absl::NotFoundError(fmt::format("unknown option '{}' (see --help)", key));
   }
   return absl::OkStatus();
+}
+
+// A flag's error: its bad value named with the flag (`--db must not be empty`), or the
+// unknown flag itself.
+absl::Status FlagError(const std::string& key, const absl::Status& st) {
+  if (absl::IsNotFound(st)) return absl::InvalidArgumentError(fmt::format("unknown option '--{}' (see --help)", key));
+  return absl::InvalidArgumentError(fmt::format("--{}", st.message()));
 }
 
 absl::Status LoadFile(Config& c, const std::string& path) {
@@ -176,12 +184,17 @@ absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
       value = key.substr(eq + 1);
       key = key.substr(0, eq);
     } else {
-      if (i + 1 >= args.size()) return absl::InvalidArgumentError(fmt::format("{} needs a value", a));
+      if (i + 1 >= args.size()) {
+        // The last word: an unknown flag is reported as unknown, not as missing its value.
+        Config scratch;
+        if (absl::Status known = Set(scratch, key, ""); absl::IsNotFound(known)) return FlagError(key, known);
+        return absl::InvalidArgumentError(fmt::format("{} needs a value", a));
+      }
       value = args[++i];
     }
     if (key == "config") continue;
     absl::Status st = Set(c, key, value);
-    if (!st.ok()) return absl::InvalidArgumentError(fmt::format("--{}", st.message()));
+    if (!st.ok()) return FlagError(key, st);
   }
   if (c.tls_cert.empty() != c.tls_key.empty()) {
     return absl::InvalidArgumentError("tls-cert and tls-key go together: give both or neither");

@@ -43,8 +43,10 @@ TEST(ConfigTest, BadValuesNameTheKey) {
       {{"--grace-seconds", "nan"}, "grace-seconds"},
       {{"--listen", "nowhere"}, "listen"},
       {{"--log-level", "loud"}, "log-level"},
-      {{"--frobnicate", "1"}, "frobnicate"},
-      {{"--db"}, "--db"},
+      {{"--frobnicate", "1"}, "unknown option '--frobnicate'"},
+      {{"--frobnicate=1"}, "unknown option '--frobnicate'"},
+      {{"--frobnicate"}, "unknown option '--frobnicate'"},  // not "needs a value"
+      {{"--db"}, "--db needs a value"},
       {{"stray"}, "stray"},
       {{"--config", "/nonexistent.conf"}, "/nonexistent.conf"},
       {{"--token-file", ""}, "token-file"},
