@@ -49,6 +49,10 @@ TEST(SurfaceJson, CanonicalFormIsStableAndOrderIndependent) {
 TEST(SurfaceJson, RejectsMalformedDocuments) {
   ExpectError("", "not valid JSON");
   ExpectError("{", "not valid JSON");
+  // Where it breaks, and a word on the numbers people write that JSON cannot spell.
+  ExpectError("{\n  \"name\": \"x\",\n  \"friction\": NaN}", "line 3, column");
+  ExpectError("{\"name\": \"x\", \"friction\": NaN}", "NaN and Infinity are not JSON numbers");
+  ExpectError("{\"name\": \"x\", \"friction\": Infinity}", "NaN and Infinity are not JSON numbers");
   ExpectError("[]", "must be a JSON object");
   ExpectError(R"({"loops":[]})", "name is missing");
   ExpectError(R"({"name":"s"})", "loops is missing");
