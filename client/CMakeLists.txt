@@ -37,6 +37,7 @@ add_executable(foothold
   cli/progress.cc
   cli/recovery_commands.cc
   cli/recovery_output.cc
+  cli/json_text.cc
   cli/recovery_query.cc
   cli/text.cc)
 target_link_libraries(foothold PRIVATE foothold_client foothold_render nlohmann_json::nlohmann_json

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "json_text.h"
 #include "output.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
@@ -60,10 +61,11 @@ absl::Status ParseLine(const std::string& line, const std::string& map, std::siz
   if (line.size() > kMaxLineBytes) {
     return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is longer than 1 MiB");
   }
-  json doc = json::parse(line, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) {
-    return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is not valid JSON");
+  absl::StatusOr<json> parsed = ParseJsonText(line);
+  if (!parsed.ok()) {
+    return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is " + std::string(parsed.status().message()));
   }
+  const json doc = *std::move(parsed);
   if (!doc.is_object()) {
     return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is not a JSON object");
   }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "args.h"
+#include "json_text.h"
 #include "text.h"
 
 namespace foothold::cli {
@@ -33,8 +34,9 @@ absl::Status ConfigurationFile(const std::string& flag, const std::string& path,
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  json doc = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) return absl::InvalidArgumentError(flag + ": " + path + " is not JSON");
+  absl::StatusOr<json> parsed = ParseJsonText(text.str());
+  if (!parsed.ok()) return absl::InvalidArgumentError(flag + ": " + path + " is " + std::string(parsed.status().message()));
+  json doc = *std::move(parsed);
   if (doc.is_object() && doc.contains("q")) doc = doc["q"];
   return Numbers(doc, flag + " " + path, out);
 }

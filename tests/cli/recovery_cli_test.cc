@@ -295,6 +295,19 @@ TEST_F(RecoveryCliTest, CurledGetsUpAndSideIsRefusedWithTheReason) {
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "side"}), 1, "cannot lie on its side");
 }
 
+// JSON typed by people: the error says where, and names NaN, which JSON cannot spell.
+TEST_F(RecoveryCliTest, MalformedJsonSaysWhere) {
+  const std::string nan = env_->File("nan.json");
+  testing::WriteFile(nan, "{\"q\": [0, 0, NaN, 0, 0, 0, 0]}");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", nan}), 2, "NaN and Infinity are not JSON numbers");
+  const std::string broken = env_->File("broken.json");
+  testing::WriteFile(broken, "{\n  \"q\": [0, 0,\n  ]\n}");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", broken}), 2, "line 3, column");
+  RunResult batch = Cli({"plan-batch", "--map", "getup", "-"}, "{\"id\": 1, \"start\": [0, 0, Infinity, 0, 0, 0, 0]}\n");
+  EXPECT_EQ(batch.exit_code, 1);
+  EXPECT_THAT(batch.out, HasSubstr("NaN and Infinity are not JSON numbers"));
+}
+
 TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
   json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
   const std::string file = env_->File("start.json");
