@@ -25,3 +25,9 @@ add_executable(pim_completeness mask_completeness.cc)
 target_link_libraries(pim_completeness PRIVATE foothold::pim GTest::gtest)
 target_compile_definitions(pim_completeness PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 foothold_strict(pim_completeness)
+
+# Development tool: flood fill from sitting over a grid of foot-on-the-ground poses (not run by ctest).
+add_executable(pim_supine_flood supine_flood.cc)
+target_link_libraries(pim_supine_flood PRIVATE foothold::pim GTest::gtest)
+target_compile_definitions(pim_supine_flood PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+foothold_strict(pim_supine_flood)
