@@ -76,8 +76,13 @@ absl::StatusOr<PictureFiles> PictureFilesFromFlags(const Args& args) {
     if (absl::Status s = CheckOutputFile("--html", files.html); !s.ok()) return s;
   }
   if (!files.svg.empty() && !files.html.empty()) {
-    std::error_code ec;
-    if (files.svg == files.html || std::filesystem::equivalent(files.svg, files.html, ec)) {
+    // equivalent() sees files that exist (links, hard links); weakly_canonical() also catches
+    // two spellings of one new file (./a.svg and a.svg, d/../a.svg).
+    std::error_code ec, ec_svg, ec_html;
+    const std::filesystem::path svg = std::filesystem::weakly_canonical(std::filesystem::absolute(files.svg), ec_svg);
+    const std::filesystem::path html = std::filesystem::weakly_canonical(std::filesystem::absolute(files.html), ec_html);
+    if (files.svg == files.html || std::filesystem::equivalent(files.svg, files.html, ec) ||
+        (!ec_svg && !ec_html && svg == html)) {
       return absl::InvalidArgumentError("--svg and --html name the same file " + files.html);
     }
   }

@@ -184,6 +184,11 @@ TEST_F(RenderCliTest, BadOutputPathsAreOneLineAndWriteNothing) {
   ExpectOneErrorLine(with({"--svg", file + "/p.svg"}), 1, "is not a directory");
   ExpectOneErrorLine(with({"--svg", File("same"), "--html", File("same")}), 1, "the same file");
   EXPECT_FALSE(std::filesystem::exists(File("same")));
+  // Two spellings of one file that does not exist yet.
+  ExpectOneErrorLine(with({"--svg", File("new.svg"), "--html", dir + "/./new.svg"}), 1, "the same file");
+  ExpectOneErrorLine(with({"--svg", File("new.svg"), "--html", dir + "/../" +
+                           std::filesystem::path(dir).filename().string() + "/new.svg"}), 1, "the same file");
+  EXPECT_FALSE(std::filesystem::exists(File("new.svg")));
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--svg", dir}), 1,
                      "is a directory");
   ExpectOneErrorLine(Cli({"maps", "render", "room"}), 2, "--svg FILE or --html FILE");
