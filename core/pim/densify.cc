@@ -43,6 +43,9 @@ Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
     }
     const Step& a = steps[i - 1];
     const Step& b = steps[i];
+    // A start that is already a vertex's pose, or a goal already reached: one waypoint, not two
+    // (whose contact forces, not unique, could differ).
+    if (a.state == b.state && poses.Travel(a.q, b.q) < 1e-12) continue;
     if (a.state == b.state && poses.Travel(a.q, b.q) > resolution) {
       Motion motion;
       const Placement pa = PlacementAt(a.state, ArcLengths(poses, a.q, a.state), geometry);

@@ -51,6 +51,27 @@ absl::Status ValidateQuery(const robot::RobotModel& model, const RoadmapInfo& in
   return absl::OkStatus();
 }
 
+// Why a pose that touches the ground nowhere is no start or goal: it floats, or it is sunk.
+std::string OffTheGround(const robot::RobotModel& model, const geometry::Surface& surface,
+                         const Eigen::VectorXd& q) {
+  const kinematics::Kinematics k(model, q);
+  int lowest = 0;
+  double depth = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < model.num_contacts(); ++c) {
+    const double d = surface.SignedDistance(k.ContactPosition(c));
+    if (d < depth) {
+      depth = d;
+      lowest = c;
+    }
+  }
+  const std::string& name = model.contacts()[lowest].name;
+  if (depth < 0.0) {
+    return absl::StrCat("the pose is below the ground (", name, " ", -depth, " m under it); lay it on the ground");
+  }
+  return absl::StrCat("no contact point touches the ground (the lowest, ", name, ", is ", depth,
+                      " m above it); a recovery pose rests on the ground");
+}
+
 // Dijkstra over the masked map from one entry vertex to the cheapest goal (vertex cost + exit
 // cost); the map edges of the path in order, or nullopt.
 // Polls `give_up` every few hundred vertices (a deadline); gives up with nullopt.
@@ -153,7 +174,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
 
   // The start: its contact state, its frame on a straight profile, and its equilibrium.
   const ContactState start_state = poses.Touching(start);
-  if (start_state == 0) return absl::InvalidArgumentError("start: no contact point touches the ground");
+  if (start_state == 0) return absl::InvalidArgumentError("start: " + OffTheGround(*model_, *surface_, start));
   {
     const kinematics::Kinematics k(*model_, start);
     const std::string bad = poses.CheckGeometry(k, start_state);
@@ -209,7 +230,9 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
   std::vector<std::pair<double, Connection>> goals;
   if (goal_configuration) {
     const ContactState goal_state = poses.Touching(*goal_configuration);
-    if (goal_state == 0) return absl::InvalidArgumentError("goal: no contact point touches the ground");
+    if (goal_state == 0) {
+      return absl::InvalidArgumentError("goal: " + OffTheGround(*model_, *surface_, *goal_configuration));
+    }
     if (!poses.Feasible(*goal_configuration, goal_state, {}, nullptr, &why)) {
       return fail(Failure::kGoal, absl::StrCat("goal not steerable: the goal pose is not in equilibrium "
                                                "under these limits (", why, ")"));

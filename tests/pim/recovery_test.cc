@@ -72,6 +72,11 @@ void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const g
                double upright_tolerance = 10.0 * std::numbers::pi / 180.0) {
   ASSERT_TRUE(plan.feasible) << plan.reason;
   ASSERT_GE(plan.waypoints.size(), 2u);
+  for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
+    const Waypoint& a = plan.waypoints[i - 1];
+    const Waypoint& b = plan.waypoints[i];
+    EXPECT_TRUE(a.state != b.state || (a.q - b.q).norm() > 0.0) << "waypoint " << i << " repeats the one before";
+  }
   const PoseChecker poses(model, ground, limits);
   EXPECT_LT(poses.Travel(plan.waypoints.front().q, start), 1e-9);
   for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
@@ -256,12 +261,17 @@ TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
   ASSERT_EQ(above.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(std::string(above.status().message()).find("knee"), std::string::npos);
   EXPECT_EQ(Plan(prone, Eigen::VectorXd::Constant(3, 50.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  // Off the ground, the message says which way: floating, or sunk (not "nothing touches").
   Eigen::VectorXd floating = prone;
-  floating[1] += 1.0;  // nothing touches the ground
-  EXPECT_EQ(Plan(floating, Eigen::VectorXd::Constant(4, 100.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  floating[1] += 1.0;
+  const absl::Status up = Plan(floating, Eigen::VectorXd::Constant(4, 100.0)).status();
+  EXPECT_EQ(up.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(up.message().find("above it"), std::string_view::npos) << up;
   Eigen::VectorXd sunk = prone;
-  sunk[1] -= 0.05;  // through the floor
-  EXPECT_EQ(Plan(sunk, Eigen::VectorXd::Constant(4, 100.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  sunk[1] -= 0.05;
+  const absl::Status down = Plan(sunk, Eigen::VectorXd::Constant(4, 100.0)).status();
+  EXPECT_EQ(down.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(down.message().find("below the ground"), std::string_view::npos) << down;
 }
 
 // Fallen poses around prone: the lying layout jittered along the ground, the arm anywhere it
