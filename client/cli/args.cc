@@ -36,7 +36,13 @@ absl::StatusOr<Args> Args::Parse(const std::vector<std::string>& argv,
         return absl::InvalidArgumentError("--" + name + " takes no value");
       }
     } else if (!boolean_flags.count(name)) {
-      if (i + 1 >= argv.size()) return absl::InvalidArgumentError("--" + name + " needs a value");
+      if (i + 1 >= argv.size()) {
+        // Reported by CheckKnown, which knows the command's flags: an unknown last flag is a
+        // typo ("unknown option"), not a flag missing its value.
+        if (name.empty()) return absl::InvalidArgumentError("empty option name '--'");
+        args.dangling_ = name;
+        continue;
+      }
       value = argv[++i];
     }
     if (name.empty()) return absl::InvalidArgumentError("empty option name '--'");
@@ -68,6 +74,10 @@ absl::Status Args::CheckKnown(const std::set<std::string>& known) const {
   for (const auto& [name, value] : flags_) {
     if (!known.count(name)) return absl::InvalidArgumentError("unknown option --" + name);
   }
+  if (!dangling_.empty()) {
+    return absl::InvalidArgumentError(known.count(dangling_) ? "--" + dangling_ + " needs a value"
+                                                             : "unknown option --" + dangling_);
+  }
   return absl::OkStatus();
 }
 
@@ -76,7 +86,9 @@ absl::StatusOr<double> ParseNumber(const std::string& what, const std::string& t
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || std::isspace(static_cast<unsigned char>(text[0]))) {
+  // strtod also reads hexadecimal ("0x10" is 16): people mean decimal.
+  if (end != text.c_str() + text.size() || std::isspace(static_cast<unsigned char>(text[0])) ||
+      text.find_first_of("xX") != std::string::npos) {
     return absl::InvalidArgumentError(what + " must be a number, got '" + text + "'");
   }
   if (!std::isfinite(v) || errno == ERANGE) {

@@ -26,10 +26,12 @@ class Args {
   std::optional<std::string> Get(const std::string& flag) const;
   // Every value of a flag given more than once, in order (Get gives the last).
   std::vector<std::string> GetAll(const std::string& flag) const;
-  // Flags given that are not in `known`: each command calls this to reject typos.
+  // Flags given that are not in `known`: each command calls this to reject typos. It also
+  // reports a last flag left without its value.
   absl::Status CheckKnown(const std::set<std::string>& known) const;
 
  private:
+  std::string dangling_;  // a last --flag with no value after it
   std::vector<std::string> positionals_;
   std::map<std::string, std::string> flags_;
   std::map<std::string, std::vector<std::string>> all_;

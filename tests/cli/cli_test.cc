@@ -105,6 +105,14 @@ TEST_F(CliTest, SurfacesAndMapsListAndShow) {
   EXPECT_EQ(Cli({"maps", "show", "nope"}).exit_code, 1);
 }
 
+// A typo is a typo wherever it stands; numbers are decimal.
+TEST_F(CliTest, UnknownLastFlagsAndHexNumbersAreRefused) {
+  ExpectOneErrorLine(Cli({"maps", "show", "room", "--bogus"}), 2, "unknown option --bogus");
+  ExpectOneErrorLine(Cli({"maps", "show", "room", "--bogus", "1"}), 2, "unknown option --bogus");
+  ExpectOneErrorLine(Cli({"plan", "--map", "room", "--start"}), 2, "--start needs a value");
+  ExpectOneErrorLine(Cli({"plan", "--map", "room", "--start", "0x1,1", "--direction", "1,0"}), 2, "0x1");
+}
+
 TEST_F(CliTest, ExportFormat) {
   RunResult r = Cli({"maps", "export", "room", "--json"});
   json e = CliJson(r);
