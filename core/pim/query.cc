@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <utility>
 
@@ -242,12 +243,20 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
     if (goals.empty()) return fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
     goal_cost[goals[0].second.vertex] = goals[0].second.cost;
   } else {
-    bool any = false;
+    bool any = false, upright = false;
     for (int v : map_->VerticesIn(standing.feet)) {
-      if (IsStanding(v, standing) && mask.VertexOk(v)) {
+      if (!IsStanding(v, standing)) continue;
+      upright = true;
+      if (mask.VertexOk(v)) {
         goal_cost[v] = 0.0;
         any = true;
       }
+    }
+    if (!upright) {
+      return fail(Failure::kGoal, absl::StrCat(
+          "goal not steerable: no pose of the map stands with the torso within ",
+          standing.upright_tolerance * 180.0 / std::numbers::pi, " degrees of upright on this ground "
+          "(a larger upright tolerance may find one)"));
     }
     if (!any) {
       return fail(Failure::kGoal, "goal not steerable: no standing pose of the map is in equilibrium "

@@ -367,6 +367,8 @@ TEST_F(RecoveryCliTest, InclineNeedsALeaningStandingGoal) {
   ASSERT_EQ(build.exit_code, 0) << build.err;
   json upright = CliJson(Cli({"plan", "--map", "slope", "--start", "prone", "--json"}));
   EXPECT_FALSE(upright["feasible"].get<bool>());
+  // The answer says what would help: the tolerance, not the torque.
+  EXPECT_THAT(upright["reason"].get<std::string>(), HasSubstr("larger upright tolerance"));
   json leaning = CliJson(Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance",
                            "35", "--json"}));
   ASSERT_TRUE(leaning["feasible"].get<bool>()) << leaning.dump().substr(0, 300);
