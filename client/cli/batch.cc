@@ -71,7 +71,9 @@ absl::Status ParseLine(const std::string& line, const std::string& map, std::siz
   }
   if (doc.contains("id")) *id = doc["id"];
   if (!doc.contains("id") || !(id->is_string() || id->is_number_integer())) {
-    return absl::InvalidArgumentError("id must be a string or an integer");
+    return absl::InvalidArgumentError("line " + std::to_string(lineno) +
+                                      (doc.contains("id") ? ": id must be a string or an integer"
+                                                          : ": no id (give \"id\": a string or an integer)"));
   }
   item->set_id(id->is_string() ? id->get<std::string>() : id->dump());
   item->mutable_request()->set_map(map);

@@ -147,7 +147,7 @@ int PlanRecovery(Context& ctx, const Args& args) {
       *args.Get("start"), args.Get("goal").value_or("standing"), args.GetAll("torque-limit"),
       resolution ? &*resolution : nullptr, upright ? &*upright : nullptr,
       request.mutable_recovery());
-  if (!parsed.ok()) return UsageError(parsed);
+  if (!parsed.ok()) return absl::IsNotFound(parsed) ? ReportError(parsed) : UsageError(parsed);
   absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
   if (!pictures.ok()) return ReportError(pictures.status());
   absl::StatusOr<v1::PlanResponse> plan = ctx.client->Plan(request);

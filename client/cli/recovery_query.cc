@@ -29,7 +29,9 @@ absl::Status Numbers(const json& arr, const std::string& field, v1::Configuratio
 absl::Status ConfigurationFile(const std::string& flag, const std::string& path,
                                v1::Configuration* out) {
   if (absl::Status readable = CheckInputFile(path); !readable.ok()) {
-    return absl::InvalidArgumentError(flag + ": " + std::string(readable.message()));
+    // Keeps its code: a file that cannot be read is exit 1 like every unreadable input, a
+    // directory given as a file is a bad command line (2).
+    return absl::Status(readable.code(), flag + ": " + std::string(readable.message()));
   }
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;

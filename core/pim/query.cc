@@ -272,9 +272,9 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
     const std::optional<std::vector<int>> chain = CheapestPath(mask, entry, goal_cost, deadline_passed);
     if (deadline_passed()) return late;
     if (!chain) {
-      return fail(Failure::kNoPath, absl::StrCat(
-          "no path under these limits: the start connects to the map but no standing pose is reachable "
-          "from it through poses and motions in equilibrium (", mask.exact_checks(), " exact checks)"));
+      return fail(Failure::kNoPath,
+                  "no path under these limits: the start connects to the map but no standing pose is "
+                  "reachable from it through poses and motions in equilibrium");
     }
     // The steps in the absolute frame: start, steering, map edges, the goal's exit.
     std::vector<Step> steps;

@@ -241,7 +241,10 @@ TEST_F(RecoveryCliTest, BadMasksNameTheJoint) {
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow"}),
                      2, "JOINT=NM");
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "sideways"}), 1, "sideways");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", env_->File("missing.json")}), 2,
+  // An unreadable input file is exit 1 (README), as for plan-batch and surfaces add.
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", env_->File("missing.json")}), 1,
+                     "missing.json");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", env_->File("missing.json")}), 1,
                      "missing.json");
 }
 
@@ -336,13 +339,14 @@ TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
       "not json\n"
       R"({"id":"e","start":)" + prone["waypoints"][0]["q"].dump() + "}\n" +
       R"({"id":"f","start":"supine"})" "\n"
-      R"({"id":"g","start":[1,1]})" "\n";
+      R"({"id":"g","start":[1,1]})" "\n"
+      R"({"start":"curled"})" "\n";
   RunResult r = Cli({"plan-batch", "--map", "getup", "-"}, input);
   EXPECT_EQ(r.exit_code, 1);
   std::vector<json> lines;
   std::istringstream out(r.out);
   for (std::string line; std::getline(out, line);) lines.push_back(json::parse(line));
-  ASSERT_EQ(lines.size(), 7u) << r.out;
+  ASSERT_EQ(lines.size(), 8u) << r.out;
   EXPECT_EQ(lines[0]["id"], "a");
   CheckPlanJson(lines[0], 100.0, 100.0);
   EXPECT_EQ(lines[1]["id"], "b");
@@ -356,7 +360,8 @@ TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
   EXPECT_FALSE(lines[5]["feasible"].get<bool>());
   EXPECT_EQ(lines[6]["id"], "g");
   EXPECT_THAT(lines[6]["error"].get<std::string>(), HasSubstr("direction"));
-  EXPECT_THAT(r.err, HasSubstr("3 lines"));
+  EXPECT_THAT(lines[7]["error"].get<std::string>(), HasSubstr("line 8: no id"));  // traceable
+  EXPECT_THAT(r.err, HasSubstr("4 lines"));
 }
 
 // On the 10 degree incline an ankle-less robot cannot stand within 10 degrees of upright; leaning
