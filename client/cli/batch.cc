@@ -139,6 +139,10 @@ int PlanBatch(Context& ctx, const Args& args) {
   }
   std::istream& in = path == "-" ? std::cin : file;
   const std::string map = *args.Get("map");
+  // One line for a map that is not there, not one per input line.
+  if (absl::StatusOr<v1::MapRecord> record = ctx.client->GetMap(map); !record.ok()) {
+    return ReportError(record.status());
+  }
 
   std::unique_ptr<PlanBatchStream> stream = ctx.client->OpenPlanBatch();
   Queue queue;

@@ -32,9 +32,21 @@ absl::Status CheckOutputFile(const std::string& flag, const std::string& path) {
   return absl::OkStatus();
 }
 
-absl::Status WriteOutputFile(const std::string& flag, const std::string& path,
+absl::Status WriteOutputFile(const std::string& flag, const std::string& given,
                              const std::string& content) {
-  if (absl::Status ok = CheckOutputFile(flag, path); !ok.ok()) return ok;
+  if (absl::Status ok = CheckOutputFile(flag, given); !ok.ok()) return ok;
+  // Through a symbolic link to the file it names (which need not exist yet): renaming onto the
+  // link would replace it.
+  fs::path target = given;
+  std::error_code link_ec;
+  for (int hops = 0; hops < 8; ++hops) {
+    std::error_code missing;  // a target that does not exist yet is fine
+    if (fs::symlink_status(target, missing).type() != fs::file_type::symlink) break;
+    const fs::path next = fs::read_symlink(target, link_ec);
+    if (link_ec) return absl::PermissionDeniedError("cannot write " + flag + " " + given + ": " + link_ec.message());
+    target = next.is_absolute() ? next : target.parent_path() / next;
+  }
+  const std::string path = target.string();
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

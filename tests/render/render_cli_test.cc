@@ -189,6 +189,11 @@ TEST_F(RenderCliTest, BadOutputPathsAreOneLineAndWriteNothing) {
   ExpectOneErrorLine(with({"--svg", File("new.svg"), "--html", dir + "/../" +
                            std::filesystem::path(dir).filename().string() + "/new.svg"}), 1, "the same file");
   EXPECT_FALSE(std::filesystem::exists(File("new.svg")));
+  // A symbolic link is written through, not replaced.
+  std::filesystem::create_symlink(File("target.svg"), File("link.svg"));
+  ASSERT_EQ(with({"--svg", File("link.svg")}).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(File("link.svg")));
+  EXPECT_GT(std::filesystem::file_size(File("target.svg")), 100u);
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--svg", dir}), 1,
                      "is a directory");
   ExpectOneErrorLine(Cli({"maps", "render", "room"}), 2, "--svg FILE or --html FILE");
