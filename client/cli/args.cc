@@ -71,8 +71,13 @@ std::optional<std::string> Args::Get(const std::string& flag) const {
 }
 
 absl::Status Args::CheckKnown(const std::set<std::string>& known) const {
+  // Flags that collect every value; any other given twice is a mistake (which one was meant?).
+  static const std::set<std::string> kRepeatable = {"torque-limit", "build-limit"};
   for (const auto& [name, value] : flags_) {
     if (!known.count(name)) return absl::InvalidArgumentError("unknown option --" + name);
+    if (all_.at(name).size() > 1 && !kRepeatable.count(name)) {
+      return absl::InvalidArgumentError("--" + name + " is given more than once");
+    }
   }
   if (!dangling_.empty()) {
     return absl::InvalidArgumentError(known.count(dangling_) ? "--" + dangling_ + " needs a value"

@@ -111,6 +111,8 @@ TEST_F(CliTest, UnknownLastFlagsAndHexNumbersAreRefused) {
   ExpectOneErrorLine(Cli({"maps", "show", "room", "--bogus", "1"}), 2, "unknown option --bogus");
   ExpectOneErrorLine(Cli({"plan", "--map", "room", "--start"}), 2, "--start needs a value");
   ExpectOneErrorLine(Cli({"plan", "--map", "room", "--start", "0x1,1", "--direction", "1,0"}), 2, "0x1");
+  ExpectOneErrorLine(Cli({"maps", "show", "room", "--json", "--timeout", "5", "--timeout", "6"}), 2,
+                     "--timeout is given more than once");
   // A batch on a map that is not there: one line, not one per input line.
   ExpectOneErrorLine(Cli({"plan-batch", "--map", "nosuch", "-"}, "{\"id\":1}\n{\"id\":2}\n"), 1, "nosuch");
 }
