@@ -76,7 +76,8 @@ Box PlanBounds(const v1::RecoveryPlan& plan) {
 }
 
 std::string RatioLabel(const v1::RecoveryWaypoint& w, const v1::RecoveryPlan& plan) {
-  const std::string joint = PeakJoint(w, plan);
+  // No joint is "the most loaded" of a pose that needs no torque at all.
+  const std::string joint = w.torque_ratio() > 0.005 ? PeakJoint(w, plan) : "";
   return "\xcf\x84/limit " + Num(w.torque_ratio(), 2) + (joint.empty() ? "" : " (" + joint + ")");
 }
 
