@@ -7,27 +7,16 @@ target_compile_definitions(pim_tests PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEP
 foothold_test(pim_build_estimate_test SOURCES build_estimate_test.cc LIBS foothold::pim)
 target_compile_definitions(pim_build_estimate_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 
-# Development probe for map connectivity (not run by ctest).
-add_executable(pim_probe recovery_probe.cc)
-target_link_libraries(pim_probe PRIVATE foothold::pim GTest::gtest)
-target_compile_definitions(pim_probe PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
-foothold_strict(pim_probe)
+# pim_tool(<name> <source>): a development tool on the shipped robot and grounds, not run by
+# ctest; its output is what the README quotes.
+function(pim_tool name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE foothold::pim GTest::gtest)
+  target_compile_definitions(${name} PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+  foothold_strict(${name})
+endfunction()
 
-# The thesis's recovery experiments on one map per ground (not run by ctest; numbers for the README).
-add_executable(pim_experiments thesis_experiments.cc)
-target_link_libraries(pim_experiments PRIVATE foothold::pim GTest::gtest)
-target_compile_definitions(pim_experiments PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
-foothold_strict(pim_experiments)
-
-
-# Masked against rebuilt maps over many starts and limits (not run by ctest; README numbers).
-add_executable(pim_completeness mask_completeness.cc)
-target_link_libraries(pim_completeness PRIVATE foothold::pim GTest::gtest)
-target_compile_definitions(pim_completeness PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
-foothold_strict(pim_completeness)
-
-# Development tool: flood fill from sitting over a grid of foot-on-the-ground poses (not run by ctest).
-add_executable(pim_supine_flood supine_flood.cc)
-target_link_libraries(pim_supine_flood PRIVATE foothold::pim GTest::gtest)
-target_compile_definitions(pim_supine_flood PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
-foothold_strict(pim_supine_flood)
+pim_tool(pim_probe recovery_probe.cc)            # map connectivity, supine reachability
+pim_tool(pim_experiments thesis_experiments.cc)  # the thesis's 4.4 experiments, one map per ground
+pim_tool(pim_completeness mask_completeness.cc)  # masked against rebuilt maps
+pim_tool(pim_supine_flood supine_flood.cc)       # flood fill from sitting over foot-down poses
