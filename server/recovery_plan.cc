@@ -2,6 +2,7 @@
 // pim::RecoveryPlanner on the cached map, every waypoint given with named points, torques and
 // forces so that a client can draw or check it without the robot model.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <numbers>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "core/pim/contact_state.h"
+#include "core/pim/frontier.h"
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
 #include "server/fmt_absl.h"
@@ -160,9 +162,22 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
     }
     standing->upright_tolerance = deg * std::numbers::pi / 180.0;
   }
-  absl::StatusOr<pim::RecoveryPlan> plan =
-      pim::RecoveryPlanner(map.roadmap, model, ground).Plan(start, goal, *standing, params);
+  const pim::RecoveryPlanner planner(map.roadmap, model, ground);
+  absl::StatusOr<pim::RecoveryPlan> plan = planner.Plan(start, goal, *standing, params);
   if (!plan.ok()) return plan.status();
+  if (plan->failure == pim::Failure::kNoPath) {
+    // Say which weak joints stop it (a few more queries, only on this answer; past the
+    // deadline the answer goes without).
+    absl::StatusOr<std::vector<int>> blocking =
+        pim::BlockingJoints(planner, map.roadmap.info().build_limits, start, goal, *standing, params);
+    std::vector<std::string> names;
+    if (blocking.ok()) {
+      for (int j : *blocking) names.push_back(model.joints()[j].name);
+    }
+    if (!names.empty()) {
+      plan->reason += fmt::format("; with {} at the build limit it would plan", fmt::join(names, " or "));
+    }
+  }
 
   const std::vector<std::string> contact_names = ContactNames(model);
   const RecoveryPoints points(model);

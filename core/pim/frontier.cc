@@ -60,4 +60,22 @@ absl::StatusOr<UniformFrontier> FindUniformFrontier(
   return out;
 }
 
+absl::StatusOr<std::vector<int>> BlockingJoints(
+    const RecoveryPlanner& planner, const Eigen::VectorXd& build_limits,
+    const Eigen::VectorXd& start, const std::optional<Eigen::VectorXd>& goal_configuration,
+    const StandingGoal& standing, const QueryParams& params) {
+  const Eigen::VectorXd limits = params.limits.size() == 0 ? build_limits : params.limits;
+  std::vector<int> blocking;
+  for (int j = 0; j < limits.size(); ++j) {
+    if (limits[j] >= build_limits[j]) continue;
+    QueryParams p = params;
+    p.limits = limits;
+    p.limits[j] = build_limits[j];
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, goal_configuration, standing, p);
+    if (!plan.ok()) return plan.status();
+    if (plan->feasible) blocking.push_back(j);
+  }
+  return blocking;
+}
+
 }  // namespace foothold::pim

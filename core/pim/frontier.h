@@ -11,6 +11,7 @@
 #define FOOTHOLD_CORE_PIM_FRONTIER_H_
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -36,6 +37,14 @@ absl::StatusOr<UniformFrontier> FindUniformFrontier(
     const RecoveryPlanner& planner, const Eigen::VectorXd& build_limits,
     const Eigen::VectorXd& start, const std::optional<Eigen::VectorXd>& goal_configuration,
     const StandingGoal& standing, const QueryParams& params, double tolerance = 0.0025);
+
+// Which joints block a "no path" answer: those that, raised alone to their build limit (the
+// others as asked), let the map plan. An operator replanning after a motor failure reads it as
+// "the hip is what stops it". At most one query per joint below its build limit.
+absl::StatusOr<std::vector<int>> BlockingJoints(
+    const RecoveryPlanner& planner, const Eigen::VectorXd& build_limits,
+    const Eigen::VectorXd& start, const std::optional<Eigen::VectorXd>& goal_configuration,
+    const StandingGoal& standing, const QueryParams& params);
 
 }  // namespace foothold::pim
 

@@ -229,6 +229,13 @@ TEST_F(RecoveryCliTest, TooWeakIsAnAnswerWithAReason) {
   RunResult r = Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "hip=20"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("infeasible (no path)"));
+  EXPECT_THAT(r.out, HasSubstr("with hip at the build limit it would plan"));  // what blocks
+  // Every joint weak: no single one is to blame, and the reason does not pretend one is.
+  json all = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "hip=10",
+                          "--torque-limit", "knee=10", "--torque-limit", "shoulder=10", "--torque-limit",
+                          "elbow=10", "--json"}));
+  EXPECT_FALSE(all["feasible"].get<bool>());
+  EXPECT_THAT(all["reason"].get<std::string>(), ::testing::Not(HasSubstr("would plan")));
 }
 
 TEST_F(RecoveryCliTest, BadMasksNameTheJoint) {

@@ -210,6 +210,26 @@ TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAl
   EXPECT_LT(elbow_peak, elbow_peak_before);
 }
 
+// After a motor failure the operator wants to know which motor is the problem.
+TEST_F(RecoveryOnFlat, BlockingJointsNameTheWeakMotorThatStopsIt) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  const RecoveryPlanner planner(*map_, *model_, *flat_);
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, 100.0);
+  q.limits[1] = 20.0;  // the hip
+  absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
+  ASSERT_TRUE(plan.ok());
+  ASSERT_FALSE(plan->feasible);
+  absl::StatusOr<std::vector<int>> blocking =
+      BlockingJoints(planner, map_->info().build_limits, prone, std::nullopt, *StandingFor(*model_), q);
+  ASSERT_TRUE(blocking.ok()) << blocking.status();
+  EXPECT_EQ(*blocking, std::vector<int>{1});
+  q.limits = Eigen::VectorXd::Constant(4, 10.0);  // all weak: raising any one alone is not enough
+  blocking = BlockingJoints(planner, map_->info().build_limits, prone, std::nullopt, *StandingFor(*model_), q);
+  ASSERT_TRUE(blocking.ok());
+  EXPECT_TRUE(blocking->empty());
+}
+
 TEST_F(RecoveryOnFlat, CurledGetsUpAndSupineFindsNoPath) {
   absl::StatusOr<Eigen::VectorXd> curled = NamedPose(*model_, *flat_, "curled");
   ASSERT_TRUE(curled.ok()) << curled.status();
