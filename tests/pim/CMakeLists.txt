@@ -19,4 +19,4 @@ endfunction()
 pim_tool(pim_probe recovery_probe.cc)            # map connectivity, supine reachability
 pim_tool(pim_experiments thesis_experiments.cc)  # the thesis's 4.4 experiments, one map per ground
 pim_tool(pim_completeness mask_completeness.cc)  # masked against rebuilt maps
-pim_tool(pim_supine_flood supine_flood.cc)       # flood fill from sitting over foot-down poses
+pim_tool(pim_supine_flood supine_flood.cc)       # flood fill from sitting, foot and hand down

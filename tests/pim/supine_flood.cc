@@ -1,11 +1,14 @@
-// Development tool: can skeleton5 get from sitting onto its feet while a foot stays on the
-// ground? A flood fill over a grid of poses (shin lean, knee, hip, shoulder, elbow) with the
-// foot pivot on flat ground (the heel for a backward lean, the toe for a forward one),
-// checking only necessary conditions: nothing below the ground and the centre of mass over
-// the span of the points that touch it. "Touching" is generous (within kTouch), so a pose the
-// grid calls infeasible really is; a path the grid finds still needs a real check.
-//   pim_supine_flood [grid degrees]
-#include <array>
+// Development tool: can skeleton5 get from sitting onto its feet (or its knees) with one foot
+// on the ground and the hand on it? A flood fill over a grid of poses (shin lean, knee, hip,
+// shoulder) with exact contacts: the foot pivot on flat ground (the heel for a backward lean,
+// the toe for a forward one, both when flat), the elbow solved so that the hand lies exactly on
+// the ground (two roots, followed while the elbow angle is continuous). A pose passes when
+// nothing is below the ground and the centre of mass lies over the span of its contacts (the
+// hip counts when within 1 cm of the ground: the sitting starts; the knee likewise: kneeling).
+// These are necessary conditions only, so a pose the grid drops is infeasible; the goal is a
+// pose whose centre of mass is over the feet (flat) or over toe and knee, so the hand can go.
+//   pim_supine_flood [lean step deg] [joint step deg]
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -23,143 +26,111 @@ namespace s5 = robot::skeleton5;
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kTouch = 0.025;  // m
+constexpr double kLeanLow = -120.0;  // deg: far enough forward for the knee to reach the ground
+constexpr double kNear = 0.01;       // m: the hip or knee within this of the ground bears load
 
-struct Axis {
-  double lo, hi, step;
-  int n() const { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; }
-  double at(int i) const { return lo + i * step; }
-};
+enum Flag : std::uint8_t { kFeasible = 1, kReleases = 2, kSitting = 4 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double g = argc > 1 ? std::atof(argv[1]) : 10.0;
+  const double lean_step = argc > 1 ? std::atof(argv[1]) : 2.0;
+  const double step = argc > 2 ? std::atof(argv[2]) : 4.0;
   const robot::RobotModel model = pim::LoadSkeleton5();
-  const std::array<Axis, 5> axes = {Axis{-90 * kDeg, 90 * kDeg, g / 2 * kDeg},
-                                    Axis{s5::kKneeLower, s5::kKneeUpper, g * kDeg},
-                                    Axis{s5::kHipLower, s5::kHipUpper, g * kDeg},
-                                    Axis{s5::kShoulderLower, s5::kShoulderUpper, g * kDeg},
-                                    Axis{s5::kElbowLower, s5::kElbowUpper, g * kDeg}};
-  std::array<int, 5> n{};
-  long total = 1;
-  for (int d = 0; d < 5; ++d) total *= (n[d] = axes[d].n());
-  // 0 infeasible, 1 feasible, 2 feasible and standing on feet/knees alone, |4: sitting start.
-  std::vector<std::uint8_t> cell(total, 0);
-  std::array<int, 5> idx{};
-  long feasible = 0, starts = 0, goals = 0;
-  for (long c = 0; c < total; ++c) {
-    long r = c;
-    for (int d = 4; d >= 0; --d) {
-      idx[d] = static_cast<int>(r % n[d]);
-      r /= n[d];
-    }
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
-    q[2] = axes[0].at(idx[0]);
-    for (int j = 0; j < 4; ++j) q[3 + j] = axes[1 + j].at(idx[1 + j]);
-    kinematics::Kinematics k(model, q);
-    // Pivot: put the lowest point of the foot on the ground.
-    const double lift = std::min(k.ContactPosition(s5::kHeel).y(), k.ContactPosition(s5::kToe).y());
-    q[1] = -lift;
-    k = kinematics::Kinematics(model, q);
-    double lo = 1e9, hi = -1e9, zmin = 1e9;
-    std::array<bool, 7> touch{};
-    for (int p = 0; p < model.num_contacts(); ++p) {
-      const Eigen::Vector2d x = k.ContactPosition(p);
-      zmin = std::min(zmin, x.y());
-      if (x.y() > kTouch) continue;
-      touch[p] = true;
-      lo = std::min(lo, x.x());
-      hi = std::max(hi, x.x());
-    }
-    if (zmin < -1e-9) continue;
-    const double com = k.CenterOfMass().x();
-    if (!(com >= lo && com <= hi && hi - lo > 0.01)) continue;
-    std::uint8_t v = 1;
-    ++feasible;
-    // The standing side: on flat feet, or kneeling on toe and knee, with nothing else needed.
-    auto over = [&](int a, int b) {
-      const double xa = k.ContactPosition(a).x(), xb = k.ContactPosition(b).x();
-      return touch[a] && touch[b] && com >= std::min(xa, xb) && com <= std::max(xa, xb);
-    };
-    if (over(s5::kHeel, s5::kToe) || over(s5::kToe, s5::kKneeContact)) {
-      v |= 2;
-      ++goals;
-    }
-    if (k.ContactPosition(s5::kHipContact).y() <= kTouch && k.ContactPosition(s5::kHeel).y() <= kTouch &&
-        q[2] > 0.0) {
-      v |= 4;
-      ++starts;
-    }
-    cell[c] = v;
-  }
-  std::cout << total << " grid poses at " << g << " deg: " << feasible << " pass, " << starts
-            << " sitting, " << goals << " on the feet or knees alone\n";
-  std::vector<long> stride(5);
+  const int n[5] = {static_cast<int>((90.0 - kLeanLow) / lean_step) + 1, static_cast<int>(150 / step) + 1,
+                    static_cast<int>(170 / step) + 1, static_cast<int>(240 / step) + 1, 2};
+  long stride[5];
   stride[4] = 1;
   for (int d = 3; d >= 0; --d) stride[d] = stride[d + 1] * n[d + 1];
+  const long total = stride[0] * n[0];
+  std::vector<std::uint8_t> cell(total, 0);
+  std::vector<float> elbow(total, -1.0f);
+  long feasible = 0, sitting = 0, releasing = 0;
+  for (int l = 0; l < n[0]; ++l) for (int k = 0; k < n[1]; ++k) for (int h = 0; h < n[2]; ++h) for (int s = 0; s < n[3]; ++s) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+    q[2] = (kLeanLow + l * lean_step) * kDeg;
+    q[3] = k * step * kDeg;
+    q[4] = s5::kHipLower + h * step * kDeg;
+    q[5] = s5::kShoulderLower + s * step * kDeg;
+    const bool flat = std::abs(q[2]) < 1e-9;
+    {
+      const kinematics::Kinematics k0(model, q);
+      q[1] = -std::min(k0.ContactPosition(s5::kHeel).y(), k0.ContactPosition(s5::kToe).y());
+    }
+    const kinematics::Kinematics k0(model, q);
+    // hand = elbow + L (cos(a + e), sin(a + e)): the elbow angles that put it on the ground.
+    const Eigen::Vector2d el = k0.ContactPosition(s5::kElbowContact), h0 = k0.ContactPosition(s5::kHandContact);
+    const double length = (h0 - el).norm(), a = std::atan2(h0.y() - el.y(), h0.x() - el.x());
+    const double sine = -el.y() / length;
+    if (std::abs(sine) > 1.0) continue;
+    const double roots[2] = {std::asin(sine), std::numbers::pi - std::asin(sine)};
+    for (int b = 0; b < 2; ++b) {
+      const double e = std::remainder(roots[b] - a, 2 * std::numbers::pi);
+      if (e < s5::kElbowLower || e > s5::kElbowUpper) continue;
+      q[6] = e;
+      const kinematics::Kinematics kk(model, q);
+      bool below = false;
+      for (int c = 0; c < model.num_contacts(); ++c) below = below || kk.ContactPosition(c).y() < -1e-9;
+      if (below) continue;
+      const double com = kk.CenterOfMass().x();
+      const double hand = kk.ContactPosition(s5::kHandContact).x();
+      const double heel = kk.ContactPosition(s5::kHeel).x(), toe = kk.ContactPosition(s5::kToe).x();
+      const Eigen::Vector2d hip = kk.ContactPosition(s5::kHipContact), knee = kk.ContactPosition(s5::kKneeContact);
+      // On the ground: the heel when the shin leans back, the toe when it leans forward, both flat.
+      double lo = hand, hi = hand;
+      if (q[2] >= 0) lo = std::min(lo, heel), hi = std::max(hi, heel);
+      if (q[2] <= 0) lo = std::min(lo, toe), hi = std::max(hi, toe);
+      const bool kneel = q[2] < 0 && knee.y() < kNear;
+      if (kneel) lo = std::min(lo, knee.x()), hi = std::max(hi, knee.x());
+      const bool sits = q[2] > 0 && hip.y() < kNear;
+      if (sits) lo = std::min(lo, hip.x()), hi = std::max(hi, hip.x());
+      if (com < lo || com > hi) continue;
+      std::uint8_t v = kFeasible;
+      if ((flat && com >= heel && com <= toe) ||
+          (kneel && com >= std::min(toe, knee.x()) && com <= std::max(toe, knee.x()))) {
+        v |= kReleases;
+      }
+      if (sits) v |= kSitting;
+      const long c = l * stride[0] + k * stride[1] + h * stride[2] + s * stride[3] + b;
+      cell[c] = v;
+      elbow[c] = static_cast<float>(e);
+      ++feasible;
+      sitting += (v & kSitting) != 0;
+      releasing += (v & kReleases) != 0;
+    }
+  }
+  std::cout << total << " grid cells (lean " << lean_step << " deg, joints " << step << " deg): " << feasible
+            << " poses pass, " << sitting << " sit, " << releasing << " could let go of the hand\n";
   std::vector<std::uint8_t> seen(total, 0);
-  std::vector<long> parent(total, -1);
-  long first_goal = -1;
   std::queue<long> open;
   for (long c = 0; c < total; ++c) {
-    if (cell[c] & 4) {
+    if (cell[c] & kSitting) {
       seen[c] = 1;
       open.push(c);
     }
   }
-  long reached = 0, goal_reached = 0;
-  double best_lean = -1e9;
+  long reached = 0, released = 0;
+  double forward = 90.0;
   while (!open.empty()) {
     const long c = open.front();
     open.pop();
     ++reached;
-    if (cell[c] & 2) {
-      ++goal_reached;
-      if (first_goal < 0) first_goal = c;
-    }
-    for (int d = 0; d < 5; ++d) {
+    released += (cell[c] & kReleases) != 0;
+    forward = std::min(forward, kLeanLow + static_cast<double>(c / stride[0]) * lean_step);
+    for (int d = 0; d < 4; ++d) {
       const int i = static_cast<int>((c / stride[d]) % n[d]);
-      for (int step : {-1, 1}) {
-        if (i + step < 0 || i + step >= n[d]) continue;
-        const long m = c + step * stride[d];
-        if (!cell[m] || seen[m]) continue;
-        seen[m] = 1;
-        parent[m] = c;
-        open.push(m);
+      for (int move : {-1, 1}) {
+        if (i + move < 0 || i + move >= n[d]) continue;
+        for (int b = 0; b < 2; ++b) {
+          const long m = c - c % 2 + move * stride[d] + b;
+          if (!cell[m] || seen[m] || std::abs(elbow[m] - elbow[c]) > 2 * step * kDeg) continue;
+          seen[m] = 1;
+          open.push(m);
+        }
       }
     }
-    best_lean = std::max(best_lean, -axes[0].at(static_cast<int>((c / stride[0]) % n[0])));
   }
-  std::cout << "from sitting: " << reached << " poses reached, " << goal_reached
-            << " of them on the feet or knees alone; most forward shin lean " << best_lean / kDeg << " deg\n";
-  if (first_goal >= 0) {
-    // The path, one line per change of the touching set.
-    std::vector<long> path;
-    for (long c = first_goal; c >= 0; c = parent[c]) path.push_back(c);
-    std::string last;
-    for (auto it = path.rbegin(); it != path.rend(); ++it) {
-      Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
-      std::array<int, 5> ix{};
-      for (int d = 0; d < 5; ++d) ix[d] = static_cast<int>((*it / stride[d]) % n[d]);
-      q[2] = axes[0].at(ix[0]);
-      for (int j = 0; j < 4; ++j) q[3 + j] = axes[1 + j].at(ix[1 + j]);
-      kinematics::Kinematics k(model, q);
-      q[1] = -std::min(k.ContactPosition(s5::kHeel).y(), k.ContactPosition(s5::kToe).y());
-      k = kinematics::Kinematics(model, q);
-      std::string touching;
-      const char* names[] = {"heel", "toe", "knee", "hip", "shoulder", "elbow", "hand"};
-      for (int p = 0; p < 7; ++p) {
-        if (k.ContactPosition(p).y() <= kTouch) touching += std::string(touching.empty() ? "" : "+") + names[p];
-      }
-      if (touching != last) {
-        std::cout << "  " << touching << ": lean " << q[2] / kDeg << " knee " << q[3] / kDeg << " hip " << q[4] / kDeg
-                  << " shoulder " << q[5] / kDeg << " elbow " << q[6] / kDeg << ", com x " << k.CenterOfMass().x()
-                  << ", hip z " << k.ContactPosition(s5::kHipContact).y() << "\n";
-        last = touching;
-      }
-    }
-    std::cout << path.size() << " grid steps\n";
-  }
+  std::cout << "from sitting: " << reached << " poses reached (shin lean down to " << forward
+            << " deg: onto the knees), " << released << " of them could let go of the hand\n";
   return 0;
 }
