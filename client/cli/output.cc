@@ -20,15 +20,15 @@ double Clean(double x) {
   const double r = std::strtod(text, nullptr);
   return r == 0.0 ? 0.0 : r;
 }
-namespace {
-
-using nlohmann::json;
-
 std::string Fmt(const char* format, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
+
+namespace {
+
+using nlohmann::json;
 
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -14,6 +14,8 @@ namespace foothold::cli {
 
 // A coordinate as scripts should see it: 12 significant digits, 0 below a nanometre.
 double Clean(double x);
+// One number in a printf format (`Fmt("%.2f", x)`), for tables and text.
+std::string Fmt(const char* format, double v);
 
 nlohmann::json SurfaceJson(const v1::Surface& s);
 nlohmann::json MapRecordJson(const v1::MapRecord& r);

@@ -11,12 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string Fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 // Proto maps have no order; the output is sorted by name.
 template <typename V, typename F>
 json NamedMap(const google::protobuf::Map<std::string, V>& m, const F& value) {
