@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "core/pim/builder.h"
-#include "core/pim/torque_need.h"
 
 namespace foothold::pim {
 
@@ -15,31 +14,13 @@ MaskedMap::MaskedMap(const Roadmap& map, const PoseChecker& poses, EdgeCostParam
       edge_ok_(map.edges().size(), -1) {}
 
 bool MaskedMap::VertexOk(int v) {
-  if (vertex_ok_[v] < 0) {
-    const Vertex& x = map_->vertices()[v];
-    const MaskVerdict verdict = Classify(x.need, poses_->build_limits(), map_->info().build_limits);
-    bool ok = verdict == MaskVerdict::kFeasible;
-    if (verdict == MaskVerdict::kCheck) {
-      ++exact_checks_;
-      ok = poses_->FeasibleUnder(x.q, x.state, poses_->build_limits());
-    }
-    vertex_ok_[v] = ok;
-  }
-  return vertex_ok_[v] == 1;
+  const Vertex& x = map_->vertices()[v];
+  return Decide(vertex_ok_[v], x.need, [&] { return poses_->FeasibleUnder(x.q, x.state, poses_->build_limits()); });
 }
 
 bool MaskedMap::EdgeOk(int index) {
-  if (edge_ok_[index] < 0) {
-    const Edge& e = map_->edges()[index];
-    const MaskVerdict verdict = Classify(e.need, poses_->build_limits(), map_->info().build_limits);
-    bool ok = verdict == MaskVerdict::kFeasible;
-    if (verdict == MaskVerdict::kCheck) {
-      ++exact_checks_;
-      ok = ExactEdge(e);
-    }
-    edge_ok_[index] = ok;
-  }
-  return edge_ok_[index] == 1;
+  const Edge& e = map_->edges()[index];
+  return Decide(edge_ok_[index], e.need, [&] { return ExactEdge(e); });
 }
 
 double MaskedMap::EdgeCost(const Edge& e) const {

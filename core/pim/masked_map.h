@@ -11,6 +11,7 @@
 
 #include "core/pim/pose_check.h"
 #include "core/pim/roadmap.h"
+#include "core/pim/torque_need.h"
 
 namespace foothold::pim {
 
@@ -41,6 +42,20 @@ class MaskedMap {
 
  private:
   bool ExactEdge(const Edge& e);
+  // Once per vertex or edge: by its recorded need when that settles it, else by `exact()`.
+  template <typename Exact>
+  bool Decide(std::int8_t& slot, const TorqueNeed& need, Exact exact) {
+    if (slot < 0) {
+      const MaskVerdict verdict = Classify(need, poses_->build_limits(), map_->info().build_limits);
+      bool ok = verdict == MaskVerdict::kFeasible;
+      if (verdict == MaskVerdict::kCheck) {
+        ++exact_checks_;
+        ok = exact();
+      }
+      slot = ok;
+    }
+    return slot == 1;
+  }
 
   const Roadmap* map_;
   const PoseChecker* poses_;

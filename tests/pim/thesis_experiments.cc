@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   const RecoveryPlanner planner(*map, model, ground);
   StandingGoal standing = *StandingFor(model);
-  if (const char* tilt = std::getenv("PIM_TILT_DEG")) standing.upright_tolerance = std::atof(tilt) * 3.14159265358979 / 180;
+  if (const char* tilt = std::getenv("PIM_TILT_DEG")) standing.upright_tolerance = std::atof(tilt) * std::numbers::pi / 180;
   const Eigen::VectorXd build = map->info().build_limits;
   for (const std::string& name : PoseNames()) {
     absl::StatusOr<Eigen::VectorXd> start = NamedPose(model, ground, name);
