@@ -2,12 +2,15 @@
 // uses only kinematics: the static equation with the plan's own torques and forces, friction
 // cones, torque limits, contacts on the ground, no penetration, one contact change at a time,
 // and the stated resolution.
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <iostream>
 #include <numbers>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -313,6 +316,40 @@ TEST_F(RecoveryOnFlat, SuccessRateFromPerturbedProneStarts) {
   const double rate = static_cast<double>(planned) / starts.size();
   std::cout << "success rate from perturbed prone starts: " << planned << " / " << starts.size() << " = " << rate << "\n";
   EXPECT_GE(rate, 0.9);  // measured: 60 of 60 on the step-0.3 map
+}
+
+// The daemon answers from one map on several planning threads at once: every answer must be
+// the one a lone query gets (no state shared between queries).
+TEST_F(RecoveryOnFlat, ConcurrentQueriesOnOneMapGiveTheLoneAnswers) {
+  const Eigen::VectorXd prone = Prone(*model_, *flat_);
+  auto limits_for = [](int i) {
+    Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 100.0);
+    limits[3] = 3.0 + i % 97;  // the elbow, weak to whole
+    return limits;
+  };
+  const int n = 96;
+  std::vector<RecoveryPlan> lone;
+  for (int i = 0; i < n; ++i) {
+    absl::StatusOr<RecoveryPlan> plan = Plan(prone, limits_for(i));
+    ASSERT_TRUE(plan.ok()) << plan.status();
+    lone.push_back(*std::move(plan));
+  }
+  std::atomic<int> differ{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < n; ++k) {
+        const int i = (k + 13 * t) % n;
+        absl::StatusOr<RecoveryPlan> plan = Plan(prone, limits_for(i));
+        if (!plan.ok() || plan->feasible != lone[i].feasible || plan->states != lone[i].states ||
+            plan->length != lone[i].length || plan->waypoints.size() != lone[i].waypoints.size()) {
+          ++differ;
+        }
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(differ.load(), 0) << "of " << 8 * n << " concurrent answers";
 }
 
 // Without an ankle the shin stands square to the ground: on a 10 degree slope, facing uphill

@@ -6,8 +6,11 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <signal.h>
 
@@ -134,6 +137,8 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   const int clients = 8, each = 25;
   std::vector<std::thread> threads;
   std::atomic<int> ok{0};
+  std::mutex failures_mu;
+  std::vector<std::string> failures;  // what went wrong, so a failure explains itself
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < clients; ++k) {
     threads.emplace_back([&, k] {
@@ -143,20 +148,29 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
       // other heavy tests) a call may wait well past the default 10 s in the queue.
       own.timeout = std::chrono::seconds(120);
       absl::StatusOr<std::unique_ptr<Client>> client = Client::Connect(d.address(), own);
-      if (!client.ok()) return;
+      if (!client.ok()) {
+        std::lock_guard<std::mutex> lock(failures_mu);
+        failures.push_back(client.status().ToString());
+        return;
+      }
       for (int i = 0; i < each; ++i) {
         v1::PlanRequest request;
         request.set_map("getup");
         request.mutable_recovery()->set_start_named("prone");
         (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = 3.0 + (k * each + i) % 97;
         absl::StatusOr<v1::PlanResponse> plan = (*client)->Plan(request);
-        if (plan.ok() && plan->recovery().feasible()) ++ok;
+        if (plan.ok() && plan->recovery().feasible()) {
+          ++ok;
+        } else {
+          std::lock_guard<std::mutex> lock(failures_mu);
+          failures.push_back(plan.ok() ? plan->recovery().reason() : plan.status().ToString());
+        }
       }
     });
   }
   for (std::thread& t : threads) t.join();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(ok.load(), clients * each);
+  EXPECT_EQ(ok.load(), clients * each) << "first failure: " << (failures.empty() ? "" : failures[0]);
   std::cout << "8 clients: " << clients * each / seconds << " recovery plans/s\n";
 
   // A deadline already passed is DEADLINE_EXCEEDED, not a plan.
