@@ -59,21 +59,24 @@ v1::Robot RobotFromRow(const storage::RobotRow& row, const robot::RobotModel& mo
 }
 
 absl::Status RegisterDefaults(storage::Store& store, const std::string& deploy_dir) {
-  absl::StatusOr<std::string> urdf = ReadText(deploy_dir + "/robots/skeleton5.urdf");
-  if (!urdf.ok()) return urdf.status();
-  absl::StatusOr<std::string> contacts = ReadText(deploy_dir + "/robots/skeleton5.contacts.json");
-  if (!contacts.ok()) return contacts.status();
-  absl::StatusOr<RegisteredRobot> robot = RegisterRobot(store, *urdf, *contacts);
-  if (robot.ok()) {
-    if (robot->put.created) {
-      spdlog::info("default robot 'skeleton5' registered (sha256 {})",
-                   robot->put.robot.content_hash.substr(0, 12));
+  for (const char* name : {"skeleton5", "skeleton5-deep-knee"}) {
+    absl::StatusOr<std::string> urdf = ReadText(fmt::format("{}/robots/{}.urdf", deploy_dir, name));
+    if (!urdf.ok()) return urdf.status();
+    absl::StatusOr<std::string> contacts =
+        ReadText(fmt::format("{}/robots/{}.contacts.json", deploy_dir, name));
+    if (!contacts.ok()) return contacts.status();
+    absl::StatusOr<RegisteredRobot> robot = RegisterRobot(store, *urdf, *contacts);
+    if (robot.ok()) {
+      if (robot->put.created) {
+        spdlog::info("default robot '{}' registered (sha256 {})", name,
+                     robot->put.robot.content_hash.substr(0, 12));
+      }
+    } else if (absl::IsAlreadyExists(robot.status())) {
+      spdlog::warn("default robot not registered: {}", robot.status().message());
+    } else {
+      return absl::Status(robot.status().code(),
+                          fmt::format("default robot {}: {}", name, robot.status().message()));
     }
-  } else if (absl::IsAlreadyExists(robot.status())) {
-    spdlog::warn("default robot not registered: {}", robot.status().message());
-  } else {
-    return absl::Status(robot.status().code(),
-                        fmt::format("default robot skeleton5: {}", robot.status().message()));
   }
   for (const char* name : {"flat", "incline10", "curved"}) {
     absl::StatusOr<std::string> text = ReadText(fmt::format("{}/surfaces/{}.json", deploy_dir, name));

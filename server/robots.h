@@ -25,8 +25,9 @@ absl::StatusOr<RegisteredRobot> RegisterRobot(storage::Store& store, std::string
 
 v1::Robot RobotFromRow(const storage::RobotRow& row, const robot::RobotModel& model);
 
-// Registers what is missing of the defaults: robots/skeleton5.{urdf,contacts.json} and
-// surfaces/{flat,incline10,curved}.json under `deploy_dir`. A default whose name is taken by
+// Registers what is missing of the defaults under `deploy_dir`: robots/NAME.urdf with
+// robots/NAME.contacts.json for skeleton5 and skeleton5-deep-knee, and
+// surfaces/{flat,incline10,curved}.json. A default whose name is taken by
 // other content is left alone (with a warning); an unreadable file is an error.
 absl::Status RegisterDefaults(storage::Store& store, const std::string& deploy_dir);
 

@@ -2,8 +2,12 @@
 // database: the default robot and grounds, a recovery map built on flat ground, plans from
 // prone at full torque and under a torque mask, bad masks, a batch with good and bad lines,
 // and a restart that serves the same plan without a rebuild.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "gmock/gmock.h"
@@ -92,7 +96,8 @@ json* RecoveryCliTest::build_ = nullptr;
 
 TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
   json robots = CliJson(Cli({"robots", "list", "--json"}));
-  ASSERT_EQ(robots["robots"].size(), 1u);
+  ASSERT_EQ(robots["robots"].size(), 2u);
+  EXPECT_EQ(robots["robots"][1]["name"], "skeleton5-deep-knee");
   const json& r = robots["robots"][0];
   EXPECT_EQ(r["name"], "skeleton5");
   EXPECT_EQ(r["joints"], json(kJoints));
@@ -260,6 +265,29 @@ TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
   EXPECT_FALSE(plan["feasible"].get<bool>());
   EXPECT_FALSE(plan["failure"].get<std::string>().empty());
   EXPECT_FALSE(plan["reason"].get<std::string>().empty());
+}
+
+// The supine experiments run on the shipped skeleton5-deep-knee (the knee folds to 170
+// degrees; skeleton5's 150 allows no way up): a step-0.05 map built through the daemon plans
+// supine to standing at full torque, folding the knee past 150 degrees, every waypoint within
+// the limits; 40 Nm, below this map's frontier (47 Nm), is an honest "no path".
+TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobot) {
+  RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5-deep-knee",
+                         "--surface", "flat", "--name", "deep-knee", "--step", "0.05", "--json"});
+  ASSERT_EQ(build.exit_code, 0) << build.err;
+  json plan = CliJson(Cli({"plan", "--map", "deep-knee", "--start", "supine", "--json"}));
+  CheckPlanJson(plan, 100, 100);
+  double deepest_knee = 0;
+  for (const json& w : plan["waypoints"]) deepest_knee = std::max(deepest_knee, w["q"][3].get<double>());
+  EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
+  std::vector<std::string> below = {"plan", "--map", "deep-knee", "--start", "supine", "--json"};
+  for (const std::string& j : kJoints) {
+    below.push_back("--torque-limit");
+    below.push_back(j + "=40");
+  }
+  json weak = CliJson(Cli(below));
+  EXPECT_FALSE(weak["feasible"].get<bool>());
+  EXPECT_EQ(weak["failure"], "no path");
 }
 
 // The thesis's experiments (4.4), from prone on the one stored map, through the CLI: full

@@ -24,7 +24,7 @@ using namespace foothold;
 using namespace foothold::pim;
 
 int main() {
-  const robot::RobotModel model = LoadSkeleton5();
+  const robot::RobotModel model = LoadRobotForTools();
   const geometry::Surface flat = LoadGround(std::getenv("PIM_SURFACE") ? std::getenv("PIM_SURFACE") : "flat");
   RecoveryBuildParams params;
   params.sampling.step = std::getenv("PIM_STEP") ? std::atof(std::getenv("PIM_STEP")) : 0.2;

@@ -2,6 +2,7 @@
 // uses only kinematics: the static equation with the plan's own torques and forces, friction
 // cones, torque limits, contacts on the ground, no penetration, one contact change at a time,
 // and the stated resolution.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -390,6 +391,33 @@ TEST(Recovery, ProneGetsUpOnCurvedGround) {
   const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample);
   EXPECT_FALSE(world.map.info().translation_invariant);
   ExpectProneGetsUp(world, *StandingFor(world.model));
+}
+
+// Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same
+// skeleton with the knee folding to 170 degrees (deploy/robots/skeleton5-deep-knee) gets up on a
+// step-0.05 map: it sits, props itself on the forearm, swings the feet under the hip in a full
+// squat and stands. The plan folds the knee past skeleton5's 150 degrees, which is why the
+// human-like robot cannot follow it. Measured: 16 contact changes, 9 ms; about 10 000 vertices
+// built in 22 s on 2 threads.
+TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170Degrees) {
+  const robot::RobotModel model = LoadDeployRobot("skeleton5-deep-knee");
+  const geometry::Surface flat = LoadGround("flat");
+  RecoveryBuildParams params;
+  params.sampling.step = 0.05;
+  params.threads = 2;
+  absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params);
+  ASSERT_TRUE(map.ok()) << map.status();
+  const Eigen::VectorXd supine = *NamedPose(model, flat, "supine");
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, 100.0);
+  absl::StatusOr<RecoveryPlan> plan =
+      RecoveryPlanner(*map, model, flat).Plan(supine, std::nullopt, *StandingFor(model), q);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  ASSERT_TRUE(plan->feasible) << plan->reason;
+  CheckPlan(*plan, model, flat, supine, q.limits, 0.02);
+  double deepest_knee = 0.0;
+  for (const Waypoint& w : plan->waypoints) deepest_knee = std::max(deepest_knee, w.q[robot::kBaseDofs]);
+  EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ enum Flag : std::uint8_t { kFeasible = 1, kReleases = 2, kSitting = 4 };
 int main(int argc, char** argv) {
   const double lean_step = argc > 1 ? std::atof(argv[1]) : 2.0;
   const double step = argc > 2 ? std::atof(argv[2]) : 4.0;
-  const robot::RobotModel model = pim::LoadSkeleton5();
+  const robot::RobotModel model = pim::LoadRobotForTools();
   const int n[5] = {static_cast<int>((90.0 - kLeanLow) / lean_step) + 1, static_cast<int>(150 / step) + 1,
                     static_cast<int>(170 / step) + 1, static_cast<int>(240 / step) + 1, 2};
   long stride[5];

@@ -3,10 +3,13 @@
 #define FOOTHOLD_TESTS_PIM_TEST_DATA_H_
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <map>
 #include <memory>
+#include <numbers>
+#include <optional>
 #include <tuple>
 #include <sstream>
 #include <string>
@@ -20,6 +23,7 @@
 #include "core/pim/pose_check.h"
 #include "core/pim/roadmap.h"
 #include "core/robot/skeleton5.h"
+#include "core/robot/urdf_import.h"
 
 namespace foothold::pim {
 
@@ -35,10 +39,51 @@ inline geometry::Surface LoadGround(const std::string& name) {
   return *std::move(s);
 }
 
+// The shipped skeleton5 with other ranges for some joints, "knee=0:178,hip=-178:178" (degrees):
+// to ask which joint range a result depends on. Dev tools read it from PIM_JOINT_RANGE
+// (LoadRobotForTools).
+inline robot::RobotModel WithJointRanges(const robot::RobotModel& model, const std::string& ranges) {
+  std::vector<robot::Joint> joints = model.joints();
+  std::stringstream in(ranges);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const std::size_t eq = item.find('='), colon = item.find(':', eq);
+    EXPECT_TRUE(eq != std::string::npos && colon != std::string::npos) << "bad joint range " << item;
+    if (eq == std::string::npos || colon == std::string::npos) continue;
+    const std::optional<int> j = model.FindJoint(item.substr(0, eq));
+    EXPECT_TRUE(j.has_value()) << "no joint " << item.substr(0, eq);
+    if (!j) continue;
+    joints[*j].lower = std::stod(item.substr(eq + 1, colon - eq - 1)) * std::numbers::pi / 180.0;
+    joints[*j].upper = std::stod(item.substr(colon + 1)) * std::numbers::pi / 180.0;
+  }
+  absl::StatusOr<robot::RobotModel> m = robot::MakeRobotModel(model.name(), model.links(), joints,
+                                                              model.contacts(), model.default_friction());
+  EXPECT_TRUE(m.ok()) << m.status();
+  return *std::move(m);
+}
+
 inline robot::RobotModel LoadSkeleton5() {
   absl::StatusOr<robot::RobotModel> m = robot::skeleton5::Load(FOOTHOLD_DEPLOY_DIR);
   EXPECT_TRUE(m.ok()) << m.status();
   return *std::move(m);
+}
+
+// A robot shipped in deploy/robots by name (NAME.urdf and NAME.contacts.json).
+inline robot::RobotModel LoadDeployRobot(const std::string& name) {
+  const std::string dir = std::string(FOOTHOLD_DEPLOY_DIR) + "/robots/";
+  absl::StatusOr<robot::RobotModel> m =
+      robot::LoadRobotFiles(dir + name + ".urdf", dir + name + ".contacts.json");
+  EXPECT_TRUE(m.ok()) << m.status();
+  return *std::move(m);
+}
+
+// For the dev tools: the robot PIM_ROBOT names (default skeleton5), with PIM_JOINT_RANGE
+// applied when it is set.
+inline robot::RobotModel LoadRobotForTools() {
+  const char* name = std::getenv("PIM_ROBOT");
+  robot::RobotModel model = name ? LoadDeployRobot(name) : LoadSkeleton5();
+  const char* ranges = std::getenv("PIM_JOINT_RANGE");
+  return ranges ? WithJointRanges(model, ranges) : model;
 }
 
 // The default robot on one of the shipped grounds, and a map of them built once per test

@@ -1,11 +1,15 @@
 // The thesis's recovery experiments (4.4; issue 5), reproduced on one map per ground:
 //   pim_experiments [ground] [lattice step] [per_sample]
+// PIM_ROBOT=NAME runs another robot of deploy/robots (e.g. skeleton5-deep-knee);
+// PIM_JOINT_RANGE="knee=0:178,..." (degrees) widens or narrows its joint ranges.
 // For every named fallen pose: a plan at the build limits (100 Nm), the lowest uniform limit at
 // which the map plans (the frontier) with the pose that needs it, that limit with the elbow at a
 // quarter of it (from the same map, by masking), and the answer just below the frontier. Each
 // line gives the contact-state sequence, the peak torque ratio per joint, the plan length and the
 // query time. Not a test: the numbers go in the README; recovery_test.cc asserts the shape.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -43,6 +47,17 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
   for (int j = 0; j < plan.peak_ratio.size(); ++j) {
     std::cout << " " << model.joints()[j].name << " " << std::setprecision(2) << plan.peak_ratio[j];
   }
+  // The joint range the plan uses, to compare with the model's (see PIM_JOINT_RANGE).
+  std::cout << "\n    joints used (deg):";
+  for (int j = 0; j < model.num_joints(); ++j) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Waypoint& w : plan.waypoints) {
+      lo = std::min(lo, w.q[robot::kBaseDofs + j]);
+      hi = std::max(hi, w.q[robot::kBaseDofs + j]);
+    }
+    std::cout << " " << model.joints()[j].name << " " << std::setprecision(3) << lo * 180 / std::numbers::pi
+              << ".." << hi * 180 / std::numbers::pi;
+  }
   std::cout << "\n    states:";
   for (ContactState s : plan.states) std::cout << " [" << StateName(s, ContactNames(model)) << "]";
   std::cout << "\n";
@@ -52,7 +67,7 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
 
 int main(int argc, char** argv) {
   const std::string ground_name = argc > 1 ? argv[1] : "flat";
-  const robot::RobotModel model = LoadSkeleton5();
+  const robot::RobotModel model = LoadRobotForTools();
   const geometry::Surface ground = LoadGround(ground_name);
   RecoveryBuildParams params;
   params.sampling.step = argc > 2 ? std::atof(argv[2]) : 0.2;
@@ -116,6 +131,22 @@ int main(int argc, char** argv) {
     Eigen::VectorXd weak = frontier->limits;
     weak[3] /= 4.0;
     timed(weak, "frontier, elbow at a quarter");
+    // The weakest elbow the plan survives with the other joints at the frontier (bisection on
+    // the full planner, 1 % of the frontier).
+    auto plans = [&](const Eigen::VectorXd& limits) {
+      QueryParams q;
+      q.limits = limits;
+      absl::StatusOr<RecoveryPlan> p = planner.Plan(*start, std::nullopt, standing, q);
+      return p.ok() && p->feasible;
+    };
+    double weak_ok = frontier->limits[3], weak_fails = 0.0;
+    while (weak_ok - weak_fails > 0.01 * frontier->limits[3]) {
+      Eigen::VectorXd probe = frontier->limits;
+      probe[3] = 0.5 * (weak_ok + weak_fails);
+      (plans(probe) ? weak_ok : weak_fails) = probe[3];
+    }
+    weak[3] = weak_ok;
+    timed(weak, "frontier, weakest elbow " + std::to_string(weak_ok).substr(0, 5) + " Nm");
     Eigen::VectorXd weak_elbow = build;
     weak_elbow[3] /= 4.0;
     timed(weak_elbow, "100 Nm, elbow at 25 Nm");

@@ -68,7 +68,10 @@ TEST_F(RecoveryServerTest, RobotRegistry) {
   EXPECT_EQ(spaced->robot().content_hash(), robot->content_hash());
   absl::StatusOr<std::vector<v1::Robot>> list = c->ListRobots();
   ASSERT_TRUE(list.ok());
-  EXPECT_EQ(list->size(), 1u);
+  ASSERT_EQ(list->size(), 2u);
+  EXPECT_EQ((*list)[0].name(), "skeleton5");
+  EXPECT_EQ((*list)[1].name(), "skeleton5-deep-knee");  // the supine experiments' robot
+  EXPECT_NE((*list)[1].content_hash(), robot->content_hash());
 }
 
 TEST_F(RecoveryServerTest, AddRobotNeedsTheToken) {
