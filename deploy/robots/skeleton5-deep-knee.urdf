@@ -7,9 +7,9 @@
   Why it ships: with skeleton5's human-like ranges no quasi-static way up from supine exists in
   the plane (README, "Supine"): sitting keeps the centre of mass behind the heel, and the pose that
   would bring it over the feet needs the knee past 150 or the hip folded past 140. Widened one at
-  a time, the knee to 170 or the hip to 178 lets the map plan supine to standing, 165 and 170
-  do not. This robot is the nearer of the two to a person (a deep squat rather than a torso
-  folded flat onto the legs), so the thesis's supine experiments run on it.
+  a time on step-0.05 maps, the knee to 170 or the hip to 178 lets the map plan supine to
+  standing; the knee to 165 or 168, or the hip to 170, does not. A deep squat is nearer to a
+  person than a torso folded flat onto the legs, so the supine experiments run on this robot.
 
   Ranges, in skeleton5's sign:
     knee      0 .. 170 deg
