@@ -48,7 +48,9 @@ struct QueryParams {
   double resolution = 0.02;           // m
   double contact_change_cost = 0.1;   // m of travel a contact change is worth
   double effort_weight = 0.2;
-  int steer_candidates = 8;           // vertices tried when steering a pose onto the map
+  // Vertices tried when steering a pose onto the map, nearest first. 8 was too few on curved
+  // ground (curled on a 4 m valley needs more); a failing candidate costs about 3 ms.
+  int steer_candidates = 32;
   std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 

@@ -13,6 +13,19 @@ namespace {
 
 constexpr double kSamePlace = 1e-6;  // m of arc length
 
+// q moved rigidly so that its first active contact sits where `onto`'s does: an IK seed with
+// q's posture at `onto`'s place.
+Eigen::VectorXd MovedOnto(const robot::RobotModel& model, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& onto, ContactState state) {
+  const int anchor = ActiveContacts(state).front();
+  const Eigen::Vector2d shift = kinematics::Kinematics(model, onto).ContactPosition(anchor) -
+                                kinematics::Kinematics(model, q).ContactPosition(anchor);
+  Eigen::VectorXd moved = q;
+  moved[0] += shift.x();
+  moved[1] += shift.y();
+  return moved;
+}
+
 }  // namespace
 
 std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q, ContactState state) {
@@ -35,6 +48,12 @@ std::vector<int> Steering::NearestFirst(const Eigen::VectorXd& q, ContactState s
 
 std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
                                             bool forward) const {
+  if (std::optional<Connection> c = SteerTo(q, state, v, forward, false)) return c;
+  return SteerTo(q, state, v, forward, true);
+}
+
+std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
+                                            bool forward, bool posture_first) const {
   const PoseChecker& poses = mask_->poses();
   const Vertex& target = mask_->map().vertices()[v];
   const Placement goal = PlacementAt(state, ArcLengths(poses, target.q, state), *geometry_);
@@ -57,6 +76,16 @@ std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactSta
     out.cost += motion.travel;
     return true;
   };
+  // Posture first: take the vertex's posture where the pose's contacts are, then slide in it
+  // (on curved ground the pose's own posture, stretched lying flat, may not survive a slide).
+  if (posture_first) {
+    const ik::IkResult ik = ik::SolveIkOnSurface(poses.model(), poses.surface(), here.Targets(),
+                                                 MovedOnto(poses.model(), target.q, current, state));
+    if (!ik.converged || !poses.Feasible(ik.q, state)) return std::nullopt;
+    if (!append(here, here, current, ik.q, {})) return std::nullopt;
+    out.steps.push_back({ik.q, state, {}, -1});
+    current = ik.q;
+  }
   // Slide the free contacts onto the vertex's placement one at a time.
   for (std::size_t i = 0; i < here.contacts.size(); ++i) {
     if (here.parent[i] >= 0 || std::abs(here.s[i] - goal.s[i]) <= kSamePlace) continue;

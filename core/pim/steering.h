@@ -1,6 +1,7 @@
 // Steering a pose onto the map (thesis 3.3): within its own contact state, slide its free
-// contacts one at a time onto a vertex's placement, then change posture at fixed contacts; every
-// motion is Reachable (Alg. 2) under the query's limits.
+// contacts one at a time onto a vertex's placement, then change posture at fixed contacts (or
+// the posture first, then the slides); every motion is Reachable (Alg. 2) under the query's
+// limits.
 #ifndef FOOTHOLD_CORE_PIM_STEERING_H_
 #define FOOTHOLD_CORE_PIM_STEERING_H_
 
@@ -59,7 +60,10 @@ class Steering {
 
  private:
   std::vector<int> NearestFirst(const Eigen::VectorXd& q, ContactState state) const;
+  // Slides first, then the posture change; failing that, the posture change first.
   std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v, bool forward) const;
+  std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v, bool forward,
+                                    bool posture_first) const;
 
   MaskedMap* mask_;
   const MotionChecker* motions_;

@@ -384,13 +384,38 @@ TEST(Recovery, ProneGetsUpOnTheIncline) {
 }
 
 // The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
-// invariance, so the anchor runs over the whole profile): prone in the middle valley gets up,
-// moving to where the valley is flat enough to stand upright (measured: step 0.3, 15 251
-// vertices, 94 s to build on 2 threads).
-TEST(Recovery, ProneGetsUpOnCurvedGround) {
+// invariance, so the anchor runs over the whole profile): prone and curled in the middle valley
+// get up, moving to where the valley is flat enough to stand upright (measured: step 0.3,
+// 15 251 vertices, 94 s to build on 2 threads). Off the lattice, a start must slide onto it;
+// of perturbed prone starts 29 of 40 plan (13 of 40 before steering tried the vertex's posture
+// first and 32 vertices instead of 8); the rest lie on toe+knee+hip+hand and no slide reaches
+// a vertex of that state or of one with a contact fewer.
+TEST(Recovery, ProneAndCurledGetUpOnCurvedGround) {
   const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample);
   EXPECT_FALSE(world.map.info().translation_invariant);
-  ExpectProneGetsUp(world, *StandingFor(world.model));
+  const StandingGoal standing = *StandingFor(world.model);
+  ExpectProneGetsUp(world, standing);
+  const Eigen::VectorXd curled = *NamedPose(world.model, world.ground, "curled");
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, 100.0);
+  const RecoveryPlanner planner(world.map, world.model, world.ground);
+  absl::StatusOr<RecoveryPlan> plan = planner.Plan(curled, std::nullopt, standing, q);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  CheckPlan(*plan, world.model, world.ground, curled, q.limits, 0.02);
+
+  const std::vector<Eigen::VectorXd> starts =
+      PerturbedProneStarts(world.model, world.ground, Prone(world.model, world.ground), 40, 2026);
+  ASSERT_EQ(starts.size(), 40u);
+  int planned = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    absl::StatusOr<RecoveryPlan> p = planner.Plan(start, std::nullopt, standing, q);
+    ASSERT_TRUE(p.ok()) << p.status();
+    if (!p->feasible) continue;
+    ++planned;
+    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02);
+  }
+  std::cout << "curved ground, perturbed prone starts: " << planned << " of 40 planned\n";
+  EXPECT_GE(planned, 28);
 }
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same

@@ -63,6 +63,13 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
   std::cout << "\n";
 }
 
+// PIM_STEER_CANDIDATES: how many map vertices steering tries (QueryParams::steer_candidates).
+QueryParams BaseQuery() {
+  QueryParams q;
+  if (const char* n = std::getenv("PIM_STEER_CANDIDATES")) q.steer_candidates = std::atoi(n);
+  return q;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,6 +103,28 @@ int main(int argc, char** argv) {
   StandingGoal standing = *StandingFor(model);
   if (const char* tilt = std::getenv("PIM_TILT_DEG")) standing.upright_tolerance = std::atof(tilt) * std::numbers::pi / 180;
   const Eigen::VectorXd build = map->info().build_limits;
+  // PIM_PERTURBED=N: the success rate over N perturbed prone starts at the build limits.
+  if (const char* n = std::getenv("PIM_PERTURBED")) {
+    absl::StatusOr<Eigen::VectorXd> prone = NamedPose(model, ground, "prone");
+    if (!prone.ok()) {
+      std::cerr << prone.status() << "\n";
+      return 1;
+    }
+    const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(model, ground, *prone, std::atoi(n), 2026);
+    int planned = 0, not_steerable = 0;
+    for (const Eigen::VectorXd& start : starts) {
+      QueryParams q = BaseQuery();
+      q.limits = build;
+      absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
+      if (plan.ok() && plan->feasible) ++planned;
+      if (plan.ok() && plan->failure == Failure::kStart) {
+        ++not_steerable;
+        if (std::getenv("PIM_VERBOSE")) std::cout << "  not steerable: " << plan->reason << "\n";
+      }
+    }
+    std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
+              << not_steerable << " not steerable\n";
+  }
   for (const std::string& name : PoseNames()) {
     absl::StatusOr<Eigen::VectorXd> start = NamedPose(model, ground, name);
     std::cout << name << ":\n";
@@ -104,7 +133,7 @@ int main(int argc, char** argv) {
       continue;
     }
     auto timed = [&](const Eigen::VectorXd& limits, const std::string& label) {
-      QueryParams q;
+      QueryParams q = BaseQuery();
       q.limits = limits;
       const auto t = std::chrono::steady_clock::now();
       absl::StatusOr<RecoveryPlan> plan = planner.Plan(*start, std::nullopt, standing, q);
@@ -134,7 +163,7 @@ int main(int argc, char** argv) {
     // The weakest elbow the plan survives with the other joints at the frontier (bisection on
     // the full planner, 1 % of the frontier).
     auto plans = [&](const Eigen::VectorXd& limits) {
-      QueryParams q;
+      QueryParams q = BaseQuery();
       q.limits = limits;
       absl::StatusOr<RecoveryPlan> p = planner.Plan(*start, std::nullopt, standing, q);
       return p.ok() && p->feasible;
