@@ -1,15 +1,16 @@
 <?xml version="1.0"?>
 <!--
   skeleton5-deep-knee: skeleton5 (see skeleton5.urdf for frames, signs and masses) with the knee
-  folding to 170 degrees instead of 150: heel to buttock, the full squat. Everything else is the
-  same.
+  folding to 170 degrees instead of 150: heel to buttock, kneeling sitting back on the heels.
+  Everything else is the same.
 
   Why it ships: with skeleton5's human-like ranges no quasi-static way up from supine exists in
   the plane (README, "Supine"): sitting keeps the centre of mass behind the heel, and the pose that
   would bring it over the feet needs the knee past 150 or the hip folded past 140. Widened one at
   a time on step-0.05 maps, the knee to 170 or the hip to 178 lets the map plan supine to
-  standing; the knee to 165 or 168, or the hip to 170, does not. A deep squat is nearer to a
-  person than a torso folded flat onto the legs, so the supine experiments run on this robot.
+  standing; the knee to 165 or 168, or the hip to 170, does not. Kneeling on folded knees is
+  nearer to a person than a torso folded flat onto the legs, so the supine experiments run on
+  this robot.
 
   Ranges, in skeleton5's sign:
     knee      0 .. 170 deg

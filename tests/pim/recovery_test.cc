@@ -420,8 +420,8 @@ TEST(Recovery, ProneAndCurledGetUpOnCurvedGround) {
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same
 // skeleton with the knee folding to 170 degrees (deploy/robots/skeleton5-deep-knee) gets up on a
-// step-0.05 map: it sits, props itself on the forearm, swings the feet under the hip in a full
-// squat and stands. The plan folds the knee past skeleton5's 150 degrees, which is why the
+// step-0.05 map: it bridges up, props itself on the forearm, kneels sitting back on its heels
+// and stands. The plan folds the knee past skeleton5's 150 degrees, which is why the
 // human-like robot cannot follow it. Measured: 16 contact changes, 9 ms; about 10 000 vertices
 // built in 22 s on 2 threads.
 TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170Degrees) {
