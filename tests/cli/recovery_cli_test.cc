@@ -127,7 +127,7 @@ TEST_F(RecoveryCliTest, BadRobotsAreOneLineWithTheParsersMessage) {
   RunResult bad_contacts = Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", contacts});
   ExpectOneErrorLine(bad_contacts, 1, "no_such_link");
   ExpectOneErrorLine(Cli({"robots", "add", Deploy("robots/skeleton5.urdf")}), 2, "--contacts");
-  EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 1u);
+  EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 2u);  // the defaults only
 }
 
 TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
