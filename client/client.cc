@@ -2,6 +2,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <mutex>
 #include <thread>
 
 namespace foothold {
@@ -35,33 +36,66 @@ std::string MapStateName(v1::MapState state) {
   }
 }
 
-absl::StatusOr<std::unique_ptr<Client>> Client::Connect(const std::string& address,
-                                                        ClientOptions options) {
-  if (address.empty()) return absl::InvalidArgumentError("server address is empty");
-  if (options.max_attempts < 1) return absl::InvalidArgumentError("max_attempts must be >= 1");
+// A channel and its stubs; replaced whole when a call finds the server unreachable.
+struct Client::Stubs {
+  std::shared_ptr<grpc::Channel> channel;
+  std::unique_ptr<grpc::health::v1::Health::Stub> health;
+  std::unique_ptr<v1::Registry::Stub> registry;
+  std::unique_ptr<v1::Maps::Stub> maps;
+  std::unique_ptr<v1::Planner::Stub> planner;
+};
+
+absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::string& address,
+                                                                  const ClientOptions& options,
+                                                                  bool own_connection) {
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(512 << 20);
   args.SetMaxSendMessageSize(16 << 20);
-  if (options.own_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  if (own_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
   std::shared_ptr<grpc::ChannelCredentials> credentials = grpc::InsecureChannelCredentials();
   if (!options.tls_root_pem.empty()) {
     grpc::SslCredentialsOptions ssl;
     ssl.pem_root_certs = options.tls_root_pem;
     credentials = grpc::SslCredentials(ssl);
   }
-  std::shared_ptr<grpc::Channel> channel = grpc::CreateCustomChannel(address, credentials, args);
-  if (!channel) return absl::InvalidArgumentError("cannot create a channel to " + address);
-  return std::unique_ptr<Client>(new Client(address, options, std::move(channel)));
+  auto stubs = std::make_shared<Stubs>();
+  stubs->channel = grpc::CreateCustomChannel(address, credentials, args);
+  if (!stubs->channel) return absl::InvalidArgumentError("cannot create a channel to " + address);
+  stubs->health = grpc::health::v1::Health::NewStub(stubs->channel);
+  stubs->registry = v1::Registry::NewStub(stubs->channel);
+  stubs->maps = v1::Maps::NewStub(stubs->channel);
+  stubs->planner = v1::Planner::NewStub(stubs->channel);
+  return std::shared_ptr<const Stubs>(std::move(stubs));
 }
 
-Client::Client(std::string address, ClientOptions options, std::shared_ptr<grpc::Channel> channel)
-    : address_(std::move(address)),
-      options_(options),
-      channel_(std::move(channel)),
-      health_(grpc::health::v1::Health::NewStub(channel_)),
-      registry_(v1::Registry::NewStub(channel_)),
-      maps_(v1::Maps::NewStub(channel_)),
-      planner_(v1::Planner::NewStub(channel_)) {}
+absl::StatusOr<std::unique_ptr<Client>> Client::Connect(const std::string& address,
+                                                        ClientOptions options) {
+  if (address.empty()) return absl::InvalidArgumentError("server address is empty");
+  if (options.max_attempts < 1) return absl::InvalidArgumentError("max_attempts must be >= 1");
+  absl::StatusOr<std::shared_ptr<const Stubs>> stubs = Dial(address, options, options.own_connection);
+  if (!stubs.ok()) return stubs.status();
+  return std::unique_ptr<Client>(new Client(address, options, *std::move(stubs)));
+}
+
+Client::Client(std::string address, ClientOptions options, std::shared_ptr<const Stubs> stubs)
+    : address_(std::move(address)), options_(options), stubs_(std::move(stubs)) {}
+
+Client::~Client() = default;
+
+std::shared_ptr<const Client::Stubs> Client::Current() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return stubs_;
+}
+
+void Client::Reconnect(const Stubs* failed) {
+  // gRPC 1.51's pick_first can stay in TRANSIENT_FAILURE on a channel after the server comes
+  // back (a fresh channel connects at once), so a call that found the server unreachable
+  // retries on a fresh channel of its own subchannels. Concurrent callers replace it once.
+  absl::StatusOr<std::shared_ptr<const Stubs>> fresh = Dial(address_, options_, true);
+  if (!fresh.ok()) return;
+  std::lock_guard<std::mutex> lock(mu_);
+  if (stubs_.get() == failed) stubs_ = *std::move(fresh);
+}
 
 void Client::Prepare(grpc::ClientContext& ctx) const {
   if (!options_.token.empty()) ctx.AddMetadata("authorization", "Bearer " + options_.token);
@@ -76,10 +110,12 @@ absl::Status Client::WithRetries(const Call& call,
     grpc::ClientContext ctx;
     Prepare(ctx);
     SetDeadline(ctx, timeout.value_or(options_.timeout));
-    status = call(ctx);
+    const std::shared_ptr<const Stubs> stubs = Current();
+    status = call(ctx, *stubs);
     if (status.error_code() != grpc::StatusCode::UNAVAILABLE || attempt >= options_.max_attempts) {
       break;
     }
+    Reconnect(stubs.get());
     std::this_thread::sleep_for(backoff);
     backoff *= 2;
   }
@@ -97,9 +133,9 @@ absl::Status Client::WithRetries(const Call& call,
 absl::Status Client::Health() {
   grpc::health::v1::HealthCheckResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) {
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
         grpc::health::v1::HealthCheckRequest request;
-        return health_->Check(&ctx, request, &response);
+        return s.health->Check(&ctx, request, &response);
       },
       std::nullopt);
   if (!status.ok()) return status;
@@ -116,7 +152,7 @@ absl::StatusOr<v1::AddSurfaceResponse> Client::AddSurface(const std::string& jso
   request.set_name(name);
   v1::AddSurfaceResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return registry_->AddSurface(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->AddSurface(&ctx, request, &response); },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -127,7 +163,7 @@ absl::StatusOr<v1::Surface> Client::GetSurface(const std::string& name) {
   request.set_name(name);
   v1::Surface response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return registry_->GetSurface(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->GetSurface(&ctx, request, &response); },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -136,8 +172,8 @@ absl::StatusOr<v1::Surface> Client::GetSurface(const std::string& name) {
 absl::StatusOr<std::vector<v1::Surface>> Client::ListSurfaces() {
   v1::ListSurfacesResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) {
-        return registry_->ListSurfaces(&ctx, v1::ListSurfacesRequest(), &response);
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.registry->ListSurfaces(&ctx, v1::ListSurfacesRequest(), &response);
       },
       std::nullopt);
   if (!status.ok()) return status;
@@ -151,7 +187,7 @@ absl::StatusOr<v1::AddRobotResponse> Client::AddRobot(const std::string& urdf,
   request.set_contacts_json(contacts_json);
   v1::AddRobotResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return registry_->AddRobot(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->AddRobot(&ctx, request, &response); },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -162,7 +198,7 @@ absl::StatusOr<v1::Robot> Client::GetRobot(const std::string& name) {
   request.set_name(name);
   v1::Robot response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return registry_->GetRobot(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->GetRobot(&ctx, request, &response); },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -171,8 +207,8 @@ absl::StatusOr<v1::Robot> Client::GetRobot(const std::string& name) {
 absl::StatusOr<std::vector<v1::Robot>> Client::ListRobots() {
   v1::ListRobotsResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) {
-        return registry_->ListRobots(&ctx, v1::ListRobotsRequest(), &response);
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.registry->ListRobots(&ctx, v1::ListRobotsRequest(), &response);
       },
       std::nullopt);
   if (!status.ok()) return status;
@@ -181,7 +217,7 @@ absl::StatusOr<std::vector<v1::Robot>> Client::ListRobots() {
 
 absl::StatusOr<v1::BuildMapEvent> Client::Follow(
     const std::function<std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>>(
-        grpc::ClientContext*)>& open,
+        grpc::ClientContext*, const Stubs&)>& open,
     const BuildCallback& on_event, std::optional<std::chrono::milliseconds> timeout,
     bool first_only) {
   std::chrono::milliseconds backoff = options_.initial_backoff;
@@ -190,7 +226,8 @@ absl::StatusOr<v1::BuildMapEvent> Client::Follow(
     Prepare(ctx);
     if (timeout) SetDeadline(ctx, *timeout);
     if (first_only) SetDeadline(ctx, timeout.value_or(options_.timeout));
-    std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>> reader = open(&ctx);
+    const std::shared_ptr<const Stubs> stubs = Current();
+    std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>> reader = open(&ctx, *stubs);
     v1::BuildMapEvent event;
     std::optional<v1::BuildMapEvent> last;
     while (reader->Read(&event)) {
@@ -206,6 +243,7 @@ absl::StatusOr<v1::BuildMapEvent> Client::Follow(
     // Only a stream that never got through is retried; a broken one reports its status.
     if (status.error_code() == grpc::StatusCode::UNAVAILABLE && !last &&
         attempt < options_.max_attempts) {
+      Reconnect(stubs.get());
       std::this_thread::sleep_for(backoff);
       backoff *= 2;
       continue;
@@ -225,12 +263,12 @@ absl::StatusOr<v1::BuildMapEvent> Client::Follow(
 absl::StatusOr<v1::BuildMapEvent> Client::BuildMap(const v1::BuildMapRequest& request,
                                                    const BuildCallback& on_event,
                                                    std::optional<std::chrono::milliseconds> timeout) {
-  return Follow([&](grpc::ClientContext* ctx) { return maps_->BuildMap(ctx, request); }, on_event,
+  return Follow([&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->BuildMap(ctx, request); }, on_event,
                 timeout, false);
 }
 
 absl::StatusOr<v1::BuildMapEvent> Client::StartBuild(const v1::BuildMapRequest& request) {
-  return Follow([&](grpc::ClientContext* ctx) { return maps_->BuildMap(ctx, request); }, {},
+  return Follow([&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->BuildMap(ctx, request); }, {},
                 std::nullopt, true);
 }
 
@@ -239,7 +277,7 @@ absl::StatusOr<v1::BuildMapEvent> Client::WatchMap(const std::string& name,
                                                    std::optional<std::chrono::milliseconds> timeout) {
   v1::MapRef ref;
   ref.set_name(name);
-  return Follow([&](grpc::ClientContext* ctx) { return maps_->WatchMap(ctx, ref); }, on_event,
+  return Follow([&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->WatchMap(ctx, ref); }, on_event,
                 timeout, false);
 }
 
@@ -248,7 +286,7 @@ absl::StatusOr<v1::MapRecord> Client::GetMap(const std::string& name) {
   ref.set_name(name);
   v1::MapRecord response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return maps_->GetMap(&ctx, ref, &response); }, std::nullopt);
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->GetMap(&ctx, ref, &response); }, std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -256,8 +294,8 @@ absl::StatusOr<v1::MapRecord> Client::GetMap(const std::string& name) {
 absl::StatusOr<std::vector<v1::MapRecord>> Client::ListMaps() {
   v1::ListMapsResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) {
-        return maps_->ListMaps(&ctx, v1::ListMapsRequest(), &response);
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.maps->ListMaps(&ctx, v1::ListMapsRequest(), &response);
       },
       std::nullopt);
   if (!status.ok()) return status;
@@ -269,7 +307,7 @@ absl::StatusOr<v1::ExportMapResponse> Client::ExportMap(const std::string& name)
   ref.set_name(name);
   v1::ExportMapResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return maps_->ExportMap(&ctx, ref, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->ExportMap(&ctx, ref, &response); },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -280,7 +318,7 @@ absl::Status Client::DeleteMap(const std::string& name) {
   ref.set_name(name);
   v1::DeleteMapResponse response;
   return WithRetries(
-      [&](grpc::ClientContext& ctx) { return maps_->DeleteMap(&ctx, ref, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->DeleteMap(&ctx, ref, &response); },
       std::nullopt);
 }
 
@@ -289,7 +327,7 @@ absl::StatusOr<v1::MapRecord> Client::CancelBuild(const std::string& name) {
   ref.set_name(name);
   v1::MapRecord response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return maps_->CancelBuild(&ctx, ref, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->CancelBuild(&ctx, ref, &response); },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -299,7 +337,7 @@ absl::StatusOr<v1::PlanResponse> Client::Plan(const v1::PlanRequest& request,
                                               std::optional<std::chrono::milliseconds> timeout) {
   v1::PlanResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx) { return planner_->Plan(&ctx, request, &response); }, timeout);
+      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.planner->Plan(&ctx, request, &response); }, timeout);
   if (!status.ok()) return status;
   return response;
 }
@@ -325,7 +363,9 @@ std::unique_ptr<PlanBatchStream> Client::OpenPlanBatch() {
   std::unique_ptr<PlanBatchStream> s(new PlanBatchStream());
   s->context_ = std::make_unique<grpc::ClientContext>();
   Prepare(*s->context_);
-  s->stream_ = planner_->PlanBatch(s->context_.get());
+  std::shared_ptr<const Stubs> stubs = Current();
+  s->stream_ = stubs->planner->PlanBatch(s->context_.get());
+  s->connection_ = std::move(stubs);  // the channel outlives the stream
   return s;
 }
 

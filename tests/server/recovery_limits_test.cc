@@ -81,11 +81,15 @@ TEST_F(RecoveryLimitsTest, DeadlineIsHonouredOnTheServerAndTheDaemonStaysHealthy
   auto d = WithMap({"--plan-threads", "1", "--max-queued-plans", "1000"});
   auto c = Connect(*d);
   ASSERT_TRUE(c->Plan(Prone()).ok());  // warm: the map is in the cache
-  // A deadline shorter than a plan: DEADLINE_EXCEEDED, promptly.
+  // A deadline much shorter than a plan: DEADLINE_EXCEEDED, promptly. The plan is densified to
+  // 2 mm, tens of ms of work: against a 2-3 ms plan a loaded machine could deliver the answer
+  // before the client's 1 ms timer fired (seen once under ctest -j2).
+  v1::PlanRequest slow = Prone();
+  slow.mutable_recovery()->set_resolution(0.002);
   std::vector<double> ms;
   for (int i = 0; i < 20; ++i) {
     const auto t0 = Clock::now();
-    absl::StatusOr<v1::PlanResponse> late = c->Plan(Prone(), std::chrono::milliseconds(1));
+    absl::StatusOr<v1::PlanResponse> late = c->Plan(slow, std::chrono::milliseconds(1));
     ms.push_back(MsSince(t0));
     EXPECT_EQ(late.status().code(), absl::StatusCode::kDeadlineExceeded) << late.status();
   }

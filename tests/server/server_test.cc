@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <thread>
 
@@ -582,7 +584,7 @@ TEST_F(ServerTest, ServesTlsWhenConfigured) {
 }
 
 TEST_F(ServerTest, RetriesUntilTheServerIsUp) {
-  // A client made before the daemon exists rides out UNAVAILABLE with retries.
+  // With nobody listening, UNAVAILABLE naming the address.
   ClientOptions o;
   o.max_attempts = 1;
   auto dead = Client::Connect("127.0.0.1:1", o);
@@ -590,6 +592,30 @@ TEST_F(ServerTest, RetriesUntilTheServerIsUp) {
   absl::Status s = (*dead)->Health();
   EXPECT_EQ(s.code(), absl::StatusCode::kUnavailable);
   EXPECT_THAT(std::string(s.message()), HasSubstr("127.0.0.1:1"));
+
+  // A client whose server restarts rides it out: it fails while the server is down, and the
+  // first call after the server is back gets through within its retries (100 + 200 ms). Over
+  // the old channel it did not, even seconds later: gRPC 1.51's pick_first stayed in
+  // TRANSIENT_FAILURE, so a retry goes over a fresh channel.
+  std::string address;
+  {
+    Daemon first(db_, dir_.path().string());
+    address = first.address();
+  }
+  ClientOptions retrying;
+  retrying.max_attempts = 3;
+  retrying.initial_backoff = std::chrono::milliseconds(100);
+  auto client = Client::Connect(address, retrying);
+  ASSERT_TRUE(client.ok());
+  EXPECT_EQ((*client)->Health().code(), absl::StatusCode::kUnavailable);
+  Daemon again(db_, dir_.path().string(), {"--listen", address});
+  ASSERT_EQ(again.address(), address);
+  const auto t0 = std::chrono::steady_clock::now();
+  const absl::Status back = (*client)->Health();
+  EXPECT_TRUE(back.ok()) << back;
+  std::cout << "first call after the restart answered in "
+            << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()
+            << " ms\n";
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,7 @@ class PlanBatchStream {
  private:
   friend class Client;
   PlanBatchStream() = default;
+  std::shared_ptr<const void> connection_;  // the channel, destroyed after the stream
   std::unique_ptr<grpc::ClientContext> context_;
   std::unique_ptr<grpc::ClientReaderWriter<v1::PlanBatchItem, v1::PlanBatchResult>> stream_;
   bool finished_ = false;
@@ -68,6 +70,7 @@ class Client {
  public:
   static absl::StatusOr<std::unique_ptr<Client>> Connect(const std::string& address,
                                                          ClientOptions options = {});
+  ~Client();
 
   const std::string& address() const { return address_; }
 
@@ -118,24 +121,28 @@ class Client {
   std::unique_ptr<PlanBatchStream> OpenPlanBatch();
 
  private:
-  Client(std::string address, ClientOptions options, std::shared_ptr<grpc::Channel> channel);
+  struct Stubs;
+  Client(std::string address, ClientOptions options, std::shared_ptr<const Stubs> stubs);
+  static absl::StatusOr<std::shared_ptr<const Stubs>> Dial(const std::string& address,
+                                                           const ClientOptions& options,
+                                                           bool own_connection);
+  std::shared_ptr<const Stubs> Current() const;
+  // After UNAVAILABLE on `failed`: the next attempt goes over a fresh channel.
+  void Reconnect(const Stubs* failed);
 
   void Prepare(grpc::ClientContext& ctx) const;
   template <typename Call>
   absl::Status WithRetries(const Call& call, std::optional<std::chrono::milliseconds> timeout);
   absl::StatusOr<v1::BuildMapEvent> Follow(
       const std::function<std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>>(
-          grpc::ClientContext*)>& open,
+          grpc::ClientContext*, const Stubs&)>& open,
       const BuildCallback& on_event, std::optional<std::chrono::milliseconds> timeout,
       bool first_only);
 
   std::string address_;
   ClientOptions options_;
-  std::shared_ptr<grpc::Channel> channel_;
-  std::unique_ptr<grpc::health::v1::Health::Stub> health_;
-  std::unique_ptr<v1::Registry::Stub> registry_;
-  std::unique_ptr<v1::Maps::Stub> maps_;
-  std::unique_ptr<v1::Planner::Stub> planner_;
+  mutable std::mutex mu_;
+  std::shared_ptr<const Stubs> stubs_;  // guarded by mu_
 };
 
 // grpc::Status to absl::Status (same code numbering).
