@@ -72,7 +72,8 @@ absl::StatusOr<std::unique_ptr<Client>> Client::Connect(const std::string& addre
                                                         ClientOptions options) {
   if (address.empty()) return absl::InvalidArgumentError("server address is empty");
   if (options.max_attempts < 1) return absl::InvalidArgumentError("max_attempts must be >= 1");
-  absl::StatusOr<std::shared_ptr<const Stubs>> stubs = Dial(address, options, options.own_connection);
+  absl::StatusOr<std::shared_ptr<const Stubs>> stubs =
+      Dial(address, options, options.own_connection);
   if (!stubs.ok()) return stubs.status();
   return std::unique_ptr<Client>(new Client(address, options, *std::move(stubs)));
 }
@@ -152,7 +153,9 @@ absl::StatusOr<v1::AddSurfaceResponse> Client::AddSurface(const std::string& jso
   request.set_name(name);
   v1::AddSurfaceResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->AddSurface(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.registry->AddSurface(&ctx, request, &response);
+      },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -163,7 +166,9 @@ absl::StatusOr<v1::Surface> Client::GetSurface(const std::string& name) {
   request.set_name(name);
   v1::Surface response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->GetSurface(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.registry->GetSurface(&ctx, request, &response);
+      },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -187,7 +192,9 @@ absl::StatusOr<v1::AddRobotResponse> Client::AddRobot(const std::string& urdf,
   request.set_contacts_json(contacts_json);
   v1::AddRobotResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->AddRobot(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.registry->AddRobot(&ctx, request, &response);
+      },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -198,7 +205,9 @@ absl::StatusOr<v1::Robot> Client::GetRobot(const std::string& name) {
   request.set_name(name);
   v1::Robot response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.registry->GetRobot(&ctx, request, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.registry->GetRobot(&ctx, request, &response);
+      },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -263,13 +272,19 @@ absl::StatusOr<v1::BuildMapEvent> Client::Follow(
 absl::StatusOr<v1::BuildMapEvent> Client::BuildMap(const v1::BuildMapRequest& request,
                                                    const BuildCallback& on_event,
                                                    std::optional<std::chrono::milliseconds> timeout) {
-  return Follow([&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->BuildMap(ctx, request); }, on_event,
-                timeout, false);
+  return Follow(
+      [&](grpc::ClientContext* ctx, const Stubs& s) {
+        return s.maps->BuildMap(ctx, request);
+      },
+      on_event, timeout, false);
 }
 
 absl::StatusOr<v1::BuildMapEvent> Client::StartBuild(const v1::BuildMapRequest& request) {
-  return Follow([&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->BuildMap(ctx, request); }, {},
-                std::nullopt, true);
+  return Follow(
+      [&](grpc::ClientContext* ctx, const Stubs& s) {
+        return s.maps->BuildMap(ctx, request);
+      },
+      {}, std::nullopt, true);
 }
 
 absl::StatusOr<v1::BuildMapEvent> Client::WatchMap(const std::string& name,
@@ -277,8 +292,11 @@ absl::StatusOr<v1::BuildMapEvent> Client::WatchMap(const std::string& name,
                                                    std::optional<std::chrono::milliseconds> timeout) {
   v1::MapRef ref;
   ref.set_name(name);
-  return Follow([&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->WatchMap(ctx, ref); }, on_event,
-                timeout, false);
+  return Follow(
+      [&](grpc::ClientContext* ctx, const Stubs& s) {
+        return s.maps->WatchMap(ctx, ref);
+      },
+      on_event, timeout, false);
 }
 
 absl::StatusOr<v1::MapRecord> Client::GetMap(const std::string& name) {
@@ -286,7 +304,9 @@ absl::StatusOr<v1::MapRecord> Client::GetMap(const std::string& name) {
   ref.set_name(name);
   v1::MapRecord response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->GetMap(&ctx, ref, &response); }, std::nullopt);
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.maps->GetMap(&ctx, ref, &response);
+      }, std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -307,7 +327,9 @@ absl::StatusOr<v1::ExportMapResponse> Client::ExportMap(const std::string& name)
   ref.set_name(name);
   v1::ExportMapResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->ExportMap(&ctx, ref, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.maps->ExportMap(&ctx, ref, &response);
+      },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -318,7 +340,9 @@ absl::Status Client::DeleteMap(const std::string& name) {
   ref.set_name(name);
   v1::DeleteMapResponse response;
   return WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->DeleteMap(&ctx, ref, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.maps->DeleteMap(&ctx, ref, &response);
+      },
       std::nullopt);
 }
 
@@ -327,7 +351,9 @@ absl::StatusOr<v1::MapRecord> Client::CancelBuild(const std::string& name) {
   ref.set_name(name);
   v1::MapRecord response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.maps->CancelBuild(&ctx, ref, &response); },
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.maps->CancelBuild(&ctx, ref, &response);
+      },
       std::nullopt);
   if (!status.ok()) return status;
   return response;
@@ -337,7 +363,9 @@ absl::StatusOr<v1::PlanResponse> Client::Plan(const v1::PlanRequest& request,
                                               std::optional<std::chrono::milliseconds> timeout) {
   v1::PlanResponse response;
   absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) { return s.planner->Plan(&ctx, request, &response); }, timeout);
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.planner->Plan(&ctx, request, &response);
+      }, timeout);
   if (!status.ok()) return status;
   return response;
 }
