@@ -40,7 +40,7 @@ inline geometry::Surface LoadGround(const std::string& name) {
   return *std::move(s);
 }
 
-// The shipped skeleton5 with other ranges for some joints, "knee=0:178,hip=-178:178" (degrees):
+// `model` with other ranges for some joints, "knee=0:178,hip=-178:178" (degrees):
 // to ask which joint range a result depends on. Dev tools read it from PIM_JOINT_RANGE
 // (LoadRobotForTools).
 inline robot::RobotModel WithJointRanges(const robot::RobotModel& model, const std::string& ranges) {
