@@ -115,11 +115,13 @@ int main(int argc, char** argv) {
     for (const Eigen::VectorXd& start : starts) {
       QueryParams q = BaseQuery();
       q.limits = build;
+      const auto t = std::chrono::steady_clock::now();
       absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
       if (plan.ok() && plan->feasible) ++planned;
       if (plan.ok() && plan->failure == Failure::kStart) {
         ++not_steerable;
-        if (std::getenv("PIM_VERBOSE")) std::cout << "  not steerable: " << plan->reason << "\n";
+        if (std::getenv("PIM_VERBOSE")) std::cout << "  not steerable in " << ms << " ms: " << plan->reason << "\n";
       }
     }
     std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
