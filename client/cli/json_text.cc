@@ -1,6 +1,8 @@
 #include "json_text.h"
 
+#include <set>
 #include <string>
+#include <vector>
 
 namespace foothold::cli {
 namespace {
@@ -21,11 +23,28 @@ bool NearNonFinite(std::string_view text, std::size_t byte) {
   return false;
 }
 
+struct DuplicateKey {
+  std::string key;
+};
+
 }  // namespace
 
 absl::StatusOr<nlohmann::json> ParseJsonText(std::string_view text) {
+  std::vector<std::set<std::string>> keys;  // per open object
+  auto once = [&keys](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) keys.emplace_back();
+    if (event == Event::object_end) keys.pop_back();
+    if (event == Event::key && !keys.back().insert(parsed.get<std::string>()).second) {
+      throw DuplicateKey{parsed.get<std::string>()};
+    }
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text.begin(), text.end());
+    return nlohmann::json::parse(text.begin(), text.end(), once);
+  } catch (const DuplicateKey& d) {
+    return absl::InvalidArgumentError("ambiguous JSON: the key \"" + d.key +
+                                      "\" appears twice in one object (give it once)");
   } catch (const nlohmann::json::parse_error& e) {
     std::string message = "not valid JSON: " + Reason(e);
     if (NearNonFinite(text, e.byte > 0 ? e.byte - 1 : 0)) {

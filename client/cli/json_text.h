@@ -1,7 +1,8 @@
 // Parsing JSON typed by people (configuration files, batch lines): a failure says where
-// ("at line 3, column 14: ...") and names NaN and Infinity, which people write and JSON cannot
-// spell. The core's surface parser does the same on the server; the client keeps its own copy
-// because it links only the proto.
+// ("at line 3, column 14: ..."), names NaN and Infinity, which people write and JSON cannot
+// spell, and refuses a key given twice in one object (nlohmann would keep the last without a
+// word). core/common/json_text.h does the same for the server's inputs; the client keeps its
+// own copy because it links only the proto.
 #ifndef FOOTHOLD_CLIENT_CLI_JSON_TEXT_H_
 #define FOOTHOLD_CLIENT_CLI_JSON_TEXT_H_
 
@@ -13,8 +14,8 @@
 
 namespace foothold::cli {
 
-// The document, or INVALID_ARGUMENT with where and why it is not JSON (the message starts
-// with "not valid JSON").
+// The document, or INVALID_ARGUMENT with a message that reads after "<what> is ": "not valid
+// JSON: at line ..." or "ambiguous JSON: the key \"k\" appears twice in one object".
 absl::StatusOr<nlohmann::json> ParseJsonText(std::string_view text);
 
 }  // namespace foothold::cli

@@ -8,28 +8,12 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "core/common/json_text.h"
 
 namespace foothold::geometry {
 namespace {
 
 using nlohmann::json;
-
-// nlohmann's message without its "[json.exception.parse_error.101] parse error" prefix, which
-// already says where ("at line 3, column 14: ..."), and a word on NaN and Infinity, which people
-// write and JSON has no spelling for.
-std::string ParseErrorWhere(const json::parse_error& e, std::string_view text) {
-  std::string what = e.what();
-  if (const std::size_t at = what.find(" at line "); at != std::string::npos) what = what.substr(at + 1);
-  const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
-  for (std::string_view word : {"NaN", "nan", "Infinity", "inf"}) {
-    const std::size_t from = byte >= word.size() ? byte - word.size() + 1 : 0;
-    if (text.substr(from, 2 * word.size()).find(word) != std::string_view::npos) {
-      return absl::StrCat(what, " (NaN and Infinity are not JSON numbers: give finite values)");
-    }
-  }
-  return what;
-}
-
 
 // Defaults when neither the surface nor a loop says otherwise (thesis values).
 constexpr double kDefaultFriction = 0.6;
@@ -146,15 +130,9 @@ absl::StatusOr<Surface> ParseSurfaceJson(std::string_view text) {
     return Invalid(absl::StrCat("surface document is ", text.size(), " bytes; at most ",
                                 kMaxDocumentBytes, " are accepted"));
   }
-  json doc;
-  try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    return Invalid(absl::StrCat("surface document is not valid JSON: ", ParseErrorWhere(e, text)));
-  } catch (const json::exception& e) {  // out_of_range: a number no double holds (1e400)
-    const std::string what = e.what();
-    return Invalid(absl::StrCat("surface document is not valid JSON: ", what.substr(what.find("] ") + 2)));
-  }
+  absl::StatusOr<json> parsed = ParseJsonText(text);
+  if (!parsed.ok()) return Invalid(absl::StrCat("surface document is ", parsed.status().message()));
+  json doc = *std::move(parsed);
   if (!doc.is_object()) return Invalid("surface document must be a JSON object");
   absl::Status keys = CheckKeys(doc, {"name", "loops", "friction", "theta_max_deg"}, "surface");
   if (!keys.ok()) return keys;

@@ -12,6 +12,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/json_text.h"
 #include "core/robot/urdf_structure.h"
 
 namespace foothold::robot {
@@ -210,18 +211,14 @@ absl::StatusOr<std::string> ReadFile(const std::string& path) {
 absl::StatusOr<RobotModel> ParseRobot(std::string_view urdf_xml, std::string_view contacts_json) {
   auto chain = CheckUrdfChain(urdf_xml);
   if (!chain.ok()) return chain.status();
-  nlohmann::json sidecar;
-  try {
-    sidecar = nlohmann::json::parse(contacts_json);
-  } catch (const nlohmann::json::exception& e) {
-    return Invalid(absl::StrCat("contacts sidecar is not valid JSON: ", e.what()));
-  }
+  absl::StatusOr<nlohmann::json> sidecar = ParseJsonText(contacts_json);
+  if (!sidecar.ok()) return Invalid(absl::StrCat("contacts sidecar is ", sidecar.status().message()));
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(std::string(urdf_xml));
   if (urdf == nullptr) {
     return Invalid("malformed URDF: urdfdom rejected it (bad or missing attributes, e.g. a "
                    "revolute joint without <limit>)");
   }
-  return Build(*urdf, *chain, sidecar);
+  return Build(*urdf, *chain, *sidecar);
 }
 
 absl::StatusOr<RobotModel> LoadRobotFiles(const std::string& urdf_path,

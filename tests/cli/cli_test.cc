@@ -265,6 +265,21 @@ TEST_F(CliTest, PlanBatchInOrderWithBadLines) {
   EXPECT_EQ(json::parse(ok.out.substr(0, ok.out.find('\n')))["id"], "g0");
 }
 
+// A key given twice in a batch line is that line's error, not last-wins.
+TEST_F(CliTest, DuplicateKeysInABatchLineAreRefused) {
+  RunResult r = Cli({"plan-batch", "--map", "room", "-"},
+                    "{\"id\":\"a\",\"start\":[1,1],\"start\":[9,4],\"direction\":[1,0.3]}\n"
+                    "{\"id\":\"b\",\"start\":[1,1],\"direction\":[1,0.3]}\n");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::istringstream out(r.out);
+  std::vector<json> lines;
+  for (std::string line; std::getline(out, line);) lines.push_back(json::parse(line));
+  ASSERT_EQ(lines.size(), 2u) << r.out;
+  EXPECT_THAT(lines[0]["error"].get<std::string>(),
+              HasSubstr("line 1 is ambiguous JSON: the key \"start\" appears twice"));
+  EXPECT_TRUE(lines[1].contains("feasible"));
+}
+
 TEST_F(CliTest, DeleteThenGone) {
   RunResult b = Cli({"maps", "build", "--surface", "thesis-room", "--ds", "0.5", "--goal",
                      "8.5,1,0.5", "--name", "tmp", "--json"});

@@ -54,6 +54,12 @@ TEST(SurfaceJson, RejectsMalformedDocuments) {
   ExpectError("{\"name\": \"x\", \"friction\": NaN}", "NaN and Infinity are not JSON numbers");
   ExpectError("{\"name\": \"x\", \"friction\": Infinity}", "NaN and Infinity are not JSON numbers");
   ExpectError("[]", "must be a JSON object");
+  // A key given twice is refused, not last-wins (the first value would vanish without a word),
+  // at any depth; the same key in two objects is fine.
+  ExpectError(R"({"name":"s","name":"t","loops":[)" + std::string(kBox) + "]}",
+              "the key \"name\" appears twice in one object");
+  ExpectError(R"({"name":"s","loops":[{"polygon":[[0,0],[1,0],[1,1]],"free":"inside","free":"outside"}]})",
+              "the key \"free\" appears twice");
   ExpectError(R"({"loops":[]})", "name is missing");
   ExpectError(R"({"name":"s"})", "loops is missing");
   ExpectError(R"({"name":"s","loops":[]})", "loops must not be empty");

@@ -113,6 +113,8 @@ TEST(UrdfImport, Errors) {
               HasSubstr("contact 'tip' is on link 'palm', which does not exist"));
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")), "{\"contacts\": ["),
               HasSubstr("contacts sidecar is not valid JSON"));
+  EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")), R"({"friction": 0.6, "friction": 0.1, "contacts": []})"),
+              HasSubstr("contacts sidecar is ambiguous JSON: the key \"friction\" appears twice"));
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")),
                     R"({"robot": "other", "contacts": []})"),
               HasSubstr("sidecar is for robot 'other'"));
