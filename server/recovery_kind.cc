@@ -79,8 +79,10 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
   // Before any record exists: a too-fine step is refused with the size it could reach.
   if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model), max_bytes);
       !size.ok()) {
-    return absl::Status(size.code(), fmt::format("spec.recovery.lattice_step: {} (--map-max-mb)",
-                                                 size.message()));
+    return absl::Status(size.code(),
+                        fmt::format("spec.recovery.lattice_step: {}, or start footholdd with a "
+                                    "larger --map-max-mb",
+                                    size.message()));
   }
   return spec;
 }
@@ -107,8 +109,8 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
   if (!roadmap.ok()) return roadmap.status();
   if (control.max_bytes > 0 && roadmap->memory_bytes() > control.max_bytes) {
     return absl::ResourceExhaustedError(fmt::format(
-        "the recovery map needs {} bytes in memory, over the {} byte limit (--map-max-mb); use a "
-        "larger lattice_step",
+        "the recovery map needs {} bytes in memory, over the {} byte limit; use a larger "
+        "lattice_step, or start footholdd with a larger --map-max-mb",
         roadmap->memory_bytes(), control.max_bytes));
   }
   nlohmann::json stats = {{"num_vertices", roadmap->vertices().size()},

@@ -167,7 +167,8 @@ TEST_F(RecoveryLimitsTest, ATooFineRecoveryMapIsRefusedBeforeAnyRecord) {
   const std::string message(fine.status().message());
   EXPECT_THAT(message, HasSubstr("spec.recovery.lattice_step"));
   EXPECT_THAT(message, HasSubstr("could need up to"));
-  EXPECT_THAT(message, HasSubstr("over the 64.0 MiB limit"));
+  EXPECT_THAT(message, HasSubstr("over the 64.0 MiB limit; use a larger lattice step, or start "
+                                 "footholdd with a larger --map-max-mb"));
   std::cout << "refused in " << ms << " ms: " << message << "\n";
   EXPECT_LT(ms, 5000.0);
   EXPECT_EQ(c->GetMap("fine").status().code(), absl::StatusCode::kNotFound);
