@@ -104,4 +104,17 @@ Eigen::VectorXd Kinematics::GravityVector() const {
   return G;
 }
 
+Eigen::VectorXd Kinematics::GravityShiftRate() const {
+  // G[2] and G[3 + j] are sums of w_i (c_i.x - pivot.x) (GravityVector): moving every c_i by
+  // delta along x adds delta w_i to each term.
+  const int n = model_->num_dofs();
+  Eigen::VectorXd rate = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < model_->num_links(); ++i) {
+    const double w = model_->links()[i].mass * robot::kGravity;
+    rate[2] += w;
+    for (int j = 0; j < i; ++j) rate[robot::kBaseDofs + j] += w * model_->joints()[j].direction;
+  }
+  return rate;
+}
+
 }  // namespace foothold::kinematics

@@ -52,6 +52,11 @@ class Kinematics {
   Matrix2X CenterOfMassJacobian() const;
   // G(q) = dV/dq with V = g * sum(m_i z_i): the static equation is G = tau + sum J_i^T f_i.
   Eigen::VectorXd GravityVector() const;
+  // dG/d(delta) when every link's centre of mass moves by delta along world x: the whole mass
+  // distribution displaced horizontally (model error, a push, a tracking error). The base rows
+  // get the weight's moment, each joint the weight of the links beyond it; it does not depend
+  // on q. Stability margins (core/statics/margin.h) use it.
+  Eigen::VectorXd GravityShiftRate() const;
 
  private:
   const robot::RobotModel* model_;

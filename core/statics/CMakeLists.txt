@@ -9,6 +9,7 @@ add_library(foothold_statics
   lp_dense.cc
   surface_contacts.cc
   minimum_torque.cc
+  margin.cc
   two_link_leg.cc)
 add_library(foothold::statics ALIAS foothold_statics)
 target_include_directories(foothold_statics PUBLIC ${PROJECT_SOURCE_DIR})

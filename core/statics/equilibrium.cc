@@ -20,7 +20,10 @@ Vec2 Tangent(const Vec2& n) { return Vec2(n.y(), -n.x()); }
 
 StaticsProblem::StaticsProblem(const kinematics::Kinematics& k,
                                std::vector<ActiveContact> contacts)
-    : model_(&k.model()), contacts_(std::move(contacts)), gravity_(k.GravityVector()) {
+    : model_(&k.model()),
+      contacts_(std::move(contacts)),
+      gravity_(k.GravityVector()),
+      shift_rate_(k.GravityShiftRate()) {
   const int n = model_->num_dofs();
   half_plane_.resize(n, 2 * contacts_.size());
   kinematics::Matrix2X J(2, n);
@@ -52,6 +55,12 @@ StaticsProblem::StaticsProblem(const kinematics::Kinematics& k,
 }
 
 std::string StaticsProblem::JointName(int j) const { return model_->joints()[j].name; }
+
+StaticsProblem StaticsProblem::WithComShift(double delta) const {
+  StaticsProblem shifted = *this;
+  shifted.gravity_ += delta * shift_rate_;
+  return shifted;
+}
 
 DenseLp StaticsProblem::BuildLp(const Eigen::VectorXd& limits, bool torque_rows,
                                 bool infinite_friction) const {
@@ -184,12 +193,16 @@ EquilibriumResult StaticsProblem::Solve(const Eigen::VectorXd& limits,
     out.feasible = sol.objective <= 1.0 + kRatioTolerance;
     if (out.feasible) {
       out.verdict = Verdict::kFeasible;
-    } else {
+    } else if (out.limiting_joint >= 0) {
       out.verdict = Verdict::kTorque;
       out.reason = absl::StrFormat(
           "torque limit of %s exceeded: the best balance needs %.1f Nm against its %.1f Nm limit",
           JointName(out.limiting_joint), out.required_torque[out.limiting_joint],
           limits[out.limiting_joint]);
+    } else {
+      // No joint's ratio is a number (non-finite model data): say so rather than guess one.
+      out.verdict = Verdict::kInvalid;
+      out.reason = absl::StrFormat("no joint's torque ratio is finite (worst ratio %g)", sol.objective);
     }
     return out;
   }

@@ -16,6 +16,7 @@
 #ifndef FOOTHOLD_CORE_STATICS_EQUILIBRIUM_H_
 #define FOOTHOLD_CORE_STATICS_EQUILIBRIUM_H_
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,16 @@ class StaticsProblem {
   double MinimumTorque(int joint, const Eigen::VectorXd& limits,
                        LpBackend backend = LpBackend::kDenseSimplex) const;
 
+  // The same problem with every link's centre of mass displaced by `delta` along world x
+  // (kinematics::Kinematics::GravityShiftRate): one end of a stability margin (margin.h).
+  StaticsProblem WithComShift(double delta) const;
+  // The largest displacement in [0, cap] along `sign` x (+1 or -1) at which the pose still has
+  // an equilibrium within the cones and `limits`; nullopt when there is none in [0, cap]. One
+  // LP with the displacement as a variable (margin.cc). It measures a margin only when the
+  // undisplaced pose balances (statics::LargestMargin checks that first).
+  std::optional<double> LargestComShift(int sign, const Eigen::VectorXd& limits, double cap,
+                                        LpBackend backend = LpBackend::kDenseSimplex) const;
+
  private:
   struct Edge {
     int active;      // index into contacts_
@@ -114,7 +125,8 @@ class StaticsProblem {
   std::vector<Edge> edges_;
   Eigen::MatrixXd generalized_;        // num_dofs x edges: J_i^T e for each edge
   Eigen::MatrixXd half_plane_;         // num_dofs x (2 * contacts): J_i^T n, J_i^T t
-  Eigen::VectorXd gravity_;            // G(q)
+  Eigen::VectorXd gravity_;            // G(q), displaced by WithComShift
+  Eigen::VectorXd shift_rate_;         // dG/d(delta), see WithComShift
 };
 
 // One-shot helpers.

@@ -106,6 +106,32 @@ TEST(Kinematics, JacobiansMatchFiniteDifferences) {
   }
 }
 
+// The stability margin's gravity change: a model whose every link's centre of mass is moved by
+// delta along world x at this q (each com shifted in its own link frame) has G + delta * rate.
+TEST(Kinematics, GravityShiftRateIsTheGravityOfHorizontallyDisplacedMasses) {
+  const robot::RobotModel m = Skeleton();
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::VectorXd q = RandomConfig(rng, m.num_dofs());
+    const Kinematics k(m, q);
+    for (const double delta : {0.02, -0.05}) {
+      std::vector<robot::Link> links = m.links();
+      for (int i = 0; i < m.num_links(); ++i) {
+        const Frame& f = k.link_frame(i);
+        // World (delta, 0) in link i's frame.
+        links[i].com += Vec2(f.cos * delta, -f.sin * delta);
+      }
+      auto shifted = robot::MakeRobotModel(m.name(), links, m.joints(), m.contacts(), m.default_friction());
+      ASSERT_TRUE(shifted.ok()) << shifted.status();
+      const Kinematics ks(*shifted, q);
+      EXPECT_NEAR((ks.CenterOfMass() - k.CenterOfMass() - Vec2(delta, 0)).norm(), 0.0, 1e-12);
+      const Eigen::VectorXd expected = ks.GravityVector();
+      const Eigen::VectorXd got = k.GravityVector() + delta * k.GravityShiftRate();
+      EXPECT_NEAR((expected - got).cwiseAbs().maxCoeff(), 0.0, 1e-9) << "delta " << delta;
+    }
+  }
+}
+
 TEST(Kinematics, ClockwiseJointsAndOffsetsMatchFiniteDifferences) {
   // A three-link chain with axis +y (clockwise) joints and pitched joint origins.
   const char urdf[] = R"(<robot name="c">

@@ -1,3 +1,3 @@
-foothold_test(statics_test SOURCES equilibrium_test.cc feasible_test.cc lp_crosscheck_test.cc two_link_leg_test.cc
+foothold_test(statics_test SOURCES equilibrium_test.cc feasible_test.cc lp_crosscheck_test.cc two_link_leg_test.cc margin_test.cc
               LIBS foothold::statics)
 target_compile_definitions(statics_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
