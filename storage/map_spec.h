@@ -31,6 +31,8 @@ struct RecoverySpec {
   double lattice_step = 0.3;
   std::map<std::string, double> build_limits;  // per joint name, Nm (resolved: every joint)
   std::uint64_t seed = 1;
+  // m. Records stored before margins existed have none: their maps were built at 0.
+  double stability_margin = 0.02;
 
   bool operator==(const RecoverySpec&) const = default;
 };

@@ -9,6 +9,13 @@
 
 namespace foothold::pim {
 
+std::optional<std::pair<double, double>> BalanceWindow(double lo, double hi, double margin) {
+  const double width = hi - lo;
+  if (!(width > 2.0 * margin)) return std::nullopt;
+  const double clear = std::max(0.1 * width, margin + 0.1 * (width - 2.0 * margin));
+  return std::make_pair(lo + clear, hi - clear);
+}
+
 std::optional<Eigen::VectorXd> BalanceOver(const robot::RobotModel& model,
                                            const std::vector<ik::PointTarget>& targets,
                                            const Eigen::VectorXd& q0, double lo_x,

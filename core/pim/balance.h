@@ -7,6 +7,7 @@
 #define FOOTHOLD_CORE_PIM_BALANCE_H_
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,6 +16,12 @@
 #include "core/robot/model.h"
 
 namespace foothold::pim {
+
+// Where to balance over a support running from lo to hi along world x: clear of its edges by a
+// tenth of its width, and by more than the stability margin (by the margin plus a tenth of what
+// the margin leaves), so that the balanced pose holds the margin. Nullopt when the support is
+// narrower than twice the margin.
+std::optional<std::pair<double, double>> BalanceWindow(double lo, double hi, double margin);
 
 // From q (contacts already on their targets), move the centre of mass towards the middle of
 // [lo, hi] with every target held, and stop once it is inside. Nullopt if it never gets there

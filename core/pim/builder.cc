@@ -86,7 +86,7 @@ class Builder {
         params_(params),
         options_(options),
         geometry_(model),
-        poses_(model, surface, std::move(limits)),
+        poses_(model, surface, std::move(limits), params.stability_margin),
         motions_(poses_, params.reach),
         inverse_(poses_, geometry_, params.select, params.seed),
         straight_(IsStraightProfile(surface)),
@@ -429,6 +429,7 @@ absl::StatusOr<Roadmap> Builder::Run() {
     info.resolution = params_.reach.resolution;
     info.translation_invariant = straight_;
     info.seed = params_.seed;
+    info.stability_margin = params_.stability_margin;
     Progress(1.0, "done");
     return Roadmap(std::move(info), std::move(vertices), std::move(edges));
   }
@@ -459,6 +460,10 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
   }
   if (!(params.reach.resolution > 0.0) || !std::isfinite(params.reach.resolution)) {
     return absl::InvalidArgumentError("resolution must be a positive number of metres");
+  }
+  if (!(params.stability_margin >= 0.0 && params.stability_margin <= statics::kMaxMargin)) {
+    return absl::InvalidArgumentError(absl::StrCat("stability margin must be in [0, ", statics::kMaxMargin,
+                                                   "] m, got ", params.stability_margin));
   }
   Eigen::VectorXd limits = params.build_limits.size() == 0 ? model.torque_limits() : params.build_limits;
   if (limits.size() != model.num_joints()) {

@@ -32,6 +32,7 @@
 #include "core/pim/reachable.h"
 #include "core/pim/roadmap.h"
 #include "core/pim/sampling.h"
+#include "core/statics/margin.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {
@@ -41,6 +42,9 @@ struct RecoveryBuildParams {
   ReachParams reach;
   SelectParams select;
   Eigen::VectorXd build_limits;  // per joint, Nm; empty: the robot's torque limits
+  // Every vertex and edge holds this stability margin (m, in [0, statics::kMaxMargin]) under
+  // the build limits, and records what holding it needs (core/statics/margin.h).
+  double stability_margin = statics::kDefaultMargin;
   std::uint64_t seed = 1;
   int transition_links = 4;
   // Poses the map must hold (for example the standing poses of standing.h): each becomes a

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "core/pim/placement.h"
 #include "core/pim/reachable.h"
@@ -11,15 +12,21 @@ namespace foothold::pim {
 namespace {
 
 bool AddWaypoint(const PoseChecker& poses, const Step& s, std::vector<Waypoint>& out) {
-  const statics::EquilibriumResult eq = poses.Solve(s.q, s.state, poses.build_limits(), s.slide);
-  if (!eq.feasible) return false;
+  const PoseStatics statics = poses.Solve(s.q, s.state, poses.build_limits(), s.slide);
+  if (!statics.feasible) return false;
+  const statics::EquilibriumResult& eq = statics.equilibrium;
   Waypoint w;
   w.q = s.q;
+  // The base pitch is an angle: map poses carry it modulo a turn, a motion turns it the short
+  // way (so an animation or a controller interpolating q never spins the robot).
+  if (!out.empty()) w.q[2] = out.back().q[2] + std::remainder(w.q[2] - out.back().q[2], 2.0 * std::numbers::pi);
   w.state = s.state;
   w.torque = eq.torque;
   w.contacts = ActiveContacts(s.state);
   w.forces = eq.forces;
   w.torque_ratio = eq.max_torque_ratio;
+  w.slide = s.slide;
+  w.margin = statics.margin;
   out.push_back(std::move(w));
   return true;
 }
@@ -75,8 +82,10 @@ void Summarize(const PoseChecker& poses, const Eigen::VectorXd& limits, Recovery
   plan.contact_changes = 0;
   plan.length = 0.0;
   plan.peak_ratio = Eigen::VectorXd::Zero(nj);
+  plan.min_margin = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
     const Waypoint& w = plan.waypoints[i];
+    plan.min_margin = std::min(plan.min_margin, w.margin);
     if (plan.states.empty() || plan.states.back() != w.state) {
       if (!plan.states.empty()) ++plan.contact_changes;
       plan.states.push_back(w.state);

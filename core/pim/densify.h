@@ -29,8 +29,8 @@ Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
                   const ContactGeometry& geometry, double resolution,
                   const std::function<bool()>& give_up);
 
-// The plan's summary from its waypoints: the contact-state sequence, contact changes, length
-// and peak torque ratio per joint under `limits`.
+// The plan's summary from its waypoints: the contact-state sequence, contact changes, length,
+// peak torque ratio per joint under `limits` and the smallest waypoint margin.
 void Summarize(const PoseChecker& poses, const Eigen::VectorXd& limits, RecoveryPlan& plan);
 
 }  // namespace foothold::pim

@@ -45,16 +45,15 @@ absl::StatusOr<UniformFrontier> FindUniformFrontier(
   out.limits = hi * build_limits;
   out.at = std::move(best);
   out.below = std::move(worse);
-  double peak = -1.0;
+  const PoseChecker poses(planner.model(), planner.surface(), out.limits, out.at.stability_margin);
+  out.bottleneck_ratio = -1.0;
   for (int i = 0; i < static_cast<int>(out.at.waypoints.size()); ++i) {
     const Waypoint& w = out.at.waypoints[i];
-    for (int j = 0; j < w.torque.size(); ++j) {
-      const double r = out.limits[j] > 0.0 ? std::abs(w.torque[j]) / out.limits[j] : 0.0;
-      if (r > peak) {
-        peak = r;
-        out.bottleneck_waypoint = i;
-        out.bottleneck_joint = j;
-      }
+    const statics::EquilibriumResult end = poses.HardestEnd(w.q, w.state, out.limits, w.slide);
+    if (end.max_torque_ratio > out.bottleneck_ratio) {
+      out.bottleneck_ratio = end.max_torque_ratio;
+      out.bottleneck_waypoint = i;
+      out.bottleneck_joint = end.limiting_joint;
     }
   }
   return out;

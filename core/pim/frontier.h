@@ -5,8 +5,8 @@
 // under every larger c, so the map's feasible set grows with c and the frontier is found by
 // bisection on the planner itself (every probe is a full query: steering, masked search,
 // densification, exact statics). At the frontier the plan's most loaded waypoint needs its full
-// limit on one joint: that pose is the bottleneck, and every path of the map below the frontier
-// passes a pose that needs more.
+// limit on one joint to hold the margin: that pose is the bottleneck, and every path of the map
+// below the frontier passes a pose that needs more.
 #ifndef FOOTHOLD_CORE_PIM_FRONTIER_H_
 #define FOOTHOLD_CORE_PIM_FRONTIER_H_
 
@@ -26,8 +26,12 @@ struct UniformFrontier {
   Eigen::VectorXd limits;   // c x build limits, per joint (Nm)
   RecoveryPlan at;          // the plan at `limits`
   RecoveryPlan below;       // the answer at (c - tolerance) x build limits: infeasible
-  int bottleneck_waypoint = -1;  // the waypoint of `at` with the highest torque ratio
-  int bottleneck_joint = -1;     // its most loaded joint
+  // The waypoint of `at` that asks the most of the limits to hold the plan's stability
+  // margin (its hardest margin end, PoseChecker::HardestEnd), that end's most loaded joint
+  // and its min-max torque ratio under `limits` (near 1 at the frontier).
+  int bottleneck_waypoint = -1;
+  int bottleneck_joint = -1;
+  double bottleneck_ratio = 0.0;
   int probes = 0;                // queries run
 };
 

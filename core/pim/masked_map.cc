@@ -10,6 +10,7 @@ MaskedMap::MaskedMap(const Roadmap& map, const PoseChecker& poses, EdgeCostParam
     : map_(&map),
       poses_(&poses),
       costs_(costs),
+      smaller_margin_(poses.margin() < map.info().stability_margin),
       vertex_ok_(map.vertices().size(), -1),
       edge_ok_(map.edges().size(), -1) {}
 

@@ -1,6 +1,8 @@
 // A roadmap seen through one query's torque limits (thesis 6.1: prune, do not rebuild). Each
 // vertex and edge is decided once, lazily: by its recorded TorqueNeed when that settles it
-// (torque_need.h), else by solving its statics exactly under the limits.
+// (torque_need.h), else by solving its statics exactly under the limits. The needs hold the
+// map's build margin; a query keeping a smaller margin (its checker's) takes their
+// "feasible" verdicts as they are and re-solves their "infeasible" ones.
 #ifndef FOOTHOLD_CORE_PIM_MASKED_MAP_H_
 #define FOOTHOLD_CORE_PIM_MASKED_MAP_H_
 
@@ -48,7 +50,8 @@ class MaskedMap {
     if (slot < 0) {
       const MaskVerdict verdict = Classify(need, poses_->build_limits(), map_->info().build_limits);
       bool ok = verdict == MaskVerdict::kFeasible;
-      if (verdict == MaskVerdict::kCheck) {
+      // Needs recorded at a larger margin than the query's prove feasibility, not the reverse.
+      if (verdict == MaskVerdict::kCheck || (verdict == MaskVerdict::kInfeasible && smaller_margin_)) {
         ++exact_checks_;
         ok = exact();
       }
@@ -60,6 +63,7 @@ class MaskedMap {
   const Roadmap* map_;
   const PoseChecker* poses_;
   EdgeCostParams costs_;
+  bool smaller_margin_;  // the query keeps less margin than the needs were recorded at
   std::vector<std::int8_t> vertex_ok_;  // -1 undecided, 0 out, 1 in
   std::vector<std::int8_t> edge_ok_;
   int exact_checks_ = 0;

@@ -8,58 +8,110 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "core/ik/ik.h"
+#include "core/kinematics/kinematics.h"
+#include "core/pim/placement.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/sampling.h"
+#include "core/pim/standing.h"
 
 namespace foothold::pim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-// Arc length from the knees to the elbow in the curled pose: the forearm lies just in front of
-// the knees, as far as the folded torso and upper arm reach.
-constexpr double kCurledKneeToElbow = 0.15;
+constexpr double kPi = std::numbers::pi;
+// On uneven ground a pose that does not fit at the middle is tried this far apart, this many
+// times each way.
+constexpr double kPlaceSpacing = 0.1;  // m of arc length
+constexpr int kPlaces = 10;
 
-struct Layout {
-  std::vector<std::string> contacts;  // in order along the ground
-  std::vector<int> side;              // direction of each step along the ground
-  // Per step: the arc length between the two contacts, or kRigid when they share a link (then
-  // their distance is fixed and the step is a chord).
-  std::vector<double> gap;
-  Eigen::VectorXd seed_joints;        // knee, hip, shoulder, elbow
-  double seed_pitch = 0.0;
-  double seed_height = 0.0;
+// A pose before it meets the ground: joints and base pitch set. (IK then moves every joint,
+// as little as its damping allows: folded legs stay nearly folded.)
+struct Shape {
+  Eigen::VectorXd q;
 };
 
-constexpr double kRigid = -1.0;
+// The angle, in link i's own frame, of its axis: from its origin to where it ends (the next
+// joint, or for the last link its distal point).
+double AxisAngle(const robot::RobotModel& model, int link) {
+  const Eigen::Vector2d end = link + 1 < model.num_links() ? model.joints()[link].origin : model.distal_point(link);
+  return std::atan2(end.y(), end.x());
+}
 
-absl::StatusOr<Layout> LayoutOf(const std::string& name) {
-  Layout l;
-  l.seed_joints = Eigen::Vector4d(0.0, 0.0, std::numbers::pi, 0.0);
-  if (name == "prone") {
-    l.contacts = {"toe", "knee", "hip", "shoulder", "elbow", "hand"};
-    l.side = {+1, +1, +1, +1, +1};
-    l.gap.assign(5, kRigid);
-    l.seed_pitch = -std::numbers::pi / 2 + 0.4;
-    l.seed_height = 0.12;
-    return l;
+// A value of joint j congruent to `target` modulo a turn within its limits, else the limit
+// nearest to it.
+double WithinLimits(const robot::Joint& j, double target) {
+  for (int turns = -2; turns <= 2; ++turns) {
+    const double v = target + turns * 2 * kPi;
+    if (v >= j.lower && v <= j.upper) return v;
+  }
+  const double t = std::remainder(target, 2 * kPi);
+  return std::abs(t - j.lower) <= std::abs(t - j.upper) ? j.lower : j.upper;
+}
+
+// The value of joint j that turns link j + 1's axis to `relative` from link j's axis.
+double JointFor(const robot::RobotModel& model, int j, double relative) {
+  const robot::Joint& joint = model.joints()[j];
+  return WithinLimits(joint, (AxisAngle(model, j) + relative - AxisAngle(model, j + 1) - joint.offset) / joint.direction);
+}
+
+// World angle of link i's axis at q.
+double WorldAxis(const robot::RobotModel& model, const Eigen::VectorXd& q, int link) {
+  return kinematics::Kinematics(model, q).link_frame(link).angle + AxisAngle(model, link);
+}
+
+// The link a curled robot kneels on: the first leg link (below the upright link) at least half
+// as long as the longest of them.
+int KneelingLink(const robot::RobotModel& model, int upright) {
+  auto length = [&](int link) {
+    const Eigen::Vector2d end = model.joints()[link].origin;
+    return end.norm();
+  };
+  double longest = 0.0;
+  for (int i = 0; i < upright; ++i) longest = std::max(longest, length(i));
+  for (int i = 0; i < upright; ++i) {
+    if (length(i) >= 0.5 * longest) return i;
+  }
+  return 0;
+}
+
+// The shapes of a pose, the preferred first.
+absl::StatusOr<std::vector<Shape>> ShapesOf(const robot::RobotModel& model, const StandingGoal& standing,
+                                            const std::string& name) {
+  Shape shape;
+  shape.q = ReferencePose(model, standing.feet);
+  const int u = standing.upright_link;
+  const int d0 = robot::kBaseDofs;
+  if (name == "prone" || name == "supine") {
+    // The arm stretched beyond the head (continuing the upright link), the legs straight; where
+    // that does not fit the ground, the arm along the body as it hangs when standing.
+    Shape along = shape;
+    for (int j = u; j < model.num_joints(); ++j) shape.q[d0 + j] = JointFor(model, j, 0.0);
+    std::vector<Shape> shapes = {shape, along};
+    for (Shape& s : shapes) {
+      // The front is +x when standing: turning the upright link's axis to +x puts the front
+      // down (prone); to -x, up (supine).
+      s.q[2] += (name == "prone" ? 0.0 : kPi) - WorldAxis(model, s.q, u);
+    }
+    return shapes;
   }
   if (name == "curled") {
-    // Folded face down on the knees ("turtle"): shins on the ground, hips over the heels, the
-    // torso on the thighs and the forearm flat in front of the knees.
-    l.contacts = {"toe", "knee", "elbow", "hand"};
-    l.side = {+1, +1, +1};
-    l.gap = {kRigid, kCurledKneeToElbow, kRigid};
-    l.seed_joints = Eigen::Vector4d(150 * kDeg, -140 * kDeg, 100 * kDeg, 30 * kDeg);
-    l.seed_pitch = -std::numbers::pi / 2 + 0.4;
-    l.seed_height = 0.12;
-    return l;
-  }
-  if (name == "supine") {
-    l.contacts = {"heel", "knee", "hip", "shoulder", "elbow", "hand"};
-    l.side = {-1, -1, -1, -1, -1};
-    l.gap.assign(5, kRigid);
-    l.seed_pitch = std::numbers::pi / 2;
-    return l;
+    // Kneeling on the shins: the first leg link at least half as long as the longest (a foot
+    // before it keeps its standing angle, toes tucked under); the joints from its far end to
+    // the upright link start folded at their limits.
+    const int shin = KneelingLink(model, u);
+    for (int j = shin; j < u; ++j) {
+      const robot::Joint& joint = model.joints()[j];
+      if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper)) {
+        return absl::FailedPreconditionError(absl::StrCat(
+            "pose 'curled' folds the leg joints to their limits, and joint ", joint.name, " has none"));
+      }
+      shape.q[d0 + j] = std::abs(joint.lower) > std::abs(joint.upper) ? joint.lower : joint.upper;
+    }
+    // The arm points forward from the upright link (a quarter turn towards the front), then
+    // straight.
+    for (int j = u; j < model.num_joints(); ++j) shape.q[d0 + j] = JointFor(model, j, j == u ? -kPi / 2 : 0.0);
+    // The shin lies on its front.
+    shape.q[2] += -WorldAxis(model, shape.q, shin);
+    return std::vector<Shape>{shape};
   }
   if (name == "side") {
     return absl::InvalidArgumentError(
@@ -70,81 +122,126 @@ absl::StatusOr<Layout> LayoutOf(const std::string& name) {
                                                  absl::StrJoin(PoseNames(), ", ")));
 }
 
+// The shape moved over arc length s of the profile and down until its lowest contact touches.
+Eigen::VectorXd Drop(const robot::RobotModel& model, const geometry::Surface& ground, double s, Eigen::VectorXd q) {
+  kinematics::Kinematics k(model, q);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int c = 0; c < model.num_contacts(); ++c) {
+    lo = std::min(lo, k.ContactPosition(c).x());
+    hi = std::max(hi, k.ContactPosition(c).x());
+  }
+  const Eigen::Vector2d middle = ground.PointAt(s).position;
+  q[0] += middle.x() - 0.5 * (lo + hi);
+  q[1] += middle.y() - k.ContactPosition(0).y();
+  for (int pass = 0; pass < 6; ++pass) {
+    k.Update(q);
+    double lowest = INFINITY;
+    for (int c = 0; c < model.num_contacts(); ++c) lowest = std::min(lowest, ground.SignedDistance(k.ContactPosition(c)));
+    q[1] -= lowest;
+  }
+  return q;
+}
+
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// The contacts on the ground side of the dropped pose: per link, those on the lower convex
+// hull of its contacts; in chain order, along each link from its origin.
+std::vector<int> GroundSide(const robot::RobotModel& model, const Eigen::VectorXd& q) {
+  const kinematics::Kinematics k(model, q);
+  std::vector<int> out;
+  for (int link = 0; link < model.num_links(); ++link) {
+    std::vector<int> on;
+    for (int c = 0; c < model.num_contacts(); ++c) {
+      if (model.contacts()[c].link == link) on.push_back(c);
+    }
+    std::sort(on.begin(), on.end(), [&](int a, int b) {
+      const Eigen::Vector2d pa = k.ContactPosition(a), pb = k.ContactPosition(b);
+      return pa.x() != pb.x() ? pa.x() < pb.x() : pa.y() < pb.y();
+    });
+    std::vector<int> hull;  // Andrew's monotone chain, lower half
+    for (int c : on) {
+      // Of points one above the other only the lowest (sorted first) can be on the lower hull.
+      if (!hull.empty() && std::abs(k.ContactPosition(c).x() - k.ContactPosition(hull.back()).x()) < 1e-9) continue;
+      while (hull.size() >= 2 && Cross(k.ContactPosition(hull[hull.size() - 2]), k.ContactPosition(hull.back()),
+                                       k.ContactPosition(c)) <= 1e-12) {
+        hull.pop_back();
+      }
+      hull.push_back(c);
+    }
+    std::sort(hull.begin(), hull.end(), [&](int a, int b) {
+      return model.contacts()[a].local.norm() < model.contacts()[b].local.norm();
+    });
+    out.insert(out.end(), hull.begin(), hull.end());
+  }
+  return out;
+}
+
+// Layouts to try: all ground-side contacts, then without one, then without two of them (the
+// highest first; the first contact, where the pose is anchored, always stays).
+std::vector<std::vector<int>> Layouts(const robot::RobotModel& model, const Eigen::VectorXd& q,
+                                      const geometry::Surface& ground, const std::vector<int>& side) {
+  const kinematics::Kinematics k(model, q);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 1; i < side.size(); ++i) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return ground.SignedDistance(k.ContactPosition(side[a])) > ground.SignedDistance(k.ContactPosition(side[b]));
+  });
+  auto without = [&](std::vector<std::size_t> drop) {
+    std::vector<int> held;
+    for (std::size_t i = 0; i < side.size(); ++i) {
+      if (std::find(drop.begin(), drop.end(), i) == drop.end()) held.push_back(side[i]);
+    }
+    return held;
+  };
+  std::vector<std::vector<int>> layouts = {side};
+  for (std::size_t a : order) layouts.push_back(without({a}));
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (std::size_t j = i + 1; j < order.size(); ++j) layouts.push_back(without({order[i], order[j]}));
+  }
+  return layouts;
+}
+
 }  // namespace
 
 std::vector<std::string> PoseNames() { return {"prone", "supine", "curled"}; }
 
-absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model,
-                                          const geometry::Surface& ground,
+absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model, const geometry::Surface& ground,
                                           const std::string& name) {
-  absl::StatusOr<Layout> layout = LayoutOf(name);
-  if (!layout.ok()) return layout.status();
-  if (model.num_joints() != 4) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "named poses are defined for skeleton5's chain (4 joints); robot ", model.name(),
-        " has ", model.num_joints(), ": give the start as a configuration"));
+  absl::StatusOr<StandingGoal> standing = StandingFor(model);
+  if (!standing.ok() && (name == "prone" || name == "supine" || name == "curled")) {
+    return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' is defined from the robot's standing "
+                                                      "pose: ", standing.status().message()));
   }
-  std::vector<int> ids;
-  for (const std::string& c : layout->contacts) {
-    const std::optional<int> id = model.FindContact(c);
-    if (!id) return absl::FailedPreconditionError(absl::StrCat("robot ", model.name(), " has no contact '", c, "'"));
-    ids.push_back(*id);
-  }
-  // Consecutive contacts share a link, so their distance is fixed: walk the ground by chords
-  // (or by the layout's gap), from a first contact placed so that the pose is centred on the
-  // middle of the profile.
-  const ContactGeometry geometry(model);
-  double span = 0.0;
-  for (std::size_t i = 1; i < ids.size(); ++i) {
-    const double gap = layout->gap[i - 1];
-    span += gap == kRigid ? geometry.RigidDistance(ids[i - 1], ids[i]).value_or(0.0) : gap;
-  }
-  const double s0 = 0.5 * ground.total_length() - 0.5 * layout->side[0] * span;
-  std::vector<ik::SurfaceTarget> targets = {{ids[0], std::clamp(s0, 0.0, ground.total_length())}};
-  for (std::size_t i = 1; i < ids.size(); ++i) {
-    const double gap = layout->gap[i - 1];
-    std::optional<double> s;
-    if (gap == kRigid) {
-      const std::optional<double> d = geometry.RigidDistance(ids[i - 1], ids[i]);
-      if (d) s = ChordPoint(ground, targets.back().s, *d, layout->side[i - 1]);
-    } else {
-      s = targets.back().s + layout->side[i - 1] * gap;
-      if (*s < 0.0 || *s > ground.total_length()) s.reset();
-    }
-    if (!s) return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' does not fit on ground ", ground.name()));
-    targets.push_back({ids[i], *s});
-  }
-  Eigen::VectorXd seed = Eigen::VectorXd::Zero(model.num_dofs());
-  seed[1] = layout->seed_height;
-  seed[2] = layout->seed_pitch;
-  seed.tail(4) = layout->seed_joints;
-  seed = ik::AnchorSeed(model, seed, ids[0], ground.PointAt(targets[0].s).position);
-  // On a curved ground the joints may not bend the way the ground does (a knee does not
-  // hyperextend into a valley, an arm overhead does not reach past 180 degrees): then the pose
-  // settles with one or two of its contacts off the ground.
+  absl::StatusOr<std::vector<Shape>> shapes = ShapesOf(model, standing.ok() ? *standing : StandingGoal{}, name);
+  if (!shapes.ok()) return shapes.status();
   const PoseChecker poses(model, ground, model.torque_limits());
-  std::string why = "no layout converged";
-  // Layouts to try: all contacts, then without one of them, then without two (the first,
-  // where the pose is anchored, always stays).
-  std::vector<std::vector<std::size_t>> drops = {{}};
-  for (std::size_t a = 1; a < targets.size(); ++a) drops.push_back({a});
-  for (std::size_t a = 1; a < targets.size(); ++a) {
-    for (std::size_t b = a + 1; b < targets.size(); ++b) drops.push_back({b, a});
-  }
-  for (const std::vector<std::size_t>& drop : drops) {
-    std::vector<ik::SurfaceTarget> held = targets;
-    for (std::size_t i : drop) held.erase(held.begin() + static_cast<std::ptrdiff_t>(i));
-    const ik::IkResult r = ik::SolveIkOnSurface(model, ground, held, seed);
-    if (!r.converged) {
-      if (drop.empty()) why = r.reason;
-      continue;
+  const ContactGeometry geometry(model);
+  std::string why = "no layout of its contacts on the ground converged";
+  // The middle of the profile first; on uneven ground, places nearby where the body fits.
+  const double middle = 0.5 * ground.total_length();
+  for (std::size_t variant = 0; variant < shapes->size(); ++variant) {
+  for (int step = 0; step <= 2 * kPlaces; ++step) {
+    const double s = middle + (step % 2 == 1 ? 1 : -1) * ((step + 1) / 2) * kPlaceSpacing;
+    if (s < 0.0 || s > ground.total_length()) continue;
+    const Eigen::VectorXd dropped = Drop(model, ground, s, (*shapes)[variant].q);
+    for (const std::vector<int>& layout : Layouts(model, dropped, ground, GroundSide(model, dropped))) {
+      ContactState state = 0;
+      for (int c : layout) state = With(state, c);
+      const std::optional<Placement> placement =
+          NearestPlacement(state, kinematics::Kinematics(model, dropped), ground, geometry);
+      if (!placement) continue;
+      const ik::IkResult r = ik::SolveIkOnSurface(model, ground, placement->Targets(), dropped);
+      if (!r.converged) continue;
+      std::string bad;
+      if (poses.Feasible(r.q, poses.Touching(r.q), {}, nullptr, &bad)) return r.q;
+      if (step == 0 && variant == 0) why = bad;
     }
-    std::string bad;
-    if (poses.Feasible(r.q, poses.Touching(r.q), {}, nullptr, &bad)) return r.q;
-    if (drop.empty()) why = bad;
+    if (IsStraightProfile(ground)) break;  // every place is the same there
+  }
   }
   return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' cannot rest on ground ", ground.name(), ": ", why));
 }
-
 
 }  // namespace foothold::pim

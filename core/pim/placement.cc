@@ -34,6 +34,21 @@ Placement PlacementAt(ContactState state, const std::vector<double>& s,
   return p;
 }
 
+std::optional<Placement> NearestPlacement(ContactState state, const kinematics::Kinematics& k,
+                                          const geometry::Surface& surface,
+                                          const ContactGeometry& geometry) {
+  std::vector<double> s;
+  for (int c : ActiveContacts(state)) s.push_back(surface.ClosestPoint(k.ContactPosition(c)).s);
+  Placement p = PlacementAt(state, s, geometry);
+  for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+    if (p.parent[i] < 0) continue;
+    const std::optional<double> chord = ChordPoint(surface, p.s[p.parent[i]], p.chord[i], p.side[i]);
+    if (!chord) return std::nullopt;
+    p.s[i] = *chord;
+  }
+  return p;
+}
+
 Placement PlacementOf(const Sample& sample, const ContactGeometry& geometry) {
   return PlacementAt(sample.state, sample.s, geometry);
 }

@@ -9,6 +9,7 @@
 
 #include "core/geometry/surface.h"
 #include "core/ik/ik.h"
+#include "core/kinematics/kinematics.h"
 #include "core/pim/contact_state.h"
 #include "core/pim/sampling.h"
 
@@ -31,6 +32,14 @@ struct Placement {
 Placement PlacementOf(const Sample& sample, const ContactGeometry& geometry);
 Placement PlacementAt(ContactState state, const std::vector<double>& s,
                       const ContactGeometry& geometry);
+
+// The placement of a pose's `state` contacts nearest to where they are: each independent
+// contact at its nearest ground point, a dependent at its chord from its parent (on the side it
+// lies on). Nullopt when a chord runs off the profile's end. What settling a reported pose and
+// laying a named pose on the ground ask the IK for.
+std::optional<Placement> NearestPlacement(ContactState state, const kinematics::Kinematics& k,
+                                          const geometry::Surface& surface,
+                                          const ContactGeometry& geometry);
 
 // Halfway between two placements of one state: independent contacts at the mean arc length,
 // dependents at their chord from their parent. Nullopt if a dependent changes side.

@@ -82,10 +82,10 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
         lo = std::min(lo, points[i].position.x());
         hi = std::max(hi, points[i].position.x());
       }
+      const std::optional<std::pair<double, double>> window = BalanceWindow(lo, hi, poses_->margin());
+      if (!window) continue;
       for (const Eigen::VectorXd& from : reached) {
-        // Inside the support, clear of its edges by a tenth of its width.
-        const double margin = 0.1 * (hi - lo);
-        if (std::optional<Eigen::VectorXd> q = BalanceOver(model, points, from, lo + margin, hi - margin)) {
+        if (std::optional<Eigen::VectorXd> q = BalanceOver(model, points, from, window->first, window->second)) {
           candidates.push_back(*std::move(q));
         }
       }
@@ -116,9 +116,9 @@ std::optional<Eigen::VectorXd> PseudoInverse::BalanceInside(const Placement& pla
     lo = std::min(lo, p.position.x());
     hi = std::max(hi, p.position.x());
   }
-  if (!(hi > lo)) return std::nullopt;
-  const double margin = 0.1 * (hi - lo);
-  return BalanceOver(poses_->model(), points, q, lo + margin, hi - margin);
+  const std::optional<std::pair<double, double>> window = BalanceWindow(lo, hi, poses_->margin());
+  if (!window) return std::nullopt;
+  return BalanceOver(poses_->model(), points, q, window->first, window->second);
 }
 
 bool PseudoInverse::IsDistinct(const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& others) const {

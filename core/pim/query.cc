@@ -16,8 +16,10 @@
 #include "core/pim/pose_check.h"
 #include "core/pim/reachable.h"
 #include "core/pim/sampling.h"
+#include "core/pim/settle.h"
 #include "core/pim/standing.h"
 #include "core/pim/steering.h"
+#include "core/statics/margin.h"
 
 namespace foothold::pim {
 namespace {
@@ -49,28 +51,19 @@ absl::Status ValidateQuery(const robot::RobotModel& model, const RoadmapInfo& in
   if (!(params.resolution > 0.0) || !std::isfinite(params.resolution)) {
     return absl::InvalidArgumentError("resolution must be a positive number of metres");
   }
-  return absl::OkStatus();
-}
-
-// Why a pose that touches the ground nowhere is no start or goal: it floats, or it is sunk.
-std::string OffTheGround(const robot::RobotModel& model, const geometry::Surface& surface,
-                         const Eigen::VectorXd& q) {
-  const kinematics::Kinematics k(model, q);
-  int lowest = 0;
-  double depth = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < model.num_contacts(); ++c) {
-    const double d = surface.SignedDistance(k.ContactPosition(c));
-    if (d < depth) {
-      depth = d;
-      lowest = c;
+  if (params.stability_margin) {
+    const double m = *params.stability_margin;
+    if (!(m >= 0.0 && m <= statics::kMaxMargin)) {
+      return absl::InvalidArgumentError(absl::StrCat("stability margin must be in [0, ", statics::kMaxMargin,
+                                                     "] m, got ", m));
+    }
+    if (m > info.stability_margin + 1e-12) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "stability margin ", m, " m is above the map's build margin ", info.stability_margin,
+          " m (the map records what its poses need at that margin); build a map with a larger margin"));
     }
   }
-  const std::string& name = model.contacts()[lowest].name;
-  if (depth < 0.0) {
-    return absl::StrCat("the pose is below the ground (", name, " ", -depth, " m under it); lay it on the ground");
-  }
-  return absl::StrCat("no contact point touches the ground (the lowest, ", name, ", is ", depth,
-                      " m above it); a recovery pose rests on the ground");
+  return absl::OkStatus();
 }
 
 // Dijkstra over the masked map from one entry vertex to the cheapest goal (vertex cost + exit
@@ -121,41 +114,29 @@ std::optional<std::vector<int>> CheapestPath(MaskedMap& mask, const Connection& 
 
 }  // namespace
 
-absl::StatusOr<StandingGoal> StandingFor(const robot::RobotModel& model) {
-  const std::optional<int> heel = model.FindContact("heel"), toe = model.FindContact("toe");
-  const std::optional<int> hip = model.FindContact("hip");
-  const std::optional<int> torso = model.FindLink("torso");
-  if (!heel || !toe || !hip || !torso) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "robot ", model.name(), " has no standing goal: it needs contacts heel, toe and hip and a link "
-        "torso; give a goal configuration instead"));
-  }
-  StandingGoal g;
-  g.feet = With(With(0, *heel), *toe);
-  g.upright_link = *torso;
-  g.height_point = *hip;
-  return g;
-}
-
 RecoveryPlanner::RecoveryPlanner(const Roadmap& map, const robot::RobotModel& model,
                                  const geometry::Surface& surface)
     : map_(&map), model_(&model), surface_(&surface) {}
 
 bool RecoveryPlanner::IsStanding(int v, const StandingGoal& standing) const {
   const Vertex& x = map_->vertices()[v];
-  return x.state == standing.feet && UprightAndHigh(*model_, *surface_, standing, x.q);
+  return x.state == standing.feet && UprightAndHigh(*model_, *surface_, standing, x.q) &&
+         CentredOverFeet(*model_, standing, x.q);
 }
 
 absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
-    const Eigen::VectorXd& start, const std::optional<Eigen::VectorXd>& goal_configuration,
-    const StandingGoal& standing, const QueryParams& params) const {
+    const Eigen::VectorXd& start_pose, const std::optional<Eigen::VectorXd>& goal_pose,
+    const StandingGoal& standing_goal, const QueryParams& params) const {
   const RoadmapInfo& info = map_->info();
   const Eigen::VectorXd limits = params.limits.size() == 0 ? info.build_limits : params.limits;
-  if (absl::Status valid = ValidateQuery(*model_, info, start, goal_configuration, limits, params); !valid.ok()) {
+  if (absl::Status valid = ValidateQuery(*model_, info, start_pose, goal_pose, limits, params); !valid.ok()) {
     return valid;
   }
-  // Everything below checks under the query's limits.
-  const PoseChecker poses(*model_, *surface_, limits);
+  const double margin = params.stability_margin.value_or(info.stability_margin);
+  StandingGoal standing = standing_goal;
+  standing.support_margin = margin;
+  // Everything below checks under the query's limits and margin.
+  const PoseChecker poses(*model_, *surface_, limits, margin);
   const ContactGeometry geometry(*model_);
   const MotionChecker motions(poses, ReachParams{params.resolution, 0.9, 10, false});
   MaskedMap mask(*map_, poses, {params.contact_change_cost, params.effort_weight});
@@ -165,6 +146,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
   };
 
   RecoveryPlan plan;
+  plan.stability_margin = margin;
   auto fail = [&](Failure f, std::string reason) {
     plan.feasible = false;
     plan.failure = f;
@@ -173,19 +155,19 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
     return plan;
   };
 
-  // The start: its contact state, its frame on a straight profile, and its equilibrium.
-  const ContactState start_state = poses.Touching(start);
-  if (start_state == 0) return absl::InvalidArgumentError("start: " + OffTheGround(*model_, *surface_, start));
-  {
-    const kinematics::Kinematics k(*model_, start);
-    const std::string bad = poses.CheckGeometry(k, start_state);
-    if (!bad.empty()) return absl::InvalidArgumentError(absl::StrCat("start: ", bad));
-  }
-  std::string why;
-  if (!poses.Feasible(start, start_state, {}, nullptr, &why)) {
+  // The start, settled onto the ground (a state estimator's pose is never exact): its contact
+  // state and its equilibrium with the margin.
+  const double tolerance = params.settle_tolerance.value_or(kDefaultSettleTolerance);
+  absl::StatusOr<Settled> settled_start = SettleOnGround(poses, start_pose, tolerance, "start");
+  if (!settled_start.ok()) return settled_start.status();
+  plan.start_settle = *settled_start;
+  if (!settled_start->rests) {
     return fail(Failure::kStart, absl::StrCat("start not steerable: the start pose is not in equilibrium "
-                                              "under these limits (", why, ")"));
+                                              "under these limits (", settled_start->reason, ")"));
   }
+  const Eigen::VectorXd& start = settled_start->q;
+  const ContactState start_state = settled_start->state;
+  std::string why;
   auto frame_of = [&](const Eigen::VectorXd& q, ContactState state) {
     return info.translation_invariant ? ArcLengths(poses, q, state)[0] - AnchorHome(*surface_) : 0.0;
   };
@@ -229,15 +211,17 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
   // The goal set.
   std::vector<double> goal_cost(map_->vertices().size(), kInf);
   std::vector<std::pair<double, Connection>> goals;
-  if (goal_configuration) {
-    const ContactState goal_state = poses.Touching(*goal_configuration);
-    if (goal_state == 0) {
-      return absl::InvalidArgumentError("goal: " + OffTheGround(*model_, *surface_, *goal_configuration));
-    }
-    if (!poses.Feasible(*goal_configuration, goal_state, {}, nullptr, &why)) {
+  std::optional<Eigen::VectorXd> goal_configuration;
+  if (goal_pose) {
+    absl::StatusOr<Settled> settled_goal = SettleOnGround(poses, *goal_pose, tolerance, "goal");
+    if (!settled_goal.ok()) return settled_goal.status();
+    plan.goal_settle = *settled_goal;
+    if (!settled_goal->rests) {
       return fail(Failure::kGoal, absl::StrCat("goal not steerable: the goal pose is not in equilibrium "
-                                               "under these limits (", why, ")"));
+                                               "under these limits (", settled_goal->reason, ")"));
     }
+    goal_configuration = settled_goal->q;
+    const ContactState goal_state = settled_goal->state;
     try_steer(*goal_configuration, goal_state, false, goals);
     if (deadline_passed()) return late;
     if (goals.empty()) return fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");

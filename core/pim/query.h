@@ -26,22 +26,13 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/pim/pose_check.h"
 #include "core/pim/roadmap.h"
+#include "core/pim/settle.h"
+#include "core/pim/standing.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {
-
-// "Standing": only the feet in contact, one link upright, one point high enough.
-struct StandingGoal {
-  ContactState feet = 0;
-  int upright_link = 0;              // its frame's +z must point up within the tolerance
-  double upright_tolerance = 10.0 * std::numbers::pi / 180.0;  // rad
-  int height_point = 0;              // a contact index whose height above the ground is tested
-  double min_height = 0.4;           // m
-};
-
-// The standing goal of a robot with contacts "heel", "toe", "hip" and a link "torso".
-absl::StatusOr<StandingGoal> StandingFor(const robot::RobotModel& model);
 
 struct QueryParams {
   Eigen::VectorXd limits;             // per joint, Nm; empty: the build limits
@@ -53,6 +44,14 @@ struct QueryParams {
   // on the curved map (11-37 ms with 8): about 1.5 ms a candidate.
   int steer_candidates = 32;
   std::optional<std::chrono::steady_clock::time_point> deadline;
+  // Every waypoint, the start and the standing goal included, must hold this stability margin
+  // (m, core/statics/margin.h); unset: the map's build margin. Above it is INVALID_ARGUMENT:
+  // the map's poses and needs were recorded at the build margin.
+  std::optional<double> stability_margin;
+  // A start or goal configuration whose contacts lie within this distance of the ground is
+  // settled onto it (settle.h); unset: kDefaultSettleTolerance (0.02 m), 0: it must rest as
+  // given.
+  std::optional<double> settle_tolerance;
 };
 
 struct Waypoint {
@@ -62,6 +61,10 @@ struct Waypoint {
   std::vector<int> contacts;          // active contacts, as in `forces`
   std::vector<Eigen::Vector2d> forces;  // world force on the robot at each active contact, N
   double torque_ratio = 0.0;          // max_j |torque_j| / limit_j
+  Slide slide;                        // contacts sliding into the next waypoint (kinetic friction)
+  // The largest horizontal displacement of the centre of mass (m) this pose survives in
+  // equilibrium under the plan's limits (capped at PoseChecker::kMarginCap).
+  double margin = 0.0;
 };
 
 enum class Failure { kNone, kStart, kGoal, kNoPath };
@@ -75,7 +78,11 @@ struct RecoveryPlan {
   int contact_changes = 0;
   double length = 0.0;                // sum of the most-travelled point's moves, m
   Eigen::VectorXd peak_ratio;         // per joint, max over waypoints of |tau_j| / limit_j
+  double stability_margin = 0.0;      // the margin the plan was made to hold, m
+  double min_margin = 0.0;            // the smallest waypoint margin, m (>= stability_margin)
   int exact_checks = 0;               // mask decisions that needed an LP
+  Settled start_settle;               // how the start was settled (the plan starts from its q)
+  std::optional<Settled> goal_settle;  // likewise for a goal configuration
 };
 
 class RecoveryPlanner {
@@ -84,12 +91,18 @@ class RecoveryPlanner {
   RecoveryPlanner(const Roadmap& map, const robot::RobotModel& model,
                   const geometry::Surface& surface);
 
+  // `start` and a goal configuration are settled onto the ground first (settle.h); the plan
+  // starts from the settled start and ends at the settled goal.
   absl::StatusOr<RecoveryPlan> Plan(const Eigen::VectorXd& start,
                                     const std::optional<Eigen::VectorXd>& goal_configuration,
                                     const StandingGoal& standing, const QueryParams& params) const;
 
   // Whether vertex v satisfies the standing predicate (pose only; the mask is separate).
   bool IsStanding(int v, const StandingGoal& standing) const;
+
+  const Roadmap& map() const { return *map_; }
+  const robot::RobotModel& model() const { return *model_; }
+  const geometry::Surface& surface() const { return *surface_; }
 
  private:
   const Roadmap* map_;

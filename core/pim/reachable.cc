@@ -59,9 +59,9 @@ bool MotionChecker::Bisect(const Placement& a, const Placement& b, const Eigen::
       lo = std::min(lo, p.position.x());
       hi = std::max(hi, p.position.x());
     }
-    if (!(hi > lo)) return false;
-    const double margin = 0.1 * (hi - lo);
-    std::optional<Eigen::VectorXd> balanced = BalanceOver(poses_->model(), points, mid, lo + margin, hi - margin);
+    const std::optional<std::pair<double, double>> window = BalanceWindow(lo, hi, poses_->margin());
+    if (!window) return false;
+    std::optional<Eigen::VectorXd> balanced = BalanceOver(poses_->model(), points, mid, window->first, window->second);
     if (!balanced) return false;
     mid = *std::move(balanced);
   }

@@ -11,7 +11,10 @@ namespace foothold::pim {
 namespace {
 
 constexpr char kMagic[] = "FHPIM";  // + format version byte
-constexpr std::uint8_t kVersion = 1;
+// Version 2 adds the build's stability margin after the seed; version 1 maps were built
+// without one (margin 0) and still load.
+constexpr std::uint8_t kVersion = 2;
+constexpr std::uint8_t kOldestVersion = 1;
 constexpr std::uint32_t kMaxCount = 1u << 28;
 
 void WriteVector(ByteWriter& w, const Eigen::VectorXd& v) {
@@ -110,6 +113,7 @@ std::string Roadmap::Serialize() const {
   w.F64(info_.resolution);
   w.U8(info_.translation_invariant ? 1 : 0);
   w.U64(info_.seed);
+  w.F64(info_.stability_margin);
   const auto dofs = vertices_.empty() ? 0u : static_cast<std::uint32_t>(vertices_[0].q.size());
   w.U32(dofs);
   w.U32(static_cast<std::uint32_t>(vertices_.size()));
@@ -147,10 +151,11 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
   if (bytes.size() < 6 + 8 || bytes.substr(0, 5) != std::string_view(kMagic, 5)) {
     return corrupt("not a recovery map (bad magic)");
   }
-  if (static_cast<std::uint8_t>(bytes[5]) != kVersion) {
+  const std::uint8_t version = static_cast<std::uint8_t>(bytes[5]);
+  if (version < kOldestVersion || version > kVersion) {
     return absl::FailedPreconditionError(absl::StrCat(
-        "recovery map format version ", static_cast<int>(static_cast<std::uint8_t>(bytes[5])),
-        " is not supported (this build reads version ", kVersion, ")"));
+        "recovery map format version ", static_cast<int>(version), " is not supported (this build reads versions ",
+        kOldestVersion, " to ", kVersion, ")"));
   }
   const std::string_view body = bytes.substr(0, bytes.size() - 8);
   ByteReader tail(bytes.substr(bytes.size() - 8));
@@ -170,9 +175,11 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
   std::uint8_t invariant = 0;
   if (!ReadString(r, info.robot) || !ReadString(r, info.surface) ||
       !ReadVector(r, info.build_limits, joints) || !r.F64(info.lattice_step) ||
-      !r.F64(info.resolution) || !r.U8(invariant) || !r.U64(info.seed)) {
+      !r.F64(info.resolution) || !r.U8(invariant) || !r.U64(info.seed) ||
+      (version >= 2 && !r.F64(info.stability_margin))) {
     return corrupt("header");
   }
+  if (!(info.stability_margin >= 0.0 && info.stability_margin <= 1.0)) return corrupt("stability margin");
   info.translation_invariant = invariant != 0;
   std::uint32_t dofs = 0, num_vertices = 0;
   if (!r.U32(dofs) || dofs > 64 || !r.U32(num_vertices) || num_vertices > kMaxCount) {

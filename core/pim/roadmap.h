@@ -58,6 +58,9 @@ struct RoadmapInfo {
   double resolution = 0.0;       // m: the most a designated point moves between checked poses
   bool translation_invariant = false;
   std::uint64_t seed = 0;
+  // m: every vertex and edge holds it under the build limits, and their TorqueNeeds are the
+  // needs to hold it (core/statics/margin.h). A query may ask for this margin or less.
+  double stability_margin = 0.0;
 };
 
 class Roadmap {

@@ -1,6 +1,6 @@
 foothold_test(pim_tests
   SOURCES sampling_test.cc torque_need_test.cc minimum_torque_test.cc builder_test.cc roadmap_test.cc
-          recovery_test.cc supine_analysis_test.cc
+          recovery_test.cc supine_analysis_test.cc plan_checker.cc settle_test.cc
   LIBS foothold::pim foothold::statics)
 target_compile_definitions(pim_tests PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 # The pre-build size estimate against real maps (two small builds).
@@ -20,3 +20,4 @@ pim_tool(pim_probe recovery_probe.cc)            # map connectivity, supine reac
 pim_tool(pim_experiments thesis_experiments.cc)  # the thesis's 4.4 experiments, one map per ground
 pim_tool(pim_completeness mask_completeness.cc)  # masked against rebuilt maps
 pim_tool(pim_supine_flood supine_flood.cc)       # flood fill from sitting, foot and hand down
+pim_tool(pim_pose pose_probe.cc)                 # a named fallen pose, contact by contact

@@ -1,7 +1,7 @@
 // Recovery queries on a flat-ground map, every plan re-checked by an independent checker that
-// uses only kinematics: the static equation with the plan's own torques and forces, friction
-// cones, torque limits, contacts on the ground, no penetration, one contact change at a time,
-// and the stated resolution.
+// uses only kinematics (plan_checker.h): the static equation with the plan's own torques and
+// forces, friction cones, torque limits, contacts on the ground, no penetration, one contact
+// change at a time, the stated resolution and the stability margin.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -24,6 +24,7 @@
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
 #include "core/pim/standing.h"
+#include "tests/pim/plan_checker.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::pim {
@@ -35,35 +36,35 @@ Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& g
   return q.ok() ? *q : Eigen::VectorXd::Zero(model.num_dofs());
 }
 
-TEST(NamedPoses, RestOnFlatAndInclinedGround) {
-  const robot::RobotModel model = LoadSkeleton5();
-  for (const std::string ground : {"flat", "incline10", "curved"}) {
-    const geometry::Surface g = LoadGround(ground);
-    const PoseChecker poses(model, g, model.torque_limits());
-    // Each pose rests on (at least) the contacts its layout puts on the ground.
-    const std::map<std::string, std::vector<std::string>> lying_on = {
-        {"prone", {"toe", "knee", "hip", "shoulder", "elbow", "hand"}},
-        {"supine", {"heel", "knee", "hip", "shoulder", "elbow", "hand"}},
-        {"curled", {"toe", "knee", "elbow", "hand"}}};
-    ASSERT_EQ(PoseNames().size(), lying_on.size());
-    for (const std::string& name : PoseNames()) {
-      absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, g, name);
-      if (ground == "curved" && name == "supine") {
-        // Measured: no layout of the supine pose (all contacts, or one or two off the ground)
-        // converges in the curved valley; the answer is an error that says so.
-        EXPECT_EQ(q.status().code(), absl::StatusCode::kFailedPrecondition) << q.status();
-        continue;
+// Fallen poses are derived from each robot's own chain (named_poses.h): skeleton5, its
+// deep-knee variant and ankle6 (an ankle, other proportions) lie on flat, inclined and curved
+// ground, on the contacts their layout puts down, and rest there.
+TEST(NamedPoses, EveryRobotLiesOnFlatInclinedAndCurvedGround) {
+  for (const std::string robot : {"skeleton5", "skeleton5-deep-knee", "ankle6"}) {
+    const robot::RobotModel model = LoadDeployRobot(robot);
+    for (const std::string ground : {"flat", "incline10", "curved"}) {
+      const geometry::Surface g = LoadGround(ground);
+      const PoseChecker poses(model, g, model.torque_limits());
+      // Each pose rests on (at least) the contacts its layout puts on the ground.
+      const std::map<std::string, std::vector<std::string>> lying_on = {
+          {"prone", {"toe", "knee", "hip", "shoulder", "elbow", "hand"}},
+          {"supine", {"heel", "hip", "shoulder", "elbow", "hand"}},
+          {"curled", {"toe", "knee", "elbow", "hand"}}};
+      ASSERT_EQ(PoseNames().size(), lying_on.size());
+      for (const std::string& name : PoseNames()) {
+        absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, g, name);
+        ASSERT_TRUE(q.ok()) << robot << " " << ground << " " << name << ": " << q.status();
+        const ContactState touching = poses.Touching(*q);
+        int missing = 0;
+        for (const std::string& c : lying_on.at(name)) missing += !Has(touching, *model.FindContact(c));
+        // A curved ground may leave inner contacts off the ground (the knee cannot bend into a
+        // valley, the arm lies along the body instead of overhead); straight ones none.
+        EXPECT_LE(missing, ground == "curved" ? 3 : 0) << robot << " " << ground << " " << name;
+        EXPECT_TRUE(poses.Feasible(*q, touching)) << robot << " " << ground << " " << name;
       }
-      ASSERT_TRUE(q.ok()) << ground << " " << name << ": " << q.status();
-      const ContactState touching = poses.Touching(*q);
-      int missing = 0;
-      for (const std::string& c : lying_on.at(name)) missing += !Has(touching, *model.FindContact(c));
-      // A curved ground may leave inner contacts off the ground (the knee cannot bend into a
-      // valley); straight ones none.
-      EXPECT_LE(missing, ground == "curved" ? 2 : 0) << ground << " " << name;
-      EXPECT_TRUE(poses.Feasible(*q, touching)) << ground << " " << name;
     }
   }
+  const robot::RobotModel model = LoadSkeleton5();
   EXPECT_EQ(NamedPose(model, LoadGround("flat"), "sideways").status().code(), absl::StatusCode::kInvalidArgument);
   // A planar robot has no side to lie on: a clear error that names the nearest pose it has.
   const absl::Status side = NamedPose(model, LoadGround("flat"), "side").status();
@@ -71,59 +72,57 @@ TEST(NamedPoses, RestOnFlatAndInclinedGround) {
   EXPECT_NE(side.message().find("curled"), std::string_view::npos) << side;
 }
 
+// A robot whose parts have other names gets its standing goal from its chain: the feet on the
+// base link, the heaviest link upright, the contact nearest its origin as the height point.
+TEST(NamedPoses, AnyChainHasAStandingGoalAndFallenPoses) {
+  const robot::RobotModel s5 = LoadSkeleton5();
+  std::vector<robot::ContactPoint> contacts = s5.contacts();
+  std::vector<robot::Link> links = s5.links();
+  for (robot::ContactPoint& c : contacts) c.name = "p_" + c.name;
+  for (robot::Link& l : links) l.name = "l_" + l.name;
+  absl::StatusOr<robot::RobotModel> renamed =
+      robot::MakeRobotModel("renamed", links, s5.joints(), contacts, s5.default_friction());
+  ASSERT_TRUE(renamed.ok()) << renamed.status();
+  const absl::StatusOr<StandingGoal> generic = StandingFor(*renamed);
+  ASSERT_TRUE(generic.ok()) << generic.status();
+  const StandingGoal named = *StandingFor(s5);
+  EXPECT_EQ(generic->feet, named.feet);
+  EXPECT_EQ(generic->upright_link, named.upright_link);  // the torso is the heaviest link
+  EXPECT_EQ(generic->height_point, named.height_point);  // the hip sits at the torso's origin
+  EXPECT_DOUBLE_EQ(generic->min_height, named.min_height);
+  EXPECT_NEAR(named.min_height, 0.4, 1e-12);
+  for (const std::string& name : PoseNames()) {
+    absl::StatusOr<Eigen::VectorXd> a = NamedPose(*renamed, LoadGround("flat"), name);
+    absl::StatusOr<Eigen::VectorXd> b = NamedPose(s5, LoadGround("flat"), name);
+    ASSERT_TRUE(a.ok() && b.ok()) << name;
+    EXPECT_LT((*a - *b).norm(), 1e-9) << name << ": the names change nothing";
+  }
+  // A chain whose base holds one contact cannot stand: the poses say why.
+  std::vector<robot::ContactPoint> one_foot;
+  for (const robot::ContactPoint& c : contacts) {
+    if (c.name != "p_toe" && c.name != "p_knee") one_foot.push_back(c);
+  }
+  absl::StatusOr<robot::RobotModel> hopper =
+      robot::MakeRobotModel("hopper", links, s5.joints(), one_foot, s5.default_friction());
+  ASSERT_TRUE(hopper.ok());
+  const absl::Status none = NamedPose(*hopper, LoadGround("flat"), "prone").status();
+  EXPECT_EQ(none.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_NE(none.message().find("two contacts"), std::string_view::npos) << none;
+}
+
+// The independent checker (plan_checker.h) with the standing goal of skeleton5 and the map's
+// default stability margin.
 void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const geometry::Surface& ground,
                const Eigen::VectorXd& start, const Eigen::VectorXd& limits, double resolution,
-               double upright_tolerance = 10.0 * std::numbers::pi / 180.0) {
-  ASSERT_TRUE(plan.feasible) << plan.reason;
-  ASSERT_GE(plan.waypoints.size(), 2u);
-  for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
-    const Waypoint& a = plan.waypoints[i - 1];
-    const Waypoint& b = plan.waypoints[i];
-    EXPECT_TRUE(a.state != b.state || (a.q - b.q).norm() > 0.0) << "waypoint " << i << " repeats the one before";
-  }
-  const PoseChecker poses(model, ground, limits);
-  EXPECT_LT(poses.Travel(plan.waypoints.front().q, start), 1e-9);
-  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
-    const Waypoint& w = plan.waypoints[i];
-    const kinematics::Kinematics k(model, w.q);
-    // G(q) = tau + sum J^T f, with the plan's own numbers.
-    Eigen::VectorXd residual = k.GravityVector();
-    residual.tail(model.num_joints()) -= w.torque;
-    ASSERT_EQ(w.contacts, ActiveContacts(w.state));
-    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
-      residual -= k.ContactJacobian(w.contacts[c]).transpose() * w.forces[c];
-      const geometry::SurfacePoint p = ground.ClosestPoint(k.ContactPosition(w.contacts[c]));
-      EXPECT_LT((p.position - k.ContactPosition(w.contacts[c])).norm(), 1e-6) << "waypoint " << i;
-      const double fn = w.forces[c].dot(p.normal), ft = w.forces[c].dot(p.tangent);
-      EXPECT_GE(fn, -1e-6) << "waypoint " << i << ": the ground pulls";
-      EXPECT_LE(std::abs(ft), ground.friction(p.loop) * fn + 1e-6) << "waypoint " << i << ": outside the cone";
-    }
-    EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-6) << "waypoint " << i << " is not in equilibrium";
-    for (int j = 0; j < model.num_joints(); ++j) {
-      EXPECT_LE(std::abs(w.torque[j]), limits[j] * (1 + 1e-9) + 1e-9) << "waypoint " << i << " joint " << j;
-    }
-    std::vector<int> touching;
-    for (int c = 0; c < model.num_contacts(); ++c) {
-      if (std::abs(ground.SignedDistance(k.ContactPosition(c))) <= 1e-6) touching.push_back(c);
-    }
-    const ik::BodyCheck body = ik::CheckBodyAgainstSurface(k, ground, touching, 1e-6);
-    EXPECT_TRUE(body.ok) << "waypoint " << i << ": " << body.reason;
-    if (i == 0) continue;
-    const Waypoint& prev = plan.waypoints[i - 1];
-    if (prev.state == w.state) {
-      EXPECT_LE(poses.Travel(prev.q, w.q), resolution * (1 + 1e-9)) << "waypoint " << i;
-    } else {
-      EXPECT_EQ(NumActive(prev.state ^ w.state), 1) << "waypoint " << i << " changes two contacts";
-      EXPECT_LT(poses.Travel(prev.q, w.q), 1e-9) << "a contact changes while moving";
-    }
-  }
-  // It ends standing: feet only, torso upright, hip up.
-  const Waypoint& last = plan.waypoints.back();
-  const kinematics::Kinematics k(model, last.q);
-  EXPECT_EQ(last.state, (1u << 0) | (1u << 1));
-  const int torso = *model.FindLink("torso");
-  EXPECT_LE(std::abs(std::remainder(k.link_frame(torso).angle, 2 * std::numbers::pi)), upright_tolerance + 1e-12);
-  EXPECT_GE(ground.SignedDistance(k.ContactPosition(3)), 0.4);
+               double upright_tolerance = 10.0 * std::numbers::pi / 180.0,
+               double margin = statics::kDefaultMargin) {
+  PlanClaims claims;
+  claims.limits = limits;
+  claims.resolution = resolution;
+  claims.margin = margin;
+  claims.standing = *StandingFor(model);
+  claims.standing.upright_tolerance = upright_tolerance;
+  ExpectValidPlan(plan, model, ground, start, claims);
 }
 
 class RecoveryOnFlat : public ::testing::Test {
@@ -189,10 +188,11 @@ TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAl
   EXPECT_GT(f->fraction, 0.1);
   EXPECT_LT(f->fraction, 0.6);
   CheckPlan(f->at, *model_, *flat_, prone, f->limits, 0.02);
-  // At the frontier some waypoint needs (nearly) all of its joint's limit: otherwise a lower
-  // limit would have planned too.
-  const Waypoint& worst = f->at.waypoints[f->bottleneck_waypoint];
-  EXPECT_GT(std::abs(worst.torque[f->bottleneck_joint]) / f->limits[f->bottleneck_joint], 1.0 - 2 * tolerance / f->fraction);
+  // At the frontier some waypoint needs (nearly) all of its joint's limit to hold the margin:
+  // otherwise a lower limit would have planned too.
+  ASSERT_GE(f->bottleneck_joint, 0);
+  EXPECT_GT(f->bottleneck_ratio, 1.0 - 2 * tolerance / f->fraction);
+  EXPECT_LE(f->bottleneck_ratio, 1.0 + 1e-9);
   // Just below: no plan, and the reason says which part failed.
   EXPECT_FALSE(f->below.feasible);
   EXPECT_EQ(f->below.failure, Failure::kNoPath) << f->below.reason;
@@ -200,10 +200,21 @@ TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAl
   ASSERT_TRUE(lower.ok());
   EXPECT_FALSE(lower->feasible);
 
-  // The damaged elbow: a quarter of the frontier, from the same map. The plan may need more of
-  // the other joints but holds the elbow within its quarter.
+  // The damaged elbow, from the same map: the weakest elbow that still plans with the other
+  // joints at the frontier (bisection on the planner). The plan may need more of the other
+  // joints but holds the elbow within its limit. Measured on this map: 10.4 Nm, a third of the
+  // frontier, with the 0.02 m margin (1.4 Nm without a margin: the margin costs the elbow most).
+  double elbow_ok = f->limits[3], elbow_fails = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    Eigen::VectorXd probe = f->limits;
+    probe[3] = 0.5 * (elbow_ok + elbow_fails);
+    absl::StatusOr<RecoveryPlan> p = Plan(prone, probe);
+    ASSERT_TRUE(p.ok()) << p.status();
+    (p->feasible ? elbow_ok : elbow_fails) = probe[3];
+  }
+  EXPECT_LT(elbow_ok, 0.5 * f->limits[3]) << "masking should let a much weaker elbow plan";
   Eigen::VectorXd weak = f->limits;
-  weak[3] /= 4.0;
+  weak[3] = elbow_ok;
   absl::StatusOr<RecoveryPlan> damaged = Plan(prone, weak);
   ASSERT_TRUE(damaged.ok()) << damaged.status();
   CheckPlan(*damaged, *model_, *flat_, prone, weak, 0.02);

@@ -107,7 +107,9 @@ TEST_F(SmallMap, EveryVertexAndEdgeReverifies) {
 // A mask decision is never wrong: what the summaries call feasible is feasible, what they call
 // infeasible is infeasible, checked with the exact LP on random masks.
 TEST_F(SmallMap, MasksAreSound) {
-  const PoseChecker poses(*model_, *flat_, map_->info().build_limits);
+  // The needs are what holding the map's build margin asks.
+  const PoseChecker poses(*model_, *flat_, map_->info().build_limits, map_->info().stability_margin);
+  ASSERT_GT(map_->info().stability_margin, 0.0);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int decided = 0, checks = 0;
@@ -128,6 +130,24 @@ TEST_F(SmallMap, MasksAreSound) {
     }
   }
   EXPECT_GT(decided, 10 * checks) << "the summaries should decide most masks";
+}
+
+// Needs recorded at the build margin prove feasibility at any smaller query margin (a query
+// without margin re-solves what they call infeasible, masked_map.h).
+TEST_F(SmallMap, NeedsAtTheBuildMarginProveFeasibilityWithoutMargin) {
+  const PoseChecker loose(*model_, *flat_, map_->info().build_limits, 0.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int feasible = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd limits = map_->info().build_limits * (0.1 + 0.9 * unit(rng));
+    for (const Vertex& v : map_->vertices()) {
+      if (Classify(v.need, limits, map_->info().build_limits) != MaskVerdict::kFeasible) continue;
+      ++feasible;
+      ASSERT_TRUE(loose.FeasibleUnder(v.q, v.state, limits)) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(feasible, 100);
 }
 
 }  // namespace

@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
   RecoveryBuildParams params;
   params.sampling.step = argc > 2 ? std::atof(argv[2]) : 0.2;
   if (argc > 3) params.select.per_sample = std::atoi(argv[3]);
+  // PIM_MARGIN=M: the map's stability margin in metres (default statics::kDefaultMargin).
+  if (const char* m = std::getenv("PIM_MARGIN")) params.stability_margin = std::atof(m);
   params.threads = 2;
   const auto t0 = std::chrono::steady_clock::now();
   // PIM_CACHE=FILE: load the map from FILE if it is there, else build it and save it there.
@@ -96,7 +98,8 @@ int main(int argc, char** argv) {
     std::cerr << map.status() << "\n";
     return 1;
   }
-  std::cout << ground_name << ", step " << params.sampling.step << ": " << map->vertices().size()
+  std::cout << ground_name << ", step " << params.sampling.step << ", margin "
+            << map->info().stability_margin << " m: " << map->vertices().size()
             << " vertices, " << map->edges().size() << " edges, built in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   const RecoveryPlanner planner(*map, model, ground);
@@ -155,7 +158,9 @@ int main(int argc, char** argv) {
     std::cout << "  frontier " << std::setprecision(4) << frontier->limits[0] << " Nm (" << frontier->probes
               << " queries, " << std::setprecision(3) << fms << " ms); bottleneck: "
               << model.joints()[frontier->bottleneck_joint].name << " at "
-              << std::setprecision(3) << std::abs(worst.torque[frontier->bottleneck_joint]) << " Nm in ["
+              << std::setprecision(3) << frontier->bottleneck_ratio << " of its limit holding the "
+              << frontier->at.stability_margin << " m margin (" << std::abs(worst.torque[frontier->bottleneck_joint])
+              << " Nm undisplaced) in ["
               << StateName(worst.state, ContactNames(model)) << "], waypoint " << frontier->bottleneck_waypoint
               << " of " << frontier->at.waypoints.size() << "\n";
     timed(frontier->limits, "at the frontier");
@@ -170,14 +175,21 @@ int main(int argc, char** argv) {
       absl::StatusOr<RecoveryPlan> p = planner.Plan(*start, std::nullopt, standing, q);
       return p.ok() && p->feasible;
     };
-    double weak_ok = frontier->limits[3], weak_fails = 0.0;
-    while (weak_ok - weak_fails > 0.01 * frontier->limits[3]) {
-      Eigen::VectorXd probe = frontier->limits;
-      probe[3] = 0.5 * (weak_ok + weak_fails);
-      (plans(probe) ? weak_ok : weak_fails) = probe[3];
-    }
-    weak[3] = weak_ok;
-    timed(weak, "frontier, weakest elbow " + std::to_string(weak_ok).substr(0, 5) + " Nm");
+    // The weakest elbow that plans with the other joints at `others` (bisection, 1 %).
+    auto weakest_elbow = [&](const Eigen::VectorXd& others) {
+      double ok = others[3], fails = 0.0;
+      while (ok - fails > 0.01 * others[3]) {
+        Eigen::VectorXd probe = others;
+        probe[3] = 0.5 * (ok + fails);
+        (plans(probe) ? ok : fails) = probe[3];
+      }
+      return ok;
+    };
+    weak[3] = weakest_elbow(frontier->limits);
+    timed(weak, "frontier, weakest elbow " + std::to_string(weak[3]).substr(0, 5) + " Nm");
+    Eigen::VectorXd weak_at_build = build;
+    weak_at_build[3] = weakest_elbow(build);
+    timed(weak_at_build, "100 Nm, weakest elbow " + std::to_string(weak_at_build[3]).substr(0, 5) + " Nm");
     Eigen::VectorXd weak_elbow = build;
     weak_elbow[3] /= 4.0;
     timed(weak_elbow, "100 Nm, elbow at 25 Nm");
