@@ -7,6 +7,7 @@
 
 #include "core/pim/build_estimate.h"
 #include "core/pim/builder.h"
+#include "core/statics/margin.h"
 #include "server/fmt_absl.h"
 #include "server/validate.h"
 
@@ -18,6 +19,7 @@ pim::RecoveryBuildParams BuildParams(const storage::RecoverySpec& spec, const ro
   pim::RecoveryBuildParams params;
   params.sampling.step = spec.lattice_step;
   params.seed = spec.seed;
+  params.stability_margin = spec.stability_margin;
   params.build_limits = m.torque_limits();
   for (int j = 0; j < m.num_joints(); ++j) {
     auto it = spec.build_limits.find(m.joints()[j].name);
@@ -76,6 +78,15 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
     spec.build_limits[joint] = limit;
   }
   spec.seed = params.has_seed() ? params.seed() : 1;
+  spec.stability_margin = statics::kDefaultMargin;
+  if (params.has_stability_margin()) {
+    const double m = params.stability_margin();
+    if (!(m >= 0.0 && m <= statics::kMaxMargin)) {
+      return absl::InvalidArgumentError(fmt::format(
+          "spec.recovery.stability_margin must be in [0, {}] m, got {}", statics::kMaxMargin, m));
+    }
+    spec.stability_margin = m;
+  }
   // Before any record exists: a too-fine step is refused with the size it could reach.
   if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model), max_bytes);
       !size.ok()) {
@@ -92,6 +103,7 @@ void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out) {
   out->set_lattice_step(spec.lattice_step);
   for (const auto& [joint, limit] : spec.build_limits) (*out->mutable_build_limits())[joint] = limit;
   out->set_seed(spec.seed);
+  out->set_stability_margin(spec.stability_margin);
 }
 
 absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
@@ -117,7 +129,8 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
                           {"num_edges", roadmap->edges().size()},
                           {"num_states", NumStates(*roadmap, m.num_contacts())},
                           {"lattice_step", spec.lattice_step},
-                          {"build_limits", spec.build_limits}};
+                          {"build_limits", spec.build_limits},
+                          {"stability_margin", spec.stability_margin}};
   std::string blob = roadmap->Serialize();
   RecoveryMap map{*std::move(roadmap), *model, inputs.surface};
   return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, std::move(map)), std::move(blob),
@@ -150,6 +163,7 @@ void Export(const RecoveryMap& map, v1::RecoveryExport* out) {
   }
   out->set_resolution(info.resolution);
   out->set_translation_invariant(info.translation_invariant);
+  out->set_stability_margin(info.stability_margin);
   out->set_num_vertices(static_cast<int>(map.roadmap.vertices().size()));
   out->set_num_edges(static_cast<int>(map.roadmap.edges().size()));
   std::vector<std::string> names;
@@ -177,6 +191,7 @@ void StatsToRecord(std::string_view stats_json, v1::MapRecord* out) {
   s->set_num_edges(j.value("num_edges", 0));
   s->set_num_states(j.value("num_states", 0));
   s->set_lattice_step(j.value("lattice_step", 0.0));
+  s->set_stability_margin(j.value("stability_margin", 0.0));
   if (j.contains("build_limits") && j["build_limits"].is_object()) {
     for (const auto& [joint, limit] : j["build_limits"].items()) {
       if (limit.is_number()) (*s->mutable_build_limits())[joint] = limit.get<double>();

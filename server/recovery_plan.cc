@@ -13,6 +13,8 @@
 #include "core/pim/frontier.h"
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
+#include "core/pim/settle.h"
+#include "core/statics/margin.h"
 #include "server/fmt_absl.h"
 #include "server/recovery_kind.h"
 #include "server/recovery_points.h"
@@ -89,6 +91,44 @@ std::string FailureName(pim::Failure f) {
   return "unknown";
 }
 
+// recovery.stability_margin and recovery.settle_tolerance, checked against the map.
+absl::Status MarginAndSettle(const v1::RecoveryQuery& query, const RecoveryMap& map,
+                             std::string_view map_name, pim::QueryParams& params) {
+  const double build_margin = map.roadmap.info().stability_margin;
+  if (query.has_stability_margin()) {
+    const double m = query.stability_margin();
+    if (!std::isfinite(m) || m < 0 || m > statics::kMaxMargin) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.stability_margin must be in [0, {}] m, got {}", statics::kMaxMargin, m));
+    }
+    if (m > build_margin + 1e-12) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.stability_margin {} m is above the build margin {} m of map {} (its poses "
+          "and torque needs were recorded at that margin); build a map with a larger "
+          "--stability-margin", m, build_margin, Quote(map_name)));
+    }
+    params.stability_margin = m;
+  }
+  if (query.has_settle_tolerance()) {
+    const double t = query.settle_tolerance();
+    if (!std::isfinite(t) || t < 0 || t > pim::kMaxSettleTolerance) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.settle_tolerance must be in [0, {}] m, got {}", pim::kMaxSettleTolerance, t));
+    }
+    params.settle_tolerance = t;
+  }
+  return absl::OkStatus();
+}
+
+void SetSettle(const pim::Settled& settled, const std::vector<std::string>& contact_names,
+               const RecoveryPoints& points, v1::Settle* out) {
+  out->set_state(pim::StateName(settled.state, contact_names));
+  out->set_max_move(settled.max_move);
+  for (std::size_t i = 0; i < settled.moves.size() && i < points.names().size(); ++i) {
+    (*out->mutable_moved())[points.names()[i]] = settled.moves[i];
+  }
+}
+
 void SetVec(v1::Vec2* out, const Eigen::Vector2d& v) {
   out->set_x(v.x());
   out->set_y(v.y());
@@ -149,6 +189,7 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
     params.resolution = r;
   }
   params.deadline = deadline;
+  if (absl::Status tolerances = MarginAndSettle(query, map, request.map(), params); !tolerances.ok()) return tolerances;
   absl::StatusOr<pim::StandingGoal> standing = pim::StandingFor(model);
   if (!standing.ok()) {
     return absl::FailedPreconditionError(fmt::format(
@@ -210,6 +251,14 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
       (*wp->mutable_tau())[model.joints()[j].name] = w.torque[j];
     }
     wp->set_torque_ratio(w.torque_ratio);
+    wp->set_margin(w.margin);
+    if (w.slide.contacts != 0) wp->set_sliding(pim::StateName(w.slide.contacts, contact_names));
+  }
+  out->set_stability_margin(plan->stability_margin);
+  if (plan->feasible) out->set_min_margin(plan->min_margin);
+  if (plan->start_settle.rests) SetSettle(plan->start_settle, contact_names, points, out->mutable_start_settle());
+  if (plan->goal_settle && plan->goal_settle->rests) {
+    SetSettle(*plan->goal_settle, contact_names, points, out->mutable_goal_settle());
   }
   return response;
 }

@@ -4,6 +4,8 @@
 #include <spdlog/spdlog.h>
 
 #include "core/geometry/surface_json.h"
+#include "core/pim/abilities.h"
+#include "core/statics/margin.h"
 #include "server/records.h"
 #include "server/robots.h"
 #include "server/rpc_log.h"
@@ -100,6 +102,13 @@ grpc::ServerUnaryReactor* RegistryService::AddRobot(grpc::CallbackServerContext*
   if (!added.ok()) return Reply(ctx, rpc, added.status());
   *response->mutable_robot() = RobotFromRow(added->put.robot, added->model);
   response->set_created(added->put.created);
+  const pim::Abilities abilities = pim::AssessOnFlatGround(added->model, statics::kDefaultMargin);
+  for (const std::string& p : abilities.fallen_poses) response->add_fallen_poses(p);
+  for (const std::string& p : abilities.missing_poses) response->add_missing_poses(p);
+  response->set_can_stand(abilities.can_stand);
+  if (!abilities.can_stand) {
+    response->set_warning("robot '" + added->put.robot.name + "' cannot stand: " + abilities.cannot_stand);
+  }
   if (added->put.created) {
     spdlog::info("robot '{}' registered (sha256 {})", added->put.robot.name,
                  added->put.robot.content_hash.substr(0, 12));

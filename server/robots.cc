@@ -59,7 +59,7 @@ v1::Robot RobotFromRow(const storage::RobotRow& row, const robot::RobotModel& mo
 }
 
 absl::Status RegisterDefaults(storage::Store& store, const std::string& deploy_dir) {
-  for (const char* name : {"skeleton5", "skeleton5-deep-knee"}) {
+  for (const char* name : {"skeleton5", "skeleton5-deep-knee", "ankle6"}) {
     absl::StatusOr<std::string> urdf = ReadText(fmt::format("{}/robots/{}.urdf", deploy_dir, name));
     if (!urdf.ok()) return urdf.status();
     absl::StatusOr<std::string> contacts =

@@ -26,7 +26,7 @@ absl::StatusOr<RegisteredRobot> RegisterRobot(storage::Store& store, std::string
 v1::Robot RobotFromRow(const storage::RobotRow& row, const robot::RobotModel& model);
 
 // Registers what is missing of the defaults under `deploy_dir`: robots/NAME.urdf with
-// robots/NAME.contacts.json for skeleton5 and skeleton5-deep-knee, and
+// robots/NAME.contacts.json for skeleton5, skeleton5-deep-knee and ankle6, and
 // surfaces/{flat,incline10,curved}.json. A default whose name is taken by
 // other content is left alone (with a warning); an unreadable file is an error.
 absl::Status RegisterDefaults(storage::Store& store, const std::string& deploy_dir);

@@ -20,7 +20,7 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   robots list
   maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME [--detach]
   maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N]
-             [--build-limit JOINT=NM ...] [--detach]
+             [--build-limit JOINT=NM ...] [--stability-margin M] [--detach]
   maps list
   maps show NAME
   maps delete NAME
@@ -30,11 +30,17 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   plan --map NAME --start X,Y --direction DX,DY [--svg FILE] [--html FILE]   (kstep map)
   plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE]
        [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]
+       [--stability-margin M] [--settle-tolerance M]
        [--svg FILE] [--html FILE]                                  (recovery map)
   plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep or recovery queries)
 
 --svg writes a picture (a recovery plan: a strip of key frames), --html a self-contained page
 that animates the plan (every waypoint) or explores the map.
+
+A recovery map keeps a stability margin (--stability-margin, default 0.02 m): every pose stays
+in equilibrium with its centre of mass moved that far either way, and standing ends with it
+inside the feet by that much. A plan keeps the map's margin unless it asks for less. A start or
+goal FILE within --settle-tolerance (default 0.02 m) of the ground is settled onto it.
 
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).

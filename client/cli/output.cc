@@ -70,7 +70,8 @@ std::string SpecSummary(const v1::MapSpec& spec) {
   if (spec.has_recovery()) {
     const v1::RecoveryParams& p = spec.recovery();
     std::ostringstream out;
-    out << "recovery robot=" << p.robot() << " step=" << p.lattice_step() << " seed=" << p.seed();
+    out << "recovery robot=" << p.robot() << " step=" << p.lattice_step() << " seed=" << p.seed()
+        << " margin=" << p.stability_margin();
     return out.str();
   }
   return "unknown";

@@ -54,13 +54,24 @@ int RobotsAdd(Context& ctx, const Args& args) {
   if (ctx.json) {
     nlohmann::json j = RobotJson(added->robot());
     j["created"] = added->created();
+    j["fallen_poses"] = std::vector<std::string>(added->fallen_poses().begin(), added->fallen_poses().end());
+    j["missing_poses"] = std::vector<std::string>(added->missing_poses().begin(), added->missing_poses().end());
+    j["can_stand"] = added->can_stand();
+    if (!added->warning().empty()) j["warning"] = added->warning();
     PrintJson(j);
   } else {
     std::cout << (added->created() ? "registered" : "already registered") << " robot '"
               << added->robot().name() << "' (" << added->robot().joints_size() << " joints, "
               << added->robot().contacts_size() << " contacts, sha256 "
               << added->robot().content_hash().substr(0, 12) << ")\n";
+    std::string poses;
+    for (const std::string& p : added->fallen_poses()) poses += (poses.empty() ? "" : ", ") + p;
+    std::cout << "fallen poses: " << (poses.empty() ? "none" : poses) << "\n";
+    for (const std::string& p : added->missing_poses()) std::cout << "  no " << p << "\n";
+    std::cout << (added->can_stand() ? "it can stand (with the default 0.02 m stability margin)\n" : "");
   }
+  // A warning is for people, on stderr, whichever output was asked for; the robot is registered.
+  if (!added->warning().empty()) std::cerr << "foothold: warning: " << added->warning() << "\n";
   return kOk;
 }
 
@@ -81,9 +92,9 @@ int RobotsList(Context& ctx, const Args& args) {
 int MapsBuildRecovery(Context& ctx, const Args& args) {
   const std::string usage =
       "maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N] "
-      "[--build-limit JOINT=NM ...] [--detach]";
+      "[--build-limit JOINT=NM ...] [--stability-margin M] [--detach]";
   if (absl::Status s = Expect(args, 0, usage, {"kind", "robot", "surface", "name", "step", "seed",
-                                               "build-limit", "detach"});
+                                               "build-limit", "stability-margin", "detach"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -99,6 +110,11 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
     absl::StatusOr<double> step = ParseNumber("--step", *args.Get("step"));
     if (!step.ok()) return UsageError(step.status());
     params->set_lattice_step(*step);
+  }
+  if (args.Has("stability-margin")) {
+    absl::StatusOr<double> margin = ParseNumber("--stability-margin", *args.Get("stability-margin"));
+    if (!margin.ok()) return UsageError(margin.status());
+    params->set_stability_margin(*margin);
   }
   if (args.Has("seed")) {
     const std::string text = *args.Get("seed");
@@ -123,11 +139,12 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
 int PlanRecovery(Context& ctx, const Args& args) {
   const std::string usage =
       "plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE] "
-      "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] [--json] "
-      "[--svg FILE] [--html FILE]";
+      "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] "
+      "[--stability-margin M] [--settle-tolerance M] [--json] [--svg FILE] [--html FILE]";
   if (absl::Status s = Expect(args, 0, usage,
                               {"map", "start", "goal", "torque-limit", "resolution",
-                               "upright-tolerance", "svg", "html"});
+                               "upright-tolerance", "stability-margin", "settle-tolerance", "svg",
+                               "html"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -141,12 +158,15 @@ int PlanRecovery(Context& ctx, const Args& args) {
   }
   v1::PlanRequest request;
   request.set_map(*args.Get("map"));
-  const std::optional<std::string> resolution = args.Get("resolution");
-  const std::optional<std::string> upright = args.Get("upright-tolerance");
-  absl::Status parsed = RecoveryQueryFromFlags(
-      *args.Get("start"), args.Get("goal").value_or("standing"), args.GetAll("torque-limit"),
-      resolution ? &*resolution : nullptr, upright ? &*upright : nullptr,
-      request.mutable_recovery());
+  RecoveryFlags flags;
+  flags.start = *args.Get("start");
+  flags.goal = args.Get("goal").value_or("standing");
+  flags.torque_limits = args.GetAll("torque-limit");
+  flags.resolution = args.Get("resolution");
+  flags.upright_tolerance = args.Get("upright-tolerance");
+  flags.stability_margin = args.Get("stability-margin");
+  flags.settle_tolerance = args.Get("settle-tolerance");
+  absl::Status parsed = RecoveryQueryFromFlags(flags, request.mutable_recovery());
   if (!parsed.ok()) return absl::IsNotFound(parsed) ? ReportError(parsed) : UsageError(parsed);
   absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
   if (!pictures.ok()) return ReportError(pictures.status());

@@ -58,7 +58,8 @@ json RecoveryParamsJson(const v1::RecoveryParams& p) {
   return json{{"robot", p.robot()},
               {"lattice_step", p.lattice_step()},
               {"build_limits", NamedMap(p.build_limits(), [](double v) { return json(v); })},
-              {"seed", p.seed()}};
+              {"seed", p.seed()},
+              {"stability_margin", p.stability_margin()}};
 }
 
 json RecoveryStatsJson(const v1::RecoveryStats& s) {
@@ -66,7 +67,8 @@ json RecoveryStatsJson(const v1::RecoveryStats& s) {
               {"num_edges", s.num_edges()},
               {"num_states", s.num_states()},
               {"lattice_step", s.lattice_step()},
-              {"build_limits", NamedMap(s.build_limits(), [](double v) { return json(v); })}};
+              {"build_limits", NamedMap(s.build_limits(), [](double v) { return json(v); })},
+              {"stability_margin", s.stability_margin()}};
 }
 
 json RecoveryExportJson(const std::string& name, const v1::RecoveryExport& e) {
@@ -83,13 +85,21 @@ json RecoveryExportJson(const std::string& name, const v1::RecoveryExport& e) {
               {"build_limits", NamedMap(e.build_limits(), [](double v) { return json(v); })},
               {"resolution", e.resolution()},
               {"translation_invariant", e.translation_invariant()},
+              {"stability_margin", e.stability_margin()},
               {"num_vertices", e.num_vertices()},
               {"num_edges", e.num_edges()},
               {"states", std::move(states)}};
 }
 
+json SettleJson(const v1::Settle& s) {
+  return json{{"state", s.state()},
+              {"max_move", Clean(s.max_move())},
+              {"moved", NamedMap(s.moved(), [](double v) { return json(Clean(v)); })}};
+}
+
 json RecoveryPlanJson(const v1::RecoveryPlan& p) {
   json j{{"feasible", p.feasible()},
+         {"stability_margin", p.stability_margin()},
          {"contact_changes", p.contact_changes()},
          {"states", json(std::vector<std::string>(p.states().begin(), p.states().end()))},
          {"length", Clean(p.length())},
@@ -98,7 +108,11 @@ json RecoveryPlanJson(const v1::RecoveryPlan& p) {
   if (!p.feasible()) {
     j["failure"] = p.failure();
     j["reason"] = p.reason();
+  } else {
+    j["min_margin"] = Clean(p.min_margin());
   }
+  if (p.has_start_settle()) j["start_settle"] = SettleJson(p.start_settle());
+  if (p.has_goal_settle()) j["goal_settle"] = SettleJson(p.goal_settle());
   json waypoints = json::array();
   for (const v1::RecoveryWaypoint& w : p.waypoints()) {
     json q = json::array();
@@ -110,7 +124,9 @@ json RecoveryPlanJson(const v1::RecoveryPlan& p) {
          {"points", NamedMap(w.points(), Xz)},
          {"tau", NamedMap(w.tau(), [](double v) { return json(Clean(v)); })},
          {"forces", NamedMap(w.forces(), Xz)},
-         {"torque_ratio", Clean(w.torque_ratio())}});
+         {"torque_ratio", Clean(w.torque_ratio())},
+         {"margin", Clean(w.margin())},
+         {"sliding", w.sliding()}});
   }
   j["waypoints"] = std::move(waypoints);
   return j;
@@ -125,6 +141,12 @@ std::string RecoveryPlanText(const v1::RecoveryPlan& p) {
   out << "feasible: " << p.contact_changes() << " contact change"
       << (p.contact_changes() == 1 ? "" : "s") << ", length " << Fmt("%.3f m", p.length()) << ", "
       << p.waypoints_size() << " waypoints\n";
+  out << "stability margin " << Fmt("%.3f m", p.stability_margin()) << " (every waypoint keeps at least "
+      << Fmt("%.3f m", p.min_margin()) << ")\n";
+  if (p.start_settle().max_move() > 0.0) {
+    out << "start settled onto the ground: points moved up to " << Fmt("%.4f m", p.start_settle().max_move())
+        << ", resting on " << p.start_settle().state() << "\n";
+  }
   out << "states:\n";
   for (const std::string& s : p.states()) out << "  " << s << "\n";
   out << "peak torque ratio per joint (limit):\n";

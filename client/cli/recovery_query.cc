@@ -55,11 +55,9 @@ absl::Status Limit(const std::string& joint, double nm, const std::string& field
 
 }  // namespace
 
-absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string& goal,
-                                    const std::vector<std::string>& torque_limits,
-                                    const std::string* resolution,
-                                    const std::string* upright_tolerance, v1::RecoveryQuery* out) {
+absl::Status RecoveryQueryFromFlags(const RecoveryFlags& flags, v1::RecoveryQuery* out) {
   // A name is letters only; anything else is a configuration file.
+  const std::string& start = flags.start;
   const bool named = !start.empty() && start.find_first_not_of(
                                            "abcdefghijklmnopqrstuvwxyz_") == std::string::npos;
   if (named) {
@@ -67,10 +65,10 @@ absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string&
   } else if (absl::Status s = ConfigurationFile("--start", start, out->mutable_start_q()); !s.ok()) {
     return s;
   }
-  if (goal != "standing") {
-    if (absl::Status s = ConfigurationFile("--goal", goal, out->mutable_goal_q()); !s.ok()) return s;
+  if (flags.goal != "standing") {
+    if (absl::Status s = ConfigurationFile("--goal", flags.goal, out->mutable_goal_q()); !s.ok()) return s;
   }
-  for (const std::string& t : torque_limits) {
+  for (const std::string& t : flags.torque_limits) {
     const std::size_t eq = t.find('=');
     if (eq == std::string::npos) {
       return absl::InvalidArgumentError("--torque-limit must be JOINT=NM, got '" + t + "'");
@@ -79,15 +77,18 @@ absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string&
     if (!nm.ok()) return nm.status();
     if (absl::Status s = Limit(t.substr(0, eq), *nm, "--torque-limit", out); !s.ok()) return s;
   }
-  if (resolution != nullptr) {
-    absl::StatusOr<double> r = ParseNumber("--resolution", *resolution);
-    if (!r.ok()) return r.status();
-    out->set_resolution(*r);
-  }
-  if (upright_tolerance != nullptr) {
-    absl::StatusOr<double> deg = ParseNumber("--upright-tolerance", *upright_tolerance);
-    if (!deg.ok()) return deg.status();
-    out->set_upright_tolerance_deg(*deg);
+  // Optional numbers: parsed here, range-checked by the server (which knows the map).
+  const std::pair<const std::optional<std::string>*, void (v1::RecoveryQuery::*)(double)> numbers[] = {
+      {&flags.resolution, &v1::RecoveryQuery::set_resolution},
+      {&flags.upright_tolerance, &v1::RecoveryQuery::set_upright_tolerance_deg},
+      {&flags.stability_margin, &v1::RecoveryQuery::set_stability_margin},
+      {&flags.settle_tolerance, &v1::RecoveryQuery::set_settle_tolerance}};
+  const char* names[] = {"--resolution", "--upright-tolerance", "--stability-margin", "--settle-tolerance"};
+  for (std::size_t i = 0; i < std::size(numbers); ++i) {
+    if (!numbers[i].first->has_value()) continue;
+    absl::StatusOr<double> v = ParseNumber(names[i], **numbers[i].first);
+    if (!v.ok()) return v.status();
+    (out->*numbers[i].second)(*v);
   }
   return absl::OkStatus();
 }
@@ -95,10 +96,12 @@ absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string&
 absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
   for (const auto& [key, value] : doc.items()) {
     if (key != "id" && key != "start" && key != "goal" && key != "torque_limits" &&
-        key != "resolution" && key != "upright_tolerance_deg") {
+        key != "resolution" && key != "upright_tolerance_deg" && key != "stability_margin" &&
+        key != "settle_tolerance") {
       return absl::InvalidArgumentError(
           "unknown field '" + key.substr(0, 40) +
-          "' (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg)");
+          "' (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg, "
+          "stability_margin, settle_tolerance)");
     }
   }
   if (!doc.contains("start")) return absl::InvalidArgumentError("start is missing");
@@ -130,15 +133,15 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
       if (absl::Status s = Limit(joint, nm.get<double>(), "torque_limits", out); !s.ok()) return s;
     }
   }
-  if (doc.contains("resolution")) {
-    if (!doc["resolution"].is_number()) return absl::InvalidArgumentError("resolution must be a number");
-    out->set_resolution(doc["resolution"].get<double>());
-  }
-  if (doc.contains("upright_tolerance_deg")) {
-    if (!doc["upright_tolerance_deg"].is_number()) {
-      return absl::InvalidArgumentError("upright_tolerance_deg must be a number");
-    }
-    out->set_upright_tolerance_deg(doc["upright_tolerance_deg"].get<double>());
+  const std::pair<const char*, void (v1::RecoveryQuery::*)(double)> numbers[] = {
+      {"resolution", &v1::RecoveryQuery::set_resolution},
+      {"upright_tolerance_deg", &v1::RecoveryQuery::set_upright_tolerance_deg},
+      {"stability_margin", &v1::RecoveryQuery::set_stability_margin},
+      {"settle_tolerance", &v1::RecoveryQuery::set_settle_tolerance}};
+  for (const auto& [field, set] : numbers) {
+    if (!doc.contains(field)) continue;
+    if (!doc[field].is_number()) return absl::InvalidArgumentError(std::string(field) + " must be a number");
+    (out->*set)(doc[field].get<double>());
   }
   return absl::OkStatus();
 }

@@ -4,6 +4,7 @@
 #define FOOTHOLD_CLIENT_CLI_RECOVERY_QUERY_H_
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,16 +13,23 @@
 
 namespace foothold::cli {
 
-// --start NAME|FILE, --goal standing|FILE, --torque-limit JOINT=NM (repeatable),
-// --resolution M, --upright-tolerance DEG. A FILE holds a configuration: [x, z, pitch, q...]
-// or {"q": [...]}.
-absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string& goal,
-                                    const std::vector<std::string>& torque_limits,
-                                    const std::string* resolution,
-                                    const std::string* upright_tolerance, v1::RecoveryQuery* out);
+// The recovery flags of `plan`, as given (numbers still text).
+struct RecoveryFlags {
+  std::string start;                       // --start NAME|FILE
+  std::string goal = "standing";           // --goal standing|FILE
+  std::vector<std::string> torque_limits;  // --torque-limit JOINT=NM, repeatable
+  std::optional<std::string> resolution;         // --resolution M
+  std::optional<std::string> upright_tolerance;  // --upright-tolerance DEG
+  std::optional<std::string> stability_margin;   // --stability-margin M
+  std::optional<std::string> settle_tolerance;   // --settle-tolerance M
+};
+
+// A FILE holds a configuration: [x, z, pitch, q...] or {"q": [...]}.
+absl::Status RecoveryQueryFromFlags(const RecoveryFlags& flags, v1::RecoveryQuery* out);
 
 // {"id":..,"start":"prone"|[q...],"goal":"standing"|[q...],"torque_limits":{"elbow":5},
-//  "resolution":0.02,"upright_tolerance_deg":35}; `id` is handled by the caller.
+//  "resolution":0.02,"upright_tolerance_deg":35,"stability_margin":0.02,
+//  "settle_tolerance":0.02}; `id` is handled by the caller.
 absl::Status RecoveryQueryFromJson(const nlohmann::json& doc, v1::RecoveryQuery* out);
 
 }  // namespace foothold::cli

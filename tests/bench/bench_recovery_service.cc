@@ -105,10 +105,11 @@ void BM_ReplanAfterMotorFailure(benchmark::State& state, Elbow elbow) {
 }
 BENCHMARK_CAPTURE(BM_ReplanAfterMotorFailure, elbow_quarter, [](int) { return 25.0; })
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ReplanAfterMotorFailure, elbow_sweep, [](int i) { return 3.0 + i % 97; })
+BENCHMARK_CAPTURE(BM_ReplanAfterMotorFailure, elbow_sweep, [](int i) { return 11.0 + i % 89; })
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Eight clients replanning at once (masks spread over 3..99 Nm on the elbow). One iteration is
+// Eight clients replanning at once (masks spread over 11..99 Nm on the elbow: the weakest that
+// plans with the map's 0.02 m stability margin is 10.9 Nm). One iteration is
 // a round of `per_client` calls on every client; items/s is plans/s.
 void BM_Replan8Clients(benchmark::State& state) {
   constexpr int kClients = 8;
@@ -126,7 +127,7 @@ void BM_Replan8Clients(benchmark::State& state) {
     for (int k = 0; k < kClients; ++k) {
       threads.emplace_back([&, k] {
         for (int i = 0; i < per_client; ++i) {
-          const double elbow = 3.0 + (k * per_client + i) % 97;
+          const double elbow = 11.0 + (k * per_client + i) % 89;
           if (!TimedPlan(*clients[k], Replan(elbow), &ms[k], &infeasible)) failed.fetch_add(1);
         }
       });
@@ -155,7 +156,7 @@ void BM_HealthWhile8ClientsReplan(benchmark::State& state) {
   for (int k = 0; k < kClients; ++k) {
     threads.emplace_back([&, k] {
       for (int i = 0; !stop.load(); ++i) {
-        absl::StatusOr<v1::PlanResponse> p = clients[k]->Plan(Replan(3.0 + (k * 13 + i) % 97));
+        absl::StatusOr<v1::PlanResponse> p = clients[k]->Plan(Replan(11.0 + (k * 13 + i) % 89));
         // A refusal under saturation (RESOURCE_EXHAUSTED) is an answer: back off a little.
         if (!p.ok()) {
           if (p.status().code() != absl::StatusCode::kResourceExhausted) failed.fetch_add(1);

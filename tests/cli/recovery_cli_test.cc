@@ -49,6 +49,10 @@ class RecoveryCliTest : public ::testing::Test {
   // joint, a force per active contact.
   static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit) {
     ASSERT_TRUE(plan["feasible"].get<bool>()) << plan.dump().substr(0, 400);
+    // The map's default margin, kept by every waypoint.
+    EXPECT_EQ(plan["stability_margin"], 0.02);
+    EXPECT_GE(plan["min_margin"].get<double>(), 0.02 - 1e-9);
+    for (const json& w : plan["waypoints"]) EXPECT_GE(w["margin"].get<double>(), 0.02 - 1e-9);
     EXPECT_GE(plan["contact_changes"].get<int>(), 3);
     ASSERT_GE(plan["waypoints"].size(), 2u);
     EXPECT_EQ(plan["states"].back(), "heel+toe");
@@ -96,9 +100,11 @@ json* RecoveryCliTest::build_ = nullptr;
 
 TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
   json robots = CliJson(Cli({"robots", "list", "--json"}));
-  ASSERT_EQ(robots["robots"].size(), 2u);
-  EXPECT_EQ(robots["robots"][1]["name"], "skeleton5-deep-knee");
-  const json& r = robots["robots"][0];
+  // By name: ankle6 (an ankle, other proportions), skeleton5, its deep-knee variant.
+  ASSERT_EQ(robots["robots"].size(), 3u);
+  EXPECT_EQ(robots["robots"][0]["name"], "ankle6");
+  EXPECT_EQ(robots["robots"][2]["name"], "skeleton5-deep-knee");
+  const json& r = robots["robots"][1];
   EXPECT_EQ(r["name"], "skeleton5");
   EXPECT_EQ(r["joints"], json(kJoints));
   EXPECT_EQ(r["contacts"], json(kContacts));
@@ -127,7 +133,37 @@ TEST_F(RecoveryCliTest, BadRobotsAreOneLineWithTheParsersMessage) {
   RunResult bad_contacts = Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", contacts});
   ExpectOneErrorLine(bad_contacts, 1, "no_such_link");
   ExpectOneErrorLine(Cli({"robots", "add", Deploy("robots/skeleton5.urdf")}), 2, "--contacts");
-  EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 2u);  // the defaults only
+  EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 3u);  // the defaults only
+}
+
+// Registering says what the robot can do: its fallen poses, and whether it can stand holding
+// the default margin under its own limits; one that cannot is registered with a warning.
+TEST_F(RecoveryCliTest, RobotsAddSaysWhichPosesExistAndWhetherItCanStand) {
+  json ankle = CliJson(Cli({"robots", "add", Deploy("robots/ankle6.urdf"), "--contacts",
+                            Deploy("robots/ankle6.contacts.json"), "--json"}));
+  EXPECT_EQ(ankle["fallen_poses"], json({"prone", "supine", "curled"}));
+  EXPECT_EQ(ankle["can_stand"], true);
+  RunResult text = Cli({"robots", "add", Deploy("robots/ankle6.urdf"), "--contacts", Deploy("robots/ankle6.contacts.json")});
+  EXPECT_EQ(text.exit_code, 0);
+  EXPECT_THAT(text.out, HasSubstr("fallen poses: prone, supine, curled"));
+  EXPECT_THAT(text.out, HasSubstr("it can stand"));
+  // skeleton5 with a 1 Nm hip cannot hold its torso up.
+  std::string urdf = testing::ReadFile(Deploy("robots/skeleton5.urdf"));
+  urdf.replace(urdf.find("<robot name=\"skeleton5\">"), 24, "<robot name=\"weak-hip5\">");
+  const std::size_t hip = urdf.find("<joint name=\"hip\"");
+  urdf.replace(urdf.find("effort=\"100\"", hip), 13, "effort=\"1\"");
+  std::string contacts = testing::ReadFile(Deploy("robots/skeleton5.contacts.json"));
+  contacts.replace(contacts.find("\"skeleton5\""), 11, "\"weak-hip5\"");
+  testing::WriteFile(env_->File("weak.urdf"), urdf);
+  testing::WriteFile(env_->File("weak.contacts.json"), contacts);
+  RunResult weak = Cli({"robots", "add", env_->File("weak.urdf"), "--contacts", env_->File("weak.contacts.json"), "--json"});
+  ASSERT_EQ(weak.exit_code, 0) << weak.err;
+  EXPECT_EQ(json::parse(weak.out)["can_stand"], false);
+  EXPECT_THAT(weak.err, HasSubstr("warning: robot 'weak-hip5' cannot stand"));
+  json listed = CliJson(Cli({"robots", "list", "--json"}));
+  bool found = false;
+  for (const json& r : listed["robots"]) found = found || r["name"] == "weak-hip5";
+  EXPECT_TRUE(found) << "a robot that cannot stand is still registered";
 }
 
 TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
@@ -214,7 +250,8 @@ TEST_F(RecoveryCliTest, AWeakElbowIsAMaskOnTheSameMap) {
   EXPECT_EQ(plan["torque_limits"]["elbow"], 12.5);
 }
 
-// 3 Nm binds: the full-torque plan uses more at the elbow, the masked one finds another way.
+// 11 Nm binds: the full-torque plan uses more at the elbow (14 Nm), the masked one finds another
+// way. (With the 0.02 m margin the weakest elbow that plans on this map is 10.9 Nm.)
 TEST_F(RecoveryCliTest, ABindingMaskChangesThePlan) {
   auto max_elbow = [](const json& plan) {
     double m = 0;
@@ -222,11 +259,11 @@ TEST_F(RecoveryCliTest, ABindingMaskChangesThePlan) {
     return m;
   };
   json full = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
-  ASSERT_GT(max_elbow(full), 3.0);
+  ASSERT_GT(max_elbow(full), 11.0);
   json masked = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit",
-                          "elbow=3", "--json"}));
-  CheckPlanJson(masked, 3.0, 100.0);
-  EXPECT_LE(max_elbow(masked), 3.0 * (1 + 1e-9));
+                          "elbow=11", "--json"}));
+  CheckPlanJson(masked, 11.0, 100.0);
+  EXPECT_LE(max_elbow(masked), 11.0 * (1 + 1e-9));
 }
 
 // Too weak a hip to stand: an answer (exit 0) that says why, not an error.
@@ -292,7 +329,9 @@ TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobot) {
 
 // The thesis's experiments (4.4), from prone on the one stored map, through the CLI: full
 // torque; the lowest uniform limit that plans (found by bisection over RPC); that limit with the
-// elbow at a quarter (a mask on the same map); and below it, a quick answer with the reason.
+// elbow at 40 % of it (a mask on the same map; with the 0.02 m margin the weakest elbow at the
+// frontier is a third of it, where without a margin a quarter planned); and below it, a quick
+// answer with the reason.
 TEST_F(RecoveryCliTest, ThesisExperimentsFromOneStoredMap) {
   auto uniform = [](double nm, double elbow) {
     std::vector<std::string> args = {"plan", "--map", "getup", "--start", "prone", "--json"};
@@ -313,8 +352,8 @@ TEST_F(RecoveryCliTest, ThesisExperimentsFromOneStoredMap) {
   EXPECT_LT(hi, 60.0);
   json frontier = CliJson(Cli(uniform(hi, hi)));
   CheckPlanJson(frontier, hi, hi);
-  json damaged = CliJson(Cli(uniform(hi, hi / 4)));
-  CheckPlanJson(damaged, hi / 4, hi);
+  json damaged = CliJson(Cli(uniform(hi, 0.4 * hi)));
+  CheckPlanJson(damaged, 0.4 * hi, hi);
   auto peak_elbow = [](const json& plan) {
     double m = 0;
     for (const json& w : plan["waypoints"]) m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));

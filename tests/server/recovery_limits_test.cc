@@ -51,7 +51,8 @@ std::vector<absl::Status> Burst(const testing::Daemon& d, int clients,
   for (int k = 0; k < clients; ++k) {
     threads.emplace_back([&, k] {
       while (!go.load()) std::this_thread::yield();
-      absl::StatusOr<v1::PlanResponse> plan = own[k]->Plan(Prone(3.0 + k), timeout);
+      // Elbows from 11 Nm (the weakest that plans on this map with the 0.02 m margin is 10.9).
+      absl::StatusOr<v1::PlanResponse> plan = own[k]->Plan(Prone(11.0 + k), timeout);
       out[k] = plan.ok() && !plan->recovery().feasible() ? absl::InternalError("infeasible")
                                                          : plan.status();
     });

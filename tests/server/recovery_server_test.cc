@@ -68,10 +68,11 @@ TEST_F(RecoveryServerTest, RobotRegistry) {
   EXPECT_EQ(spaced->robot().content_hash(), robot->content_hash());
   absl::StatusOr<std::vector<v1::Robot>> list = c->ListRobots();
   ASSERT_TRUE(list.ok());
-  ASSERT_EQ(list->size(), 2u);
-  EXPECT_EQ((*list)[0].name(), "skeleton5");
-  EXPECT_EQ((*list)[1].name(), "skeleton5-deep-knee");  // the supine experiments' robot
-  EXPECT_NE((*list)[1].content_hash(), robot->content_hash());
+  ASSERT_EQ(list->size(), 3u);
+  EXPECT_EQ((*list)[0].name(), "ankle6");               // a robot with an ankle
+  EXPECT_EQ((*list)[1].name(), "skeleton5");
+  EXPECT_EQ((*list)[2].name(), "skeleton5-deep-knee");  // the supine experiments' robot
+  EXPECT_NE((*list)[2].content_hash(), robot->content_hash());
 }
 
 TEST_F(RecoveryServerTest, AddRobotNeedsTheToken) {
@@ -115,7 +116,8 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
     v1::PlanRequest request;
     request.set_map("getup");
     request.mutable_recovery()->set_start_named("prone");
-    const double elbow = 3.0 + 97.0 * (i % 50) / 49.0;
+    // From 11 Nm: with the 0.02 m margin the weakest elbow that plans on this map is 10.9 Nm.
+    const double elbow = 11.0 + 89.0 * (i % 50) / 49.0;
     (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = elbow;
     const auto t0 = std::chrono::steady_clock::now();
     absl::StatusOr<v1::PlanResponse> plan = c->Plan(request);
@@ -132,7 +134,7 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   EXPECT_EQ(feasible, n);
   std::sort(ms.begin(), ms.end());
   const double median = ms[n / 2], p99 = ms[(n * 99) / 100];
-  std::cout << "masked replan over RPC (prone, elbow 3..100 Nm, " << n << " plans): median "
+  std::cout << "masked replan over RPC (prone, elbow 11..100 Nm, " << n << " plans): median "
             << median << " ms, p99 " << p99 << " ms\n";
   EXPECT_LT(p99, 2000.0);
 
@@ -160,7 +162,7 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
         v1::PlanRequest request;
         request.set_map("getup");
         request.mutable_recovery()->set_start_named("prone");
-        (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = 3.0 + (k * each + i) % 97;
+        (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = 11.0 + (k * each + i) % 89;
         absl::StatusOr<v1::PlanResponse> plan = (*client)->Plan(request);
         if (plan.ok() && plan->recovery().feasible()) {
           ++ok;
