@@ -35,6 +35,19 @@ find_package(gRPC CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+# Replay in a physics engine (sim/ only).
+find_package(mujoco 2.2 REQUIRED)
+# Debian 12's mujoco package config lists /usr/include/libqhull_r/, which only libqhull-dev (not
+# a dependency, and not needed by the public headers) creates; CMake refuses a target with a
+# missing include directory, so keep the ones that exist.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_mujoco_existing)
+foreach(dir IN LISTS _mujoco_includes)
+  if(EXISTS "${dir}")
+    list(APPEND _mujoco_existing "${dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing}")
 
 if(FOOTHOLD_BUILD_TESTS)
   enable_testing()
@@ -49,6 +62,7 @@ add_subdirectory(storage)
 add_subdirectory(proto)
 add_subdirectory(server)
 add_subdirectory(client)
+add_subdirectory(sim)
 if(FOOTHOLD_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3 libspdlog-dev libfmt-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libclp-dev liburdfdom-dev nlohmann-json3-dev
+  libmujoco-dev
   libxml2-dev
   python3
 )

@@ -1,0 +1,98 @@
+// Replay of a recovery plan in MuJoCo: does the plan work under real contact dynamics?
+//
+// The robot and ground become MJCF (sim/mjcf.h); the robot starts at rest in the plan's first
+// waypoint, its points on the ground; the plan is played in time (sim/schedule.h) and tracked
+// by a joint-space PD controller with the plan's own torques as feed-forward,
+//     tau_j = clip(tau_plan_j + kp (q*_j - q_j) + kd (qd*_j - qd_j), +-torque_limits_j),
+// at every step of the simulation; nothing else acts on the robot (the base is free). After the
+// last waypoint the final targets are held for `hold` seconds.
+//
+// Choices, measured (README, tests/sim/replay_test.cc): the fastest designated point moves at
+// 0.1 m/s on average (0.2 m/s at the middle of a leg, at rest at every contact change), with a
+// 0.5 s dwell at each contact change and 0.5 s of settling at the start; kp = 300 Nm/rad,
+// kd = 10 Nm s/rad on every joint; a 1 ms step. The report is what happened: a plan that
+// falls or slips is reported as such, never retried with other gains.
+//
+// Thread-safe: every call has its own model and data; MuJoCo's process-wide handlers are
+// routed per thread (sim/mujoco_guard.h). The CPU time reported is this thread's.
+#ifndef FOOTHOLD_SIM_REPLAY_H_
+#define FOOTHOLD_SIM_REPLAY_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "core/geometry/surface.h"
+#include "core/pim/query.h"
+#include "core/robot/model.h"
+#include "sim/contact_watch.h"
+#include "sim/mjcf.h"
+#include "sim/schedule.h"
+
+namespace foothold::sim {
+
+struct ReplayOptions {
+  MjcfOptions mjcf;            // its torque_limits are ignored: Replay's are used
+  ScheduleOptions schedule;
+  double kp = 300.0;           // Nm/rad, >= 0
+  double kd = 10.0;            // Nm s/rad, >= 0
+  double sample_rate = 30.0;   // Hz, > 0: the reported trajectory
+  double contact_slack = 0.01;   // m, >= 0 (sim/contact_watch.h)
+  double merge_gap = 0.05;       // s, >= 0 (sim/contact_watch.h)
+  // m, > 0: the replay stops once a designated point is this far from its planned place (the
+  // robot has fallen; the rest would only add CPU time). Infinity: never.
+  double abort_deviation = 0.5;
+};
+
+struct Deviation {
+  double distance = 0.0;  // m, between the simulated and the planned place
+  std::string point;      // sim/designated_points.h names
+  double time = 0.0;      // s, simulated
+  int waypoint = 0;       // nearest in time
+};
+
+struct TrajectorySample {
+  double time = 0.0;
+  Eigen::VectorXd q;          // simulated
+  Eigen::VectorXd planned_q;  // the schedule's target at that time
+};
+
+struct ReplayReport {
+  // Standing (pim::UprightAndHigh, and the ground touched by some of the feet and nothing else)
+  // at the end, and at every step of the final hold.
+  bool ends_standing = false;
+  bool stays_standing = false;
+  std::optional<double> first_not_standing;  // s: the first step of the hold that was not
+  bool aborted = false;                      // stopped at abort_deviation
+  Deviation worst;                           // over the whole replay, settling included
+  Deviation worst_in_plan;                   // up to plan_end (a fall in the hold left out)
+  Eigen::VectorXd peak_torque;               // per joint, max |applied|, Nm
+  Eigen::VectorXd peak_torque_in_plan;       // the same up to plan_end
+  Eigen::VectorXd torque_limits;             // per joint, as given
+  std::vector<OffPlanContact> off_plan;      // in order of start
+  std::vector<double> waypoint_times;        // s, when the schedule reaches each waypoint
+  std::vector<TrajectorySample> samples;     // at sample_rate, from t = 0
+  double plan_start = 0.0, plan_end = 0.0;   // s: the plan's part of the replay
+  double timestep = 0.0;                     // s, the integration step used (sim/step_size.h)
+  double smallest_joint_inertia = 0.0;       // kg m^2, that chose it
+  double simulated_seconds = 0.0;
+  double cpu_seconds = 0.0;                  // this thread's
+  std::string summary;                       // one line
+};
+
+// Replays `waypoints` (a plan of `model` on `ground`) under `torque_limits` (per joint, Nm, the
+// query's) and judges the end by `standing`. Errors: InvalidArgument naming the field for bad
+// input (empty plan, sizes, NaN, negative limits, a ground that is not one profile, a contact
+// change while moving, a first pose below the ground, options out of range); Internal when the
+// engine fails (MuJoCo's message, or its numbers blew up), which is not a verdict on the plan.
+absl::StatusOr<ReplayReport> Replay(const robot::RobotModel& model, const geometry::Surface& ground,
+                                    const std::vector<pim::Waypoint>& waypoints,
+                                    const Eigen::VectorXd& torque_limits, const pim::StandingGoal& standing,
+                                    const ReplayOptions& options = {});
+
+}  // namespace foothold::sim
+
+#endif  // FOOTHOLD_SIM_REPLAY_H_

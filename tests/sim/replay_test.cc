@@ -1,0 +1,241 @@
+// Replays in MuJoCo (the real engine): plans from the real planner, standing poses with and
+// without balance, torque limits cut below need, bad input.
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/kinematics/kinematics.h"
+#include "sim/replay.h"
+#include "tests/sim/sim_test_util.h"
+
+namespace foothold::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+const pim::World& Flat() { return pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample); }
+
+absl::StatusOr<ReplayReport> ReplayOnFlat(const std::vector<pim::Waypoint>& waypoints, const Eigen::VectorXd& limits,
+                                 const ReplayOptions& options = {}) {
+  const pim::World& w = Flat();
+  return Replay(w.model, w.ground, waypoints, limits, *pim::StandingFor(w.model), options);
+}
+
+// What every report must hold, whatever the robot did.
+void ExpectWellFormed(const ReplayReport& r, const std::vector<pim::Waypoint>& waypoints) {
+  ASSERT_EQ(r.waypoint_times.size(), waypoints.size());
+  for (std::size_t i = 1; i < r.waypoint_times.size(); ++i) EXPECT_GE(r.waypoint_times[i], r.waypoint_times[i - 1]);
+  EXPECT_DOUBLE_EQ(r.waypoint_times.front(), r.plan_start);
+  EXPECT_DOUBLE_EQ(r.waypoint_times.back(), r.plan_end);
+  EXPECT_TRUE(std::isfinite(r.worst.distance));
+  EXPECT_LE(r.worst_in_plan.distance, r.worst.distance);
+  EXPECT_FALSE(r.worst.point.empty());
+  ASSERT_EQ(r.peak_torque.size(), r.torque_limits.size());
+  for (int j = 0; j < r.peak_torque.size(); ++j) {
+    EXPECT_LE(r.peak_torque[j], r.torque_limits[j] * (1 + 1e-12)) << "joint " << j << " beyond its limit";
+    EXPECT_LE(r.peak_torque_in_plan[j], r.peak_torque[j]);
+  }
+  ASSERT_GE(r.samples.size(), 2u);
+  EXPECT_NEAR(r.samples[1].time - r.samples[0].time, 1.0 / 30.0, r.timestep);
+  EXPECT_NEAR(r.samples.back().time, r.simulated_seconds, 1e-9);
+  for (const TrajectorySample& s : r.samples) EXPECT_TRUE(s.q.allFinite() && s.planned_q.allFinite());
+  if (!r.aborted) {
+    EXPECT_NEAR(r.simulated_seconds, r.plan_end + 2.0, 1e-6);
+  }
+  EXPECT_GT(r.cpu_seconds, 0.0);
+  EXPECT_FALSE(r.summary.empty());
+}
+
+double HighestHip(const robot::RobotModel& model, const ReplayReport& r) {
+  double highest = -1.0;
+  for (const TrajectorySample& s : r.samples) {
+    highest = std::max(highest, kinematics::Kinematics(model, s.q).ContactPosition(*model.FindContact("hip")).y());
+  }
+  return highest;
+}
+
+// Prone to standing at 100 Nm on flat ground, as planned today (no stability margin).
+// Measured (README): the shape is tracked to a few millimetres; in the arm-dragging phase
+// (toe+elbow+hand, the toe held by friction at exactly mu in the plan) the toe slips forward
+// about 0.23 m instead of the arms sliding all the way back, which only shifts the robot along
+// the flat ground; the hip rises to standing height; and the last pose, the centre of mass
+// exactly over the heel, tips backwards: the toe lifts near the last waypoint and the robot
+// falls. When plans carry a margin this test should see it stand: update it then.
+TEST(Replay, ProneAt100NmTracksThePlanAndTipsBackwardsAtTheKnifeEdgeEnd) {
+  const pim::World& w = Flat();
+  const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
+  absl::StatusOr<ReplayReport> r = ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
+  ASSERT_TRUE(r.ok()) << r.status();
+  Print("prone, 100 Nm", plan, *r, w.model);
+  ExpectWellFormed(*r, plan.waypoints);
+  EXPECT_FALSE(r->ends_standing);
+  EXPECT_FALSE(r->stays_standing);
+  EXPECT_EQ(r->summary.rfind("fell", 0), 0u) << r->summary;
+  EXPECT_GT(HighestHip(w.model, *r), 0.45) << "it got up before it fell";
+  EXPECT_LT(r->worst_in_plan.distance, 0.3);
+  bool tipped_back = false;
+  for (const OffPlanContact& e : r->off_plan) {
+    tipped_back |= e.kind == OffPlanKind::kBroken && e.name == "toe" && e.waypoint + 3 >= static_cast<int>(plan.waypoints.size());
+  }
+  EXPECT_TRUE(tipped_back) << "the toe lifts at the end: it falls over the heel";
+  // The last pose has no margin: one waypoint before it (the centre of mass 6 mm ahead of the
+  // heel, still upright and high) the robot stands through the hold.
+  std::vector<pim::Waypoint> shorter(plan.waypoints.begin(), plan.waypoints.end() - 1);
+  const kinematics::Kinematics k(w.model, shorter.back().q);
+  const double ahead = k.CenterOfMass().x() - k.ContactPosition(*w.model.FindContact("heel")).x();
+  absl::StatusOr<ReplayReport> held = ReplayOnFlat(shorter, Eigen::VectorXd::Constant(4, 100.0));
+  ASSERT_TRUE(held.ok()) << held.status();
+  std::cout << "  without the last waypoint (centre of mass " << ahead << " m ahead of the heel): " << held->summary << "\n";
+  EXPECT_GT(ahead, 0.003);
+  EXPECT_TRUE(held->stays_standing) << held->summary;
+}
+
+// The same plan with every joint limited to 30 % of the plan's own peak torque at that joint:
+// the robot cannot do what the plan needs, and the replay says so.
+TEST(Replay, TorqueLimitsCutBelowThePlansNeedDoNotStand) {
+  const pim::World& w = Flat();
+  const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
+  Eigen::VectorXd cut = Eigen::VectorXd::Zero(4);
+  for (const pim::Waypoint& p : plan.waypoints) cut = cut.cwiseMax(0.3 * p.torque.cwiseAbs());
+  absl::StatusOr<ReplayReport> r = ReplayOnFlat(plan.waypoints, cut);
+  ASSERT_TRUE(r.ok()) << r.status();
+  Print("prone, limits at 30 % of the plan's peaks", plan, *r, w.model);
+  ExpectWellFormed(*r, plan.waypoints);
+  EXPECT_FALSE(r->ends_standing);
+  EXPECT_FALSE(r->stays_standing);
+  EXPECT_TRUE(r->summary.rfind("fell", 0) == 0 || r->summary.rfind("does not stand", 0) == 0) << r->summary;
+  int saturated = 0;
+  for (int j = 0; j < 4; ++j) saturated += r->peak_torque[j] >= cut[j] * (1 - 1e-9);
+  EXPECT_GE(saturated, 1) << "some joint ran at its limit";
+  EXPECT_LT(HighestHip(w.model, *r), 0.4) << "it never got up";
+}
+
+// One waypoint: skeleton5 upright on flat ground with the torso leaning `hip` (negative:
+// forward) and the arms at `shoulder`; its torques hold it (the feet are on the base link, so
+// they are the gravity torques, whatever the feet carry).
+std::vector<pim::Waypoint> StandingPose(double hip, double shoulder) {
+  const robot::RobotModel& model = Flat().model;
+  pim::Waypoint w;
+  w.q = Eigen::VectorXd::Zero(model.num_dofs());
+  w.q[4] = hip;
+  w.q[5] = shoulder;
+  w.state = pim::StandingFor(model)->feet;
+  w.torque = kinematics::Kinematics(model, w.q).GravityVector().tail(model.num_joints());
+  w.contacts = pim::ActiveContacts(w.state);
+  w.forces.assign(w.contacts.size(), Eigen::Vector2d::Zero());
+  return {w};
+}
+
+double CentreAheadOfHeel(const std::vector<pim::Waypoint>& pose) {
+  const kinematics::Kinematics k(Flat().model, pose[0].q);
+  return k.CenterOfMass().x() - k.ContactPosition(0).x();
+}
+
+TEST(Replay, StandingWithTheCentreOfMassMidFootStays) {
+  const std::vector<pim::Waypoint> pose = StandingPose(-6.5 * kDeg, 90 * kDeg);
+  EXPECT_NEAR(CentreAheadOfHeel(pose), 0.06, 0.005) << "mid-foot (the sole is 0.12 m)";
+  absl::StatusOr<ReplayReport> r = ReplayOnFlat(pose, Eigen::VectorXd::Constant(4, 100.0));
+  ASSERT_TRUE(r.ok()) << r.status();
+  std::cout << "standing, centre of mass mid-foot: " << r->summary << "\n";
+  ExpectWellFormed(*r, pose);
+  EXPECT_TRUE(r->ends_standing);
+  EXPECT_TRUE(r->stays_standing);
+  EXPECT_FALSE(r->first_not_standing.has_value());
+  EXPECT_TRUE(r->off_plan.empty());
+  EXPECT_LT(r->worst.distance, 0.005);
+  EXPECT_NEAR(r->simulated_seconds, 2.5, 1e-9) << "0.5 s settling + 2 s hold";
+}
+
+TEST(Replay, StandingWithTheCentreOfMassBehindTheHeelFalls) {
+  const std::vector<pim::Waypoint> pose = StandingPose(8 * kDeg, -60 * kDeg);
+  EXPECT_LT(CentreAheadOfHeel(pose), -0.02) << "behind the heel";
+  absl::StatusOr<ReplayReport> r = ReplayOnFlat(pose, Eigen::VectorXd::Constant(4, 100.0));
+  ASSERT_TRUE(r.ok()) << r.status();
+  std::cout << "standing, centre of mass behind the heel: " << r->summary << "\n";
+  ExpectWellFormed(*r, pose);
+  EXPECT_FALSE(r->ends_standing);
+  EXPECT_FALSE(r->stays_standing);
+  bool toe_lifts = false;
+  for (const OffPlanContact& e : r->off_plan) toe_lifts |= e.kind == OffPlanKind::kBroken && e.name == "toe";
+  EXPECT_TRUE(toe_lifts);
+}
+
+// The balanced pose again, with the hip given 30 % of the torque that holds the torso: it folds.
+TEST(Replay, StandingWithTooWeakAHipFolds) {
+  const std::vector<pim::Waypoint> pose = StandingPose(-6.5 * kDeg, 90 * kDeg);
+  Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 100.0);
+  limits[1] = 0.3 * std::abs(pose[0].torque[1]);
+  absl::StatusOr<ReplayReport> r = ReplayOnFlat(pose, limits);
+  ASSERT_TRUE(r.ok()) << r.status();
+  std::cout << "standing, hip at " << limits[1] << " Nm of " << pose[0].torque[1] << ": " << r->summary << "\n";
+  ExpectWellFormed(*r, pose);
+  EXPECT_FALSE(r->stays_standing);
+  EXPECT_NEAR(r->peak_torque[1], limits[1], 1e-9);
+}
+
+TEST(Replay, BadInputIsInvalidArgumentNamingTheField) {
+  const pim::World& w = Flat();
+  const std::vector<pim::Waypoint> good = StandingPose(-6.5 * kDeg, 90 * kDeg);
+  const Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 100.0);
+  const pim::StandingGoal standing = *pim::StandingFor(w.model);
+  auto expect = [&](const std::string& field, const std::vector<pim::Waypoint>& wp, const Eigen::VectorXd& lim,
+                    const ReplayOptions& o = {}, const geometry::Surface* ground = nullptr,
+                    const pim::StandingGoal* goal = nullptr) {
+    absl::StatusOr<ReplayReport> r = Replay(w.model, ground ? *ground : w.ground, wp, lim, goal ? *goal : standing, o);
+    EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument) << field << ": " << r.status();
+    EXPECT_NE(r.status().message().find(field), std::string::npos) << r.status();
+  };
+  expect("waypoints", {}, limits);
+  std::vector<pim::Waypoint> bad = good;
+  bad[0].q.resize(5);
+  expect("waypoints[0].q", bad, limits);
+  bad = good;
+  bad[0].q[5] = std::nan("");
+  expect("waypoints[0].q", bad, limits);
+  bad = good;
+  bad[0].torque[2] = std::numeric_limits<double>::infinity();
+  expect("waypoints[0].torque", bad, limits);
+  bad = good;
+  bad[0].state = 1u << 9;
+  expect("waypoints[0].state", bad, limits);
+  bad = good;
+  bad[0].q[1] = -0.05;
+  expect("waypoints[0].q", bad, limits);  // 5 cm below the ground
+  bad = {good[0], good[0]};
+  bad[1].state = 1u;
+  bad[1].q[5] += 0.2;
+  expect("waypoints[1]", bad, limits);  // a contact change while moving
+  expect("torque_limits", good, Eigen::VectorXd::Constant(3, 100.0));
+  Eigen::VectorXd negative = limits;
+  negative[1] = -1.0;
+  expect("torque_limits[1] (hip)", good, negative);
+  negative[1] = std::nan("");
+  expect("torque_limits[1] (hip)", good, negative);
+  const geometry::Surface room = pim::LoadGround("thesis-room");
+  expect("ground", good, limits, {}, &room);
+  pim::StandingGoal no_feet = standing;
+  no_feet.feet = 0;
+  expect("standing.feet", good, limits, {}, nullptr, &no_feet);
+  ReplayOptions o;
+  o.schedule.point_speed = 0.0;
+  expect("options.schedule.point_speed", good, limits, o);
+  o = {};
+  o.kp = -1.0;
+  expect("options.kp", good, limits, o);
+  o = {};
+  o.sample_rate = std::nan("");
+  expect("options.sample_rate", good, limits, o);
+  o = {};
+  o.mjcf.contact_radius = -1.0;
+  expect("contact_radius", good, limits, o);
+  // A plan that would take days to play.
+  o = {};
+  o.schedule.hold = 1e7;
+  expect("waypoints", good, limits, o);
+}
+
+}  // namespace
+}  // namespace foothold::sim
