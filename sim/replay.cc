@@ -2,6 +2,8 @@
 
 #include <time.h>
 
+#include <cmath>
+
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "sim/mujoco_guard.h"
@@ -20,8 +22,9 @@ double ThreadCpuSeconds() {
 
 std::string Verdict(const ReplayReport& r) {
   if (r.aborted) {
-    return absl::StrFormat("fell: %s %.2f m from its planned place at t = %.2f s (near waypoint %d), replay stopped",
-                           r.worst.point, r.worst.distance, r.worst.time, r.worst.waypoint);
+    return absl::StrFormat("fell: %s %.2f m %s than planned at t = %.2f s (near waypoint %d), replay stopped",
+                           r.fall.point, std::abs(r.fall.distance), r.fall.distance < 0 ? "lower" : "higher",
+                           r.fall.time, r.fall.waypoint);
   }
   if (r.stays_standing) return absl::StrFormat("stands: standing through the %.1f s hold", r.simulated_seconds - r.plan_end);
   if (r.ends_standing) {

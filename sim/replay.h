@@ -7,11 +7,21 @@
 // at every step of the simulation; nothing else acts on the robot (the base is free). After the
 // last waypoint the final targets are held for `hold` seconds.
 //
-// Choices, measured (README, tests/sim/replay_test.cc): the fastest designated point moves at
-// 0.1 m/s on average (0.2 m/s at the middle of a leg, at rest at every contact change), with a
-// 0.5 s dwell at each contact change and 0.5 s of settling at the start; kp = 300 Nm/rad,
-// kd = 10 Nm s/rad on every joint; a 1 ms step. The report is what happened: a plan that
-// falls or slips is reported as such, never retried with other gains.
+// Choices, measured on skeleton5 (tests/sim/replay_test.cc, README "Replay in MuJoCo"):
+//  * speed: the fastest designated point moves at 0.1 m/s on average (0.2 m/s at the middle of
+//    a leg, at rest at every contact change), a 0.5 s dwell at each contact change, 0.5 s of
+//    settling at the start. At 0.05, 0.1, 0.2 and 0.4 m/s the prone plan does the same thing;
+//    the joint torques rise with speed above the plan's (the knee's peak: 27, 37, 54, 100 Nm
+//    against 22 planned; at 0.1 m/s the knee's excess is a stick-slip chatter of the sliding
+//    hand).
+//  * gains: kp = 300 Nm/rad, kd = 10 Nm s/rad on every joint (1 degree of error is 5 Nm; from
+//    150/5 to 1000/30 the outcome is the same, the stick-slip torques grow with the gains).
+//  * step: 1 ms or shorter, as sim/step_size.h needs for the explicit damping (0.25 ms for
+//    skeleton5); 0.1 and 0.05 ms change the peak torques by under 1 %.
+//  * contacts: MuJoCo's defaults (soft, about 0.5 mm deep under the robot's weight), elliptic
+//    Coulomb cones with the surface's friction, 5 mm spheres (sim/mjcf.h).
+// The report is what happened: a plan that falls or slips is reported as such, never retried
+// with other gains.
 //
 // Thread-safe: every call has its own model and data; MuJoCo's process-wide handlers are
 // routed per thread (sim/mujoco_guard.h). The CPU time reported is this thread's.
@@ -42,9 +52,11 @@ struct ReplayOptions {
   double sample_rate = 30.0;   // Hz, > 0: the reported trajectory
   double contact_slack = 0.01;   // m, >= 0 (sim/contact_watch.h)
   double merge_gap = 0.05;       // s, >= 0 (sim/contact_watch.h)
-  // m, > 0: the replay stops once a designated point is this far from its planned place (the
-  // robot has fallen; the rest would only add CPU time). Infinity: never.
-  double abort_deviation = 0.5;
+  // m, > 0: the replay stops once a designated point's height (world z) is this far from its
+  // planned height: the robot has fallen (or never rose) and the rest would only add CPU time.
+  // Heights, not distances, so that a robot that slides along the ground is played to the end.
+  // Infinity: never.
+  double abort_height_deviation = 0.3;
 };
 
 struct Deviation {
@@ -66,7 +78,8 @@ struct ReplayReport {
   bool ends_standing = false;
   bool stays_standing = false;
   std::optional<double> first_not_standing;  // s: the first step of the hold that was not
-  bool aborted = false;                      // stopped at abort_deviation
+  bool aborted = false;                      // stopped at abort_height_deviation, because of:
+  Deviation fall;                            // the point, its height gap (m, signed), when
   Deviation worst;                           // over the whole replay, settling included
   Deviation worst_in_plan;                   // up to plan_end (a fall in the hold left out)
   Eigen::VectorXd peak_torque;               // per joint, max |applied|, Nm

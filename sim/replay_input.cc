@@ -44,7 +44,7 @@ absl::Status CheckOptions(const ReplayOptions& o) {
                           CheckNumber("options.sample_rate", o.sample_rate, 0.0, true),
                           CheckNumber("options.contact_slack", o.contact_slack, 0.0, false),
                           CheckNumber("options.merge_gap", o.merge_gap, 0.0, false),
-                          CheckNumber("options.abort_deviation", o.abort_deviation, 0.0, true, true)}) {
+                          CheckNumber("options.abort_height_deviation", o.abort_height_deviation, 0.0, true, true)}) {
     if (!st.ok()) return st;
   }
   return absl::OkStatus();

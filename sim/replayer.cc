@@ -118,6 +118,11 @@ void Replayer::ObserveDeviation(double t, const Target& target) {
     if (off > report_.worst_in_plan.distance && t <= schedule_.plan_end()) {
       report_.worst_in_plan = Deviation{off, p.name, t, target.waypoint};
     }
+    const double height_gap = simulated_.Point(p.link, p.local).y() - planned_.Point(p.link, p.local).y();
+    if (!report_.aborted && std::abs(height_gap) > options_.abort_height_deviation) {
+      report_.aborted = true;
+      report_.fall = Deviation{height_gap, p.name, t, target.waypoint};
+    }
   }
 }
 
@@ -169,7 +174,6 @@ absl::Status Replayer::Run() {
     mj_step(m_, d_);  // contacts and forces of the state at t, then the step to t + dt
     if (absl::Status s = CheckEngine(t, target.waypoint); !s.ok()) return s;
     Observe(t, q, target, true, n % sample_every == 0);
-    report_.aborted = report_.worst.distance > options_.abort_deviation;
   }
   // The final instant: its contacts, without stepping on.
   const double t_end = n * dt;

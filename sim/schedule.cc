@@ -26,6 +26,23 @@ double InverseCycloid(double f) {
   return 0.5 * (lo + hi);
 }
 
+// The waypoints' configurations with every wrapping angle made continuous along the plan.
+std::vector<Eigen::VectorXd> Unwrapped(const robot::RobotModel& model, const std::vector<pim::Waypoint>& waypoints) {
+  std::vector<int> wrapping = {2};  // the base pitch
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const robot::Joint& joint = model.joints()[j];
+    if (std::isinf(joint.lower) && std::isinf(joint.upper)) wrapping.push_back(robot::kBaseDofs + j);
+  }
+  std::vector<Eigen::VectorXd> q;
+  for (const pim::Waypoint& w : waypoints) {
+    q.push_back(w.q);
+    if (q.size() == 1) continue;
+    const Eigen::VectorXd& before = q[q.size() - 2];
+    for (int i : wrapping) q.back()[i] = before[i] + std::remainder(w.q[i] - before[i], kTwoPi);
+  }
+  return q;
+}
+
 }  // namespace
 
 std::vector<double> CumulativeTravel(const robot::RobotModel& model, const std::vector<pim::Waypoint>& waypoints) {
@@ -48,6 +65,7 @@ std::vector<double> CumulativeTravel(const robot::RobotModel& model, const std::
 Schedule::Schedule(const robot::RobotModel& model, const std::vector<pim::Waypoint>& waypoints,
                    const ScheduleOptions& options)
     : waypoints_(&waypoints),
+      q_(Unwrapped(model, waypoints)),
       options_(options),
       travel_(CumulativeTravel(model, waypoints)),
       waypoint_times_(waypoints.size(), 0.0) {
@@ -82,7 +100,7 @@ void Schedule::AddLeg(int first, int last) {
 
 void Schedule::Fill(int waypoint, Target& out) const {
   const pim::Waypoint& w = (*waypoints_)[waypoint];
-  out.q = w.q;
+  out.q = q_[waypoint];
   out.qd.setZero(w.q.size());
   out.torque = w.torque;
   out.waypoint = waypoint;
@@ -101,9 +119,9 @@ void Schedule::LegAt(const Piece& p, double tau, Target& out) const {
   const double step = travel_[k + 1] - travel_[k];
   const double lambda = step > 0.0 ? std::clamp((s - travel_[k]) / step, 0.0, 1.0) : 1.0;
   Fill(lambda < 0.5 ? k : k + 1, out);
-  out.q = a.q + lambda * (b.q - a.q);
+  out.q = q_[k] + lambda * (q_[k + 1] - q_[k]);
   out.torque = a.torque + lambda * (b.torque - a.torque);
-  if (step > 0.0) out.qd = (b.q - a.q) * (ds_dt / step);
+  if (step > 0.0) out.qd = (q_[k + 1] - q_[k]) * (ds_dt / step);
 }
 
 void Schedule::At(double t, Target& out) const {

@@ -11,6 +11,9 @@
 //    dwell of `dwell` seconds at that pose, the torque blended linearly in time from the one
 //    waypoint's to the other's, so the load can move onto (or off) the contact.
 //  * After the last waypoint, it is held for `hold` seconds.
+// Angles that wrap (the base pitch, and joints without limits) are unwrapped along the plan: a
+// plan may turn the pitch by 2 pi from one waypoint to the next (the same pose; measured on
+// prone at the frontier), which interpolated as it stands would spin the robot once around.
 #ifndef FOOTHOLD_SIM_SCHEDULE_H_
 #define FOOTHOLD_SIM_SCHEDULE_H_
 
@@ -69,6 +72,7 @@ class Schedule {
   void Fill(int waypoint, Target& out) const;
 
   const std::vector<pim::Waypoint>* waypoints_;
+  std::vector<Eigen::VectorXd> q_;  // the waypoints' q, unwrapped
   ScheduleOptions options_;
   std::vector<double> travel_;  // cumulative, along the waypoints (it does not grow in a dwell)
   std::vector<Piece> pieces_;
