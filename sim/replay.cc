@@ -22,7 +22,7 @@ double ThreadCpuSeconds() {
 
 std::string Verdict(const ReplayReport& r) {
   if (r.aborted) {
-    return absl::StrFormat("fell: %s %.2f m %s than planned at t = %.2f s (near waypoint %d), replay stopped",
+    return absl::StrFormat("fell: the %s %.2f m %s than planned at t = %.2f s (near waypoint %d), replay stopped",
                            r.fall.point, std::abs(r.fall.distance), r.fall.distance < 0 ? "lower" : "higher",
                            r.fall.time, r.fall.waypoint);
   }

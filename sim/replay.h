@@ -52,11 +52,11 @@ struct ReplayOptions {
   double sample_rate = 30.0;   // Hz, > 0: the reported trajectory
   double contact_slack = 0.01;   // m, >= 0 (sim/contact_watch.h)
   double merge_gap = 0.05;       // s, >= 0 (sim/contact_watch.h)
-  // m, > 0: the replay stops once a designated point's height (world z) is this far from its
-  // planned height: the robot has fallen (or never rose) and the rest would only add CPU time.
-  // Heights, not distances, so that a robot that slides along the ground is played to the end.
-  // Infinity: never.
-  double abort_height_deviation = 0.3;
+  // m, > 0: the replay stops once the centre of mass is this much higher or lower than planned:
+  // the robot has fallen (or never rose), and the rest would only add CPU time. The centre of
+  // mass, not a point, so that an arm that drops is not a fall; its height, not its place, so
+  // that a robot that slides along the ground is played to the end. Infinity: never.
+  double abort_com_height_deviation = 0.2;
 };
 
 struct Deviation {
@@ -78,8 +78,8 @@ struct ReplayReport {
   bool ends_standing = false;
   bool stays_standing = false;
   std::optional<double> first_not_standing;  // s: the first step of the hold that was not
-  bool aborted = false;                      // stopped at abort_height_deviation, because of:
-  Deviation fall;                            // the point, its height gap (m, signed), when
+  bool aborted = false;                      // stopped at abort_com_height_deviation:
+  Deviation fall;                            // "centre of mass", its height gap (m, signed), when
   Deviation worst;                           // over the whole replay, settling included
   Deviation worst_in_plan;                   // up to plan_end (a fall in the hold left out)
   Eigen::VectorXd peak_torque;               // per joint, max |applied|, Nm

@@ -44,7 +44,7 @@ absl::Status CheckOptions(const ReplayOptions& o) {
                           CheckNumber("options.sample_rate", o.sample_rate, 0.0, true),
                           CheckNumber("options.contact_slack", o.contact_slack, 0.0, false),
                           CheckNumber("options.merge_gap", o.merge_gap, 0.0, false),
-                          CheckNumber("options.abort_height_deviation", o.abort_height_deviation, 0.0, true, true)}) {
+                          CheckNumber("options.abort_com_height_deviation", o.abort_com_height_deviation, 0.0, true, true)}) {
     if (!st.ok()) return st;
   }
   return absl::OkStatus();
@@ -55,11 +55,19 @@ absl::Status CheckWaypoint(const robot::RobotModel& model, const pim::Waypoint& 
     return Invalid(field + ".q", absl::StrCat("has ", w.q.size(), " entries; the robot has ", model.num_dofs(), " dofs"));
   }
   if (!AllFinite(w.q)) return Invalid(field + ".q", "is not finite");
+  // Beyond this no robot is anywhere near a recovery ground (and MuJoCo calls 1e10 a bad number).
+  constexpr double kFar = 1e6;  // m, rad
+  if (w.q.cwiseAbs().maxCoeff() > kFar) {
+    return Invalid(field + ".q", absl::StrCat("has an entry beyond ", kFar, " (", w.q.cwiseAbs().maxCoeff(), ")"));
+  }
   if (w.torque.size() != model.num_joints()) {
     return Invalid(field + ".torque",
                    absl::StrCat("has ", w.torque.size(), " entries; the robot has ", model.num_joints(), " joints"));
   }
   if (!AllFinite(w.torque)) return Invalid(field + ".torque", "is not finite");
+  if (w.contacts.size() != w.forces.size()) {
+    return Invalid(field + ".forces", absl::StrCat("has ", w.forces.size(), " entries for ", w.contacts.size(), " contacts"));
+  }
   if (!Within(model, w.state)) {
     return Invalid(field + ".state", absl::StrCat("names a contact the robot (", model.num_contacts(),
                                                   " contacts) does not have"));

@@ -118,11 +118,14 @@ void Replayer::ObserveDeviation(double t, const Target& target) {
     if (off > report_.worst_in_plan.distance && t <= schedule_.plan_end()) {
       report_.worst_in_plan = Deviation{off, p.name, t, target.waypoint};
     }
-    const double height_gap = simulated_.Point(p.link, p.local).y() - planned_.Point(p.link, p.local).y();
-    if (!report_.aborted && std::abs(height_gap) > options_.abort_height_deviation) {
-      report_.aborted = true;
-      report_.fall = Deviation{height_gap, p.name, t, target.waypoint};
-    }
+  }
+}
+
+void Replayer::ObserveFall(double t, int waypoint) {
+  const double gap = simulated_.CenterOfMass().y() - planned_.CenterOfMass().y();
+  if (!report_.aborted && std::abs(gap) > options_.abort_com_height_deviation) {
+    report_.aborted = true;
+    report_.fall = Deviation{gap, "centre of mass", t, waypoint};
   }
 }
 
@@ -141,6 +144,7 @@ void Replayer::ObserveStanding(double t, const Eigen::VectorXd& q, const Touch& 
 void Replayer::Observe(double t, const Eigen::VectorXd& q, const Target& target, bool stepped, bool sample) {
   simulated_.Update(q);
   ObserveDeviation(t, target);
+  ObserveFall(t, target.waypoint);
   const Touch touch = Touching();
   pim::ContactState may_touch = target.planned;
   for (int c = 0; c < model_.num_contacts(); ++c) {

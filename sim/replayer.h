@@ -48,6 +48,7 @@ class Replayer {
   absl::Status CheckEngine(double t, int waypoint) const;
   void Observe(double t, const Eigen::VectorXd& q, const Target& target, bool stepped, bool sample);
   void ObserveDeviation(double t, const Target& target);
+  void ObserveFall(double t, int waypoint);
   void ObserveStanding(double t, const Eigen::VectorXd& q, const Touch& touch);
 
   const robot::RobotModel& model_;

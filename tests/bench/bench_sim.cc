@@ -99,7 +99,7 @@ void BM_ReplayProne(benchmark::State& state) {
     return;
   }
   ReplayOptions options;
-  options.abort_height_deviation = std::numeric_limits<double>::infinity();
+  options.abort_com_height_deviation = std::numeric_limits<double>::infinity();
   ReplayReport last;
   for (auto _ : state) {
     absl::StatusOr<ReplayReport> r =

@@ -176,6 +176,23 @@ TEST(Replay, StandingWithTooWeakAHipFolds) {
   EXPECT_NEAR(r->peak_torque[1], limits[1], 1e-9);
 }
 
+// Limits at the edges of what is allowed replay: a joint with 0 Nm (a failed motor) hangs limp,
+// an enormous limit is no limit. With the shoulder limp the arm swings down from forward and
+// takes the centre of mass behind the heel: the robot falls. (The elbow at 0 Nm would not show
+// it: the straight forearm rests on its stop, no hyperextension, which MuJoCo's limit holds.)
+TEST(Replay, ZeroAndHugeLimitsAreReplayed) {
+  const std::vector<pim::Waypoint> pose = StandingPose(-6.5 * kDeg, 90 * kDeg);
+  Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 1e200);
+  limits[2] = 0.0;
+  absl::StatusOr<ReplayReport> r = ReplayOnFlat(pose, limits);
+  ASSERT_TRUE(r.ok()) << r.status();
+  std::cout << "standing, the shoulder at 0 Nm: " << r->summary << "\n";
+  ExpectWellFormed(*r, pose);
+  EXPECT_EQ(r->peak_torque[2], 0.0);
+  EXPECT_GT(r->worst.distance, 0.2) << "the arm falls from forward to hanging";
+  EXPECT_FALSE(r->stays_standing);
+}
+
 TEST(Replay, BadInputIsInvalidArgumentNamingTheField) {
   const pim::World& w = Flat();
   const std::vector<pim::Waypoint> good = StandingPose(-6.5 * kDeg, 90 * kDeg);
@@ -195,6 +212,12 @@ TEST(Replay, BadInputIsInvalidArgumentNamingTheField) {
   bad = good;
   bad[0].q[5] = std::nan("");
   expect("waypoints[0].q", bad, limits);
+  bad = good;
+  bad[0].q[0] = 1e300;
+  expect("waypoints[0].q", bad, limits);
+  bad = good;
+  bad[0].forces.pop_back();
+  expect("waypoints[0].forces", bad, limits);
   bad = good;
   bad[0].torque[2] = std::numeric_limits<double>::infinity();
   expect("waypoints[0].torque", bad, limits);
