@@ -113,6 +113,10 @@ double BoxDepth(const geometry::Surface& ground, const Vec2& a, const Vec2& b, d
   return depth;
 }
 
+// Half the boxes' width across the plane: the robot's geoms all lie on y = 0, and narrow boxes
+// keep MuJoCo's bounding-sphere test from pairing every robot geom with every box.
+constexpr double kBoxHalfWidth = 0.05;  // m
+
 std::string GroundXml(const geometry::Surface& ground, const MjcfOptions& o) {
   const geometry::Loop& loop = ground.loops()[0];
   const std::string common = absl::StrCat(
@@ -131,9 +135,12 @@ std::string GroundXml(const geometry::Surface& ground, const MjcfOptions& o) {
     const Vec2 t = b - a, n = Normal(a, b);
     const double depth = BoxDepth(ground, a, b, o.contact_radius, o.ground_thickness);
     const Vec2 centre = 0.5 * (a + b) - (o.contact_radius + 0.5 * depth) * n;
-    absl::StrAppend(&out, "    <geom name=\"", GroundName(static_cast<int>(i)), "\" type=\"box\" size=\"",
-                    Num(0.5 * t.norm()), " 0.5 ", Num(0.5 * depth), "\" pos=\"", Pos(centre),
-                    "\" axisangle=\"", Turn(std::atan2(t.y(), t.x())), "\"", common);
+    // A static body per box, so that MuJoCo's broad phase (by body) skips the far ones.
+    const std::string name = GroundName(static_cast<int>(i));
+    absl::StrAppend(&out, "    <body name=\"", name, "\" pos=\"", Pos(centre), "\" axisangle=\"",
+                    Turn(std::atan2(t.y(), t.x())), "\">\n      <geom name=\"", name, "\" type=\"box\" size=\"",
+                    Num(0.5 * t.norm()), " ", Num(kBoxHalfWidth), " ", Num(0.5 * depth), "\"", common,
+                    "    </body>\n");
   }
   return out;
 }

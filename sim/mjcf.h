@@ -17,7 +17,8 @@
 //  * The ground is the profile moved `contact_radius` into the ground along its normal: a
 //    designated point lying on the real ground is then a sphere resting on the geometry with no
 //    penetration, and a point above it is a sphere the same height above. A straight profile is
-//    one plane "ground:0", any other one box per segment "ground:<i>" (`ground_thickness` deep,
+//    one plane "ground:0", any other one box per segment "ground:<i>" (each in a static body of
+//    that name, so the broad phase skips far boxes; `ground_thickness` deep,
 //    thinner where a box would reach out of the ground on the other side). Its friction is the
 //    profile's, with priority over the robot's geoms; the friction cone is elliptic (Coulomb's,
 //    exactly), contacts have condim 3 and MuJoCo's default softness. Pairs closer than

@@ -61,7 +61,8 @@ absl::Status Replayer::Bind() {
       if (m_->geom_bodyid[g] == body && geom_contact_[g] < 0) geom_link_[g] = l;
     }
   }
-  for (int g = 0; g < m_->ngeom; ++g) geom_ground_[g] = m_->geom_bodyid[g] == 0;
+  // Everything that is not the robot is ground.
+  for (int g = 0; g < m_->ngeom; ++g) geom_ground_[g] = geom_contact_[g] < 0 && geom_link_[g] < 0;
   return absl::OkStatus();
 }
 
@@ -146,9 +147,14 @@ void Replayer::Observe(double t, const Eigen::VectorXd& q, const Target& target,
   ObserveDeviation(t, target);
   ObserveFall(t, target.waypoint);
   const Touch touch = Touching();
+  // A contact may touch if it is in play, or near the ground in the plan (asked only of those
+  // that touch off the state: distances to a long profile are the costly part of a step).
   pim::ContactState may_touch = target.planned;
   for (int c = 0; c < model_.num_contacts(); ++c) {
-    if (ground_.SignedDistance(planned_.ContactPosition(c)) <= options_.contact_slack) may_touch = pim::With(may_touch, c);
+    if (pim::Has(touch.points & ~target.planned, c) &&
+        ground_.SignedDistance(planned_.ContactPosition(c)) <= options_.contact_slack) {
+      may_touch = pim::With(may_touch, c);
+    }
   }
   watch_.Observe(t, target.waypoint, touch.points, touch.links, target.loaded, may_touch);
   if (target.holding) ObserveStanding(t, q, touch);

@@ -2,6 +2,7 @@
 // (target: a 10 s replay in under 2 s of CPU).
 //  * BM_Compile/<ground>: MJCF text and MuJoCo's compile, flat (a plane) and curved (120 boxes);
 //  * BM_HoldStanding: skeleton5 balanced on its feet, held for 10 s;
+//  * BM_HoldCurledOnCurved: lying curled in a valley of the curved ground (boxes), 10 s;
 //  * BM_ReplayProne: the prone plan at 100 Nm on a step-0.4 flat map, played to its end and
 //    through the hold (not stopped at the fall), so every simulated second is counted.
 // The smoke run in CI leaves out BM_ReplayProne (it builds a map first).
@@ -16,6 +17,7 @@
 #include "core/kinematics/kinematics.h"
 #include "core/pim/builder.h"
 #include "core/pim/named_poses.h"
+#include "core/pim/pose_check.h"
 #include "core/pim/query.h"
 #include "core/robot/skeleton5.h"
 #include "sim/mjcf.h"
@@ -82,6 +84,32 @@ void BM_HoldStanding(benchmark::State& state) {
   Count(state, last);
 }
 BENCHMARK(BM_HoldStanding)->Unit(benchmark::kMillisecond);
+
+// Lying curled in a valley of the curved ground (120 boxes), held 10 s.
+void BM_HoldCurledOnCurved(benchmark::State& state) {
+  const geometry::Surface curved = Ground("curved");
+  const Eigen::VectorXd q = *pim::NamedPose(Model(), curved, "curled");
+  const pim::PoseChecker poses(Model(), curved, Model().torque_limits());
+  pim::Waypoint w;
+  w.q = q;
+  w.state = poses.Touching(q);
+  const statics::EquilibriumResult eq = poses.Solve(q, w.state, Model().torque_limits());
+  w.torque = eq.torque;
+  w.contacts = pim::ActiveContacts(w.state);
+  w.forces = eq.forces;
+  ReplayOptions options;
+  options.schedule.settle = 0.0;
+  options.schedule.hold = 10.0;
+  ReplayReport last;
+  for (auto _ : state) {
+    absl::StatusOr<ReplayReport> r =
+        Replay(Model(), curved, {w}, Model().torque_limits(), *pim::StandingFor(Model()), options);
+    if (!r.ok() || r->aborted) state.SkipWithError("the curled pose did not rest");
+    if (r.ok()) last = *std::move(r);
+  }
+  Count(state, last);
+}
+BENCHMARK(BM_HoldCurledOnCurved)->Unit(benchmark::kMillisecond);
 
 void BM_ReplayProne(benchmark::State& state) {
   static const pim::Roadmap map = [] {

@@ -125,8 +125,8 @@ void ExpectRestsWithoutPenetration(const std::string& ground_name, const std::st
     pim::ContactState in_sim = 0;
     for (int i = 0; i < sim.data()->ncon; ++i) {
       const mjContact& c = sim.data()->contact[i];
-      const int robot_geom = sim.model()->geom_bodyid[c.geom1] == 0 ? c.geom2 : c.geom1;
-      const std::string name = mj_id2name(sim.model(), mjOBJ_GEOM, robot_geom);
+      const std::string name1 = mj_id2name(sim.model(), mjOBJ_GEOM, c.geom1);
+      const std::string name = name1.rfind("ground:", 0) == 0 ? mj_id2name(sim.model(), mjOBJ_GEOM, c.geom2) : name1;
       ASSERT_EQ(name.rfind("point:", 0), 0u) << ground_name << " " << pose << ": " << name << " touches";
       in_sim = pim::With(in_sim, *model.FindContact(name.substr(6)));
       EXPECT_NEAR(c.dist, lift, 2e-6) << ground_name << " " << pose << " " << name;

@@ -176,6 +176,32 @@ TEST(Replay, StandingWithTooWeakAHipFolds) {
   EXPECT_NEAR(r->peak_torque[1], limits[1], 1e-9);
 }
 
+// Lying curled in a valley of the curved ground (one box per 0.1 m segment), held: the points
+// rest on the boxes as planned, nothing sinks, slides or touches with the body.
+TEST(Replay, CurledRestsOnCurvedGround) {
+  const robot::RobotModel& model = Flat().model;
+  const geometry::Surface curved = pim::LoadGround("curved");
+  absl::StatusOr<Eigen::VectorXd> q = pim::NamedPose(model, curved, "curled");
+  ASSERT_TRUE(q.ok()) << q.status();
+  const pim::PoseChecker poses(model, curved, model.torque_limits());
+  pim::Waypoint w;
+  w.q = *q;
+  w.state = poses.Touching(*q);
+  const statics::EquilibriumResult eq = poses.Solve(*q, w.state, model.torque_limits());
+  ASSERT_TRUE(eq.feasible) << eq.reason;
+  w.torque = eq.torque;
+  w.contacts = pim::ActiveContacts(w.state);
+  w.forces = eq.forces;
+  absl::StatusOr<ReplayReport> r = Replay(model, curved, {w}, model.torque_limits(), *pim::StandingFor(model));
+  ASSERT_TRUE(r.ok()) << r.status();
+  std::cout << "curled on curved ground, held: " << r->summary << "\n";
+  ExpectWellFormed(*r, {w});
+  EXPECT_FALSE(r->ends_standing);
+  EXPECT_FALSE(r->aborted);
+  EXPECT_LT(r->worst.distance, 0.005);
+  for (const OffPlanContact& e : r->off_plan) EXPECT_NE(e.kind, OffPlanKind::kLink) << e.name;
+}
+
 // Limits at the edges of what is allowed replay: a joint with 0 Nm (a failed motor) hangs limp,
 // an enormous limit is no limit. With the shoulder limp the arm swings down from forward and
 // takes the centre of mass behind the heel: the robot falls. (The elbow at 0 Nm would not show
