@@ -13,7 +13,8 @@
 //  * Each designated contact point is a sphere "point:<name>" of `contact_radius` (with a site of
 //    the same name); each body segment (RobotModel::body_segments) is a capsule
 //    "link:<link>:<k>" of `link_radius`, thinner than the spheres, so a link touches the ground
-//    only where it dips below the real ground by contact_radius - link_radius.
+//    only where it dips below the real ground (by contact_radius - link_radius, 3 mm; read as
+//    touching from 1 mm before that, touch_distance).
 //  * The ground is the profile moved `contact_radius` into the ground along its normal: a
 //    designated point lying on the real ground is then a sphere resting on the geometry with no
 //    penetration, and a point above it is a sphere the same height above. A straight profile is

@@ -33,13 +33,13 @@ absl::Status Replayer::Bind() {
     return absl::InternalError(absl::StrCat("the MuJoCo model lacks '", name, "' or has it in another place"));
   };
   // qpos and qvel are q and its rate, entry by entry.
+  if (m_->nq != model_.num_dofs() || m_->nv != model_.num_dofs()) return missing("exactly the robot's dofs");
   const std::vector<std::string> base = {"base:x", "base:z", "base:pitch"};
   for (int i = 0; i < model_.num_dofs(); ++i) {
     const std::string name = i < robot::kBaseDofs ? base[i] : JointName(model_.joints()[i - robot::kBaseDofs].name);
     const int j = mj_name2id(m_, mjOBJ_JOINT, name.c_str());
     if (j < 0 || m_->jnt_qposadr[j] != i || m_->jnt_dofadr[j] != i) return missing(name);
   }
-  if (m_->nq != model_.num_dofs() || m_->nv != model_.num_dofs()) return missing("exactly the robot's dofs");
   for (const robot::Joint& joint : model_.joints()) {
     actuator_.push_back(mj_name2id(m_, mjOBJ_ACTUATOR, MotorName(joint.name).c_str()));
     if (actuator_.back() < 0) return missing(MotorName(joint.name));
