@@ -16,12 +16,22 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const pim::World& Flat() { return pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample); }
+// The map, for the tests that plan (each test binary process builds it once, about 2 s).
+const pim::World& FlatMap() { return pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample); }
+
+// The robot and ground alone, for the tests that do not.
+struct Scene {
+  robot::RobotModel model = pim::LoadSkeleton5();
+  geometry::Surface ground = pim::LoadGround("flat");
+};
+const Scene& Flat() {
+  static const Scene scene;
+  return scene;
+}
 
 absl::StatusOr<ReplayReport> ReplayOnFlat(const std::vector<pim::Waypoint>& waypoints, const Eigen::VectorXd& limits,
                                  const ReplayOptions& options = {}) {
-  const pim::World& w = Flat();
-  return Replay(w.model, w.ground, waypoints, limits, *pim::StandingFor(w.model), options);
+  return Replay(Flat().model, Flat().ground, waypoints, limits, *pim::StandingFor(Flat().model), options);
 }
 
 // What every report must hold, whatever the robot did.
@@ -65,7 +75,7 @@ double HighestHip(const robot::RobotModel& model, const ReplayReport& r) {
 // exactly over the heel, tips backwards: the toe lifts near the last waypoint and the robot
 // falls. When plans carry a margin this test should see it stand: update it then.
 TEST(Replay, ProneAt100NmTracksThePlanAndTipsBackwardsAtTheKnifeEdgeEnd) {
-  const pim::World& w = Flat();
+  const pim::World& w = FlatMap();
   const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
   absl::StatusOr<ReplayReport> r = ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
   ASSERT_TRUE(r.ok()) << r.status();
@@ -96,7 +106,7 @@ TEST(Replay, ProneAt100NmTracksThePlanAndTipsBackwardsAtTheKnifeEdgeEnd) {
 // The same plan with every joint limited to 30 % of the plan's own peak torque at that joint:
 // the robot cannot do what the plan needs, and the replay says so.
 TEST(Replay, TorqueLimitsCutBelowThePlansNeedDoNotStand) {
-  const pim::World& w = Flat();
+  const pim::World& w = FlatMap();
   const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
   Eigen::VectorXd cut = Eigen::VectorXd::Zero(4);
   for (const pim::Waypoint& p : plan.waypoints) cut = cut.cwiseMax(0.3 * p.torque.cwiseAbs());
@@ -220,7 +230,7 @@ TEST(Replay, ZeroAndHugeLimitsAreReplayed) {
 }
 
 TEST(Replay, BadInputIsInvalidArgumentNamingTheField) {
-  const pim::World& w = Flat();
+  const Scene& w = Flat();
   const std::vector<pim::Waypoint> good = StandingPose(-6.5 * kDeg, 90 * kDeg);
   const Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 100.0);
   const pim::StandingGoal standing = *pim::StandingFor(w.model);
