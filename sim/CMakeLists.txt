@@ -4,7 +4,6 @@ add_library(foothold_sim
   mjcf.cc
   mujoco_guard.cc
   mujoco_model.cc
-  designated_points.cc
   schedule.cc
   contact_watch.cc
   replay_input.cc

@@ -61,7 +61,7 @@ struct ReplayOptions {
 
 struct Deviation {
   double distance = 0.0;  // m, between the simulated and the planned place
-  std::string point;      // sim/designated_points.h names
+  std::string point;      // as kinematics::NamedPoints names it
   double time = 0.0;      // s, simulated
   int waypoint = 0;       // nearest in time
 };

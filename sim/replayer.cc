@@ -23,7 +23,7 @@ Replayer::Replayer(const robot::RobotModel& model, const geometry::Surface& grou
       m_(sim.mutable_model()),
       d_(sim.data()),
       schedule_(model, waypoints, options.schedule),
-      points_(DesignatedPoints(model)),
+      points_(model),
       simulated_(model, waypoints[0].q),
       planned_(model, waypoints[0].q),
       watch_(model, options.merge_gap) {}
@@ -78,7 +78,7 @@ void Replayer::Start() {
   report_.waypoint_times = schedule_.waypoint_times();
   report_.plan_start = schedule_.plan_start();
   report_.plan_end = schedule_.plan_end();
-  report_.worst = report_.worst_in_plan = Deviation{0.0, points_.front().name, 0.0, 0};
+  report_.worst = report_.worst_in_plan = Deviation{0.0, points_.names().front(), 0.0, 0};
 }
 
 void Replayer::Control(const Target& target) {
@@ -111,13 +111,15 @@ absl::Status Replayer::CheckEngine(double t, int waypoint) const {
   return absl::OkStatus();
 }
 
-void Replayer::ObserveDeviation(double t, const Target& target) {
+void Replayer::ObserveDeviation(double t, const Eigen::VectorXd& q, const Target& target) {
   planned_.Update(target.q);
-  for (const DesignatedPoint& p : points_) {
-    const double off = (simulated_.Point(p.link, p.local) - planned_.Point(p.link, p.local)).norm();
-    if (off > report_.worst.distance) report_.worst = Deviation{off, p.name, t, target.waypoint};
+  const std::vector<Eigen::Vector2d> simulated = points_.Positions(q), planned = points_.Positions(target.q);
+  for (int p = 0; p < points_.size(); ++p) {
+    const double off = (simulated[p] - planned[p]).norm();
+    const std::string& name = points_.names()[p];
+    if (off > report_.worst.distance) report_.worst = Deviation{off, name, t, target.waypoint};
     if (off > report_.worst_in_plan.distance && t <= schedule_.plan_end()) {
-      report_.worst_in_plan = Deviation{off, p.name, t, target.waypoint};
+      report_.worst_in_plan = Deviation{off, name, t, target.waypoint};
     }
   }
 }
@@ -144,7 +146,7 @@ void Replayer::ObserveStanding(double t, const Eigen::VectorXd& q, const Touch& 
 
 void Replayer::Observe(double t, const Eigen::VectorXd& q, const Target& target, bool stepped, bool sample) {
   simulated_.Update(q);
-  ObserveDeviation(t, target);
+  ObserveDeviation(t, q, target);
   ObserveFall(t, target.waypoint);
   const Touch touch = Touching();
   // A contact may touch if it is in play, or near the ground in the plan (asked only of those

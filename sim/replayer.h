@@ -11,10 +11,10 @@
 #include "absl/status/status.h"
 #include "core/geometry/surface.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/named_points.h"
 #include "core/pim/query.h"
 #include "core/robot/model.h"
 #include "sim/contact_watch.h"
-#include "sim/designated_points.h"
 #include "sim/mujoco_model.h"
 #include "sim/replay.h"
 #include "sim/schedule.h"
@@ -47,7 +47,7 @@ class Replayer {
   Touch Touching() const;
   absl::Status CheckEngine(double t, int waypoint) const;
   void Observe(double t, const Eigen::VectorXd& q, const Target& target, bool stepped, bool sample);
-  void ObserveDeviation(double t, const Target& target);
+  void ObserveDeviation(double t, const Eigen::VectorXd& q, const Target& target);
   void ObserveFall(double t, int waypoint);
   void ObserveStanding(double t, const Eigen::VectorXd& q, const Touch& touch);
 
@@ -60,7 +60,7 @@ class Replayer {
   mjModel* m_;
   mjData* d_;
   Schedule schedule_;
-  std::vector<DesignatedPoint> points_;
+  kinematics::NamedPoints points_;
   kinematics::Kinematics simulated_, planned_;
   ContactWatch watch_;
   std::vector<int> actuator_;      // per joint

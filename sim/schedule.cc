@@ -4,8 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/kinematics/kinematics.h"
-#include "sim/designated_points.h"
+#include "core/kinematics/named_points.h"
 
 namespace foothold::sim {
 namespace {
@@ -46,18 +45,15 @@ std::vector<Eigen::VectorXd> Unwrapped(const robot::RobotModel& model, const std
 }  // namespace
 
 std::vector<double> CumulativeTravel(const robot::RobotModel& model, const std::vector<pim::Waypoint>& waypoints) {
-  const std::vector<DesignatedPoint> points = DesignatedPoints(model);
+  const kinematics::NamedPoints points(model);
   std::vector<double> out(waypoints.size(), 0.0);
-  std::vector<Eigen::Vector2d> before(points.size());
+  std::vector<Eigen::Vector2d> before;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const kinematics::Kinematics k(model, waypoints[i].q);
+    const std::vector<Eigen::Vector2d> at = points.Positions(waypoints[i].q);
     double most = 0.0;
-    for (std::size_t p = 0; p < points.size(); ++p) {
-      const Eigen::Vector2d at = k.Point(points[p].link, points[p].local);
-      if (i > 0) most = std::max(most, (at - before[p]).norm());
-      before[p] = at;
-    }
+    for (std::size_t p = 0; i > 0 && p < at.size(); ++p) most = std::max(most, (at[p] - before[p]).norm());
     out[i] = i == 0 ? 0.0 : out[i - 1] + most;
+    before = at;
   }
   return out;
 }
