@@ -93,7 +93,7 @@ void BM_HoldCurledOnCurved(benchmark::State& state) {
   pim::Waypoint w;
   w.q = q;
   w.state = poses.Touching(q);
-  const statics::EquilibriumResult eq = poses.Solve(q, w.state, Model().torque_limits());
+  const statics::EquilibriumResult eq = poses.Solve(q, w.state, Model().torque_limits()).equilibrium;
   w.torque = eq.torque;
   w.contacts = pim::ActiveContacts(w.state);
   w.forces = eq.forces;

@@ -88,22 +88,25 @@ inline robot::RobotModel LoadRobotForTools() {
 }
 
 // The default robot on one of the shipped grounds, and a map of them built once per test
-// binary for each (ground, lattice step, postures per sample): fixtures share it.
+// binary for each (ground, lattice step, postures per sample, stability margin): fixtures
+// share it.
 struct World {
   robot::RobotModel model;
   geometry::Surface ground;
   Roadmap map;
 };
 
-inline const World& SharedWorld(const std::string& ground, double step, int per_sample) {
-  static std::map<std::tuple<std::string, double, int>, std::unique_ptr<World>> worlds;
-  std::unique_ptr<World>& world = worlds[{ground, step, per_sample}];
+inline const World& SharedWorld(const std::string& ground, double step, int per_sample,
+                                double margin = statics::kDefaultMargin) {
+  static std::map<std::tuple<std::string, double, int, double>, std::unique_ptr<World>> worlds;
+  std::unique_ptr<World>& world = worlds[{ground, step, per_sample, margin}];
   if (!world) {
     robot::RobotModel model = LoadSkeleton5();
     geometry::Surface surface = LoadGround(ground);
     RecoveryBuildParams params;
     params.sampling.step = step;
     params.select.per_sample = per_sample;
+    params.stability_margin = margin;
     params.threads = 2;
     absl::StatusOr<Roadmap> map = BuildRoadmap(model, surface, params);
     EXPECT_TRUE(map.ok()) << map.status();

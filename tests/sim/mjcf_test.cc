@@ -129,10 +129,20 @@ void ExpectRestsWithoutPenetration(const std::string& ground_name, const std::st
       const std::string name = name1.rfind("ground:", 0) == 0 ? mj_id2name(sim.model(), mjOBJ_GEOM, c.geom2) : name1;
       ASSERT_EQ(name.rfind("point:", 0), 0u) << ground_name << " " << pose << ": " << name << " touches";
       in_sim = pim::With(in_sim, *model.FindContact(name.substr(6)));
-      EXPECT_NEAR(c.dist, lift, 2e-6) << ground_name << " " << pose << " " << name;
-      EXPECT_EQ(c.exclude, lift > 0 ? 1 : 0) << ground_name << " " << pose << " " << name << " lift " << lift;
+      const int contact = *model.FindContact(name.substr(6));
+      const double gap = ground.SignedDistance(kinematics::Kinematics(model, *q).ContactPosition(contact));
+      EXPECT_NEAR(c.dist, lift + gap, 2e-6) << ground_name << " " << pose << " " << name;
+      EXPECT_EQ(c.exclude, lift + gap > 0 ? 1 : 0) << ground_name << " " << pose << " " << name << " lift " << lift;
     }
-    EXPECT_EQ(in_sim, lift > 1e-3 ? 0u : touching) << ground_name << " " << pose << " lift " << lift;
+    // Listed: the points within MjcfOptions::touch_distance of the ground (a named pose may
+    // rest with a point a fraction of a millimetre above it).
+    pim::ContactState near = 0;
+    const kinematics::Kinematics lifted(model, *q + lift * Eigen::VectorXd::Unit(q->size(), 1));
+    for (int c = 0; c < model.num_contacts(); ++c) {
+      if (ground.SignedDistance(lifted.ContactPosition(c)) < MjcfOptions{}.touch_distance) near = pim::With(near, c);
+    }
+    EXPECT_TRUE((touching & ~near) == 0 || lift > 1e-3) << ground_name << " " << pose;
+    EXPECT_EQ(in_sim, near) << ground_name << " " << pose << " lift " << lift;
   }
 }
 

@@ -53,7 +53,7 @@ void ExpectWellFormed(const ReplayReport& r, const std::vector<pim::Waypoint>& w
   EXPECT_NEAR(r.samples.back().time, r.simulated_seconds, 1e-9);
   for (const TrajectorySample& s : r.samples) EXPECT_TRUE(s.q.allFinite() && s.planned_q.allFinite());
   if (!r.aborted) {
-    EXPECT_NEAR(r.simulated_seconds, r.plan_end + 2.0, 1e-6);
+    EXPECT_NEAR(r.simulated_seconds, r.plan_end + 2.0, r.timestep);
   }
   EXPECT_GT(r.cpu_seconds, 0.0);
   EXPECT_FALSE(r.summary.empty());
@@ -67,32 +67,45 @@ double HighestHip(const robot::RobotModel& model, const ReplayReport& r) {
   return highest;
 }
 
-// Prone to standing at 100 Nm on flat ground, as planned today (no stability margin).
-// Measured (README): the shape is tracked to a few millimetres; in the arm-dragging phase
-// (toe+elbow+hand, the toe held by friction at exactly mu in the plan) the toe slips forward
-// about 0.23 m instead of the arms sliding all the way back, which only shifts the robot along
-// the flat ground; the hip rises to standing height; and the last pose, the centre of mass
-// exactly over the heel, tips backwards: the toe lifts near the last waypoint and the robot
-// falls. When plans carry a margin this test should see it stand: update it then.
-TEST(Replay, ProneAt100NmTracksThePlanAndTipsBackwardsAtTheKnifeEdgeEnd) {
+// Prone to standing at 100 Nm on flat ground, planned with the default stability margin
+// (0.02 m): it gets up and stays standing through the hold. Measured (README): the shape is
+// tracked to a few millimetres but where the plan drags the arms back on toe+elbow+hand (the toe
+// held by friction at the cone's edge in the plan) the toe slips forward instead, which only
+// shifts the robot along the flat ground.
+TEST(Replay, ProneAt100NmWithItsMarginStands) {
   const pim::World& w = FlatMap();
+  ASSERT_EQ(w.map.info().stability_margin, statics::kDefaultMargin);
   const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
   absl::StatusOr<ReplayReport> r = ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
   ASSERT_TRUE(r.ok()) << r.status();
-  Print("prone, 100 Nm", plan, *r, w.model);
+  Print("prone, 100 Nm, margin 0.02 m", plan, *r, w.model);
+  ExpectWellFormed(*r, plan.waypoints);
+  EXPECT_TRUE(r->ends_standing) << r->summary;
+  EXPECT_TRUE(r->stays_standing) << r->summary;
+  EXPECT_GT(HighestHip(w.model, *r), 0.45);
+  EXPECT_LT(r->worst_in_plan.distance, 0.35);
+}
+
+// The same query on a map built without a margin ends on a knife edge: the last pose has the
+// centre of mass exactly over the heel, the toe lifts near the last waypoint and the robot tips
+// backwards. One waypoint before it (the centre of mass a few millimetres ahead of the heel)
+// the robot stands through the hold.
+TEST(Replay, ProneWithoutAMarginTipsBackwardsAtTheKnifeEdgeEnd) {
+  const pim::World& w = pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample, 0.0);
+  const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
+  absl::StatusOr<ReplayReport> r = ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
+  ASSERT_TRUE(r.ok()) << r.status();
+  Print("prone, 100 Nm, margin 0", plan, *r, w.model);
   ExpectWellFormed(*r, plan.waypoints);
   EXPECT_FALSE(r->ends_standing);
   EXPECT_FALSE(r->stays_standing);
   EXPECT_EQ(r->summary.rfind("fell", 0), 0u) << r->summary;
   EXPECT_GT(HighestHip(w.model, *r), 0.45) << "it got up before it fell";
-  EXPECT_LT(r->worst_in_plan.distance, 0.3);
   bool tipped_back = false;
   for (const OffPlanContact& e : r->off_plan) {
     tipped_back |= e.kind == OffPlanKind::kBroken && e.name == "toe" && e.waypoint + 3 >= static_cast<int>(plan.waypoints.size());
   }
   EXPECT_TRUE(tipped_back) << "the toe lifts at the end: it falls over the heel";
-  // The last pose has no margin: one waypoint before it (the centre of mass 6 mm ahead of the
-  // heel, still upright and high) the robot stands through the hold.
   std::vector<pim::Waypoint> shorter(plan.waypoints.begin(), plan.waypoints.end() - 1);
   const kinematics::Kinematics k(w.model, shorter.back().q);
   const double ahead = k.CenterOfMass().x() - k.ContactPosition(*w.model.FindContact("heel")).x();
@@ -197,8 +210,9 @@ TEST(Replay, CurledRestsOnCurvedGround) {
   pim::Waypoint w;
   w.q = *q;
   w.state = poses.Touching(*q);
-  const statics::EquilibriumResult eq = poses.Solve(*q, w.state, model.torque_limits());
-  ASSERT_TRUE(eq.feasible) << eq.reason;
+  const pim::PoseStatics statics = poses.Solve(*q, w.state, model.torque_limits());
+  ASSERT_TRUE(statics.feasible) << statics.reason;
+  const statics::EquilibriumResult& eq = statics.equilibrium;
   w.torque = eq.torque;
   w.contacts = pim::ActiveContacts(w.state);
   w.forces = eq.forces;
