@@ -39,6 +39,7 @@ add_executable(foothold
   cli/recovery_output.cc
   cli/json_text.cc
   cli/recovery_query.cc
+  cli/simulation.cc
   cli/text.cc)
 target_link_libraries(foothold PRIVATE foothold_client foothold_render nlohmann_json::nlohmann_json
                                        Threads::Threads)

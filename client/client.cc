@@ -370,6 +370,20 @@ absl::StatusOr<v1::PlanResponse> Client::Plan(const v1::PlanRequest& request,
   return response;
 }
 
+absl::StatusOr<v1::Simulation> Client::Simulate(const std::string& map, const v1::RecoveryPlan& plan,
+                                                std::optional<std::chrono::milliseconds> timeout) {
+  v1::SimulateRequest request;
+  request.set_map(map);
+  *request.mutable_plan() = plan;
+  v1::SimulateResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        return s.planner->Simulate(&ctx, request, &response);
+      }, timeout);
+  if (!status.ok()) return status;
+  return response.simulation();
+}
+
 absl::StatusOr<v1::KStepPlan> Client::PlanKStep(const std::string& map, Point2 start,
                                                 Point2 direction,
                                                 std::optional<std::chrono::milliseconds> timeout) {

@@ -23,11 +23,12 @@ add_library(foothold_server STATIC
   recovery_points.cc
   registry_service.cc
   robots.cc
+  simulate.cc
   validate.cc)
 target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_server
   PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep foothold::pim
-         foothold::robot foothold::kinematics
+         foothold::robot foothold::kinematics foothold::sim
          gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 # Boost.Asio headers only; no separately built Boost.System needed.

@@ -4,6 +4,7 @@
 
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
+#include "server/simulate.h"
 #include "server/status.h"
 #include "server/validate.h"
 
@@ -122,6 +123,46 @@ grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
             }
             gate_.Exit();
           });
+  return reactor;
+}
+
+grpc::ServerUnaryReactor* PlannerService::Simulate(grpc::CallbackServerContext* ctx,
+                                                   const v1::SimulateRequest* request,
+                                                   v1::SimulateResponse* response) {
+  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
+  if (!gate_.Enter()) {
+    reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
+    return reactor;
+  }
+  auto finish = [this, reactor](const absl::Status& status) {
+    if (!status.ok()) LogRpcError("Simulate", status);
+    reactor->Finish(ToGrpc(status));
+    gate_.Exit();
+  };
+  if (absl::Status name = ValidateName("map", request->map()); !name.ok()) {
+    finish(name);
+    return reactor;
+  }
+  absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request->map());
+  if (!map.ok()) {
+    finish(map.status());
+    return reactor;
+  }
+  if (!std::holds_alternative<RecoveryMap>((*map)->map)) {
+    finish(absl::InvalidArgumentError(
+        "map '" + request->map() + "' is not a recovery map: only recovery plans are replayed"));
+    return reactor;
+  }
+  auto job = [map = *map, request, response, finish, ctx](absl::Status admitted) {
+    if (!admitted.ok()) return finish(admitted);
+    const ReplayStop stop{SteadyDeadline(*ctx), [ctx] { return ctx->IsCancelled(); }};
+    absl::StatusOr<v1::Simulation> simulation = SimulatePlan(std::get<RecoveryMap>(map->map), request->plan(), stop);
+    if (simulation.ok()) *response->mutable_simulation() = *std::move(simulation);
+    finish(simulation.status());
+  };
+  absl::Status queued = pool_.Submit(std::move(job), SteadyDeadline(*ctx),
+                                     [ctx] { return ctx->IsCancelled(); }, /*unbounded=*/false);
+  if (!queued.ok()) finish(queued);
   return reactor;
 }
 

@@ -1,7 +1,7 @@
 // foothold.v1.Planner. K-step plans (microseconds) are answered inline on gRPC's callback
 // threads; recovery plans (milliseconds) go to the PlanPool, so that they neither hold the
-// threads that poll the sockets nor pile up without bound (plan_pool.h). Batches keep their
-// order: one item in flight per stream.
+// threads that poll the sockets nor pile up without bound (plan_pool.h); so do replays in
+// MuJoCo (Simulate). Batches keep their order: one item in flight per stream.
 #ifndef FOOTHOLD_SERVER_PLANNER_SERVICE_H_
 #define FOOTHOLD_SERVER_PLANNER_SERVICE_H_
 
@@ -25,6 +25,9 @@ class PlannerService final : public v1::Planner::CallbackService {
                                  v1::PlanResponse* response) override;
   grpc::ServerBidiReactor<v1::PlanBatchItem, v1::PlanBatchResult>* PlanBatch(
       grpc::CallbackServerContext* ctx) override;
+  // A replay in MuJoCo, on a planning thread like a recovery plan (seconds of CPU).
+  grpc::ServerUnaryReactor* Simulate(grpc::CallbackServerContext* ctx, const v1::SimulateRequest* request,
+                                     v1::SimulateResponse* response) override;
 
   using Done = std::function<void(absl::StatusOr<v1::PlanResponse>)>;
   // Answers `request` (with the deadline of `ctx`) and calls `done` exactly once: inline for a

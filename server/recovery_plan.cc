@@ -18,6 +18,7 @@
 #include "server/fmt_absl.h"
 #include "server/recovery_kind.h"
 #include "server/recovery_points.h"
+#include "server/simulate.h"
 #include "server/validate.h"
 
 namespace foothold::server::recovery_kind {
@@ -255,6 +256,12 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
     if (w.slide.contacts != 0) wp->set_sliding(pim::StateName(w.slide.contacts, contact_names));
   }
   out->set_stability_margin(plan->stability_margin);
+  out->set_upright_tolerance_deg(standing->upright_tolerance * 180.0 / std::numbers::pi);
+  if (query.simulate() && plan->feasible) {
+    absl::StatusOr<v1::Simulation> simulation = SimulateWaypoints(map, plan->waypoints, *limits, *standing, ReplayStop{deadline, nullptr});
+    if (!simulation.ok()) return simulation.status();
+    *out->mutable_simulation() = *std::move(simulation);
+  }
   if (plan->feasible) out->set_min_margin(plan->min_margin);
   if (plan->start_settle.rests) SetSettle(plan->start_settle, contact_names, points, out->mutable_start_settle());
   if (plan->goal_settle && plan->goal_settle->rests) {

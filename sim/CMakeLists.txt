@@ -1,5 +1,5 @@
 # sim/: replay of recovery plans in MuJoCo. Outside core/ on purpose: core stays free of the
-# simulator; the daemon and the CLI link this.
+# simulator. The daemon links it (the Simulate RPC); the CLI asks the daemon.
 add_library(foothold_sim
   mjcf.cc
   mujoco_guard.cc

@@ -28,6 +28,7 @@
 #ifndef FOOTHOLD_SIM_REPLAY_H_
 #define FOOTHOLD_SIM_REPLAY_H_
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,9 @@ struct ReplayOptions {
   // mass, not a point, so that an arm that drops is not a fall; its height, not its place, so
   // that a robot that slides along the ground is played to the end. Infinity: never.
   double abort_com_height_deviation = 0.2;
+  // Polled every 0.1 simulated s; a non-OK status ends the replay with that status (the
+  // caller's deadline or cancellation). Empty: never interrupted.
+  std::function<absl::Status()> interrupt;
 };
 
 struct Deviation {

@@ -175,10 +175,14 @@ absl::Status Replayer::Run() {
   const double dt = m_->opt.timestep;
   const long steps = std::lround(schedule_.end() / dt);
   const long sample_every = std::max(1L, std::lround(1.0 / (options_.sample_rate * dt)));
+  const long poll_every = std::max(1L, std::lround(0.1 / dt));
   Target target;
   Eigen::VectorXd q(model_.num_dofs());
   long n = 0;
   for (; n < steps && !report_.aborted; ++n) {
+    if (options_.interrupt && n % poll_every == 0) {
+      if (absl::Status stop = options_.interrupt(); !stop.ok()) return stop;
+    }
     const double t = n * dt;
     schedule_.At(t, target);
     for (int i = 0; i < m_->nq; ++i) q[i] = d_->qpos[i];

@@ -37,6 +37,14 @@ int UsageError(const absl::Status& status) {
   return kUsage;
 }
 
+std::string Required(const Args& args, const std::string& usage,
+                     std::initializer_list<const char*> flags) {
+  for (const char* f : flags) {
+    if (!args.Has(f)) return std::string("--") + f + " is required; usage: foothold " + usage;
+  }
+  return "";
+}
+
 void PrintJson(const nlohmann::json& j) { std::cout << j.dump() << "\n"; }
 
 namespace {

@@ -4,6 +4,7 @@
 #define FOOTHOLD_CLIENT_CLI_COMMANDS_H_
 
 #include <nlohmann/json.hpp>
+#include <initializer_list>
 #include <set>
 #include <string>
 
@@ -30,6 +31,9 @@ int UsageError(const absl::Status& status);
 // Checks the flags (the common ones are always allowed) and the positional count.
 absl::Status Expect(const Args& args, std::size_t positionals, const std::string& usage,
                     std::set<std::string> flags = {});
+// "" when every flag of `flags` is given, else "--FLAG is required; usage: foothold USAGE".
+std::string Required(const Args& args, const std::string& usage,
+                     std::initializer_list<const char*> flags);
 // One line: --json output is for scripts.
 void PrintJson(const nlohmann::json& j);
 // Starts a build and follows it (progress bar), or only starts it with --detach; prints.
@@ -53,6 +57,8 @@ int MapsBuildRecovery(Context& ctx, const Args& args);
 int PlanRecovery(Context& ctx, const Args& args);
 // pictures.cc
 int MapsRender(Context& ctx, const Args& args);
+// simulation.cc
+int Simulate(Context& ctx, const Args& args);
 
 }  // namespace foothold::cli
 

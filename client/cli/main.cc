@@ -30,8 +30,9 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   plan --map NAME --start X,Y --direction DX,DY [--svg FILE] [--html FILE]   (kstep map)
   plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE]
        [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]
-       [--stability-margin M] [--settle-tolerance M]
+       [--stability-margin M] [--settle-tolerance M] [--simulate]
        [--svg FILE] [--html FILE]                                  (recovery map)
+  simulate --map NAME --plan FILE.json [--svg FILE] [--html FILE]  (replay a plan in MuJoCo)
   plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep or recovery queries)
 
 --svg writes a picture (a recovery plan: a strip of key frames), --html a self-contained page
@@ -41,6 +42,10 @@ A recovery map keeps a stability margin (--stability-margin, default 0.02 m): ev
 in equilibrium with its centre of mass moved that far either way, and standing ends with it
 inside the feet by that much. A plan keeps the map's margin unless it asks for less. A start or
 goal FILE within --settle-tolerance (default 0.02 m) of the ground is settled onto it.
+--simulate (or `simulate` on a plan's --json output) replays the plan in MuJoCo in footholdd:
+PD tracking with the plan's torques as feed-forward, clipped to its limits, then a 2 s hold;
+it says whether the robot ends and stays standing, how far it strayed and which contacts it
+made or broke that the plan did not. --html then shows the replay beside the plan.
 
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).
@@ -65,7 +70,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  absl::StatusOr<Args> parsed = Args::Parse(argv_vec, {"json", "help", "detach"});
+  absl::StatusOr<Args> parsed = Args::Parse(argv_vec, {"json", "help", "detach", "simulate"});
   if (!parsed.ok()) {
     std::cerr << "foothold: " << parsed.status().message() << "\n";
     return kUsage;
@@ -79,7 +84,8 @@ int main(int argc, char** argv) {
 
   static const std::map<std::string, Command> kOne = {{"health", Health},
                                                       {"plan", Plan},
-                                                      {"plan-batch", PlanBatch}};
+                                                      {"plan-batch", PlanBatch},
+                                                      {"simulate", Simulate}};
   static const std::map<std::string, Command> kTwo = {
       {"surfaces add", SurfacesAdd}, {"surfaces list", SurfacesList}, {"maps build", MapsBuild},
       {"maps list", MapsList},       {"maps show", MapsShow},         {"maps delete", MapsDelete},

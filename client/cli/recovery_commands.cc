@@ -7,6 +7,7 @@
 #include "pictures.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
+#include "simulation.h"
 #include "text.h"
 
 namespace foothold::cli {
@@ -27,14 +28,6 @@ absl::StatusOr<std::string> ReadTextFile(const std::string& what, const std::str
     return absl::InvalidArgumentError(what + " " + path + " is over 4 MiB");
   }
   return s;
-}
-
-std::string Required(const Args& args, const std::string& usage,
-                     std::initializer_list<const char*> flags) {
-  for (const char* f : flags) {
-    if (!args.Has(f)) return std::string("--") + f + " is required; usage: foothold " + usage;
-  }
-  return "";
 }
 
 }  // namespace
@@ -140,11 +133,12 @@ int PlanRecovery(Context& ctx, const Args& args) {
   const std::string usage =
       "plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE] "
       "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] "
-      "[--stability-margin M] [--settle-tolerance M] [--json] [--svg FILE] [--html FILE]";
+      "[--stability-margin M] [--settle-tolerance M] [--simulate] [--json] [--svg FILE] "
+      "[--html FILE]";
   if (absl::Status s = Expect(args, 0, usage,
                               {"map", "start", "goal", "torque-limit", "resolution",
-                               "upright-tolerance", "stability-margin", "settle-tolerance", "svg",
-                               "html"});
+                               "upright-tolerance", "stability-margin", "settle-tolerance",
+                               "simulate", "svg", "html"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -167,6 +161,7 @@ int PlanRecovery(Context& ctx, const Args& args) {
   flags.stability_margin = args.Get("stability-margin");
   flags.settle_tolerance = args.Get("settle-tolerance");
   absl::Status parsed = RecoveryQueryFromFlags(flags, request.mutable_recovery());
+  request.mutable_recovery()->set_simulate(args.Has("simulate"));
   if (!parsed.ok()) return absl::IsNotFound(parsed) ? ReportError(parsed) : UsageError(parsed);
   absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
   if (!pictures.ok()) return ReportError(pictures.status());
@@ -178,9 +173,12 @@ int PlanRecovery(Context& ctx, const Args& args) {
         "--start X,Y --direction DX,DY"));
   }
   if (ctx.json) {
-    PrintJson(RecoveryPlanJson(plan->recovery()));
+    nlohmann::json j = RecoveryPlanJson(plan->recovery());
+    if (plan->recovery().has_simulation()) j["simulation"] = SimulationJson(plan->recovery().simulation());
+    PrintJson(j);
   } else {
     std::cout << RecoveryPlanText(plan->recovery());
+    if (plan->recovery().has_simulation()) std::cout << SimulationText(plan->recovery().simulation());
   }
   absl::Status drawn = WriteRecoveryPictures(ctx, *pictures, request.map(), request.recovery(),
                                              plan->recovery());

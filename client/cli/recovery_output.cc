@@ -100,6 +100,7 @@ json SettleJson(const v1::Settle& s) {
 json RecoveryPlanJson(const v1::RecoveryPlan& p) {
   json j{{"feasible", p.feasible()},
          {"stability_margin", p.stability_margin()},
+         {"upright_tolerance_deg", Clean(p.upright_tolerance_deg())},
          {"contact_changes", p.contact_changes()},
          {"states", json(std::vector<std::string>(p.states().begin(), p.states().end()))},
          {"length", Clean(p.length())},

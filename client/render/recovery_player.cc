@@ -71,10 +71,13 @@ function describe(i) {
   info.appendChild(table(['contact', 'force x N', 'force z N'], forces));
 }
 
+const simframes = document.querySelectorAll('svg.player g.simframe');
 function show(i) {
   frames[current].setAttribute('display', 'none');
+  if (simframes.length) simframes[current].setAttribute('display', 'none');
   current = i;
   frames[current].removeAttribute('display');
+  if (simframes.length) simframes[current].removeAttribute('display');
   slider.value = String(i);
   counter.textContent = 'waypoint ' + i + ' of ' + (frames.length - 1);
   describe(i);
@@ -120,6 +123,27 @@ json WaypointData(const v1::RecoveryWaypoint& w, const v1::RecoveryPlan& plan) {
           {"forces", forces}};
 }
 
+// The simulated robot when the replay reached each waypoint: a waypoint-shaped stand-in (its
+// named points, no contacts or forces) of the sample nearest that time. Empty without a
+// simulation.
+std::vector<v1::RecoveryWaypoint> SimulatedAtWaypoints(const v1::RecoveryPlan& plan) {
+  std::vector<v1::RecoveryWaypoint> out;
+  const v1::Simulation& sim = plan.simulation();
+  if (!plan.has_simulation() || sim.samples_size() == 0 || sim.waypoint_times_size() != plan.waypoints_size()) {
+    return out;
+  }
+  for (double t : sim.waypoint_times()) {
+    const auto nearest = std::min_element(sim.samples().begin(), sim.samples().end(),
+                                          [t](const v1::SimulatedSample& a, const v1::SimulatedSample& b) {
+                                            return std::abs(a.time() - t) < std::abs(b.time() - t);
+                                          });
+    v1::RecoveryWaypoint w;
+    *w.mutable_points() = nearest->points();
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 }  // namespace
 
 absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
@@ -130,7 +154,16 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
     if (!chain.ok()) return chain.status();
     chains.push_back(std::move(*chain));
   }
-  const Box world = PlanBounds(plan);
+  const std::vector<v1::RecoveryWaypoint> simulated = SimulatedAtWaypoints(plan);
+  std::vector<std::vector<Point>> simulated_chains;
+  Box world = PlanBounds(plan);
+  for (std::size_t i = 0; i < simulated.size(); ++i) {
+    absl::StatusOr<std::vector<Point>> chain = ChainPoints(simulated[i], static_cast<int>(i), scene.joints);
+    if (!chain.ok()) return chain.status();
+    simulated_chains.push_back(std::move(*chain));
+    Box b = WaypointBounds(simulated[i]).Padded(0.1);
+    world.Add(b);
+  }
   const double height = std::clamp(kWidth * world.height() / world.width(), 260.0, 520.0);
   const Viewport view(world, 0, 0, kWidth, height);
   const double largest = LargestForce(plan);
@@ -147,6 +180,11 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
                 Num(largest, 0) + " N)."
           : "infeasible (" + plan.failure() + "): " + plan.reason();
   body.Leaf("p", {{"class", "summary"}}, summary);
+  if (!simulated.empty()) {
+    body.Leaf("p", {{"class", "simulation"}},
+              "Orange: the robot replayed in MuJoCo when the replay reached the waypoint: " +
+                  plan.simulation().summary());
+  }
   if (!plan.feasible() || plan.waypoints_size() == 0) {
     return HtmlPage(scene.title, body.Finish(), "");
   }
@@ -177,6 +215,16 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
     if (i > 0) frame.push_back({"display", "none"});
     svg.Open("g", frame);
     DrawStickFigure(svg, view, plan.waypoints(i), chains[i], style);
+    svg.Close();
+  }
+  StickStyle replayed = style;
+  replayed.colour = "#e07b00";
+  replayed.line_px = 2.5;
+  for (std::size_t i = 0; i < simulated.size(); ++i) {
+    Attrs frame = {{"class", "simframe"}, {"data-waypoint", std::to_string(i)}};
+    if (i > 0) frame.push_back({"display", "none"});
+    svg.Open("g", frame);
+    DrawStickFigure(svg, view, simulated[i], simulated_chains[i], replayed);
     svg.Close();
   }
   body.Raw(svg.Finish());

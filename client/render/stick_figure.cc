@@ -7,7 +7,6 @@
 namespace foothold::render {
 namespace {
 
-constexpr const char* kBodyColour = "#1f4e8c";
 constexpr const char* kContactColour = "#d62f1f";
 constexpr const char* kForceColour = "#2a8f3a";
 
@@ -53,16 +52,16 @@ void DrawStickFigure(XmlWriter& svg, const Viewport& view, const v1::RecoveryWay
     if (Distance(*nearest, p) < 1e-6) continue;
     svg.Empty("line", {{"x1", Num(view.X(nearest->x))}, {"y1", Num(view.Y(nearest->y))},
                        {"x2", Num(view.X(p.x))}, {"y2", Num(view.Y(p.y))},
-                       {"stroke", kBodyColour}, {"stroke-width", line},
+                       {"stroke", style.colour}, {"stroke-width", line},
                        {"stroke-linecap", "round"}});
   }
   svg.Empty("polyline", {{"class", "body"}, {"points", view.Points(chain)}, {"fill", "none"},
-                         {"stroke", kBodyColour}, {"stroke-width", line},
+                         {"stroke", style.colour}, {"stroke-width", line},
                          {"stroke-linejoin", "round"}, {"stroke-linecap", "round"}});
   for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
     svg.Empty("circle", {{"cx", Num(view.X(chain[i].x))}, {"cy", Num(view.Y(chain[i].y))},
                          {"r", Num(style.line_px * 0.9, 1)}, {"fill", "#ffffff"},
-                         {"stroke", kBodyColour}, {"stroke-width", "1.2"}});
+                         {"stroke", style.colour}, {"stroke-width", "1.2"}});
   }
   for (const std::string& c : w.contacts()) {
     auto it = w.points().find(c);

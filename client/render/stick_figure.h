@@ -27,6 +27,7 @@ struct StickStyle {
   double contact_px = 4.0;
   // Contact force arrows: metres per newton; 0 draws none.
   double force_scale = 0.0;
+  std::string colour = "#1f4e8c";  // the body's lines
 };
 
 // Draws the figure (the chain must have been checked with ChainPoints).

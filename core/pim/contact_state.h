@@ -6,7 +6,9 @@
 
 #include <bit>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace foothold::pim {
@@ -26,6 +28,8 @@ std::vector<int> ActiveContacts(ContactState state);
 
 // "heel+toe", or "none"; names indexed by contact.
 std::string StateName(ContactState state, const std::vector<std::string>& contact_names);
+// The inverse of StateName; nullopt for a name that is not a contact (or one given twice).
+std::optional<ContactState> StateFromName(std::string_view name, const std::vector<std::string>& contact_names);
 
 }  // namespace foothold::pim
 

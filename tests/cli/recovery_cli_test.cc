@@ -404,6 +404,64 @@ TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", file}), 1, "7 values");
 }
 
+// MuJoCo through the CLI: `plan --simulate` replays the plan in footholdd; `simulate` replays a
+// saved plan JSON, so a user can change it (here: cut every limit to 10 Nm) and see it fail.
+TEST_F(RecoveryCliTest, PlansReplayInMuJoCo) {
+  json plan = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--simulate", "--json"}));
+  CheckPlanJson(plan, 100.0, 100.0);
+  ASSERT_TRUE(plan.contains("simulation"));
+  const json& sim = plan["simulation"];
+  EXPECT_TRUE(sim["ends_standing"].get<bool>()) << sim["summary"];
+  EXPECT_TRUE(sim["stays_standing"].get<bool>()) << sim["summary"];
+  EXPECT_FALSE(sim["fell"].get<bool>());
+  EXPECT_EQ(sim["waypoint_times"].size(), plan["waypoints"].size());
+  EXPECT_GT(sim["simulated_seconds"].get<double>(), sim["waypoint_times"].back().get<double>());
+  for (const std::string& j : kJoints) EXPECT_LE(sim["peak_torque"][j].get<double>(), 100.0 + 1e-6) << j;
+  ASSERT_FALSE(sim["samples"].empty());
+  EXPECT_EQ(sim["samples"][0]["q"].size(), 7u);
+  EXPECT_EQ(plan["upright_tolerance_deg"], 10.0);
+
+  const std::string saved = env_->File("plan.json");
+  json without = plan;
+  without.erase("simulation");
+  testing::WriteFile(saved, without.dump());
+  RunResult human = Cli({"simulate", "--map", "getup", "--plan", saved, "--html", env_->File("sim.html")});
+  EXPECT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_THAT(human.out, HasSubstr("in MuJoCo: stands"));
+  EXPECT_THAT(testing::ReadFile(env_->File("sim.html")), HasSubstr("simframe"));
+  json again = CliJson(Cli({"simulate", "--map", "getup", "--plan", saved, "--json"}));
+  EXPECT_TRUE(again["stays_standing"].get<bool>());
+  // MuJoCo is deterministic: the same plan (up to the JSON's 12 digits), the same replay.
+  EXPECT_EQ(again["worst_deviation"]["waypoint"], sim["worst_deviation"]["waypoint"]);
+  EXPECT_NEAR(again["worst_deviation"]["distance"].get<double>(),
+              sim["worst_deviation"]["distance"].get<double>(), 1e-4);
+
+  json weak = without;
+  for (const std::string& j : kJoints) weak["torque_limits"][j] = 10.0;
+  const std::string cut = env_->File("weak.json");
+  testing::WriteFile(cut, weak.dump());
+  json fell = CliJson(Cli({"simulate", "--map", "getup", "--plan", cut, "--json"}));
+  EXPECT_TRUE(fell["fell"].get<bool>()) << fell["summary"];
+  EXPECT_FALSE(fell["stays_standing"].get<bool>());
+  for (const std::string& j : kJoints) EXPECT_LE(fell["peak_torque"][j].get<double>(), 10.0 + 1e-6) << j;
+
+  // Bad plans name what is wrong; a missing file or map is exit 1, a malformed one 2.
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", env_->File("missing.json")}), 1,
+                     "missing.json");
+  ExpectOneErrorLine(Cli({"simulate", "--map", "nosuch", "--plan", saved}), 1, "nosuch");
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup"}), 2, "--plan");
+  json huge = without;
+  huge["waypoints"][3]["q"][2] = 1e308;
+  testing::WriteFile(cut, huge.dump());
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), 1, "waypoints[3].q[2]");
+  json infeasible = without;
+  infeasible["feasible"] = false;
+  testing::WriteFile(cut, infeasible.dump());
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), "feasible");
+  testing::WriteFile(cut, "{}");
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), 2, "feasible");
+}
+
 TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
   json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
   const std::string input =

@@ -184,6 +184,39 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   late.mutable_recovery()->set_start_named("prone");
   EXPECT_EQ(c->Plan(late, std::chrono::milliseconds(-1)).status().code(),
             absl::StatusCode::kDeadlineExceeded);
+  // Replays over RPC: the Plan RPC's `simulate`, and the Simulate RPC on the plan it gave.
+  v1::PlanRequest simulated;
+  simulated.set_map("getup");
+  simulated.mutable_recovery()->set_start_named("prone");
+  simulated.mutable_recovery()->set_simulate(true);
+  absl::StatusOr<v1::PlanResponse> with_replay = c->Plan(simulated, std::chrono::seconds(120));
+  ASSERT_TRUE(with_replay.ok()) << with_replay.status();
+  ASSERT_TRUE(with_replay->recovery().has_simulation());
+  const v1::Simulation& replay = with_replay->recovery().simulation();
+  EXPECT_TRUE(replay.stays_standing()) << replay.summary();
+  EXPECT_EQ(replay.waypoint_times_size(), with_replay->recovery().waypoints_size());
+  v1::RecoveryPlan plan = with_replay->recovery();
+  plan.clear_simulation();
+  absl::StatusOr<v1::Simulation> again = c->Simulate("getup", plan, std::chrono::seconds(120));
+  ASSERT_TRUE(again.ok()) << again.status();
+  EXPECT_EQ(again->summary().substr(0, 40), replay.summary().substr(0, 40));
+  EXPECT_NEAR(again->worst().distance(), replay.worst().distance(), 1e-12);
+  // A deadline shorter than the replay ends it with DEADLINE_EXCEEDED; the server goes on serving.
+  EXPECT_EQ(c->Simulate("getup", plan, std::chrono::milliseconds(50)).status().code(),
+            absl::StatusCode::kDeadlineExceeded);
+  v1::RecoveryPlan bad = plan;
+  bad.mutable_waypoints(2)->set_state("heel+wing");
+  absl::StatusOr<v1::Simulation> refused = c->Simulate("getup", bad);
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(refused.status().message()), HasSubstr("plan.waypoints[2].state"));
+  bad = plan;
+  bad.set_upright_tolerance_deg(120);
+  refused = c->Simulate("getup", bad);
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(refused.status().message()), HasSubstr("upright_tolerance_deg"));
+  EXPECT_EQ(c->Simulate("nosuch", plan).status().code(), absl::StatusCode::kNotFound);
+  EXPECT_EQ(c->Simulate("getup", v1::RecoveryPlan()).status().code(), absl::StatusCode::kInvalidArgument);
+
   // A kstep query on a recovery map names the kind.
   v1::PlanRequest wrong;
   wrong.set_map("getup");

@@ -243,6 +243,20 @@ TEST(Replay, ZeroAndHugeLimitsAreReplayed) {
   EXPECT_FALSE(r->stays_standing);
 }
 
+// The caller's deadline or cancel ends a replay with its status, polled as the replay runs.
+TEST(Replay, AnInterruptEndsTheReplayWithItsStatus) {
+  const std::vector<pim::Waypoint> pose = StandingPose(-6.5 * kDeg, 90 * kDeg);
+  ReplayOptions o;
+  int polls = 0;
+  o.interrupt = [&polls]() -> absl::Status {
+    return ++polls < 5 ? absl::OkStatus() : absl::DeadlineExceededError("past the deadline");
+  };
+  absl::StatusOr<ReplayReport> r = Replay(Flat().model, Flat().ground, pose, Eigen::VectorXd::Constant(4, 100.0),
+                                          *pim::StandingFor(Flat().model), o);
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kDeadlineExceeded) << r.status();
+  EXPECT_EQ(polls, 5) << "every 0.1 simulated s: the fifth poll is at 0.4 s of 2.5 s";
+}
+
 TEST(Replay, BadInputIsInvalidArgumentNamingTheField) {
   const Scene& w = Flat();
   const std::vector<pim::Waypoint> good = StandingPose(-6.5 * kDeg, 90 * kDeg);

@@ -109,6 +109,11 @@ class Client {
   absl::StatusOr<v1::PlanResponse> Plan(
       const v1::PlanRequest& request,
       std::optional<std::chrono::milliseconds> timeout = std::nullopt);
+  // A recovery plan replayed in MuJoCo on the robot and ground of `map` (seconds of server CPU:
+  // give a timeout that allows it).
+  absl::StatusOr<v1::Simulation> Simulate(
+      const std::string& map, const v1::RecoveryPlan& plan,
+      std::optional<std::chrono::milliseconds> timeout = std::nullopt);
   // A K-step plan: start in free space, flying along direction.
   absl::StatusOr<v1::KStepPlan> PlanKStep(
       const std::string& map, Point2 start, Point2 direction,
