@@ -47,12 +47,12 @@ class RecoveryCliTest : public ::testing::Test {
   }
   // Every waypoint within the limits, in equilibrium-shaped output: named points, torques by
   // joint, a force per active contact.
-  static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit) {
+  static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit, double margin = 0.02) {
     ASSERT_TRUE(plan["feasible"].get<bool>()) << plan.dump().substr(0, 400);
-    // The map's default margin, kept by every waypoint.
-    EXPECT_EQ(plan["stability_margin"], 0.02);
-    EXPECT_GE(plan["min_margin"].get<double>(), 0.02 - 1e-9);
-    for (const json& w : plan["waypoints"]) EXPECT_GE(w["margin"].get<double>(), 0.02 - 1e-9);
+    // The map's margin (0.02 m by default), kept by every waypoint.
+    EXPECT_EQ(plan["stability_margin"], margin);
+    EXPECT_GE(plan["min_margin"].get<double>(), margin - 1e-9);
+    for (const json& w : plan["waypoints"]) EXPECT_GE(w["margin"].get<double>(), margin - 1e-9);
     EXPECT_GE(plan["contact_changes"].get<int>(), 3);
     ASSERT_GE(plan["waypoints"].size(), 2u);
     EXPECT_EQ(plan["states"].back(), "heel+toe");
@@ -308,15 +308,22 @@ TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
 // degrees; skeleton5's 150 allows no way up): a step-0.05 map built through the daemon plans
 // supine to standing at full torque, folding the knee past 150 degrees, every waypoint within
 // the limits; 40 Nm, below this map's frontier (47 Nm), is an honest "no path".
-TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobot) {
+// The deep-knee robot gets up from supine only on a margin-0 map, through a knife edge (its
+// centre of mass exactly over a support point on toe+hand; docs/margins.md): the user asks for
+// that map, sees the plan's margin of 0, and a query for a margin is refused naming it.
+TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobotOnlyWithoutAMargin) {
   RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5-deep-knee",
-                         "--surface", "flat", "--name", "deep-knee", "--step", "0.05", "--json"});
+                         "--surface", "flat", "--name", "deep-knee", "--step", "0.05",
+                         "--stability-margin", "0", "--json"});
   ASSERT_EQ(build.exit_code, 0) << build.err;
   json plan = CliJson(Cli({"plan", "--map", "deep-knee", "--start", "supine", "--json"}));
-  CheckPlanJson(plan, 100, 100);
+  CheckPlanJson(plan, 100, 100, 0.0);
+  EXPECT_LT(plan["min_margin"].get<double>(), 1e-6);
   double deepest_knee = 0;
   for (const json& w : plan["waypoints"]) deepest_knee = std::max(deepest_knee, w["q"][3].get<double>());
   EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
+  ExpectOneErrorLine(Cli({"plan", "--map", "deep-knee", "--start", "supine", "--stability-margin", "0.01"}),
+                     1, "stability_margin");
   std::vector<std::string> below = {"plan", "--map", "deep-knee", "--start", "supine", "--json"};
   for (const std::string& j : kJoints) {
     below.push_back("--torque-limit");

@@ -394,25 +394,48 @@ TEST(Recovery, ProneGetsUpOnTheIncline) {
   ExpectProneGetsUp(world, standing);
 }
 
+// The smallest margin a plan holds before its last contact state (standing), m.
+double TightestBeforeStanding(const RecoveryPlan& plan) {
+  double tightest = INFINITY;
+  for (const Waypoint& w : plan.waypoints) {
+    if (w.state != plan.waypoints.back().state) tightest = std::min(tightest, w.margin);
+  }
+  return tightest;
+}
+
 // The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
-// invariance, so the anchor runs over the whole profile): prone and curled in the middle valley
-// get up, moving to where the valley is flat enough to stand upright (measured: step 0.3,
-// 15 251 vertices, 94 s to build on 2 threads). Off the lattice, a start must slide onto it;
-// of perturbed prone starts 29 of 40 plan (13 of 40 before steering tried the vertex's posture
-// first and 32 vertices instead of 8); the rest lie on toe+knee+hip+hand and no slide reaches
-// a vertex of that state or of one with a contact fewer.
-TEST(Recovery, ProneAndCurledGetUpOnCurvedGround) {
-  const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample);
+// invariance, so the anchor runs over the whole profile). Measured (docs/margins.md): at step
+// 0.3 the map that keeps the 0.02 m margin (14 390 vertices) has no way up from prone or
+// curled, nor at 0.01 m. The margin-0 map of the same lattice (14 864 vertices, ~4 min to build
+// on 2 busy threads) plans, and shows why the margins refuse: its plans move from the valley to
+// where it is flat enough to stand through poses that hold less than a millimetre (0.05-0.3 mm
+// on toe+hand and toe+elbow+hand), poses a robot cannot hold. This test keeps the curved
+// ground's machinery honest on the margin-0 map (anchors over the profile, sliding starts) and
+// asserts that knife edge; the margin map's "no" costs 16 minutes and is not rebuilt in CI.
+// Off the lattice, a start must slide onto it; of perturbed prone starts 29 of 40 planned
+// before margins existed; the rest lie on toe+knee+hip+hand and no slide reaches a vertex of
+// that state or of one with a contact fewer.
+TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
+  const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample, /*margin=*/0.0);
   EXPECT_FALSE(world.map.info().translation_invariant);
+  EXPECT_EQ(world.map.info().stability_margin, 0.0);
   const StandingGoal standing = *StandingFor(world.model);
-  ExpectProneGetsUp(world, standing);
-  const Eigen::VectorXd curled = *NamedPose(world.model, world.ground, "curled");
   QueryParams q;
   q.limits = Eigen::VectorXd::Constant(4, 100.0);
   const RecoveryPlanner planner(world.map, world.model, world.ground);
-  absl::StatusOr<RecoveryPlan> plan = planner.Plan(curled, std::nullopt, standing, q);
-  ASSERT_TRUE(plan.ok()) << plan.status();
-  CheckPlan(*plan, world.model, world.ground, curled, q.limits, 0.02);
+  for (const std::string pose : {"prone", "curled"}) {
+    const Eigen::VectorXd start = *NamedPose(world.model, world.ground, pose);
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
+    ASSERT_TRUE(plan.ok()) << plan.status();
+    ASSERT_TRUE(plan->feasible) << pose << ": " << plan->reason;
+    CheckPlan(*plan, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance, 0.0);
+    EXPECT_LT(TightestBeforeStanding(*plan), 0.001) << pose;
+  }
+  // A margin the map was not built for is refused, not approximated.
+  QueryParams with_margin = q;
+  with_margin.stability_margin = 0.02;
+  EXPECT_EQ(planner.Plan(Prone(world.model, world.ground), std::nullopt, standing, with_margin).status().code(),
+            absl::StatusCode::kInvalidArgument);
 
   const std::vector<Eigen::VectorXd> starts =
       PerturbedProneStarts(world.model, world.ground, Prone(world.model, world.ground), 40, 2026);
@@ -423,23 +446,25 @@ TEST(Recovery, ProneAndCurledGetUpOnCurvedGround) {
     ASSERT_TRUE(p.ok()) << p.status();
     if (!p->feasible) continue;
     ++planned;
-    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02);
+    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance, 0.0);
   }
-  std::cout << "curved ground, perturbed prone starts: " << planned << " of 40 planned\n";
+  std::cout << "curved ground, margin 0, perturbed prone starts: " << planned << " of 40 planned\n";
   EXPECT_GE(planned, 28);
 }
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same
 // skeleton with the knee folding to 170 degrees (deploy/robots/skeleton5-deep-knee) gets up on a
-// step-0.05 map: it bridges up, props itself on the forearm, kneels sitting back on its heels
-// and stands. The plan folds the knee past skeleton5's 150 degrees, which is why the
-// human-like robot cannot follow it. Measured: 16 contact changes, 9 ms; about 10 000 vertices
-// built in 22 s on 2 threads.
-TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170Degrees) {
+// step-0.05 map without a margin: it bridges up, props itself on the forearm, kneels sitting
+// back on its heels and stands, folding the knee past skeleton5's 150 degrees. That way passes
+// a knife edge: on toe+hand, its centre of mass exactly over a support point (margin 1e-14 m),
+// so with any margin (0.01 and 0.02 m measured, docs/margins.md) this lattice has no way up
+// from supine. Measured at margin 0: 16 contact changes; about 10 000 vertices built in 32 s.
+TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170DegreesOnlyThroughAKnifeEdge) {
   const robot::RobotModel model = LoadDeployRobot("skeleton5-deep-knee");
   const geometry::Surface flat = LoadGround("flat");
   RecoveryBuildParams params;
   params.sampling.step = 0.05;
+  params.stability_margin = 0.0;
   params.threads = 2;
   absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params);
   ASSERT_TRUE(map.ok()) << map.status();
@@ -450,10 +475,11 @@ TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170Degrees) {
       RecoveryPlanner(*map, model, flat).Plan(supine, std::nullopt, *StandingFor(model), q);
   ASSERT_TRUE(plan.ok()) << plan.status();
   ASSERT_TRUE(plan->feasible) << plan->reason;
-  CheckPlan(*plan, model, flat, supine, q.limits, 0.02);
+  CheckPlan(*plan, model, flat, supine, q.limits, 0.02, 10.0 * std::numbers::pi / 180.0, 0.0);
   double deepest_knee = 0.0;
   for (const Waypoint& w : plan->waypoints) deepest_knee = std::max(deepest_knee, w.q[robot::kBaseDofs]);
   EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
+  EXPECT_LT(TightestBeforeStanding(*plan), 1e-6);
 }
 
 }  // namespace

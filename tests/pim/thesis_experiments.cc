@@ -16,6 +16,8 @@
 #include <numbers>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "core/pim/builder.h"
@@ -58,6 +60,21 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
     std::cout << " " << model.joints()[j].name << " " << std::setprecision(3) << lo * 180 / std::numbers::pi
               << ".." << hi * 180 / std::numbers::pi;
   }
+  // Where the plan is closest to tipping: its smallest margin (m), overall and before the
+  // final contact state (standing), to compare across margins.
+  auto tightest = [&](bool before_end) {
+    std::optional<std::size_t> at;
+    for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
+      if (before_end && plan.waypoints[i].state == plan.waypoints.back().state) continue;
+      if (!at || plan.waypoints[i].margin < plan.waypoints[*at].margin) at = i;
+    }
+    if (!at) return std::string("-");
+    std::ostringstream out;
+    out << std::setprecision(3) << plan.waypoints[*at].margin << " m at waypoint " << *at << " ["
+        << StateName(plan.waypoints[*at].state, ContactNames(model)) << "]";
+    return out.str();
+  };
+  std::cout << "\n    smallest margin " << tightest(false) << "; before standing " << tightest(true);
   std::cout << "\n    states:";
   for (ContactState s : plan.states) std::cout << " [" << StateName(s, ContactNames(model)) << "]";
   std::cout << "\n";
