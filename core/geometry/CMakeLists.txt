@@ -1,4 +1,5 @@
 add_library(foothold_geometry
+  free_segment_tester.cc
   primitives.cc
   surface.cc
   make_surface.cc

@@ -38,6 +38,9 @@ std::optional<double> RayHitsCircle(const Vec2& origin, const Vec2& dir, const V
 
 // Whether x is strictly inside the closed polygon (crossing-number test).
 bool PointInPolygon(const std::vector<Vec2>& polygon, const Vec2& x);
+// One edge's term of that test: whether edge (a, b) (a the later vertex in polygon order)
+// crosses the horizontal ray from x to +infinity.
+bool EdgeCrossesRayRight(const Vec2& a, const Vec2& b, const Vec2& x);
 
 }  // namespace foothold::geometry
 

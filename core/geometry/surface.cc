@@ -13,10 +13,6 @@ namespace {
 
 // Arc-length distance within which a point counts as sitting on a polygon corner.
 constexpr double kCornerEps = 1e-9;
-// A free segment must keep this far from the surface, except within kEndTrim of its ends
-// (where it is allowed to start and end on the surface).
-constexpr double kTouchEps = 1e-9;
-constexpr double kEndTrim = 1e-6;
 
 int NumEdges(const Loop& loop) {
   const int n = static_cast<int>(loop.vertices.size());
@@ -221,14 +217,21 @@ SurfacePoint Surface::ClosestPoint(const Vec2& p) const {
   return closest;
 }
 
-bool Surface::SegmentInFreeSpace(const Vec2& a, const Vec2& b) const {
+bool Surface::TrimSegment(const Vec2& a, const Vec2& b, Vec2* inner_a, Vec2* inner_b) {
   if (!a.allFinite() || !b.allFinite()) return false;
   const double length = (b - a).norm();
-  if (length <= 2.0 * kEndTrim) return false;
-  const Vec2 step = (b - a) * (kEndTrim / length);
-  const Vec2 inner_a = a + step, inner_b = b - step;
+  if (length <= 2.0 * kSegmentEndTrim) return false;
+  const Vec2 step = (b - a) * (kSegmentEndTrim / length);
+  *inner_a = a + step;
+  *inner_b = b - step;
+  return true;
+}
+
+bool Surface::SegmentInFreeSpace(const Vec2& a, const Vec2& b) const {
+  Vec2 inner_a, inner_b;
+  if (!TrimSegment(a, b, &inner_a, &inner_b)) return false;
   for (const Loop& loop : loops_) {
-    if (SegmentDistanceToLoop(loop, inner_a, inner_b) <= kTouchEps) return false;
+    if (SegmentDistanceToLoop(loop, inner_a, inner_b) <= kSegmentTouchEps) return false;
   }
   // The open segment meets no loop, so it lies wholly on one side of each: test its midpoint.
   const Vec2 mid = 0.5 * (a + b);

@@ -89,8 +89,16 @@ class Surface {
 
   // True if the open segment (a, b) lies in free space: it neither crosses nor touches any loop
   // (so a segment sliding along a wall is not free), and its midpoint is free. Endpoints may lie
-  // on the surface.
+  // on the surface. Precisely: TrimSegment succeeds, the trimmed segment keeps farther than
+  // kSegmentTouchEps from every loop, and the midpoint of (a, b) is on the free side of each.
   bool SegmentInFreeSpace(const Vec2& a, const Vec2& b) const;
+  // The part of (a, b) that SegmentInFreeSpace keeps off the loops: kSegmentEndTrim shorter at
+  // each end, so that a segment may start and end on the surface. False when a or b is not
+  // finite or the segment is too short to trim. One definition, shared with
+  // FreeSegmentTester, so both see the same bits.
+  static bool TrimSegment(const Vec2& a, const Vec2& b, Vec2* inner_a, Vec2* inner_b);
+  static constexpr double kSegmentEndTrim = 1e-6;
+  static constexpr double kSegmentTouchEps = 1e-9;
 
   // First intersection of the ray origin + t * direction, t > min_distance, with the surface.
   // `direction` need not be unit; the returned distance is in units of |direction| = 1.
