@@ -25,13 +25,17 @@ function(foothold_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
 endfunction()
 
-# foothold_bench(<name> SOURCES ... LIBS ... [SMOKE_ARGS ...]): a Google Benchmark binary. CI
+# foothold_bench(<name> SOURCES ... LIBS ... [SMOKE_ARGS ...] [OWN_MAIN]): a Google Benchmark
+# binary (OWN_MAIN: the sources define main, e.g. for a reporter of their own). CI
 # smoke-runs it with a tiny --benchmark_min_time (plus SMOKE_ARGS, e.g. a filter that leaves
 # out the heavy cases) through the ctest label "bench-smoke".
 function(foothold_bench name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;SMOKE_ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "OWN_MAIN" "" "SOURCES;LIBS;SMOKE_ARGS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  if(NOT ARG_OWN_MAIN)
+    target_link_libraries(${name} PRIVATE benchmark::benchmark_main)
+  endif()
   foothold_strict(${name})
   add_test(NAME ${name}.smoke COMMAND ${name} --benchmark_min_time=0.001 ${ARG_SMOKE_ARGS})
   set_tests_properties(${name}.smoke PROPERTIES LABELS "bench-smoke")

@@ -46,12 +46,19 @@ inline double MirrorAngle(const geometry::Vec2& normal) {
   return 2.0 * DirectionAngle(normal) - kPi;
 }
 
-// Window of outgoing angles reachable when arriving at angle `incoming_angle` at a contact
-// whose normal has MirrorAngle `mirror`, with deviation limit `theta`.
-inline AngleWindow ReachWindow(double incoming_angle, double mirror, double theta) {
+// The mirror reflection of a direction at angle `incoming_angle` about a contact whose
+// normal has MirrorAngle `mirror`, in [-pi, pi].
+inline double ReflectedAngle(double incoming_angle, double mirror) {
   double reflected = mirror - incoming_angle;  // in [-4pi, 2pi]
   while (reflected > kPi) reflected -= kTwoPi;
   while (reflected < -kPi) reflected += kTwoPi;
+  return reflected;
+}
+
+// Window of outgoing angles reachable when arriving at angle `incoming_angle` at a contact
+// whose normal has MirrorAngle `mirror`, with deviation limit `theta`.
+inline AngleWindow ReachWindow(double incoming_angle, double mirror, double theta) {
+  const double reflected = ReflectedAngle(incoming_angle, mirror);
   return {reflected - theta, reflected + theta};
 }
 

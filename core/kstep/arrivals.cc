@@ -1,10 +1,15 @@
 #include "core/kstep/arrivals.h"
 
 #include <algorithm>
+#include <functional>
 #include <numeric>
+
+#include "core/kstep/run_sort.h"
 
 namespace foothold::kstep {
 namespace {
+
+constexpr int kPointsPerChunk = 4;
 
 // First position in [from, end) where `pred` fails, given that it holds on a prefix:
 // exponential then binary search, O(log distance).
@@ -23,59 +28,75 @@ int32_t Gallop(const std::vector<double>& values, int32_t from, int32_t end, Pre
   }
 }
 
+// Sorted by window (lo, hi, id), as ReachWindow computes the ends. Both ends are the same
+// reflected angle shifted by the point's one theta, and rounding is monotone: then both are
+// non-decreasing.
+struct Arrival {
+  double reflected;
+  int32_t id;
+  int32_t position;  // of the trajectory in by_angle
+  int32_t from;
+};
+
+struct ByWindow {
+  double theta;
+  bool operator()(const Arrival& a, const Arrival& b) const {
+    const double a_lo = a.reflected - theta, b_lo = b.reflected - theta;
+    if (a_lo != b_lo) return a_lo < b_lo;
+    const double a_hi = a.reflected + theta, b_hi = b.reflected + theta;
+    if (a_hi != b_hi) return a_hi < b_hi;
+    return a.id < b.id;
+  }
+};
+
 }  // namespace
 
 Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
-                   const std::vector<int32_t>& rank) {
+                   const TrajectoryLinks& links, WorkerTeam& team)
+    : begin_(set.out_begin), theta_(bounce.theta) {  // as many arrivals as departures
   const int n = set.num_points();
   const int32_t size = set.size();
-  begin_.assign(n + 1, 0);
-  for (const Trajectory& t : set.trajectories) ++begin_[t.to + 1];
-  for (int i = 0; i < n; ++i) begin_[i + 1] += begin_[i];
-  id_.resize(size);
-  std::vector<int32_t> fill(begin_.begin(), begin_.end() - 1);
-  for (int32_t id = 0; id < size; ++id) id_[fill[set.trajectories[id].to]++] = id;
-
-  // Sorting by (lo, hi) makes both ends non-decreasing: they are the same reflected angle
-  // shifted by the point's one theta, and rounding is monotone.
-  struct Arrival {
-    double lo, hi;
-    int32_t id;
-    bool operator<(const Arrival& o) const {
-      if (lo != o.lo) return lo < o.lo;
-      if (hi != o.hi) return hi < o.hi;
-      return id < o.id;
-    }
-  };
-  std::vector<Arrival> sorted(size);
-  for (int32_t x = 0; x < size; ++x) {
-    const int32_t id = id_[x];
-    const AngleWindow window =
-        ArrivalWindow(bounce, set.trajectories[id], set.by_angle_value[rank[id]]);
-    sorted[x] = {window.lo, window.hi, id};
-  }
-  for (int i = 0; i < n; ++i) {
-    std::sort(sorted.begin() + begin_[i], sorted.begin() + begin_[i + 1]);
-  }
-  lo_.resize(size);
-  hi_.resize(size);
   position_.resize(size);
-  for (int32_t x = 0; x < size; ++x) {
-    id_[x] = sorted[x].id;
-    lo_[x] = sorted[x].lo;
-    hi_[x] = sorted[x].hi;
-    position_[id_[x]] = x;
-  }
+  from_.resize(size);
+  reflected_.resize(size);
   next_unassigned_.resize(size + 1);
-  std::iota(next_unassigned_.begin(), next_unassigned_.end(), 0);
+  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    std::vector<Arrival> sorted, scratch;
+    std::vector<std::size_t> bounds;
+    for (int point = range.first; point < range.last; ++point) {
+      const int32_t first = begin_[point], last = begin_[point + 1];
+      sorted.resize(last - first);
+      // The arrivals at `point` are its departures flown backwards; taken in falling
+      // departure angle, the reflected angle rises (with a wrap or two).
+      for (int32_t x = first; x < last; ++x) {
+        const int32_t departure = set.by_angle[last - 1 - (x - first)];
+        const int32_t id = links.reverse[departure];
+        const int32_t position = links.rank[id];
+        const double angle = set.by_angle_value[position];
+        sorted[x - first] = {ReflectedAngle(angle, bounce.mirror[point]), id, position,
+                             set.trajectories[departure].to};
+      }
+      SortRuns(sorted, scratch, bounds, ByWindow{bounce.theta[point]});
+      for (int32_t x = first; x < last; ++x) {
+        const Arrival& a = sorted[x - first];
+        position_[x] = a.position;
+        from_[x] = a.from;
+        reflected_[x] = a.reflected;
+        next_unassigned_[x] = x;
+      }
+    }
+  });
+  next_unassigned_[size] = size;
 }
 
-std::pair<int32_t, int32_t> Arrivals::Containing(int point, double angle) {
-  const int32_t end = begin_[point + 1];
-  first_cursor_ = Gallop(hi_, first_cursor_, end, [&](double hi) { return hi < angle; });
-  last_cursor_ = Gallop(lo_, std::max(last_cursor_, first_cursor_), end,
-                        [&](double lo) { return lo <= angle; });
-  return {first_cursor_, last_cursor_};
+std::pair<int32_t, int32_t> ArrivalSweep::Containing(double angle) {
+  const double theta = theta_;
+  first_ = Gallop(arrivals_.reflected_, first_, end_,
+                  [&](double reflected) { return reflected + theta < angle; });
+  last_ = Gallop(arrivals_.reflected_, std::max(last_, first_), end_,
+                 [&](double reflected) { return reflected - theta <= angle; });
+  return {first_, last_};
 }
 
 }  // namespace foothold::kstep

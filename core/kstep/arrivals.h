@@ -2,8 +2,11 @@
 //
 // Arrivals (trajectories ending at a point) are sorted by their reachability window; both
 // window ends are then non-decreasing, so the arrivals whose window contains a given
-// departure angle form a contiguous run, found by galloping forward as angles grow. A skip
-// list over the still unassigned arrivals lets each be visited once.
+// departure angle form a contiguous run, found by galloping forward as angles grow
+// (ArrivalSweep). A skip list over the still unassigned arrivals lets each be visited once.
+//
+// Threads: construction runs on a team. Afterwards the arrivals of different points are
+// disjoint: one thread per point may sweep and mark them at the same time.
 #ifndef FOOTHOLD_CORE_KSTEP_ARRIVALS_H_
 #define FOOTHOLD_CORE_KSTEP_ARRIVALS_H_
 
@@ -12,51 +15,73 @@
 #include <vector>
 
 #include "core/kstep/trajectory_set.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep {
 
 // Arrivals at every point sorted by window, with a skip list over the unassigned ones.
 class Arrivals {
  public:
-  // `rank` is each trajectory's position in set.by_angle (where its angle is).
-  Arrivals(const BounceLimits& bounce, const TrajectorySet& set, const std::vector<int32_t>& rank);
+  // `links` from MakeTrajectorySet.
+  Arrivals(const BounceLimits& bounce, const TrajectorySet& set, const TrajectoryLinks& links,
+           WorkerTeam& team);
 
+  // Positions [begin, end) of the arrivals at `point`.
   int32_t begin(int point) const { return begin_[point]; }
   int32_t end(int point) const { return begin_[point + 1]; }
-  int32_t id(int32_t x) const { return id_[x]; }
-  double lo(int32_t x) const { return lo_[x]; }
-  double hi(int32_t x) const { return hi_[x]; }
-
-  // Arrivals at `point` whose window contains `angle`: positions [first, last). Angles must
-  // come in non-decreasing order per point between Restart() calls: both ends only move
-  // forward, so they are found by galloping from where they were.
-  void Restart(int point) {
-    first_cursor_ = begin_[point];
-    last_cursor_ = begin_[point];
-  }
-  std::pair<int32_t, int32_t> Containing(int point, double angle);
+  // Where arrival x (a trajectory from another point to this one) sits in set.by_angle, and
+  // the point it comes from.
+  int32_t position(int32_t x) const { return position_[x]; }
+  int32_t from(int32_t x) const { return from_[x]; }
+  // The window of arrival x at `point`: ReachWindow's, computed the same way.
+  double lo(int point, int32_t x) const { return reflected_[x] - theta_[point]; }
+  double hi(int point, int32_t x) const { return reflected_[x] + theta_[point]; }
 
   void MarkAssigned(int32_t x) { next_unassigned_[x] = x + 1; }
-  void MarkAssignedById(int32_t id) { MarkAssigned(position_[id]); }
 
-  // Smallest unassigned position >= x (path halving keeps repeated skips cheap).
-  int32_t NextUnassigned(int32_t x) {
-    while (next_unassigned_[x] != x) {
-      next_unassigned_[x] = next_unassigned_[next_unassigned_[x]];
+  // Smallest unassigned position in [x, end), or `end`, where end is the end of x's point:
+  // the walk never reads past it, so points can be swept concurrently. Path halving keeps
+  // repeated skips cheap.
+  int32_t NextUnassigned(int32_t x, int32_t end) {
+    while (x < end && next_unassigned_[x] != x) {
+      const int32_t next = next_unassigned_[x];
+      if (next < end) next_unassigned_[x] = next_unassigned_[next];
       x = next_unassigned_[x];
     }
     return x;
   }
 
  private:
+  friend class ArrivalSweep;
   std::vector<int32_t> begin_;
-  std::vector<int32_t> id_;
-  std::vector<double> lo_;
-  std::vector<double> hi_;
+  std::vector<double> theta_;      // per point
   std::vector<int32_t> position_;
+  std::vector<int32_t> from_;
+  std::vector<double> reflected_;  // the window's centre (its ends are centre -/+ theta)
+  // Values never exceed the end of their point's range (MarkAssigned writes x + 1, halving
+  // copies values from within the range).
   std::vector<int32_t> next_unassigned_;
-  int32_t first_cursor_ = 0;
-  int32_t last_cursor_ = 0;
+};
+
+// The arrivals at one point whose window contains `angle`, for non-decreasing angles.
+class ArrivalSweep {
+ public:
+  ArrivalSweep(const Arrivals& arrivals, int point)
+      : arrivals_(arrivals),
+        theta_(arrivals.theta_[point]),
+        end_(arrivals.end(point)),
+        first_(arrivals.begin(point)),
+        last_(arrivals.begin(point)) {}
+
+  // Positions [first, last); both ends only move forward, found by galloping.
+  std::pair<int32_t, int32_t> Containing(double angle);
+
+ private:
+  const Arrivals& arrivals_;
+  double theta_;
+  int32_t end_;
+  int32_t first_;
+  int32_t last_;
 };
 
 }  // namespace foothold::kstep

@@ -2,143 +2,267 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 
 #include "core/kstep/arrivals.h"
 #include "core/kstep/goal_disc.h"
 
 namespace foothold::kstep {
+namespace {
+
+constexpr int kPointsPerChunk = 4;
+
+// A layer of the sweep as bitmaps over by_angle positions (so reading it back yields it
+// sorted, grouped by departure point), one per worker, merged when read.
+class LayerBits {
+ public:
+  LayerBits(int workers, int32_t size)
+      : words_(workers, std::vector<uint64_t>((size + 63) / 64, 0)) {}
+  void Set(int worker, int32_t position) {
+    words_[worker][position >> 6] |= uint64_t{1} << (position & 63);
+  }
+  // Stores the set positions in order in `out` and clears them.
+  void MoveTo(std::vector<int32_t>& out) {
+    out.clear();
+    for (size_t w = 0; w < words_[0].size(); ++w) {
+      uint64_t bits = 0;
+      for (std::vector<uint64_t>& mine : words_) {
+        bits |= mine[w];
+        mine[w] = 0;
+      }
+      for (; bits != 0; bits &= bits - 1) {
+        out.push_back(static_cast<int32_t>(64 * w) + std::countr_zero(bits));
+      }
+    }
+  }
+
+ private:
+  std::vector<std::vector<uint64_t>> words_;
+};
+
+// The sweep's state. It works on by_angle positions, where a point's departures lie side by
+// side; k and cost go back to trajectory ids at the end.
+struct Sweep {
+  const std::vector<geometry::SurfacePoint>& points;
+  const TrajectorySet& set;
+  Arrivals& arrivals;
+  std::vector<int32_t>& k;      // per position
+  std::vector<double>& cost;    // per position
+  LayerBits& next_layer;
+};
+
+// Per worker: the departures of a group unrolled around the circle (angle, cost), and the
+// sliding-window minimum over them as unrolled indices.
+struct Scratch {
+  std::vector<double> unrolled_angle, unrolled_cost;
+  std::vector<int32_t> window_min;
+  int64_t assigned = 0;
+  bool inconsistent = false;
+};
+
+// Fills s.unrolled_* with the departures of `group` (m by_angle positions at `point`, in
+// angle order) on the unrolled circle. Only those within the span of the arrival windows
+// can be chosen or matter to the sliding minimum (one left of every window is dropped
+// before any window reads it): the middle copy, the top of the lower one and the bottom of
+// the upper one.
+void UnrollDepartures(const Sweep& c, int point, const int32_t* group, int32_t m, Scratch& s) {
+  const double span_lo = c.arrivals.lo(point, c.arrivals.begin(point));
+  const double span_hi = c.arrivals.hi(point, c.arrivals.end(point) - 1);
+  s.unrolled_angle.clear();
+  s.unrolled_cost.clear();
+  for (int copy = 0; copy < 3; ++copy) {
+    for (int32_t g = 0; g < m; ++g) {
+      const double angle = UnrolledAngle(c.set.by_angle_value[group[g]], copy);
+      if (angle < span_lo) continue;
+      if (angle > span_hi) break;
+      s.unrolled_angle.push_back(angle);
+      s.unrolled_cost.push_back(c.cost[group[g]]);
+    }
+  }
+}
+
+// Assigns k + 1 to the unassigned arrivals at `point` reachable from the m departures of
+// layer k at that point (`group`).
+void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32_t m, int worker,
+                   Scratch& s) {
+  Arrivals& arrivals = c.arrivals;
+  if (arrivals.begin(point) == arrivals.end(point)) return;
+  UnrollDepartures(c, point, group, m, s);
+  const int32_t unrolled = static_cast<int32_t>(s.unrolled_angle.size());
+  const geometry::Vec2& here = c.points[point].position;
+  int32_t next_to_add = 0;
+  s.window_min.clear();
+  size_t window_head = 0;
+  const int32_t end = arrivals.end(point);
+  auto assign_run = [&](int32_t first, int32_t last) {
+    for (int32_t x = arrivals.NextUnassigned(first, end); x < last;
+         x = arrivals.NextUnassigned(x + 1, end)) {
+      while (next_to_add < unrolled && s.unrolled_angle[next_to_add] <= arrivals.hi(point, x)) {
+        while (s.window_min.size() > window_head &&
+               s.unrolled_cost[s.window_min.back()] >= s.unrolled_cost[next_to_add]) {
+          s.window_min.pop_back();
+        }
+        s.window_min.push_back(next_to_add++);
+      }
+      while (window_head < s.window_min.size() &&
+             s.unrolled_angle[s.window_min[window_head]] < arrivals.lo(point, x)) {
+        ++window_head;
+      }
+      // x lies in a run, so some departure of this layer is in its window.
+      if (window_head == s.window_min.size()) {
+        s.inconsistent = true;
+        return;
+      }
+      const int32_t position = arrivals.position(x);
+      c.k[position] = k + 1;
+      c.cost[position] = (here - c.points[arrivals.from(x)].position).norm() +
+                         s.unrolled_cost[s.window_min[window_head]];
+      arrivals.MarkAssigned(x);
+      c.next_layer.Set(worker, position);
+      ++s.assigned;
+    }
+  };
+
+  // Each departure selects the arrivals whose window contains it; runs come in
+  // non-decreasing order, so overlapping ones merge on the fly.
+  int32_t run_first = 0;
+  int32_t run_last = 0;
+  ArrivalSweep sweep(arrivals, point);
+  for (int32_t u = 0; u < unrolled; ++u) {
+    const auto [first, last] = sweep.Containing(s.unrolled_angle[u]);
+    if (first >= last) continue;
+    if (run_first < run_last && first <= run_last) {
+      run_last = std::max(run_last, last);
+      continue;
+    }
+    if (run_first < run_last) assign_run(run_first, run_last);
+    run_first = first;
+    run_last = last;
+  }
+  if (run_first < run_last) assign_run(run_first, run_last);
+}
+
+// One layer on the team; returns the number assigned, or -1 if inconsistent.
+int64_t AssignLayer(const Sweep& c, const std::vector<int32_t>& layer, int k, WorkerTeam& team,
+                    std::vector<Scratch>& scratch) {
+  const int n = c.set.num_points();
+  for (Scratch& s : scratch) s.assigned = 0;
+  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int worker) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    auto group = std::lower_bound(layer.begin(), layer.end(), c.set.out_begin[range.first]);
+    for (int point = range.first; point < range.last && group != layer.end(); ++point) {
+      auto group_end = group;
+      while (group_end != layer.end() && *group_end < c.set.out_begin[point + 1]) ++group_end;
+      const int32_t m = static_cast<int32_t>(group_end - group);
+      if (m > 0) AssignAtPoint(c, k, point, &*group, m, worker, scratch[worker]);
+      group = group_end;
+    }
+  });
+  int64_t assigned = 0;
+  for (const Scratch& s : scratch) {
+    if (s.inconsistent) return -1;
+    assigned += s.assigned;
+  }
+  return assigned;
+}
+
+// Whether the segment's bounding box keeps clear of the disc by more than rounding could
+// blur: then SegmentEntryDistance finds no entry, and need not be asked. (Its square root
+// of a near-zero discriminant, a ray almost tangent to the disc, can move the entry by
+// about sqrt(epsilon) times the coordinates' size; `slack` is far above that.)
+bool ClearOfGoal(const geometry::Vec2& a, const geometry::Vec2& b, const Goal& goal,
+                 double slack) {
+  const double reach = goal.radius + slack;
+  return std::min(a.x(), b.x()) > goal.center.x() + reach ||
+         std::max(a.x(), b.x()) < goal.center.x() - reach ||
+         std::min(a.y(), b.y()) > goal.center.y() + reach ||
+         std::max(a.y(), b.y()) < goal.center.y() - reach;
+}
+
+// Layer 0: the trajectories that enter the goal, k = 0 and cost the entry distance; visited
+// as arrivals, point by point, so each is marked in its own point's skip list.
+void AssignLayerZero(const Sweep& c, const Goal& goal, WorkerTeam& team) {
+  const int n = c.set.num_points();
+  double scale = goal.radius + goal.center.cwiseAbs().maxCoeff();
+  for (const geometry::SurfacePoint& p : c.points) {
+    scale = std::max(scale, p.position.cwiseAbs().maxCoeff());
+  }
+  const double slack = 1e-5 * (1.0 + scale);
+  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int worker) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    for (int point = range.first; point < range.last; ++point) {
+      const geometry::Vec2& b = c.points[point].position;
+      for (int32_t x = c.arrivals.begin(point); x < c.arrivals.end(point); ++x) {
+        const geometry::Vec2& a = c.points[c.arrivals.from(x)].position;
+        if (ClearOfGoal(a, b, goal, slack)) continue;
+        const std::optional<double> entry = SegmentEntryDistance(a, b, goal);
+        if (!entry) continue;
+        const int32_t position = c.arrivals.position(x);
+        c.k[position] = 0;
+        c.cost[position] = *entry;
+        c.arrivals.MarkAssigned(x);
+        c.next_layer.Set(worker, position);
+      }
+    }
+  });
+}
+
+// k and cost from by_angle positions to trajectory ids (a permutation within each point's
+// range), and the rounded cost into the trajectories.
+void StoreById(const std::vector<int32_t>& k, std::vector<double>& cost, TrajectorySet& set,
+               WorkerTeam& team) {
+  const int n = set.num_points();
+  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    std::vector<double> by_position;
+    for (int point = range.first; point < range.last; ++point) {
+      const int32_t first = set.out_begin[point], last = set.out_begin[point + 1];
+      by_position.assign(cost.begin() + first, cost.begin() + last);
+      for (int32_t x = first; x < last; ++x) {
+        const int32_t id = set.by_angle[x];
+        set.trajectories[id].k = k[x];
+        set.trajectories[id].cost_to_go = static_cast<float>(by_position[x - first]);
+        cost[id] = by_position[x - first];
+      }
+    }
+  });
+}
+
+}  // namespace
 
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
                                               const BounceLimits& bounce, const Goal& goal,
-                                              TrajectorySet& set, BuildProgress& progress,
+                                              TrajectorySet& set,
+                                              const TrajectoryLinks& links,
+                                              WorkerTeam& team, BuildProgress& progress,
                                               double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
-  result.cost_to_go.assign(size, 0.0);
-  std::vector<double>& cost = result.cost_to_go;
+  result.cost_to_go.assign(size, 0.0);  // by position until StoreById
+  std::vector<int32_t> k(size, kUnreachable);
+  Arrivals arrivals(bounce, set, links, team);
+  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
 
-  // Position of every trajectory in set.by_angle. Layers are kept as sorted positions, which
-  // groups them by departure point, in angle order.
-  std::vector<int32_t> rank(size);
-  for (int32_t x = 0; x < size; ++x) rank[set.by_angle[x]] = x;
-  Arrivals arrivals(bounce, set, rank);
-
+  LayerBits next_layer(team.size(), size);
+  const Sweep sweep{points, set, arrivals, k, result.cost_to_go, next_layer};
+  AssignLayerZero(sweep, goal, team);
   std::vector<int32_t> layer;
-  for (int32_t id = 0; id < size; ++id) {
-    Trajectory& t = set.trajectories[id];
-    const std::optional<double> entry =
-        SegmentEntryDistance(points[t.from].position, points[t.to].position, goal);
-    if (!entry) continue;
-    t.k = 0;
-    cost[id] = *entry;
-    arrivals.MarkAssignedById(id);
-    layer.push_back(rank[id]);
-  }
-  std::sort(layer.begin(), layer.end());
-
-  int32_t assigned = static_cast<int32_t>(layer.size());
-  // The next layer as a bitmap over by_angle positions: reading it back yields it sorted.
-  std::vector<uint64_t> next_layer((size + 63) / 64, 0);
-  int32_t next_layer_size = 0;
-  // Per group: the layer's departures unrolled three times around the circle (angle, cost),
-  // and the sliding-window minimum over them as unrolled indices.
-  std::vector<double> unrolled_angle, unrolled_cost;
-  std::vector<int32_t> window_min;
-  int k = 0;
-  while (!layer.empty()) {
+  next_layer.MoveTo(layer);
+  int64_t assigned = static_cast<int64_t>(layer.size());
+  std::vector<Scratch> scratch(team.size());
+  for (int at = 0; !layer.empty(); ++at) {
     if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
-    result.k_max = k;
-    next_layer_size = 0;
-    int point = 0;
-    for (size_t group_begin = 0; group_begin < layer.size();) {
-      while (set.out_begin[point + 1] <= layer[group_begin]) ++point;
-      size_t group_end = group_begin;
-      while (group_end < layer.size() && layer[group_end] < set.out_begin[point + 1]) ++group_end;
-      const int32_t m = static_cast<int32_t>(group_end - group_begin);
-      const int32_t* group = layer.data() + group_begin;
-      group_begin = group_end;
-      if (arrivals.begin(point) == arrivals.end(point)) continue;
-
-      unrolled_angle.resize(3 * m);
-      unrolled_cost.resize(3 * m);
-      for (int copy = 0; copy < 3; ++copy) {
-        for (int32_t g = 0; g < m; ++g) {
-          unrolled_angle[copy * m + g] = UnrolledAngle(set.by_angle_value[group[g]], copy);
-          unrolled_cost[copy * m + g] = cost[set.by_angle[group[g]]];
-        }
-      }
-
-      int32_t next_to_add = 0;
-      bool inconsistent = false;
-      window_min.clear();
-      size_t window_head = 0;
-      auto assign_run = [&](int32_t first, int32_t last) {
-        for (int32_t x = arrivals.NextUnassigned(first); x < last;
-             x = arrivals.NextUnassigned(x + 1)) {
-          while (next_to_add < 3 * m && unrolled_angle[next_to_add] <= arrivals.hi(x)) {
-            while (window_min.size() > window_head &&
-                   unrolled_cost[window_min.back()] >= unrolled_cost[next_to_add]) {
-              window_min.pop_back();
-            }
-            window_min.push_back(next_to_add++);
-          }
-          while (window_head < window_min.size() &&
-                 unrolled_angle[window_min[window_head]] < arrivals.lo(x)) {
-            ++window_head;
-          }
-          // x lies in a run, so some departure of this layer is in its window.
-          if (window_head == window_min.size()) {
-            inconsistent = true;
-            return;
-          }
-          const int32_t id = arrivals.id(x);
-          Trajectory& t = set.trajectories[id];
-          t.k = k + 1;
-          cost[id] = (points[t.to].position - points[t.from].position).norm() +
-                     unrolled_cost[window_min[window_head]];
-          arrivals.MarkAssigned(x);
-          next_layer[rank[id] >> 6] |= uint64_t{1} << (rank[id] & 63);
-          ++next_layer_size;
-        }
-      };
-
-      // Each departure selects the arrivals whose window contains it; runs come in
-      // non-decreasing order, so overlapping ones merge on the fly.
-      int32_t run_first = 0;
-      int32_t run_last = 0;
-      arrivals.Restart(point);
-      for (int32_t u = 0; u < 3 * m; ++u) {
-        const auto [first, last] = arrivals.Containing(point, unrolled_angle[u]);
-        if (first >= last) continue;
-        if (run_first < run_last && first <= run_last) {
-          run_last = std::max(run_last, last);
-          continue;
-        }
-        if (run_first < run_last) assign_run(run_first, run_last);
-        run_first = first;
-        run_last = last;
-      }
-      if (run_first < run_last) assign_run(run_first, run_last);
-      if (inconsistent) {
-        return absl::InternalError("k-step assignment found an arrival with no successor");
-      }
+    result.k_max = at;
+    const int64_t count = AssignLayer(sweep, layer, at, team, scratch);
+    if (count < 0) {
+      return absl::InternalError("k-step assignment found an arrival with no successor");
     }
-    assigned += next_layer_size;
+    assigned += count;
     progress.Report(begin, end, size > 0 ? static_cast<double>(assigned) / size : 1.0);
-    layer.clear();
-    for (size_t w = 0; w < next_layer.size(); ++w) {
-      for (uint64_t bits = next_layer[w]; bits != 0; bits &= bits - 1) {
-        layer.push_back(static_cast<int32_t>(64 * w) + std::countr_zero(bits));
-      }
-      next_layer[w] = 0;
-    }
-    ++k;
+    next_layer.MoveTo(layer);
   }
-
-  result.num_unreachable = size - assigned;
-  for (int32_t id = 0; id < size; ++id) {
-    set.trajectories[id].cost_to_go = static_cast<float>(cost[id]);
-  }
+  result.num_unreachable = static_cast<int>(size - assigned);
+  StoreById(k, result.cost_to_go, set, team);
   return result;
 }
 

@@ -12,6 +12,9 @@
 // (arrivals.h); unassigned arrivals in the union of runs are visited once through a skip
 // list, and their minimum successor cost comes from a sliding-window minimum. Total
 // O(|T| log N) instead of the naive O(N^3).
+//
+// Layer 0 needs the segment's entry into the goal disc; trajectories whose bounding box is
+// clearly away from the disc skip that computation (they cannot enter it).
 #ifndef FOOTHOLD_CORE_KSTEP_ASSIGNMENT_H_
 #define FOOTHOLD_CORE_KSTEP_ASSIGNMENT_H_
 
@@ -22,6 +25,7 @@
 #include "core/kstep/build_progress.h"
 #include "core/kstep/map.h"
 #include "core/kstep/trajectory_set.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep {
 
@@ -32,9 +36,14 @@ struct AssignmentResult {
 };
 
 // Fills set.trajectories[*].k and .cost_to_go (as float) and returns the exact costs.
+// `links` are MakeTrajectorySet's. Each layer runs on the team point by point: a point's
+// arrivals are assigned only from the departures at that point, so the result is the same
+// for any team size.
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
                                               const BounceLimits& bounce, const Goal& goal,
-                                              TrajectorySet& set, BuildProgress& progress,
+                                              TrajectorySet& set,
+                                              const TrajectoryLinks& links,
+                                              WorkerTeam& team, BuildProgress& progress,
                                               double begin, double end);
 
 }  // namespace foothold::kstep

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <mutex>
 
 #include "absl/status/status.h"
 #include "core/kstep/map.h"
@@ -14,9 +15,12 @@ class BuildProgress {
  public:
   explicit BuildProgress(const BuildOptions& options) : options_(options) {}
 
-  // A stage covering [begin, end] of the whole build reports `fraction` of itself.
+  // A stage covering [begin, end] of the whole build reports `fraction` of itself. Any of
+  // the build's threads may report; one that finds another reporting skips its report.
   void Report(double begin, double end, double fraction) {
     if (!options_.progress) return;
+    std::unique_lock<std::mutex> lock(mu_, std::try_to_lock);
+    if (!lock.owns_lock()) return;
     const double overall = std::clamp(begin + (end - begin) * fraction, 0.0, 1.0);
     // "Now and then": at most ~200 calls per build, always increasing.
     if (overall < 1.0 && overall < last_reported_ + 0.005) return;
@@ -34,6 +38,7 @@ class BuildProgress {
 
  private:
   const BuildOptions& options_;
+  std::mutex mu_;  // guards last_reported_ and serialises the callback
   double last_reported_ = -1.0;
 };
 

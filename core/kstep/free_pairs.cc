@@ -1,17 +1,30 @@
 #include "core/kstep/free_pairs.h"
 
+#include <algorithm>
+#include <atomic>
 #include <bit>
 #include <utility>
 
+#include "core/geometry/free_segment_tester.h"
+
 namespace foothold::kstep {
+namespace {
+
+// 1024 pairs: enough to amortise the hand-out, small enough to balance two threads.
+constexpr int64_t kWordsPerChunk = 16;
+
+}  // namespace
 
 FreePairs::FreePairs(int num_points)
     : n_(num_points), words_(static_cast<size_t>((NumPairs(num_points) + 63) / 64), 0) {}
 
-int64_t FreePairs::PairIndex(int i, int j) const {
-  // Rows 0..i-1 hold (n-1) + (n-2) + ... + (n-i) pairs.
-  const int64_t row_start = static_cast<int64_t>(i) * (2 * int64_t{n_} - i - 1) / 2;
-  return row_start + (j - i - 1);
+int FreePairs::RowOf(int64_t index) const {
+  int lo = 0, hi = n_ - 1;  // RowStart(lo) <= index < RowStart(hi)
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    (RowStart(mid) <= index ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 bool FreePairs::Get(int i, int j) const {
@@ -41,19 +54,42 @@ bool FreePairs::PaddingIsClear() const {
 
 absl::StatusOr<FreePairs> FindFreePairs(const geometry::Surface& surface,
                                         const std::vector<geometry::SurfacePoint>& points,
-                                        BuildProgress& progress, double begin, double end) {
+                                        WorkerTeam& team, BuildProgress& progress, double begin,
+                                        double end) {
   const int n = static_cast<int>(points.size());
   FreePairs pairs(n);
-  const double total = static_cast<double>(FreePairs::NumPairs(n));
-  int64_t done = 0;
-  for (int i = 0; i < n; ++i) {
-    if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
-    for (int j = i + 1; j < n; ++j) {
-      if (surface.SegmentInFreeSpace(points[i].position, points[j].position)) pairs.Set(i, j);
+  const geometry::FreeSegmentTester tester(surface);
+  std::vector<uint64_t>& words = pairs.mutable_words();
+  const int64_t num_pairs = FreePairs::NumPairs(n);
+  const int64_t num_words = static_cast<int64_t>(words.size());
+  const int64_t num_chunks = (num_words + kWordsPerChunk - 1) / kWordsPerChunk;
+  std::atomic<int64_t> chunks_done{0};
+  std::atomic<bool> cancelled{false};
+  team.Run(num_chunks, [&](int64_t chunk, int) {
+    if (cancelled.load(std::memory_order_relaxed) || !progress.CheckCancelled().ok()) {
+      cancelled = true;
+      return;
     }
-    done += n - 1 - i;
-    progress.Report(begin, end, total > 0 ? static_cast<double>(done) / total : 1.0);
-  }
+    const int64_t first_word = chunk * kWordsPerChunk;
+    const int64_t last_word = std::min(num_words, first_word + kWordsPerChunk);
+    int64_t index = 64 * first_word;
+    int i = pairs.RowOf(index);
+    int j = static_cast<int>(index - pairs.RowStart(i)) + i + 1;
+    for (int64_t w = first_word; w < last_word; ++w) {
+      uint64_t bits = 0;
+      for (int b = 0; b < 64 && index < num_pairs; ++b, ++index) {
+        if (tester.Free(points[i].position, points[j].position)) bits |= uint64_t{1} << b;
+        if (++j == n) {
+          ++i;
+          j = i + 1;
+        }
+      }
+      words[static_cast<size_t>(w)] = bits;
+    }
+    const int64_t done = chunks_done.fetch_add(1) + 1;
+    progress.Report(begin, end, static_cast<double>(done) / num_chunks);
+  });
+  if (cancelled) return progress.CheckCancelled();
   return pairs;
 }
 

@@ -10,6 +10,7 @@
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
 #include "core/kstep/build_progress.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep {
 
@@ -29,17 +30,27 @@ class FreePairs {
   bool PaddingIsClear() const;
 
   static int64_t NumPairs(int64_t n) { return n * (n - 1) / 2; }
+  // Index of pair (i, j), i < j, in the triangle; the first pair of row i is RowStart(i).
+  int64_t PairIndex(int i, int j) const { return RowStart(i) + (j - i - 1); }
+  int64_t RowStart(int i) const {
+    // Rows 0..i-1 hold (n-1) + (n-2) + ... + (n-i) pairs.
+    return static_cast<int64_t>(i) * (2 * int64_t{n_} - i - 1) / 2;
+  }
+  // The row holding pair index `index` (< NumPairs(n)).
+  int RowOf(int64_t index) const;
 
  private:
-  int64_t PairIndex(int i, int j) const;  // i < j
   int n_ = 0;
   std::vector<uint64_t> words_;
 };
 
-// Tests every pair; cancellable; reports progress over [begin, end] of the build.
+// Every pair through geometry::FreeSegmentTester (the same answer as
+// Surface::SegmentInFreeSpace), on the whole team: chunks of whole words of the triangle, so
+// the bits do not depend on the team size. Cancellable; reports progress over [begin, end].
 absl::StatusOr<FreePairs> FindFreePairs(const geometry::Surface& surface,
                                         const std::vector<geometry::SurfacePoint>& points,
-                                        BuildProgress& progress, double begin, double end);
+                                        WorkerTeam& team, BuildProgress& progress, double begin,
+                                        double end);
 
 }  // namespace foothold::kstep
 

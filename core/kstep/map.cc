@@ -90,17 +90,18 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
   return data;
 }
 
-absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgress& progress,
-                             double begin, double end) {
-  data.set = MakeTrajectorySet(data.points, pairs);
+absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, WorkerTeam& team,
+                             BuildProgress& progress, double begin, double end) {
+  TrajectoryLinks links;
+  data.set = MakeTrajectorySet(data.points, pairs, team, &links);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
-  absl::StatusOr<AssignmentResult> assignment =
-      AssignKSteps(data.points, data.bounce, data.params.goal, data.set, progress, begin, end);
+  absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
+      data.points, data.bounce, data.params.goal, data.set, links, team, progress, begin, end);
   if (!assignment.ok()) return assignment.status();
   data.cost_to_go = std::move(assignment->cost_to_go);
   data.k_max = assignment->k_max;
   data.num_unreachable = assignment->num_unreachable;
-  data.successors = SuccessorIndex(data.set, data.cost_to_go);
+  data.successors = SuccessorIndex(data.set, data.cost_to_go, &team);
   data.memory_bytes =
       sizeof(MapData) + data.loop_counts.capacity() * sizeof(int64_t) +
       data.points.capacity() * sizeof(geometry::SurfacePoint) +
@@ -127,12 +128,15 @@ absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams
   if (!data.ok()) return data.status();
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
   progress.Report(0.0, 1.0, 0.0);
-  // Testing segments dominates the build; the assignment takes the last slice.
-  constexpr double kPairsShare = 0.85;
+  const int64_t num_points = static_cast<int64_t>((*data)->points.size());
+  WorkerTeam team(WorkerTeam::ThreadsFor(options.threads, FreePairs::NumPairs(num_points)));
+  // Testing segments and the assignment take about the same time (bench_kstep's profile).
+  constexpr double kPairsShare = 0.5;
   absl::StatusOr<FreePairs> pairs =
-      FindFreePairs((*data)->surface, (*data)->points, progress, 0.0, kPairsShare);
+      FindFreePairs((*data)->surface, (*data)->points, team, progress, 0.0, kPairsShare);
   if (!pairs.ok()) return pairs.status();
-  if (absl::Status status = internal::CompleteMapData(**data, *pairs, progress, kPairsShare, 1.0);
+  if (absl::Status status =
+          internal::CompleteMapData(**data, *pairs, team, progress, kPairsShare, 1.0);
       !status.ok()) {
     return status;
   }

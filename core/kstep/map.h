@@ -44,13 +44,17 @@ struct MapParams {
 };
 
 struct BuildOptions {
-  // Called now and then with the fraction done, in [0, 1]; may be empty.
+  // Called now and then with the fraction done, in [0, 1], increasing; may be empty. Called
+  // from any of the build's threads, never from two at once.
   std::function<void(double fraction)> progress;
   // Polled during the build; when it becomes true the build stops with kCancelled.
   const std::atomic<bool>* cancel = nullptr;
   // Refuse to build a map that would need more than this many bytes (ResourceExhausted,
   // saying how much it would need).
   std::size_t max_bytes = std::size_t{4} << 30;
+  // Threads for the build, the calling one included; 0: one per hardware thread. Small maps
+  // use fewer (waking a thread costs more than it saves). The map is the same for any count.
+  int threads = 0;
 };
 
 // Number of a trajectory that cannot reach the goal through the map (k = infinity).
@@ -104,8 +108,11 @@ class Map {
   absl::StatusOr<Plan> PlanFrom(const Vec2& start, const Vec2& direction) const;
 
   // Compact, deterministic binary form; Deserialize needs the same surface it was built on.
+  // Loading recomputes k and costs from the stored trajectory set on `threads` threads (as
+  // BuildOptions::threads).
   std::string Serialize() const;
-  static absl::StatusOr<Map> Deserialize(std::string_view bytes, const geometry::Surface& surface);
+  static absl::StatusOr<Map> Deserialize(std::string_view bytes, const geometry::Surface& surface,
+                                         int threads = 0);
 
  private:
   explicit Map(std::shared_ptr<const internal::MapData> data);

@@ -14,6 +14,7 @@
 #include "core/kstep/map.h"
 #include "core/kstep/successor_index.h"
 #include "core/kstep/trajectory_set.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep::internal {
 
@@ -52,9 +53,9 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
                                                         const MapParams& params,
                                                         std::size_t max_bytes);
 
-// Trajectory set, k-step assignment, successor index, from the free pairs.
-absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgress& progress,
-                             double begin, double end);
+// Trajectory set, k-step assignment, successor index, from the free pairs, on the team.
+absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, WorkerTeam& team,
+                             BuildProgress& progress, double begin, double end);
 
 }  // namespace foothold::kstep::internal
 

@@ -63,7 +63,8 @@ std::string Map::Serialize() const {
   return out.Take();
 }
 
-absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Surface& surface) {
+absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Surface& surface,
+                                     int threads) {
   if (bytes.size() < kMagic.size() || bytes.substr(0, kMagic.size()) != kMagic) {
     return absl::InvalidArgumentError("not a k-step map: the bytes do not start with FHKSTEP");
   }
@@ -156,7 +157,8 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
 
   BuildOptions no_options;
   BuildProgress progress(no_options);
-  if (absl::Status status = internal::CompleteMapData(**data, pairs, progress, 0.0, 1.0);
+  WorkerTeam team(WorkerTeam::ThreadsFor(threads, static_cast<int64_t>(num_free)));
+  if (absl::Status status = internal::CompleteMapData(**data, pairs, team, progress, 0.0, 1.0);
       !status.ok()) {
     return status;
   }

@@ -4,19 +4,32 @@
 
 namespace foothold::kstep {
 
-SuccessorIndex::SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go)
+SuccessorIndex::SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go,
+                               WorkerTeam* team)
     : set_(&set), cost_(&cost_to_go), tree_(2 * set.trajectories.size(), -1) {
-  for (int point = 0; point < set.num_points(); ++point) {
-    const int32_t base = set.out_begin[point];
-    const int32_t m = set.out_begin[point + 1] - base;
-    int32_t* tree = tree_.data() + 2 * base;
-    for (int32_t x = 0; x < m; ++x) {
-      const int32_t id = set.by_angle[base + x];
-      tree[m + x] = set.trajectories[id].k == kUnreachable ? -1 : id;
-    }
-    for (int32_t node = m - 1; node >= 1; --node) {
-      tree[node] = Better(tree[2 * node], tree[2 * node + 1]);
-    }
+  const int n = set.num_points();
+  if (team == nullptr) {
+    for (int point = 0; point < n; ++point) BuildTree(point);
+    return;
+  }
+  constexpr int kPointsPerChunk = 8;
+  team->Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    for (int point = range.first; point < range.last; ++point) BuildTree(point);
+  });
+}
+
+void SuccessorIndex::BuildTree(int point) {
+  const TrajectorySet& set = *set_;
+  const int32_t base = set.out_begin[point];
+  const int32_t m = set.out_begin[point + 1] - base;
+  int32_t* tree = tree_.data() + 2 * base;
+  for (int32_t x = 0; x < m; ++x) {
+    const int32_t id = set.by_angle[base + x];
+    tree[m + x] = set.trajectories[id].k == kUnreachable ? -1 : id;
+  }
+  for (int32_t node = m - 1; node >= 1; --node) {
+    tree[node] = Better(tree[2 * node], tree[2 * node + 1]);
   }
 }
 

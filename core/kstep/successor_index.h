@@ -12,14 +12,17 @@
 
 #include "core/kstep/angles.h"
 #include "core/kstep/trajectory_set.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep {
 
 class SuccessorIndex {
  public:
   SuccessorIndex() = default;
-  // `set` (with k assigned) and `cost_to_go` must outlive the index.
-  SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go);
+  // `set` (with k assigned) and `cost_to_go` must outlive the index. Built point by point on
+  // `team` when given.
+  SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go,
+                 WorkerTeam* team = nullptr);
 
   // Id of the best reachable trajectory leaving `point` with its angle in `window`, or -1.
   int32_t Best(int point, const AngleWindow& window) const;
@@ -32,6 +35,7 @@ class SuccessorIndex {
 
  private:
   int32_t Better(int32_t a, int32_t b) const;
+  void BuildTree(int point);
   // Best over by_angle positions [first, last) of `point` (local positions).
   int32_t BestInRange(int point, int32_t first, int32_t last) const;
 

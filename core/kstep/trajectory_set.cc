@@ -1,11 +1,34 @@
 #include "core/kstep/trajectory_set.h"
 
 #include <algorithm>
+#include <bit>
+#include <functional>
 #include <utility>
 
 #include "core/kstep/angles.h"
+#include "core/kstep/run_sort.h"
 
 namespace foothold::kstep {
+namespace {
+
+constexpr int kPointsPerChunk = 4;
+
+// Calls visit(i, j) for every free pair in row order (i ascending, then j), one set bit at
+// a time.
+template <typename Visit>
+void ForEachFreePair(const FreePairs& pairs, Visit visit) {
+  const std::vector<uint64_t>& words = pairs.words();
+  int i = 0;
+  for (size_t w = 0; w < words.size(); ++w) {
+    for (uint64_t bits = words[w]; bits != 0; bits &= bits - 1) {
+      const int64_t index = 64 * static_cast<int64_t>(w) + std::countr_zero(bits);
+      while (pairs.RowStart(i + 1) <= index) ++i;
+      visit(i, static_cast<int>(index - pairs.RowStart(i)) + i + 1);
+    }
+  }
+}
+
+}  // namespace
 
 std::size_t TrajectorySet::memory_bytes() const {
   return trajectories.capacity() * sizeof(Trajectory) + out_begin.capacity() * sizeof(int32_t) +
@@ -13,52 +36,54 @@ std::size_t TrajectorySet::memory_bytes() const {
 }
 
 TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& points,
-                                const FreePairs& pairs) {
+                                const FreePairs& pairs, WorkerTeam& team, TrajectoryLinks* links) {
   const int n = static_cast<int>(points.size());
   TrajectorySet set;
   set.out_begin.assign(n + 1, 0);
-  // Every free pair gives both directions; row i of the triangle walks j ascending.
-  // Walks the triangle bit by bit in row order, calling visit(i, j) for each free pair.
-  auto for_each_free_pair = [&](auto visit) {
-    const std::vector<uint64_t>& words = pairs.words();
-    int64_t index = 0;
-    for (int i = 0; i < n; ++i) {
-      for (int j = i + 1; j < n; ++j, ++index) {
-        if ((words[static_cast<size_t>(index >> 6)] >> (index & 63)) & 1u) visit(i, j);
-      }
-    }
-  };
   std::vector<int32_t> degree(n, 0);
-  for_each_free_pair([&](int i, int j) {
+  ForEachFreePair(pairs, [&](int i, int j) {
     ++degree[i];
     ++degree[j];
   });
   for (int i = 0; i < n; ++i) set.out_begin[i + 1] = set.out_begin[i] + degree[i];
-  set.trajectories.resize(set.out_begin[n]);
+  const int32_t size = set.out_begin[n];
+  set.trajectories.resize(size);
+  links->reverse.resize(size);
   std::vector<int32_t> fill(set.out_begin.begin(), set.out_begin.end() - 1);
   // Visiting rows in ascending i appends, to each point's list, first the lower partners
   // (from earlier rows) then the higher ones: every list ends up sorted by `to`.
-  for_each_free_pair([&](int i, int j) {
-    set.trajectories[fill[i]++] = Trajectory{i, j, kUnreachable, 0.0f};
-    set.trajectories[fill[j]++] = Trajectory{j, i, kUnreachable, 0.0f};
+  ForEachFreePair(pairs, [&](int i, int j) {
+    const int32_t forward = fill[i]++, backward = fill[j]++;
+    set.trajectories[forward] = Trajectory{i, j, kUnreachable, 0.0f};
+    set.trajectories[backward] = Trajectory{j, i, kUnreachable, 0.0f};
+    links->reverse[forward] = backward;
+    links->reverse[backward] = forward;
   });
 
-  // Sort (angle, id) by value per point: no indirection in the comparisons.
-  std::vector<std::pair<double, int32_t>> by_angle(set.trajectories.size());
-  for (size_t id = 0; id < set.trajectories.size(); ++id) {
-    const Trajectory& t = set.trajectories[id];
-    by_angle[id] = {DirectionAngle(points[t.to].position - points[t.from].position),
-                    static_cast<int32_t>(id)};
-  }
-  for (int i = 0; i < n; ++i) {
-    std::sort(by_angle.begin() + set.out_begin[i], by_angle.begin() + set.out_begin[i + 1]);
-  }
-  set.by_angle.resize(by_angle.size());
-  set.by_angle_value.resize(by_angle.size());
-  for (size_t x = 0; x < by_angle.size(); ++x) {
-    set.by_angle_value[x] = by_angle[x].first;
-    set.by_angle[x] = by_angle[x].second;
-  }
+  // Per point, (angle, id) sorted by value: no indirection in the comparisons. Far ends in
+  // surface order sweep the angle in a few runs (run_sort.h).
+  set.by_angle.resize(size);
+  set.by_angle_value.resize(size);
+  links->rank.resize(size);
+  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    std::vector<std::pair<double, int32_t>> sorted, scratch;
+    std::vector<std::size_t> bounds;
+    for (int i = range.first; i < range.last; ++i) {
+      const int32_t first = set.out_begin[i], last = set.out_begin[i + 1];
+      sorted.resize(last - first);
+      const geometry::Vec2 from = points[i].position;
+      for (int32_t id = first; id < last; ++id) {
+        sorted[id - first] = {DirectionAngle(points[set.trajectories[id].to].position - from), id};
+      }
+      SortRuns(sorted, scratch, bounds, std::less<>());
+      for (int32_t x = first; x < last; ++x) {
+        set.by_angle_value[x] = sorted[x - first].first;
+        set.by_angle[x] = sorted[x - first].second;
+        links->rank[sorted[x - first].second] = x;
+      }
+    }
+  });
   return set;
 }
 

@@ -6,6 +6,7 @@
 #ifndef FOOTHOLD_CORE_KSTEP_TRAJECTORY_SET_H_
 #define FOOTHOLD_CORE_KSTEP_TRAJECTORY_SET_H_
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "core/kstep/angles.h"
 #include "core/kstep/free_pairs.h"
 #include "core/kstep/map.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep {
 
@@ -40,8 +42,29 @@ inline AngleWindow ArrivalWindow(const BounceLimits& bounce, const Trajectory& t
   return ReachWindow(angle, bounce.mirror[t.to], bounce.theta[t.to]);
 }
 
+// What the assignment needs about T besides the set; kept only while building.
+struct TrajectoryLinks {
+  std::vector<int32_t> reverse;  // per id: the id of the same pair flown the other way
+  std::vector<int32_t> rank;     // per id: its position in by_angle
+};
+
+// Both directions of every free pair, and their links. Angles are computed and sorted point
+// by point on the team.
 TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& points,
-                                const FreePairs& pairs);
+                                const FreePairs& pairs, WorkerTeam& team, TrajectoryLinks* links);
+
+// Points [first, last) of chunk `chunk` when a team splits `num_points` into chunks of about
+// `per_chunk` points.
+struct PointRange {
+  int first, last;
+};
+inline int64_t NumPointChunks(int num_points, int per_chunk) {
+  return (num_points + per_chunk - 1) / per_chunk;
+}
+inline PointRange PointChunk(int64_t chunk, int num_points, int per_chunk) {
+  const int first = static_cast<int>(chunk) * per_chunk;
+  return {first, std::min(num_points, first + per_chunk)};
+}
 
 }  // namespace foothold::kstep
 

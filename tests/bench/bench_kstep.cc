@@ -1,17 +1,26 @@
 // K-step map benchmarks in the thesis room (10 x 5, circle r = 1.5 at the centre, 15 deg).
 // Thesis (MATLAB, Core i5-2430): build 0.22 s / 0.84 s / 3.89 s at ds = 1 / 0.5 / 0.25,
-// query 0.05 s. Foothold targets: ds = 0.25 < 5 ms, ds = 0.05 < 250 ms, query < 50 us.
+// query 0.05 s.
+//
+// BM_Build/<ds in thousandths>/<threads> times Map::Build; BM_Reference/<ds> the previous,
+// single-threaded build (tests/kstep/reference_build.h) in the same run. Times are wall
+// clock (the build is multi-threaded). At the end the growth exponent of build time in N,
+// fitted over ds = 0.25 ... 0.02, is printed for every thread count and the reference.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "core/geometry/surface_json.h"
 #include "core/kstep/map.h"
+#include "tests/kstep/reference_build.h"
 
 namespace foothold::kstep {
 namespace {
@@ -48,10 +57,12 @@ double Ds(const benchmark::State& state) { return static_cast<double>(state.rang
 
 void BM_Build(benchmark::State& state) {
   const MapParams params = Params(Ds(state));
+  BuildOptions options;
+  options.threads = static_cast<int>(state.range(1));
   std::size_t trajectories = 0, points = 0, memory = 0, bytes = 0;
   int k_max = 0, unreachable = 0;
   for (auto _ : state) {
-    absl::StatusOr<Map> map = Map::Build(Room(), params);
+    absl::StatusOr<Map> map = Map::Build(Room(), params, options);
     if (!map.ok()) {
       state.SkipWithError(std::string(map.status().message()).c_str());
       return;
@@ -61,7 +72,7 @@ void BM_Build(benchmark::State& state) {
     memory = map->memory_bytes();
     k_max = map->k_max();
     unreachable = map->num_unreachable();
-    if (state.iterations() == 0) bytes = map->Serialize().size();
+    if (bytes == 0) bytes = map->Serialize().size();
     benchmark::DoNotOptimize(map);
   }
   state.counters["N"] = static_cast<double>(points);
@@ -71,8 +82,34 @@ void BM_Build(benchmark::State& state) {
   state.counters["MiB"] = static_cast<double>(memory) / (1 << 20);
   state.counters["serialized_KiB"] = static_cast<double>(bytes) / 1024;
 }
-BENCHMARK(BM_Build)->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Unit(
-    benchmark::kMillisecond);
+
+void BM_Reference(benchmark::State& state) {
+  const MapParams params = Params(Ds(state));
+  std::size_t trajectories = 0;
+  for (auto _ : state) {
+    absl::StatusOr<reference::ReferenceMap> map =
+        reference::BuildReference(Room(), params, /*list_successors=*/false);
+    if (!map.ok()) {
+      state.SkipWithError(std::string(map.status().message()).c_str());
+      return;
+    }
+    trajectories = map->trajectories.size();
+    benchmark::DoNotOptimize(map);
+  }
+  state.counters["N"] = static_cast<double>(Map::Build(Room(), params)->points().size());
+  state.counters["T"] = static_cast<double>(trajectories);
+}
+
+void BuildArgs(benchmark::internal::Benchmark* b) {
+  for (int ds : {1000, 500, 250, 100, 50, 20}) {
+    for (int threads : {1, 2}) b->Args({ds, threads});
+  }
+}
+BENCHMARK(BM_Build)->Apply(BuildArgs)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reference)
+    ->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Arg(20)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 const Map& CachedMap(double ds) {
   static std::map<double, std::unique_ptr<Map>> maps;
@@ -83,13 +120,17 @@ const Map& CachedMap(double ds) {
 
 void BM_Deserialize(benchmark::State& state) {
   const std::string bytes = CachedMap(Ds(state)).Serialize();
+  const int threads = static_cast<int>(state.range(1));
   for (auto _ : state) {
-    absl::StatusOr<Map> map = Map::Deserialize(bytes, Room());
+    absl::StatusOr<Map> map = Map::Deserialize(bytes, Room(), threads);
     benchmark::DoNotOptimize(map);
   }
   state.counters["KiB"] = static_cast<double>(bytes.size()) / 1024;
 }
-BENCHMARK(BM_Deserialize)->Arg(250)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Deserialize)
+    ->Args({250, 1})->Args({250, 2})->Args({50, 1})->Args({50, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Query(benchmark::State& state) {
   const Map& map = CachedMap(Ds(state));
@@ -118,5 +159,60 @@ void BM_Query(benchmark::State& state) {
 BENCHMARK(BM_Query)->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Unit(
     benchmark::kMicrosecond);
 
+// Console output as usual, and the build times kept for the growth fit.
+class GrowthReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      const std::string name = run.benchmark_name();
+      const auto n = run.counters.find("N");
+      if (run.error_occurred || n == run.counters.end() || run.iterations == 0) continue;
+      // "BM_Build/250/2/real_time" -> series "BM_Build threads=2"; ds from the first arg.
+      const size_t first = name.find('/');
+      const size_t second = name.find('/', first + 1);
+      const int ds = std::atoi(name.c_str() + first + 1);
+      if (ds > 250) continue;  // the fit is over ds = 0.25 ... 0.02
+      std::string series = name.substr(0, first);
+      if (series == "BM_Build") series += " threads=" + std::string(1, name[second + 1]);
+      if (series != "BM_Build threads=1" && series != "BM_Build threads=2" &&
+          series != "BM_Reference") {
+        continue;
+      }
+      samples_[series].push_back({n->second.value, run.GetAdjustedRealTime()});
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    for (const auto& [series, points] : samples_) {
+      if (points.size() < 2) continue;
+      // Least squares slope of log(time) against log(N).
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      for (const auto& [n, t] : points) {
+        const double x = std::log(n), y = std::log(t);
+        sx += x, sy += y, sxx += x * x, sxy += x * y;
+      }
+      const double m = static_cast<double>(points.size());
+      const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+      std::printf("growth exponent of build time in N (%zu sizes, N %.0f..%.0f) %-20s %.2f\n",
+                  points.size(), points.front().first, points.back().first, series.c_str(),
+                  slope);
+    }
+  }
+
+ private:
+  std::map<std::string, std::vector<std::pair<double, double>>> samples_;
+};
+
 }  // namespace
 }  // namespace foothold::kstep
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  foothold::kstep::GrowthReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,84 @@
+#include "core/kstep/worker_team.h"
+
+#include <algorithm>
+
+namespace foothold::kstep {
+namespace {
+
+// Below this much work per thread, waking one costs more than it saves (measured: a stage
+// hand-off is some microseconds, a segment test some tens of nanoseconds).
+constexpr int64_t kMinWorkPerThread = 8192;
+
+}  // namespace
+
+WorkerTeam::WorkerTeam(int threads) {
+  for (int w = 1; w < std::max(1, threads); ++w) threads_.emplace_back([this, w] { Work(w); });
+}
+
+WorkerTeam::~WorkerTeam() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+int WorkerTeam::ThreadsFor(int requested, int64_t work) {
+  int threads = requested;
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int64_t useful = std::max<int64_t>(1, work / kMinWorkPerThread);
+  return static_cast<int>(std::min<int64_t>(threads, useful));
+}
+
+void WorkerTeam::Drain(int worker) {
+  for (int64_t chunk = next_chunk_.fetch_add(1); chunk < num_chunks_;
+       chunk = next_chunk_.fetch_add(1)) {
+    try {
+      (*task_)(chunk, worker);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!error_) error_ = std::current_exception();
+      next_chunk_.store(num_chunks_);  // the others stop at their next claim
+    }
+  }
+}
+
+void WorkerTeam::Run(int64_t num_chunks,
+                     const std::function<void(int64_t chunk, int worker)>& task) {
+  if (num_chunks <= 0) return;
+  // A single chunk, or no helpers: the caller does it all, nobody is woken.
+  const bool wake = num_chunks > 1 && !threads_.empty();
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    task_ = &task;
+    num_chunks_ = num_chunks;
+    next_chunk_.store(0);
+    error_ = nullptr;
+    busy_ = wake ? static_cast<int>(threads_.size()) : 0;
+    if (wake) ++generation_;
+  }
+  if (wake) wake_.notify_all();
+  Drain(0);
+  std::unique_lock<std::mutex> lock(mu_);
+  idle_.wait(lock, [this] { return busy_ == 0; });
+  task_ = nullptr;
+  if (error_) std::rethrow_exception(error_);
+}
+
+void WorkerTeam::Work(int worker) {
+  uint64_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+    }
+    Drain(worker);
+    std::lock_guard<std::mutex> lock(mu_);
+    if (--busy_ == 0) idle_.notify_one();
+  }
+}
+
+}  // namespace foothold::kstep
