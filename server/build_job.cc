@@ -41,6 +41,7 @@ void BuildJob::SetBuilding() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     record_.set_state(v1::MAP_STATE_BUILDING);
+    notified_at_ = std::chrono::steady_clock::now();
   }
   Notify();
 }
@@ -50,7 +51,12 @@ void BuildJob::SetProgress(double fraction) {
   {
     std::lock_guard<std::mutex> lock(mu_);
     record_.set_progress(fraction);
-    if (fraction - notified_progress_ < 0.01 && fraction < 1.0) return;
+    if (fraction < 1.0) {
+      if (fraction - notified_progress_ < 0.01) return;
+      const auto now = std::chrono::steady_clock::now();
+      if (now - notified_at_ < kProgressInterval) return;
+      notified_at_ = now;
+    }
     notified_progress_ = fraction;
   }
   Notify();

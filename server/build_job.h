@@ -5,6 +5,7 @@
 #define FOOTHOLD_SERVER_BUILD_JOB_H_
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
@@ -35,15 +36,18 @@ class BuildJob {
   std::shared_ptr<const geometry::Surface> surface_ptr() const { return surface_; }
   const storage::MapSpec& spec() const { return spec_; }
 
-  // Watchers are called (from the build thread) after every visible change; they must not
-  // call Subscribe/Unsubscribe from inside the call. Unsubscribe waits out a running call,
-  // so after it returns the watcher is never called again.
+  // Watchers are called (from a build thread, one call at a time) after every visible
+  // change; they must not call Subscribe/Unsubscribe from inside the call. Unsubscribe waits
+  // out a running call, so after it returns the watcher is never called again.
   int Subscribe(std::function<void()> watcher);
   void Unsubscribe(int token);
 
   void SetBuilding();
-  // Progress in [0, 1]; watchers hear about it in steps of at least 1%.
+  // Progress in [0, 1]; watchers hear about it in steps of at least 1% and at most every
+  // kProgressInterval (each hearing writes to their streams: a build of milliseconds should
+  // not pay for a hundred writes).
   void SetProgress(double fraction);
+  static constexpr std::chrono::milliseconds kProgressInterval{50};
   void Finish(v1::MapRecord record, absl::Status status);
 
   void RequestCancel(std::string reason);
@@ -66,6 +70,7 @@ class BuildJob {
   absl::Status status_;
   std::string cancel_reason_;
   double notified_progress_ = -1.0;
+  std::chrono::steady_clock::time_point notified_at_;
 
   std::mutex watchers_mu_;
   std::map<int, std::function<void()>> watchers_;

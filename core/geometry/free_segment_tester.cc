@@ -232,9 +232,8 @@ bool FreeSegmentTester::TouchesInCell(int cell, const Vec2& a, const Vec2& b, co
   return false;
 }
 
-bool FreeSegmentTester::TouchesAnyLoop(const Vec2& a, const Vec2& b) const {
+bool FreeSegmentTester::TouchesAnyLoop(const Vec2& a, const Vec2& b, double length) const {
   const Vec2 d = b - a;
-  const double length = d.norm();
   const Box box{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()),
                 std::max(a.y(), b.y())};
   if (nx_ == 1 && ny_ == 1) return TouchesInCell(0, a, b, d, length, box);
@@ -274,8 +273,9 @@ bool FreeSegmentTester::MidpointFree(const Vec2& mid) const {
 
 bool FreeSegmentTester::Free(const Vec2& a, const Vec2& b) const {
   Vec2 inner_a, inner_b;
-  if (!Surface::TrimSegment(a, b, &inner_a, &inner_b)) return false;
-  if (TouchesAnyLoop(inner_a, inner_b)) return false;
+  double length = 0.0;  // of (a, b): at least the trimmed segment's
+  if (!Surface::TrimSegment(a, b, &inner_a, &inner_b, &length)) return false;
+  if (TouchesAnyLoop(inner_a, inner_b, length)) return false;
   return MidpointFree(0.5 * (a + b));
 }
 

@@ -77,7 +77,8 @@ class FreeSegmentTester {
   // Cells the segment (a, b) passes through, widened by a little more than rounding.
   template <typename Visit>
   bool AnyCell(const Vec2& a, const Vec2& b, Visit visit) const;
-  bool TouchesAnyLoop(const Vec2& a, const Vec2& b) const;
+  // `length` at least |b - a| (the certificates only need an upper bound).
+  bool TouchesAnyLoop(const Vec2& a, const Vec2& b, double length) const;
   bool TouchesInCell(int cell, const Vec2& a, const Vec2& b, const Vec2& d, double length,
                      const Box& box) const;
   Touch EdgeTouch(const Edge& e, const Vec2& a, const Vec2& b, const Vec2& d, double length,

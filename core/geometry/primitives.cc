@@ -80,12 +80,6 @@ std::optional<double> RayHitsCircle(const Vec2& origin, const Vec2& dir, const V
   return std::nullopt;
 }
 
-bool EdgeCrossesRayRight(const Vec2& a, const Vec2& b, const Vec2& x) {
-  if ((a.y() > x.y()) == (b.y() > x.y())) return false;
-  const double cross_x = a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-  return x.x() < cross_x;
-}
-
 bool PointInPolygon(const std::vector<Vec2>& polygon, const Vec2& x) {
   bool inside = false;
   for (std::size_t i = 0, n = polygon.size(), j = n - 1; i < n; j = i++) {

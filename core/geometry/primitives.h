@@ -39,8 +39,13 @@ std::optional<double> RayHitsCircle(const Vec2& origin, const Vec2& dir, const V
 // Whether x is strictly inside the closed polygon (crossing-number test).
 bool PointInPolygon(const std::vector<Vec2>& polygon, const Vec2& x);
 // One edge's term of that test: whether edge (a, b) (a the later vertex in polygon order)
-// crosses the horizontal ray from x to +infinity.
-bool EdgeCrossesRayRight(const Vec2& a, const Vec2& b, const Vec2& x);
+// crosses the horizontal ray from x to +infinity. (Inline for FreeSegmentTester's loop; no
+// multiply-add in it, so every caller rounds it alike.)
+inline bool EdgeCrossesRayRight(const Vec2& a, const Vec2& b, const Vec2& x) {
+  if ((a.y() > x.y()) == (b.y() > x.y())) return false;
+  const double cross_x = a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+  return x.x() < cross_x;
+}
 
 }  // namespace foothold::geometry
 

@@ -217,13 +217,15 @@ SurfacePoint Surface::ClosestPoint(const Vec2& p) const {
   return closest;
 }
 
-bool Surface::TrimSegment(const Vec2& a, const Vec2& b, Vec2* inner_a, Vec2* inner_b) {
+bool Surface::TrimSegment(const Vec2& a, const Vec2& b, Vec2* inner_a, Vec2* inner_b,
+                          double* length) {
   if (!a.allFinite() || !b.allFinite()) return false;
-  const double length = (b - a).norm();
-  if (length <= 2.0 * kSegmentEndTrim) return false;
-  const Vec2 step = (b - a) * (kSegmentEndTrim / length);
+  const double full = (b - a).norm();
+  if (full <= 2.0 * kSegmentEndTrim) return false;
+  const Vec2 step = (b - a) * (kSegmentEndTrim / full);
   *inner_a = a + step;
   *inner_b = b - step;
+  if (length != nullptr) *length = full;
   return true;
 }
 

@@ -94,9 +94,10 @@ class Surface {
   bool SegmentInFreeSpace(const Vec2& a, const Vec2& b) const;
   // The part of (a, b) that SegmentInFreeSpace keeps off the loops: kSegmentEndTrim shorter at
   // each end, so that a segment may start and end on the surface. False when a or b is not
-  // finite or the segment is too short to trim. One definition, shared with
-  // FreeSegmentTester, so both see the same bits.
-  static bool TrimSegment(const Vec2& a, const Vec2& b, Vec2* inner_a, Vec2* inner_b);
+  // finite or the segment is too short to trim. `length` (optional) receives |b - a|. One
+  // definition, shared with FreeSegmentTester, so both see the same bits.
+  static bool TrimSegment(const Vec2& a, const Vec2& b, Vec2* inner_a, Vec2* inner_b,
+                          double* length = nullptr);
   static constexpr double kSegmentEndTrim = 1e-6;
   static constexpr double kSegmentTouchEps = 1e-9;
 

@@ -63,17 +63,19 @@ class Arrivals {
   std::vector<int32_t> next_unassigned_;
 };
 
-// The arrivals at one point whose window contains `angle`, for non-decreasing angles.
+// The arrivals at one point whose window contains `angle`, for non-decreasing angles, from
+// position `from` on (those before it are not wanted).
 class ArrivalSweep {
  public:
-  ArrivalSweep(const Arrivals& arrivals, int point)
+  ArrivalSweep(const Arrivals& arrivals, int point, int32_t from)
       : arrivals_(arrivals),
         theta_(arrivals.theta_[point]),
         end_(arrivals.end(point)),
-        first_(arrivals.begin(point)),
-        last_(arrivals.begin(point)) {}
+        first_(from),
+        last_(from) {}
 
-  // Positions [first, last); both ends only move forward, found by galloping.
+  // Positions [first, last) at or after `from`; both ends only move forward, found by
+  // galloping.
   std::pair<int32_t, int32_t> Containing(double angle);
 
  private:

@@ -61,22 +61,28 @@ struct Scratch {
 };
 
 // Fills s.unrolled_* with the departures of `group` (m by_angle positions at `point`, in
-// angle order) on the unrolled circle. Only those within the span of the arrival windows
-// can be chosen or matter to the sliding minimum (one left of every window is dropped
-// before any window reads it): the middle copy, the top of the lower one and the bottom of
-// the upper one.
-void UnrollDepartures(const Sweep& c, int point, const int32_t* group, int32_t m, Scratch& s) {
-  const double span_lo = c.arrivals.lo(point, c.arrivals.begin(point));
+// angle order) on the unrolled circle. Only those within the span of the open arrivals'
+// windows (from the first open one, which has the lowest window, to the last arrival) can
+// be chosen or matter to the sliding minimum (one left of every window is dropped before
+// any window reads it): the middle copy, the top of the lower one, the bottom of the upper.
+void UnrollDepartures(const Sweep& c, int point, int32_t first_open, const int32_t* group,
+                      int32_t m, Scratch& s) {
+  const double span_lo = c.arrivals.lo(point, first_open);
   const double span_hi = c.arrivals.hi(point, c.arrivals.end(point) - 1);
   s.unrolled_angle.clear();
   s.unrolled_cost.clear();
+  const double* angles = c.set.by_angle_value.data();
   for (int copy = 0; copy < 3; ++copy) {
-    for (int32_t g = 0; g < m; ++g) {
-      const double angle = UnrolledAngle(c.set.by_angle_value[group[g]], copy);
-      if (angle < span_lo) continue;
-      if (angle > span_hi) break;
-      s.unrolled_angle.push_back(angle);
-      s.unrolled_cost.push_back(c.cost[group[g]]);
+    // Angles rise along the group: the kept ones of each copy are one stretch of it.
+    const int32_t* first = std::partition_point(group, group + m, [&](int32_t x) {
+      return UnrolledAngle(angles[x], copy) < span_lo;
+    });
+    const int32_t* last = std::partition_point(first, group + m, [&](int32_t x) {
+      return UnrolledAngle(angles[x], copy) <= span_hi;
+    });
+    for (const int32_t* g = first; g < last; ++g) {
+      s.unrolled_angle.push_back(UnrolledAngle(angles[*g], copy));
+      s.unrolled_cost.push_back(c.cost[*g]);
     }
   }
 }
@@ -86,14 +92,16 @@ void UnrollDepartures(const Sweep& c, int point, const int32_t* group, int32_t m
 void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32_t m, int worker,
                    Scratch& s) {
   Arrivals& arrivals = c.arrivals;
-  if (arrivals.begin(point) == arrivals.end(point)) return;
-  UnrollDepartures(c, point, group, m, s);
+  const int32_t end = arrivals.end(point);
+  // Arrivals before the first open one are all assigned: nothing to do below it.
+  const int32_t first_open = arrivals.NextUnassigned(arrivals.begin(point), end);
+  if (first_open == end) return;
+  UnrollDepartures(c, point, first_open, group, m, s);
   const int32_t unrolled = static_cast<int32_t>(s.unrolled_angle.size());
   const geometry::Vec2& here = c.points[point].position;
   int32_t next_to_add = 0;
   s.window_min.clear();
   size_t window_head = 0;
-  const int32_t end = arrivals.end(point);
   auto assign_run = [&](int32_t first, int32_t last) {
     for (int32_t x = arrivals.NextUnassigned(first, end); x < last;
          x = arrivals.NextUnassigned(x + 1, end)) {
@@ -127,7 +135,7 @@ void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32
   // non-decreasing order, so overlapping ones merge on the fly.
   int32_t run_first = 0;
   int32_t run_last = 0;
-  ArrivalSweep sweep(arrivals, point);
+  ArrivalSweep sweep(arrivals, point, first_open);
   for (int32_t u = 0; u < unrolled; ++u) {
     const auto [first, last] = sweep.Containing(s.unrolled_angle[u]);
     if (first >= last) continue;

@@ -15,9 +15,11 @@ namespace foothold::kstep {
 namespace internal {
 namespace {
 
-// Peak bytes per potential trajectory during a build: the trajectory set (16 + 4 + 8), its
-// exact cost (8), the successor index (8), and the assignment's temporaries (arrival order,
-// windows, skip list, ranks, layers: about 60).
+// Bytes per potential trajectory at the peak of a build, an upper bound: the trajectory set
+// (16 + 4 + 8), its links (reverse, rank: 8), exact cost and k (12), the arrivals (position,
+// origin, window centre, skip list: 20) and the layers (about 5) come to about 75; the
+// successor index (8) replaces the arrivals. The bound kept from the previous layout leaves
+// room for the sort buffers and the allocator.
 constexpr double kBuildBytesPerTrajectory = 104.0;
 constexpr double kBytesPerPoint = 128.0;
 
@@ -90,10 +92,11 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
   return data;
 }
 
-absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, WorkerTeam& team,
+absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
                              BuildProgress& progress, double begin, double end) {
+  data.pairs = std::move(pairs);
   TrajectoryLinks links;
-  data.set = MakeTrajectorySet(data.points, pairs, team, &links);
+  data.set = MakeTrajectorySet(data.points, data.pairs, team, &links);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
   absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
       data.points, data.bounce, data.params.goal, data.set, links, team, progress, begin, end);
@@ -106,7 +109,8 @@ absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, WorkerTeam& 
       sizeof(MapData) + data.loop_counts.capacity() * sizeof(int64_t) +
       data.points.capacity() * sizeof(geometry::SurfacePoint) +
       (data.bounce.mirror.capacity() + data.bounce.theta.capacity()) * sizeof(double) +
-      data.set.memory_bytes() + data.cost_to_go.capacity() * sizeof(double) +
+      data.pairs.words().capacity() * sizeof(uint64_t) + data.set.memory_bytes() +
+      data.cost_to_go.capacity() * sizeof(double) +
       data.successors.memory_bytes();
   return absl::OkStatus();
 }
@@ -136,7 +140,7 @@ absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams
       FindFreePairs((*data)->surface, (*data)->points, team, progress, 0.0, kPairsShare);
   if (!pairs.ok()) return pairs.status();
   if (absl::Status status =
-          internal::CompleteMapData(**data, *pairs, team, progress, kPairsShare, 1.0);
+          internal::CompleteMapData(**data, *std::move(pairs), team, progress, kPairsShare, 1.0);
       !status.ok()) {
     return status;
   }

@@ -30,6 +30,7 @@ struct MapData {
   std::vector<int64_t> loop_counts;  // discretised points per loop (0 for profiles)
   std::vector<geometry::SurfacePoint> points;
   BounceLimits bounce;  // per point
+  FreePairs pairs;      // what Serialize stores (N(N-1)/16 bytes)
   TrajectorySet set;
   std::vector<double> cost_to_go;  // exact; set.trajectories holds it rounded to float
   SuccessorIndex successors;
@@ -53,8 +54,9 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
                                                         const MapParams& params,
                                                         std::size_t max_bytes);
 
-// Trajectory set, k-step assignment, successor index, from the free pairs, on the team.
-absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, WorkerTeam& team,
+// Trajectory set, k-step assignment, successor index, from the free pairs (kept in the map),
+// on the team.
+absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
                              BuildProgress& progress, double begin, double end);
 
 }  // namespace foothold::kstep::internal

@@ -12,6 +12,7 @@
 // surface is the one the map was built on.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
@@ -52,10 +53,7 @@ std::string Map::Serialize() const {
     out.F64(point.position.x());
     out.F64(point.position.y());
   }
-  FreePairs pairs(static_cast<int>(data.points.size()));
-  for (const Trajectory& t : data.set.trajectories) {
-    if (t.from < t.to) pairs.Set(t.from, t.to);
-  }
+  const FreePairs& pairs = data.pairs;
   out.U64(static_cast<uint64_t>(pairs.num_free_pairs()));
   out.U64(pairs.words().size());
   for (uint64_t word : pairs.words()) out.U64(word);
@@ -158,7 +156,8 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
   BuildOptions no_options;
   BuildProgress progress(no_options);
   WorkerTeam team(WorkerTeam::ThreadsFor(threads, static_cast<int64_t>(num_free)));
-  if (absl::Status status = internal::CompleteMapData(**data, pairs, team, progress, 0.0, 1.0);
+  if (absl::Status status =
+          internal::CompleteMapData(**data, std::move(pairs), team, progress, 0.0, 1.0);
       !status.ok()) {
     return status;
   }

@@ -85,7 +85,7 @@ void BM_Build(benchmark::State& state) {
 
 void BM_Reference(benchmark::State& state) {
   const MapParams params = Params(Ds(state));
-  std::size_t trajectories = 0;
+  std::size_t trajectories = 0, points = 0;
   for (auto _ : state) {
     absl::StatusOr<reference::ReferenceMap> map =
         reference::BuildReference(Room(), params, /*list_successors=*/false);
@@ -94,9 +94,10 @@ void BM_Reference(benchmark::State& state) {
       return;
     }
     trajectories = map->trajectories.size();
+    points = map->out_begin.size() - 1;
     benchmark::DoNotOptimize(map);
   }
-  state.counters["N"] = static_cast<double>(Map::Build(Room(), params)->points().size());
+  state.counters["N"] = static_cast<double>(points);
   state.counters["T"] = static_cast<double>(trajectories);
 }
 
