@@ -190,10 +190,18 @@ FreeSegmentTester::Touch FreeSegmentTester::CircleTouch(const Circle& c, const V
   // The line passes clear outside: every point of the segment is beyond r + touch distance.
   const double line = std::abs(Cross(d, c.center - a));
   if (line > cross_tolerance_ + length * (c.radius + distance_slack_)) return Touch::kNo;
-  // Both ends (so the whole segment) clearly inside the circle.
   const double inner = c.radius - distance_slack_;
   const double outer = c.radius + distance_slack_;
-  const double far2 = std::max((a - c.center).squaredNorm(), (b - c.center).squaredNorm());
+  const double a2 = (a - c.center).squaredNorm(), b2 = (b - c.center).squaredNorm();
+  // Running away from the centre from an end clearly outside (a segment leaving the curve):
+  // every point is farther out than that end.
+  const double toward = (c.center - a).dot(d);
+  if (toward < -cross_tolerance_ && a2 > outer * outer + cross_tolerance_) return Touch::kNo;
+  if (toward - d.squaredNorm() > cross_tolerance_ && b2 > outer * outer + cross_tolerance_) {
+    return Touch::kNo;
+  }
+  // Both ends (so the whole segment) clearly inside the circle.
+  const double far2 = std::max(a2, b2);
   if (inner > 0.0 && far2 + cross_tolerance_ < inner * inner) return Touch::kNo;
   // An end clearly outside and the point of the segment nearest the centre clearly inside:
   // the segment crosses the curve (SegmentCircleDistance gives 0).

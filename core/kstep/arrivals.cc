@@ -14,7 +14,7 @@ constexpr int kPointsPerChunk = 4;
 // First position in [from, end) where `pred` fails, given that it holds on a prefix:
 // exponential then binary search, O(log distance).
 template <typename Pred>
-int32_t Gallop(const std::vector<double>& values, int32_t from, int32_t end, Pred pred) {
+int32_t Gallop(const Array<double>& values, int32_t from, int32_t end, Pred pred) {
   if (from >= end || !pred(values[from])) return from;
   int32_t known_true = from;
   for (int32_t step = 1;; step *= 2) {

@@ -55,12 +55,12 @@ class Arrivals {
   friend class ArrivalSweep;
   std::vector<int32_t> begin_;
   std::vector<double> theta_;      // per point
-  std::vector<int32_t> position_;
-  std::vector<int32_t> from_;
-  std::vector<double> reflected_;  // the window's centre (its ends are centre -/+ theta)
+  Array<int32_t> position_;
+  Array<int32_t> from_;
+  Array<double> reflected_;  // the window's centre (its ends are centre -/+ theta)
   // Values never exceed the end of their point's range (MarkAssigned writes x + 1, halving
   // copies values from within the range).
-  std::vector<int32_t> next_unassigned_;
+  Array<int32_t> next_unassigned_;
 };
 
 // The arrivals at one point whose window contains `angle`, for non-decreasing angles, from

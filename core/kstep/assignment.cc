@@ -46,8 +46,8 @@ struct Sweep {
   const std::vector<geometry::SurfacePoint>& points;
   const TrajectorySet& set;
   Arrivals& arrivals;
-  std::vector<int32_t>& k;      // per position
-  std::vector<double>& cost;    // per position
+  Array<int32_t>& k;    // per position
+  Array<double>& cost;  // per position
   LayerBits& next_layer;
 };
 
@@ -215,23 +215,31 @@ void AssignLayerZero(const Sweep& c, const Goal& goal, WorkerTeam& team) {
   });
 }
 
-// k and cost from by_angle positions to trajectory ids (a permutation within each point's
-// range), and the rounded cost into the trajectories.
-void StoreById(const std::vector<int32_t>& k, std::vector<double>& cost, TrajectorySet& set,
-               WorkerTeam& team) {
+// Nothing assigned yet: k unreachable, cost 0, point by point on the team.
+void Clear(const TrajectorySet& set, Array<int32_t>& k, Array<double>& cost, WorkerTeam& team) {
   const int n = set.num_points();
   team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
     const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
-    std::vector<double> by_position;
-    for (int point = range.first; point < range.last; ++point) {
-      const int32_t first = set.out_begin[point], last = set.out_begin[point + 1];
-      by_position.assign(cost.begin() + first, cost.begin() + last);
-      for (int32_t x = first; x < last; ++x) {
-        const int32_t id = set.by_angle[x];
-        set.trajectories[id].k = k[x];
-        set.trajectories[id].cost_to_go = static_cast<float>(by_position[x - first]);
-        cost[id] = by_position[x - first];
-      }
+    for (int32_t x = set.out_begin[range.first]; x < set.out_begin[range.last]; ++x) {
+      k[x] = kUnreachable;
+      cost[x] = 0.0;
+    }
+  });
+}
+
+// k and cost from by_angle positions to trajectory ids (a permutation within each point's
+// range), the rounded cost into the trajectories.
+void StoreById(const Array<int32_t>& k, const Array<double>& cost, TrajectorySet& set,
+               WorkerTeam& team, Array<double>& cost_by_id) {
+  const int n = set.num_points();
+  cost_by_id.resize(cost.size());
+  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    for (int32_t x = set.out_begin[range.first]; x < set.out_begin[range.last]; ++x) {
+      const int32_t id = set.by_angle[x];
+      set.trajectories[id].k = k[x];
+      set.trajectories[id].cost_to_go = static_cast<float>(cost[x]);
+      cost_by_id[id] = cost[x];
     }
   });
 }
@@ -246,13 +254,14 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
                                               double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
-  result.cost_to_go.assign(size, 0.0);  // by position until StoreById
-  std::vector<int32_t> k(size, kUnreachable);
+  Array<int32_t> k(size);
+  Array<double> cost(size);
+  Clear(set, k, cost, team);
   Arrivals arrivals(bounce, set, links, team);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
 
   LayerBits next_layer(team.size(), size);
-  const Sweep sweep{points, set, arrivals, k, result.cost_to_go, next_layer};
+  const Sweep sweep{points, set, arrivals, k, cost, next_layer};
   AssignLayerZero(sweep, goal, team);
   std::vector<int32_t> layer;
   next_layer.MoveTo(layer);
@@ -270,7 +279,7 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
     next_layer.MoveTo(layer);
   }
   result.num_unreachable = static_cast<int>(size - assigned);
-  StoreById(k, result.cost_to_go, set, team);
+  StoreById(k, cost, set, team, result.cost_to_go);
   return result;
 }
 

@@ -22,6 +22,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/kstep/array.h"
 #include "core/kstep/build_progress.h"
 #include "core/kstep/map.h"
 #include "core/kstep/trajectory_set.h"
@@ -30,7 +31,7 @@
 namespace foothold::kstep {
 
 struct AssignmentResult {
-  std::vector<double> cost_to_go;  // per trajectory; meaningful where k != kUnreachable
+  Array<double> cost_to_go;  // per trajectory; meaningful where k != kUnreachable
   int k_max = -1;                  // -1 when no trajectory reaches the goal
   int num_unreachable = 0;
 };

@@ -9,6 +9,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/kstep/array.h"
 #include "core/kstep/build_progress.h"
 #include "core/kstep/free_pairs.h"
 #include "core/kstep/map.h"
@@ -32,7 +33,7 @@ struct MapData {
   BounceLimits bounce;  // per point
   FreePairs pairs;      // what Serialize stores (N(N-1)/16 bytes)
   TrajectorySet set;
-  std::vector<double> cost_to_go;  // exact; set.trajectories holds it rounded to float
+  Array<double> cost_to_go;  // exact; set.trajectories holds it rounded to float
   SuccessorIndex successors;
   int k_max = -1;
   int num_unreachable = 0;

@@ -4,9 +4,9 @@
 
 namespace foothold::kstep {
 
-SuccessorIndex::SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go,
+SuccessorIndex::SuccessorIndex(const TrajectorySet& set, std::span<const double> cost_to_go,
                                WorkerTeam* team)
-    : set_(&set), cost_(&cost_to_go), tree_(2 * set.trajectories.size(), -1) {
+    : set_(&set), cost_(cost_to_go), tree_(2 * set.trajectories.size()) {
   const int n = set.num_points();
   if (team == nullptr) {
     for (int point = 0; point < n; ++point) BuildTree(point);
@@ -24,6 +24,7 @@ void SuccessorIndex::BuildTree(int point) {
   const int32_t base = set.out_begin[point];
   const int32_t m = set.out_begin[point + 1] - base;
   int32_t* tree = tree_.data() + 2 * base;
+  if (m > 0) tree[0] = -1;  // unused
   for (int32_t x = 0; x < m; ++x) {
     const int32_t id = set.by_angle[base + x];
     tree[m + x] = set.trajectories[id].k == kUnreachable ? -1 : id;
@@ -39,8 +40,8 @@ int32_t SuccessorIndex::Better(int32_t a, int32_t b) const {
   const int32_t ka = set_->trajectories[a].k;
   const int32_t kb = set_->trajectories[b].k;
   if (ka != kb) return ka < kb ? a : b;
-  const double ca = (*cost_)[a];
-  const double cb = (*cost_)[b];
+  const double ca = cost_[a];
+  const double cb = cost_[b];
   if (ca != cb) return ca < cb ? a : b;
   return a < b ? a : b;
 }

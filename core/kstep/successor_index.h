@@ -8,9 +8,11 @@
 #define FOOTHOLD_CORE_KSTEP_SUCCESSOR_INDEX_H_
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/kstep/angles.h"
+#include "core/kstep/array.h"
 #include "core/kstep/trajectory_set.h"
 #include "core/kstep/worker_team.h"
 
@@ -21,7 +23,7 @@ class SuccessorIndex {
   SuccessorIndex() = default;
   // `set` (with k assigned) and `cost_to_go` must outlive the index. Built point by point on
   // `team` when given.
-  SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go,
+  SuccessorIndex(const TrajectorySet& set, std::span<const double> cost_to_go,
                  WorkerTeam* team = nullptr);
 
   // Id of the best reachable trajectory leaving `point` with its angle in `window`, or -1.
@@ -40,8 +42,8 @@ class SuccessorIndex {
   int32_t BestInRange(int point, int32_t first, int32_t last) const;
 
   const TrajectorySet* set_ = nullptr;
-  const std::vector<double>* cost_ = nullptr;
-  std::vector<int32_t> tree_;  // point i's tree at [2 out_begin[i], 2 out_begin[i+1])
+  std::span<const double> cost_;
+  Array<int32_t> tree_;  // point i's tree at [2 out_begin[i], 2 out_begin[i+1])
 };
 
 }  // namespace foothold::kstep

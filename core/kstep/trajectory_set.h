@@ -12,6 +12,7 @@
 
 #include "core/geometry/surface.h"
 #include "core/kstep/angles.h"
+#include "core/kstep/array.h"
 #include "core/kstep/free_pairs.h"
 #include "core/kstep/map.h"
 #include "core/kstep/worker_team.h"
@@ -21,8 +22,8 @@ namespace foothold::kstep {
 struct TrajectorySet {
   std::vector<Trajectory> trajectories;  // k and cost_to_go are filled by the assignment
   std::vector<int32_t> out_begin;        // size N + 1
-  std::vector<int32_t> by_angle;         // trajectory ids, per point sorted by angle
-  std::vector<double> by_angle_value;    // DirectionAngle(to - from) of by_angle[x]
+  Array<int32_t> by_angle;               // trajectory ids, per point sorted by angle
+  Array<double> by_angle_value;          // DirectionAngle(to - from) of by_angle[x]
 
   int num_points() const { return static_cast<int>(out_begin.size()) - 1; }
   int32_t size() const { return static_cast<int32_t>(trajectories.size()); }
@@ -44,8 +45,8 @@ inline AngleWindow ArrivalWindow(const BounceLimits& bounce, const Trajectory& t
 
 // What the assignment needs about T besides the set; kept only while building.
 struct TrajectoryLinks {
-  std::vector<int32_t> reverse;  // per id: the id of the same pair flown the other way
-  std::vector<int32_t> rank;     // per id: its position in by_angle
+  Array<int32_t> reverse;  // per id: the id of the same pair flown the other way
+  Array<int32_t> rank;     // per id: its position in by_angle
 };
 
 // Both directions of every free pair, and their links. Angles are computed and sorted point

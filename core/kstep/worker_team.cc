@@ -7,7 +7,7 @@ namespace {
 
 // Below this much work per thread, waking one costs more than it saves (measured: a stage
 // hand-off is some microseconds, a segment test some tens of nanoseconds).
-constexpr int64_t kMinWorkPerThread = 8192;
+constexpr int64_t kMinWorkPerThread = 4096;
 
 }  // namespace
 

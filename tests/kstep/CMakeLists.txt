@@ -7,6 +7,7 @@ foothold_strict(foothold_kstep_reference)
 foothold_test(kstep_test
   SOURCES
     build_test.cc
+    building_blocks_test.cc
     discretize_test.cc
     map_test.cc
     naive_map.cc

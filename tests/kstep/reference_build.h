@@ -10,6 +10,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/kstep/array.h"
 #include "core/kstep/free_pairs.h"
 #include "core/kstep/map.h"
 
@@ -19,8 +20,8 @@ struct ReferenceMap {
   FreePairs pairs;
   std::vector<Trajectory> trajectories;  // sorted by (from, to), k and float cost filled
   std::vector<int32_t> out_begin;
-  std::vector<int32_t> by_angle;
-  std::vector<double> by_angle_value;
+  Array<int32_t> by_angle;
+  Array<double> by_angle_value;
   std::vector<double> cost_to_go;  // exact
   int k_max = -1;
   int num_unreachable = 0;

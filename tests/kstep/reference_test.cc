@@ -93,7 +93,7 @@ void ExpectSameStages(const Instance& instance, int threads) {
   ASSERT_EQ(pairs->words(), ref->pairs.words()) << "free pairs differ";
   TrajectoryLinks links;
   TrajectorySet set = MakeTrajectorySet(d.points, *pairs, team, &links);
-  const std::vector<int32_t>& reverse = links.reverse;
+  const Array<int32_t>& reverse = links.reverse;
   ASSERT_EQ(set.out_begin, ref->out_begin);
   ASSERT_EQ(set.by_angle, ref->by_angle);
   ASSERT_EQ(set.by_angle_value.size(), ref->by_angle_value.size());
