@@ -67,15 +67,13 @@ Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
     for (int point = range.first; point < range.last; ++point) {
       const int32_t first = begin_[point], last = begin_[point + 1];
       sorted.resize(last - first);
-      // The arrivals at `point` are its departures flown backwards; taken in falling
-      // departure angle, the reflected angle rises (with a wrap or two).
-      for (int32_t x = first; x < last; ++x) {
-        const int32_t departure = set.by_angle[last - 1 - (x - first)];
-        const int32_t id = links.reverse[departure];
-        const int32_t position = links.rank[id];
-        const double angle = set.by_angle_value[position];
-        sorted[x - first] = {ReflectedAngle(angle, bounce.mirror[point]), id, position,
-                             set.trajectories[departure].to};
+      // The arrivals at `point` are its departures flown backwards, in its own id range
+      // (MakeTrajectorySet's arrival slots); in surface order their angles run in a few
+      // stretches.
+      for (int32_t slot = first; slot < last; ++slot) {
+        sorted[slot - first] = {
+            ReflectedAngle(links.arrival_angle[slot], bounce.mirror[point]),
+            links.reverse[slot], links.arrival_position[slot], set.trajectories[slot].to};
       }
       SortRuns(sorted, scratch, bounds, ByWindow{bounce.theta[point]});
       for (int32_t x = first; x < last; ++x) {

@@ -40,14 +40,20 @@ class LayerBits {
   std::vector<std::vector<uint64_t>> words_;
 };
 
+// What the sweep has found for a trajectory; together, so that assigning one writes one
+// cache line.
+struct Label {
+  double cost;
+  int32_t k;
+};
+
 // The sweep's state. It works on by_angle positions, where a point's departures lie side by
-// side; k and cost go back to trajectory ids at the end.
+// side; labels go back to trajectory ids at the end.
 struct Sweep {
   const std::vector<geometry::SurfacePoint>& points;
   const TrajectorySet& set;
   Arrivals& arrivals;
-  Array<int32_t>& k;    // per position
-  Array<double>& cost;  // per position
+  Array<Label>& label;  // per position
   LayerBits& next_layer;
 };
 
@@ -82,7 +88,7 @@ void UnrollDepartures(const Sweep& c, int point, int32_t first_open, const int32
     });
     for (const int32_t* g = first; g < last; ++g) {
       s.unrolled_angle.push_back(UnrolledAngle(angles[*g], copy));
-      s.unrolled_cost.push_back(c.cost[*g]);
+      s.unrolled_cost.push_back(c.label[*g].cost);
     }
   }
 }
@@ -122,9 +128,9 @@ void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32
         return;
       }
       const int32_t position = arrivals.position(x);
-      c.k[position] = k + 1;
-      c.cost[position] = (here - c.points[arrivals.from(x)].position).norm() +
-                         s.unrolled_cost[s.window_min[window_head]];
+      c.label[position] = {(here - c.points[arrivals.from(x)].position).norm() +
+                               s.unrolled_cost[s.window_min[window_head]],
+                           k + 1};
       arrivals.MarkAssigned(x);
       c.next_layer.Set(worker, position);
       ++s.assigned;
@@ -206,8 +212,7 @@ void AssignLayerZero(const Sweep& c, const Goal& goal, WorkerTeam& team) {
         const std::optional<double> entry = SegmentEntryDistance(a, b, goal);
         if (!entry) continue;
         const int32_t position = c.arrivals.position(x);
-        c.k[position] = 0;
-        c.cost[position] = *entry;
+        c.label[position] = {*entry, 0};
         c.arrivals.MarkAssigned(x);
         c.next_layer.Set(worker, position);
       }
@@ -215,31 +220,30 @@ void AssignLayerZero(const Sweep& c, const Goal& goal, WorkerTeam& team) {
   });
 }
 
-// Nothing assigned yet: k unreachable, cost 0, point by point on the team.
-void Clear(const TrajectorySet& set, Array<int32_t>& k, Array<double>& cost, WorkerTeam& team) {
+// Nothing assigned yet (k unreachable, cost 0), point by point on the team.
+void Clear(const TrajectorySet& set, Array<Label>& label, WorkerTeam& team) {
   const int n = set.num_points();
   team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
     const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
     for (int32_t x = set.out_begin[range.first]; x < set.out_begin[range.last]; ++x) {
-      k[x] = kUnreachable;
-      cost[x] = 0.0;
+      label[x] = {0.0, kUnreachable};
     }
   });
 }
 
-// k and cost from by_angle positions to trajectory ids (a permutation within each point's
-// range), the rounded cost into the trajectories.
-void StoreById(const Array<int32_t>& k, const Array<double>& cost, TrajectorySet& set,
-               WorkerTeam& team, Array<double>& cost_by_id) {
+// Labels from by_angle positions to trajectory ids (a permutation within each point's
+// range): k and the rounded cost into the trajectories, the exact cost into cost_by_id.
+void StoreById(const Array<Label>& label, TrajectorySet& set, WorkerTeam& team,
+               Array<double>& cost_by_id) {
   const int n = set.num_points();
-  cost_by_id.resize(cost.size());
+  cost_by_id.resize(label.size());
   team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
     const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
     for (int32_t x = set.out_begin[range.first]; x < set.out_begin[range.last]; ++x) {
       const int32_t id = set.by_angle[x];
-      set.trajectories[id].k = k[x];
-      set.trajectories[id].cost_to_go = static_cast<float>(cost[x]);
-      cost_by_id[id] = cost[x];
+      set.trajectories[id].k = label[x].k;
+      set.trajectories[id].cost_to_go = static_cast<float>(label[x].cost);
+      cost_by_id[id] = label[x].cost;
     }
   });
 }
@@ -254,14 +258,13 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
                                               double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
-  Array<int32_t> k(size);
-  Array<double> cost(size);
-  Clear(set, k, cost, team);
+  Array<Label> label(size);
+  Clear(set, label, team);
   Arrivals arrivals(bounce, set, links, team);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
 
   LayerBits next_layer(team.size(), size);
-  const Sweep sweep{points, set, arrivals, k, cost, next_layer};
+  const Sweep sweep{points, set, arrivals, label, next_layer};
   AssignLayerZero(sweep, goal, team);
   std::vector<int32_t> layer;
   next_layer.MoveTo(layer);
@@ -279,7 +282,7 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
     next_layer.MoveTo(layer);
   }
   result.num_unreachable = static_cast<int>(size - assigned);
-  StoreById(k, cost, set, team, result.cost_to_go);
+  StoreById(label, set, team, result.cost_to_go);
   return result;
 }
 

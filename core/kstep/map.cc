@@ -16,8 +16,8 @@ namespace internal {
 namespace {
 
 // Bytes per potential trajectory at the peak of a build, an upper bound: the trajectory set
-// (16 + 4 + 8), its links (reverse, rank: 8), exact cost and k (12), the arrivals (position,
-// origin, window centre, skip list: 20) and the layers (about 5) come to about 75; the
+// (16 + 4 + 8), its links (reverse, arrival slots: 16), labels (cost and k: 16), the arrivals
+// (position, origin, window centre, skip list: 20) and the layers (about 5) come to 85; the
 // successor index (8) replaces the arrivals. The bound kept from the previous layout leaves
 // room for the sort buffers and the allocator.
 constexpr double kBuildBytesPerTrajectory = 104.0;

@@ -64,7 +64,8 @@ TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& point
   // surface order sweep the angle in a few runs (run_sort.h).
   set.by_angle.resize(size);
   set.by_angle_value.resize(size);
-  links->rank.resize(size);
+  links->arrival_position.resize(size);
+  links->arrival_angle.resize(size);
   team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
     const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
     std::vector<std::pair<double, int32_t>> sorted, scratch;
@@ -78,9 +79,13 @@ TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& point
       }
       SortRuns(sorted, scratch, bounds, std::less<>());
       for (int32_t x = first; x < last; ++x) {
-        set.by_angle_value[x] = sorted[x - first].first;
-        set.by_angle[x] = sorted[x - first].second;
-        links->rank[sorted[x - first].second] = x;
+        const auto [angle, id] = sorted[x - first];
+        set.by_angle_value[x] = angle;
+        set.by_angle[x] = id;
+        // Into the far end's arrival slot (each written once, by this point alone).
+        const int32_t slot = links->reverse[id];
+        links->arrival_position[slot] = x;
+        links->arrival_angle[slot] = angle;
       }
     }
   });

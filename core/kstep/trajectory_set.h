@@ -46,7 +46,10 @@ inline AngleWindow ArrivalWindow(const BounceLimits& bounce, const Trajectory& t
 // What the assignment needs about T besides the set; kept only while building.
 struct TrajectoryLinks {
   Array<int32_t> reverse;  // per id: the id of the same pair flown the other way
-  Array<int32_t> rank;     // per id: its position in by_angle
+  // Per id r = (j -> i): the by_angle position and angle of reverse[r] = (i -> j), the
+  // arrival at j. Indexed so that a point's arrivals lie in its own id range.
+  Array<int32_t> arrival_position;
+  Array<double> arrival_angle;
 };
 
 // Both directions of every free pair, and their links. Angles are computed and sorted point

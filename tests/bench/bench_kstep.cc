@@ -8,6 +8,7 @@
 // fitted over ds = 0.25 ... 0.02, is printed for every thread count and the reference.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -165,9 +166,12 @@ class GrowthReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
-      const std::string name = run.benchmark_name();
+      const std::string name = run.run_name.str();
       const auto n = run.counters.find("N");
-      if (run.error_occurred || n == run.counters.end() || run.iterations == 0) continue;
+      if (run.run_type != Run::RT_Iteration || run.error_occurred || n == run.counters.end() ||
+          run.iterations == 0) {
+        continue;
+      }
       // "BM_Build/250/2/real_time" -> series "BM_Build threads=2"; ds from the first arg.
       const size_t first = name.find('/');
       const size_t second = name.find('/', first + 1);
@@ -179,31 +183,32 @@ class GrowthReporter : public benchmark::ConsoleReporter {
           series != "BM_Reference") {
         continue;
       }
-      samples_[series].push_back({n->second.value, run.GetAdjustedRealTime()});
+      samples_[series][n->second.value].push_back(run.GetAdjustedRealTime());
     }
     ConsoleReporter::ReportRuns(runs);
   }
 
   void Finalize() override {
     ConsoleReporter::Finalize();
-    for (const auto& [series, points] : samples_) {
-      if (points.size() < 2) continue;
-      // Least squares slope of log(time) against log(N).
+    for (const auto& [series, by_n] : samples_) {
+      if (by_n.size() < 2) continue;
+      // Least squares slope of log(median time) against log(N).
       double sx = 0, sy = 0, sxx = 0, sxy = 0;
-      for (const auto& [n, t] : points) {
-        const double x = std::log(n), y = std::log(t);
+      for (auto [n, times] : by_n) {
+        std::sort(times.begin(), times.end());
+        const double x = std::log(n), y = std::log(times[times.size() / 2]);
         sx += x, sy += y, sxx += x * x, sxy += x * y;
       }
-      const double m = static_cast<double>(points.size());
+      const double m = static_cast<double>(by_n.size());
       const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
       std::printf("growth exponent of build time in N (%zu sizes, N %.0f..%.0f) %-20s %.2f\n",
-                  points.size(), points.front().first, points.back().first, series.c_str(),
-                  slope);
+                  by_n.size(), by_n.begin()->first, by_n.rbegin()->first, series.c_str(), slope);
     }
   }
 
  private:
-  std::map<std::string, std::vector<std::pair<double, double>>> samples_;
+  // series -> N -> wall times of its runs (repetitions).
+  std::map<std::string, std::map<double, std::vector<double>>> samples_;
 };
 
 }  // namespace

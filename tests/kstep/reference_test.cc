@@ -106,7 +106,9 @@ void ExpectSameStages(const Instance& instance, int threads) {
     ASSERT_TRUE(t.from == r.to && t.to == r.from) << id;
   }
   for (size_t x = 0; x < set.by_angle.size(); ++x) {
-    ASSERT_EQ(links.rank[set.by_angle[x]], static_cast<int32_t>(x));
+    const int32_t slot = reverse[set.by_angle[x]];
+    ASSERT_EQ(links.arrival_position[slot], static_cast<int32_t>(x));
+    ASSERT_TRUE(SameBits(links.arrival_angle[slot], set.by_angle_value[x]));
   }
   absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
       d.points, d.bounce, instance.params.goal, set, links, team, progress, 0, 1);
