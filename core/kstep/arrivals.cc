@@ -68,10 +68,10 @@ Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
       const int32_t first = begin_[point], last = begin_[point + 1];
       sorted.resize(last - first);
       // The arrivals at `point` are its departures flown backwards, in its own id range
-      // (MakeTrajectorySet's arrival slots); in surface order their angles run in a few
-      // stretches.
+      // (MakeTrajectorySet's arrival slots); in surface order their reflected angles run
+      // in a few stretches.
       for (int32_t slot = first; slot < last; ++slot) {
-        sorted[slot - first] = {
+        sorted[last - 1 - slot] = {
             ReflectedAngle(links.arrival_angle[slot], bounce.mirror[point]),
             links.reverse[slot], links.arrival_position[slot], set.trajectories[slot].to};
       }
@@ -88,13 +88,10 @@ Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
   next_unassigned_[size] = size;
 }
 
-std::pair<int32_t, int32_t> ArrivalSweep::Containing(double angle) {
-  const double theta = theta_;
-  first_ = Gallop(arrivals_.reflected_, first_, end_,
-                  [&](double reflected) { return reflected + theta < angle; });
-  last_ = Gallop(arrivals_.reflected_, std::max(last_, first_), end_,
-                 [&](double reflected) { return reflected - theta <= angle; });
-  return {first_, last_};
+int32_t Arrivals::FirstReaching(int point, int32_t from, double angle) const {
+  const double theta = theta_[point];
+  return Gallop(reflected_, from, end(point),
+                [&](double reflected) { return reflected + theta < angle; });
 }
 
 }  // namespace foothold::kstep

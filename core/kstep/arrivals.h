@@ -1,9 +1,9 @@
 // The arrivals at each discretised point, in the order the assignment sweeps them.
 //
 // Arrivals (trajectories ending at a point) are sorted by their reachability window; both
-// window ends are then non-decreasing, so the arrivals whose window contains a given
-// departure angle form a contiguous run, found by galloping forward as angles grow
-// (ArrivalSweep). A skip list over the still unassigned arrivals lets each be visited once.
+// window ends are then non-decreasing, so a sweep over them in order meets the departures in
+// angle order too, and can jump (galloping) over arrivals whose window ends before the next
+// departure. A skip list over the still unassigned arrivals lets each be visited once.
 //
 // Threads: construction runs on a team. Afterwards the arrivals of different points are
 // disjoint: one thread per point may sweep and mark them at the same time.
@@ -39,6 +39,10 @@ class Arrivals {
 
   void MarkAssigned(int32_t x) { next_unassigned_[x] = x + 1; }
 
+  // The first position in [from, end(point)) whose window reaches `angle` (hi >= angle), or
+  // end(point): galloping, O(log distance).
+  int32_t FirstReaching(int point, int32_t from, double angle) const;
+
   // Smallest unassigned position in [x, end), or `end`, where end is the end of x's point:
   // the walk never reads past it, so points can be swept concurrently. Path halving keeps
   // repeated skips cheap.
@@ -52,7 +56,6 @@ class Arrivals {
   }
 
  private:
-  friend class ArrivalSweep;
   std::vector<int32_t> begin_;
   std::vector<double> theta_;      // per point
   Array<int32_t> position_;
@@ -61,29 +64,6 @@ class Arrivals {
   // Values never exceed the end of their point's range (MarkAssigned writes x + 1, halving
   // copies values from within the range).
   Array<int32_t> next_unassigned_;
-};
-
-// The arrivals at one point whose window contains `angle`, for non-decreasing angles, from
-// position `from` on (those before it are not wanted).
-class ArrivalSweep {
- public:
-  ArrivalSweep(const Arrivals& arrivals, int point, int32_t from)
-      : arrivals_(arrivals),
-        theta_(arrivals.theta_[point]),
-        end_(arrivals.end(point)),
-        first_(from),
-        last_(from) {}
-
-  // Positions [first, last) at or after `from`; both ends only move forward, found by
-  // galloping.
-  std::pair<int32_t, int32_t> Containing(double angle);
-
- private:
-  const Arrivals& arrivals_;
-  double theta_;
-  int32_t end_;
-  int32_t first_;
-  int32_t last_;
 };
 
 }  // namespace foothold::kstep

@@ -63,7 +63,6 @@ struct Scratch {
   std::vector<double> unrolled_angle, unrolled_cost;
   std::vector<int32_t> window_min;
   int64_t assigned = 0;
-  bool inconsistent = false;
 };
 
 // Fills s.unrolled_* with the departures of `group` (m by_angle positions at `point`, in
@@ -94,7 +93,11 @@ void UnrollDepartures(const Sweep& c, int point, int32_t first_open, const int32
 }
 
 // Assigns k + 1 to the unassigned arrivals at `point` reachable from the m departures of
-// layer k at that point (`group`).
+// layer k at that point (`group`). Open arrivals are visited in window order; the departures
+// up to the window's top enter a sliding minimum and those below its bottom leave it, so a
+// non-empty window gives the least successor cost. Its contents depend only on the window's
+// ends, not on which arrivals were visited before: an arrival whose window is empty is
+// jumped over together with every one whose window ends below the next departure.
 void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32_t m, int worker,
                    Scratch& s) {
   Arrivals& arrivals = c.arrivals;
@@ -107,56 +110,36 @@ void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32
   const geometry::Vec2& here = c.points[point].position;
   int32_t next_to_add = 0;
   s.window_min.clear();
-  size_t window_head = 0;
-  auto assign_run = [&](int32_t first, int32_t last) {
-    for (int32_t x = arrivals.NextUnassigned(first, end); x < last;
-         x = arrivals.NextUnassigned(x + 1, end)) {
-      while (next_to_add < unrolled && s.unrolled_angle[next_to_add] <= arrivals.hi(point, x)) {
-        while (s.window_min.size() > window_head &&
-               s.unrolled_cost[s.window_min.back()] >= s.unrolled_cost[next_to_add]) {
-          s.window_min.pop_back();
-        }
-        s.window_min.push_back(next_to_add++);
+  size_t head = 0;
+  for (int32_t x = first_open; x < end;) {
+    const double hi = arrivals.hi(point, x), lo = arrivals.lo(point, x);
+    while (next_to_add < unrolled && s.unrolled_angle[next_to_add] <= hi) {
+      while (s.window_min.size() > head &&
+             s.unrolled_cost[s.window_min.back()] >= s.unrolled_cost[next_to_add]) {
+        s.window_min.pop_back();
       }
-      while (window_head < s.window_min.size() &&
-             s.unrolled_angle[s.window_min[window_head]] < arrivals.lo(point, x)) {
-        ++window_head;
-      }
-      // x lies in a run, so some departure of this layer is in its window.
-      if (window_head == s.window_min.size()) {
-        s.inconsistent = true;
-        return;
-      }
+      s.window_min.push_back(next_to_add++);
+    }
+    while (head < s.window_min.size() && s.unrolled_angle[s.window_min[head]] < lo) ++head;
+    if (head < s.window_min.size()) {
       const int32_t position = arrivals.position(x);
       c.label[position] = {(here - c.points[arrivals.from(x)].position).norm() +
-                               s.unrolled_cost[s.window_min[window_head]],
+                               s.unrolled_cost[s.window_min[head]],
                            k + 1};
       arrivals.MarkAssigned(x);
       c.next_layer.Set(worker, position);
       ++s.assigned;
-    }
-  };
-
-  // Each departure selects the arrivals whose window contains it; runs come in
-  // non-decreasing order, so overlapping ones merge on the fly.
-  int32_t run_first = 0;
-  int32_t run_last = 0;
-  ArrivalSweep sweep(arrivals, point, first_open);
-  for (int32_t u = 0; u < unrolled; ++u) {
-    const auto [first, last] = sweep.Containing(s.unrolled_angle[u]);
-    if (first >= last) continue;
-    if (run_first < run_last && first <= run_last) {
-      run_last = std::max(run_last, last);
+      x = arrivals.NextUnassigned(x + 1, end);
       continue;
     }
-    if (run_first < run_last) assign_run(run_first, run_last);
-    run_first = first;
-    run_last = last;
+    // Every departure so far is below this window; later windows start no lower.
+    if (next_to_add == unrolled) break;
+    const int32_t reaching = arrivals.FirstReaching(point, x + 1, s.unrolled_angle[next_to_add]);
+    x = arrivals.NextUnassigned(reaching, end);
   }
-  if (run_first < run_last) assign_run(run_first, run_last);
 }
 
-// One layer on the team; returns the number assigned, or -1 if inconsistent.
+// One layer on the team; returns the number assigned.
 int64_t AssignLayer(const Sweep& c, const std::vector<int32_t>& layer, int k, WorkerTeam& team,
                     std::vector<Scratch>& scratch) {
   const int n = c.set.num_points();
@@ -173,10 +156,7 @@ int64_t AssignLayer(const Sweep& c, const std::vector<int32_t>& layer, int k, Wo
     }
   });
   int64_t assigned = 0;
-  for (const Scratch& s : scratch) {
-    if (s.inconsistent) return -1;
-    assigned += s.assigned;
-  }
+  for (const Scratch& s : scratch) assigned += s.assigned;
   return assigned;
 }
 
@@ -273,11 +253,7 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
   for (int at = 0; !layer.empty(); ++at) {
     if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
     result.k_max = at;
-    const int64_t count = AssignLayer(sweep, layer, at, team, scratch);
-    if (count < 0) {
-      return absl::InternalError("k-step assignment found an arrival with no successor");
-    }
-    assigned += count;
+    assigned += AssignLayer(sweep, layer, at, team, scratch);
     progress.Report(begin, end, size > 0 ? static_cast<double>(assigned) / size : 1.0);
     next_layer.MoveTo(layer);
   }
