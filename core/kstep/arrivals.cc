@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <numeric>
+#include <utility>
 
 #include "core/kstep/run_sort.h"
 
@@ -51,14 +52,16 @@ struct ByWindow {
 
 }  // namespace
 
-Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
-                   const TrajectoryLinks& links, WorkerTeam& team)
-    : begin_(set.out_begin), theta_(bounce.theta) {  // as many arrivals as departures
+Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set, TrajectoryLinks links,
+                   WorkerTeam& team)
+    : begin_(set.out_begin),  // as many arrivals as departures at every point
+      theta_(bounce.theta),
+      // Built in place of the links, a point's range at a time: no fresh memory to fault in.
+      position_(std::move(links.arrival_position)),
+      from_(std::move(links.reverse)),
+      reflected_(std::move(links.arrival_angle)) {
   const int n = set.num_points();
   const int32_t size = set.size();
-  position_.resize(size);
-  from_.resize(size);
-  reflected_.resize(size);
   next_unassigned_.resize(size + 1);
   team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
     const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
@@ -71,9 +74,9 @@ Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
       // (MakeTrajectorySet's arrival slots); in surface order their reflected angles run
       // in a few stretches.
       for (int32_t slot = first; slot < last; ++slot) {
-        sorted[last - 1 - slot] = {
-            ReflectedAngle(links.arrival_angle[slot], bounce.mirror[point]),
-            links.reverse[slot], links.arrival_position[slot], set.trajectories[slot].to};
+        // reflected_, from_ and position_ still hold the links here: angle, reverse, position.
+        sorted[last - 1 - slot] = {ReflectedAngle(reflected_[slot], bounce.mirror[point]),
+                                   from_[slot], position_[slot], set.trajectories[slot].to};
       }
       SortRuns(sorted, scratch, bounds, ByWindow{bounce.theta[point]});
       for (int32_t x = first; x < last; ++x) {

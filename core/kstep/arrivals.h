@@ -22,8 +22,8 @@ namespace foothold::kstep {
 // Arrivals at every point sorted by window, with a skip list over the unassigned ones.
 class Arrivals {
  public:
-  // `links` from MakeTrajectorySet.
-  Arrivals(const BounceLimits& bounce, const TrajectorySet& set, const TrajectoryLinks& links,
+  // `links` from MakeTrajectorySet (their arrays become the arrivals').
+  Arrivals(const BounceLimits& bounce, const TrajectorySet& set, TrajectoryLinks links,
            WorkerTeam& team);
 
   // Positions [begin, end) of the arrivals at `point`.

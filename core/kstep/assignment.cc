@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <utility>
 
 #include "core/kstep/arrivals.h"
 #include "core/kstep/goal_disc.h"
@@ -233,14 +234,14 @@ void StoreById(const Array<Label>& label, TrajectorySet& set, WorkerTeam& team,
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
                                               const BounceLimits& bounce, const Goal& goal,
                                               TrajectorySet& set,
-                                              const TrajectoryLinks& links,
+                                              TrajectoryLinks links,
                                               WorkerTeam& team, BuildProgress& progress,
                                               double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
   Array<Label> label(size);
   Clear(set, label, team);
-  Arrivals arrivals(bounce, set, links, team);
+  Arrivals arrivals(bounce, set, std::move(links), team);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
 
   LayerBits next_layer(team.size(), size);

@@ -37,13 +37,13 @@ struct AssignmentResult {
 };
 
 // Fills set.trajectories[*].k and .cost_to_go (as float) and returns the exact costs.
-// `links` are MakeTrajectorySet's. Each layer runs on the team point by point: a point's
+// `links` are MakeTrajectorySet's (consumed). Each layer runs on the team point by point: a point's
 // arrivals are assigned only from the departures at that point, so the result is the same
 // for any team size.
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
                                               const BounceLimits& bounce, const Goal& goal,
                                               TrajectorySet& set,
-                                              const TrajectoryLinks& links,
+                                              TrajectoryLinks links,
                                               WorkerTeam& team, BuildProgress& progress,
                                               double begin, double end);
 

@@ -16,8 +16,8 @@ namespace internal {
 namespace {
 
 // Bytes per potential trajectory at the peak of a build, an upper bound: the trajectory set
-// (16 + 4 + 8), its links (reverse, arrival slots: 16), labels (cost and k: 16), the arrivals
-// (position, origin, window centre, skip list: 20) and the layers (about 5) come to 85; the
+// (16 + 4 + 8), its links (reverse, arrival slots: 16, which become the arrivals, with a
+// skip list: 4), labels (cost and k: 16) and the layers (about 5) come to about 70; the
 // successor index (8) replaces the arrivals. The bound kept from the previous layout leaves
 // room for the sort buffers and the allocator.
 constexpr double kBuildBytesPerTrajectory = 104.0;
@@ -99,7 +99,8 @@ absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
   data.set = MakeTrajectorySet(data.points, data.pairs, team, &links);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
   absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
-      data.points, data.bounce, data.params.goal, data.set, links, team, progress, begin, end);
+      data.points, data.bounce, data.params.goal, data.set, std::move(links), team, progress,
+      begin, end);
   if (!assignment.ok()) return assignment.status();
   data.cost_to_go = std::move(assignment->cost_to_go);
   data.k_max = assignment->k_max;
