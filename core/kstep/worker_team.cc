@@ -55,13 +55,17 @@ void WorkerTeam::Run(int64_t num_chunks,
     num_chunks_ = num_chunks;
     next_chunk_.store(0);
     error_ = nullptr;
-    busy_ = wake ? static_cast<int>(threads_.size()) : 0;
+    open_ = wake;
     if (wake) ++generation_;
   }
   if (wake) wake_.notify_all();
   Drain(0);
   std::unique_lock<std::mutex> lock(mu_);
-  idle_.wait(lock, [this] { return busy_ == 0; });
+  // Helpers that have not joined by now skip this stage: on a busy machine one may wake long
+  // after the caller has done every chunk, and nobody waits for it. Those that joined may
+  // still be in a chunk.
+  open_ = false;
+  idle_.wait(lock, [this] { return active_ == 0; });
   task_ = nullptr;
   if (error_) std::rethrow_exception(error_);
 }
@@ -74,10 +78,12 @@ void WorkerTeam::Work(int worker) {
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
+      if (!open_) continue;  // the stage is over already
+      ++active_;
     }
     Drain(worker);
     std::lock_guard<std::mutex> lock(mu_);
-    if (--busy_ == 0) idle_.notify_one();
+    if (--active_ == 0) idle_.notify_one();
   }
 }
 

@@ -46,7 +46,8 @@ class WorkerTeam {
   int64_t num_chunks_ = 0;
   std::atomic<int64_t> next_chunk_{0};
   uint64_t generation_ = 0;
-  int busy_ = 0;
+  bool open_ = false;  // helpers may still join the current stage
+  int active_ = 0;     // helpers inside the current stage
   bool stop_ = false;
   std::exception_ptr error_;
 };
