@@ -52,8 +52,9 @@ struct BuildOptions {
   // Refuse to build a map that would need more than this many bytes (ResourceExhausted,
   // saying how much it would need).
   std::size_t max_bytes = std::size_t{4} << 30;
-  // Threads for the build, the calling one included; 0: one per hardware thread. Small maps
-  // use fewer (waking a thread costs more than it saves). The map is the same for any count.
+  // Threads for the build, the calling one included; 0 (or less): one per hardware thread;
+  // at most 256. Small maps use fewer (waking a thread costs more than it saves). The map is
+  // the same for any count.
   int threads = 0;
 };
 

@@ -25,7 +25,7 @@ WorkerTeam::~WorkerTeam() {
 }
 
 int WorkerTeam::ThreadsFor(int requested, int64_t work) {
-  int threads = requested;
+  int threads = std::min(requested, kMaxThreads);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int64_t useful = std::max<int64_t>(1, work / kMinWorkPerThread);
   return static_cast<int>(std::min<int64_t>(threads, useful));

@@ -1,7 +1,8 @@
 // The threads of one map build. The calling thread is worker 0 and works too; Run() hands
 // out the chunks of a stage in order, each to whichever worker is free, and returns when all
-// are done. A stage whose chunks write disjoint data, each depending only on its chunk, gives
-// the same bytes for any team size.
+// are done (a helper that wakes after every chunk is taken skips the stage). A stage whose
+// chunks write disjoint data, each depending only on its chunk, gives the same bytes for any
+// team size.
 #ifndef FOOTHOLD_CORE_KSTEP_WORKER_TEAM_H_
 #define FOOTHOLD_CORE_KSTEP_WORKER_TEAM_H_
 
@@ -30,9 +31,11 @@ class WorkerTeam {
   // the caller. An exception thrown by a task is rethrown here once every worker has stopped.
   void Run(int64_t num_chunks, const std::function<void(int64_t chunk, int worker)>& task);
 
-  // Threads for a build: `requested` (0: one per hardware thread), fewer when the work is
-  // too small to pay for waking them (`work` items, each worth about a segment test).
+  // Threads for a build: `requested` (0 or less: one per hardware thread; at most
+  // kMaxThreads), fewer when the work is too small to pay for waking them (`work` items, each
+  // worth about a segment test).
   static int ThreadsFor(int requested, int64_t work);
+  static constexpr int kMaxThreads = 256;
 
  private:
   void Work(int worker);

@@ -52,6 +52,8 @@ TEST(kstepWorkerTeam, ThreadsForSmallWorkIsOne) {
   EXPECT_EQ(WorkerTeam::ThreadsFor(4, 1 << 30), 4);
   EXPECT_EQ(WorkerTeam::ThreadsFor(1, 1 << 30), 1);
   EXPECT_GE(WorkerTeam::ThreadsFor(0, 1 << 30), 1);  // one per hardware thread
+  EXPECT_GE(WorkerTeam::ThreadsFor(-3, 1 << 30), 1);
+  EXPECT_EQ(WorkerTeam::ThreadsFor(1 << 30, int64_t{1} << 40), WorkerTeam::kMaxThreads);
 }
 
 // Sorted by SortRuns and by std::sort: the same sequence.
