@@ -1,15 +1,21 @@
 #include "core/kstep/arrivals.h"
 
 #include <algorithm>
+#include <functional>
 #include <numeric>
+#include <utility>
+
+#include "core/kstep/run_sort.h"
 
 namespace foothold::kstep {
 namespace {
 
+constexpr int kPointsPerChunk = 4;
+
 // First position in [from, end) where `pred` fails, given that it holds on a prefix:
 // exponential then binary search, O(log distance).
 template <typename Pred>
-int32_t Gallop(const std::vector<double>& values, int32_t from, int32_t end, Pred pred) {
+int32_t Gallop(const Array<double>& values, int32_t from, int32_t end, Pred pred) {
   if (from >= end || !pred(values[from])) return from;
   int32_t known_true = from;
   for (int32_t step = 1;; step *= 2) {
@@ -23,59 +29,72 @@ int32_t Gallop(const std::vector<double>& values, int32_t from, int32_t end, Pre
   }
 }
 
+// Sorted by window (lo, hi, id), as ReachWindow computes the ends. Both ends are the same
+// reflected angle shifted by the point's one theta, and rounding is monotone: then both are
+// non-decreasing.
+struct Arrival {
+  double reflected;
+  int32_t id;
+  int32_t position;  // of the trajectory in by_angle
+  int32_t from;
+};
+
+struct ByWindow {
+  double theta;
+  bool operator()(const Arrival& a, const Arrival& b) const {
+    const double a_lo = a.reflected - theta, b_lo = b.reflected - theta;
+    if (a_lo != b_lo) return a_lo < b_lo;
+    const double a_hi = a.reflected + theta, b_hi = b.reflected + theta;
+    if (a_hi != b_hi) return a_hi < b_hi;
+    return a.id < b.id;
+  }
+};
+
 }  // namespace
 
-Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
-                   const std::vector<int32_t>& rank) {
+Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set, TrajectoryLinks links,
+                   WorkerTeam& team)
+    : begin_(set.out_begin),  // as many arrivals as departures at every point
+      theta_(bounce.theta),
+      // Built in place of the links, a point's range at a time: no fresh memory to fault in.
+      position_(std::move(links.arrival_position)),
+      from_(std::move(links.reverse)),
+      reflected_(std::move(links.arrival_angle)) {
   const int n = set.num_points();
   const int32_t size = set.size();
-  begin_.assign(n + 1, 0);
-  for (const Trajectory& t : set.trajectories) ++begin_[t.to + 1];
-  for (int i = 0; i < n; ++i) begin_[i + 1] += begin_[i];
-  id_.resize(size);
-  std::vector<int32_t> fill(begin_.begin(), begin_.end() - 1);
-  for (int32_t id = 0; id < size; ++id) id_[fill[set.trajectories[id].to]++] = id;
-
-  // Sorting by (lo, hi) makes both ends non-decreasing: they are the same reflected angle
-  // shifted by the point's one theta, and rounding is monotone.
-  struct Arrival {
-    double lo, hi;
-    int32_t id;
-    bool operator<(const Arrival& o) const {
-      if (lo != o.lo) return lo < o.lo;
-      if (hi != o.hi) return hi < o.hi;
-      return id < o.id;
-    }
-  };
-  std::vector<Arrival> sorted(size);
-  for (int32_t x = 0; x < size; ++x) {
-    const int32_t id = id_[x];
-    const AngleWindow window =
-        ArrivalWindow(bounce, set.trajectories[id], set.by_angle_value[rank[id]]);
-    sorted[x] = {window.lo, window.hi, id};
-  }
-  for (int i = 0; i < n; ++i) {
-    std::sort(sorted.begin() + begin_[i], sorted.begin() + begin_[i + 1]);
-  }
-  lo_.resize(size);
-  hi_.resize(size);
-  position_.resize(size);
-  for (int32_t x = 0; x < size; ++x) {
-    id_[x] = sorted[x].id;
-    lo_[x] = sorted[x].lo;
-    hi_[x] = sorted[x].hi;
-    position_[id_[x]] = x;
-  }
   next_unassigned_.resize(size + 1);
-  std::iota(next_unassigned_.begin(), next_unassigned_.end(), 0);
+  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
+    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
+    std::vector<Arrival> sorted, scratch;
+    std::vector<std::size_t> bounds;
+    for (int point = range.first; point < range.last; ++point) {
+      const int32_t first = begin_[point], last = begin_[point + 1];
+      sorted.resize(last - first);
+      // The arrivals at `point` are its departures flown backwards, in its own id range
+      // (MakeTrajectorySet's arrival slots); in surface order their reflected angles run
+      // in a few stretches.
+      for (int32_t slot = first; slot < last; ++slot) {
+        // reflected_, from_ and position_ still hold the links here: angle, reverse, position.
+        sorted[last - 1 - slot] = {ReflectedAngle(reflected_[slot], bounce.mirror[point]),
+                                   from_[slot], position_[slot], set.trajectories[slot].to};
+      }
+      SortRuns(sorted, scratch, bounds, ByWindow{bounce.theta[point]});
+      for (int32_t x = first; x < last; ++x) {
+        const Arrival& a = sorted[x - first];
+        position_[x] = a.position;
+        from_[x] = a.from;
+        reflected_[x] = a.reflected;
+        next_unassigned_[x] = x;
+      }
+    }
+  });
+  next_unassigned_[size] = size;
 }
 
-std::pair<int32_t, int32_t> Arrivals::Containing(int point, double angle) {
-  const int32_t end = begin_[point + 1];
-  first_cursor_ = Gallop(hi_, first_cursor_, end, [&](double hi) { return hi < angle; });
-  last_cursor_ = Gallop(lo_, std::max(last_cursor_, first_cursor_), end,
-                        [&](double lo) { return lo <= angle; });
-  return {first_cursor_, last_cursor_};
+int32_t Arrivals::FirstReaching(int point, int32_t from, double angle) const {
+  const double theta = theta_[point];
+  return Gallop(reflected_, from, end(point),
+                [&](double reflected) { return reflected + theta < angle; });
 }
 
 }  // namespace foothold::kstep

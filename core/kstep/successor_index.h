@@ -8,18 +8,23 @@
 #define FOOTHOLD_CORE_KSTEP_SUCCESSOR_INDEX_H_
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/kstep/angles.h"
+#include "core/kstep/array.h"
 #include "core/kstep/trajectory_set.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep {
 
 class SuccessorIndex {
  public:
   SuccessorIndex() = default;
-  // `set` (with k assigned) and `cost_to_go` must outlive the index.
-  SuccessorIndex(const TrajectorySet& set, const std::vector<double>& cost_to_go);
+  // `set` (with k assigned) and `cost_to_go` must outlive the index. Built point by point on
+  // `team` when given.
+  SuccessorIndex(const TrajectorySet& set, std::span<const double> cost_to_go,
+                 WorkerTeam* team = nullptr);
 
   // Id of the best reachable trajectory leaving `point` with its angle in `window`, or -1.
   int32_t Best(int point, const AngleWindow& window) const;
@@ -32,12 +37,13 @@ class SuccessorIndex {
 
  private:
   int32_t Better(int32_t a, int32_t b) const;
+  void BuildTree(int point);
   // Best over by_angle positions [first, last) of `point` (local positions).
   int32_t BestInRange(int point, int32_t first, int32_t last) const;
 
   const TrajectorySet* set_ = nullptr;
-  const std::vector<double>* cost_ = nullptr;
-  std::vector<int32_t> tree_;  // point i's tree at [2 out_begin[i], 2 out_begin[i+1])
+  std::span<const double> cost_;
+  Array<int32_t> tree_;  // point i's tree at [2 out_begin[i], 2 out_begin[i+1])
 };
 
 }  // namespace foothold::kstep

@@ -6,21 +6,24 @@
 #ifndef FOOTHOLD_CORE_KSTEP_TRAJECTORY_SET_H_
 #define FOOTHOLD_CORE_KSTEP_TRAJECTORY_SET_H_
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "core/geometry/surface.h"
 #include "core/kstep/angles.h"
+#include "core/kstep/array.h"
 #include "core/kstep/free_pairs.h"
 #include "core/kstep/map.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep {
 
 struct TrajectorySet {
   std::vector<Trajectory> trajectories;  // k and cost_to_go are filled by the assignment
   std::vector<int32_t> out_begin;        // size N + 1
-  std::vector<int32_t> by_angle;         // trajectory ids, per point sorted by angle
-  std::vector<double> by_angle_value;    // DirectionAngle(to - from) of by_angle[x]
+  Array<int32_t> by_angle;               // trajectory ids, per point sorted by angle
+  Array<double> by_angle_value;          // DirectionAngle(to - from) of by_angle[x]
 
   int num_points() const { return static_cast<int>(out_begin.size()) - 1; }
   int32_t size() const { return static_cast<int32_t>(trajectories.size()); }
@@ -40,8 +43,32 @@ inline AngleWindow ArrivalWindow(const BounceLimits& bounce, const Trajectory& t
   return ReachWindow(angle, bounce.mirror[t.to], bounce.theta[t.to]);
 }
 
+// What the assignment needs about T besides the set; kept only while building.
+struct TrajectoryLinks {
+  Array<int32_t> reverse;  // per id: the id of the same pair flown the other way
+  // Per id r = (j -> i): the by_angle position and angle of reverse[r] = (i -> j), the
+  // arrival at j. Indexed so that a point's arrivals lie in its own id range.
+  Array<int32_t> arrival_position;
+  Array<double> arrival_angle;
+};
+
+// Both directions of every free pair, and their links. Angles are computed and sorted point
+// by point on the team.
 TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& points,
-                                const FreePairs& pairs);
+                                const FreePairs& pairs, WorkerTeam& team, TrajectoryLinks* links);
+
+// Points [first, last) of chunk `chunk` when a team splits `num_points` into chunks of about
+// `per_chunk` points.
+struct PointRange {
+  int first, last;
+};
+inline int64_t NumPointChunks(int num_points, int per_chunk) {
+  return (num_points + per_chunk - 1) / per_chunk;
+}
+inline PointRange PointChunk(int64_t chunk, int num_points, int per_chunk) {
+  const int first = static_cast<int>(chunk) * per_chunk;
+  return {first, std::min(num_points, first + per_chunk)};
+}
 
 }  // namespace foothold::kstep
 
