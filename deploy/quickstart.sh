@@ -99,8 +99,11 @@ say "pictures (in $state)"
 if ! "$foothold" maps show getup --json 2>/dev/null | grep -q '"state":"ready"'; then
   "$foothold" maps build --kind recovery --robot skeleton5 --surface flat --step 0.3 --name getup
 fi
-"$foothold" plan --map getup --start prone --svg "$state/getup.svg" --html "$state/getup.html" |
-  tail -n 2
+# The same plan replayed in MuJoCo inside footholdd: does the robot stand, and how far did it
+# stray? The page shows the simulated robot beside the planned one.
+echo "\$ foothold plan --map getup --start prone --simulate"
+"$foothold" --timeout 120 plan --map getup --start prone --simulate \
+  --svg "$state/getup.svg" --html "$state/getup.html" | grep -E "in MuJoCo|^wrote"
 
 say "stop footholdd"
 stop_daemon

@@ -17,6 +17,7 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -146,6 +147,39 @@ int main(int argc, char** argv) {
     }
     std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
               << not_steerable << " not steerable\n";
+  }
+  // PIM_SETTLE=N: N starts per fallen pose as a state estimator reports them (height off by up
+  // to 1 cm, every joint by up to PIM_SETTLE_DEG degrees, default 3), at three settle tolerances.
+  if (const char* n = std::getenv("PIM_SETTLE")) {
+    const double deg = std::getenv("PIM_SETTLE_DEG") ? std::atof(std::getenv("PIM_SETTLE_DEG")) : 3.0;
+    for (const std::string& name : PoseNames()) {
+      absl::StatusOr<Eigen::VectorXd> fallen = NamedPose(model, ground, name);
+      if (!fallen.ok()) continue;
+      for (const double tolerance : {0.02, 0.05, 0.1}) {
+        std::mt19937 rng(10);
+        std::uniform_real_distribution<double> unit(-1.0, 1.0);
+        int settled = 0, planned = 0, refused = 0;
+        double worst_move = 0.0;
+        for (int i = 0; i < std::atoi(n); ++i) {
+          Eigen::VectorXd q = *fallen;
+          q[1] += 0.01 * unit(rng);
+          for (int d = robot::kBaseDofs; d < q.size(); ++d) q[d] += deg * std::numbers::pi / 180 * unit(rng);
+          QueryParams query = BaseQuery();
+          query.settle_tolerance = tolerance;
+          absl::StatusOr<RecoveryPlan> plan = planner.Plan(q, std::nullopt, standing, query);
+          if (!plan.ok()) {
+            ++refused;
+            continue;
+          }
+          ++settled;
+          worst_move = std::max(worst_move, plan->start_settle.max_move);
+          planned += plan->feasible;
+        }
+        std::cout << name << " +-1 cm, +-" << deg << " deg, settle tolerance " << tolerance << " m: " << settled
+                  << " settle (largest move " << std::setprecision(3) << worst_move << " m), " << planned
+                  << " plan, " << refused << " refused\n";
+      }
+    }
   }
   for (const std::string& name : PoseNames()) {
     absl::StatusOr<Eigen::VectorXd> start = NamedPose(model, ground, name);
