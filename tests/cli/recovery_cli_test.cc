@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -205,6 +206,12 @@ TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
   ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "knee=-5"}),
                      1, "build_limits[knee]");
   ExpectOneErrorLine(build({"--robot", "skeleton5"}), 2, "--surface");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "-0.01"}),
+                     "stability_margin");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "0.3"}),
+                     "stability_margin");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "nan"}),
+                     "stability");
   // Nothing was recorded for the refused builds.
   for (const json& m : CliJson(Cli({"maps", "list", "--json"}))["maps"]) EXPECT_NE(m["name"], "bad");
 }
@@ -467,6 +474,64 @@ TEST_F(RecoveryCliTest, PlansReplayInMuJoCo) {
   ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), "feasible");
   testing::WriteFile(cut, "{}");
   ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), 2, "feasible");
+}
+
+// Margins and settling through the CLI: a query keeps the map's margin or asks for less; a start
+// or goal a few millimetres off the ground is settled and the answer says how far it moved;
+// beyond the tolerance, or with a bad tolerance or margin, one line naming the field. Batch
+// lines take the same keys.
+TEST_F(RecoveryCliTest, MarginsAndSettlingNameTheirFields) {
+  json less = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.01", "--json"}));
+  CheckPlanJson(less, 100, 100, 0.01);
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.05"}), 1,
+                     "stability_margin");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "-1"}), 1,
+                     "stability_margin");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--settle-tolerance", "0.5"}), 1,
+                     "settle");
+
+  json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  json q = prone["waypoints"][0]["q"];
+  q[1] = q[1].get<double>() + 0.005;  // 5 mm above the ground, as an estimator might report it
+  const std::string above = env_->File("above.json");
+  testing::WriteFile(above, json{{"q", q}}.dump());
+  json settled = CliJson(Cli({"plan", "--map", "getup", "--start", above, "--json"}));
+  CheckPlanJson(settled, 100, 100);
+  ASSERT_TRUE(settled.contains("start_settle"));
+  EXPECT_NEAR(settled["start_settle"]["max_move"].get<double>(), 0.005, 0.002);
+  RunResult human = Cli({"plan", "--map", "getup", "--start", above});
+  EXPECT_THAT(human.out, HasSubstr("start settled onto the ground"));
+
+  q[1] = q[1].get<double>() + 0.045;  // 5 cm above: beyond the default 2 cm
+  const std::string far = env_->File("far.json");
+  testing::WriteFile(far, json{{"q", q}}.dump());
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", far}), 1, "settle tolerance");
+  json wide = CliJson(Cli({"plan", "--map", "getup", "--start", far, "--settle-tolerance", "0.1", "--json"}));
+  EXPECT_TRUE(wide["feasible"].get<bool>());
+  EXPECT_NEAR(wide["start_settle"]["max_move"].get<double>(), 0.05, 0.01);
+
+  // A goal: the plan's own standing pose, 3 mm above the ground.
+  json stand = prone["waypoints"].back()["q"];
+  stand[1] = stand[1].get<double>() + 0.003;
+  const std::string goal = env_->File("goal-above.json");
+  testing::WriteFile(goal, json{{"q", stand}}.dump());
+  json to_goal = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
+  EXPECT_TRUE(to_goal["feasible"].get<bool>()) << to_goal.dump().substr(0, 300);
+  ASSERT_TRUE(to_goal.contains("goal_settle"));
+  EXPECT_NEAR(to_goal["goal_settle"]["max_move"].get<double>(), 0.003, 0.002);
+
+  const std::string lines = json{{"id", 1}, {"start", q}, {"settle_tolerance", 0.1}}.dump() + "\n" +
+                            json{{"id", 2}, {"start", q}}.dump() + "\n" +
+                            json{{"id", 3}, {"start", "prone"}, {"stability_margin", 0.5}}.dump() + "\n";
+  RunResult batch = Cli({"plan-batch", "--map", "getup", "-"}, lines);
+  EXPECT_EQ(batch.exit_code, 1);  // some lines failed
+  std::vector<json> answers;
+  std::istringstream out(batch.out);
+  for (std::string line; std::getline(out, line);) answers.push_back(json::parse(line));
+  ASSERT_EQ(answers.size(), 3u) << batch.out;
+  EXPECT_TRUE(answers[0]["feasible"].get<bool>()) << answers[0].dump().substr(0, 300);
+  EXPECT_THAT(answers[1]["error"].dump(), HasSubstr("settle tolerance"));
+  EXPECT_THAT(answers[2]["error"].dump(), HasSubstr("stability_margin"));
 }
 
 TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {

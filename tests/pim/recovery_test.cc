@@ -3,6 +3,7 @@
 // forces, friction cones, torque limits, contacts on the ground, no penetration, one contact
 // change at a time, the stated resolution and the stability margin.
 #include <algorithm>
+#include <time.h>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -267,6 +268,13 @@ TEST_F(RecoveryOnFlat, CurledGetsUpAndSupineFindsNoPath) {
 
 // Onboard callers have deadlines: a deadline that passes is DEADLINE_EXCEEDED, never an
 // "infeasible" answer (a steering cut short proves nothing), and the query stops soon after it.
+// CPU time of the calling thread: what a call did, whatever else the machine ran meanwhile.
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
 TEST_F(RecoveryOnFlat, APassedDeadlineIsAnErrorNotAnAnswer) {
   const Eigen::VectorXd prone = Prone(*model_, *flat_);
   const RecoveryPlanner planner(*map_, *model_, *flat_);
@@ -274,17 +282,30 @@ TEST_F(RecoveryOnFlat, APassedDeadlineIsAnErrorNotAnAnswer) {
   q.deadline = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
   absl::StatusOr<RecoveryPlan> late = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
   EXPECT_EQ(late.status().code(), absl::StatusCode::kDeadlineExceeded) << late.status();
+  // What a whole plan costs, to compare the late answers with (CPU time, so that a loaded
+  // machine descheduling the thread does not count).
+  double full = INFINITY;
+  for (int i = 0; i < 3; ++i) {
+    const double c0 = ThreadCpuSeconds();
+    ASSERT_TRUE(planner.Plan(prone, std::nullopt, *StandingFor(*model_), QueryParams{}).ok());
+    full = std::min(full, ThreadCpuSeconds() - c0);
+  }
+  int late_answers = 0;
   for (int i = 0; i < 20; ++i) {
     q.deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(50 * i);
+    const double c0 = ThreadCpuSeconds();
     absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
-    const auto after = std::chrono::steady_clock::now() - *q.deadline;
+    const double cpu = ThreadCpuSeconds() - c0;
     if (plan.ok()) {
       EXPECT_TRUE(plan->feasible) << plan->reason;  // in time: the real answer
     } else {
+      ++late_answers;
       EXPECT_EQ(plan.status().code(), absl::StatusCode::kDeadlineExceeded) << plan.status();
-      EXPECT_LT(after, std::chrono::milliseconds(20));  // polled between steps, not at the end
+      // Polled between steps, not at the end: a late answer stops well before a whole plan's work.
+      EXPECT_LT(cpu, 0.8 * full) << "whole plan " << full << " s";
     }
   }
+  EXPECT_GT(late_answers, 0);
 }
 
 TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
