@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "core/pim/contact_state.h"
-#include "core/pim/frontier.h"
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
+#include "core/pim/recovery_query.h"
 #include "core/pim/settle.h"
 #include "core/statics/margin.h"
 #include "server/fmt_absl.h"
@@ -30,52 +30,29 @@ std::vector<std::string> ContactNames(const robot::RobotModel& model) {
   return names;
 }
 
-std::string JointList(const robot::RobotModel& model) {
-  std::string out;
-  for (const robot::Joint& j : model.joints()) out += (out.empty() ? "" : ", ") + j.name;
+// The proto's query as the core states it; a configuration keeps its values as sent (the core
+// checks them and names the field).
+pim::RecoveryQuery CoreQuery(const v1::RecoveryQuery& query,
+                             std::optional<std::chrono::steady_clock::time_point> deadline) {
+  pim::RecoveryQuery out;
+  auto vector = [](const v1::Configuration& c) {
+    Eigen::VectorXd q(c.q_size());
+    for (int i = 0; i < c.q_size(); ++i) q[i] = c.q(i);
+    return q;
+  };
+  if (query.start_case() == v1::RecoveryQuery::kStartQ) {
+    out.start = vector(query.start_q());
+  } else {
+    out.start = query.start_named();
+  }
+  if (query.has_goal_q()) out.goal = vector(query.goal_q());
+  for (const auto& [joint, limit] : query.torque_limits()) out.torque_limits[joint] = limit;
+  if (query.has_resolution()) out.resolution = query.resolution();
+  if (query.has_upright_tolerance_deg()) out.upright_tolerance_deg = query.upright_tolerance_deg();
+  if (query.has_stability_margin()) out.stability_margin = query.stability_margin();
+  if (query.has_settle_tolerance()) out.settle_tolerance = query.settle_tolerance();
+  out.deadline = deadline;
   return out;
-}
-
-absl::StatusOr<Eigen::VectorXd> Configuration(std::string_view field, const v1::Configuration& c,
-                                              const robot::RobotModel& model) {
-  if (c.q_size() != model.num_dofs()) {
-    return absl::InvalidArgumentError(fmt::format(
-        "{} must have {} values (x, z, pitch, then {}), got {}", field, model.num_dofs(),
-        JointList(model), c.q_size()));
-  }
-  Eigen::VectorXd q(model.num_dofs());
-  for (int i = 0; i < c.q_size(); ++i) {
-    if (!std::isfinite(c.q(i))) {
-      return absl::InvalidArgumentError(fmt::format("{}[{}] must be finite, got {}", field, i, c.q(i)));
-    }
-    q[i] = c.q(i);
-  }
-  return q;
-}
-
-absl::StatusOr<Eigen::VectorXd> Limits(const v1::RecoveryQuery& query, const RecoveryMap& map) {
-  const robot::RobotModel& model = *map.model;
-  const Eigen::VectorXd& build = map.roadmap.info().build_limits;
-  Eigen::VectorXd limits = build;
-  for (const auto& [joint, limit] : query.torque_limits()) {
-    std::optional<int> j = model.FindJoint(joint);
-    if (!j) {
-      return absl::InvalidArgumentError(fmt::format(
-          "recovery.torque_limits: robot '{}' has no joint {} (joints: {})", model.name(),
-          Quote(joint), JointList(model)));
-    }
-    if (!std::isfinite(limit) || limit <= 0) {
-      return absl::InvalidArgumentError(fmt::format(
-          "recovery.torque_limits[{}] must be a finite number > 0 Nm, got {}", joint, limit));
-    }
-    if (limit > build[*j] * (1 + 1e-12)) {
-      return absl::InvalidArgumentError(fmt::format(
-          "recovery.torque_limits[{}] = {} Nm is above the map's build limit {} Nm for that joint",
-          joint, limit, build[*j]));
-    }
-    limits[*j] = limit;
-  }
-  return limits;
 }
 
 std::string FailureName(pim::Failure f) {
@@ -92,35 +69,6 @@ std::string FailureName(pim::Failure f) {
   return "unknown";
 }
 
-// recovery.stability_margin and recovery.settle_tolerance, checked against the map.
-absl::Status MarginAndSettle(const v1::RecoveryQuery& query, const RecoveryMap& map,
-                             std::string_view map_name, pim::QueryParams& params) {
-  const double build_margin = map.roadmap.info().stability_margin;
-  if (query.has_stability_margin()) {
-    const double m = query.stability_margin();
-    if (!std::isfinite(m) || m < 0 || m > statics::kMaxMargin) {
-      return absl::InvalidArgumentError(fmt::format(
-          "recovery.stability_margin must be in [0, {}] m, got {}", statics::kMaxMargin, m));
-    }
-    if (m > build_margin + 1e-12) {
-      return absl::InvalidArgumentError(fmt::format(
-          "recovery.stability_margin {} m is above the build margin {} m of map {} (its poses "
-          "and torque needs were recorded at that margin); build a map with a larger "
-          "--stability-margin", m, build_margin, Quote(map_name)));
-    }
-    params.stability_margin = m;
-  }
-  if (query.has_settle_tolerance()) {
-    const double t = query.settle_tolerance();
-    if (!std::isfinite(t) || t < 0 || t > pim::kMaxSettleTolerance) {
-      return absl::InvalidArgumentError(fmt::format(
-          "recovery.settle_tolerance must be in [0, {}] m, got {}", pim::kMaxSettleTolerance, t));
-    }
-    params.settle_tolerance = t;
-  }
-  return absl::OkStatus();
-}
-
 void SetSettle(const pim::Settled& settled, const std::vector<std::string>& contact_names,
                const RecoveryPoints& points, v1::Settle* out) {
   out->set_state(pim::StateName(settled.state, contact_names));
@@ -135,91 +83,11 @@ void SetVec(v1::Vec2* out, const Eigen::Vector2d& v) {
   out->set_y(v.y());
 }
 
-}  // namespace
-
-absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
-                                      std::optional<std::chrono::steady_clock::time_point> deadline) {
-  if (request.query_case() != v1::PlanRequest::kRecovery) {
-    return absl::InvalidArgumentError(fmt::format(
-        "query must be recovery for map '{}' (a recovery map), got {}", request.map(),
-        request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
-  }
-  const v1::RecoveryQuery& query = request.recovery();
-  const robot::RobotModel& model = *map.model;
-  const geometry::Surface& ground = *map.surface;
-
-  Eigen::VectorXd start;
-  switch (query.start_case()) {
-    case v1::RecoveryQuery::kStartNamed: {
-      absl::StatusOr<Eigen::VectorXd> q = pim::NamedPose(model, ground, query.start_named());
-      if (!q.ok()) {
-        std::string names;
-        for (const std::string& n : pim::PoseNames()) names += (names.empty() ? "" : ", ") + n;
-        return absl::Status(q.status().code(),
-                            fmt::format("recovery.start_named {}: {} (named poses: {})",
-                                        Quote(query.start_named()), q.status().message(), names));
-      }
-      start = *q;
-      break;
-    }
-    case v1::RecoveryQuery::kStartQ: {
-      absl::StatusOr<Eigen::VectorXd> q = Configuration("recovery.start_q.q", query.start_q(), model);
-      if (!q.ok()) return q.status();
-      start = *q;
-      break;
-    }
-    case v1::RecoveryQuery::START_NOT_SET:
-      return absl::InvalidArgumentError("recovery.start is missing (start_named or start_q)");
-  }
-  std::optional<Eigen::VectorXd> goal;
-  if (query.has_goal_q()) {
-    absl::StatusOr<Eigen::VectorXd> q = Configuration("recovery.goal_q.q", query.goal_q(), model);
-    if (!q.ok()) return q.status();
-    goal = *q;
-  }
-  absl::StatusOr<Eigen::VectorXd> limits = Limits(query, map);
-  if (!limits.ok()) return limits.status();
-  pim::QueryParams params;
-  params.limits = *limits;
-  if (query.has_resolution()) {
-    const double r = query.resolution();
-    if (!std::isfinite(r) || r < 0.001 || r > 1.0) {
-      return absl::InvalidArgumentError(
-          fmt::format("recovery.resolution must be in [0.001, 1] m, got {}", r));
-    }
-    params.resolution = r;
-  }
-  params.deadline = deadline;
-  if (absl::Status tolerances = MarginAndSettle(query, map, request.map(), params); !tolerances.ok()) return tolerances;
-  absl::StatusOr<pim::StandingGoal> standing = pim::StandingFor(model);
-  if (!standing.ok()) {
-    return absl::FailedPreconditionError(fmt::format(
-        "robot '{}' has no standing goal: {}", model.name(), standing.status().message()));
-  }
-  if (query.has_upright_tolerance_deg()) {
-    const double deg = query.upright_tolerance_deg();
-    if (!std::isfinite(deg) || deg <= 0 || deg >= 90) {
-      return absl::InvalidArgumentError(
-          fmt::format("recovery.upright_tolerance_deg must be in (0, 90), got {}", deg));
-    }
-    standing->upright_tolerance = deg * std::numbers::pi / 180.0;
-  }
-  const pim::RecoveryPlanner planner(map.roadmap, model, ground);
-  absl::StatusOr<pim::RecoveryPlan> plan = planner.Plan(start, goal, *standing, params);
-  if (!plan.ok()) return plan.status();
-  if (plan->failure == pim::Failure::kNoPath) {
-    // Say which weak joints stop it (a few more queries, only on this answer; past the
-    // deadline the answer goes without).
-    absl::StatusOr<std::vector<int>> blocking =
-        pim::BlockingJoints(planner, map.roadmap.info().build_limits, start, goal, *standing, params);
-    std::vector<std::string> names;
-    if (blocking.ok()) {
-      for (int j : *blocking) names.push_back(model.joints()[j].name);
-    }
-    if (!names.empty()) {
-      plan->reason += fmt::format("; with {} at the build limit it would plan", fmt::join(names, " or "));
-    }
-  }
+// The answer on the wire: every waypoint with named points, torques, forces and its margin.
+v1::PlanResponse ToProto(const pim::RecoveryAnswer& answer, const robot::RobotModel& model) {
+  const pim::RecoveryPlan* plan = &answer.plan;
+  const Eigen::VectorXd* limits = &answer.limits;
+  const pim::StandingGoal* standing = &answer.standing;
 
   const std::vector<std::string> contact_names = ContactNames(model);
   const RecoveryPoints points(model);
@@ -257,15 +125,47 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
   }
   out->set_stability_margin(plan->stability_margin);
   out->set_upright_tolerance_deg(standing->upright_tolerance * 180.0 / std::numbers::pi);
-  if (query.simulate() && plan->feasible) {
-    absl::StatusOr<v1::Simulation> simulation = SimulateWaypoints(map, plan->waypoints, *limits, *standing, ReplayStop{deadline, nullptr});
-    if (!simulation.ok()) return simulation.status();
-    *out->mutable_simulation() = *std::move(simulation);
-  }
   if (plan->feasible) out->set_min_margin(plan->min_margin);
   if (plan->start_settle.rests) SetSettle(plan->start_settle, contact_names, points, out->mutable_start_settle());
   if (plan->goal_settle && plan->goal_settle->rests) {
     SetSettle(*plan->goal_settle, contact_names, points, out->mutable_goal_settle());
+  }
+  return response;
+}
+
+}  // namespace
+
+absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
+                                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+  if (request.query_case() != v1::PlanRequest::kRecovery) {
+    return absl::InvalidArgumentError(fmt::format(
+        "query must be recovery for map '{}' (a recovery map), got {}", request.map(),
+        request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
+  }
+  const v1::RecoveryQuery& query = request.recovery();
+  const robot::RobotModel& model = *map.model;
+  if (query.start_case() == v1::RecoveryQuery::START_NOT_SET) {
+    return absl::InvalidArgumentError("recovery.start is missing (start_named or start_q)");
+  }
+  absl::StatusOr<pim::RecoveryAnswer> answer =
+      pim::AnswerRecoveryQuery(map.roadmap, model, *map.surface, CoreQuery(query, deadline));
+  if (!answer.ok()) {
+    // The core names the query's field; on the wire it is a field of `recovery`.
+    if (pim::IsQueryFieldError(answer.status())) {
+      std::string message = "recovery." + std::string(answer.status().message());
+      if (query.has_stability_margin() && message.find("build margin") != std::string::npos) {
+        message += fmt::format(" (map {})", Quote(request.map()));
+      }
+      return absl::InvalidArgumentError(message);
+    }
+    return answer.status();
+  }
+  v1::PlanResponse response = ToProto(*answer, model);
+  if (query.simulate() && answer->plan.feasible) {
+    absl::StatusOr<v1::Simulation> simulation = SimulateWaypoints(
+        map, answer->plan.waypoints, answer->limits, answer->standing, ReplayStop{deadline, nullptr});
+    if (!simulation.ok()) return simulation.status();
+    *response.mutable_recovery()->mutable_simulation() = *std::move(simulation);
   }
   return response;
 }

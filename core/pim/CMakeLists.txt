@@ -19,7 +19,8 @@ add_library(foothold_pim
   steering.cc
   named_poses.cc
   settle.cc
-  abilities.cc)
+  abilities.cc
+  recovery_query.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim
