@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/common/quote.h"
 #include "core/geometry/surface_json.h"
 #include "server/records.h"
 #include "server/robots.h"
@@ -131,8 +132,19 @@ grpc::ServerUnaryReactor* RegistryService::ListRobots(grpc::CallbackServerContex
   if (!rows.ok()) return Reply(ctx, "ListRobots", rows.status());
   for (const storage::RobotRow& row : *rows) {
     absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = maps_.RobotFor(row.name);
-    if (!model.ok()) return Reply(ctx, "ListRobots", model.status());
-    *response->add_robots() = RobotFromRow(row, **model);
+    if (model.ok()) {
+      *response->add_robots() = RobotFromRow(row, **model);
+      continue;
+    }
+    // One stored robot that no longer parses must not hide the others: listed without its
+    // joints and contacts (its builds say why).
+    spdlog::error("rpc ListRobots: {}", BoundMessage(model.status().message()));
+    v1::Robot* r = response->add_robots();
+    r->set_name(row.name);
+    r->set_content_hash(row.content_hash);
+    r->set_urdf(row.urdf);
+    r->set_contacts_json(row.contacts_json);
+    r->set_created_unix_ms(row.created_ms);
   }
   return Reply(ctx, "ListRobots", absl::OkStatus());
 }

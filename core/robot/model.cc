@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/quote.h"
 
 namespace foothold::robot {
 namespace {
@@ -124,56 +125,113 @@ Vec2 RobotModel::distal_point(int link) const {
   return best;
 }
 
+namespace {
+
+// "link 'shin' mass must be in [1e-06, 10000] kg, got 1e+308".
+absl::Status CheckRange(const std::string& what, double value, double lo, double hi,
+                        const std::string& unit) {
+  if (value >= lo && value <= hi) return absl::OkStatus();  // false for NaN
+  return Invalid(absl::StrCat(what, " must be in [", lo, ", ", hi, "]", unit.empty() ? "" : " ",
+                              unit, ", got ", value));
+}
+
+absl::Status CheckPoint(const std::string& what, const Vec2& p) {
+  if (Finite(p) && p.cwiseAbs().maxCoeff() <= kMaxLength) return absl::OkStatus();
+  return Invalid(absl::StrCat(what, " must be finite and within ", kMaxLength,
+                              " m of its link's origin, got (", p.x(), ", ", p.y(), ")"));
+}
+
+absl::Status CheckName(const char* kind, const std::string& name, std::set<std::string>& seen) {
+  bool printable = !name.empty() && name.size() <= kMaxNameBytes;
+  for (char c : name) printable = printable && static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+  if (!printable) {
+    return Invalid(absl::StrCat(kind, " name ", QuoteText(name), " must be 1 to ", kMaxNameBytes,
+                                " bytes without control characters"));
+  }
+  if (!seen.insert(name).second) return Invalid(absl::StrCat("duplicate ", kind, " name ", QuoteText(name)));
+  return absl::OkStatus();
+}
+
+absl::Status CheckLink(const Link& l, std::set<std::string>& names) {
+  if (absl::Status s = CheckName("link", l.name, names); !s.ok()) return s;
+  const std::string what = absl::StrCat("link ", QuoteText(l.name));
+  if (!(l.mass >= kMinMass && l.mass <= kMaxMass)) {
+    return Invalid(absl::StrCat(what, " must have a positive mass in [", kMinMass, ", ", kMaxMass,
+                                "] kg, got ", l.mass));
+  }
+  if (absl::Status s = CheckRange(what + " inertia", l.inertia, 0.0, kMaxInertia, "kg m^2"); !s.ok()) {
+    return s;
+  }
+  return CheckPoint(what + " centre of mass", l.com);
+}
+
+absl::Status CheckJoint(const Joint& j, std::set<std::string>& names) {
+  if (absl::Status s = CheckName("joint", j.name, names); !s.ok()) return s;
+  const std::string what = absl::StrCat("joint ", QuoteText(j.name));
+  if (absl::Status s = CheckPoint(what + " origin", j.origin); !s.ok()) return s;
+  if (!std::isfinite(j.offset)) return Invalid(absl::StrCat(what, " has a non-finite origin angle"));
+  if (j.direction != 1.0 && j.direction != -1.0) {
+    return Invalid(absl::StrCat(what, " direction must be +1 or -1"));
+  }
+  const bool continuous = std::isinf(j.lower) && j.lower < 0 && std::isinf(j.upper) && j.upper > 0;
+  if (!continuous && !(std::abs(j.lower) <= kMaxJointAngle && std::abs(j.upper) <= kMaxJointAngle &&
+                       j.lower <= j.upper)) {
+    return Invalid(absl::StrCat(what, " limits must satisfy lower <= upper within +-", kMaxJointAngle,
+                                " rad (or both be infinite, a continuous joint), got lower ",
+                                j.lower, ", upper ", j.upper));
+  }
+  return CheckRange(what + " torque limit", j.torque_limit, kMinTorque, kMaxTorque, "Nm");
+}
+
+absl::Status CheckContact(const ContactPoint& c, int num_links, std::set<std::string>& names) {
+  if (absl::Status s = CheckName("contact", c.name, names); !s.ok()) return s;
+  const std::string what = absl::StrCat("contact ", QuoteText(c.name));
+  if (c.link < 0 || c.link >= num_links) {
+    return Invalid(absl::StrCat(what, " is on link index ", c.link, ", which does not exist"));
+  }
+  return CheckPoint(what + " position", c.local);
+}
+
+absl::Status CheckParts(const std::string& name, const std::vector<Link>& links,
+                        const std::vector<Joint>& joints, const std::vector<ContactPoint>& contacts,
+                        double default_friction) {
+  const std::string robot = absl::StrCat("robot ", QuoteText(name));
+  if (joints.empty()) return Invalid(absl::StrCat(robot, " has no joints"));
+  if (joints.size() > static_cast<std::size_t>(kMaxJoints)) {
+    return Invalid(absl::StrCat(robot, " has ", joints.size(), " joints; at most ", kMaxJoints,
+                                " are supported"));
+  }
+  if (links.size() != joints.size() + 1) {
+    return Invalid(absl::StrCat(robot, ": a chain of ", joints.size(), " joints needs ",
+                                joints.size() + 1, " links, got ", links.size()));
+  }
+  if (contacts.size() > static_cast<std::size_t>(kMaxContacts)) {
+    return Invalid(absl::StrCat(robot, " has ", contacts.size(), " contact points; at most ",
+                                kMaxContacts, " are supported (contact states are a bit mask)"));
+  }
+  std::set<std::string> names;
+  for (const Link& l : links) {
+    if (absl::Status s = CheckLink(l, names); !s.ok()) return s;
+  }
+  names.clear();
+  for (const Joint& j : joints) {
+    if (absl::Status s = CheckJoint(j, names); !s.ok()) return s;
+  }
+  names.clear();
+  for (const ContactPoint& c : contacts) {
+    if (absl::Status s = CheckContact(c, static_cast<int>(links.size()), names); !s.ok()) return s;
+  }
+  return CheckRange("friction", default_friction, 0.0, kMaxFriction, "");
+}
+
+}  // namespace
+
 absl::StatusOr<RobotModel> MakeRobotModel(std::string name, std::vector<Link> links,
                                           std::vector<Joint> joints,
                                           std::vector<ContactPoint> contacts,
                                           double default_friction) {
-  if (joints.empty()) return Invalid(absl::StrCat("robot '", name, "' has no joints"));
-  if (links.size() != joints.size() + 1) {
-    return Invalid(absl::StrCat("robot '", name, "': a chain of ", joints.size(),
-                                " joints needs ", joints.size() + 1, " links, got ",
-                                links.size()));
-  }
-  std::set<std::string> names;
-  for (const Link& l : links) {
-    if (!names.insert(l.name).second) return Invalid(absl::StrCat("duplicate link name '", l.name, "'"));
-    if (!std::isfinite(l.mass) || l.mass <= 0.0) {
-      return Invalid(absl::StrCat("link '", l.name, "' must have a positive mass, got ", l.mass));
-    }
-    if (!std::isfinite(l.inertia) || l.inertia < 0.0) {
-      return Invalid(absl::StrCat("link '", l.name, "' has a negative inertia: ", l.inertia));
-    }
-    if (!Finite(l.com)) return Invalid(absl::StrCat("link '", l.name, "' has a non-finite centre of mass"));
-  }
-  names.clear();
-  for (const Joint& j : joints) {
-    if (!names.insert(j.name).second) return Invalid(absl::StrCat("duplicate joint name '", j.name, "'"));
-    if (!Finite(j.origin) || !std::isfinite(j.offset)) {
-      return Invalid(absl::StrCat("joint '", j.name, "' has a non-finite origin"));
-    }
-    if (j.direction != 1.0 && j.direction != -1.0) {
-      return Invalid(absl::StrCat("joint '", j.name, "' direction must be +1 or -1"));
-    }
-    if (std::isnan(j.lower) || std::isnan(j.upper) || j.lower > j.upper) {
-      return Invalid(absl::StrCat("joint '", j.name, "' has lower limit ", j.lower,
-                                  " above upper limit ", j.upper));
-    }
-    if (!(j.torque_limit > 0.0)) {
-      return Invalid(absl::StrCat("joint '", j.name, "' must have a positive torque limit, got ",
-                                  j.torque_limit));
-    }
-  }
-  names.clear();
-  for (const ContactPoint& c : contacts) {
-    if (!names.insert(c.name).second) return Invalid(absl::StrCat("duplicate contact name '", c.name, "'"));
-    if (c.link < 0 || c.link >= static_cast<int>(links.size())) {
-      return Invalid(absl::StrCat("contact '", c.name, "' is on link index ", c.link,
-                                  ", which does not exist"));
-    }
-    if (!Finite(c.local)) return Invalid(absl::StrCat("contact '", c.name, "' has a non-finite position"));
-  }
-  if (!std::isfinite(default_friction) || default_friction < 0.0) {
-    return Invalid(absl::StrCat("friction must be >= 0, got ", default_friction));
+  if (absl::Status s = CheckParts(name, links, joints, contacts, default_friction); !s.ok()) {
+    return s;
   }
 
   RobotModel m;

@@ -13,6 +13,7 @@
 #ifndef FOOTHOLD_CORE_ROBOT_MODEL_H_
 #define FOOTHOLD_CORE_ROBOT_MODEL_H_
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,6 +29,21 @@ using Vec2 = Eigen::Vector2d;
 
 inline constexpr double kGravity = 9.81;  // m/s^2, along -z
 inline constexpr int kBaseDofs = 3;       // x, z, pitch
+
+// The physical ranges MakeRobotModel enforces: what a planar robot that uses contact to move
+// can be. Beyond them the statics overflow or lose their precision (a 1e308 kg link made every
+// torque ratio NaN), or a build cannot finish in useful time (a 1000-joint chain).
+inline constexpr int kMaxJoints = 32;
+inline constexpr int kMaxContacts = 16;               // contact states are a bit mask
+inline constexpr std::size_t kMaxNameBytes = 64;      // link, joint and contact names
+inline constexpr double kMinMass = 1e-6;              // kg, per model link
+inline constexpr double kMaxMass = 1e4;               // kg, per model link
+inline constexpr double kMaxInertia = 1e4;            // kg m^2
+inline constexpr double kMaxLength = 100.0;           // m: any coordinate of a point on a link
+inline constexpr double kMinTorque = 1e-3;            // Nm, a joint's torque limit
+inline constexpr double kMaxTorque = 1e4;             // Nm
+inline constexpr double kMaxJointAngle = 6.2831853072;  // rad: |limit| of a revolute joint
+inline constexpr double kMaxFriction = 10.0;          // Coulomb coefficient
 
 struct Link {
   std::string name;
@@ -110,10 +126,12 @@ class RobotModel {
   double total_mass_ = 0.0;
 };
 
-// Validate and build a model. Errors (InvalidArgument, naming the item): no joints, links not
-// one more than joints, non-positive or non-finite mass, negative inertia, non-finite geometry,
-// lower > upper, non-positive torque limit, a contact on a link that does not exist, duplicate
-// names, negative friction.
+// Validate and build a model. Errors (InvalidArgument, naming the item and the range): no
+// joints or more than kMaxJoints, links not one more than joints, more than kMaxContacts
+// contacts, a name empty, longer than kMaxNameBytes or with control characters, duplicate
+// names, a mass, inertia, coordinate, torque limit or friction outside its range above, joint
+// limits other than lower <= upper within +-kMaxJointAngle (or both infinite: a continuous
+// joint), a contact on a link that does not exist.
 absl::StatusOr<RobotModel> MakeRobotModel(std::string name, std::vector<Link> links,
                                           std::vector<Joint> joints,
                                           std::vector<ContactPoint> contacts,

@@ -7,6 +7,8 @@
 #include <tinyxml.h>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/quote.h"
+#include "core/robot/urdf_numbers.h"
 
 namespace foothold::robot {
 namespace {
@@ -30,6 +32,7 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
   if (robot == nullptr || std::string(robot->Value()) != "robot") {
     return Invalid("malformed URDF: the root element must be <robot>");
   }
+  if (absl::Status numbers = CheckUrdfNumbers(*robot); !numbers.ok()) return numbers;
   UrdfChain chain;
   if (const char* n = robot->Attribute("name")) chain.robot_name = n;
 
@@ -38,7 +41,7 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
        e = e->NextSiblingElement("link")) {
     const char* n = e->Attribute("name");
     if (n == nullptr) return Invalid("malformed URDF: a <link> has no name");
-    if (!links.insert(n).second) return Invalid(absl::StrCat("URDF link '", n, "' is defined twice"));
+    if (!links.insert(n).second) return Invalid(absl::StrCat("URDF link ", QuoteText(n), " is defined twice"));
   }
   std::vector<JointRef> joints;
   std::set<std::string> joint_names;
@@ -49,45 +52,45 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
     if (n == nullptr) return Invalid("malformed URDF: a <joint> has no name");
     j.name = n;
     if (!joint_names.insert(j.name).second) {
-      return Invalid(absl::StrCat("URDF joint '", j.name, "' is defined twice"));
+      return Invalid(absl::StrCat("URDF joint ", QuoteText(j.name), " is defined twice"));
     }
     const TiXmlElement* p = e->FirstChildElement("parent");
     const TiXmlElement* c = e->FirstChildElement("child");
     if (p == nullptr || p->Attribute("link") == nullptr || c == nullptr ||
         c->Attribute("link") == nullptr) {
-      return Invalid(absl::StrCat("malformed URDF: joint '", j.name,
-                                  "' needs <parent link=...> and <child link=...>"));
+      return Invalid(absl::StrCat("malformed URDF: joint ", QuoteText(j.name),
+                                  " needs <parent link=...> and <child link=...>"));
     }
     j.parent = p->Attribute("link");
     j.child = c->Attribute("link");
     for (const std::string* l : {&j.parent, &j.child}) {
       if (links.count(*l) == 0) {
-        return Invalid(absl::StrCat("URDF joint '", j.name, "' refers to link '", *l,
-                                    "', which does not exist"));
+        return Invalid(absl::StrCat("URDF joint ", QuoteText(j.name), " refers to link ", QuoteText(*l),
+                                    ", which does not exist"));
       }
     }
     joints.push_back(j);
   }
   if (links.empty()) return Invalid("URDF has no links");
-  if (joints.empty()) return Invalid(absl::StrCat("robot '", chain.robot_name, "' has no joints"));
+  if (joints.empty()) return Invalid(absl::StrCat("robot ", QuoteText(chain.robot_name), " has no joints"));
 
   std::map<std::string, const JointRef*> parent_joint;  // child link -> joint
   std::map<std::string, const JointRef*> child_joint;   // parent link -> joint
   for (const JointRef& j : joints) {
     if (j.parent == j.child) {
-      return Invalid(absl::StrCat("URDF joint '", j.name, "' connects link '", j.parent,
-                                  "' to itself (a cycle)"));
+      return Invalid(absl::StrCat("URDF joint ", QuoteText(j.name), " connects link ", QuoteText(j.parent),
+                                  " to itself (a cycle)"));
     }
     auto [it, fresh] = parent_joint.emplace(j.child, &j);
     if (!fresh) {
-      return Invalid(absl::StrCat("link '", j.child, "' is the child of both joints '",
-                                  it->second->name, "' and '", j.name,
-                                  "': the links form a cycle or are not a chain"));
+      return Invalid(absl::StrCat("link ", QuoteText(j.child), " is the child of both joints ",
+                                  QuoteText(it->second->name), " and ", QuoteText(j.name),
+                                  ": the links form a cycle or are not a chain"));
     }
     auto [it2, fresh2] = child_joint.emplace(j.parent, &j);
     if (!fresh2) {
-      return Invalid(absl::StrCat("not a chain: link '", j.parent, "' has two child joints, '",
-                                  it2->second->name, "' and '", j.name, "'"));
+      return Invalid(absl::StrCat("not a chain: link ", QuoteText(j.parent), " has two child joints, ",
+                                  QuoteText(it2->second->name), " and ", QuoteText(j.name)));
     }
   }
   std::vector<std::string> roots;
@@ -96,8 +99,8 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
   }
   if (roots.empty()) return Invalid("the URDF joints form a cycle: no link is the root");
   if (roots.size() > 1) {
-    return Invalid(absl::StrCat("not one chain: links '", roots[0], "' and '", roots[1],
-                                "' both have no parent joint"));
+    return Invalid(absl::StrCat("not one chain: links ", QuoteText(roots[0]), " and ", QuoteText(roots[1]),
+                                " both have no parent joint"));
   }
   // Walk from the root; with one parent per link and one root, anything unvisited is a cycle.
   std::string link = roots[0];
@@ -113,8 +116,8 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
       bool seen = false;
       for (const std::string& c : chain.links) seen = seen || c == l;
       if (!seen) {
-        return Invalid(absl::StrCat("the URDF joints form a cycle through link '", l,
-                                    "', which is not reachable from the root '", roots[0], "'"));
+        return Invalid(absl::StrCat("the URDF joints form a cycle through link ", QuoteText(l),
+                                    ", which is not reachable from the root ", QuoteText(roots[0])));
       }
     }
   }

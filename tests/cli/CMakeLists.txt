@@ -14,3 +14,6 @@ set_tests_properties(client_package_test PROPERTIES LABELS "package" TIMEOUT 300
 
 # Recovery maps end to end (robots, recovery build, masked plans, batch, restart).
 foothold_test(recovery_cli_test SOURCES recovery_cli_test.cc LIBS foothold_test_cli)
+
+# Issue 15: the inputs that crashed or wedged footholdd, end to end.
+foothold_test(hardening_cli_test SOURCES hardening_cli_test.cc LIBS foothold_test_cli foothold_storage)

@@ -1,11 +1,17 @@
 #include "core/robot/model.h"
 
+#include <limits>
+#include <string>
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "core/robot/skeleton5.h"
 
 namespace foothold::robot {
 namespace {
+
+using ::testing::HasSubstr;
 
 TEST(Skeleton5, LoadsWithDocumentedParameters) {
   auto m = skeleton5::Load(FOOTHOLD_DEPLOY_DIR);
@@ -87,6 +93,96 @@ TEST(MakeRobotModel, RejectsBadModels) {
   ASSERT_FALSE(c.ok());
   EXPECT_NE(c.status().message().find("contact 'x'"), std::string::npos);
   EXPECT_FALSE(MakeRobotModel("r", links, {j}, {}, -0.1).ok());
+}
+
+// Issue 15, defect 1: a link of 1e308 kg made every torque ratio NaN and the daemon crashed in
+// the statics. Every number has a physical range, and the message names the field and it.
+TEST(MakeRobotModel, RefusesNumbersOutsideTheirPhysicalRange) {
+  const std::vector<Link> links = {{"a", 1.0, Vec2(0, 0.5), 0.1}, {"b", 1.0, Vec2(0, 0.5), 0.1}};
+  const Joint j{"j", Vec2(0, 1), 0, 1, -1, 1, 10};
+  const std::vector<ContactPoint> tip = {{"tip", 1, Vec2(0, 1)}};
+  auto message = [](const absl::StatusOr<RobotModel>& m) {
+    EXPECT_FALSE(m.ok());
+    return m.ok() ? std::string() : std::string(m.status().message());
+  };
+  auto with_link = [&](Link l) {
+    std::vector<Link> out = links;
+    out[1] = l;
+    return MakeRobotModel("r", out, {j}, tip, 0.5);
+  };
+  auto with_joint = [&](Joint k) { return MakeRobotModel("r", links, {k}, tip, 0.5); };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double mass : {1e308, 2e307, 1e5, nan, 1e-9, -1.0}) {
+    EXPECT_THAT(message(with_link({"b", mass, Vec2(0, 0.5), 0.1})),
+                HasSubstr("link 'b' must have a positive mass in [1e-06, 10000] kg, got"))
+        << mass;
+  }
+  EXPECT_THAT(message(with_link({"b", 1.0, Vec2(0, 0.5), 1e6})),
+              HasSubstr("link 'b' inertia must be in [0, 10000] kg m^2, got 1e+06"));
+  EXPECT_THAT(message(with_link({"b", 1.0, Vec2(0, 1e3), 0.1})),
+              HasSubstr("link 'b' centre of mass must be finite and within 100 m"));
+  Joint far = j;
+  far.origin = Vec2(1e9, 0);
+  EXPECT_THAT(message(with_joint(far)), HasSubstr("joint 'j' origin must be finite and within 100 m"));
+  for (double limit : {1e-320, 1e-4, 1e5, 1e20, inf, nan}) {
+    Joint t = j;
+    t.torque_limit = limit;
+    EXPECT_THAT(message(with_joint(t)), HasSubstr("joint 'j' torque limit must be in [0.001, 10000] Nm"))
+        << limit;
+  }
+  Joint wide = j;
+  wide.upper = 100;
+  EXPECT_THAT(message(with_joint(wide)), HasSubstr("joint 'j' limits must satisfy lower <= upper"));
+  Joint half_open = j;
+  half_open.upper = inf;
+  EXPECT_THAT(message(with_joint(half_open)), HasSubstr("or both be infinite"));
+  Joint continuous = j;
+  continuous.lower = -inf;
+  continuous.upper = inf;
+  EXPECT_TRUE(with_joint(continuous).ok());
+  EXPECT_THAT(message(MakeRobotModel("r", links, {j}, {{"tip", 1, Vec2(nan, 0)}}, 0.5)),
+              HasSubstr("contact 'tip' position must be finite"));
+  EXPECT_THAT(message(MakeRobotModel("r", links, {j}, tip, 50.0)),
+              HasSubstr("friction must be in [0, 10], got 50"));
+}
+
+TEST(MakeRobotModel, BoundsTheRobotsSize) {
+  auto chain = [](int joints, int contacts) {
+    std::vector<Link> links;
+    std::vector<Joint> js;
+    std::vector<ContactPoint> cs;
+    for (int i = 0; i <= joints; ++i) links.push_back({"l" + std::to_string(i), 1.0, Vec2(0, 0.05), 0.0});
+    for (int i = 0; i < joints; ++i) js.push_back({"j" + std::to_string(i), Vec2(0, 0.1), 0, 1, -1, 1, 10});
+    for (int i = 0; i < contacts; ++i) cs.push_back({"c" + std::to_string(i), 0, Vec2(0.01 * i, 0)});
+    return MakeRobotModel("chain", links, js, cs, 0.5);
+  };
+  EXPECT_TRUE(chain(kMaxJoints, kMaxContacts).ok());
+  for (int n : {kMaxJoints + 1, 50, 1000}) {
+    absl::StatusOr<RobotModel> m = chain(n, 2);
+    ASSERT_FALSE(m.ok()) << n;
+    EXPECT_THAT(std::string(m.status().message()),
+                HasSubstr(std::to_string(n) + " joints; at most 32 are supported"));
+  }
+  absl::StatusOr<RobotModel> many = chain(4, kMaxContacts + 1);
+  ASSERT_FALSE(many.ok());
+  EXPECT_THAT(std::string(many.status().message()), HasSubstr("17 contact points; at most 16"));
+}
+
+// Names go into every message about their item: they are bounded, and quoted bounded.
+TEST(MakeRobotModel, NamesAreShortPrintableAndQuotedBounded) {
+  const std::vector<Link> links = {{"a", 1.0, Vec2(0, 0.5), 0.1}, {"b", 1.0, Vec2(0, 0.5), 0.1}};
+  const Joint j{std::string(1 << 20, 'k'), Vec2(0, 1), 0, 1, -1, 1, 10};
+  absl::StatusOr<RobotModel> m = MakeRobotModel("r", links, {j}, {}, 0.5);
+  ASSERT_FALSE(m.ok());
+  EXPECT_LT(m.status().message().size(), 300u) << m.status().message().substr(0, 300);
+  EXPECT_THAT(std::string(m.status().message()), HasSubstr("(1048576 bytes) must be 1 to 64 bytes"));
+  Joint tab = j;
+  tab.name = "kn\nee";
+  tab.name[2] = '\n';
+  m = MakeRobotModel("r", links, {tab}, {}, 0.5);
+  ASSERT_FALSE(m.ok());
+  EXPECT_THAT(std::string(m.status().message()), HasSubstr("'kn\\x0aee'"));
 }
 
 }  // namespace

@@ -126,6 +126,54 @@ TEST(UrdfImport, Errors) {
   EXPECT_THAT(Error(Robot(a + b + no_effort)), HasSubstr("joint 'j' needs <limit effort"));
 }
 
+// Issue 15: urdfdom reads a number it cannot parse as 0, so "nan" was reported as "got 0"; and
+// a 1e308 kg link was registered (the daemon then crashed building its map).
+TEST(UrdfImport, NumbersAreCheckedAsWritten) {
+  const std::string a = LinkXml("a", 1), b = LinkXml("b", 2);
+  auto with_mass = [&](const std::string& text) {
+    std::string link = LinkXml("b", 2);
+    link.replace(link.find("2.000000"), 8, text);
+    return Robot(a + link + JointXml("j", "a", "b"));
+  };
+  for (const char* text : {"nan", "NaN", "inf", "1e999", "abc", "0x10", "1 2"}) {
+    EXPECT_THAT(Error(with_mass(text)), HasSubstr(std::string("URDF link 'b' <mass value=...>: '") +
+                                                  text + "' is not a finite number"))
+        << text;
+  }
+  EXPECT_THAT(Error(with_mass("1e308")),
+              HasSubstr("link 'b' must have a positive mass in [1e-06, 10000] kg, got 1e+308"));
+  EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b", "0 -1 0", "revolute", "0 0 nan"))),
+              HasSubstr("URDF joint 'j' <origin xyz=...>: '0 0 nan' is not 3 finite numbers"));
+  std::string effort = JointXml("j", "a", "b");
+  effort.replace(effort.find("effort=\"50\""), 11, "effort=\"1e20\"");
+  EXPECT_THAT(Error(Robot(a + b + effort)),
+              HasSubstr("joint 'j' torque limit must be in [0.001, 10000] Nm, got 1e+20"));
+}
+
+// Surfaces refuse unknown keys; so does the contacts sidecar (a typo was silently ignored).
+TEST(UrdfImport, SidecarRefusesUnknownKeys) {
+  const std::string urdf = Robot(LinkXml("a", 1) + LinkXml("b", 2) + JointXml("j", "a", "b"));
+  EXPECT_THAT(Error(urdf, R"({"contacts": [], "frction": 0.6})"),
+              HasSubstr("contacts sidecar has unknown field 'frction' (expected one of: robot, "
+                        "friction, contacts)"));
+  EXPECT_THAT(Error(urdf, R"({"contacts": [{"name": "tip", "link": "b", "position": [0, 0], "pos": 1}]})"),
+              HasSubstr("contacts[0] has unknown field 'pos'"));
+  const std::string long_key = std::string(1 << 20, 'x');
+  const std::string message = Error(urdf, "{\"contacts\": [], \"" + long_key + "\": 1}");
+  EXPECT_LT(message.size(), 300u);
+  EXPECT_THAT(message, HasSubstr("(1048576 bytes)"));
+}
+
+TEST(UrdfImport, AThousandJointChainIsRefused) {
+  std::string body = LinkXml("l0", 1);
+  for (int i = 1; i <= 1000; ++i) {
+    body += LinkXml("l" + std::to_string(i), 1) +
+            JointXml("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i));
+  }
+  EXPECT_THAT(Error(Robot(body), R"({"contacts": []})"),
+              HasSubstr("has 1000 joints; at most 32 are supported"));
+}
+
 TEST(UrdfImport, MissingFileIsNotFound) {
   auto m = LoadRobotFiles("/nonexistent/robot.urdf", "/nonexistent/c.json");
   ASSERT_FALSE(m.ok());

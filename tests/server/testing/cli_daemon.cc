@@ -19,9 +19,10 @@ RunResult CliDaemon::Cli(std::vector<std::string> args, const std::string& input
   return Run(args, input);
 }
 
-int CliDaemon::Restart() {
+int CliDaemon::Restart(const std::function<void()>& while_stopped) {
   const int code = daemon_->Stop(SIGTERM);
   daemon_.reset();  // its lock on the database must be gone first
+  if (while_stopped) while_stopped();
   daemon_ = std::make_unique<Daemon>(dir_.File("foothold.db"), dir_.path().string(), args_);
   return code;
 }

@@ -3,6 +3,7 @@
 #ifndef FOOTHOLD_TESTS_SERVER_TESTING_CLI_DAEMON_H_
 #define FOOTHOLD_TESTS_SERVER_TESTING_CLI_DAEMON_H_
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,8 +23,9 @@ class CliDaemon {
   // Runs `foothold --server ADDRESS args...` with `input` on stdin.
   RunResult Cli(std::vector<std::string> args, const std::string& input = "") const;
   // SIGTERM, then a new daemon on the same database and arguments; returns the old one's
-  // exit code (0 when it drained cleanly).
-  int Restart();
+  // exit code (0 when it drained cleanly). `while_stopped` runs between the two (to change
+  // the database behind the daemon's back).
+  int Restart(const std::function<void()>& while_stopped = {});
 
   std::string File(const std::string& name) const { return dir_.File(name); }
   const TempDir& dir() const { return dir_; }
