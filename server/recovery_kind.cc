@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/pim/build_check.h"
 #include "core/pim/build_estimate.h"
 #include "core/pim/builder.h"
 #include "server/fmt_absl.h"
@@ -69,13 +70,19 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
       return absl::InvalidArgumentError(fmt::format(
           "spec.recovery.build_limits: robot '{}' has no joint {}", spec.robot, Quote(joint)));
     }
-    if (!std::isfinite(limit) || limit <= 0) {
+    if (!(limit >= robot::kMinTorque && limit <= robot::kMaxTorque)) {
       return absl::InvalidArgumentError(fmt::format(
-          "spec.recovery.build_limits[{}] must be a finite number > 0, got {}", joint, limit));
+          "spec.recovery.build_limits[{}] must be in [{}, {}] Nm, got {}", joint,
+          robot::kMinTorque, robot::kMaxTorque, limit));
     }
     spec.build_limits[joint] = limit;
   }
   spec.seed = params.has_seed() ? params.seed() : 1;
+  // The rest of what BuildRoadmap would refuse (the limits' spread), before any record exists.
+  if (absl::Status check = pim::CheckBuildParams(**model, surface, BuildParams(spec, **model));
+      !check.ok()) {
+    return absl::InvalidArgumentError(fmt::format("spec.recovery: {}", check.message()));
+  }
   // Before any record exists: a too-fine step is refused with the size it could reach.
   if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model), max_bytes);
       !size.ok()) {

@@ -10,6 +10,7 @@ add_library(foothold_pim
   pseudo_inverse.cc
   balance.cc
   builder.cc
+  build_check.cc
   build_estimate.cc
   densify.cc
   frontier.cc

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/kinematics/kinematics.h"
+#include "core/pim/build_check.h"
 
 namespace foothold::pim {
 namespace {
@@ -273,11 +274,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
 }
 
 absl::StatusOr<Roadmap> Builder::Run() {
-  const int n = model_.num_contacts();
-  if (n < 1 || n > kMaxContacts) {
-    return absl::InvalidArgumentError(absl::StrCat("the robot has ", n, " contact points; 1 to ",
-                                                   kMaxContacts, " are supported"));
-  }
+  const int n = model_.num_contacts();  // within [1, kMaxContacts]: CheckBuildParams
   const int num_states = (1 << n) - 1;
   std::vector<StateWork> work(num_states);
   for (int i = 0; i < num_states; ++i) work[i].state = static_cast<ContactState>(i + 1);
@@ -450,27 +447,8 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
                                      const geometry::Surface& surface,
                                      const RecoveryBuildParams& params,
                                      const RecoveryBuildOptions& options) {
-  if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
-    return absl::InvalidArgumentError(
-        "surface: a recovery map needs a single open ground profile ({\"profile\": ...})");
-  }
-  if (!(params.sampling.step > 0.0) || !std::isfinite(params.sampling.step)) {
-    return absl::InvalidArgumentError("lattice step must be a positive number of metres");
-  }
-  if (!(params.reach.resolution > 0.0) || !std::isfinite(params.reach.resolution)) {
-    return absl::InvalidArgumentError("resolution must be a positive number of metres");
-  }
+  if (absl::Status valid = CheckBuildParams(model, surface, params); !valid.ok()) return valid;
   Eigen::VectorXd limits = params.build_limits.size() == 0 ? model.torque_limits() : params.build_limits;
-  if (limits.size() != model.num_joints()) {
-    return absl::InvalidArgumentError(absl::StrCat("build limits: expected ", model.num_joints(),
-                                                   " values, got ", limits.size()));
-  }
-  for (int j = 0; j < limits.size(); ++j) {
-    if (!(limits[j] > 0.0) || !std::isfinite(limits[j])) {
-      return absl::InvalidArgumentError(absl::StrCat("build limit of joint ", model.joints()[j].name,
-                                                     " must be positive and finite"));
-    }
-  }
   Builder builder(model, surface, params, options, std::move(limits));
   return builder.Run();
 }

@@ -40,6 +40,12 @@ void WriteRobot(const CliDaemon& env, const std::string& name, const std::string
   if (contacts_out) *contacts_out = json::parse(contacts).dump();
 }
 
+// One daemon for the tests that need no daemon of their own (destroyed at exit: SIGKILL).
+CliDaemon& Shared() {
+  static CliDaemon* env = new CliDaemon("harden-shared");
+  return *env;
+}
+
 void ExpectServing(const CliDaemon& env) {
   RunResult health = env.Cli({"health"});
   EXPECT_EQ(health.exit_code, 0) << health.err << "\n" << const_cast<CliDaemon&>(env).daemon().log();
@@ -84,6 +90,23 @@ TEST(HardeningCli, AStoredRobotThatNoLongerParsesIsRefusedNotBuilt) {
   EXPECT_EQ(list.exit_code, 0) << list.err;
   EXPECT_THAT(list.out, HasSubstr("skeleton5"));
   EXPECT_THAT(list.out, HasSubstr("heavy"));
+}
+
+// Defect 4: a huge build limit silently gave a useless map (64 vertices instead of about 1 133,
+// and prone had no path). Refused before any record is made, naming the field and the range.
+TEST(HardeningCli, AHugeBuildLimitIsRefusedBeforeBuilding) {
+  CliDaemon& env = Shared();
+  auto build = [&](std::vector<std::string> limits) {
+    std::vector<std::string> args = {"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
+                                     "--surface", "flat", "--name", "useless"};
+    for (const std::string& l : limits) args.insert(args.end(), {"--build-limit", l});
+    return env.Cli(args);
+  };
+  ExpectOneErrorLine(build({"elbow=1e20"}), 1,
+                     "spec.recovery.build_limits[elbow] must be in [0.001, 10000] Nm, got 1e+20");
+  ExpectOneErrorLine(build({"knee=0.005"}), 1, "build limits span more than a factor 10000");
+  RunResult show = env.Cli({"maps", "show", "useless"});
+  ExpectOneErrorLine(show, 1, "does not exist");
 }
 
 }  // namespace
