@@ -73,6 +73,11 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     return ParseNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.cache_mb);
   } else if (key == "map-max-mb") {
     return ParseNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.map_max_mb);
+  } else if (key == "map-max-minutes") {
+    double m = 0;
+    absl::Status st = ParseNumber(key, value, 0.1, 10080.0, &m);
+    if (st.ok()) c.map_max_minutes = m;
+    return st;
   } else if (key == "grace-seconds") {
     double g = 0;
     absl::Status st = ParseNumber(key, value, 0.0, 3600.0, &g);
@@ -141,6 +146,9 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
                           RESOURCE_EXHAUSTED                         [64]
   --cache-mb N            memory budget for loaded maps (LRU)        [512]
   --map-max-mb N          refuse to build a map bigger than this     [2048]
+  --map-max-minutes M     refuse a recovery map estimated to take longer
+                          to build (the estimate grows with the robot's
+                          joints; measured on a 2-core VM)           [60]
   --grace-seconds S       on SIGTERM/SIGINT, time running RPCs get   [10]
   --log-level LEVEL       trace|debug|info|warn|error                [info]
   --tls-cert PEM --tls-key PEM

@@ -25,6 +25,7 @@ struct Config {
   int max_queued_plans = 64;  // recovery plans waiting for a thread; then RESOURCE_EXHAUSTED
   std::size_t cache_mb = 512;
   std::size_t map_max_mb = 2048;
+  double map_max_minutes = 60.0;  // refuse recovery builds estimated to take longer
   double grace_seconds = 10.0;
   std::string log_level = "info";
   std::string token_file;  // when set, state-changing RPCs need this token

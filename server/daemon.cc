@@ -84,6 +84,7 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   options.max_queued_builds = config.max_queued_builds;
   options.cache_bytes = config.cache_mb << 20;
   options.map_max_bytes = config.map_max_mb << 20;
+  options.map_max_build_seconds = 60.0 * config.map_max_minutes;
   d->maps_ = std::make_unique<MapManager>(*d->store_, options);
   absl::Status init = d->maps_->Init();
   if (!init.ok()) return init;

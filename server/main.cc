@@ -6,10 +6,12 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "server/config.h"
 #include "server/daemon.h"
@@ -76,6 +78,17 @@ int main(int argc, char** argv) {
   spdlog::info("received {}; draining (grace {:.1f} s)", received == SIGINT ? "SIGINT" : "SIGTERM",
                config->grace_seconds);
   const auto grace = std::chrono::milliseconds(static_cast<long>(config->grace_seconds * 1000));
+  // Shutdown always ends within the grace period plus a second: every build and plan polls
+  // its cancel flag or deadline, and should one ever not, this exits anyway (the store is
+  // crash-safe: a build cut short is marked failed by the next start).
+  std::thread([deadline = std::chrono::steady_clock::now() + grace + std::chrono::milliseconds(900),
+               port_file = config->port_file] {
+    std::this_thread::sleep_until(deadline);
+    spdlog::error("shutdown did not finish within the grace period; exiting now");
+    spdlog::default_logger()->flush();
+    if (!port_file.empty()) std::remove(port_file.c_str());
+    std::_Exit(1);
+  }).detach();
   (*daemon)->Shutdown(grace);
   daemon->reset();
   if (!config->port_file.empty()) std::remove(config->port_file.c_str());

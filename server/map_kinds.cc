@@ -6,17 +6,17 @@
 namespace foothold::server {
 
 absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec, const KindInputs& inputs,
-                                               std::size_t max_bytes) {
+                                               const MapLimits& limits) {
   switch (spec.kind_case()) {
     case v1::MapSpec::kKstep: {
       absl::StatusOr<storage::KStepSpec> s =
-          kstep_kind::SpecFromProto(spec.kstep(), *inputs.surface, max_bytes);
+          kstep_kind::SpecFromProto(spec.kstep(), *inputs.surface, limits.max_bytes);
       if (!s.ok()) return s.status();
       return storage::MapSpec(*s);
     }
     case v1::MapSpec::kRecovery: {
       absl::StatusOr<storage::RecoverySpec> s =
-          recovery_kind::SpecFromProto(spec.recovery(), inputs, max_bytes);
+          recovery_kind::SpecFromProto(spec.recovery(), inputs, limits);
       if (!s.ok()) return s.status();
       return storage::MapSpec(*s);
     }

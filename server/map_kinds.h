@@ -30,9 +30,15 @@ struct KindInputs {
   RobotLookup robot;
 };
 
+// What the service builds at most (0: no limit): refused before any record is made.
+struct MapLimits {
+  std::size_t max_bytes = 0;        // a map's memory
+  double max_build_seconds = 0.0;   // a recovery build's estimated time (core/pim/build_estimate.h)
+};
+
 // Validates the wire parameters against the inputs they will be built from.
 absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec, const KindInputs& inputs,
-                                               std::size_t max_bytes);
+                                               const MapLimits& limits);
 void SpecToProto(const storage::MapSpec& spec, v1::MapSpec* out);
 
 struct BuildControl {

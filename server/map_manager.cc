@@ -102,7 +102,8 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
   absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = SurfaceFor(request.surface());
   if (!surface.ok()) return surface.status();
   absl::StatusOr<storage::MapSpec> spec =
-      SpecFromProto(request.spec(), Inputs(*surface), options_.map_max_bytes);
+      SpecFromProto(request.spec(), Inputs(*surface),
+                    MapLimits{options_.map_max_bytes, options_.map_max_build_seconds});
   if (!spec.ok()) return spec.status();
 
   std::lock_guard<std::mutex> lock(mu_);

@@ -33,6 +33,7 @@ struct MapManagerOptions {
   int max_queued_builds = 4;
   std::size_t cache_bytes = std::size_t{512} << 20;
   std::size_t map_max_bytes = std::size_t{2} << 30;
+  double map_max_build_seconds = 3600.0;  // a recovery build's estimated time
 };
 
 class MapManager {

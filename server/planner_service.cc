@@ -10,14 +10,16 @@
 namespace foothold::server {
 namespace {
 
-// The client's deadline on the steady clock (none when the client set none).
-std::optional<std::chrono::steady_clock::time_point> SteadyDeadline(
-    const grpc::ServerContextBase& ctx) {
-  const auto deadline = ctx.deadline();
-  if (deadline >= std::chrono::system_clock::time_point::max() - std::chrono::hours(24 * 365)) {
-    return std::nullopt;
-  }
-  return std::chrono::steady_clock::now() + (deadline - std::chrono::system_clock::now());
+// The longest one plan may run, whatever the client's deadline: a plan polls its deadline,
+// so this bounds how long a shutdown can wait for it.
+constexpr std::chrono::seconds kMaxPlanTime{30};
+
+// The client's deadline on the steady clock, at most kMaxPlanTime from now.
+std::chrono::steady_clock::time_point SteadyDeadline(const grpc::ServerContextBase& ctx) {
+  const auto now = std::chrono::steady_clock::now();
+  const auto left = ctx.deadline() - std::chrono::system_clock::now();
+  if (left >= kMaxPlanTime) return now + kMaxPlanTime;
+  return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(left);
 }
 
 // Reads an item, answers it, writes the answer, reads the next: answers stay in order and

@@ -39,7 +39,7 @@ int NumStates(const pim::Roadmap& map, int num_contacts) {
 
 absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& params,
                                                     const KindInputs& inputs,
-                                                    std::size_t max_bytes) {
+                                                    const MapLimits& limits) {
   if (absl::Status name = ValidateName("spec.recovery.robot", params.robot()); !name.ok()) {
     return name;
   }
@@ -83,13 +83,16 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
       !check.ok()) {
     return absl::InvalidArgumentError(fmt::format("spec.recovery: {}", check.message()));
   }
-  // Before any record exists: a too-fine step is refused with the size it could reach.
-  if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model), max_bytes);
+  // Before any record exists: a too-fine step or too large a robot is refused with the size
+  // and time it could reach.
+  if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model),
+                                              limits.max_bytes, limits.max_build_seconds);
       !size.ok()) {
+    const bool slow = size.message().find("minute limit") != absl::string_view::npos;
     return absl::Status(size.code(),
                         fmt::format("spec.recovery.lattice_step: {}, or start footholdd with a "
-                                    "larger --map-max-mb",
-                                    size.message()));
+                                    "larger {}",
+                                    size.message(), slow ? "--map-max-minutes" : "--map-max-mb"));
   }
   return spec;
 }

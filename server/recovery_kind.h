@@ -19,12 +19,12 @@ inline constexpr double kDefaultStep = 0.3;
 inline constexpr double kMinStep = 0.05, kMaxStep = 2.0;
 
 // Unknown robot: NotFound naming it. The surface must be one open profile, the step in
-// [kMinStep, kMaxStep], build limits named by joint and > 0 (the rest: the robot's), and the
-// map's estimated size (core/pim/build_estimate.h) within `max_bytes` (0: no limit), else
-// RESOURCE_EXHAUSTED with the estimate.
+// [kMinStep, kMaxStep], build limits named by joint and in range (the rest: the robot's;
+// core/pim/build_check.h), and the map's estimated size and build time
+// (core/pim/build_estimate.h) within `limits`, else RESOURCE_EXHAUSTED with the estimate.
 absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& params,
                                                     const KindInputs& inputs,
-                                                    std::size_t max_bytes);
+                                                    const MapLimits& limits);
 void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out);
 absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
                                const BuildControl& control);

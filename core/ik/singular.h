@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "core/common/cancel.h"
 #include "core/ik/ik.h"
 
 namespace foothold::ik {
@@ -24,6 +25,8 @@ struct CandidateOptions {
   int max_straight = 2;   // at most this many joints straightened at once
   // Two candidates closer than this (max-norm in q) are one.
   double duplicate_distance = 1e-6;
+  // Polled before every solve: once set, the candidates found so far are returned.
+  CancelFlag cancel = nullptr;
 };
 
 // For each seed and each set of 1..max_straight straightenable joints: set them straight, lock

@@ -88,8 +88,8 @@ class Builder {
         options_(options),
         geometry_(model),
         poses_(model, surface, std::move(limits)),
-        motions_(poses_, params.reach),
-        inverse_(poses_, geometry_, params.select, params.seed),
+        motions_(poses_, params.reach, options.cancel),
+        inverse_(poses_, geometry_, params.select, params.seed, options.cancel),
         straight_(IsStraightProfile(surface)),
         threads_(params.threads > 0 ? params.threads
                                     : std::max(1u, std::thread::hardware_concurrency())) {}
@@ -118,7 +118,7 @@ class Builder {
 };
 
 void Builder::SolveState(StateWork& work) const {
-  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling);
+  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling, options_.cancel);
   const std::vector<std::vector<Eigen::VectorXd>> solved = inverse_.Solve(work.samples);
   for (int i = 0; i < static_cast<int>(solved.size()); ++i) {
     for (const Eigen::VectorXd& q : solved[i]) {
@@ -141,7 +141,7 @@ void Builder::LatticeEdges(StateWork& work) const {
                  const Placement& b, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                  double shift) {
     LocalEdge e;
-    if (!motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
+    if (cancelled() || !motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
     e.from = from;
     e.to = to;
     e.kind = kind;
@@ -226,6 +226,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
     };
     std::vector<Partner> partners;
     for (int w = 0; w < count; ++w) {
+      if (w % 256 == 0 && cancelled()) return;
       // Pairs of transition vertices are checked once, from the lower index.
       if (w == u || (w >= first_transition && w < u)) continue;
       const Placement& pw = work.placements[w];
@@ -241,6 +242,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
       partners.resize(params_.transition_links);
     }
     for (const Partner& p : partners) {
+      if (cancelled()) return;
       const Placement& pw = work.placements[p.w];
       if (p.coordinate < 0) {
         LocalEdge e;
@@ -284,7 +286,8 @@ absl::StatusOr<Roadmap> Builder::Run() {
     // 1 + 2: every state on its own.
     std::vector<std::size_t> sizes(num_states);
     for (int i = 0; i < num_states; ++i) {
-      sizes[i] = SampleState(work[i].state, geometry_, surface_, params_.sampling).size();
+      if (cancelled()) return cancelled_status;
+      sizes[i] = SampleState(work[i].state, geometry_, surface_, params_.sampling, options_.cancel).size();
     }
     int done = 0;
     ParallelFor(num_states, threads_, LongestFirst(sizes), [&](int i) {

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "core/common/cancel.h"
 #include "core/pim/placement.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/sampling.h"
@@ -33,9 +34,11 @@ struct SelectParams {
 
 class PseudoInverse {
  public:
+  // `cancel`, when set, stops Solve and SelectOptimal early (their results are then partial and
+  // the caller, which owns the flag, discards them).
   PseudoInverse(const PoseChecker& poses, const ContactGeometry& geometry, SelectParams params,
-                std::uint64_t seed)
-      : poses_(&poses), geometry_(&geometry), params_(params), seed_(seed) {}
+                std::uint64_t seed, CancelFlag cancel = nullptr)
+      : poses_(&poses), geometry_(&geometry), params_(params), seed_(seed), cancel_(cancel) {}
 
   // Up to `per_sample` configurations per sample (none for an infeasible one), in sample order.
   // Deterministic for a given seed.
@@ -58,6 +61,7 @@ class PseudoInverse {
   const ContactGeometry* geometry_;
   SelectParams params_;
   std::uint64_t seed_;
+  CancelFlag cancel_;
 };
 
 // A reproducible 64-bit mix of the build seed and a position in the build.

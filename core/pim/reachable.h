@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "core/common/cancel.h"
 #include "core/pim/placement.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/torque_need.h"
@@ -38,7 +39,10 @@ Eigen::VectorXd Halfway(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
 class MotionChecker {
  public:
-  MotionChecker(const PoseChecker& poses, ReachParams params) : poses_(&poses), params_(params) {}
+  // Once `cancel` is set, Reachable answers false at once (the caller owns the flag and
+  // discards what it built).
+  MotionChecker(const PoseChecker& poses, ReachParams params, CancelFlag cancel = nullptr)
+      : poses_(&poses), params_(params), cancel_(cancel) {}
 
   const PoseChecker& poses() const { return *poses_; }
   const ReachParams& params() const { return params_; }
@@ -55,6 +59,7 @@ class MotionChecker {
 
   const PoseChecker* poses_;
   ReachParams params_;
+  CancelFlag cancel_;
 };
 
 }  // namespace foothold::pim

@@ -120,8 +120,11 @@ struct Enumerator {
   double step = 0.0;
   bool straight = false;
   std::size_t limit = 0;
+  CancelFlag cancel = nullptr;
   std::vector<Sample> out;
   bool overflow = false;
+  bool stopped = false;
+  std::size_t visits = 0;
 
   Sample current;
 
@@ -134,7 +137,11 @@ struct Enumerator {
   }
 
   void Place(int i) {
-    if (overflow) return;
+    if (overflow || stopped) return;
+    if (++visits % 1024 == 0 && Cancelled(cancel)) {
+      stopped = true;
+      return;
+    }
     if (i == static_cast<int>(contacts.size())) {
       if (out.size() >= limit) {
         overflow = true;
@@ -192,7 +199,8 @@ struct Enumerator {
 }  // namespace
 
 std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geometry,
-                                const geometry::Surface& surface, const SamplingParams& params) {
+                                const geometry::Surface& surface, const SamplingParams& params,
+                                CancelFlag cancel) {
   const bool straight = IsStraightProfile(surface);
   for (double step = params.step;; step *= 2.0) {
     Enumerator e{geometry, surface, ActiveContacts(state)};
@@ -200,6 +208,7 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
     e.step = step;
     e.straight = straight;
     e.limit = static_cast<std::size_t>(params.max_per_state);
+    e.cancel = cancel;
     const std::size_t n = e.contacts.size();
     e.current.state = state;
     e.current.contacts = e.contacts;
@@ -209,7 +218,7 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
     e.current.step = step;
     if (straight && n > 0) e.current.s[0] = e.origin;
     e.Place(0);
-    if (!e.overflow) return std::move(e.out);
+    if (!e.overflow || e.stopped) return std::move(e.out);
   }
 }
 

@@ -1,7 +1,13 @@
 // Issue 15 end to end: inputs that crashed or wedged footholdd, each through the real `foothold`
 // binary against a real daemon on a real database. Every refusal is one stderr line with a
 // non-zero exit code, and the daemon answers the next call.
+#include <signal.h>
+
+#include <chrono>
+#include <algorithm>
+#include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -44,6 +50,55 @@ void WriteRobot(const CliDaemon& env, const std::string& name, const std::string
 CliDaemon& Shared() {
   static CliDaemon* env = new CliDaemon("harden-shared");
   return *env;
+}
+
+// chain<joints>_<contacts>: a planar chain of 10 cm links with `contacts` contacts spread from
+// the base to the tip.
+void WriteChain(const CliDaemon& env, int joints, int contacts) {
+  const std::string name = "chain" + std::to_string(joints) + "_" + std::to_string(contacts);
+  std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"" + name + "\">\n";
+  for (int i = 0; i <= joints; ++i) {
+    urdf += "<link name=\"l" + std::to_string(i) + "\"><inertial><origin xyz=\"0 0 0.05\"/>"
+            "<mass value=\"1.0\"/><inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\" "
+            "iyz=\"0\" izz=\"0\"/></inertial></link>\n";
+  }
+  for (int i = 0; i < joints; ++i) {
+    urdf += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"l" +
+            std::to_string(i) + "\"/><child link=\"l" + std::to_string(i + 1) +
+            "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 -1 0\"/><limit lower=\"-1.5\" "
+            "upper=\"1.5\" effort=\"100\" velocity=\"1\"/></joint>\n";
+  }
+  urdf += "</robot>\n";
+  json list = json::array();
+  for (int c = 0; c < contacts; ++c) {
+    list.push_back({{"name", "c" + std::to_string(c)},
+                    {"link", "l" + std::to_string(std::min(joints, c * joints / std::max(1, contacts - 1)))},
+                    {"position", {0, 0.05}}});
+  }
+  WriteFile(env.File(name + ".urdf"), urdf);
+  WriteFile(env.File(name + ".contacts.json"), json{{"contacts", list}}.dump());
+}
+
+RunResult AddChain(const CliDaemon& env, int joints, int contacts = 3) {
+  WriteChain(env, joints, contacts);
+  const std::string name = "chain" + std::to_string(joints) + "_" + std::to_string(contacts);
+  return env.Cli({"robots", "add", env.File(name + ".urdf"), "--contacts", env.File(name + ".contacts.json")});
+}
+
+std::string MapState(const CliDaemon& env, const std::string& map) {
+  RunResult r = env.Cli({"--json", "maps", "show", map});
+  if (r.exit_code != 0) return "error: " + r.err;
+  return json::parse(r.out).value("state", "");
+}
+
+// Polls until `map` leaves `state` (or 30 s pass); the seconds it took.
+double SecondsUntilNot(const CliDaemon& env, const std::string& map, const std::string& state) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (MapState(env, map) == state &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void ExpectServing(const CliDaemon& env) {
@@ -107,6 +162,57 @@ TEST(HardeningCli, AHugeBuildLimitIsRefusedBeforeBuilding) {
   ExpectOneErrorLine(build({"knee=0.005"}), 1, "build limits span more than a factor 10000");
   RunResult show = env.Cli({"maps", "show", "useless"});
   ExpectOneErrorLine(show, 1, "does not exist");
+}
+
+// Defect 2: a 1000-joint chain was accepted, its build sat at 0 % for over a minute, ignored
+// `maps cancel` and held shutdown; with 50 joints a cancel took 77 s. Now robots over 32
+// joints are refused at registration, a build the estimate says is too long is refused up
+// front, and a cancel stops the largest chain the model admits within a second.
+TEST(HardeningCli, ManyJointChainsAreRefusedOrCancelledAtOnce) {
+  CliDaemon env("harden-chain", {"--grace-seconds", "2"});
+  for (int joints : {50, 1000}) {
+    ExpectOneErrorLine(AddChain(env, joints), 1,
+                       "has " + std::to_string(joints) + " joints; at most 32 are supported");
+  }
+  // With seven contacts its estimate is over an hour at step 0.3 (586 MB: not the memory).
+  ASSERT_EQ(AddChain(env, 32, 7).exit_code, 0);
+  ExpectOneErrorLine(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "chain32_7",
+                              "--surface", "flat", "--name", "slow"}),
+                     1, "--map-max-minutes");
+  // With three it is accepted (93 s measured): cancel it mid-build, with a build queued behind.
+  ASSERT_EQ(AddChain(env, 32).exit_code, 0);
+  ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "chain32_3", "--surface",
+                     "flat", "--name", "long", "--detach"}).exit_code, 0);
+  ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+                     "flat", "--name", "next", "--step", "0.4", "--detach"}).exit_code, 0);
+  SecondsUntilNot(env, "long", "queued");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(MapState(env, "long"), "building");
+  ASSERT_EQ(env.Cli({"maps", "cancel", "long"}).exit_code, 0);
+  const double cancel = SecondsUntilNot(env, "long", "building");
+  std::cout << "a 32-joint build stopped " << cancel * 1e3 << " ms after `maps cancel`\n";
+  EXPECT_LT(cancel, 1.0);
+  EXPECT_EQ(MapState(env, "long"), "cancelled");
+  SecondsUntilNot(env, "next", "queued");
+  SecondsUntilNot(env, "next", "building");
+  EXPECT_NE(MapState(env, "next"), "queued");
+  ExpectServing(env);
+}
+
+// ... and SIGTERM during such a build exits within the grace period plus a second.
+TEST(HardeningCli, ShutdownDuringALongBuildIsWithinTheGracePeriod) {
+  CliDaemon env("harden-chain-term", {"--grace-seconds", "2"});
+  ASSERT_EQ(AddChain(env, 32).exit_code, 0);
+  ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "chain32_3", "--surface",
+                     "flat", "--name", "long", "--detach"}).exit_code, 0);
+  SecondsUntilNot(env, "long", "queued");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const auto t0 = std::chrono::steady_clock::now();
+  const int code = env.daemon().Stop(SIGTERM, std::chrono::seconds(10));
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "SIGTERM during a 32-joint build: exit " << code << " after " << took * 1e3 << " ms\n";
+  EXPECT_EQ(code, 0) << env.daemon().log();
+  EXPECT_LT(took, 3.0);
 }
 
 }  // namespace
