@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace foothold {
 
@@ -108,6 +109,17 @@ inline std::string BoundMessage(std::string_view message, std::size_t max_bytes 
     }
   }
   return out + "... [cut: " + std::to_string(message.size()) + " bytes]";
+}
+
+// The same for any string type with data() and size() (absl::string_view, which is not
+// std::string_view in every absl build).
+template <typename S, typename = decltype(std::declval<const S&>().data() + std::declval<const S&>().size())>
+std::string QuoteText(const S& text, std::size_t max_chars = kQuoteMaxChars) {
+  return QuoteText(std::string_view(text.data(), text.size()), max_chars);
+}
+template <typename S, typename = decltype(std::declval<const S&>().data() + std::declval<const S&>().size())>
+std::string BoundMessage(const S& message, std::size_t max_bytes = kMaxMessageBytes) {
+  return BoundMessage(std::string_view(message.data(), message.size()), max_bytes);
 }
 
 }  // namespace foothold
