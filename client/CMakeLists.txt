@@ -42,6 +42,8 @@ add_executable(foothold
   cli/text.cc)
 target_link_libraries(foothold PRIVATE foothold_client foothold_render nlohmann_json::nlohmann_json
                                        Threads::Threads)
+# Header-only helpers shared with the core (core/common/quote.h): nothing of the core is linked.
+target_include_directories(foothold PRIVATE ${PROJECT_SOURCE_DIR})
 foothold_strict(foothold)
 
 # Package: headers, libraries, CLI, and footholdConfig.cmake.

@@ -16,6 +16,9 @@
 namespace foothold::server {
 namespace {
 
+constexpr int kMaxRequestBytes = 16 << 20;
+constexpr int kMaxResponseBytes = 512 << 20;
+
 absl::StatusOr<std::string> ReadAll(const std::string& what, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return absl::FailedPreconditionError(fmt::format("cannot read {} {}", what, path));
@@ -106,8 +109,11 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   // No SO_REUSEPORT: a second daemon on a port in use must fail, not share its traffic.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(config.listen, *credentials, &port);
-  builder.SetMaxReceiveMessageSize(16 << 20);
-  builder.SetMaxSendMessageSize(512 << 20);  // exports of big maps
+  // Message sizes (README "Limits"): requests up to 16 MiB (surfaces and URDFs are refused
+  // above 8 MiB by their parsers, batch items are small), answers up to 512 MiB (exports of
+  // big maps). Status messages are bounded to 2 KiB (server/status.h).
+  builder.SetMaxReceiveMessageSize(kMaxRequestBytes);
+  builder.SetMaxSendMessageSize(kMaxResponseBytes);
   builder.RegisterService(d->registry_service_.get());
   builder.RegisterService(d->maps_service_.get());
   builder.RegisterService(d->planner_service_.get());

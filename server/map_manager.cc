@@ -9,6 +9,7 @@
 #include <chrono>
 #include <new>
 
+#include "core/common/quote.h"
 #include "core/geometry/surface_json.h"
 #include "core/robot/urdf_import.h"
 #include "server/map_kinds.h"
@@ -208,9 +209,9 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
 void MapManager::FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::Status status,
                                     double seconds) {
   const bool cancelled = absl::IsCancelled(status) || job->cancel_requested();
-  std::string reason = cancelled && !job->cancel_reason().empty()
-                           ? job->cancel_reason()
-                           : std::string(status.message());
+  const std::string reason = BoundMessage(cancelled && !job->cancel_reason().empty()
+                                              ? job->cancel_reason()
+                                              : std::string(status.message()));
   const storage::MapState state =
       cancelled ? storage::MapState::kCancelled : storage::MapState::kFailed;
   absl::Status ended = store_.EndBuild(job->id(), state, reason, seconds);

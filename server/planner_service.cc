@@ -1,5 +1,7 @@
 #include "server/planner_service.h"
 
+#include <fmt/format.h>
+
 #include <variant>
 
 #include "server/map_kinds.h"
@@ -87,9 +89,33 @@ class RefusedBatch final : public grpc::ServerBidiReactor<v1::PlanBatchItem, v1:
 
 }  // namespace
 
+namespace {
+
+// User text the planners quote in their answers, bounded before it reaches them: names of
+// poses and joints are short (robot::kMaxNameBytes), so longer ones are refused here.
+absl::Status ValidateQueryText(const v1::PlanRequest& request) {
+  if (request.query_case() != v1::PlanRequest::kRecovery) return absl::OkStatus();
+  const v1::RecoveryQuery& q = request.recovery();
+  if (q.has_start_named() && q.start_named().size() > robot::kMaxNameBytes) {
+    return absl::InvalidArgumentError(fmt::format("recovery.start_named must be at most {} bytes, got {}",
+                                                  robot::kMaxNameBytes, Quote(q.start_named())));
+  }
+  for (const auto& [joint, limit] : q.torque_limits()) {
+    if (joint.size() > robot::kMaxNameBytes) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.torque_limits: a joint name is at most {} bytes, got {}", robot::kMaxNameBytes,
+          Quote(joint)));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
 void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServerContext* ctx,
                              bool unbounded, Done done) {
   if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return done(name);
+  if (absl::Status text = ValidateQueryText(request); !text.ok()) return done(text);
   absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request.map());
   if (!map.ok()) return done(map.status());
   if (!std::holds_alternative<RecoveryMap>((*map)->map)) {

@@ -9,6 +9,7 @@
 
 #include "server/fmt_absl.h"
 #include "absl/status/status.h"
+#include "core/common/quote.h"
 
 namespace foothold::server {
 
@@ -18,10 +19,12 @@ inline void LogRpcError(std::string_view rpc, const absl::Status& status) {
     case absl::StatusCode::kInternal:
     case absl::StatusCode::kDataLoss:
     case absl::StatusCode::kUnknown:
-      spdlog::error("rpc {}: {}", rpc, status.ToString());
+      spdlog::error("rpc {}: {}: {}", rpc, absl::StatusCodeToString(status.code()),
+                    BoundMessage(status.message()));
       break;
     default:
-      spdlog::info("rpc {}: {}", rpc, status.ToString());
+      spdlog::info("rpc {}: {}: {}", rpc, absl::StatusCodeToString(status.code()),
+                   BoundMessage(status.message()));
   }
 }
 

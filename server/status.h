@@ -9,13 +9,15 @@
 
 #include "server/fmt_absl.h"
 #include "absl/status/status.h"
+#include "core/common/quote.h"
 
 namespace foothold::server {
 
+// The message is bounded (core/common/quote.h): it travels in trailing metadata, which gRPC
+// limits to 8 KiB ("received initial metadata size exceeds limit" otherwise).
 inline grpc::Status ToGrpc(const absl::Status& status) {
   if (status.ok()) return grpc::Status::OK;
-  return grpc::Status(static_cast<grpc::StatusCode>(status.code()),
-                      std::string(status.message()));
+  return grpc::Status(static_cast<grpc::StatusCode>(status.code()), BoundMessage(status.message()));
 }
 
 }  // namespace foothold::server

@@ -5,23 +5,11 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/common/quote.h"
+
 namespace foothold::server {
 
-std::string Quote(std::string_view value) {
-  constexpr std::size_t kMax = 64;
-  std::string out = "'";
-  for (std::size_t i = 0; i < value.size() && i < kMax; ++i) {
-    const unsigned char c = static_cast<unsigned char>(value[i]);
-    if (c < 0x20 || c == 0x7f) {
-      out += fmt::format("\\x{:02x}", c);
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (value.size() > kMax) out += fmt::format("...' ({} bytes)", value.size());
-  else out += "'";
-  return out;
-}
+std::string Quote(std::string_view value) { return QuoteText(value); }
 
 absl::Status ValidateName(std::string_view field, std::string_view value) {
   if (value.empty()) return absl::InvalidArgumentError(fmt::format("{} is empty", field));

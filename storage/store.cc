@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "absl/strings/numbers.h"
+#include "core/common/quote.h"
 #include "storage/cat.h"
 #include "storage/sha256.h"
 
@@ -23,7 +24,7 @@ absl::StatusOr<MapState> ParseState(std::string_view text) {
   if (text == "ready") return MapState::kReady;
   if (text == "failed") return MapState::kFailed;
   if (text == "cancelled") return MapState::kCancelled;
-  return absl::DataLossError(Cat("unknown stored map state '", text, "'"));
+  return absl::DataLossError(Cat("unknown stored map state ", QuoteText(text), ""));
 }
 
 constexpr std::string_view kMapColumns =
@@ -102,7 +103,7 @@ absl::StatusOr<std::pair<Row, bool>> PutByName(Db& db, const NamedTable<Row>& ta
     Row existing = table.read(*find);
     if (existing.content_hash != hash) {
       return absl::AlreadyExistsError(Cat(
-          table.what, " name '", name, "' is taken by a different ", table.what,
+          table.what, " name ", QuoteText(name), " is taken by a different ", table.what,
           " (content hash ", existing.content_hash.substr(0, 12), ", this one ",
           hash.substr(0, 12), ")"));
     }
@@ -235,7 +236,7 @@ absl::StatusOr<SurfaceRow> Store::GetSurface(std::string_view name) {
   find->Bind(1, name);
   absl::StatusOr<bool> row = find->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::NotFoundError(Cat("surface '", name, "' is not registered"));
+  if (!*row) return absl::NotFoundError(Cat("surface ", QuoteText(name), " is not registered"));
   return ReadSurfaceRow(*find);
 }
 
@@ -282,7 +283,7 @@ absl::StatusOr<RobotRow> Store::GetRobot(std::string_view name) {
   find->Bind(1, name);
   absl::StatusOr<bool> row = find->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::NotFoundError(Cat("robot '", name, "' is not registered"));
+  if (!*row) return absl::NotFoundError(Cat("robot ", QuoteText(name), " is not registered"));
   return ReadRobotRow(*find);
 }
 
@@ -308,7 +309,7 @@ absl::StatusOr<std::string> Store::RobotHashLocked(const MapSpec& spec) {
   find->Bind(1, std::string_view(robot));
   absl::StatusOr<bool> row = find->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::NotFoundError(Cat("robot '", robot, "' is not registered"));
+  if (!*row) return absl::NotFoundError(Cat("robot ", QuoteText(robot), " is not registered"));
   return find->ColumnText(0);
 }
 
@@ -325,7 +326,7 @@ absl::StatusOr<MapRow> Store::QueryOneMap(std::string_view where, int64_t id,
   if (!row.ok()) return row.status();
   if (!*row) {
     return absl::NotFoundError(name.empty() ? Cat("map id ", id, " does not exist")
-                                            : Cat("map '", name, "' does not exist"));
+                                            : Cat("map ", QuoteText(name), " does not exist"));
   }
   return ReadMapRow(*find);
 }
@@ -344,7 +345,7 @@ absl::StatusOr<BeginBuildResult> Store::BeginBuild(std::string_view name,
   absl::StatusOr<bool> found = surface->Step();
   if (!found.ok()) return found.status();
   if (!*found) {
-    return absl::NotFoundError(Cat("surface '", surface_name, "' is not registered"));
+    return absl::NotFoundError(Cat("surface ", QuoteText(surface_name), " is not registered"));
   }
   const int64_t surface_id = surface->ColumnInt(0);
   absl::StatusOr<std::string> robot_hash = RobotHashLocked(spec);
@@ -361,7 +362,7 @@ absl::StatusOr<BeginBuildResult> Store::BeginBuild(std::string_view name,
   if (named.ok()) {
     if (named->state == MapState::kBuilding || named->state == MapState::kReady) {
       return absl::AlreadyExistsError(Cat(
-          "map name '", name, "' is taken by a map with other inputs (surface '",
+          "map name ", QuoteText(name), " is taken by a map with other inputs (surface '",
           named->surface_name, "', ", KindName(named->spec), " ", SpecToJson(named->spec),
           "); delete it first or pick another name"));
     }
@@ -525,7 +526,7 @@ absl::Status Store::DeleteMap(std::string_view name) {
   if (!drop.ok()) return drop.status();
   drop->Bind(1, name);
   FH_RETURN_IF_ERROR(drop->Run());
-  if (db_.Changes() == 0) return absl::NotFoundError(Cat("map '", name, "' does not exist"));
+  if (db_.Changes() == 0) return absl::NotFoundError(Cat("map ", QuoteText(name), " does not exist"));
   return absl::OkStatus();
 }
 

@@ -1,4 +1,5 @@
 #include "args.h"
+#include "core/common/quote.h"
 
 #include <cerrno>
 #include <cmath>
@@ -17,7 +18,7 @@ absl::StatusOr<Args> Args::Parse(const std::vector<std::string>& argv,
     if (only_positionals || a == "-" || a.rfind("--", 0) != 0) {
       if (!only_positionals && a.size() > 1 && a[0] == '-' && a != "-" &&
           !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.')) {
-        return absl::InvalidArgumentError("unknown option '" + a + "' (options start with --)");
+        return absl::InvalidArgumentError("unknown option " + QuoteText(a) + " (options start with --)");
       }
       args.positionals_.push_back(a);
       continue;
@@ -70,18 +71,30 @@ std::optional<std::string> Args::Get(const std::string& flag) const {
   return it->second;
 }
 
+namespace {
+
+// "--name" as typed when it is a plain short word, else quoted bounded (it is user text).
+std::string Flag(const std::string& name) {
+  const bool plain = name.size() <= 40 && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  });
+  return plain ? "--" + name : QuoteText("--" + name);
+}
+
+}  // namespace
+
 absl::Status Args::CheckKnown(const std::set<std::string>& known) const {
   // Flags that collect every value; any other given twice is a mistake (which one was meant?).
   static const std::set<std::string> kRepeatable = {"torque-limit", "build-limit"};
   for (const auto& [name, value] : flags_) {
-    if (!known.count(name)) return absl::InvalidArgumentError("unknown option --" + name);
+    if (!known.count(name)) return absl::InvalidArgumentError("unknown option " + Flag(name));
     if (all_.at(name).size() > 1 && !kRepeatable.count(name)) {
       return absl::InvalidArgumentError("--" + name + " is given more than once");
     }
   }
   if (!dangling_.empty()) {
     return absl::InvalidArgumentError(known.count(dangling_) ? "--" + dangling_ + " needs a value"
-                                                             : "unknown option --" + dangling_);
+                                                             : "unknown option " + Flag(dangling_));
   }
   return absl::OkStatus();
 }
@@ -94,10 +107,14 @@ absl::StatusOr<double> ParseNumber(const std::string& what, const std::string& t
   // strtod also reads hexadecimal ("0x10" is 16): people mean decimal.
   if (end != text.c_str() + text.size() || std::isspace(static_cast<unsigned char>(text[0])) ||
       text.find_first_of("xX") != std::string::npos) {
-    return absl::InvalidArgumentError(what + " must be a number, got '" + text + "'");
+    return absl::InvalidArgumentError(what + " must be a number, got " + QuoteText(text));
   }
-  if (!std::isfinite(v) || errno == ERANGE) {
-    return absl::InvalidArgumentError(what + " must be a finite number, got '" + text + "'");
+  if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1.0)) {
+    return absl::InvalidArgumentError(what + " must be a finite number, got " + QuoteText(text));
+  }
+  if (errno == ERANGE) {  // underflow: strtod gave 0 or a denormal
+    return absl::InvalidArgumentError(what + " " + QuoteText(text) +
+                                      " is too close to zero to be a double (below 2.2e-308)");
   }
   return v;
 }
@@ -116,8 +133,8 @@ absl::StatusOr<std::vector<double>> ParseTuple(const std::string& what, const st
   if (parts.size() != n) {
     static const char* kShapes[] = {"", "X", "X,Y", "X,Y,R"};
     return absl::InvalidArgumentError(what + " must be " + (n < 4 ? kShapes[n] : "numbers") +
-                                      " (" + std::to_string(n) + " comma-separated numbers), got '" +
-                                      text + "'");
+                                      " (" + std::to_string(n) + " comma-separated numbers), got " +
+                                      QuoteText(text));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < n; ++i) {

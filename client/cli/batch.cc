@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "core/common/quote.h"
 #include "json_text.h"
 #include "output.h"
 #include "recovery_output.h"
@@ -85,8 +86,8 @@ absl::Status ParseLine(const std::string& line, const std::string& map, std::siz
   }
   for (const auto& [key, value] : doc.items()) {
     if (key != "id" && key != "start" && key != "direction") {
-      return absl::InvalidArgumentError("unknown field '" + key.substr(0, 40) +
-                                        "' (expected id, start, direction)");
+      return absl::InvalidArgumentError("unknown field " + QuoteText(key) +
+                                        " (expected id, start, direction)");
     }
   }
   v1::KStepQuery* q = item->mutable_request()->mutable_kstep();
@@ -135,7 +136,7 @@ int PlanBatch(Context& ctx, const Args& args) {
   if (path != "-") {
     if (absl::Status readable = CheckInputFile(path); !readable.ok()) return ReportError(readable);
     file.open(path);
-    if (!file) return ReportError(absl::NotFoundError("cannot read " + path));
+    if (!file) return ReportError(absl::NotFoundError("cannot read " + QuotePath(path)));
   }
   std::istream& in = path == "-" ? std::cin : file;
   const std::string map = *args.Get("map");

@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "core/common/quote.h"
 
 
 #include <cstdio>
@@ -33,7 +34,7 @@ absl::Status Expect(const Args& args, std::size_t positionals, const std::string
 }
 
 int UsageError(const absl::Status& status) {
-  std::cerr << "foothold: " << status.message() << "\n";
+  std::cerr << "foothold: " << BoundMessage(status.message()) << "\n";
   return kUsage;
 }
 
@@ -52,7 +53,7 @@ std::string Seconds(double s) {
 }  // namespace
 
 int ReportError(const absl::Status& status) {
-  std::cerr << "foothold: " << status.message() << " ("
+  std::cerr << "foothold: " << BoundMessage(status.message()) << " ("
             << absl::StatusCodeToString(status.code()) << ")\n";
   return kFailed;
 }
@@ -76,14 +77,14 @@ int SurfacesAdd(Context& ctx, const Args& args) {
   const std::string& path = args.positionals()[0];
   if (absl::Status readable = CheckInputFile(path); !readable.ok()) return ReportError(readable);
   std::ifstream in(path, std::ios::binary);
-  if (!in) return ReportError(absl::NotFoundError("cannot read " + path));
+  if (!in) return ReportError(absl::NotFoundError("cannot read " + QuotePath(path)));
   std::ostringstream text;
   text << in.rdbuf();
   const std::string json = text.str();
-  if (json.empty()) return ReportError(absl::InvalidArgumentError(path + " is empty"));
-  if (!IsUtf8(json)) return ReportError(absl::InvalidArgumentError(path + " is not UTF-8 text"));
+  if (json.empty()) return ReportError(absl::InvalidArgumentError(QuotePath(path) + " is empty"));
+  if (!IsUtf8(json)) return ReportError(absl::InvalidArgumentError(QuotePath(path) + " is not UTF-8 text"));
   if (json.size() > kMaxSurfaceBytes) {
-    return ReportError(absl::InvalidArgumentError(path + " is " + std::to_string(json.size()) +
+    return ReportError(absl::InvalidArgumentError(QuotePath(path) + " is " + std::to_string(json.size()) +
                                                   " bytes; surfaces over 4 MiB are refused"));
   }
   absl::StatusOr<v1::AddSurfaceResponse> added =
@@ -128,7 +129,7 @@ int MapsBuild(Context& ctx, const Args& args) {
   }
   if (kind != "kstep") {
     return UsageError(
-        absl::InvalidArgumentError("--kind must be kstep or recovery, got '" + kind + "'"));
+        absl::InvalidArgumentError("--kind must be kstep or recovery, got " + QuoteText(kind)));
   }
   for (const char* required : {"surface", "goal", "name"}) {
     if (!args.Has(required)) {

@@ -1,4 +1,5 @@
 #include "json_text.h"
+#include "core/common/quote.h"
 
 #include <set>
 #include <string>
@@ -43,8 +44,8 @@ absl::StatusOr<nlohmann::json> ParseJsonText(std::string_view text) {
   try {
     return nlohmann::json::parse(text.begin(), text.end(), once);
   } catch (const DuplicateKey& d) {
-    return absl::InvalidArgumentError("ambiguous JSON: the key \"" + d.key +
-                                      "\" appears twice in one object (give it once)");
+    return absl::InvalidArgumentError("ambiguous JSON: the key " + QuoteText(d.key) +
+                                      " appears twice in one object (give it once)");
   } catch (const nlohmann::json::parse_error& e) {
     std::string message = "not valid JSON: " + Reason(e);
     if (NearNonFinite(text, e.byte > 0 ? e.byte - 1 : 0)) {

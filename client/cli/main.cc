@@ -7,6 +7,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "core/common/quote.h"
 #include "text.h"
 
 namespace {
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
   }
   absl::StatusOr<Args> parsed = Args::Parse(argv_vec, {"json", "help", "detach"});
   if (!parsed.ok()) {
-    std::cerr << "foothold: " << parsed.status().message() << "\n";
+    std::cerr << "foothold: " << foothold::BoundMessage(parsed.status().message()) << "\n";
     return kUsage;
   }
   const Args& args = *parsed;
@@ -92,8 +93,8 @@ int main(int argc, char** argv) {
     }
   }
   if (command == nullptr) {
-    std::cerr << "foothold: unknown command '" << pos[0] << (pos.size() > 1 ? " " + pos[1] : "")
-              << "' (see foothold --help)\n";
+    std::cerr << "foothold: unknown command "
+              << foothold::QuoteText(pos[0] + (pos.size() > 1 ? " " + pos[1] : "")) << " (see foothold --help)\n";
     return kUsage;
   }
 
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
     std::ostringstream pem;
     pem << in.rdbuf();
     if (!in || pem.str().empty()) {
-      std::cerr << "foothold: cannot read --tls-ca " << tls_ca << "\n";
+      std::cerr << "foothold: cannot read --tls-ca " << QuotePath(tls_ca) << "\n";
       return kUsage;
     }
     options.tls_root_pem = pem.str();

@@ -1,4 +1,5 @@
 #include "output_file.h"
+#include "text.h"
 
 #include <unistd.h>
 
@@ -11,7 +12,7 @@ namespace foothold::cli {
 namespace fs = std::filesystem;
 
 absl::Status CheckOutputFile(const std::string& flag, const std::string& path) {
-  const std::string what = "cannot write " + flag + " " + path;
+  const std::string what = "cannot write " + flag + " " + QuotePath(path);
   if (path.empty()) return absl::InvalidArgumentError(flag + " needs a file name");
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -22,9 +23,9 @@ absl::Status CheckOutputFile(const std::string& flag, const std::string& path) {
   fs::path parent = fs::path(path).parent_path();
   if (parent.empty()) parent = ".";
   const fs::file_status dir = fs::status(parent, ec);
-  if (!fs::exists(dir)) return absl::NotFoundError(what + ": no directory " + parent.string());
+  if (!fs::exists(dir)) return absl::NotFoundError(what + ": no directory " + QuotePath(parent.string()));
   if (!fs::is_directory(dir)) {
-    return absl::InvalidArgumentError(what + ": " + parent.string() + " is not a directory");
+    return absl::InvalidArgumentError(what + ": " + QuotePath(parent.string()) + " is not a directory");
   }
   if (::access(parent.c_str(), W_OK | X_OK) != 0) {
     return absl::PermissionDeniedError(what + ": " + std::strerror(errno));
@@ -43,28 +44,28 @@ absl::Status WriteOutputFile(const std::string& flag, const std::string& given,
     std::error_code missing;  // a target that does not exist yet is fine
     if (fs::symlink_status(target, missing).type() != fs::file_type::symlink) break;
     const fs::path next = fs::read_symlink(target, link_ec);
-    if (link_ec) return absl::PermissionDeniedError("cannot write " + flag + " " + given + ": " + link_ec.message());
+    if (link_ec) return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(given) + ": " + link_ec.message());
     target = next.is_absolute() ? next : target.parent_path() / next;
   }
   const std::string path = target.string();
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return absl::PermissionDeniedError("cannot write " + flag + " " + path + ": " +
+    if (!out) return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(path) + ": " +
                                                  std::strerror(errno));
     out << content;
     out.close();
     if (!out) {
       std::error_code ignored;
       fs::remove(tmp, ignored);
-      return absl::DataLossError("cannot write " + flag + " " + path + ": " + std::strerror(errno));
+      return absl::DataLossError("cannot write " + flag + " " + QuotePath(path) + ": " + std::strerror(errno));
     }
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    return absl::PermissionDeniedError("cannot write " + flag + " " + path + ": " + ec.message());
+    return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(path) + ": " + ec.message());
   }
   return absl::OkStatus();
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "core/common/quote.h"
 #include "pictures.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
@@ -17,14 +18,14 @@ constexpr std::size_t kMaxRobotBytes = 4 << 20;
 absl::StatusOr<std::string> ReadTextFile(const std::string& what, const std::string& path) {
   if (absl::Status readable = CheckInputFile(path); !readable.ok()) return readable;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return absl::NotFoundError("cannot read " + what + " " + path);
+  if (!in) return absl::NotFoundError("cannot read " + what + " " + QuotePath(path));
   std::ostringstream text;
   text << in.rdbuf();
   const std::string s = text.str();
-  if (s.empty()) return absl::InvalidArgumentError(what + " " + path + " is empty");
-  if (!IsUtf8(s)) return absl::InvalidArgumentError(what + " " + path + " is not UTF-8 text");
+  if (s.empty()) return absl::InvalidArgumentError(what + " " + QuotePath(path) + " is empty");
+  if (!IsUtf8(s)) return absl::InvalidArgumentError(what + " " + QuotePath(path) + " is not UTF-8 text");
   if (s.size() > kMaxRobotBytes) {
-    return absl::InvalidArgumentError(what + " " + path + " is over 4 MiB");
+    return absl::InvalidArgumentError(what + " " + QuotePath(path) + " is over 4 MiB");
   }
   return s;
 }
@@ -103,17 +104,17 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
   if (args.Has("seed")) {
     const std::string text = *args.Get("seed");
     if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos) {
-      return UsageError(absl::InvalidArgumentError("--seed must be a non-negative integer, got '" +
-                                                   text + "'"));
+      return UsageError(absl::InvalidArgumentError("--seed must be a non-negative integer, got " +
+                                                   QuoteText(text)));
     }
     params->set_seed(std::stoull(text));
   }
   for (const std::string& b : args.GetAll("build-limit")) {
     const std::size_t eq = b.find('=');
     if (eq == std::string::npos || eq == 0) {
-      return UsageError(absl::InvalidArgumentError("--build-limit must be JOINT=NM, got '" + b + "'"));
+      return UsageError(absl::InvalidArgumentError("--build-limit must be JOINT=NM, got " + QuoteText(b)));
     }
-    absl::StatusOr<double> nm = ParseNumber("--build-limit " + b.substr(0, eq), b.substr(eq + 1));
+    absl::StatusOr<double> nm = ParseNumber("--build-limit " + QuoteText(b.substr(0, eq)), b.substr(eq + 1));
     if (!nm.ok()) return UsageError(nm.status());
     (*params->mutable_build_limits())[b.substr(0, eq)] = *nm;
   }

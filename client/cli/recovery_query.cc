@@ -1,4 +1,5 @@
 #include "recovery_query.h"
+#include "core/common/quote.h"
 
 #include <cmath>
 #include <fstream>
@@ -37,17 +38,17 @@ absl::Status ConfigurationFile(const std::string& flag, const std::string& path,
   std::ostringstream text;
   text << in.rdbuf();
   absl::StatusOr<json> parsed = ParseJsonText(text.str());
-  if (!parsed.ok()) return absl::InvalidArgumentError(flag + ": " + path + " is " + std::string(parsed.status().message()));
+  if (!parsed.ok()) return absl::InvalidArgumentError(flag + ": " + QuotePath(path) + " is " + std::string(parsed.status().message()));
   json doc = *std::move(parsed);
   if (doc.is_object() && doc.contains("q")) doc = doc["q"];
-  return Numbers(doc, flag + " " + path, out);
+  return Numbers(doc, flag + " " + QuotePath(path), out);
 }
 
 absl::Status Limit(const std::string& joint, double nm, const std::string& field,
                    v1::RecoveryQuery* out) {
   if (joint.empty()) return absl::InvalidArgumentError(field + ": the joint name is empty");
   if (out->torque_limits().count(joint)) {
-    return absl::InvalidArgumentError(field + ": joint '" + joint + "' is given twice");
+    return absl::InvalidArgumentError(field + ": joint " + QuoteText(joint) + " is given twice");
   }
   (*out->mutable_torque_limits())[joint] = nm;
   return absl::OkStatus();
@@ -73,9 +74,9 @@ absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string&
   for (const std::string& t : torque_limits) {
     const std::size_t eq = t.find('=');
     if (eq == std::string::npos) {
-      return absl::InvalidArgumentError("--torque-limit must be JOINT=NM, got '" + t + "'");
+      return absl::InvalidArgumentError("--torque-limit must be JOINT=NM, got " + QuoteText(t));
     }
-    absl::StatusOr<double> nm = ParseNumber("--torque-limit " + t.substr(0, eq), t.substr(eq + 1));
+    absl::StatusOr<double> nm = ParseNumber("--torque-limit " + QuoteText(t.substr(0, eq)), t.substr(eq + 1));
     if (!nm.ok()) return nm.status();
     if (absl::Status s = Limit(t.substr(0, eq), *nm, "--torque-limit", out); !s.ok()) return s;
   }
@@ -97,8 +98,8 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
     if (key != "id" && key != "start" && key != "goal" && key != "torque_limits" &&
         key != "resolution" && key != "upright_tolerance_deg") {
       return absl::InvalidArgumentError(
-          "unknown field '" + key.substr(0, 40) +
-          "' (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg)");
+          "unknown field " + QuoteText(key) +
+          " (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg)");
     }
   }
   if (!doc.contains("start")) return absl::InvalidArgumentError("start is missing");
@@ -125,7 +126,7 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
     }
     for (const auto& [joint, nm] : limits.items()) {
       if (!nm.is_number()) {
-        return absl::InvalidArgumentError("torque_limits." + joint.substr(0, 40) + " must be a number");
+        return absl::InvalidArgumentError("torque_limits." + QuoteText(joint) + " must be a number");
       }
       if (absl::Status s = Limit(joint, nm.get<double>(), "torque_limits", out); !s.ok()) return s;
     }

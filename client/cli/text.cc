@@ -1,4 +1,5 @@
 #include "text.h"
+#include "core/common/quote.h"
 
 #include <filesystem>
 #include <fstream>
@@ -40,15 +41,17 @@ bool IsUtf8(std::string_view text) {
   return true;
 }
 
+std::string QuotePath(const std::string& path) { return QuoteText(path, kMaxPathChars); }
+
 absl::Status CheckInputFile(const std::string& path) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) return absl::NotFoundError("cannot read " + path + ": no such file");
+  if (ec || !std::filesystem::exists(status)) return absl::NotFoundError("cannot read " + QuotePath(path) + ": no such file");
   if (std::filesystem::is_directory(status)) {
-    return absl::InvalidArgumentError(path + " is a directory, not a file");
+    return absl::InvalidArgumentError(QuotePath(path) + " is a directory, not a file");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return absl::NotFoundError("cannot read " + path + ": permission denied");
+  if (!in) return absl::NotFoundError("cannot read " + QuotePath(path) + ": permission denied");
   return absl::OkStatus();
 }
 

@@ -12,6 +12,10 @@ namespace foothold::cli {
 
 bool IsUtf8(std::string_view text);
 
+// A path in a message: quoted (core/common/quote.h), up to kMaxPathChars characters of it.
+inline constexpr std::size_t kMaxPathChars = 200;
+std::string QuotePath(const std::string& path);
+
 // OK if `path` is a regular file (or something readable like a pipe) we can open; otherwise
 // NotFound / InvalidArgument naming the path ("... is a directory").
 absl::Status CheckInputFile(const std::string& path);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/status/statusor.h"
+#include "core/common/quote.h"
 
 namespace foothold {
 namespace json_text_internal {
@@ -56,8 +57,8 @@ inline absl::StatusOr<nlohmann::json> ParseJsonText(std::string_view text) {
   try {
     return nlohmann::json::parse(text.begin(), text.end(), once);
   } catch (const internal::DuplicateKey& d) {
-    return absl::InvalidArgumentError("ambiguous JSON: the key \"" + d.key +
-                                      "\" appears twice in one object (give it once)");
+    return absl::InvalidArgumentError("ambiguous JSON: the key " + QuoteText(d.key) +
+                                      " appears twice in one object (give it once)");
   } catch (const nlohmann::json::parse_error& e) {
     std::string message = "not valid JSON: " + internal::Reason(e);
     if (internal::NearNonFinite(text, e.byte > 0 ? e.byte - 1 : 0)) {

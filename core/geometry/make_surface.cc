@@ -6,6 +6,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/quote.h"
 #include "core/geometry/primitives.h"
 #include "core/geometry/surface_json.h"
 
@@ -147,7 +148,7 @@ absl::StatusOr<Surface> MakeSurface(std::string name, std::vector<Loop> loops) {
         return std::isalnum(c) || c == '-' || c == '_' || c == '.';
       })) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "name must be 1-64 characters of letters, digits, '-', '_' or '.', got \"", name, "\""));
+        "name must be 1-64 characters of letters, digits, '-', '_' or '.', got ", QuoteText(name)));
   }
   if (loops.empty()) return absl::InvalidArgumentError("loops must not be empty");
   if (loops.size() > kMaxLoops) {

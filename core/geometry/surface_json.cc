@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "core/common/json_text.h"
+#include "core/common/quote.h"
 
 namespace foothold::geometry {
 namespace {
@@ -26,7 +27,7 @@ absl::Status CheckKeys(const json& object, const std::set<std::string>& allowed,
                        const std::string& where) {
   for (const auto& [key, value] : object.items()) {
     if (!allowed.contains(key)) {
-      return Invalid(absl::StrCat(where, " has unknown field \"", key, "\" (expected one of: ",
+      return Invalid(absl::StrCat(where, " has unknown field ", QuoteText(key), " (expected one of: ",
                                   absl::StrJoin(allowed, ", "), ")"));
     }
   }

@@ -276,7 +276,7 @@ TEST_F(CliTest, DuplicateKeysInABatchLineAreRefused) {
   for (std::string line; std::getline(out, line);) lines.push_back(json::parse(line));
   ASSERT_EQ(lines.size(), 2u) << r.out;
   EXPECT_THAT(lines[0]["error"].get<std::string>(),
-              HasSubstr("line 1 is ambiguous JSON: the key \"start\" appears twice"));
+              HasSubstr("line 1 is ambiguous JSON: the key 'start' appears twice"));
   EXPECT_TRUE(lines[1].contains("feasible"));
 }
 

@@ -215,5 +215,46 @@ TEST(HardeningCli, ShutdownDuringALongBuildIsWithinTheGracePeriod) {
   EXPECT_LT(took, 3.0);
 }
 
+std::size_t LogBytes(CliDaemon& env) { return env.daemon().log().size(); }
+
+// Defect 3: user strings went whole into errors and logs (five `surfaces add` with a 7 MB name
+// grew the log by 37 MB; a 10 kB name came back as "received initial metadata size exceeds
+// limit"). Every echo is bounded: 80 characters and the length.
+TEST(HardeningCli, LongUserTextIsEchoedBounded) {
+  CliDaemon env("harden-echo");
+  for (std::size_t size : {std::size_t{10} << 10, std::size_t{3} << 20}) {
+    const std::string name(size, 'n');
+    WriteFile(env.File("long.json"),
+              R"({"name": ")" + name + R"(", "loops": [{"profile": [[0, 0], [1, 0]]}]})");
+    const std::size_t before = LogBytes(env);
+    for (int i = 0; i < 5; ++i) {
+      RunResult r = env.Cli({"surfaces", "add", env.File("long.json")});
+      ExpectOneErrorLine(r, 1, "name must be 1-64 characters");
+      EXPECT_THAT(r.err, HasSubstr("(" + std::to_string(size) + " bytes)"));
+      EXPECT_LT(r.err.size(), 400u);
+    }
+    EXPECT_LT(LogBytes(env) - before, 5 * 600u) << "the log grew by " << LogBytes(env) - before;
+  }
+  const std::string key(1 << 20, 'k');
+  WriteFile(env.File("key.json"), R"({"name": "k", ")" + key + R"(": 1, "loops": []})");
+  RunResult r = env.Cli({"surfaces", "add", env.File("key.json")});
+  ExpectOneErrorLine(r, 1, "surface has unknown field 'kkkk");
+  EXPECT_LT(r.err.size(), 400u);
+  // A batch line naming a start pose of 500 kB: one bounded answer, one bounded log line.
+  ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+                     "flat", "--name", "getup", "--step", "0.4"}).exit_code, 0);
+  const std::size_t before = LogBytes(env);
+  RunResult batch = env.Cli({"plan-batch", "--map", "getup"},
+                            R"({"id": 1, "start": ")" + std::string(500000, 'p') + "\"}\n");
+  EXPECT_EQ(batch.exit_code, 1);
+  EXPECT_THAT(batch.out, HasSubstr("recovery.start_named must be at most 64 bytes"));
+  EXPECT_LT(batch.out.size(), 400u);
+  EXPECT_LT(LogBytes(env) - before, 600u);
+  RunResult flag = env.Cli({"maps", "show", "getup", "--" + std::string(100000, 'f')});
+  ExpectOneErrorLine(flag, 2, "unknown option '--ffff");
+  EXPECT_LT(flag.err.size(), 400u);
+  ExpectServing(env);
+}
+
 }  // namespace
 }  // namespace foothold

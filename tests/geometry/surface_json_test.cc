@@ -57,15 +57,15 @@ TEST(SurfaceJson, RejectsMalformedDocuments) {
   // A key given twice is refused, not last-wins (the first value would vanish without a word),
   // at any depth; the same key in two objects is fine.
   ExpectError(R"({"name":"s","name":"t","loops":[)" + std::string(kBox) + "]}",
-              "the key \"name\" appears twice in one object");
+              "the key 'name' appears twice in one object");
   ExpectError(R"({"name":"s","loops":[{"polygon":[[0,0],[1,0],[1,1]],"free":"inside","free":"outside"}]})",
-              "the key \"free\" appears twice");
+              "the key 'free' appears twice");
   ExpectError(R"({"loops":[]})", "name is missing");
   ExpectError(R"({"name":"s"})", "loops is missing");
   ExpectError(R"({"name":"s","loops":[]})", "loops must not be empty");
   ExpectError(R"({"name":"","loops":[)" + std::string(kBox) + "]}", "name must be");
   ExpectError(R"({"name":"a b","loops":[)" + std::string(kBox) + "]}", "name must be");
-  ExpectError(Doc(kBox, R"(,"frction":1)"), "unknown field \"frction\"");
+  ExpectError(Doc(kBox, R"(,"frction":1)"), "unknown field 'frction'");
   ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,1]]})"), "loops[0].free is missing");
   ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,1]],"free":"up"})"), "loops[0].free must be");
   ExpectError(Doc(R"({"free":"inside"})"), "exactly one of");

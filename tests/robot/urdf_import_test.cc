@@ -114,7 +114,7 @@ TEST(UrdfImport, Errors) {
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")), "{\"contacts\": ["),
               HasSubstr("contacts sidecar is not valid JSON"));
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")), R"({"friction": 0.6, "friction": 0.1, "contacts": []})"),
-              HasSubstr("contacts sidecar is ambiguous JSON: the key \"friction\" appears twice"));
+              HasSubstr("contacts sidecar is ambiguous JSON: the key 'friction' appears twice"));
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")),
                     R"({"robot": "other", "contacts": []})"),
               HasSubstr("sidecar is for robot 'other'"));
