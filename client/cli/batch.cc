@@ -59,9 +59,6 @@ absl::Status ParseVec(const json& doc, const std::string& field, v1::Vec2* out) 
 // Parses a line into an item; `id` is set as soon as it is known (also for errors).
 absl::Status ParseLine(const std::string& line, const std::string& map, std::size_t lineno,
                        v1::PlanBatchItem* item, json* id) {
-  if (line.size() > kMaxLineBytes) {
-    return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is longer than 1 MiB");
-  }
   absl::StatusOr<json> parsed = ParseJsonText(line);
   if (!parsed.ok()) {
     return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is " + std::string(parsed.status().message()));
@@ -151,8 +148,17 @@ int PlanBatch(Context& ctx, const Args& args) {
     std::string line;
     std::size_t lineno = 0;
     bool stream_ok = true;
-    while (std::getline(in, line)) {
+    for (LineRead read; (read = ReadLine(in, line, kMaxLineBytes)) != LineRead::kEnd;) {
       ++lineno;
+      if (read == LineRead::kTooLong) {
+        // Where the next line starts is unknown without reading on (/dev/zero never ends):
+        // this line is answered and the batch stops here.
+        Pending p;
+        p.error = "line " + std::to_string(lineno) +
+                  " is longer than 1 MiB; the rest of the input is not read";
+        queue.Push(std::move(p));
+        break;
+      }
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
       Pending p;
       v1::PlanBatchItem item;

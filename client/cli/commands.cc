@@ -74,21 +74,10 @@ int SurfacesAdd(Context& ctx, const Args& args) {
   if (absl::Status s = Expect(args, 1, "surfaces add FILE.json [--name NAME]", {"name"}); !s.ok()) {
     return UsageError(s);
   }
-  const std::string& path = args.positionals()[0];
-  if (absl::Status readable = CheckInputFile(path); !readable.ok()) return ReportError(readable);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return ReportError(absl::NotFoundError("cannot read " + QuotePath(path)));
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string json = text.str();
-  if (json.empty()) return ReportError(absl::InvalidArgumentError(QuotePath(path) + " is empty"));
-  if (!IsUtf8(json)) return ReportError(absl::InvalidArgumentError(QuotePath(path) + " is not UTF-8 text"));
-  if (json.size() > kMaxSurfaceBytes) {
-    return ReportError(absl::InvalidArgumentError(QuotePath(path) + " is " + std::to_string(json.size()) +
-                                                  " bytes; surfaces over 4 MiB are refused"));
-  }
+  absl::StatusOr<std::string> json = ReadInputFile("", args.positionals()[0], kMaxSurfaceBytes);
+  if (!json.ok()) return ReportError(json.status());
   absl::StatusOr<v1::AddSurfaceResponse> added =
-      ctx.client->AddSurface(json, args.Get("name").value_or(""));
+      ctx.client->AddSurface(*json, args.Get("name").value_or(""));
   if (!added.ok()) return ReportError(added.status());
   if (ctx.json) {
     nlohmann::json j = SurfaceJson(added->surface());

@@ -108,14 +108,12 @@ int main(int argc, char** argv) {
   if (const char* env = std::getenv("FOOTHOLD_TLS_CA"); env != nullptr) tls_ca = env;
   if (args.Has("tls-ca")) tls_ca = *args.Get("tls-ca");
   if (!tls_ca.empty()) {
-    std::ifstream in(tls_ca, std::ios::binary);
-    std::ostringstream pem;
-    pem << in.rdbuf();
-    if (!in || pem.str().empty()) {
-      std::cerr << "foothold: cannot read --tls-ca " << QuotePath(tls_ca) << "\n";
+    absl::StatusOr<std::string> pem = ReadInputFile("--tls-ca ", tls_ca, 1 << 20);
+    if (!pem.ok()) {
+      std::cerr << "foothold: " << pem.status().message() << "\n";
       return kUsage;
     }
-    options.tls_root_pem = pem.str();
+    options.tls_root_pem = *std::move(pem);
   }
   if (args.Has("timeout")) {
     absl::StatusOr<double> t = ParseNumber("--timeout", *args.Get("timeout"));

@@ -16,18 +16,7 @@ namespace {
 constexpr std::size_t kMaxRobotBytes = 4 << 20;
 
 absl::StatusOr<std::string> ReadTextFile(const std::string& what, const std::string& path) {
-  if (absl::Status readable = CheckInputFile(path); !readable.ok()) return readable;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return absl::NotFoundError("cannot read " + what + " " + QuotePath(path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  if (s.empty()) return absl::InvalidArgumentError(what + " " + QuotePath(path) + " is empty");
-  if (!IsUtf8(s)) return absl::InvalidArgumentError(what + " " + QuotePath(path) + " is not UTF-8 text");
-  if (s.size() > kMaxRobotBytes) {
-    return absl::InvalidArgumentError(what + " " + QuotePath(path) + " is over 4 MiB");
-  }
-  return s;
+  return ReadInputFile(what + " ", path, kMaxRobotBytes);
 }
 
 std::string Required(const Args& args, const std::string& usage,

@@ -14,6 +14,9 @@ namespace {
 
 using nlohmann::json;
 
+// A configuration is a few numbers: a file of more is not one.
+constexpr std::size_t kMaxConfigurationBytes = 1 << 20;
+
 absl::Status Numbers(const json& arr, const std::string& field, v1::Configuration* out) {
   if (!arr.is_array() || arr.empty()) {
     return absl::InvalidArgumentError(field + " must be an array of numbers [x, z, pitch, q...]");
@@ -29,15 +32,13 @@ absl::Status Numbers(const json& arr, const std::string& field, v1::Configuratio
 
 absl::Status ConfigurationFile(const std::string& flag, const std::string& path,
                                v1::Configuration* out) {
-  if (absl::Status readable = CheckInputFile(path); !readable.ok()) {
+  absl::StatusOr<std::string> text = ReadInputFile("", path, kMaxConfigurationBytes);
+  if (!text.ok()) {
     // Keeps its code: a file that cannot be read is exit 1 like every unreadable input, a
     // directory given as a file is a bad command line (2).
-    return absl::Status(readable.code(), flag + ": " + std::string(readable.message()));
+    return absl::Status(text.status().code(), flag + ": " + std::string(text.status().message()));
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  absl::StatusOr<json> parsed = ParseJsonText(text.str());
+  absl::StatusOr<json> parsed = ParseJsonText(*text);
   if (!parsed.ok()) return absl::InvalidArgumentError(flag + ": " + QuotePath(path) + " is " + std::string(parsed.status().message()));
   json doc = *std::move(parsed);
   if (doc.is_object() && doc.contains("q")) doc = doc["q"];

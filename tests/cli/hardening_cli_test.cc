@@ -256,5 +256,33 @@ TEST(HardeningCli, LongUserTextIsEchoedBounded) {
   ExpectServing(env);
 }
 
+// Defect 5: the CLI read a whole input before its size check: `foothold surfaces add
+// /dev/zero` never returned (670 MB in 5 s). Every input is read no further than its limit.
+TEST(HardeningCli, EndlessInputsAreRefusedAtTheirLimit) {
+  CliDaemon& env = Shared();
+  const auto limit = std::chrono::seconds(5);
+  auto refused = [&](std::vector<std::string> args, const std::string& mention) {
+    const auto t0 = std::chrono::steady_clock::now();
+    RunResult r = env.Cli(args, "", limit);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_NE(r.exit_code, -2) << "still reading after 5 s: " << args[0] << " " << args[1];
+    ExpectOneErrorLine(r, mention);
+    EXPECT_LT(s, 2.0);
+  };
+  refused({"surfaces", "add", "/dev/zero"}, "'/dev/zero' is over 4 MiB");
+  refused({"robots", "add", "/dev/zero", "--contacts", Deploy("robots/skeleton5.contacts.json")},
+          "URDF '/dev/zero' is over 4 MiB");
+  refused({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", "/dev/zero"},
+          "--contacts '/dev/zero' is over 4 MiB");
+  refused({"plan", "--map", "any", "--start", "/dev/zero"}, "--start: '/dev/zero' is over 1 MiB");
+  refused({"--tls-ca", "/dev/zero", "health"}, "--tls-ca '/dev/zero' is over 1 MiB");
+  ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+                     "flat", "--name", "zero", "--step", "0.4"}).exit_code, 0);
+  RunResult batch = env.Cli({"plan-batch", "--map", "zero", "/dev/zero"}, "", limit);
+  EXPECT_EQ(batch.exit_code, 1);
+  EXPECT_THAT(batch.out, HasSubstr("line 1 is longer than 1 MiB; the rest of the input is not read"));
+  ExpectServing(env);
+}
+
 }  // namespace
 }  // namespace foothold

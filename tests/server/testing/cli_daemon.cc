@@ -14,9 +14,10 @@ CliDaemon::CliDaemon(const std::string& tag, std::vector<std::string> daemon_arg
   daemon_ = std::make_unique<Daemon>(dir_.File("foothold.db"), dir_.path().string(), args_);
 }
 
-RunResult CliDaemon::Cli(std::vector<std::string> args, const std::string& input) const {
+RunResult CliDaemon::Cli(std::vector<std::string> args, const std::string& input,
+                         std::chrono::milliseconds timeout) const {
   args.insert(args.begin(), {FOOTHOLD_CLI_PATH, "--server", daemon_->address()});
-  return Run(args, input);
+  return Run(args, input, {}, timeout);
 }
 
 int CliDaemon::Restart(const std::function<void()>& while_stopped) {

@@ -3,6 +3,7 @@
 #ifndef FOOTHOLD_TESTS_SERVER_TESTING_CLI_DAEMON_H_
 #define FOOTHOLD_TESTS_SERVER_TESTING_CLI_DAEMON_H_
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -20,8 +21,9 @@ class CliDaemon {
   // `daemon_args` added (e.g. {"--token-file", ...}).
   explicit CliDaemon(const std::string& tag, std::vector<std::string> daemon_args = {});
 
-  // Runs `foothold --server ADDRESS args...` with `input` on stdin.
-  RunResult Cli(std::vector<std::string> args, const std::string& input = "") const;
+  // Runs `foothold --server ADDRESS args...` with `input` on stdin (killed after `timeout`).
+  RunResult Cli(std::vector<std::string> args, const std::string& input = "",
+                std::chrono::milliseconds timeout = std::chrono::minutes(10)) const;
   // SIGTERM, then a new daemon on the same database and arguments; returns the old one's
   // exit code (0 when it drained cleanly). `while_stopped` runs between the two (to change
   // the database behind the daemon's back).

@@ -140,13 +140,21 @@ int Daemon::Stop(int signo, std::chrono::milliseconds timeout) {
 std::string Daemon::log() const { return ReadFile(log_path_); }
 
 RunResult Run(const std::vector<std::string>& argv, const std::string& input,
-              const std::map<std::string, std::string>& env) {
+              const std::map<std::string, std::string>& env, std::chrono::milliseconds timeout) {
   TempDir dir("run");
   const std::string in = dir.File("stdin"), out = dir.File("stdout"), err = dir.File("stderr");
   WriteFile(in, input);
   const pid_t pid = Spawn(argv, in, out, err, env);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  while (::waitpid(pid, &status, WNOHANG) != pid) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return RunResult{-2, ReadFile(out), ReadFile(err)};
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
   return RunResult{ExitCode(status), ReadFile(out), ReadFile(err)};
 }
 

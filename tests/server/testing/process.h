@@ -59,9 +59,10 @@ struct RunResult {
 };
 
 // Runs `argv` (argv[0] is the program path) with `input` on stdin and `env` added to the
-// environment; waits for it to end.
+// environment; waits for it to end, or kills it after `timeout` (exit code -2 then).
 RunResult Run(const std::vector<std::string>& argv, const std::string& input = "",
-              const std::map<std::string, std::string>& env = {});
+              const std::map<std::string, std::string>& env = {},
+              std::chrono::milliseconds timeout = std::chrono::minutes(10));
 
 // The default test surface (deploy/surfaces/thesis-room.json).
 std::string ThesisRoomJson();
