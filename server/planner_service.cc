@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <mutex>
 #include <variant>
+
+#include "core/common/quote.h"
 
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
@@ -25,24 +28,30 @@ std::chrono::steady_clock::time_point SteadyDeadline(const grpc::ServerContextBa
 }
 
 // Reads an item, answers it, writes the answer, reads the next: answers stay in order and
-// at most one item is buffered per stream (backpressure for huge batches).
+// at most one item is buffered per stream (backpressure for huge batches). When the daemon
+// shuts down the stream ends with its "shutting down" status as soon as no item is in flight
+// (an idle open stream held the drain for the whole grace period).
 class PlanBatchReactor final
     : public grpc::ServerBidiReactor<v1::PlanBatchItem, v1::PlanBatchResult> {
  public:
   PlanBatchReactor(PlannerService& planner, grpc::CallbackServerContext* ctx)
       : planner_(planner), ctx_(ctx) {
     StartRead(&item_);
+    close_token_ = planner_.gate().OnClose([this] {
+      std::lock_guard<std::mutex> lock(mu_);
+      closing_ = true;
+      if (!busy_) FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
+    });
   }
 
   void OnReadDone(bool ok) override {
-    if (!ok) {  // the client finished sending (or went away)
-      Finish(grpc::Status::OK);
-      return;
-    }
-    if (ctx_->IsCancelled()) {
-      Finish(grpc::Status(grpc::StatusCode::CANCELLED, "batch cancelled"));
-      return;
-    }
+    std::unique_lock<std::mutex> lock(mu_);
+    if (finished_) return;
+    if (!ok) return FinishLocked(grpc::Status::OK);  // the client finished sending (or went away)
+    if (closing_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
+    if (ctx_->IsCancelled()) return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "batch cancelled"));
+    busy_ = true;
+    lock.unlock();
     result_.Clear();
     result_.set_id(item_.id());
     // The answer may come from a planning thread; the next read waits for its write.
@@ -53,31 +62,43 @@ class PlanBatchReactor final
                        } else {
                          LogRpcError("PlanBatch item", plan.status());
                          result_.mutable_error()->set_code(static_cast<int>(plan.status().code()));
-                         result_.mutable_error()->set_message(std::string(plan.status().message()));
+                         result_.mutable_error()->set_message(BoundMessage(plan.status().message()));
                        }
                        StartWrite(&result_);
                      });
   }
 
   void OnWriteDone(bool ok) override {
-    if (!ok) {
-      Finish(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
-      return;
-    }
+    std::lock_guard<std::mutex> lock(mu_);
+    busy_ = false;
+    if (!ok) return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
+    if (closing_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
     StartRead(&item_);
   }
 
   void OnDone() override {
     RpcGate& gate = planner_.gate();
+    gate.Forget(close_token_);
     delete this;
     gate.Exit();
   }
 
  private:
+  void FinishLocked(grpc::Status status) {
+    if (finished_) return;
+    finished_ = true;
+    Finish(std::move(status));
+  }
+
   PlannerService& planner_;
   grpc::CallbackServerContext* ctx_;
   v1::PlanBatchItem item_;
   v1::PlanBatchResult result_;
+  std::mutex mu_;
+  bool busy_ = false;      // an item is being answered or written
+  bool closing_ = false;   // the daemon is shutting down
+  bool finished_ = false;
+  int close_token_ = -1;
 };
 
 // A batch refused at the door (the server is draining).

@@ -26,3 +26,6 @@ foothold_test(recovery_server_test SOURCES recovery_server_test.cc
               LIBS foothold_client foothold_test_process)
 foothold_test(recovery_limits_test SOURCES recovery_limits_test.cc
               LIBS foothold_client foothold_test_process)
+# Issue 15: raw requests, streams held open, stored blobs that lie.
+foothold_test(hardening_server_test SOURCES hardening_server_test.cc
+              LIBS foothold_client foothold_test_process foothold_storage foothold::pim foothold::kstep)
