@@ -23,6 +23,7 @@ add_library(foothold_server STATIC
   recovery_points.cc
   registry_service.cc
   robots.cc
+  undecodable.cc
   validate.cc)
 target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_server

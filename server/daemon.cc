@@ -12,6 +12,7 @@
 
 #include "server/fmt_absl.h"
 #include "server/robots.h"
+#include "server/undecodable.h"
 
 namespace foothold::server {
 namespace {
@@ -114,6 +115,9 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   // big maps). Status messages are bounded to 2 KiB (server/status.h).
   builder.SetMaxReceiveMessageSize(kMaxRequestBytes);
   builder.SetMaxSendMessageSize(kMaxResponseBytes);
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(std::make_unique<UndecodableRequestFactory>());
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   builder.RegisterService(d->registry_service_.get());
   builder.RegisterService(d->maps_service_.get());
   builder.RegisterService(d->planner_service_.get());

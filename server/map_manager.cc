@@ -375,6 +375,18 @@ absl::StatusOr<std::shared_ptr<const LoadedMap>> MapManager::Acquire(std::string
 }
 
 MapManager::LoadResult MapManager::LoadFromStore(int64_t id, const std::string& name) {
+  // Whatever a stored blob does, the waiters on this load get an answer (an exception here
+  // left them waiting for ever).
+  try {
+    return LoadFromStoreUnguarded(id, name);
+  } catch (const std::exception& e) {
+    spdlog::error("map '{}' (id {}) failed to load: {}", name, id, BoundMessage(e.what()));
+    return absl::DataLossError(fmt::format("stored map '{}' does not load: {}", name,
+                                           BoundMessage(e.what())));
+  }
+}
+
+MapManager::LoadResult MapManager::LoadFromStoreUnguarded(int64_t id, const std::string& name) {
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<storage::MapRow> row = store_.GetMapById(id);
   if (!row.ok()) return row.status();
@@ -384,7 +396,7 @@ MapManager::LoadResult MapManager::LoadFromStore(int64_t id, const std::string& 
   if (!blob.ok()) return blob.status();
   absl::StatusOr<AnyMap> map = LoadMap(row->spec, *blob, Inputs(*surface));
   if (!map.ok()) {
-    spdlog::error("map '{}' (id {}) failed to load: {}", name, id, map.status().message());
+    spdlog::error("map '{}' (id {}) failed to load: {}", name, id, BoundMessage(map.status().message()));
     return absl::DataLossError(
         fmt::format("stored map '{}' does not load: {}", name, map.status().message()));
   }

@@ -78,6 +78,7 @@ class MapManager {
   void FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::Status status,
                           double seconds);
   LoadResult LoadFromStore(int64_t id, const std::string& name);
+  LoadResult LoadFromStoreUnguarded(int64_t id, const std::string& name);
   absl::Status NotReady(std::string_view name);
   KindInputs Inputs(std::shared_ptr<const geometry::Surface> surface);
 

@@ -7,6 +7,7 @@
 
 #include "core/common/quote.h"
 
+#include "server/guard.h"
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
 #include "server/status.h"
@@ -135,16 +136,23 @@ absl::Status ValidateQueryText(const v1::PlanRequest& request) {
 
 void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServerContext* ctx,
                              bool unbounded, Done done) {
-  if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return done(name);
-  if (absl::Status text = ValidateQueryText(request); !text.ok()) return done(text);
-  absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request.map());
+  // `done` is called outside every try: what throws is the planning, never the answer.
+  using Answer = absl::StatusOr<v1::PlanResponse>;
+  auto error = [](absl::Status status) { return absl::StatusOr<std::shared_ptr<const LoadedMap>>(status); };
+  absl::StatusOr<std::shared_ptr<const LoadedMap>> map = CatchAll("Plan", [&] {
+    if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return error(name);
+    if (absl::Status text = ValidateQueryText(request); !text.ok()) return error(text);
+    return maps_.Acquire(request.map());
+  }, error);
   if (!map.ok()) return done(map.status());
-  if (!std::holds_alternative<RecoveryMap>((*map)->map)) {
-    return done(server::Plan((*map)->map, request, SteadyDeadline(*ctx)));
-  }
-  auto job = [map = *map, &request, ctx, done](absl::Status admitted) {
+  auto plan = [map = *map, &request, ctx] {
+    return CatchAll("Plan", [&] { return server::Plan(map->map, request, SteadyDeadline(*ctx)); },
+                    [](absl::Status status) { return Answer(status); });
+  };
+  if (!std::holds_alternative<RecoveryMap>((*map)->map)) return done(plan());
+  auto job = [plan, done](absl::Status admitted) {
     if (!admitted.ok()) return done(admitted);
-    done(server::Plan(map->map, request, SteadyDeadline(*ctx)));
+    done(plan());
   };
   absl::Status queued = pool_.Submit(std::move(job), SteadyDeadline(*ctx),
                                      [ctx] { return ctx->IsCancelled(); }, unbounded);

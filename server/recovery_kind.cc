@@ -8,6 +8,7 @@
 #include "core/pim/build_check.h"
 #include "core/pim/build_estimate.h"
 #include "core/pim/builder.h"
+#include "core/pim/roadmap_check.h"
 #include "server/fmt_absl.h"
 #include "server/validate.h"
 
@@ -140,11 +141,7 @@ absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoveryS
   if (!model.ok()) return model.status();
   absl::StatusOr<pim::Roadmap> roadmap = pim::Roadmap::Deserialize(blob);
   if (!roadmap.ok()) return roadmap.status();
-  if (roadmap->info().build_limits.size() != (*model)->num_joints()) {
-    return absl::DataLossError(fmt::format("stored map has {} build limits, robot '{}' {} joints",
-                                           roadmap->info().build_limits.size(), spec.robot,
-                                           (*model)->num_joints()));
-  }
+  if (absl::Status fits = pim::CheckRoadmapFits(*roadmap, **model); !fits.ok()) return fits;
   return RecoveryMap{*std::move(roadmap), *model, inputs.surface};
 }
 

@@ -3,6 +3,7 @@ add_library(foothold_pim
   contact_state.cc
   torque_need.cc
   roadmap.cc
+  roadmap_check.cc
   sampling.cc
   placement.cc
   pose_check.cc

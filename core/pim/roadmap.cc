@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/common/byte_io.h"
+#include "core/pim/roadmap_check.h"
 
 namespace foothold::pim {
 namespace {
@@ -178,6 +179,9 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
   if (!r.U32(dofs) || dofs > 64 || !r.U32(num_vertices) || num_vertices > kMaxCount) {
     return corrupt("vertex table");
   }
+  if (num_vertices > r.remaining() / MinVertexBytes(static_cast<int>(dofs), static_cast<int>(joints))) {
+    return corrupt("more vertices than bytes");
+  }
   std::vector<Vertex> vertices(num_vertices);
   for (Vertex& v : vertices) {
     std::uint8_t lattice = 0;
@@ -191,6 +195,7 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
   }
   std::uint32_t num_edges = 0;
   if (!r.U32(num_edges) || num_edges > kMaxCount) return corrupt("edge table");
+  if (num_edges > r.remaining() / MinEdgeBytes(static_cast<int>(joints))) return corrupt("more edges than bytes");
   std::vector<Edge> edges(num_edges);
   for (Edge& e : edges) {
     std::uint32_t from = 0, to = 0, steps = 0;
@@ -217,6 +222,7 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
     }
   }
   if (r.remaining() != 0) return corrupt("trailing bytes");
+  if (absl::Status parts = CheckRoadmapParts(info, vertices, edges); !parts.ok()) return parts;
   return Roadmap(std::move(info), std::move(vertices), std::move(edges));
 }
 

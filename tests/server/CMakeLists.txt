@@ -20,6 +20,7 @@ foothold_strict(foothold_test_cli)
 foothold_test(server_test SOURCES server_test.cc LIBS foothold_client foothold_test_process)
 foothold_test(server_config_test SOURCES config_test.cc LIBS foothold_server foothold_test_process)
 foothold_test(server_map_cache_test SOURCES map_cache_test.cc LIBS foothold_server foothold_test_process)
+foothold_test(server_guard_test SOURCES guard_test.cc LIBS foothold_server)
 foothold_test(recovery_points_test SOURCES recovery_points_test.cc LIBS foothold_server)
 target_compile_definitions(recovery_points_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 foothold_test(recovery_server_test SOURCES recovery_server_test.cc
@@ -28,4 +29,5 @@ foothold_test(recovery_limits_test SOURCES recovery_limits_test.cc
               LIBS foothold_client foothold_test_process)
 # Issue 15: raw requests, streams held open, stored blobs that lie.
 foothold_test(hardening_server_test SOURCES hardening_server_test.cc
-              LIBS foothold_client foothold_test_process foothold_storage foothold::pim foothold::kstep)
+              LIBS foothold_client foothold_test_process SQLite::SQLite3)
+target_include_directories(hardening_server_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,12 @@
 // bytes, invalid UTF-8, streams held open) and what a stored blob can do to the daemon.
 #include <signal.h>
 
+#include <sqlite3.h>
+
 #include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -10,6 +15,7 @@
 #include <grpcpp/generic/generic_stub.h>
 #include <grpcpp/grpcpp.h>
 
+#include "core/common/byte_io.h"
 #include "foothold/client.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -76,6 +82,128 @@ TEST(HardeningServer, AnOpenBatchStreamEndsAtShutdownWithTheDaemonsStatus) {
   EXPECT_LT(took, 2.0);
   EXPECT_EQ(finished.code(), absl::StatusCode::kUnavailable);
   EXPECT_THAT(std::string(finished.message()), HasSubstr("footholdd is shutting down"));
+}
+
+// One raw unary call: `request` as bytes, the status that comes back.
+grpc::Status RawCall(const Daemon& d, const std::string& method, const std::string& request) {
+  auto channel = grpc::CreateChannel(d.address(), grpc::InsecureChannelCredentials());
+  grpc::GenericStub stub(channel);
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  grpc::Slice slice(request);
+  grpc::ByteBuffer in(&slice, 1), out;
+  grpc::Status status;
+  std::mutex mu;
+  std::condition_variable cv;
+  bool done = false;
+  stub.UnaryCall(&ctx, method, grpc::StubOptions(), &in, &out, [&](grpc::Status s) {
+    std::lock_guard<std::mutex> lock(mu);
+    status = s;
+    done = true;
+    cv.notify_one();
+  });
+  std::unique_lock<std::mutex> lock(mu);
+  cv.wait(lock, [&] { return done; });
+  return status;
+}
+
+// Defect 8 (the request half): a proto string that is not UTF-8 came back UNIMPLEMENTED with
+// an empty message. Now INVALID_ARGUMENT naming the method, and the daemon serves on.
+TEST(HardeningServer, ARequestThatDoesNotDecodeIsInvalidArgument) {
+  TempDir dir("harden-utf8");
+  Daemon d(dir.File("foothold.db"), dir.path().string());
+  const std::string json = "{\"name\": \"\xff\xfe\"}";
+  std::string bytes = {0x0a, static_cast<char>(json.size())};  // field 1 (json), length-delimited
+  bytes += json;
+  const grpc::Status s = RawCall(d, "/foothold.v1.Registry/AddSurface", bytes);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_THAT(s.error_message(), HasSubstr("/foothold.v1.Registry/AddSurface: the request is not a valid message"));
+  const grpc::Status garbage = RawCall(d, "/foothold.v1.Maps/GetMap", std::string("\xff\xff\xff\xff", 4));
+  EXPECT_EQ(garbage.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << garbage.error_message();
+  EXPECT_TRUE(Connect(d)->Health().ok());
+}
+
+// Rewrites the stored blob of map `name` in `db` with `edit` applied, its checksum made right.
+void TamperWithBlob(const std::string& db, const std::string& name,
+                    const std::function<void(std::string&)>& edit) {
+  sqlite3* conn = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &conn), SQLITE_OK);
+  auto query = [&](const std::string& sql) {
+    sqlite3_stmt* st = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(conn, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << sqlite3_errmsg(conn);
+    return st;
+  };
+  sqlite3_stmt* read = query("SELECT b.data FROM map_blobs b JOIN maps m ON m.id = b.map_id WHERE m.name = ?1 ORDER BY b.seq");
+  sqlite3_bind_text(read, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  std::string blob;
+  while (sqlite3_step(read) == SQLITE_ROW) {
+    blob.append(static_cast<const char*>(sqlite3_column_blob(read, 0)), sqlite3_column_bytes(read, 0));
+  }
+  sqlite3_finalize(read);
+  ASSERT_GT(blob.size(), 8u);
+  edit(blob);
+  ByteWriter sum;
+  sum.U64(Fnv1a64(std::string_view(blob).substr(0, blob.size() - 8)));
+  blob.replace(blob.size() - 8, 8, sum.bytes());
+  sqlite3_stmt* drop = query("DELETE FROM map_blobs WHERE map_id = (SELECT id FROM maps WHERE name = ?1)");
+  sqlite3_bind_text(drop, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  EXPECT_EQ(sqlite3_step(drop), SQLITE_DONE);
+  sqlite3_finalize(drop);
+  sqlite3_stmt* put = query("INSERT INTO map_blobs (map_id, seq, data) SELECT id, 0, ?2 FROM maps WHERE name = ?1");
+  sqlite3_bind_text(put, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_blob(put, 2, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT);
+  EXPECT_EQ(sqlite3_step(put), SQLITE_DONE);
+  sqlite3_finalize(put);
+  sqlite3_close(conn);
+}
+
+// Where the first vertex's contact state sits in a recovery map's bytes (roadmap.cc's format).
+std::size_t FirstVertexState(const std::string& blob) {
+  ByteReader r(std::string_view(blob).substr(6));
+  uint32_t n = 0;
+  std::string_view skip;
+  r.U32(n);
+  r.Raw(n, skip);
+  r.U32(n);
+  r.Raw(n, skip);
+  r.U32(n);  // build limits
+  r.Raw(8 * n + 8 + 8 + 1 + 8 + 4 + 4, skip);  // limits, step, resolution, invariant, seed, dofs, count
+  return 6 + r.position();
+}
+
+// Defect 8 (the blob half): a stored map that passes its checksum but lies crashed the reader
+// (std::bad_alloc in the state index) and came back UNIMPLEMENTED. Now DATA_LOSS naming the
+// map, every time, and the daemon serves on.
+TEST(HardeningServer, AnInconsistentStoredMapIsDataLossNamingIt) {
+  TempDir dir("harden-blob");
+  const std::string db = dir.File("foothold.db");
+  {
+    Daemon d(db, dir.path().string());
+    auto c = Connect(d);
+    v1::BuildMapRequest r;
+    r.set_name("getup");
+    r.set_surface("flat");
+    r.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
+    r.mutable_spec()->mutable_recovery()->set_lattice_step(0.4);
+    ASSERT_TRUE(c->BuildMap(r).ok());
+    EXPECT_EQ(d.Stop(SIGTERM), 0);
+  }
+  TamperWithBlob(db, "getup", [](std::string& blob) {
+    const std::size_t at = FirstVertexState(blob);
+    for (int b = 0; b < 4; ++b) blob[at + b] = '\xff';
+  });
+  Daemon d(db, dir.path().string());
+  auto c = Connect(d);
+  v1::PlanRequest plan;
+  plan.set_map("getup");
+  plan.mutable_recovery()->set_start_named("prone");
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    absl::StatusOr<v1::PlanResponse> answer = c->Plan(plan);
+    EXPECT_EQ(answer.status().code(), absl::StatusCode::kDataLoss) << answer.status();
+    EXPECT_THAT(std::string(answer.status().message()), HasSubstr("stored map 'getup' does not load"));
+    EXPECT_THAT(std::string(answer.status().message()), HasSubstr("contact state"));
+  }
+  EXPECT_TRUE(c->Health().ok());
 }
 
 }  // namespace
