@@ -5,6 +5,7 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -144,7 +145,17 @@ void Daemon::Shutdown(std::chrono::milliseconds grace) {
   server_->GetHealthCheckService()->SetServingStatus(false);
   gate_.Close();  // new RPCs: UNAVAILABLE
   maps_->CancelAll("footholdd is shutting down");  // build streams end with CANCELLED
-  const bool drained = gate_.WaitIdle(t0 + grace);
+  // Batch streams that go idle end themselves (RpcGate::kStreamLinger); at the end of the
+  // grace period every stream is told to end with the daemon's own status.
+  bool drained = false;
+  while (!drained && std::chrono::steady_clock::now() < t0 + grace) {
+    drained = gate_.WaitIdle(std::min(t0 + grace, std::chrono::steady_clock::now() + RpcGate::kSweepInterval));
+    if (!drained) gate_.Sweep(/*force=*/false);
+  }
+  if (!drained) {
+    gate_.Sweep(/*force=*/true);
+    drained = gate_.WaitIdle(std::chrono::steady_clock::now() + std::chrono::milliseconds(300));
+  }
   if (!drained) {
     spdlog::warn("{} RPC(s) still running after the {} ms grace period; cancelling them",
                  gate_.in_flight(), grace.count());

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <mutex>
 #include <variant>
 
@@ -30,26 +31,24 @@ std::chrono::steady_clock::time_point SteadyDeadline(const grpc::ServerContextBa
 
 // Reads an item, answers it, writes the answer, reads the next: answers stay in order and
 // at most one item is buffered per stream (backpressure for huge batches). When the daemon
-// shuts down the stream ends with its "shutting down" status as soon as no item is in flight
-// (an idle open stream held the drain for the whole grace period).
+// shuts down, the stream goes on while items keep coming and ends with the daemon's "shutting
+// down" status once it is idle for RpcGate::kStreamLinger, or when the grace period ends (an
+// idle open stream held the drain for the whole grace period, then ended with gRPC's generic
+// UNAVAILABLE).
 class PlanBatchReactor final
     : public grpc::ServerBidiReactor<v1::PlanBatchItem, v1::PlanBatchResult> {
  public:
   PlanBatchReactor(PlannerService& planner, grpc::CallbackServerContext* ctx)
-      : planner_(planner), ctx_(ctx) {
+      : planner_(planner), ctx_(ctx), last_active_(std::chrono::steady_clock::now()) {
     StartRead(&item_);
-    close_token_ = planner_.gate().OnClose([this] {
-      std::lock_guard<std::mutex> lock(mu_);
-      closing_ = true;
-      if (!busy_) FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
-    });
+    sweep_token_ = planner_.gate().OnSweep([this](bool force) { Sweep(force); });
   }
 
   void OnReadDone(bool ok) override {
     std::unique_lock<std::mutex> lock(mu_);
     if (finished_) return;
     if (!ok) return FinishLocked(grpc::Status::OK);  // the client finished sending (or went away)
-    if (closing_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
+    if (forced_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
     if (ctx_->IsCancelled()) return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "batch cancelled"));
     busy_ = true;
     lock.unlock();
@@ -72,19 +71,30 @@ class PlanBatchReactor final
   void OnWriteDone(bool ok) override {
     std::lock_guard<std::mutex> lock(mu_);
     busy_ = false;
+    last_active_ = std::chrono::steady_clock::now();
     if (!ok) return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
-    if (closing_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
+    if (forced_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
     StartRead(&item_);
   }
 
   void OnDone() override {
     RpcGate& gate = planner_.gate();
-    gate.Forget(close_token_);
+    gate.Forget(sweep_token_);
     delete this;
     gate.Exit();
   }
 
  private:
+  void Sweep(bool force) {
+    std::lock_guard<std::mutex> lock(mu_);
+    const auto now = std::chrono::steady_clock::now();
+    if (!swept_) last_active_ = std::max(last_active_, now);  // the linger starts at the close
+    swept_ = true;
+    forced_ = forced_ || force;
+    const bool idle = now - last_active_ >= RpcGate::kStreamLinger;
+    if (!busy_ && (forced_ || idle)) FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
+  }
+
   void FinishLocked(grpc::Status status) {
     if (finished_) return;
     finished_ = true;
@@ -96,10 +106,12 @@ class PlanBatchReactor final
   v1::PlanBatchItem item_;
   v1::PlanBatchResult result_;
   std::mutex mu_;
-  bool busy_ = false;      // an item is being answered or written
-  bool closing_ = false;   // the daemon is shutting down
+  bool busy_ = false;    // an item is being answered or written
+  bool swept_ = false;   // the daemon is shutting down
+  bool forced_ = false;  // the grace period is over: end after the item in flight
   bool finished_ = false;
-  int close_token_ = -1;
+  std::chrono::steady_clock::time_point last_active_;
+  int sweep_token_ = -1;
 };
 
 // A batch refused at the door (the server is draining).

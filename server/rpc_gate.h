@@ -4,8 +4,10 @@
 // in flight are done or the grace period ends, then shut the server down at once.
 //
 // Streams that wait on their client (an open plan-batch between items) would hold the drain
-// for the whole grace period: they register a callback that Close calls, and end themselves
-// with ClosedStatus once the item in flight, if any, is answered.
+// for the whole grace period: they register a callback that the drain calls every
+// kSweepInterval with force = false, and once more with force = true when the grace period
+// ends. A stream ends itself with ClosedStatus (once its item in flight is answered) when it
+// has been idle for kStreamLinger since the gate closed or its last answer, or when forced.
 #ifndef FOOTHOLD_SERVER_RPC_GATE_H_
 #define FOOTHOLD_SERVER_RPC_GATE_H_
 
@@ -33,32 +35,31 @@ class RpcGate {
     if (--in_flight_ == 0) idle_.notify_all();
   }
   void Close() {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      closed_ = true;
-    }
-    // Held while calling, so that Forget cannot return while a callback runs.
-    std::lock_guard<std::mutex> lock(callbacks_mu_);
-    for (auto& [token, callback] : on_close_) callback();
+    std::lock_guard<std::mutex> lock(mu_);
+    closed_ = true;
   }
-  // `callback` runs once when the gate closes (at once if it is closed already); Forget(token)
-  // before the object it refers to goes away.
-  int OnClose(std::function<void()> callback) {
-    std::unique_lock<std::mutex> lock(callbacks_mu_);
-    {
-      std::lock_guard<std::mutex> state(mu_);
-      if (closed_) {
-        lock.unlock();
-        callback();
-        return -1;
-      }
-    }
-    on_close_[next_token_] = std::move(callback);
+  bool closed() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return closed_;
+  }
+
+  static constexpr std::chrono::milliseconds kSweepInterval{100};
+  static constexpr std::chrono::milliseconds kStreamLinger{2000};
+  using Sweeper = std::function<void(bool force)>;
+  // Registers a stream's sweeper; Forget(token) before the stream goes away.
+  int OnSweep(Sweeper sweeper) {
+    std::lock_guard<std::mutex> lock(sweepers_mu_);
+    sweepers_[next_token_] = std::move(sweeper);
     return next_token_++;
   }
   void Forget(int token) {
-    std::lock_guard<std::mutex> lock(callbacks_mu_);
-    on_close_.erase(token);
+    std::lock_guard<std::mutex> lock(sweepers_mu_);
+    sweepers_.erase(token);
+  }
+  void Sweep(bool force) {
+    // Held while calling, so that Forget cannot return while a sweeper runs.
+    std::lock_guard<std::mutex> lock(sweepers_mu_);
+    for (auto& [token, sweeper] : sweepers_) sweeper(force);
   }
   // True if every RPC finished before the deadline.
   bool WaitIdle(std::chrono::steady_clock::time_point deadline) {
@@ -79,8 +80,8 @@ class RpcGate {
   std::condition_variable idle_;
   bool closed_ = false;
   int in_flight_ = 0;
-  std::mutex callbacks_mu_;  // before mu_ when both are held
-  std::map<int, std::function<void()>> on_close_;
+  std::mutex sweepers_mu_;
+  std::map<int, Sweeper> sweepers_;
   int next_token_ = 0;
 };
 

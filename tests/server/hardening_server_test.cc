@@ -57,8 +57,9 @@ v1::PlanBatchItem Item(const std::string& id) {
   return item;
 }
 
-// Defect 7: an open plan-batch stream held shutdown for the whole grace period and then ended
-// with gRPC's generic UNAVAILABLE. Now it ends at once with the daemon's own status.
+// Defect 7: an open plan-batch stream held shutdown for the whole grace period (here 10 s) and
+// then ended with gRPC's generic UNAVAILABLE. Now an idle one ends after the linger (2 s) with
+// the daemon's own status.
 TEST(HardeningServer, AnOpenBatchStreamEndsAtShutdownWithTheDaemonsStatus) {
   TempDir dir("harden-batch");
   Daemon d(dir.File("foothold.db"), dir.path().string(), {"--grace-seconds", "10"});
@@ -79,6 +80,35 @@ TEST(HardeningServer, AnOpenBatchStreamEndsAtShutdownWithTheDaemonsStatus) {
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "an idle batch stream: the daemon exited " << took * 1e3 << " ms after SIGTERM ("
             << finished << ")\n";
+  EXPECT_LT(took, 3.0);
+  EXPECT_EQ(finished.code(), absl::StatusCode::kUnavailable);
+  EXPECT_THAT(std::string(finished.message()), HasSubstr("footholdd is shutting down"));
+}
+
+// A stream that keeps planning is served through the grace period, then ended with the
+// daemon's status, not gRPC's.
+TEST(HardeningServer, ABusyBatchStreamIsServedThroughTheGracePeriod) {
+  TempDir dir("harden-batch-busy");
+  Daemon d(dir.File("foothold.db"), dir.path().string(), {"--grace-seconds", "1"});
+  auto c = Connect(d);
+  ASSERT_TRUE(c->AddSurface(testing::ThesisRoomJson()).ok());
+  ASSERT_TRUE(c->BuildMap(Room("room")).ok());
+  std::unique_ptr<PlanBatchStream> stream = c->OpenPlanBatch();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::thread stop([&] { EXPECT_EQ(d.Stop(SIGTERM, std::chrono::seconds(20)), 0); });
+  int answered = 0;
+  v1::PlanBatchResult result;
+  for (int i = 0; i < 1000 && stream->Send(Item(std::to_string(i))) && stream->Receive(&result); ++i) {
+    EXPECT_TRUE(result.has_plan());
+    ++answered;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const absl::Status finished = stream->Finish();
+  stop.join();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "a busy batch stream: " << answered << " items answered, ended after " << took * 1e3
+            << " ms (" << finished << ")\n";
+  EXPECT_GT(answered, 10);
   EXPECT_LT(took, 2.0);
   EXPECT_EQ(finished.code(), absl::StatusCode::kUnavailable);
   EXPECT_THAT(std::string(finished.message()), HasSubstr("footholdd is shutting down"));
