@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "core/common/quote.h"
 #include "server/fmt_absl.h"
 #include "server/robots.h"
 #include "server/undecodable.h"
@@ -54,6 +56,24 @@ absl::StatusOr<std::string> ReadToken(const std::string& path) {
   return token;
 }
 
+// The database is a regular file (or not there yet) in a directory: `--db /dev/null` made
+// SQLite and the lock create files in /dev.
+absl::Status CheckDbPath(const std::string& db) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(db, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    return absl::InvalidArgumentError(fmt::format(
+        "--db {} is not a regular file; give the path of a database file (created if missing)",
+        QuoteText(db)));
+  }
+  const std::filesystem::path parent = std::filesystem::path(db).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+    return absl::InvalidArgumentError(
+        fmt::format("--db {}: {} is not a directory", QuoteText(db), QuoteText(parent.string())));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
@@ -63,12 +83,17 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
     if (!token.ok()) return token.status();
     d->auth_ = Authorizer(*std::move(token));
   }
+  if (absl::Status path = CheckDbPath(config.db); !path.ok()) return path;
   absl::StatusOr<std::unique_ptr<DbLock>> lock = DbLock::Acquire(config.db);
   if (!lock.ok()) return lock.status();
   d->lock_ = *std::move(lock);
   absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
   if (!store.ok()) return store.status();
   d->store_ = *std::move(store);
+  if (!d->store_->reserve_held()) {
+    spdlog::warn("no room for the disk-full reserve next to {}: deleting maps may fail until space "
+                 "is freed", config.db);
+  }
   if (d->store_->recovered_builds() > 0) {
     spdlog::warn("{} build(s) left unfinished by a previous run were marked failed",
                  d->store_->recovered_builds());

@@ -1,6 +1,7 @@
 # storage/: the SQLite store (schema, migrations, atomic map publish). Knows SQLite, not gRPC.
 add_library(foothold_storage STATIC
   map_spec.cc
+  reserve.cc
   schema.cc
   sha256.cc
   sqlite.cc

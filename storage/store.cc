@@ -133,10 +133,28 @@ std::string_view MapStateName(MapState state) {
 
 absl::StatusOr<std::unique_ptr<Store>> Store::Open(const std::string& path,
                                                    const StoreOptions& options) {
+  absl::StatusOr<std::unique_ptr<Store>> store = OpenOnce(path, options);
+  if (store.ok() || path == ":memory:" || path.empty()) return store;
+  // Opening writes too (the WAL index, recovering unfinished builds): on a full disk it may
+  // need the reserve. Spent, it is taken back by the first delete that frees room.
+  if (!SpaceReserve(path + "-reserve", options.reserve_bytes).Release()) return store;
+  StoreOptions again = options;
+  again.reserve_bytes = 0;
+  absl::StatusOr<std::unique_ptr<Store>> retried = OpenOnce(path, again);
+  if (retried.ok()) (*retried)->reserve_ = SpaceReserve(path + "-reserve", options.reserve_bytes);
+  return retried.ok() ? std::move(retried) : std::move(store);
+}
+
+absl::StatusOr<std::unique_ptr<Store>> Store::OpenOnce(const std::string& path,
+                                                       const StoreOptions& options) {
   absl::StatusOr<Db> db = Db::Open(path);
   if (!db.ok()) return db.status();
   std::unique_ptr<Store> store(new Store(std::move(*db), options));
   std::lock_guard<std::mutex> lock(store->mu_);
+  if (path != ":memory:" && !path.empty()) {
+    store->reserve_ = SpaceReserve(path + "-reserve", options.reserve_bytes);
+    (void)store->reserve_.Ensure();  // a full disk at start: reserve_held() says so
+  }
   FH_RETURN_IF_ERROR(store->Configure());
   FH_RETURN_IF_ERROR(store->Migrate());
   FH_RETURN_IF_ERROR(store->RecoverUnfinished());
@@ -155,6 +173,10 @@ absl::Status Store::Configure() {
   // NORMAL is crash-safe in WAL mode (a power cut may lose the last commits, never
   // consistency).
   FH_RETURN_IF_ERROR(db_.Exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON"));
+  // Debian builds SQLite with SECURE_DELETE on: deleting a map would overwrite every page of
+  // its blob with zeros, through the WAL, so freeing 5 MB needed 5 MB of free disk first.
+  // Map blobs are not secrets; freed pages only go on the freelist.
+  FH_RETURN_IF_ERROR(db_.Exec("PRAGMA secure_delete = OFF"));
   absl::StatusOr<std::string> integrity = db_.QueryText("PRAGMA integrity_check");
   if (!integrity.ok()) return integrity.status();
   if (*integrity != "ok") {
@@ -191,7 +213,33 @@ absl::Status Store::Migrate() {
   return absl::OkStatus();
 }
 
+absl::Status Store::WithReserveLocked(const std::function<absl::Status()>& write) {
+  absl::Status status = write();
+  if (absl::IsResourceExhausted(status) && reserve_.Release()) {
+    status = write();
+    RestoreReserveLocked();
+  }
+  return status;
+}
+
+void Store::RestoreReserveLocked() {
+  if (reserve_.path().empty()) return;
+  // The WAL grew into the freed space; moved into the database (whose freed pages it reuses)
+  // and truncated, it gives the space back.
+  (void)db_.Exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  (void)reserve_.Ensure();
+}
+
+bool Store::reserve_held() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return reserve_.held();
+}
+
 absl::Status Store::RecoverUnfinished() {
+  return WithReserveLocked([this] { return RecoverUnfinishedOnce(); });
+}
+
+absl::Status Store::RecoverUnfinishedOnce() {
   absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
   absl::StatusOr<Stmt> mark = db_.Prepare(
@@ -440,16 +488,18 @@ absl::Status Store::EndBuild(int64_t map_id, MapState state, std::string_view er
     return absl::InvalidArgumentError("EndBuild takes kFailed or kCancelled");
   }
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> end = db_.Prepare(
-      "UPDATE maps SET state = ?2, error = ?3, build_seconds = ?4, finished_ms = ?5 "
-      "WHERE id = ?1 AND state = 'building'");
-  if (!end.ok()) return end.status();
-  end->Bind(1, map_id)
-      .Bind(2, MapStateName(state))
-      .Bind(3, error)
-      .Bind(4, build_seconds)
-      .Bind(5, NowMs());
-  return end->Run();
+  return WithReserveLocked([&]() -> absl::Status {
+    absl::StatusOr<Stmt> end = db_.Prepare(
+        "UPDATE maps SET state = ?2, error = ?3, build_seconds = ?4, finished_ms = ?5 "
+        "WHERE id = ?1 AND state = 'building'");
+    if (!end.ok()) return end.status();
+    end->Bind(1, map_id)
+        .Bind(2, MapStateName(state))
+        .Bind(3, error)
+        .Bind(4, build_seconds)
+        .Bind(5, NowMs());
+    return end->Run();
+  });
 }
 
 absl::StatusOr<MapRow> Store::FindLiveMap(std::string_view surface_name, const MapSpec& spec) {
@@ -522,11 +572,17 @@ absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id) {
 
 absl::Status Store::DeleteMap(std::string_view name) {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE name = ?1");
-  if (!drop.ok()) return drop.status();
-  drop->Bind(1, name);
-  FH_RETURN_IF_ERROR(drop->Run());
-  if (db_.Changes() == 0) return absl::NotFoundError(Cat("map ", QuoteText(name), " does not exist"));
+  int changes = 0;
+  FH_RETURN_IF_ERROR(WithReserveLocked([&]() -> absl::Status {
+    absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE name = ?1");
+    if (!drop.ok()) return drop.status();
+    drop->Bind(1, name);
+    FH_RETURN_IF_ERROR(drop->Run());
+    changes = db_.Changes();
+    return absl::OkStatus();
+  }));
+  if (changes == 0) return absl::NotFoundError(Cat("map ", QuoteText(name), " does not exist"));
+  RestoreReserveLocked();  // a reserve spent earlier comes back once deletes free room
   return absl::OkStatus();
 }
 

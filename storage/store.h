@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -19,6 +20,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "storage/map_spec.h"
+#include "storage/reserve.h"
 #include "storage/schema.h"
 #include "storage/sqlite.h"
 
@@ -79,6 +81,9 @@ struct StoreOptions {
   std::vector<Migration> migrations = DefaultMigrations();
   std::size_t blob_chunk_bytes = std::size_t{1} << 20;
   int busy_timeout_ms = 5000;
+  // Disk space kept in DB-reserve (reserve.h) so that deleting maps and recording the end of
+  // a build work on a full disk; 0: none.
+  std::size_t reserve_bytes = std::size_t{4} << 20;
 };
 
 class Store {
@@ -132,19 +137,30 @@ class Store {
 
   // PRAGMA integrity_check: "ok" when healthy.
   absl::StatusOr<std::string> IntegrityCheck();
+  // Whether the disk-full reserve is in place (false after it was spent and the disk is still
+  // full; every delete tries to take it back).
+  bool reserve_held();
 
  private:
   Store(Db db, StoreOptions options) : db_(std::move(db)), options_(std::move(options)) {}
+  static absl::StatusOr<std::unique_ptr<Store>> OpenOnce(const std::string& path,
+                                                         const StoreOptions& options);
   absl::Status Configure();
   absl::Status Migrate();
   absl::Status RecoverUnfinished();
+  absl::Status RecoverUnfinishedOnce();
   absl::StatusOr<MapRow> QueryOneMap(std::string_view where, int64_t id, std::string_view name);
   // The spec's robot content hash ("" for kinds without a robot); NotFound if unregistered.
   absl::StatusOr<std::string> RobotHashLocked(const MapSpec& spec);
+  // Runs a small essential write; if the disk is full, spends the reserve and runs it again,
+  // then truncates the WAL and takes the reserve back if there is room.
+  absl::Status WithReserveLocked(const std::function<absl::Status()>& write);
+  void RestoreReserveLocked();
 
   std::mutex mu_;
   Db db_;
   StoreOptions options_;
+  SpaceReserve reserve_;
   int schema_version_ = 0;
   int recovered_builds_ = 0;
 };

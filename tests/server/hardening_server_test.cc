@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <filesystem>
 #include <functional>
 #include <mutex>
 #include <iostream>
@@ -234,6 +235,135 @@ TEST(HardeningServer, AnInconsistentStoredMapIsDataLossNamingIt) {
     EXPECT_THAT(std::string(answer.status().message()), HasSubstr("contact state"));
   }
   EXPECT_TRUE(c->Health().ok());
+}
+
+// footholdd twice on a small tmpfs of its own (a user and mount namespace: no root needed),
+// controlled through files in `out`: each run waits for out/stop-N, and between the two the
+// rest of the filesystem is filled. The database is copied to out/copy at the end.
+constexpr char kFullDiskScript[] = R"(set -u
+mnt=$1; out=$2; daemon=$3
+mount -t tmpfs -o size=$4 tmpfs "$mnt" || exit 97
+run() {
+  "$daemon" --db "$mnt/f.db" --listen 127.0.0.1:0 --port-file "$out/port-$1" --grace-seconds 2 \
+    2> "$out/log-$1" &
+  pid=$!
+  while [ ! -e "$out/stop-$1" ]; do sleep 0.02; done
+  kill -TERM $pid; wait $pid; echo $? > "$out/exit-$1"
+}
+run 1
+for bs in 64k 4k 512 1; do dd if=/dev/zero of="$mnt/filler-$bs" bs=$bs 2> /dev/null; done
+df -k "$mnt" > "$out/df"; ls -la "$mnt" >> "$out/df"
+run 2
+mkdir -p "$out/copy" && cp "$mnt"/f.db* "$out/copy/"
+echo done > "$out/finished"
+)";
+
+std::string WaitForFile(const std::string& path, std::chrono::seconds limit = std::chrono::seconds(60)) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::string text = testing::ReadFile(path);
+    if (!text.empty()) {
+      while (!text.empty() && text.back() == '\n') text.pop_back();
+      return text;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ADD_FAILURE() << "no " << path << " after " << limit.count() << " s";
+  return "";
+}
+
+std::unique_ptr<Client> ConnectTo(const std::string& address) {
+  ClientOptions options;
+  options.timeout = std::chrono::seconds(60);
+  absl::StatusOr<std::unique_ptr<Client>> c = Client::Connect(address, options);
+  EXPECT_TRUE(c.ok()) << c.status();
+  return *std::move(c);
+}
+
+v1::BuildMapRequest Coarse(int seed) {
+  v1::BuildMapRequest r;
+  r.set_name("m" + std::to_string(seed));
+  r.set_surface("flat");
+  r.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
+  r.mutable_spec()->mutable_recovery()->set_lattice_step(1.0);  // 2.5 MB stored
+  r.mutable_spec()->mutable_recovery()->set_seed(seed);
+  return r;
+}
+
+// Defect 6: once the disk was full, `maps delete` failed too ("database or disk is full").
+// On a real filesystem (a 32 MiB tmpfs): three maps are built, the daemon stops, the disk is
+// filled to the last byte, and the daemon starts again (it spends its reserve to open),
+// deletes a map, records the failure of a build that finds no room (nothing of it stays), and
+// deletes the rest.
+TEST(HardeningServer, DeletingWorksOnAFullDisk) {
+  if (testing::Run({"/usr/bin/unshare", "-r", "-m", "true"}).exit_code != 0) {
+    GTEST_SKIP() << "unshare -r -m is not permitted here: no private tmpfs to fill";
+  }
+  TempDir dir("harden-full");
+  const std::string mnt = dir.File("mnt"), out = dir.File("out");
+  std::filesystem::create_directories(mnt);
+  std::filesystem::create_directories(out);
+  testing::WriteFile(dir.File("full.sh"), kFullDiskScript);
+  std::thread wrapper([&] {
+    testing::RunResult r = testing::Run({"/usr/bin/unshare", "-r", "-m", "/bin/sh", dir.File("full.sh"), mnt,
+                                         out, FOOTHOLDD_PATH, "32m"}, "", {}, std::chrono::minutes(5));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  });
+  // Whatever fails below, the wrapper is told to finish and is joined.
+  struct Finally {
+    std::function<void()> run;
+    ~Finally() { run(); }
+  };
+  Finally join{[&] {
+    testing::WriteFile(out + "/stop-1", "");
+    testing::WriteFile(out + "/stop-2", "");
+    if (wrapper.joinable()) wrapper.join();
+  }};
+  {
+    auto c = ConnectTo(WaitForFile(out + "/port-1"));
+    for (int seed = 1; seed <= 3; ++seed) EXPECT_TRUE(c->BuildMap(Coarse(seed)).ok()) << seed;
+    testing::WriteFile(out + "/stop-1", "");
+  }
+  {
+    auto c = ConnectTo(WaitForFile(out + "/port-2"));
+    std::cout << testing::ReadFile(out + "/df");
+    const absl::Status deleted = c->DeleteMap("m1");
+    EXPECT_TRUE(deleted.ok()) << deleted << "\n" << testing::ReadFile(out + "/log-2");
+    // A build finds no room: refused before a record, or recorded failed; never half there.
+    const absl::Status full = c->BuildMap(Coarse(4)).status();
+    std::cout << "a build on the full disk: " << full << "\n";
+    EXPECT_EQ(full.code(), absl::StatusCode::kResourceExhausted) << full;
+    absl::StatusOr<v1::MapRecord> failed = c->GetMap("m4");
+    if (failed.ok()) {
+      EXPECT_EQ(failed->state(), v1::MAP_STATE_FAILED) << failed->ShortDebugString();
+    }
+    for (const char* name : {"m2", "m3"}) {
+      const absl::Status more = c->DeleteMap(name);
+      EXPECT_TRUE(more.ok()) << name << ": " << more << "\n" << testing::ReadFile(out + "/log-2");
+    }
+    EXPECT_TRUE(c->Health().ok());
+    testing::WriteFile(out + "/stop-2", "");
+  }
+  WaitForFile(out + "/finished", std::chrono::seconds(30));
+  join.run();
+  EXPECT_EQ(testing::ReadFile(out + "/exit-1"), "0\n") << testing::ReadFile(out + "/log-1");
+  EXPECT_EQ(testing::ReadFile(out + "/exit-2"), "0\n") << testing::ReadFile(out + "/log-2");
+  // No half map: integrity, and blob rows only for ready maps.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((out + "/copy/f.db").c_str(), &db), SQLITE_OK);
+  auto text = [&](const char* sql) {
+    sqlite3_stmt* st = nullptr;
+    std::string value;
+    if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) {
+      value = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+    }
+    sqlite3_finalize(st);
+    return value;
+  };
+  EXPECT_EQ(text("PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(text("SELECT COUNT(*) FROM map_blobs WHERE map_id NOT IN (SELECT id FROM maps WHERE state = 'ready')"), "0");
+  EXPECT_EQ(text("SELECT COUNT(*) FROM maps WHERE state = 'building'"), "0");
+  sqlite3_close(db);
 }
 
 }  // namespace
