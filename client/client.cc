@@ -69,9 +69,28 @@ absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::str
   return std::shared_ptr<const Stubs>(std::move(stubs));
 }
 
+absl::Status CheckServerAddress(const std::string& address) {
+  if (address.empty()) return absl::InvalidArgumentError("server address is empty");
+  if (address.rfind("unix:", 0) == 0 || address.rfind("unix-abstract:", 0) == 0) return absl::OkStatus();
+  const std::size_t colon = address.rfind(':');
+  const std::size_t bracket = address.rfind(']');
+  const std::string shown = address.size() <= 80 ? address : address.substr(0, 80) + "...";
+  if (colon == std::string::npos || (bracket != std::string::npos && colon < bracket)) {
+    return absl::InvalidArgumentError("server address '" + shown + "' must be HOST:PORT");
+  }
+  const std::string port = address.substr(colon + 1);
+  // gRPC reads 99999 as 99999 mod 65536 and connects to another port.
+  const bool digits = !port.empty() && port.size() <= 5 &&
+                      port.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || std::stoi(port) < 1 || std::stoi(port) > 65535) {
+    return absl::InvalidArgumentError("server address '" + shown + "': the port must be 1 to 65535");
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<std::unique_ptr<Client>> Client::Connect(const std::string& address,
                                                         ClientOptions options) {
-  if (address.empty()) return absl::InvalidArgumentError("server address is empty");
+  if (absl::Status valid = CheckServerAddress(address); !valid.ok()) return valid;
   if (options.max_attempts < 1) return absl::InvalidArgumentError("max_attempts must be >= 1");
   absl::StatusOr<std::shared_ptr<const Stubs>> stubs =
       Dial(address, options, options.own_connection);

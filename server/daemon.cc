@@ -43,8 +43,16 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> Credentials(const Confi
   return grpc::SslServerCredentials(options);
 }
 
-// The first line of the file, trimmed; it must not be empty.
+// The first line of the file, trimmed; it must not be empty. A file others can read is
+// warned about: the token is what guards every state-changing call.
 absl::StatusOr<std::string> ReadToken(const std::string& path) {
+  std::error_code ec;
+  using std::filesystem::perms;
+  const perms mode = std::filesystem::status(path, ec).permissions();
+  if (!ec && (mode & (perms::group_read | perms::others_read)) != perms::none) {
+    spdlog::warn("token file {} can be read by other users (mode {:o}); chmod 600 it", path,
+                 static_cast<unsigned>(mode) & 0777);
+  }
   std::ifstream in(path);
   std::string token;
   if (!in || !std::getline(in, token)) {
@@ -154,6 +162,11 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   d->address_ = fmt::format("{}:{}", host, port);
   d->server_->GetHealthCheckService()->SetServingStatus(true);
+  const bool loopback = host == "localhost" || host.rfind("127.", 0) == 0 || host == "[::1]";
+  if (d->auth_.enabled() && config.tls_cert.empty() && !loopback) {
+    spdlog::warn("the token travels in plaintext to {}: serve TLS (--tls-cert, --tls-key) or listen "
+                 "on loopback", d->address_);
+  }
   spdlog::info(
       "footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s), {} planning "
       "thread(s){}{})",

@@ -1,4 +1,6 @@
 // foothold: the command-line client of footholdd.
+#include <grpc/support/log.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -49,10 +51,25 @@ command line.
 
 using Command = int (*)(foothold::cli::Context&, const foothold::cli::Args&);
 
+// gRPC logs its own view of a failure (four handshake lines for a TLS client against a
+// plaintext server) before the CLI's one line; it speaks only when GRPC_VERBOSITY asks it to.
+void QuietGrpc(gpr_log_func_args*) {}
+
+// The host of HOST:PORT is this machine.
+bool IsLoopback(const std::string& address) {
+  std::string host = address.substr(0, address.rfind(':'));
+  for (const char* scheme : {"dns:///", "ipv4:", "ipv6:"}) {
+    if (host.rfind(scheme, 0) == 0) host = host.substr(std::string(scheme).size());
+  }
+  return host == "localhost" || host.rfind("127.", 0) == 0 || host == "[::1]" ||
+         address.rfind("unix:", 0) == 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace foothold::cli;
+  if (std::getenv("GRPC_VERBOSITY") == nullptr) gpr_set_log_function(QuietGrpc);
   std::vector<std::string> argv_vec(argv + 1, argv + argc);
   for (std::size_t i = 0; i < argv_vec.size(); ++i) {
     if (!foothold::cli::IsUtf8(argv_vec[i])) {
@@ -122,6 +139,14 @@ int main(int argc, char** argv) {
       return kUsage;
     }
     options.timeout = std::chrono::milliseconds(static_cast<long>(*t * 1000));
+  }
+  if (absl::Status address = foothold::CheckServerAddress(server); !address.ok()) {
+    std::cerr << "foothold: " << address.message() << "\n";
+    return kUsage;
+  }
+  if (!options.token.empty() && options.tls_root_pem.empty() && !IsLoopback(server)) {
+    std::cerr << "foothold: warning: the token goes in plaintext to " << server
+              << " (give --tls-ca for a footholdd serving TLS)\n";
   }
   absl::StatusOr<std::unique_ptr<foothold::Client>> client =
       foothold::Client::Connect(server, options);

@@ -2,8 +2,10 @@
 // binary against a real daemon on a real database. Every refusal is one stderr line with a
 // non-zero exit code, and the daemon answers the next call.
 #include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -282,6 +284,66 @@ TEST(HardeningCli, EndlessInputsAreRefusedAtTheirLimit) {
   EXPECT_EQ(batch.exit_code, 1);
   EXPECT_THAT(batch.out, HasSubstr("line 1 is longer than 1 MiB; the rest of the input is not read"));
   ExpectServing(env);
+}
+
+// Issue 15, "Smaller" (item 9), each with the behaviour asked for.
+TEST(HardeningCli, SmallerItems) {
+  CliDaemon& env = Shared();
+  // `--server 127.0.0.1:99999` connected to port 34463 (gRPC reads the port mod 65536).
+  RunResult port = testing::Run({FOOTHOLD_CLI_PATH, "--server", "127.0.0.1:99999", "health"});
+  ExpectOneErrorLine(port, 2, "the port must be 1 to 65535");
+  // `--torque-limit elbow=1e-320` said "must be a finite number".
+  ExpectOneErrorLine(env.Cli({"plan", "--map", "m", "--start", "prone", "--torque-limit", "elbow=1e-320"}),
+                     2, "'1e-320' is too close to zero to be a double");
+  // Unknown keys in a contacts sidecar were ignored (surfaces refuse them).
+  WriteFile(env.File("typo.contacts.json"), R"({"robot": "skeleton5", "frction": 0.6, "contacts": []})");
+  ExpectOneErrorLine(env.Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts",
+                              env.File("typo.contacts.json")}),
+                     1, "contacts sidecar has unknown field 'frction'");
+  // A token sent over plaintext to a non-loopback address: a warning line first.
+  RunResult remote = testing::Run({FOOTHOLD_CLI_PATH, "--server", "10.255.255.1:1", "--token", "t",
+                                   "--timeout", "0.2", "health"});
+  EXPECT_EQ(remote.exit_code, 1);
+  EXPECT_THAT(remote.err, HasSubstr("warning: the token goes in plaintext to 10.255.255.1:1"));
+  RunResult local = env.Cli({"--token", "t", "health"});
+  EXPECT_EQ(local.err, "");
+}
+
+// `--db /dev/null` created files in /dev.
+TEST(HardeningCli, TheDatabaseMustBeARegularFile) {
+  const bool had_lock = std::filesystem::exists("/dev/null.lock");
+  const bool had_wal = std::filesystem::exists("/dev/null-wal");
+  RunResult r = testing::Run({FOOTHOLDD_PATH, "--db", "/dev/null", "--listen", "127.0.0.1:0"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("--db '/dev/null' is not a regular file"));
+  EXPECT_TRUE(had_lock || !std::filesystem::exists("/dev/null.lock"));
+  EXPECT_TRUE(had_wal || !std::filesystem::exists("/dev/null-wal"));
+}
+
+// A world-readable token file, and a token on a plaintext non-loopback listener: warned.
+TEST(HardeningCli, TokenExposureIsWarnedAbout) {
+  testing::TempDir dir("harden-token");
+  WriteFile(dir.File("token"), "s3cret\n");
+  std::filesystem::permissions(dir.File("token"), std::filesystem::perms::owner_read |
+                                                      std::filesystem::perms::owner_write |
+                                                      std::filesystem::perms::others_read);
+  testing::Daemon d(dir.File("foothold.db"), dir.path().string(),
+                    {"--token-file", dir.File("token"), "--listen", "0.0.0.0:0"});
+  const std::string log = d.log();
+  EXPECT_THAT(log, HasSubstr("can be read by other users (mode 604); chmod 600 it"));
+  EXPECT_THAT(log, HasSubstr("the token travels in plaintext"));
+}
+
+// A TLS client against a plaintext server printed four gRPC log lines before its own error.
+TEST(HardeningCli, ATlsMismatchIsOneLine) {
+  if (::access("/usr/bin/openssl", X_OK) != 0) GTEST_SKIP() << "no openssl to make a certificate";
+  CliDaemon& env = Shared();
+  const std::string cert = env.File("cert.pem"), key = env.File("key.pem");
+  ASSERT_EQ(testing::Run({"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout",
+                          key, "-out", cert, "-days", "2", "-subj", "/CN=localhost"})
+                .exit_code,
+            0);
+  ExpectOneErrorLine(env.Cli({"--tls-ca", cert, "--timeout", "2", "health"}), 1, "cannot reach footholdd");
 }
 
 }  // namespace

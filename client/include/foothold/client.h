@@ -145,6 +145,9 @@ class Client {
   std::shared_ptr<const Stubs> stubs_;  // guarded by mu_
 };
 
+// HOST:PORT with a port in 1..65535 (or a unix: address): INVALID_ARGUMENT otherwise.
+absl::Status CheckServerAddress(const std::string& address);
+
 // grpc::Status to absl::Status (same code numbering).
 absl::Status FromGrpc(const grpc::Status& status);
 
