@@ -10,6 +10,7 @@ add_library(foothold_server STATIC
   config.cc
   daemon.cc
   db_lock.cc
+  heap_trim.cc
   kstep_kind.cc
   map_cache.cc
   map_kinds.cc

@@ -142,6 +142,11 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
 }
 
 void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
+  // However it ends, the build's working memory is freed: give it back.
+  struct Trim {
+    HeapTrimmer& trimmer;
+    ~Trim() { trimmer.Note(); }
+  } trim{trimmer_};
   const auto t0 = std::chrono::steady_clock::now();
   if (job->cancel_requested()) {
     FinishUnsuccessful(job, absl::CancelledError("cancelled before it started"), 0.0);
@@ -295,6 +300,7 @@ absl::Status MapManager::Delete(std::string_view name) {
     cache_.Erase(it->second);
     ready_.erase(it);
   }
+  trimmer_.Note();
   spdlog::info("map '{}' deleted", name);
   return absl::OkStatus();
 }
@@ -369,6 +375,7 @@ absl::StatusOr<std::shared_ptr<const LoadedMap>> MapManager::Acquire(std::string
       // Cache it only if it was not deleted meanwhile.
       if (result.ok() && it != ready_.end() && it->second == id) cache_.Put(*result);
     }
+    trimmer_.Note();  // the blob read and anything the cache evicted
     promise.set_value(std::move(result));
   }
   return future.get();

@@ -21,6 +21,7 @@
 #include "foothold/v1/maps.pb.h"
 #include "server/any_map.h"
 #include "server/build_job.h"
+#include "server/heap_trim.h"
 #include "server/map_cache.h"
 #include "server/map_kinds.h"
 #include "storage/store.h"
@@ -84,6 +85,7 @@ class MapManager {
 
   storage::Store& store_;
   const MapManagerOptions options_;
+  HeapTrimmer trimmer_;  // before the cache: the maps it frees are freed while it lives
   MapCache cache_;
   boost::asio::thread_pool pool_;
 

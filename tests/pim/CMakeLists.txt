@@ -22,5 +22,6 @@ pim_tool(pim_completeness mask_completeness.cc)  # masked against rebuilt maps
 pim_tool(pim_supine_flood supine_flood.cc)       # flood fill from sitting, foot and hand down
 
 # Issue 15: build parameters in range, cancellation within a second, blobs that lie.
-foothold_test(pim_hardening_test SOURCES build_check_test.cc cancel_test.cc LIBS foothold::pim)
+foothold_test(pim_hardening_test SOURCES build_check_test.cc cancel_test.cc memory_test.cc
+              LIBS foothold::pim foothold::kstep)
 target_compile_definitions(pim_hardening_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")

@@ -4,6 +4,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -113,6 +114,56 @@ TEST(HardeningServer, ABusyBatchStreamIsServedThroughTheGracePeriod) {
   EXPECT_LT(took, 2.0);
   EXPECT_EQ(finished.code(), absl::StatusCode::kUnavailable);
   EXPECT_THAT(std::string(finished.message()), HasSubstr("footholdd is shutting down"));
+}
+
+double RssMiB(pid_t pid) {
+  const std::string status = testing::ReadFile("/proc/" + std::to_string(pid) + "/status");
+  const std::size_t at = status.find("VmRSS:");
+  return at == std::string::npos ? 0.0 : std::stod(status.substr(at + 6)) / 1024.0;
+}
+
+// "Smaller" item of issue 15: `--cache-mb 16` over 12 maps plateaued at 128 MB RSS. The cache
+// charges maps what they occupy (tests/pim/memory_test.cc) and freed heap goes back to the
+// system, so RSS stays within the idle daemon + the cache budget + the documented slack
+// (README "Memory": three of the largest maps and 8 MiB).
+TEST(HardeningServer, RssStaysWithinTheCacheBudgetPlusTheBaseline) {
+  TempDir dir("harden-rss");
+  Daemon d(dir.File("foothold.db"), dir.path().string(), {"--cache-mb", "16"});
+  auto c = Connect(d);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const double idle = RssMiB(d.pid());
+  double largest = 0.0;
+  for (int seed = 1; seed <= 8; ++seed) {
+    v1::BuildMapRequest r;
+    r.set_name("m" + std::to_string(seed));
+    r.set_surface("flat");
+    r.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
+    r.mutable_spec()->mutable_recovery()->set_lattice_step(1.0);
+    r.mutable_spec()->mutable_recovery()->set_seed(seed);
+    ASSERT_TRUE(c->BuildMap(r).ok()) << seed;
+  }
+  for (int round = 0; round < 3; ++round) {
+    for (int seed = 1; seed <= 8; ++seed) {
+      v1::PlanRequest plan;
+      plan.set_map("m" + std::to_string(seed));
+      plan.mutable_recovery()->set_start_named("prone");
+      ASSERT_TRUE(c->Plan(plan).ok());
+    }
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // the trim follows the last load
+  const double rss = RssMiB(d.pid());
+  // The maps' own size, as the daemon logged it.
+  const std::string log = d.log();
+  for (std::size_t at = log.find(" bytes in memory"); at != std::string::npos;
+       at = log.find(" bytes in memory", at + 1)) {
+    const std::size_t from = log.rfind(' ', at - 1) + 1;
+    largest = std::max(largest, std::stod(log.substr(from, at - from)) / 1048576.0);
+  }
+  const double bound = idle + 16.0 + 3 * largest + 8.0;
+  std::cout << "RSS " << rss << " MiB after 8 maps of up to " << largest << " MiB through a "
+            << "16 MiB cache; idle " << idle << " MiB; bound " << bound << " MiB\n";
+  EXPECT_GT(largest, 2.0);
+  EXPECT_LT(rss, bound);
 }
 
 // One raw unary call: `request` as bytes, the status that comes back.

@@ -1,0 +1,65 @@
+// The map cache charges maps what they say they occupy: memory_bytes() against the heap they
+// really take (glibc's mallinfo2, the blocks in use before and after a map is read back).
+// Recovery maps undercounted by 12 % (malloc's per-block cost left out); issue 15.
+#include <malloc.h>
+
+#include <iostream>
+#include <memory>
+
+#include "core/kstep/map.h"
+#include "core/pim/builder.h"
+#include "gtest/gtest.h"
+#include "test_data.h"
+
+namespace foothold::pim {
+namespace {
+
+std::size_t HeapInUse() {
+  malloc_trim(0);
+  return mallinfo2().uordblks;
+}
+
+template <typename Load>
+double Ratio(const char* what, std::size_t claimed, const Load& load) {
+  const std::size_t before = HeapInUse();
+  auto map = load();
+  const std::size_t after = HeapInUse();
+  const double ratio = static_cast<double>(after - before) / static_cast<double>(claimed);
+  std::cout << what << ": heap " << after - before << " bytes, memory_bytes " << claimed
+            << " (ratio " << ratio << ")\n";
+  return ratio;
+}
+
+TEST(MapMemory, RecoveryMapsCountWhatTheyOccupy) {
+  const robot::RobotModel model = LoadSkeleton5();
+  const geometry::Surface flat = LoadGround("flat");
+  RecoveryBuildParams params;
+  params.sampling.step = 1.0;
+  absl::StatusOr<Roadmap> built = BuildRoadmap(model, flat, params);
+  ASSERT_TRUE(built.ok()) << built.status();
+  const std::string blob = built->Serialize();
+  const double ratio = Ratio("recovery map, step 1.0", built->memory_bytes(), [&] {
+    return std::make_unique<Roadmap>(*Roadmap::Deserialize(blob));
+  });
+  EXPECT_GT(ratio, 0.95);
+  EXPECT_LT(ratio, 1.05);
+}
+
+TEST(MapMemory, KStepMapsCountWhatTheyOccupy) {
+  const geometry::Surface room = LoadGround("thesis-room");
+  kstep::MapParams params;
+  params.ds = 0.1;
+  params.goal.center = geometry::Vec2(8.5, 1.0);
+  params.goal.radius = 0.5;
+  absl::StatusOr<kstep::Map> built = kstep::Map::Build(room, params);
+  ASSERT_TRUE(built.ok()) << built.status();
+  const std::string blob = built->Serialize();
+  const double ratio = Ratio("k-step map, ds 0.1", built->memory_bytes(), [&] {
+    return std::make_unique<kstep::Map>(*kstep::Map::Deserialize(blob, room));
+  });
+  EXPECT_GT(ratio, 0.95);
+  EXPECT_LT(ratio, 1.05);
+}
+
+}  // namespace
+}  // namespace foothold::pim
