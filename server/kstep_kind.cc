@@ -12,6 +12,8 @@ namespace foothold::server::kstep_kind {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kMinDs = 1e-3, kMaxDs = 100.0;                // m
+constexpr double kMinGoalRadius = 1e-3, kMaxGoalRadius = 1e6;  // m
 
 kstep::MapParams ToParams(const storage::KStepSpec& spec) {
   kstep::MapParams p;
@@ -28,9 +30,11 @@ absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
                                                  const geometry::Surface& surface,
                                                  std::size_t max_bytes) {
   storage::KStepSpec spec;
-  if (!std::isfinite(params.ds()) || params.ds() <= 0) {
-    return absl::InvalidArgumentError(
-        fmt::format("spec.kstep.ds must be a finite number > 0, got {}", params.ds()));
+  // Below a millimetre no map fits in memory (the size check would say so after the work of
+  // counting); above 100 m a surface of 1e6 m coordinates has too few points to plan on.
+  if (!(params.ds() >= kMinDs && params.ds() <= kMaxDs)) {
+    return absl::InvalidArgumentError(fmt::format("spec.kstep.ds must be in [{}, {}] m, got {}",
+                                                  kMinDs, kMaxDs, params.ds()));
   }
   spec.ds = params.ds();
   if (params.has_theta_max_deg()) {
@@ -45,9 +49,9 @@ absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
   absl::Status center = ValidateVec2("spec.kstep.goal.center", params.goal().center());
   if (!center.ok()) return center;
   const double r = params.goal().radius();
-  if (!std::isfinite(r) || r <= 0) {
-    return absl::InvalidArgumentError(
-        fmt::format("spec.kstep.goal.radius must be a finite number > 0, got {}", r));
+  if (!(r >= kMinGoalRadius && r <= kMaxGoalRadius)) {
+    return absl::InvalidArgumentError(fmt::format(
+        "spec.kstep.goal.radius must be in [{}, {}] m, got {}", kMinGoalRadius, kMaxGoalRadius, r));
   }
   spec.goal_x = params.goal().center().x();
   spec.goal_y = params.goal().center().y();

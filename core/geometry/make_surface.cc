@@ -17,6 +17,7 @@ constexpr int kMaxLoops = 1000;
 constexpr int kMaxVertices = 20000;     // over all loops: pairwise checks are quadratic
 constexpr double kMaxCoordinate = 1e6;  // metres; beyond this doubles lose the precision we need
 constexpr double kMinFeature = 1e-6;    // shortest edge, smallest radius, narrowest gap
+constexpr double kMaxFriction = 10.0;   // a Coulomb coefficient; rubber on rubber is about 1-2
 
 std::string Where(int i) { return absl::StrCat("loops[", i, "]"); }
 
@@ -95,9 +96,9 @@ absl::Status CheckPolyline(const Loop& loop, const std::string& where) {
 
 absl::Status CheckLoop(const Loop& loop, int i) {
   const std::string where = Where(i);
-  if (!std::isfinite(loop.friction) || loop.friction < 0.0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(where, ".friction must be a finite number >= 0, got ", loop.friction));
+  if (!(loop.friction >= 0.0 && loop.friction <= kMaxFriction)) {
+    return absl::InvalidArgumentError(absl::StrCat(where, ".friction must be in [0, ", kMaxFriction,
+                                                   "], got ", loop.friction));
   }
   if (!std::isfinite(loop.theta_max_deg) || loop.theta_max_deg < 0.0 || loop.theta_max_deg >= 90.0) {
     return absl::InvalidArgumentError(absl::StrCat(

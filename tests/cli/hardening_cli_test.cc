@@ -309,6 +309,22 @@ TEST(HardeningCli, SmallerItems) {
   EXPECT_EQ(local.err, "");
 }
 
+// Validation at the boundary: surface and K-step numbers have physical ranges too.
+TEST(HardeningCli, SurfaceAndKStepNumbersHaveRanges) {
+  CliDaemon& env = Shared();
+  WriteFile(env.File("sticky.json"), R"({"name": "sticky", "loops": [{"profile": [[0, 0], [1, 0]]}], "friction": 50})");
+  ExpectOneErrorLine(env.Cli({"surfaces", "add", env.File("sticky.json")}), 1,
+                     "loops[0].friction must be in [0, 10], got 50");
+  ASSERT_EQ(env.Cli({"surfaces", "add", Deploy("surfaces/thesis-room.json")}).exit_code, 0);
+  auto kstep = [&](const std::string& ds, const std::string& goal) {
+    return env.Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds", ds,
+                    "--goal", goal, "--name", "k"});
+  };
+  ExpectOneErrorLine(kstep("1e-9", "8.5,1,0.5"), 1, "spec.kstep.ds must be in [0.001, 100] m, got 1e-09");
+  ExpectOneErrorLine(kstep("1e9", "8.5,1,0.5"), 1, "spec.kstep.ds must be in [0.001, 100] m");
+  ExpectOneErrorLine(kstep("0.5", "8.5,1,1e300"), 1, "spec.kstep.goal.radius must be in [0.001, 1000000] m");
+}
+
 // `--db /dev/null` created files in /dev.
 TEST(HardeningCli, TheDatabaseMustBeARegularFile) {
   const bool had_lock = std::filesystem::exists("/dev/null.lock");
