@@ -12,7 +12,7 @@ namespace foothold::server::kstep_kind {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kMinDs = 1e-3, kMaxDs = 100.0;                // m
+constexpr double kMaxDs = 100.0;                               // m
 constexpr double kMinGoalRadius = 1e-3, kMaxGoalRadius = 1e6;  // m
 
 kstep::MapParams ToParams(const storage::KStepSpec& spec) {
@@ -30,11 +30,10 @@ absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
                                                  const geometry::Surface& surface,
                                                  std::size_t max_bytes) {
   storage::KStepSpec spec;
-  // Below a millimetre no map fits in memory (the size check would say so after the work of
-  // counting); above 100 m a surface of 1e6 m coordinates has too few points to plan on.
-  if (!(params.ds() >= kMinDs && params.ds() <= kMaxDs)) {
-    return absl::InvalidArgumentError(fmt::format("spec.kstep.ds must be in [{}, {}] m, got {}",
-                                                  kMinDs, kMaxDs, params.ds()));
+  // A tiny ds is refused below by the size check, saying how much it would need.
+  if (!(params.ds() > 0 && params.ds() <= kMaxDs)) {
+    return absl::InvalidArgumentError(
+        fmt::format("spec.kstep.ds must be in (0, {}] m, got {}", kMaxDs, params.ds()));
   }
   spec.ds = params.ds();
   if (params.has_theta_max_deg()) {
