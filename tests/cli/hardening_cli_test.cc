@@ -321,7 +321,7 @@ TEST(HardeningCli, SurfaceAndKStepNumbersHaveRanges) {
                     "--goal", goal, "--name", "k"});
   };
   ExpectOneErrorLine(kstep("1e-9", "8.5,1,0.5"), 1, "would need about");
-  ExpectOneErrorLine(kstep("1e9", "8.5,1,0.5"), 1, "spec.kstep.ds must be in (0, 100] m, got 1e+09");
+  ExpectOneErrorLine(kstep("1e9", "8.5,1,0.5"), 1, "spec.kstep.ds must be in (0, 100] m, got 1000000000");
   ExpectOneErrorLine(kstep("0.5", "8.5,1,1e300"), 1, "spec.kstep.goal.radius must be in [0.001, 1000000] m");
 }
 
