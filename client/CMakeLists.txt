@@ -26,8 +26,22 @@ target_link_libraries(foothold_render PUBLIC foothold_proto nlohmann_json::nlohm
                                              absl::statusor)
 foothold_strict(foothold_render)
 
-add_executable(foothold
+# What the CLI parses from people (arguments, files, batch lines): a library of its own so that
+# the fuzzers (tests/fuzz) run the same code. Header-only helpers shared with the core
+# (core/common/quote.h) come from the source root: nothing of the core is linked.
+add_library(foothold_cli_parsers STATIC
   cli/args.cc
+  cli/batch_line.cc
+  cli/json_text.cc
+  cli/recovery_query.cc
+  cli/text.cc)
+target_include_directories(foothold_cli_parsers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli
+                                                PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(foothold_cli_parsers PUBLIC foothold_proto nlohmann_json::nlohmann_json
+                                                  absl::status absl::statusor)
+foothold_strict(foothold_cli_parsers)
+
+add_executable(foothold
   cli/batch.cc
   cli/commands.cc
   cli/main.cc
@@ -36,13 +50,9 @@ add_executable(foothold
   cli/pictures.cc
   cli/progress.cc
   cli/recovery_commands.cc
-  cli/recovery_output.cc
-  cli/json_text.cc
-  cli/recovery_query.cc
-  cli/text.cc)
-target_link_libraries(foothold PRIVATE foothold_client foothold_render nlohmann_json::nlohmann_json
-                                       Threads::Threads)
-# Header-only helpers shared with the core (core/common/quote.h): nothing of the core is linked.
+  cli/recovery_output.cc)
+target_link_libraries(foothold PRIVATE foothold_cli_parsers foothold_client foothold_render
+                                       nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(foothold PRIVATE ${PROJECT_SOURCE_DIR})
 foothold_strict(foothold)
 

@@ -16,6 +16,7 @@
 #include "output.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
+#include "batch_line.h"
 #include "text.h"
 
 namespace foothold::cli {
@@ -24,8 +25,6 @@ namespace {
 using nlohmann::json;
 using ordered = nlohmann::ordered_json;
 
-constexpr std::size_t kMaxLineBytes = 1 << 20;
-
 // One input line, in input order: either sent to the server or already answered.
 struct Pending {
   json id;            // echoed as given (null when absent)
@@ -33,65 +32,6 @@ struct Pending {
   std::string error;
   bool end = false;   // no more lines
 };
-
-absl::StatusOr<double> Component(const json& arr, std::size_t i, const std::string& field) {
-  if (!arr[i].is_number()) return absl::InvalidArgumentError(field + " must be [x, y] numbers");
-  const double v = arr[i].get<double>();
-  if (!std::isfinite(v)) return absl::InvalidArgumentError(field + " must be finite");
-  return v;
-}
-
-absl::Status ParseVec(const json& doc, const std::string& field, v1::Vec2* out) {
-  if (!doc.contains(field)) return absl::InvalidArgumentError(field + " is missing");
-  const json& arr = doc[field];
-  if (!arr.is_array() || arr.size() != 2) {
-    return absl::InvalidArgumentError(field + " must be [x, y], got " + arr.dump().substr(0, 60));
-  }
-  absl::StatusOr<double> x = Component(arr, 0, field);
-  if (!x.ok()) return x.status();
-  absl::StatusOr<double> y = Component(arr, 1, field);
-  if (!y.ok()) return y.status();
-  out->set_x(*x);
-  out->set_y(*y);
-  return absl::OkStatus();
-}
-
-// Parses a line into an item; `id` is set as soon as it is known (also for errors).
-absl::Status ParseLine(const std::string& line, const std::string& map, std::size_t lineno,
-                       v1::PlanBatchItem* item, json* id) {
-  absl::StatusOr<json> parsed = ParseJsonText(line);
-  if (!parsed.ok()) {
-    return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is " + std::string(parsed.status().message()));
-  }
-  const json doc = *std::move(parsed);
-  if (!doc.is_object()) {
-    return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is not a JSON object");
-  }
-  if (doc.contains("id")) *id = doc["id"];
-  if (!doc.contains("id") || !(id->is_string() || id->is_number_integer())) {
-    return absl::InvalidArgumentError("line " + std::to_string(lineno) +
-                                      (doc.contains("id") ? ": id must be a string or an integer"
-                                                          : ": no id (give \"id\": a string or an integer)"));
-  }
-  item->set_id(id->is_string() ? id->get<std::string>() : id->dump());
-  item->mutable_request()->set_map(map);
-  // A recovery query has no direction (its start is a named pose or a configuration, which
-  // has more than two numbers: a two-number start is a K-step point missing its direction).
-  const bool kstep_start = doc.contains("start") && doc["start"].is_array() && doc["start"].size() == 2;
-  if (!doc.contains("direction") && !kstep_start) {
-    return RecoveryQueryFromJson(doc, item->mutable_request()->mutable_recovery());
-  }
-  for (const auto& [key, value] : doc.items()) {
-    if (key != "id" && key != "start" && key != "direction") {
-      return absl::InvalidArgumentError("unknown field " + QuoteText(key) +
-                                        " (expected id, start, direction)");
-    }
-  }
-  v1::KStepQuery* q = item->mutable_request()->mutable_kstep();
-  absl::Status s = ParseVec(doc, "start", q->mutable_start());
-  if (s.ok()) s = ParseVec(doc, "direction", q->mutable_direction());
-  return s;
-}
 
 class Queue {
  public:
@@ -162,7 +102,7 @@ int PlanBatch(Context& ctx, const Args& args) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
       Pending p;
       v1::PlanBatchItem item;
-      absl::Status parsed = IsUtf8(line) ? ParseLine(line, map, lineno, &item, &p.id)
+      absl::Status parsed = IsUtf8(line) ? ParseBatchLine(line, map, lineno, &item, &p.id)
                                          : absl::InvalidArgumentError(
                                                "line " + std::to_string(lineno) + " is not valid UTF-8 text");
       if (!parsed.ok()) {

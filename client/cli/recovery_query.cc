@@ -38,11 +38,7 @@ absl::Status ConfigurationFile(const std::string& flag, const std::string& path,
     // directory given as a file is a bad command line (2).
     return absl::Status(text.status().code(), flag + ": " + std::string(text.status().message()));
   }
-  absl::StatusOr<json> parsed = ParseJsonText(*text);
-  if (!parsed.ok()) return absl::InvalidArgumentError(flag + ": " + QuotePath(path) + " is " + std::string(parsed.status().message()));
-  json doc = *std::move(parsed);
-  if (doc.is_object() && doc.contains("q")) doc = doc["q"];
-  return Numbers(doc, flag + " " + QuotePath(path), out);
+  return ConfigurationFromText(flag, QuotePath(path), *text, out);
 }
 
 absl::Status Limit(const std::string& joint, double nm, const std::string& field,
@@ -56,6 +52,17 @@ absl::Status Limit(const std::string& joint, double nm, const std::string& field
 }
 
 }  // namespace
+
+absl::Status ConfigurationFromText(const std::string& flag, const std::string& where,
+                                   std::string_view text, v1::Configuration* out) {
+  absl::StatusOr<json> parsed = ParseJsonText(text);
+  if (!parsed.ok()) {
+    return absl::InvalidArgumentError(flag + ": " + where + " is " + std::string(parsed.status().message()));
+  }
+  json doc = *std::move(parsed);
+  if (doc.is_object() && doc.contains("q")) doc = doc["q"];
+  return Numbers(doc, flag + " " + where, out);
+}
 
 absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string& goal,
                                     const std::vector<std::string>& torque_limits,

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -19,6 +20,11 @@ absl::Status RecoveryQueryFromFlags(const std::string& start, const std::string&
                                     const std::vector<std::string>& torque_limits,
                                     const std::string* resolution,
                                     const std::string* upright_tolerance, v1::RecoveryQuery* out);
+
+// The configuration in `text` ([x, z, pitch, q...] or {"q": [...]}), from `where` (a quoted
+// path) given to `flag`.
+absl::Status ConfigurationFromText(const std::string& flag, const std::string& where,
+                                   std::string_view text, v1::Configuration* out);
 
 // {"id":..,"start":"prone"|[q...],"goal":"standing"|[q...],"torque_limits":{"elbow":5},
 //  "resolution":0.02,"upright_tolerance_deg":35}; `id` is handled by the caller.
