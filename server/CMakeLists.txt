@@ -10,6 +10,7 @@ add_library(foothold_server STATIC
   config.cc
   daemon.cc
   db_lock.cc
+  heap_trim.cc
   kstep_kind.cc
   map_cache.cc
   map_kinds.cc
@@ -24,6 +25,7 @@ add_library(foothold_server STATIC
   registry_service.cc
   robots.cc
   simulate.cc
+  undecodable.cc
   validate.cc)
 target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_server

@@ -5,16 +5,23 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "core/common/quote.h"
 #include "server/fmt_absl.h"
 #include "server/robots.h"
+#include "server/undecodable.h"
 
 namespace foothold::server {
 namespace {
+
+constexpr int kMaxRequestBytes = 16 << 20;
+constexpr int kMaxResponseBytes = 512 << 20;
 
 absl::StatusOr<std::string> ReadAll(const std::string& what, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -36,8 +43,16 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> Credentials(const Confi
   return grpc::SslServerCredentials(options);
 }
 
-// The first line of the file, trimmed; it must not be empty.
+// The first line of the file, trimmed; it must not be empty. A file others can read is
+// warned about: the token is what guards every state-changing call.
 absl::StatusOr<std::string> ReadToken(const std::string& path) {
+  std::error_code ec;
+  using std::filesystem::perms;
+  const perms mode = std::filesystem::status(path, ec).permissions();
+  if (!ec && (mode & (perms::group_read | perms::others_read)) != perms::none) {
+    spdlog::warn("token file {} can be read by other users (mode {:o}); chmod 600 it", path,
+                 static_cast<unsigned>(mode) & 0777);
+  }
   std::ifstream in(path);
   std::string token;
   if (!in || !std::getline(in, token)) {
@@ -49,6 +64,24 @@ absl::StatusOr<std::string> ReadToken(const std::string& path) {
   return token;
 }
 
+// The database is a regular file (or not there yet) in a directory: `--db /dev/null` made
+// SQLite and the lock create files in /dev.
+absl::Status CheckDbPath(const std::string& db) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(db, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    return absl::InvalidArgumentError(fmt::format(
+        "--db {} is not a regular file; give the path of a database file (created if missing)",
+        QuoteText(db)));
+  }
+  const std::filesystem::path parent = std::filesystem::path(db).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+    return absl::InvalidArgumentError(
+        fmt::format("--db {}: {} is not a directory", QuoteText(db), QuoteText(parent.string())));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
@@ -58,12 +91,17 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
     if (!token.ok()) return token.status();
     d->auth_ = Authorizer(*std::move(token));
   }
+  if (absl::Status path = CheckDbPath(config.db); !path.ok()) return path;
   absl::StatusOr<std::unique_ptr<DbLock>> lock = DbLock::Acquire(config.db);
   if (!lock.ok()) return lock.status();
   d->lock_ = *std::move(lock);
   absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
   if (!store.ok()) return store.status();
   d->store_ = *std::move(store);
+  if (!d->store_->reserve_held()) {
+    spdlog::warn("no room for the disk-full reserve next to {}: deleting maps may fail until space "
+                 "is freed", config.db);
+  }
   if (d->store_->recovered_builds() > 0) {
     spdlog::warn("{} build(s) left unfinished by a previous run were marked failed",
                  d->store_->recovered_builds());
@@ -84,6 +122,7 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   options.max_queued_builds = config.max_queued_builds;
   options.cache_bytes = config.cache_mb << 20;
   options.map_max_bytes = config.map_max_mb << 20;
+  options.map_max_build_seconds = 60.0 * config.map_max_minutes;
   d->maps_ = std::make_unique<MapManager>(*d->store_, options);
   absl::Status init = d->maps_->Init();
   if (!init.ok()) return init;
@@ -105,8 +144,14 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   // No SO_REUSEPORT: a second daemon on a port in use must fail, not share its traffic.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(config.listen, *credentials, &port);
-  builder.SetMaxReceiveMessageSize(16 << 20);
-  builder.SetMaxSendMessageSize(512 << 20);  // exports of big maps
+  // Message sizes (README "Limits"): requests up to 16 MiB (surfaces and URDFs are refused
+  // above 8 MiB by their parsers, batch items are small), answers up to 512 MiB (exports of
+  // big maps). Status messages are bounded to 2 KiB (server/status.h).
+  builder.SetMaxReceiveMessageSize(kMaxRequestBytes);
+  builder.SetMaxSendMessageSize(kMaxResponseBytes);
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(std::make_unique<UndecodableRequestFactory>());
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   builder.RegisterService(d->registry_service_.get());
   builder.RegisterService(d->maps_service_.get());
   builder.RegisterService(d->planner_service_.get());
@@ -117,6 +162,11 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   d->address_ = fmt::format("{}:{}", host, port);
   d->server_->GetHealthCheckService()->SetServingStatus(true);
+  const bool loopback = host == "localhost" || host.rfind("127.", 0) == 0 || host == "[::1]";
+  if (d->auth_.enabled() && config.tls_cert.empty() && !loopback) {
+    spdlog::warn("the token travels in plaintext to {}: serve TLS (--tls-cert, --tls-key) or listen "
+                 "on loopback", d->address_);
+  }
   spdlog::info(
       "footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s), {} planning "
       "thread(s){}{})",
@@ -133,7 +183,17 @@ void Daemon::Shutdown(std::chrono::milliseconds grace) {
   server_->GetHealthCheckService()->SetServingStatus(false);
   gate_.Close();  // new RPCs: UNAVAILABLE
   maps_->CancelAll("footholdd is shutting down");  // build streams end with CANCELLED
-  const bool drained = gate_.WaitIdle(t0 + grace);
+  // Batch streams that go idle end themselves (RpcGate::kStreamLinger); at the end of the
+  // grace period every stream is told to end with the daemon's own status.
+  bool drained = false;
+  while (!drained && std::chrono::steady_clock::now() < t0 + grace) {
+    drained = gate_.WaitIdle(std::min(t0 + grace, std::chrono::steady_clock::now() + RpcGate::kSweepInterval));
+    if (!drained) gate_.Sweep(/*force=*/false);
+  }
+  if (!drained) {
+    gate_.Sweep(/*force=*/true);
+    drained = gate_.WaitIdle(std::chrono::steady_clock::now() + std::chrono::milliseconds(300));
+  }
   if (!drained) {
     spdlog::warn("{} RPC(s) still running after the {} ms grace period; cancelling them",
                  gate_.in_flight(), grace.count());

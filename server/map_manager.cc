@@ -9,6 +9,7 @@
 #include <chrono>
 #include <new>
 
+#include "core/common/quote.h"
 #include "core/geometry/surface_json.h"
 #include "core/robot/urdf_import.h"
 #include "server/map_kinds.h"
@@ -102,7 +103,8 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
   absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = SurfaceFor(request.surface());
   if (!surface.ok()) return surface.status();
   absl::StatusOr<storage::MapSpec> spec =
-      SpecFromProto(request.spec(), Inputs(*surface), options_.map_max_bytes);
+      SpecFromProto(request.spec(), Inputs(*surface),
+                    MapLimits{options_.map_max_bytes, options_.map_max_build_seconds});
   if (!spec.ok()) return spec.status();
 
   std::lock_guard<std::mutex> lock(mu_);
@@ -140,6 +142,11 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
 }
 
 void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
+  // However it ends, the build's working memory is freed: give it back.
+  struct Trim {
+    HeapTrimmer& trimmer;
+    ~Trim() { trimmer.Note(); }
+  } trim{trimmer_};
   const auto t0 = std::chrono::steady_clock::now();
   if (job->cancel_requested()) {
     FinishUnsuccessful(job, absl::CancelledError("cancelled before it started"), 0.0);
@@ -207,9 +214,9 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
 void MapManager::FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::Status status,
                                     double seconds) {
   const bool cancelled = absl::IsCancelled(status) || job->cancel_requested();
-  std::string reason = cancelled && !job->cancel_reason().empty()
-                           ? job->cancel_reason()
-                           : std::string(status.message());
+  const std::string reason = BoundMessage(cancelled && !job->cancel_reason().empty()
+                                              ? job->cancel_reason()
+                                              : std::string(status.message()));
   const storage::MapState state =
       cancelled ? storage::MapState::kCancelled : storage::MapState::kFailed;
   absl::Status ended = store_.EndBuild(job->id(), state, reason, seconds);
@@ -293,6 +300,7 @@ absl::Status MapManager::Delete(std::string_view name) {
     cache_.Erase(it->second);
     ready_.erase(it);
   }
+  trimmer_.Note();
   spdlog::info("map '{}' deleted", name);
   return absl::OkStatus();
 }
@@ -367,12 +375,25 @@ absl::StatusOr<std::shared_ptr<const LoadedMap>> MapManager::Acquire(std::string
       // Cache it only if it was not deleted meanwhile.
       if (result.ok() && it != ready_.end() && it->second == id) cache_.Put(*result);
     }
+    trimmer_.Note();  // the blob read and anything the cache evicted
     promise.set_value(std::move(result));
   }
   return future.get();
 }
 
 MapManager::LoadResult MapManager::LoadFromStore(int64_t id, const std::string& name) {
+  // Whatever a stored blob does, the waiters on this load get an answer (an exception here
+  // left them waiting for ever).
+  try {
+    return LoadFromStoreUnguarded(id, name);
+  } catch (const std::exception& e) {
+    spdlog::error("map '{}' (id {}) failed to load: {}", name, id, BoundMessage(e.what()));
+    return absl::DataLossError(fmt::format("stored map '{}' does not load: {}", name,
+                                           BoundMessage(e.what())));
+  }
+}
+
+MapManager::LoadResult MapManager::LoadFromStoreUnguarded(int64_t id, const std::string& name) {
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<storage::MapRow> row = store_.GetMapById(id);
   if (!row.ok()) return row.status();
@@ -382,7 +403,7 @@ MapManager::LoadResult MapManager::LoadFromStore(int64_t id, const std::string& 
   if (!blob.ok()) return blob.status();
   absl::StatusOr<AnyMap> map = LoadMap(row->spec, *blob, Inputs(*surface));
   if (!map.ok()) {
-    spdlog::error("map '{}' (id {}) failed to load: {}", name, id, map.status().message());
+    spdlog::error("map '{}' (id {}) failed to load: {}", name, id, BoundMessage(map.status().message()));
     return absl::DataLossError(
         fmt::format("stored map '{}' does not load: {}", name, map.status().message()));
   }

@@ -1,7 +1,14 @@
 #include "server/planner_service.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <mutex>
 #include <variant>
 
+#include "core/common/quote.h"
+
+#include "server/guard.h"
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
 #include "server/simulate.h"
@@ -11,35 +18,41 @@
 namespace foothold::server {
 namespace {
 
-// The client's deadline on the steady clock (none when the client set none).
-std::optional<std::chrono::steady_clock::time_point> SteadyDeadline(
-    const grpc::ServerContextBase& ctx) {
-  const auto deadline = ctx.deadline();
-  if (deadline >= std::chrono::system_clock::time_point::max() - std::chrono::hours(24 * 365)) {
-    return std::nullopt;
-  }
-  return std::chrono::steady_clock::now() + (deadline - std::chrono::system_clock::now());
+// The longest one plan may run, whatever the client's deadline: a plan polls its deadline,
+// so this bounds how long a shutdown can wait for it.
+constexpr std::chrono::seconds kMaxPlanTime{30};
+
+// The client's deadline on the steady clock, at most kMaxPlanTime from now.
+std::chrono::steady_clock::time_point SteadyDeadline(const grpc::ServerContextBase& ctx) {
+  const auto now = std::chrono::steady_clock::now();
+  const auto left = ctx.deadline() - std::chrono::system_clock::now();
+  if (left >= kMaxPlanTime) return now + kMaxPlanTime;
+  return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(left);
 }
 
 // Reads an item, answers it, writes the answer, reads the next: answers stay in order and
-// at most one item is buffered per stream (backpressure for huge batches).
+// at most one item is buffered per stream (backpressure for huge batches). When the daemon
+// shuts down, the stream goes on while items keep coming and ends with the daemon's "shutting
+// down" status once it is idle for RpcGate::kStreamLinger, or when the grace period ends (an
+// idle open stream held the drain for the whole grace period, then ended with gRPC's generic
+// UNAVAILABLE).
 class PlanBatchReactor final
     : public grpc::ServerBidiReactor<v1::PlanBatchItem, v1::PlanBatchResult> {
  public:
   PlanBatchReactor(PlannerService& planner, grpc::CallbackServerContext* ctx)
-      : planner_(planner), ctx_(ctx) {
+      : planner_(planner), ctx_(ctx), last_active_(std::chrono::steady_clock::now()) {
     StartRead(&item_);
+    sweep_token_ = planner_.gate().OnSweep([this](bool force) { Sweep(force); });
   }
 
   void OnReadDone(bool ok) override {
-    if (!ok) {  // the client finished sending (or went away)
-      Finish(grpc::Status::OK);
-      return;
-    }
-    if (ctx_->IsCancelled()) {
-      Finish(grpc::Status(grpc::StatusCode::CANCELLED, "batch cancelled"));
-      return;
-    }
+    std::unique_lock<std::mutex> lock(mu_);
+    if (finished_) return;
+    if (!ok) return FinishLocked(grpc::Status::OK);  // the client finished sending (or went away)
+    if (forced_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
+    if (ctx_->IsCancelled()) return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "batch cancelled"));
+    busy_ = true;
+    lock.unlock();
     result_.Clear();
     result_.set_id(item_.id());
     // The answer may come from a planning thread; the next read waits for its write.
@@ -50,31 +63,56 @@ class PlanBatchReactor final
                        } else {
                          LogRpcError("PlanBatch item", plan.status());
                          result_.mutable_error()->set_code(static_cast<int>(plan.status().code()));
-                         result_.mutable_error()->set_message(std::string(plan.status().message()));
+                         result_.mutable_error()->set_message(BoundMessage(plan.status().message()));
                        }
                        StartWrite(&result_);
                      });
   }
 
   void OnWriteDone(bool ok) override {
-    if (!ok) {
-      Finish(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
-      return;
-    }
+    std::lock_guard<std::mutex> lock(mu_);
+    busy_ = false;
+    last_active_ = std::chrono::steady_clock::now();
+    if (!ok) return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
+    if (forced_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
     StartRead(&item_);
   }
 
   void OnDone() override {
     RpcGate& gate = planner_.gate();
+    gate.Forget(sweep_token_);
     delete this;
     gate.Exit();
   }
 
  private:
+  void Sweep(bool force) {
+    std::lock_guard<std::mutex> lock(mu_);
+    const auto now = std::chrono::steady_clock::now();
+    if (!swept_) last_active_ = std::max(last_active_, now);  // the linger starts at the close
+    swept_ = true;
+    forced_ = forced_ || force;
+    const bool idle = now - last_active_ >= RpcGate::kStreamLinger;
+    if (!busy_ && (forced_ || idle)) FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
+  }
+
+  void FinishLocked(grpc::Status status) {
+    if (finished_) return;
+    finished_ = true;
+    Finish(std::move(status));
+  }
+
   PlannerService& planner_;
   grpc::CallbackServerContext* ctx_;
   v1::PlanBatchItem item_;
   v1::PlanBatchResult result_;
+  std::mutex mu_;
+  bool busy_ = false;    // an item is being answered or written
+  bool swept_ = false;   // the daemon is shutting down
+  bool forced_ = false;  // the grace period is over: end after the item in flight
+  bool finished_ = false;
+  std::chrono::steady_clock::time_point last_active_;
+  int sweep_token_ = -1;
 };
 
 // A batch refused at the door (the server is draining).
@@ -86,17 +124,48 @@ class RefusedBatch final : public grpc::ServerBidiReactor<v1::PlanBatchItem, v1:
 
 }  // namespace
 
+namespace {
+
+// User text the planners quote in their answers, bounded before it reaches them: names of
+// poses and joints are short (robot::kMaxNameBytes), so longer ones are refused here.
+absl::Status ValidateQueryText(const v1::PlanRequest& request) {
+  if (request.query_case() != v1::PlanRequest::kRecovery) return absl::OkStatus();
+  const v1::RecoveryQuery& q = request.recovery();
+  if (q.has_start_named() && q.start_named().size() > robot::kMaxNameBytes) {
+    return absl::InvalidArgumentError(fmt::format("recovery.start_named must be at most {} bytes, got {}",
+                                                  robot::kMaxNameBytes, Quote(q.start_named())));
+  }
+  for (const auto& [joint, limit] : q.torque_limits()) {
+    if (joint.size() > robot::kMaxNameBytes) {
+      return absl::InvalidArgumentError(fmt::format(
+          "recovery.torque_limits: a joint name is at most {} bytes, got {}", robot::kMaxNameBytes,
+          Quote(joint)));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
 void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServerContext* ctx,
                              bool unbounded, Done done) {
-  if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return done(name);
-  absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request.map());
+  // `done` is called outside every try: what throws is the planning, never the answer.
+  using Answer = absl::StatusOr<v1::PlanResponse>;
+  auto error = [](absl::Status status) { return absl::StatusOr<std::shared_ptr<const LoadedMap>>(status); };
+  absl::StatusOr<std::shared_ptr<const LoadedMap>> map = CatchAll("Plan", [&] {
+    if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return error(name);
+    if (absl::Status text = ValidateQueryText(request); !text.ok()) return error(text);
+    return maps_.Acquire(request.map());
+  }, error);
   if (!map.ok()) return done(map.status());
-  if (!std::holds_alternative<RecoveryMap>((*map)->map)) {
-    return done(server::Plan((*map)->map, request, SteadyDeadline(*ctx)));
-  }
-  auto job = [map = *map, &request, ctx, done](absl::Status admitted) {
+  auto plan = [map = *map, &request, ctx] {
+    return CatchAll("Plan", [&] { return server::Plan(map->map, request, SteadyDeadline(*ctx)); },
+                    [](absl::Status status) { return Answer(status); });
+  };
+  if (!std::holds_alternative<RecoveryMap>((*map)->map)) return done(plan());
+  auto job = [plan, done](absl::Status admitted) {
     if (!admitted.ok()) return done(admitted);
-    done(server::Plan(map->map, request, SteadyDeadline(*ctx)));
+    done(plan());
   };
   absl::Status queued = pool_.Submit(std::move(job), SteadyDeadline(*ctx),
                                      [ctx] { return ctx->IsCancelled(); }, unbounded);

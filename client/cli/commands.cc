@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "core/common/quote.h"
 
 
 #include <cstdio>
@@ -33,7 +34,7 @@ absl::Status Expect(const Args& args, std::size_t positionals, const std::string
 }
 
 int UsageError(const absl::Status& status) {
-  std::cerr << "foothold: " << status.message() << "\n";
+  std::cerr << "foothold: " << BoundMessage(status.message()) << "\n";
   return kUsage;
 }
 
@@ -60,7 +61,7 @@ std::string Seconds(double s) {
 }  // namespace
 
 int ReportError(const absl::Status& status) {
-  std::cerr << "foothold: " << status.message() << " ("
+  std::cerr << "foothold: " << BoundMessage(status.message()) << " ("
             << absl::StatusCodeToString(status.code()) << ")\n";
   return kFailed;
 }
@@ -81,21 +82,10 @@ int SurfacesAdd(Context& ctx, const Args& args) {
   if (absl::Status s = Expect(args, 1, "surfaces add FILE.json [--name NAME]", {"name"}); !s.ok()) {
     return UsageError(s);
   }
-  const std::string& path = args.positionals()[0];
-  if (absl::Status readable = CheckInputFile(path); !readable.ok()) return ReportError(readable);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return ReportError(absl::NotFoundError("cannot read " + path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string json = text.str();
-  if (json.empty()) return ReportError(absl::InvalidArgumentError(path + " is empty"));
-  if (!IsUtf8(json)) return ReportError(absl::InvalidArgumentError(path + " is not UTF-8 text"));
-  if (json.size() > kMaxSurfaceBytes) {
-    return ReportError(absl::InvalidArgumentError(path + " is " + std::to_string(json.size()) +
-                                                  " bytes; surfaces over 4 MiB are refused"));
-  }
+  absl::StatusOr<std::string> json = ReadInputFile("", args.positionals()[0], kMaxSurfaceBytes);
+  if (!json.ok()) return ReportError(json.status());
   absl::StatusOr<v1::AddSurfaceResponse> added =
-      ctx.client->AddSurface(json, args.Get("name").value_or(""));
+      ctx.client->AddSurface(*json, args.Get("name").value_or(""));
   if (!added.ok()) return ReportError(added.status());
   if (ctx.json) {
     nlohmann::json j = SurfaceJson(added->surface());
@@ -136,7 +126,7 @@ int MapsBuild(Context& ctx, const Args& args) {
   }
   if (kind != "kstep") {
     return UsageError(
-        absl::InvalidArgumentError("--kind must be kstep or recovery, got '" + kind + "'"));
+        absl::InvalidArgumentError("--kind must be kstep or recovery, got " + QuoteText(kind)));
   }
   for (const char* required : {"surface", "goal", "name"}) {
     if (!args.Has(required)) {

@@ -1,4 +1,6 @@
 // foothold: the command-line client of footholdd.
+#include <grpc/support/log.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -7,6 +9,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "core/common/quote.h"
 #include "text.h"
 
 namespace {
@@ -59,10 +62,25 @@ command line.
 
 using Command = int (*)(foothold::cli::Context&, const foothold::cli::Args&);
 
+// gRPC logs its own view of a failure (four handshake lines for a TLS client against a
+// plaintext server) before the CLI's one line; it speaks only when GRPC_VERBOSITY asks it to.
+void QuietGrpc(gpr_log_func_args*) {}
+
+// The host of HOST:PORT is this machine.
+bool IsLoopback(const std::string& address) {
+  std::string host = address.substr(0, address.rfind(':'));
+  for (const char* scheme : {"dns:///", "ipv4:", "ipv6:"}) {
+    if (host.rfind(scheme, 0) == 0) host = host.substr(std::string(scheme).size());
+  }
+  return host == "localhost" || host.rfind("127.", 0) == 0 || host == "[::1]" ||
+         address.rfind("unix:", 0) == 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace foothold::cli;
+  if (std::getenv("GRPC_VERBOSITY") == nullptr) gpr_set_log_function(QuietGrpc);
   std::vector<std::string> argv_vec(argv + 1, argv + argc);
   for (std::size_t i = 0; i < argv_vec.size(); ++i) {
     if (!foothold::cli::IsUtf8(argv_vec[i])) {
@@ -72,7 +90,7 @@ int main(int argc, char** argv) {
   }
   absl::StatusOr<Args> parsed = Args::Parse(argv_vec, {"json", "help", "detach", "simulate"});
   if (!parsed.ok()) {
-    std::cerr << "foothold: " << parsed.status().message() << "\n";
+    std::cerr << "foothold: " << foothold::BoundMessage(parsed.status().message()) << "\n";
     return kUsage;
   }
   const Args& args = *parsed;
@@ -104,8 +122,8 @@ int main(int argc, char** argv) {
     }
   }
   if (command == nullptr) {
-    std::cerr << "foothold: unknown command '" << pos[0] << (pos.size() > 1 ? " " + pos[1] : "")
-              << "' (see foothold --help)\n";
+    std::cerr << "foothold: unknown command "
+              << foothold::QuoteText(pos[0] + (pos.size() > 1 ? " " + pos[1] : "")) << " (see foothold --help)\n";
     return kUsage;
   }
 
@@ -119,14 +137,12 @@ int main(int argc, char** argv) {
   if (const char* env = std::getenv("FOOTHOLD_TLS_CA"); env != nullptr) tls_ca = env;
   if (args.Has("tls-ca")) tls_ca = *args.Get("tls-ca");
   if (!tls_ca.empty()) {
-    std::ifstream in(tls_ca, std::ios::binary);
-    std::ostringstream pem;
-    pem << in.rdbuf();
-    if (!in || pem.str().empty()) {
-      std::cerr << "foothold: cannot read --tls-ca " << tls_ca << "\n";
+    absl::StatusOr<std::string> pem = ReadInputFile("--tls-ca ", tls_ca, 1 << 20);
+    if (!pem.ok()) {
+      std::cerr << "foothold: " << pem.status().message() << "\n";
       return kUsage;
     }
-    options.tls_root_pem = pem.str();
+    options.tls_root_pem = *std::move(pem);
   }
   if (args.Has("timeout")) {
     absl::StatusOr<double> t = ParseNumber("--timeout", *args.Get("timeout"));
@@ -135,6 +151,14 @@ int main(int argc, char** argv) {
       return kUsage;
     }
     options.timeout = std::chrono::milliseconds(static_cast<long>(*t * 1000));
+  }
+  if (absl::Status address = foothold::CheckServerAddress(server); !address.ok()) {
+    std::cerr << "foothold: " << address.message() << "\n";
+    return kUsage;
+  }
+  if (!options.token.empty() && options.tls_root_pem.empty() && !IsLoopback(server)) {
+    std::cerr << "foothold: warning: the token goes in plaintext to " << server
+              << " (give --tls-ca for a footholdd serving TLS)\n";
   }
   absl::StatusOr<std::unique_ptr<foothold::Client>> client =
       foothold::Client::Connect(server, options);

@@ -1,4 +1,5 @@
 #include "recovery_query.h"
+#include "core/common/quote.h"
 
 #include <cmath>
 #include <fstream>
@@ -12,6 +13,9 @@ namespace foothold::cli {
 namespace {
 
 using nlohmann::json;
+
+// A configuration is a few numbers: a file of more is not one.
+constexpr std::size_t kMaxConfigurationBytes = 1 << 20;
 
 absl::Status Numbers(const json& arr, const std::string& field, v1::Configuration* out) {
   if (!arr.is_array() || arr.empty()) {
@@ -28,32 +32,37 @@ absl::Status Numbers(const json& arr, const std::string& field, v1::Configuratio
 
 absl::Status ConfigurationFile(const std::string& flag, const std::string& path,
                                v1::Configuration* out) {
-  if (absl::Status readable = CheckInputFile(path); !readable.ok()) {
+  absl::StatusOr<std::string> text = ReadInputFile("", path, kMaxConfigurationBytes);
+  if (!text.ok()) {
     // Keeps its code: a file that cannot be read is exit 1 like every unreadable input, a
     // directory given as a file is a bad command line (2).
-    return absl::Status(readable.code(), flag + ": " + std::string(readable.message()));
+    return absl::Status(text.status().code(), flag + ": " + std::string(text.status().message()));
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  absl::StatusOr<json> parsed = ParseJsonText(text.str());
-  if (!parsed.ok()) return absl::InvalidArgumentError(flag + ": " + path + " is " + std::string(parsed.status().message()));
-  json doc = *std::move(parsed);
-  if (doc.is_object() && doc.contains("q")) doc = doc["q"];
-  return Numbers(doc, flag + " " + path, out);
+  return ConfigurationFromText(flag, QuotePath(path), *text, out);
 }
 
 absl::Status Limit(const std::string& joint, double nm, const std::string& field,
                    v1::RecoveryQuery* out) {
   if (joint.empty()) return absl::InvalidArgumentError(field + ": the joint name is empty");
   if (out->torque_limits().count(joint)) {
-    return absl::InvalidArgumentError(field + ": joint '" + joint + "' is given twice");
+    return absl::InvalidArgumentError(field + ": joint " + QuoteText(joint) + " is given twice");
   }
   (*out->mutable_torque_limits())[joint] = nm;
   return absl::OkStatus();
 }
 
 }  // namespace
+
+absl::Status ConfigurationFromText(const std::string& flag, const std::string& where,
+                                   std::string_view text, v1::Configuration* out) {
+  absl::StatusOr<json> parsed = ParseJsonText(text);
+  if (!parsed.ok()) {
+    return absl::InvalidArgumentError(flag + ": " + where + " is " + std::string(parsed.status().message()));
+  }
+  json doc = *std::move(parsed);
+  if (doc.is_object() && doc.contains("q")) doc = doc["q"];
+  return Numbers(doc, flag + " " + where, out);
+}
 
 absl::Status RecoveryQueryFromFlags(const RecoveryFlags& flags, v1::RecoveryQuery* out) {
   // A name is letters only; anything else is a configuration file.
@@ -71,9 +80,9 @@ absl::Status RecoveryQueryFromFlags(const RecoveryFlags& flags, v1::RecoveryQuer
   for (const std::string& t : flags.torque_limits) {
     const std::size_t eq = t.find('=');
     if (eq == std::string::npos) {
-      return absl::InvalidArgumentError("--torque-limit must be JOINT=NM, got '" + t + "'");
+      return absl::InvalidArgumentError("--torque-limit must be JOINT=NM, got " + QuoteText(t));
     }
-    absl::StatusOr<double> nm = ParseNumber("--torque-limit " + t.substr(0, eq), t.substr(eq + 1));
+    absl::StatusOr<double> nm = ParseNumber("--torque-limit " + QuoteText(t.substr(0, eq)), t.substr(eq + 1));
     if (!nm.ok()) return nm.status();
     if (absl::Status s = Limit(t.substr(0, eq), *nm, "--torque-limit", out); !s.ok()) return s;
   }
@@ -99,8 +108,8 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
         key != "resolution" && key != "upright_tolerance_deg" && key != "stability_margin" &&
         key != "settle_tolerance") {
       return absl::InvalidArgumentError(
-          "unknown field '" + key.substr(0, 40) +
-          "' (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg, "
+          "unknown field " + QuoteText(key) +
+          " (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg, "
           "stability_margin, settle_tolerance)");
     }
   }
@@ -128,7 +137,7 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
     }
     for (const auto& [joint, nm] : limits.items()) {
       if (!nm.is_number()) {
-        return absl::InvalidArgumentError("torque_limits." + joint.substr(0, 40) + " must be a number");
+        return absl::InvalidArgumentError("torque_limits." + QuoteText(joint) + " must be a number");
       }
       if (absl::Status s = Limit(joint, nm.get<double>(), "torque_limits", out); !s.ok()) return s;
     }

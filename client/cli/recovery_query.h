@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -26,6 +27,11 @@ struct RecoveryFlags {
 
 // A FILE holds a configuration: [x, z, pitch, q...] or {"q": [...]}.
 absl::Status RecoveryQueryFromFlags(const RecoveryFlags& flags, v1::RecoveryQuery* out);
+
+// The configuration in `text` ([x, z, pitch, q...] or {"q": [...]}), from `where` (a quoted
+// path) given to `flag`.
+absl::Status ConfigurationFromText(const std::string& flag, const std::string& where,
+                                   std::string_view text, v1::Configuration* out);
 
 // {"id":..,"start":"prone"|[q...],"goal":"standing"|[q...],"torque_limits":{"elbow":5},
 //  "resolution":0.02,"upright_tolerance_deg":35,"stability_margin":0.02,

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/kinematics/kinematics.h"
+#include "core/pim/build_check.h"
 
 namespace foothold::pim {
 namespace {
@@ -87,8 +88,8 @@ class Builder {
         options_(options),
         geometry_(model),
         poses_(model, surface, std::move(limits), params.stability_margin),
-        motions_(poses_, params.reach),
-        inverse_(poses_, geometry_, params.select, params.seed),
+        motions_(poses_, params.reach, options.cancel),
+        inverse_(poses_, geometry_, params.select, params.seed, options.cancel),
         straight_(IsStraightProfile(surface)),
         threads_(params.threads > 0 ? params.threads
                                     : std::max(1u, std::thread::hardware_concurrency())) {}
@@ -117,7 +118,7 @@ class Builder {
 };
 
 void Builder::SolveState(StateWork& work) const {
-  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling);
+  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling, options_.cancel);
   const std::vector<std::vector<Eigen::VectorXd>> solved = inverse_.Solve(work.samples);
   for (int i = 0; i < static_cast<int>(solved.size()); ++i) {
     for (const Eigen::VectorXd& q : solved[i]) {
@@ -140,7 +141,7 @@ void Builder::LatticeEdges(StateWork& work) const {
                  const Placement& b, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                  double shift) {
     LocalEdge e;
-    if (!motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
+    if (cancelled() || !motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
     e.from = from;
     e.to = to;
     e.kind = kind;
@@ -225,6 +226,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
     };
     std::vector<Partner> partners;
     for (int w = 0; w < count; ++w) {
+      if (w % 256 == 0 && cancelled()) return;
       // Pairs of transition vertices are checked once, from the lower index.
       if (w == u || (w >= first_transition && w < u)) continue;
       const Placement& pw = work.placements[w];
@@ -240,6 +242,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
       partners.resize(params_.transition_links);
     }
     for (const Partner& p : partners) {
+      if (cancelled()) return;
       const Placement& pw = work.placements[p.w];
       if (p.coordinate < 0) {
         LocalEdge e;
@@ -273,11 +276,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
 }
 
 absl::StatusOr<Roadmap> Builder::Run() {
-  const int n = model_.num_contacts();
-  if (n < 1 || n > kMaxContacts) {
-    return absl::InvalidArgumentError(absl::StrCat("the robot has ", n, " contact points; 1 to ",
-                                                   kMaxContacts, " are supported"));
-  }
+  const int n = model_.num_contacts();  // within [1, kMaxContacts]: CheckBuildParams
   const int num_states = (1 << n) - 1;
   std::vector<StateWork> work(num_states);
   for (int i = 0; i < num_states; ++i) work[i].state = static_cast<ContactState>(i + 1);
@@ -287,7 +286,8 @@ absl::StatusOr<Roadmap> Builder::Run() {
     // 1 + 2: every state on its own.
     std::vector<std::size_t> sizes(num_states);
     for (int i = 0; i < num_states; ++i) {
-      sizes[i] = SampleState(work[i].state, geometry_, surface_, params_.sampling).size();
+      if (cancelled()) return cancelled_status;
+      sizes[i] = SampleState(work[i].state, geometry_, surface_, params_.sampling, options_.cancel).size();
     }
     int done = 0;
     ParallelFor(num_states, threads_, LongestFirst(sizes), [&](int i) {
@@ -451,31 +451,8 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
                                      const geometry::Surface& surface,
                                      const RecoveryBuildParams& params,
                                      const RecoveryBuildOptions& options) {
-  if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
-    return absl::InvalidArgumentError(
-        "surface: a recovery map needs a single open ground profile ({\"profile\": ...})");
-  }
-  if (!(params.sampling.step > 0.0) || !std::isfinite(params.sampling.step)) {
-    return absl::InvalidArgumentError("lattice step must be a positive number of metres");
-  }
-  if (!(params.reach.resolution > 0.0) || !std::isfinite(params.reach.resolution)) {
-    return absl::InvalidArgumentError("resolution must be a positive number of metres");
-  }
-  if (!(params.stability_margin >= 0.0 && params.stability_margin <= statics::kMaxMargin)) {
-    return absl::InvalidArgumentError(absl::StrCat("stability margin must be in [0, ", statics::kMaxMargin,
-                                                   "] m, got ", params.stability_margin));
-  }
+  if (absl::Status valid = CheckBuildParams(model, surface, params); !valid.ok()) return valid;
   Eigen::VectorXd limits = params.build_limits.size() == 0 ? model.torque_limits() : params.build_limits;
-  if (limits.size() != model.num_joints()) {
-    return absl::InvalidArgumentError(absl::StrCat("build limits: expected ", model.num_joints(),
-                                                   " values, got ", limits.size()));
-  }
-  for (int j = 0; j < limits.size(); ++j) {
-    if (!(limits[j] > 0.0) || !std::isfinite(limits[j])) {
-      return absl::InvalidArgumentError(absl::StrCat("build limit of joint ", model.joints()[j].name,
-                                                     " must be positive and finite"));
-    }
-  }
   Builder builder(model, surface, params, options, std::move(limits));
   return builder.Run();
 }

@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "core/common/quote.h"
 #include "core/pim/frontier.h"
 #include "core/pim/named_poses.h"
 #include "core/pim/settle.h"
@@ -25,12 +26,6 @@ absl::Status FieldError(const std::string& field, const std::string& what) {
   absl::Status s = absl::InvalidArgumentError(absl::StrCat(field, what));
   s.SetPayload(kFieldPayload, absl::Cord(field));
   return s;
-}
-
-// User text in a message, bounded (a name may be anything a client sent).
-std::string Quoted(const std::string& text) {
-  if (text.size() <= 80) return absl::StrCat("'", text, "'");
-  return absl::StrCat("'", text.substr(0, 80), "...' (", text.size(), " bytes)");
 }
 
 std::string JointList(const robot::RobotModel& model) {
@@ -64,9 +59,9 @@ absl::StatusOr<Eigen::VectorXd> Start(const RecoveryQuery& query, const robot::R
   if (q.ok()) return q;
   if (q.status().code() != absl::StatusCode::kInvalidArgument) {
     return absl::Status(q.status().code(),
-                        absl::StrCat("start_named ", Quoted(name), ": ", q.status().message()));
+                        absl::StrCat("start_named ", QuoteText(name), ": ", q.status().message()));
   }
-  return FieldError("start_named", absl::StrCat(" ", Quoted(name), ": ", q.status().message(),
+  return FieldError("start_named", absl::StrCat(" ", QuoteText(name), ": ", q.status().message(),
                                                 " (named poses: ", absl::StrJoin(PoseNames(), ", "), ")"));
 }
 
@@ -78,7 +73,7 @@ absl::StatusOr<Eigen::VectorXd> Limits(const RecoveryQuery& query, const Roadmap
     const std::optional<int> j = model.FindJoint(joint);
     if (!j) {
       return FieldError("torque_limits", absl::StrFormat(": robot '%s' has no joint %s (joints: %s)", model.name(),
-                                                         Quoted(joint), JointList(model)));
+                                                         QuoteText(joint), JointList(model)));
     }
     const std::string field = absl::StrCat("torque_limits[", joint, "]");
     if (!std::isfinite(limit) || limit <= 0) {

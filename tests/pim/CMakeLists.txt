@@ -22,3 +22,8 @@ pim_tool(pim_experiments thesis_experiments.cc)  # the thesis's 4.4 experiments,
 pim_tool(pim_completeness mask_completeness.cc)  # masked against rebuilt maps
 pim_tool(pim_supine_flood supine_flood.cc)       # flood fill from sitting, foot and hand down
 pim_tool(pim_pose pose_probe.cc)                 # a named fallen pose, contact by contact
+
+# Issue 15: build parameters in range, cancellation within a second, blobs that lie.
+foothold_test(pim_hardening_test SOURCES build_check_test.cc cancel_test.cc memory_test.cc
+              LIBS foothold::pim foothold::kstep)
+target_compile_definitions(pim_hardening_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
