@@ -249,7 +249,8 @@ std::size_t FirstVertexState(const std::string& blob) {
   r.U32(n);
   r.Raw(n, skip);
   r.U32(n);  // build limits
-  r.Raw(8 * n + 8 + 8 + 1 + 8 + 4 + 4, skip);  // limits, step, resolution, invariant, seed, dofs, count
+  // limits, step, resolution, invariant, seed, stability margin (format 2), dofs, count
+  r.Raw(8 * n + 8 + 8 + 1 + 8 + 8 + 4 + 4, skip);
   return 6 + r.position();
 }
 
