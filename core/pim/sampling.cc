@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace foothold::pim {
 
@@ -88,12 +89,16 @@ bool IsStraightProfile(const geometry::Surface& surface) {
 
 std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, double d, int side) {
   const double length = surface.total_length();
+  if (!std::isfinite(s0) || !std::isfinite(d)) return std::nullopt;
   const Eigen::Vector2d p0 = surface.PointAt(s0).position;
   auto dist = [&](double s) { return (surface.PointAt(s).position - p0).norm(); };
   // March out until the chord reaches d (chords grow along a gently curved ground), then bisect.
+  // The march is counted, not trusted to end: it crosses the whole profile at most once.
   const double step = std::max(1e-3, d / 16.0);
+  const double marches = std::ceil(length / step) + 2.0;
   double inner = s0, outer = s0;
-  for (;;) {
+  for (double n = 0.0;; n += 1.0) {
+    if (n > marches) return std::nullopt;
     outer = inner + side * step;
     if (outer < 0.0 || outer > length) {
       outer = std::clamp(outer, 0.0, length);
@@ -203,11 +208,15 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
                                 CancelFlag cancel) {
   const bool straight = IsStraightProfile(surface);
   for (double step = params.step;; step *= 2.0) {
+    // Once a lattice step spans the whole ground, a coarser one holds the same samples (the
+    // dependents' sides alone can outnumber max_per_state): these are the fewest there are.
+    const bool coarsest = step > surface.total_length();
     Enumerator e{geometry, surface, ActiveContacts(state)};
     e.origin = LatticeOrigin(surface, straight);
     e.step = step;
     e.straight = straight;
-    e.limit = static_cast<std::size_t>(params.max_per_state);
+    e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
+                       : static_cast<std::size_t>(params.max_per_state);
     e.cancel = cancel;
     const std::size_t n = e.contacts.size();
     e.current.state = state;

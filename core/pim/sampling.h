@@ -13,7 +13,8 @@
 //    what keeps over-constrained states (lying flat: every link on the ground) exactly sampled.
 //  * Every other active contact is "sampled": s = s_anchor + k h over every integer k whose
 //    chord to each earlier active contact is within the chain's reach between them.
-//  * A state with more than `max_per_state` samples has its step doubled until it fits.
+//  * A state with more than `max_per_state` samples has its step doubled until it fits, or
+//    until the step spans the whole ground (its dependents alone may outnumber the limit).
 #ifndef FOOTHOLD_CORE_PIM_SAMPLING_H_
 #define FOOTHOLD_CORE_PIM_SAMPLING_H_
 
@@ -66,7 +67,7 @@ class ContactGeometry {
 bool IsStraightProfile(const geometry::Surface& surface);
 
 // The point on the profile at chord distance d from arc length s0, going in direction `side`
-// (+1: increasing s), or nullopt past the profile's end.
+// (+1: increasing s), or nullopt past the profile's end (or when s0 or d is not finite).
 std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, double d, int side);
 
 // Arc length of the anchor's home on a straight profile (the lattice origin there).

@@ -1,5 +1,6 @@
 #include "core/pim/sampling.h"
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -122,6 +123,30 @@ TEST(Sampling, StepDoublesWhenAStateWouldHaveTooManySamples) {
   ASSERT_FALSE(samples.empty());
   EXPECT_LE(samples.size(), 50u);
   EXPECT_DOUBLE_EQ(samples[0].step, 0.2);
+}
+
+// A state whose samples come from its dependents alone (heel and toe on one link) has as many
+// at every step: doubling the step cannot bring it under max_per_state. It doubled forever, the
+// step became infinite, the lattice point 0 * inf a NaN arc length, and ChordPoint marched from
+// NaN without end (found building the fuzz seeds with max_per_state 2).
+TEST(Sampling, StopsDoublingOnceTheStepSpansTheGround) {
+  SamplingParams params;
+  params.max_per_state = 1;
+  const geometry::Surface flat = LoadSurface("flat");
+  const std::vector<Sample> samples =
+      SampleState(StateOf({kHeel, kToe}), ContactGeometry(Skeleton()), flat, params);
+  ASSERT_EQ(samples.size(), 2u);  // the toe on either side of the heel
+  for (const Sample& s : samples) {
+    EXPECT_GT(s.step, flat.total_length());
+    for (double at : s.s) EXPECT_TRUE(std::isfinite(at));
+  }
+}
+
+TEST(Sampling, ChordPointFromANonFiniteArcLengthIsNone) {
+  const geometry::Surface flat = LoadSurface("flat");
+  EXPECT_FALSE(ChordPoint(flat, std::nan(""), 0.25, -1).has_value());
+  EXPECT_FALSE(ChordPoint(flat, 10.0, std::nan(""), +1).has_value());
+  EXPECT_TRUE(ChordPoint(flat, 10.0, 0.25, +1).has_value());
 }
 
 TEST(Sampling, CountsOverAllStates) {
