@@ -60,6 +60,19 @@ inline void AppendHex(std::string& out, unsigned char c) {
 
 }  // namespace quote_internal
 
+// Where `text` stops being UTF-8 (overlong forms, surrogates and cut sequences are not): the
+// offset of the first byte that starts no valid sequence, or npos when all of it is UTF-8.
+inline std::size_t FirstNonUtf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = quote_internal::Utf8Length(text, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
+inline bool IsUtf8(std::string_view text) { return FirstNonUtf8(text) == std::string_view::npos; }
+
 // 'text' in single quotes, at most `max_chars` characters of it: control characters, quotes,
 // backslashes and bytes that are not UTF-8 escaped (\x07, \', \\), so the result is always
 // printable UTF-8 on one line. Longer text ends in "..." and its length: 'abc...' (7340032 bytes).

@@ -253,9 +253,24 @@ absl::StatusOr<std::string> ReadFile(const std::string& path) {
   return ss.str();
 }
 
+// `text` is UTF-8 without NUL bytes, or INVALID_ARGUMENT naming `what` and the byte.
+absl::Status CheckText(const char* what, std::string_view text) {
+  if (const std::size_t bad = FirstNonUtf8(text); bad != std::string_view::npos) {
+    return Invalid(absl::StrCat(what, " is not UTF-8 text (byte ", bad, ")"));
+  }
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    return Invalid(absl::StrCat(what, " holds a NUL byte (byte ", nul, ")"));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<RobotModel> ParseRobot(std::string_view urdf_xml, std::string_view contacts_json) {
+  // TinyXML steps over a UTF-8 lead byte's whole sequence, past the end of a cut one: both
+  // parsers (ours and urdfdom's) only ever see UTF-8 without NUL bytes.
+  if (absl::Status text = CheckText("URDF", urdf_xml); !text.ok()) return text;
+  if (absl::Status text = CheckText("contacts sidecar", contacts_json); !text.ok()) return text;
   auto chain = CheckUrdfChain(urdf_xml);
   if (!chain.ok()) return chain.status();
   absl::StatusOr<nlohmann::json> sidecar = ParseJsonText(contacts_json);

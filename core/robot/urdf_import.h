@@ -13,7 +13,8 @@
 //    "friction": 0.6,                      // optional default friction coefficient
 //    "contacts": [{"name": "heel", "link": "shin", "position": [0, 0]}, ...]}
 //
-// Errors are InvalidArgument with one message naming the item at fault.
+// Errors are InvalidArgument with one message naming the item at fault. Both texts must be
+// UTF-8 without NUL bytes; anything else is refused before an XML parser sees it.
 #ifndef FOOTHOLD_CORE_ROBOT_URDF_IMPORT_H_
 #define FOOTHOLD_CORE_ROBOT_URDF_IMPORT_H_
 

@@ -18,6 +18,8 @@ struct UrdfChain {
   std::vector<std::string> joints;  // joints[i] connects links[i] to links[i + 1]
 };
 
+// Precondition: `urdf_xml` is UTF-8 without NUL bytes (ParseRobot checks it; TinyXML reads
+// past the end of a cut UTF-8 sequence).
 absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml);
 
 }  // namespace foothold::robot

@@ -17,6 +17,16 @@ bool IsPrintableUtf8(const std::string& s) {
   return true;
 }
 
+TEST(Utf8, FirstNonUtf8FindsTheFirstBadByte) {
+  EXPECT_TRUE(IsUtf8(""));
+  EXPECT_TRUE(IsUtf8("genou\xc3\xa9 \xf0\x9f\xa6\xb6"));
+  EXPECT_EQ(FirstNonUtf8("ab\xff"), 2u);
+  EXPECT_EQ(FirstNonUtf8("upper=\"2\xf0"), 8u);        // a 4-byte lead with nothing after it
+  EXPECT_EQ(FirstNonUtf8("a\xc0\xaf"), 1u);            // overlong '/'
+  EXPECT_EQ(FirstNonUtf8("\xed\xa0\x80"), 0u);         // a surrogate
+  EXPECT_EQ(FirstNonUtf8("\xc3\xa9\xc3"), 2u);          // cut after a whole character
+}
+
 TEST(QuoteText, ShortTextIsQuotedWhole) {
   EXPECT_EQ(QuoteText("heel"), "'heel'");
   EXPECT_EQ(QuoteText(""), "''");

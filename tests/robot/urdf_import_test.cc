@@ -174,6 +174,21 @@ TEST(UrdfImport, AThousandJointChainIsRefused) {
               HasSubstr("has 1000 joints; at most 32 are supported"));
 }
 
+// TinyXML (Debian's 2.6.2) steps over a UTF-8 lead byte's whole sequence: a URDF ending in
+// one (here 0xF0, a 4-byte lead) made it read past the end of its buffer (found by fuzz_robot;
+// tests/fuzz/regressions/fuzz_robot/tinyxml-cut-utf8-lead). Text that is not UTF-8, or holds a
+// NUL, is refused before the XML parser sees it.
+TEST(UrdfImport, TextThatIsNotUtf8IsRefusedBeforeTheXmlParser) {
+  const std::string urdf = Robot(LinkXml("a", 1) + LinkXml("b", 2) + JointXml("j", "a", "b"));
+  const std::string cut = urdf.substr(0, urdf.size() - 20) + "\xff\xff_\xf0";
+  EXPECT_THAT(Error(cut), HasSubstr("URDF is not UTF-8 text (byte "));
+  EXPECT_THAT(Error(std::string("<robot name=\"r\0\"/>", 17)),
+              HasSubstr("URDF holds a NUL byte (byte 14)"));
+  EXPECT_THAT(Error(urdf, "{\"contacts\": [], \"robot\": \"\xc3\"}"),
+              HasSubstr("contacts sidecar is not UTF-8 text"));
+  EXPECT_TRUE(ParseRobot(urdf, kContacts).ok());
+}
+
 TEST(UrdfImport, MissingFileIsNotFound) {
   auto m = LoadRobotFiles("/nonexistent/robot.urdf", "/nonexistent/c.json");
   ASSERT_FALSE(m.ok());
