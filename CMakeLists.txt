@@ -17,6 +17,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(FOOTHOLD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOOTHOLD_BUILD_TESTS "Build unit and integration tests" ON)
 option(FOOTHOLD_BUILD_BENCHMARKS "Build Google Benchmark targets in tests/bench" ON)
+# libFuzzer targets (tests/fuzz): clang only, with ASan and UBSan; the `fuzz` preset
+# (CMakePresets.json) sets it with clang-14 in build-fuzz/, the main build stays GCC.
+option(FOOTHOLD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FootholdDefaults)
@@ -51,4 +54,8 @@ add_subdirectory(server)
 add_subdirectory(client)
 if(FOOTHOLD_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(FOOTHOLD_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

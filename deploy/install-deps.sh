@@ -11,6 +11,7 @@ packages=(
   coinor-libclp-dev liburdfdom-dev nlohmann-json3-dev
   libxml2-dev
   python3
+  clang-14 libclang-rt-14-dev llvm-14   # the fuzz preset: libFuzzer, sanitizers, symbolizer
 )
 
 missing=()

@@ -7,3 +7,8 @@ endforeach()
 if(FOOTHOLD_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+# The binary seeds of the fuzz corpora (tests/fuzz/make_seeds.cc): a tool, not a test.
+add_executable(fuzz_make_seeds ${PROJECT_SOURCE_DIR}/tests/fuzz/make_seeds.cc)
+target_link_libraries(fuzz_make_seeds PRIVATE foothold::pim foothold::kstep foothold_proto)
+target_compile_definitions(fuzz_make_seeds PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+foothold_strict(fuzz_make_seeds)

@@ -47,8 +47,9 @@ void DrawStickFigure(XmlWriter& svg, const Viewport& view, const v1::RecoveryWay
   std::map<std::string, Point> sorted;
   for (const auto& [name, p] : w.points()) sorted[name] = At(p);
   for (const auto& [name, p] : sorted) {
-    auto nearest = std::min_element(chain.begin(), chain.end(), [&](Point a, Point b) {
-      return Distance(a, p) < Distance(b, p);
+    // (`at` and not `p` in the lambda: clang 14 cannot capture a structured binding.)
+    auto nearest = std::min_element(chain.begin(), chain.end(), [&, at = p](Point a, Point b) {
+      return Distance(a, at) < Distance(b, at);
     });
     if (Distance(*nearest, p) < 1e-6) continue;
     svg.Empty("line", {{"x1", Num(view.X(nearest->x))}, {"y1", Num(view.Y(nearest->y))},
