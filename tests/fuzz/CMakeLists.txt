@@ -25,8 +25,9 @@ function(foothold_fuzzer name)
                    -rss_limit_mb=2048 -print_final_stats=1
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
                    ${work} ${FUZZ_CORPUS_DIR}/${name})
+  math(EXPR timeout "${FOOTHOLD_FUZZ_SECONDS} + 120")
   set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz" FIXTURES_REQUIRED fuzz-corpus
-                                               TIMEOUT 300)
+                                               TIMEOUT ${timeout})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
     add_test(NAME fuzz.${name}.regressions
              COMMAND $<TARGET_FILE:${name}> -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
