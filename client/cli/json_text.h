@@ -1,8 +1,7 @@
 // Parsing JSON typed by people (configuration files, batch lines): a failure says where
 // ("at line 3, column 14: ..."), names NaN and Infinity, which people write and JSON cannot
 // spell, and refuses a key given twice in one object (nlohmann would keep the last without a
-// word). core/common/json_text.h does the same for the server's inputs; the client keeps its
-// own copy because it links only the proto.
+// word). The same code as the server's inputs (core/common/json_text.h, header-only).
 #ifndef FOOTHOLD_CLIENT_CLI_JSON_TEXT_H_
 #define FOOTHOLD_CLIENT_CLI_JSON_TEXT_H_
 

@@ -1,7 +1,7 @@
 // Parsing JSON that people write (surfaces, contact sidecars): a failure says where ("at line
 // 3, column 14: ..."), names NaN and Infinity, which people write and JSON cannot spell, and
 // refuses a key given twice in one object, whose first value nlohmann would drop without a
-// word. The CLI keeps its own copy (client/cli/json_text.h) because it links only the proto.
+// word. Header-only: the CLI uses it too (client/cli/json_text.h), and links only the proto.
 #ifndef FOOTHOLD_CORE_COMMON_JSON_TEXT_H_
 #define FOOTHOLD_CORE_COMMON_JSON_TEXT_H_
 
@@ -22,9 +22,30 @@ struct DuplicateKey {
   std::string key;
 };
 
+// nlohmann's "last read: '<token>'" holds the whole token it stopped in (a string of a
+// megabyte, say): that token is cut like any user text (QuoteText's length).
+inline std::string BoundLastRead(std::string what) {
+  static constexpr std::string_view kLastRead = "last read: '";
+  const std::size_t from = what.find(kLastRead);
+  if (from == std::string::npos) return what;
+  const std::size_t begin = from + kLastRead.size();
+  const std::size_t end = what.find("'; expected", begin);  // the token may hold quotes itself
+  const std::size_t stop = end != std::string::npos ? end : what.rfind('\'');
+  if (stop == std::string::npos || stop < begin || stop - begin <= kQuoteMaxChars) return what;
+  const std::string_view token = std::string_view(what).substr(begin, stop - begin);
+  std::size_t cut = 0;
+  for (std::size_t shown = 0; cut < token.size() && shown < kQuoteMaxChars; ++shown) {
+    const std::size_t n = quote_internal::Utf8Length(token, cut);
+    cut += n == 0 ? 1 : n;
+  }
+  std::string bounded = what.substr(0, begin) + std::string(token.substr(0, cut)) + "...' (" +
+                        std::to_string(token.size()) + " bytes)";
+  return bounded + what.substr(stop + 1);
+}
+
 // nlohmann's message after its "[json.exception.*] " tag, from " at line" when it has one.
 inline std::string Reason(const nlohmann::json::exception& e) {
-  std::string what = e.what();
+  std::string what = BoundLastRead(e.what());
   if (const std::size_t at = what.find(" at line "); at != std::string::npos) return what.substr(at + 1);
   if (const std::size_t tag = what.find("] "); tag != std::string::npos) return what.substr(tag + 2);
   return what;

@@ -252,6 +252,17 @@ TEST(HardeningCli, LongUserTextIsEchoedBounded) {
   EXPECT_THAT(batch.out, HasSubstr("recovery.start_named must be at most 64 bytes"));
   EXPECT_LT(batch.out.size(), 400u);
   EXPECT_LT(LogBytes(env) - before, 600u);
+  // A line (and a surface file) holding one long string JSON cannot read: nlohmann quotes the
+  // token it stopped in whole ("last read: ..."); the answer quotes it bounded.
+  const std::string bad_token = "\"" + std::string(500000, 'f') + "\\q\"";
+  RunResult bad_line = env.Cli({"plan-batch", "--map", "getup"}, "{" + bad_token + ": 1}\n");
+  EXPECT_EQ(bad_line.exit_code, 1);
+  EXPECT_THAT(bad_line.out, HasSubstr("forbidden character after backslash"));
+  EXPECT_LT(bad_line.out.size(), 600u);
+  WriteFile(env.File("token.json"), "{" + bad_token + ": 1}");
+  RunResult bad_file = env.Cli({"surfaces", "add", env.File("token.json")});
+  ExpectOneErrorLine(bad_file, 1, "forbidden character after backslash");
+  EXPECT_LT(bad_file.err.size(), 600u);
   RunResult flag = env.Cli({"maps", "show", "getup", "--" + std::string(100000, 'f')});
   ExpectOneErrorLine(flag, 2, "unknown option '--ffff");
   EXPECT_LT(flag.err.size(), 400u);
