@@ -14,7 +14,9 @@ namespace foothold::geometry {
 namespace {
 
 constexpr int kMaxLoops = 1000;
-constexpr int kMaxVertices = 20000;     // over all loops: pairwise checks are quadratic
+// Over all loops. The simplicity checks are quadratic in it: 20 000 vertices took 16 s (one
+// surfaces-add RPC), 4 000 take under a second.
+constexpr int kMaxVertices = 4000;
 constexpr double kMaxCoordinate = 1e6;  // metres; beyond this doubles lose the precision we need
 constexpr double kMinFeature = 1e-6;    // shortest edge, smallest radius, narrowest gap
 constexpr double kMaxFriction = 10.0;   // a Coulomb coefficient; rubber on rubber is about 1-2

@@ -1,5 +1,7 @@
 #include "core/geometry/surface_json.h"
 
+#include <chrono>
+#include <iostream>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -92,6 +94,26 @@ TEST(SurfaceJson, RejectsLoopsThatCrossOrTouch) {
               "loops[0] and loops[1] cross or touch");
   ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[1,1],"radius":1},"free":"outside"})"),
               "cross or touch");
+}
+
+// The simplicity checks compare every pair of edges: a 20 000-vertex profile (340 kB of JSON)
+// held a surfaces-add RPC for 16 s. At most 4 000 vertices, whose checks take a fraction of a
+// second.
+TEST(SurfaceJson, VerticesAreBoundedSoTheirChecksAreQuick) {
+  auto zigzag = [](int n) {
+    std::string points;
+    for (int i = 0; i < n; ++i) {
+      points += (i ? "," : "") + std::string("[") + std::to_string(0.01 * i) + (i % 2 ? ",0.001]" : ",0]");
+    }
+    return Doc(R"({"profile":[)" + points + "]}");
+  };
+  ExpectError(zigzag(4001), "the surface has 4001 vertices; at most 4000 are supported");
+  const auto start = std::chrono::steady_clock::now();
+  absl::StatusOr<Surface> s = ParseSurfaceJson(zigzag(4000));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(s.ok()) << s.status();
+  std::cout << "a 4000-vertex profile is checked in " << seconds << " s\n";
+  EXPECT_LT(seconds, 5.0);  // loose: 0.9 s measured on the shared 2-core VM, under load
 }
 
 TEST(SurfaceJson, RejectsEmptyFreeSpace) {
