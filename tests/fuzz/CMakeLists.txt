@@ -3,6 +3,10 @@
 # (20) from its seed corpus in tests/fuzz/corpus/<target>, and replays every kept regression
 # input (tests/fuzz/regressions/<target>).
 set(FOOTHOLD_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzzer runs under ctest")
+# An input that runs longer is a failure (a timeout artifact). The long runs use 1 s, the
+# target; the CI smoke 5 s, because sanitizers slow the code ~10x and a shared machine can stall
+# a process for a second (docs/hardening.md: such timeouts re-ran in under 1 s).
+set(FOOTHOLD_FUZZ_TIMEOUT 5 CACHE STRING "seconds one fuzz input may take")
 set(FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
 function(foothold_fuzzer name)
@@ -21,7 +25,8 @@ function(foothold_fuzzer name)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
   add_test(NAME fuzz.${name}
            COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
-                   $<TARGET_FILE:${name}> -max_total_time=${FOOTHOLD_FUZZ_SECONDS} -timeout=1
+                   $<TARGET_FILE:${name}> -max_total_time=${FOOTHOLD_FUZZ_SECONDS}
+                   -timeout=${FOOTHOLD_FUZZ_TIMEOUT} -report_slow_units=1
                    -rss_limit_mb=2048 -print_final_stats=1
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
                    ${work} ${FUZZ_CORPUS_DIR}/${name})
