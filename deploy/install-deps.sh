@@ -12,6 +12,7 @@ packages=(
   libmujoco-dev
   libxml2-dev
   python3
+  clang-14 libclang-rt-14-dev llvm-14   # the fuzz preset: libFuzzer, sanitizers, symbolizer
 )
 
 missing=()
