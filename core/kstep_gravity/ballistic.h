@@ -2,7 +2,7 @@
 #ifndef FOOTHOLD_CORE_KSTEP_GRAVITY_BALLISTIC_H_
 #define FOOTHOLD_CORE_KSTEP_GRAVITY_BALLISTIC_H_
 
-#include <vector>
+#include <array>
 
 #include "core/geometry/primitives.h"
 
@@ -28,7 +28,11 @@ inline Vec2 VelocityAt(const Vec2& velocity, const Vec2& gravity, double t) {
 // is taken in the form 2|d|^2 / (b + sqrt(disc)), exact as g -> 0; for g = 0 exactly the one
 // launch is the straight line, T = |d| / v. A double root (the target on the envelope of
 // reachable points) gives one launch.
-std::vector<Launch> LaunchesThrough(const Vec2& from, const Vec2& to, double speed,
+struct Launches {
+  std::array<Launch, 2> launch;
+  int size = 0;
+};
+Launches LaunchesThrough(const Vec2& from, const Vec2& to, double speed,
                                     const Vec2& gravity);
 
 }  // namespace foothold::kstep_gravity::internal

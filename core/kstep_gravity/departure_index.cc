@@ -56,6 +56,7 @@ Label DepartureIndex::Best(int group, const kstep::AngleWindow& window) const {
   for (int copy = 0; copy < 3; ++copy) {
     // Angles a with window.Contains(UnrolledAngle(a, copy)).
     const double shift = (copy - 1) * kstep::kTwoPi;
+    if (window.hi - shift < -kstep::kPi || window.lo - shift > kstep::kPi) continue;
     auto lo = std::lower_bound(first, last, window.lo,
                                [&](double a, double v) { return a + shift < v; });
     auto hi = std::upper_bound(lo, last, window.hi,
@@ -69,7 +70,9 @@ Label DepartureIndex::Best(int group, const kstep::AngleWindow& window) const {
 }
 
 Label DepartureIndex::BestAnyDirection(int group) const {
-  return RangeMin(group, 0, begin_[group + 1] - begin_[group]);
+  // Every node of the bottom-up tree descends from node 1 (the leaf itself for one departure).
+  if (begin_[group + 1] == begin_[group]) return Label{};
+  return tree_[2 * static_cast<size_t>(begin_[group]) + 1];
 }
 
 std::size_t DepartureIndex::memory_bytes() const {

@@ -58,7 +58,8 @@ double ExitTime(const geometry::Surface& surface, const Vec2& origin, const Vec2
 // Smallest range of a quadratic over [lo, hi].
 Range QuadraticRange(const Quadratic& q, double lo, double hi) {
   Range range{Evaluate(q, lo), Evaluate(q, lo)};
-  std::vector<double> ts = {hi};
+  Roots ts;
+  ts.push_back(hi);
   if (q[2] != 0.0) {
     const double vertex = -q[1] / (2.0 * q[2]);
     if (vertex > lo && vertex < hi) ts.push_back(vertex);
@@ -79,14 +80,16 @@ bool TouchesEdge(const Vec2& origin, const Vec2& velocity, const Vec2& gravity, 
   const Vec2 along = (b - a) / length;
   const Quadratic offset = Projection(origin, velocity, gravity, a, geometry::LeftOf(along));
   const Quadratic position = Projection(origin, velocity, gravity, a, along);
-  std::vector<double> cuts = {lo, hi};
+  Roots cuts;
+  cuts.push_back(lo);
+  cuts.push_back(hi);
   for (double level : {eps, -eps}) {
     for (double t : QuadraticRoots(offset[0] - level, offset[1], offset[2])) {
       if (t > lo && t < hi) cuts.push_back(t);
     }
   }
   std::sort(cuts.begin(), cuts.end());
-  for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+  for (int i = 0; i + 1 < cuts.size(); ++i) {
     const double t0 = cuts[i], t1 = cuts[i + 1];
     if (std::abs(Evaluate(offset, 0.5 * (t0 + t1))) > eps) continue;
     const Range r = QuadraticRange(position, t0, t1);

@@ -74,8 +74,9 @@ void AddIntoGoal(const MapData& map, const Arrival& a, const kstep::AngleWindow&
     return;
   }
   for (int b = first; b < last; ++b) {
-    for (const Launch& launch : LaunchesThrough(a.p, goal.center, map.speeds[b],
-                                                map.params.gravity)) {
+    const Launches launches = LaunchesThrough(a.p, goal.center, map.speeds[b], map.params.gravity);
+    for (int h = 0; h < launches.size; ++h) {
+      const Launch& launch = launches.launch[h];
       if (launch.velocity.dot(a.point.normal) <= 0.0) continue;
       if (!kstep::InWindow(cone, kstep::DirectionAngle(launch.velocity))) continue;
       const std::optional<double> entry =
@@ -148,6 +149,10 @@ void AddThroughPoints(const MapData& map, const Vec2& start, const Arrival& a,
   const Vec2& g = map.params.gravity;
   const int n = static_cast<int>(map.points.size());
   const auto [first, last] = map.BinsWithin(a.speed);
+  const Vec2 reflected = (a.velocity - 2.0 * a.velocity.dot(a.point.normal) * a.point.normal)
+                             .normalized();
+  const double cos_filter =
+      std::cos(std::min(map.ThetaOfLoop(a.point.loop) + 1e-6, kstep::kPi));
   for (int j = 0; j < n; ++j) {
     const Vec2& xj = map.points[j].position;
     if ((xj - a.p).norm() <= kSamePoint) {
@@ -165,9 +170,11 @@ void AddThroughPoints(const MapData& map, const Vec2& start, const Arrival& a,
       continue;
     }
     for (int b = first; b < last; ++b) {
-      const std::vector<Launch> launches = LaunchesThrough(a.p, xj, map.speeds[b], g);
-      for (size_t h = 0; h < launches.size() && h < static_cast<size_t>(map.branches); ++h) {
-        const Launch& leg = launches[h];
+      const Launches launches = LaunchesThrough(a.p, xj, map.speeds[b], g);
+      for (size_t h = 0; h < static_cast<size_t>(launches.size) && h < static_cast<size_t>(map.branches); ++h) {
+        const Launch& leg = launches.launch[h];
+        // A cheap filter before the exact angular test (as core/kstep's query).
+        if (leg.velocity.dot(reflected) < leg.velocity.norm() * cos_filter) continue;
         const double angle = map.zero_gravity() ? kstep::DirectionAngle(xj - a.p)
                                                 : kstep::DirectionAngle(leg.velocity);
         if (!kstep::InWindow(cone, angle)) continue;
@@ -249,13 +256,14 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
 
   auto worse = [](const Continuation& x, const Continuation& y) { return y < x; };
   std::make_heap(candidates.begin(), candidates.end(), worse);
-  std::sort(bounds.begin(), bounds.end());
-  size_t next_bound = 0;
+  // Bounds come off a heap too: most are never looked at.
+  std::make_heap(bounds.begin(), bounds.end(), worse);
   const Flight first_flight = MakeFlight(start, velocity, g, hit->time);
   while (true) {
-    while (next_bound < bounds.size() &&
-           (candidates.empty() || bounds[next_bound] < candidates.front())) {
-      Continuation c = bounds[next_bound++];
+    while (!bounds.empty() && (candidates.empty() || bounds.front() < candidates.front())) {
+      std::pop_heap(bounds.begin(), bounds.end(), worse);
+      Continuation c = bounds.back();
+      bounds.pop_back();
       const Label best = map.BestDeparture(c.point, c.leg_arrival_angle, c.leg_arrival_speed);
       if (!best.assigned()) continue;
       c.contacts = 2 + best.k;

@@ -38,24 +38,27 @@ double Bisect(const std::array<double, 5>& f, double level, double lo, double hi
 
 }  // namespace
 
-std::vector<double> QuadraticRoots(double c0, double c1, double c2) {
+Roots QuadraticRoots(double c0, double c1, double c2) {
+  Roots roots;
   if (c2 == 0.0) {
-    if (c1 == 0.0) return {};
-    return {-c0 / c1};
+    if (c1 != 0.0) roots.push_back(-c0 / c1);
+    return roots;
   }
   const double disc = c1 * c1 - 4.0 * c2 * c0;
-  if (disc < 0.0) return {};
-  if (disc == 0.0) return {-c1 / (2.0 * c2)};
+  if (disc < 0.0) return roots;
+  if (disc == 0.0) {
+    roots.push_back(-c1 / (2.0 * c2));
+    return roots;
+  }
   // q has the sign of c1, so no cancellation: the roots are q / c2 and c0 / q.
   const double q = -0.5 * (c1 + std::copysign(std::sqrt(disc), c1));
-  std::vector<double> roots;
   roots.push_back(q / c2);
   if (q != 0.0) roots.push_back(c0 / q);
   std::sort(roots.begin(), roots.end());
   return roots;
 }
 
-std::vector<double> CubicRoots(double c0, double c1, double c2, double c3) {
+Roots CubicRoots(double c0, double c1, double c2, double c3) {
   // A leading coefficient negligible against the others is a lower degree (a flight whose
   // cubic term u.g vanishes, for instance).
   const double scale = std::max({std::abs(c0), std::abs(c1), std::abs(c2)});
@@ -65,7 +68,7 @@ std::vector<double> CubicRoots(double c0, double c1, double c2, double c3) {
   const double p = b - a * a / 3.0;
   const double q = 2.0 * a * a * a / 27.0 - a * b / 3.0 + c;
   const double shift = -a / 3.0;
-  std::vector<double> roots;
+  Roots roots;
   const double disc = q * q / 4.0 + p * p * p / 27.0;
   if (disc > 0.0) {
     const double sq = std::sqrt(disc);
@@ -86,8 +89,9 @@ std::vector<double> CubicRoots(double c0, double c1, double c2, double c3) {
   return roots;
 }
 
-std::vector<double> MonotonePieces(const std::array<double, 5>& f, double lo, double hi) {
-  std::vector<double> ends = {lo};
+Roots MonotonePieces(const std::array<double, 5>& f, double lo, double hi) {
+  Roots ends;
+  ends.push_back(lo);
   for (double t : CubicRoots(f[1], 2.0 * f[2], 3.0 * f[3], 4.0 * f[4])) {
     if (t > lo && t < hi) ends.push_back(t);
   }
@@ -97,8 +101,8 @@ std::vector<double> MonotonePieces(const std::array<double, 5>& f, double lo, do
 
 std::optional<double> FirstQuarticCrossing(const std::array<double, 5>& f, double level,
                                            double lo, double hi) {
-  const std::vector<double> ends = MonotonePieces(f, lo, hi);
-  for (size_t i = 0; i + 1 < ends.size(); ++i) {
+  const Roots ends = MonotonePieces(f, lo, hi);
+  for (int i = 0; i + 1 < ends.size(); ++i) {
     const double a = Evaluate(f, ends[i]) - level;
     if (a == 0.0) return ends[i];
     const double b = Evaluate(f, ends[i + 1]) - level;

@@ -10,9 +10,25 @@
 
 #include <array>
 #include <optional>
-#include <vector>
 
 namespace foothold::kstep_gravity::internal {
+
+// A few roots or interval ends (at most 8), without the heap (the query solves thousands of these).
+class Roots {
+ public:
+  void push_back(double t) { values_[size_++] = t; }
+  int size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  double operator[](int i) const { return values_[i]; }
+  double* begin() { return values_.data(); }
+  double* end() { return values_.data() + size_; }
+  const double* begin() const { return values_.data(); }
+  const double* end() const { return values_.data() + size_; }
+
+ private:
+  std::array<double, 8> values_{};
+  int size_ = 0;
+};
 
 // c[0] + c[1] t + ... + c[n] t^n.
 template <size_t N>
@@ -23,13 +39,13 @@ double Evaluate(const std::array<double, N>& c, double t) {
 }
 
 // Real roots of c0 + c1 t + c2 t^2, ascending (degenerate degrees handled; none if all zero).
-std::vector<double> QuadraticRoots(double c0, double c1, double c2);
+Roots QuadraticRoots(double c0, double c1, double c2);
 // Real roots of c0 + c1 t + c2 t^2 + c3 t^3, ascending, each polished by Newton steps.
-std::vector<double> CubicRoots(double c0, double c1, double c2, double c3);
+Roots CubicRoots(double c0, double c1, double c2, double c3);
 
 // Times in [lo, hi] where the quartic's derivative vanishes, with lo and hi: the ends of its
 // monotone pieces, ascending. Preconditions: lo <= hi, finite.
-std::vector<double> MonotonePieces(const std::array<double, 5>& quartic, double lo, double hi);
+Roots MonotonePieces(const std::array<double, 5>& quartic, double lo, double hi);
 
 // The first t in [lo, hi] where the quartic reaches `level` (f(t) - level changes sign or is
 // zero), or nullopt. Preconditions: lo <= hi, finite.

@@ -43,12 +43,12 @@ void FreeBallisticFlights(MapData& data, const CancelCheck& check, absl::Status&
     for (int b = 0; b < data.num_bins(); ++b) {
       for (int j = 0; j < n; ++j) {
         if (j == i) continue;
-        const std::vector<Launch> launches =
+        const Launches launches =
             LaunchesThrough(from, data.points[j].position, data.speeds[b], g);
-        for (size_t h = 0; h < launches.size(); ++h) {
+        for (size_t h = 0; h < static_cast<size_t>(launches.size); ++h) {
           // Leaving into free space is part of being free (a launch into the wall touches it).
-          if (launches[h].velocity.dot(data.points[i].normal) <= 0.0) continue;
-          if (FlightInFreeSpace(data.surface, from, launches[h].velocity, g, launches[h].time)) {
+          if (launches.launch[h].velocity.dot(data.points[i].normal) <= 0.0) continue;
+          if (FlightInFreeSpace(data.surface, from, launches.launch[h].velocity, g, launches.launch[h].time)) {
             SetBit(data.valid, data.CandidateIndex(i, b, j, static_cast<int>(h)));
           }
         }
@@ -88,11 +88,11 @@ absl::Status MakeTrajectories(MapData& data) {
         if (!any) continue;
         if (j == i) return absl::DataLossError("map names a flight from a point to itself");
         const Vec2 d = data.points[j].position - data.points[i].position;
-        const std::vector<Launch> launches =
+        const Launches launches =
             LaunchesThrough(data.points[i].position, data.points[j].position, v, g);
         for (int h = 0; h < data.branches; ++h) {
           if (!GetBit(data.valid, first + h)) continue;
-          if (h >= static_cast<int>(launches.size())) {
+          if (h >= static_cast<int>(static_cast<size_t>(launches.size))) {
             return absl::DataLossError(absl::StrFormat(
                 "map names launch %d from point %d to %d at speed %g, which does not exist", h,
                 i, j, v));
@@ -102,8 +102,8 @@ absl::Status MakeTrajectories(MapData& data) {
           t.to = j;
           t.speed_bin = static_cast<uint8_t>(b);
           t.branch = static_cast<Branch>(h);
-          t.launch_velocity = launches[h].velocity;
-          t.flight_time = launches[h].time;
+          t.launch_velocity = launches.launch[h].velocity;
+          t.flight_time = launches.launch[h].time;
           t.arrival_velocity = VelocityAt(t.launch_velocity, g, t.flight_time);
           data.trajectories.push_back(t);
           // Straight flights take the first kind's angle (of the chord, bit for bit).

@@ -70,8 +70,8 @@ std::vector<std::pair<Vec2, Vec2>> RandomStarts(const geometry::Surface& surface
 
 TEST(Polynomial, CubicAndQuarticRoots) {
   // (t - 1)(t - 2)(t - 4) = t^3 - 7t^2 + 14t - 8.
-  const std::vector<double> roots = internal::CubicRoots(-8.0, 14.0, -7.0, 1.0);
-  ASSERT_EQ(roots.size(), 3u);
+  const internal::Roots roots = internal::CubicRoots(-8.0, 14.0, -7.0, 1.0);
+  ASSERT_EQ(roots.size(), 3);
   EXPECT_NEAR(roots[0], 1.0, 1e-12);
   EXPECT_NEAR(roots[1], 2.0, 1e-12);
   EXPECT_NEAR(roots[2], 4.0, 1e-12);
@@ -87,18 +87,17 @@ TEST(Polynomial, CubicAndQuarticRoots) {
 
 TEST(Ballistic, TwoLaunchesHitTheTargetAtTheSpeed) {
   const Vec2 g(0.0, -9.81), from(1.0, 0.0), to(6.0, 2.0);
-  const std::vector<internal::Launch> launches = internal::LaunchesThrough(from, to, 9.0, g);
-  ASSERT_EQ(launches.size(), 2u);
-  EXPECT_LT(launches[0].time, launches[1].time);
-  for (const internal::Launch& l : launches) {
+  const internal::Launches launches = internal::LaunchesThrough(from, to, 9.0, g);
+  ASSERT_EQ(launches.size, 2);
+  EXPECT_LT(launches.launch[0].time, launches.launch[1].time);
+  for (const internal::Launch& l : launches.launch) {
     EXPECT_NEAR(l.velocity.norm(), 9.0, 1e-12);
     EXPECT_NEAR((internal::PositionAt(from, l.velocity, g, l.time) - to).norm(), 0.0, 1e-12);
   }
-  EXPECT_TRUE(internal::LaunchesThrough(from, to, 5.0, g).empty());  // out of range
-  const std::vector<internal::Launch> straight =
-      internal::LaunchesThrough(from, to, 2.0, Vec2::Zero());
-  ASSERT_EQ(straight.size(), 1u);
-  EXPECT_DOUBLE_EQ(straight[0].time, (to - from).norm() / 2.0);
+  EXPECT_EQ(internal::LaunchesThrough(from, to, 5.0, g).size, 0);  // out of range
+  const internal::Launches straight = internal::LaunchesThrough(from, to, 2.0, Vec2::Zero());
+  ASSERT_EQ(straight.size, 1);
+  EXPECT_DOUBLE_EQ(straight.launch[0].time, (to - from).norm() / 2.0);
 }
 
 TEST(Flight, FirstContactAgainstWallsAndCircle) {
