@@ -14,6 +14,7 @@ foothold_strict(foothold_client)
 add_library(foothold_render STATIC
   render/html_page.cc
   render/kstep_figure.cc
+  render/kstep_gravity_figure.cc
   render/kstep_player.cc
   render/recovery_figure.cc
   render/recovery_map_figure.cc
@@ -30,6 +31,8 @@ add_executable(foothold
   cli/args.cc
   cli/batch.cc
   cli/commands.cc
+  cli/gravity_commands.cc
+  cli/gravity_output.cc
   cli/main.cc
   cli/output.cc
   cli/output_file.cc

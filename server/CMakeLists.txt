@@ -10,6 +10,7 @@ add_library(foothold_server STATIC
   config.cc
   daemon.cc
   db_lock.cc
+  kstep_gravity_kind.cc
   kstep_kind.cc
   map_cache.cc
   map_kinds.cc
@@ -27,7 +28,7 @@ add_library(foothold_server STATIC
   validate.cc)
 target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_server
-  PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep foothold::pim
+  PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep foothold::kstep_gravity foothold::pim
          foothold::robot foothold::kinematics foothold::sim
          gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 
 #include "core/geometry/surface.h"
 #include "core/kstep/map.h"
+#include "core/kstep_gravity/map.h"
 #include "core/pim/roadmap.h"
 #include "core/robot/model.h"
 #include "storage/map_spec.h"
@@ -25,7 +26,7 @@ struct RecoveryMap {
   std::size_t memory_bytes() const { return roadmap.memory_bytes() + 4096; }
 };
 
-using AnyMap = std::variant<kstep::Map, RecoveryMap>;
+using AnyMap = std::variant<kstep::Map, RecoveryMap, kstep_gravity::Map>;
 
 // A ready map loaded into the cache; immutable and shared by every plan that uses it.
 struct LoadedMap {

@@ -1,5 +1,6 @@
 #include "server/map_kinds.h"
 
+#include "server/kstep_gravity_kind.h"
 #include "server/kstep_kind.h"
 #include "server/recovery_kind.h"
 
@@ -20,10 +21,17 @@ absl::StatusOr<storage::MapSpec> SpecFromProto(const v1::MapSpec& spec, const Ki
       if (!s.ok()) return s.status();
       return storage::MapSpec(*s);
     }
+    case v1::MapSpec::kKstepGravity: {
+      absl::StatusOr<storage::KStepGravitySpec> s =
+          kstep_gravity_kind::SpecFromProto(spec.kstep_gravity(), *inputs.surface, max_bytes);
+      if (!s.ok()) return s.status();
+      return storage::MapSpec(*s);
+    }
     case v1::MapSpec::KIND_NOT_SET:
       break;
   }
-  return absl::InvalidArgumentError("spec must set a map kind (spec.kstep or spec.recovery)");
+  return absl::InvalidArgumentError(
+      "spec must set a map kind (spec.kstep, spec.kstep_gravity or spec.recovery)");
 }
 
 void SpecToProto(const storage::MapSpec& spec, v1::MapSpec* out) {
@@ -31,6 +39,8 @@ void SpecToProto(const storage::MapSpec& spec, v1::MapSpec* out) {
     kstep_kind::SpecToProto(*k, out->mutable_kstep());
   } else if (const auto* r = std::get_if<storage::RecoverySpec>(&spec)) {
     recovery_kind::SpecToProto(*r, out->mutable_recovery());
+  } else if (const auto* g = std::get_if<storage::KStepGravitySpec>(&spec)) {
+    kstep_gravity_kind::SpecToProto(*g, out->mutable_kstep_gravity());
   }
 }
 
@@ -44,6 +54,9 @@ absl::StatusOr<BuiltMap> BuildMap(const KindInputs& inputs, const storage::MapSp
     }
     absl::StatusOr<BuiltMap> operator()(const storage::RecoverySpec& s) const {
       return recovery_kind::Build(inputs, s, control);
+    }
+    absl::StatusOr<BuiltMap> operator()(const storage::KStepGravitySpec& s) const {
+      return kstep_gravity_kind::Build(*inputs.surface, s, control);
     }
   };
   return std::visit(Visitor{inputs, control}, spec);
@@ -64,6 +77,11 @@ absl::StatusOr<AnyMap> LoadMap(const storage::MapSpec& spec, std::string_view bl
       if (!map.ok()) return map.status();
       return AnyMap(std::in_place_type<RecoveryMap>, *std::move(map));
     }
+    absl::StatusOr<AnyMap> operator()(const storage::KStepGravitySpec&) const {
+      absl::StatusOr<kstep_gravity::Map> map = kstep_gravity_kind::Load(blob, *inputs.surface);
+      if (!map.ok()) return map.status();
+      return AnyMap(std::in_place_type<kstep_gravity::Map>, *std::move(map));
+    }
   };
   return std::visit(Visitor{blob, inputs}, spec);
 }
@@ -83,6 +101,9 @@ absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& 
     absl::StatusOr<v1::PlanResponse> operator()(const RecoveryMap& m) const {
       return recovery_kind::Plan(m, request, deadline);
     }
+    absl::StatusOr<v1::PlanResponse> operator()(const kstep_gravity::Map& m) const {
+      return kstep_gravity_kind::Plan(m, request);
+    }
   };
   return std::visit(Visitor{request, deadline}, map);
 }
@@ -92,12 +113,16 @@ void Export(const AnyMap& map, v1::ExportMapResponse* out) {
     kstep_kind::Export(*k, out->mutable_kstep());
   } else if (const auto* r = std::get_if<RecoveryMap>(&map)) {
     recovery_kind::Export(*r, out->mutable_recovery());
+  } else if (const auto* g = std::get_if<kstep_gravity::Map>(&map)) {
+    kstep_gravity_kind::Export(*g, out->mutable_kstep_gravity());
   }
 }
 
 void StatsToRecord(const storage::MapSpec& spec, std::string_view stats_json, v1::MapRecord* out) {
   if (std::holds_alternative<storage::KStepSpec>(spec)) {
     kstep_kind::StatsToRecord(stats_json, out);
+  } else if (std::holds_alternative<storage::KStepGravitySpec>(spec)) {
+    kstep_gravity_kind::StatsToRecord(stats_json, out);
   } else {
     recovery_kind::StatsToRecord(stats_json, out);
   }

@@ -96,6 +96,9 @@ grpc::ServerUnaryReactor* MapsService::ExportMap(grpc::CallbackServerContext* ct
   if (response->has_kstep() && response->map().spec().has_kstep()) {
     *response->mutable_kstep()->mutable_params() = response->map().spec().kstep();
   }
+  if (response->has_kstep_gravity() && response->map().spec().has_kstep_gravity()) {
+    *response->mutable_kstep_gravity()->mutable_params() = response->map().spec().kstep_gravity();
+  }
   return Reply(ctx, "ExportMap", absl::OkStatus());
 }
 

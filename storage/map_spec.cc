@@ -34,6 +34,38 @@ absl::StatusOr<KStepSpec> KStepFromJson(const json& j) {
   }
 }
 
+json ToJson(const KStepGravitySpec& s) {
+  json j = ToJson(KStepSpec{s.ds, s.theta_max_deg, s.goal_x, s.goal_y, s.goal_radius});
+  j["speed_bins"] = s.speed_bins;
+  j["speed_min"] = s.speed_min;
+  j["speed_max"] = s.speed_max;
+  j["dv_max"] = s.dv_max;
+  j["gravity"] = {{"x", s.gravity_x}, {"y", s.gravity_y}};
+  return j;
+}
+
+absl::StatusOr<KStepGravitySpec> KStepGravityFromJson(const json& j) {
+  absl::StatusOr<KStepSpec> base = KStepFromJson(j);
+  if (!base.ok()) return base.status();
+  try {
+    KStepGravitySpec s;
+    s.ds = base->ds;
+    s.theta_max_deg = base->theta_max_deg;
+    s.goal_x = base->goal_x;
+    s.goal_y = base->goal_y;
+    s.goal_radius = base->goal_radius;
+    s.speed_bins = j.at("speed_bins").get<int>();
+    s.speed_min = j.at("speed_min").get<double>();
+    s.speed_max = j.at("speed_max").get<double>();
+    s.dv_max = j.at("dv_max").get<double>();
+    s.gravity_x = j.at("gravity").at("x").get<double>();
+    s.gravity_y = j.at("gravity").at("y").get<double>();
+    return s;
+  } catch (const json::exception& e) {
+    return absl::DataLossError(Cat("stored kstep-gravity parameters are malformed: ", e.what()));
+  }
+}
+
 json ToJson(const RecoverySpec& s) {
   json j;
   j["robot"] = s.robot;
@@ -69,6 +101,7 @@ std::string_view KindName(const MapSpec& spec) {
   struct Visitor {
     std::string_view operator()(const KStepSpec&) const { return "kstep"; }
     std::string_view operator()(const RecoverySpec&) const { return "recovery"; }
+    std::string_view operator()(const KStepGravitySpec&) const { return "kstep-gravity"; }
   };
   return std::visit(Visitor{}, spec);
 }
@@ -84,6 +117,11 @@ absl::StatusOr<MapSpec> SpecFromJson(std::string_view kind, std::string_view tex
   }
   if (kind == "kstep") {
     absl::StatusOr<KStepSpec> s = KStepFromJson(j);
+    if (!s.ok()) return s.status();
+    return MapSpec(*s);
+  }
+  if (kind == "kstep-gravity") {
+    absl::StatusOr<KStepGravitySpec> s = KStepGravityFromJson(j);
     if (!s.ok()) return s.status();
     return MapSpec(*s);
   }

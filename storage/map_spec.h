@@ -37,7 +37,24 @@ struct RecoverySpec {
   bool operator==(const RecoverySpec&) const = default;
 };
 
-using MapSpec = std::variant<KStepSpec, RecoverySpec>;
+// A K-step map under gravity (core/kstep_gravity).
+struct KStepGravitySpec {
+  double ds = 0.25;
+  std::optional<double> theta_max_deg;
+  double goal_x = 0.0;
+  double goal_y = 0.0;
+  double goal_radius = 0.0;
+  int speed_bins = 1;
+  double speed_min = 1.0;
+  double speed_max = 1.0;
+  double dv_max = 0.0;
+  double gravity_x = 0.0;
+  double gravity_y = -9.81;
+
+  bool operator==(const KStepGravitySpec&) const = default;
+};
+
+using MapSpec = std::variant<KStepSpec, RecoverySpec, KStepGravitySpec>;
 
 // The registered robot a spec is built from, if its kind has one ("" otherwise).
 std::string RobotOf(const MapSpec& spec);

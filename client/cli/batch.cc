@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "gravity_output.h"
 #include "commands.h"
 #include "json_text.h"
 #include "output.h"
@@ -80,6 +81,18 @@ absl::Status ParseLine(const std::string& line, const std::string& map, std::siz
   // A recovery query has no direction (its start is a named pose or a configuration, which
   // has more than two numbers: a two-number start is a K-step point missing its direction).
   const bool kstep_start = doc.contains("start") && doc["start"].is_array() && doc["start"].size() == 2;
+  if (doc.contains("velocity")) {  // a kstep-gravity query
+    for (const auto& [key, value] : doc.items()) {
+      if (key != "id" && key != "start" && key != "velocity") {
+        return absl::InvalidArgumentError("unknown field '" + key.substr(0, 40) +
+                                          "' (expected id, start, velocity)");
+      }
+    }
+    v1::KStepGravityQuery* q = item->mutable_request()->mutable_kstep_gravity();
+    absl::Status s = ParseVec(doc, "start", q->mutable_start());
+    if (s.ok()) s = ParseVec(doc, "velocity", q->mutable_velocity());
+    return s;
+  }
   if (!doc.contains("direction") && !kstep_start) {
     return RecoveryQueryFromJson(doc, item->mutable_request()->mutable_recovery());
   }
@@ -194,6 +207,9 @@ int PlanBatch(Context& ctx, const Args& args) {
       ++bad;
     } else if (result.plan().has_kstep()) {
       const json plan = KStepPlanJson(result.plan().kstep());
+      for (const auto& [key, value] : plan.items()) out[key] = value;
+    } else if (result.plan().has_kstep_gravity()) {
+      const json plan = GravityPlanJson(result.plan().kstep_gravity());
       for (const auto& [key, value] : plan.items()) out[key] = value;
     } else if (result.plan().has_recovery()) {
       const json plan = RecoveryPlanJson(result.plan().recovery());

@@ -126,6 +126,7 @@ int SurfacesList(Context& ctx, const Args& args) {
 int MapsBuild(Context& ctx, const Args& args) {
   const std::string kind = args.Get("kind").value_or("kstep");
   if (kind == "recovery") return MapsBuildRecovery(ctx, args);
+  if (kind == "kstep-gravity") return MapsBuildGravity(ctx, args);
   const std::string usage =
       "maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME "
       "[--detach]";
@@ -136,7 +137,7 @@ int MapsBuild(Context& ctx, const Args& args) {
   }
   if (kind != "kstep") {
     return UsageError(
-        absl::InvalidArgumentError("--kind must be kstep or recovery, got '" + kind + "'"));
+        absl::InvalidArgumentError("--kind must be kstep, kstep-gravity or recovery, got '" + kind + "'"));
   }
   for (const char* required : {"surface", "goal", "name"}) {
     if (!args.Has(required)) {
@@ -258,6 +259,7 @@ int MapsExport(Context& ctx, const Args& args) {
 }
 
 int Plan(Context& ctx, const Args& args) {
+  if (args.Has("velocity")) return PlanGravity(ctx, args);
   if (!args.Has("direction")) return PlanRecovery(ctx, args);
   const std::string usage =
       "plan --map NAME --start X,Y --direction DX,DY [--json] [--svg FILE] [--html FILE]";

@@ -54,6 +54,8 @@ int PlanBatch(Context& ctx, const Args& args);  // batch.cc
 int RobotsAdd(Context& ctx, const Args& args);
 int RobotsList(Context& ctx, const Args& args);
 int MapsBuildRecovery(Context& ctx, const Args& args);
+int MapsBuildGravity(Context& ctx, const Args& args);  // gravity_commands.cc
+int PlanGravity(Context& ctx, const Args& args);       // gravity_commands.cc
 int PlanRecovery(Context& ctx, const Args& args);
 // pictures.cc
 int MapsRender(Context& ctx, const Args& args);

@@ -21,6 +21,8 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME [--detach]
   maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N]
              [--build-limit JOINT=NM ...] [--stability-margin M] [--detach]
+  maps build --kind kstep-gravity --surface NAME --ds DS --speed-bins N --speed-min V
+             --speed-max V --dv-max V [--theta-max DEG] [--gravity GX,GY] --goal X,Y,R --name NAME
   maps list
   maps show NAME
   maps delete NAME
@@ -28,12 +30,13 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   maps export NAME --json
   maps render NAME [--svg FILE] [--html FILE]
   plan --map NAME --start X,Y --direction DX,DY [--svg FILE] [--html FILE]   (kstep map)
+  plan --map NAME --start X,Y --velocity VX,VY [--svg FILE] [--html FILE]    (kstep-gravity map)
   plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE]
        [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]
        [--stability-margin M] [--settle-tolerance M] [--simulate]
        [--svg FILE] [--html FILE]                                  (recovery map)
   simulate --map NAME --plan FILE.json [--svg FILE] [--html FILE]  (replay a plan in MuJoCo)
-  plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep or recovery queries)
+  plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep, kstep-gravity or recovery)
 
 --svg writes a picture (a recovery plan: a strip of key frames), --html a self-contained page
 that animates the plan (every waypoint) or explores the map.

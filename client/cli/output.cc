@@ -2,6 +2,8 @@
 #include <cstdlib>
 #include "output.h"
 
+#include "gravity_output.h"
+
 #include <cstdio>
 #include <sstream>
 
@@ -67,6 +69,7 @@ std::string SpecSummary(const v1::MapSpec& spec) {
         << p.goal().radius();
     return out.str();
   }
+  if (spec.has_kstep_gravity()) return GravitySpecSummary(spec.kstep_gravity());
   if (spec.has_recovery()) {
     const v1::RecoveryParams& p = spec.recovery();
     std::ostringstream out;
@@ -92,13 +95,16 @@ json MapRecordJson(const v1::MapRecord& r) {
   if (r.spec().has_kstep()) {
     j["kind"] = "kstep";
     j["params"] = KStepParamsJson(r.spec().kstep());
+  } else if (r.spec().has_kstep_gravity()) {
+    j["kind"] = "kstep-gravity";
+    j["params"] = GravityParamsJson(r.spec().kstep_gravity());
   } else if (r.spec().has_recovery()) {
     j["kind"] = "recovery";
     j["params"] = RecoveryParamsJson(r.spec().recovery());
   }
   if (r.has_recovery_stats()) j["stats"] = RecoveryStatsJson(r.recovery_stats());
-  if (r.has_kstep_stats()) {
-    const v1::KStepStats& s = r.kstep_stats();
+  if (r.has_kstep_stats() || r.has_kstep_gravity_stats()) {
+    const v1::KStepStats& s = r.has_kstep_stats() ? r.kstep_stats() : r.kstep_gravity_stats();
     j["stats"] = {{"num_points", s.num_points()},
                   {"num_trajectories", s.num_trajectories()},
                   {"num_unreachable", s.num_unreachable()},
@@ -109,6 +115,7 @@ json MapRecordJson(const v1::MapRecord& r) {
 
 json ExportJson(const v1::ExportMapResponse& e) {
   if (e.has_recovery()) return RecoveryExportJson(e.map().name(), e.recovery());
+  if (e.has_kstep_gravity()) return GravityExportJson(e.map().name(), e.kstep_gravity());
   json j;
   if (e.has_kstep()) {
     const v1::KStepExport& k = e.kstep();
@@ -184,8 +191,8 @@ std::string MapDetails(const v1::MapRecord& r) {
     out << "build:       " << Fmt("%.3f s", r.build_seconds()) << ", " << r.blob_bytes()
         << " bytes stored\n";
   }
-  if (r.has_kstep_stats()) {
-    const v1::KStepStats& s = r.kstep_stats();
+  if (r.has_kstep_stats() || r.has_kstep_gravity_stats()) {
+    const v1::KStepStats& s = r.has_kstep_stats() ? r.kstep_stats() : r.kstep_gravity_stats();
     out << "points:      " << s.num_points() << "\n"
         << "trajectories: " << s.num_trajectories() << " (" << s.num_unreachable()
         << " cannot reach the goal), k_max " << s.k_max() << "\n";

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "client/render/kstep_figure.h"
+#include "client/render/kstep_gravity_figure.h"
 #include "client/render/kstep_player.h"
 #include "client/render/recovery_figure.h"
 #include "client/render/recovery_map_figure.h"
@@ -32,7 +33,8 @@ absl::StatusOr<render::KStepScene> KStepSceneOf(Context& ctx, const v1::MapRecor
                                                 const std::string& title) {
   absl::StatusOr<render::SurfaceShape> surface = FetchSurface(ctx, record.surface());
   if (!surface.ok()) return surface.status();
-  const v1::Disc& goal = record.spec().kstep().goal();
+  const v1::Disc& goal = record.spec().has_kstep_gravity() ? record.spec().kstep_gravity().goal()
+                                                           : record.spec().kstep().goal();
   return render::KStepScene{title, std::move(*surface), {goal.center().x(), goal.center().y()},
                             goal.radius()};
 }
@@ -135,6 +137,25 @@ absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files, con
                                              : "infeasible";
   return WriteBoth(ctx, files, render::KStepPlanSvg(*scene, drawn, dir), detail,
                    render::KStepPlanHtml(*scene, drawn, dir), detail);
+}
+
+absl::Status WriteGravityPlanPictures(Context& ctx, const PictureFiles& files,
+                                      const std::string& map, Point2 start, Point2 velocity,
+                                      const v1::KStepGravityPlan& plan) {
+  if (!files.any()) return absl::OkStatus();
+  absl::StatusOr<v1::MapRecord> record = ctx.client->GetMap(map);
+  if (!record.ok()) return record.status();
+  absl::StatusOr<render::KStepScene> scene = KStepSceneOf(
+      ctx, *record,
+      "map '" + map + "' on " + record->surface() + ": from (" + Coord(start.x) + ", " +
+          Coord(start.y) + ") at (" + Coord(velocity.x) + ", " + Coord(velocity.y) + ") m/s");
+  if (!scene.ok()) return scene.status();
+  const render::Point s{start.x, start.y}, v{velocity.x, velocity.y};
+  const std::string detail = plan.feasible() ? std::to_string(plan.contacts()) + " contacts, " +
+                                                   std::to_string(plan.flights_size()) + " parabolas"
+                                             : "infeasible";
+  return WriteBoth(ctx, files, render::GravityPlanSvg(*scene, plan, s, v), detail,
+                   render::GravityPlanHtml(*scene, plan, s, v), detail);
 }
 
 int MapsRender(Context& ctx, const Args& args) {

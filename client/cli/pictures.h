@@ -31,6 +31,11 @@ absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files,
                                     const std::string& map, Point2 start, Point2 direction,
                                     const v1::KStepPlan& plan);
 
+// A kstep-gravity plan: the flights as parabolas (--svg), flown at the plan's timing (--html).
+absl::Status WriteGravityPlanPictures(Context& ctx, const PictureFiles& files,
+                                      const std::string& map, Point2 start, Point2 velocity,
+                                      const v1::KStepGravityPlan& plan);
+
 // foothold maps render NAME [--svg FILE] [--html FILE]
 int MapsRender(Context& ctx, const Args& args);
 

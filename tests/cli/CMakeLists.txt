@@ -14,3 +14,6 @@ set_tests_properties(client_package_test PROPERTIES LABELS "package" TIMEOUT 300
 
 # Recovery maps end to end (robots, recovery build, masked plans, batch, restart).
 foothold_test(recovery_cli_test SOURCES recovery_cli_test.cc LIBS foothold_test_cli)
+
+# kstep-gravity maps end to end (build, plan with pictures, export, batch, restart, bad input).
+foothold_test(gravity_cli_test SOURCES gravity_cli_test.cc LIBS foothold_test_cli)
