@@ -177,6 +177,29 @@ int MapsRender(Context& ctx, const Args& args) {
     const std::string detail = std::to_string(exported->kstep().points_size()) + " surface points";
     written = WriteBoth(ctx, *files, render::KStepMapSvg(*scene, exported->kstep()), detail,
                         render::KStepMapHtml(*scene, exported->kstep()), detail);
+  } else if (exported->has_kstep_gravity()) {
+    // Drawn as the first kind's map: a point's colour is its best departure's k over every
+    // speed and arc.
+    const v1::KStepGravityExport& g = exported->kstep_gravity();
+    v1::KStepExport flat;
+    flat.mutable_params()->set_ds(g.params().ds());
+    if (g.params().has_theta_max_deg()) flat.mutable_params()->set_theta_max_deg(g.params().theta_max_deg());
+    *flat.mutable_params()->mutable_goal() = g.params().goal();
+    *flat.mutable_points() = g.points();
+    for (const v1::KStepGravityTrajectory& t : g.trajectories()) {
+      v1::KStepTrajectory* out = flat.add_trajectories();
+      out->set_from(t.from());
+      out->set_to(t.to());
+      if (t.has_k()) out->set_k(t.k());
+    }
+    absl::StatusOr<render::KStepScene> scene = KStepSceneOf(
+        ctx, exported->map(),
+        "map '" + name + "': k-step numbers on " + exported->map().surface() + " under gravity (best over " +
+            std::to_string(g.speeds_size()) + " speeds)");
+    if (!scene.ok()) return ReportError(scene.status());
+    const std::string detail = std::to_string(g.points_size()) + " surface points";
+    written = WriteBoth(ctx, *files, render::KStepMapSvg(*scene, flat), detail,
+                        render::KStepMapHtml(*scene, flat), detail);
   } else if (exported->has_recovery()) {
     const std::string title = "recovery map '" + name + "': vertices and edges per contact state";
     const std::string detail = std::to_string(exported->recovery().states_size()) +

@@ -1,5 +1,5 @@
 // Layered k-step assignment (thesis Alg. 3) with the cost-to-go of 5.6 (contacts, then flight
-// time). Layer L + 1 is decided from the labels of layers <= L alone: an open trajectory gets
+// time). Layer L + 1 is decided from the labels of layer L alone: an open trajectory gets
 // k = L + 1 when its best reachable labelled departure has k = L (a reachable one with k < L
 // would have labelled it earlier), and cost = its flight time + that departure's cost. So the
 // result does not depend on the order trajectories are visited in: it is the exhaustive rule.
@@ -41,12 +41,13 @@ std::pair<int, int> MapData::BinsWithin(double speed) const {
   return {first, last};
 }
 
-Label MapData::BestDeparture(int point, double angle, double speed) const {
+Label MapData::BestDeparture(const DepartureIndex& index, int point, double angle,
+                             double speed) const {
   const kstep::AngleWindow window = Window(point, angle);
   const auto [first, last] = BinsWithin(speed);
   Label best;
   for (int b = first; b < last; ++b) {
-    best = std::min(best, departures.Best(point * num_bins() + b, window));
+    best = std::min(best, index.Best(point * num_bins() + b, window));
   }
   return best;
 }
@@ -72,8 +73,11 @@ absl::Status AssignKSteps(MapData& data, const CancelCheck& check) {
     const Trajectory& t = data.trajectories[id];
     group_of[id] = t.from * data.num_bins() + t.speed_bin;
   }
-  data.departures = DepartureIndex(static_cast<int>(data.points.size()) * data.num_bins(),
-                                   group_of, data.launch_angle);
+  const int groups = static_cast<int>(data.points.size()) * data.num_bins();
+  data.departures = DepartureIndex(groups, group_of, data.launch_angle);
+  // The layer being propagated alone: a group with none of it is skipped at its root, and
+  // its best in a window is directly the answer (k = L).
+  DepartureIndex current(groups, group_of, data.launch_angle);
   std::vector<int32_t> open;
   std::vector<Label> layer;
   for (int32_t id = 0; id < n; ++id) {
@@ -87,6 +91,7 @@ absl::Status AssignKSteps(MapData& data, const CancelCheck& check) {
   while (!layer.empty()) {
     for (const Label& label : layer) {
       data.departures.Assign(label);
+      current.Assign(label);
       data.trajectories[label.id].k = label.k;
       data.trajectories[label.id].cost_to_go = label.cost;
     }
@@ -95,17 +100,20 @@ absl::Status AssignKSteps(MapData& data, const CancelCheck& check) {
         !status.ok()) {
       return status;
     }
-    layer.clear();
+    std::vector<Label> next;
     std::vector<int32_t> still_open;
     for (int32_t id : open) {
       const Trajectory& t = data.trajectories[id];
-      const Label best = data.BestDeparture(t.to, data.arrival_angle[id], data.arrival_speed[id]);
-      if (best.assigned() && best.k == k) {
-        layer.push_back(Label{k + 1, id, t.flight_time + best.cost});
+      const Label best =
+          data.BestDeparture(current, t.to, data.arrival_angle[id], data.arrival_speed[id]);
+      if (best.assigned()) {
+        next.push_back(Label{k + 1, id, t.flight_time + best.cost});
       } else {
         still_open.push_back(id);
       }
     }
+    for (const Label& label : layer) current.Reset(label.id);
+    layer.swap(next);
     open.swap(still_open);
     ++k;
   }

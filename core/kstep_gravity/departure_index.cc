@@ -27,8 +27,11 @@ DepartureIndex::DepartureIndex(int num_groups, const std::vector<int32_t>& group
   tree_.assign(2 * static_cast<size_t>(n), Label{});
 }
 
-void DepartureIndex::Assign(const Label& label) {
-  const int32_t p = position_[label.id];
+void DepartureIndex::Assign(const Label& label) { Set(position_[label.id], label); }
+
+void DepartureIndex::Reset(int32_t id) { Set(position_[id], Label{}); }
+
+void DepartureIndex::Set(int32_t p, const Label& label) {
   int32_t g = static_cast<int32_t>(std::upper_bound(begin_.begin(), begin_.end(), p) -
                                    begin_.begin()) - 1;
   // Within the group's tree (leaves at size + offset), bottom-up.
@@ -51,6 +54,8 @@ Label DepartureIndex::RangeMin(int group, int first, int last) const {
 }
 
 Label DepartureIndex::Best(int group, const kstep::AngleWindow& window) const {
+  // Nothing labelled in the group (the root of its tree): no search.
+  if (!BestAnyDirection(group).assigned()) return Label{};
   const auto first = angle_.begin() + begin_[group], last = angle_.begin() + begin_[group + 1];
   Label best;
   for (int copy = 0; copy < 3; ++copy) {

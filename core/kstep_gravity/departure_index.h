@@ -30,8 +30,9 @@ class DepartureIndex {
   DepartureIndex(int num_groups, const std::vector<int32_t>& group_of,
                  const std::vector<double>& angle);
 
-  // Sets the label of trajectory `id` (its k and cost must be final).
+  // Sets the label of trajectory `label.id`; Reset(id) takes it out again.
   void Assign(const Label& label);
+  void Reset(int32_t id);
   // The least label among the group's departures with launch angle in the window (tested as
   // kstep::InWindow does); unassigned Label{} if there is none.
   Label Best(int group, const kstep::AngleWindow& window) const;
@@ -41,6 +42,7 @@ class DepartureIndex {
 
  private:
   Label RangeMin(int group, int first, int last) const;  // positions [first, last)
+  void Set(int32_t position, const Label& label);
 
   std::vector<int32_t> begin_;      // per group, into the arrays below (size groups + 1)
   std::vector<double> angle_;       // by position: sorted within each group

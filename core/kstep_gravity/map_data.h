@@ -59,8 +59,12 @@ struct MapData {
   kstep::AngleWindow Window(int point, double angle) const {
     return kstep::ReachWindow(angle, mirror[point], theta[point]);
   }
-  // Best labelled departure from `point` allowed after arriving with this angle and speed.
-  Label BestDeparture(int point, double angle, double speed) const;
+  // Best labelled departure from `point` allowed after arriving with this angle and speed
+  // (in `index`, by default the map's).
+  Label BestDeparture(int point, double angle, double speed) const {
+    return BestDeparture(departures, point, angle, speed);
+  }
+  Label BestDeparture(const DepartureIndex& index, int point, double angle, double speed) const;
   bool Reachable(int32_t id, int32_t next) const;
   int32_t BestSuccessor(int32_t id) const;
 };

@@ -122,6 +122,10 @@ TEST_F(GravityCliTest, PlanTextJsonAndPictures) {
   const std::string picture = ReadFile(svg);
   EXPECT_EQ(Count(picture, "class=\"flight\""), static_cast<int>(plan["flights"].size()));
   EXPECT_EQ(Count(picture, "class=\"bounce\""), plan["contacts"].get<int>());
+  // The map: points coloured by their best k over every speed.
+  const std::string map_svg = env_->File("fall-map.svg");
+  ASSERT_EQ(Cli({"maps", "render", "fall", "--svg", map_svg}).exit_code, 0);
+  EXPECT_EQ(Count(ReadFile(map_svg), "class=\"point\""), 79);
   const std::string page = ReadFile(html);
   EXPECT_THAT(page, HasSubstr("const PATH"));
   EXPECT_THAT(page, HasSubstr("id=\"robot\""));
