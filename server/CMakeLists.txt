@@ -11,6 +11,7 @@ add_library(foothold_server STATIC
   daemon.cc
   db_lock.cc
   kstep_gravity_kind.cc
+  heap_trim.cc
   kstep_kind.cc
   map_cache.cc
   map_kinds.cc
@@ -25,6 +26,7 @@ add_library(foothold_server STATIC
   registry_service.cc
   robots.cc
   simulate.cc
+  undecodable.cc
   validate.cc)
 target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_server

@@ -21,6 +21,7 @@
 #include "foothold/v1/maps.pb.h"
 #include "server/any_map.h"
 #include "server/build_job.h"
+#include "server/heap_trim.h"
 #include "server/map_cache.h"
 #include "server/map_kinds.h"
 #include "storage/store.h"
@@ -33,6 +34,7 @@ struct MapManagerOptions {
   int max_queued_builds = 4;
   std::size_t cache_bytes = std::size_t{512} << 20;
   std::size_t map_max_bytes = std::size_t{2} << 30;
+  double map_max_build_seconds = 3600.0;  // a recovery build's estimated time
 };
 
 class MapManager {
@@ -77,11 +79,13 @@ class MapManager {
   void FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::Status status,
                           double seconds);
   LoadResult LoadFromStore(int64_t id, const std::string& name);
+  LoadResult LoadFromStoreUnguarded(int64_t id, const std::string& name);
   absl::Status NotReady(std::string_view name);
   KindInputs Inputs(std::shared_ptr<const geometry::Surface> surface);
 
   storage::Store& store_;
   const MapManagerOptions options_;
+  HeapTrimmer trimmer_;  // before the cache: the maps it frees are freed while it lives
   MapCache cache_;
   boost::asio::thread_pool pool_;
 

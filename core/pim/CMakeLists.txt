@@ -3,6 +3,7 @@ add_library(foothold_pim
   contact_state.cc
   torque_need.cc
   roadmap.cc
+  roadmap_check.cc
   sampling.cc
   placement.cc
   pose_check.cc
@@ -10,6 +11,7 @@ add_library(foothold_pim
   pseudo_inverse.cc
   balance.cc
   builder.cc
+  build_check.cc
   build_estimate.cc
   densify.cc
   frontier.cc
@@ -19,7 +21,8 @@ add_library(foothold_pim
   steering.cc
   named_poses.cc
   settle.cc
-  abilities.cc)
+  abilities.cc
+  recovery_query.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim

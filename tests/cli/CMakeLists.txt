@@ -17,3 +17,5 @@ foothold_test(recovery_cli_test SOURCES recovery_cli_test.cc LIBS foothold_test_
 
 # kstep-gravity maps end to end (build, plan with pictures, export, batch, restart, bad input).
 foothold_test(gravity_cli_test SOURCES gravity_cli_test.cc LIBS foothold_test_cli)
+# Issue 15: the inputs that crashed or wedged footholdd, end to end.
+foothold_test(hardening_cli_test SOURCES hardening_cli_test.cc LIBS foothold_test_cli foothold_storage)
