@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "gravity_output.h"
 #include "commands.h"
 #include "core/common/quote.h"
 #include "json_text.h"
@@ -141,6 +142,9 @@ int PlanBatch(Context& ctx, const Args& args) {
       ++bad;
     } else if (result.plan().has_kstep()) {
       const json plan = KStepPlanJson(result.plan().kstep());
+      for (const auto& [key, value] : plan.items()) out[key] = value;
+    } else if (result.plan().has_kstep_gravity()) {
+      const json plan = GravityPlanJson(result.plan().kstep_gravity());
       for (const auto& [key, value] : plan.items()) out[key] = value;
     } else if (result.plan().has_recovery()) {
       const json plan = RecoveryPlanJson(result.plan().recovery());

@@ -56,6 +56,18 @@ absl::Status ParseBatchLine(const std::string& line, const std::string& map, std
   // A recovery query has no direction (its start is a named pose or a configuration, which
   // has more than two numbers: a two-number start is a K-step point missing its direction).
   const bool kstep_start = doc.contains("start") && doc["start"].is_array() && doc["start"].size() == 2;
+  if (doc.contains("velocity")) {  // a kstep-gravity query
+    for (const auto& [key, value] : doc.items()) {
+      if (key != "id" && key != "start" && key != "velocity") {
+        return absl::InvalidArgumentError("unknown field " + QuoteText(key) +
+                                          " (expected id, start, velocity)");
+      }
+    }
+    v1::KStepGravityQuery* q = item->mutable_request()->mutable_kstep_gravity();
+    absl::Status s = ParseVec(doc, "start", q->mutable_start());
+    if (s.ok()) s = ParseVec(doc, "velocity", q->mutable_velocity());
+    return s;
+  }
   if (!doc.contains("direction") && !kstep_start) {
     return RecoveryQueryFromJson(doc, item->mutable_request()->mutable_recovery());
   }

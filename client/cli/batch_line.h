@@ -1,5 +1,6 @@
-// One line of `foothold plan-batch` (a JSON object) as a PlanBatchItem: a K-step query when it
-// has a direction (or a two-number start), else a recovery query (recovery_query.h).
+// One line of `foothold plan-batch` (a JSON object) as a PlanBatchItem: a kstep-gravity query
+// when it has a velocity, a K-step query when it has a direction (or a two-number start), else
+// a recovery query (recovery_query.h).
 #ifndef FOOTHOLD_CLIENT_CLI_BATCH_LINE_H_
 #define FOOTHOLD_CLIENT_CLI_BATCH_LINE_H_
 
