@@ -178,10 +178,12 @@ class Traffic:
         record = json.loads(out)
         if record["existing"]:
             return  # these parameters were built before, under another name
-        self.acked.names.append(name)
         if record["state"] != "ready":
             self.errors.append(f"maps build {name} ended {record['state']}: {record.get('error')}")
+        # Ready before deletable: a delete thread that takes the name must find it ready, or it
+        # would be counted deleted and then ready again.
         self.acked.ready.add(name)
+        self.acked.names.append(name)
         self.counts["builds"] += 1
 
     def aimed_build(self, ds):
@@ -207,8 +209,10 @@ class Traffic:
         code, _, err = self.cli.run(["maps", "delete", name])
         if code != 0 and "NOT_FOUND" in err:
             return  # its build never got a record (the kill came first)
+        # Asked to go: whatever the answer, it is no longer promised to be there (a delete the
+        # kill cut off may have committed before the answer was lost).
+        self.acked.ready.discard(name)
         if self._check("maps delete " + name, started, code, err):
-            self.acked.ready.discard(name)
             self.acked.deleted.add(name)
             self.counts["deletes"] += 1
 
