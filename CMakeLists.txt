@@ -33,6 +33,8 @@ find_package(urdfdom CONFIG REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 of map artifacts
+find_package(prometheus-cpp CONFIG REQUIRED)  # footholdd --metrics-listen
 find_package(spdlog REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 # Replay in a physics engine (sim/ only).

@@ -28,6 +28,7 @@ foothold_strict(foothold_render)
 
 add_executable(foothold
   cli/args.cc
+  cli/artifact_commands.cc
   cli/batch.cc
   cli/commands.cc
   cli/main.cc

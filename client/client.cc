@@ -2,7 +2,9 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <algorithm>
 #include <mutex>
+#include <string>
 #include <thread>
 
 namespace foothold {
@@ -43,6 +45,7 @@ struct Client::Stubs {
   std::unique_ptr<v1::Registry::Stub> registry;
   std::unique_ptr<v1::Maps::Stub> maps;
   std::unique_ptr<v1::Planner::Stub> planner;
+  std::unique_ptr<v1::Artifacts::Stub> artifacts;
 };
 
 absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::string& address,
@@ -52,6 +55,9 @@ absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::str
   args.SetMaxReceiveMessageSize(512 << 20);
   args.SetMaxSendMessageSize(16 << 20);
   if (own_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  args.SetLoadBalancingPolicyName(options.load_balancing);
+  // A replica that restarts is tried again within seconds, not gRPC's default two minutes.
+  args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 5000);
   std::shared_ptr<grpc::ChannelCredentials> credentials = grpc::InsecureChannelCredentials();
   if (!options.tls_root_pem.empty()) {
     grpc::SslCredentialsOptions ssl;
@@ -65,6 +71,7 @@ absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::str
   stubs->registry = v1::Registry::NewStub(stubs->channel);
   stubs->maps = v1::Maps::NewStub(stubs->channel);
   stubs->planner = v1::Planner::NewStub(stubs->channel);
+  stubs->artifacts = v1::Artifacts::NewStub(stubs->channel);
   return std::shared_ptr<const Stubs>(std::move(stubs));
 }
 
@@ -72,6 +79,10 @@ absl::StatusOr<std::unique_ptr<Client>> Client::Connect(const std::string& addre
                                                         ClientOptions options) {
   if (address.empty()) return absl::InvalidArgumentError("server address is empty");
   if (options.max_attempts < 1) return absl::InvalidArgumentError("max_attempts must be >= 1");
+  if (options.load_balancing != "round_robin" && options.load_balancing != "pick_first") {
+    return absl::InvalidArgumentError("load balancing must be round_robin or pick_first, got '" +
+                                      options.load_balancing + "'");
+  }
   absl::StatusOr<std::shared_ptr<const Stubs>> stubs =
       Dial(address, options, options.own_connection);
   if (!stubs.ok()) return stubs.status();
@@ -355,6 +366,60 @@ absl::StatusOr<v1::MapRecord> Client::CancelBuild(const std::string& name) {
         return s.maps->CancelBuild(&ctx, ref, &response);
       },
       std::nullopt);
+  if (!status.ok()) return status;
+  return response;
+}
+
+absl::StatusOr<Client::Artifact> Client::ExportArtifact(const std::string& name) {
+  v1::ExportArtifactRequest request;
+  request.set_name(name);
+  Artifact artifact;
+  int64_t total = -1;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        artifact.bytes.clear();
+        std::unique_ptr<grpc::ClientReader<v1::ArtifactChunk>> reader =
+            s.artifacts->ExportArtifact(&ctx, request);
+        v1::ArtifactChunk chunk;
+        for (bool first = true; reader->Read(&chunk); first = false) {
+          if (first) {
+            artifact.content_id = chunk.content_id();
+            total = chunk.total_bytes();
+          }
+          artifact.bytes += chunk.data();
+        }
+        return reader->Finish();
+      },
+      std::nullopt);
+  if (!status.ok()) return status;
+  if (total != static_cast<int64_t>(artifact.bytes.size())) {
+    return absl::DataLossError("the export of map '" + name + "' arrived with " +
+                               std::to_string(artifact.bytes.size()) + " of " +
+                               std::to_string(total) + " bytes");
+  }
+  return artifact;
+}
+
+absl::StatusOr<v1::ImportArtifactResponse> Client::ImportArtifact(const std::string& bytes,
+                                                                  const std::string& name) {
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  v1::ImportArtifactResponse response;
+  absl::Status status = WithRetries(
+      [&](grpc::ClientContext& ctx, const Stubs& s) {
+        std::unique_ptr<grpc::ClientWriter<v1::ImportArtifactChunk>> writer =
+            s.artifacts->ImportArtifact(&ctx, &response);
+        v1::ImportArtifactChunk chunk;
+        chunk.set_name(name);
+        for (std::size_t off = 0; off < bytes.size() || off == 0; off += kChunk) {
+          chunk.set_data(bytes.substr(off, kChunk));
+          if (!writer->Write(chunk)) break;  // the server answered early: Finish says why
+          chunk.clear_name();
+          if (bytes.empty()) break;
+        }
+        writer->WritesDone();
+        return writer->Finish();
+      },
+      std::chrono::milliseconds(std::max<long>(options_.timeout.count(), 120000)));
   if (!status.ok()) return status;
   return response;
 }

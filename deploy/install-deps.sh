@@ -11,7 +11,8 @@ packages=(
   coinor-libclp-dev liburdfdom-dev nlohmann-json3-dev
   libmujoco-dev
   libxml2-dev
-  python3
+  libssl-dev prometheus-cpp-dev
+  python3 python3-yaml
 )
 
 missing=()

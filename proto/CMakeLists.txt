@@ -5,6 +5,7 @@ set(_proto_files
   foothold/v1/registry.proto
   foothold/v1/maps.proto
   foothold/v1/planner.proto
+  foothold/v1/artifacts.proto
   grpc/health/v1/health.proto)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${_gen_dir})

@@ -4,6 +4,8 @@ if(NOT TARGET foothold::kstep)
   return()
 endif()
 add_library(foothold_server STATIC
+  artifacts_service.cc
+  map_artifact.cc
   auth.cc
   build_job.cc
   build_watch_reactor.cc
@@ -15,6 +17,7 @@ add_library(foothold_server STATIC
   map_kinds.cc
   map_manager.cc
   maps_service.cc
+  metrics.cc
   plan_pool.cc
   planner_service.cc
   records.cc
@@ -30,7 +33,7 @@ target_link_libraries(foothold_server
   PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep foothold::pim
          foothold::robot foothold::kinematics foothold::sim
          gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog Boost::headers Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json prometheus-cpp::pull prometheus-cpp::core)
 # Boost.Asio headers only; no separately built Boost.System needed.
 target_compile_definitions(foothold_server PUBLIC BOOST_ASIO_NO_DEPRECATED
   FOOTHOLD_DEFAULT_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")

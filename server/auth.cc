@@ -19,6 +19,10 @@ bool SameSecret(std::string_view guess, std::string_view secret) {
 }  // namespace
 
 absl::Status Authorizer::Check(const grpc::CallbackServerContext& ctx, std::string_view rpc) const {
+  if (read_only_) {
+    return absl::FailedPreconditionError(fmt::format(
+        "{} changes state, and this footholdd serves a read-only database (--read-only)", rpc));
+  }
   if (token_.empty()) return absl::OkStatus();
   const auto& metadata = ctx.client_metadata();
   auto it = metadata.find("authorization");

@@ -78,6 +78,19 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     absl::Status st = ParseNumber(key, value, 0.0, 3600.0, &g);
     if (st.ok()) c.grace_seconds = g;
     return st;
+  } else if (key == "read-only") {
+    if (value != "true" && value != "false") {
+      return absl::InvalidArgumentError(fmt::format("read-only must be true or false, got '{}'", value));
+    }
+    c.read_only = value == "true";
+  } else if (key == "max-connection-age-seconds") {
+    return ParseNumber(key, value, 0.0, 1e6, &c.max_connection_age_seconds);
+  } else if (key == "metrics-listen") {
+    if (value.rfind(':') == std::string::npos || value.back() == ':') {
+      return absl::InvalidArgumentError(
+          fmt::format("metrics-listen must be HOST:PORT, got '{}'", value));
+    }
+    c.metrics_listen = value;
   } else if (key == "log-level") {
     if (value != "trace" && value != "debug" && value != "info" && value != "warn" &&
         value != "error") {
@@ -145,6 +158,14 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --log-level LEVEL       trace|debug|info|warn|error                [info]
   --tls-cert PEM --tls-key PEM
                           serve TLS with this certificate chain and private key
+  --read-only             serve the database without writing it (opened immutable; the file
+                          must not change meanwhile): builds, deletes, imports and registry
+                          additions are FAILED_PRECONDITION; defaults are not registered
+  --max-connection-age-seconds S
+                          close each client connection after S seconds (clients reconnect,
+                          spreading onto new replicas); 0: never             [0]
+  --metrics-listen HOST:PORT
+                          serve Prometheus metrics (text format) at /metrics there
   --token-file PATH       require the token in PATH (first line) for calls that change
                           state: surfaces/robots add, maps build/delete/cancel
 
@@ -183,6 +204,8 @@ absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
     if (eq != std::string::npos) {
       value = key.substr(eq + 1);
       key = key.substr(0, eq);
+    } else if (key == "read-only") {
+      value = "true";  // a switch: `--read-only`, or `--read-only=false`
     } else {
       if (i + 1 >= args.size()) {
         // The last word: an unknown flag is reported as unknown, not as missing its value.

@@ -31,6 +31,12 @@ struct Config {
   // TLS: both or neither (PEM files).
   std::string tls_cert;
   std::string tls_key;
+  // Scale-out (docs/scale-out.md): serve the database without ever writing it; close each
+  // client connection after this long (0: never) so clients spread onto new replicas; serve
+  // Prometheus metrics over HTTP on this HOST:PORT ("" : off).
+  bool read_only = false;
+  double max_connection_age_seconds = 0.0;
+  std::string metrics_listen;
   bool help = false;
 };
 

@@ -58,18 +58,28 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
     if (!token.ok()) return token.status();
     d->auth_ = Authorizer(*std::move(token));
   }
-  absl::StatusOr<std::unique_ptr<DbLock>> lock = DbLock::Acquire(config.db);
-  if (!lock.ok()) return lock.status();
-  d->lock_ = *std::move(lock);
-  absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
-  if (!store.ok()) return store.status();
-  d->store_ = *std::move(store);
+  d->auth_.set_read_only(config.read_only);
+  if (config.read_only) {
+    // Readers share the file (and it may sit on a read-only volume): no lock file.
+    absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::OpenReadOnly(config.db);
+    if (!store.ok()) return store.status();
+    d->store_ = *std::move(store);
+  } else {
+    absl::StatusOr<std::unique_ptr<DbLock>> lock = DbLock::Acquire(config.db);
+    if (!lock.ok()) return lock.status();
+    d->lock_ = *std::move(lock);
+    absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
+    if (!store.ok()) return store.status();
+    d->store_ = *std::move(store);
+  }
   if (d->store_->recovered_builds() > 0) {
     spdlog::warn("{} build(s) left unfinished by a previous run were marked failed",
                  d->store_->recovered_builds());
   }
 
-  if (absl::Status defaults = RegisterDefaults(*d->store_, config.deploy_dir); !defaults.ok()) {
+  absl::Status defaults =
+      config.read_only ? absl::OkStatus() : RegisterDefaults(*d->store_, config.deploy_dir);
+  if (!defaults.ok()) {
     if (config.deploy_dir_given) {
       return absl::Status(defaults.code(), fmt::format("--deploy-dir {}: {}", config.deploy_dir,
                                                        defaults.message()));
@@ -90,11 +100,19 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
 
   d->registry_service_ = std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_, d->auth_);
   d->maps_service_ = std::make_unique<MapsService>(*d->maps_, d->gate_, d->auth_);
+  d->artifacts_service_ = std::make_unique<ArtifactsService>(
+      *d->store_, *d->maps_, d->gate_, d->auth_, (config.map_max_mb + 64) << 20);
   const int plan_threads = config.plan_threads > 0
                                ? config.plan_threads
                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   d->plan_pool_ = std::make_unique<PlanPool>(plan_threads, config.max_queued_plans);
   d->planner_service_ = std::make_unique<PlannerService>(*d->maps_, d->gate_, *d->plan_pool_);
+
+  if (!config.metrics_listen.empty()) {
+    absl::StatusOr<std::unique_ptr<Metrics>> metrics = Metrics::Start(config.metrics_listen, *d->maps_);
+    if (!metrics.ok()) return metrics.status();
+    d->metrics_ = *std::move(metrics);
+  }
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -110,6 +128,18 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   builder.RegisterService(d->registry_service_.get());
   builder.RegisterService(d->maps_service_.get());
   builder.RegisterService(d->planner_service_.get());
+  builder.RegisterService(d->artifacts_service_.get());
+  if (d->metrics_) {
+    std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> creators;
+    creators.push_back(d->metrics_->PlanInterceptor());
+    builder.experimental().SetInterceptorCreators(std::move(creators));
+  }
+  if (config.max_connection_age_seconds > 0) {
+    // Long-lived clients reconnect now and then, and their balancer then sees new replicas.
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_MS,
+                               static_cast<int>(config.max_connection_age_seconds * 1000));
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, 10000);
+  }
   d->server_ = builder.BuildAndStart();
   if (!d->server_ || port == 0) {
     return absl::UnavailableError(fmt::format("cannot listen on {}", config.listen));
@@ -117,12 +147,13 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   d->address_ = fmt::format("{}:{}", host, port);
   d->server_->GetHealthCheckService()->SetServingStatus(true);
+  if (d->metrics_) spdlog::info("metrics on http://{}/metrics", d->metrics_->address());
   spdlog::info(
       "footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s), {} planning "
-      "thread(s){}{})",
+      "thread(s){}{}{})",
       config.db, d->address_, d->store_->schema_version(), config.cache_mb, config.build_threads,
       plan_threads, d->auth_.enabled() ? ", token required to change state" : "",
-      config.tls_cert.empty() ? "" : ", TLS");
+      config.tls_cert.empty() ? "" : ", TLS", config.read_only ? ", read-only" : "");
   return d;
 }
 

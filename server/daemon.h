@@ -13,7 +13,9 @@
 #include "absl/status/statusor.h"
 #include "server/config.h"
 #include "server/db_lock.h"
+#include "server/artifacts_service.h"
 #include "server/maps_service.h"
+#include "server/metrics.h"
 #include "server/plan_pool.h"
 #include "server/planner_service.h"
 #include "server/registry_service.h"
@@ -37,10 +39,13 @@ class Daemon {
   std::unique_ptr<DbLock> lock_;  // first in, last out: held while the store is open
   std::unique_ptr<storage::Store> store_;
   std::unique_ptr<MapManager> maps_;
+  // After maps_ (gone first: its collector reads maps_), before server_ (its interceptor).
+  std::unique_ptr<Metrics> metrics_;
   RpcGate gate_;
   Authorizer auth_;
   std::unique_ptr<RegistryService> registry_service_;
   std::unique_ptr<MapsService> maps_service_;
+  std::unique_ptr<ArtifactsService> artifacts_service_;
   // Outlives the server (declared before it): Shutdown's Wait needs queued plans answered.
   std::unique_ptr<PlanPool> plan_pool_;
   std::unique_ptr<PlannerService> planner_service_;

@@ -5,7 +5,11 @@ namespace foothold::server {
 std::shared_ptr<const LoadedMap> MapCache::Get(int64_t id) {
   std::lock_guard<std::mutex> lock(mu_);
   auto it = index_.find(id);
-  if (it == index_.end()) return nullptr;
+  if (it == index_.end()) {
+    misses_.fetch_add(1, std::memory_order_relaxed);
+    return nullptr;
+  }
+  hits_.fetch_add(1, std::memory_order_relaxed);
   if (it->second != lru_.begin()) lru_.splice(lru_.begin(), lru_, it->second);
   return *it->second;
 }

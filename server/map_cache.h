@@ -4,6 +4,7 @@
 #ifndef FOOTHOLD_SERVER_MAP_CACHE_H_
 #define FOOTHOLD_SERVER_MAP_CACHE_H_
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <list>
@@ -28,6 +29,9 @@ class MapCache {
   std::size_t bytes() const;
   std::size_t size() const;
   std::size_t budget() const { return budget_; }
+  // Lookups that found the map loaded, and those that did not (metrics).
+  std::uint64_t hits() const { return hits_.load(std::memory_order_relaxed); }
+  std::uint64_t misses() const { return misses_.load(std::memory_order_relaxed); }
 
  private:
   using Lru = std::list<std::shared_ptr<const LoadedMap>>;
@@ -38,6 +42,8 @@ class MapCache {
   Lru lru_;  // front: most recently used
   std::unordered_map<int64_t, Lru::iterator> index_;
   std::size_t bytes_ = 0;
+  std::atomic<std::uint64_t> hits_{0};
+  std::atomic<std::uint64_t> misses_{0};
 };
 
 }  // namespace foothold::server

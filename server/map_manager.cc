@@ -199,6 +199,7 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
     FinishUnsuccessful(job, absl::CancelledError("the map was deleted during the build"), seconds);
     return;
   }
+  if (build_observer_) build_observer_(storage::KindName(job->spec()), "ready", seconds);
   spdlog::info("build ready: map '{}' (id {}) {} in {:.3f} s, {} bytes stored, {} bytes in memory",
                job->name(), job->id(), Describe(*job), seconds, blob_bytes, loaded->bytes);
   job->Finish(std::move(record), absl::OkStatus());
@@ -221,6 +222,9 @@ void MapManager::FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::
     std::lock_guard<std::mutex> lock(mu_);
     auto it = jobs_.find(job->name());
     if (it != jobs_.end() && it->second == job) jobs_.erase(it);
+  }
+  if (build_observer_) {
+    build_observer_(storage::KindName(job->spec()), cancelled ? "cancelled" : "failed", seconds);
   }
   v1::MapRecord record = job->snapshot().record;
   record.set_state(cancelled ? v1::MAP_STATE_CANCELLED : v1::MAP_STATE_FAILED);
@@ -392,6 +396,16 @@ MapManager::LoadResult MapManager::LoadFromStore(int64_t id, const std::string& 
   spdlog::info("map '{}' (id {}) loaded from the store in {:.1f} ms ({} bytes stored)", name, id,
                1e3 * SecondsSince(t0), blob->size());
   return loaded;
+}
+
+std::size_t MapManager::builds_in_flight() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return jobs_.size();
+}
+
+void MapManager::AddReady(const std::string& name, int64_t id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  ready_[name] = id;
 }
 
 void MapManager::CancelAll(const std::string& reason) {

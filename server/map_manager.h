@@ -5,6 +5,7 @@
 #define FOOTHOLD_SERVER_MAP_MANAGER_H_
 
 #include <cstddef>
+#include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -65,11 +66,20 @@ class MapManager {
   // Registered robots, parsed once (immutable once registered).
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> RobotFor(std::string_view name);
 
+  // Indexes a map published ready behind the manager's back (an imported artifact).
+  void AddReady(const std::string& name, int64_t id);
+
   // Shutdown: refuse new builds and cancel running ones; Join waits for the pool.
   void CancelAll(const std::string& reason);
   void Join();
 
   const MapCache& cache() const { return cache_; }
+  // Builds accepted and not yet finished (running or waiting for a thread).
+  std::size_t builds_in_flight();
+  // Called once at the end of every build, from its thread: kind, "ready", "failed" or
+  // "cancelled", and its seconds. Set before the first build (metrics).
+  using BuildObserver = std::function<void(std::string_view, std::string_view, double)>;
+  void set_build_observer(BuildObserver observer) { build_observer_ = std::move(observer); }
 
  private:
   using LoadResult = absl::StatusOr<std::shared_ptr<const LoadedMap>>;
@@ -92,6 +102,7 @@ class MapManager {
   std::unordered_map<int64_t, std::shared_future<LoadResult>> loading_;
   std::unordered_map<std::string, std::shared_ptr<const geometry::Surface>> surfaces_;
   std::unordered_map<std::string, std::shared_ptr<const robot::RobotModel>> robots_;
+  BuildObserver build_observer_;
 };
 
 }  // namespace foothold::server

@@ -136,6 +136,33 @@ absl::StatusOr<Db> Db::Open(const std::string& path) {
   return Db(raw);
 }
 
+absl::StatusOr<Db> Db::OpenImmutable(const std::string& path) {
+  // A URI, so that a path with '?' or '#' stays a path: those are percent-encoded.
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '?' || c == '#' || c == '%') {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      uri += '%';
+      uri += kHex[(static_cast<unsigned char>(c) >> 4) & 0xf];
+      uri += kHex[static_cast<unsigned char>(c) & 0xf];
+    } else {
+      uri += c;
+    }
+  }
+  uri += "?immutable=1";
+  sqlite3* raw = nullptr;
+  const int rc = sqlite3_open_v2(uri.c_str(), &raw,
+                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX,
+                                 nullptr);
+  if (rc != SQLITE_OK) {
+    absl::Status status = SqliteError(raw, rc, Cat("open read-only ", path));
+    sqlite3_close(raw);
+    return status;
+  }
+  sqlite3_extended_result_codes(raw, 1);
+  return Db(raw);
+}
+
 Db::Db(Db&& other) noexcept : db_(std::exchange(other.db_, nullptr)) {}
 Db& Db::operator=(Db&& other) noexcept {
   if (this != &other) {

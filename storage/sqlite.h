@@ -59,6 +59,9 @@ class Stmt {
 class Db {
  public:
   static absl::StatusOr<Db> Open(const std::string& path);
+  // Read-only and immutable (SQLite URI `immutable=1`): the file must exist and must not change
+  // while open.
+  static absl::StatusOr<Db> OpenImmutable(const std::string& path);
   Db(Db&& other) noexcept;
   Db& operator=(Db&& other) noexcept;
   Db(const Db&) = delete;

@@ -18,6 +18,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "storage/artifact.h"
 #include "storage/map_spec.h"
 #include "storage/schema.h"
 #include "storage/sqlite.h"
@@ -75,6 +76,11 @@ struct BeginBuildResult {
   bool existing = false;  // true: a live map with the same build key, returned as is
 };
 
+struct ImportMapResult {
+  MapRow map;
+  bool existing = false;  // true: this map (same build key) was already here; nothing written
+};
+
 struct StoreOptions {
   std::vector<Migration> migrations = DefaultMigrations();
   std::size_t blob_chunk_bytes = std::size_t{1} << 20;
@@ -87,6 +93,14 @@ class Store {
   // unfinished by a previous process as failed.
   static absl::StatusOr<std::unique_ptr<Store>> Open(const std::string& path,
                                                      const StoreOptions& options = {});
+
+  // Opens a database this process will never write (store_read_only.cc): SQLite's immutable
+  // mode (no locks, no journal, no -wal or -shm files), so many processes may share one file,
+  // even on a read-only volume. Refused when it is not at this build's schema version, fails
+  // its integrity check, or has a write-ahead log (a writer may still be using it). Every
+  // write then fails inside SQLite; footholdd --read-only refuses them before that.
+  static absl::StatusOr<std::unique_ptr<Store>> OpenReadOnly(const std::string& path,
+                                                             const StoreOptions& options = {});
 
   int schema_version() const { return schema_version_; }
   // Builds found unfinished (and marked failed) by Open.
@@ -129,6 +143,12 @@ class Store {
   // The published blob of a ready map.
   absl::StatusOr<std::string> ReadMapBlob(int64_t map_id);
   absl::Status DeleteMap(std::string_view name);
+
+  // Publishes an artifact's map as ready under `name` in one transaction (store_import.cc):
+  // registers its surface and robot if absent; AlreadyExists when either name holds other
+  // content, or `name` a live map with other inputs; the live map with the same inputs is
+  // returned as is. The caller has checked that the blob loads.
+  absl::StatusOr<ImportMapResult> ImportMap(std::string_view name, const MapArtifact& artifact);
 
   // PRAGMA integrity_check: "ok" when healthy.
   absl::StatusOr<std::string> IntegrityCheck();

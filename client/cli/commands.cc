@@ -16,7 +16,7 @@ namespace {
 
 // Common flags every command accepts (the dispatcher already handled them).
 std::set<std::string> WithCommon(std::set<std::string> flags) {
-  flags.insert({"server", "json", "timeout", "help", "token", "tls-ca"});
+  flags.insert({"server", "json", "timeout", "help", "token", "tls-ca", "load-balancing"});
   return flags;
 }
 
@@ -249,6 +249,7 @@ int MapsCancel(Context& ctx, const Args& args) {
 }
 
 int MapsExport(Context& ctx, const Args& args) {
+  if (args.Has("file")) return MapsExportFile(ctx, args);
   if (absl::Status s = Expect(args, 1, "maps export NAME --json"); !s.ok()) return UsageError(s);
   absl::StatusOr<v1::ExportMapResponse> exported = ctx.client->ExportMap(args.positionals()[0]);
   if (!exported.ok()) return ReportError(exported.status());

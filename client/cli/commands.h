@@ -48,6 +48,9 @@ int MapsShow(Context& ctx, const Args& args);
 int MapsDelete(Context& ctx, const Args& args);
 int MapsCancel(Context& ctx, const Args& args);
 int MapsExport(Context& ctx, const Args& args);
+// artifact_commands.cc
+int MapsExportFile(Context& ctx, const Args& args);
+int MapsImport(Context& ctx, const Args& args);
 int Plan(Context& ctx, const Args& args);
 int PlanBatch(Context& ctx, const Args& args);  // batch.cc
 // recovery_commands.cc

@@ -11,7 +11,7 @@
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [--timeout S] [--token T] [--tls-ca PEM] COMMAND ...
+constexpr const char* kHelp = R"(usage: foothold [--server TARGET] [--json] [--timeout S] [--token T] [--tls-ca PEM] COMMAND ...
 
   health
   surfaces add FILE.json [--name NAME]
@@ -26,6 +26,8 @@ constexpr const char* kHelp = R"(usage: foothold [--server HOST:PORT] [--json] [
   maps delete NAME
   maps cancel NAME
   maps export NAME --json
+  maps export NAME --file PATH         the map as an artifact file (checksummed, content-addressed)
+  maps import PATH [--name NAME]       load an artifact (refused if corrupt, truncated or conflicting)
   maps render NAME [--svg FILE] [--html FILE]
   plan --map NAME --start X,Y --direction DX,DY [--svg FILE] [--html FILE]   (kstep map)
   plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE]
@@ -50,7 +52,9 @@ made or broke that the plan did not. --html then shows the replay beside the pla
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).
 
-The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051. A server started with
+The server is --server, else $FOOTHOLD_SERVER, else 127.0.0.1:50051: any gRPC target
+(dns:///foothold:50051, ipv4:127.0.0.1:1,127.0.0.1:2), calls spread round_robin over its
+addresses (--load-balancing pick_first to change). A server started with
 --token-file wants --token (or $FOOTHOLD_TOKEN) for surfaces/robots add and maps build/delete/cancel;
 one started with --tls-cert wants --tls-ca (or $FOOTHOLD_TLS_CA), the CA that signed it. Output is for people unless
 --json. Exit code 0 on success, 1 when the server refused or could not be reached, 2 for a bad
@@ -90,6 +94,7 @@ int main(int argc, char** argv) {
       {"surfaces add", SurfacesAdd}, {"surfaces list", SurfacesList}, {"maps build", MapsBuild},
       {"maps list", MapsList},       {"maps show", MapsShow},         {"maps delete", MapsDelete},
       {"maps cancel", MapsCancel},   {"maps export", MapsExport},     {"maps render", MapsRender},
+      {"maps import", MapsImport},
       {"robots add", RobotsAdd},
       {"robots list", RobotsList}};
   Command command = nullptr;
@@ -127,6 +132,13 @@ int main(int argc, char** argv) {
       return kUsage;
     }
     options.tls_root_pem = pem.str();
+  }
+  if (args.Has("load-balancing")) {
+    options.load_balancing = *args.Get("load-balancing");
+    if (options.load_balancing != "round_robin" && options.load_balancing != "pick_first") {
+      std::cerr << "foothold: --load-balancing must be round_robin or pick_first\n";
+      return kUsage;
+    }
   }
   if (args.Has("timeout")) {
     absl::StatusOr<double> t = ParseNumber("--timeout", *args.Get("timeout"));

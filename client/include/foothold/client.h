@@ -19,6 +19,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "foothold/v1/artifacts.grpc.pb.h"
 #include "foothold/v1/maps.grpc.pb.h"
 #include "foothold/v1/planner.grpc.pb.h"
 #include "foothold/v1/registry.grpc.pb.h"
@@ -39,6 +40,10 @@ struct ClientOptions {
   std::string tls_root_pem;
   // Own TCP connection instead of gRPC's shared subchannel pool (load tests: one per client).
   bool own_connection = false;
+  // How calls spread over the addresses a target resolves to (`dns:///foothold:50051`,
+  // `ipv4:127.0.0.1:50051,127.0.0.1:50052`): "round_robin" or "pick_first". With several
+  // replicas a call that finds one unreachable is retried, and lands on another.
+  std::string load_balancing = "round_robin";
 };
 
 struct Point2 {
@@ -105,6 +110,17 @@ class Client {
   absl::StatusOr<v1::ExportMapResponse> ExportMap(const std::string& name);
   absl::Status DeleteMap(const std::string& name);
   absl::StatusOr<v1::MapRecord> CancelBuild(const std::string& name);
+
+  // A ready map as an artifact file's bytes (storage/artifact.h), and its content id.
+  struct Artifact {
+    std::string bytes;
+    std::string content_id;
+  };
+  absl::StatusOr<Artifact> ExportArtifact(const std::string& name);
+  // Imports an artifact's bytes under `name` ("" : the artifact's own name). Idempotent: the
+  // same artifact again answers `existing`.
+  absl::StatusOr<v1::ImportArtifactResponse> ImportArtifact(const std::string& bytes,
+                                                            const std::string& name = "");
 
   absl::StatusOr<v1::PlanResponse> Plan(
       const v1::PlanRequest& request,

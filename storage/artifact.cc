@@ -1,0 +1,186 @@
+#include "storage/artifact.h"
+
+#include <openssl/evp.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+
+#include "storage/cat.h"
+
+namespace foothold::storage {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr std::string_view kMagic = "FOOTHOLD-MAP 1\n";
+constexpr std::string_view kMagicPrefix = "FOOTHOLD-MAP ";
+constexpr std::string_view kTrailerTag = "SHA256 ";
+constexpr std::size_t kLengthBytes = 8;
+constexpr std::size_t kTrailerBytes = 7 + 64 + 1;
+// A header holds a URDF and a surface: generous, but a bound before anything is allocated.
+constexpr uint64_t kMaxHeaderBytes = uint64_t{64} << 20;
+
+void PutU64(std::string& out, uint64_t v) {
+  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+uint64_t GetU64(std::string_view in) {
+  uint64_t v = 0;
+  for (int i = 7; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(in[static_cast<std::size_t>(i)]);
+  return v;
+}
+
+json HeaderJson(const MapArtifact& a) {
+  return json{{"name", a.name},
+              {"kind", std::string(KindName(a.spec))},
+              {"params", json::parse(SpecToJson(a.spec))},
+              {"surface", {{"name", a.surface_name}, {"json", a.surface_json}}},
+              {"robot",
+               {{"name", a.robot_name}, {"urdf", a.robot_urdf}, {"contacts", a.robot_contacts_json}}},
+              {"stats", a.stats_json},
+              {"build_seconds", a.build_seconds},
+              {"blob_bytes", a.blob.size()},
+              {"blob_sha256", Sha256Of(a.blob)},
+              {"content_id", ContentId(a)}};
+}
+
+// The header's field as a string; DataLoss naming it otherwise.
+absl::StatusOr<std::string> Text(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j.at(key).is_string()) {
+    return absl::DataLossError(Cat("artifact header: '", key, "' is missing or not text"));
+  }
+  return j.at(key).get<std::string>();
+}
+
+absl::StatusOr<MapArtifact> FromHeader(const json& h) {
+  MapArtifact a;
+  absl::StatusOr<std::string> name = Text(h, "name"), kind = Text(h, "kind"),
+                              stats = Text(h, "stats");
+  if (!name.ok()) return name.status();
+  if (!kind.ok()) return kind.status();
+  if (!stats.ok()) return stats.status();
+  if (!h.contains("params") || !h.contains("surface") || !h.contains("robot")) {
+    return absl::DataLossError("artifact header: params, surface or robot missing");
+  }
+  absl::StatusOr<MapSpec> spec = SpecFromJson(*kind, h.at("params").dump());
+  if (!spec.ok()) return absl::DataLossError(Cat("artifact header: ", spec.status().message()));
+  absl::StatusOr<std::string> sname = Text(h.at("surface"), "name"),
+                              sjson = Text(h.at("surface"), "json"),
+                              rname = Text(h.at("robot"), "name"),
+                              urdf = Text(h.at("robot"), "urdf"),
+                              contacts = Text(h.at("robot"), "contacts");
+  for (const auto* s : {&sname, &sjson, &rname, &urdf, &contacts}) {
+    if (!s->ok()) return s->status();
+  }
+  if (!h.contains("build_seconds") || !h.at("build_seconds").is_number() ||
+      !std::isfinite(h.at("build_seconds").get<double>())) {
+    return absl::DataLossError("artifact header: 'build_seconds' is missing or not a number");
+  }
+  a.name = *name;
+  a.spec = *spec;
+  a.stats_json = *stats;
+  a.surface_name = *sname;
+  a.surface_json = *sjson;
+  a.robot_name = *rname;
+  a.robot_urdf = *urdf;
+  a.robot_contacts_json = *contacts;
+  a.build_seconds = h.at("build_seconds").get<double>();
+  if (RobotOf(a.spec) != a.robot_name) {
+    return absl::DataLossError(Cat("artifact header: the parameters name robot '", RobotOf(a.spec),
+                                   "' but the artifact carries '", a.robot_name, "'"));
+  }
+  return a;
+}
+
+}  // namespace
+
+std::string Sha256Of(std::string_view data) {
+  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+  unsigned int size = 0;
+  EVP_Digest(data.data(), data.size(), digest.data(), &size, EVP_sha256(), nullptr);
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string hex;
+  hex.reserve(2 * size);
+  for (unsigned int i = 0; i < size; ++i) {
+    hex.push_back(kHex[digest[i] >> 4]);
+    hex.push_back(kHex[digest[i] & 0xf]);
+  }
+  return hex;
+}
+
+std::string SurfaceHash(const MapArtifact& a) { return Sha256Of(a.surface_json); }
+
+std::string RobotHash(const MapArtifact& a) {
+  if (a.robot_name.empty()) return "";
+  return Sha256Of(Cat(a.robot_urdf, "\n", a.robot_contacts_json));
+}
+
+std::string ContentId(const MapArtifact& a) {
+  return Sha256Of(Cat(BuildKey(a.spec, SurfaceHash(a), RobotHash(a)), "\n", Sha256Of(a.blob)));
+}
+
+std::string EncodeArtifact(const MapArtifact& a) {
+  const std::string header = HeaderJson(a).dump();  // std::map keys: sorted, canonical
+  std::string out;
+  out.reserve(kMagic.size() + kLengthBytes + header.size() + a.blob.size() + kTrailerBytes);
+  out += kMagic;
+  PutU64(out, header.size());
+  out += header;
+  out += a.blob;
+  const std::string digest = Sha256Of(out);
+  out += Cat(kTrailerTag, digest, "\n");
+  return out;
+}
+
+absl::StatusOr<MapArtifact> DecodeArtifact(std::string_view bytes) {
+  if (bytes.substr(0, kMagicPrefix.size()) != kMagicPrefix) {
+    return absl::InvalidArgumentError("not a foothold map artifact (no FOOTHOLD-MAP header)");
+  }
+  if (bytes.substr(0, kMagic.size()) != kMagic) {
+    return absl::InvalidArgumentError(
+        "map artifact of another format version; this footholdd reads version 1");
+  }
+  const std::size_t fixed = kMagic.size() + kLengthBytes;
+  if (bytes.size() < fixed + kTrailerBytes) {
+    return absl::DataLossError(Cat("map artifact is truncated: ", bytes.size(), " bytes"));
+  }
+  const uint64_t header_bytes = GetU64(bytes.substr(kMagic.size(), kLengthBytes));
+  if (header_bytes > kMaxHeaderBytes || fixed + header_bytes + kTrailerBytes > bytes.size()) {
+    return absl::DataLossError(Cat("map artifact is truncated or corrupt: its header claims ",
+                                   header_bytes, " bytes, the file has ", bytes.size()));
+  }
+  const std::string_view body = bytes.substr(0, bytes.size() - kTrailerBytes);
+  const std::string_view trailer = bytes.substr(bytes.size() - kTrailerBytes);
+  if (trailer.substr(0, kTrailerTag.size()) != kTrailerTag || trailer.back() != '\n') {
+    return absl::DataLossError("map artifact is truncated or corrupt: no checksum at its end");
+  }
+  const std::string_view stored = trailer.substr(kTrailerTag.size(), 64);
+  if (Sha256Of(body) != stored) {
+    return absl::DataLossError(Cat("map artifact is corrupt: its SHA-256 is ",
+                                   Sha256Of(body).substr(0, 12), ", the file says ",
+                                   stored.substr(0, 12)));
+  }
+  json header = json::parse(body.substr(fixed, header_bytes), nullptr, false);
+  if (header.is_discarded() || !header.is_object()) {
+    return absl::DataLossError("artifact header is not a JSON object");
+  }
+  absl::StatusOr<MapArtifact> a = FromHeader(header);
+  if (!a.ok()) return a.status();
+  const std::string_view blob = body.substr(fixed + header_bytes);
+  if (!header.contains("blob_bytes") || !header.at("blob_bytes").is_number_unsigned() ||
+      header.at("blob_bytes").get<uint64_t>() != blob.size()) {
+    return absl::DataLossError(Cat("artifact blob has ", blob.size(),
+                                   " bytes, the header says otherwise"));
+  }
+  a->blob = std::string(blob);
+  absl::StatusOr<std::string> id = Text(header, "content_id");
+  if (!id.ok()) return id.status();
+  if (*id != ContentId(*a)) {
+    return absl::DataLossError("artifact content id does not match its inputs and blob");
+  }
+  return a;
+}
+
+}  // namespace foothold::storage

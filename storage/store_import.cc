@@ -1,0 +1,139 @@
+// Store::ImportMap: a map artifact published in one transaction (see store.h).
+#include <algorithm>
+#include <chrono>
+
+#include "storage/cat.h"
+#include "storage/store.h"
+
+namespace foothold::storage {
+namespace {
+
+int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Input {
+  std::string_view what;   // "surface", "robot"
+  std::string_view table;  // its table
+  std::string_view name;
+  std::string hash;
+};
+
+// The row id of `input` by name: inserted by `insert` when absent, AlreadyExists when the name
+// holds other content.
+template <typename Insert>
+absl::StatusOr<int64_t> EnsureInput(Db& db, const Input& input, const Insert& insert) {
+  absl::StatusOr<Stmt> find =
+      db.Prepare(Cat("SELECT id, content_hash FROM ", input.table, " WHERE name = ?1"));
+  if (!find.ok()) return find.status();
+  find->Bind(1, input.name);
+  absl::StatusOr<bool> row = find->Step();
+  if (!row.ok()) return row.status();
+  if (*row) {
+    if (find->ColumnText(1) != input.hash) {
+      return absl::AlreadyExistsError(Cat(
+          "the artifact's ", input.what, " '", input.name, "' differs from the ", input.what,
+          " of that name here (content hash ", input.hash.substr(0, 12), " against ",
+          find->ColumnText(1).substr(0, 12), "); nothing imported"));
+    }
+    return find->ColumnInt(0);
+  }
+  absl::Status inserted = insert();
+  if (!inserted.ok()) return inserted;
+  return db.LastInsertId();
+}
+
+absl::Status InsertBlob(Db& db, int64_t map_id, std::string_view blob, std::size_t chunk) {
+  absl::StatusOr<Stmt> insert =
+      db.Prepare("INSERT INTO map_blobs (map_id, seq, data) VALUES (?1, ?2, ?3)");
+  if (!insert.ok()) return insert.status();
+  chunk = std::max<std::size_t>(1, chunk);
+  int64_t seq = 0;
+  std::size_t off = 0;
+  do {
+    insert->Reset();
+    insert->Bind(1, map_id).Bind(2, seq++).BindBlob(3, blob.substr(off, chunk));
+    if (absl::Status st = insert->Run(); !st.ok()) return st;
+    off += chunk;
+  } while (off < blob.size());
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const MapArtifact& a) {
+  std::lock_guard<std::mutex> lock(mu_);
+  absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
+  if (!txn.ok()) return txn.status();
+  const int64_t now = NowMs();
+  const Input surface{"surface", "surfaces", a.surface_name, SurfaceHash(a)};
+  absl::StatusOr<int64_t> surface_id = EnsureInput(db_, surface, [&]() -> absl::Status {
+    absl::StatusOr<Stmt> ins = db_.Prepare(
+        "INSERT INTO surfaces (name, content_hash, json, created_ms) VALUES (?1, ?2, ?3, ?4)");
+    if (!ins.ok()) return ins.status();
+    ins->Bind(1, surface.name).Bind(2, std::string_view(surface.hash)).Bind(3, a.surface_json).Bind(4, now);
+    return ins->Run();
+  });
+  if (!surface_id.ok()) return surface_id.status();
+  if (!a.robot_name.empty()) {
+    const Input robot{"robot", "robots", a.robot_name, RobotHash(a)};
+    absl::StatusOr<int64_t> robot_id = EnsureInput(db_, robot, [&]() -> absl::Status {
+      absl::StatusOr<Stmt> ins = db_.Prepare(
+          "INSERT INTO robots (name, content_hash, urdf, contacts_json, created_ms) "
+          "VALUES (?1, ?2, ?3, ?4, ?5)");
+      if (!ins.ok()) return ins.status();
+      ins->Bind(1, robot.name).Bind(2, std::string_view(robot.hash)).Bind(3, a.robot_urdf)
+          .Bind(4, a.robot_contacts_json).Bind(5, now);
+      return ins->Run();
+    });
+    if (!robot_id.ok()) return robot_id.status();
+  }
+  const std::string key = BuildKey(a.spec, surface.hash, RobotHash(a));
+  absl::StatusOr<MapRow> same =
+      QueryOneMap("WHERE m.build_key = ?1 AND m.state IN ('building', 'ready')", 0, key);
+  if (same.ok()) {
+    if (same->state == MapState::kReady) return ImportMapResult{*std::move(same), true};
+    return absl::AlreadyExistsError(Cat("map '", same->name,
+                                        "' with these inputs is building here; import it later"));
+  }
+  if (!absl::IsNotFound(same.status())) return same.status();
+  absl::StatusOr<MapRow> named = QueryOneMap("WHERE m.name = ?1", 0, name);
+  if (named.ok()) {
+    if (named->state == MapState::kBuilding || named->state == MapState::kReady) {
+      return absl::AlreadyExistsError(Cat("map name '", name, "' is taken here by a map with other inputs (surface '",
+                                          named->surface_name, "', ", KindName(named->spec),
+                                          "); delete it or import with --name"));
+    }
+    absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE id = ?1");
+    if (!drop.ok()) return drop.status();
+    drop->Bind(1, named->id);
+    if (absl::Status st = drop->Run(); !st.ok()) return st;
+  } else if (!absl::IsNotFound(named.status())) {
+    return named.status();
+  }
+  absl::StatusOr<Stmt> insert = db_.Prepare(
+      "INSERT INTO maps (name, surface_id, kind, params_json, build_key, state, stats_json, "
+      "build_seconds, blob_bytes, created_ms, finished_ms) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, 'ready', ?6, ?7, ?8, ?9, ?9)");
+  if (!insert.ok()) return insert.status();
+  insert->Bind(1, name)
+      .Bind(2, *surface_id)
+      .Bind(3, KindName(a.spec))
+      .Bind(4, std::string_view(SpecToJson(a.spec)))
+      .Bind(5, std::string_view(key))
+      .Bind(6, std::string_view(a.stats_json))
+      .Bind(7, a.build_seconds)
+      .Bind(8, static_cast<int64_t>(a.blob.size()))
+      .Bind(9, now);
+  if (absl::Status st = insert->Run(); !st.ok()) return st;
+  const int64_t id = db_.LastInsertId();
+  if (absl::Status st = InsertBlob(db_, id, a.blob, options_.blob_chunk_bytes); !st.ok()) return st;
+  absl::StatusOr<MapRow> created = QueryOneMap("WHERE m.id = ?1", id, "");
+  if (!created.ok()) return created.status();
+  if (absl::Status st = txn->Commit(); !st.ok()) return st;
+  return ImportMapResult{*std::move(created), false};
+}
+
+}  // namespace foothold::storage

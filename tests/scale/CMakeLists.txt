@@ -1,0 +1,14 @@
+# tests/scale: many daemons. Map artifacts and read-only databases through the real CLI,
+# replicas behind one client-side balanced target, metrics scraped over HTTP, the manifests
+# of deploy/ checked statically.
+if(NOT TARGET footholdd)
+  return()
+endif()
+foothold_test(artifact_cli_test SOURCES artifact_cli_test.cc LIBS foothold_test_cli foothold_storage)
+add_library(foothold_test_scrape STATIC scrape.cc)
+target_include_directories(foothold_test_scrape PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+foothold_strict(foothold_test_scrape)
+foothold_test(replicas_test SOURCES replicas_test.cc
+              LIBS foothold_client foothold_test_process foothold_test_scrape)
+foothold_test(metrics_test SOURCES metrics_test.cc
+              LIBS foothold_client foothold_test_process foothold_test_scrape)
