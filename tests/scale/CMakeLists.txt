@@ -12,3 +12,8 @@ foothold_test(replicas_test SOURCES replicas_test.cc
               LIBS foothold_client foothold_test_process foothold_test_scrape)
 foothold_test(metrics_test SOURCES metrics_test.cc
               LIBS foothold_client foothold_test_process foothold_test_scrape)
+if(TARGET foothold-build)
+  foothold_test(builder_test SOURCES builder_test.cc LIBS foothold_test_cli foothold_storage)
+  target_compile_definitions(builder_test PRIVATE FOOTHOLD_BUILD_PATH="$<TARGET_FILE:foothold-build>")
+  add_dependencies(builder_test foothold-build)
+endif()
