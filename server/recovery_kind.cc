@@ -108,6 +108,11 @@ void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out) {
 
 absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
                                const BuildControl& control) {
+  return BuildOrMerge(inputs, spec, control, nullptr);
+}
+
+absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::RecoverySpec& spec,
+                                      const BuildControl& control, const std::vector<std::string>* parts) {
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
   if (!model.ok()) return model.status();
   const robot::RobotModel& m = **model;
@@ -117,7 +122,9 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
     options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
   options.cancel = control.cancel;
-  absl::StatusOr<pim::Roadmap> roadmap = pim::BuildRoadmap(m, *inputs.surface, params, options);
+  absl::StatusOr<pim::Roadmap> roadmap = parts == nullptr
+                                             ? pim::BuildRoadmap(m, *inputs.surface, params, options)
+                                             : pim::MergeShards(m, *inputs.surface, params, *parts, options);
   if (!roadmap.ok()) return roadmap.status();
   if (control.max_bytes > 0 && roadmap->memory_bytes() > control.max_bytes) {
     return absl::ResourceExhaustedError(fmt::format(
@@ -135,6 +142,18 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
   RecoveryMap map{*std::move(roadmap), *model, inputs.surface};
   return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, std::move(map)), std::move(blob),
                   stats.dump()};
+}
+
+absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::RecoverySpec& spec,
+                                       const BuildControl& control, int shard, int num_shards) {
+  absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
+  if (!model.ok()) return model.status();
+  pim::RecoveryBuildOptions options;
+  if (control.progress) {
+    options.progress = [&control](double f, const std::string&) { control.progress(f); };
+  }
+  options.cancel = control.cancel;
+  return pim::BuildShard(**model, *inputs.surface, BuildParams(spec, **model), shard, num_shards, options);
 }
 
 absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,

@@ -5,7 +5,9 @@
 
 #include <chrono>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "foothold/v1/maps.pb.h"
@@ -28,6 +30,12 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
 void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out);
 absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
                                const BuildControl& control);
+// Sharded builds (foothold-build --shard, pim::BuildShard): one shard's opaque part, and the
+// map from every part (`parts` null: a one-process build, as Build).
+absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::RecoverySpec& spec,
+                                       const BuildControl& control, int shard, int num_shards);
+absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::RecoverySpec& spec,
+                                      const BuildControl& control, const std::vector<std::string>* parts);
 absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,
                                  const KindInputs& inputs);
 void StatsToRecord(std::string_view stats_json, v1::MapRecord* out);

@@ -14,8 +14,8 @@ namespace {
 
 using json = nlohmann::json;
 
-constexpr std::string_view kMagic = "FOOTHOLD-MAP 1\n";
-constexpr std::string_view kMagicPrefix = "FOOTHOLD-MAP ";
+constexpr std::string_view kMapMagic = "FOOTHOLD-MAP 1\n";
+constexpr std::string_view kShardMagic = "FOOTHOLD-SHARD 1\n";
 constexpr std::string_view kTrailerTag = "SHA256 ";
 constexpr std::size_t kLengthBytes = 8;
 constexpr std::size_t kTrailerBytes = 7 + 64 + 1;
@@ -121,11 +121,15 @@ std::string ContentId(const MapArtifact& a) {
   return Sha256Of(Cat(BuildKey(a.spec, SurfaceHash(a), RobotHash(a)), "\n", Sha256Of(a.blob)));
 }
 
-std::string EncodeArtifact(const MapArtifact& a) {
-  const std::string header = HeaderJson(a).dump();  // std::map keys: sorted, canonical
+namespace {
+
+std::string Encode(const MapArtifact& a, std::string_view magic, const json& extra) {
+  json h = HeaderJson(a);
+  for (const auto& [key, value] : extra.items()) h[key] = value;
+  const std::string header = h.dump();  // std::map keys: sorted, canonical
   std::string out;
-  out.reserve(kMagic.size() + kLengthBytes + header.size() + a.blob.size() + kTrailerBytes);
-  out += kMagic;
+  out.reserve(magic.size() + kLengthBytes + header.size() + a.blob.size() + kTrailerBytes);
+  out += magic;
   PutU64(out, header.size());
   out += header;
   out += a.blob;
@@ -134,31 +138,38 @@ std::string EncodeArtifact(const MapArtifact& a) {
   return out;
 }
 
-absl::StatusOr<MapArtifact> DecodeArtifact(std::string_view bytes) {
-  if (bytes.substr(0, kMagicPrefix.size()) != kMagicPrefix) {
-    return absl::InvalidArgumentError("not a foothold map artifact (no FOOTHOLD-MAP header)");
+// `what`: "map artifact" or "build shard", for messages; `header_out` gets the whole header.
+absl::StatusOr<MapArtifact> Decode(std::string_view bytes, std::string_view magic,
+                                   std::string_view what, json* header_out) {
+  const std::string_view prefix = magic.substr(0, magic.find(' ') + 1);
+  if (bytes.substr(0, prefix.size()) != prefix) {
+    if (bytes.substr(0, 9) == "FOOTHOLD-") {
+      return absl::InvalidArgumentError(Cat("not a foothold ", what, " (a file of another kind: ",
+                                            bytes.substr(0, bytes.find(' ')), ")"));
+    }
+    return absl::InvalidArgumentError(Cat("not a foothold ", what, " (no ",
+                                          prefix.substr(0, prefix.size() - 1), " header)"));
   }
-  if (bytes.substr(0, kMagic.size()) != kMagic) {
-    return absl::InvalidArgumentError(
-        "map artifact of another format version; this footholdd reads version 1");
+  if (bytes.substr(0, magic.size()) != magic) {
+    return absl::InvalidArgumentError(Cat(what, " of another format version; this build reads version 1"));
   }
-  const std::size_t fixed = kMagic.size() + kLengthBytes;
+  const std::size_t fixed = magic.size() + kLengthBytes;
   if (bytes.size() < fixed + kTrailerBytes) {
-    return absl::DataLossError(Cat("map artifact is truncated: ", bytes.size(), " bytes"));
+    return absl::DataLossError(Cat(what, " is truncated: ", bytes.size(), " bytes"));
   }
-  const uint64_t header_bytes = GetU64(bytes.substr(kMagic.size(), kLengthBytes));
+  const uint64_t header_bytes = GetU64(bytes.substr(magic.size(), kLengthBytes));
   if (header_bytes > kMaxHeaderBytes || fixed + header_bytes + kTrailerBytes > bytes.size()) {
-    return absl::DataLossError(Cat("map artifact is truncated or corrupt: its header claims ",
+    return absl::DataLossError(Cat(what, " is truncated or corrupt: its header claims ",
                                    header_bytes, " bytes, the file has ", bytes.size()));
   }
   const std::string_view body = bytes.substr(0, bytes.size() - kTrailerBytes);
   const std::string_view trailer = bytes.substr(bytes.size() - kTrailerBytes);
   if (trailer.substr(0, kTrailerTag.size()) != kTrailerTag || trailer.back() != '\n') {
-    return absl::DataLossError("map artifact is truncated or corrupt: no checksum at its end");
+    return absl::DataLossError(Cat(what, " is truncated or corrupt: no checksum at its end"));
   }
   const std::string_view stored = trailer.substr(kTrailerTag.size(), 64);
   if (Sha256Of(body) != stored) {
-    return absl::DataLossError(Cat("map artifact is corrupt: its SHA-256 is ",
+    return absl::DataLossError(Cat(what, " is corrupt: its SHA-256 is ",
                                    Sha256Of(body).substr(0, 12), ", the file says ",
                                    stored.substr(0, 12)));
   }
@@ -180,7 +191,32 @@ absl::StatusOr<MapArtifact> DecodeArtifact(std::string_view bytes) {
   if (*id != ContentId(*a)) {
     return absl::DataLossError("artifact content id does not match its inputs and blob");
   }
+  *header_out = std::move(header);
   return a;
+}
+
+}  // namespace
+
+std::string EncodeArtifact(const MapArtifact& a) { return Encode(a, kMapMagic, json::object()); }
+
+absl::StatusOr<MapArtifact> DecodeArtifact(std::string_view bytes) {
+  json header;
+  return Decode(bytes, kMapMagic, "map artifact", &header);
+}
+
+std::string EncodeShardFile(const ShardFile& s) {
+  return Encode(s.artifact, kShardMagic, json{{"shard", s.shard}, {"num_shards", s.num_shards}});
+}
+
+absl::StatusOr<ShardFile> DecodeShardFile(std::string_view bytes) {
+  json header;
+  absl::StatusOr<MapArtifact> a = Decode(bytes, kShardMagic, "build shard", &header);
+  if (!a.ok()) return a.status();
+  if (!header.contains("shard") || !header["shard"].is_number_integer() || !header.contains("num_shards") ||
+      !header["num_shards"].is_number_integer()) {
+    return absl::DataLossError("build shard header: shard or num_shards missing");
+  }
+  return ShardFile{*std::move(a), header["shard"].get<int>(), header["num_shards"].get<int>()};
 }
 
 }  // namespace foothold::storage

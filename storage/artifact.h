@@ -43,6 +43,16 @@ std::string RobotHash(const MapArtifact& artifact);  // "" without a robot
 std::string ContentId(const MapArtifact& artifact);
 
 std::string EncodeArtifact(const MapArtifact& artifact);
+// A shard of a sharded build (foothold-build --shard): the same layout under the magic
+// "FOOTHOLD-SHARD 1\n", the blob being the shard's part and the header also holding its index
+// and the shard count. Never importable as a map.
+struct ShardFile {
+  MapArtifact artifact;
+  int shard = 0;
+  int num_shards = 1;
+};
+std::string EncodeShardFile(const ShardFile& shard);
+absl::StatusOr<ShardFile> DecodeShardFile(std::string_view bytes);
 // DataLoss for a truncated or corrupt file (saying which), InvalidArgument for bytes that are
 // not an artifact at all or of a newer format.
 absl::StatusOr<MapArtifact> DecodeArtifact(std::string_view bytes);

@@ -10,6 +10,7 @@ add_library(foothold_pim
   pseudo_inverse.cc
   balance.cc
   builder.cc
+  shard_codec.cc
   build_estimate.cc
   densify.cc
   frontier.cc

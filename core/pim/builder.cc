@@ -10,33 +10,14 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/kinematics/kinematics.h"
+#include "core/pim/build_work.h"
 
 namespace foothold::pim {
 namespace {
 
-// An edge before vertices have global ids: endpoints are indices within one state's list.
-struct LocalEdge {
-  int from = 0;
-  int to = 0;
-  EdgeKind kind = EdgeKind::kSlide;
-  int contact = -1;
-  Slide slide;
-  double shift = 0.0;
-  Motion motion;
-};
-
-struct StateWork {
-  ContactState state = 0;
-  std::vector<Sample> samples;
-  // The state's vertices: lattice configurations first (several may share a sample), then
-  // transition vertices (sample_of = -1).
-  std::vector<Eigen::VectorXd> q;
-  std::vector<Placement> placements;
-  std::vector<TorqueNeed> needs;
-  std::vector<int> sample_of;
-  std::vector<LocalEdge> edges;
-  int first_vertex = 0;  // global id of q[0]
-};
+using build::LocalEdge;
+using build::StateWork;
+using build::Transition;
 
 // Runs fn(i) for every i in [0, n) on `threads` threads, the longest items first when `order`
 // is given. fn must not touch shared state except through its own index.
@@ -94,8 +75,21 @@ class Builder {
                                     : std::max(1u, std::thread::hardware_concurrency())) {}
 
   absl::StatusOr<Roadmap> Run();
+  // Sharded builds (builder.h): the states shard `shard` of `num_shards` owns, and its part.
+  std::vector<int> ShardStates(int shard, int num_shards) const;
+  absl::StatusOr<build::ShardPart> RunShard(int shard, int num_shards);
+  absl::StatusOr<Roadmap> Merge(std::vector<build::ShardPart> parts);
 
  private:
+  int num_states() const { return (1 << model_.num_contacts()) - 1; }
+  std::vector<StateWork> FreshWork() const;
+  std::vector<std::size_t> SampleCounts() const;
+  // Steps 1, 2 and 3a for `states` (indices): their vertices, lattice edges and transitions.
+  absl::Status SolveStates(std::vector<StateWork>& work, std::vector<std::vector<Transition>>& found,
+                           const std::vector<int>& states);
+  // Steps 3b and 3c over every state, then the roadmap with global ids.
+  absl::StatusOr<Roadmap> Finish(std::vector<StateWork>& work,
+                                 const std::vector<std::vector<Transition>>& found);
   void SolveState(StateWork& work) const;
   void LatticeEdges(StateWork& work) const;
   void ConnectTransitions(StateWork& work, int first_transition) const;
@@ -272,69 +266,165 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
   }
 }
 
+std::vector<StateWork> Builder::FreshWork() const {
+  std::vector<StateWork> work(num_states());
+  for (int i = 0; i < num_states(); ++i) work[i].state = static_cast<ContactState>(i + 1);
+  return work;
+}
+
+std::vector<std::size_t> Builder::SampleCounts() const {
+  std::vector<std::size_t> sizes(num_states());
+  for (int i = 0; i < num_states(); ++i) {
+    sizes[i] = SampleState(static_cast<ContactState>(i + 1), geometry_, surface_, params_.sampling).size();
+  }
+  return sizes;
+}
+
+absl::Status Builder::SolveStates(std::vector<StateWork>& work,
+                                  std::vector<std::vector<Transition>>& found,
+                                  const std::vector<int>& states) {
+  const absl::Status cancelled_status = absl::CancelledError("recovery map build cancelled");
+  // 1 + 2: every state on its own, the largest first.
+  const std::vector<std::size_t> all_sizes = SampleCounts();
+  std::vector<std::size_t> sizes;
+  for (int i : states) sizes.push_back(all_sizes[i]);
+  std::vector<int> order = LongestFirst(sizes);
+  for (int& k : order) k = states[k];
+  const int num = static_cast<int>(states.size());
+  int done = 0;
+  ParallelFor(num, threads_, order, [&](int i) {
+    SolveState(work[i]);
+    LatticeEdges(work[i]);
+  }, options_.cancel, [&] { Progress(0.7 * ++done / num, "contact states"); });
+  if (cancelled()) return cancelled_status;
+
+  // 3a: which lattice poses stay feasible with one contact unloaded.
+  std::vector<std::pair<int, int>> lattice_vertices;
+  for (int i : states) {
+    for (int v = 0; v < static_cast<int>(work[i].q.size()); ++v) lattice_vertices.emplace_back(i, v);
+  }
+  std::vector<std::vector<Transition>> per_vertex(lattice_vertices.size());
+  done = 0;
+  ParallelFor(static_cast<int>(lattice_vertices.size()), threads_, {}, [&](int k) {
+    const auto [i, v] = lattice_vertices[k];
+    const ContactState big = work[i].state;
+    if (NumActive(big) < 2) return;
+    for (int c : ActiveContacts(big)) {
+      const ContactState small = Without(big, c);
+      const Eigen::VectorXd& q = work[i].q[v];
+      if (!poses_.Feasible(q, small)) continue;
+      double shift = 0.0;
+      if (straight_) {
+        shift = ContactArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
+      }
+      Transition t{static_cast<int>(small) - 1, i, v, c, shift, TranslateAlong(surface_, q, -shift), {}};
+      const PoseVerdict verdict = poses_.Check(t.q, small);
+      if (!verdict.feasible) continue;
+      t.need = verdict.need;
+      per_vertex[k].push_back(std::move(t));
+    }
+  }, options_.cancel, [&] {
+    if (++done % 256 == 0) Progress(0.7 + 0.1 * done / lattice_vertices.size(), "transitions");
+  });
+  if (cancelled()) return cancelled_status;
+  // By the larger state, in lattice order: the order in which 3b consumes them.
+  for (std::size_t k = 0; k < lattice_vertices.size(); ++k) {
+    for (Transition& t : per_vertex[k]) found[lattice_vertices[k].first].push_back(std::move(t));
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<Roadmap> Builder::Run() {
   const int n = model_.num_contacts();
   if (n < 1 || n > kMaxContacts) {
     return absl::InvalidArgumentError(absl::StrCat("the robot has ", n, " contact points; 1 to ",
                                                    kMaxContacts, " are supported"));
   }
-  const int num_states = (1 << n) - 1;
-  std::vector<StateWork> work(num_states);
-  for (int i = 0; i < num_states; ++i) work[i].state = static_cast<ContactState>(i + 1);
+  std::vector<StateWork> work = FreshWork();
+  std::vector<std::vector<Transition>> found(num_states());
+  std::vector<int> all(num_states());
+  for (int i = 0; i < num_states(); ++i) all[i] = i;
+  if (absl::Status st = SolveStates(work, found, all); !st.ok()) return st;
+  return Finish(work, found);
+}
 
-  const absl::Status cancelled_status = absl::CancelledError("recovery map build cancelled");
-  {
-    // 1 + 2: every state on its own.
-    std::vector<std::size_t> sizes(num_states);
-    for (int i = 0; i < num_states; ++i) {
-      sizes[i] = SampleState(work[i].state, geometry_, surface_, params_.sampling).size();
-    }
-    int done = 0;
-    ParallelFor(num_states, threads_, LongestFirst(sizes), [&](int i) {
-      SolveState(work[i]);
-      LatticeEdges(work[i]);
-    }, options_.cancel, [&] { Progress(0.7 * ++done / num_states, "contact states"); });
-    if (cancelled()) return cancelled_status;
+std::vector<int> Builder::ShardStates(int shard, int num_shards) const {
+  // Longest first to the least loaded shard (ties: the lower shard): deterministic.
+  const std::vector<std::size_t> sizes = SampleCounts();
+  std::vector<std::size_t> load(num_shards, 0);
+  std::vector<int> owned;
+  for (int i : LongestFirst(sizes)) {
+    const int to = static_cast<int>(std::min_element(load.begin(), load.end()) - load.begin());
+    load[to] += std::max<std::size_t>(1, sizes[i]);
+    if (to == shard) owned.push_back(i);
+  }
+  std::sort(owned.begin(), owned.end());
+  return owned;
+}
 
-    // 3a: which lattice poses stay feasible with one contact unloaded.
-    struct Transition {
-      int state_index;   // of the smaller state
-      int from_state;    // of the larger one
-      int from_vertex;   // local index in the larger state
-      int contact;
-      double shift;
-      Eigen::VectorXd q;
-      TorqueNeed need;
-    };
-    std::vector<std::pair<int, int>> lattice_vertices;
-    for (int i = 0; i < num_states; ++i) {
-      for (int v = 0; v < static_cast<int>(work[i].q.size()); ++v) lattice_vertices.emplace_back(i, v);
+absl::StatusOr<build::ShardPart> Builder::RunShard(int shard, int num_shards) {
+  build::ShardPart part;
+  part.shard = shard;
+  part.num_shards = num_shards;
+  part.num_states = num_states();
+  part.states = ShardStates(shard, num_shards);
+  std::vector<StateWork> work = FreshWork();
+  std::vector<std::vector<Transition>> found(num_states());
+  if (absl::Status st = SolveStates(work, found, part.states); !st.ok()) return st;
+  for (int i : part.states) {
+    work[i].samples.clear();
+    part.work.push_back(std::move(work[i]));
+    part.found.push_back(std::move(found[i]));
+  }
+  Progress(1.0, "done");
+  return part;
+}
+
+absl::StatusOr<Roadmap> Builder::Merge(std::vector<build::ShardPart> parts) {
+  std::vector<StateWork> work = FreshWork();
+  std::vector<std::vector<Transition>> found(num_states());
+  std::vector<int> owner(num_states(), -1);
+  for (build::ShardPart& part : parts) {
+    if (part.num_states != num_states()) {
+      return absl::InvalidArgumentError(absl::StrCat("shard ", part.shard, " is of a build with ",
+                                                     part.num_states, " contact states, this robot has ",
+                                                     num_states()));
     }
-    std::vector<std::vector<Transition>> found(lattice_vertices.size());
-    done = 0;
-    ParallelFor(static_cast<int>(lattice_vertices.size()), threads_, {}, [&](int k) {
-      const auto [i, v] = lattice_vertices[k];
-      const ContactState big = work[i].state;
-      if (NumActive(big) < 2) return;
-      for (int c : ActiveContacts(big)) {
-        const ContactState small = Without(big, c);
-        const Eigen::VectorXd& q = work[i].q[v];
-        if (!poses_.Feasible(q, small)) continue;
-        double shift = 0.0;
-        if (straight_) {
-          shift = ContactArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
-        }
-        Transition t{static_cast<int>(small) - 1, i, v, c, shift, TranslateAlong(surface_, q, -shift), {}};
-        const PoseVerdict verdict = poses_.Check(t.q, small);
-        if (!verdict.feasible) continue;
-        t.need = verdict.need;
-        found[k].push_back(std::move(t));
+    for (std::size_t k = 0; k < part.states.size(); ++k) {
+      const int i = part.states[k];
+      if (owner[i] >= 0) {
+        return absl::InvalidArgumentError(absl::StrCat("contact state ", i + 1, " is in shards ", owner[i],
+                                                       " and ", part.shard));
       }
-    }, options_.cancel, [&] {
-      if (++done % 256 == 0) Progress(0.7 + 0.1 * done / lattice_vertices.size(), "transitions");
-    });
-    if (cancelled()) return cancelled_status;
+      owner[i] = part.shard;
+      work[i] = std::move(part.work[k]);
+      found[i] = std::move(part.found[k]);
+    }
+  }
+  for (int i = 0; i < num_states(); ++i) {
+    if (owner[i] < 0) return absl::InvalidArgumentError(absl::StrCat("no shard holds contact state ", i + 1));
+    const int nv = static_cast<int>(work[i].q.size());
+    for (const LocalEdge& e : work[i].edges) {
+      if (e.from < 0 || e.from >= nv || e.to < 0 || e.to >= nv) {
+        return absl::DataLossError(absl::StrCat("shard ", owner[i], ": an edge of state ", i + 1, " is out of range"));
+      }
+    }
+    for (const Transition& t : found[i]) {
+      if (t.from_state != i || t.from_vertex < 0 || t.from_vertex >= nv || t.state_index < 0 ||
+          t.state_index >= num_states() || t.q.size() != model_.num_dofs()) {
+        return absl::DataLossError(absl::StrCat("shard ", owner[i], ": a transition of state ", i + 1, " is malformed"));
+      }
+    }
+  }
+  return Finish(work, found);
+}
 
+absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
+                                        const std::vector<std::vector<Transition>>& found) {
+  const int num_states = this->num_states();
+  const absl::Status cancelled_status = absl::CancelledError("recovery map build cancelled");
+  int done = 0;
+  {
     // 3b: transition vertices join their smaller state (deterministic: lattice order).
     std::vector<int> first_transition(num_states);
     for (int i = 0; i < num_states; ++i) first_transition[i] = static_cast<int>(work[i].q.size());
@@ -447,10 +537,12 @@ Eigen::VectorXd TranslateAlong(const geometry::Surface& surface, const Eigen::Ve
   return out;
 }
 
-absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
-                                     const geometry::Surface& surface,
-                                     const RecoveryBuildParams& params,
-                                     const RecoveryBuildOptions& options) {
+namespace {
+
+// The build limits to use, once the inputs are checked.
+absl::StatusOr<Eigen::VectorXd> CheckedLimits(const robot::RobotModel& model,
+                                              const geometry::Surface& surface,
+                                              const RecoveryBuildParams& params) {
   if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
     return absl::InvalidArgumentError(
         "surface: a recovery map needs a single open ground profile ({\"profile\": ...})");
@@ -476,8 +568,58 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
                                                      " must be positive and finite"));
     }
   }
-  Builder builder(model, surface, params, options, std::move(limits));
+  return limits;
+}
+
+}  // namespace
+
+absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
+                                     const geometry::Surface& surface,
+                                     const RecoveryBuildParams& params,
+                                     const RecoveryBuildOptions& options) {
+  absl::StatusOr<Eigen::VectorXd> limits = CheckedLimits(model, surface, params);
+  if (!limits.ok()) return limits.status();
+  Builder builder(model, surface, params, options, *std::move(limits));
   return builder.Run();
+}
+
+absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model, const geometry::Surface& surface,
+                                       const RecoveryBuildParams& params, int shard, int num_shards,
+                                       const RecoveryBuildOptions& options) {
+  if (num_shards < 1 || num_shards > kMaxShards || shard < 0 || shard >= num_shards) {
+    return absl::InvalidArgumentError(absl::StrCat("shard ", shard, " of ", num_shards,
+                                                   ": need 0 <= shard < shards <= ", kMaxShards));
+  }
+  absl::StatusOr<Eigen::VectorXd> limits = CheckedLimits(model, surface, params);
+  if (!limits.ok()) return limits.status();
+  if (model.num_contacts() < 1 || model.num_contacts() > kMaxContacts) {
+    return absl::InvalidArgumentError(absl::StrCat("the robot has ", model.num_contacts(),
+                                                   " contact points; 1 to ", kMaxContacts, " are supported"));
+  }
+  Builder builder(model, surface, params, options, *std::move(limits));
+  absl::StatusOr<build::ShardPart> part = builder.RunShard(shard, num_shards);
+  if (!part.ok()) return part.status();
+  return build::EncodeShardPart(*part);
+}
+
+absl::StatusOr<Roadmap> MergeShards(const robot::RobotModel& model, const geometry::Surface& surface,
+                                    const RecoveryBuildParams& params,
+                                    const std::vector<std::string>& parts,
+                                    const RecoveryBuildOptions& options) {
+  absl::StatusOr<Eigen::VectorXd> limits = CheckedLimits(model, surface, params);
+  if (!limits.ok()) return limits.status();
+  if (model.num_contacts() < 1 || model.num_contacts() > kMaxContacts) {
+    return absl::InvalidArgumentError(absl::StrCat("the robot has ", model.num_contacts(),
+                                                   " contact points; 1 to ", kMaxContacts, " are supported"));
+  }
+  std::vector<build::ShardPart> decoded;
+  for (const std::string& bytes : parts) {
+    absl::StatusOr<build::ShardPart> part = build::DecodeShardPart(bytes);
+    if (!part.ok()) return part.status();
+    decoded.push_back(*std::move(part));
+  }
+  Builder builder(model, surface, params, options, *std::move(limits));
+  return builder.Merge(std::move(decoded));
 }
 
 }  // namespace foothold::pim

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -63,6 +64,21 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
                                      const geometry::Surface& surface,
                                      const RecoveryBuildParams& params,
                                      const RecoveryBuildOptions& options = {});
+
+// Sharded builds: shard `shard` (0-based) of `num_shards` solves the contact states dealt to
+// it (longest first to the least loaded shard, by sample count: deterministic) through steps
+// 1, 2 and the first half of 3, and returns them as opaque bytes; MergeShards takes every
+// shard's bytes (any order, each state exactly once), finishes step 3 and returns the map
+// BuildRoadmap would, byte for byte. The same model, surface and params go to every call; the
+// caller checks that the parts belong to one build (the bytes say only which states they hold).
+inline constexpr int kMaxShards = 1024;
+absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model, const geometry::Surface& surface,
+                                       const RecoveryBuildParams& params, int shard, int num_shards,
+                                       const RecoveryBuildOptions& options = {});
+absl::StatusOr<Roadmap> MergeShards(const robot::RobotModel& model, const geometry::Surface& surface,
+                                    const RecoveryBuildParams& params,
+                                    const std::vector<std::string>& parts,
+                                    const RecoveryBuildOptions& options = {});
 
 // A pose moved along a straight profile by arc length `shift` (the profile's direction).
 Eigen::VectorXd TranslateAlong(const geometry::Surface& surface, const Eigen::VectorXd& q,

@@ -112,7 +112,7 @@ TEST(Builder, BadCommandLinesAreOneLineAndWriteNothing) {
     ExpectOneErrorLine(Build(std::move(args)), 2, mentions);
     EXPECT_TRUE(fs::is_empty(dir.path()));
   };
-  expect_usage({}, "recovery or kstep");
+  expect_usage({}, "recovery, kstep or merge");
   expect_usage({"bake", "--out", out}, "unknown kind 'bake'");
   expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--out", out}, "--goal");
   expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "nan", "--goal", "1,1,1", "--out", out}, "--ds");
@@ -120,7 +120,7 @@ TEST(Builder, BadCommandLinesAreOneLineAndWriteNothing) {
   expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal", "1,1,1", "--out", dir.path().string()}, "is a directory");
   expect_usage({"kstep", "--surface", dir.File("none.json"), "--ds", "0.25", "--goal", "1,1,1", "--out", out}, "none.json");
   expect_usage({"kstep", "--surface", Deploy("robots/skeleton5.urdf"), "--ds", "0.25", "--goal", "1,1,1", "--out", out}, "--surface");
-  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal", "1,1,1", "--out", out, "--shard", "5/3"}, "unknown option '--shard'");
+  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal", "1,1,1", "--out", out, "--shard", "0/3"}, "unknown option '--shard' for kstep");
   std::vector<std::string> r = Recovery(out, "0.4");
   r.insert(r.end(), {"--build-limit", "elbow=-3"});
   expect_usage(r, "elbow");
@@ -128,6 +128,73 @@ TEST(Builder, BadCommandLinesAreOneLineAndWriteNothing) {
   expect_usage(r, "lattice_step");
   r = Recovery(dir.File("sub/m.fhm"), "0.4");
   expect_usage(r, "does not exist");
+}
+
+// Shards as separate processes, merged in another order: the map of a one-process build.
+TEST(Builder, ShardedBuildIsByteIdenticalToOneProcess) {
+  testing::TempDir dir("builder-shards");
+  ASSERT_EQ(Build(Recovery(dir.File("one.fhm"), "0.5")).exit_code, 0);
+  const storage::MapArtifact one = Decode(dir.File("one.fhm"));
+  ASSERT_GT(one.blob.size(), 100000u);
+  for (int n : {1, 2, 3, 7}) {
+    std::vector<std::string> merge = {"merge"};
+    for (int i = n - 1; i >= 0; --i) {
+      const std::string shard = dir.File("s" + std::to_string(i) + "of" + std::to_string(n) + ".fhs");
+      std::vector<std::string> args = Recovery(shard, "0.5");
+      args.insert(args.end(), {"--shard", std::to_string(i) + "/" + std::to_string(n), "--name", "one"});
+      RunResult r = Build(args);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      merge.push_back(shard);
+    }
+    const std::string merged = dir.File("merged" + std::to_string(n) + ".fhm");
+    merge.insert(merge.end(), {"--out", merged});
+    RunResult m = Build(merge);
+    ASSERT_EQ(m.exit_code, 0) << m.err;
+    const storage::MapArtifact a = Decode(merged);
+    EXPECT_TRUE(a.blob == one.blob) << n << " shards: the merged map differs from the one-process map";
+    EXPECT_EQ(storage::ContentId(a), storage::ContentId(one)) << n;
+  }
+}
+
+TEST(Builder, ShardsThatDoNotBelongTogetherAreRefused) {
+  testing::TempDir dir("builder-shard-bad");
+  auto shard = [&](const std::string& name, const std::string& which, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = Recovery(dir.File(name), "0.5");
+    args.insert(args.end(), {"--shard", which, "--name", "m"});
+    args.insert(args.end(), extra.begin(), extra.end());
+    RunResult r = Build(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  shard("a0.fhs", "0/2");
+  shard("a1.fhs", "1/2");
+  shard("b1.fhs", "1/2", {"--seed", "7"});
+  shard("c1.fhs", "1/3");
+  const std::string out = dir.File("m.fhm");
+  auto refused = [&](std::vector<std::string> args, const std::string& mentions) {
+    args.insert(args.end(), {"--out", out});
+    ExpectOneErrorLine(Build(args), 2, mentions);
+    EXPECT_FALSE(fs::exists(out));
+  };
+  refused({"merge", dir.File("a0.fhs"), dir.File("b1.fhs")}, "another build");
+  refused({"merge", dir.File("a0.fhs"), dir.File("c1.fhs")}, "of 2 shards");
+  refused({"merge", dir.File("a0.fhs")}, "shard 1/2 is missing");
+  refused({"merge", dir.File("a0.fhs"), dir.File("a0.fhs"), dir.File("a1.fhs")}, "given twice");
+  const std::string bytes = ReadFile(dir.File("a1.fhs"));
+  testing::WriteFile(dir.File("cut.fhs"), bytes.substr(0, bytes.size() - 100));
+  refused({"merge", dir.File("a0.fhs"), dir.File("cut.fhs")}, "truncated");
+  refused({"merge"}, "merge needs the shard files");
+  for (const char* bad : {"5/3", "3/3", "0/0", "-1/2", "1of2", "2/1025"}) {
+    std::vector<std::string> args = Recovery(out, "0.5");
+    args.insert(args.end(), {"--shard", bad});
+    ExpectOneErrorLine(Build(args), 2, "--shard takes I/N");
+  }
+  // A merged map is a map; a shard is not, and no daemon takes one.
+  const std::string good = dir.File("good.fhm");
+  ASSERT_EQ(Build({"merge", dir.File("a0.fhs"), dir.File("a1.fhs"), "--out", good}).exit_code, 0);
+  refused({"merge", good}, "not a foothold build shard");
+  CliDaemon daemon("builder-shard-import");
+  ExpectOneErrorLine(daemon.Cli({"maps", "import", dir.File("a0.fhs")}), 1, "not a foothold map artifact");
+  EXPECT_EQ(daemon.Cli({"maps", "import", good}).exit_code, 0);
 }
 
 }  // namespace
