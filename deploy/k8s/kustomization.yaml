@@ -6,7 +6,8 @@ labels:
       app.kubernetes.io/part-of: foothold
 resources:
   - artifacts-pvc.yaml
-  - build-job.yaml
+  - merge-job.yaml
+  - shard-job.yaml
   - deployment.yaml
   - service.yaml
 images:

@@ -4,7 +4,7 @@
 Every YAML manifest is parsed; the fields that matter are checked (gRPC probes on the serving
 port, a headless Service selecting the pods, resources, the read-only map database); then the
 manifests' own commands are run on this machine with their container paths mapped to local
-ones: the build Job's foothold-build, the init container's import script, the serving
+ones: the Indexed Job's shards, the merge Job, the init container's import script, the serving
 container's footholdd, probed with the CLI and scraped for metrics. The Dockerfile's stages,
 user and entry point are checked, and its runtime package list is derived from the binaries.
 
@@ -71,7 +71,8 @@ def check_static(docs):
     check(sorted(kustomization["resources"]) == sorted(docs), "kustomization lists every manifest")
     deployment = only(docs, "Deployment", "footholdd")
     service = only(docs, "Service", "footholdd")
-    job = only(docs, "Job")
+    shards = only(docs, "Job", "foothold-shards-getup")
+    merge = only(docs, "Job", "foothold-merge-getup")
     pod = deployment["spec"]["template"]["spec"]
     labels = deployment["spec"]["template"]["metadata"]["labels"]
     check(deployment["spec"]["replicas"] >= 2, "several replicas")
@@ -94,17 +95,32 @@ def check_static(docs):
           "the init container writes the database volume the server reads")
     volumes = {v["name"]: v for v in pod["volumes"]}
     check(maps_mount and "emptyDir" in volumes.get(maps_mount[0]["name"], {}), "the database lives on an emptyDir")
-    for c in pod["initContainers"] + pod["containers"] + job["spec"]["template"]["spec"]["containers"]:
+    for c in (pod["initContainers"] + pod["containers"] + shards["spec"]["template"]["spec"]["containers"] +
+              merge["spec"]["template"]["spec"]["containers"]):
         res = c.get("resources", {})
         check("requests" in res and "limits" in res, f"container {c['name']} has requests and limits")
     check(service["spec"].get("clusterIP") == "None", "the Service is headless")
     check(service["spec"]["selector"].items() <= labels.items(), "the Service selects the pods")
     for p in service["spec"]["ports"]:
         check(p["targetPort"] in ports, f"Service port {p['name']} targets a container port")
-    claim = job["spec"]["template"]["spec"]["volumes"][0]["persistentVolumeClaim"]["claimName"]
-    check(claim == volumes["artifacts"]["persistentVolumeClaim"]["claimName"],
-          "the build Job writes where the replicas read")
-    return deployment, job
+    for j in (shards, merge):
+        claim = j["spec"]["template"]["spec"]["volumes"][0]["persistentVolumeClaim"]["claimName"]
+        check(claim == volumes["artifacts"]["persistentVolumeClaim"]["claimName"],
+              f"Job {j['metadata']['name']} uses the volume the replicas read")
+    spec = shards["spec"]
+    script = spec["template"]["spec"]["containers"][0]["args"][0]
+    n = re.search(r'--shard "\$SHARD/(\d+)"', script)
+    check(spec.get("completionMode") == "Indexed", "the shard Job is an Indexed Job")
+    check(n is not None and spec["completions"] == spec["parallelism"] == int(n.group(1)),
+          "completions = parallelism = N of --shard I/N")
+    env = {e["name"]: e for e in spec["template"]["spec"]["containers"][0]["env"]}
+    check(env["SHARD"]["valueFrom"]["fieldRef"]["fieldPath"] ==
+          "metadata.annotations['batch.kubernetes.io/job-completion-index']", "SHARD is the completion index")
+    out = re.search(r'--out "([^"]*)/shard-\$SHARD\.fhs"', script)
+    merge_script = merge["spec"]["template"]["spec"]["containers"][0]["args"][0]
+    check(out is not None and f"foothold-build merge {out.group(1)}/shard-*.fhs" in merge_script,
+          "the merge Job reads the shards the Indexed Job writes")
+    return deployment, shards, merge
 
 
 def mapped(text, paths):
@@ -113,32 +129,43 @@ def mapped(text, paths):
     return text
 
 
-def rehearse(deployment, job, repo, bin_dir):
-    """Runs the manifests' commands here: build, import (init), serve, probe, plan, scrape."""
+def check_script_flags(script, bin_dir):
+    for line in script.splitlines():
+        words = [w for w in shlex.split(line) if w not in ("&", "exec")]
+        if words and words[0] in ("footholdd", "foothold", "foothold-build"):
+            check_flags(words[0], bin_dir, words)
+
+
+def run_script(container, script, env, what):
+    r = subprocess.run(container["command"] + [script], env=env, capture_output=True, text=True,
+                       check=False, timeout=600)
+    check(r.returncode == 0, what + ": " + r.stderr.strip()[-400:])
+
+
+def rehearse(deployment, shards, merge, repo, bin_dir):
+    """Runs the manifests' commands here: shards, merge, import (init), serve, probe, plan, scrape."""
     env = dict(os.environ, PATH=bin_dir + os.pathsep + os.environ["PATH"])
     with tempfile.TemporaryDirectory() as tmp:
         artifacts, maps = os.path.join(tmp, "artifacts"), os.path.join(tmp, "maps")
         os.mkdir(artifacts)
         os.mkdir(maps)
         paths = {"/usr/share/foothold": os.path.join(repo, "deploy"), "/artifacts": artifacts, "/maps": maps}
-        build = job["spec"]["template"]["spec"]["containers"][0]
-        check_flags("foothold-build", bin_dir, build["args"])
-        # The Job's exact command, but a coarser lattice so that the rehearsal stays quick.
-        args = [mapped(a, paths) for a in build["args"]]
-        args[args.index("--step") + 1] = "0.5"
-        r = subprocess.run(build["command"] + args, env=env, capture_output=True, text=True, check=False)
-        check(r.returncode == 0, "the build Job's command builds: " + r.stderr.strip())
+        shard = shards["spec"]["template"]["spec"]["containers"][0]
+        check_script_flags(shard["args"][0], bin_dir)
+        # The Job's exact script, but a coarser lattice so that the rehearsal stays quick.
+        script = re.sub(r"--step \S+", "--step 0.5", mapped(shard["args"][0], paths))
+        for index in range(shards["spec"]["completions"]):
+            run_script(shard, script, dict(env, SHARD=str(index)), f"shard {index} of the Indexed Job")
+        container = merge["spec"]["template"]["spec"]["containers"][0]
+        check_script_flags(container["args"][0], bin_dir)
+        run_script(container, mapped(container["args"][0], paths), env, "the merge Job")
+        check(os.path.exists(os.path.join(artifacts, "getup.fhm")), "the merge Job writes getup.fhm")
 
         pod = deployment["spec"]["template"]["spec"]
         init = pod["initContainers"][0]
         script = mapped(init["args"][0], paths).replace("127.0.0.1:50051", f"127.0.0.1:{free_port()}")
-        for line in script.splitlines():
-            words = shlex.split(line)
-            if words and words[0] in ("footholdd", "foothold"):
-                check_flags(words[0], bin_dir, [w for w in words if w not in ("&",)])
-        r = subprocess.run(init["command"] + [script], env=env, capture_output=True, text=True,
-                           check=False, timeout=300)
-        check(r.returncode == 0, "the init container's script imports: " + r.stderr.strip()[-400:])
+        check_script_flags(script, bin_dir)
+        run_script(init, script, env, "the init container's script imports")
         check(not os.path.exists(os.path.join(maps, "foothold.db-wal")), "the init script leaves no write-ahead log")
 
         serving = pod["containers"][0]
@@ -194,8 +221,8 @@ def check_dockerfile(repo, bin_dir):
 def main():
     repo, bin_dir = sys.argv[1], sys.argv[2]
     docs = load_manifests(os.path.join(repo, "deploy", "k8s"))
-    deployment, job = check_static(docs)
-    rehearse(deployment, job, repo, bin_dir)
+    deployment, shards, merge = check_static(docs)
+    rehearse(deployment, shards, merge, repo, bin_dir)
     check_dockerfile(repo, bin_dir)
     print(f"{len(FAILURES)} failure(s)")
     return 1 if FAILURES else 0
