@@ -17,3 +17,7 @@ if(TARGET foothold-build)
   target_compile_definitions(builder_test PRIVATE FOOTHOLD_BUILD_PATH="$<TARGET_FILE:foothold-build>")
   add_dependencies(builder_test foothold-build)
 endif()
+# The numbers of docs/scale-out.md; not run by ctest.
+add_executable(scale_numbers scale_numbers.cc)
+target_link_libraries(scale_numbers PRIVATE foothold_client foothold_test_process foothold_test_scrape)
+foothold_strict(scale_numbers)
