@@ -162,8 +162,9 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
                           must not change meanwhile): builds, deletes, imports and registry
                           additions are FAILED_PRECONDITION; defaults are not registered
   --max-connection-age-seconds S
-                          close each client connection after S seconds (clients reconnect,
-                          spreading onto new replicas); 0: never             [0]
+                          after S seconds a client connection takes no new calls (its calls
+                          in flight finish), so clients reconnect, spreading onto new
+                          replicas; 0: never                                 [0]
   --metrics-listen HOST:PORT
                           serve Prometheus metrics (text format) at /metrics there
   --token-file PATH       require the token in PATH (first line) for calls that change

@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -138,7 +139,9 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
     // Long-lived clients reconnect now and then, and their balancer then sees new replicas.
     builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_MS,
                                static_cast<int>(config.max_connection_age_seconds * 1000));
-    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, 10000);
+    // Calls in flight on an aged connection finish however long they take (a build's watch
+    // stream can run for minutes); only new calls move to a new connection.
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, std::numeric_limits<int>::max());
   }
   d->server_ = builder.BuildAndStart();
   if (!d->server_ || port == 0) {

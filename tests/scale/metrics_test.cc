@@ -39,13 +39,13 @@ TEST(Metrics, ScrapedCountsMatchTheWorkDone) {
   room.mutable_spec()->mutable_kstep()->mutable_goal()->mutable_center()->set_x(8.5);
   room.mutable_spec()->mutable_kstep()->mutable_goal()->mutable_center()->set_y(1.0);
   room.mutable_spec()->mutable_kstep()->mutable_goal()->set_radius(0.5);
-  ASSERT_TRUE((*client)->BuildMap(room).ok());
+  ASSERT_TRUE((*client)->BuildMap(room, {}, std::chrono::minutes(10)).ok());
   v1::BuildMapRequest getup;
   getup.set_name("getup");
   getup.set_surface("flat");
   getup.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
   getup.mutable_spec()->mutable_recovery()->set_lattice_step(0.4);
-  ASSERT_TRUE((*client)->BuildMap(getup).ok());
+  ASSERT_TRUE((*client)->BuildMap(getup, {}, std::chrono::minutes(10)).ok());
 
   for (int i = 0; i < 3; ++i) ASSERT_TRUE((*client)->PlanKStep("room", {1, 1}, {1, 0.3}).ok());
   for (int i = 0; i < 4; ++i) ASSERT_TRUE((*client)->Plan(Recovery(100)).ok());

@@ -74,7 +74,8 @@ TEST(Replicas, KillAndRestartUnderLoadLoseNoPlan) {
   build.set_surface("flat");
   build.mutable_spec()->mutable_recovery()->set_robot("skeleton5");
   build.mutable_spec()->mutable_recovery()->set_lattice_step(0.4);
-  ASSERT_TRUE((*first)->BuildMap(build).ok());
+  absl::StatusOr<v1::BuildMapEvent> built = (*first)->BuildMap(build, {}, std::chrono::minutes(10));
+  ASSERT_TRUE(built.ok()) << built.status();
   absl::StatusOr<Client::Artifact> artifact = (*first)->ExportArtifact("getup");
   ASSERT_TRUE(artifact.ok()) << artifact.status();
   for (std::size_t i = 1; i < replicas.size(); ++i) {
