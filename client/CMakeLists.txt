@@ -14,6 +14,7 @@ foothold_strict(foothold_client)
 add_library(foothold_render STATIC
   render/html_page.cc
   render/kstep_figure.cc
+  render/kstep_gravity_figure.cc
   render/kstep_player.cc
   render/recovery_figure.cc
   render/recovery_map_figure.cc
@@ -26,11 +27,27 @@ target_link_libraries(foothold_render PUBLIC foothold_proto nlohmann_json::nlohm
                                              absl::statusor)
 foothold_strict(foothold_render)
 
-add_executable(foothold
+# What the CLI parses from people (arguments, files, batch lines): a library of its own so that
+# the fuzzers (tests/fuzz) run the same code. Header-only helpers shared with the core
+# (core/common/quote.h) come from the source root: nothing of the core is linked.
+add_library(foothold_cli_parsers STATIC
   cli/args.cc
+  cli/batch_line.cc
+  cli/json_text.cc
+  cli/recovery_query.cc
+  cli/text.cc)
+target_include_directories(foothold_cli_parsers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli
+                                                PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(foothold_cli_parsers PUBLIC foothold_proto nlohmann_json::nlohmann_json
+                                                  absl::status absl::statusor)
+foothold_strict(foothold_cli_parsers)
+
+add_executable(foothold
   cli/artifact_commands.cc
   cli/batch.cc
   cli/commands.cc
+  cli/gravity_commands.cc
+  cli/gravity_output.cc
   cli/main.cc
   cli/output.cc
   cli/output_file.cc
@@ -38,12 +55,10 @@ add_executable(foothold
   cli/progress.cc
   cli/recovery_commands.cc
   cli/recovery_output.cc
-  cli/json_text.cc
-  cli/recovery_query.cc
-  cli/simulation.cc
-  cli/text.cc)
-target_link_libraries(foothold PRIVATE foothold_client foothold_render nlohmann_json::nlohmann_json
-                                       Threads::Threads)
+  cli/simulation.cc)
+target_link_libraries(foothold PRIVATE foothold_cli_parsers foothold_client foothold_render
+                                       nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(foothold PRIVATE ${PROJECT_SOURCE_DIR})
 foothold_strict(foothold)
 
 # Package: headers, libraries, CLI, and footholdConfig.cmake.

@@ -13,6 +13,7 @@ packages=(
   libxml2-dev
   libssl-dev prometheus-cpp-dev
   python3 python3-yaml
+  clang-14 libclang-rt-14-dev llvm-14   # the fuzz preset: libFuzzer, sanitizers, symbolizer
 )
 
 missing=()

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/pim/build_check.h"
 #include "core/pim/build_estimate.h"
 #include "core/pim/builder.h"
 #include "core/statics/margin.h"
+#include "core/pim/roadmap_check.h"
 #include "server/fmt_absl.h"
 #include "server/validate.h"
 
@@ -40,7 +42,7 @@ int NumStates(const pim::Roadmap& map, int num_contacts) {
 
 absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& params,
                                                     const KindInputs& inputs,
-                                                    std::size_t max_bytes) {
+                                                    const MapLimits& limits) {
   if (absl::Status name = ValidateName("spec.recovery.robot", params.robot()); !name.ok()) {
     return name;
   }
@@ -71,9 +73,10 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
       return absl::InvalidArgumentError(fmt::format(
           "spec.recovery.build_limits: robot '{}' has no joint {}", spec.robot, Quote(joint)));
     }
-    if (!std::isfinite(limit) || limit <= 0) {
+    if (!(limit >= robot::kMinTorque && limit <= robot::kMaxTorque)) {
       return absl::InvalidArgumentError(fmt::format(
-          "spec.recovery.build_limits[{}] must be a finite number > 0, got {}", joint, limit));
+          "spec.recovery.build_limits[{}] must be in [{}, {}] Nm, got {}", joint,
+          robot::kMinTorque, robot::kMaxTorque, limit));
     }
     spec.build_limits[joint] = limit;
   }
@@ -87,13 +90,21 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
     }
     spec.stability_margin = m;
   }
-  // Before any record exists: a too-fine step is refused with the size it could reach.
-  if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model), max_bytes);
+  // The rest of what BuildRoadmap would refuse (the limits' spread), before any record exists.
+  if (absl::Status check = pim::CheckBuildParams(**model, surface, BuildParams(spec, **model));
+      !check.ok()) {
+    return absl::InvalidArgumentError(fmt::format("spec.recovery: {}", check.message()));
+  }
+  // Before any record exists: a too-fine step or too large a robot is refused with the size
+  // and time it could reach.
+  if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model),
+                                              limits.max_bytes, limits.max_build_seconds);
       !size.ok()) {
+    const bool slow = size.message().find("minute limit") != absl::string_view::npos;
     return absl::Status(size.code(),
                         fmt::format("spec.recovery.lattice_step: {}, or start footholdd with a "
-                                    "larger --map-max-mb",
-                                    size.message()));
+                                    "larger {}",
+                                    size.message(), slow ? "--map-max-minutes" : "--map-max-mb"));
   }
   return spec;
 }
@@ -162,11 +173,7 @@ absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoveryS
   if (!model.ok()) return model.status();
   absl::StatusOr<pim::Roadmap> roadmap = pim::Roadmap::Deserialize(blob);
   if (!roadmap.ok()) return roadmap.status();
-  if (roadmap->info().build_limits.size() != (*model)->num_joints()) {
-    return absl::DataLossError(fmt::format("stored map has {} build limits, robot '{}' {} joints",
-                                           roadmap->info().build_limits.size(), spec.robot,
-                                           (*model)->num_joints()));
-  }
+  if (absl::Status fits = pim::CheckRoadmapFits(*roadmap, **model); !fits.ok()) return fits;
   return RecoveryMap{*std::move(roadmap), *model, inputs.surface};
 }
 

@@ -2,6 +2,7 @@
 add_library(foothold_storage STATIC
   artifact.cc
   map_spec.cc
+  reserve.cc
   schema.cc
   sha256.cc
   sqlite.cc

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "client/render/kstep_figure.h"
+#include "client/render/kstep_gravity_figure.h"
 #include "client/render/kstep_player.h"
 #include "client/render/recovery_figure.h"
 #include "client/render/recovery_map_figure.h"
@@ -32,7 +33,8 @@ absl::StatusOr<render::KStepScene> KStepSceneOf(Context& ctx, const v1::MapRecor
                                                 const std::string& title) {
   absl::StatusOr<render::SurfaceShape> surface = FetchSurface(ctx, record.surface());
   if (!surface.ok()) return surface.status();
-  const v1::Disc& goal = record.spec().kstep().goal();
+  const v1::Disc& goal = record.spec().has_kstep_gravity() ? record.spec().kstep_gravity().goal()
+                                                           : record.spec().kstep().goal();
   return render::KStepScene{title, std::move(*surface), {goal.center().x(), goal.center().y()},
                             goal.radius()};
 }
@@ -137,6 +139,25 @@ absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files, con
                    render::KStepPlanHtml(*scene, drawn, dir), detail);
 }
 
+absl::Status WriteGravityPlanPictures(Context& ctx, const PictureFiles& files,
+                                      const std::string& map, Point2 start, Point2 velocity,
+                                      const v1::KStepGravityPlan& plan) {
+  if (!files.any()) return absl::OkStatus();
+  absl::StatusOr<v1::MapRecord> record = ctx.client->GetMap(map);
+  if (!record.ok()) return record.status();
+  absl::StatusOr<render::KStepScene> scene = KStepSceneOf(
+      ctx, *record,
+      "map '" + map + "' on " + record->surface() + ": from (" + Coord(start.x) + ", " +
+          Coord(start.y) + ") at (" + Coord(velocity.x) + ", " + Coord(velocity.y) + ") m/s");
+  if (!scene.ok()) return scene.status();
+  const render::Point s{start.x, start.y}, v{velocity.x, velocity.y};
+  const std::string detail = plan.feasible() ? std::to_string(plan.contacts()) + " contacts, " +
+                                                   std::to_string(plan.flights_size()) + " parabolas"
+                                             : "infeasible";
+  return WriteBoth(ctx, files, render::GravityPlanSvg(*scene, plan, s, v), detail,
+                   render::GravityPlanHtml(*scene, plan, s, v), detail);
+}
+
 int MapsRender(Context& ctx, const Args& args) {
   const std::string usage = "maps render NAME [--svg FILE] [--html FILE]";
   if (absl::Status s = Expect(args, 1, usage, {"svg", "html"}); !s.ok()) return UsageError(s);
@@ -156,6 +177,29 @@ int MapsRender(Context& ctx, const Args& args) {
     const std::string detail = std::to_string(exported->kstep().points_size()) + " surface points";
     written = WriteBoth(ctx, *files, render::KStepMapSvg(*scene, exported->kstep()), detail,
                         render::KStepMapHtml(*scene, exported->kstep()), detail);
+  } else if (exported->has_kstep_gravity()) {
+    // Drawn as the first kind's map: a point's colour is its best departure's k over every
+    // speed and arc.
+    const v1::KStepGravityExport& g = exported->kstep_gravity();
+    v1::KStepExport flat;
+    flat.mutable_params()->set_ds(g.params().ds());
+    if (g.params().has_theta_max_deg()) flat.mutable_params()->set_theta_max_deg(g.params().theta_max_deg());
+    *flat.mutable_params()->mutable_goal() = g.params().goal();
+    *flat.mutable_points() = g.points();
+    for (const v1::KStepGravityTrajectory& t : g.trajectories()) {
+      v1::KStepTrajectory* out = flat.add_trajectories();
+      out->set_from(t.from());
+      out->set_to(t.to());
+      if (t.has_k()) out->set_k(t.k());
+    }
+    absl::StatusOr<render::KStepScene> scene = KStepSceneOf(
+        ctx, exported->map(),
+        "map '" + name + "': k-step numbers on " + exported->map().surface() + " under gravity (best over " +
+            std::to_string(g.speeds_size()) + " speeds)");
+    if (!scene.ok()) return ReportError(scene.status());
+    const std::string detail = std::to_string(g.points_size()) + " surface points";
+    written = WriteBoth(ctx, *files, render::KStepMapSvg(*scene, flat), detail,
+                        render::KStepMapHtml(*scene, flat), detail);
   } else if (exported->has_recovery()) {
     const std::string title = "recovery map '" + name + "': vertices and edges per contact state";
     const std::string detail = std::to_string(exported->recovery().states_size()) +

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/quote.h"
 #include "core/geometry/primitives.h"
 #include "core/geometry/surface_json.h"
 
@@ -13,9 +14,12 @@ namespace foothold::geometry {
 namespace {
 
 constexpr int kMaxLoops = 1000;
-constexpr int kMaxVertices = 20000;     // over all loops: pairwise checks are quadratic
+// Over all loops. The simplicity checks are quadratic in it: 20 000 vertices took 16 s (one
+// surfaces-add RPC), 4 000 take under a second.
+constexpr int kMaxVertices = 4000;
 constexpr double kMaxCoordinate = 1e6;  // metres; beyond this doubles lose the precision we need
 constexpr double kMinFeature = 1e-6;    // shortest edge, smallest radius, narrowest gap
+constexpr double kMaxFriction = 10.0;   // a Coulomb coefficient; rubber on rubber is about 1-2
 
 std::string Where(int i) { return absl::StrCat("loops[", i, "]"); }
 
@@ -94,9 +98,9 @@ absl::Status CheckPolyline(const Loop& loop, const std::string& where) {
 
 absl::Status CheckLoop(const Loop& loop, int i) {
   const std::string where = Where(i);
-  if (!std::isfinite(loop.friction) || loop.friction < 0.0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(where, ".friction must be a finite number >= 0, got ", loop.friction));
+  if (!(loop.friction >= 0.0 && loop.friction <= kMaxFriction)) {
+    return absl::InvalidArgumentError(absl::StrCat(where, ".friction must be in [0, ", kMaxFriction,
+                                                   "], got ", loop.friction));
   }
   if (!std::isfinite(loop.theta_max_deg) || loop.theta_max_deg < 0.0 || loop.theta_max_deg >= 90.0) {
     return absl::InvalidArgumentError(absl::StrCat(
@@ -147,7 +151,7 @@ absl::StatusOr<Surface> MakeSurface(std::string name, std::vector<Loop> loops) {
         return std::isalnum(c) || c == '-' || c == '_' || c == '.';
       })) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "name must be 1-64 characters of letters, digits, '-', '_' or '.', got \"", name, "\""));
+        "name must be 1-64 characters of letters, digits, '-', '_' or '.', got ", QuoteText(name)));
   }
   if (loops.empty()) return absl::InvalidArgumentError("loops must not be empty");
   if (loops.size() > kMaxLoops) {

@@ -3,6 +3,7 @@ add_library(foothold_pim
   contact_state.cc
   torque_need.cc
   roadmap.cc
+  roadmap_check.cc
   sampling.cc
   placement.cc
   pose_check.cc
@@ -10,6 +11,7 @@ add_library(foothold_pim
   pseudo_inverse.cc
   balance.cc
   builder.cc
+  build_check.cc
   shard_codec.cc
   build_estimate.cc
   densify.cc

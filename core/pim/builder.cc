@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/kinematics/kinematics.h"
+#include "core/pim/build_check.h"
 #include "core/pim/build_work.h"
 
 namespace foothold::pim {
@@ -68,8 +69,8 @@ class Builder {
         options_(options),
         geometry_(model),
         poses_(model, surface, std::move(limits), params.stability_margin),
-        motions_(poses_, params.reach),
-        inverse_(poses_, geometry_, params.select, params.seed),
+        motions_(poses_, params.reach, options.cancel),
+        inverse_(poses_, geometry_, params.select, params.seed, options.cancel),
         straight_(IsStraightProfile(surface)),
         threads_(params.threads > 0 ? params.threads
                                     : std::max(1u, std::thread::hardware_concurrency())) {}
@@ -111,7 +112,7 @@ class Builder {
 };
 
 void Builder::SolveState(StateWork& work) const {
-  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling);
+  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling, options_.cancel);
   const std::vector<std::vector<Eigen::VectorXd>> solved = inverse_.Solve(work.samples);
   for (int i = 0; i < static_cast<int>(solved.size()); ++i) {
     for (const Eigen::VectorXd& q : solved[i]) {
@@ -134,7 +135,7 @@ void Builder::LatticeEdges(StateWork& work) const {
                  const Placement& b, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                  double shift) {
     LocalEdge e;
-    if (!motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
+    if (cancelled() || !motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
     e.from = from;
     e.to = to;
     e.kind = kind;
@@ -219,6 +220,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
     };
     std::vector<Partner> partners;
     for (int w = 0; w < count; ++w) {
+      if (w % 256 == 0 && cancelled()) return;
       // Pairs of transition vertices are checked once, from the lower index.
       if (w == u || (w >= first_transition && w < u)) continue;
       const Placement& pw = work.placements[w];
@@ -234,6 +236,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
       partners.resize(params_.transition_links);
     }
     for (const Partner& p : partners) {
+      if (cancelled()) return;
       const Placement& pw = work.placements[p.w];
       if (p.coordinate < 0) {
         LocalEdge e;
@@ -275,7 +278,9 @@ std::vector<StateWork> Builder::FreshWork() const {
 std::vector<std::size_t> Builder::SampleCounts() const {
   std::vector<std::size_t> sizes(num_states());
   for (int i = 0; i < num_states(); ++i) {
-    sizes[i] = SampleState(static_cast<ContactState>(i + 1), geometry_, surface_, params_.sampling).size();
+    if (cancelled()) break;  // the caller reports it
+    sizes[i] = SampleState(static_cast<ContactState>(i + 1), geometry_, surface_, params_.sampling,
+                           options_.cancel).size();
   }
   return sizes;
 }
@@ -286,6 +291,7 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
   const absl::Status cancelled_status = absl::CancelledError("recovery map build cancelled");
   // 1 + 2: every state on its own, the largest first.
   const std::vector<std::size_t> all_sizes = SampleCounts();
+  if (cancelled()) return cancelled_status;
   std::vector<std::size_t> sizes;
   for (int i : states) sizes.push_back(all_sizes[i]);
   std::vector<int> order = LongestFirst(sizes);
@@ -335,11 +341,7 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
 }
 
 absl::StatusOr<Roadmap> Builder::Run() {
-  const int n = model_.num_contacts();
-  if (n < 1 || n > kMaxContacts) {
-    return absl::InvalidArgumentError(absl::StrCat("the robot has ", n, " contact points; 1 to ",
-                                                   kMaxContacts, " are supported"));
-  }
+  // model_.num_contacts() is within [1, kMaxContacts]: CheckBuildParams.
   std::vector<StateWork> work = FreshWork();
   std::vector<std::vector<Transition>> found(num_states());
   std::vector<int> all(num_states());
@@ -539,36 +541,12 @@ Eigen::VectorXd TranslateAlong(const geometry::Surface& surface, const Eigen::Ve
 
 namespace {
 
-// The build limits to use, once the inputs are checked.
+// The build limits to use, once the inputs are checked (CheckBuildParams).
 absl::StatusOr<Eigen::VectorXd> CheckedLimits(const robot::RobotModel& model,
                                               const geometry::Surface& surface,
                                               const RecoveryBuildParams& params) {
-  if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
-    return absl::InvalidArgumentError(
-        "surface: a recovery map needs a single open ground profile ({\"profile\": ...})");
-  }
-  if (!(params.sampling.step > 0.0) || !std::isfinite(params.sampling.step)) {
-    return absl::InvalidArgumentError("lattice step must be a positive number of metres");
-  }
-  if (!(params.reach.resolution > 0.0) || !std::isfinite(params.reach.resolution)) {
-    return absl::InvalidArgumentError("resolution must be a positive number of metres");
-  }
-  if (!(params.stability_margin >= 0.0 && params.stability_margin <= statics::kMaxMargin)) {
-    return absl::InvalidArgumentError(absl::StrCat("stability margin must be in [0, ", statics::kMaxMargin,
-                                                   "] m, got ", params.stability_margin));
-  }
-  Eigen::VectorXd limits = params.build_limits.size() == 0 ? model.torque_limits() : params.build_limits;
-  if (limits.size() != model.num_joints()) {
-    return absl::InvalidArgumentError(absl::StrCat("build limits: expected ", model.num_joints(),
-                                                   " values, got ", limits.size()));
-  }
-  for (int j = 0; j < limits.size(); ++j) {
-    if (!(limits[j] > 0.0) || !std::isfinite(limits[j])) {
-      return absl::InvalidArgumentError(absl::StrCat("build limit of joint ", model.joints()[j].name,
-                                                     " must be positive and finite"));
-    }
-  }
-  return limits;
+  if (absl::Status valid = CheckBuildParams(model, surface, params); !valid.ok()) return valid;
+  return params.build_limits.size() == 0 ? model.torque_limits() : params.build_limits;
 }
 
 }  // namespace
@@ -592,10 +570,6 @@ absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model, const geo
   }
   absl::StatusOr<Eigen::VectorXd> limits = CheckedLimits(model, surface, params);
   if (!limits.ok()) return limits.status();
-  if (model.num_contacts() < 1 || model.num_contacts() > kMaxContacts) {
-    return absl::InvalidArgumentError(absl::StrCat("the robot has ", model.num_contacts(),
-                                                   " contact points; 1 to ", kMaxContacts, " are supported"));
-  }
   Builder builder(model, surface, params, options, *std::move(limits));
   absl::StatusOr<build::ShardPart> part = builder.RunShard(shard, num_shards);
   if (!part.ok()) return part.status();
@@ -608,10 +582,6 @@ absl::StatusOr<Roadmap> MergeShards(const robot::RobotModel& model, const geomet
                                     const RecoveryBuildOptions& options) {
   absl::StatusOr<Eigen::VectorXd> limits = CheckedLimits(model, surface, params);
   if (!limits.ok()) return limits.status();
-  if (model.num_contacts() < 1 || model.num_contacts() > kMaxContacts) {
-    return absl::InvalidArgumentError(absl::StrCat("the robot has ", model.num_contacts(),
-                                                   " contact points; 1 to ", kMaxContacts, " are supported"));
-  }
   std::vector<build::ShardPart> decoded;
   for (const std::string& bytes : parts) {
     absl::StatusOr<build::ShardPart> part = build::DecodeShardPart(bytes);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace foothold::pim {
 
@@ -88,12 +89,16 @@ bool IsStraightProfile(const geometry::Surface& surface) {
 
 std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, double d, int side) {
   const double length = surface.total_length();
+  if (!std::isfinite(s0) || !std::isfinite(d)) return std::nullopt;
   const Eigen::Vector2d p0 = surface.PointAt(s0).position;
   auto dist = [&](double s) { return (surface.PointAt(s).position - p0).norm(); };
   // March out until the chord reaches d (chords grow along a gently curved ground), then bisect.
+  // The march is counted, not trusted to end: it crosses the whole profile at most once.
   const double step = std::max(1e-3, d / 16.0);
+  const double marches = std::ceil(length / step) + 2.0;
   double inner = s0, outer = s0;
-  for (;;) {
+  for (double n = 0.0;; n += 1.0) {
+    if (n > marches) return std::nullopt;
     outer = inner + side * step;
     if (outer < 0.0 || outer > length) {
       outer = std::clamp(outer, 0.0, length);
@@ -120,8 +125,11 @@ struct Enumerator {
   double step = 0.0;
   bool straight = false;
   std::size_t limit = 0;
+  CancelFlag cancel = nullptr;
   std::vector<Sample> out;
   bool overflow = false;
+  bool stopped = false;
+  std::size_t visits = 0;
 
   Sample current;
 
@@ -134,7 +142,11 @@ struct Enumerator {
   }
 
   void Place(int i) {
-    if (overflow) return;
+    if (overflow || stopped) return;
+    if (++visits % 1024 == 0 && Cancelled(cancel)) {
+      stopped = true;
+      return;
+    }
     if (i == static_cast<int>(contacts.size())) {
       if (out.size() >= limit) {
         overflow = true;
@@ -192,14 +204,20 @@ struct Enumerator {
 }  // namespace
 
 std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geometry,
-                                const geometry::Surface& surface, const SamplingParams& params) {
+                                const geometry::Surface& surface, const SamplingParams& params,
+                                CancelFlag cancel) {
   const bool straight = IsStraightProfile(surface);
   for (double step = params.step;; step *= 2.0) {
+    // Once a lattice step spans the whole ground, a coarser one holds the same samples (the
+    // dependents' sides alone can outnumber max_per_state): these are the fewest there are.
+    const bool coarsest = step > surface.total_length();
     Enumerator e{geometry, surface, ActiveContacts(state)};
     e.origin = LatticeOrigin(surface, straight);
     e.step = step;
     e.straight = straight;
-    e.limit = static_cast<std::size_t>(params.max_per_state);
+    e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
+                       : static_cast<std::size_t>(params.max_per_state);
+    e.cancel = cancel;
     const std::size_t n = e.contacts.size();
     e.current.state = state;
     e.current.contacts = e.contacts;
@@ -209,7 +227,7 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
     e.current.step = step;
     if (straight && n > 0) e.current.s[0] = e.origin;
     e.Place(0);
-    if (!e.overflow) return std::move(e.out);
+    if (!e.overflow || e.stopped) return std::move(e.out);
   }
 }
 

@@ -13,7 +13,8 @@
 //    what keeps over-constrained states (lying flat: every link on the ground) exactly sampled.
 //  * Every other active contact is "sampled": s = s_anchor + k h over every integer k whose
 //    chord to each earlier active contact is within the chain's reach between them.
-//  * A state with more than `max_per_state` samples has its step doubled until it fits.
+//  * A state with more than `max_per_state` samples has its step doubled until it fits, or
+//    until the step spans the whole ground (its dependents alone may outnumber the limit).
 #ifndef FOOTHOLD_CORE_PIM_SAMPLING_H_
 #define FOOTHOLD_CORE_PIM_SAMPLING_H_
 
@@ -22,6 +23,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/common/cancel.h"
 #include "core/geometry/surface.h"
 #include "core/pim/contact_state.h"
 #include "core/robot/model.h"
@@ -65,15 +67,17 @@ class ContactGeometry {
 bool IsStraightProfile(const geometry::Surface& surface);
 
 // The point on the profile at chord distance d from arc length s0, going in direction `side`
-// (+1: increasing s), or nullopt past the profile's end.
+// (+1: increasing s), or nullopt past the profile's end (or when s0 or d is not finite).
 std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, double d, int side);
 
 // Arc length of the anchor's home on a straight profile (the lattice origin there).
 double AnchorHome(const geometry::Surface& surface);
 
-// Every sample of one contact state, in a deterministic order.
+// Every sample of one contact state, in a deterministic order. Once `cancel` is set it returns
+// early with some of them (the caller checks the flag).
 std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geometry,
-                                const geometry::Surface& surface, const SamplingParams& params);
+                                const geometry::Surface& surface, const SamplingParams& params,
+                                CancelFlag cancel = nullptr);
 
 // Lattice neighbours within one state's samples: those that differ by +1 or -1 in exactly one
 // sampled coordinate (same dependent sides).

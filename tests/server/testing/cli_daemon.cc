@@ -14,14 +14,16 @@ CliDaemon::CliDaemon(const std::string& tag, std::vector<std::string> daemon_arg
   daemon_ = std::make_unique<Daemon>(dir_.File("foothold.db"), dir_.path().string(), args_);
 }
 
-RunResult CliDaemon::Cli(std::vector<std::string> args, const std::string& input) const {
+RunResult CliDaemon::Cli(std::vector<std::string> args, const std::string& input,
+                         std::chrono::milliseconds timeout) const {
   args.insert(args.begin(), {FOOTHOLD_CLI_PATH, "--server", daemon_->address()});
-  return Run(args, input);
+  return Run(args, input, {}, timeout);
 }
 
-int CliDaemon::Restart() {
+int CliDaemon::Restart(const std::function<void()>& while_stopped) {
   const int code = daemon_->Stop(SIGTERM);
   daemon_.reset();  // its lock on the database must be gone first
+  if (while_stopped) while_stopped();
   daemon_ = std::make_unique<Daemon>(dir_.File("foothold.db"), dir_.path().string(), args_);
   return code;
 }
