@@ -1,0 +1,10 @@
+# builder/: foothold-build, a map build in one process without a daemon, written as a map
+# artifact (batch jobs, CI, a Kubernetes Job); the same build code as footholdd.
+if(NOT TARGET foothold_server)
+  return()
+endif()
+add_executable(foothold-build main.cc build_args.cc)
+target_include_directories(foothold-build PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(foothold-build PRIVATE foothold_server nlohmann_json::nlohmann_json)
+foothold_strict(foothold-build)
+install(TARGETS foothold-build RUNTIME DESTINATION bin)
