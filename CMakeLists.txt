@@ -36,6 +36,8 @@ find_package(urdfdom CONFIG REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 of map artifacts
+find_package(prometheus-cpp CONFIG REQUIRED)  # footholdd --metrics-listen
 find_package(spdlog REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 # Replay in a physics engine (sim/ only).
@@ -66,6 +68,7 @@ add_subdirectory(proto)
 add_subdirectory(sim)
 add_subdirectory(server)
 add_subdirectory(client)
+add_subdirectory(builder)
 if(FOOTHOLD_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

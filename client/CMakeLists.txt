@@ -43,6 +43,7 @@ target_link_libraries(foothold_cli_parsers PUBLIC foothold_proto nlohmann_json::
 foothold_strict(foothold_cli_parsers)
 
 add_executable(foothold
+  cli/artifact_commands.cc
   cli/batch.cc
   cli/commands.cc
   cli/gravity_commands.cc

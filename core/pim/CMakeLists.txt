@@ -12,6 +12,7 @@ add_library(foothold_pim
   balance.cc
   builder.cc
   build_check.cc
+  shard_codec.cc
   build_estimate.cc
   densify.cc
   frontier.cc
