@@ -50,7 +50,8 @@ add_executable(foothold
   cli/pictures.cc
   cli/progress.cc
   cli/recovery_commands.cc
-  cli/recovery_output.cc)
+  cli/recovery_output.cc
+  cli/simulation.cc)
 target_link_libraries(foothold PRIVATE foothold_cli_parsers foothold_client foothold_render
                                        nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(foothold PRIVATE ${PROJECT_SOURCE_DIR})

@@ -9,11 +9,13 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/kstep/array.h"
 #include "core/kstep/build_progress.h"
 #include "core/kstep/free_pairs.h"
 #include "core/kstep/map.h"
 #include "core/kstep/successor_index.h"
 #include "core/kstep/trajectory_set.h"
+#include "core/kstep/worker_team.h"
 
 namespace foothold::kstep::internal {
 
@@ -29,8 +31,9 @@ struct MapData {
   std::vector<int64_t> loop_counts;  // discretised points per loop (0 for profiles)
   std::vector<geometry::SurfacePoint> points;
   BounceLimits bounce;  // per point
+  FreePairs pairs;      // what Serialize stores (N(N-1)/16 bytes)
   TrajectorySet set;
-  std::vector<double> cost_to_go;  // exact; set.trajectories holds it rounded to float
+  Array<double> cost_to_go;  // exact; set.trajectories holds it rounded to float
   SuccessorIndex successors;
   int k_max = -1;
   int num_unreachable = 0;
@@ -52,9 +55,10 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
                                                         const MapParams& params,
                                                         std::size_t max_bytes);
 
-// Trajectory set, k-step assignment, successor index, from the free pairs.
-absl::Status CompleteMapData(MapData& data, const FreePairs& pairs, BuildProgress& progress,
-                             double begin, double end);
+// Trajectory set, k-step assignment, successor index, from the free pairs (kept in the map),
+// on the team.
+absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
+                             BuildProgress& progress, double begin, double end);
 
 }  // namespace foothold::kstep::internal
 

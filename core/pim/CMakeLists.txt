@@ -19,7 +19,10 @@ add_library(foothold_pim
   query.cc
   standing.cc
   steering.cc
-  named_poses.cc)
+  named_poses.cc
+  settle.cc
+  abilities.cc
+  recovery_query.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim

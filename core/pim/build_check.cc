@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/common/quote.h"
 #include "core/pim/contact_state.h"
+#include "core/statics/margin.h"
 
 static_assert(foothold::robot::kMaxContacts <= foothold::pim::kMaxContacts,
               "contact states are a bit mask of the robot's contacts");
@@ -77,6 +78,10 @@ absl::Status CheckBuildParams(const robot::RobotModel& model, const geometry::Su
                                                    " are supported"));
   }
   if (absl::Status s = Range("lattice step (m)", params.sampling.step, kMinLatticeStep, kMaxLatticeStep);
+      !s.ok()) {
+    return s;
+  }
+  if (absl::Status s = Range("stability margin (m)", params.stability_margin, 0.0, statics::kMaxMargin);
       !s.ok()) {
     return s;
   }

@@ -87,7 +87,7 @@ class Builder {
         params_(params),
         options_(options),
         geometry_(model),
-        poses_(model, surface, std::move(limits)),
+        poses_(model, surface, std::move(limits), params.stability_margin),
         motions_(poses_, params.reach, options.cancel),
         inverse_(poses_, geometry_, params.select, params.seed, options.cancel),
         straight_(IsStraightProfile(surface)),
@@ -429,6 +429,7 @@ absl::StatusOr<Roadmap> Builder::Run() {
     info.resolution = params_.reach.resolution;
     info.translation_invariant = straight_;
     info.seed = params_.seed;
+    info.stability_margin = params_.stability_margin;
     Progress(1.0, "done");
     return Roadmap(std::move(info), std::move(vertices), std::move(edges));
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -47,8 +48,12 @@ class RecoveryCliTest : public ::testing::Test {
   }
   // Every waypoint within the limits, in equilibrium-shaped output: named points, torques by
   // joint, a force per active contact.
-  static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit) {
+  static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit, double margin = 0.02) {
     ASSERT_TRUE(plan["feasible"].get<bool>()) << plan.dump().substr(0, 400);
+    // The map's margin (0.02 m by default), kept by every waypoint.
+    EXPECT_EQ(plan["stability_margin"], margin);
+    EXPECT_GE(plan["min_margin"].get<double>(), margin - 1e-9);
+    for (const json& w : plan["waypoints"]) EXPECT_GE(w["margin"].get<double>(), margin - 1e-9);
     EXPECT_GE(plan["contact_changes"].get<int>(), 3);
     ASSERT_GE(plan["waypoints"].size(), 2u);
     EXPECT_EQ(plan["states"].back(), "heel+toe");
@@ -96,9 +101,11 @@ json* RecoveryCliTest::build_ = nullptr;
 
 TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
   json robots = CliJson(Cli({"robots", "list", "--json"}));
-  ASSERT_EQ(robots["robots"].size(), 2u);
-  EXPECT_EQ(robots["robots"][1]["name"], "skeleton5-deep-knee");
-  const json& r = robots["robots"][0];
+  // By name: ankle6 (an ankle, other proportions), skeleton5, its deep-knee variant.
+  ASSERT_EQ(robots["robots"].size(), 3u);
+  EXPECT_EQ(robots["robots"][0]["name"], "ankle6");
+  EXPECT_EQ(robots["robots"][2]["name"], "skeleton5-deep-knee");
+  const json& r = robots["robots"][1];
   EXPECT_EQ(r["name"], "skeleton5");
   EXPECT_EQ(r["joints"], json(kJoints));
   EXPECT_EQ(r["contacts"], json(kContacts));
@@ -127,7 +134,37 @@ TEST_F(RecoveryCliTest, BadRobotsAreOneLineWithTheParsersMessage) {
   RunResult bad_contacts = Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", contacts});
   ExpectOneErrorLine(bad_contacts, 1, "no_such_link");
   ExpectOneErrorLine(Cli({"robots", "add", Deploy("robots/skeleton5.urdf")}), 2, "--contacts");
-  EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 2u);  // the defaults only
+  EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 3u);  // the defaults only
+}
+
+// Registering says what the robot can do: its fallen poses, and whether it can stand holding
+// the default margin under its own limits; one that cannot is registered with a warning.
+TEST_F(RecoveryCliTest, RobotsAddSaysWhichPosesExistAndWhetherItCanStand) {
+  json ankle = CliJson(Cli({"robots", "add", Deploy("robots/ankle6.urdf"), "--contacts",
+                            Deploy("robots/ankle6.contacts.json"), "--json"}));
+  EXPECT_EQ(ankle["fallen_poses"], json({"prone", "supine", "curled"}));
+  EXPECT_EQ(ankle["can_stand"], true);
+  RunResult text = Cli({"robots", "add", Deploy("robots/ankle6.urdf"), "--contacts", Deploy("robots/ankle6.contacts.json")});
+  EXPECT_EQ(text.exit_code, 0);
+  EXPECT_THAT(text.out, HasSubstr("fallen poses: prone, supine, curled"));
+  EXPECT_THAT(text.out, HasSubstr("it can stand"));
+  // skeleton5 with a 1 Nm hip cannot hold its torso up.
+  std::string urdf = testing::ReadFile(Deploy("robots/skeleton5.urdf"));
+  urdf.replace(urdf.find("<robot name=\"skeleton5\">"), 24, "<robot name=\"weak-hip5\">");
+  const std::size_t hip = urdf.find("<joint name=\"hip\"");
+  urdf.replace(urdf.find("effort=\"100\"", hip), 13, "effort=\"1\"");
+  std::string contacts = testing::ReadFile(Deploy("robots/skeleton5.contacts.json"));
+  contacts.replace(contacts.find("\"skeleton5\""), 11, "\"weak-hip5\"");
+  testing::WriteFile(env_->File("weak.urdf"), urdf);
+  testing::WriteFile(env_->File("weak.contacts.json"), contacts);
+  RunResult weak = Cli({"robots", "add", env_->File("weak.urdf"), "--contacts", env_->File("weak.contacts.json"), "--json"});
+  ASSERT_EQ(weak.exit_code, 0) << weak.err;
+  EXPECT_EQ(json::parse(weak.out)["can_stand"], false);
+  EXPECT_THAT(weak.err, HasSubstr("warning: robot 'weak-hip5' cannot stand"));
+  json listed = CliJson(Cli({"robots", "list", "--json"}));
+  bool found = false;
+  for (const json& r : listed["robots"]) found = found || r["name"] == "weak-hip5";
+  EXPECT_TRUE(found) << "a robot that cannot stand is still registered";
 }
 
 TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
@@ -169,6 +206,12 @@ TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
   ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "knee=-5"}),
                      1, "build_limits[knee]");
   ExpectOneErrorLine(build({"--robot", "skeleton5"}), 2, "--surface");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "-0.01"}),
+                     "stability_margin");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "0.3"}),
+                     "stability_margin");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "nan"}),
+                     "stability");
   // Nothing was recorded for the refused builds.
   for (const json& m : CliJson(Cli({"maps", "list", "--json"}))["maps"]) EXPECT_NE(m["name"], "bad");
 }
@@ -214,7 +257,8 @@ TEST_F(RecoveryCliTest, AWeakElbowIsAMaskOnTheSameMap) {
   EXPECT_EQ(plan["torque_limits"]["elbow"], 12.5);
 }
 
-// 3 Nm binds: the full-torque plan uses more at the elbow, the masked one finds another way.
+// 11 Nm binds: the full-torque plan uses more at the elbow (14 Nm), the masked one finds another
+// way. (With the 0.02 m margin the weakest elbow that plans on this map is 10.9 Nm.)
 TEST_F(RecoveryCliTest, ABindingMaskChangesThePlan) {
   auto max_elbow = [](const json& plan) {
     double m = 0;
@@ -222,11 +266,11 @@ TEST_F(RecoveryCliTest, ABindingMaskChangesThePlan) {
     return m;
   };
   json full = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
-  ASSERT_GT(max_elbow(full), 3.0);
+  ASSERT_GT(max_elbow(full), 11.0);
   json masked = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit",
-                          "elbow=3", "--json"}));
-  CheckPlanJson(masked, 3.0, 100.0);
-  EXPECT_LE(max_elbow(masked), 3.0 * (1 + 1e-9));
+                          "elbow=11", "--json"}));
+  CheckPlanJson(masked, 11.0, 100.0);
+  EXPECT_LE(max_elbow(masked), 11.0 * (1 + 1e-9));
 }
 
 // Too weak a hip to stand: an answer (exit 0) that says why, not an error.
@@ -271,15 +315,22 @@ TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
 // degrees; skeleton5's 150 allows no way up): a step-0.05 map built through the daemon plans
 // supine to standing at full torque, folding the knee past 150 degrees, every waypoint within
 // the limits; 40 Nm, below this map's frontier (47 Nm), is an honest "no path".
-TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobot) {
+// The deep-knee robot gets up from supine only on a margin-0 map, through a knife edge (its
+// centre of mass exactly over a support point on toe+hand; docs/margins.md): the user asks for
+// that map, sees the plan's margin of 0, and a query for a margin is refused naming it.
+TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobotOnlyWithoutAMargin) {
   RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5-deep-knee",
-                         "--surface", "flat", "--name", "deep-knee", "--step", "0.05", "--json"});
+                         "--surface", "flat", "--name", "deep-knee", "--step", "0.05",
+                         "--stability-margin", "0", "--json"});
   ASSERT_EQ(build.exit_code, 0) << build.err;
   json plan = CliJson(Cli({"plan", "--map", "deep-knee", "--start", "supine", "--json"}));
-  CheckPlanJson(plan, 100, 100);
+  CheckPlanJson(plan, 100, 100, 0.0);
+  EXPECT_LT(plan["min_margin"].get<double>(), 1e-6);
   double deepest_knee = 0;
   for (const json& w : plan["waypoints"]) deepest_knee = std::max(deepest_knee, w["q"][3].get<double>());
   EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
+  ExpectOneErrorLine(Cli({"plan", "--map", "deep-knee", "--start", "supine", "--stability-margin", "0.01"}),
+                     1, "stability_margin");
   std::vector<std::string> below = {"plan", "--map", "deep-knee", "--start", "supine", "--json"};
   for (const std::string& j : kJoints) {
     below.push_back("--torque-limit");
@@ -292,7 +343,9 @@ TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobot) {
 
 // The thesis's experiments (4.4), from prone on the one stored map, through the CLI: full
 // torque; the lowest uniform limit that plans (found by bisection over RPC); that limit with the
-// elbow at a quarter (a mask on the same map); and below it, a quick answer with the reason.
+// elbow at 40 % of it (a mask on the same map; with the 0.02 m margin the weakest elbow at the
+// frontier is a third of it, where without a margin a quarter planned); and below it, a quick
+// answer with the reason.
 TEST_F(RecoveryCliTest, ThesisExperimentsFromOneStoredMap) {
   auto uniform = [](double nm, double elbow) {
     std::vector<std::string> args = {"plan", "--map", "getup", "--start", "prone", "--json"};
@@ -313,8 +366,8 @@ TEST_F(RecoveryCliTest, ThesisExperimentsFromOneStoredMap) {
   EXPECT_LT(hi, 60.0);
   json frontier = CliJson(Cli(uniform(hi, hi)));
   CheckPlanJson(frontier, hi, hi);
-  json damaged = CliJson(Cli(uniform(hi, hi / 4)));
-  CheckPlanJson(damaged, hi / 4, hi);
+  json damaged = CliJson(Cli(uniform(hi, 0.4 * hi)));
+  CheckPlanJson(damaged, 0.4 * hi, hi);
   auto peak_elbow = [](const json& plan) {
     double m = 0;
     for (const json& w : plan["waypoints"]) m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
@@ -363,6 +416,122 @@ TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
   }
   testing::WriteFile(file, "[1, 2, 3]");
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", file}), 1, "7 values");
+}
+
+// MuJoCo through the CLI: `plan --simulate` replays the plan in footholdd; `simulate` replays a
+// saved plan JSON, so a user can change it (here: cut every limit to 10 Nm) and see it fail.
+TEST_F(RecoveryCliTest, PlansReplayInMuJoCo) {
+  json plan = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--simulate", "--json"}));
+  CheckPlanJson(plan, 100.0, 100.0);
+  ASSERT_TRUE(plan.contains("simulation"));
+  const json& sim = plan["simulation"];
+  EXPECT_TRUE(sim["ends_standing"].get<bool>()) << sim["summary"];
+  EXPECT_TRUE(sim["stays_standing"].get<bool>()) << sim["summary"];
+  EXPECT_FALSE(sim["fell"].get<bool>());
+  EXPECT_EQ(sim["waypoint_times"].size(), plan["waypoints"].size());
+  EXPECT_GT(sim["simulated_seconds"].get<double>(), sim["waypoint_times"].back().get<double>());
+  for (const std::string& j : kJoints) EXPECT_LE(sim["peak_torque"][j].get<double>(), 100.0 + 1e-6) << j;
+  ASSERT_FALSE(sim["samples"].empty());
+  EXPECT_EQ(sim["samples"][0]["q"].size(), 7u);
+  EXPECT_EQ(plan["upright_tolerance_deg"], 10.0);
+
+  const std::string saved = env_->File("plan.json");
+  json without = plan;
+  without.erase("simulation");
+  testing::WriteFile(saved, without.dump());
+  RunResult human = Cli({"simulate", "--map", "getup", "--plan", saved, "--html", env_->File("sim.html")});
+  EXPECT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_THAT(human.out, HasSubstr("in MuJoCo: stands"));
+  EXPECT_THAT(testing::ReadFile(env_->File("sim.html")), HasSubstr("simframe"));
+  json again = CliJson(Cli({"simulate", "--map", "getup", "--plan", saved, "--json"}));
+  EXPECT_TRUE(again["stays_standing"].get<bool>());
+  // MuJoCo is deterministic: the same plan (up to the JSON's 12 digits), the same replay.
+  EXPECT_EQ(again["worst_deviation"]["waypoint"], sim["worst_deviation"]["waypoint"]);
+  EXPECT_NEAR(again["worst_deviation"]["distance"].get<double>(),
+              sim["worst_deviation"]["distance"].get<double>(), 1e-4);
+
+  json weak = without;
+  for (const std::string& j : kJoints) weak["torque_limits"][j] = 10.0;
+  const std::string cut = env_->File("weak.json");
+  testing::WriteFile(cut, weak.dump());
+  json fell = CliJson(Cli({"simulate", "--map", "getup", "--plan", cut, "--json"}));
+  EXPECT_TRUE(fell["fell"].get<bool>()) << fell["summary"];
+  EXPECT_FALSE(fell["stays_standing"].get<bool>());
+  for (const std::string& j : kJoints) EXPECT_LE(fell["peak_torque"][j].get<double>(), 10.0 + 1e-6) << j;
+
+  // Bad plans name what is wrong; a missing file or map is exit 1, a malformed one 2.
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", env_->File("missing.json")}), 1,
+                     "missing.json");
+  ExpectOneErrorLine(Cli({"simulate", "--map", "nosuch", "--plan", saved}), 1, "nosuch");
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup"}), 2, "--plan");
+  json huge = without;
+  huge["waypoints"][3]["q"][2] = 1e308;
+  testing::WriteFile(cut, huge.dump());
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), 1, "waypoints[3].q[2]");
+  json infeasible = without;
+  infeasible["feasible"] = false;
+  testing::WriteFile(cut, infeasible.dump());
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), "feasible");
+  testing::WriteFile(cut, "{}");
+  ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", cut}), 2, "feasible");
+}
+
+// Margins and settling through the CLI: a query keeps the map's margin or asks for less; a start
+// or goal a few millimetres off the ground is settled and the answer says how far it moved;
+// beyond the tolerance, or with a bad tolerance or margin, one line naming the field. Batch
+// lines take the same keys.
+TEST_F(RecoveryCliTest, MarginsAndSettlingNameTheirFields) {
+  json less = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.01", "--json"}));
+  CheckPlanJson(less, 100, 100, 0.01);
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.05"}), 1,
+                     "stability_margin");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "-1"}), 1,
+                     "stability_margin");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--settle-tolerance", "0.5"}), 1,
+                     "settle");
+
+  json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
+  json q = prone["waypoints"][0]["q"];
+  q[1] = q[1].get<double>() + 0.005;  // 5 mm above the ground, as an estimator might report it
+  const std::string above = env_->File("above.json");
+  testing::WriteFile(above, json{{"q", q}}.dump());
+  json settled = CliJson(Cli({"plan", "--map", "getup", "--start", above, "--json"}));
+  CheckPlanJson(settled, 100, 100);
+  ASSERT_TRUE(settled.contains("start_settle"));
+  EXPECT_NEAR(settled["start_settle"]["max_move"].get<double>(), 0.005, 0.002);
+  RunResult human = Cli({"plan", "--map", "getup", "--start", above});
+  EXPECT_THAT(human.out, HasSubstr("start settled onto the ground"));
+
+  q[1] = q[1].get<double>() + 0.045;  // 5 cm above: beyond the default 2 cm
+  const std::string far = env_->File("far.json");
+  testing::WriteFile(far, json{{"q", q}}.dump());
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", far}), 1, "settle tolerance");
+  json wide = CliJson(Cli({"plan", "--map", "getup", "--start", far, "--settle-tolerance", "0.1", "--json"}));
+  EXPECT_TRUE(wide["feasible"].get<bool>());
+  EXPECT_NEAR(wide["start_settle"]["max_move"].get<double>(), 0.05, 0.01);
+
+  // A goal: the plan's own standing pose, 3 mm above the ground.
+  json stand = prone["waypoints"].back()["q"];
+  stand[1] = stand[1].get<double>() + 0.003;
+  const std::string goal = env_->File("goal-above.json");
+  testing::WriteFile(goal, json{{"q", stand}}.dump());
+  json to_goal = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
+  EXPECT_TRUE(to_goal["feasible"].get<bool>()) << to_goal.dump().substr(0, 300);
+  ASSERT_TRUE(to_goal.contains("goal_settle"));
+  EXPECT_NEAR(to_goal["goal_settle"]["max_move"].get<double>(), 0.003, 0.002);
+
+  const std::string lines = json{{"id", 1}, {"start", q}, {"settle_tolerance", 0.1}}.dump() + "\n" +
+                            json{{"id", 2}, {"start", q}}.dump() + "\n" +
+                            json{{"id", 3}, {"start", "prone"}, {"stability_margin", 0.5}}.dump() + "\n";
+  RunResult batch = Cli({"plan-batch", "--map", "getup", "-"}, lines);
+  EXPECT_EQ(batch.exit_code, 1);  // some lines failed
+  std::vector<json> answers;
+  std::istringstream out(batch.out);
+  for (std::string line; std::getline(out, line);) answers.push_back(json::parse(line));
+  ASSERT_EQ(answers.size(), 3u) << batch.out;
+  EXPECT_TRUE(answers[0]["feasible"].get<bool>()) << answers[0].dump().substr(0, 300);
+  EXPECT_THAT(answers[1]["error"].dump(), HasSubstr("settle tolerance"));
+  EXPECT_THAT(answers[2]["error"].dump(), HasSubstr("stability_margin"));
 }
 
 TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {

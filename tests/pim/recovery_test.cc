@@ -1,8 +1,9 @@
 // Recovery queries on a flat-ground map, every plan re-checked by an independent checker that
-// uses only kinematics: the static equation with the plan's own torques and forces, friction
-// cones, torque limits, contacts on the ground, no penetration, one contact change at a time,
-// and the stated resolution.
+// uses only kinematics (plan_checker.h): the static equation with the plan's own torques and
+// forces, friction cones, torque limits, contacts on the ground, no penetration, one contact
+// change at a time, the stated resolution and the stability margin.
 #include <algorithm>
+#include <time.h>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
 #include "core/pim/standing.h"
+#include "tests/pim/plan_checker.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::pim {
@@ -35,35 +37,35 @@ Eigen::VectorXd Prone(const robot::RobotModel& model, const geometry::Surface& g
   return q.ok() ? *q : Eigen::VectorXd::Zero(model.num_dofs());
 }
 
-TEST(NamedPoses, RestOnFlatAndInclinedGround) {
-  const robot::RobotModel model = LoadSkeleton5();
-  for (const std::string ground : {"flat", "incline10", "curved"}) {
-    const geometry::Surface g = LoadGround(ground);
-    const PoseChecker poses(model, g, model.torque_limits());
-    // Each pose rests on (at least) the contacts its layout puts on the ground.
-    const std::map<std::string, std::vector<std::string>> lying_on = {
-        {"prone", {"toe", "knee", "hip", "shoulder", "elbow", "hand"}},
-        {"supine", {"heel", "knee", "hip", "shoulder", "elbow", "hand"}},
-        {"curled", {"toe", "knee", "elbow", "hand"}}};
-    ASSERT_EQ(PoseNames().size(), lying_on.size());
-    for (const std::string& name : PoseNames()) {
-      absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, g, name);
-      if (ground == "curved" && name == "supine") {
-        // Measured: no layout of the supine pose (all contacts, or one or two off the ground)
-        // converges in the curved valley; the answer is an error that says so.
-        EXPECT_EQ(q.status().code(), absl::StatusCode::kFailedPrecondition) << q.status();
-        continue;
+// Fallen poses are derived from each robot's own chain (named_poses.h): skeleton5, its
+// deep-knee variant and ankle6 (an ankle, other proportions) lie on flat, inclined and curved
+// ground, on the contacts their layout puts down, and rest there.
+TEST(NamedPoses, EveryRobotLiesOnFlatInclinedAndCurvedGround) {
+  for (const std::string robot : {"skeleton5", "skeleton5-deep-knee", "ankle6"}) {
+    const robot::RobotModel model = LoadDeployRobot(robot);
+    for (const std::string ground : {"flat", "incline10", "curved"}) {
+      const geometry::Surface g = LoadGround(ground);
+      const PoseChecker poses(model, g, model.torque_limits());
+      // Each pose rests on (at least) the contacts its layout puts on the ground.
+      const std::map<std::string, std::vector<std::string>> lying_on = {
+          {"prone", {"toe", "knee", "hip", "shoulder", "elbow", "hand"}},
+          {"supine", {"heel", "hip", "shoulder", "elbow", "hand"}},
+          {"curled", {"toe", "knee", "elbow", "hand"}}};
+      ASSERT_EQ(PoseNames().size(), lying_on.size());
+      for (const std::string& name : PoseNames()) {
+        absl::StatusOr<Eigen::VectorXd> q = NamedPose(model, g, name);
+        ASSERT_TRUE(q.ok()) << robot << " " << ground << " " << name << ": " << q.status();
+        const ContactState touching = poses.Touching(*q);
+        int missing = 0;
+        for (const std::string& c : lying_on.at(name)) missing += !Has(touching, *model.FindContact(c));
+        // A curved ground may leave inner contacts off the ground (the knee cannot bend into a
+        // valley, the arm lies along the body instead of overhead); straight ones none.
+        EXPECT_LE(missing, ground == "curved" ? 3 : 0) << robot << " " << ground << " " << name;
+        EXPECT_TRUE(poses.Feasible(*q, touching)) << robot << " " << ground << " " << name;
       }
-      ASSERT_TRUE(q.ok()) << ground << " " << name << ": " << q.status();
-      const ContactState touching = poses.Touching(*q);
-      int missing = 0;
-      for (const std::string& c : lying_on.at(name)) missing += !Has(touching, *model.FindContact(c));
-      // A curved ground may leave inner contacts off the ground (the knee cannot bend into a
-      // valley); straight ones none.
-      EXPECT_LE(missing, ground == "curved" ? 2 : 0) << ground << " " << name;
-      EXPECT_TRUE(poses.Feasible(*q, touching)) << ground << " " << name;
     }
   }
+  const robot::RobotModel model = LoadSkeleton5();
   EXPECT_EQ(NamedPose(model, LoadGround("flat"), "sideways").status().code(), absl::StatusCode::kInvalidArgument);
   // A planar robot has no side to lie on: a clear error that names the nearest pose it has.
   const absl::Status side = NamedPose(model, LoadGround("flat"), "side").status();
@@ -71,59 +73,57 @@ TEST(NamedPoses, RestOnFlatAndInclinedGround) {
   EXPECT_NE(side.message().find("curled"), std::string_view::npos) << side;
 }
 
+// A robot whose parts have other names gets its standing goal from its chain: the feet on the
+// base link, the heaviest link upright, the contact nearest its origin as the height point.
+TEST(NamedPoses, AnyChainHasAStandingGoalAndFallenPoses) {
+  const robot::RobotModel s5 = LoadSkeleton5();
+  std::vector<robot::ContactPoint> contacts = s5.contacts();
+  std::vector<robot::Link> links = s5.links();
+  for (robot::ContactPoint& c : contacts) c.name = "p_" + c.name;
+  for (robot::Link& l : links) l.name = "l_" + l.name;
+  absl::StatusOr<robot::RobotModel> renamed =
+      robot::MakeRobotModel("renamed", links, s5.joints(), contacts, s5.default_friction());
+  ASSERT_TRUE(renamed.ok()) << renamed.status();
+  const absl::StatusOr<StandingGoal> generic = StandingFor(*renamed);
+  ASSERT_TRUE(generic.ok()) << generic.status();
+  const StandingGoal named = *StandingFor(s5);
+  EXPECT_EQ(generic->feet, named.feet);
+  EXPECT_EQ(generic->upright_link, named.upright_link);  // the torso is the heaviest link
+  EXPECT_EQ(generic->height_point, named.height_point);  // the hip sits at the torso's origin
+  EXPECT_DOUBLE_EQ(generic->min_height, named.min_height);
+  EXPECT_NEAR(named.min_height, 0.4, 1e-12);
+  for (const std::string& name : PoseNames()) {
+    absl::StatusOr<Eigen::VectorXd> a = NamedPose(*renamed, LoadGround("flat"), name);
+    absl::StatusOr<Eigen::VectorXd> b = NamedPose(s5, LoadGround("flat"), name);
+    ASSERT_TRUE(a.ok() && b.ok()) << name;
+    EXPECT_LT((*a - *b).norm(), 1e-9) << name << ": the names change nothing";
+  }
+  // A chain whose base holds one contact cannot stand: the poses say why.
+  std::vector<robot::ContactPoint> one_foot;
+  for (const robot::ContactPoint& c : contacts) {
+    if (c.name != "p_toe" && c.name != "p_knee") one_foot.push_back(c);
+  }
+  absl::StatusOr<robot::RobotModel> hopper =
+      robot::MakeRobotModel("hopper", links, s5.joints(), one_foot, s5.default_friction());
+  ASSERT_TRUE(hopper.ok());
+  const absl::Status none = NamedPose(*hopper, LoadGround("flat"), "prone").status();
+  EXPECT_EQ(none.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_NE(none.message().find("two contacts"), std::string_view::npos) << none;
+}
+
+// The independent checker (plan_checker.h) with the standing goal of skeleton5 and the map's
+// default stability margin.
 void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const geometry::Surface& ground,
                const Eigen::VectorXd& start, const Eigen::VectorXd& limits, double resolution,
-               double upright_tolerance = 10.0 * std::numbers::pi / 180.0) {
-  ASSERT_TRUE(plan.feasible) << plan.reason;
-  ASSERT_GE(plan.waypoints.size(), 2u);
-  for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
-    const Waypoint& a = plan.waypoints[i - 1];
-    const Waypoint& b = plan.waypoints[i];
-    EXPECT_TRUE(a.state != b.state || (a.q - b.q).norm() > 0.0) << "waypoint " << i << " repeats the one before";
-  }
-  const PoseChecker poses(model, ground, limits);
-  EXPECT_LT(poses.Travel(plan.waypoints.front().q, start), 1e-9);
-  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
-    const Waypoint& w = plan.waypoints[i];
-    const kinematics::Kinematics k(model, w.q);
-    // G(q) = tau + sum J^T f, with the plan's own numbers.
-    Eigen::VectorXd residual = k.GravityVector();
-    residual.tail(model.num_joints()) -= w.torque;
-    ASSERT_EQ(w.contacts, ActiveContacts(w.state));
-    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
-      residual -= k.ContactJacobian(w.contacts[c]).transpose() * w.forces[c];
-      const geometry::SurfacePoint p = ground.ClosestPoint(k.ContactPosition(w.contacts[c]));
-      EXPECT_LT((p.position - k.ContactPosition(w.contacts[c])).norm(), 1e-6) << "waypoint " << i;
-      const double fn = w.forces[c].dot(p.normal), ft = w.forces[c].dot(p.tangent);
-      EXPECT_GE(fn, -1e-6) << "waypoint " << i << ": the ground pulls";
-      EXPECT_LE(std::abs(ft), ground.friction(p.loop) * fn + 1e-6) << "waypoint " << i << ": outside the cone";
-    }
-    EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-6) << "waypoint " << i << " is not in equilibrium";
-    for (int j = 0; j < model.num_joints(); ++j) {
-      EXPECT_LE(std::abs(w.torque[j]), limits[j] * (1 + 1e-9) + 1e-9) << "waypoint " << i << " joint " << j;
-    }
-    std::vector<int> touching;
-    for (int c = 0; c < model.num_contacts(); ++c) {
-      if (std::abs(ground.SignedDistance(k.ContactPosition(c))) <= 1e-6) touching.push_back(c);
-    }
-    const ik::BodyCheck body = ik::CheckBodyAgainstSurface(k, ground, touching, 1e-6);
-    EXPECT_TRUE(body.ok) << "waypoint " << i << ": " << body.reason;
-    if (i == 0) continue;
-    const Waypoint& prev = plan.waypoints[i - 1];
-    if (prev.state == w.state) {
-      EXPECT_LE(poses.Travel(prev.q, w.q), resolution * (1 + 1e-9)) << "waypoint " << i;
-    } else {
-      EXPECT_EQ(NumActive(prev.state ^ w.state), 1) << "waypoint " << i << " changes two contacts";
-      EXPECT_LT(poses.Travel(prev.q, w.q), 1e-9) << "a contact changes while moving";
-    }
-  }
-  // It ends standing: feet only, torso upright, hip up.
-  const Waypoint& last = plan.waypoints.back();
-  const kinematics::Kinematics k(model, last.q);
-  EXPECT_EQ(last.state, (1u << 0) | (1u << 1));
-  const int torso = *model.FindLink("torso");
-  EXPECT_LE(std::abs(std::remainder(k.link_frame(torso).angle, 2 * std::numbers::pi)), upright_tolerance + 1e-12);
-  EXPECT_GE(ground.SignedDistance(k.ContactPosition(3)), 0.4);
+               double upright_tolerance = 10.0 * std::numbers::pi / 180.0,
+               double margin = statics::kDefaultMargin) {
+  PlanClaims claims;
+  claims.limits = limits;
+  claims.resolution = resolution;
+  claims.margin = margin;
+  claims.standing = *StandingFor(model);
+  claims.standing.upright_tolerance = upright_tolerance;
+  ExpectValidPlan(plan, model, ground, start, claims);
 }
 
 class RecoveryOnFlat : public ::testing::Test {
@@ -189,10 +189,11 @@ TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAl
   EXPECT_GT(f->fraction, 0.1);
   EXPECT_LT(f->fraction, 0.6);
   CheckPlan(f->at, *model_, *flat_, prone, f->limits, 0.02);
-  // At the frontier some waypoint needs (nearly) all of its joint's limit: otherwise a lower
-  // limit would have planned too.
-  const Waypoint& worst = f->at.waypoints[f->bottleneck_waypoint];
-  EXPECT_GT(std::abs(worst.torque[f->bottleneck_joint]) / f->limits[f->bottleneck_joint], 1.0 - 2 * tolerance / f->fraction);
+  // At the frontier some waypoint needs (nearly) all of its joint's limit to hold the margin:
+  // otherwise a lower limit would have planned too.
+  ASSERT_GE(f->bottleneck_joint, 0);
+  EXPECT_GT(f->bottleneck_ratio, 1.0 - 2 * tolerance / f->fraction);
+  EXPECT_LE(f->bottleneck_ratio, 1.0 + 1e-9);
   // Just below: no plan, and the reason says which part failed.
   EXPECT_FALSE(f->below.feasible);
   EXPECT_EQ(f->below.failure, Failure::kNoPath) << f->below.reason;
@@ -200,10 +201,21 @@ TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAl
   ASSERT_TRUE(lower.ok());
   EXPECT_FALSE(lower->feasible);
 
-  // The damaged elbow: a quarter of the frontier, from the same map. The plan may need more of
-  // the other joints but holds the elbow within its quarter.
+  // The damaged elbow, from the same map: the weakest elbow that still plans with the other
+  // joints at the frontier (bisection on the planner). The plan may need more of the other
+  // joints but holds the elbow within its limit. Measured on this map: 10.4 Nm, a third of the
+  // frontier, with the 0.02 m margin (1.4 Nm without a margin: the margin costs the elbow most).
+  double elbow_ok = f->limits[3], elbow_fails = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    Eigen::VectorXd probe = f->limits;
+    probe[3] = 0.5 * (elbow_ok + elbow_fails);
+    absl::StatusOr<RecoveryPlan> p = Plan(prone, probe);
+    ASSERT_TRUE(p.ok()) << p.status();
+    (p->feasible ? elbow_ok : elbow_fails) = probe[3];
+  }
+  EXPECT_LT(elbow_ok, 0.5 * f->limits[3]) << "masking should let a much weaker elbow plan";
   Eigen::VectorXd weak = f->limits;
-  weak[3] /= 4.0;
+  weak[3] = elbow_ok;
   absl::StatusOr<RecoveryPlan> damaged = Plan(prone, weak);
   ASSERT_TRUE(damaged.ok()) << damaged.status();
   CheckPlan(*damaged, *model_, *flat_, prone, weak, 0.02);
@@ -256,6 +268,13 @@ TEST_F(RecoveryOnFlat, CurledGetsUpAndSupineFindsNoPath) {
 
 // Onboard callers have deadlines: a deadline that passes is DEADLINE_EXCEEDED, never an
 // "infeasible" answer (a steering cut short proves nothing), and the query stops soon after it.
+// CPU time of the calling thread: what a call did, whatever else the machine ran meanwhile.
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
 TEST_F(RecoveryOnFlat, APassedDeadlineIsAnErrorNotAnAnswer) {
   const Eigen::VectorXd prone = Prone(*model_, *flat_);
   const RecoveryPlanner planner(*map_, *model_, *flat_);
@@ -263,17 +282,30 @@ TEST_F(RecoveryOnFlat, APassedDeadlineIsAnErrorNotAnAnswer) {
   q.deadline = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
   absl::StatusOr<RecoveryPlan> late = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
   EXPECT_EQ(late.status().code(), absl::StatusCode::kDeadlineExceeded) << late.status();
+  // What a whole plan costs, to compare the late answers with (CPU time, so that a loaded
+  // machine descheduling the thread does not count).
+  double full = INFINITY;
+  for (int i = 0; i < 3; ++i) {
+    const double c0 = ThreadCpuSeconds();
+    ASSERT_TRUE(planner.Plan(prone, std::nullopt, *StandingFor(*model_), QueryParams{}).ok());
+    full = std::min(full, ThreadCpuSeconds() - c0);
+  }
+  int late_answers = 0;
   for (int i = 0; i < 20; ++i) {
     q.deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(50 * i);
+    const double c0 = ThreadCpuSeconds();
     absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
-    const auto after = std::chrono::steady_clock::now() - *q.deadline;
+    const double cpu = ThreadCpuSeconds() - c0;
     if (plan.ok()) {
       EXPECT_TRUE(plan->feasible) << plan->reason;  // in time: the real answer
     } else {
+      ++late_answers;
       EXPECT_EQ(plan.status().code(), absl::StatusCode::kDeadlineExceeded) << plan.status();
-      EXPECT_LT(after, std::chrono::milliseconds(20));  // polled between steps, not at the end
+      // Polled between steps, not at the end: a late answer stops well before a whole plan's work.
+      EXPECT_LT(cpu, 0.8 * full) << "whole plan " << full << " s";
     }
   }
+  EXPECT_GT(late_answers, 0);
 }
 
 TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
@@ -383,25 +415,48 @@ TEST(Recovery, ProneGetsUpOnTheIncline) {
   ExpectProneGetsUp(world, standing);
 }
 
+// The smallest margin a plan holds before its last contact state (standing), m.
+double TightestBeforeStanding(const RecoveryPlan& plan) {
+  double tightest = INFINITY;
+  for (const Waypoint& w : plan.waypoints) {
+    if (w.state != plan.waypoints.back().state) tightest = std::min(tightest, w.margin);
+  }
+  return tightest;
+}
+
 // The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
-// invariance, so the anchor runs over the whole profile): prone and curled in the middle valley
-// get up, moving to where the valley is flat enough to stand upright (measured: step 0.3,
-// 15 251 vertices, 94 s to build on 2 threads). Off the lattice, a start must slide onto it;
-// of perturbed prone starts 29 of 40 plan (13 of 40 before steering tried the vertex's posture
-// first and 32 vertices instead of 8); the rest lie on toe+knee+hip+hand and no slide reaches
-// a vertex of that state or of one with a contact fewer.
-TEST(Recovery, ProneAndCurledGetUpOnCurvedGround) {
-  const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample);
+// invariance, so the anchor runs over the whole profile). Measured (docs/margins.md): at step
+// 0.3 the map that keeps the 0.02 m margin (14 390 vertices) has no way up from prone or
+// curled, nor at 0.01 m. The margin-0 map of the same lattice (14 864 vertices, ~4 min to build
+// on 2 busy threads) plans, and shows why the margins refuse: its plans move from the valley to
+// where it is flat enough to stand through poses that hold less than a millimetre (0.05-0.3 mm
+// on toe+hand and toe+elbow+hand), poses a robot cannot hold. This test keeps the curved
+// ground's machinery honest on the margin-0 map (anchors over the profile, sliding starts) and
+// asserts that knife edge; the margin map's "no" costs 16 minutes and is not rebuilt in CI.
+// Off the lattice, a start must slide onto it; of perturbed prone starts 29 of 40 planned
+// before margins existed; the rest lie on toe+knee+hip+hand and no slide reaches a vertex of
+// that state or of one with a contact fewer.
+TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
+  const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample, /*margin=*/0.0);
   EXPECT_FALSE(world.map.info().translation_invariant);
+  EXPECT_EQ(world.map.info().stability_margin, 0.0);
   const StandingGoal standing = *StandingFor(world.model);
-  ExpectProneGetsUp(world, standing);
-  const Eigen::VectorXd curled = *NamedPose(world.model, world.ground, "curled");
   QueryParams q;
   q.limits = Eigen::VectorXd::Constant(4, 100.0);
   const RecoveryPlanner planner(world.map, world.model, world.ground);
-  absl::StatusOr<RecoveryPlan> plan = planner.Plan(curled, std::nullopt, standing, q);
-  ASSERT_TRUE(plan.ok()) << plan.status();
-  CheckPlan(*plan, world.model, world.ground, curled, q.limits, 0.02);
+  for (const std::string pose : {"prone", "curled"}) {
+    const Eigen::VectorXd start = *NamedPose(world.model, world.ground, pose);
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
+    ASSERT_TRUE(plan.ok()) << plan.status();
+    ASSERT_TRUE(plan->feasible) << pose << ": " << plan->reason;
+    CheckPlan(*plan, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance, 0.0);
+    EXPECT_LT(TightestBeforeStanding(*plan), 0.001) << pose;
+  }
+  // A margin the map was not built for is refused, not approximated.
+  QueryParams with_margin = q;
+  with_margin.stability_margin = 0.02;
+  EXPECT_EQ(planner.Plan(Prone(world.model, world.ground), std::nullopt, standing, with_margin).status().code(),
+            absl::StatusCode::kInvalidArgument);
 
   const std::vector<Eigen::VectorXd> starts =
       PerturbedProneStarts(world.model, world.ground, Prone(world.model, world.ground), 40, 2026);
@@ -412,23 +467,25 @@ TEST(Recovery, ProneAndCurledGetUpOnCurvedGround) {
     ASSERT_TRUE(p.ok()) << p.status();
     if (!p->feasible) continue;
     ++planned;
-    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02);
+    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance, 0.0);
   }
-  std::cout << "curved ground, perturbed prone starts: " << planned << " of 40 planned\n";
+  std::cout << "curved ground, margin 0, perturbed prone starts: " << planned << " of 40 planned\n";
   EXPECT_GE(planned, 28);
 }
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same
 // skeleton with the knee folding to 170 degrees (deploy/robots/skeleton5-deep-knee) gets up on a
-// step-0.05 map: it bridges up, props itself on the forearm, kneels sitting back on its heels
-// and stands. The plan folds the knee past skeleton5's 150 degrees, which is why the
-// human-like robot cannot follow it. Measured: 16 contact changes, 9 ms; about 10 000 vertices
-// built in 22 s on 2 threads.
-TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170Degrees) {
+// step-0.05 map without a margin: it bridges up, props itself on the forearm, kneels sitting
+// back on its heels and stands, folding the knee past skeleton5's 150 degrees. That way passes
+// a knife edge: on toe+hand, its centre of mass exactly over a support point (margin 1e-14 m),
+// so with any margin (0.01 and 0.02 m measured, docs/margins.md) this lattice has no way up
+// from supine. Measured at margin 0: 16 contact changes; about 10 000 vertices built in 32 s.
+TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170DegreesOnlyThroughAKnifeEdge) {
   const robot::RobotModel model = LoadDeployRobot("skeleton5-deep-knee");
   const geometry::Surface flat = LoadGround("flat");
   RecoveryBuildParams params;
   params.sampling.step = 0.05;
+  params.stability_margin = 0.0;
   params.threads = 2;
   absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params);
   ASSERT_TRUE(map.ok()) << map.status();
@@ -439,10 +496,11 @@ TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170Degrees) {
       RecoveryPlanner(*map, model, flat).Plan(supine, std::nullopt, *StandingFor(model), q);
   ASSERT_TRUE(plan.ok()) << plan.status();
   ASSERT_TRUE(plan->feasible) << plan->reason;
-  CheckPlan(*plan, model, flat, supine, q.limits, 0.02);
+  CheckPlan(*plan, model, flat, supine, q.limits, 0.02, 10.0 * std::numbers::pi / 180.0, 0.0);
   double deepest_knee = 0.0;
   for (const Waypoint& w : plan->waypoints) deepest_knee = std::max(deepest_knee, w.q[robot::kBaseDofs]);
   EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
+  EXPECT_LT(TightestBeforeStanding(*plan), 1e-6);
 }
 
 }  // namespace

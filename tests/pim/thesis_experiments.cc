@@ -16,6 +16,9 @@
 #include <numbers>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include "core/pim/builder.h"
@@ -58,6 +61,21 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
     std::cout << " " << model.joints()[j].name << " " << std::setprecision(3) << lo * 180 / std::numbers::pi
               << ".." << hi * 180 / std::numbers::pi;
   }
+  // Where the plan is closest to tipping: its smallest margin (m), overall and before the
+  // final contact state (standing), to compare across margins.
+  auto tightest = [&](bool before_end) {
+    std::optional<std::size_t> at;
+    for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
+      if (before_end && plan.waypoints[i].state == plan.waypoints.back().state) continue;
+      if (!at || plan.waypoints[i].margin < plan.waypoints[*at].margin) at = i;
+    }
+    if (!at) return std::string("-");
+    std::ostringstream out;
+    out << std::setprecision(3) << plan.waypoints[*at].margin << " m at waypoint " << *at << " ["
+        << StateName(plan.waypoints[*at].state, ContactNames(model)) << "]";
+    return out.str();
+  };
+  std::cout << "\n    smallest margin " << tightest(false) << "; before standing " << tightest(true);
   std::cout << "\n    states:";
   for (ContactState s : plan.states) std::cout << " [" << StateName(s, ContactNames(model)) << "]";
   std::cout << "\n";
@@ -79,6 +97,8 @@ int main(int argc, char** argv) {
   RecoveryBuildParams params;
   params.sampling.step = argc > 2 ? std::atof(argv[2]) : 0.2;
   if (argc > 3) params.select.per_sample = std::atoi(argv[3]);
+  // PIM_MARGIN=M: the map's stability margin in metres (default statics::kDefaultMargin).
+  if (const char* m = std::getenv("PIM_MARGIN")) params.stability_margin = std::atof(m);
   params.threads = 2;
   const auto t0 = std::chrono::steady_clock::now();
   // PIM_CACHE=FILE: load the map from FILE if it is there, else build it and save it there.
@@ -96,7 +116,8 @@ int main(int argc, char** argv) {
     std::cerr << map.status() << "\n";
     return 1;
   }
-  std::cout << ground_name << ", step " << params.sampling.step << ": " << map->vertices().size()
+  std::cout << ground_name << ", step " << params.sampling.step << ", margin "
+            << map->info().stability_margin << " m: " << map->vertices().size()
             << " vertices, " << map->edges().size() << " edges, built in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   const RecoveryPlanner planner(*map, model, ground);
@@ -127,6 +148,39 @@ int main(int argc, char** argv) {
     std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
               << not_steerable << " not steerable\n";
   }
+  // PIM_SETTLE=N: N starts per fallen pose as a state estimator reports them (height off by up
+  // to 1 cm, every joint by up to PIM_SETTLE_DEG degrees, default 3), at three settle tolerances.
+  if (const char* n = std::getenv("PIM_SETTLE")) {
+    const double deg = std::getenv("PIM_SETTLE_DEG") ? std::atof(std::getenv("PIM_SETTLE_DEG")) : 3.0;
+    for (const std::string& name : PoseNames()) {
+      absl::StatusOr<Eigen::VectorXd> fallen = NamedPose(model, ground, name);
+      if (!fallen.ok()) continue;
+      for (const double tolerance : {0.02, 0.05, 0.1}) {
+        std::mt19937 rng(10);
+        std::uniform_real_distribution<double> unit(-1.0, 1.0);
+        int settled = 0, planned = 0, refused = 0;
+        double worst_move = 0.0;
+        for (int i = 0; i < std::atoi(n); ++i) {
+          Eigen::VectorXd q = *fallen;
+          q[1] += 0.01 * unit(rng);
+          for (int d = robot::kBaseDofs; d < q.size(); ++d) q[d] += deg * std::numbers::pi / 180 * unit(rng);
+          QueryParams query = BaseQuery();
+          query.settle_tolerance = tolerance;
+          absl::StatusOr<RecoveryPlan> plan = planner.Plan(q, std::nullopt, standing, query);
+          if (!plan.ok()) {
+            ++refused;
+            continue;
+          }
+          ++settled;
+          worst_move = std::max(worst_move, plan->start_settle.max_move);
+          planned += plan->feasible;
+        }
+        std::cout << name << " +-1 cm, +-" << deg << " deg, settle tolerance " << tolerance << " m: " << settled
+                  << " settle (largest move " << std::setprecision(3) << worst_move << " m), " << planned
+                  << " plan, " << refused << " refused\n";
+      }
+    }
+  }
   for (const std::string& name : PoseNames()) {
     absl::StatusOr<Eigen::VectorXd> start = NamedPose(model, ground, name);
     std::cout << name << ":\n";
@@ -155,7 +209,9 @@ int main(int argc, char** argv) {
     std::cout << "  frontier " << std::setprecision(4) << frontier->limits[0] << " Nm (" << frontier->probes
               << " queries, " << std::setprecision(3) << fms << " ms); bottleneck: "
               << model.joints()[frontier->bottleneck_joint].name << " at "
-              << std::setprecision(3) << std::abs(worst.torque[frontier->bottleneck_joint]) << " Nm in ["
+              << std::setprecision(3) << frontier->bottleneck_ratio << " of its limit holding the "
+              << frontier->at.stability_margin << " m margin (" << std::abs(worst.torque[frontier->bottleneck_joint])
+              << " Nm undisplaced) in ["
               << StateName(worst.state, ContactNames(model)) << "], waypoint " << frontier->bottleneck_waypoint
               << " of " << frontier->at.waypoints.size() << "\n";
     timed(frontier->limits, "at the frontier");
@@ -170,14 +226,21 @@ int main(int argc, char** argv) {
       absl::StatusOr<RecoveryPlan> p = planner.Plan(*start, std::nullopt, standing, q);
       return p.ok() && p->feasible;
     };
-    double weak_ok = frontier->limits[3], weak_fails = 0.0;
-    while (weak_ok - weak_fails > 0.01 * frontier->limits[3]) {
-      Eigen::VectorXd probe = frontier->limits;
-      probe[3] = 0.5 * (weak_ok + weak_fails);
-      (plans(probe) ? weak_ok : weak_fails) = probe[3];
-    }
-    weak[3] = weak_ok;
-    timed(weak, "frontier, weakest elbow " + std::to_string(weak_ok).substr(0, 5) + " Nm");
+    // The weakest elbow that plans with the other joints at `others` (bisection, 1 %).
+    auto weakest_elbow = [&](const Eigen::VectorXd& others) {
+      double ok = others[3], fails = 0.0;
+      while (ok - fails > 0.01 * others[3]) {
+        Eigen::VectorXd probe = others;
+        probe[3] = 0.5 * (ok + fails);
+        (plans(probe) ? ok : fails) = probe[3];
+      }
+      return ok;
+    };
+    weak[3] = weakest_elbow(frontier->limits);
+    timed(weak, "frontier, weakest elbow " + std::to_string(weak[3]).substr(0, 5) + " Nm");
+    Eigen::VectorXd weak_at_build = build;
+    weak_at_build[3] = weakest_elbow(build);
+    timed(weak_at_build, "100 Nm, weakest elbow " + std::to_string(weak_at_build[3]).substr(0, 5) + " Nm");
     Eigen::VectorXd weak_elbow = build;
     weak_elbow[3] /= 4.0;
     timed(weak_elbow, "100 Nm, elbow at 25 Nm");

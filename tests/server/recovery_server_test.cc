@@ -68,10 +68,11 @@ TEST_F(RecoveryServerTest, RobotRegistry) {
   EXPECT_EQ(spaced->robot().content_hash(), robot->content_hash());
   absl::StatusOr<std::vector<v1::Robot>> list = c->ListRobots();
   ASSERT_TRUE(list.ok());
-  ASSERT_EQ(list->size(), 2u);
-  EXPECT_EQ((*list)[0].name(), "skeleton5");
-  EXPECT_EQ((*list)[1].name(), "skeleton5-deep-knee");  // the supine experiments' robot
-  EXPECT_NE((*list)[1].content_hash(), robot->content_hash());
+  ASSERT_EQ(list->size(), 3u);
+  EXPECT_EQ((*list)[0].name(), "ankle6");               // a robot with an ankle
+  EXPECT_EQ((*list)[1].name(), "skeleton5");
+  EXPECT_EQ((*list)[2].name(), "skeleton5-deep-knee");  // the supine experiments' robot
+  EXPECT_NE((*list)[2].content_hash(), robot->content_hash());
 }
 
 TEST_F(RecoveryServerTest, AddRobotNeedsTheToken) {
@@ -115,7 +116,8 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
     v1::PlanRequest request;
     request.set_map("getup");
     request.mutable_recovery()->set_start_named("prone");
-    const double elbow = 3.0 + 97.0 * (i % 50) / 49.0;
+    // From 11 Nm: with the 0.02 m margin the weakest elbow that plans on this map is 10.9 Nm.
+    const double elbow = 11.0 + 89.0 * (i % 50) / 49.0;
     (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = elbow;
     const auto t0 = std::chrono::steady_clock::now();
     absl::StatusOr<v1::PlanResponse> plan = c->Plan(request);
@@ -132,7 +134,7 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   EXPECT_EQ(feasible, n);
   std::sort(ms.begin(), ms.end());
   const double median = ms[n / 2], p99 = ms[(n * 99) / 100];
-  std::cout << "masked replan over RPC (prone, elbow 3..100 Nm, " << n << " plans): median "
+  std::cout << "masked replan over RPC (prone, elbow 11..100 Nm, " << n << " plans): median "
             << median << " ms, p99 " << p99 << " ms\n";
   EXPECT_LT(p99, 2000.0);
 
@@ -160,7 +162,7 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
         v1::PlanRequest request;
         request.set_map("getup");
         request.mutable_recovery()->set_start_named("prone");
-        (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = 3.0 + (k * each + i) % 97;
+        (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = 11.0 + (k * each + i) % 89;
         absl::StatusOr<v1::PlanResponse> plan = (*client)->Plan(request);
         if (plan.ok() && plan->recovery().feasible()) {
           ++ok;
@@ -182,6 +184,39 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   late.mutable_recovery()->set_start_named("prone");
   EXPECT_EQ(c->Plan(late, std::chrono::milliseconds(-1)).status().code(),
             absl::StatusCode::kDeadlineExceeded);
+  // Replays over RPC: the Plan RPC's `simulate`, and the Simulate RPC on the plan it gave.
+  v1::PlanRequest simulated;
+  simulated.set_map("getup");
+  simulated.mutable_recovery()->set_start_named("prone");
+  simulated.mutable_recovery()->set_simulate(true);
+  absl::StatusOr<v1::PlanResponse> with_replay = c->Plan(simulated, std::chrono::seconds(120));
+  ASSERT_TRUE(with_replay.ok()) << with_replay.status();
+  ASSERT_TRUE(with_replay->recovery().has_simulation());
+  const v1::Simulation& replay = with_replay->recovery().simulation();
+  EXPECT_TRUE(replay.stays_standing()) << replay.summary();
+  EXPECT_EQ(replay.waypoint_times_size(), with_replay->recovery().waypoints_size());
+  v1::RecoveryPlan plan = with_replay->recovery();
+  plan.clear_simulation();
+  absl::StatusOr<v1::Simulation> again = c->Simulate("getup", plan, std::chrono::seconds(120));
+  ASSERT_TRUE(again.ok()) << again.status();
+  EXPECT_EQ(again->summary().substr(0, 40), replay.summary().substr(0, 40));
+  EXPECT_NEAR(again->worst().distance(), replay.worst().distance(), 1e-12);
+  // A deadline shorter than the replay ends it with DEADLINE_EXCEEDED; the server goes on serving.
+  EXPECT_EQ(c->Simulate("getup", plan, std::chrono::milliseconds(50)).status().code(),
+            absl::StatusCode::kDeadlineExceeded);
+  v1::RecoveryPlan bad = plan;
+  bad.mutable_waypoints(2)->set_state("heel+wing");
+  absl::StatusOr<v1::Simulation> refused = c->Simulate("getup", bad);
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(refused.status().message()), HasSubstr("plan.waypoints[2].state"));
+  bad = plan;
+  bad.set_upright_tolerance_deg(120);
+  refused = c->Simulate("getup", bad);
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(refused.status().message()), HasSubstr("upright_tolerance_deg"));
+  EXPECT_EQ(c->Simulate("nosuch", plan).status().code(), absl::StatusCode::kNotFound);
+  EXPECT_EQ(c->Simulate("getup", v1::RecoveryPlan()).status().code(), absl::StatusCode::kInvalidArgument);
+
   // A kstep query on a recovery map names the kind.
   v1::PlanRequest wrong;
   wrong.set_map("getup");
