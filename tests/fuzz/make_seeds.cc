@@ -1,6 +1,7 @@
 // Writes the binary seeds of tests/fuzz/corpus (map blobs and request protos), from the real
 // code: `build/bin/fuzz_make_seeds tests/fuzz/corpus`. Text seeds (JSON, URDF) are files of
-// the repository, copied by hand.
+// the repository, copied by hand; fuzz_recovery_blob/skeleton5_small_v1 is the same map in
+// the format before the stability margin (version 1, still read).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
