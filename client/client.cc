@@ -49,7 +49,7 @@ absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::str
                                                                   const ClientOptions& options,
                                                                   bool own_connection) {
   grpc::ChannelArguments args;
-  // footholdd's limits, mirrored (README "Limits"): answers up to 512 MiB, requests 16 MiB.
+  // footholdd's limits, mirrored (docs/hardening.md "Limits"): answers up to 512 MiB, requests 16 MiB.
   args.SetMaxReceiveMessageSize(512 << 20);
   args.SetMaxSendMessageSize(16 << 20);
   if (own_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);

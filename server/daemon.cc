@@ -144,8 +144,8 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   // No SO_REUSEPORT: a second daemon on a port in use must fail, not share its traffic.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(config.listen, *credentials, &port);
-  // Message sizes (README "Limits"): requests up to 16 MiB (surfaces and URDFs are refused
-  // above 8 MiB by their parsers, batch items are small), answers up to 512 MiB (exports of
+  // Message sizes (docs/hardening.md "Limits"): requests up to 16 MiB (surfaces are refused
+  // above 8 MiB by their parser, batch items are small), answers up to 512 MiB (exports of
   // big maps). Status messages are bounded to 2 KiB (server/status.h).
   builder.SetMaxReceiveMessageSize(kMaxRequestBytes);
   builder.SetMaxSendMessageSize(kMaxResponseBytes);

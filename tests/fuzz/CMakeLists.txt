@@ -1,11 +1,11 @@
 # tests/fuzz: libFuzzer targets, built by the `fuzz` preset (clang-14, ASan + UBSan; see
-# CMakePresets.json and README "Fuzzing"). ctest smoke-runs each for FOOTHOLD_FUZZ_SECONDS
-# (20) from its seed corpus in tests/fuzz/corpus/<target>, and replays every kept regression
-# input (tests/fuzz/regressions/<target>).
+# CMakePresets.json and docs/hardening.md "Fuzzing"). ctest smoke-runs each for
+# FOOTHOLD_FUZZ_SECONDS (20) from its seed corpus in tests/fuzz/corpus/<target>, and replays
+# every kept regression input (tests/fuzz/regressions/<target>).
 set(FOOTHOLD_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzzer runs under ctest")
-# An input that runs longer is a failure (a timeout artifact). The long runs use 1 s, the
-# target; the CI smoke 5 s, because sanitizers slow the code ~10x and a shared machine can stall
-# a process for a second (docs/hardening.md: such timeouts re-ran in under 1 s).
+# An input that runs longer is a failure (a timeout artifact). 5 s, not the 1 s target: the
+# sanitizers slow the code ~10x and a shared machine can stall a process for seconds (such
+# timeouts re-ran in under 1 s: docs/hardening.md). Inputs over 1 s are reported either way.
 set(FOOTHOLD_FUZZ_TIMEOUT 5 CACHE STRING "seconds one fuzz input may take")
 set(FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 

@@ -125,7 +125,7 @@ double RssMiB(pid_t pid) {
 // "Smaller" item of issue 15: `--cache-mb 16` over 12 maps plateaued at 128 MB RSS. The cache
 // charges maps what they occupy (tests/pim/memory_test.cc) and freed heap goes back to the
 // system, so RSS stays within the idle daemon + the cache budget + the documented slack
-// (README "Memory": three of the largest maps and 8 MiB).
+// (docs/hardening.md "Disk full and memory": three times the largest map and 8 MiB).
 TEST(HardeningServer, RssStaysWithinTheCacheBudgetPlusTheBaseline) {
   TempDir dir("harden-rss");
   Daemon d(dir.File("foothold.db"), dir.path().string(), {"--cache-mb", "16"});
