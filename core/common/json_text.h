@@ -29,8 +29,9 @@ inline std::string BoundLastRead(std::string what) {
   const std::size_t from = what.find(kLastRead);
   if (from == std::string::npos) return what;
   const std::size_t begin = from + kLastRead.size();
-  const std::size_t end = what.find("'; expected", begin);  // the token may hold quotes itself
-  const std::size_t stop = end != std::string::npos ? end : what.rfind('\'');
+  // The token may hold quotes, even "'; expected", itself: its end is the last one.
+  const std::size_t end = what.rfind("'; expected");
+  const std::size_t stop = end != std::string::npos && end >= begin ? end : what.rfind('\'');
   if (stop == std::string::npos || stop < begin || stop - begin <= kQuoteMaxChars) return what;
   const std::string_view token = std::string_view(what).substr(begin, stop - begin);
   std::size_t cut = 0;
@@ -44,11 +45,15 @@ inline std::string BoundLastRead(std::string what) {
 }
 
 // nlohmann's message after its "[json.exception.*] " tag, from " at line" when it has one.
+// Bounded whatever the token held (a message of nlohmann's own is far shorter).
 inline std::string Reason(const nlohmann::json::exception& e) {
   std::string what = BoundLastRead(e.what());
-  if (const std::size_t at = what.find(" at line "); at != std::string::npos) return what.substr(at + 1);
-  if (const std::size_t tag = what.find("] "); tag != std::string::npos) return what.substr(tag + 2);
-  return what;
+  if (const std::size_t at = what.find(" at line "); at != std::string::npos) {
+    what = what.substr(at + 1);
+  } else if (const std::size_t tag = what.find("] "); tag != std::string::npos) {
+    what = what.substr(tag + 2);
+  }
+  return BoundMessage(what, 512);
 }
 
 inline bool NearNonFinite(std::string_view text, std::size_t byte) {
