@@ -8,8 +8,8 @@
 #include "core/pim/build_check.h"
 #include "core/pim/build_estimate.h"
 #include "core/pim/builder.h"
-#include "core/statics/margin.h"
 #include "core/pim/roadmap_check.h"
+#include "core/statics/margin.h"
 #include "server/fmt_absl.h"
 #include "server/validate.h"
 

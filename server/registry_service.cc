@@ -116,7 +116,8 @@ grpc::ServerUnaryReactor* RegistryService::AddRobot(grpc::CallbackServerContext*
     for (const std::string& p : abilities.missing_poses) response->add_missing_poses(p);
     response->set_can_stand(abilities.can_stand);
     if (!abilities.can_stand) {
-      response->set_warning("robot '" + added->put.robot.name + "' cannot stand: " + abilities.cannot_stand);
+      response->set_warning("robot " + QuoteText(added->put.robot.name) + " cannot stand: " +
+                            abilities.cannot_stand);
     }
     if (added->put.created) {
       spdlog::info("robot '{}' registered (sha256 {})", added->put.robot.name,

@@ -81,11 +81,11 @@ absl::Status CheckBuildParams(const robot::RobotModel& model, const geometry::Su
       !s.ok()) {
     return s;
   }
-  if (absl::Status s = CheckSearch(params); !s.ok()) return s;
-  if (!(params.stability_margin >= 0.0 && params.stability_margin <= statics::kMaxMargin)) {
-    return absl::InvalidArgumentError(absl::StrCat("stability margin must be in [0, ", statics::kMaxMargin,
-                                                   "] m, got ", params.stability_margin));
+  if (absl::Status s = Range("stability margin (m)", params.stability_margin, 0.0, statics::kMaxMargin);
+      !s.ok()) {
+    return s;
   }
+  if (absl::Status s = CheckSearch(params); !s.ok()) return s;
   return CheckBuildLimits(model, params.build_limits.size() == 0 ? model.torque_limits()
                                                                   : params.build_limits);
 }
