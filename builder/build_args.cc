@@ -21,7 +21,8 @@ absl::StatusOr<double> Number(const std::string& flag, const std::string& text) 
   return v;
 }
 
-absl::StatusOr<std::vector<double>> Tuple(const std::string& flag, const std::string& text, std::size_t n) {
+absl::StatusOr<std::vector<double>> Tuple(const std::string& flag, const std::string& text,
+                                          std::size_t n) {
   std::vector<double> out;
   std::size_t start = 0;
   while (true) {
@@ -33,7 +34,8 @@ absl::StatusOr<std::vector<double>> Tuple(const std::string& flag, const std::st
     start = comma + 1;
   }
   if (out.size() != n) {
-    return absl::InvalidArgumentError(flag + " takes " + std::to_string(n) + " comma-separated numbers, got '" + text + "'");
+    return absl::InvalidArgumentError(flag + " takes " + std::to_string(n) +
+                                      " comma-separated numbers, got '" + text + "'");
   }
   return out;
 }
@@ -46,17 +48,21 @@ absl::StatusOr<std::pair<int, int>> ParseShard(const std::string& text) {
     const char* end = text.data() + text.size();
     auto a = std::from_chars(text.data(), text.data() + slash, i);
     auto b = std::from_chars(text.data() + slash + 1, end, n);
-    if (a.ec != std::errc() || a.ptr != text.data() + slash || b.ec != std::errc() || b.ptr != end) i = n = -1;
+    if (a.ec != std::errc() || a.ptr != text.data() + slash || b.ec != std::errc() || b.ptr != end)
+      i = n = -1;
   }
   if (i < 0 || n < 1 || i >= n || n > 1024) {
-    return absl::InvalidArgumentError("--shard takes I/N with 0 <= I < N <= 1024, got '" + text + "'");
+    return absl::InvalidArgumentError("--shard takes I/N with 0 <= I < N <= 1024, got '" + text +
+                                      "'");
   }
   return std::pair{i, n};
 }
 
 const std::map<std::string, std::set<std::string>>& KindFlags() {
   static const std::map<std::string, std::set<std::string>> flags = {
-      {"recovery", {"urdf", "contacts", "surface", "step", "seed", "build-limit", "stability-margin", "out", "name", "shard"}},
+      {"recovery",
+       {"urdf", "contacts", "surface", "step", "seed", "build-limit", "stability-margin", "out",
+        "name", "shard"}},
       {"merge", {"out"}},
       {"kstep", {"surface", "ds", "theta-max", "goal", "out", "name"}}};
   return flags;
@@ -92,7 +98,8 @@ absl::Status FillSpec(const std::multimap<std::string, std::string>& flags, Buil
       if (eq == std::string::npos || eq == 0) {
         return absl::InvalidArgumentError("--build-limit takes JOINT=NM, got '" + it->second + "'");
       }
-      absl::StatusOr<double> v = Number("--build-limit " + it->second.substr(0, eq), it->second.substr(eq + 1));
+      absl::StatusOr<double> v =
+          Number("--build-limit " + it->second.substr(0, eq), it->second.substr(eq + 1));
       if (!v.ok()) return v.status();
       (*p->mutable_build_limits())[it->second.substr(0, eq)] = *v;
     }
@@ -117,7 +124,8 @@ absl::Status FillSpec(const std::multimap<std::string, std::string>& flags, Buil
 
 }  // namespace
 
-const char kUsage[] = R"(usage: foothold-build recovery --urdf F.urdf --contacts F.json --surface F.json --out MAP.fhm
+const char kUsage[] =
+    R"(usage: foothold-build recovery --urdf F.urdf --contacts F.json --surface F.json --out MAP.fhm
                         [--step M] [--seed N] [--build-limit JOINT=NM ...] [--stability-margin M] [--name NAME]
                         [--shard I/N]
        foothold-build merge SHARD.fhs ... --out MAP.fhm
@@ -138,7 +146,8 @@ written, 1 when the build failed or was stopped, 2 for a bad command line or inp
 
 absl::StatusOr<BuildArgs> ParseBuildArgs(const std::vector<std::string>& args) {
   BuildArgs a;
-  if (args.empty()) return absl::InvalidArgumentError("give a kind: recovery, kstep or merge (see --help)");
+  if (args.empty())
+    return absl::InvalidArgumentError("give a kind: recovery, kstep or merge (see --help)");
   if (args[0] == "--help" || args[0] == "-h") {
     a.help = true;
     return a;
@@ -146,7 +155,8 @@ absl::StatusOr<BuildArgs> ParseBuildArgs(const std::vector<std::string>& args) {
   a.kind = args[0];
   auto kind = KindFlags().find(a.kind);
   if (kind == KindFlags().end()) {
-    return absl::InvalidArgumentError("unknown kind '" + a.kind + "': recovery, kstep or merge (see --help)");
+    return absl::InvalidArgumentError("unknown kind '" + a.kind +
+                                      "': recovery, kstep or merge (see --help)");
   }
   std::multimap<std::string, std::string> flags;
   for (std::size_t i = 1; i < args.size(); ++i) {
@@ -159,13 +169,15 @@ absl::StatusOr<BuildArgs> ParseBuildArgs(const std::vector<std::string>& args) {
       continue;
     }
     if (args[i].rfind("--", 0) != 0) {
-      if (a.kind != "merge") return absl::InvalidArgumentError("unexpected argument '" + args[i] + "'");
+      if (a.kind != "merge")
+        return absl::InvalidArgumentError("unexpected argument '" + args[i] + "'");
       a.shard_paths.push_back(args[i]);
       continue;
     }
     const std::string flag = args[i].substr(2);
     if (!kind->second.count(flag)) {
-      return absl::InvalidArgumentError("unknown option '--" + flag + "' for " + a.kind + " (see --help)");
+      return absl::InvalidArgumentError("unknown option '--" + flag + "' for " + a.kind +
+                                        " (see --help)");
     }
     if (i + 1 >= args.size()) return absl::InvalidArgumentError("--" + flag + " needs a value");
     if (flag != "build-limit" && flags.count(flag)) {
@@ -187,7 +199,8 @@ absl::StatusOr<BuildArgs> ParseBuildArgs(const std::vector<std::string>& args) {
   a.out_path = get("out");
   a.name = flags.count("name") ? get("name") : std::filesystem::path(a.out_path).stem().string();
   if (a.kind == "merge") {
-    if (a.shard_paths.empty()) return absl::InvalidArgumentError("merge needs the shard files (see --help)");
+    if (a.shard_paths.empty())
+      return absl::InvalidArgumentError("merge needs the shard files (see --help)");
     return a;
   }
   if (flags.count("shard")) {

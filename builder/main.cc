@@ -42,7 +42,8 @@ int Fail(int code, const std::string& message) {
 
 absl::StatusOr<std::string> ReadInput(const std::string& flag, const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return absl::InvalidArgumentError(flag + " " + path + " is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    return absl::InvalidArgumentError(flag + " " + path + " is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) return absl::NotFoundError(flag + " " + path + ": cannot read it");
   std::ostringstream text;
@@ -62,25 +63,32 @@ struct Inputs {
 // inputs parsed from that form, as the daemon builds from what it stored.
 absl::Status SetInputs(const std::string& surface_text, const std::string& urdf,
                        const std::string& contacts, Inputs& in) {
-  absl::StatusOr<foothold::geometry::Surface> surface = foothold::geometry::ParseSurfaceJson(surface_text);
-  if (!surface.ok()) return absl::InvalidArgumentError("--surface: " + std::string(surface.status().message()));
+  absl::StatusOr<foothold::geometry::Surface> surface =
+      foothold::geometry::ParseSurfaceJson(surface_text);
+  if (!surface.ok())
+    return absl::InvalidArgumentError("--surface: " + std::string(surface.status().message()));
   in.artifact.surface_name = surface->name();
   in.artifact.surface_json = foothold::geometry::SurfaceToJson(*surface);
-  absl::StatusOr<foothold::geometry::Surface> canonical = foothold::geometry::ParseSurfaceJson(in.artifact.surface_json);
+  absl::StatusOr<foothold::geometry::Surface> canonical =
+      foothold::geometry::ParseSurfaceJson(in.artifact.surface_json);
   if (!canonical.ok()) return canonical.status();
   in.kind.surface = std::make_shared<const foothold::geometry::Surface>(*std::move(canonical));
   std::shared_ptr<const foothold::robot::RobotModel> robot;
   if (!urdf.empty()) {
     absl::StatusOr<foothold::robot::RobotModel> model = foothold::robot::ParseRobot(urdf, contacts);
-    if (!model.ok()) return absl::InvalidArgumentError("--urdf/--contacts: " + std::string(model.status().message()));
+    if (!model.ok())
+      return absl::InvalidArgumentError("--urdf/--contacts: " +
+                                        std::string(model.status().message()));
     in.artifact.robot_name = model->name();
     in.artifact.robot_urdf = urdf;
     in.artifact.robot_contacts_json = nlohmann::json::parse(contacts).dump();
     robot = std::make_shared<const foothold::robot::RobotModel>(*std::move(model));
   }
-  in.kind.robot = [robot](std::string_view name) -> absl::StatusOr<std::shared_ptr<const foothold::robot::RobotModel>> {
+  in.kind.robot = [robot](std::string_view name)
+      -> absl::StatusOr<std::shared_ptr<const foothold::robot::RobotModel>> {
     if (robot && robot->name() == name) return robot;
-    return absl::NotFoundError("robot '" + std::string(name) + "' is not the one given with --urdf");
+    return absl::NotFoundError("robot '" + std::string(name) +
+                               "' is not the one given with --urdf");
   };
   return absl::OkStatus();
 }
@@ -102,7 +110,8 @@ absl::StatusOr<Inputs> LoadInputs(BuildArgs& args) {
     return absl::Status(st.code(), args.surface_path + ": " + std::string(st.message()));
   }
   if (args.kind == "recovery") args.spec.mutable_recovery()->set_robot(in.artifact.robot_name);
-  // A map's memory as footholdd's default; no time limit: an offline (or sharded) build may run long.
+  // A map's memory as footholdd's default; no time limit: an offline (or sharded) build may run
+  // long.
   absl::StatusOr<foothold::storage::MapSpec> spec = foothold::server::SpecFromProto(
       args.spec, in.kind, foothold::server::MapLimits{std::size_t{2} << 30, 0.0});
   if (!spec.ok()) return spec.status();
@@ -119,39 +128,49 @@ absl::StatusOr<Inputs> LoadShards(const BuildArgs& args, std::vector<std::string
     absl::StatusOr<std::string> bytes = ReadInput("shard", path);
     if (!bytes.ok()) return bytes.status();
     absl::StatusOr<foothold::storage::ShardFile> shard = foothold::storage::DecodeShardFile(*bytes);
-    if (!shard.ok()) return absl::Status(shard.status().code(), path + ": " + std::string(shard.status().message()));
+    if (!shard.ok())
+      return absl::Status(shard.status().code(),
+                          path + ": " + std::string(shard.status().message()));
     shards.push_back(*std::move(shard));
   }
   const foothold::storage::MapArtifact& first = shards[0].artifact;
-  const std::string key = foothold::storage::BuildKey(first.spec, foothold::storage::SurfaceHash(first),
-                                                      foothold::storage::RobotHash(first));
+  const std::string key = foothold::storage::BuildKey(
+      first.spec, foothold::storage::SurfaceHash(first), foothold::storage::RobotHash(first));
   const int n = shards[0].num_shards;
   std::vector<std::string> by_index(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < shards.size(); ++k) {
     const foothold::storage::ShardFile& s = shards[k];
     const std::string& path = args.shard_paths[k];
-    const std::string other = foothold::storage::BuildKey(s.artifact.spec, foothold::storage::SurfaceHash(s.artifact),
-                                                          foothold::storage::RobotHash(s.artifact));
+    const std::string other =
+        foothold::storage::BuildKey(s.artifact.spec, foothold::storage::SurfaceHash(s.artifact),
+                                    foothold::storage::RobotHash(s.artifact));
     if (other != key || s.artifact.name != first.name) {
-      return absl::InvalidArgumentError(path + " is a shard of another build than " + args.shard_paths[0] +
+      return absl::InvalidArgumentError(path + " is a shard of another build than " +
+                                        args.shard_paths[0] +
                                         " (other inputs, parameters or name)");
     }
     if (s.num_shards != n) {
-      return absl::InvalidArgumentError(path + " is shard " + std::to_string(s.shard) + "/" + std::to_string(s.num_shards) +
-                                        ", " + args.shard_paths[0] + " is of " + std::to_string(n) + " shards");
+      return absl::InvalidArgumentError(path + " is shard " + std::to_string(s.shard) + "/" +
+                                        std::to_string(s.num_shards) + ", " + args.shard_paths[0] +
+                                        " is of " + std::to_string(n) + " shards");
     }
     if (!by_index[static_cast<std::size_t>(s.shard)].empty()) {
-      return absl::InvalidArgumentError("shard " + std::to_string(s.shard) + "/" + std::to_string(n) + " is given twice (" + path + ")");
+      return absl::InvalidArgumentError("shard " + std::to_string(s.shard) + "/" +
+                                        std::to_string(n) + " is given twice (" + path + ")");
     }
     by_index[static_cast<std::size_t>(s.shard)] = s.artifact.blob;
   }
   for (int i = 0; i < n; ++i) {
     if (by_index[static_cast<std::size_t>(i)].empty()) {
-      return absl::InvalidArgumentError("shard " + std::to_string(i) + "/" + std::to_string(n) + " is missing");
+      return absl::InvalidArgumentError("shard " + std::to_string(i) + "/" + std::to_string(n) +
+                                        " is missing");
     }
   }
   Inputs in;
-  if (absl::Status st = SetInputs(first.surface_json, first.robot_urdf, first.robot_contacts_json, in); !st.ok()) return st;
+  if (absl::Status st =
+          SetInputs(first.surface_json, first.robot_urdf, first.robot_contacts_json, in);
+      !st.ok())
+    return st;
   in.spec = first.spec;
   in.artifact.spec = first.spec;
   in.artifact.name = first.name;
@@ -162,12 +181,15 @@ absl::StatusOr<Inputs> LoadShards(const BuildArgs& args, std::vector<std::string
 absl::Status CheckOutput(const std::string& path) {
   const std::filesystem::path p(path);
   std::error_code ec;
-  if (std::filesystem::is_directory(p, ec)) return absl::InvalidArgumentError("--out " + path + " is a directory");
+  if (std::filesystem::is_directory(p, ec))
+    return absl::InvalidArgumentError("--out " + path + " is a directory");
   const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
   if (!std::filesystem::is_directory(dir, ec)) {
-    return absl::InvalidArgumentError("--out " + path + ": directory " + dir.string() + " does not exist");
+    return absl::InvalidArgumentError("--out " + path + ": directory " + dir.string() +
+                                      " does not exist");
   }
-  if (::access(dir.c_str(), W_OK) != 0) return absl::InvalidArgumentError("--out " + path + ": cannot write in " + dir.string());
+  if (::access(dir.c_str(), W_OK) != 0)
+    return absl::InvalidArgumentError("--out " + path + ": cannot write in " + dir.string());
   return absl::OkStatus();
 }
 
@@ -206,25 +228,29 @@ std::function<void(double)> ProgressLine(bool show) {
 }
 
 // The file to write: a build shard, or a map artifact (built whole or merged from `parts`).
-absl::StatusOr<std::string> Run(const BuildArgs& args, Inputs& in, const std::vector<std::string>& parts,
+absl::StatusOr<std::string> Run(const BuildArgs& args, Inputs& in,
+                                const std::vector<std::string>& parts,
                                 const foothold::server::BuildControl& control) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto* recovery = std::get_if<foothold::storage::RecoverySpec>(&in.spec);
   if (args.shard >= 0) {
-    absl::StatusOr<std::string> part =
-        foothold::server::recovery_kind::BuildShard(in.kind, *recovery, control, args.shard, args.num_shards);
+    absl::StatusOr<std::string> part = foothold::server::recovery_kind::BuildShard(
+        in.kind, *recovery, control, args.shard, args.num_shards);
     if (!part.ok()) return part.status();
     in.artifact.blob = *std::move(part);
-    in.artifact.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    in.artifact.build_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return foothold::storage::EncodeShardFile({in.artifact, args.shard, args.num_shards});
   }
   absl::StatusOr<foothold::server::BuiltMap> built =
-      args.kind == "merge" ? foothold::server::recovery_kind::BuildOrMerge(in.kind, *recovery, control, &parts)
-                           : foothold::server::BuildMap(in.kind, in.spec, control);
+      args.kind == "merge"
+          ? foothold::server::recovery_kind::BuildOrMerge(in.kind, *recovery, control, &parts)
+          : foothold::server::BuildMap(in.kind, in.spec, control);
   if (!built.ok()) return built.status();
   in.artifact.blob = std::move(built->blob);
   in.artifact.stats_json = built->stats_json;
-  in.artifact.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  in.artifact.build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return foothold::storage::EncodeArtifact(in.artifact);
 }
 
@@ -240,7 +266,8 @@ int main(int argc, char** argv) {
   if (absl::Status name = foothold::server::ValidateName("--name", args->name); !name.ok()) {
     return Fail(kUsage, std::string(name.message()));
   }
-  if (absl::Status out = CheckOutput(args->out_path); !out.ok()) return Fail(kUsage, std::string(out.message()));
+  if (absl::Status out = CheckOutput(args->out_path); !out.ok())
+    return Fail(kUsage, std::string(out.message()));
   std::vector<std::string> parts;
   absl::StatusOr<Inputs> in = args->kind == "merge" ? LoadShards(*args, parts) : LoadInputs(*args);
   if (!in.ok()) return Fail(kUsage, std::string(in.status().message()));
@@ -261,16 +288,20 @@ int main(int argc, char** argv) {
   control.max_bytes = std::size_t{2} << 30;
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<std::string> bytes = Run(*args, *in, parts, control);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (terminal) std::fprintf(stderr, "\n");
   if (g_stop.load()) {
-    return Fail(kFailed, std::string("stopped by ") + (g_signal.load() == SIGINT ? "SIGINT" : "SIGTERM") +
+    return Fail(kFailed, std::string("stopped by ") +
+                             (g_signal.load() == SIGINT ? "SIGINT" : "SIGTERM") +
                              "; nothing written");
   }
   if (!bytes.ok()) return Fail(kFailed, "build failed: " + std::string(bytes.status().message()));
-  if (absl::Status st = WriteWhole(args->out_path, *bytes); !st.ok()) return Fail(kFailed, std::string(st.message()));
+  if (absl::Status st = WriteWhole(args->out_path, *bytes); !st.ok())
+    return Fail(kFailed, std::string(st.message()));
   std::cout << "wrote " << args->out_path << ": " << args->kind << " " << in->artifact.name << ", "
-            << bytes->size() << " bytes, content id " << foothold::storage::ContentId(in->artifact).substr(0, 12)
-            << ", " << seconds << " s\n";
+            << bytes->size() << " bytes, content id "
+            << foothold::storage::ContentId(in->artifact).substr(0, 12) << ", " << seconds
+            << " s\n";
   return kBuilt;
 }

@@ -52,7 +52,8 @@ absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::str
                                                                   const ClientOptions& options,
                                                                   bool own_connection) {
   grpc::ChannelArguments args;
-  // footholdd's limits, mirrored (docs/hardening.md "Limits"): answers up to 512 MiB, requests 16 MiB.
+  // footholdd's limits, mirrored (docs/hardening.md "Limits"): answers up to 512 MiB, requests 16
+  // MiB.
   args.SetMaxReceiveMessageSize(512 << 20);
   args.SetMaxSendMessageSize(16 << 20);
   if (own_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
@@ -78,7 +79,8 @@ absl::StatusOr<std::shared_ptr<const Client::Stubs>> Client::Dial(const std::str
 
 absl::Status CheckServerAddress(const std::string& address) {
   if (address.empty()) return absl::InvalidArgumentError("server address is empty");
-  if (address.rfind("unix:", 0) == 0 || address.rfind("unix-abstract:", 0) == 0) return absl::OkStatus();
+  if (address.rfind("unix:", 0) == 0 || address.rfind("unix-abstract:", 0) == 0)
+    return absl::OkStatus();
   const std::size_t colon = address.rfind(':');
   const std::size_t bracket = address.rfind(']');
   const std::string shown = address.size() <= 80 ? address : address.substr(0, 80) + "...";
@@ -90,7 +92,8 @@ absl::Status CheckServerAddress(const std::string& address) {
   const bool digits = !port.empty() && port.size() <= 5 &&
                       port.find_first_not_of("0123456789") == std::string::npos;
   if (!digits || std::stoi(port) < 1 || std::stoi(port) > 65535) {
-    return absl::InvalidArgumentError("server address '" + shown + "': the port must be 1 to 65535");
+    return absl::InvalidArgumentError("server address '" + shown +
+                                      "': the port must be 1 to 65535");
   }
   return absl::OkStatus();
 }
@@ -183,11 +186,10 @@ absl::StatusOr<v1::AddSurfaceResponse> Client::AddSurface(const std::string& jso
   request.set_json(json);
   request.set_name(name);
   v1::AddSurfaceResponse response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.registry->AddSurface(&ctx, request, &response);
-      },
-      std::nullopt);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.registry->AddSurface(&ctx, request, &response); },
+                  std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -196,11 +198,10 @@ absl::StatusOr<v1::Surface> Client::GetSurface(const std::string& name) {
   v1::GetSurfaceRequest request;
   request.set_name(name);
   v1::Surface response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.registry->GetSurface(&ctx, request, &response);
-      },
-      std::nullopt);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.registry->GetSurface(&ctx, request, &response); },
+                  std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -222,11 +223,10 @@ absl::StatusOr<v1::AddRobotResponse> Client::AddRobot(const std::string& urdf,
   request.set_urdf(urdf);
   request.set_contacts_json(contacts_json);
   v1::AddRobotResponse response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.registry->AddRobot(&ctx, request, &response);
-      },
-      std::nullopt);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.registry->AddRobot(&ctx, request, &response); },
+                  std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -235,11 +235,10 @@ absl::StatusOr<v1::Robot> Client::GetRobot(const std::string& name) {
   v1::GetRobotRequest request;
   request.set_name(name);
   v1::Robot response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.registry->GetRobot(&ctx, request, &response);
-      },
-      std::nullopt);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.registry->GetRobot(&ctx, request, &response); },
+                  std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -256,8 +255,8 @@ absl::StatusOr<std::vector<v1::Robot>> Client::ListRobots() {
 }
 
 absl::StatusOr<v1::BuildMapEvent> Client::Follow(
-    const std::function<std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>>(
-        grpc::ClientContext*, const Stubs&)>& open,
+    const std::function<std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>>(grpc::ClientContext*,
+                                                                               const Stubs&)>& open,
     const BuildCallback& on_event, std::optional<std::chrono::milliseconds> timeout,
     bool first_only) {
   std::chrono::milliseconds backoff = options_.initial_backoff;
@@ -300,33 +299,27 @@ absl::StatusOr<v1::BuildMapEvent> Client::Follow(
   }
 }
 
-absl::StatusOr<v1::BuildMapEvent> Client::BuildMap(const v1::BuildMapRequest& request,
-                                                   const BuildCallback& on_event,
-                                                   std::optional<std::chrono::milliseconds> timeout) {
+absl::StatusOr<v1::BuildMapEvent> Client::BuildMap(
+    const v1::BuildMapRequest& request, const BuildCallback& on_event,
+    std::optional<std::chrono::milliseconds> timeout) {
   return Follow(
-      [&](grpc::ClientContext* ctx, const Stubs& s) {
-        return s.maps->BuildMap(ctx, request);
-      },
+      [&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->BuildMap(ctx, request); },
       on_event, timeout, false);
 }
 
 absl::StatusOr<v1::BuildMapEvent> Client::StartBuild(const v1::BuildMapRequest& request) {
   return Follow(
-      [&](grpc::ClientContext* ctx, const Stubs& s) {
-        return s.maps->BuildMap(ctx, request);
-      },
-      {}, std::nullopt, true);
+      [&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->BuildMap(ctx, request); }, {},
+      std::nullopt, true);
 }
 
-absl::StatusOr<v1::BuildMapEvent> Client::WatchMap(const std::string& name,
-                                                   const BuildCallback& on_event,
-                                                   std::optional<std::chrono::milliseconds> timeout) {
+absl::StatusOr<v1::BuildMapEvent> Client::WatchMap(
+    const std::string& name, const BuildCallback& on_event,
+    std::optional<std::chrono::milliseconds> timeout) {
   v1::MapRef ref;
   ref.set_name(name);
   return Follow(
-      [&](grpc::ClientContext* ctx, const Stubs& s) {
-        return s.maps->WatchMap(ctx, ref);
-      },
+      [&](grpc::ClientContext* ctx, const Stubs& s) { return s.maps->WatchMap(ctx, ref); },
       on_event, timeout, false);
 }
 
@@ -334,10 +327,10 @@ absl::StatusOr<v1::MapRecord> Client::GetMap(const std::string& name) {
   v1::MapRef ref;
   ref.set_name(name);
   v1::MapRecord response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.maps->GetMap(&ctx, ref, &response);
-      }, std::nullopt);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.maps->GetMap(&ctx, ref, &response); },
+                  std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -357,11 +350,10 @@ absl::StatusOr<v1::ExportMapResponse> Client::ExportMap(const std::string& name)
   v1::MapRef ref;
   ref.set_name(name);
   v1::ExportMapResponse response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.maps->ExportMap(&ctx, ref, &response);
-      },
-      std::nullopt);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.maps->ExportMap(&ctx, ref, &response); },
+                  std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -370,22 +362,19 @@ absl::Status Client::DeleteMap(const std::string& name) {
   v1::MapRef ref;
   ref.set_name(name);
   v1::DeleteMapResponse response;
-  return WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.maps->DeleteMap(&ctx, ref, &response);
-      },
-      std::nullopt);
+  return WithRetries([&](grpc::ClientContext& ctx,
+                         const Stubs& s) { return s.maps->DeleteMap(&ctx, ref, &response); },
+                     std::nullopt);
 }
 
 absl::StatusOr<v1::MapRecord> Client::CancelBuild(const std::string& name) {
   v1::MapRef ref;
   ref.set_name(name);
   v1::MapRecord response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.maps->CancelBuild(&ctx, ref, &response);
-      },
-      std::nullopt);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.maps->CancelBuild(&ctx, ref, &response); },
+                  std::nullopt);
   if (!status.ok()) return status;
   return response;
 }
@@ -447,24 +436,25 @@ absl::StatusOr<v1::ImportArtifactResponse> Client::ImportArtifact(const std::str
 absl::StatusOr<v1::PlanResponse> Client::Plan(const v1::PlanRequest& request,
                                               std::optional<std::chrono::milliseconds> timeout) {
   v1::PlanResponse response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.planner->Plan(&ctx, request, &response);
-      }, timeout);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.planner->Plan(&ctx, request, &response); },
+                  timeout);
   if (!status.ok()) return status;
   return response;
 }
 
-absl::StatusOr<v1::Simulation> Client::Simulate(const std::string& map, const v1::RecoveryPlan& plan,
+absl::StatusOr<v1::Simulation> Client::Simulate(const std::string& map,
+                                                const v1::RecoveryPlan& plan,
                                                 std::optional<std::chrono::milliseconds> timeout) {
   v1::SimulateRequest request;
   request.set_map(map);
   *request.mutable_plan() = plan;
   v1::SimulateResponse response;
-  absl::Status status = WithRetries(
-      [&](grpc::ClientContext& ctx, const Stubs& s) {
-        return s.planner->Simulate(&ctx, request, &response);
-      }, timeout);
+  absl::Status status =
+      WithRetries([&](grpc::ClientContext& ctx,
+                      const Stubs& s) { return s.planner->Simulate(&ctx, request, &response); },
+                  timeout);
   if (!status.ok()) return status;
   return response.simulation();
 }

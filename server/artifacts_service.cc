@@ -74,8 +74,9 @@ class ChunkReader final : public grpc::ServerReadReactor<v1::ImportArtifactChunk
       if (first_) name_ = chunk_.name();
       first_ = false;
       if (bytes_.size() + chunk_.data().size() > max_bytes_) {
-        Fail(absl::ResourceExhaustedError(fmt::format(
-            "artifact is larger than this daemon accepts ({} MiB; --map-max-mb)", max_bytes_ >> 20)));
+        Fail(absl::ResourceExhaustedError(
+            fmt::format("artifact is larger than this daemon accepts ({} MiB; --map-max-mb)",
+                        max_bytes_ >> 20)));
         return;
       }
       bytes_ += chunk_.data();

@@ -1,7 +1,7 @@
-// The gate of the RPCs that change state: refused on a read-only daemon; an optional shared-token check (register a surface, build,
-// delete or cancel a map). Reads (health, list, show, export, plan) stay open. The token is
-// sent as `authorization: Bearer <token>` metadata; it guards a loopback or trusted network,
-// it is no substitute for TLS on an open one.
+// The gate of the RPCs that change state: refused on a read-only daemon; an optional shared-token
+// check (register a surface, build, delete or cancel a map). Reads (health, list, show, export,
+// plan) stay open. The token is sent as `authorization: Bearer <token>` metadata; it guards a
+// loopback or trusted network, it is no substitute for TLS on an open one.
 #ifndef FOOTHOLD_SERVER_AUTH_H_
 #define FOOTHOLD_SERVER_AUTH_H_
 

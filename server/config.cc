@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
-#include "server/fmt_absl.h"
-
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+
+#include "server/fmt_absl.h"
 
 namespace foothold::server {
 namespace {
@@ -85,7 +85,8 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     return st;
   } else if (key == "read-only") {
     if (value != "true" && value != "false") {
-      return absl::InvalidArgumentError(fmt::format("read-only must be true or false, got '{}'", value));
+      return absl::InvalidArgumentError(
+          fmt::format("read-only must be true or false, got '{}'", value));
     }
     c.read_only = value == "true";
   } else if (key == "max-connection-age-seconds") {
@@ -113,7 +114,8 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
 // A flag's error: its bad value named with the flag (`--db must not be empty`), or the
 // unknown flag itself.
 absl::Status FlagError(const std::string& key, const absl::Status& st) {
-  if (absl::IsNotFound(st)) return absl::InvalidArgumentError(fmt::format("unknown option '--{}' (see --help)", key));
+  if (absl::IsNotFound(st))
+    return absl::InvalidArgumentError(fmt::format("unknown option '--{}' (see --help)", key));
   return absl::InvalidArgumentError(fmt::format("--{}", st.message()));
 }
 
@@ -219,7 +221,8 @@ absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) {
         // The last word: an unknown flag is reported as unknown, not as missing its value.
         Config scratch;
-        if (absl::Status known = Set(scratch, key, ""); absl::IsNotFound(known)) return FlagError(key, known);
+        if (absl::Status known = Set(scratch, key, ""); absl::IsNotFound(known))
+          return FlagError(key, known);
         return absl::InvalidArgumentError(fmt::format("{} needs a value", a));
       }
       value = args[++i];

@@ -60,8 +60,10 @@ absl::StatusOr<std::string> ReadToken(const std::string& path) {
     return absl::FailedPreconditionError(fmt::format("cannot read token file {}", path));
   }
   while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) token.pop_back();
-  while (!token.empty() && std::isspace(static_cast<unsigned char>(token.front()))) token.erase(0, 1);
-  if (token.empty()) return absl::FailedPreconditionError(fmt::format("token file {} is empty", path));
+  while (!token.empty() && std::isspace(static_cast<unsigned char>(token.front())))
+    token.erase(0, 1);
+  if (token.empty())
+    return absl::FailedPreconditionError(fmt::format("token file {} is empty", path));
   return token;
 }
 
@@ -108,8 +110,10 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
     if (!store.ok()) return store.status();
     d->store_ = *std::move(store);
     if (!d->store_->reserve_held()) {
-      spdlog::warn("no room for the disk-full reserve next to {}: deleting maps may fail until "
-                   "space is freed", config.db);
+      spdlog::warn(
+          "no room for the disk-full reserve next to {}: deleting maps may fail until "
+          "space is freed",
+          config.db);
     }
   }
   if (d->store_->recovered_builds() > 0) {
@@ -139,18 +143,20 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   absl::Status init = d->maps_->Init();
   if (!init.ok()) return init;
 
-  d->registry_service_ = std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_, d->auth_);
+  d->registry_service_ =
+      std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_, d->auth_);
   d->maps_service_ = std::make_unique<MapsService>(*d->maps_, d->gate_, d->auth_);
   d->artifacts_service_ = std::make_unique<ArtifactsService>(
       *d->store_, *d->maps_, d->gate_, d->auth_, (config.map_max_mb + 64) << 20);
-  const int plan_threads = config.plan_threads > 0
-                               ? config.plan_threads
-                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int plan_threads =
+      config.plan_threads > 0 ? config.plan_threads
+                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   d->plan_pool_ = std::make_unique<PlanPool>(plan_threads, config.max_queued_plans);
   d->planner_service_ = std::make_unique<PlannerService>(*d->maps_, d->gate_, *d->plan_pool_);
 
   if (!config.metrics_listen.empty()) {
-    absl::StatusOr<std::unique_ptr<Metrics>> metrics = Metrics::Start(config.metrics_listen, *d->maps_);
+    absl::StatusOr<std::unique_ptr<Metrics>> metrics =
+        Metrics::Start(config.metrics_listen, *d->maps_);
     if (!metrics.ok()) return metrics.status();
     d->metrics_ = *std::move(metrics);
   }
@@ -187,7 +193,8 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
                                static_cast<int>(config.max_connection_age_seconds * 1000));
     // Calls in flight on an aged connection finish however long they take (a build's watch
     // stream can run for minutes); only new calls move to a new connection.
-    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, std::numeric_limits<int>::max());
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS,
+                               std::numeric_limits<int>::max());
   }
   d->server_ = builder.BuildAndStart();
   if (!d->server_ || port == 0) {
@@ -199,8 +206,10 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   if (d->metrics_) spdlog::info("metrics on http://{}/metrics", d->metrics_->address());
   const bool loopback = host == "localhost" || host.rfind("127.", 0) == 0 || host == "[::1]";
   if (d->auth_.enabled() && config.tls_cert.empty() && !loopback) {
-    spdlog::warn("the token travels in plaintext to {}: serve TLS (--tls-cert, --tls-key) or listen "
-                 "on loopback", d->address_);
+    spdlog::warn(
+        "the token travels in plaintext to {}: serve TLS (--tls-cert, --tls-key) or listen "
+        "on loopback",
+        d->address_);
   }
   spdlog::info(
       "footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s), {} planning "
@@ -216,13 +225,14 @@ void Daemon::Shutdown(std::chrono::milliseconds grace) {
   stopped_ = true;
   const auto t0 = std::chrono::steady_clock::now();
   server_->GetHealthCheckService()->SetServingStatus(false);
-  gate_.Close();  // new RPCs: UNAVAILABLE
+  gate_.Close();                                   // new RPCs: UNAVAILABLE
   maps_->CancelAll("footholdd is shutting down");  // build streams end with CANCELLED
   // Batch streams that go idle end themselves (RpcGate::kStreamLinger); at the end of the
   // grace period every stream is told to end with the daemon's own status.
   bool drained = false;
   while (!drained && std::chrono::steady_clock::now() < t0 + grace) {
-    drained = gate_.WaitIdle(std::min(t0 + grace, std::chrono::steady_clock::now() + RpcGate::kSweepInterval));
+    drained = gate_.WaitIdle(
+        std::min(t0 + grace, std::chrono::steady_clock::now() + RpcGate::kSweepInterval));
     if (!drained) gate_.Sweep(/*force=*/false);
   }
   if (!drained) {
@@ -237,9 +247,9 @@ void Daemon::Shutdown(std::chrono::milliseconds grace) {
   server_->Shutdown(std::chrono::system_clock::now());
   maps_->Join();
   server_->Wait();
-  spdlog::info("drained in {:.0f} ms", std::chrono::duration<double, std::milli>(
-                                           std::chrono::steady_clock::now() - t0)
-                                           .count());
+  spdlog::info(
+      "drained in {:.0f} ms",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }
 
 Daemon::~Daemon() {

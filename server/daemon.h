@@ -11,9 +11,9 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "server/artifacts_service.h"
 #include "server/config.h"
 #include "server/db_lock.h"
-#include "server/artifacts_service.h"
 #include "server/maps_service.h"
 #include "server/metrics.h"
 #include "server/plan_pool.h"

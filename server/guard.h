@@ -5,12 +5,12 @@
 #ifndef FOOTHOLD_SERVER_GUARD_H_
 #define FOOTHOLD_SERVER_GUARD_H_
 
+#include <fmt/format.h>
+
 #include <exception>
 #include <new>
 #include <string>
 #include <string_view>
-
-#include <fmt/format.h>
 
 #include "absl/status/status.h"
 #include "core/common/quote.h"
@@ -18,8 +18,8 @@
 namespace foothold::server {
 
 inline absl::Status InternalFromException(std::string_view rpc, std::string_view what) {
-  return absl::InternalError(fmt::format("{} failed inside footholdd: {} (logged; please report it)",
-                                         rpc, BoundMessage(what, 512)));
+  return absl::InternalError(fmt::format(
+      "{} failed inside footholdd: {} (logged; please report it)", rpc, BoundMessage(what, 512)));
 }
 
 // body(), or on_error(INTERNAL ...) if it throws. on_error must not throw.

@@ -121,8 +121,8 @@ absl::StatusOr<BuiltMap> Build(const geometry::Surface& surface,
                           {"num_unreachable", map->num_unreachable()},
                           {"k_max", map->k_max()}};
   std::string blob = map->Serialize();
-  return BuiltMap{AnyMap(std::in_place_type<kstep_gravity::Map>, *std::move(map)),
-                  std::move(blob), stats.dump()};
+  return BuiltMap{AnyMap(std::in_place_type<kstep_gravity::Map>, *std::move(map)), std::move(blob),
+                  stats.dump()};
 }
 
 absl::StatusOr<kstep_gravity::Map> Load(std::string_view blob, const geometry::Surface& surface) {

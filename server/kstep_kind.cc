@@ -56,9 +56,9 @@ absl::StatusOr<storage::KStepSpec> SpecFromProto(const v1::KStepParams& params,
   spec.goal_y = params.goal().center().y();
   spec.goal_radius = r;
   if (!surface.InFreeSpace(geometry::Vec2(spec.goal_x, spec.goal_y))) {
-    return absl::InvalidArgumentError(fmt::format(
-        "spec.kstep.goal.center ({}, {}) is not in the free space of surface '{}'", spec.goal_x,
-        spec.goal_y, surface.name()));
+    return absl::InvalidArgumentError(
+        fmt::format("spec.kstep.goal.center ({}, {}) is not in the free space of surface '{}'",
+                    spec.goal_x, spec.goal_y, surface.name()));
   }
   // The rest of what a build would reject (a goal disc reaching a wall, no closed loop, a map
   // too big for max_bytes, saying how much it would need), before any record is made.

@@ -17,8 +17,9 @@ absl::StatusOr<storage::MapArtifact> ArtifactOf(storage::Store& store, std::stri
   absl::StatusOr<storage::MapRow> row = store.GetMap(name);
   if (!row.ok()) return row.status();
   if (row->state != storage::MapState::kReady) {
-    return absl::FailedPreconditionError(fmt::format(
-        "map '{}' is {}, not ready: only ready maps export", name, storage::MapStateName(row->state)));
+    return absl::FailedPreconditionError(
+        fmt::format("map '{}' is {}, not ready: only ready maps export", name,
+                    storage::MapStateName(row->state)));
   }
   storage::MapArtifact a;
   a.name = row->name;
@@ -53,25 +54,28 @@ absl::Status CheckLoads(const storage::MapArtifact& a) {
   }
   std::shared_ptr<const robot::RobotModel> robot;
   if (!a.robot_name.empty()) {
-    absl::StatusOr<robot::RobotModel> model = robot::ParseRobot(a.robot_urdf, a.robot_contacts_json);
+    absl::StatusOr<robot::RobotModel> model =
+        robot::ParseRobot(a.robot_urdf, a.robot_contacts_json);
     if (!model.ok()) {
       return absl::InvalidArgumentError(fmt::format("the artifact's robot '{}' does not parse: {}",
                                                     a.robot_name, model.status().message()));
     }
     robot = std::make_shared<const robot::RobotModel>(*std::move(model));
   }
-  KindInputs inputs{std::make_shared<const geometry::Surface>(*std::move(surface)),
-                    [&](std::string_view name) -> absl::StatusOr<std::shared_ptr<const robot::RobotModel>> {
-                      if (robot && name == a.robot_name) return robot;
-                      return absl::InvalidArgumentError(fmt::format(
-                          "the artifact's map needs robot '{}', which the artifact does not carry", name));
-                    }};
+  KindInputs inputs{
+      std::make_shared<const geometry::Surface>(*std::move(surface)),
+      [&](std::string_view name) -> absl::StatusOr<std::shared_ptr<const robot::RobotModel>> {
+        if (robot && name == a.robot_name) return robot;
+        return absl::InvalidArgumentError(fmt::format(
+            "the artifact's map needs robot '{}', which the artifact does not carry", name));
+      }};
   absl::StatusOr<AnyMap> map = LoadMap(a.spec, a.blob, inputs);
   if (!map.ok()) {
-    return absl::Status(map.status().code() == absl::StatusCode::kInvalidArgument
-                            ? absl::StatusCode::kInvalidArgument
-                            : absl::StatusCode::kDataLoss,
-                        fmt::format("the artifact's map does not load: {}", map.status().message()));
+    return absl::Status(
+        map.status().code() == absl::StatusCode::kInvalidArgument
+            ? absl::StatusCode::kInvalidArgument
+            : absl::StatusCode::kDataLoss,
+        fmt::format("the artifact's map does not load: {}", map.status().message()));
   }
   return absl::OkStatus();
 }
@@ -90,9 +94,9 @@ absl::StatusOr<Imported> ImportArtifact(storage::Store& store, MapManager& maps,
   if (!result.ok()) return result.status();
   if (!result->existing) maps.AddReady(result->map.name, result->map.id);
   const std::string id = storage::ContentId(*a);
-  spdlog::info("map '{}' (id {}) {} from artifact {} ({} bytes)", result->map.name,
-               result->map.id, result->existing ? "already here, not imported" : "imported",
-               id.substr(0, 12), bytes.size());
+  spdlog::info("map '{}' (id {}) {} from artifact {} ({} bytes)", result->map.name, result->map.id,
+               result->existing ? "already here, not imported" : "imported", id.substr(0, 12),
+               bytes.size());
   return Imported{*std::move(result), id};
 }
 

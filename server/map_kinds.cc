@@ -90,8 +90,9 @@ std::size_t MemoryBytes(const AnyMap& map) {
   return std::visit([](const auto& m) { return m.memory_bytes(); }, map);
 }
 
-absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request,
-                                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+absl::StatusOr<v1::PlanResponse> Plan(
+    const AnyMap& map, const v1::PlanRequest& request,
+    std::optional<std::chrono::steady_clock::time_point> deadline) {
   struct Visitor {
     const v1::PlanRequest& request;
     std::optional<std::chrono::steady_clock::time_point> deadline;

@@ -5,10 +5,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <memory>
-#include <optional>
 #include <cstddef>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -32,8 +32,8 @@ struct KindInputs {
 
 // What the service builds at most (0: no limit): refused before any record is made.
 struct MapLimits {
-  std::size_t max_bytes = 0;        // a map's memory
-  double max_build_seconds = 0.0;   // a recovery build's estimated time (core/pim/build_estimate.h)
+  std::size_t max_bytes = 0;       // a map's memory
+  double max_build_seconds = 0.0;  // a recovery build's estimated time (core/pim/build_estimate.h)
 };
 
 // Validates the wire parameters against the inputs they will be built from.

@@ -1,8 +1,6 @@
 #include "server/map_manager.h"
 
 #include <fmt/format.h>
-
-#include "server/fmt_absl.h"
 #include <spdlog/spdlog.h>
 
 #include <boost/asio/post.hpp>
@@ -12,6 +10,7 @@
 #include "core/common/quote.h"
 #include "core/geometry/surface_json.h"
 #include "core/robot/urdf_import.h"
+#include "server/fmt_absl.h"
 #include "server/map_kinds.h"
 #include "server/records.h"
 #include "server/validate.h"
@@ -63,8 +62,8 @@ absl::StatusOr<std::shared_ptr<const geometry::Surface>> MapManager::SurfaceFor(
   if (!row.ok()) return row.status();
   absl::StatusOr<geometry::Surface> surface = geometry::ParseSurfaceJson(row->json);
   if (!surface.ok()) {
-    return absl::DataLossError(fmt::format("stored surface '{}' no longer parses: {}", name,
-                                           surface.status().message()));
+    return absl::DataLossError(
+        fmt::format("stored surface '{}' no longer parses: {}", name, surface.status().message()));
   }
   auto shared = std::make_shared<const geometry::Surface>(*std::move(surface));
   std::lock_guard<std::mutex> lock(mu_);
@@ -83,8 +82,8 @@ absl::StatusOr<std::shared_ptr<const robot::RobotModel>> MapManager::RobotFor(
   if (!row.ok()) return row.status();
   absl::StatusOr<robot::RobotModel> model = robot::ParseRobot(row->urdf, row->contacts_json);
   if (!model.ok()) {
-    return absl::DataLossError(fmt::format("stored robot '{}' no longer parses: {}", name,
-                                           model.status().message()));
+    return absl::DataLossError(
+        fmt::format("stored robot '{}' no longer parses: {}", name, model.status().message()));
   }
   auto shared = std::make_shared<const robot::RobotModel>(*std::move(model));
   std::lock_guard<std::mutex> lock(mu_);
@@ -116,9 +115,9 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
     absl::StatusOr<storage::MapRow> live = store_.FindLiveMap(request.surface(), *spec);
     if (!live.ok()) {
       if (!absl::IsNotFound(live.status())) return live.status();
-      return absl::ResourceExhaustedError(fmt::format(
-          "build queue is full ({} builds running or queued, at most {}); retry later",
-          jobs_.size(), capacity));
+      return absl::ResourceExhaustedError(
+          fmt::format("build queue is full ({} builds running or queued, at most {}); retry later",
+                      jobs_.size(), capacity));
     }
   }
   absl::StatusOr<storage::BeginBuildResult> begin =
@@ -215,9 +214,9 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
 void MapManager::FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::Status status,
                                     double seconds) {
   const bool cancelled = absl::IsCancelled(status) || job->cancel_requested();
-  const std::string reason = BoundMessage(cancelled && !job->cancel_reason().empty()
-                                              ? job->cancel_reason()
-                                              : std::string(status.message()));
+  const std::string reason =
+      BoundMessage(cancelled && !job->cancel_reason().empty() ? job->cancel_reason()
+                                                              : std::string(status.message()));
   const storage::MapState state =
       cancelled ? storage::MapState::kCancelled : storage::MapState::kFailed;
   absl::Status ended = store_.EndBuild(job->id(), state, reason, seconds);
@@ -238,9 +237,10 @@ void MapManager::FinishUnsuccessful(const std::shared_ptr<BuildJob>& job, absl::
   record.set_error(reason);
   record.set_build_seconds(seconds);
   if (cancelled) {
-    spdlog::info("build cancelled: map '{}' (id {}) {} after {:.3f} s: {}", job->name(),
-                 job->id(), Describe(*job), seconds, reason);
-    status = absl::CancelledError(fmt::format("build of map '{}' cancelled: {}", job->name(), reason));
+    spdlog::info("build cancelled: map '{}' (id {}) {} after {:.3f} s: {}", job->name(), job->id(),
+                 Describe(*job), seconds, reason);
+    status =
+        absl::CancelledError(fmt::format("build of map '{}' cancelled: {}", job->name(), reason));
   } else {
     spdlog::error("build failed: map '{}' (id {}) {} after {:.3f} s: {}", job->name(), job->id(),
                   Describe(*job), seconds, reason);
@@ -319,8 +319,9 @@ absl::StatusOr<v1::MapRecord> MapManager::Cancel(std::string_view name) {
   if (!job) {
     absl::StatusOr<storage::MapRow> row = store_.GetMap(name);
     if (!row.ok()) return row.status();
-    return absl::FailedPreconditionError(fmt::format(
-        "map '{}' is {}, not building; nothing to cancel", name, storage::MapStateName(row->state)));
+    return absl::FailedPreconditionError(
+        fmt::format("map '{}' is {}, not building; nothing to cancel", name,
+                    storage::MapStateName(row->state)));
   }
   job->RequestCancel("cancelled by request");
   return job->snapshot().record;
@@ -392,8 +393,8 @@ MapManager::LoadResult MapManager::LoadFromStore(int64_t id, const std::string& 
     return LoadFromStoreUnguarded(id, name);
   } catch (const std::exception& e) {
     spdlog::error("map '{}' (id {}) failed to load: {}", name, id, BoundMessage(e.what()));
-    return absl::DataLossError(fmt::format("stored map '{}' does not load: {}", name,
-                                           BoundMessage(e.what())));
+    return absl::DataLossError(
+        fmt::format("stored map '{}' does not load: {}", name, BoundMessage(e.what())));
   }
 }
 
@@ -407,7 +408,8 @@ MapManager::LoadResult MapManager::LoadFromStoreUnguarded(int64_t id, const std:
   if (!blob.ok()) return blob.status();
   absl::StatusOr<AnyMap> map = LoadMap(row->spec, *blob, Inputs(*surface));
   if (!map.ok()) {
-    spdlog::error("map '{}' (id {}) failed to load: {}", name, id, BoundMessage(map.status().message()));
+    spdlog::error("map '{}' (id {}) failed to load: {}", name, id,
+                  BoundMessage(map.status().message()));
     return absl::DataLossError(
         fmt::format("stored map '{}' does not load: {}", name, map.status().message()));
   }

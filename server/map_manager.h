@@ -4,6 +4,7 @@
 #ifndef FOOTHOLD_SERVER_MAP_MANAGER_H_
 #define FOOTHOLD_SERVER_MAP_MANAGER_H_
 
+#include <boost/asio/thread_pool.hpp>
 #include <cstddef>
 #include <functional>
 #include <future>
@@ -13,8 +14,6 @@
 #include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include <boost/asio/thread_pool.hpp>
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"

@@ -17,7 +17,7 @@ class MapsService final : public v1::Maps::CallbackService {
   grpc::ServerWriteReactor<v1::BuildMapEvent>* BuildMap(
       grpc::CallbackServerContext* ctx, const v1::BuildMapRequest* request) override;
   grpc::ServerWriteReactor<v1::BuildMapEvent>* WatchMap(grpc::CallbackServerContext* ctx,
-                                                         const v1::MapRef* request) override;
+                                                        const v1::MapRef* request) override;
   grpc::ServerUnaryReactor* GetMap(grpc::CallbackServerContext* ctx, const v1::MapRef* request,
                                    v1::MapRecord* response) override;
   grpc::ServerUnaryReactor* ListMaps(grpc::CallbackServerContext* ctx,
@@ -27,8 +27,7 @@ class MapsService final : public v1::Maps::CallbackService {
                                       v1::ExportMapResponse* response) override;
   grpc::ServerUnaryReactor* DeleteMap(grpc::CallbackServerContext* ctx, const v1::MapRef* request,
                                       v1::DeleteMapResponse* response) override;
-  grpc::ServerUnaryReactor* CancelBuild(grpc::CallbackServerContext* ctx,
-                                        const v1::MapRef* request,
+  grpc::ServerUnaryReactor* CancelBuild(grpc::CallbackServerContext* ctx, const v1::MapRef* request,
                                         v1::MapRecord* response) override;
 
  private:

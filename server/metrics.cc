@@ -25,7 +25,8 @@ const prometheus::Histogram::BucketBoundaries& PlanBuckets() {
 }
 
 const prometheus::Histogram::BucketBoundaries& BuildBuckets() {
-  static const prometheus::Histogram::BucketBoundaries b{0.01, 0.1, 1, 3, 10, 30, 100, 300, 1000, 3000};
+  static const prometheus::Histogram::BucketBoundaries b{0.01, 0.1, 1,   3,    10,
+                                                         30,   100, 300, 1000, 3000};
   return b;
 }
 
@@ -37,9 +38,10 @@ prometheus::ClientMetric Value(double v, bool counter) {
 
 prometheus::MetricFamily Family(std::string name, std::string help, prometheus::MetricType type,
                                 double value) {
-  return prometheus::MetricFamily{
-      std::move(name), std::move(help), type,
-      {Value(value, type == prometheus::MetricType::Counter)}};
+  return prometheus::MetricFamily{std::move(name),
+                                  std::move(help),
+                                  type,
+                                  {Value(value, type == prometheus::MetricType::Counter)}};
 }
 
 // What a scrape reads from the daemon's state at that moment.
@@ -60,8 +62,9 @@ class StateCollector final : public prometheus::Collectable {
                static_cast<double>(cache.size())),
         Family("foothold_map_cache_budget_bytes", "The cache's byte budget (--cache-mb)",
                MetricType::Gauge, static_cast<double>(cache.budget())),
-        Family("foothold_build_queue_length", "Map builds accepted and not finished (running or queued)",
-               MetricType::Gauge, static_cast<double>(maps_.builds_in_flight())),
+        Family("foothold_build_queue_length",
+               "Map builds accepted and not finished (running or queued)", MetricType::Gauge,
+               static_cast<double>(maps_.builds_in_flight())),
     };
   }
 
@@ -90,9 +93,9 @@ class PlanCounter final : public grpc::experimental::Interceptor {
       const grpc::Status status = methods->GetSendStatus();
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-      metrics_->ObservePlan(kind_, status.ok() ? (feasible_ ? "planned" : "no_path")
-                                               : CodeName(status.error_code()),
-                            seconds);
+      metrics_->ObservePlan(
+          kind_, status.ok() ? (feasible_ ? "planned" : "no_path") : CodeName(status.error_code()),
+          seconds);
     }
     methods->Proceed();
   }
@@ -100,14 +103,22 @@ class PlanCounter final : public grpc::experimental::Interceptor {
  private:
   static std::string CodeName(grpc::StatusCode code) {
     switch (code) {
-      case grpc::StatusCode::INVALID_ARGUMENT: return "invalid_argument";
-      case grpc::StatusCode::NOT_FOUND: return "not_found";
-      case grpc::StatusCode::FAILED_PRECONDITION: return "failed_precondition";
-      case grpc::StatusCode::DEADLINE_EXCEEDED: return "deadline_exceeded";
-      case grpc::StatusCode::RESOURCE_EXHAUSTED: return "resource_exhausted";
-      case grpc::StatusCode::UNAVAILABLE: return "unavailable";
-      case grpc::StatusCode::CANCELLED: return "cancelled";
-      default: return "error";
+      case grpc::StatusCode::INVALID_ARGUMENT:
+        return "invalid_argument";
+      case grpc::StatusCode::NOT_FOUND:
+        return "not_found";
+      case grpc::StatusCode::FAILED_PRECONDITION:
+        return "failed_precondition";
+      case grpc::StatusCode::DEADLINE_EXCEEDED:
+        return "deadline_exceeded";
+      case grpc::StatusCode::RESOURCE_EXHAUSTED:
+        return "resource_exhausted";
+      case grpc::StatusCode::UNAVAILABLE:
+        return "unavailable";
+      case grpc::StatusCode::CANCELLED:
+        return "cancelled";
+      default:
+        return "error";
     }
   }
 
@@ -156,15 +167,18 @@ absl::StatusOr<std::unique_ptr<Metrics>> Metrics::Start(const std::string& liste
   try {
     m->exposer_ = std::make_unique<prometheus::Exposer>(listen, 1);
   } catch (const std::exception& e) {
-    return absl::UnavailableError(fmt::format("--metrics-listen {}: cannot listen: {}", listen, e.what()));
+    return absl::UnavailableError(
+        fmt::format("--metrics-listen {}: cannot listen: {}", listen, e.what()));
   }
   m->exposer_->RegisterCollectable(m->registry_);
   m->exposer_->RegisterCollectable(m->state_);
   const std::vector<int> ports = m->exposer_->GetListeningPorts();
   const std::string host = listen.substr(0, listen.rfind(':'));
   m->address_ = fmt::format("{}:{}", host, ports.empty() ? 0 : ports.front());
-  maps.set_build_observer([raw = m.get()](std::string_view kind, std::string_view outcome,
-                                          double seconds) { raw->ObserveBuild(kind, outcome, seconds); });
+  maps.set_build_observer(
+      [raw = m.get()](std::string_view kind, std::string_view outcome, double seconds) {
+        raw->ObserveBuild(kind, outcome, seconds);
+      });
   return m;
 }
 

@@ -25,13 +25,13 @@ absl::Status PlanPool::Submit(Job job, Deadline deadline, std::function<bool()> 
     // Jobs beyond the idle workers wait; only those count against the limit.
     const int waiting = static_cast<int>(queue_.size()) - idle_ + 1;
     if (!unbounded && waiting > max_queued_) {
-      return absl::ResourceExhaustedError(fmt::format(
-          "all {} planning threads are busy and {} plan(s) are queued (the limit, "
-          "--max-queued-plans); retry later",
-          workers_.size(), max_queued_));
+      return absl::ResourceExhaustedError(
+          fmt::format("all {} planning threads are busy and {} plan(s) are queued (the limit, "
+                      "--max-queued-plans); retry later",
+                      workers_.size(), max_queued_));
     }
-    queue_.push_back(Item{std::move(job), deadline, std::move(cancelled),
-                          std::chrono::steady_clock::now()});
+    queue_.push_back(
+        Item{std::move(job), deadline, std::move(cancelled), std::chrono::steady_clock::now()});
   }
   ready_.notify_one();
   return absl::OkStatus();
@@ -57,7 +57,8 @@ void PlanPool::Work() {
       stopping = stopping_;
     }
     const auto now = std::chrono::steady_clock::now();
-    const double waited_ms = std::chrono::duration<double, std::milli>(now - item.queued_at).count();
+    const double waited_ms =
+        std::chrono::duration<double, std::milli>(now - item.queued_at).count();
     if (stopping) {
       item.job(absl::CancelledError("footholdd is shutting down"));
     } else if (item.deadline && now >= *item.deadline) {

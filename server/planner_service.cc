@@ -7,7 +7,6 @@
 #include <variant>
 
 #include "core/common/quote.h"
-
 #include "server/guard.h"
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
@@ -50,23 +49,24 @@ class PlanBatchReactor final
     if (finished_) return;
     if (!ok) return FinishLocked(grpc::Status::OK);  // the client finished sending (or went away)
     if (forced_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
-    if (ctx_->IsCancelled()) return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "batch cancelled"));
+    if (ctx_->IsCancelled())
+      return FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "batch cancelled"));
     busy_ = true;
     lock.unlock();
     result_.Clear();
     result_.set_id(item_.id());
     // The answer may come from a planning thread; the next read waits for its write.
-    planner_.PlanOne(item_.request(), ctx_, /*unbounded=*/true,
-                     [this](absl::StatusOr<v1::PlanResponse> plan) {
-                       if (plan.ok()) {
-                         *result_.mutable_plan() = *std::move(plan);
-                       } else {
-                         LogRpcError("PlanBatch item", plan.status());
-                         result_.mutable_error()->set_code(static_cast<int>(plan.status().code()));
-                         result_.mutable_error()->set_message(BoundMessage(plan.status().message()));
-                       }
-                       StartWrite(&result_);
-                     });
+    planner_.PlanOne(
+        item_.request(), ctx_, /*unbounded=*/true, [this](absl::StatusOr<v1::PlanResponse> plan) {
+          if (plan.ok()) {
+            *result_.mutable_plan() = *std::move(plan);
+          } else {
+            LogRpcError("PlanBatch item", plan.status());
+            result_.mutable_error()->set_code(static_cast<int>(plan.status().code()));
+            result_.mutable_error()->set_message(BoundMessage(plan.status().message()));
+          }
+          StartWrite(&result_);
+        });
   }
 
   void OnWriteDone(bool ok) override {
@@ -132,14 +132,15 @@ absl::Status ValidateQueryText(const v1::PlanRequest& request) {
   if (request.query_case() != v1::PlanRequest::kRecovery) return absl::OkStatus();
   const v1::RecoveryQuery& q = request.recovery();
   if (q.has_start_named() && q.start_named().size() > robot::kMaxNameBytes) {
-    return absl::InvalidArgumentError(fmt::format("recovery.start_named must be at most {} bytes, got {}",
-                                                  robot::kMaxNameBytes, Quote(q.start_named())));
+    return absl::InvalidArgumentError(
+        fmt::format("recovery.start_named must be at most {} bytes, got {}", robot::kMaxNameBytes,
+                    Quote(q.start_named())));
   }
   for (const auto& [joint, limit] : q.torque_limits()) {
     if (joint.size() > robot::kMaxNameBytes) {
-      return absl::InvalidArgumentError(fmt::format(
-          "recovery.torque_limits: a joint name is at most {} bytes, got {}", robot::kMaxNameBytes,
-          Quote(joint)));
+      return absl::InvalidArgumentError(
+          fmt::format("recovery.torque_limits: a joint name is at most {} bytes, got {}",
+                      robot::kMaxNameBytes, Quote(joint)));
     }
   }
   return absl::OkStatus();
@@ -151,24 +152,30 @@ void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServe
                              bool unbounded, Done done) {
   // `done` is called outside every try: what throws is the planning, never the answer.
   using Answer = absl::StatusOr<v1::PlanResponse>;
-  auto error = [](absl::Status status) { return absl::StatusOr<std::shared_ptr<const LoadedMap>>(status); };
-  absl::StatusOr<std::shared_ptr<const LoadedMap>> map = CatchAll("Plan", [&] {
-    if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return error(name);
-    if (absl::Status text = ValidateQueryText(request); !text.ok()) return error(text);
-    return maps_.Acquire(request.map());
-  }, error);
+  auto error = [](absl::Status status) {
+    return absl::StatusOr<std::shared_ptr<const LoadedMap>>(status);
+  };
+  absl::StatusOr<std::shared_ptr<const LoadedMap>> map = CatchAll(
+      "Plan",
+      [&] {
+        if (absl::Status name = ValidateName("map", request.map()); !name.ok()) return error(name);
+        if (absl::Status text = ValidateQueryText(request); !text.ok()) return error(text);
+        return maps_.Acquire(request.map());
+      },
+      error);
   if (!map.ok()) return done(map.status());
   auto plan = [map = *map, &request, ctx] {
-    return CatchAll("Plan", [&] { return server::Plan(map->map, request, SteadyDeadline(*ctx)); },
-                    [](absl::Status status) { return Answer(status); });
+    return CatchAll(
+        "Plan", [&] { return server::Plan(map->map, request, SteadyDeadline(*ctx)); },
+        [](absl::Status status) { return Answer(status); });
   };
   if (!std::holds_alternative<RecoveryMap>((*map)->map)) return done(plan());
   auto job = [plan, done](absl::Status admitted) {
     if (!admitted.ok()) return done(admitted);
     done(plan());
   };
-  absl::Status queued = pool_.Submit(std::move(job), SteadyDeadline(*ctx),
-                                     [ctx] { return ctx->IsCancelled(); }, unbounded);
+  absl::Status queued = pool_.Submit(
+      std::move(job), SteadyDeadline(*ctx), [ctx] { return ctx->IsCancelled(); }, unbounded);
   if (!queued.ok()) done(queued);
 }
 
@@ -218,19 +225,21 @@ grpc::ServerUnaryReactor* PlannerService::Simulate(grpc::CallbackServerContext* 
     return reactor;
   }
   if (!std::holds_alternative<RecoveryMap>((*map)->map)) {
-    finish(absl::InvalidArgumentError(
-        "map '" + request->map() + "' is not a recovery map: only recovery plans are replayed"));
+    finish(absl::InvalidArgumentError("map '" + request->map() +
+                                      "' is not a recovery map: only recovery plans are replayed"));
     return reactor;
   }
   auto job = [map = *map, request, response, finish, ctx](absl::Status admitted) {
     if (!admitted.ok()) return finish(admitted);
     const ReplayStop stop{SteadyDeadline(*ctx), [ctx] { return ctx->IsCancelled(); }};
-    absl::StatusOr<v1::Simulation> simulation = SimulatePlan(std::get<RecoveryMap>(map->map), request->plan(), stop);
+    absl::StatusOr<v1::Simulation> simulation =
+        SimulatePlan(std::get<RecoveryMap>(map->map), request->plan(), stop);
     if (simulation.ok()) *response->mutable_simulation() = *std::move(simulation);
     finish(simulation.status());
   };
-  absl::Status queued = pool_.Submit(std::move(job), SteadyDeadline(*ctx),
-                                     [ctx] { return ctx->IsCancelled(); }, /*unbounded=*/false);
+  absl::Status queued = pool_.Submit(
+      std::move(job), SteadyDeadline(*ctx), [ctx] { return ctx->IsCancelled(); },
+      /*unbounded=*/false);
   if (!queued.ok()) finish(queued);
   return reactor;
 }

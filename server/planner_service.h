@@ -26,7 +26,8 @@ class PlannerService final : public v1::Planner::CallbackService {
   grpc::ServerBidiReactor<v1::PlanBatchItem, v1::PlanBatchResult>* PlanBatch(
       grpc::CallbackServerContext* ctx) override;
   // A replay in MuJoCo, on a planning thread like a recovery plan (seconds of CPU).
-  grpc::ServerUnaryReactor* Simulate(grpc::CallbackServerContext* ctx, const v1::SimulateRequest* request,
+  grpc::ServerUnaryReactor* Simulate(grpc::CallbackServerContext* ctx,
+                                     const v1::SimulateRequest* request,
                                      v1::SimulateResponse* response) override;
 
   using Done = std::function<void(absl::StatusOr<v1::PlanResponse>)>;

@@ -17,7 +17,8 @@ namespace foothold::server::recovery_kind {
 namespace {
 
 // The core's build parameters for a spec (shared by the size check and the build).
-pim::RecoveryBuildParams BuildParams(const storage::RecoverySpec& spec, const robot::RobotModel& m) {
+pim::RecoveryBuildParams BuildParams(const storage::RecoverySpec& spec,
+                                     const robot::RobotModel& m) {
   pim::RecoveryBuildParams params;
   params.sampling.step = spec.lattice_step;
   params.seed = spec.seed;
@@ -52,8 +53,7 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
   if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
     return absl::InvalidArgumentError(fmt::format(
         "surface '{}' must be a single ground profile for a recovery map (it has {} loop(s){})",
-        surface.name(), surface.num_loops(),
-        surface.num_loops() == 1 ? ", a closed one" : ""));
+        surface.name(), surface.num_loops(), surface.num_loops() == 1 ? ", a closed one" : ""));
   }
   storage::RecoverySpec spec;
   spec.robot = params.robot();
@@ -74,9 +74,9 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
           "spec.recovery.build_limits: robot '{}' has no joint {}", spec.robot, Quote(joint)));
     }
     if (!(limit >= robot::kMinTorque && limit <= robot::kMaxTorque)) {
-      return absl::InvalidArgumentError(fmt::format(
-          "spec.recovery.build_limits[{}] must be in [{}, {}] Nm, got {}", joint,
-          robot::kMinTorque, robot::kMaxTorque, limit));
+      return absl::InvalidArgumentError(
+          fmt::format("spec.recovery.build_limits[{}] must be in [{}, {}] Nm, got {}", joint,
+                      robot::kMinTorque, robot::kMaxTorque, limit));
     }
     spec.build_limits[joint] = limit;
   }
@@ -112,7 +112,8 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
 void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out) {
   out->set_robot(spec.robot);
   out->set_lattice_step(spec.lattice_step);
-  for (const auto& [joint, limit] : spec.build_limits) (*out->mutable_build_limits())[joint] = limit;
+  for (const auto& [joint, limit] : spec.build_limits)
+    (*out->mutable_build_limits())[joint] = limit;
   out->set_seed(spec.seed);
   out->set_stability_margin(spec.stability_margin);
 }
@@ -123,7 +124,8 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
 }
 
 absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::RecoverySpec& spec,
-                                      const BuildControl& control, const std::vector<std::string>* parts) {
+                                      const BuildControl& control,
+                                      const std::vector<std::string>* parts) {
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
   if (!model.ok()) return model.status();
   const robot::RobotModel& m = **model;
@@ -133,9 +135,9 @@ absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::R
     options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
   options.cancel = control.cancel;
-  absl::StatusOr<pim::Roadmap> roadmap = parts == nullptr
-                                             ? pim::BuildRoadmap(m, *inputs.surface, params, options)
-                                             : pim::MergeShards(m, *inputs.surface, params, *parts, options);
+  absl::StatusOr<pim::Roadmap> roadmap =
+      parts == nullptr ? pim::BuildRoadmap(m, *inputs.surface, params, options)
+                       : pim::MergeShards(m, *inputs.surface, params, *parts, options);
   if (!roadmap.ok()) return roadmap.status();
   if (control.max_bytes > 0 && roadmap->memory_bytes() > control.max_bytes) {
     return absl::ResourceExhaustedError(fmt::format(
@@ -164,7 +166,8 @@ absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::
     options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
   options.cancel = control.cancel;
-  return pim::BuildShard(**model, *inputs.surface, BuildParams(spec, **model), shard, num_shards, options);
+  return pim::BuildShard(**model, *inputs.surface, BuildParams(spec, **model), shard, num_shards,
+                         options);
 }
 
 absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,

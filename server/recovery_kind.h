@@ -35,15 +35,17 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
 absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::RecoverySpec& spec,
                                        const BuildControl& control, int shard, int num_shards);
 absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::RecoverySpec& spec,
-                                      const BuildControl& control, const std::vector<std::string>* parts);
+                                      const BuildControl& control,
+                                      const std::vector<std::string>* parts);
 absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,
                                  const KindInputs& inputs);
 void StatsToRecord(std::string_view stats_json, v1::MapRecord* out);
 void Export(const RecoveryMap& map, v1::RecoveryExport* out);
 
 // recovery_plan.cc
-absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
-                                      std::optional<std::chrono::steady_clock::time_point> deadline);
+absl::StatusOr<v1::PlanResponse> Plan(
+    const RecoveryMap& map, const v1::PlanRequest& request,
+    std::optional<std::chrono::steady_clock::time_point> deadline);
 
 }  // namespace foothold::server::recovery_kind
 

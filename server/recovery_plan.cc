@@ -126,7 +126,8 @@ v1::PlanResponse ToProto(const pim::RecoveryAnswer& answer, const robot::RobotMo
   out->set_stability_margin(plan->stability_margin);
   out->set_upright_tolerance_deg(standing->upright_tolerance * 180.0 / std::numbers::pi);
   if (plan->feasible) out->set_min_margin(plan->min_margin);
-  if (plan->start_settle.rests) SetSettle(plan->start_settle, contact_names, points, out->mutable_start_settle());
+  if (plan->start_settle.rests)
+    SetSettle(plan->start_settle, contact_names, points, out->mutable_start_settle());
   if (plan->goal_settle && plan->goal_settle->rests) {
     SetSettle(*plan->goal_settle, contact_names, points, out->mutable_goal_settle());
   }
@@ -135,8 +136,9 @@ v1::PlanResponse ToProto(const pim::RecoveryAnswer& answer, const robot::RobotMo
 
 }  // namespace
 
-absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
-                                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+absl::StatusOr<v1::PlanResponse> Plan(
+    const RecoveryMap& map, const v1::PlanRequest& request,
+    std::optional<std::chrono::steady_clock::time_point> deadline) {
   if (request.query_case() != v1::PlanRequest::kRecovery) {
     return absl::InvalidArgumentError(fmt::format(
         "query must be recovery for map '{}' (a recovery map), got {}", request.map(),
@@ -162,8 +164,9 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
   }
   v1::PlanResponse response = ToProto(*answer, model);
   if (query.simulate() && answer->plan.feasible) {
-    absl::StatusOr<v1::Simulation> simulation = SimulateWaypoints(
-        map, answer->plan.waypoints, answer->limits, answer->standing, ReplayStop{deadline, nullptr});
+    absl::StatusOr<v1::Simulation> simulation =
+        SimulateWaypoints(map, answer->plan.waypoints, answer->limits, answer->standing,
+                          ReplayStop{deadline, nullptr});
     if (!simulation.ok()) return simulation.status();
     *response.mutable_recovery()->mutable_simulation() = *std::move(simulation);
   }

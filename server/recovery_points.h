@@ -3,10 +3,9 @@
 #ifndef FOOTHOLD_SERVER_RECOVERY_POINTS_H_
 #define FOOTHOLD_SERVER_RECOVERY_POINTS_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/kinematics/named_points.h"
 #include "foothold/v1/planner.pb.h"

@@ -37,8 +37,7 @@ absl::StatusOr<RegisteredRobot> RegisterRobot(storage::Store& store, std::string
   // The parser accepted it, so it is a JSON object; sorted keys make it canonical.
   const nlohmann::json sidecar = nlohmann::json::parse(contacts_json, nullptr, false);
   if (sidecar.is_discarded()) return absl::InvalidArgumentError("contacts_json is not JSON");
-  absl::StatusOr<storage::PutRobotResult> put =
-      store.PutRobot(model->name(), urdf, sidecar.dump());
+  absl::StatusOr<storage::PutRobotResult> put = store.PutRobot(model->name(), urdf, sidecar.dump());
   if (!put.ok()) return put.status();
   return RegisteredRobot{*std::move(put), *std::move(model)};
 }
@@ -79,12 +78,13 @@ absl::Status RegisterDefaults(storage::Store& store, const std::string& deploy_d
     }
   }
   for (const char* name : {"flat", "incline10", "curved"}) {
-    absl::StatusOr<std::string> text = ReadText(fmt::format("{}/surfaces/{}.json", deploy_dir, name));
+    absl::StatusOr<std::string> text =
+        ReadText(fmt::format("{}/surfaces/{}.json", deploy_dir, name));
     if (!text.ok()) return text.status();
     absl::StatusOr<geometry::Surface> surface = geometry::ParseSurfaceJson(*text);
     if (!surface.ok()) {
-      return absl::Status(surface.status().code(), fmt::format("default surface {}: {}", name,
-                                                               surface.status().message()));
+      return absl::Status(surface.status().code(),
+                          fmt::format("default surface {}: {}", name, surface.status().message()));
     }
     absl::StatusOr<storage::PutSurfaceResult> put =
         store.PutSurface(surface->name(), geometry::SurfaceToJson(*surface));

@@ -7,9 +7,9 @@
 
 #include <string_view>
 
-#include "server/fmt_absl.h"
 #include "absl/status/status.h"
 #include "core/common/quote.h"
+#include "server/fmt_absl.h"
 
 namespace foothold::server {
 

@@ -82,8 +82,9 @@ absl::StatusOr<pim::Waypoint> WaypointFromProto(const v1::RecoveryWaypoint& in, 
   const std::string field = fmt::format("plan.waypoints[{}]", i);
   pim::Waypoint w;
   if (in.q_size() != model.num_dofs()) {
-    return absl::InvalidArgumentError(fmt::format("{}.q must have {} values for robot '{}', got {}", field,
-                                                  model.num_dofs(), model.name(), in.q_size()));
+    return absl::InvalidArgumentError(fmt::format("{}.q must have {} values for robot '{}', got {}",
+                                                  field, model.num_dofs(), model.name(),
+                                                  in.q_size()));
   }
   w.q.resize(model.num_dofs());
   for (int d = 0; d < in.q_size(); ++d) {
@@ -93,8 +94,9 @@ absl::StatusOr<pim::Waypoint> WaypointFromProto(const v1::RecoveryWaypoint& in, 
   }
   const std::optional<pim::ContactState> state = pim::StateFromName(in.state(), contacts);
   if (!state) {
-    return absl::InvalidArgumentError(fmt::format("{}.state {} is not a contact state of robot '{}'", field,
-                                                  Quote(in.state()), model.name()));
+    return absl::InvalidArgumentError(
+        fmt::format("{}.state {} is not a contact state of robot '{}'", field, Quote(in.state()),
+                    model.name()));
   }
   w.state = *state;
   w.contacts = pim::ActiveContacts(w.state);
@@ -102,7 +104,8 @@ absl::StatusOr<pim::Waypoint> WaypointFromProto(const v1::RecoveryWaypoint& in, 
   for (int j = 0; j < model.num_joints(); ++j) {
     const auto it = in.tau().find(model.joints()[j].name);
     if (it == in.tau().end()) {
-      return absl::InvalidArgumentError(fmt::format("{}.tau has no torque for joint {}", field, model.joints()[j].name));
+      return absl::InvalidArgumentError(
+          fmt::format("{}.tau has no torque for joint {}", field, model.joints()[j].name));
     }
     absl::StatusOr<double> v = Finite(fmt::format("{}.tau[{}]", field, it->first), it->second);
     if (!v.ok()) return v.status();
@@ -111,17 +114,22 @@ absl::StatusOr<pim::Waypoint> WaypointFromProto(const v1::RecoveryWaypoint& in, 
   for (int c : w.contacts) {
     const auto it = in.forces().find(contacts[c]);
     if (it == in.forces().end()) {
-      return absl::InvalidArgumentError(fmt::format("{}.forces has no force for contact {}", field, contacts[c]));
+      return absl::InvalidArgumentError(
+          fmt::format("{}.forces has no force for contact {}", field, contacts[c]));
     }
-    absl::StatusOr<double> x = Finite(fmt::format("{}.forces[{}].x", field, contacts[c]), it->second.x());
-    absl::StatusOr<double> y = Finite(fmt::format("{}.forces[{}].y", field, contacts[c]), it->second.y());
+    absl::StatusOr<double> x =
+        Finite(fmt::format("{}.forces[{}].x", field, contacts[c]), it->second.x());
+    absl::StatusOr<double> y =
+        Finite(fmt::format("{}.forces[{}].y", field, contacts[c]), it->second.y());
     if (!x.ok()) return x.status();
     if (!y.ok()) return y.status();
     w.forces.emplace_back(*x, *y);
   }
   if (!in.sliding().empty()) {
     const std::optional<pim::ContactState> sliding = pim::StateFromName(in.sliding(), contacts);
-    if (!sliding) return absl::InvalidArgumentError(fmt::format("{}.sliding {} names no contacts", field, Quote(in.sliding())));
+    if (!sliding)
+      return absl::InvalidArgumentError(
+          fmt::format("{}.sliding {} names no contacts", field, Quote(in.sliding())));
     w.slide.contacts = *sliding;
   }
   w.margin = in.margin();
@@ -138,7 +146,8 @@ absl::StatusOr<v1::Simulation> SimulateWaypoints(const RecoveryMap& map,
   sim::ReplayOptions options;
   options.interrupt = [&stop]() -> absl::Status {
     if (stop.deadline && std::chrono::steady_clock::now() > *stop.deadline) {
-      return absl::DeadlineExceededError("the deadline passed while the plan was replayed in MuJoCo");
+      return absl::DeadlineExceededError(
+          "the deadline passed while the plan was replayed in MuJoCo");
     }
     if (stop.cancelled && stop.cancelled()) return absl::CancelledError("the replay was cancelled");
     return absl::OkStatus();
@@ -153,12 +162,14 @@ absl::StatusOr<v1::Simulation> SimulatePlan(const RecoveryMap& map, const v1::Re
                                             const ReplayStop& stop) {
   const robot::RobotModel& model = *map.model;
   if (!plan.feasible()) {
-    return absl::InvalidArgumentError("plan.feasible is false: only a feasible plan can be replayed");
+    return absl::InvalidArgumentError(
+        "plan.feasible is false: only a feasible plan can be replayed");
   }
   if (plan.waypoints_size() < 1) return absl::InvalidArgumentError("plan.waypoints is empty");
   if (plan.waypoints_size() > kMaxSimulatedWaypoints) {
-    return absl::InvalidArgumentError(fmt::format("plan.waypoints has {} entries, more than the {} a replay takes",
-                                                  plan.waypoints_size(), kMaxSimulatedWaypoints));
+    return absl::InvalidArgumentError(
+        fmt::format("plan.waypoints has {} entries, more than the {} a replay takes",
+                    plan.waypoints_size(), kMaxSimulatedWaypoints));
   }
   std::vector<std::string> contacts;
   for (const robot::ContactPoint& c : model.contacts()) contacts.push_back(c.name);
@@ -172,10 +183,13 @@ absl::StatusOr<v1::Simulation> SimulatePlan(const RecoveryMap& map, const v1::Re
   Eigen::VectorXd limits = build;
   for (const auto& [joint, limit] : plan.torque_limits()) {
     const std::optional<int> j = model.FindJoint(joint);
-    if (!j) return absl::InvalidArgumentError(fmt::format("plan.torque_limits: robot '{}' has no joint {}", model.name(), Quote(joint)));
+    if (!j)
+      return absl::InvalidArgumentError(fmt::format(
+          "plan.torque_limits: robot '{}' has no joint {}", model.name(), Quote(joint)));
     if (!std::isfinite(limit) || limit < 0 || limit > build[*j] * (1 + 1e-12)) {
       return absl::InvalidArgumentError(fmt::format(
-          "plan.torque_limits[{}] must be in [0, {}] Nm (the map's build limit), got {}", joint, build[*j], limit));
+          "plan.torque_limits[{}] must be in [0, {}] Nm (the map's build limit), got {}", joint,
+          build[*j], limit));
     }
     limits[*j] = limit;
   }
@@ -184,8 +198,9 @@ absl::StatusOr<v1::Simulation> SimulatePlan(const RecoveryMap& map, const v1::Re
   // 0 (unset, as in a plan from before the field existed): the robot's default.
   if (plan.upright_tolerance_deg() != 0.0) {
     if (!(plan.upright_tolerance_deg() > 0.0 && plan.upright_tolerance_deg() < 90.0)) {
-      return absl::InvalidArgumentError(fmt::format(
-          "plan.upright_tolerance_deg must be in (0, 90) degrees, got {}", plan.upright_tolerance_deg()));
+      return absl::InvalidArgumentError(
+          fmt::format("plan.upright_tolerance_deg must be in (0, 90) degrees, got {}",
+                      plan.upright_tolerance_deg()));
     }
     standing->upright_tolerance = plan.upright_tolerance_deg() * std::numbers::pi / 180.0;
   }

@@ -4,12 +4,11 @@
 #ifndef FOOTHOLD_SERVER_SIMULATE_H_
 #define FOOTHOLD_SERVER_SIMULATE_H_
 
+#include <Eigen/Core>
 #include <chrono>
 #include <functional>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/pim/query.h"

@@ -3,13 +3,13 @@
 #ifndef FOOTHOLD_SERVER_STATUS_H_
 #define FOOTHOLD_SERVER_STATUS_H_
 
-#include <string>
-
 #include <grpcpp/support/status.h>
 
-#include "server/fmt_absl.h"
+#include <string>
+
 #include "absl/status/status.h"
 #include "core/common/quote.h"
+#include "server/fmt_absl.h"
 
 namespace foothold::server {
 

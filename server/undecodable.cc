@@ -18,7 +18,8 @@ class UndecodableRequest final : public grpc::experimental::Interceptor {
         // The first message of a unary or server-streaming call is the request; a null one
         // there means it did not decode (for the other kinds it can mean the stream ended).
         single_request_(info->type() == grpc::experimental::ServerRpcInfo::Type::UNARY ||
-                        info->type() == grpc::experimental::ServerRpcInfo::Type::SERVER_STREAMING) {}
+                        info->type() == grpc::experimental::ServerRpcInfo::Type::SERVER_STREAMING) {
+  }
 
   void Intercept(grpc::experimental::InterceptorBatchMethods* methods) override {
     if (methods->QueryInterceptionHookPoint(InterceptionHookPoints::POST_RECV_MESSAGE) &&
@@ -27,8 +28,8 @@ class UndecodableRequest final : public grpc::experimental::Interceptor {
     }
     if (methods->QueryInterceptionHookPoint(InterceptionHookPoints::PRE_SEND_STATUS)) {
       const grpc::Status status = methods->GetSendStatus();
-      if (status.error_code() == grpc::StatusCode::UNIMPLEMENTED && status.error_message().empty() &&
-          method_.rfind("/foothold.v1.", 0) == 0) {
+      if (status.error_code() == grpc::StatusCode::UNIMPLEMENTED &&
+          status.error_message().empty() && method_.rfind("/foothold.v1.", 0) == 0) {
         methods->ModifySendStatus(Rewrite());
       }
     }
@@ -45,8 +46,9 @@ class UndecodableRequest final : public grpc::experimental::Interceptor {
                                       method_));
     }
     spdlog::error("rpc {}: INTERNAL: the handler failed without an answer", method_);
-    return grpc::Status(grpc::StatusCode::INTERNAL,
-                        fmt::format("{} failed inside footholdd (logged; please report it)", method_));
+    return grpc::Status(
+        grpc::StatusCode::INTERNAL,
+        fmt::format("{} failed inside footholdd (logged; please report it)", method_));
   }
 
   const std::string method_;

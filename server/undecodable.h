@@ -10,7 +10,8 @@
 
 namespace foothold::server {
 
-class UndecodableRequestFactory final : public grpc::experimental::ServerInterceptorFactoryInterface {
+class UndecodableRequestFactory final
+    : public grpc::experimental::ServerInterceptorFactoryInterface {
  public:
   grpc::experimental::Interceptor* CreateServerInterceptor(
       grpc::experimental::ServerRpcInfo* info) override;

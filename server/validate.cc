@@ -28,7 +28,8 @@ absl::Status ValidateName(std::string_view field, std::string_view value) {
 
 absl::Status ValidateFinite(std::string_view field, double value) {
   if (!std::isfinite(value)) {
-    return absl::InvalidArgumentError(fmt::format("{} must be a finite number, got {}", field, value));
+    return absl::InvalidArgumentError(
+        fmt::format("{} must be a finite number, got {}", field, value));
   }
   return absl::OkStatus();
 }

@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
-#include "server/fmt_absl.h"
 #include "absl/status/status.h"
 #include "foothold/v1/common.pb.h"
+#include "server/fmt_absl.h"
 
 namespace foothold::server {
 

@@ -4,14 +4,18 @@ namespace foothold::sim {
 
 const char* OffPlanKindName(OffPlanKind kind) {
   switch (kind) {
-    case OffPlanKind::kMade: return "made";
-    case OffPlanKind::kBroken: return "broken";
-    case OffPlanKind::kLink: return "link";
+    case OffPlanKind::kMade:
+      return "made";
+    case OffPlanKind::kBroken:
+      return "broken";
+    case OffPlanKind::kLink:
+      return "link";
   }
   return "?";
 }
 
-ContactWatch::ContactWatch(const robot::RobotModel& model, double merge_gap) : merge_gap_(merge_gap) {
+ContactWatch::ContactWatch(const robot::RobotModel& model, double merge_gap)
+    : merge_gap_(merge_gap) {
   for (const robot::ContactPoint& c : model.contacts()) {
     made_.push_back({OffPlanKind::kMade, c.name});
     broken_.push_back({OffPlanKind::kBroken, c.name});
@@ -39,7 +43,8 @@ void ContactWatch::Observe(double t, int waypoint, pim::ContactState touching, s
     Step(made_[c], pim::Has(touching, c) && !pim::Has(may_touch, c), t, waypoint);
     Step(broken_[c], pim::Has(loaded, c) && !pim::Has(touching, c), t, waypoint);
   }
-  for (int l = 0; l < static_cast<int>(links_.size()); ++l) Step(links_[l], (links >> l) & 1u, t, waypoint);
+  for (int l = 0; l < static_cast<int>(links_.size()); ++l)
+    Step(links_[l], (links >> l) & 1u, t, waypoint);
 }
 
 }  // namespace foothold::sim

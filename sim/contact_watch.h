@@ -21,7 +21,7 @@ enum class OffPlanKind { kMade, kBroken, kLink };
 
 struct OffPlanContact {
   OffPlanKind kind = OffPlanKind::kMade;
-  std::string name;   // the contact's or the link's
+  std::string name;    // the contact's or the link's
   double start = 0.0;  // s, simulated
   double end = 0.0;    // s: the last instant it was seen
   int waypoint = 0;    // nearest waypoint at the start

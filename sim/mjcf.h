@@ -31,9 +31,8 @@
 #ifndef FOOTHOLD_SIM_MJCF_H_
 #define FOOTHOLD_SIM_MJCF_H_
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
@@ -42,14 +41,14 @@
 namespace foothold::sim {
 
 struct MjcfOptions {
-  double contact_radius = 0.005;   // m, > 0
-  double link_radius = 0.002;      // m, in (0, contact_radius)
-  double ground_thickness = 0.1;   // m, > 0: the boxes of a non-straight profile
+  double contact_radius = 0.005;  // m, > 0
+  double link_radius = 0.002;     // m, in (0, contact_radius)
+  double ground_thickness = 0.1;  // m, > 0: the boxes of a non-straight profile
   // m, >= 0: robot-ground pairs closer than this are listed in mjData::contact (inactive, no
   // force, until they touch: margin = gap), so "touching" can be read with this tolerance.
   double touch_distance = 0.001;
-  double min_inertia = 1e-5;       // kg m^2, > 0: floor for a link whose planar inertia is 0
-  double timestep = 0.001;         // s, > 0: the integration step (semi-implicit Euler)
+  double min_inertia = 1e-5;  // kg m^2, > 0: floor for a link whose planar inertia is 0
+  double timestep = 0.001;    // s, > 0: the integration step (semi-implicit Euler)
   // Per joint, Nm, each >= 0 and finite; empty: the model's own limits.
   Eigen::VectorXd torque_limits;
 };

@@ -1,11 +1,11 @@
 #include "sim/mujoco_guard.h"
 
+#include <mujoco/mujoco.h>
+
 #include <cstdio>
 #include <exception>
 #include <mutex>
 #include <utility>
-
-#include <mujoco/mujoco.h>
 
 #include "absl/strings/str_cat.h"
 

@@ -33,7 +33,8 @@ mjModel* LoadFromMemory(const std::string& mjcf, char* error, int error_size) {
     std::snprintf(error, error_size, "could not make the in-memory MJCF file");
     return nullptr;
   }
-  std::memcpy(files.vfs->filedata[mj_findFileVFS(files.vfs.get(), kFileName)], mjcf.data(), mjcf.size());
+  std::memcpy(files.vfs->filedata[mj_findFileVFS(files.vfs.get(), kFileName)], mjcf.data(),
+              mjcf.size());
   const std::lock_guard<std::mutex> lock(LoaderMutex());
   return mj_loadXML(kFileName, files.vfs.get(), error, error_size);
 }

@@ -3,10 +3,10 @@
 #ifndef FOOTHOLD_SIM_MUJOCO_MODEL_H_
 #define FOOTHOLD_SIM_MUJOCO_MODEL_H_
 
+#include <mujoco/mujoco.h>
+
 #include <memory>
 #include <string>
-
-#include <mujoco/mujoco.h>
 
 #include "absl/status/statusor.h"
 
@@ -23,7 +23,9 @@ class MujocoModel {
   mjData* data() const { return data_.get(); }
 
   // Id of a named element, or -1.
-  int Id(mjtObj type, const std::string& name) const { return mj_name2id(model_.get(), type, name.c_str()); }
+  int Id(mjtObj type, const std::string& name) const {
+    return mj_name2id(model_.get(), type, name.c_str());
+  }
 
  private:
   struct FreeModel {

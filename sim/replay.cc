@@ -22,16 +22,21 @@ double ThreadCpuSeconds() {
 
 std::string Verdict(const ReplayReport& r) {
   if (r.aborted) {
-    return absl::StrFormat("fell: the %s %.2f m %s than planned at t = %.2f s (near waypoint %d), replay stopped",
-                           r.fall.point, std::abs(r.fall.distance), r.fall.distance < 0 ? "lower" : "higher",
-                           r.fall.time, r.fall.waypoint);
+    return absl::StrFormat(
+        "fell: the %s %.2f m %s than planned at t = %.2f s (near waypoint %d), replay stopped",
+        r.fall.point, std::abs(r.fall.distance), r.fall.distance < 0 ? "lower" : "higher",
+        r.fall.time, r.fall.waypoint);
   }
-  if (r.stays_standing) return absl::StrFormat("stands: standing through the %.1f s hold", r.simulated_seconds - r.plan_end);
+  if (r.stays_standing)
+    return absl::StrFormat("stands: standing through the %.1f s hold",
+                           r.simulated_seconds - r.plan_end);
   if (r.ends_standing) {
-    return absl::StrFormat("ends standing but not throughout the hold (not standing at t = %.2f s)", *r.first_not_standing);
+    return absl::StrFormat("ends standing but not throughout the hold (not standing at t = %.2f s)",
+                           *r.first_not_standing);
   }
   return absl::StrFormat("does not stand: not standing at t = %.2f s, %.2f s into the hold",
-                         r.first_not_standing.value_or(r.plan_end), r.first_not_standing.value_or(r.plan_end) - r.plan_end);
+                         r.first_not_standing.value_or(r.plan_end),
+                         r.first_not_standing.value_or(r.plan_end) - r.plan_end);
 }
 
 std::string Summary(const robot::RobotModel& model, const ReplayReport& r) {
@@ -42,22 +47,26 @@ std::string Summary(const robot::RobotModel& model, const ReplayReport& r) {
     if (ratio > peak_ratio) peak_ratio = ratio, peak_joint = j;
   }
   return absl::StrFormat(
-      "%s; worst deviation %.3f m (%s near waypoint %d, t = %.2f s), %.3f m during the plan (%s near waypoint "
-      "%d); %d off-plan contact change%s; peak torque %.0f%% of the limit (%s); %.1f s simulated in %.2f s CPU",
-      Verdict(r), r.worst.distance, r.worst.point, r.worst.waypoint, r.worst.time, r.worst_in_plan.distance,
-      r.worst_in_plan.point, r.worst_in_plan.waypoint, r.off_plan.size(),
-      r.off_plan.size() == 1 ? "" : "s", 100.0 * peak_ratio, model.joints()[peak_joint].name, r.simulated_seconds,
-      r.cpu_seconds);
+      "%s; worst deviation %.3f m (%s near waypoint %d, t = %.2f s), %.3f m during the plan (%s "
+      "near waypoint "
+      "%d); %d off-plan contact change%s; peak torque %.0f%% of the limit (%s); %.1f s simulated "
+      "in %.2f s CPU",
+      Verdict(r), r.worst.distance, r.worst.point, r.worst.waypoint, r.worst.time,
+      r.worst_in_plan.distance, r.worst_in_plan.point, r.worst_in_plan.waypoint, r.off_plan.size(),
+      r.off_plan.size() == 1 ? "" : "s", 100.0 * peak_ratio, model.joints()[peak_joint].name,
+      r.simulated_seconds, r.cpu_seconds);
 }
 
 }  // namespace
 
 absl::StatusOr<ReplayReport> Replay(const robot::RobotModel& model, const geometry::Surface& ground,
                                     const std::vector<pim::Waypoint>& waypoints,
-                                    const Eigen::VectorXd& torque_limits, const pim::StandingGoal& standing,
+                                    const Eigen::VectorXd& torque_limits,
+                                    const pim::StandingGoal& standing,
                                     const ReplayOptions& options) {
   const double cpu_start = ThreadCpuSeconds();
-  if (absl::Status s = CheckReplayInput(model, ground, waypoints, torque_limits, standing, options); !s.ok()) {
+  if (absl::Status s = CheckReplayInput(model, ground, waypoints, torque_limits, standing, options);
+      !s.ok()) {
     return s;
   }
   MjcfOptions mjcf = options.mjcf;

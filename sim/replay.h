@@ -28,12 +28,11 @@
 #ifndef FOOTHOLD_SIM_REPLAY_H_
 #define FOOTHOLD_SIM_REPLAY_H_
 
+#include <Eigen/Core>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
@@ -46,13 +45,13 @@
 namespace foothold::sim {
 
 struct ReplayOptions {
-  MjcfOptions mjcf;            // its torque_limits are ignored: Replay's are used
+  MjcfOptions mjcf;  // its torque_limits are ignored: Replay's are used
   ScheduleOptions schedule;
-  double kp = 300.0;           // Nm/rad, >= 0
-  double kd = 10.0;            // Nm s/rad, >= 0
-  double sample_rate = 30.0;   // Hz, > 0: the reported trajectory
-  double contact_slack = 0.01;   // m, >= 0 (sim/contact_watch.h)
-  double merge_gap = 0.05;       // s, >= 0 (sim/contact_watch.h)
+  double kp = 300.0;            // Nm/rad, >= 0
+  double kd = 10.0;             // Nm s/rad, >= 0
+  double sample_rate = 30.0;    // Hz, > 0: the reported trajectory
+  double contact_slack = 0.01;  // m, >= 0 (sim/contact_watch.h)
+  double merge_gap = 0.05;      // s, >= 0 (sim/contact_watch.h)
   // m, > 0: the replay stops once the centre of mass is this much higher or lower than planned:
   // the robot has fallen (or never rose), and the rest would only add CPU time. The centre of
   // mass, not a point, so that an arm that drops is not a fall; its height, not its place, so
@@ -96,8 +95,8 @@ struct ReplayReport {
   double timestep = 0.0;                     // s, the integration step used (sim/step_size.h)
   double smallest_joint_inertia = 0.0;       // kg m^2, that chose it
   double simulated_seconds = 0.0;
-  double cpu_seconds = 0.0;                  // this thread's
-  std::string summary;                       // one line
+  double cpu_seconds = 0.0;  // this thread's
+  std::string summary;       // one line
 };
 
 // Replays `waypoints` (a plan of `model` on `ground`) under `torque_limits` (per joint, Nm, the
@@ -107,7 +106,8 @@ struct ReplayReport {
 // engine fails (MuJoCo's message, or its numbers blew up), which is not a verdict on the plan.
 absl::StatusOr<ReplayReport> Replay(const robot::RobotModel& model, const geometry::Surface& ground,
                                     const std::vector<pim::Waypoint>& waypoints,
-                                    const Eigen::VectorXd& torque_limits, const pim::StandingGoal& standing,
+                                    const Eigen::VectorXd& torque_limits,
+                                    const pim::StandingGoal& standing,
                                     const ReplayOptions& options = {});
 
 }  // namespace foothold::sim

@@ -2,9 +2,8 @@
 #ifndef FOOTHOLD_SIM_REPLAY_INPUT_H_
 #define FOOTHOLD_SIM_REPLAY_INPUT_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "core/geometry/surface.h"
@@ -19,8 +18,8 @@ inline constexpr double kMaxReplaySeconds = 3600.0;
 
 absl::Status CheckReplayInput(const robot::RobotModel& model, const geometry::Surface& ground,
                               const std::vector<pim::Waypoint>& waypoints,
-                              const Eigen::VectorXd& torque_limits, const pim::StandingGoal& standing,
-                              const ReplayOptions& options);
+                              const Eigen::VectorXd& torque_limits,
+                              const pim::StandingGoal& standing, const ReplayOptions& options);
 
 }  // namespace foothold::sim
 

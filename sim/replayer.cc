@@ -12,8 +12,9 @@
 namespace foothold::sim {
 
 Replayer::Replayer(const robot::RobotModel& model, const geometry::Surface& ground,
-                   const std::vector<pim::Waypoint>& waypoints, const Eigen::VectorXd& torque_limits,
-                   const pim::StandingGoal& standing, const ReplayOptions& options, MujocoModel& sim)
+                   const std::vector<pim::Waypoint>& waypoints,
+                   const Eigen::VectorXd& torque_limits, const pim::StandingGoal& standing,
+                   const ReplayOptions& options, MujocoModel& sim)
     : model_(model),
       ground_(ground),
       waypoints_(waypoints),
@@ -30,13 +31,16 @@ Replayer::Replayer(const robot::RobotModel& model, const geometry::Surface& grou
 
 absl::Status Replayer::Bind() {
   auto missing = [](const std::string& name) {
-    return absl::InternalError(absl::StrCat("the MuJoCo model lacks '", name, "' or has it in another place"));
+    return absl::InternalError(
+        absl::StrCat("the MuJoCo model lacks '", name, "' or has it in another place"));
   };
   // qpos and qvel are q and its rate, entry by entry.
-  if (m_->nq != model_.num_dofs() || m_->nv != model_.num_dofs()) return missing("exactly the robot's dofs");
+  if (m_->nq != model_.num_dofs() || m_->nv != model_.num_dofs())
+    return missing("exactly the robot's dofs");
   const std::vector<std::string> base = {"base:x", "base:z", "base:pitch"};
   for (int i = 0; i < model_.num_dofs(); ++i) {
-    const std::string name = i < robot::kBaseDofs ? base[i] : JointName(model_.joints()[i - robot::kBaseDofs].name);
+    const std::string name =
+        i < robot::kBaseDofs ? base[i] : JointName(model_.joints()[i - robot::kBaseDofs].name);
     const int j = mj_name2id(m_, mjOBJ_JOINT, name.c_str());
     if (j < 0 || m_->jnt_qposadr[j] != i || m_->jnt_dofadr[j] != i) return missing(name);
   }
@@ -105,15 +109,17 @@ Replayer::Touch Replayer::Touching() const {
 absl::Status Replayer::CheckEngine(double t, int waypoint) const {
   for (int w = 0; w < mjNWARNING; ++w) {
     if (d_->warning[w].number == 0) continue;
-    return absl::InternalError(absl::StrCat("MuJoCo: ", mju_warningText(w, d_->warning[w].lastinfo), " at t = ", t,
-                                            " s (near waypoint ", waypoint, "); the replay cannot be trusted"));
+    return absl::InternalError(absl::StrCat("MuJoCo: ", mju_warningText(w, d_->warning[w].lastinfo),
+                                            " at t = ", t, " s (near waypoint ", waypoint,
+                                            "); the replay cannot be trusted"));
   }
   return absl::OkStatus();
 }
 
 void Replayer::ObserveDeviation(double t, const Eigen::VectorXd& q, const Target& target) {
   planned_.Update(target.q);
-  const std::vector<Eigen::Vector2d> simulated = points_.Positions(q), planned = points_.Positions(target.q);
+  const std::vector<Eigen::Vector2d> simulated = points_.Positions(q),
+                                     planned = points_.Positions(target.q);
   for (int p = 0; p < points_.size(); ++p) {
     const double off = (simulated[p] - planned[p]).norm();
     const std::string& name = points_.names()[p];
@@ -144,7 +150,8 @@ void Replayer::ObserveStanding(double t, const Eigen::VectorXd& q, const Touch& 
   }
 }
 
-void Replayer::Observe(double t, const Eigen::VectorXd& q, const Target& target, bool stepped, bool sample) {
+void Replayer::Observe(double t, const Eigen::VectorXd& q, const Target& target, bool stepped,
+                       bool sample) {
   simulated_.Update(q);
   ObserveDeviation(t, q, target);
   ObserveFall(t, target.waypoint);
@@ -164,7 +171,8 @@ void Replayer::Observe(double t, const Eigen::VectorXd& q, const Target& target,
     for (int j = 0; j < model_.num_joints(); ++j) {
       const double applied = std::abs(d_->actuator_force[actuator_[j]]);
       report_.peak_torque[j] = std::max(report_.peak_torque[j], applied);
-      if (t <= schedule_.plan_end()) report_.peak_torque_in_plan[j] = std::max(report_.peak_torque_in_plan[j], applied);
+      if (t <= schedule_.plan_end())
+        report_.peak_torque_in_plan[j] = std::max(report_.peak_torque_in_plan[j], applied);
     }
   }
   if (sample) report_.samples.push_back({t, q, target.q});

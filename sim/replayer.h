@@ -3,10 +3,9 @@
 #ifndef FOOTHOLD_SIM_REPLAYER_H_
 #define FOOTHOLD_SIM_REPLAYER_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/status.h"
 #include "core/geometry/surface.h"

@@ -26,11 +26,13 @@ double InverseCycloid(double f) {
 }
 
 // The waypoints' configurations with every wrapping angle made continuous along the plan.
-std::vector<Eigen::VectorXd> Unwrapped(const robot::RobotModel& model, const std::vector<pim::Waypoint>& waypoints) {
+std::vector<Eigen::VectorXd> Unwrapped(const robot::RobotModel& model,
+                                       const std::vector<pim::Waypoint>& waypoints) {
   std::vector<int> wrapping = {2};  // the base pitch
   for (int j = 0; j < model.num_joints(); ++j) {
     const robot::Joint& joint = model.joints()[j];
-    if (std::isinf(joint.lower) && std::isinf(joint.upper)) wrapping.push_back(robot::kBaseDofs + j);
+    if (std::isinf(joint.lower) && std::isinf(joint.upper))
+      wrapping.push_back(robot::kBaseDofs + j);
   }
   std::vector<Eigen::VectorXd> q;
   for (const pim::Waypoint& w : waypoints) {
@@ -44,14 +46,16 @@ std::vector<Eigen::VectorXd> Unwrapped(const robot::RobotModel& model, const std
 
 }  // namespace
 
-std::vector<double> CumulativeTravel(const robot::RobotModel& model, const std::vector<pim::Waypoint>& waypoints) {
+std::vector<double> CumulativeTravel(const robot::RobotModel& model,
+                                     const std::vector<pim::Waypoint>& waypoints) {
   const kinematics::NamedPoints points(model);
   std::vector<double> out(waypoints.size(), 0.0);
   std::vector<Eigen::Vector2d> before;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const std::vector<Eigen::Vector2d> at = points.Positions(waypoints[i].q);
     double most = 0.0;
-    for (std::size_t p = 0; i > 0 && p < at.size(); ++p) most = std::max(most, (at[p] - before[p]).norm());
+    for (std::size_t p = 0; i > 0 && p < at.size(); ++p)
+      most = std::max(most, (at[p] - before[p]).norm());
     out[i] = i == 0 ? 0.0 : out[i - 1] + most;
     before = at;
   }
@@ -87,7 +91,8 @@ void Schedule::AddLeg(int first, int last) {
   const double duration = length / options_.point_speed;
   waypoint_times_[first] = plan_end_;
   for (int k = first + 1; k < last; ++k) {
-    waypoint_times_[k] = plan_end_ + duration * InverseCycloid((travel_[k] - travel_[first]) / length);
+    waypoint_times_[k] =
+        plan_end_ + duration * InverseCycloid((travel_[k] - travel_[first]) / length);
   }
   waypoint_times_[last] = plan_end_ + duration;
   if (duration > 0.0) pieces_.push_back({Kind::kLeg, plan_end_, duration, first, last});

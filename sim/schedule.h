@@ -17,9 +17,8 @@
 #ifndef FOOTHOLD_SIM_SCHEDULE_H_
 #define FOOTHOLD_SIM_SCHEDULE_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/pim/contact_state.h"
 #include "core/pim/query.h"
@@ -36,9 +35,9 @@ struct ScheduleOptions {
 
 // What the plan asks for at one instant.
 struct Target {
-  Eigen::VectorXd q, qd;   // num_dofs
-  Eigen::VectorXd torque;  // num_joints: the plan's, as feed-forward
-  int waypoint = 0;        // the nearest waypoint in time
+  Eigen::VectorXd q, qd;          // num_dofs
+  Eigen::VectorXd torque;         // num_joints: the plan's, as feed-forward
+  int waypoint = 0;               // the nearest waypoint in time
   pim::ContactState loaded = 0;   // contacts that carry load now (both states' during a dwell)
   pim::ContactState planned = 0;  // contacts of the state(s) in play (either state's in a dwell)
   bool holding = false;           // in the final hold
@@ -81,7 +80,8 @@ class Schedule {
 };
 
 // The most any designated point moves between consecutive waypoints, cumulated (size = waypoints).
-std::vector<double> CumulativeTravel(const robot::RobotModel& model, const std::vector<pim::Waypoint>& waypoints);
+std::vector<double> CumulativeTravel(const robot::RobotModel& model,
+                                     const std::vector<pim::Waypoint>& waypoints);
 
 }  // namespace foothold::sim
 

@@ -5,7 +5,8 @@
 
 namespace foothold::sim {
 
-double SmallestJointInertia(const mjModel* m, mjData* d, const std::vector<pim::Waypoint>& waypoints, int first_dof) {
+double SmallestJointInertia(const mjModel* m, mjData* d,
+                            const std::vector<pim::Waypoint>& waypoints, int first_dof) {
   double smallest = std::numeric_limits<double>::infinity();
   std::vector<mjtNum> unit(m->nv), column(m->nv);
   for (const pim::Waypoint& w : waypoints) {

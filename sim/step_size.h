@@ -8,9 +8,9 @@
 #ifndef FOOTHOLD_SIM_STEP_SIZE_H_
 #define FOOTHOLD_SIM_STEP_SIZE_H_
 
-#include <vector>
-
 #include <mujoco/mujoco.h>
+
+#include <vector>
 
 #include "core/pim/query.h"
 
@@ -18,7 +18,8 @@ namespace foothold::sim {
 
 // The smallest 1 / (M^-1)_jj over the joints (dofs from `first_dof` on) and the waypoints' q.
 // Overwrites d's state.
-double SmallestJointInertia(const mjModel* m, mjData* d, const std::vector<pim::Waypoint>& waypoints, int first_dof);
+double SmallestJointInertia(const mjModel* m, mjData* d,
+                            const std::vector<pim::Waypoint>& waypoints, int first_dof);
 
 // `timestep` halved until kd * dt <= inertia (at least 1e-6 s).
 double StableTimestep(double timestep, double kd, double inertia);

@@ -28,22 +28,24 @@ void PutU64(std::string& out, uint64_t v) {
 
 uint64_t GetU64(std::string_view in) {
   uint64_t v = 0;
-  for (int i = 7; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(in[static_cast<std::size_t>(i)]);
+  for (int i = 7; i >= 0; --i)
+    v = (v << 8) | static_cast<unsigned char>(in[static_cast<std::size_t>(i)]);
   return v;
 }
 
 json HeaderJson(const MapArtifact& a) {
-  return json{{"name", a.name},
-              {"kind", std::string(KindName(a.spec))},
-              {"params", json::parse(SpecToJson(a.spec))},
-              {"surface", {{"name", a.surface_name}, {"json", a.surface_json}}},
-              {"robot",
-               {{"name", a.robot_name}, {"urdf", a.robot_urdf}, {"contacts", a.robot_contacts_json}}},
-              {"stats", a.stats_json},
-              {"build_seconds", a.build_seconds},
-              {"blob_bytes", a.blob.size()},
-              {"blob_sha256", Sha256Of(a.blob)},
-              {"content_id", ContentId(a)}};
+  return json{
+      {"name", a.name},
+      {"kind", std::string(KindName(a.spec))},
+      {"params", json::parse(SpecToJson(a.spec))},
+      {"surface", {{"name", a.surface_name}, {"json", a.surface_json}}},
+      {"robot",
+       {{"name", a.robot_name}, {"urdf", a.robot_urdf}, {"contacts", a.robot_contacts_json}}},
+      {"stats", a.stats_json},
+      {"build_seconds", a.build_seconds},
+      {"blob_bytes", a.blob.size()},
+      {"blob_sha256", Sha256Of(a.blob)},
+      {"content_id", ContentId(a)}};
 }
 
 // The header's field as a string; DataLoss naming it otherwise.
@@ -147,11 +149,12 @@ absl::StatusOr<MapArtifact> Decode(std::string_view bytes, std::string_view magi
       return absl::InvalidArgumentError(Cat("not a foothold ", what, " (a file of another kind: ",
                                             bytes.substr(0, bytes.find(' ')), ")"));
     }
-    return absl::InvalidArgumentError(Cat("not a foothold ", what, " (no ",
-                                          prefix.substr(0, prefix.size() - 1), " header)"));
+    return absl::InvalidArgumentError(
+        Cat("not a foothold ", what, " (no ", prefix.substr(0, prefix.size() - 1), " header)"));
   }
   if (bytes.substr(0, magic.size()) != magic) {
-    return absl::InvalidArgumentError(Cat(what, " of another format version; this build reads version 1"));
+    return absl::InvalidArgumentError(
+        Cat(what, " of another format version; this build reads version 1"));
   }
   const std::size_t fixed = magic.size() + kLengthBytes;
   if (bytes.size() < fixed + kTrailerBytes) {
@@ -182,8 +185,8 @@ absl::StatusOr<MapArtifact> Decode(std::string_view bytes, std::string_view magi
   const std::string_view blob = body.substr(fixed + header_bytes);
   if (!header.contains("blob_bytes") || !header.at("blob_bytes").is_number_unsigned() ||
       header.at("blob_bytes").get<uint64_t>() != blob.size()) {
-    return absl::DataLossError(Cat("artifact blob has ", blob.size(),
-                                   " bytes, the header says otherwise"));
+    return absl::DataLossError(
+        Cat("artifact blob has ", blob.size(), " bytes, the header says otherwise"));
   }
   a->blob = std::string(blob);
   absl::StatusOr<std::string> id = Text(header, "content_id");
@@ -212,8 +215,8 @@ absl::StatusOr<ShardFile> DecodeShardFile(std::string_view bytes) {
   json header;
   absl::StatusOr<MapArtifact> a = Decode(bytes, kShardMagic, "build shard", &header);
   if (!a.ok()) return a.status();
-  if (!header.contains("shard") || !header["shard"].is_number_integer() || !header.contains("num_shards") ||
-      !header["num_shards"].is_number_integer()) {
+  if (!header.contains("shard") || !header["shard"].is_number_integer() ||
+      !header.contains("num_shards") || !header["num_shards"].is_number_integer()) {
     return absl::DataLossError("build shard header: shard or num_shards missing");
   }
   return ShardFile{*std::move(a), header["shard"].get<int>(), header["num_shards"].get<int>()};

@@ -83,7 +83,8 @@ absl::StatusOr<RecoverySpec> RecoveryFromJson(const json& j) {
     s.lattice_step = j.at("lattice_step").get<double>();
     s.build_limits = j.at("build_limits").get<std::map<std::string, double>>();
     s.seed = j.at("seed").get<std::uint64_t>();
-    s.stability_margin = j.contains("stability_margin") ? j.at("stability_margin").get<double>() : 0.0;
+    s.stability_margin =
+        j.contains("stability_margin") ? j.at("stability_margin").get<double>() : 0.0;
     return s;
   } catch (const json::exception& e) {
     return absl::DataLossError(Cat("stored recovery parameters are malformed: ", e.what()));

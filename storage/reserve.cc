@@ -4,8 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <vector>
 
@@ -16,7 +16,8 @@ namespace foothold::storage {
 absl::Status SpaceReserve::Ensure() {
   if (path_.empty() || bytes_ == 0) return absl::OkStatus();
   const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
-  if (fd < 0) return absl::FailedPreconditionError(Cat("cannot create ", path_, ": ", std::strerror(errno)));
+  if (fd < 0)
+    return absl::FailedPreconditionError(Cat("cannot create ", path_, ": ", std::strerror(errno)));
   struct stat st {};
   std::size_t size = ::fstat(fd, &st) == 0 ? static_cast<std::size_t>(st.st_size) : 0;
   // Tops the file up from where it ends: on a nearly full disk it keeps what there was room
@@ -24,8 +25,8 @@ absl::Status SpaceReserve::Ensure() {
   const std::vector<char> zeros(1 << 16, 0);
   int error = 0;
   while (size < bytes_ && error == 0) {
-    const ssize_t n = ::pwrite(fd, zeros.data(), std::min(zeros.size(), bytes_ - size),
-                               static_cast<off_t>(size));
+    const ssize_t n =
+        ::pwrite(fd, zeros.data(), std::min(zeros.size(), bytes_ - size), static_cast<off_t>(size));
     if (n < 0 && errno != EINTR) error = errno;
     if (n > 0) size += static_cast<std::size_t>(n);
   }
@@ -34,10 +35,10 @@ absl::Status SpaceReserve::Ensure() {
   held_ = size > 0;
   if (error == 0) return absl::OkStatus();
   return error == ENOSPC || error == EDQUOT
-             ? absl::ResourceExhaustedError(Cat("room for only ", size, " of ", bytes_,
-                                                " reserved bytes in ", path_))
-             : absl::InternalError(Cat("cannot reserve ", bytes_, " bytes in ", path_, ": ",
-                                       std::strerror(error)));
+             ? absl::ResourceExhaustedError(
+                   Cat("room for only ", size, " of ", bytes_, " reserved bytes in ", path_))
+             : absl::InternalError(
+                   Cat("cannot reserve ", bytes_, " bytes in ", path_, ": ", std::strerror(error)));
 }
 
 bool SpaceReserve::Release() {

@@ -9,8 +9,7 @@
 namespace foothold::storage {
 
 absl::Status SqliteError(sqlite3* db, int rc, std::string_view what) {
-  const std::string msg =
-      Cat(what, ": ", db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
+  const std::string msg = Cat(what, ": ", db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
   switch (rc & 0xff) {
     case SQLITE_BUSY:
     case SQLITE_LOCKED:
@@ -65,17 +64,17 @@ Stmt& Stmt::Bind(int index, double value) {
   return *this;
 }
 Stmt& Stmt::Bind(int index, std::string_view text) {
-  Record(bind_error_, db_,
-         sqlite3_bind_text64(stmt_, index, text.data(), text.size(), SQLITE_TRANSIENT,
-                             SQLITE_UTF8));
+  Record(
+      bind_error_, db_,
+      sqlite3_bind_text64(stmt_, index, text.data(), text.size(), SQLITE_TRANSIENT, SQLITE_UTF8));
   return *this;
 }
 Stmt& Stmt::BindBlob(int index, std::string_view bytes) {
   // A zero-length blob still binds as a blob, not NULL.
   Record(bind_error_, db_,
-         bytes.empty() ? sqlite3_bind_zeroblob(stmt_, index, 0)
-                       : sqlite3_bind_blob64(stmt_, index, bytes.data(), bytes.size(),
-                                             SQLITE_TRANSIENT));
+         bytes.empty()
+             ? sqlite3_bind_zeroblob(stmt_, index, 0)
+             : sqlite3_bind_blob64(stmt_, index, bytes.data(), bytes.size(), SQLITE_TRANSIENT));
   return *this;
 }
 Stmt& Stmt::BindNull(int index) {
@@ -124,9 +123,9 @@ bool Stmt::ColumnIsNull(int col) const { return sqlite3_column_type(stmt_, col) 
 absl::StatusOr<Db> Db::Open(const std::string& path) {
   sqlite3* raw = nullptr;
   // NOMUTEX: the Store serialises access to its connection itself.
-  const int rc = sqlite3_open_v2(path.c_str(), &raw,
-                                 SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
-                                 nullptr);
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &raw,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     absl::Status status = SqliteError(raw, rc, Cat("open ", path));
     sqlite3_close(raw);
@@ -151,9 +150,8 @@ absl::StatusOr<Db> Db::OpenImmutable(const std::string& path) {
   }
   uri += "?immutable=1";
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(uri.c_str(), &raw,
-                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX,
-                                 nullptr);
+  const int rc = sqlite3_open_v2(
+      uri.c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     absl::Status status = SqliteError(raw, rc, Cat("open read-only ", path));
     sqlite3_close(raw);

@@ -60,8 +60,8 @@ SurfaceRow ReadSurfaceRow(const Stmt& st) {
 }
 
 RobotRow ReadRobotRow(const Stmt& st) {
-  return RobotRow{st.ColumnInt(0), st.ColumnText(1), st.ColumnText(2), st.ColumnText(3),
-                  st.ColumnText(4), st.ColumnInt(5)};
+  return RobotRow{st.ColumnInt(0),  st.ColumnText(1), st.ColumnText(2),
+                  st.ColumnText(3), st.ColumnText(4), st.ColumnInt(5)};
 }
 
 constexpr std::string_view kRobotColumns =
@@ -70,10 +70,10 @@ constexpr std::string_view kRobotColumns =
 constexpr std::string_view kSurfaceColumns =
     "SELECT id, name, content_hash, json, created_ms FROM surfaces ";
 
-#define FH_RETURN_IF_ERROR(expr)            \
-  do {                                      \
-    absl::Status _st = (expr);              \
-    if (!_st.ok()) return _st;              \
+#define FH_RETURN_IF_ERROR(expr) \
+  do {                           \
+    absl::Status _st = (expr);   \
+    if (!_st.ok()) return _st;   \
   } while (0)
 
 // A registered input (surface, robot): how to find it by name and how to add it.
@@ -102,10 +102,10 @@ absl::StatusOr<std::pair<Row, bool>> PutByName(Db& db, const NamedTable<Row>& ta
   if (*row) {
     Row existing = table.read(*find);
     if (existing.content_hash != hash) {
-      return absl::AlreadyExistsError(Cat(
-          table.what, " name ", QuoteText(name), " is taken by a different ", table.what,
-          " (content hash ", existing.content_hash.substr(0, 12), ", this one ",
-          hash.substr(0, 12), ")"));
+      return absl::AlreadyExistsError(Cat(table.what, " name ", QuoteText(name),
+                                          " is taken by a different ", table.what,
+                                          " (content hash ", existing.content_hash.substr(0, 12),
+                                          ", this one ", hash.substr(0, 12), ")"));
     }
     return std::pair{std::move(existing), false};
   }
@@ -192,9 +192,9 @@ absl::Status Store::Migrate() {
   if (!absl::SimpleAtoi(*text, &version)) return absl::DataLossError("unreadable user_version");
   const int latest = static_cast<int>(options_.migrations.size());
   if (version > latest) {
-    return absl::FailedPreconditionError(
-        Cat("database schema version ", version, " is newer than this build supports (",
-                     latest, "); upgrade footholdd"));
+    return absl::FailedPreconditionError(Cat("database schema version ", version,
+                                             " is newer than this build supports (", latest,
+                                             "); upgrade footholdd"));
   }
   for (int v = version; v < latest; ++v) {
     absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
@@ -203,7 +203,7 @@ absl::Status Store::Migrate() {
     if (!status.ok()) {
       return absl::Status(status.code(),
                           Cat("migration ", v + 1, " (", options_.migrations[v].description,
-                                       ") failed: ", status.message()));
+                              ") failed: ", status.message()));
     }
     // A pragma takes no bound parameters; the value is an integer we produced.
     FH_RETURN_IF_ERROR(db_.Exec(Cat("PRAGMA user_version = ", v + 1)));
@@ -269,7 +269,8 @@ absl::StatusOr<PutSurfaceResult> Store::PutSurface(std::string_view name,
         const int64_t now = NowMs();
         insert->Bind(1, n).Bind(2, std::string_view(hash)).Bind(3, canonical_json).Bind(4, now);
         FH_RETURN_IF_ERROR(insert->Run());
-        return SurfaceRow{db_.LastInsertId(), std::string(n), hash, std::string(canonical_json), now};
+        return SurfaceRow{db_.LastInsertId(), std::string(n), hash, std::string(canonical_json),
+                          now};
       }};
   absl::StatusOr<std::pair<SurfaceRow, bool>> put =
       PutByName(db_, table, name, Sha256Hex(canonical_json));
@@ -313,10 +314,18 @@ absl::StatusOr<PutRobotResult> Store::PutRobot(std::string_view name, std::strin
             "VALUES (?1, ?2, ?3, ?4, ?5)");
         if (!insert.ok()) return insert.status();
         const int64_t now = NowMs();
-        insert->Bind(1, n).Bind(2, std::string_view(hash)).Bind(3, urdf).Bind(4, contacts_json).Bind(5, now);
+        insert->Bind(1, n)
+            .Bind(2, std::string_view(hash))
+            .Bind(3, urdf)
+            .Bind(4, contacts_json)
+            .Bind(5, now);
         FH_RETURN_IF_ERROR(insert->Run());
-        return RobotRow{db_.LastInsertId(), std::string(n), hash, std::string(urdf),
-                        std::string(contacts_json), now};
+        return RobotRow{db_.LastInsertId(),
+                        std::string(n),
+                        hash,
+                        std::string(urdf),
+                        std::string(contacts_json),
+                        now};
       }};
   absl::StatusOr<std::pair<RobotRow, bool>> put =
       PutByName(db_, table, name, Sha256Hex(Cat(urdf, "\n", contacts_json)));
@@ -409,10 +418,10 @@ absl::StatusOr<BeginBuildResult> Store::BeginBuild(std::string_view name,
   absl::StatusOr<MapRow> named = QueryOneMap("WHERE m.name = ?1", 0, name);
   if (named.ok()) {
     if (named->state == MapState::kBuilding || named->state == MapState::kReady) {
-      return absl::AlreadyExistsError(Cat(
-          "map name ", QuoteText(name), " is taken by a map with other inputs (surface '",
-          named->surface_name, "', ", KindName(named->spec), " ", SpecToJson(named->spec),
-          "); delete it first or pick another name"));
+      return absl::AlreadyExistsError(
+          Cat("map name ", QuoteText(name), " is taken by a map with other inputs (surface '",
+              named->surface_name, "', ", KindName(named->spec), " ", SpecToJson(named->spec),
+              "); delete it first or pick another name"));
     }
     absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE id = ?1");
     if (!drop.ok()) return drop.status();
@@ -564,8 +573,8 @@ absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id) {
     blob += chunks->ColumnBlob(0);
   }
   if (static_cast<int64_t>(blob.size()) != expected) {
-    return absl::DataLossError(Cat("map id ", map_id, " blob has ", blob.size(),
-                                            " bytes, expected ", expected));
+    return absl::DataLossError(
+        Cat("map id ", map_id, " blob has ", blob.size(), " bytes, expected ", expected));
   }
   return blob;
 }

@@ -129,8 +129,7 @@ class Store {
   // Starts a build: the live map with the same build key if there is one, else a new
   // 'building' row (replacing a failed or cancelled map of the same name). AlreadyExists if
   // the name belongs to a live map with another key; NotFound if the surface is unknown.
-  absl::StatusOr<BeginBuildResult> BeginBuild(std::string_view name,
-                                              std::string_view surface_name,
+  absl::StatusOr<BeginBuildResult> BeginBuild(std::string_view name, std::string_view surface_name,
                                               const MapSpec& spec);
   // Writes the blob and flips the map to 'ready', atomically. FailedPrecondition if the map
   // is no longer building (cancelled or deleted meanwhile).

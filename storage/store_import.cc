@@ -33,10 +33,10 @@ absl::StatusOr<int64_t> EnsureInput(Db& db, const Input& input, const Insert& in
   if (!row.ok()) return row.status();
   if (*row) {
     if (find->ColumnText(1) != input.hash) {
-      return absl::AlreadyExistsError(Cat(
-          "the artifact's ", input.what, " '", input.name, "' differs from the ", input.what,
-          " of that name here (content hash ", input.hash.substr(0, 12), " against ",
-          find->ColumnText(1).substr(0, 12), "); nothing imported"));
+      return absl::AlreadyExistsError(
+          Cat("the artifact's ", input.what, " '", input.name, "' differs from the ", input.what,
+              " of that name here (content hash ", input.hash.substr(0, 12), " against ",
+              find->ColumnText(1).substr(0, 12), "); nothing imported"));
     }
     return find->ColumnInt(0);
   }
@@ -73,7 +73,10 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
     absl::StatusOr<Stmt> ins = db_.Prepare(
         "INSERT INTO surfaces (name, content_hash, json, created_ms) VALUES (?1, ?2, ?3, ?4)");
     if (!ins.ok()) return ins.status();
-    ins->Bind(1, surface.name).Bind(2, std::string_view(surface.hash)).Bind(3, a.surface_json).Bind(4, now);
+    ins->Bind(1, surface.name)
+        .Bind(2, std::string_view(surface.hash))
+        .Bind(3, a.surface_json)
+        .Bind(4, now);
     return ins->Run();
   });
   if (!surface_id.ok()) return surface_id.status();
@@ -84,8 +87,11 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
           "INSERT INTO robots (name, content_hash, urdf, contacts_json, created_ms) "
           "VALUES (?1, ?2, ?3, ?4, ?5)");
       if (!ins.ok()) return ins.status();
-      ins->Bind(1, robot.name).Bind(2, std::string_view(robot.hash)).Bind(3, a.robot_urdf)
-          .Bind(4, a.robot_contacts_json).Bind(5, now);
+      ins->Bind(1, robot.name)
+          .Bind(2, std::string_view(robot.hash))
+          .Bind(3, a.robot_urdf)
+          .Bind(4, a.robot_contacts_json)
+          .Bind(5, now);
       return ins->Run();
     });
     if (!robot_id.ok()) return robot_id.status();
@@ -95,16 +101,16 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
       QueryOneMap("WHERE m.build_key = ?1 AND m.state IN ('building', 'ready')", 0, key);
   if (same.ok()) {
     if (same->state == MapState::kReady) return ImportMapResult{*std::move(same), true};
-    return absl::AlreadyExistsError(Cat("map '", same->name,
-                                        "' with these inputs is building here; import it later"));
+    return absl::AlreadyExistsError(
+        Cat("map '", same->name, "' with these inputs is building here; import it later"));
   }
   if (!absl::IsNotFound(same.status())) return same.status();
   absl::StatusOr<MapRow> named = QueryOneMap("WHERE m.name = ?1", 0, name);
   if (named.ok()) {
     if (named->state == MapState::kBuilding || named->state == MapState::kReady) {
-      return absl::AlreadyExistsError(Cat("map name '", name, "' is taken here by a map with other inputs (surface '",
-                                          named->surface_name, "', ", KindName(named->spec),
-                                          "); delete it or import with --name"));
+      return absl::AlreadyExistsError(Cat(
+          "map name '", name, "' is taken here by a map with other inputs (surface '",
+          named->surface_name, "', ", KindName(named->spec), "); delete it or import with --name"));
     }
     absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE id = ?1");
     if (!drop.ok()) return drop.status();

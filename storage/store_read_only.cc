@@ -32,9 +32,9 @@ absl::StatusOr<std::unique_ptr<Store>> Store::OpenReadOnly(const std::string& pa
   if (!absl::SimpleAtoi(*text, &version)) return absl::DataLossError("unreadable user_version");
   const int latest = static_cast<int>(options.migrations.size());
   if (version != latest) {
-    return absl::FailedPreconditionError(
-        Cat("read-only database ", path, " is at schema version ", version, ", this build needs ",
-            latest, " (open it once without --read-only to migrate it)"));
+    return absl::FailedPreconditionError(Cat("read-only database ", path, " is at schema version ",
+                                             version, ", this build needs ", latest,
+                                             " (open it once without --read-only to migrate it)"));
   }
   absl::StatusOr<std::string> integrity = store->db_.QueryText("PRAGMA integrity_check");
   if (!integrity.ok()) return integrity.status();

@@ -1,11 +1,12 @@
 #include "args.h"
-#include "core/common/quote.h"
 
-#include <cerrno>
-#include <cmath>
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
+
+#include "core/common/quote.h"
 
 namespace foothold::cli {
 
@@ -18,7 +19,8 @@ absl::StatusOr<Args> Args::Parse(const std::vector<std::string>& argv,
     if (only_positionals || a == "-" || a.rfind("--", 0) != 0) {
       if (!only_positionals && a.size() > 1 && a[0] == '-' && a != "-" &&
           !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.')) {
-        return absl::InvalidArgumentError("unknown option " + QuoteText(a) + " (options start with --)");
+        return absl::InvalidArgumentError("unknown option " + QuoteText(a) +
+                                          " (options start with --)");
       }
       args.positionals_.push_back(a);
       continue;
@@ -60,8 +62,9 @@ std::vector<std::string> Args::GetAll(const std::string& flag) const {
 
 Args Args::Shifted(std::size_t n) const {
   Args out = *this;
-  out.positionals_.erase(out.positionals_.begin(),
-                         out.positionals_.begin() + static_cast<long>(std::min(n, positionals_.size())));
+  out.positionals_.erase(
+      out.positionals_.begin(),
+      out.positionals_.begin() + static_cast<long>(std::min(n, positionals_.size())));
   return out;
 }
 
@@ -76,8 +79,8 @@ namespace {
 // "--name" as typed when it is a plain short word, else quoted bounded (it is user text).
 std::string Flag(const std::string& name) {
   const bool plain = name.size() <= 40 && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
-  });
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+                     });
   return plain ? "--" + name : QuoteText("--" + name);
 }
 
@@ -125,15 +128,15 @@ absl::StatusOr<std::vector<double>> ParseTuple(const std::string& what, const st
   std::size_t start = 0;
   while (true) {
     const auto comma = text.find(',', start);
-    parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                   : comma - start));
+    parts.push_back(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   if (parts.size() != n) {
     static const char* kShapes[] = {"", "X", "X,Y", "X,Y,R"};
-    return absl::InvalidArgumentError(what + " must be " + (n < 4 ? kShapes[n] : "numbers") +
-                                      " (" + std::to_string(n) + " comma-separated numbers), got " +
+    return absl::InvalidArgumentError(what + " must be " + (n < 4 ? kShapes[n] : "numbers") + " (" +
+                                      std::to_string(n) + " comma-separated numbers), got " +
                                       QuoteText(text));
   }
   std::vector<double> out;

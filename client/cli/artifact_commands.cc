@@ -30,8 +30,8 @@ int MapsExportFile(Context& ctx, const Args& args) {
                {"content_id", artifact->content_id}});
   } else {
     std::cout << "exported map '" << args.positionals()[0] << "' to " << path << " ("
-              << artifact->bytes.size() << " bytes, content id " << artifact->content_id.substr(0, 12)
-              << ")\n";
+              << artifact->bytes.size() << " bytes, content id "
+              << artifact->content_id.substr(0, 12) << ")\n";
   }
   return kOk;
 }

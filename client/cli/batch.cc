@@ -2,22 +2,22 @@
 // K-step query, one without a recovery query (recovery_query.h). Good lines are streamed to
 // the server as they are read (one bidirectional stream); bad lines are answered locally
 // with {"id":..,"error":".."} in their place, and make the exit code 1.
-#include <condition_variable>
 #include <cmath>
+#include <condition_variable>
 #include <deque>
 #include <fstream>
 #include <iostream>
 #include <mutex>
 #include <thread>
 
-#include "gravity_output.h"
+#include "batch_line.h"
 #include "commands.h"
 #include "core/common/quote.h"
+#include "gravity_output.h"
 #include "json_text.h"
 #include "output.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
-#include "batch_line.h"
 #include "text.h"
 
 namespace foothold::cli {
@@ -31,7 +31,7 @@ struct Pending {
   json id;            // echoed as given (null when absent)
   bool sent = false;  // false: `error` is the answer
   std::string error;
-  bool end = false;   // no more lines
+  bool end = false;  // no more lines
 };
 
 class Queue {
@@ -62,10 +62,12 @@ void PrintLine(const ordered& j) { std::cout << j.dump() << "\n"; }
 }  // namespace
 
 int PlanBatch(Context& ctx, const Args& args) {
-  absl::Status known = args.CheckKnown({"server", "json", "timeout", "help", "token", "tls-ca", "map"});
+  absl::Status known =
+      args.CheckKnown({"server", "json", "timeout", "help", "token", "tls-ca", "map"});
   if (!known.ok() || args.positionals().size() > 1 || !args.Has("map")) {
-    std::cerr << "foothold: " << (known.ok() ? "usage: foothold plan-batch --map NAME [FILE|-]"
-                                             : std::string(known.message()))
+    std::cerr << "foothold: "
+              << (known.ok() ? "usage: foothold plan-batch --map NAME [FILE|-]"
+                             : std::string(known.message()))
               << "\n";
     return kUsage;
   }
@@ -103,9 +105,10 @@ int PlanBatch(Context& ctx, const Args& args) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
       Pending p;
       v1::PlanBatchItem item;
-      absl::Status parsed = IsUtf8(line) ? ParseBatchLine(line, map, lineno, &item, &p.id)
-                                         : absl::InvalidArgumentError(
-                                               "line " + std::to_string(lineno) + " is not valid UTF-8 text");
+      absl::Status parsed = IsUtf8(line)
+                                ? ParseBatchLine(line, map, lineno, &item, &p.id)
+                                : absl::InvalidArgumentError("line " + std::to_string(lineno) +
+                                                             " is not valid UTF-8 text");
       if (!parsed.ok()) {
         p.error = std::string(parsed.message());
       } else if (stream_ok && stream->Send(item)) {

@@ -39,7 +39,8 @@ absl::Status ParseBatchLine(const std::string& line, const std::string& map, std
                             v1::PlanBatchItem* item, json* id) {
   absl::StatusOr<json> parsed = ParseJsonText(line);
   if (!parsed.ok()) {
-    return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is " + std::string(parsed.status().message()));
+    return absl::InvalidArgumentError("line " + std::to_string(lineno) + " is " +
+                                      std::string(parsed.status().message()));
   }
   const json doc = *std::move(parsed);
   if (!doc.is_object()) {
@@ -48,14 +49,16 @@ absl::Status ParseBatchLine(const std::string& line, const std::string& map, std
   if (doc.contains("id")) *id = doc["id"];
   if (!doc.contains("id") || !(id->is_string() || id->is_number_integer())) {
     return absl::InvalidArgumentError("line " + std::to_string(lineno) +
-                                      (doc.contains("id") ? ": id must be a string or an integer"
-                                                          : ": no id (give \"id\": a string or an integer)"));
+                                      (doc.contains("id")
+                                           ? ": id must be a string or an integer"
+                                           : ": no id (give \"id\": a string or an integer)"));
   }
   item->set_id(id->is_string() ? id->get<std::string>() : id->dump());
   item->mutable_request()->set_map(map);
   // A recovery query has no direction (its start is a named pose or a configuration, which
   // has more than two numbers: a two-number start is a K-step point missing its direction).
-  const bool kstep_start = doc.contains("start") && doc["start"].is_array() && doc["start"].size() == 2;
+  const bool kstep_start =
+      doc.contains("start") && doc["start"].is_array() && doc["start"].size() == 2;
   if (doc.contains("velocity")) {  // a kstep-gravity query
     for (const auto& [key, value] : doc.items()) {
       if (key != "id" && key != "start" && key != "velocity") {
@@ -82,6 +85,5 @@ absl::Status ParseBatchLine(const std::string& line, const std::string& map, std
   if (s.ok()) s = ParseVec(doc, "direction", q->mutable_direction());
   return s;
 }
-
 
 }  // namespace foothold::cli

@@ -5,9 +5,8 @@
 #define FOOTHOLD_CLIENT_CLI_BATCH_LINE_H_
 
 #include <cstddef>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "absl/status/status.h"
 #include "foothold/v1/planner.pb.h"

@@ -1,12 +1,11 @@
 #include "commands.h"
-#include "core/common/quote.h"
-
 
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "core/common/quote.h"
 #include "output.h"
 #include "pictures.h"
 #include "progress.h"
@@ -93,8 +92,8 @@ int SurfacesAdd(Context& ctx, const Args& args) {
     PrintJson(j);
   } else {
     std::cout << (added->created() ? "registered" : "already registered") << " surface '"
-              << added->surface().name() << "' (" << added->surface().num_loops() << " loops, sha256 "
-              << added->surface().content_hash().substr(0, 12) << ")\n";
+              << added->surface().name() << "' (" << added->surface().num_loops()
+              << " loops, sha256 " << added->surface().content_hash().substr(0, 12) << ")\n";
   }
   return kOk;
 }
@@ -120,14 +119,14 @@ int MapsBuild(Context& ctx, const Args& args) {
   const std::string usage =
       "maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME "
       "[--detach]";
-  if (absl::Status s = Expect(args, 0, usage,
-                              {"kind", "surface", "ds", "theta-max", "goal", "name", "detach"});
+  if (absl::Status s =
+          Expect(args, 0, usage, {"kind", "surface", "ds", "theta-max", "goal", "name", "detach"});
       !s.ok()) {
     return UsageError(s);
   }
   if (kind != "kstep") {
-    return UsageError(
-        absl::InvalidArgumentError("--kind must be kstep, kstep-gravity or recovery, got " + QuoteText(kind)));
+    return UsageError(absl::InvalidArgumentError(
+        "--kind must be kstep, kstep-gravity or recovery, got " + QuoteText(kind)));
   }
   for (const char* required : {"surface", "goal", "name"}) {
     if (!args.Has(required)) {
@@ -161,7 +160,8 @@ int RunBuild(Context& ctx, const Args& args, const v1::BuildMapRequest& request)
     result = ctx.client->StartBuild(request);
   } else {
     ProgressBar bar(request.name());
-    result = ctx.client->BuildMap(request, [&](const v1::BuildMapEvent& e) { bar.Update(e.map()); });
+    result =
+        ctx.client->BuildMap(request, [&](const v1::BuildMapEvent& e) { bar.Update(e.map()); });
     bar.Done();
   }
   if (!result.ok()) return ReportError(result.status());
@@ -270,16 +270,16 @@ int Plan(Context& ctx, const Args& args) {
   if (!dir.ok()) return UsageError(dir.status());
   absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
   if (!pictures.ok()) return ReportError(pictures.status());
-  absl::StatusOr<v1::KStepPlan> plan = ctx.client->PlanKStep(
-      *args.Get("map"), {(*start)[0], (*start)[1]}, {(*dir)[0], (*dir)[1]});
+  absl::StatusOr<v1::KStepPlan> plan =
+      ctx.client->PlanKStep(*args.Get("map"), {(*start)[0], (*start)[1]}, {(*dir)[0], (*dir)[1]});
   if (!plan.ok()) return ReportError(plan.status());
   if (ctx.json) {
     PrintJson(KStepPlanJson(*plan));
   } else {
     std::cout << KStepPlanText(*plan);
   }
-  absl::Status drawn = WriteKStepPlanPictures(ctx, *pictures, *args.Get("map"),
-                                              {(*start)[0], (*start)[1]}, {(*dir)[0], (*dir)[1]}, *plan);
+  absl::Status drawn = WriteKStepPlanPictures(
+      ctx, *pictures, *args.Get("map"), {(*start)[0], (*start)[1]}, {(*dir)[0], (*dir)[1]}, *plan);
   if (!drawn.ok()) return ReportError(drawn);
   return kOk;
 }

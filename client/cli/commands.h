@@ -3,8 +3,8 @@
 #ifndef FOOTHOLD_CLIENT_CLI_COMMANDS_H_
 #define FOOTHOLD_CLIENT_CLI_COMMANDS_H_
 
-#include <nlohmann/json.hpp>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 

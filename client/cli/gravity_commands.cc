@@ -23,7 +23,8 @@ absl::StatusOr<int> ParseInteger(const std::string& what, const std::string& tex
   absl::StatusOr<double> v = ParseNumber(what, text);
   if (!v.ok()) return v.status();
   if (*v != std::floor(*v) || std::abs(*v) > 1e9) {
-    return absl::InvalidArgumentError(what + " must be an integer, got '" + text.substr(0, 40) + "'");
+    return absl::InvalidArgumentError(what + " must be an integer, got '" + text.substr(0, 40) +
+                                      "'");
   }
   return static_cast<int>(*v);
 }
@@ -79,8 +80,9 @@ int MapsBuildGravity(Context& ctx, const Args& args) {
       !s.ok()) {
     return UsageError(s);
   }
-  if (std::string missing = Missing(args, usage, {"surface", "speed-bins", "speed-min",
-                                                  "speed-max", "dv-max", "goal", "name"});
+  if (std::string missing =
+          Missing(args, usage,
+                  {"surface", "speed-bins", "speed-min", "speed-max", "dv-max", "goal", "name"});
       !missing.empty()) {
     return UsageError(absl::InvalidArgumentError(missing));
   }
@@ -96,7 +98,8 @@ int MapsBuildGravity(Context& ctx, const Args& args) {
 int PlanGravity(Context& ctx, const Args& args) {
   const std::string usage =
       "plan --map NAME --start X,Y --velocity VX,VY [--json] [--svg FILE] [--html FILE]";
-  if (absl::Status s = Expect(args, 0, usage, {"map", "start", "velocity", "svg", "html"}); !s.ok()) {
+  if (absl::Status s = Expect(args, 0, usage, {"map", "start", "velocity", "svg", "html"});
+      !s.ok()) {
     return UsageError(s);
   }
   if (std::string missing = Missing(args, usage, {"map", "start", "velocity"}); !missing.empty()) {
@@ -118,9 +121,10 @@ int PlanGravity(Context& ctx, const Args& args) {
   absl::StatusOr<v1::PlanResponse> response = ctx.client->Plan(request);
   if (!response.ok()) return ReportError(response.status());
   if (!response->has_kstep_gravity()) {
-    return ReportError(absl::InvalidArgumentError(
-        "map '" + request.map() + "' is not a kstep-gravity map: --velocity plans only on those "
-        "(use --direction for a kstep map)"));
+    return ReportError(
+        absl::InvalidArgumentError("map '" + request.map() +
+                                   "' is not a kstep-gravity map: --velocity plans only on those "
+                                   "(use --direction for a kstep map)"));
   }
   const v1::KStepGravityPlan& plan = response->kstep_gravity();
   if (ctx.json) {
@@ -128,8 +132,8 @@ int PlanGravity(Context& ctx, const Args& args) {
   } else {
     std::cout << GravityPlanText(plan);
   }
-  absl::Status drawn = WriteGravityPlanPictures(ctx, *pictures, request.map(),
-                                                {(*start)[0], (*start)[1]}, {(*v)[0], (*v)[1]}, plan);
+  absl::Status drawn = WriteGravityPlanPictures(
+      ctx, *pictures, request.map(), {(*start)[0], (*start)[1]}, {(*v)[0], (*v)[1]}, plan);
   if (!drawn.ok()) return ReportError(drawn);
   return kOk;
 }

@@ -15,22 +15,23 @@ json Pair(const v1::Vec2& v) { return json::array({Clean(v.x()), Clean(v.y())});
 }  // namespace
 
 json GravityParamsJson(const v1::KStepGravityParams& p) {
-  return json{{"ds", p.ds()},
-              {"theta_max_deg", p.has_theta_max_deg() ? json(p.theta_max_deg()) : json(nullptr)},
-              {"goal", {{"center", {p.goal().center().x(), p.goal().center().y()}},
-                        {"radius", p.goal().radius()}}},
-              {"speed_bins", p.speed_bins()},
-              {"speed_min", p.speed_min()},
-              {"speed_max", p.speed_max()},
-              {"dv_max", p.dv_max()},
-              {"gravity", {p.gravity().x(), p.gravity().y()}}};
+  return json{
+      {"ds", p.ds()},
+      {"theta_max_deg", p.has_theta_max_deg() ? json(p.theta_max_deg()) : json(nullptr)},
+      {"goal",
+       {{"center", {p.goal().center().x(), p.goal().center().y()}}, {"radius", p.goal().radius()}}},
+      {"speed_bins", p.speed_bins()},
+      {"speed_min", p.speed_min()},
+      {"speed_max", p.speed_max()},
+      {"dv_max", p.dv_max()},
+      {"gravity", {p.gravity().x(), p.gravity().y()}}};
 }
 
 std::string GravitySpecSummary(const v1::KStepGravityParams& p) {
   std::ostringstream out;
   out << "kstep-gravity ds=" << p.ds() << " bins=" << p.speed_bins() << " speed=" << p.speed_min()
-      << ".." << p.speed_max() << " dv_max=" << p.dv_max() << " gravity=(" << p.gravity().x()
-      << "," << p.gravity().y() << ") theta_max="
+      << ".." << p.speed_max() << " dv_max=" << p.dv_max() << " gravity=(" << p.gravity().x() << ","
+      << p.gravity().y() << ") theta_max="
       << (p.has_theta_max_deg() ? Fmt("%g", p.theta_max_deg()) + "deg" : std::string("per-loop"))
       << " goal=(" << p.goal().center().x() << "," << p.goal().center().y() << ")/"
       << p.goal().radius();
@@ -44,12 +45,16 @@ json GravityExportJson(const std::string& name, const v1::KStepGravityExport& e)
   j["speeds"] = json(std::vector<double>(e.speeds().begin(), e.speeds().end()));
   json points = json::array();
   for (const v1::KStepPoint& p : e.points()) {
-    points.push_back({{"x", Clean(p.x())}, {"y", Clean(p.y())}, {"nx", Clean(p.nx())}, {"ny", Clean(p.ny())}});
+    points.push_back(
+        {{"x", Clean(p.x())}, {"y", Clean(p.y())}, {"nx", Clean(p.nx())}, {"ny", Clean(p.ny())}});
   }
   json trajectories = json::array();
   for (const v1::KStepGravityTrajectory& t : e.trajectories()) {
-    trajectories.push_back({{"from", t.from()}, {"to", t.to()}, {"speed_bin", t.speed_bin()},
-                            {"branch", t.branch()}, {"k", t.has_k() ? json(t.k()) : json(nullptr)},
+    trajectories.push_back({{"from", t.from()},
+                            {"to", t.to()},
+                            {"speed_bin", t.speed_bin()},
+                            {"branch", t.branch()},
+                            {"k", t.has_k() ? json(t.k()) : json(nullptr)},
                             {"velocity", Pair(t.launch_velocity())},
                             {"flight_time", Clean(t.flight_time())}});
   }
@@ -70,8 +75,10 @@ json GravityPlanJson(const v1::KStepGravityPlan& p) {
   json flights = json::array(), contacts = json::array();
   for (int i = 0; i < p.flights_size(); ++i) {
     const v1::BallisticFlight& f = p.flights(i);
-    flights.push_back({{"from", Pair(f.from())}, {"velocity", Pair(f.launch_velocity())},
-                       {"duration", Clean(f.duration())}, {"to", Pair(f.to())},
+    flights.push_back({{"from", Pair(f.from())},
+                       {"velocity", Pair(f.launch_velocity())},
+                       {"duration", Clean(f.duration())},
+                       {"to", Pair(f.to())},
                        {"arrival_velocity", Pair(f.arrival_velocity())}});
     if (i > 0) {
       contacts.push_back({{"point", Pair(f.from())},

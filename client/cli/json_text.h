@@ -5,9 +5,8 @@
 #ifndef FOOTHOLD_CLIENT_CLI_JSON_TEXT_H_
 #define FOOTHOLD_CLIENT_CLI_JSON_TEXT_H_
 
-#include <string_view>
-
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "absl/status/statusor.h"
 

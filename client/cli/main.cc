@@ -14,7 +14,8 @@
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: foothold [--server TARGET] [--json] [--timeout S] [--token T] [--tls-ca PEM] COMMAND ...
+constexpr const char* kHelp =
+    R"(usage: foothold [--server TARGET] [--json] [--timeout S] [--token T] [--tls-ca PEM] COMMAND ...
 
   health
   surfaces add FILE.json [--name NAME]
@@ -107,17 +108,13 @@ int main(int argc, char** argv) {
     return pos.empty() && !args.Has("help") ? kUsage : kOk;
   }
 
-  static const std::map<std::string, Command> kOne = {{"health", Health},
-                                                      {"plan", Plan},
-                                                      {"plan-batch", PlanBatch},
-                                                      {"simulate", Simulate}};
+  static const std::map<std::string, Command> kOne = {
+      {"health", Health}, {"plan", Plan}, {"plan-batch", PlanBatch}, {"simulate", Simulate}};
   static const std::map<std::string, Command> kTwo = {
       {"surfaces add", SurfacesAdd}, {"surfaces list", SurfacesList}, {"maps build", MapsBuild},
       {"maps list", MapsList},       {"maps show", MapsShow},         {"maps delete", MapsDelete},
       {"maps cancel", MapsCancel},   {"maps export", MapsExport},     {"maps render", MapsRender},
-      {"maps import", MapsImport},
-      {"robots add", RobotsAdd},
-      {"robots list", RobotsList}};
+      {"maps import", MapsImport},   {"robots add", RobotsAdd},       {"robots list", RobotsList}};
   Command command = nullptr;
   std::size_t words = 0;
   if (auto it = kOne.find(pos[0]); it != kOne.end()) {
@@ -131,12 +128,14 @@ int main(int argc, char** argv) {
   }
   if (command == nullptr) {
     std::cerr << "foothold: unknown command "
-              << foothold::QuoteText(pos[0] + (pos.size() > 1 ? " " + pos[1] : "")) << " (see foothold --help)\n";
+              << foothold::QuoteText(pos[0] + (pos.size() > 1 ? " " + pos[1] : ""))
+              << " (see foothold --help)\n";
     return kUsage;
   }
 
   std::string server = "127.0.0.1:50051";
-  if (const char* env = std::getenv("FOOTHOLD_SERVER"); env != nullptr && *env != '\0') server = env;
+  if (const char* env = std::getenv("FOOTHOLD_SERVER"); env != nullptr && *env != '\0')
+    server = env;
   if (args.Has("server")) server = *args.Get("server");
   foothold::ClientOptions options;
   if (const char* env = std::getenv("FOOTHOLD_TOKEN"); env != nullptr) options.token = env;

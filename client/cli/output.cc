@@ -1,13 +1,12 @@
-#include <cmath>
-#include <cstdlib>
 #include "output.h"
 
-#include "gravity_output.h"
-
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "foothold/client.h"
+#include "gravity_output.h"
 #include "recovery_output.h"
 
 namespace foothold::cli {
@@ -128,7 +127,8 @@ json ExportJson(const v1::ExportMapResponse& e) {
                  {"radius", k.params().goal().radius()}};
     json points = json::array();
     for (const v1::KStepPoint& p : k.points()) {
-      points.push_back({{"x", Clean(p.x())}, {"y", Clean(p.y())}, {"nx", Clean(p.nx())}, {"ny", Clean(p.ny())}});
+      points.push_back(
+          {{"x", Clean(p.x())}, {"y", Clean(p.y())}, {"nx", Clean(p.nx())}, {"ny", Clean(p.ny())}});
     }
     json trajectories = json::array();
     for (const v1::KStepTrajectory& t : k.trajectories()) {

@@ -1,5 +1,4 @@
 #include "output_file.h"
-#include "text.h"
 
 #include <unistd.h>
 
@@ -7,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#include "text.h"
 
 namespace foothold::cli {
 namespace fs = std::filesystem;
@@ -23,9 +24,11 @@ absl::Status CheckOutputFile(const std::string& flag, const std::string& path) {
   fs::path parent = fs::path(path).parent_path();
   if (parent.empty()) parent = ".";
   const fs::file_status dir = fs::status(parent, ec);
-  if (!fs::exists(dir)) return absl::NotFoundError(what + ": no directory " + QuotePath(parent.string()));
+  if (!fs::exists(dir))
+    return absl::NotFoundError(what + ": no directory " + QuotePath(parent.string()));
   if (!fs::is_directory(dir)) {
-    return absl::InvalidArgumentError(what + ": " + QuotePath(parent.string()) + " is not a directory");
+    return absl::InvalidArgumentError(what + ": " + QuotePath(parent.string()) +
+                                      " is not a directory");
   }
   if (::access(parent.c_str(), W_OK | X_OK) != 0) {
     return absl::PermissionDeniedError(what + ": " + std::strerror(errno));
@@ -44,28 +47,33 @@ absl::Status WriteOutputFile(const std::string& flag, const std::string& given,
     std::error_code missing;  // a target that does not exist yet is fine
     if (fs::symlink_status(target, missing).type() != fs::file_type::symlink) break;
     const fs::path next = fs::read_symlink(target, link_ec);
-    if (link_ec) return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(given) + ": " + link_ec.message());
+    if (link_ec)
+      return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(given) + ": " +
+                                         link_ec.message());
     target = next.is_absolute() ? next : target.parent_path() / next;
   }
   const std::string path = target.string();
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(path) + ": " +
-                                                 std::strerror(errno));
+    if (!out)
+      return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(path) + ": " +
+                                         std::strerror(errno));
     out << content;
     out.close();
     if (!out) {
       std::error_code ignored;
       fs::remove(tmp, ignored);
-      return absl::DataLossError("cannot write " + flag + " " + QuotePath(path) + ": " + std::strerror(errno));
+      return absl::DataLossError("cannot write " + flag + " " + QuotePath(path) + ": " +
+                                 std::strerror(errno));
     }
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(path) + ": " + ec.message());
+    return absl::PermissionDeniedError("cannot write " + flag + " " + QuotePath(path) + ": " +
+                                       ec.message());
   }
   return absl::OkStatus();
 }

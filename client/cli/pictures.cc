@@ -35,8 +35,8 @@ absl::StatusOr<render::KStepScene> KStepSceneOf(Context& ctx, const v1::MapRecor
   if (!surface.ok()) return surface.status();
   const v1::Disc& goal = record.spec().has_kstep_gravity() ? record.spec().kstep_gravity().goal()
                                                            : record.spec().kstep().goal();
-  return render::KStepScene{title, std::move(*surface), {goal.center().x(), goal.center().y()},
-                            goal.radius()};
+  return render::KStepScene{
+      title, std::move(*surface), {goal.center().x(), goal.center().y()}, goal.radius()};
 }
 
 void Wrote(const Context& ctx, const std::string& what, const std::string& path,
@@ -81,8 +81,10 @@ absl::StatusOr<PictureFiles> PictureFilesFromFlags(const Args& args) {
     // equivalent() sees files that exist (links, hard links); weakly_canonical() also catches
     // two spellings of one new file (./a.svg and a.svg, d/../a.svg).
     std::error_code ec, ec_svg, ec_html;
-    const std::filesystem::path svg = std::filesystem::weakly_canonical(std::filesystem::absolute(files.svg), ec_svg);
-    const std::filesystem::path html = std::filesystem::weakly_canonical(std::filesystem::absolute(files.html), ec_html);
+    const std::filesystem::path svg =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(files.svg), ec_svg);
+    const std::filesystem::path html =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(files.html), ec_html);
     if (files.svg == files.html || std::filesystem::equivalent(files.svg, files.html, ec) ||
         (!ec_svg && !ec_html && svg == html)) {
       return absl::InvalidArgumentError("--svg and --html name the same file " + files.html);
@@ -101,18 +103,21 @@ absl::Status WriteRecoveryPictures(Context& ctx, const PictureFiles& files, cons
   absl::StatusOr<render::SurfaceShape> ground = FetchSurface(ctx, record->surface());
   if (!ground.ok()) return ground.status();
   std::string title = "map '" + map + "': " + robot->name() + " on " + record->surface() + ", " +
-                      StartName(query) + " to " + (query.has_goal_q() ? "a given pose" : "standing");
+                      StartName(query) + " to " +
+                      (query.has_goal_q() ? "a given pose" : "standing");
   std::map<std::string, double> masks(query.torque_limits().begin(), query.torque_limits().end());
   for (const auto& [joint, nm] : masks) title += ", " + joint + " " + render::Num(nm, 2) + " Nm";
-  const render::RecoveryScene scene{title, std::move(*ground),
-                                    {robot->joints().begin(), robot->joints().end()}};
+  const render::RecoveryScene scene{
+      title, std::move(*ground), {robot->joints().begin(), robot->joints().end()}};
   const std::vector<int> frames = render::KeyFrames(plan, 12);
-  return WriteBoth(ctx, files,
-                   files.svg.empty() ? absl::StatusOr<std::string>("") : render::RecoveryStripSvg(scene, plan),
-                   std::to_string(frames.size()) + " of " + std::to_string(plan.waypoints_size()) +
-                       " waypoints drawn",
-                   files.html.empty() ? absl::StatusOr<std::string>("") : render::RecoveryPlayerHtml(scene, plan),
-                   std::to_string(plan.waypoints_size()) + " waypoints animated");
+  return WriteBoth(
+      ctx, files,
+      files.svg.empty() ? absl::StatusOr<std::string>("") : render::RecoveryStripSvg(scene, plan),
+      std::to_string(frames.size()) + " of " + std::to_string(plan.waypoints_size()) +
+          " waypoints drawn",
+      files.html.empty() ? absl::StatusOr<std::string>("")
+                         : render::RecoveryPlayerHtml(scene, plan),
+      std::to_string(plan.waypoints_size()) + " waypoints animated");
 }
 
 absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files, const std::string& map,
@@ -133,8 +138,8 @@ absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files, con
     p->set_y(start.y);
   }
   const render::Point dir{direction.x, direction.y};
-  const std::string detail = plan.feasible() ? std::to_string(plan.contacts()) + " contacts"
-                                             : "infeasible";
+  const std::string detail =
+      plan.feasible() ? std::to_string(plan.contacts()) + " contacts" : "infeasible";
   return WriteBoth(ctx, files, render::KStepPlanSvg(*scene, drawn, dir), detail,
                    render::KStepPlanHtml(*scene, drawn, dir), detail);
 }
@@ -151,9 +156,10 @@ absl::Status WriteGravityPlanPictures(Context& ctx, const PictureFiles& files,
           Coord(start.y) + ") at (" + Coord(velocity.x) + ", " + Coord(velocity.y) + ") m/s");
   if (!scene.ok()) return scene.status();
   const render::Point s{start.x, start.y}, v{velocity.x, velocity.y};
-  const std::string detail = plan.feasible() ? std::to_string(plan.contacts()) + " contacts, " +
-                                                   std::to_string(plan.flights_size()) + " parabolas"
-                                             : "infeasible";
+  const std::string detail = plan.feasible()
+                                 ? std::to_string(plan.contacts()) + " contacts, " +
+                                       std::to_string(plan.flights_size()) + " parabolas"
+                                 : "infeasible";
   return WriteBoth(ctx, files, render::GravityPlanSvg(*scene, plan, s, v), detail,
                    render::GravityPlanHtml(*scene, plan, s, v), detail);
 }
@@ -162,7 +168,8 @@ int MapsRender(Context& ctx, const Args& args) {
   const std::string usage = "maps render NAME [--svg FILE] [--html FILE]";
   if (absl::Status s = Expect(args, 1, usage, {"svg", "html"}); !s.ok()) return UsageError(s);
   if (!args.Has("svg") && !args.Has("html")) {
-    return UsageError(absl::InvalidArgumentError("--svg FILE or --html FILE is required; usage: foothold " + usage));
+    return UsageError(absl::InvalidArgumentError(
+        "--svg FILE or --html FILE is required; usage: foothold " + usage));
   }
   absl::StatusOr<PictureFiles> files = PictureFilesFromFlags(args);
   if (!files.ok()) return ReportError(files.status());
@@ -183,7 +190,8 @@ int MapsRender(Context& ctx, const Args& args) {
     const v1::KStepGravityExport& g = exported->kstep_gravity();
     v1::KStepExport flat;
     flat.mutable_params()->set_ds(g.params().ds());
-    if (g.params().has_theta_max_deg()) flat.mutable_params()->set_theta_max_deg(g.params().theta_max_deg());
+    if (g.params().has_theta_max_deg())
+      flat.mutable_params()->set_theta_max_deg(g.params().theta_max_deg());
     *flat.mutable_params()->mutable_goal() = g.params().goal();
     *flat.mutable_points() = g.points();
     for (const v1::KStepGravityTrajectory& t : g.trajectories()) {
@@ -194,8 +202,8 @@ int MapsRender(Context& ctx, const Args& args) {
     }
     absl::StatusOr<render::KStepScene> scene = KStepSceneOf(
         ctx, exported->map(),
-        "map '" + name + "': k-step numbers on " + exported->map().surface() + " under gravity (best over " +
-            std::to_string(g.speeds_size()) + " speeds)");
+        "map '" + name + "': k-step numbers on " + exported->map().surface() +
+            " under gravity (best over " + std::to_string(g.speeds_size()) + " speeds)");
     if (!scene.ok()) return ReportError(scene.status());
     const std::string detail = std::to_string(g.points_size()) + " surface points";
     written = WriteBoth(ctx, *files, render::KStepMapSvg(*scene, flat), detail,
@@ -208,7 +216,8 @@ int MapsRender(Context& ctx, const Args& args) {
     written = WriteBoth(ctx, *files, render::RecoveryMapSvg(title, exported->recovery()), detail,
                         render::RecoveryMapHtml(title, exported->recovery()), detail);
   } else {
-    return ReportError(absl::UnimplementedError("map '" + name + "' is of a kind this CLI cannot draw"));
+    return ReportError(
+        absl::UnimplementedError("map '" + name + "' is of a kind this CLI cannot draw"));
   }
   if (!written.ok()) return ReportError(written);
   if (ctx.json) {

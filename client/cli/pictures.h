@@ -13,7 +13,7 @@
 namespace foothold::cli {
 
 struct PictureFiles {
-  std::string svg;   // empty: none
+  std::string svg;  // empty: none
   std::string html;
   bool any() const { return !svg.empty() || !html.empty(); }
 };
@@ -24,12 +24,10 @@ absl::StatusOr<PictureFiles> PictureFilesFromFlags(const Args& args);
 
 // Draws and writes a recovery plan's strip (--svg) and player (--html); prints one line per
 // file for people (nothing with --json, whose stdout is the plan).
-absl::Status WriteRecoveryPictures(Context& ctx, const PictureFiles& files,
-                                   const std::string& map, const v1::RecoveryQuery& query,
-                                   const v1::RecoveryPlan& plan);
-absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files,
-                                    const std::string& map, Point2 start, Point2 direction,
-                                    const v1::KStepPlan& plan);
+absl::Status WriteRecoveryPictures(Context& ctx, const PictureFiles& files, const std::string& map,
+                                   const v1::RecoveryQuery& query, const v1::RecoveryPlan& plan);
+absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files, const std::string& map,
+                                    Point2 start, Point2 direction, const v1::KStepPlan& plan);
 
 // A kstep-gravity plan: the flights as parabolas (--svg), flown at the plan's timing (--html).
 absl::Status WriteGravityPlanPictures(Context& ctx, const PictureFiles& files,

@@ -37,8 +37,10 @@ int RobotsAdd(Context& ctx, const Args& args) {
   if (ctx.json) {
     nlohmann::json j = RobotJson(added->robot());
     j["created"] = added->created();
-    j["fallen_poses"] = std::vector<std::string>(added->fallen_poses().begin(), added->fallen_poses().end());
-    j["missing_poses"] = std::vector<std::string>(added->missing_poses().begin(), added->missing_poses().end());
+    j["fallen_poses"] =
+        std::vector<std::string>(added->fallen_poses().begin(), added->fallen_poses().end());
+    j["missing_poses"] =
+        std::vector<std::string>(added->missing_poses().begin(), added->missing_poses().end());
     j["can_stand"] = added->can_stand();
     if (!added->warning().empty()) j["warning"] = added->warning();
     PrintJson(j);
@@ -51,7 +53,8 @@ int RobotsAdd(Context& ctx, const Args& args) {
     for (const std::string& p : added->fallen_poses()) poses += (poses.empty() ? "" : ", ") + p;
     std::cout << "fallen poses: " << (poses.empty() ? "none" : poses) << "\n";
     for (const std::string& p : added->missing_poses()) std::cout << "  no " << p << "\n";
-    std::cout << (added->can_stand() ? "it can stand (with the default 0.02 m stability margin)\n" : "");
+    std::cout << (added->can_stand() ? "it can stand (with the default 0.02 m stability margin)\n"
+                                     : "");
   }
   // A warning is for people, on stderr, whichever output was asked for; the robot is registered.
   if (!added->warning().empty()) std::cerr << "foothold: warning: " << added->warning() << "\n";
@@ -76,8 +79,9 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
   const std::string usage =
       "maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N] "
       "[--build-limit JOINT=NM ...] [--stability-margin M] [--detach]";
-  if (absl::Status s = Expect(args, 0, usage, {"kind", "robot", "surface", "name", "step", "seed",
-                                               "build-limit", "stability-margin", "detach"});
+  if (absl::Status s = Expect(args, 0, usage,
+                              {"kind", "robot", "surface", "name", "step", "seed", "build-limit",
+                               "stability-margin", "detach"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -95,13 +99,15 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
     params->set_lattice_step(*step);
   }
   if (args.Has("stability-margin")) {
-    absl::StatusOr<double> margin = ParseNumber("--stability-margin", *args.Get("stability-margin"));
+    absl::StatusOr<double> margin =
+        ParseNumber("--stability-margin", *args.Get("stability-margin"));
     if (!margin.ok()) return UsageError(margin.status());
     params->set_stability_margin(*margin);
   }
   if (args.Has("seed")) {
     const std::string text = *args.Get("seed");
-    if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos) {
+    if (text.empty() || text.size() > 19 ||
+        text.find_first_not_of("0123456789") != std::string::npos) {
       return UsageError(absl::InvalidArgumentError("--seed must be a non-negative integer, got " +
                                                    QuoteText(text)));
     }
@@ -110,9 +116,11 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
   for (const std::string& b : args.GetAll("build-limit")) {
     const std::size_t eq = b.find('=');
     if (eq == std::string::npos || eq == 0) {
-      return UsageError(absl::InvalidArgumentError("--build-limit must be JOINT=NM, got " + QuoteText(b)));
+      return UsageError(
+          absl::InvalidArgumentError("--build-limit must be JOINT=NM, got " + QuoteText(b)));
     }
-    absl::StatusOr<double> nm = ParseNumber("--build-limit " + QuoteText(b.substr(0, eq)), b.substr(eq + 1));
+    absl::StatusOr<double> nm =
+        ParseNumber("--build-limit " + QuoteText(b.substr(0, eq)), b.substr(eq + 1));
     if (!nm.ok()) return UsageError(nm.status());
     (*params->mutable_build_limits())[b.substr(0, eq)] = *nm;
   }
@@ -125,10 +133,10 @@ int PlanRecovery(Context& ctx, const Args& args) {
       "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] "
       "[--stability-margin M] [--settle-tolerance M] [--simulate] [--json] [--svg FILE] "
       "[--html FILE]";
-  if (absl::Status s = Expect(args, 0, usage,
-                              {"map", "start", "goal", "torque-limit", "resolution",
-                               "upright-tolerance", "stability-margin", "settle-tolerance",
-                               "simulate", "svg", "html"});
+  if (absl::Status s =
+          Expect(args, 0, usage,
+                 {"map", "start", "goal", "torque-limit", "resolution", "upright-tolerance",
+                  "stability-margin", "settle-tolerance", "simulate", "svg", "html"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -158,20 +166,23 @@ int PlanRecovery(Context& ctx, const Args& args) {
   absl::StatusOr<v1::PlanResponse> plan = ctx.client->Plan(request);
   if (!plan.ok()) return ReportError(plan.status());
   if (!plan->has_recovery()) {
-    return ReportError(absl::InvalidArgumentError(
-        "map '" + request.map() + "' answered with another plan kind; for a kstep map give "
-        "--start X,Y --direction DX,DY"));
+    return ReportError(
+        absl::InvalidArgumentError("map '" + request.map() +
+                                   "' answered with another plan kind; for a kstep map give "
+                                   "--start X,Y --direction DX,DY"));
   }
   if (ctx.json) {
     nlohmann::json j = RecoveryPlanJson(plan->recovery());
-    if (plan->recovery().has_simulation()) j["simulation"] = SimulationJson(plan->recovery().simulation());
+    if (plan->recovery().has_simulation())
+      j["simulation"] = SimulationJson(plan->recovery().simulation());
     PrintJson(j);
   } else {
     std::cout << RecoveryPlanText(plan->recovery());
-    if (plan->recovery().has_simulation()) std::cout << SimulationText(plan->recovery().simulation());
+    if (plan->recovery().has_simulation())
+      std::cout << SimulationText(plan->recovery().simulation());
   }
-  absl::Status drawn = WriteRecoveryPictures(ctx, *pictures, request.map(), request.recovery(),
-                                             plan->recovery());
+  absl::Status drawn =
+      WriteRecoveryPictures(ctx, *pictures, request.map(), request.recovery(), plan->recovery());
   if (!drawn.ok()) return ReportError(drawn);
   return kOk;
 }

@@ -30,12 +30,13 @@ json RobotJson(const v1::Robot& r) {
   for (int j = 0; j < r.joints_size() && j < r.torque_limits_size(); ++j) {
     limits[r.joints(j)] = r.torque_limits(j);
   }
-  return json{{"name", r.name()},
-              {"content_hash", r.content_hash()},
-              {"joints", json(std::vector<std::string>(r.joints().begin(), r.joints().end()))},
-              {"torque_limits", limits},
-              {"contacts", json(std::vector<std::string>(r.contacts().begin(), r.contacts().end()))},
-              {"created_unix_ms", r.created_unix_ms()}};
+  return json{
+      {"name", r.name()},
+      {"content_hash", r.content_hash()},
+      {"joints", json(std::vector<std::string>(r.joints().begin(), r.joints().end()))},
+      {"torque_limits", limits},
+      {"contacts", json(std::vector<std::string>(r.contacts().begin(), r.contacts().end()))},
+      {"created_unix_ms", r.created_unix_ms()}};
 }
 
 std::string RobotTable(const std::vector<v1::Robot>& robots) {
@@ -142,11 +143,12 @@ std::string RecoveryPlanText(const v1::RecoveryPlan& p) {
   out << "feasible: " << p.contact_changes() << " contact change"
       << (p.contact_changes() == 1 ? "" : "s") << ", length " << Fmt("%.3f m", p.length()) << ", "
       << p.waypoints_size() << " waypoints\n";
-  out << "stability margin " << Fmt("%.3f m", p.stability_margin()) << " (every waypoint keeps at least "
-      << Fmt("%.3f m", p.min_margin()) << ")\n";
+  out << "stability margin " << Fmt("%.3f m", p.stability_margin())
+      << " (every waypoint keeps at least " << Fmt("%.3f m", p.min_margin()) << ")\n";
   if (p.start_settle().max_move() > 0.0) {
-    out << "start settled onto the ground: points moved up to " << Fmt("%.4f m", p.start_settle().max_move())
-        << ", resting on " << p.start_settle().state() << "\n";
+    out << "start settled onto the ground: points moved up to "
+        << Fmt("%.4f m", p.start_settle().max_move()) << ", resting on " << p.start_settle().state()
+        << "\n";
   }
   out << "states:\n";
   for (const std::string& s : p.states()) out << "  " << s << "\n";

@@ -1,11 +1,11 @@
 #include "recovery_query.h"
-#include "core/common/quote.h"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "args.h"
+#include "core/common/quote.h"
 #include "json_text.h"
 #include "text.h"
 
@@ -23,7 +23,8 @@ absl::Status Numbers(const json& arr, const std::string& field, v1::Configuratio
   }
   for (std::size_t i = 0; i < arr.size(); ++i) {
     if (!arr[i].is_number() || !std::isfinite(arr[i].get<double>())) {
-      return absl::InvalidArgumentError(field + "[" + std::to_string(i) + "] must be a finite number");
+      return absl::InvalidArgumentError(field + "[" + std::to_string(i) +
+                                        "] must be a finite number");
     }
     out->add_q(arr[i].get<double>());
   }
@@ -57,7 +58,8 @@ absl::Status ConfigurationFromText(const std::string& flag, const std::string& w
                                    std::string_view text, v1::Configuration* out) {
   absl::StatusOr<json> parsed = ParseJsonText(text);
   if (!parsed.ok()) {
-    return absl::InvalidArgumentError(flag + ": " + where + " is " + std::string(parsed.status().message()));
+    return absl::InvalidArgumentError(flag + ": " + where + " is " +
+                                      std::string(parsed.status().message()));
   }
   json doc = *std::move(parsed);
   if (doc.is_object() && doc.contains("q")) doc = doc["q"];
@@ -67,32 +69,36 @@ absl::Status ConfigurationFromText(const std::string& flag, const std::string& w
 absl::Status RecoveryQueryFromFlags(const RecoveryFlags& flags, v1::RecoveryQuery* out) {
   // A name is letters only; anything else is a configuration file.
   const std::string& start = flags.start;
-  const bool named = !start.empty() && start.find_first_not_of(
-                                           "abcdefghijklmnopqrstuvwxyz_") == std::string::npos;
+  const bool named =
+      !start.empty() && start.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string::npos;
   if (named) {
     out->set_start_named(start);
-  } else if (absl::Status s = ConfigurationFile("--start", start, out->mutable_start_q()); !s.ok()) {
+  } else if (absl::Status s = ConfigurationFile("--start", start, out->mutable_start_q());
+             !s.ok()) {
     return s;
   }
   if (flags.goal != "standing") {
-    if (absl::Status s = ConfigurationFile("--goal", flags.goal, out->mutable_goal_q()); !s.ok()) return s;
+    if (absl::Status s = ConfigurationFile("--goal", flags.goal, out->mutable_goal_q()); !s.ok())
+      return s;
   }
   for (const std::string& t : flags.torque_limits) {
     const std::size_t eq = t.find('=');
     if (eq == std::string::npos) {
       return absl::InvalidArgumentError("--torque-limit must be JOINT=NM, got " + QuoteText(t));
     }
-    absl::StatusOr<double> nm = ParseNumber("--torque-limit " + QuoteText(t.substr(0, eq)), t.substr(eq + 1));
+    absl::StatusOr<double> nm =
+        ParseNumber("--torque-limit " + QuoteText(t.substr(0, eq)), t.substr(eq + 1));
     if (!nm.ok()) return nm.status();
     if (absl::Status s = Limit(t.substr(0, eq), *nm, "--torque-limit", out); !s.ok()) return s;
   }
   // Optional numbers: parsed here, range-checked by the server (which knows the map).
-  const std::pair<const std::optional<std::string>*, void (v1::RecoveryQuery::*)(double)> numbers[] = {
-      {&flags.resolution, &v1::RecoveryQuery::set_resolution},
-      {&flags.upright_tolerance, &v1::RecoveryQuery::set_upright_tolerance_deg},
-      {&flags.stability_margin, &v1::RecoveryQuery::set_stability_margin},
-      {&flags.settle_tolerance, &v1::RecoveryQuery::set_settle_tolerance}};
-  const char* names[] = {"--resolution", "--upright-tolerance", "--stability-margin", "--settle-tolerance"};
+  const std::pair<const std::optional<std::string>*, void (v1::RecoveryQuery::*)(double)>
+      numbers[] = {{&flags.resolution, &v1::RecoveryQuery::set_resolution},
+                   {&flags.upright_tolerance, &v1::RecoveryQuery::set_upright_tolerance_deg},
+                   {&flags.stability_margin, &v1::RecoveryQuery::set_stability_margin},
+                   {&flags.settle_tolerance, &v1::RecoveryQuery::set_settle_tolerance}};
+  const char* names[] = {"--resolution", "--upright-tolerance", "--stability-margin",
+                         "--settle-tolerance"};
   for (std::size_t i = 0; i < std::size(numbers); ++i) {
     if (!numbers[i].first->has_value()) continue;
     absl::StatusOr<double> v = ParseNumber(names[i], **numbers[i].first);
@@ -137,7 +143,8 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
     }
     for (const auto& [joint, nm] : limits.items()) {
       if (!nm.is_number()) {
-        return absl::InvalidArgumentError("torque_limits." + QuoteText(joint) + " must be a number");
+        return absl::InvalidArgumentError("torque_limits." + QuoteText(joint) +
+                                          " must be a number");
       }
       if (absl::Status s = Limit(joint, nm.get<double>(), "torque_limits", out); !s.ok()) return s;
     }
@@ -149,7 +156,8 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
       {"settle_tolerance", &v1::RecoveryQuery::set_settle_tolerance}};
   for (const auto& [field, set] : numbers) {
     if (!doc.contains(field)) continue;
-    if (!doc[field].is_number()) return absl::InvalidArgumentError(std::string(field) + " must be a number");
+    if (!doc[field].is_number())
+      return absl::InvalidArgumentError(std::string(field) + " must be a number");
     (out->*set)(doc[field].get<double>());
   }
   return absl::OkStatus();

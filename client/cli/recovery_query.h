@@ -16,9 +16,9 @@ namespace foothold::cli {
 
 // The recovery flags of `plan`, as given (numbers still text).
 struct RecoveryFlags {
-  std::string start;                       // --start NAME|FILE
-  std::string goal = "standing";           // --goal standing|FILE
-  std::vector<std::string> torque_limits;  // --torque-limit JOINT=NM, repeatable
+  std::string start;                             // --start NAME|FILE
+  std::string goal = "standing";                 // --goal standing|FILE
+  std::vector<std::string> torque_limits;        // --torque-limit JOINT=NM, repeatable
   std::optional<std::string> resolution;         // --resolution M
   std::optional<std::string> upright_tolerance;  // --upright-tolerance DEG
   std::optional<std::string> stability_margin;   // --stability-margin M

@@ -40,20 +40,23 @@ template <typename Map, typename Fill>
 absl::Status NamedObject(const json& j, const std::string& field, Map* out, Fill fill) {
   if (!j.is_object()) return Bad(field, "must be an object keyed by name");
   for (const auto& [name, value] : j.items()) {
-    if (absl::Status s = fill(value, field + "." + name.substr(0, 40), &(*out)[name]); !s.ok()) return s;
+    if (absl::Status s = fill(value, field + "." + name.substr(0, 40), &(*out)[name]); !s.ok())
+      return s;
   }
   return absl::OkStatus();
 }
 
 absl::Status WaypointFromJson(const json& w, const std::string& field, v1::RecoveryWaypoint* out) {
   if (!w.is_object()) return Bad(field, "must be an object");
-  if (!w.contains("q") || !w["q"].is_array()) return Bad(field + ".q", "must be an array of numbers");
+  if (!w.contains("q") || !w["q"].is_array())
+    return Bad(field + ".q", "must be an array of numbers");
   for (std::size_t i = 0; i < w["q"].size(); ++i) {
     absl::StatusOr<double> v = Number(w["q"][i], field + ".q[" + std::to_string(i) + "]");
     if (!v.ok()) return v.status();
     out->add_q(*v);
   }
-  if (!w.contains("state") || !w["state"].is_string()) return Bad(field + ".state", "must be a string");
+  if (!w.contains("state") || !w["state"].is_string())
+    return Bad(field + ".state", "must be a string");
   out->set_state(w["state"].get<std::string>());
   if (w.contains("contacts")) {
     if (!w["contacts"].is_array()) return Bad(field + ".contacts", "must be an array of names");
@@ -68,16 +71,29 @@ absl::Status WaypointFromJson(const json& w, const std::string& field, v1::Recov
     *d = *n;
     return absl::OkStatus();
   };
-  if (absl::Status s = NamedObject(w.value("tau", json::object()), field + ".tau", out->mutable_tau(), number); !s.ok()) return s;
-  if (absl::Status s = NamedObject(w.value("forces", json::object()), field + ".forces", out->mutable_forces(), Vec); !s.ok()) return s;
-  if (absl::Status s = NamedObject(w.value("points", json::object()), field + ".points", out->mutable_points(), Vec); !s.ok()) return s;
-  if (w.contains("sliding") && w["sliding"].is_string()) out->set_sliding(w["sliding"].get<std::string>());
+  if (absl::Status s =
+          NamedObject(w.value("tau", json::object()), field + ".tau", out->mutable_tau(), number);
+      !s.ok())
+    return s;
+  if (absl::Status s = NamedObject(w.value("forces", json::object()), field + ".forces",
+                                   out->mutable_forces(), Vec);
+      !s.ok())
+    return s;
+  if (absl::Status s = NamedObject(w.value("points", json::object()), field + ".points",
+                                   out->mutable_points(), Vec);
+      !s.ok())
+    return s;
+  if (w.contains("sliding") && w["sliding"].is_string())
+    out->set_sliding(w["sliding"].get<std::string>());
   if (w.contains("margin") && w["margin"].is_number()) out->set_margin(w["margin"].get<double>());
   return absl::OkStatus();
 }
 
 json Deviation(const v1::SimulatedDeviation& d) {
-  return {{"distance", Clean(d.distance())}, {"point", d.point()}, {"time", Clean(d.time())}, {"waypoint", d.waypoint()}};
+  return {{"distance", Clean(d.distance())},
+          {"point", d.point()},
+          {"time", Clean(d.time())},
+          {"waypoint", d.waypoint()}};
 }
 
 }  // namespace
@@ -85,21 +101,25 @@ json Deviation(const v1::SimulatedDeviation& d) {
 absl::StatusOr<v1::RecoveryPlan> RecoveryPlanFromJson(const json& plan) {
   if (!plan.is_object()) return Bad("plan", "must be a JSON object (what plan --json writes)");
   v1::RecoveryPlan out;
-  if (!plan.contains("feasible") || !plan["feasible"].is_boolean()) return Bad("feasible", "must be true or false");
+  if (!plan.contains("feasible") || !plan["feasible"].is_boolean())
+    return Bad("feasible", "must be true or false");
   out.set_feasible(plan["feasible"].get<bool>());
-  if (!plan.contains("waypoints") || !plan["waypoints"].is_array()) return Bad("waypoints", "must be an array");
+  if (!plan.contains("waypoints") || !plan["waypoints"].is_array())
+    return Bad("waypoints", "must be an array");
   for (std::size_t i = 0; i < plan["waypoints"].size(); ++i) {
-    absl::Status s = WaypointFromJson(plan["waypoints"][i], "waypoints[" + std::to_string(i) + "]", out.add_waypoints());
+    absl::Status s = WaypointFromJson(plan["waypoints"][i], "waypoints[" + std::to_string(i) + "]",
+                                      out.add_waypoints());
     if (!s.ok()) return s;
   }
   if (plan.contains("torque_limits")) {
-    absl::Status s = NamedObject(plan["torque_limits"], "torque_limits", out.mutable_torque_limits(),
-                                 [](const json& v, const std::string& f, double* d) {
-                                   absl::StatusOr<double> n = Number(v, f);
-                                   if (!n.ok()) return n.status();
-                                   *d = *n;
-                                   return absl::OkStatus();
-                                 });
+    absl::Status s =
+        NamedObject(plan["torque_limits"], "torque_limits", out.mutable_torque_limits(),
+                    [](const json& v, const std::string& f, double* d) {
+                      absl::StatusOr<double> n = Number(v, f);
+                      if (!n.ok()) return n.status();
+                      *d = *n;
+                      return absl::OkStatus();
+                    });
     if (!s.ok()) return s;
   }
   if (plan.contains("upright_tolerance_deg") && plan["upright_tolerance_deg"].is_number()) {
@@ -111,7 +131,10 @@ absl::StatusOr<v1::RecoveryPlan> RecoveryPlanFromJson(const json& plan) {
 json SimulationJson(const v1::Simulation& s) {
   json off = json::array();
   for (const v1::SimulatedContact& c : s.off_plan()) {
-    off.push_back({{"kind", c.kind()}, {"name", c.name()}, {"start", Clean(c.start())}, {"end", Clean(c.end())},
+    off.push_back({{"kind", c.kind()},
+                   {"name", c.name()},
+                   {"start", Clean(c.start())},
+                   {"end", Clean(c.end())},
                    {"waypoint", c.waypoint()}});
   }
   std::map<std::string, double> peaks(s.peak_torque().begin(), s.peak_torque().end());
@@ -157,7 +180,8 @@ std::string SimulationText(const v1::Simulation& s) {
 
 int Simulate(Context& ctx, const Args& args) {
   const std::string usage = "simulate --map NAME --plan FILE.json [--svg FILE] [--html FILE]";
-  if (absl::Status s = Expect(args, 0, usage, {"map", "plan", "svg", "html"}); !s.ok()) return UsageError(s);
+  if (absl::Status s = Expect(args, 0, usage, {"map", "plan", "svg", "html"}); !s.ok())
+    return UsageError(s);
   if (std::string missing = Required(args, usage, {"map", "plan"}); !missing.empty()) {
     return UsageError(absl::InvalidArgumentError(missing));
   }
@@ -168,11 +192,16 @@ int Simulate(Context& ctx, const Args& args) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  if (text.str().size() > kMaxPlanBytes) return UsageError(absl::InvalidArgumentError("--plan " + path + " is larger than 64 MiB"));
+  if (text.str().size() > kMaxPlanBytes)
+    return UsageError(absl::InvalidArgumentError("--plan " + path + " is larger than 64 MiB"));
   absl::StatusOr<json> doc = ParseJsonText(text.str());
-  if (!doc.ok()) return UsageError(absl::InvalidArgumentError("--plan: " + path + " is " + std::string(doc.status().message())));
+  if (!doc.ok())
+    return UsageError(absl::InvalidArgumentError("--plan: " + path + " is " +
+                                                 std::string(doc.status().message())));
   absl::StatusOr<v1::RecoveryPlan> plan = RecoveryPlanFromJson(*doc);
-  if (!plan.ok()) return UsageError(absl::InvalidArgumentError("--plan " + path + ": " + std::string(plan.status().message())));
+  if (!plan.ok())
+    return UsageError(
+        absl::InvalidArgumentError("--plan " + path + ": " + std::string(plan.status().message())));
   absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
   if (!pictures.ok()) return ReportError(pictures.status());
   absl::StatusOr<v1::Simulation> simulation = ctx.client->Simulate(*args.Get("map"), *plan);
@@ -183,7 +212,8 @@ int Simulate(Context& ctx, const Args& args) {
     std::cout << SimulationText(*simulation);
   }
   *plan->mutable_simulation() = *simulation;
-  absl::Status drawn = WriteRecoveryPictures(ctx, *pictures, *args.Get("map"), v1::RecoveryQuery(), *plan);
+  absl::Status drawn =
+      WriteRecoveryPictures(ctx, *pictures, *args.Get("map"), v1::RecoveryQuery(), *plan);
   if (!drawn.ok()) return ReportError(drawn);
   return kOk;
 }

@@ -1,8 +1,9 @@
 #include "text.h"
-#include "core/common/quote.h"
 
 #include <filesystem>
 #include <fstream>
+
+#include "core/common/quote.h"
 
 namespace foothold::cli {
 
@@ -13,7 +14,8 @@ std::string QuotePath(const std::string& path) { return QuoteText(path, kMaxPath
 absl::Status CheckInputFile(const std::string& path) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) return absl::NotFoundError("cannot read " + QuotePath(path) + ": no such file");
+  if (ec || !std::filesystem::exists(status))
+    return absl::NotFoundError("cannot read " + QuotePath(path) + ": no such file");
   if (std::filesystem::is_directory(status)) {
     return absl::InvalidArgumentError(QuotePath(path) + " is a directory, not a file");
   }

@@ -3,11 +3,10 @@
 #ifndef FOOTHOLD_CLIENT_CLI_TEXT_H_
 #define FOOTHOLD_CLIENT_CLI_TEXT_H_
 
-#include <string>
-#include <string_view>
-
 #include <cstddef>
 #include <istream>
+#include <string>
+#include <string_view>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"

@@ -21,7 +21,8 @@ h1 { font-size: 18px; margin: 0 0 8px 0; }
 }  // namespace
 
 std::string HtmlPage(std::string_view title, std::string_view body, std::string_view script) {
-  std::string out = "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n";
+  std::string out =
+      "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n";
   out += "<meta charset=\"utf-8\"/>\n<title>" + XmlEscape(title) + "</title>\n";
   out += "<style>";
   out += kStyle;
@@ -40,10 +41,17 @@ std::string ScriptJson(const nlohmann::json& value) {
   out.reserve(raw.size());
   for (char c : raw) {
     switch (c) {
-      case '<': out += "\\u003c"; break;
-      case '>': out += "\\u003e"; break;
-      case '&': out += "\\u0026"; break;
-      default: out += c;
+      case '<':
+        out += "\\u003c";
+        break;
+      case '>':
+        out += "\\u003e";
+        break;
+      case '&':
+        out += "\\u0026";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

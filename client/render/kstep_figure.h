@@ -32,8 +32,8 @@ std::vector<std::optional<int>> PointKNumbers(const v1::KStepExport& e);
 
 // The <svg> element of a plan: `direction` is the query's (an arrow at the start). When
 // `robot_marker` it also holds a marker id="robot" at the start, for the player to move.
-std::string KStepPlanSvgElement(const KStepScene& scene, const v1::KStepPlan& plan,
-                                Point direction, bool robot_marker = false);
+std::string KStepPlanSvgElement(const KStepScene& scene, const v1::KStepPlan& plan, Point direction,
+                                bool robot_marker = false);
 // The <svg> element of a map; every point is a circle with class "point" and data-k.
 std::string KStepMapSvgElement(const KStepScene& scene, const v1::KStepExport& e);
 

@@ -16,8 +16,8 @@ constexpr const char* kGoalColour = "#2a8f3a";
 constexpr const char* kStartColour = "#1f4e8c";
 
 double Height(const KStepScene& scene) {
-  return kKStepHeader + KStepViewport(scene, kKStepWidth).Length(
-                            Bounds(scene.surface).Padded(0.3).height()) + 10;
+  return kKStepHeader +
+         KStepViewport(scene, kKStepWidth).Length(Bounds(scene.surface).Padded(0.3).height()) + 10;
 }
 
 std::string Summary(const v1::KStepGravityPlan& plan) {
@@ -30,14 +30,23 @@ std::string Summary(const v1::KStepGravityPlan& plan) {
 void Bounce(XmlWriter& svg, const Viewport& view, const v1::BallisticFlight& next, int number) {
   const double x = view.X(next.from().x()), y = view.Y(next.from().y());
   const double speed = std::hypot(next.launch_velocity().x(), next.launch_velocity().y());
-  svg.Empty("circle", {{"class", "bounce"}, {"cx", Num(x)}, {"cy", Num(y)}, {"r", "9"},
-                       {"fill", "#ffffff"}, {"stroke", kPathColour}, {"stroke-width", "2"},
+  svg.Empty("circle", {{"class", "bounce"},
+                       {"cx", Num(x)},
+                       {"cy", Num(y)},
+                       {"r", "9"},
+                       {"fill", "#ffffff"},
+                       {"stroke", kPathColour},
+                       {"stroke-width", "2"},
                        {"data-speed", Num(speed, 3)}});
-  svg.Leaf("text", {{"x", Num(x)}, {"y", Num(y + 4)}, {"font-size", "11"},
-                    {"font-weight", "bold"}, {"text-anchor", "middle"}},
+  svg.Leaf("text",
+           {{"x", Num(x)},
+            {"y", Num(y + 4)},
+            {"font-size", "11"},
+            {"font-weight", "bold"},
+            {"text-anchor", "middle"}},
            std::to_string(number));
-  svg.Leaf("text", {{"x", Num(x + 12)}, {"y", Num(y - 10)}, {"font-size", "10"},
-                    {"fill", "#555555"}},
+  svg.Leaf("text",
+           {{"x", Num(x + 12)}, {"y", Num(y - 10)}, {"font-size", "10"}, {"fill", "#555555"}},
            Num(speed, 2) + " m/s");
 }
 
@@ -62,42 +71,67 @@ std::string GravityPlanSvgElement(const KStepScene& scene, const v1::KStepGravit
   root.push_back({"data-flights", std::to_string(plan.flights_size())});
   svg.Open("svg", root);
   svg.Leaf("title", {}, scene.title);
-  svg.Empty("rect", {{"width", Num(kKStepWidth)}, {"height", Num(Height(scene))}, {"fill", "#ffffff"}});
+  svg.Empty("rect",
+            {{"width", Num(kKStepWidth)}, {"height", Num(Height(scene))}, {"fill", "#ffffff"}});
   svg.Leaf("text", {{"x", "12"}, {"y", "20"}, {"font-size", "15"}, {"font-weight", "bold"}},
            scene.title);
   svg.Leaf("text", {{"x", "12"}, {"y", "38"}, {"font-size", "11"}, {"fill", "#333333"}},
            Summary(plan));
   DrawSurface(svg, view, scene.surface, 1.0);
-  svg.Empty("circle", {{"class", "goal"}, {"cx", Num(view.X(scene.goal.x))},
-                       {"cy", Num(view.Y(scene.goal.y))}, {"r", Num(view.Length(scene.goal_radius))},
-                       {"fill", kGoalColour}, {"fill-opacity", "0.3"}, {"stroke", kGoalColour},
+  svg.Empty("circle", {{"class", "goal"},
+                       {"cx", Num(view.X(scene.goal.x))},
+                       {"cy", Num(view.Y(scene.goal.y))},
+                       {"r", Num(view.Length(scene.goal_radius))},
+                       {"fill", kGoalColour},
+                       {"fill-opacity", "0.3"},
+                       {"stroke", kGoalColour},
                        {"stroke-width", "2"}});
   if (plan.feasible()) {
     for (const v1::BallisticFlight& f : plan.flights()) {
-      svg.Empty("polyline", {{"class", "flight"},
-                             {"points", view.Points(FlightSamples(f, plan.gravity(), kSamplesPerFlight))},
-                             {"fill", "none"}, {"stroke", kPathColour}, {"stroke-width", "2.5"}});
+      svg.Empty("polyline",
+                {{"class", "flight"},
+                 {"points", view.Points(FlightSamples(f, plan.gravity(), kSamplesPerFlight))},
+                 {"fill", "none"},
+                 {"stroke", kPathColour},
+                 {"stroke-width", "2.5"}});
     }
     for (int i = 1; i < plan.flights_size(); ++i) Bounce(svg, view, plan.flights(i), i);
     const v1::Vec2& end = plan.flights(plan.flights_size() - 1).to();
-    svg.Empty("circle", {{"class", "entry"}, {"cx", Num(view.X(end.x()))},
-                         {"cy", Num(view.Y(end.y()))}, {"r", "4"}, {"fill", kGoalColour}});
+    svg.Empty("circle", {{"class", "entry"},
+                         {"cx", Num(view.X(end.x()))},
+                         {"cy", Num(view.Y(end.y()))},
+                         {"r", "4"},
+                         {"fill", kGoalColour}});
   }
   // The start velocity as a line a tenth of a second long (at least 0.3 m).
   const double speed = std::max(std::hypot(velocity.x, velocity.y), 1e-12);
   const double scale = std::max(0.1, 0.3 / speed);
-  svg.Empty("line", {{"class", "velocity"}, {"x1", Num(view.X(start.x))}, {"y1", Num(view.Y(start.y))},
+  svg.Empty("line", {{"class", "velocity"},
+                     {"x1", Num(view.X(start.x))},
+                     {"y1", Num(view.Y(start.y))},
                      {"x2", Num(view.X(start.x + velocity.x * scale))},
-                     {"y2", Num(view.Y(start.y + velocity.y * scale))}, {"stroke", kStartColour},
+                     {"y2", Num(view.Y(start.y + velocity.y * scale))},
+                     {"stroke", kStartColour},
                      {"stroke-width", "2"}});
-  svg.Empty("circle", {{"class", "start"}, {"cx", Num(view.X(start.x))}, {"cy", Num(view.Y(start.y))},
-                       {"r", "6"}, {"fill", kStartColour}});
-  svg.Leaf("text", {{"x", Num(view.X(start.x) + 8)}, {"y", Num(view.Y(start.y) + 16)},
-                    {"font-size", "12"}, {"fill", kStartColour}},
+  svg.Empty("circle", {{"class", "start"},
+                       {"cx", Num(view.X(start.x))},
+                       {"cy", Num(view.Y(start.y))},
+                       {"r", "6"},
+                       {"fill", kStartColour}});
+  svg.Leaf("text",
+           {{"x", Num(view.X(start.x) + 8)},
+            {"y", Num(view.Y(start.y) + 16)},
+            {"font-size", "12"},
+            {"fill", kStartColour}},
            "start " + Num(speed, 2) + " m/s");
   if (robot_marker) {
-    svg.Empty("circle", {{"id", "robot"}, {"cx", Num(view.X(start.x))}, {"cy", Num(view.Y(start.y))},
-                         {"r", "7"}, {"fill", "#7b2cbf"}, {"stroke", "#ffffff"}, {"stroke-width", "2"}});
+    svg.Empty("circle", {{"id", "robot"},
+                         {"cx", Num(view.X(start.x))},
+                         {"cy", Num(view.Y(start.y))},
+                         {"r", "7"},
+                         {"fill", "#7b2cbf"},
+                         {"stroke", "#ffffff"},
+                         {"stroke-width", "2"}});
   }
   return svg.Finish();
 }
@@ -162,15 +196,20 @@ std::string GravityPlanHtml(const KStepScene& scene, const v1::KStepGravityPlan&
     body.Open("div", {{"class", "controls"}});
     body.Leaf("button", {{"id", "play"}, {"type", "button"}}, "play");
     body.Leaf("label", {{"for", "slider"}}, "time along the plan");
-    body.Empty("input", {{"id", "slider"}, {"type", "range"}, {"min", "0"},
-                         {"max", std::to_string(px.size() - 1)}, {"step", "1"}, {"value", "0"}});
+    body.Empty("input", {{"id", "slider"},
+                         {"type", "range"},
+                         {"min", "0"},
+                         {"max", std::to_string(px.size() - 1)},
+                         {"step", "1"},
+                         {"value", "0"}});
     body.Close();
   }
   body.Raw(GravityPlanSvgElement(scene, plan, start, velocity, animate));
-  body.Leaf("div", {{"id", "info"}, {"class", "info"}}, animate ? "" : "infeasible: " + plan.reason());
+  body.Leaf("div", {{"id", "info"}, {"class", "info"}},
+            animate ? "" : "infeasible: " + plan.reason());
   if (!animate) return HtmlPage(scene.title, body.Finish(), "");
-  const json path = {{"px", px}, {"t", t}, {"contacts", contacts}, {"total", plan.contacts()},
-                     {"dt", dt}};
+  const json path = {
+      {"px", px}, {"t", t}, {"contacts", contacts}, {"total", plan.contacts()}, {"dt", dt}};
   return HtmlPage(scene.title, body.Finish(),
                   "const PATH = " + ScriptJson(path) + ";\n" + std::string(kScript));
 }

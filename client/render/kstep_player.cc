@@ -78,8 +78,12 @@ void Controls(XmlWriter& body, const std::string& label, int max, int value, boo
   body.Open("div", {{"class", "controls"}});
   if (with_play) body.Leaf("button", {{"id", "play"}, {"type", "button"}}, "play");
   body.Leaf("label", {{"for", "slider"}}, label);
-  body.Empty("input", {{"id", "slider"}, {"type", "range"}, {"min", "0"},
-                       {"max", std::to_string(max)}, {"step", "1"}, {"value", std::to_string(value)}});
+  body.Empty("input", {{"id", "slider"},
+                       {"type", "range"},
+                       {"min", "0"},
+                       {"max", std::to_string(max)},
+                       {"step", "1"},
+                       {"value", std::to_string(value)}});
   body.Close();
 }
 
@@ -101,8 +105,9 @@ std::string KStepPlanHtml(const KStepScene& scene, const v1::KStepPlan& plan, Po
     world.push_back({p.x(), p.y()});
   }
   const json path = {{"px", px}, {"world", world}, {"contacts", plan.contacts()}};
-  const std::string script = "const STEPS = " + std::to_string(kSteps) + ";\nconst PATH = " +
-                             ScriptJson(path) + ";\n" + std::string(kPlanScript);
+  const std::string script = "const STEPS = " + std::to_string(kSteps) +
+                             ";\nconst PATH = " + ScriptJson(path) + ";\n" +
+                             std::string(kPlanScript);
   return HtmlPage(scene.title, body.Finish(), script);
 }
 

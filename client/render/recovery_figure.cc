@@ -24,8 +24,8 @@ std::vector<std::string> WrapState(const std::string& state) {
   std::size_t start = 0;
   while (start <= state.size()) {
     std::size_t plus = state.find('+', start);
-    const std::string part = state.substr(start, plus == std::string::npos ? std::string::npos
-                                                                          : plus - start + 1);
+    const std::string part =
+        state.substr(start, plus == std::string::npos ? std::string::npos : plus - start + 1);
     if (!line.empty() && line.size() + part.size() > kLabelChars) {
       lines.push_back(line);
       line.clear();
@@ -92,8 +92,7 @@ absl::StatusOr<std::string> RecoveryStripSvg(const RecoveryScene& scene,
   }
   const Box world = PlanBounds(plan);
   // Panels keep the world's aspect (within reason) so every frame has the same scale.
-  const double panel_height =
-      std::clamp(kPanelWidth * world.height() / world.width(), 90.0, 260.0);
+  const double panel_height = std::clamp(kPanelWidth * world.height() / world.width(), 90.0, 260.0);
   const int columns = std::max(1, std::min(kColumns, static_cast<int>(frames.size())));
   const int rows = frames.empty() ? 1 : (static_cast<int>(frames.size()) + columns - 1) / columns;
   const double cell_height = panel_height + kLabelHeight + kGap;
@@ -107,9 +106,9 @@ absl::StatusOr<std::string> RecoveryStripSvg(const RecoveryScene& scene,
   root.push_back({"data-total-waypoints", std::to_string(plan.waypoints_size())});
   svg.Open("svg", root);
   svg.Leaf("title", {}, scene.title);
-  svg.Leaf("desc", {}, "Recovery plan, " + std::to_string(frames.size()) + " of " +
-                           std::to_string(plan.waypoints_size()) +
-                           " waypoints drawn: " + JoinIndices(frames));
+  svg.Leaf("desc", {},
+           "Recovery plan, " + std::to_string(frames.size()) + " of " +
+               std::to_string(plan.waypoints_size()) + " waypoints drawn: " + JoinIndices(frames));
   svg.Empty("rect", {{"width", Num(width)}, {"height", Num(height)}, {"fill", "#ffffff"}});
   std::string summary;
   if (plan.feasible()) {
@@ -131,7 +130,9 @@ absl::StatusOr<std::string> RecoveryStripSvg(const RecoveryScene& scene,
 
   if (frames.empty()) {
     // Nothing to draw but the ground under the would-be start.
-    svg.Open("svg", {{"x", Num(kMargin)}, {"y", Num(kHeaderHeight)}, {"width", Num(kPanelWidth)},
+    svg.Open("svg", {{"x", Num(kMargin)},
+                     {"y", Num(kHeaderHeight)},
+                     {"width", Num(kPanelWidth)},
                      {"height", Num(panel_height)}});
     Box around;
     around.Add(Point{-1, -0.3});
@@ -146,30 +147,44 @@ absl::StatusOr<std::string> RecoveryStripSvg(const RecoveryScene& scene,
     const v1::RecoveryWaypoint& w = plan.waypoints(i);
     const double x = kMargin + static_cast<double>(f % columns) * (kPanelWidth + kGap);
     const double y = kHeaderHeight + static_cast<double>(f / columns) * cell_height;
-    svg.Open("g", {{"class", "frame"}, {"data-waypoint", std::to_string(i)},
-                   {"data-state", w.state()}});
+    svg.Open("g",
+             {{"class", "frame"}, {"data-waypoint", std::to_string(i)}, {"data-state", w.state()}});
     // A nested svg clips its content to the panel.
-    svg.Open("svg", {{"x", Num(x)}, {"y", Num(y)}, {"width", Num(kPanelWidth)},
-                     {"height", Num(panel_height)}});
+    svg.Open(
+        "svg",
+        {{"x", Num(x)}, {"y", Num(y)}, {"width", Num(kPanelWidth)}, {"height", Num(panel_height)}});
     const Viewport view(world, 0, 0, kPanelWidth, panel_height);
-    svg.Empty("rect", {{"width", Num(kPanelWidth)}, {"height", Num(panel_height)},
-                       {"fill", "#f4f7fb"}});
+    svg.Empty("rect",
+              {{"width", Num(kPanelWidth)}, {"height", Num(panel_height)}, {"fill", "#f4f7fb"}});
     DrawSurface(svg, view, scene.ground, world.height() + world.width());
     DrawStickFigure(svg, view, w, chains[f], {});
     svg.Close();
-    svg.Empty("rect", {{"x", Num(x)}, {"y", Num(y)}, {"width", Num(kPanelWidth)},
-                       {"height", Num(panel_height)}, {"fill", "none"}, {"stroke", "#9aa5b1"}});
+    svg.Empty("rect", {{"x", Num(x)},
+                       {"y", Num(y)},
+                       {"width", Num(kPanelWidth)},
+                       {"height", Num(panel_height)},
+                       {"fill", "none"},
+                       {"stroke", "#9aa5b1"}});
     double ty = y + panel_height + 13;
-    svg.Leaf("text", {{"class", "label"}, {"x", Num(x + 2)}, {"y", Num(ty)}, {"font-size", "11"},
-                      {"font-weight", "bold"}},
-             "#" + std::to_string(i) + (i == 0 ? " start" : (i + 1 == plan.waypoints_size() ? " end" : "")));
+    svg.Leaf("text",
+             {{"class", "label"},
+              {"x", Num(x + 2)},
+              {"y", Num(ty)},
+              {"font-size", "11"},
+              {"font-weight", "bold"}},
+             "#" + std::to_string(i) +
+                 (i == 0 ? " start" : (i + 1 == plan.waypoints_size() ? " end" : "")));
     for (const std::string& line : WrapState(w.state())) {
       ty += 12;
       svg.Leaf("text", {{"class", "state"}, {"x", Num(x + 2)}, {"y", Num(ty)}, {"font-size", "10"}},
                line);
     }
-    svg.Leaf("text", {{"class", "ratio"}, {"x", Num(x + 2)}, {"y", Num(y + panel_height + kLabelHeight - 2)},
-                      {"font-size", "10"}, {"fill", w.torque_ratio() > 0.999 ? "#b00000" : "#333333"}},
+    svg.Leaf("text",
+             {{"class", "ratio"},
+              {"x", Num(x + 2)},
+              {"y", Num(y + panel_height + kLabelHeight - 2)},
+              {"font-size", "10"},
+              {"fill", w.torque_ratio() > 0.999 ? "#b00000" : "#333333"}},
              RatioLabel(w, plan));
     svg.Close();
   }

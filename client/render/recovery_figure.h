@@ -16,7 +16,7 @@ namespace foothold::render {
 
 // What a recovery picture needs besides the plan.
 struct RecoveryScene {
-  std::string title;                // e.g. "map 'getup': skeleton5 on flat"
+  std::string title;  // e.g. "map 'getup': skeleton5 on flat"
   SurfaceShape ground;
   std::vector<std::string> joints;  // the robot's joints in chain order
 };

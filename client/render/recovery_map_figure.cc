@@ -27,7 +27,8 @@ std::string Limits(const v1::RecoveryExport& e) {
 
 std::string RecoveryMapSvgElement(const std::string& title, const v1::RecoveryExport& e) {
   int most = 1;
-  for (const v1::RecoveryStateSummary& s : e.states()) most = std::max({most, s.vertices(), s.edges()});
+  for (const v1::RecoveryStateSummary& s : e.states())
+    most = std::max({most, s.vertices(), s.edges()});
   const double width = kNameWidth + kBarWidth + 90;
   const double height = kTop + kRow * e.states_size() + 20;
   XmlWriter svg;
@@ -44,30 +45,49 @@ std::string RecoveryMapSvgElement(const std::string& title, const v1::RecoveryEx
                " edges in " + std::to_string(e.states_size()) + " contact states");
   svg.Leaf("text", {{"x", "12"}, {"y", "53"}, {"font-size", "10"}, {"fill", "#555555"}},
            "build limits: " + Limits(e));
-  svg.Empty("rect", {{"x", Num(kNameWidth)}, {"y", "60"}, {"width", "10"}, {"height", "8"},
+  svg.Empty("rect", {{"x", Num(kNameWidth)},
+                     {"y", "60"},
+                     {"width", "10"},
+                     {"height", "8"},
                      {"fill", kVertexColour}});
   svg.Leaf("text", {{"x", Num(kNameWidth + 14)}, {"y", "68"}, {"font-size", "10"}}, "vertices");
-  svg.Empty("rect", {{"x", Num(kNameWidth + 80)}, {"y", "60"}, {"width", "10"}, {"height", "8"},
+  svg.Empty("rect", {{"x", Num(kNameWidth + 80)},
+                     {"y", "60"},
+                     {"width", "10"},
+                     {"height", "8"},
                      {"fill", kEdgeColour}});
   svg.Leaf("text", {{"x", Num(kNameWidth + 94)}, {"y", "68"}, {"font-size", "10"}},
            "edges leaving the state");
   for (int i = 0; i < e.states_size(); ++i) {
     const v1::RecoveryStateSummary& s = e.states(i);
     const double y = kTop + kRow * i;
-    svg.Open("g", {{"class", "state"}, {"data-state", s.state()},
+    svg.Open("g", {{"class", "state"},
+                   {"data-state", s.state()},
                    {"data-vertices", std::to_string(s.vertices())},
                    {"data-edges", std::to_string(s.edges())}});
-    svg.Leaf("text", {{"x", Num(kNameWidth - 6)}, {"y", Num(y + 14)}, {"font-size", "10"},
-                      {"text-anchor", "end"}},
+    svg.Leaf("text",
+             {{"x", Num(kNameWidth - 6)},
+              {"y", Num(y + 14)},
+              {"font-size", "10"},
+              {"text-anchor", "end"}},
              s.state());
     const double v = kBarWidth * s.vertices() / most;
     const double ed = kBarWidth * s.edges() / most;
-    svg.Empty("rect", {{"x", Num(kNameWidth)}, {"y", Num(y + 2)}, {"width", Num(v)},
-                       {"height", "8"}, {"fill", kVertexColour}});
-    svg.Empty("rect", {{"x", Num(kNameWidth)}, {"y", Num(y + 11)}, {"width", Num(ed)},
-                       {"height", "8"}, {"fill", kEdgeColour}});
-    svg.Leaf("text", {{"x", Num(kNameWidth + std::max(v, ed) + 4)}, {"y", Num(y + 14)},
-                      {"font-size", "9"}, {"fill", "#333333"}},
+    svg.Empty("rect", {{"x", Num(kNameWidth)},
+                       {"y", Num(y + 2)},
+                       {"width", Num(v)},
+                       {"height", "8"},
+                       {"fill", kVertexColour}});
+    svg.Empty("rect", {{"x", Num(kNameWidth)},
+                       {"y", Num(y + 11)},
+                       {"width", Num(ed)},
+                       {"height", "8"},
+                       {"fill", kEdgeColour}});
+    svg.Leaf("text",
+             {{"x", Num(kNameWidth + std::max(v, ed) + 4)},
+              {"y", Num(y + 14)},
+              {"font-size", "9"},
+              {"fill", "#333333"}},
              std::to_string(s.vertices()) + " / " + std::to_string(s.edges()));
     svg.Close();
   }
@@ -81,8 +101,9 @@ std::string RecoveryMapSvg(const std::string& title, const v1::RecoveryExport& e
 std::string RecoveryMapHtml(const std::string& title, const v1::RecoveryExport& e) {
   XmlWriter body;
   body.Leaf("h1", {}, title);
-  body.Leaf("p", {}, "A recovery map keeps its poses in the server; this is its summary per contact "
-                     "state. Plans on it are drawn with foothold plan --svg/--html.");
+  body.Leaf("p", {},
+            "A recovery map keeps its poses in the server; this is its summary per contact "
+            "state. Plans on it are drawn with foothold plan --svg/--html.");
   body.Raw(RecoveryMapSvgElement(title, e));
   body.Open("table", {{"class", "info"}});
   body.Open("tr");

@@ -129,14 +129,16 @@ json WaypointData(const v1::RecoveryWaypoint& w, const v1::RecoveryPlan& plan) {
 std::vector<v1::RecoveryWaypoint> SimulatedAtWaypoints(const v1::RecoveryPlan& plan) {
   std::vector<v1::RecoveryWaypoint> out;
   const v1::Simulation& sim = plan.simulation();
-  if (!plan.has_simulation() || sim.samples_size() == 0 || sim.waypoint_times_size() != plan.waypoints_size()) {
+  if (!plan.has_simulation() || sim.samples_size() == 0 ||
+      sim.waypoint_times_size() != plan.waypoints_size()) {
     return out;
   }
   for (double t : sim.waypoint_times()) {
-    const auto nearest = std::min_element(sim.samples().begin(), sim.samples().end(),
-                                          [t](const v1::SimulatedSample& a, const v1::SimulatedSample& b) {
-                                            return std::abs(a.time() - t) < std::abs(b.time() - t);
-                                          });
+    const auto nearest =
+        std::min_element(sim.samples().begin(), sim.samples().end(),
+                         [t](const v1::SimulatedSample& a, const v1::SimulatedSample& b) {
+                           return std::abs(a.time() - t) < std::abs(b.time() - t);
+                         });
     v1::RecoveryWaypoint w;
     *w.mutable_points() = nearest->points();
     out.push_back(std::move(w));
@@ -158,7 +160,8 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
   std::vector<std::vector<Point>> simulated_chains;
   Box world = PlanBounds(plan);
   for (std::size_t i = 0; i < simulated.size(); ++i) {
-    absl::StatusOr<std::vector<Point>> chain = ChainPoints(simulated[i], static_cast<int>(i), scene.joints);
+    absl::StatusOr<std::vector<Point>> chain =
+        ChainPoints(simulated[i], static_cast<int>(i), scene.joints);
     if (!chain.ok()) return chain.status();
     simulated_chains.push_back(std::move(*chain));
     Box b = WaypointBounds(simulated[i]).Padded(0.1);
@@ -167,18 +170,18 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
   const double height = std::clamp(kWidth * world.height() / world.width(), 260.0, 520.0);
   const Viewport view(world, 0, 0, kWidth, height);
   const double largest = LargestForce(plan);
-  StickStyle style{.line_px = 4, .contact_px = 5,
-                   .force_scale = largest > 0 ? kLongestArrow / largest : 0};
+  StickStyle style{
+      .line_px = 4, .contact_px = 5, .force_scale = largest > 0 ? kLongestArrow / largest : 0};
 
   XmlWriter body;
   body.Leaf("h1", {}, scene.title);
-  std::string summary =
-      plan.feasible()
-          ? std::to_string(plan.contact_changes()) + " contact changes, " +
-                std::to_string(plan.waypoints_size()) + " waypoints, every one animated. Red: " +
-                "contacts of the state; green arrows: contact forces (longest " +
-                Num(largest, 0) + " N)."
-          : "infeasible (" + plan.failure() + "): " + plan.reason();
+  std::string summary = plan.feasible()
+                            ? std::to_string(plan.contact_changes()) + " contact changes, " +
+                                  std::to_string(plan.waypoints_size()) +
+                                  " waypoints, every one animated. Red: " +
+                                  "contacts of the state; green arrows: contact forces (longest " +
+                                  Num(largest, 0) + " N)."
+                            : "infeasible (" + plan.failure() + "): " + plan.reason();
   body.Leaf("p", {{"class", "summary"}}, summary);
   if (!simulated.empty()) {
     body.Leaf("p", {{"class", "simulation"}},
@@ -190,8 +193,11 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
   }
   body.Open("div", {{"class", "controls"}});
   body.Leaf("button", {{"id", "play"}, {"type", "button"}}, "play");
-  body.Empty("input", {{"id", "slider"}, {"type", "range"}, {"min", "0"},
-                       {"max", std::to_string(plan.waypoints_size() - 1)}, {"step", "1"},
+  body.Empty("input", {{"id", "slider"},
+                       {"type", "range"},
+                       {"min", "0"},
+                       {"max", std::to_string(plan.waypoints_size() - 1)},
+                       {"step", "1"},
                        {"value", "0"}});
   body.Leaf("span", {{"id", "counter"}}, "waypoint 0");
   body.Close();
@@ -201,8 +207,12 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
   root.push_back({"class", "player picture"});
   svg.Open("svg", root);
   svg.Open("defs");
-  svg.Open("marker", {{"id", "force-head"}, {"markerWidth", "8"}, {"markerHeight", "8"},
-                      {"refX", "6"}, {"refY", "3"}, {"orient", "auto"},
+  svg.Open("marker", {{"id", "force-head"},
+                      {"markerWidth", "8"},
+                      {"markerHeight", "8"},
+                      {"refX", "6"},
+                      {"refY", "3"},
+                      {"orient", "auto"},
                       {"markerUnits", "userSpaceOnUse"}});
   svg.Empty("path", {{"d", "M0,0 L6,3 L0,6 z"}, {"fill", "#2a8f3a"}});
   svg.Close();
@@ -210,7 +220,8 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
   svg.Empty("rect", {{"width", Num(kWidth)}, {"height", Num(height)}, {"fill", "#f4f7fb"}});
   DrawSurface(svg, view, scene.ground, world.height() + world.width());
   for (int i = 0; i < plan.waypoints_size(); ++i) {
-    Attrs frame = {{"class", "frame"}, {"data-waypoint", std::to_string(i)},
+    Attrs frame = {{"class", "frame"},
+                   {"data-waypoint", std::to_string(i)},
                    {"data-state", plan.waypoints(i).state()}};
     if (i > 0) frame.push_back({"display", "none"});
     svg.Open("g", frame);
@@ -235,7 +246,8 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
   data["limits"] = json::object();
   for (const auto& [joint, limit] : plan.torque_limits()) data["limits"][joint] = limit;
   data["waypoints"] = json::array();
-  for (const v1::RecoveryWaypoint& w : plan.waypoints()) data["waypoints"].push_back(WaypointData(w, plan));
+  for (const v1::RecoveryWaypoint& w : plan.waypoints())
+    data["waypoints"].push_back(WaypointData(w, plan));
   const std::string script = "const PLAN = " + ScriptJson(data) + ";\n" + std::string(kScript);
   return HtmlPage(scene.title, body.Finish(), script);
 }

@@ -19,7 +19,8 @@ double Distance(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
 absl::StatusOr<std::vector<Point>> ChainPoints(const v1::RecoveryWaypoint& w, int index,
                                                const std::vector<std::string>& joints) {
   std::vector<std::string> names = {"foot"};
-  for (const std::string& j : joints) names.push_back(w.points().contains(j + "_joint") ? j + "_joint" : j);
+  for (const std::string& j : joints)
+    names.push_back(w.points().contains(j + "_joint") ? j + "_joint" : j);
   names.push_back("hand");
   std::vector<Point> chain;
   for (const std::string& n : names) {
@@ -51,18 +52,28 @@ void DrawStickFigure(XmlWriter& svg, const Viewport& view, const v1::RecoveryWay
       return Distance(a, at) < Distance(b, at);
     });
     if (Distance(*nearest, p) < 1e-6) continue;
-    svg.Empty("line", {{"x1", Num(view.X(nearest->x))}, {"y1", Num(view.Y(nearest->y))},
-                       {"x2", Num(view.X(p.x))}, {"y2", Num(view.Y(p.y))},
-                       {"stroke", style.colour}, {"stroke-width", line},
+    svg.Empty("line", {{"x1", Num(view.X(nearest->x))},
+                       {"y1", Num(view.Y(nearest->y))},
+                       {"x2", Num(view.X(p.x))},
+                       {"y2", Num(view.Y(p.y))},
+                       {"stroke", style.colour},
+                       {"stroke-width", line},
                        {"stroke-linecap", "round"}});
   }
-  svg.Empty("polyline", {{"class", "body"}, {"points", view.Points(chain)}, {"fill", "none"},
-                         {"stroke", style.colour}, {"stroke-width", line},
-                         {"stroke-linejoin", "round"}, {"stroke-linecap", "round"}});
+  svg.Empty("polyline", {{"class", "body"},
+                         {"points", view.Points(chain)},
+                         {"fill", "none"},
+                         {"stroke", style.colour},
+                         {"stroke-width", line},
+                         {"stroke-linejoin", "round"},
+                         {"stroke-linecap", "round"}});
   for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
-    svg.Empty("circle", {{"cx", Num(view.X(chain[i].x))}, {"cy", Num(view.Y(chain[i].y))},
-                         {"r", Num(style.line_px * 0.9, 1)}, {"fill", "#ffffff"},
-                         {"stroke", style.colour}, {"stroke-width", "1.2"}});
+    svg.Empty("circle", {{"cx", Num(view.X(chain[i].x))},
+                         {"cy", Num(view.Y(chain[i].y))},
+                         {"r", Num(style.line_px * 0.9, 1)},
+                         {"fill", "#ffffff"},
+                         {"stroke", style.colour},
+                         {"stroke-width", "1.2"}});
   }
   for (const std::string& c : w.contacts()) {
     auto it = w.points().find(c);
@@ -72,13 +83,20 @@ void DrawStickFigure(XmlWriter& svg, const Viewport& view, const v1::RecoveryWay
     if (style.force_scale > 0 && force != w.forces().end()) {
       const Point tip = {p.x + force->second.x() * style.force_scale,
                          p.y + force->second.y() * style.force_scale};
-      svg.Empty("line", {{"class", "force"}, {"x1", Num(view.X(p.x))}, {"y1", Num(view.Y(p.y))},
-                         {"x2", Num(view.X(tip.x))}, {"y2", Num(view.Y(tip.y))},
-                         {"stroke", kForceColour}, {"stroke-width", "1.5"},
+      svg.Empty("line", {{"class", "force"},
+                         {"x1", Num(view.X(p.x))},
+                         {"y1", Num(view.Y(p.y))},
+                         {"x2", Num(view.X(tip.x))},
+                         {"y2", Num(view.Y(tip.y))},
+                         {"stroke", kForceColour},
+                         {"stroke-width", "1.5"},
                          {"marker-end", "url(#force-head)"}});
     }
-    svg.Empty("circle", {{"class", "contact"}, {"data-contact", c}, {"cx", Num(view.X(p.x))},
-                         {"cy", Num(view.Y(p.y))}, {"r", Num(style.contact_px, 1)},
+    svg.Empty("circle", {{"class", "contact"},
+                         {"data-contact", c},
+                         {"cx", Num(view.X(p.x))},
+                         {"cy", Num(view.Y(p.y))},
+                         {"r", Num(style.contact_px, 1)},
                          {"fill", kContactColour}});
   }
 }

@@ -15,8 +15,8 @@
 namespace foothold::render {
 
 // The chain's points in order: "foot", each joint ("<joint>_joint" when the plan has it, i.e.
-// a contact of the same name sits elsewhere; else "<joint>"), "hand" (server/recovery_points.h). InvalidArgument naming
-// the waypoint and the point when one is missing.
+// a contact of the same name sits elsewhere; else "<joint>"), "hand" (server/recovery_points.h).
+// InvalidArgument naming the waypoint and the point when one is missing.
 absl::StatusOr<std::vector<Point>> ChainPoints(const v1::RecoveryWaypoint& w, int index,
                                                const std::vector<std::string>& joints);
 

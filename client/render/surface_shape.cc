@@ -22,8 +22,8 @@ absl::StatusOr<Point> ParsePoint(const json& v, const std::string& where) {
 absl::StatusOr<std::vector<Point>> ParsePoints(const json& v, const std::string& where,
                                                std::size_t min) {
   if (!v.is_array() || v.size() < min) {
-    return absl::InvalidArgumentError(where + " must be a list of at least " +
-                                      std::to_string(min) + " points");
+    return absl::InvalidArgumentError(where + " must be a list of at least " + std::to_string(min) +
+                                      " points");
   }
   std::vector<Point> pts;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -37,8 +37,8 @@ absl::StatusOr<std::vector<Point>> ParsePoints(const json& v, const std::string&
 absl::StatusOr<SurfaceLoop> ParseLoop(const json& v, const std::string& where) {
   if (!v.is_object()) return absl::InvalidArgumentError(where + " must be an object");
   SurfaceLoop loop;
-  const std::string free = v.contains("free") && v["free"].is_string() ? v["free"].get<std::string>()
-                                                                       : "inside";
+  const std::string free =
+      v.contains("free") && v["free"].is_string() ? v["free"].get<std::string>() : "inside";
   loop.free_inside = free != "outside";
   if (v.contains("profile")) {
     loop.kind = SurfaceLoop::Kind::kProfile;
@@ -94,7 +94,8 @@ absl::StatusOr<SurfaceShape> ParseSurfaceShape(std::string_view text) {
   SurfaceShape shape;
   if (doc.contains("name") && doc["name"].is_string()) shape.name = doc["name"];
   for (std::size_t i = 0; i < doc["loops"].size(); ++i) {
-    absl::StatusOr<SurfaceLoop> loop = ParseLoop(doc["loops"][i], "loops[" + std::to_string(i) + "]");
+    absl::StatusOr<SurfaceLoop> loop =
+        ParseLoop(doc["loops"][i], "loops[" + std::to_string(i) + "]");
     if (!loop.ok()) return loop.status();
     shape.loops.push_back(std::move(*loop));
   }
@@ -122,9 +123,11 @@ void DrawSurface(XmlWriter& svg, const Viewport& view, const SurfaceShape& s, do
   }
   if (has_room) {
     const Box& w = view.world();
-    svg.Empty("rect", {{"x", Num(view.X(w.xmin))}, {"y", Num(view.Y(w.ymax))},
+    svg.Empty("rect", {{"x", Num(view.X(w.xmin))},
+                       {"y", Num(view.Y(w.ymax))},
                        {"width", Num(view.Length(w.width()))},
-                       {"height", Num(view.Length(w.height()))}, {"fill", kSolidFill}});
+                       {"height", Num(view.Length(w.height()))},
+                       {"fill", kSolidFill}});
   }
   // Rooms before obstacles, so an obstacle inside a room is painted over it.
   for (int pass = 0; pass < 2; ++pass) {
@@ -133,7 +136,8 @@ void DrawSurface(XmlWriter& svg, const Viewport& view, const SurfaceShape& s, do
       const char* fill = l.free_inside ? kFreeFill : kSolidFill;
       const Attrs style = {{"fill", fill}, {"stroke", kLineColour}, {"stroke-width", "1.5"}};
       if (l.kind == SurfaceLoop::Kind::kCircle) {
-        Attrs a = {{"cx", Num(view.X(l.center.x))}, {"cy", Num(view.Y(l.center.y))},
+        Attrs a = {{"cx", Num(view.X(l.center.x))},
+                   {"cy", Num(view.Y(l.center.y))},
                    {"r", Num(view.Length(l.radius))}};
         a.insert(a.end(), style.begin(), style.end());
         svg.Empty("circle", a);
@@ -156,8 +160,10 @@ void DrawSurface(XmlWriter& svg, const Viewport& view, const SurfaceShape& s, do
     solid.push_back({l.points[0].x + start_normal.x * solid_depth,
                      l.points[0].y + start_normal.y * solid_depth});
     svg.Empty("polygon", {{"points", view.Points(solid)}, {"fill", kSolidFill}});
-    svg.Empty("polyline", {{"points", view.Points(l.points)}, {"fill", "none"},
-                           {"stroke", kLineColour}, {"stroke-width", "1.5"}});
+    svg.Empty("polyline", {{"points", view.Points(l.points)},
+                           {"fill", "none"},
+                           {"stroke", kLineColour},
+                           {"stroke-width", "1.5"}});
   }
   svg.Close();
 }

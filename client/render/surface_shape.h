@@ -19,7 +19,7 @@ struct SurfaceLoop {
   std::vector<Point> points;  // polygon and profile vertices
   Point center;               // circle
   double radius = 0.0;
-  bool free_inside = true;    // closed loops: free space inside (a room) or outside (an obstacle)
+  bool free_inside = true;  // closed loops: free space inside (a room) or outside (an obstacle)
 };
 
 struct SurfaceShape {
@@ -37,8 +37,7 @@ Box Bounds(const SurfaceShape& s);
 // Draws the surface into `view`'s panel: solid material grey, free space light, the contact
 // line dark. A profile's solid side (right of its direction of travel) is filled to
 // `solid_depth` metres beyond the line, so it reaches the panel's edge.
-void DrawSurface(XmlWriter& svg, const Viewport& view, const SurfaceShape& s,
-                 double solid_depth);
+void DrawSurface(XmlWriter& svg, const Viewport& view, const SurfaceShape& s, double solid_depth);
 
 }  // namespace foothold::render
 

@@ -5,12 +5,11 @@
 #ifndef FOOTHOLD_CORE_COMMON_JSON_TEXT_H_
 #define FOOTHOLD_CORE_COMMON_JSON_TEXT_H_
 
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "absl/status/statusor.h"
 #include "core/common/quote.h"

@@ -101,7 +101,8 @@ inline std::string QuoteText(std::string_view text, std::size_t max_chars = kQuo
 
 // `message` if it is at most `max_bytes` long, else cut at a UTF-8 boundary and marked:
 // "... [cut: 9000 bytes]". For messages already built (safety net at the edge of the server).
-inline std::string BoundMessage(std::string_view message, std::size_t max_bytes = kMaxMessageBytes) {
+inline std::string BoundMessage(std::string_view message,
+                                std::size_t max_bytes = kMaxMessageBytes) {
   if (message.size() <= max_bytes) return std::string(message);
   std::size_t end = 0;
   while (end < message.size()) {
@@ -126,11 +127,13 @@ inline std::string BoundMessage(std::string_view message, std::size_t max_bytes 
 
 // The same for any string type with data() and size() (absl::string_view, which is not
 // std::string_view in every absl build).
-template <typename S, typename = decltype(std::declval<const S&>().data() + std::declval<const S&>().size())>
+template <typename S,
+          typename = decltype(std::declval<const S&>().data() + std::declval<const S&>().size())>
 std::string QuoteText(const S& text, std::size_t max_chars = kQuoteMaxChars) {
   return QuoteText(std::string_view(text.data(), text.size()), max_chars);
 }
-template <typename S, typename = decltype(std::declval<const S&>().data() + std::declval<const S&>().size())>
+template <typename S,
+          typename = decltype(std::declval<const S&>().data() + std::declval<const S&>().size())>
 std::string BoundMessage(const S& message, std::size_t max_bytes = kMaxMessageBytes) {
   return BoundMessage(std::string_view(message.data(), message.size()), max_bytes);
 }

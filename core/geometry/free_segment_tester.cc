@@ -151,9 +151,9 @@ bool FreeSegmentTester::AnyCell(const Vec2& a, const Vec2& b, Visit visit) const
   return false;
 }
 
-FreeSegmentTester::Touch FreeSegmentTester::EdgeTouch(const Edge& e, const Vec2& a,
-                                                      const Vec2& b, const Vec2& d,
-                                                      double length, const Box& box) const {
+FreeSegmentTester::Touch FreeSegmentTester::EdgeTouch(const Edge& e, const Vec2& a, const Vec2& b,
+                                                      const Vec2& d, double length,
+                                                      const Box& box) const {
   if (!e.box.Overlaps(box)) return Touch::kNo;  // farther apart than margin_
   // Orientation of each segment's ends about the other's line (times that line's length).
   const double c1 = Cross(d, e.p - a), c2 = Cross(d, e.q - a);
@@ -184,8 +184,8 @@ bool FreeSegmentTester::EndOnEdge(const Edge& e, const Vec2& x, double cross) co
 }
 
 FreeSegmentTester::Touch FreeSegmentTester::CircleTouch(const Circle& c, const Vec2& a,
-                                                        const Vec2& b, const Vec2& d,
-                                                        double length, const Box& box) const {
+                                                        const Vec2& b, const Vec2& d, double length,
+                                                        const Box& box) const {
   if (!c.box.Overlaps(box)) return Touch::kNo;
   // The line passes clear outside: every point of the segment is beyond r + touch distance.
   const double line = std::abs(Cross(d, c.center - a));

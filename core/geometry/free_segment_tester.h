@@ -93,7 +93,7 @@ class FreeSegmentTester {
   std::vector<Edge> edges_;
   std::vector<Circle> circles_;
   std::vector<int> profile_loops_;  // side tested by the surface itself
-  std::vector<char> free_inside_;  // per loop
+  std::vector<char> free_inside_;   // per loop
   int num_free_inside_polygons_ = 0;
   // Rounding allowances: scale_ bounds every coordinate's magnitude.
   double scale_ = 1.0;

@@ -25,9 +25,12 @@ std::string Where(int i) { return absl::StrCat("loops[", i, "]"); }
 
 const char* ShapeName(LoopShape shape) {
   switch (shape) {
-    case LoopShape::kPolygon: return "polygon";
-    case LoopShape::kCircle: return "circle";
-    case LoopShape::kProfile: return "profile";
+    case LoopShape::kPolygon:
+      return "polygon";
+    case LoopShape::kCircle:
+      return "circle";
+    case LoopShape::kProfile:
+      return "profile";
   }
   return "loop";
 }
@@ -54,18 +57,19 @@ absl::Status CheckPolyline(const Loop& loop, const std::string& where) {
   const int n = static_cast<int>(loop.vertices.size());
   const int min_points = loop.closed() ? 3 : 2;
   if (n < min_points) {
-    return absl::InvalidArgumentError(absl::StrCat(where, ".", ShapeName(loop.shape), " needs at least ",
-                                                   min_points, " points, got ", n));
+    return absl::InvalidArgumentError(absl::StrCat(
+        where, ".", ShapeName(loop.shape), " needs at least ", min_points, " points, got ", n));
   }
   for (int i = 0; i < n; ++i) {
-    absl::Status s = CheckPoint(loop.vertices[i], absl::StrCat(where, ".", ShapeName(loop.shape), "[", i, "]"));
+    absl::Status s =
+        CheckPoint(loop.vertices[i], absl::StrCat(where, ".", ShapeName(loop.shape), "[", i, "]"));
     if (!s.ok()) return s;
   }
   const int edges = EdgeCount(loop);
   for (int e = 0; e < edges; ++e) {
     if ((EdgeB(loop, e) - EdgeA(loop, e)).norm() < kMinFeature) {
-      return absl::InvalidArgumentError(absl::StrCat(where, " is degenerate: edge ", e,
-                                                     " has zero length (repeated point)"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(where, " is degenerate: edge ", e, " has zero length (repeated point)"));
     }
   }
   for (int e = 0; e < edges; ++e) {
@@ -78,8 +82,8 @@ absl::Status CheckPolyline(const Loop& loop, const std::string& where) {
         const Vec2 u = ((e_then_f ? EdgeA(loop, e) : EdgeB(loop, e)) - shared).normalized();
         const Vec2 v = ((e_then_f ? EdgeB(loop, f) : EdgeA(loop, f)) - shared).normalized();
         if (std::abs(Cross(u, v)) < 1e-12 && u.dot(v) > 0.0) {
-          return absl::InvalidArgumentError(absl::StrCat(
-              where, " is self-intersecting: edges ", e, " and ", f, " fold back onto each other"));
+          return absl::InvalidArgumentError(absl::StrCat(where, " is self-intersecting: edges ", e,
+                                                         " and ", f, " fold back onto each other"));
         }
         continue;
       }
@@ -99,19 +103,20 @@ absl::Status CheckPolyline(const Loop& loop, const std::string& where) {
 absl::Status CheckLoop(const Loop& loop, int i) {
   const std::string where = Where(i);
   if (!(loop.friction >= 0.0 && loop.friction <= kMaxFriction)) {
-    return absl::InvalidArgumentError(absl::StrCat(where, ".friction must be in [0, ", kMaxFriction,
-                                                   "], got ", loop.friction));
+    return absl::InvalidArgumentError(
+        absl::StrCat(where, ".friction must be in [0, ", kMaxFriction, "], got ", loop.friction));
   }
-  if (!std::isfinite(loop.theta_max_deg) || loop.theta_max_deg < 0.0 || loop.theta_max_deg >= 90.0) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        where, ".theta_max_deg must be in [0, 90), got ", loop.theta_max_deg));
+  if (!std::isfinite(loop.theta_max_deg) || loop.theta_max_deg < 0.0 ||
+      loop.theta_max_deg >= 90.0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(where, ".theta_max_deg must be in [0, 90), got ", loop.theta_max_deg));
   }
   if (loop.shape != LoopShape::kCircle) return CheckPolyline(loop, where);
   absl::Status s = CheckPoint(loop.center, absl::StrCat(where, ".circle.center"));
   if (!s.ok()) return s;
   if (!std::isfinite(loop.radius) || loop.radius < kMinFeature || loop.radius > kMaxCoordinate) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        where, ".circle.radius must be positive and finite, got ", loop.radius));
+    return absl::InvalidArgumentError(
+        absl::StrCat(where, ".circle.radius must be positive and finite, got ", loop.radius));
   }
   return absl::OkStatus();
 }
@@ -132,7 +137,8 @@ double LoopDistance(const Loop& a, const Loop& b) {
       continue;
     }
     for (int f = 0; f < EdgeCount(b); ++f) {
-      best = std::min(best, SegmentSegmentDistance(EdgeA(a, e), EdgeB(a, e), EdgeA(b, f), EdgeB(b, f)));
+      best = std::min(best,
+                      SegmentSegmentDistance(EdgeA(a, e), EdgeB(a, e), EdgeA(b, f), EdgeB(b, f)));
     }
   }
   return best;
@@ -161,8 +167,8 @@ absl::StatusOr<Surface> MakeSurface(std::string name, std::vector<Loop> loops) {
   std::size_t vertices = 0;
   for (const Loop& loop : loops) vertices += loop.vertices.size();
   if (vertices > kMaxVertices) {
-    return absl::InvalidArgumentError(absl::StrCat("the surface has ", vertices,
-                                                   " vertices; at most ", kMaxVertices, " are supported"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the surface has ", vertices, " vertices; at most ", kMaxVertices, " are supported"));
   }
   for (int i = 0; i < static_cast<int>(loops.size()); ++i) {
     absl::Status s = CheckLoop(loops[i], i);
@@ -186,16 +192,15 @@ absl::StatusOr<Surface> MakeSurface(std::string name, std::vector<Loop> loops) {
   const double offset = std::min(1e-7, 0.25 * min_gap);
   for (int i = 0; i < surface.num_loops(); ++i) {
     const Loop& loop = surface.loops()[i];
-    const double probe_s = loop.shape == LoopShape::kCircle
-                               ? 0.0
-                               : 0.5 * (EdgeB(loop, 0) - EdgeA(loop, 0)).norm();
+    const double probe_s =
+        loop.shape == LoopShape::kCircle ? 0.0 : 0.5 * (EdgeB(loop, 0) - EdgeA(loop, 0)).norm();
     const SurfacePoint p = surface.PointOnLoop(i, probe_s);
     const Vec2 probe = p.position + offset * p.normal;
     for (int j = 0; j < surface.num_loops(); ++j) {
       if (j != i && !surface.OnFreeSideOf(j, probe)) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            Where(i), " does not border the free space: it lies ", SideName(surface.loops()[j]),
-            " ", Where(j)));
+        return absl::InvalidArgumentError(
+            absl::StrCat(Where(i), " does not border the free space: it lies ",
+                         SideName(surface.loops()[j]), " ", Where(j)));
       }
     }
   }

@@ -2,10 +2,9 @@
 #ifndef FOOTHOLD_CORE_GEOMETRY_PRIMITIVES_H_
 #define FOOTHOLD_CORE_GEOMETRY_PRIMITIVES_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace foothold::geometry {
 

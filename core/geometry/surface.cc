@@ -49,7 +49,8 @@ double DistanceToLoop(const Loop& loop, const Vec2& p) {
 }
 
 double SegmentDistanceToLoop(const Loop& loop, const Vec2& a, const Vec2& b) {
-  if (loop.shape == LoopShape::kCircle) return SegmentCircleDistance(a, b, loop.center, loop.radius);
+  if (loop.shape == LoopShape::kCircle)
+    return SegmentCircleDistance(a, b, loop.center, loop.radius);
   double best = std::numeric_limits<double>::infinity();
   for (int e = 0; e < NumEdges(loop); ++e) {
     best = std::min(best, SegmentSegmentDistance(a, b, loop.vertices[e], EdgeEnd(loop, e)));
@@ -88,7 +89,8 @@ double Surface::theta_max_rad(int loop) const {
 SurfacePoint Surface::PointAt(double s) const {
   s = std::clamp(s, 0.0, total_length());
   int loop = static_cast<int>(std::upper_bound(loop_start_.begin(), loop_start_.end(), s) -
-                              loop_start_.begin()) - 1;
+                              loop_start_.begin()) -
+             1;
   loop = std::clamp(loop, 0, num_loops() - 1);
   return PointOnLoop(loop, s - loop_start_[loop]);
 }

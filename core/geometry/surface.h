@@ -12,11 +12,10 @@
 #ifndef FOOTHOLD_CORE_GEOMETRY_SURFACE_H_
 #define FOOTHOLD_CORE_GEOMETRY_SURFACE_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace foothold::geometry {
 

@@ -1,10 +1,9 @@
 // Reading and writing the JSON surface format (see surface_json.h).
 #include "core/geometry/surface_json.h"
 
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -27,8 +26,8 @@ absl::Status CheckKeys(const json& object, const std::set<std::string>& allowed,
                        const std::string& where) {
   for (const auto& [key, value] : object.items()) {
     if (!allowed.contains(key)) {
-      return Invalid(absl::StrCat(where, " has unknown field ", QuoteText(key), " (expected one of: ",
-                                  absl::StrJoin(allowed, ", "), ")"));
+      return Invalid(absl::StrCat(where, " has unknown field ", QuoteText(key),
+                                  " (expected one of: ", absl::StrJoin(allowed, ", "), ")"));
     }
   }
   return absl::OkStatus();
@@ -64,28 +63,34 @@ absl::StatusOr<double> OptionalNumber(const json& object, const char* key, doubl
   return Number(object[key], absl::StrCat(where, ".", key));
 }
 
-absl::StatusOr<Loop> ParseLoop(const json& value, int index, double friction, double theta_max_deg) {
+absl::StatusOr<Loop> ParseLoop(const json& value, int index, double friction,
+                               double theta_max_deg) {
   const std::string where = absl::StrCat("loops[", index, "]");
   if (!value.is_object()) return Invalid(absl::StrCat(where, " must be an object"));
-  absl::Status keys = CheckKeys(value, {"polygon", "circle", "profile", "free", "friction", "theta_max_deg"}, where);
+  absl::Status keys = CheckKeys(
+      value, {"polygon", "circle", "profile", "free", "friction", "theta_max_deg"}, where);
   if (!keys.ok()) return keys;
-  const int shapes = value.contains("polygon") + value.contains("circle") + value.contains("profile");
+  const int shapes =
+      value.contains("polygon") + value.contains("circle") + value.contains("profile");
   if (shapes != 1) {
-    return Invalid(absl::StrCat(where, " must have exactly one of \"polygon\", \"circle\", \"profile\""));
+    return Invalid(
+        absl::StrCat(where, " must have exactly one of \"polygon\", \"circle\", \"profile\""));
   }
   Loop loop;
   if (value.contains("profile")) {
     loop.shape = LoopShape::kProfile;
     if (value.contains("free") && value["free"] != "left") {
-      return Invalid(absl::StrCat(where, ".free of a profile can only be \"left\" (free space is on "
-                                         "the left of the direction of travel)"));
+      return Invalid(absl::StrCat(where,
+                                  ".free of a profile can only be \"left\" (free space is on "
+                                  "the left of the direction of travel)"));
     }
     absl::StatusOr<std::vector<Vec2>> points = Points(value["profile"], where + ".profile");
     if (!points.ok()) return points.status();
     loop.vertices = *std::move(points);
   } else {
     if (!value.contains("free")) {
-      return Invalid(absl::StrCat(where, ".free is missing: say \"inside\" (a room) or \"outside\" (an obstacle)"));
+      return Invalid(absl::StrCat(
+          where, ".free is missing: say \"inside\" (a room) or \"outside\" (an obstacle)"));
     }
     const json& free = value["free"];
     if (free != "inside" && free != "outside") {
@@ -100,11 +105,14 @@ absl::StatusOr<Loop> ParseLoop(const json& value, int index, double friction, do
     } else {
       loop.shape = LoopShape::kCircle;
       const json& circle = value["circle"];
-      if (!circle.is_object()) return Invalid(absl::StrCat(where, ".circle must be an object {center, radius}"));
+      if (!circle.is_object())
+        return Invalid(absl::StrCat(where, ".circle must be an object {center, radius}"));
       absl::Status ck = CheckKeys(circle, {"center", "radius"}, where + ".circle");
       if (!ck.ok()) return ck;
-      if (!circle.contains("center")) return Invalid(absl::StrCat(where, ".circle.center is missing"));
-      if (!circle.contains("radius")) return Invalid(absl::StrCat(where, ".circle.radius is missing"));
+      if (!circle.contains("center"))
+        return Invalid(absl::StrCat(where, ".circle.center is missing"));
+      if (!circle.contains("radius"))
+        return Invalid(absl::StrCat(where, ".circle.radius is missing"));
       absl::StatusOr<Vec2> center = Point(circle["center"], where + ".circle.center");
       if (!center.ok()) return center.status();
       absl::StatusOr<double> radius = Number(circle["radius"], where + ".circle.radius");
@@ -144,7 +152,8 @@ absl::StatusOr<Surface> ParseSurfaceJson(std::string_view text) {
 
   absl::StatusOr<double> friction = OptionalNumber(doc, "friction", kDefaultFriction, "surface");
   if (!friction.ok()) return friction.status();
-  absl::StatusOr<double> theta = OptionalNumber(doc, "theta_max_deg", kDefaultThetaMaxDeg, "surface");
+  absl::StatusOr<double> theta =
+      OptionalNumber(doc, "theta_max_deg", kDefaultThetaMaxDeg, "surface");
   if (!theta.ok()) return theta.status();
 
   std::vector<Loop> loops;
@@ -173,7 +182,8 @@ std::string SurfaceToJson(const Surface& surface) {
         out["circle"] = {{"center", PointJson(loop.center)}, {"radius", loop.radius}};
         break;
     }
-    out["free"] = loop.shape == LoopShape::kProfile ? "left" : (loop.free_inside ? "inside" : "outside");
+    out["free"] =
+        loop.shape == LoopShape::kProfile ? "left" : (loop.free_inside ? "inside" : "outside");
     out["friction"] = loop.friction;
     out["theta_max_deg"] = loop.theta_max_deg;
     loops.push_back(std::move(out));

@@ -1,9 +1,8 @@
 #include "core/ik/ik.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Cholesky>
 
 #include "absl/strings/str_format.h"
 #include "core/kinematics/kinematics.h"
@@ -76,12 +75,14 @@ std::string CheckReach(const robot::RobotModel& model, const std::vector<PointTa
       const double reach = ChainLength(model, a, b);
       // Each contact may miss its target by `tolerance`, so a rigid pair by twice that.
       if (a.link == b.link && std::abs(want - reach) > 2 * tolerance) {
-        return absl::StrFormat("%s and %s are %.4f m apart on one link; their targets are %.4f m apart",
-                               a.name, b.name, reach, want);
+        return absl::StrFormat(
+            "%s and %s are %.4f m apart on one link; their targets are %.4f m apart", a.name,
+            b.name, reach, want);
       }
       if (want > reach + 2 * tolerance) {
-        return absl::StrFormat("targets of %s and %s are %.4f m apart; the chain between them reaches %.4f m",
-                               a.name, b.name, want, reach);
+        return absl::StrFormat(
+            "targets of %s and %s are %.4f m apart; the chain between them reaches %.4f m", a.name,
+            b.name, want, reach);
       }
     }
   }
@@ -157,8 +158,10 @@ IkResult SolveIk(const robot::RobotModel& model, const std::vector<PointTarget>&
     } else {
       lambda *= 4.0;
       if (lambda > kMaxDamping) {
-        out.reason = absl::StrFormat("stalled %.3g m from the targets (joint limits or a local "
-                                     "minimum)", out.error);
+        out.reason = absl::StrFormat(
+            "stalled %.3g m from the targets (joint limits or a local "
+            "minimum)",
+            out.error);
         return out;
       }
     }

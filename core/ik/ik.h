@@ -10,11 +10,10 @@
 #ifndef FOOTHOLD_CORE_IK_IK_H_
 #define FOOTHOLD_CORE_IK_IK_H_
 
+#include <Eigen/Core>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/geometry/surface.h"
 #include "core/robot/model.h"
@@ -35,9 +34,9 @@ struct SurfaceTarget {
 
 struct IkOptions {
   int max_iterations = 100;
-  double tolerance = 1e-9;      // m: converged when every contact is this close to its target
+  double tolerance = 1e-9;  // m: converged when every contact is this close to its target
   double initial_damping = 1e-2;
-  double max_step = 0.5;        // cap on |dq| per iteration (rad / m)
+  double max_step = 0.5;  // cap on |dq| per iteration (rad / m)
   std::vector<int> locked_joints;
 };
 

@@ -24,7 +24,8 @@ void SegmentHits(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, dou
   const double eps = 1e-12;
   if (std::abs(denom) > eps * std::sqrt(rr * s.squaredNorm())) {
     const double t = Cross(w, s) / denom, u = Cross(w, r) / denom;
-    if (t >= -eps && t <= 1 + eps && u >= -eps && u <= 1 + eps) ts.push_back(std::clamp(t, 0.0, 1.0));
+    if (t >= -eps && t <= 1 + eps && u >= -eps && u <= 1 + eps)
+      ts.push_back(std::clamp(t, 0.0, 1.0));
     return;
   }
   if (std::abs(Cross(w, r)) > tolerance * std::sqrt(rr)) return;  // parallel, apart
@@ -63,8 +64,7 @@ void LoopHits(const Loop& loop, const Vec2& a, const Vec2& b, double tolerance,
 
 }  // namespace
 
-BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k,
-                                  const geometry::Surface& surface,
+BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k, const geometry::Surface& surface,
                                   const std::vector<int>& active_contacts, double tolerance) {
   const robot::RobotModel& model = k.model();
   std::vector<bool> active(model.num_contacts(), false);
@@ -105,7 +105,8 @@ BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k,
     // Ends that are not active contacts must be clear of the surface.
     for (const auto& [p, is_active] : {std::pair{a, end_a}, std::pair{b, end_b}}) {
       const double d = surface.SignedDistance(p);
-      if (d < -tolerance) return fail(absl::StrFormat("is inside an obstacle at (%.3f, %.3f)", p.x(), p.y()));
+      if (d < -tolerance)
+        return fail(absl::StrFormat("is inside an obstacle at (%.3f, %.3f)", p.x(), p.y()));
       if (!is_active && d <= tolerance && !near_active(p)) {
         return fail(absl::StrFormat("touches the surface at (%.3f, %.3f), not at an active contact",
                                     p.x(), p.y()));
@@ -127,8 +128,10 @@ BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k,
         return fail(absl::StrFormat("penetrates the surface near (%.3f, %.3f)", mid.x(), mid.y()));
       }
       if (d <= tolerance && !may_lie_along) {
-        return fail(absl::StrFormat("lies along the surface near (%.3f, %.3f) between points "
-                                    "that are not both active contacts", mid.x(), mid.y()));
+        return fail(
+            absl::StrFormat("lies along the surface near (%.3f, %.3f) between points "
+                            "that are not both active contacts",
+                            mid.x(), mid.y()));
       }
     }
     if (may_lie_along) continue;

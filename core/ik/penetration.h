@@ -24,10 +24,8 @@ struct BodyCheck {
   int segment = -1;    // offending body segment, or -1
 };
 
-BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k,
-                                  const geometry::Surface& surface,
-                                  const std::vector<int>& active_contacts,
-                                  double tolerance = 1e-6);
+BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k, const geometry::Surface& surface,
+                                  const std::vector<int>& active_contacts, double tolerance = 1e-6);
 
 }  // namespace foothold::ik
 

@@ -26,7 +26,7 @@ void Subsets(const std::vector<int>& items, size_t start, int max_size, std::vec
 
 std::optional<double> StraightAngle(const robot::RobotModel& model, int joint) {
   const robot::Joint& j = model.joints()[joint];
-  const Vec2 parent_axis = j.origin;                  // parent origin -> this joint
+  const Vec2 parent_axis = j.origin;                      // parent origin -> this joint
   const Vec2 child_axis = model.distal_point(joint + 1);  // this joint -> child's far end
   if (parent_axis.norm() == 0.0 || child_axis.norm() == 0.0) return std::nullopt;
   // offset + direction * q = angle(parent_axis) - angle(child_axis)  (mod 2 pi)

@@ -5,10 +5,9 @@
 #ifndef FOOTHOLD_CORE_IK_SINGULAR_H_
 #define FOOTHOLD_CORE_IK_SINGULAR_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/common/cancel.h"
 #include "core/ik/ik.h"
@@ -22,7 +21,7 @@ std::optional<double> StraightAngle(const robot::RobotModel& model, int joint);
 
 struct CandidateOptions {
   IkOptions ik;
-  int max_straight = 2;   // at most this many joints straightened at once
+  int max_straight = 2;  // at most this many joints straightened at once
   // Two candidates closer than this (max-norm in q) are one.
   double duplicate_distance = 1e-6;
   // Polled before every solve: once set, the candidates found so far are returned.

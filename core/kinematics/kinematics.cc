@@ -7,7 +7,9 @@ namespace foothold::kinematics {
 namespace {
 
 // Velocity of point p when the frame turns about `pivot` at unit rate (counter-clockwise).
-Vec2 Perp(const Vec2& p, const Vec2& pivot) { return Vec2(-(p.y() - pivot.y()), p.x() - pivot.x()); }
+Vec2 Perp(const Vec2& p, const Vec2& pivot) {
+  return Vec2(-(p.y() - pivot.y()), p.x() - pivot.x());
+}
 
 }  // namespace
 
@@ -98,7 +100,8 @@ Eigen::VectorXd Kinematics::GravityVector() const {
     G[1] += w;
     G[2] += w * (c.x() - base.x());
     for (int j = 0; j < i; ++j) {
-      G[robot::kBaseDofs + j] += w * model_->joints()[j].direction * (c.x() - frames_[j + 1].origin.x());
+      G[robot::kBaseDofs + j] +=
+          w * model_->joints()[j].direction * (c.x() - frames_[j + 1].origin.x());
     }
   }
   return G;

@@ -7,9 +7,8 @@
 #ifndef FOOTHOLD_CORE_KINEMATICS_KINEMATICS_H_
 #define FOOTHOLD_CORE_KINEMATICS_KINEMATICS_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/robot/model.h"
 

@@ -7,7 +7,9 @@ namespace {
 
 constexpr double kSamePlace = 1e-9;  // m, in one link's frame: rigidly the same point
 
-bool Same(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return (a - b).norm() < kSamePlace; }
+bool Same(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - b).norm() < kSamePlace;
+}
 
 }  // namespace
 

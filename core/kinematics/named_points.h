@@ -14,10 +14,9 @@
 #ifndef FOOTHOLD_CORE_KINEMATICS_NAMED_POINTS_H_
 #define FOOTHOLD_CORE_KINEMATICS_NAMED_POINTS_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/robot/model.h"
 

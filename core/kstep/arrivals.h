@@ -57,7 +57,7 @@ class Arrivals {
 
  private:
   std::vector<int32_t> begin_;
-  std::vector<double> theta_;      // per point
+  std::vector<double> theta_;  // per point
   Array<int32_t> position_;
   Array<int32_t> from_;
   Array<double> reflected_;  // the window's centre (its ends are centre -/+ theta)

@@ -80,12 +80,10 @@ void UnrollDepartures(const Sweep& c, int point, int32_t first_open, const int32
   const double* angles = c.set.by_angle_value.data();
   for (int copy = 0; copy < 3; ++copy) {
     // Angles rise along the group: the kept ones of each copy are one stretch of it.
-    const int32_t* first = std::partition_point(group, group + m, [&](int32_t x) {
-      return UnrolledAngle(angles[x], copy) < span_lo;
-    });
-    const int32_t* last = std::partition_point(first, group + m, [&](int32_t x) {
-      return UnrolledAngle(angles[x], copy) <= span_hi;
-    });
+    const int32_t* first = std::partition_point(
+        group, group + m, [&](int32_t x) { return UnrolledAngle(angles[x], copy) < span_lo; });
+    const int32_t* last = std::partition_point(
+        first, group + m, [&](int32_t x) { return UnrolledAngle(angles[x], copy) <= span_hi; });
     for (const int32_t* g = first; g < last; ++g) {
       s.unrolled_angle.push_back(UnrolledAngle(angles[*g], copy));
       s.unrolled_cost.push_back(c.label[*g].cost);
@@ -124,9 +122,9 @@ void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32
     while (head < s.window_min.size() && s.unrolled_angle[s.window_min[head]] < lo) ++head;
     if (head < s.window_min.size()) {
       const int32_t position = arrivals.position(x);
-      c.label[position] = {(here - c.points[arrivals.from(x)].position).norm() +
-                               s.unrolled_cost[s.window_min[head]],
-                           k + 1};
+      c.label[position] = {
+          (here - c.points[arrivals.from(x)].position).norm() + s.unrolled_cost[s.window_min[head]],
+          k + 1};
       arrivals.MarkAssigned(x);
       c.next_layer.Set(worker, position);
       ++s.assigned;
@@ -165,8 +163,7 @@ int64_t AssignLayer(const Sweep& c, const std::vector<int32_t>& layer, int k, Wo
 // blur: then SegmentEntryDistance finds no entry, and need not be asked. (Its square root
 // of a near-zero discriminant, a ray almost tangent to the disc, can move the entry by
 // about sqrt(epsilon) times the coordinates' size; `slack` is far above that.)
-bool ClearOfGoal(const geometry::Vec2& a, const geometry::Vec2& b, const Goal& goal,
-                 double slack) {
+bool ClearOfGoal(const geometry::Vec2& a, const geometry::Vec2& b, const Goal& goal, double slack) {
   const double reach = goal.radius + slack;
   return std::min(a.x(), b.x()) > goal.center.x() + reach ||
          std::max(a.x(), b.x()) < goal.center.x() - reach ||
@@ -233,8 +230,7 @@ void StoreById(const Array<Label>& label, TrajectorySet& set, WorkerTeam& team,
 
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
                                               const BounceLimits& bounce, const Goal& goal,
-                                              TrajectorySet& set,
-                                              TrajectoryLinks links,
+                                              TrajectorySet& set, TrajectoryLinks links,
                                               WorkerTeam& team, BuildProgress& progress,
                                               double begin, double end) {
   const int32_t size = set.size();

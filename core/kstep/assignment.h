@@ -32,7 +32,7 @@ namespace foothold::kstep {
 
 struct AssignmentResult {
   Array<double> cost_to_go;  // per trajectory; meaningful where k != kUnreachable
-  int k_max = -1;                  // -1 when no trajectory reaches the goal
+  int k_max = -1;            // -1 when no trajectory reaches the goal
   int num_unreachable = 0;
 };
 
@@ -42,8 +42,7 @@ struct AssignmentResult {
 // for any team size.
 absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::SurfacePoint>& points,
                                               const BounceLimits& bounce, const Goal& goal,
-                                              TrajectorySet& set,
-                                              TrajectoryLinks links,
+                                              TrajectorySet& set, TrajectoryLinks links,
                                               WorkerTeam& team, BuildProgress& progress,
                                               double begin, double end);
 

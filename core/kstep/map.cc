@@ -98,9 +98,9 @@ absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
   TrajectoryLinks links;
   data.set = MakeTrajectorySet(data.points, data.pairs, team, &links);
   if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
-  absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
-      data.points, data.bounce, data.params.goal, data.set, std::move(links), team, progress,
-      begin, end);
+  absl::StatusOr<AssignmentResult> assignment =
+      AssignKSteps(data.points, data.bounce, data.params.goal, data.set, std::move(links), team,
+                   progress, begin, end);
   if (!assignment.ok()) return assignment.status();
   data.cost_to_go = std::move(assignment->cost_to_go);
   data.k_max = assignment->k_max;
@@ -111,8 +111,7 @@ absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
       data.points.capacity() * sizeof(geometry::SurfacePoint) +
       (data.bounce.mirror.capacity() + data.bounce.theta.capacity()) * sizeof(double) +
       data.pairs.words().capacity() * sizeof(uint64_t) + data.set.memory_bytes() +
-      data.cost_to_go.capacity() * sizeof(double) +
-      data.successors.memory_bytes();
+      data.cost_to_go.capacity() * sizeof(double) + data.successors.memory_bytes();
   return absl::OkStatus();
 }
 

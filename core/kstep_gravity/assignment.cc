@@ -24,8 +24,7 @@ std::optional<double> GoalTime(const MapData& data, const Trajectory& t) {
     if (!entry) return std::nullopt;
     return *entry / data.speeds[t.speed_bin];
   }
-  return GoalEntryTime(a, t.launch_velocity, data.params.gravity, t.flight_time,
-                       data.params.goal);
+  return GoalEntryTime(a, t.launch_velocity, data.params.gravity, t.flight_time, data.params.goal);
 }
 
 }  // namespace

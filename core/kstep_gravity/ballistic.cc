@@ -4,8 +4,7 @@
 
 namespace foothold::kstep_gravity::internal {
 
-Launches LaunchesThrough(const Vec2& from, const Vec2& to, double speed,
-                                    const Vec2& gravity) {
+Launches LaunchesThrough(const Vec2& from, const Vec2& to, double speed, const Vec2& gravity) {
   const Vec2 d = to - from;
   const double d2 = d.squaredNorm();
   Launches out;

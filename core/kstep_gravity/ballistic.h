@@ -32,8 +32,7 @@ struct Launches {
   std::array<Launch, 2> launch;
   int size = 0;
 };
-Launches LaunchesThrough(const Vec2& from, const Vec2& to, double speed,
-                                    const Vec2& gravity);
+Launches LaunchesThrough(const Vec2& from, const Vec2& to, double speed, const Vec2& gravity);
 
 }  // namespace foothold::kstep_gravity::internal
 

@@ -32,8 +32,8 @@ void DepartureIndex::Assign(const Label& label) { Set(position_[label.id], label
 void DepartureIndex::Reset(int32_t id) { Set(position_[id], Label{}); }
 
 void DepartureIndex::Set(int32_t p, const Label& label) {
-  int32_t g = static_cast<int32_t>(std::upper_bound(begin_.begin(), begin_.end(), p) -
-                                   begin_.begin()) - 1;
+  int32_t g =
+      static_cast<int32_t>(std::upper_bound(begin_.begin(), begin_.end(), p) - begin_.begin()) - 1;
   // Within the group's tree (leaves at size + offset), bottom-up.
   const int32_t base = 2 * begin_[g], size = begin_[g + 1] - begin_[g];
   int32_t node = size + (p - begin_[g]);
@@ -62,13 +62,13 @@ Label DepartureIndex::Best(int group, const kstep::AngleWindow& window) const {
     // Angles a with window.Contains(UnrolledAngle(a, copy)).
     const double shift = (copy - 1) * kstep::kTwoPi;
     if (window.hi - shift < -kstep::kPi || window.lo - shift > kstep::kPi) continue;
-    auto lo = std::lower_bound(first, last, window.lo,
-                               [&](double a, double v) { return a + shift < v; });
-    auto hi = std::upper_bound(lo, last, window.hi,
-                               [&](double v, double a) { return v < a + shift; });
+    auto lo =
+        std::lower_bound(first, last, window.lo, [&](double a, double v) { return a + shift < v; });
+    auto hi =
+        std::upper_bound(lo, last, window.hi, [&](double v, double a) { return v < a + shift; });
     if (lo < hi) {
-      best = std::min(best, RangeMin(group, static_cast<int>(lo - first),
-                                     static_cast<int>(hi - first)));
+      best = std::min(best,
+                      RangeMin(group, static_cast<int>(lo - first), static_cast<int>(hi - first)));
     }
   }
   return best;

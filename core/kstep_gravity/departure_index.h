@@ -44,10 +44,10 @@ class DepartureIndex {
   Label RangeMin(int group, int first, int last) const;  // positions [first, last)
   void Set(int32_t position, const Label& label);
 
-  std::vector<int32_t> begin_;      // per group, into the arrays below (size groups + 1)
-  std::vector<double> angle_;       // by position: sorted within each group
-  std::vector<int32_t> position_;   // per trajectory id: its position
-  std::vector<Label> tree_;         // per group: 2 * size nodes starting at 2 * begin
+  std::vector<int32_t> begin_;     // per group, into the arrays below (size groups + 1)
+  std::vector<double> angle_;      // by position: sorted within each group
+  std::vector<int32_t> position_;  // per trajectory id: its position
+  std::vector<Label> tree_;        // per group: 2 * size nodes starting at 2 * begin
 };
 
 }  // namespace foothold::kstep_gravity::internal

@@ -131,8 +131,7 @@ std::optional<FlightHit> FirstContact(const geometry::Surface& surface, const Ve
   for (const geometry::Loop& loop : surface.loops()) {
     if (loop.shape != geometry::LoopShape::kCircle) continue;
     const Quartic f = SquaredDistance(origin, velocity, gravity, loop.center);
-    const std::optional<double> t =
-        FirstQuarticCrossing(f, loop.radius * loop.radius, t_min, best);
+    const std::optional<double> t = FirstQuarticCrossing(f, loop.radius * loop.radius, t_min, best);
     if (t && *t > t_min && *t < best) {
       best = *t;
       found = true;

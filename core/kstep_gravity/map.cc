@@ -31,15 +31,14 @@ std::string HumanBytes(double bytes) {
 }
 
 absl::Status ValidateParams(const MapParams& p) {
-  if (p.theta_max_rad &&
-      (!std::isfinite(*p.theta_max_rad) || *p.theta_max_rad < 0.0 ||
-       *p.theta_max_rad >= kstep::kPi / 2)) {
+  if (p.theta_max_rad && (!std::isfinite(*p.theta_max_rad) || *p.theta_max_rad < 0.0 ||
+                          *p.theta_max_rad >= kstep::kPi / 2)) {
     return absl::InvalidArgumentError(
         absl::StrFormat("theta_max_rad must be in [0, pi/2), got %g", *p.theta_max_rad));
   }
   if (p.speed_bins < 1 || p.speed_bins > kMaxSpeedBins) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "speed_bins must be between 1 and %d, got %d", kMaxSpeedBins, p.speed_bins));
+    return absl::InvalidArgumentError(absl::StrFormat("speed_bins must be between 1 and %d, got %d",
+                                                      kMaxSpeedBins, p.speed_bins));
   }
   if (!std::isfinite(p.speed_min) || !(p.speed_min > 0.0)) {
     return absl::InvalidArgumentError(
@@ -51,8 +50,7 @@ absl::Status ValidateParams(const MapParams& p) {
   }
   if (p.speed_bins == 1 && p.speed_max != p.speed_min) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "speed_max (%g) must equal speed_min (%g) when speed_bins is 1", p.speed_max,
-        p.speed_min));
+        "speed_max (%g) must equal speed_min (%g) when speed_bins is 1", p.speed_max, p.speed_min));
   }
   if (!std::isfinite(p.dv_max) || p.dv_max < 0.0) {
     return absl::InvalidArgumentError(
@@ -81,8 +79,8 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
     return absl::ResourceExhaustedError(absl::StrFormat(
         "ds=%g gives N=%d discretised points; with %d speed bins that is up to %.3g "
         "trajectories, and building the map would need about %s, more than max_bytes=%s",
-        params.ds, num_points, params.speed_bins,
-        needed / kBytesPerCandidate, HumanBytes(needed), HumanBytes(static_cast<double>(max_bytes))));
+        params.ds, num_points, params.speed_bins, needed / kBytesPerCandidate, HumanBytes(needed),
+        HumanBytes(static_cast<double>(max_bytes))));
   }
   if (absl::Status status = kstep::ValidateGoal(surface, params.goal); !status.ok()) {
     return status;

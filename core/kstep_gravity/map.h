@@ -79,7 +79,7 @@ struct Trajectory {
   Vec2 launch_velocity = Vec2::Zero();
   Vec2 arrival_velocity = Vec2::Zero();  // at `to`, before the contact
   double flight_time = 0.0;              // from `from` to `to`
-  double cost_to_go = 0.0;  // flight time from `from` to the goal along the best plan
+  double cost_to_go = 0.0;               // flight time from `from` to the goal along the best plan
 };
 
 // One ballistic flight of a plan: x(t) = from + launch_velocity t + gravity t^2 / 2 for t in
@@ -94,10 +94,10 @@ struct Flight {
 
 struct Plan {
   bool feasible = false;
-  std::string reason;            // why not, when infeasible
-  std::vector<Flight> flights;   // the start's flight first; contacts are between flights
-  int contacts = 0;              // flights.size() - 1
-  double time = 0.0;             // total flight time
+  std::string reason;           // why not, when infeasible
+  std::vector<Flight> flights;  // the start's flight first; contacts are between flights
+  int contacts = 0;             // flights.size() - 1
+  double time = 0.0;            // total flight time
 };
 
 class Map {
@@ -136,8 +136,7 @@ class Map {
   // Compact, deterministic binary form; Deserialize needs the same surface it was built on
   // and rejects anything malformed with InvalidArgument / DataLoss (never crashes).
   std::string Serialize() const;
-  static absl::StatusOr<Map> Deserialize(std::string_view bytes,
-                                         const geometry::Surface& surface);
+  static absl::StatusOr<Map> Deserialize(std::string_view bytes, const geometry::Surface& surface);
 
  private:
   explicit Map(std::shared_ptr<const internal::MapData> data);

@@ -27,7 +27,7 @@ struct Continuation {
   Kind kind = Kind::kIntoGoal;
   int point = -1;
   int32_t trajectory = -1;
-  Launch leg;                  // kIntoGoal (to the entry), kViaPoint (to the point)
+  Launch leg;  // kIntoGoal (to the entry), kViaPoint (to the point)
   double leg_arrival_angle = 0.0;
   double leg_arrival_speed = 0.0;
   int order = 0;
@@ -149,10 +149,9 @@ void AddThroughPoints(const MapData& map, const Vec2& start, const Arrival& a,
   const Vec2& g = map.params.gravity;
   const int n = static_cast<int>(map.points.size());
   const auto [first, last] = map.BinsWithin(a.speed);
-  const Vec2 reflected = (a.velocity - 2.0 * a.velocity.dot(a.point.normal) * a.point.normal)
-                             .normalized();
-  const double cos_filter =
-      std::cos(std::min(map.ThetaOfLoop(a.point.loop) + 1e-6, kstep::kPi));
+  const Vec2 reflected =
+      (a.velocity - 2.0 * a.velocity.dot(a.point.normal) * a.point.normal).normalized();
+  const double cos_filter = std::cos(std::min(map.ThetaOfLoop(a.point.loop) + 1e-6, kstep::kPi));
   for (int j = 0; j < n; ++j) {
     const Vec2& xj = map.points[j].position;
     if ((xj - a.p).norm() <= kSamePoint) {
@@ -171,7 +170,8 @@ void AddThroughPoints(const MapData& map, const Vec2& start, const Arrival& a,
     }
     for (int b = first; b < last; ++b) {
       const Launches launches = LaunchesThrough(a.p, xj, map.speeds[b], g);
-      for (size_t h = 0; h < static_cast<size_t>(launches.size) && h < static_cast<size_t>(map.branches); ++h) {
+      for (size_t h = 0;
+           h < static_cast<size_t>(launches.size) && h < static_cast<size_t>(map.branches); ++h) {
         const Launch& leg = launches.launch[h];
         // A cheap filter before the exact angular test (as core/kstep's query).
         if (leg.velocity.dot(reflected) < leg.velocity.norm() * cos_filter) continue;
@@ -183,9 +183,8 @@ void AddThroughPoints(const MapData& map, const Vec2& start, const Arrival& a,
         c.point = j;
         c.leg = leg;
         const std::optional<double> entry =
-            map.zero_gravity()
-                ? kstep::SegmentEntryDistance(a.p, xj, map.params.goal)
-                : GoalEntryTime(a.p, leg.velocity, g, leg.time, map.params.goal);
+            map.zero_gravity() ? kstep::SegmentEntryDistance(a.p, xj, map.params.goal)
+                               : GoalEntryTime(a.p, leg.velocity, g, leg.time, map.params.goal);
         if (entry) {
           c.contacts = 1;
           c.leg.time = map.zero_gravity() ? *entry / map.speeds[b] : *entry;
@@ -194,8 +193,9 @@ void AddThroughPoints(const MapData& map, const Vec2& start, const Arrival& a,
           candidates.push_back(c);
           continue;
         }
-        c.leg_arrival_angle =
-            map.zero_gravity() ? angle : kstep::DirectionAngle(VelocityAt(leg.velocity, g, leg.time));
+        c.leg_arrival_angle = map.zero_gravity()
+                                  ? angle
+                                  : kstep::DirectionAngle(VelocityAt(leg.velocity, g, leg.time));
         const double v = map.speeds[b];
         c.leg_arrival_speed = std::sqrt(std::max(0.0, v * v + 2.0 * g.dot(xj - a.p)));
         const auto [bin_lo, bin_hi] = map.BinsWithin(c.leg_arrival_speed);
@@ -237,14 +237,16 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
   if (!hit) {
     return Infeasible(absl::StrFormat(
         "the start flight from (%g, %g) with velocity (%g, %g) never meets the surface nor the "
-        "goal", start.x(), start.y(), velocity.x(), velocity.y()));
+        "goal",
+        start.x(), start.y(), velocity.x(), velocity.y()));
   }
   Arrival a;
   a.point = hit->point;
   a.p = map.zero_gravity() ? hit->point.position : PositionAt(start, velocity, g, hit->time);
   a.time = hit->time;
   a.velocity = VelocityAt(velocity, g, hit->time);
-  a.angle = map.zero_gravity() ? kstep::DirectionAngle(a.p - start) : kstep::DirectionAngle(a.velocity);
+  a.angle =
+      map.zero_gravity() ? kstep::DirectionAngle(a.p - start) : kstep::DirectionAngle(a.velocity);
   a.speed = std::sqrt(std::max(0.0, velocity.squaredNorm() + 2.0 * g.dot(a.p - start)));
   const double theta_p = map.ThetaOfLoop(hit->point.loop);
   const kstep::AngleWindow cone =
@@ -281,9 +283,9 @@ absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Ve
     switch (c.kind) {
       case Continuation::Kind::kIntoGoal: {
         const Flight leg = MakeFlight(a.p, c.leg.velocity, g, c.leg.time);
-        const bool free = map.zero_gravity() ? map.surface.SegmentInFreeSpace(a.p, leg.to)
-                                             : FlightInFreeSpace(map.surface, a.p, c.leg.velocity,
-                                                                 g, c.leg.time);
+        const bool free = map.zero_gravity()
+                              ? map.surface.SegmentInFreeSpace(a.p, leg.to)
+                              : FlightInFreeSpace(map.surface, a.p, c.leg.velocity, g, c.leg.time);
         if (!free) continue;
         flights.push_back(leg);
         return Finish(std::move(flights));

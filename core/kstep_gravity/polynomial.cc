@@ -99,8 +99,8 @@ Roots MonotonePieces(const std::array<double, 5>& f, double lo, double hi) {
   return ends;
 }
 
-std::optional<double> FirstQuarticCrossing(const std::array<double, 5>& f, double level,
-                                           double lo, double hi) {
+std::optional<double> FirstQuarticCrossing(const std::array<double, 5>& f, double level, double lo,
+                                           double hi) {
   const Roots ends = MonotonePieces(f, lo, hi);
   for (int i = 0; i + 1 < ends.size(); ++i) {
     const double a = Evaluate(f, ends[i]) - level;

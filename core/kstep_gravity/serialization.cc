@@ -6,9 +6,8 @@
 #include <cstring>
 #include <limits>
 
-#include "absl/strings/str_cat.h"
-
 #include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "core/common/byte_io.h"
 #include "core/kstep_gravity/map.h"
@@ -104,8 +103,8 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
   uint32_t n = 0;
   if (!in.U32(n) || n != d.points.size()) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "kstep-gravity map has %d points, this surface gives %d at ds=%g: another surface",
-        n, d.points.size(), params.ds));
+        "kstep-gravity map has %d points, this surface gives %d at ds=%g: another surface", n,
+        d.points.size(), params.ds));
   }
   for (const geometry::SurfacePoint& p : d.points) {
     double x = 0.0, y = 0.0;

@@ -43,12 +43,12 @@ void FreeBallisticFlights(MapData& data, const CancelCheck& check, absl::Status&
     for (int b = 0; b < data.num_bins(); ++b) {
       for (int j = 0; j < n; ++j) {
         if (j == i) continue;
-        const Launches launches =
-            LaunchesThrough(from, data.points[j].position, data.speeds[b], g);
+        const Launches launches = LaunchesThrough(from, data.points[j].position, data.speeds[b], g);
         for (size_t h = 0; h < static_cast<size_t>(launches.size); ++h) {
           // Leaving into free space is part of being free (a launch into the wall touches it).
           if (launches.launch[h].velocity.dot(data.points[i].normal) <= 0.0) continue;
-          if (FlightInFreeSpace(data.surface, from, launches.launch[h].velocity, g, launches.launch[h].time)) {
+          if (FlightInFreeSpace(data.surface, from, launches.launch[h].velocity, g,
+                                launches.launch[h].time)) {
             SetBit(data.valid, data.CandidateIndex(i, b, j, static_cast<int>(h)));
           }
         }
@@ -94,8 +94,8 @@ absl::Status MakeTrajectories(MapData& data) {
           if (!GetBit(data.valid, first + h)) continue;
           if (h >= static_cast<int>(static_cast<size_t>(launches.size))) {
             return absl::DataLossError(absl::StrFormat(
-                "map names launch %d from point %d to %d at speed %g, which does not exist", h,
-                i, j, v));
+                "map names launch %d from point %d to %d at speed %g, which does not exist", h, i,
+                j, v));
           }
           Trajectory t;
           t.from = i;

@@ -36,7 +36,8 @@ Abilities AssessOnFlatGround(const robot::RobotModel& model, double margin) {
   if (!out.can_stand) {
     out.cannot_stand = absl::StrFormat(
         "no upright pose on its feet keeps its centre of mass %.3g m inside them in equilibrium "
-        "under its own torque limits", margin);
+        "under its own torque limits",
+        margin);
   }
   return out;
 }

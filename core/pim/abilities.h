@@ -16,7 +16,7 @@ struct Abilities {
   std::vector<std::string> fallen_poses;   // the named poses that rest on flat ground
   std::vector<std::string> missing_poses;  // "name: why not", one per other named pose
   bool can_stand = false;
-  std::string cannot_stand;                // why not, when it cannot
+  std::string cannot_stand;  // why not, when it cannot
 };
 
 // Bounded work for any valid model (the standing grid is sampled for many joints).

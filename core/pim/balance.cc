@@ -1,9 +1,8 @@
 #include "core/pim/balance.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Dense>
 
 #include "core/kinematics/kinematics.h"
 
@@ -18,8 +17,7 @@ std::optional<std::pair<double, double>> BalanceWindow(double lo, double hi, dou
 
 std::optional<Eigen::VectorXd> BalanceOver(const robot::RobotModel& model,
                                            const std::vector<ik::PointTarget>& targets,
-                                           const Eigen::VectorXd& q0, double lo_x,
-                                           double hi_x) {
+                                           const Eigen::VectorXd& q0, double lo_x, double hi_x) {
   const double com_x = 0.5 * (lo_x + hi_x);
   const int n = model.num_dofs();
   const int m = 2 * static_cast<int>(targets.size());
@@ -46,7 +44,8 @@ std::optional<Eigen::VectorXd> BalanceOver(const robot::RobotModel& model,
     const Eigen::RowVectorXd jx = k.CenterOfMassJacobian().row(0) * null;
     const double norm2 = jx.squaredNorm();
     if (norm2 < 1e-12) return std::nullopt;  // the contacts leave the centre of mass no freedom
-    Eigen::VectorXd dq = dq1 + null * (jx.transpose() * ((ex - k.CenterOfMassJacobian().row(0).dot(dq1)) / norm2));
+    Eigen::VectorXd dq =
+        dq1 + null * (jx.transpose() * ((ex - k.CenterOfMassJacobian().row(0).dot(dq1)) / norm2));
     const double size = dq.cwiseAbs().maxCoeff();
     if (size > 0.2) dq *= 0.2 / size;
     q += dq;

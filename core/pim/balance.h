@@ -6,11 +6,10 @@
 #ifndef FOOTHOLD_CORE_PIM_BALANCE_H_
 #define FOOTHOLD_CORE_PIM_BALANCE_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/ik/ik.h"
 #include "core/robot/model.h"

@@ -16,7 +16,8 @@ namespace {
 
 absl::Status Range(const std::string& what, double value, double lo, double hi) {
   if (value >= lo && value <= hi) return absl::OkStatus();  // false for NaN
-  return absl::InvalidArgumentError(absl::StrCat(what, " must be in [", lo, ", ", hi, "], got ", value));
+  return absl::InvalidArgumentError(
+      absl::StrCat(what, " must be in [", lo, ", ", hi, "], got ", value));
 }
 
 // The search settings (Alg. 1 and 2): bounds that keep one build finite, far above any use.
@@ -49,8 +50,10 @@ absl::Status CheckBuildLimits(const robot::RobotModel& model, const Eigen::Vecto
   }
   int weakest = 0, strongest = 0;
   for (int j = 0; j < limits.size(); ++j) {
-    const std::string what = absl::StrCat("build limit of joint ", QuoteText(model.joints()[j].name));
-    if (absl::Status s = Range(what + " (Nm)", limits[j], robot::kMinTorque, robot::kMaxTorque); !s.ok()) {
+    const std::string what =
+        absl::StrCat("build limit of joint ", QuoteText(model.joints()[j].name));
+    if (absl::Status s = Range(what + " (Nm)", limits[j], robot::kMinTorque, robot::kMaxTorque);
+        !s.ok()) {
       return s;
     }
     if (limits[j] < limits[weakest]) weakest = j;
@@ -77,17 +80,19 @@ absl::Status CheckBuildParams(const robot::RobotModel& model, const geometry::Su
                                                    " contact points; 1 to ", kMaxContacts,
                                                    " are supported"));
   }
-  if (absl::Status s = Range("lattice step (m)", params.sampling.step, kMinLatticeStep, kMaxLatticeStep);
+  if (absl::Status s =
+          Range("lattice step (m)", params.sampling.step, kMinLatticeStep, kMaxLatticeStep);
       !s.ok()) {
     return s;
   }
-  if (absl::Status s = Range("stability margin (m)", params.stability_margin, 0.0, statics::kMaxMargin);
+  if (absl::Status s =
+          Range("stability margin (m)", params.stability_margin, 0.0, statics::kMaxMargin);
       !s.ok()) {
     return s;
   }
   if (absl::Status s = CheckSearch(params); !s.ok()) return s;
-  return CheckBuildLimits(model, params.build_limits.size() == 0 ? model.torque_limits()
-                                                                  : params.build_limits);
+  return CheckBuildLimits(
+      model, params.build_limits.size() == 0 ? model.torque_limits() : params.build_limits);
 }
 
 }  // namespace foothold::pim

@@ -31,7 +31,8 @@ struct Sizes {
 Sizes SizesOf(const robot::RobotModel& model) {
   const std::size_t joints = static_cast<std::size_t>(model.num_joints());
   const std::size_t need = joints * (1 + kNumCaps) * sizeof(float);
-  const std::size_t pose = sizeof(Eigen::VectorXd) + static_cast<std::size_t>(model.num_dofs()) * sizeof(double);
+  const std::size_t pose =
+      sizeof(Eigen::VectorXd) + static_cast<std::size_t>(model.num_dofs()) * sizeof(double);
   return {sizeof(Vertex) + pose + need + 2 * sizeof(int),  // + by_state_, offsets_
           sizeof(Edge) + need + kPathPosesPerEdge * pose};
 }
@@ -95,14 +96,15 @@ absl::Status CheckBuildSize(const robot::RobotModel& model, const geometry::Surf
     return absl::ResourceExhaustedError(absl::StrFormat(
         "a recovery map at lattice step %g m on %s has too many samples to count within %d "
         "ms (%s, %.1f MiB so far); use a larger lattice step or a robot with fewer contacts",
-        params.sampling.step, QuoteText(surface.name()), static_cast<int>(kMaxEstimateTime.count()), counted,
-        e.bytes / 1048576.0));
+        params.sampling.step, QuoteText(surface.name()), static_cast<int>(kMaxEstimateTime.count()),
+        counted, e.bytes / 1048576.0));
   }
   if (max_bytes > 0 && e.bytes > max_bytes) {
     return absl::ResourceExhaustedError(absl::StrFormat(
         "a recovery map at lattice step %g m on %s could need up to %.1f MiB in memory (%s), "
         "over the %.1f MiB limit; use a larger lattice step",
-        params.sampling.step, QuoteText(surface.name()), e.bytes / 1048576.0, counted, max_bytes / 1048576.0));
+        params.sampling.step, QuoteText(surface.name()), e.bytes / 1048576.0, counted,
+        max_bytes / 1048576.0));
   }
   if (max_seconds > 0 && e.seconds > max_seconds) {
     return absl::ResourceExhaustedError(absl::StrFormat(
@@ -110,8 +112,8 @@ absl::Status CheckBuildSize(const robot::RobotModel& model, const geometry::Surf
         "%s%.0f minutes to build (%s; the IK work grows with the joints), over the %.0f minute "
         "limit; use a larger lattice step or a robot with fewer joints",
         model.num_joints(), QuoteText(model.name()), params.sampling.step,
-        QuoteText(surface.name()),
-        e.complete ? "about " : "more than ", e.seconds / 60.0, counted, max_seconds / 60.0));
+        QuoteText(surface.name()), e.complete ? "about " : "more than ", e.seconds / 60.0, counted,
+        max_seconds / 60.0));
   }
   return absl::OkStatus();
 }

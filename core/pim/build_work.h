@@ -4,7 +4,6 @@
 #define FOOTHOLD_CORE_PIM_BUILD_WORK_H_
 
 #include <Eigen/Core>
-
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,8 +61,8 @@ struct ShardPart {
   int num_shards = 1;
   int num_states = 0;
   std::vector<int> states;
-  std::vector<StateWork> work;                   // parallel to states
-  std::vector<std::vector<Transition>> found;   // parallel to states
+  std::vector<StateWork> work;                 // parallel to states
+  std::vector<std::vector<Transition>> found;  // parallel to states
 };
 
 std::string EncodeShardPart(const ShardPart& part);

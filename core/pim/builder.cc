@@ -47,7 +47,8 @@ std::vector<double> ContactArcLengths(const PoseChecker& poses, const Eigen::Vec
                                       ContactState state) {
   const kinematics::Kinematics k(poses.model(), q);
   std::vector<double> s;
-  for (int c : ActiveContacts(state)) s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
+  for (int c : ActiveContacts(state))
+    s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
   return s;
 }
 
@@ -86,7 +87,8 @@ class Builder {
   std::vector<StateWork> FreshWork() const;
   std::vector<std::size_t> SampleCounts() const;
   // Steps 1, 2 and 3a for `states` (indices): their vertices, lattice edges and transitions.
-  absl::Status SolveStates(std::vector<StateWork>& work, std::vector<std::vector<Transition>>& found,
+  absl::Status SolveStates(std::vector<StateWork>& work,
+                           std::vector<std::vector<Transition>>& found,
                            const std::vector<int>& states);
   // Steps 3b and 3c over every state, then the roadmap with global ids.
   absl::StatusOr<Roadmap> Finish(std::vector<StateWork>& work,
@@ -129,7 +131,8 @@ void Builder::SolveState(StateWork& work) const {
 void Builder::LatticeEdges(StateWork& work) const {
   const LatticeIndex index(work.samples);
   std::vector<std::vector<int>> vertices_of(work.samples.size());
-  for (int v = 0; v < static_cast<int>(work.sample_of.size()); ++v) vertices_of[work.sample_of[v]].push_back(v);
+  for (int v = 0; v < static_cast<int>(work.sample_of.size()); ++v)
+    vertices_of[work.sample_of[v]].push_back(v);
 
   auto add = [&](int from, int to, EdgeKind kind, Slide slide, const Placement& a,
                  const Placement& b, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
@@ -154,7 +157,8 @@ void Builder::LatticeEdges(StateWork& work) const {
     // Postures of one sample: contacts fixed, the body moves (symmetric without sliding).
     for (std::size_t a = 0; a < here.size(); ++a) {
       for (std::size_t b = a + 1; b < here.size(); ++b) {
-        if (add(here[a], here[b], EdgeKind::kPosture, {}, pi, pi, work.q[here[a]], work.q[here[b]], 0.0)) {
+        if (add(here[a], here[b], EdgeKind::kPosture, {}, pi, pi, work.q[here[a]], work.q[here[b]],
+                0.0)) {
           LocalEdge back = work.edges.back();
           std::swap(back.from, back.to);
           std::reverse(back.motion.path.begin(), back.motion.path.end());
@@ -252,10 +256,13 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
         work.edges.push_back(std::move(back));
         continue;
       }
-      const Slide slide{MovingGroup(pu, p.coordinate), pw.s[p.coordinate] > pu.s[p.coordinate] ? 1 : -1};
-      for (const auto& [a, b, s] : {std::tuple{u, p.w, slide}, std::tuple{p.w, u, slide.Reversed()}}) {
+      const Slide slide{MovingGroup(pu, p.coordinate),
+                        pw.s[p.coordinate] > pu.s[p.coordinate] ? 1 : -1};
+      for (const auto& [a, b, s] :
+           {std::tuple{u, p.w, slide}, std::tuple{p.w, u, slide.Reversed()}}) {
         LocalEdge e;
-        if (!motions_.Reachable(work.placements[a], work.placements[b], work.q[a], work.q[b], s, &e.motion)) {
+        if (!motions_.Reachable(work.placements[a], work.placements[b], work.q[a], work.q[b], s,
+                                &e.motion)) {
           continue;
         }
         e.from = a;
@@ -280,7 +287,8 @@ std::vector<std::size_t> Builder::SampleCounts() const {
   for (int i = 0; i < num_states(); ++i) {
     if (cancelled()) break;  // the caller reports it
     sizes[i] = SampleState(static_cast<ContactState>(i + 1), geometry_, surface_, params_.sampling,
-                           options_.cancel).size();
+                           options_.cancel)
+                   .size();
   }
   return sizes;
 }
@@ -298,40 +306,49 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
   for (int& k : order) k = states[k];
   const int num = static_cast<int>(states.size());
   int done = 0;
-  ParallelFor(num, threads_, order, [&](int i) {
-    SolveState(work[i]);
-    LatticeEdges(work[i]);
-  }, options_.cancel, [&] { Progress(0.7 * ++done / num, "contact states"); });
+  ParallelFor(
+      num, threads_, order,
+      [&](int i) {
+        SolveState(work[i]);
+        LatticeEdges(work[i]);
+      },
+      options_.cancel, [&] { Progress(0.7 * ++done / num, "contact states"); });
   if (cancelled()) return cancelled_status;
 
   // 3a: which lattice poses stay feasible with one contact unloaded.
   std::vector<std::pair<int, int>> lattice_vertices;
   for (int i : states) {
-    for (int v = 0; v < static_cast<int>(work[i].q.size()); ++v) lattice_vertices.emplace_back(i, v);
+    for (int v = 0; v < static_cast<int>(work[i].q.size()); ++v)
+      lattice_vertices.emplace_back(i, v);
   }
   std::vector<std::vector<Transition>> per_vertex(lattice_vertices.size());
   done = 0;
-  ParallelFor(static_cast<int>(lattice_vertices.size()), threads_, {}, [&](int k) {
-    const auto [i, v] = lattice_vertices[k];
-    const ContactState big = work[i].state;
-    if (NumActive(big) < 2) return;
-    for (int c : ActiveContacts(big)) {
-      const ContactState small = Without(big, c);
-      const Eigen::VectorXd& q = work[i].q[v];
-      if (!poses_.Feasible(q, small)) continue;
-      double shift = 0.0;
-      if (straight_) {
-        shift = ContactArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
-      }
-      Transition t{static_cast<int>(small) - 1, i, v, c, shift, TranslateAlong(surface_, q, -shift), {}};
-      const PoseVerdict verdict = poses_.Check(t.q, small);
-      if (!verdict.feasible) continue;
-      t.need = verdict.need;
-      per_vertex[k].push_back(std::move(t));
-    }
-  }, options_.cancel, [&] {
-    if (++done % 256 == 0) Progress(0.7 + 0.1 * done / lattice_vertices.size(), "transitions");
-  });
+  ParallelFor(
+      static_cast<int>(lattice_vertices.size()), threads_, {},
+      [&](int k) {
+        const auto [i, v] = lattice_vertices[k];
+        const ContactState big = work[i].state;
+        if (NumActive(big) < 2) return;
+        for (int c : ActiveContacts(big)) {
+          const ContactState small = Without(big, c);
+          const Eigen::VectorXd& q = work[i].q[v];
+          if (!poses_.Feasible(q, small)) continue;
+          double shift = 0.0;
+          if (straight_) {
+            shift = ContactArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
+          }
+          Transition t{static_cast<int>(small) - 1,         i, v, c, shift,
+                       TranslateAlong(surface_, q, -shift), {}};
+          const PoseVerdict verdict = poses_.Check(t.q, small);
+          if (!verdict.feasible) continue;
+          t.need = verdict.need;
+          per_vertex[k].push_back(std::move(t));
+        }
+      },
+      options_.cancel,
+      [&] {
+        if (++done % 256 == 0) Progress(0.7 + 0.1 * done / lattice_vertices.size(), "transitions");
+      });
   if (cancelled()) return cancelled_status;
   // By the larger state, in lattice order: the order in which 3b consumes them.
   for (std::size_t k = 0; k < lattice_vertices.size(); ++k) {
@@ -388,15 +405,15 @@ absl::StatusOr<Roadmap> Builder::Merge(std::vector<build::ShardPart> parts) {
   std::vector<int> owner(num_states(), -1);
   for (build::ShardPart& part : parts) {
     if (part.num_states != num_states()) {
-      return absl::InvalidArgumentError(absl::StrCat("shard ", part.shard, " is of a build with ",
-                                                     part.num_states, " contact states, this robot has ",
-                                                     num_states()));
+      return absl::InvalidArgumentError(
+          absl::StrCat("shard ", part.shard, " is of a build with ", part.num_states,
+                       " contact states, this robot has ", num_states()));
     }
     for (std::size_t k = 0; k < part.states.size(); ++k) {
       const int i = part.states[k];
       if (owner[i] >= 0) {
-        return absl::InvalidArgumentError(absl::StrCat("contact state ", i + 1, " is in shards ", owner[i],
-                                                       " and ", part.shard));
+        return absl::InvalidArgumentError(
+            absl::StrCat("contact state ", i + 1, " is in shards ", owner[i], " and ", part.shard));
       }
       owner[i] = part.shard;
       work[i] = std::move(part.work[k]);
@@ -404,17 +421,20 @@ absl::StatusOr<Roadmap> Builder::Merge(std::vector<build::ShardPart> parts) {
     }
   }
   for (int i = 0; i < num_states(); ++i) {
-    if (owner[i] < 0) return absl::InvalidArgumentError(absl::StrCat("no shard holds contact state ", i + 1));
+    if (owner[i] < 0)
+      return absl::InvalidArgumentError(absl::StrCat("no shard holds contact state ", i + 1));
     const int nv = static_cast<int>(work[i].q.size());
     for (const LocalEdge& e : work[i].edges) {
       if (e.from < 0 || e.from >= nv || e.to < 0 || e.to >= nv) {
-        return absl::DataLossError(absl::StrCat("shard ", owner[i], ": an edge of state ", i + 1, " is out of range"));
+        return absl::DataLossError(
+            absl::StrCat("shard ", owner[i], ": an edge of state ", i + 1, " is out of range"));
       }
     }
     for (const Transition& t : found[i]) {
       if (t.from_state != i || t.from_vertex < 0 || t.from_vertex >= nv || t.state_index < 0 ||
           t.state_index >= num_states() || t.q.size() != model_.num_dofs()) {
-        return absl::DataLossError(absl::StrCat("shard ", owner[i], ": a transition of state ", i + 1, " is malformed"));
+        return absl::DataLossError(
+            absl::StrCat("shard ", owner[i], ": a transition of state ", i + 1, " is malformed"));
       }
     }
   }
@@ -440,13 +460,15 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
       for (const Transition& t : list) {
         StateWork& small = work[t.state_index];
         small.q.push_back(t.q);
-        small.placements.push_back(PlacementAt(small.state, ContactArcLengths(poses_, t.q, small.state), geometry_));
+        small.placements.push_back(
+            PlacementAt(small.state, ContactArcLengths(poses_, t.q, small.state), geometry_));
         small.needs.push_back(t.need);
         small.sample_of.push_back(-1);
         TorqueNeed need = t.need;
         need.Absorb(work[t.from_state].needs[t.from_vertex]);
         cross.push_back({t.from_state, t.from_vertex, t.state_index,
-                         static_cast<int>(small.q.size()) - 1, t.contact, t.shift, std::move(need)});
+                         static_cast<int>(small.q.size()) - 1, t.contact, t.shift,
+                         std::move(need)});
       }
     }
 
@@ -455,7 +477,8 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
       if (pose.size() != model_.num_dofs() || !pose.allFinite()) continue;
       const ContactState state = poses_.Touching(pose);
       if (state == 0) continue;
-      const double shift = straight_ ? ContactArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
+      const double shift =
+          straight_ ? ContactArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
       const Eigen::VectorXd q = TranslateAlong(surface_, pose, -shift);
       const PoseVerdict verdict = poses_.Check(q, state);
       if (!verdict.feasible) continue;
@@ -468,11 +491,13 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
 
     // 3c: transition (and extra) vertices into their state's graph.
     std::vector<std::size_t> transition_counts(num_states);
-    for (int i = 0; i < num_states; ++i) transition_counts[i] = work[i].q.size() - first_transition[i];
+    for (int i = 0; i < num_states; ++i)
+      transition_counts[i] = work[i].q.size() - first_transition[i];
     done = 0;
-    ParallelFor(num_states, threads_, LongestFirst(transition_counts), [&](int i) {
-      ConnectTransitions(work[i], first_transition[i]);
-    }, options_.cancel, [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
+    ParallelFor(
+        num_states, threads_, LongestFirst(transition_counts),
+        [&](int i) { ConnectTransitions(work[i], first_transition[i]); }, options_.cancel,
+        [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
     if (cancelled()) return cancelled_status;
 
     // Assemble with global ids: states in order, lattice vertices then transition vertices.
@@ -499,8 +524,8 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
     };
     for (StateWork& w : work) {
       for (LocalEdge& e : w.edges) {
-        Edge& out = edges.emplace_back(to_edge(w.first_vertex + e.from, w.first_vertex + e.to, e.kind,
-                                               e.contact, e.shift, e.motion.travel,
+        Edge& out = edges.emplace_back(to_edge(w.first_vertex + e.from, w.first_vertex + e.to,
+                                               e.kind, e.contact, e.shift, e.motion.travel,
                                                std::move(e.motion.need), std::move(e.motion.path)));
         out.sliding = e.slide.contacts;
         out.direction = static_cast<std::int8_t>(e.slide.direction);
@@ -561,7 +586,8 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
   return builder.Run();
 }
 
-absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model, const geometry::Surface& surface,
+absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model,
+                                       const geometry::Surface& surface,
                                        const RecoveryBuildParams& params, int shard, int num_shards,
                                        const RecoveryBuildOptions& options) {
   if (num_shards < 1 || num_shards > kMaxShards || shard < 0 || shard >= num_shards) {
@@ -576,7 +602,8 @@ absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model, const geo
   return build::EncodeShardPart(*part);
 }
 
-absl::StatusOr<Roadmap> MergeShards(const robot::RobotModel& model, const geometry::Surface& surface,
+absl::StatusOr<Roadmap> MergeShards(const robot::RobotModel& model,
+                                    const geometry::Surface& surface,
                                     const RecoveryBuildParams& params,
                                     const std::vector<std::string>& parts,
                                     const RecoveryBuildOptions& options) {

@@ -19,13 +19,12 @@
 #ifndef FOOTHOLD_CORE_PIM_BUILDER_H_
 #define FOOTHOLD_CORE_PIM_BUILDER_H_
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
@@ -33,8 +32,8 @@
 #include "core/pim/reachable.h"
 #include "core/pim/roadmap.h"
 #include "core/pim/sampling.h"
-#include "core/statics/margin.h"
 #include "core/robot/model.h"
+#include "core/statics/margin.h"
 
 namespace foothold::pim {
 
@@ -72,10 +71,12 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
 // BuildRoadmap would, byte for byte. The same model, surface and params go to every call; the
 // caller checks that the parts belong to one build (the bytes say only which states they hold).
 inline constexpr int kMaxShards = 1024;
-absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model, const geometry::Surface& surface,
+absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model,
+                                       const geometry::Surface& surface,
                                        const RecoveryBuildParams& params, int shard, int num_shards,
                                        const RecoveryBuildOptions& options = {});
-absl::StatusOr<Roadmap> MergeShards(const robot::RobotModel& model, const geometry::Surface& surface,
+absl::StatusOr<Roadmap> MergeShards(const robot::RobotModel& model,
+                                    const geometry::Surface& surface,
                                     const RecoveryBuildParams& params,
                                     const std::vector<std::string>& parts,
                                     const RecoveryBuildOptions& options = {});

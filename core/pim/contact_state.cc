@@ -25,7 +25,8 @@ std::string StateName(ContactState state, const std::vector<std::string>& contac
   return name.empty() ? "none" : name;
 }
 
-std::optional<ContactState> StateFromName(std::string_view name, const std::vector<std::string>& contact_names) {
+std::optional<ContactState> StateFromName(std::string_view name,
+                                          const std::vector<std::string>& contact_names) {
   if (name == "none") return ContactState{0};
   ContactState state = 0;
   while (true) {

@@ -29,7 +29,8 @@ std::vector<int> ActiveContacts(ContactState state);
 // "heel+toe", or "none"; names indexed by contact.
 std::string StateName(ContactState state, const std::vector<std::string>& contact_names);
 // The inverse of StateName; nullopt for a name that is not a contact (or one given twice).
-std::optional<ContactState> StateFromName(std::string_view name, const std::vector<std::string>& contact_names);
+std::optional<ContactState> StateFromName(std::string_view name,
+                                          const std::vector<std::string>& contact_names);
 
 }  // namespace foothold::pim
 

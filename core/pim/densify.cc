@@ -19,7 +19,8 @@ bool AddWaypoint(const PoseChecker& poses, const Step& s, std::vector<Waypoint>&
   w.q = s.q;
   // The base pitch is an angle: map poses carry it modulo a turn, a motion turns it the short
   // way (so an animation or a controller interpolating q never spins the robot).
-  if (!out.empty()) w.q[2] = out.back().q[2] + std::remainder(w.q[2] - out.back().q[2], 2.0 * std::numbers::pi);
+  if (!out.empty())
+    w.q[2] = out.back().q[2] + std::remainder(w.q[2] - out.back().q[2], 2.0 * std::numbers::pi);
   w.state = s.state;
   w.torque = eq.torque;
   w.contacts = ActiveContacts(s.state);
@@ -92,8 +93,9 @@ void Summarize(const PoseChecker& poses, const Eigen::VectorXd& limits, Recovery
     }
     if (i > 0) plan.length += poses.Travel(plan.waypoints[i - 1].q, w.q);
     for (int j = 0; j < nj; ++j) {
-      const double r = limits[j] > 0.0 ? std::abs(w.torque[j]) / limits[j]
-                                       : (w.torque[j] == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
+      const double r = limits[j] > 0.0
+                           ? std::abs(w.torque[j]) / limits[j]
+                           : (w.torque[j] == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
       plan.peak_ratio[j] = std::max(plan.peak_ratio[j], r);
     }
   }

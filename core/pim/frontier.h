@@ -10,10 +10,9 @@
 #ifndef FOOTHOLD_CORE_PIM_FRONTIER_H_
 #define FOOTHOLD_CORE_PIM_FRONTIER_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/pim/query.h"
@@ -21,18 +20,18 @@
 namespace foothold::pim {
 
 struct UniformFrontier {
-  bool exists = false;      // false: no plan even at the build limits (`at` says why)
-  double fraction = 1.0;    // c: the lowest factor of the build limits found to plan
-  Eigen::VectorXd limits;   // c x build limits, per joint (Nm)
-  RecoveryPlan at;          // the plan at `limits`
-  RecoveryPlan below;       // the answer at (c - tolerance) x build limits: infeasible
+  bool exists = false;     // false: no plan even at the build limits (`at` says why)
+  double fraction = 1.0;   // c: the lowest factor of the build limits found to plan
+  Eigen::VectorXd limits;  // c x build limits, per joint (Nm)
+  RecoveryPlan at;         // the plan at `limits`
+  RecoveryPlan below;      // the answer at (c - tolerance) x build limits: infeasible
   // The waypoint of `at` that asks the most of the limits to hold the plan's stability
   // margin (its hardest margin end, PoseChecker::HardestEnd), that end's most loaded joint
   // and its min-max torque ratio under `limits` (near 1 at the frontier).
   int bottleneck_waypoint = -1;
   int bottleneck_joint = -1;
   double bottleneck_ratio = 0.0;
-  int probes = 0;                // queries run
+  int probes = 0;  // queries run
 };
 
 // Bisection on c in [0, 1] to within `tolerance` (a fraction of the build limits). `params`

@@ -16,7 +16,8 @@ MaskedMap::MaskedMap(const Roadmap& map, const PoseChecker& poses, EdgeCostParam
 
 bool MaskedMap::VertexOk(int v) {
   const Vertex& x = map_->vertices()[v];
-  return Decide(vertex_ok_[v], x.need, [&] { return poses_->FeasibleUnder(x.q, x.state, poses_->build_limits()); });
+  return Decide(vertex_ok_[v], x.need,
+                [&] { return poses_->FeasibleUnder(x.q, x.state, poses_->build_limits()); });
 }
 
 bool MaskedMap::EdgeOk(int index) {
@@ -50,7 +51,8 @@ bool MaskedMap::ExactEdge(const Edge& e) {
   for (const Eigen::VectorXd& q : e.path) {
     if (!poses_->FeasibleUnder(q, from.state, limits, slide)) return false;
   }
-  return poses_->FeasibleUnder(TranslateAlong(poses_->surface(), to.q, e.shift), from.state, limits, slide);
+  return poses_->FeasibleUnder(TranslateAlong(poses_->surface(), to.q, e.shift), from.state, limits,
+                               slide);
 }
 
 }  // namespace foothold::pim

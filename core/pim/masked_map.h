@@ -6,10 +6,9 @@
 #ifndef FOOTHOLD_CORE_PIM_MASKED_MAP_H_
 #define FOOTHOLD_CORE_PIM_MASKED_MAP_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/pim/pose_check.h"
 #include "core/pim/roadmap.h"
@@ -51,7 +50,8 @@ class MaskedMap {
       const MaskVerdict verdict = Classify(need, poses_->build_limits(), map_->info().build_limits);
       bool ok = verdict == MaskVerdict::kFeasible;
       // Needs recorded at a larger margin than the query's prove feasibility, not the reverse.
-      if (verdict == MaskVerdict::kCheck || (verdict == MaskVerdict::kInfeasible && smaller_margin_)) {
+      if (verdict == MaskVerdict::kCheck ||
+          (verdict == MaskVerdict::kInfeasible && smaller_margin_)) {
         ++exact_checks_;
         ok = exact();
       }

@@ -32,7 +32,8 @@ struct Shape {
 // The angle, in link i's own frame, of its axis: from its origin to where it ends (the next
 // joint, or for the last link its distal point).
 double AxisAngle(const robot::RobotModel& model, int link) {
-  const Eigen::Vector2d end = link + 1 < model.num_links() ? model.joints()[link].origin : model.distal_point(link);
+  const Eigen::Vector2d end =
+      link + 1 < model.num_links() ? model.joints()[link].origin : model.distal_point(link);
   return std::atan2(end.y(), end.x());
 }
 
@@ -50,7 +51,9 @@ double WithinLimits(const robot::Joint& j, double target) {
 // The value of joint j that turns link j + 1's axis to `relative` from link j's axis.
 double JointFor(const robot::RobotModel& model, int j, double relative) {
   const robot::Joint& joint = model.joints()[j];
-  return WithinLimits(joint, (AxisAngle(model, j) + relative - AxisAngle(model, j + 1) - joint.offset) / joint.direction);
+  return WithinLimits(
+      joint,
+      (AxisAngle(model, j) + relative - AxisAngle(model, j + 1) - joint.offset) / joint.direction);
 }
 
 // World angle of link i's axis at q.
@@ -74,8 +77,8 @@ int KneelingLink(const robot::RobotModel& model, int upright) {
 }
 
 // The shapes of a pose, the preferred first.
-absl::StatusOr<std::vector<Shape>> ShapesOf(const robot::RobotModel& model, const StandingGoal& standing,
-                                            const std::string& name) {
+absl::StatusOr<std::vector<Shape>> ShapesOf(const robot::RobotModel& model,
+                                            const StandingGoal& standing, const std::string& name) {
   Shape shape;
   shape.q = ReferencePose(model, standing.feet);
   const int u = standing.upright_link;
@@ -101,14 +104,16 @@ absl::StatusOr<std::vector<Shape>> ShapesOf(const robot::RobotModel& model, cons
     for (int j = shin; j < u; ++j) {
       const robot::Joint& joint = model.joints()[j];
       if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper)) {
-        return absl::FailedPreconditionError(absl::StrCat(
-            "pose 'curled' folds the leg joints to their limits, and joint ", joint.name, " has none"));
+        return absl::FailedPreconditionError(
+            absl::StrCat("pose 'curled' folds the leg joints to their limits, and joint ",
+                         joint.name, " has none"));
       }
       shape.q[d0 + j] = std::abs(joint.lower) > std::abs(joint.upper) ? joint.lower : joint.upper;
     }
     // The arm points forward from the upright link (a quarter turn towards the front), then
     // straight.
-    for (int j = u; j < model.num_joints(); ++j) shape.q[d0 + j] = JointFor(model, j, j == u ? -kPi / 2 : 0.0);
+    for (int j = u; j < model.num_joints(); ++j)
+      shape.q[d0 + j] = JointFor(model, j, j == u ? -kPi / 2 : 0.0);
     // The shin lies on its front.
     shape.q[2] += -WorldAxis(model, shape.q, shin);
     return std::vector<Shape>{shape};
@@ -116,14 +121,16 @@ absl::StatusOr<std::vector<Shape>> ShapesOf(const robot::RobotModel& model, cons
   if (name == "side") {
     return absl::InvalidArgumentError(
         "start pose 'side': a planar robot moves in its sagittal plane and cannot lie on its side; "
-        "the nearest planar pose is 'curled' (folded on the knees); give another pose or a configuration");
+        "the nearest planar pose is 'curled' (folded on the knees); give another pose or a "
+        "configuration");
   }
-  return absl::InvalidArgumentError(absl::StrCat("start pose '", name, "' is not one of: ",
-                                                 absl::StrJoin(PoseNames(), ", ")));
+  return absl::InvalidArgumentError(
+      absl::StrCat("start pose '", name, "' is not one of: ", absl::StrJoin(PoseNames(), ", ")));
 }
 
 // The shape moved over arc length s of the profile and down until its lowest contact touches.
-Eigen::VectorXd Drop(const robot::RobotModel& model, const geometry::Surface& ground, double s, Eigen::VectorXd q) {
+Eigen::VectorXd Drop(const robot::RobotModel& model, const geometry::Surface& ground, double s,
+                     Eigen::VectorXd q) {
   kinematics::Kinematics k(model, q);
   double lo = INFINITY, hi = -INFINITY;
   for (int c = 0; c < model.num_contacts(); ++c) {
@@ -136,7 +143,8 @@ Eigen::VectorXd Drop(const robot::RobotModel& model, const geometry::Surface& gr
   for (int pass = 0; pass < 6; ++pass) {
     k.Update(q);
     double lowest = INFINITY;
-    for (int c = 0; c < model.num_contacts(); ++c) lowest = std::min(lowest, ground.SignedDistance(k.ContactPosition(c)));
+    for (int c = 0; c < model.num_contacts(); ++c)
+      lowest = std::min(lowest, ground.SignedDistance(k.ContactPosition(c)));
     q[1] -= lowest;
   }
   return q;
@@ -163,9 +171,12 @@ std::vector<int> GroundSide(const robot::RobotModel& model, const Eigen::VectorX
     std::vector<int> hull;  // Andrew's monotone chain, lower half
     for (int c : on) {
       // Of points one above the other only the lowest (sorted first) can be on the lower hull.
-      if (!hull.empty() && std::abs(k.ContactPosition(c).x() - k.ContactPosition(hull.back()).x()) < 1e-9) continue;
-      while (hull.size() >= 2 && Cross(k.ContactPosition(hull[hull.size() - 2]), k.ContactPosition(hull.back()),
-                                       k.ContactPosition(c)) <= 1e-12) {
+      if (!hull.empty() &&
+          std::abs(k.ContactPosition(c).x() - k.ContactPosition(hull.back()).x()) < 1e-9)
+        continue;
+      while (hull.size() >= 2 &&
+             Cross(k.ContactPosition(hull[hull.size() - 2]), k.ContactPosition(hull.back()),
+                   k.ContactPosition(c)) <= 1e-12) {
         hull.pop_back();
       }
       hull.push_back(c);
@@ -181,12 +192,14 @@ std::vector<int> GroundSide(const robot::RobotModel& model, const Eigen::VectorX
 // Layouts to try: all ground-side contacts, then without one, then without two of them (the
 // highest first; the first contact, where the pose is anchored, always stays).
 std::vector<std::vector<int>> Layouts(const robot::RobotModel& model, const Eigen::VectorXd& q,
-                                      const geometry::Surface& ground, const std::vector<int>& side) {
+                                      const geometry::Surface& ground,
+                                      const std::vector<int>& side) {
   const kinematics::Kinematics k(model, q);
   std::vector<std::size_t> order;
   for (std::size_t i = 1; i < side.size(); ++i) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return ground.SignedDistance(k.ContactPosition(side[a])) > ground.SignedDistance(k.ContactPosition(side[b]));
+    return ground.SignedDistance(k.ContactPosition(side[a])) >
+           ground.SignedDistance(k.ContactPosition(side[b]));
   });
   auto without = [&](std::vector<std::size_t> drop) {
     std::vector<int> held;
@@ -198,7 +211,8 @@ std::vector<std::vector<int>> Layouts(const robot::RobotModel& model, const Eige
   std::vector<std::vector<int>> layouts = {side};
   for (std::size_t a : order) layouts.push_back(without({a}));
   for (std::size_t i = 0; i < order.size(); ++i) {
-    for (std::size_t j = i + 1; j < order.size(); ++j) layouts.push_back(without({order[i], order[j]}));
+    for (std::size_t j = i + 1; j < order.size(); ++j)
+      layouts.push_back(without({order[i], order[j]}));
   }
   return layouts;
 }
@@ -207,14 +221,18 @@ std::vector<std::vector<int>> Layouts(const robot::RobotModel& model, const Eige
 
 std::vector<std::string> PoseNames() { return {"prone", "supine", "curled"}; }
 
-absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model, const geometry::Surface& ground,
+absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model,
+                                          const geometry::Surface& ground,
                                           const std::string& name) {
   absl::StatusOr<StandingGoal> standing = StandingFor(model);
   if (!standing.ok() && (name == "prone" || name == "supine" || name == "curled")) {
-    return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' is defined from the robot's standing "
-                                                      "pose: ", standing.status().message()));
+    return absl::FailedPreconditionError(absl::StrCat("pose '", name,
+                                                      "' is defined from the robot's standing "
+                                                      "pose: ",
+                                                      standing.status().message()));
   }
-  absl::StatusOr<std::vector<Shape>> shapes = ShapesOf(model, standing.ok() ? *standing : StandingGoal{}, name);
+  absl::StatusOr<std::vector<Shape>> shapes =
+      ShapesOf(model, standing.ok() ? *standing : StandingGoal{}, name);
   if (!shapes.ok()) return shapes.status();
   const PoseChecker poses(model, ground, model.torque_limits());
   const ContactGeometry geometry(model);
@@ -222,26 +240,28 @@ absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model, const 
   // The middle of the profile first; on uneven ground, places nearby where the body fits.
   const double middle = 0.5 * ground.total_length();
   for (std::size_t variant = 0; variant < shapes->size(); ++variant) {
-  for (int step = 0; step <= 2 * kPlaces; ++step) {
-    const double s = middle + (step % 2 == 1 ? 1 : -1) * ((step + 1) / 2) * kPlaceSpacing;
-    if (s < 0.0 || s > ground.total_length()) continue;
-    const Eigen::VectorXd dropped = Drop(model, ground, s, (*shapes)[variant].q);
-    for (const std::vector<int>& layout : Layouts(model, dropped, ground, GroundSide(model, dropped))) {
-      ContactState state = 0;
-      for (int c : layout) state = With(state, c);
-      const std::optional<Placement> placement =
-          NearestPlacement(state, kinematics::Kinematics(model, dropped), ground, geometry);
-      if (!placement) continue;
-      const ik::IkResult r = ik::SolveIkOnSurface(model, ground, placement->Targets(), dropped);
-      if (!r.converged) continue;
-      std::string bad;
-      if (poses.Feasible(r.q, poses.Touching(r.q), {}, nullptr, &bad)) return r.q;
-      if (step == 0 && variant == 0) why = bad;
+    for (int step = 0; step <= 2 * kPlaces; ++step) {
+      const double s = middle + (step % 2 == 1 ? 1 : -1) * ((step + 1) / 2) * kPlaceSpacing;
+      if (s < 0.0 || s > ground.total_length()) continue;
+      const Eigen::VectorXd dropped = Drop(model, ground, s, (*shapes)[variant].q);
+      for (const std::vector<int>& layout :
+           Layouts(model, dropped, ground, GroundSide(model, dropped))) {
+        ContactState state = 0;
+        for (int c : layout) state = With(state, c);
+        const std::optional<Placement> placement =
+            NearestPlacement(state, kinematics::Kinematics(model, dropped), ground, geometry);
+        if (!placement) continue;
+        const ik::IkResult r = ik::SolveIkOnSurface(model, ground, placement->Targets(), dropped);
+        if (!r.converged) continue;
+        std::string bad;
+        if (poses.Feasible(r.q, poses.Touching(r.q), {}, nullptr, &bad)) return r.q;
+        if (step == 0 && variant == 0) why = bad;
+      }
+      if (IsStraightProfile(ground)) break;  // every place is the same there
     }
-    if (IsStraightProfile(ground)) break;  // every place is the same there
   }
-  }
-  return absl::FailedPreconditionError(absl::StrCat("pose '", name, "' cannot rest on ground ", ground.name(), ": ", why));
+  return absl::FailedPreconditionError(
+      absl::StrCat("pose '", name, "' cannot rest on ground ", ground.name(), ": ", why));
 }
 
 }  // namespace foothold::pim

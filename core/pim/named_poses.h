@@ -27,10 +27,9 @@
 #ifndef FOOTHOLD_CORE_PIM_NAMED_POSES_H_
 #define FOOTHOLD_CORE_PIM_NAMED_POSES_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
@@ -43,8 +42,7 @@ std::vector<std::string> PoseNames();
 // INVALID_ARGUMENT for an unknown name or "side"; FAILED_PRECONDITION when the robot has no
 // standing goal (standing.h) or the pose cannot rest on this ground (with the reason).
 absl::StatusOr<Eigen::VectorXd> NamedPose(const robot::RobotModel& model,
-                                          const geometry::Surface& ground,
-                                          const std::string& name);
+                                          const geometry::Surface& ground, const std::string& name);
 
 }  // namespace foothold::pim
 

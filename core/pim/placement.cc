@@ -42,7 +42,8 @@ std::optional<Placement> NearestPlacement(ContactState state, const kinematics::
   Placement p = PlacementAt(state, s, geometry);
   for (std::size_t i = 0; i < p.contacts.size(); ++i) {
     if (p.parent[i] < 0) continue;
-    const std::optional<double> chord = ChordPoint(surface, p.s[p.parent[i]], p.chord[i], p.side[i]);
+    const std::optional<double> chord =
+        ChordPoint(surface, p.s[p.parent[i]], p.chord[i], p.side[i]);
     if (!chord) return std::nullopt;
     p.s[i] = *chord;
   }

@@ -28,8 +28,8 @@ std::string PoseChecker::CheckGeometry(const kinematics::Kinematics& k, ContactS
   for (int j = 0; j < model_->num_joints(); ++j) {
     const int d = robot::kBaseDofs + j;
     if (q[d] < lo[d] - 1e-9 || q[d] > hi[d] + 1e-9) {
-      return absl::StrFormat("joint %s at %.1f deg is outside its limits",
-                             model_->joints()[j].name, q[d] * 180.0 / std::numbers::pi);
+      return absl::StrFormat("joint %s at %.1f deg is outside its limits", model_->joints()[j].name,
+                             q[d] * 180.0 / std::numbers::pi);
     }
   }
   // Designated points may touch the surface even when they carry no load (a contact being made
@@ -51,7 +51,8 @@ std::vector<statics::ActiveContact> PoseChecker::ActiveContacts(const kinematics
                                                                 Slide slide) const {
   std::vector<statics::ActiveContact> out =
       statics::ContactsOnSurface(k, *surface_, pim::ActiveContacts(state));
-  for (statics::ActiveContact& a : out) a.slide = Has(slide.contacts, a.contact) ? slide.direction : 0;
+  for (statics::ActiveContact& a : out)
+    a.slide = Has(slide.contacts, a.contact) ? slide.direction : 0;
   return out;
 }
 
@@ -90,8 +91,8 @@ PoseVerdict PoseChecker::Check(const Eigen::VectorXd& q, ContactState state, Sli
   return out;
 }
 
-bool PoseChecker::Feasible(const Eigen::VectorXd& q, ContactState state, Slide slide,
-                           double* ratio, std::string* reason) const {
+bool PoseChecker::Feasible(const Eigen::VectorXd& q, ContactState state, Slide slide, double* ratio,
+                           std::string* reason) const {
   const kinematics::Kinematics k(*model_, q);
   std::string why = CheckGeometry(k, state);
   if (why.empty()) {
@@ -164,7 +165,8 @@ bool PoseChecker::FeasibleUnder(const Eigen::VectorXd& q, ContactState state,
 }
 
 statics::EquilibriumResult PoseChecker::HardestEnd(const Eigen::VectorXd& q, ContactState state,
-                                                   const Eigen::VectorXd& limits, Slide slide) const {
+                                                   const Eigen::VectorXd& limits,
+                                                   Slide slide) const {
   const kinematics::Kinematics k(*model_, q);
   statics::EquilibriumResult worst;
   worst.reason = CheckGeometry(k, state);
@@ -191,7 +193,8 @@ ContactState PoseChecker::Touching(const Eigen::VectorXd& q) const {
   const kinematics::Kinematics k(*model_, q);
   ContactState state = 0;
   for (int c = 0; c < model_->num_contacts(); ++c) {
-    if (std::abs(surface_->SignedDistance(k.ContactPosition(c))) <= kContactTolerance) state = With(state, c);
+    if (std::abs(surface_->SignedDistance(k.ContactPosition(c))) <= kContactTolerance)
+      state = With(state, c);
   }
   return state;
 }

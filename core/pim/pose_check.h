@@ -6,11 +6,10 @@
 #ifndef FOOTHOLD_CORE_PIM_POSE_CHECK_H_
 #define FOOTHOLD_CORE_PIM_POSE_CHECK_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/geometry/surface.h"
 #include "core/kinematics/kinematics.h"
@@ -33,8 +32,8 @@ struct Slide {
 
 // The statics of one waypoint: what the robot applies, and how much margin it keeps.
 struct PoseStatics {
-  bool feasible = false;  // geometry, equilibrium, and the checker's margin held
-  std::string reason;     // why not
+  bool feasible = false;                   // geometry, equilibrium, and the checker's margin held
+  std::string reason;                      // why not
   statics::EquilibriumResult equilibrium;  // the undisplaced pose: its torques and forces
   // The largest horizontal displacement of the centre of mass the pose survives in
   // equilibrium under the limits, m, up to PoseChecker::kMarginCap.

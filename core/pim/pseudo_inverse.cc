@@ -84,11 +84,13 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
         lo = std::min(lo, points[i].position.x());
         hi = std::max(hi, points[i].position.x());
       }
-      const std::optional<std::pair<double, double>> window = BalanceWindow(lo, hi, poses_->margin());
+      const std::optional<std::pair<double, double>> window =
+          BalanceWindow(lo, hi, poses_->margin());
       if (!window) continue;
       for (const Eigen::VectorXd& from : reached) {
         if (Cancelled(cancel_)) return {};
-        if (std::optional<Eigen::VectorXd> q = BalanceOver(model, points, from, window->first, window->second)) {
+        if (std::optional<Eigen::VectorXd> q =
+                BalanceOver(model, points, from, window->first, window->second)) {
           candidates.push_back(*std::move(q));
         }
       }
@@ -106,7 +108,8 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
   std::vector<Eigen::VectorXd> chosen;
   for (const auto& [ratio, i] : ranked) {
     if (static_cast<int>(chosen.size()) >= count) break;
-    if (IsDistinct(candidates[i], kept) && IsDistinct(candidates[i], chosen)) chosen.push_back(candidates[i]);
+    if (IsDistinct(candidates[i], kept) && IsDistinct(candidates[i], chosen))
+      chosen.push_back(candidates[i]);
   }
   return chosen;
 }
@@ -125,7 +128,8 @@ std::optional<Eigen::VectorXd> PseudoInverse::BalanceInside(const Placement& pla
   return BalanceOver(poses_->model(), points, q, window->first, window->second);
 }
 
-bool PseudoInverse::IsDistinct(const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& others) const {
+bool PseudoInverse::IsDistinct(const Eigen::VectorXd& q,
+                               const std::vector<Eigen::VectorXd>& others) const {
   for (const Eigen::VectorXd& o : others) {
     if (poses_->Travel(q, o) <= params_.distinct) return false;
   }
@@ -164,8 +168,8 @@ std::vector<std::vector<Eigen::VectorXd>> PseudoInverse::Solve(
     // the extra postures.
     const int wanted = params_.per_sample - static_cast<int>(q[i].size());
     if (wanted <= 0) continue;
-    for (Eigen::VectorXd& extra :
-         SelectOptimal(placement, MixSeed(placement.state, static_cast<std::uint64_t>(i)), q[i], wanted)) {
+    for (Eigen::VectorXd& extra : SelectOptimal(
+             placement, MixSeed(placement.state, static_cast<std::uint64_t>(i)), q[i], wanted)) {
       q[i].push_back(std::move(extra));
     }
   }

@@ -6,11 +6,10 @@
 #ifndef FOOTHOLD_CORE_PIM_PSEUDO_INVERSE_H_
 #define FOOTHOLD_CORE_PIM_PSEUDO_INVERSE_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/common/cancel.h"
 #include "core/pim/placement.h"

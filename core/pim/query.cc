@@ -32,20 +32,24 @@ absl::Status ValidateQuery(const robot::RobotModel& model, const RoadmapInfo& in
                            const std::optional<Eigen::VectorXd>& goal_configuration,
                            const Eigen::VectorXd& limits, const QueryParams& params) {
   if (start.size() != model.num_dofs() || !start.allFinite()) {
-    return absl::InvalidArgumentError(absl::StrCat("start: expected ", model.num_dofs(),
-                                                   " finite values (x, z, pitch, joints)"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("start: expected ", model.num_dofs(), " finite values (x, z, pitch, joints)"));
   }
-  if (goal_configuration && (goal_configuration->size() != model.num_dofs() || !goal_configuration->allFinite())) {
-    return absl::InvalidArgumentError(absl::StrCat("goal: expected ", model.num_dofs(), " finite values"));
+  if (goal_configuration &&
+      (goal_configuration->size() != model.num_dofs() || !goal_configuration->allFinite())) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("goal: expected ", model.num_dofs(), " finite values"));
   }
   if (limits.size() != model.num_joints()) {
-    return absl::InvalidArgumentError(absl::StrCat("torque limits: expected ", model.num_joints(), " values"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("torque limits: expected ", model.num_joints(), " values"));
   }
   for (int j = 0; j < model.num_joints(); ++j) {
     if (!(limits[j] >= 0.0) || limits[j] > info.build_limits[j] * (1.0 + 1e-12)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "torque limit of ", model.joints()[j].name, " must be between 0 and the map's build limit ",
-          info.build_limits[j], " Nm, got ", limits[j]));
+      return absl::InvalidArgumentError(
+          absl::StrCat("torque limit of ", model.joints()[j].name,
+                       " must be between 0 and the map's build limit ", info.build_limits[j],
+                       " Nm, got ", limits[j]));
     }
   }
   if (!(params.resolution > 0.0) || !std::isfinite(params.resolution)) {
@@ -54,13 +58,14 @@ absl::Status ValidateQuery(const robot::RobotModel& model, const RoadmapInfo& in
   if (params.stability_margin) {
     const double m = *params.stability_margin;
     if (!(m >= 0.0 && m <= statics::kMaxMargin)) {
-      return absl::InvalidArgumentError(absl::StrCat("stability margin must be in [0, ", statics::kMaxMargin,
-                                                     "] m, got ", m));
+      return absl::InvalidArgumentError(
+          absl::StrCat("stability margin must be in [0, ", statics::kMaxMargin, "] m, got ", m));
     }
     if (m > info.stability_margin + 1e-12) {
       return absl::InvalidArgumentError(absl::StrCat(
           "stability margin ", m, " m is above the map's build margin ", info.stability_margin,
-          " m (the map records what its poses need at that margin); build a map with a larger margin"));
+          " m (the map records what its poses need at that margin); build a map with a larger "
+          "margin"));
     }
   }
   return absl::OkStatus();
@@ -124,12 +129,14 @@ bool RecoveryPlanner::IsStanding(int v, const StandingGoal& standing) const {
          CentredOverFeet(*model_, standing, x.q);
 }
 
-absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
-    const Eigen::VectorXd& start_pose, const std::optional<Eigen::VectorXd>& goal_pose,
-    const StandingGoal& standing_goal, const QueryParams& params) const {
+absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_pose,
+                                                   const std::optional<Eigen::VectorXd>& goal_pose,
+                                                   const StandingGoal& standing_goal,
+                                                   const QueryParams& params) const {
   const RoadmapInfo& info = map_->info();
   const Eigen::VectorXd limits = params.limits.size() == 0 ? info.build_limits : params.limits;
-  if (absl::Status valid = ValidateQuery(*model_, info, start_pose, goal_pose, limits, params); !valid.ok()) {
+  if (absl::Status valid = ValidateQuery(*model_, info, start_pose, goal_pose, limits, params);
+      !valid.ok()) {
     return valid;
   }
   const double margin = params.stability_margin.value_or(info.stability_margin);
@@ -162,14 +169,17 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
   if (!settled_start.ok()) return settled_start.status();
   plan.start_settle = *settled_start;
   if (!settled_start->rests) {
-    return fail(Failure::kStart, absl::StrCat("start not steerable: the start pose is not in equilibrium "
-                                              "under these limits (", settled_start->reason, ")"));
+    return fail(Failure::kStart,
+                absl::StrCat("start not steerable: the start pose is not in equilibrium "
+                             "under these limits (",
+                             settled_start->reason, ")"));
   }
   const Eigen::VectorXd& start = settled_start->q;
   const ContactState start_state = settled_start->state;
   std::string why;
   auto frame_of = [&](const Eigen::VectorXd& q, ContactState state) {
-    return info.translation_invariant ? ArcLengths(poses, q, state)[0] - AnchorHome(*surface_) : 0.0;
+    return info.translation_invariant ? ArcLengths(poses, q, state)[0] - AnchorHome(*surface_)
+                                      : 0.0;
   };
 
   // Steer the start onto the map in its own state, or after breaking one contact.
@@ -191,7 +201,9 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
       if (try_steer(start, fewer, true, starts)) {
         // The contact is broken at the start, before anything moves.
         Connection& conn = starts.back().second;
-        conn.steps.insert(conn.steps.begin(), Step{TranslateAlong(*surface_, start, -starts.back().first), fewer, {}, -1});
+        conn.steps.insert(
+            conn.steps.begin(),
+            Step{TranslateAlong(*surface_, start, -starts.back().first), fewer, {}, -1});
         conn.cost += params.contact_change_cost;
         break;
       }
@@ -203,9 +215,11 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
   if (starts.empty()) {
     std::vector<std::string> names;
     for (const robot::ContactPoint& c : model_->contacts()) names.push_back(c.name);
-    return fail(Failure::kStart, absl::StrCat("start not steerable: no map vertex of contact state ",
-                                              StateName(start_state, names), " (or of a state with one contact "
-                                              "let go) can be reached from the start pose under these limits"));
+    return fail(Failure::kStart,
+                absl::StrCat("start not steerable: no map vertex of contact state ",
+                             StateName(start_state, names),
+                             " (or of a state with one contact "
+                             "let go) can be reached from the start pose under these limits"));
   }
 
   // The goal set.
@@ -217,14 +231,17 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
     if (!settled_goal.ok()) return settled_goal.status();
     plan.goal_settle = *settled_goal;
     if (!settled_goal->rests) {
-      return fail(Failure::kGoal, absl::StrCat("goal not steerable: the goal pose is not in equilibrium "
-                                               "under these limits (", settled_goal->reason, ")"));
+      return fail(Failure::kGoal,
+                  absl::StrCat("goal not steerable: the goal pose is not in equilibrium "
+                               "under these limits (",
+                               settled_goal->reason, ")"));
     }
     goal_configuration = settled_goal->q;
     const ContactState goal_state = settled_goal->state;
     try_steer(*goal_configuration, goal_state, false, goals);
     if (deadline_passed()) return late;
-    if (goals.empty()) return fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
+    if (goals.empty())
+      return fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
     goal_cost[goals[0].second.vertex] = goals[0].second.cost;
   } else {
     bool any = false, upright = false;
@@ -237,14 +254,17 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
       }
     }
     if (!upright) {
-      return fail(Failure::kGoal, absl::StrCat(
-          "goal not steerable: no pose of the map stands with the torso within ",
-          standing.upright_tolerance * 180.0 / std::numbers::pi, " degrees of upright on this ground "
-          "(a larger upright tolerance may find one)"));
+      return fail(
+          Failure::kGoal,
+          absl::StrCat("goal not steerable: no pose of the map stands with the torso within ",
+                       standing.upright_tolerance * 180.0 / std::numbers::pi,
+                       " degrees of upright on this ground "
+                       "(a larger upright tolerance may find one)"));
     }
     if (!any) {
-      return fail(Failure::kGoal, "goal not steerable: no standing pose of the map is in equilibrium "
-                                  "under these limits");
+      return fail(Failure::kGoal,
+                  "goal not steerable: no standing pose of the map is in equilibrium "
+                  "under these limits");
     }
   }
 
@@ -253,37 +273,46 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
   const Connection& entry = starts[0].second;
   for (int attempt = 0; attempt < 32; ++attempt) {
     if (deadline_passed()) return late;
-    const std::optional<std::vector<int>> chain = CheapestPath(mask, entry, goal_cost, deadline_passed);
+    const std::optional<std::vector<int>> chain =
+        CheapestPath(mask, entry, goal_cost, deadline_passed);
     if (deadline_passed()) return late;
     if (!chain) {
-      return fail(Failure::kNoPath,
-                  "no path under these limits: the start connects to the map but no standing pose is "
-                  "reachable from it through poses and motions in equilibrium");
+      return fail(
+          Failure::kNoPath,
+          "no path under these limits: the start connects to the map but no standing pose is "
+          "reachable from it through poses and motions in equilibrium");
     }
     // The steps in the absolute frame: start, steering, map edges, the goal's exit.
     std::vector<Step> steps;
     double offset = starts[0].first;
     steps.push_back({start, start_state, {}, -1});
-    for (const Step& s : entry.steps) steps.push_back({TranslateAlong(*surface_, s.q, offset), s.state, s.slide, -1});
+    for (const Step& s : entry.steps)
+      steps.push_back({TranslateAlong(*surface_, s.q, offset), s.state, s.slide, -1});
     steps.push_back({TranslateAlong(*surface_, map_->vertices()[entry.vertex].q, offset),
-                     map_->vertices()[entry.vertex].state, {}, -1});
+                     map_->vertices()[entry.vertex].state,
+                     {},
+                     -1});
     for (int ei : *chain) {
       const Edge& e = map_->edges()[ei];
       const Slide slide = MaskedMap::SlideOf(e);
       const ContactState state = map_->vertices()[e.from].state;
       if (slide.contacts) steps.back().slide = slide;  // it starts sliding from there
-      for (const Eigen::VectorXd& q : e.path) steps.push_back({TranslateAlong(*surface_, q, offset), state, slide, ei});
+      for (const Eigen::VectorXd& q : e.path)
+        steps.push_back({TranslateAlong(*surface_, q, offset), state, slide, ei});
       offset += e.shift;
       const Vertex& to = map_->vertices()[e.to];
-      steps.push_back({TranslateAlong(*surface_, to.q, offset), e.kind == EdgeKind::kSlide ? state : to.state,
-                       slide, ei});
+      steps.push_back({TranslateAlong(*surface_, to.q, offset),
+                       e.kind == EdgeKind::kSlide ? state : to.state, slide, ei});
     }
     if (goal_configuration) {
       // On a straight profile the goal is reached translated to where the path arrives.
       const Connection& exit = goals[0].second;
-      for (const Step& s : exit.steps) steps.push_back({TranslateAlong(*surface_, s.q, offset), s.state, s.slide, -1});
+      for (const Step& s : exit.steps)
+        steps.push_back({TranslateAlong(*surface_, s.q, offset), s.state, s.slide, -1});
       steps.push_back({TranslateAlong(*surface_, *goal_configuration, offset - goals[0].first),
-                       poses.Touching(*goal_configuration), {}, -1});
+                       poses.Touching(*goal_configuration),
+                       {},
+                       -1});
     }
 
     Densified dense = Densify(steps, poses, geometry, params.resolution, deadline_passed);
@@ -293,7 +322,8 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
       continue;
     }
     if (dense.failed_edge == Densified::kStartFails) {
-      return fail(Failure::kStart, "start not steerable: the start pose fails its statics under these limits");
+      return fail(Failure::kStart,
+                  "start not steerable: the start pose fails its statics under these limits");
     }
     plan.waypoints = std::move(dense.waypoints);
     plan.feasible = true;
@@ -302,7 +332,8 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(
     plan.exact_checks = mask.exact_checks();
     return plan;
   }
-  return fail(Failure::kNoPath, "no path under these limits: every candidate path failed its exact checks");
+  return fail(Failure::kNoPath,
+              "no path under these limits: every candidate path failed its exact checks");
 }
 
 }  // namespace foothold::pim

@@ -16,13 +16,12 @@
 #ifndef FOOTHOLD_CORE_PIM_QUERY_H_
 #define FOOTHOLD_CORE_PIM_QUERY_H_
 
+#include <Eigen/Core>
 #include <chrono>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
@@ -35,9 +34,9 @@
 namespace foothold::pim {
 
 struct QueryParams {
-  Eigen::VectorXd limits;             // per joint, Nm; empty: the build limits
-  double resolution = 0.02;           // m
-  double contact_change_cost = 0.1;   // m of travel a contact change is worth
+  Eigen::VectorXd limits;            // per joint, Nm; empty: the build limits
+  double resolution = 0.02;          // m
+  double contact_change_cost = 0.1;  // m of travel a contact change is worth
   double effort_weight = 0.2;
   // Vertices tried when steering a pose onto the map, nearest first. 8 was too few on curved
   // ground (curled on a 4 m valley needs more). A start none reaches is answered in 43-61 ms
@@ -57,11 +56,11 @@ struct QueryParams {
 struct Waypoint {
   Eigen::VectorXd q;
   ContactState state = 0;
-  Eigen::VectorXd torque;             // per joint, Nm
-  std::vector<int> contacts;          // active contacts, as in `forces`
+  Eigen::VectorXd torque;               // per joint, Nm
+  std::vector<int> contacts;            // active contacts, as in `forces`
   std::vector<Eigen::Vector2d> forces;  // world force on the robot at each active contact, N
-  double torque_ratio = 0.0;          // max_j |torque_j| / limit_j
-  Slide slide;                        // contacts sliding into the next waypoint (kinetic friction)
+  double torque_ratio = 0.0;            // max_j |torque_j| / limit_j
+  Slide slide;  // contacts sliding into the next waypoint (kinetic friction)
   // The largest horizontal displacement of the centre of mass (m) this pose survives in
   // equilibrium under the plan's limits (capped at PoseChecker::kMarginCap).
   double margin = 0.0;
@@ -74,14 +73,14 @@ struct RecoveryPlan {
   Failure failure = Failure::kNone;
   std::string reason;
   std::vector<Waypoint> waypoints;
-  std::vector<ContactState> states;   // the contact-state sequence, repeats removed
+  std::vector<ContactState> states;  // the contact-state sequence, repeats removed
   int contact_changes = 0;
-  double length = 0.0;                // sum of the most-travelled point's moves, m
-  Eigen::VectorXd peak_ratio;         // per joint, max over waypoints of |tau_j| / limit_j
-  double stability_margin = 0.0;      // the margin the plan was made to hold, m
-  double min_margin = 0.0;            // the smallest waypoint margin, m (>= stability_margin)
-  int exact_checks = 0;               // mask decisions that needed an LP
-  Settled start_settle;               // how the start was settled (the plan starts from its q)
+  double length = 0.0;                 // sum of the most-travelled point's moves, m
+  Eigen::VectorXd peak_ratio;          // per joint, max over waypoints of |tau_j| / limit_j
+  double stability_margin = 0.0;       // the margin the plan was made to hold, m
+  double min_margin = 0.0;             // the smallest waypoint margin, m (>= stability_margin)
+  int exact_checks = 0;                // mask decisions that needed an LP
+  Settled start_settle;                // how the start was settled (the plan starts from its q)
   std::optional<Settled> goal_settle;  // likewise for a goal configuration
 };
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <numbers>
+#include <optional>
 
 #include "core/ik/ik.h"
 #include "core/pim/balance.h"
@@ -53,7 +53,8 @@ bool MotionChecker::Bisect(const Placement& a, const Placement& b, const Eigen::
   if (!poses_->Feasible(mid, a.state, slide)) {
     // The mean pose has its centre of mass off the support: a quasi-static motion would keep
     // it over the support, so move it there within the self-motion manifold and retry.
-    const std::vector<ik::PointTarget> points = ik::TargetsOnSurface(poses_->surface(), m->Targets());
+    const std::vector<ik::PointTarget> points =
+        ik::TargetsOnSurface(poses_->surface(), m->Targets());
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const ik::PointTarget& p : points) {
       lo = std::min(lo, p.position.x());
@@ -61,7 +62,8 @@ bool MotionChecker::Bisect(const Placement& a, const Placement& b, const Eigen::
     }
     const std::optional<std::pair<double, double>> window = BalanceWindow(lo, hi, poses_->margin());
     if (!window) return false;
-    std::optional<Eigen::VectorXd> balanced = BalanceOver(poses_->model(), points, mid, window->first, window->second);
+    std::optional<Eigen::VectorXd> balanced =
+        BalanceOver(poses_->model(), points, mid, window->first, window->second);
     if (!balanced) return false;
     mid = *std::move(balanced);
   }

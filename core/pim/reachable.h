@@ -9,9 +9,8 @@
 #ifndef FOOTHOLD_CORE_PIM_REACHABLE_H_
 #define FOOTHOLD_CORE_PIM_REACHABLE_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/common/cancel.h"
 #include "core/pim/placement.h"
@@ -21,8 +20,8 @@
 namespace foothold::pim {
 
 struct ReachParams {
-  double resolution = 0.02;   // m
-  double contraction = 0.9;   // Alg. 2's c
+  double resolution = 0.02;  // m
+  double contraction = 0.9;  // Alg. 2's c
   int max_depth = 10;
   // Record the poses' TorqueNeeds (map building). Queries only need the verdict.
   bool record_needs = true;

@@ -42,7 +42,8 @@ absl::Status CheckConfiguration(const std::string& field, const Eigen::VectorXd&
   }
   for (int i = 0; i < q.size(); ++i) {
     if (!std::isfinite(q[i])) {
-      return FieldError(absl::StrCat(field, "[", i, "]"), absl::StrCat(" must be finite, got ", q[i]));
+      return FieldError(absl::StrCat(field, "[", i, "]"),
+                        absl::StrCat(" must be finite, got ", q[i]));
     }
   }
   return absl::OkStatus();
@@ -61,8 +62,9 @@ absl::StatusOr<Eigen::VectorXd> Start(const RecoveryQuery& query, const robot::R
     return absl::Status(q.status().code(),
                         absl::StrCat("start_named ", QuoteText(name), ": ", q.status().message()));
   }
-  return FieldError("start_named", absl::StrCat(" ", QuoteText(name), ": ", q.status().message(),
-                                                " (named poses: ", absl::StrJoin(PoseNames(), ", "), ")"));
+  return FieldError("start_named",
+                    absl::StrCat(" ", QuoteText(name), ": ", q.status().message(),
+                                 " (named poses: ", absl::StrJoin(PoseNames(), ", "), ")"));
 }
 
 absl::StatusOr<Eigen::VectorXd> Limits(const RecoveryQuery& query, const Roadmap& map,
@@ -72,16 +74,18 @@ absl::StatusOr<Eigen::VectorXd> Limits(const RecoveryQuery& query, const Roadmap
   for (const auto& [joint, limit] : query.torque_limits) {
     const std::optional<int> j = model.FindJoint(joint);
     if (!j) {
-      return FieldError("torque_limits", absl::StrFormat(": robot '%s' has no joint %s (joints: %s)", model.name(),
-                                                         QuoteText(joint), JointList(model)));
+      return FieldError("torque_limits",
+                        absl::StrFormat(": robot '%s' has no joint %s (joints: %s)", model.name(),
+                                        QuoteText(joint), JointList(model)));
     }
     const std::string field = absl::StrCat("torque_limits[", joint, "]");
     if (!std::isfinite(limit) || limit <= 0) {
       return FieldError(field, absl::StrCat(" must be a finite number > 0 Nm, got ", limit));
     }
     if (limit > build[*j] * (1 + 1e-12)) {
-      return FieldError(field, absl::StrFormat(" = %g Nm is above the map's build limit %g Nm for that joint",
-                                               limit, build[*j]));
+      return FieldError(
+          field, absl::StrFormat(" = %g Nm is above the map's build limit %g Nm for that joint",
+                                 limit, build[*j]));
     }
     limits[*j] = limit;
   }
@@ -101,20 +105,24 @@ absl::Status Tolerances(const RecoveryQuery& query, const Roadmap& map, QueryPar
   if (query.stability_margin) {
     const double m = *query.stability_margin;
     if (!std::isfinite(m) || m < 0 || m > statics::kMaxMargin) {
-      return FieldError("stability_margin", absl::StrFormat(" must be in [0, %g] m, got %g", statics::kMaxMargin, m));
+      return FieldError("stability_margin",
+                        absl::StrFormat(" must be in [0, %g] m, got %g", statics::kMaxMargin, m));
     }
     if (m > build_margin + 1e-12) {
-      return FieldError("stability_margin",
-                        absl::StrFormat(" %g m is above the map's build margin %g m (its poses and torque "
-                                        "needs were recorded at that margin); build a map with a larger "
-                                        "--stability-margin", m, build_margin));
+      return FieldError(
+          "stability_margin",
+          absl::StrFormat(" %g m is above the map's build margin %g m (its poses and torque "
+                          "needs were recorded at that margin); build a map with a larger "
+                          "--stability-margin",
+                          m, build_margin));
     }
     params.stability_margin = m;
   }
   if (query.settle_tolerance) {
     const double t = *query.settle_tolerance;
     if (!std::isfinite(t) || t < 0 || t > kMaxSettleTolerance) {
-      return FieldError("settle_tolerance", absl::StrFormat(" must be in [0, %g] m, got %g", kMaxSettleTolerance, t));
+      return FieldError("settle_tolerance",
+                        absl::StrFormat(" must be in [0, %g] m, got %g", kMaxSettleTolerance, t));
     }
     params.settle_tolerance = t;
   }
@@ -124,8 +132,8 @@ absl::Status Tolerances(const RecoveryQuery& query, const Roadmap& map, QueryPar
 absl::StatusOr<StandingGoal> Standing(const RecoveryQuery& query, const robot::RobotModel& model) {
   absl::StatusOr<StandingGoal> standing = StandingFor(model);
   if (!standing.ok()) {
-    return absl::FailedPreconditionError(
-        absl::StrFormat("robot '%s' has no standing goal: %s", model.name(), standing.status().message()));
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "robot '%s' has no standing goal: %s", model.name(), standing.status().message()));
   }
   if (query.upright_tolerance_deg) {
     const double deg = *query.upright_tolerance_deg;
@@ -139,7 +147,8 @@ absl::StatusOr<StandingGoal> Standing(const RecoveryQuery& query, const robot::R
 
 }  // namespace
 
-absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map, const robot::RobotModel& model,
+absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map,
+                                                   const robot::RobotModel& model,
                                                    const geometry::Surface& ground,
                                                    const RecoveryQuery& query) {
   absl::StatusOr<Eigen::VectorXd> start = Start(query, model, ground);
@@ -166,20 +175,22 @@ absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map, const rob
   if (answer.plan.failure == Failure::kNoPath) {
     // Which weak joints stop it: a few more queries, only on this answer; past the deadline
     // the answer goes without.
-    absl::StatusOr<std::vector<int>> blocking =
-        BlockingJoints(planner, map.info().build_limits, *start, query.goal, answer.standing, params);
+    absl::StatusOr<std::vector<int>> blocking = BlockingJoints(
+        planner, map.info().build_limits, *start, query.goal, answer.standing, params);
     if (blocking.ok()) answer.blocking_joints = *blocking;
     std::vector<std::string> names;
     for (int j : answer.blocking_joints) names.push_back(model.joints()[j].name);
     if (!names.empty()) {
-      absl::StrAppend(&answer.plan.reason, "; with ", absl::StrJoin(names, " or "), " at the build limit it would plan");
+      absl::StrAppend(&answer.plan.reason, "; with ", absl::StrJoin(names, " or "),
+                      " at the build limit it would plan");
     }
   }
   return answer;
 }
 
 bool IsQueryFieldError(const absl::Status& status) {
-  return status.code() == absl::StatusCode::kInvalidArgument && status.GetPayload(kFieldPayload).has_value();
+  return status.code() == absl::StatusCode::kInvalidArgument &&
+         status.GetPayload(kFieldPayload).has_value();
 }
 
 }  // namespace foothold::pim

@@ -8,14 +8,13 @@
 #ifndef FOOTHOLD_CORE_PIM_RECOVERY_QUERY_H_
 #define FOOTHOLD_CORE_PIM_RECOVERY_QUERY_H_
 
+#include <Eigen/Core>
 #include <chrono>
 #include <map>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
@@ -36,13 +35,13 @@ struct RecoveryQuery {
   std::map<std::string, double> torque_limits;
   std::optional<double> resolution;             // m, in [0.001, 1]; unset 0.02
   std::optional<double> upright_tolerance_deg;  // in (0, 90); unset: the robot's standing goal's
-  std::optional<double> stability_margin;       // m, in [0, the map's build margin]; unset: the build's
-  std::optional<double> settle_tolerance;       // m, in [0, kMaxSettleTolerance]; unset 0.02
+  std::optional<double> stability_margin;  // m, in [0, the map's build margin]; unset: the build's
+  std::optional<double> settle_tolerance;  // m, in [0, kMaxSettleTolerance]; unset 0.02
   std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 struct RecoveryAnswer {
-  RecoveryPlan plan;      // a "no path" reason says which weak joints block it, if any do
+  RecoveryPlan plan;       // a "no path" reason says which weak joints block it, if any do
   Eigen::VectorXd limits;  // per joint, Nm: what the plan was made under
   StandingGoal standing;   // what the end was judged by
   std::vector<int> blocking_joints;  // on "no path": joints that at their build limit would plan
@@ -54,7 +53,8 @@ struct RecoveryAnswer {
 // the robot has no standing goal. On success the answer, with DeadlineExceeded past the
 // deadline and the planner's errors (a start or goal that cannot be settled) as they are.
 // Preconditions: `map` was built for `model` on `ground`.
-absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map, const robot::RobotModel& model,
+absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map,
+                                                   const robot::RobotModel& model,
                                                    const geometry::Surface& ground,
                                                    const RecoveryQuery& query);
 

@@ -159,8 +159,8 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
   const std::uint8_t version = static_cast<std::uint8_t>(bytes[5]);
   if (version < kOldestVersion || version > kVersion) {
     return absl::FailedPreconditionError(absl::StrCat(
-        "recovery map format version ", static_cast<int>(version), " is not supported (this build reads versions ",
-        kOldestVersion, " to ", kVersion, ")"));
+        "recovery map format version ", static_cast<int>(version),
+        " is not supported (this build reads versions ", kOldestVersion, " to ", kVersion, ")"));
   }
   const std::string_view body = bytes.substr(0, bytes.size() - 8);
   ByteReader tail(bytes.substr(bytes.size() - 8));
@@ -184,13 +184,15 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
       (version >= 2 && !r.F64(info.stability_margin))) {
     return corrupt("header");
   }
-  if (!(info.stability_margin >= 0.0 && info.stability_margin <= 1.0)) return corrupt("stability margin");
+  if (!(info.stability_margin >= 0.0 && info.stability_margin <= 1.0))
+    return corrupt("stability margin");
   info.translation_invariant = invariant != 0;
   std::uint32_t dofs = 0, num_vertices = 0;
   if (!r.U32(dofs) || dofs > 64 || !r.U32(num_vertices) || num_vertices > kMaxCount) {
     return corrupt("vertex table");
   }
-  if (num_vertices > r.remaining() / MinVertexBytes(static_cast<int>(dofs), static_cast<int>(joints))) {
+  if (num_vertices >
+      r.remaining() / MinVertexBytes(static_cast<int>(dofs), static_cast<int>(joints))) {
     return corrupt("more vertices than bytes");
   }
   std::vector<Vertex> vertices(num_vertices);
@@ -206,14 +208,15 @@ absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
   }
   std::uint32_t num_edges = 0;
   if (!r.U32(num_edges) || num_edges > kMaxCount) return corrupt("edge table");
-  if (num_edges > r.remaining() / MinEdgeBytes(static_cast<int>(joints))) return corrupt("more edges than bytes");
+  if (num_edges > r.remaining() / MinEdgeBytes(static_cast<int>(joints)))
+    return corrupt("more edges than bytes");
   std::vector<Edge> edges(num_edges);
   for (Edge& e : edges) {
     std::uint32_t from = 0, to = 0, steps = 0;
     std::uint8_t kind = 0, contact = 0, direction = 0;
     if (!r.U32(from) || !r.U32(to) || !r.U8(kind) || !r.U8(contact) || !r.U32(e.sliding) ||
-        !r.U8(direction) || !r.F32(e.travel) ||
-        !r.F64(e.shift) || !ReadNeed(r, e.need, static_cast<int>(joints)) || !r.U32(steps)) {
+        !r.U8(direction) || !r.F32(e.travel) || !r.F64(e.shift) ||
+        !ReadNeed(r, e.need, static_cast<int>(joints)) || !r.U32(steps)) {
       return corrupt("edge");
     }
     if (from >= num_vertices || to >= num_vertices || kind > 3 || steps > 4096) {

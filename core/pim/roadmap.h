@@ -7,12 +7,11 @@
 #ifndef FOOTHOLD_CORE_PIM_ROADMAP_H_
 #define FOOTHOLD_CORE_PIM_ROADMAP_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/pim/contact_state.h"
@@ -21,31 +20,31 @@
 namespace foothold::pim {
 
 enum class EdgeKind : std::uint8_t {
-  kSlide = 0,     // one contact slides along the surface, the others stick (Alg. 2)
-  kPosture = 1,   // contacts fixed, the body moves within its self-manifold
-  kMake = 2,      // a contact is made: same pose, the new contact starts carrying load
-  kBreak = 3,     // a contact is broken: same pose, the contact stops carrying load
+  kSlide = 0,    // one contact slides along the surface, the others stick (Alg. 2)
+  kPosture = 1,  // contacts fixed, the body moves within its self-manifold
+  kMake = 2,     // a contact is made: same pose, the new contact starts carrying load
+  kBreak = 3,    // a contact is broken: same pose, the contact stops carrying load
 };
 
 struct Vertex {
   ContactState state = 0;
-  Eigen::VectorXd q;        // full configuration (floating base first)
-  TorqueNeed need;          // for this pose in this contact state
-  bool lattice = true;      // a lattice sample (Alg. 1) or a pose copied across a transition
+  Eigen::VectorXd q;    // full configuration (floating base first)
+  TorqueNeed need;      // for this pose in this contact state
+  bool lattice = true;  // a lattice sample (Alg. 1) or a pose copied across a transition
 };
 
 struct Edge {
   std::int32_t from = 0;
   std::int32_t to = 0;
   EdgeKind kind = EdgeKind::kPosture;
-  std::int8_t contact = -1;     // the made / broken contact, or the sliding one that leads
-  ContactState sliding = 0;     // kSlide: every contact that slides (a link's worth)
-  std::int8_t direction = 0;    // kSlide: +1 towards increasing arc length, -1 decreasing
-  float travel = 0.0f;          // the most any designated point moves along the edge, metres
+  std::int8_t contact = -1;   // the made / broken contact, or the sliding one that leads
+  ContactState sliding = 0;   // kSlide: every contact that slides (a link's worth)
+  std::int8_t direction = 0;  // kSlide: +1 towards increasing arc length, -1 decreasing
+  float travel = 0.0f;        // the most any designated point moves along the edge, metres
   // Translation along a straight ground profile from `from`'s frame to `to`'s (the map of a
   // straight profile stores poses modulo translation along it; see builder.h). 0 on curves.
   double shift = 0.0;
-  TorqueNeed need;              // over every pose of the motion, endpoints included
+  TorqueNeed need;  // over every pose of the motion, endpoints included
   // The intermediate poses that were checked, in order from `from` to `to` (in `from`'s frame).
   std::vector<Eigen::VectorXd> path;
 };

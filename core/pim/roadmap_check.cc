@@ -66,12 +66,14 @@ absl::Status CheckEdge(const Edge& e, std::size_t i, std::size_t vertices, int d
 
 std::size_t MinVertexBytes(int dofs, int joints) {
   // state, lattice flag, pose, need (ratio, sufficient, necessary)
-  return 4 + 1 + 8 * static_cast<std::size_t>(dofs) + 4 * (1 + static_cast<std::size_t>(joints) * (1 + kNumCaps));
+  return 4 + 1 + 8 * static_cast<std::size_t>(dofs) +
+         4 * (1 + static_cast<std::size_t>(joints) * (1 + kNumCaps));
 }
 
 std::size_t MinEdgeBytes(int joints) {
   // from, to, kind, contact, sliding, direction, travel, shift, need, path length
-  return 4 + 4 + 1 + 1 + 4 + 1 + 4 + 8 + 4 * (1 + static_cast<std::size_t>(joints) * (1 + kNumCaps)) + 4;
+  return 4 + 4 + 1 + 1 + 4 + 1 + 4 + 8 +
+         4 * (1 + static_cast<std::size_t>(joints) * (1 + kNumCaps)) + 4;
 }
 
 absl::Status CheckRoadmapParts(const RoadmapInfo& info, const std::vector<Vertex>& vertices,
@@ -96,11 +98,13 @@ absl::Status CheckRoadmapFits(const Roadmap& map, const robot::RobotModel& model
   const std::string robot = absl::StrCat("the map does not fit robot '", model.name(), "': ");
   if (map.info().build_limits.size() != model.num_joints()) {
     return absl::DataLossError(absl::StrCat(robot, "it has ", map.info().build_limits.size(),
-                                            " build limits, the robot ", model.num_joints(), " joints"));
+                                            " build limits, the robot ", model.num_joints(),
+                                            " joints"));
   }
   const ContactState all = (ContactState{1} << model.num_contacts()) - 1;
   for (const Vertex& v : map.vertices()) {
-    if (v.q.size() != model.num_dofs()) return absl::DataLossError(robot + "a pose of another size");
+    if (v.q.size() != model.num_dofs())
+      return absl::DataLossError(robot + "a pose of another size");
     if ((v.state & ~all) != 0) return absl::DataLossError(robot + "a state with contacts it lacks");
   }
   for (const Edge& e : map.edges()) {

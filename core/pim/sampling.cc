@@ -40,7 +40,9 @@ ContactGeometry::ContactGeometry(const robot::RobotModel& model) {
     }
   }
   // Reach: along the chain, the sum of straight pieces between the two points.
-  auto chain_point = [&](int c) { return std::pair{model.contacts()[c].link, model.contacts()[c].local}; };
+  auto chain_point = [&](int c) {
+    return std::pair{model.contacts()[c].link, model.contacts()[c].local};
+  };
   reach_.assign(n, std::vector<double>(n, 0.0));
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b < n; ++b) {
@@ -237,7 +239,8 @@ LatticeIndex::LatticeIndex(const std::vector<Sample>& samples) : samples_(&sampl
   }
 }
 
-int LatticeIndex::Find(const std::vector<int>& lattice, const std::vector<std::int8_t>& side) const {
+int LatticeIndex::Find(const std::vector<int>& lattice,
+                       const std::vector<std::int8_t>& side) const {
   auto it = index_.find({lattice, side});
   return it == index_.end() ? -1 : it->second;
 }

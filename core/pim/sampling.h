@@ -44,7 +44,7 @@ struct Sample {
 };
 
 struct SamplingParams {
-  double step = 0.05;           // m
+  double step = 0.05;  // m
   int max_per_state = 4000;
 };
 
@@ -58,7 +58,7 @@ class ContactGeometry {
   double Reach(int a, int b) const;
 
  private:
-  std::vector<std::vector<int>> links_;         // per contact: links it is fixed to
+  std::vector<std::vector<int>> links_;              // per contact: links it is fixed to
   std::vector<std::vector<Eigen::Vector2d>> local_;  // its position in each of those frames
   std::vector<std::vector<double>> reach_;
 };

@@ -29,11 +29,13 @@ Height LowestPoint(const PoseChecker& poses, const kinematics::Kinematics& k) {
     const double d = poses.surface().SignedDistance(p);
     if (d < low.distance) low = {d, where};
   };
-  for (int c = 0; c < model.num_contacts(); ++c) consider(k.ContactPosition(c), model.contacts()[c].name);
+  for (int c = 0; c < model.num_contacts(); ++c)
+    consider(k.ContactPosition(c), model.contacts()[c].name);
   for (const robot::BodySegment& s : model.body_segments()) {
     const Eigen::Vector2d a = k.Point(s.link, s.a), b = k.Point(s.link, s.b);
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kSampleSpacing)));
-    for (int i = 0; i <= n; ++i) consider(a + (b - a) * (static_cast<double>(i) / n), model.links()[s.link].name);
+    for (int i = 0; i <= n; ++i)
+      consider(a + (b - a) * (static_cast<double>(i) / n), model.links()[s.link].name);
   }
   return low;
 }
@@ -46,7 +48,8 @@ std::vector<std::vector<int>> ContactSets(const std::vector<int>& candidates,
   for (int c : candidates) {
     if (distance[c] > 0.0) above.push_back(c);
   }
-  std::stable_sort(above.begin(), above.end(), [&](int a, int b) { return distance[a] > distance[b]; });
+  std::stable_sort(above.begin(), above.end(),
+                   [&](int a, int b) { return distance[a] > distance[b]; });
   auto without = [&](std::initializer_list<int> drop) {
     std::vector<int> set;
     for (int c : candidates) {
@@ -57,15 +60,18 @@ std::vector<std::vector<int>> ContactSets(const std::vector<int>& candidates,
   std::vector<std::vector<int>> sets = {candidates};
   for (std::size_t i = 0; i < above.size(); ++i) sets.push_back(without({above[i]}));
   for (std::size_t i = 0; i < above.size(); ++i) {
-    for (std::size_t j = i + 1; j < above.size(); ++j) sets.push_back(without({above[i], above[j]}));
+    for (std::size_t j = i + 1; j < above.size(); ++j)
+      sets.push_back(without({above[i], above[j]}));
   }
   std::erase_if(sets, [](const std::vector<int>& s) { return s.empty(); });
   return sets;
 }
 
 // How far each named point moves from `from` to `to`.
-std::vector<double> Moves(const PoseChecker& poses, const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
-  const std::vector<Eigen::Vector2d> a = poses.points().Positions(from), b = poses.points().Positions(to);
+std::vector<double> Moves(const PoseChecker& poses, const Eigen::VectorXd& from,
+                          const Eigen::VectorXd& to) {
+  const std::vector<Eigen::Vector2d> a = poses.points().Positions(from),
+                                     b = poses.points().Positions(to);
   std::vector<double> moves(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) moves[i] = (b[i] - a[i]).norm();
   return moves;
@@ -74,8 +80,9 @@ std::vector<double> Moves(const PoseChecker& poses, const Eigen::VectorXd& from,
 absl::Status ValidateSettle(const PoseChecker& poses, const Eigen::VectorXd& q, double tolerance,
                             const std::string& what) {
   if (!(tolerance >= 0.0 && tolerance <= kMaxSettleTolerance)) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "%s: the settle tolerance must be in [0, %g] m, got %g", what, kMaxSettleTolerance, tolerance));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("%s: the settle tolerance must be in [0, %g] m, got %g", what,
+                        kMaxSettleTolerance, tolerance));
   }
   if (q.size() != poses.model().num_dofs() || !q.allFinite()) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -105,7 +112,8 @@ absl::StatusOr<Settled> SettleOnGround(const PoseChecker& poses, const Eigen::Ve
   if (low.distance < -PoseChecker::kContactTolerance - tolerance) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "%s: the pose is below the ground (%s %.4g m under it), deeper than the settle tolerance "
-        "of %g m; lay it on the ground", what, low.where, -low.distance, tolerance));
+        "of %g m; lay it on the ground",
+        what, low.where, -low.distance, tolerance));
   }
   std::vector<double> distance(model.num_contacts());
   std::vector<int> candidates;
@@ -119,7 +127,8 @@ absl::StatusOr<Settled> SettleOnGround(const PoseChecker& poses, const Eigen::Ve
     return absl::InvalidArgumentError(absl::StrFormat(
         "%s: no contact point is within the settle tolerance of %g m of the ground (the lowest, "
         "%s, is %.4g m above it, %.4g m beyond the tolerance); a recovery pose rests on the ground",
-        what, tolerance, model.contacts()[lowest].name, distance[lowest], distance[lowest] - tolerance));
+        what, tolerance, model.contacts()[lowest].name, distance[lowest],
+        distance[lowest] - tolerance));
   }
   double too_far = kInf;
   std::string too_far_point;
@@ -127,7 +136,8 @@ absl::StatusOr<Settled> SettleOnGround(const PoseChecker& poses, const Eigen::Ve
   for (const std::vector<int>& set : ContactSets(candidates, distance)) {
     ContactState wanted = 0;
     for (int c : set) wanted = With(wanted, c);
-    const std::optional<Placement> placement = NearestPlacement(wanted, k, poses.surface(), geometry);
+    const std::optional<Placement> placement =
+        NearestPlacement(wanted, k, poses.surface(), geometry);
     if (!placement) continue;
     const ik::IkResult r = ik::SolveIkOnSurface(model, poses.surface(), placement->Targets(), q);
     if (!r.converged) continue;
@@ -154,7 +164,8 @@ absl::StatusOr<Settled> SettleOnGround(const PoseChecker& poses, const Eigen::Ve
   if (too_far < kInf) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "%s: settling it on the ground would move %s by %.4g m, more than the settle tolerance of "
-        "%g m", what, too_far_point, too_far, tolerance));
+        "%g m",
+        what, too_far_point, too_far, tolerance));
   }
   out.reason = why.empty() ? "no placement of its contacts on the ground converged" : why;
   return out;

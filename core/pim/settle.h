@@ -12,10 +12,9 @@
 #ifndef FOOTHOLD_CORE_PIM_SETTLE_H_
 #define FOOTHOLD_CORE_PIM_SETTLE_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/pim/pose_check.h"
@@ -26,11 +25,11 @@ inline constexpr double kDefaultSettleTolerance = 0.02;  // m
 inline constexpr double kMaxSettleTolerance = 0.1;       // m: beyond it, it is another pose
 
 struct Settled {
-  bool rests = false;       // false: within the tolerance, but no resting pose (see reason)
+  bool rests = false;  // false: within the tolerance, but no resting pose (see reason)
   std::string reason;
-  Eigen::VectorXd q;        // the resting pose (the input when it already rested)
-  ContactState state = 0;   // its contacts on the ground
-  double max_move = 0.0;    // m: the most any named point moved
+  Eigen::VectorXd q;          // the resting pose (the input when it already rested)
+  ContactState state = 0;     // its contacts on the ground
+  double max_move = 0.0;      // m: the most any named point moved
   std::vector<double> moves;  // per kinematics::NamedPoints name, m
 };
 

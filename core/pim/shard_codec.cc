@@ -27,7 +27,8 @@ class Writer {
   }
   void PutQ(const Eigen::VectorXd& q) {
     Put<std::uint64_t>(static_cast<std::uint64_t>(q.size()));
-    out_.append(reinterpret_cast<const char*>(q.data()), static_cast<std::size_t>(q.size()) * sizeof(double));
+    out_.append(reinterpret_cast<const char*>(q.data()),
+                static_cast<std::size_t>(q.size()) * sizeof(double));
   }
   void PutNeed(const TorqueNeed& n) {
     Put(n.ratio);
@@ -75,7 +76,8 @@ class Reader {
   // A count of items each at least `min_bytes` long: bounded by what is left.
   std::uint64_t Count(std::size_t min_bytes) {
     const std::uint64_t n = Get<std::uint64_t>();
-    if (!ok_ || n > (in_.size() - std::min(pos_, in_.size())) / std::max<std::size_t>(1, min_bytes)) ok_ = false;
+    if (!ok_ || n > (in_.size() - std::min(pos_, in_.size())) / std::max<std::size_t>(1, min_bytes))
+      ok_ = false;
     return ok_ ? n : 0;
   }
   bool ok() const { return ok_; }
@@ -195,7 +197,8 @@ std::string EncodeShardPart(const ShardPart& part) {
 }
 
 absl::StatusOr<ShardPart> DecodeShardPart(std::string_view bytes) {
-  if (bytes.substr(0, kMagic.size()) != kMagic) return absl::DataLossError("not a recovery build shard");
+  if (bytes.substr(0, kMagic.size()) != kMagic)
+    return absl::DataLossError("not a recovery build shard");
   Reader r(bytes.substr(kMagic.size()));
   ShardPart part;
   part.shard = r.Get<int>();
@@ -225,7 +228,9 @@ absl::StatusOr<ShardPart> DecodeShardPart(std::string_view bytes) {
     const bool consistent = part.states[i] >= 0 && part.states[i] < part.num_states &&
                             w.state == static_cast<ContactState>(part.states[i] + 1) &&
                             w.sample_of.size() == w.q.size();
-    if (!consistent) return absl::DataLossError(absl::StrCat("recovery build shard: state ", i, " is inconsistent"));
+    if (!consistent)
+      return absl::DataLossError(
+          absl::StrCat("recovery build shard: state ", i, " is inconsistent"));
   }
   return part;
 }

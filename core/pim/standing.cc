@@ -1,18 +1,17 @@
 #include "core/pim/standing.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
-#include <optional>
-#include <utility>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <utility>
 
-#include <Eigen/Geometry>
-
+#include "absl/strings/str_cat.h"
 #include "core/kinematics/kinematics.h"
 #include "core/pim/pose_check.h"
-#include "absl/strings/str_cat.h"
 #include "core/pim/sampling.h"
 
 namespace foothold::pim {
@@ -98,8 +97,8 @@ absl::StatusOr<StandingGoal> StandingFor(const robot::RobotModel& model) {
 bool UprightAndHigh(const robot::RobotModel& model, const geometry::Surface& surface,
                     const StandingGoal& standing, const Eigen::VectorXd& q) {
   const kinematics::Kinematics k(model, q);
-  const double tilt = std::abs(std::remainder(k.link_frame(standing.upright_link).angle - standing.upright_angle,
-                                              2.0 * std::numbers::pi));
+  const double tilt = std::abs(std::remainder(
+      k.link_frame(standing.upright_link).angle - standing.upright_angle, 2.0 * std::numbers::pi));
   return tilt <= standing.upright_tolerance &&
          surface.SignedDistance(k.ContactPosition(standing.height_point)) >= standing.min_height;
 }
@@ -138,7 +137,8 @@ void ForEachGridPoint(const std::vector<std::vector<double>>& values, const Fn& 
   if (size > static_cast<double>(kMaxGridPoints)) {
     std::mt19937 rng(1);
     for (std::size_t n = 0; n < kMaxGridPoints; ++n) {
-      for (std::size_t j = 0; j < values.size(); ++j) point[j] = values[j][rng() % values[j].size()];
+      for (std::size_t j = 0; j < values.size(); ++j)
+        point[j] = values[j][rng() % values[j].size()];
       fn(point);
     }
     return;
@@ -162,7 +162,8 @@ std::vector<Eigen::VectorXd> StandingPoses(const robot::RobotModel& model,
   const std::vector<int> feet = ActiveContacts(standing.feet);
   std::vector<Eigen::VectorXd> out;
   // The feet must be on the floating base so that placing the base places them.
-  if (feet.size() != 2 || standing.upright_link < 1 || standing.upright_link >= model.num_links()) return out;
+  if (feet.size() != 2 || standing.upright_link < 1 || standing.upright_link >= model.num_links())
+    return out;
   for (int c : feet) {
     if (model.contacts()[c].link != 0) return out;
   }
@@ -183,7 +184,8 @@ std::vector<Eigen::VectorXd> StandingPoses(const robot::RobotModel& model,
       const std::optional<double> s1 = ChordPoint(surface, s0, foot, side);
       if (!s1) continue;
       const Eigen::Vector2d p0 = surface.PointAt(s0).position, p1 = surface.PointAt(*s1).position;
-      const double pitch = std::atan2((p1 - p0).y(), (p1 - p0).x()) - std::atan2((b - a).y(), (b - a).x());
+      const double pitch =
+          std::atan2((p1 - p0).y(), (p1 - p0).x()) - std::atan2((b - a).y(), (b - a).x());
       const Eigen::Rotation2Dd turn(pitch);
       // Every joint but `solved` on a grid: finer below the upright link, coarse above it.
       std::vector<std::vector<double>> values(model.num_joints());
@@ -199,8 +201,9 @@ std::vector<Eigen::VectorXd> StandingPoses(const robot::RobotModel& model,
         for (int j = 0; j < model.num_joints(); ++j) q[robot::kBaseDofs + j] = joints[j];
         // Turn the upright link vertical with the joint under it (planar: angles add).
         const kinematics::Kinematics k(model, q);
-        const double tilt = std::remainder(k.link_frame(standing.upright_link).angle - standing.upright_angle,
-                                           2.0 * std::numbers::pi);
+        const double tilt =
+            std::remainder(k.link_frame(standing.upright_link).angle - standing.upright_angle,
+                           2.0 * std::numbers::pi);
         const int d = robot::kBaseDofs + solved;
         q[d] -= tilt / model.joints()[solved].direction;
         double ratio = 0.0;
@@ -210,7 +213,8 @@ std::vector<Eigen::VectorXd> StandingPoses(const robot::RobotModel& model,
           found.emplace_back(ratio, q);
         }
       });
-      std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      std::stable_sort(found.begin(), found.end(),
+                       [](const auto& x, const auto& y) { return x.first < y.first; });
       int kept = 0;
       std::vector<Eigen::VectorXd> here;
       for (const auto& [ratio, q] : found) {

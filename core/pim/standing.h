@@ -8,13 +8,12 @@
 #ifndef FOOTHOLD_CORE_PIM_STANDING_H_
 #define FOOTHOLD_CORE_PIM_STANDING_H_
 
+#include <Eigen/Core>
 #include <numbers>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "core/geometry/surface.h"
 #include "absl/status/statusor.h"
+#include "core/geometry/surface.h"
 #include "core/pim/contact_state.h"
 #include "core/robot/model.h"
 
@@ -29,8 +28,8 @@ struct StandingGoal {
   // standing means the link within `upright_tolerance` of it.
   double upright_angle = 0.0;
   double upright_tolerance = 10.0 * std::numbers::pi / 180.0;  // rad
-  int height_point = 0;              // a contact index whose height above the ground is tested
-  double min_height = 0.4;           // m
+  int height_point = 0;     // a contact index whose height above the ground is tested
+  double min_height = 0.4;  // m
   // The centre of mass must lie inside the feet's support (between them along world x) by at
   // least this much, m. The planner sets it to the query's stability margin.
   double support_margin = 0.0;

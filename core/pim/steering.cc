@@ -28,17 +28,20 @@ Eigen::VectorXd MovedOnto(const robot::RobotModel& model, const Eigen::VectorXd&
 
 }  // namespace
 
-std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q, ContactState state) {
+std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
+                               ContactState state) {
   const kinematics::Kinematics k(poses.model(), q);
   std::vector<double> s;
-  for (int c : ActiveContacts(state)) s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
+  for (int c : ActiveContacts(state))
+    s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
   return s;
 }
 
 std::vector<int> Steering::NearestFirst(const Eigen::VectorXd& q, ContactState state) const {
   const Roadmap& map = mask_->map();
   std::vector<std::pair<double, int>> nearest;
-  for (int v : map.VerticesIn(state)) nearest.emplace_back(mask_->poses().Travel(q, map.vertices()[v].q), v);
+  for (int v : map.VerticesIn(state))
+    nearest.emplace_back(mask_->poses().Travel(q, map.vertices()[v].q), v);
   std::sort(nearest.begin(), nearest.end());
   std::vector<int> order;
   order.reserve(nearest.size());
@@ -79,8 +82,9 @@ std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactSta
   // Posture first: take the vertex's posture where the pose's contacts are, then slide in it
   // (on curved ground the pose's own posture, stretched lying flat, may not survive a slide).
   if (posture_first) {
-    const ik::IkResult ik = ik::SolveIkOnSurface(poses.model(), poses.surface(), here.Targets(),
-                                                 MovedOnto(poses.model(), target.q, current, state));
+    const ik::IkResult ik =
+        ik::SolveIkOnSurface(poses.model(), poses.surface(), here.Targets(),
+                             MovedOnto(poses.model(), target.q, current, state));
     if (!ik.converged || !poses.Feasible(ik.q, state)) return std::nullopt;
     if (!append(here, here, current, ik.q, {})) return std::nullopt;
     out.steps.push_back({ik.q, state, {}, -1});
@@ -98,7 +102,8 @@ std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactSta
       if (!s) return std::nullopt;
       next.s[j] = *s;
     }
-    const ik::IkResult ik = ik::SolveIkOnSurface(poses.model(), poses.surface(), next.Targets(), current);
+    const ik::IkResult ik =
+        ik::SolveIkOnSurface(poses.model(), poses.surface(), next.Targets(), current);
     if (!ik.converged || !poses.Feasible(ik.q, state)) return std::nullopt;
     const Slide slide{MovingGroup(here, static_cast<int>(i)), next.s[i] > here.s[i] ? 1 : -1};
     if (!append(here, next, current, ik.q, slide)) return std::nullopt;

@@ -5,10 +5,9 @@
 #ifndef FOOTHOLD_CORE_PIM_STEERING_H_
 #define FOOTHOLD_CORE_PIM_STEERING_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/pim/masked_map.h"
 #include "core/pim/pose_check.h"
@@ -33,7 +32,8 @@ struct Connection {
 };
 
 // Arc length along the surface of each active contact of q in `state`.
-std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q, ContactState state);
+std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
+                               ContactState state);
 
 class Steering {
  public:
@@ -61,9 +61,10 @@ class Steering {
  private:
   std::vector<int> NearestFirst(const Eigen::VectorXd& q, ContactState state) const;
   // Slides first, then the posture change; failing that, the posture change first.
-  std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v, bool forward) const;
-  std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v, bool forward,
-                                    bool posture_first) const;
+  std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
+                                    bool forward) const;
+  std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
+                                    bool forward, bool posture_first) const;
 
   MaskedMap* mask_;
   const MotionChecker* motions_;

@@ -18,10 +18,9 @@
 #ifndef FOOTHOLD_CORE_PIM_TORQUE_NEED_H_
 #define FOOTHOLD_CORE_PIM_TORQUE_NEED_H_
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace foothold::pim {
 

@@ -15,20 +15,18 @@ constexpr double kSamePoint = 1e-9;  // m: two body points closer than this are 
 
 bool Finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
-absl::Status Invalid(const std::string& message) {
-  return absl::InvalidArgumentError(message);
-}
+absl::Status Invalid(const std::string& message) { return absl::InvalidArgumentError(message); }
 
 // Contact lying at point `p` of `link`, or -1. A joint point belongs to both links it joins,
 // so a contact designated on the neighbour at the same joint counts too.
-int ContactAt(const std::vector<Joint>& joints, const std::vector<ContactPoint>& contacts,
-              int link, const Vec2& p) {
+int ContactAt(const std::vector<Joint>& joints, const std::vector<ContactPoint>& contacts, int link,
+              const Vec2& p) {
   for (int c = 0; c < static_cast<int>(contacts.size()); ++c) {
     if (contacts[c].link == link && (contacts[c].local - p).norm() <= kSamePoint) return c;
   }
   const bool at_origin = p.norm() <= kSamePoint;
-  const bool at_child_joint = link < static_cast<int>(joints.size()) &&
-                              (p - joints[link].origin).norm() <= kSamePoint;
+  const bool at_child_joint =
+      link < static_cast<int>(joints.size()) && (p - joints[link].origin).norm() <= kSamePoint;
   for (int c = 0; c < static_cast<int>(contacts.size()); ++c) {
     const ContactPoint& k = contacts[c];
     if (at_origin && link > 0 && k.link == link - 1 &&
@@ -44,8 +42,7 @@ int ContactAt(const std::vector<Joint>& joints, const std::vector<ContactPoint>&
 // origin) to its child joint and to each of its contact points: for skeleton5 that is the shin,
 // thigh, torso, upper arm, forearm, and the sole from heel to toe.
 std::vector<BodySegment> BuildSegments(const std::vector<Joint>& joints,
-                                       const std::vector<ContactPoint>& contacts,
-                                       int num_links) {
+                                       const std::vector<ContactPoint>& contacts, int num_links) {
   std::vector<BodySegment> segments;
   for (int link = 0; link < num_links; ++link) {
     std::vector<Vec2> ends;
@@ -148,7 +145,8 @@ absl::Status CheckName(const char* kind, const std::string& name, std::set<std::
     return Invalid(absl::StrCat(kind, " name ", QuoteText(name), " must be 1 to ", kMaxNameBytes,
                                 " bytes without control characters"));
   }
-  if (!seen.insert(name).second) return Invalid(absl::StrCat("duplicate ", kind, " name ", QuoteText(name)));
+  if (!seen.insert(name).second)
+    return Invalid(absl::StrCat("duplicate ", kind, " name ", QuoteText(name)));
   return absl::OkStatus();
 }
 
@@ -159,7 +157,8 @@ absl::Status CheckLink(const Link& l, std::set<std::string>& names) {
     return Invalid(absl::StrCat(what, " must have a positive mass in [", kMinMass, ", ", kMaxMass,
                                 "] kg, got ", l.mass));
   }
-  if (absl::Status s = CheckRange(what + " inertia", l.inertia, 0.0, kMaxInertia, "kg m^2"); !s.ok()) {
+  if (absl::Status s = CheckRange(what + " inertia", l.inertia, 0.0, kMaxInertia, "kg m^2");
+      !s.ok()) {
     return s;
   }
   return CheckPoint(what + " centre of mass", l.com);
@@ -169,14 +168,16 @@ absl::Status CheckJoint(const Joint& j, std::set<std::string>& names) {
   if (absl::Status s = CheckName("joint", j.name, names); !s.ok()) return s;
   const std::string what = absl::StrCat("joint ", QuoteText(j.name));
   if (absl::Status s = CheckPoint(what + " origin", j.origin); !s.ok()) return s;
-  if (!std::isfinite(j.offset)) return Invalid(absl::StrCat(what, " has a non-finite origin angle"));
+  if (!std::isfinite(j.offset))
+    return Invalid(absl::StrCat(what, " has a non-finite origin angle"));
   if (j.direction != 1.0 && j.direction != -1.0) {
     return Invalid(absl::StrCat(what, " direction must be +1 or -1"));
   }
   const bool continuous = std::isinf(j.lower) && j.lower < 0 && std::isinf(j.upper) && j.upper > 0;
   if (!continuous && !(std::abs(j.lower) <= kMaxJointAngle && std::abs(j.upper) <= kMaxJointAngle &&
                        j.lower <= j.upper)) {
-    return Invalid(absl::StrCat(what, " limits must satisfy lower <= upper within +-", kMaxJointAngle,
+    return Invalid(absl::StrCat(what, " limits must satisfy lower <= upper within +-",
+                                kMaxJointAngle,
                                 " rad (or both be infinite, a continuous joint), got lower ",
                                 j.lower, ", upper ", j.upper));
   }

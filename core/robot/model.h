@@ -13,13 +13,12 @@
 #ifndef FOOTHOLD_CORE_ROBOT_MODEL_H_
 #define FOOTHOLD_CORE_ROBOT_MODEL_H_
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 
@@ -34,22 +33,22 @@ inline constexpr int kBaseDofs = 3;       // x, z, pitch
 // can be. Beyond them the statics overflow or lose their precision (a 1e308 kg link made every
 // torque ratio NaN), or a build cannot finish in useful time (a 1000-joint chain).
 inline constexpr int kMaxJoints = 32;
-inline constexpr int kMaxContacts = 16;               // contact states are a bit mask
-inline constexpr std::size_t kMaxNameBytes = 64;      // link, joint and contact names
-inline constexpr double kMinMass = 1e-6;              // kg, per model link
-inline constexpr double kMaxMass = 1e4;               // kg, per model link
-inline constexpr double kMaxInertia = 1e4;            // kg m^2
-inline constexpr double kMaxLength = 100.0;           // m: any coordinate of a point on a link
-inline constexpr double kMinTorque = 1e-3;            // Nm, a joint's torque limit
-inline constexpr double kMaxTorque = 1e4;             // Nm
+inline constexpr int kMaxContacts = 16;                 // contact states are a bit mask
+inline constexpr std::size_t kMaxNameBytes = 64;        // link, joint and contact names
+inline constexpr double kMinMass = 1e-6;                // kg, per model link
+inline constexpr double kMaxMass = 1e4;                 // kg, per model link
+inline constexpr double kMaxInertia = 1e4;              // kg m^2
+inline constexpr double kMaxLength = 100.0;             // m: any coordinate of a point on a link
+inline constexpr double kMinTorque = 1e-3;              // Nm, a joint's torque limit
+inline constexpr double kMaxTorque = 1e4;               // Nm
 inline constexpr double kMaxJointAngle = 6.2831853072;  // rad: |limit| of a revolute joint
-inline constexpr double kMaxFriction = 10.0;          // Coulomb coefficient
+inline constexpr double kMaxFriction = 10.0;            // Coulomb coefficient
 
 struct Link {
   std::string name;
-  double mass = 0.0;         // kg, > 0
-  Vec2 com = Vec2::Zero();   // centre of mass in the link frame
-  double inertia = 0.0;      // about the centre of mass and the plane normal, kg m^2
+  double mass = 0.0;        // kg, > 0
+  Vec2 com = Vec2::Zero();  // centre of mass in the link frame
+  double inertia = 0.0;     // about the centre of mass and the plane normal, kg m^2
 };
 
 struct Joint {
@@ -59,9 +58,9 @@ struct Joint {
   // +1 if increasing q_j turns the child counter-clockwise in the plane (URDF axis 0 -1 0),
   // -1 if clockwise (URDF axis 0 1 0).
   double direction = 1.0;
-  double lower = 0.0;          // rad, on q_j (may be -inf for a continuous joint)
-  double upper = 0.0;          // rad, on q_j (may be +inf)
-  double torque_limit = 0.0;   // Nm, > 0
+  double lower = 0.0;         // rad, on q_j (may be -inf for a continuous joint)
+  double upper = 0.0;         // rad, on q_j (may be +inf)
+  double torque_limit = 0.0;  // Nm, > 0
 };
 
 // A point of the robot allowed to touch the environment (thesis 3.2: point contact, Coulomb).

@@ -28,15 +28,22 @@ inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 inline constexpr double kShin = 0.25, kThigh = 0.25, kTorso = 0.50, kUpperArm = 0.25,
                         kForearm = 0.25, kSole = 0.12;
-inline constexpr double kShinMass = 2.0, kThighMass = 3.0, kTorsoMass = 8.0,
-                        kUpperArmMass = 1.5, kForearmMass = 1.0;
+inline constexpr double kShinMass = 2.0, kThighMass = 3.0, kTorsoMass = 8.0, kUpperArmMass = 1.5,
+                        kForearmMass = 1.0;
 inline constexpr double kTorqueLimit = 100.0;  // Nm, every joint
 inline constexpr double kFriction = 0.6;
 
 // Joint indices (q[kBaseDofs + index]) and contact indices, in file order.
 enum JointIndex { kKnee = 0, kHip = 1, kShoulder = 2, kElbow = 3 };
-enum ContactIndex { kHeel = 0, kToe = 1, kKneeContact = 2, kHipContact = 3,
-                    kShoulderContact = 4, kElbowContact = 5, kHandContact = 6 };
+enum ContactIndex {
+  kHeel = 0,
+  kToe = 1,
+  kKneeContact = 2,
+  kHipContact = 3,
+  kShoulderContact = 4,
+  kElbowContact = 5,
+  kHandContact = 6
+};
 
 inline constexpr double kKneeLower = 0.0, kKneeUpper = 150 * kDeg;
 inline constexpr double kHipLower = -140 * kDeg, kHipUpper = 30 * kDeg;

@@ -1,17 +1,17 @@
 #include "core/robot/urdf_import.h"
 
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
-
-#include <Eigen/Geometry>
-#include <nlohmann/json.hpp>
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "absl/strings/str_cat.h"
 #include "core/common/json_text.h"
@@ -41,8 +41,9 @@ struct Planar {
 absl::StatusOr<Planar> ToPlanar(const urdf::Pose& pose, const std::string& what) {
   const urdf::Rotation& r = pose.rotation;
   if (std::abs(r.x) > kAxisTolerance || std::abs(r.z) > kAxisTolerance) {
-    return Invalid(absl::StrCat(what, " is rotated out of the x-z plane (only pitch about y is "
-                                      "allowed)"));
+    return Invalid(absl::StrCat(what,
+                                " is rotated out of the x-z plane (only pitch about y is "
+                                "allowed)"));
   }
   Planar t;
   t.p = Vec2(pose.position.x, pose.position.z);
@@ -53,8 +54,8 @@ absl::StatusOr<Planar> ToPlanar(const urdf::Pose& pose, const std::string& what)
 // Mass properties accumulated over the URDF links merged into one model link.
 struct MassSum {
   double mass = 0.0;
-  Vec2 moment = Vec2::Zero();    // sum m c
-  double second = 0.0;           // sum (I_c + m |c|^2), about the link origin
+  Vec2 moment = Vec2::Zero();  // sum m c
+  double second = 0.0;         // sum (I_c + m |c|^2), about the link origin
   void Add(double m, const Vec2& c, double i) {
     mass += m;
     moment += m * c;
@@ -63,20 +64,20 @@ struct MassSum {
 };
 
 struct Placement {
-  int link = 0;   // model link the URDF link was merged into
-  Planar pose;    // URDF link frame in the model link frame
+  int link = 0;  // model link the URDF link was merged into
+  Planar pose;   // URDF link frame in the model link frame
 };
 
-absl::Status CheckKeys(const nlohmann::json& object, std::initializer_list<std::string_view> allowed,
-                       const std::string& where) {
+absl::Status CheckKeys(const nlohmann::json& object,
+                       std::initializer_list<std::string_view> allowed, const std::string& where) {
   for (const auto& [key, value] : object.items()) {
     bool known = false;
     for (std::string_view a : allowed) known = known || key == a;
     if (!known) {
       std::string list;
       for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      return Invalid(absl::StrCat(where, " has unknown field ", QuoteText(key), " (expected one of: ",
-                                  list, ")"));
+      return Invalid(absl::StrCat(where, " has unknown field ", QuoteText(key),
+                                  " (expected one of: ", list, ")"));
     }
   }
   return absl::OkStatus();
@@ -93,7 +94,8 @@ absl::StatusOr<ContactPoint> ParseContact(const nlohmann::json& c, std::size_t i
   if (!c.is_object() || !c.contains("name") || !c["name"].is_string()) {
     return Invalid(absl::StrCat(where, " needs a string 'name'"));
   }
-  if (absl::Status keys = CheckKeys(c, {"name", "link", "position"}, where); !keys.ok()) return keys;
+  if (absl::Status keys = CheckKeys(c, {"name", "link", "position"}, where); !keys.ok())
+    return keys;
   const std::string name = c["name"].get<std::string>();
   const std::string contact = absl::StrCat("contact ", QuoteText(name));
   if (!c.contains("link") || !c["link"].is_string()) {
@@ -102,7 +104,8 @@ absl::StatusOr<ContactPoint> ParseContact(const nlohmann::json& c, std::size_t i
   const std::string link = c["link"].get<std::string>();
   auto it = placement.find(link);
   if (it == placement.end()) {
-    return Invalid(absl::StrCat(contact, " is on link ", QuoteText(link), ", which does not exist"));
+    return Invalid(
+        absl::StrCat(contact, " is on link ", QuoteText(link), ", which does not exist"));
   }
   if (!c.contains("position") || !c["position"].is_array() || c["position"].size() != 2 ||
       !c["position"][0].is_number() || !c["position"][1].is_number()) {
@@ -130,7 +133,8 @@ absl::StatusOr<Sidecar> ParseSidecar(const nlohmann::json& sidecar, const std::s
   }
   Sidecar out;
   if (sidecar.contains("friction")) {
-    if (!sidecar["friction"].is_number()) return Invalid("contacts sidecar 'friction' must be a number");
+    if (!sidecar["friction"].is_number())
+      return Invalid("contacts sidecar 'friction' must be a number");
     out.friction = sidecar["friction"].get<double>();
   }
   if (!sidecar.contains("contacts") || !sidecar["contacts"].is_array()) {
@@ -166,8 +170,9 @@ void AddInertial(const urdf::Link& link, const Planar& pose, MassSum& sum) {
 absl::StatusOr<Joint> MakeJoint(const urdf::Joint& uj, const Planar& at) {
   const std::string what = absl::StrCat("joint ", QuoteText(uj.name));
   if (uj.type != urdf::Joint::REVOLUTE && uj.type != urdf::Joint::CONTINUOUS) {
-    return Invalid(absl::StrCat(what, " is not revolute, continuous or fixed; a planar chain "
-                                      "supports only those"));
+    return Invalid(absl::StrCat(what,
+                                " is not revolute, continuous or fixed; a planar chain "
+                                "supports only those"));
   }
   const urdf::Vector3& axis = uj.axis;
   const double norm = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
@@ -177,8 +182,9 @@ absl::StatusOr<Joint> MakeJoint(const urdf::Joint& uj, const Planar& at) {
                                 "), not the plane normal (0, +-1, 0)"));
   }
   if (uj.limits == nullptr || !(uj.limits->effort > 0.0)) {
-    return Invalid(absl::StrCat(what, " needs <limit effort=...> with a positive effort (its "
-                                      "torque limit)"));
+    return Invalid(absl::StrCat(what,
+                                " needs <limit effort=...> with a positive effort (its "
+                                "torque limit)"));
   }
   Joint j;
   j.name = uj.name;
@@ -205,7 +211,8 @@ absl::StatusOr<RobotModel> Build(const urdf::ModelInterface& urdf, const UrdfCha
   for (size_t i = 0; i < chain.links.size(); ++i) {
     const std::string& name = chain.links[i];
     urdf::LinkConstSharedPtr ul = urdf.getLink(name);
-    if (ul == nullptr) return Invalid(absl::StrCat("URDF link ", QuoteText(name), " could not be read"));
+    if (ul == nullptr)
+      return Invalid(absl::StrCat("URDF link ", QuoteText(name), " could not be read"));
     placement[name] = {static_cast<int>(links.size()) - 1, pose};
     AddInertial(*ul, pose, sums.back());
     if (i + 1 == chain.links.size()) break;
@@ -274,15 +281,18 @@ absl::StatusOr<RobotModel> ParseRobot(std::string_view urdf_xml, std::string_vie
   auto chain = CheckUrdfChain(urdf_xml);
   if (!chain.ok()) return chain.status();
   absl::StatusOr<nlohmann::json> sidecar = ParseJsonText(contacts_json);
-  if (!sidecar.ok()) return Invalid(absl::StrCat("contacts sidecar is ", sidecar.status().message()));
+  if (!sidecar.ok())
+    return Invalid(absl::StrCat("contacts sidecar is ", sidecar.status().message()));
   // urdfdom writes what it cannot parse (user text, at any length) to its console; every
   // failure it could report is reported by the checks above and below instead.
   static std::once_flag quiet;
-  std::call_once(quiet, [] { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); });
+  std::call_once(quiet,
+                 [] { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); });
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(std::string(urdf_xml));
   if (urdf == nullptr) {
-    return Invalid("malformed URDF: urdfdom rejected it (bad or missing attributes, e.g. a "
-                   "revolute joint without <limit>)");
+    return Invalid(
+        "malformed URDF: urdfdom rejected it (bad or missing attributes, e.g. a "
+        "revolute joint without <limit>)");
   }
   return Build(*urdf, *chain, *sidecar);
 }

@@ -1,12 +1,12 @@
 #include "core/robot/urdf_numbers.h"
 
+#include <tinyxml.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-#include <tinyxml.h>
 
 #include "absl/strings/str_cat.h"
 #include "core/common/quote.h"

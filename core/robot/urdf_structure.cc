@@ -1,10 +1,10 @@
 #include "core/robot/urdf_structure.h"
 
+#include <tinyxml.h>
+
 #include <map>
 #include <set>
 #include <string>
-
-#include <tinyxml.h>
 
 #include "absl/strings/str_cat.h"
 #include "core/common/quote.h"
@@ -25,8 +25,8 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
   TiXmlDocument doc;
   doc.Parse(std::string(urdf_xml).c_str());
   if (doc.Error()) {
-    return Invalid(absl::StrCat("malformed URDF: ", doc.ErrorDesc(), " (line ", doc.ErrorRow(),
-                                ")"));
+    return Invalid(
+        absl::StrCat("malformed URDF: ", doc.ErrorDesc(), " (line ", doc.ErrorRow(), ")"));
   }
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Value()) != "robot") {
@@ -41,7 +41,8 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
        e = e->NextSiblingElement("link")) {
     const char* n = e->Attribute("name");
     if (n == nullptr) return Invalid("malformed URDF: a <link> has no name");
-    if (!links.insert(n).second) return Invalid(absl::StrCat("URDF link ", QuoteText(n), " is defined twice"));
+    if (!links.insert(n).second)
+      return Invalid(absl::StrCat("URDF link ", QuoteText(n), " is defined twice"));
   }
   std::vector<JointRef> joints;
   std::set<std::string> joint_names;
@@ -65,21 +66,22 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
     j.child = c->Attribute("link");
     for (const std::string* l : {&j.parent, &j.child}) {
       if (links.count(*l) == 0) {
-        return Invalid(absl::StrCat("URDF joint ", QuoteText(j.name), " refers to link ", QuoteText(*l),
-                                    ", which does not exist"));
+        return Invalid(absl::StrCat("URDF joint ", QuoteText(j.name), " refers to link ",
+                                    QuoteText(*l), ", which does not exist"));
       }
     }
     joints.push_back(j);
   }
   if (links.empty()) return Invalid("URDF has no links");
-  if (joints.empty()) return Invalid(absl::StrCat("robot ", QuoteText(chain.robot_name), " has no joints"));
+  if (joints.empty())
+    return Invalid(absl::StrCat("robot ", QuoteText(chain.robot_name), " has no joints"));
 
   std::map<std::string, const JointRef*> parent_joint;  // child link -> joint
   std::map<std::string, const JointRef*> child_joint;   // parent link -> joint
   for (const JointRef& j : joints) {
     if (j.parent == j.child) {
-      return Invalid(absl::StrCat("URDF joint ", QuoteText(j.name), " connects link ", QuoteText(j.parent),
-                                  " to itself (a cycle)"));
+      return Invalid(absl::StrCat("URDF joint ", QuoteText(j.name), " connects link ",
+                                  QuoteText(j.parent), " to itself (a cycle)"));
     }
     auto [it, fresh] = parent_joint.emplace(j.child, &j);
     if (!fresh) {
@@ -89,8 +91,9 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
     }
     auto [it2, fresh2] = child_joint.emplace(j.parent, &j);
     if (!fresh2) {
-      return Invalid(absl::StrCat("not a chain: link ", QuoteText(j.parent), " has two child joints, ",
-                                  QuoteText(it2->second->name), " and ", QuoteText(j.name)));
+      return Invalid(absl::StrCat("not a chain: link ", QuoteText(j.parent),
+                                  " has two child joints, ", QuoteText(it2->second->name), " and ",
+                                  QuoteText(j.name)));
     }
   }
   std::vector<std::string> roots;
@@ -99,8 +102,8 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
   }
   if (roots.empty()) return Invalid("the URDF joints form a cycle: no link is the root");
   if (roots.size() > 1) {
-    return Invalid(absl::StrCat("not one chain: links ", QuoteText(roots[0]), " and ", QuoteText(roots[1]),
-                                " both have no parent joint"));
+    return Invalid(absl::StrCat("not one chain: links ", QuoteText(roots[0]), " and ",
+                                QuoteText(roots[1]), " both have no parent joint"));
   }
   // Walk from the root; with one parent per link and one root, anything unvisited is a cycle.
   std::string link = roots[0];
@@ -117,7 +120,8 @@ absl::StatusOr<UrdfChain> CheckUrdfChain(std::string_view urdf_xml) {
       for (const std::string& c : chain.links) seen = seen || c == l;
       if (!seen) {
         return Invalid(absl::StrCat("the URDF joints form a cycle through link ", QuoteText(l),
-                                    ", which is not reachable from the root ", QuoteText(roots[0])));
+                                    ", which is not reachable from the root ",
+                                    QuoteText(roots[0])));
       }
     }
   }

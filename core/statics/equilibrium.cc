@@ -18,8 +18,7 @@ Vec2 Tangent(const Vec2& n) { return Vec2(n.y(), -n.x()); }
 
 }  // namespace
 
-StaticsProblem::StaticsProblem(const kinematics::Kinematics& k,
-                               std::vector<ActiveContact> contacts)
+StaticsProblem::StaticsProblem(const kinematics::Kinematics& k, std::vector<ActiveContact> contacts)
     : model_(&k.model()),
       contacts_(std::move(contacts)),
       gravity_(k.GravityVector()),
@@ -36,7 +35,8 @@ StaticsProblem::StaticsProblem(const kinematics::Kinematics& k,
     half_plane_.col(2 * i + 1) = J.transpose() * Tangent(c.normal);
     const Vec2 t = Tangent(c.normal);
     if (c.slide != 0) {
-      edges_.push_back({static_cast<int>(i), c.normal - (c.slide > 0 ? 1.0 : -1.0) * c.friction * t});
+      edges_.push_back(
+          {static_cast<int>(i), c.normal - (c.slide > 0 ? 1.0 : -1.0) * c.friction * t});
     } else if (c.friction > 0.0) {
       edges_.push_back({static_cast<int>(i), c.normal + c.friction * t});
       edges_.push_back({static_cast<int>(i), c.normal - c.friction * t});
@@ -202,7 +202,8 @@ EquilibriumResult StaticsProblem::Solve(const Eigen::VectorXd& limits,
     } else {
       // No joint's ratio is a number (non-finite model data): say so rather than guess one.
       out.verdict = Verdict::kInvalid;
-      out.reason = absl::StrFormat("no joint's torque ratio is finite (worst ratio %g)", sol.objective);
+      out.reason =
+          absl::StrFormat("no joint's torque ratio is finite (worst ratio %g)", sol.objective);
     }
     return out;
   }
@@ -225,7 +226,8 @@ EquilibriumResult StaticsProblem::Solve(const Eigen::VectorXd& limits,
   }
   if (SolveLp(BuildLp(limits, false, true), options.backend).status == LpStatus::kOptimal) {
     out.verdict = Verdict::kFriction;
-    out.reason = "friction cone exceeded: holding the pose needs more friction than the surface gives";
+    out.reason =
+        "friction cone exceeded: holding the pose needs more friction than the surface gives";
     return out;
   }
   out.verdict = Verdict::kSupport;

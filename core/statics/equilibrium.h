@@ -16,11 +16,10 @@
 #ifndef FOOTHOLD_CORE_STATICS_EQUILIBRIUM_H_
 #define FOOTHOLD_CORE_STATICS_EQUILIBRIUM_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/kinematics/kinematics.h"
 #include "core/statics/lp.h"
@@ -31,9 +30,9 @@ using robot::Vec2;
 
 // A designated contact point that is touching the surface.
 struct ActiveContact {
-  int contact = 0;                // index into RobotModel::contacts()
-  Vec2 normal = Vec2::UnitY();    // unit surface normal into free space
-  double friction = 0.6;          // Coulomb coefficient (static and kinetic)
+  int contact = 0;              // index into RobotModel::contacts()
+  Vec2 normal = Vec2::UnitY();  // unit surface normal into free space
+  double friction = 0.6;        // Coulomb coefficient (static and kinetic)
   // 0: sticking. +1 / -1: sliding along +t / -t, where t = (n.z, -n.x) is the surface tangent
   // in the direction of increasing arc length (geometry's convention). A sliding contact's force
   // lies on the cone edge opposing the motion (kinetic friction): f = a (n - slide * mu t).
@@ -42,27 +41,27 @@ struct ActiveContact {
 
 enum class Verdict {
   kFeasible,
-  kNoContacts,   // nothing supports the robot
-  kSupport,      // no contact forces, however much friction, balance gravity: centre of mass
-                 // outside the support
-  kFriction,     // balance needs more friction than the surface has
-  kTorque,       // balance exists but needs more torque than the limits allow
-  kNoBalance,    // no balance within the cones and zero-torque joints (options.explain off)
-  kInvalid,      // the request itself is inconsistent (e.g. a slide direction normal to the
-                 // surface)
+  kNoContacts,  // nothing supports the robot
+  kSupport,     // no contact forces, however much friction, balance gravity: centre of mass
+                // outside the support
+  kFriction,    // balance needs more friction than the surface has
+  kTorque,      // balance exists but needs more torque than the limits allow
+  kNoBalance,   // no balance within the cones and zero-torque joints (options.explain off)
+  kInvalid,     // the request itself is inconsistent (e.g. a slide direction normal to the
+                // surface)
 };
 
 struct EquilibriumResult {
   bool feasible = false;
   Verdict verdict = Verdict::kNoContacts;
-  std::string reason;              // empty when feasible
+  std::string reason;  // empty when feasible
   // Minimised worst torque ratio max_j |tau_j| / limit_j over joints with a positive finite
   // limit; +inf when no balance exists at all.
   double max_torque_ratio = 0.0;
-  int limiting_joint = -1;         // a joint attaining max_torque_ratio, or -1
-  Eigen::VectorXd torque;          // tau of the solution (num_joints); empty if no balance
-  Eigen::VectorXd required_torque; // |tau|
-  std::vector<Vec2> forces;        // world contact force on the robot, per active contact
+  int limiting_joint = -1;          // a joint attaining max_torque_ratio, or -1
+  Eigen::VectorXd torque;           // tau of the solution (num_joints); empty if no balance
+  Eigen::VectorXd required_torque;  // |tau|
+  std::vector<Vec2> forces;         // world contact force on the robot, per active contact
 };
 
 struct EquilibriumOptions {
@@ -123,10 +122,10 @@ class StaticsProblem {
   const robot::RobotModel* model_;
   std::vector<ActiveContact> contacts_;
   std::vector<Edge> edges_;
-  Eigen::MatrixXd generalized_;        // num_dofs x edges: J_i^T e for each edge
-  Eigen::MatrixXd half_plane_;         // num_dofs x (2 * contacts): J_i^T n, J_i^T t
-  Eigen::VectorXd gravity_;            // G(q), displaced by WithComShift
-  Eigen::VectorXd shift_rate_;         // dG/d(delta), see WithComShift
+  Eigen::MatrixXd generalized_;  // num_dofs x edges: J_i^T e for each edge
+  Eigen::MatrixXd half_plane_;   // num_dofs x (2 * contacts): J_i^T n, J_i^T t
+  Eigen::VectorXd gravity_;      // G(q), displaced by WithComShift
+  Eigen::VectorXd shift_rate_;   // dG/d(delta), see WithComShift
 };
 
 // One-shot helpers.

@@ -8,8 +8,7 @@ namespace foothold::statics {
 
 FeasibleResult CheckFeasible(const kinematics::Kinematics& k, const geometry::Surface& surface,
                              const std::vector<int>& active_contacts,
-                             const Eigen::VectorXd& torque_limits,
-                             const FeasibleOptions& options) {
+                             const Eigen::VectorXd& torque_limits, const FeasibleOptions& options) {
   FeasibleResult out;
   const robot::RobotModel& model = k.model();
   for (int j = 0; j < model.num_joints(); ++j) {

@@ -1,9 +1,8 @@
-#include <limits>
-#include <vector>
+#include "core/statics/lp.h"
 
 #include <ClpSimplex.hpp>
-
-#include "core/statics/lp.h"
+#include <limits>
+#include <vector>
 
 namespace foothold::statics {
 

@@ -58,8 +58,7 @@ class Simplex {
         const double a = t_(i, enter);
         if (a <= kPivotEps) continue;
         const double q = t_(i, rhs()) / a;
-        if (leave < 0 || q < ratio - 1e-12 ||
-            (q <= ratio + 1e-12 && basis_[i] < basis_[leave])) {
+        if (leave < 0 || q < ratio - 1e-12 || (q <= ratio + 1e-12 && basis_[i] < basis_[leave])) {
           leave = i;
           ratio = q;
         }
@@ -148,7 +147,9 @@ LpSolution SolveLpDense(const DenseLp& lp) {
       if (s.basis()[i] < art0) continue;
       int best = -1;
       for (int j = 0; j < art0; ++j) {
-        if (std::abs(s.t()(i, j)) > 1e-9 && (best < 0 || std::abs(s.t()(i, j)) > std::abs(s.t()(i, best)))) best = j;
+        if (std::abs(s.t()(i, j)) > 1e-9 &&
+            (best < 0 || std::abs(s.t()(i, j)) > std::abs(s.t()(i, best))))
+          best = j;
       }
       if (best >= 0) s.Pivot(i, best);  // else the row is redundant
     }

@@ -12,10 +12,9 @@
 #ifndef FOOTHOLD_CORE_STATICS_MARGIN_H_
 #define FOOTHOLD_CORE_STATICS_MARGIN_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/statics/equilibrium.h"
 

@@ -33,8 +33,8 @@ struct HalfPlane {
 std::vector<HalfPlane> Constraints(const LegPose& leg, const ForceLimits& l) {
   // r x F = (-r_z, r_x) . F
   const Vec2 k(-leg.knee.y(), leg.knee.x()), h(-leg.hip.y(), leg.hip.x());
-  std::vector<HalfPlane> c = {{k, l.knee_torque}, {-k, l.knee_torque},
-                              {h, l.hip_torque}, {-h, l.hip_torque}};
+  std::vector<HalfPlane> c = {
+      {k, l.knee_torque}, {-k, l.knee_torque}, {h, l.hip_torque}, {-h, l.hip_torque}};
   if (l.unilateral_contact) {
     const Vec2 n = l.normal.normalized();
     const Vec2 t(n.y(), -n.x());

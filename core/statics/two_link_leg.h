@@ -7,10 +7,9 @@
 #ifndef FOOTHOLD_CORE_STATICS_TWO_LINK_LEG_H_
 #define FOOTHOLD_CORE_STATICS_TWO_LINK_LEG_H_
 
+#include <Eigen/Core>
 #include <limits>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace foothold::statics::two_link {
 

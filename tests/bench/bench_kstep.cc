@@ -109,7 +109,12 @@ void BuildArgs(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_Build)->Apply(BuildArgs)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Reference)
-    ->Arg(1000)->Arg(500)->Arg(250)->Arg(100)->Arg(50)->Arg(20)
+    ->Arg(1000)
+    ->Arg(500)
+    ->Arg(250)
+    ->Arg(100)
+    ->Arg(50)
+    ->Arg(20)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
@@ -130,7 +135,10 @@ void BM_Deserialize(benchmark::State& state) {
   state.counters["KiB"] = static_cast<double>(bytes.size()) / 1024;
 }
 BENCHMARK(BM_Deserialize)
-    ->Args({250, 1})->Args({250, 2})->Args({50, 1})->Args({50, 2})
+    ->Args({250, 1})
+    ->Args({250, 2})
+    ->Args({50, 1})
+    ->Args({50, 2})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

@@ -109,11 +109,10 @@ void BM_Query(benchmark::State& state) {
     ++total;
     benchmark::DoNotOptimize(plan);
   }
-  state.counters["feasible_pct"] = 100.0 * static_cast<double>(feasible) / static_cast<double>(total);
+  state.counters["feasible_pct"] =
+      100.0 * static_cast<double>(feasible) / static_cast<double>(total);
 }
 BENCHMARK(BM_Query)->Args({250, 8})->Args({500, 4})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace foothold::kstep_gravity
-
-

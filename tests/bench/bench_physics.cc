@@ -1,8 +1,8 @@
 // The calls the pseudo-inverse map builder makes millions of times, on skeleton5.
+#include <benchmark/benchmark.h>
+
 #include <numbers>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "core/geometry/surface_json.h"
 #include "core/ik/ik.h"
@@ -64,7 +64,8 @@ void BM_Feasibility(benchmark::State& state, statics::LpBackend backend, bool re
   state.counters["feasible"] = feasible;
 }
 BENCHMARK_CAPTURE(BM_Feasibility, dense_standing, statics::LpBackend::kDenseSimplex, true);
-BENCHMARK_CAPTURE(BM_Feasibility, dense_standing_unrefined, statics::LpBackend::kDenseSimplex, false);
+BENCHMARK_CAPTURE(BM_Feasibility, dense_standing_unrefined, statics::LpBackend::kDenseSimplex,
+                  false);
 BENCHMARK_CAPTURE(BM_Feasibility, clp_standing, statics::LpBackend::kClp, true);
 
 void BM_FeasibilityLying(benchmark::State& state, statics::LpBackend backend, bool refine) {
@@ -84,7 +85,8 @@ void BM_FeasibilityLying(benchmark::State& state, statics::LpBackend backend, bo
   state.counters["feasible"] = feasible;
 }
 BENCHMARK_CAPTURE(BM_FeasibilityLying, dense_six_contacts, statics::LpBackend::kDenseSimplex, true);
-BENCHMARK_CAPTURE(BM_FeasibilityLying, dense_six_contacts_unrefined, statics::LpBackend::kDenseSimplex, false);
+BENCHMARK_CAPTURE(BM_FeasibilityLying, dense_six_contacts_unrefined,
+                  statics::LpBackend::kDenseSimplex, false);
 BENCHMARK_CAPTURE(BM_FeasibilityLying, clp_six_contacts, statics::LpBackend::kClp, true);
 
 void BM_TorqueMask(benchmark::State& state) {
@@ -102,8 +104,9 @@ void BM_IkSolve(benchmark::State& state) {
   // Targets from a known pose; the seed is that pose perturbed, as when a neighbour seeds it.
   const Eigen::VectorXd truth = Kneel();
   kinematics::Kinematics k(m, truth);
-  const std::vector<ik::PointTarget> targets = {{s5::kKneeContact, k.ContactPosition(s5::kKneeContact)},
-                                                {s5::kHandContact, k.ContactPosition(s5::kHandContact)}};
+  const std::vector<ik::PointTarget> targets = {
+      {s5::kKneeContact, k.ContactPosition(s5::kKneeContact)},
+      {s5::kHandContact, k.ContactPosition(s5::kHandContact)}};
   Eigen::VectorXd seed = truth;
   seed.array() += 0.15;
   int iterations = 0;
@@ -138,8 +141,9 @@ void BM_SingularCandidates(benchmark::State& state) {
   // per seed: 4 straightenable joints, 1 or 2 at a time).
   const auto& m = Model();
   kinematics::Kinematics k(m, Kneel());
-  const std::vector<ik::PointTarget> targets = {{s5::kKneeContact, k.ContactPosition(s5::kKneeContact)},
-                                                {s5::kHandContact, k.ContactPosition(s5::kHandContact)}};
+  const std::vector<ik::PointTarget> targets = {
+      {s5::kKneeContact, k.ContactPosition(s5::kKneeContact)},
+      {s5::kHandContact, k.ContactPosition(s5::kHandContact)}};
   const std::vector<Eigen::VectorXd> seeds = {Kneel(), Kneel().array() + 0.2};
   size_t found = 0;
   for (auto _ : state) {
@@ -176,8 +180,9 @@ void BM_BodyCheck(benchmark::State& state) {
       {"polygon": [[0,0],[10,0],[10,5],[0,5]], "free": "inside"},
       {"circle": {"center": [5,2.5], "radius": 1.5}, "free": "outside"}]})");
   kinematics::Kinematics k(m, Q(2, 0, kPi / 2, 0, 0, kPi, 0));
-  const std::vector<int> active = {s5::kHeel, s5::kKneeContact, s5::kHipContact,
-                                   s5::kShoulderContact, s5::kElbowContact, s5::kHandContact};
+  const std::vector<int> active = {s5::kHeel,         s5::kKneeContact,
+                                   s5::kHipContact,   s5::kShoulderContact,
+                                   s5::kElbowContact, s5::kHandContact};
   bool ok = false;
   for (auto _ : state) {
     auto r = ik::CheckBodyAgainstSurface(k, room, active);

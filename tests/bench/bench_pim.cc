@@ -7,12 +7,12 @@
 //    the map with the new limits (the point of masks is the ratio);
 //  * BM_MaskClassify: one mask decision per vertex.
 // The smoke run in CI builds only the coarsest map.
+#include <benchmark/benchmark.h>
+
 #include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
-
-#include <benchmark/benchmark.h>
 
 #include "core/geometry/surface_json.h"
 #include "core/pim/builder.h"
@@ -77,7 +77,14 @@ void BM_Build(benchmark::State& state) {
   state.counters["edges"] = static_cast<double>(edges);
   state.counters["MB"] = bytes / 1e6;
 }
-BENCHMARK(BM_Build)->Arg(40)->Arg(20)->Arg(10)->Arg(5)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Build)
+    ->Arg(40)
+    ->Arg(20)
+    ->Arg(10)
+    ->Arg(5)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 QueryParams Limits(double uniform) {
   QueryParams q;
@@ -102,8 +109,12 @@ void BM_Query(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(map.vertices().size());
 }
 BENCHMARK(BM_Query)
-    ->Args({100, 20})->Args({40, 20})->Args({-40, 20})->Args({25, 20})
-    ->Args({100, 10})->Args({-40, 10})
+    ->Args({100, 20})
+    ->Args({40, 20})
+    ->Args({-40, 20})
+    ->Args({25, 20})
+    ->Args({100, 10})
+    ->Args({-40, 10})
     ->Unit(benchmark::kMillisecond);
 
 // After a motor failure (elbow at a quarter of 40 Nm): mask the map, or rebuild it.

@@ -4,6 +4,7 @@
 // Plan RPC (median, p99) and plans/s with 8 concurrent clients, each on its own connection.
 //
 //   bench_recovery_service [--benchmark_min_time=...]     (map built once, ~2 s, before timing)
+#include <benchmark/benchmark.h>
 #include <signal.h>
 
 #include <algorithm>
@@ -15,8 +16,6 @@
 #include <mutex>
 #include <thread>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "foothold/client.h"
 #include "testing/process.h"
@@ -104,9 +103,11 @@ void BM_ReplanAfterMotorFailure(benchmark::State& state, Elbow elbow) {
   state.SetItemsProcessed(static_cast<std::int64_t>(ms.size()));
 }
 BENCHMARK_CAPTURE(BM_ReplanAfterMotorFailure, elbow_quarter, [](int) { return 25.0; })
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_ReplanAfterMotorFailure, elbow_sweep, [](int i) { return 11.0 + i % 89; })
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Eight clients replanning at once (masks spread over 11..99 Nm on the elbow: the weakest that
 // plans with the map's 0.02 m stability margin is 10.9 Nm). One iteration is

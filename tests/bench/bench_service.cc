@@ -106,9 +106,12 @@ int main(int argc, char** argv) {
   std::string clients_arg = "1,8,64";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--seconds") seconds = std::atof(argv[i + 1]);
-    else if (flag == "--clients") clients_arg = argv[i + 1];
-    else if (flag == "--ds") ds = std::atof(argv[i + 1]);
+    if (flag == "--seconds")
+      seconds = std::atof(argv[i + 1]);
+    else if (flag == "--clients")
+      clients_arg = argv[i + 1];
+    else if (flag == "--ds")
+      ds = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: bench_service [--seconds S] [--clients 1,8,64] [--ds DS]\n");
       return 2;

@@ -6,12 +6,12 @@
 //  * BM_ReplayProne: the prone plan at 100 Nm on a step-0.4 flat map, played to its end and
 //    through the hold (not stopped at the fall), so every simulated second is counted.
 // The smoke run in CI leaves out BM_ReplayProne (it builds a map first).
+#include <benchmark/benchmark.h>
+
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
-
-#include <benchmark/benchmark.h>
 
 #include "core/geometry/surface_json.h"
 #include "core/kinematics/kinematics.h"
@@ -93,7 +93,8 @@ void BM_HoldCurledOnCurved(benchmark::State& state) {
   pim::Waypoint w;
   w.q = q;
   w.state = poses.Touching(q);
-  const statics::EquilibriumResult eq = poses.Solve(q, w.state, Model().torque_limits()).equilibrium;
+  const statics::EquilibriumResult eq =
+      poses.Solve(q, w.state, Model().torque_limits()).equilibrium;
   w.torque = eq.torque;
   w.contacts = pim::ActiveContacts(w.state);
   w.forces = eq.forces;
@@ -120,8 +121,10 @@ void BM_ReplayProne(benchmark::State& state) {
   }();
   pim::QueryParams query;
   query.limits = Model().torque_limits();
-  const absl::StatusOr<pim::RecoveryPlan> plan = pim::RecoveryPlanner(map, Model(), Flat())
-      .Plan(*pim::NamedPose(Model(), Flat(), "prone"), std::nullopt, *pim::StandingFor(Model()), query);
+  const absl::StatusOr<pim::RecoveryPlan> plan =
+      pim::RecoveryPlanner(map, Model(), Flat())
+          .Plan(*pim::NamedPose(Model(), Flat(), "prone"), std::nullopt, *pim::StandingFor(Model()),
+                query);
   if (!plan.ok() || !plan->feasible) {
     state.SkipWithError("no prone plan");
     return;

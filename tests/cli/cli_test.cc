@@ -10,10 +10,10 @@
 namespace foothold {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
 using testing::CliJson;
 using testing::ExpectOneErrorLine;
+using ::testing::HasSubstr;
 using testing::RunResult;
 
 class CliTest : public ::testing::Test {
@@ -24,9 +24,9 @@ class CliTest : public ::testing::Test {
     testing::WriteFile(surface_, testing::ThesisRoomJson());
     RunResult add = Cli({"surfaces", "add", surface_});
     ASSERT_EQ(add.exit_code, 0) << add.err;
-    RunResult build = Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds",
-                           "0.25", "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room",
-                           "--json"});
+    RunResult build =
+        Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds", "0.25",
+             "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room", "--json"});
     ASSERT_EQ(build.exit_code, 0) << build.err;
     first_build_ = new json(json::parse(build.out));
   }
@@ -53,8 +53,8 @@ TEST_F(CliTest, Health) {
   EXPECT_THAT(r.out, HasSubstr("SERVING"));
   EXPECT_EQ(CliJson(Cli({"health", "--json"}))["status"], "SERVING");
   // The environment variable is the fallback for --server.
-  RunResult env = testing::Run({FOOTHOLD_CLI_PATH, "health"}, "",
-                               {{"FOOTHOLD_SERVER", env_->address()}});
+  RunResult env =
+      testing::Run({FOOTHOLD_CLI_PATH, "health"}, "", {{"FOOTHOLD_SERVER", env_->address()}});
   EXPECT_EQ(env.exit_code, 0) << env.err;
 }
 
@@ -72,13 +72,13 @@ TEST_F(CliTest, BuildRecordHasBuildSecondsAndReuses) {
   EXPECT_GT(b["build_seconds"].get<double>(), 0.0);
   EXPECT_EQ(b["params"]["ds"], 0.25);
   EXPECT_EQ(b["existing"], false);
-  json again = CliJson(Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds",
-                         "0.25", "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room",
-                         "--json"}));
+  json again =
+      CliJson(Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds", "0.25",
+                   "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room", "--json"}));
   EXPECT_EQ(again["existing"], true);
   EXPECT_EQ(again["id"], b["id"]);
-  RunResult human = Cli({"maps", "build", "--surface", "thesis-room", "--ds", "0.25",
-                         "--theta-max", "15", "--goal", "8.5,1.0,0.5", "--name", "room"});
+  RunResult human = Cli({"maps", "build", "--surface", "thesis-room", "--ds", "0.25", "--theta-max",
+                         "15", "--goal", "8.5,1.0,0.5", "--name", "room"});
   EXPECT_EQ(human.exit_code, 0);
   EXPECT_THAT(human.out, HasSubstr("already exists"));
 }
@@ -110,11 +110,13 @@ TEST_F(CliTest, UnknownLastFlagsAndHexNumbersAreRefused) {
   ExpectOneErrorLine(Cli({"maps", "show", "room", "--bogus"}), 2, "unknown option --bogus");
   ExpectOneErrorLine(Cli({"maps", "show", "room", "--bogus", "1"}), 2, "unknown option --bogus");
   ExpectOneErrorLine(Cli({"plan", "--map", "room", "--start"}), 2, "--start needs a value");
-  ExpectOneErrorLine(Cli({"plan", "--map", "room", "--start", "0x1,1", "--direction", "1,0"}), 2, "0x1");
+  ExpectOneErrorLine(Cli({"plan", "--map", "room", "--start", "0x1,1", "--direction", "1,0"}), 2,
+                     "0x1");
   ExpectOneErrorLine(Cli({"maps", "show", "room", "--json", "--timeout", "5", "--timeout", "6"}), 2,
                      "--timeout is given more than once");
   // A batch on a map that is not there: one line, not one per input line.
-  ExpectOneErrorLine(Cli({"plan-batch", "--map", "nosuch", "-"}, "{\"id\":1}\n{\"id\":2}\n"), 1, "nosuch");
+  ExpectOneErrorLine(Cli({"plan-batch", "--map", "nosuch", "-"}, "{\"id\":1}\n{\"id\":2}\n"), 1,
+                     "nosuch");
 }
 
 TEST_F(CliTest, ExportFormat) {
@@ -142,7 +144,8 @@ TEST_F(CliTest, ExportFormat) {
 }
 
 TEST_F(CliTest, PlanJsonAndHuman) {
-  json p = CliJson(Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3", "--json"}));
+  json p =
+      CliJson(Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3", "--json"}));
   ASSERT_TRUE(p.contains("feasible"));
   if (p["feasible"].get<bool>()) {
     EXPECT_GE(p["contacts"].get<int>(), 0);
@@ -175,17 +178,21 @@ TEST_F(CliTest, BadCommandLines) {
       {{"plan", "--map", "", "--start", "1,1", "--direction", "1,0"}, 1, "map"},
       {{"maps", "build", "--surface", "thesis-room", "--ds", "abc", "--goal", "1,1,1", "--name",
         "x"},
-       2, "--ds"},
-      {{"maps", "build", "--surface", "thesis-room", "--ds", "-1", "--goal", "8.5,1,0.5",
-        "--name", "x"},
-       1, "ds"},
-      {{"maps", "build", "--kind", "pim", "--surface", "s", "--goal", "1,1,1", "--name", "x"}, 2,
+       2,
+       "--ds"},
+      {{"maps", "build", "--surface", "thesis-room", "--ds", "-1", "--goal", "8.5,1,0.5", "--name",
+        "x"},
+       1,
+       "ds"},
+      {{"maps", "build", "--kind", "pim", "--surface", "s", "--goal", "1,1,1", "--name", "x"},
+       2,
        "--kind"},
       {{"maps", "build", "--surface", "nope", "--goal", "8.5,1,0.5", "--name", "x"}, 1, "nope"},
       {{"maps", "build", "--surface", "thesis-room", "--goal", "8.5,1,0.5"}, 2, "--name"},
       {{"maps", "frobnicate"}, 2, "unknown command"},
       {{"frobnicate"}, 2, "unknown command"},
-      {{"plan", "--map", "room", "--start", "1,1", "--direction", "1,0", "--bogus", "1"}, 2,
+      {{"plan", "--map", "room", "--start", "1,1", "--direction", "1,0", "--bogus", "1"},
+       2,
        "--bogus"},
       {{"surfaces", "add", "/nonexistent.json"}, 1, "/nonexistent.json"},
       {{"maps", "delete", "nope"}, 1, "nope"},
@@ -214,7 +221,8 @@ TEST_F(CliTest, BadSurfaceFiles) {
   testing::WriteFile(latin1, "{\"name\": \"caf\xe9\"}");
   ExpectOneErrorLine(Cli({"surfaces", "add", latin1}), "not UTF-8");
   ExpectOneErrorLine(Cli({"surfaces", "add", env_->dir().path().string()}), "is a directory");
-  ExpectOneErrorLine(Cli({"plan-batch", "--map", "room", env_->dir().path().string()}), "is a directory");
+  ExpectOneErrorLine(Cli({"plan-batch", "--map", "room", env_->dir().path().string()}),
+                     "is a directory");
   RunResult bad_name = Cli({"maps", "show", "\xff\xfe"});
   EXPECT_EQ(bad_name.exit_code, 2);
   EXPECT_THAT(bad_name.err, HasSubstr("not valid UTF-8"));
@@ -291,20 +299,21 @@ TEST_F(CliTest, DeleteThenGone) {
 TEST(CliTokenTest, TokenFromFlagOrEnvironment) {
   testing::TempDir dir("cli-token");
   testing::WriteFile(dir.File("token"), "letmein");
-  testing::Daemon d(dir.File("foothold.db"), dir.path().string(), {"--token-file", dir.File("token")});
+  testing::Daemon d(dir.File("foothold.db"), dir.path().string(),
+                    {"--token-file", dir.File("token")});
   const std::string surface = dir.File("room.json");
   testing::WriteFile(surface, testing::ThesisRoomJson());
   testing::RunResult refused =
       testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "surfaces", "add", surface});
   EXPECT_EQ(refused.exit_code, 1);
   EXPECT_THAT(refused.err, HasSubstr("UNAUTHENTICATED"));
-  testing::RunResult by_flag = testing::Run(
-      {FOOTHOLD_CLI_PATH, "--server", d.address(), "--token", "letmein", "surfaces", "add", surface});
+  testing::RunResult by_flag = testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "--token",
+                                             "letmein", "surfaces", "add", surface});
   EXPECT_EQ(by_flag.exit_code, 0) << by_flag.err;
-  testing::RunResult by_env = testing::Run(
-      {FOOTHOLD_CLI_PATH, "--server", d.address(), "maps", "build", "--surface", "thesis-room",
-       "--ds", "0.5", "--goal", "8.5,1,0.5", "--name", "m"},
-      "", {{"FOOTHOLD_TOKEN", "letmein"}});
+  testing::RunResult by_env =
+      testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "maps", "build", "--surface",
+                    "thesis-room", "--ds", "0.5", "--goal", "8.5,1,0.5", "--name", "m"},
+                   "", {{"FOOTHOLD_TOKEN", "letmein"}});
   EXPECT_EQ(by_env.exit_code, 0) << by_env.err;
   EXPECT_EQ(testing::Run({FOOTHOLD_CLI_PATH, "--server", d.address(), "plan", "--map", "m",
                           "--start", "1,1", "--direction", "1,0.3"})

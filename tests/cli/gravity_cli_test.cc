@@ -2,9 +2,8 @@
 // plan (text, JSON, pictures), export, batch, a restart reloading the stored map, bad input.
 #include <cmath>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -13,16 +12,19 @@
 namespace foothold {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
 using testing::CliJson;
 using testing::ExpectOneErrorLine;
+using ::testing::HasSubstr;
 using testing::RunResult;
 
 std::vector<std::string> BuildArgs(const std::string& name, const std::string& bins) {
-  return {"maps", "build", "--kind", "kstep-gravity", "--surface", "thesis-room", "--ds", "0.5",
-          "--speed-bins", bins, "--speed-min", "5", "--speed-max", "11", "--dv-max", "3",
-          "--theta-max", "15", "--goal", "8.5,1.0,0.4", "--name", name, "--json"};
+  return {"maps",         "build",       "--kind",      "kstep-gravity",
+          "--surface",    "thesis-room", "--ds",        "0.5",
+          "--speed-bins", bins,          "--speed-min", "5",
+          "--speed-max",  "11",          "--dv-max",    "3",
+          "--theta-max",  "15",          "--goal",      "8.5,1.0,0.4",
+          "--name",       name,          "--json"};
 }
 
 std::string ReadFile(const std::string& path) {
@@ -75,8 +77,12 @@ void ExpectConsistentPlan(const json& plan) {
     const json& f = flights[i];
     const double t = f["duration"];
     time += t;
-    EXPECT_NEAR(f["to"][0].get<double>(), f["from"][0].get<double>() + f["velocity"][0].get<double>() * t + 0.5 * gx * t * t, 1e-6);
-    EXPECT_NEAR(f["to"][1].get<double>(), f["from"][1].get<double>() + f["velocity"][1].get<double>() * t + 0.5 * gy * t * t, 1e-6);
+    EXPECT_NEAR(f["to"][0].get<double>(),
+                f["from"][0].get<double>() + f["velocity"][0].get<double>() * t + 0.5 * gx * t * t,
+                1e-6);
+    EXPECT_NEAR(f["to"][1].get<double>(),
+                f["from"][1].get<double>() + f["velocity"][1].get<double>() * t + 0.5 * gy * t * t,
+                1e-6);
     if (i > 0) {
       EXPECT_NEAR(f["from"][0].get<double>(), flights[i - 1]["to"][0].get<double>(), 1e-6);
       EXPECT_EQ(plan["contacts_at"][i - 1]["velocity_after"], f["velocity"]);
@@ -102,8 +108,8 @@ TEST_F(GravityCliTest, BuildShowsTheKindAndIsStored) {
 }
 
 TEST_F(GravityCliTest, PlanTextJsonAndPictures) {
-  const std::vector<std::string> query = {"plan", "--map", "fall", "--start", "2,3",
-                                          "--velocity", "6,1"};
+  const std::vector<std::string> query = {"plan", "--map",      "fall", "--start",
+                                          "2,3",  "--velocity", "6,1"};
   RunResult text = Cli(query);
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_THAT(text.out, HasSubstr("feasible"));
@@ -135,7 +141,8 @@ TEST_F(GravityCliTest, ExportBatchAndRestart) {
   const json e = CliJson(Cli({"maps", "export", "fall", "--json"}));
   EXPECT_EQ(e["kind"], "kstep-gravity");
   EXPECT_EQ(e["speeds"], json({5.0, 7.0, 9.0, 11.0}));
-  EXPECT_EQ(static_cast<int>(e["trajectories"].size()), (*build_)["stats"]["num_trajectories"].get<int>());
+  EXPECT_EQ(static_cast<int>(e["trajectories"].size()),
+            (*build_)["stats"]["num_trajectories"].get<int>());
   const json& t = e["trajectories"][0];
   for (const char* key : {"from", "to", "speed_bin", "branch", "k", "velocity", "flight_time"}) {
     EXPECT_TRUE(t.contains(key)) << key;
@@ -154,9 +161,11 @@ TEST_F(GravityCliTest, ExportBatchAndRestart) {
   EXPECT_TRUE(answers[0].contains("flights"));
   EXPECT_TRUE(answers[1].contains("error"));
   EXPECT_EQ(answers[2]["id"], "c");
-  const json before = CliJson(Cli({"plan", "--map", "fall", "--start", "2,3", "--velocity", "6,1", "--json"}));
+  const json before =
+      CliJson(Cli({"plan", "--map", "fall", "--start", "2,3", "--velocity", "6,1", "--json"}));
   ASSERT_EQ(env_->Restart(), 0);
-  const json after = CliJson(Cli({"plan", "--map", "fall", "--start", "2,3", "--velocity", "6,1", "--json"}));
+  const json after =
+      CliJson(Cli({"plan", "--map", "fall", "--start", "2,3", "--velocity", "6,1", "--json"}));
   EXPECT_EQ(before, after);  // the stored map, reloaded, plans the same
 }
 

@@ -4,15 +4,14 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <algorithm>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -22,16 +21,18 @@
 namespace foothold {
 namespace {
 
-using ::testing::HasSubstr;
-using ::testing::Not;
 using nlohmann::json;
 using testing::CliDaemon;
 using testing::ExpectOneErrorLine;
+using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::ReadFile;
 using testing::RunResult;
 using testing::WriteFile;
 
-std::string Deploy(const std::string& file) { return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file; }
+std::string Deploy(const std::string& file) {
+  return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file;
+}
 
 // skeleton5 renamed `name`, with the shin's 2 kg written as `shin_mass`.
 void WriteRobot(const CliDaemon& env, const std::string& name, const std::string& shin_mass,
@@ -60,7 +61,8 @@ void WriteChain(const CliDaemon& env, int joints, int contacts) {
   const std::string name = "chain" + std::to_string(joints) + "_" + std::to_string(contacts);
   std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"" + name + "\">\n";
   for (int i = 0; i <= joints; ++i) {
-    urdf += "<link name=\"l" + std::to_string(i) + "\"><inertial><origin xyz=\"0 0 0.05\"/>"
+    urdf += "<link name=\"l" + std::to_string(i) +
+            "\"><inertial><origin xyz=\"0 0 0.05\"/>"
             "<mass value=\"1.0\"/><inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\" "
             "iyz=\"0\" izz=\"0\"/></inertial></link>\n";
   }
@@ -73,9 +75,10 @@ void WriteChain(const CliDaemon& env, int joints, int contacts) {
   urdf += "</robot>\n";
   json list = json::array();
   for (int c = 0; c < contacts; ++c) {
-    list.push_back({{"name", "c" + std::to_string(c)},
-                    {"link", "l" + std::to_string(std::min(joints, c * joints / std::max(1, contacts - 1)))},
-                    {"position", {0, 0.05}}});
+    list.push_back(
+        {{"name", "c" + std::to_string(c)},
+         {"link", "l" + std::to_string(std::min(joints, c * joints / std::max(1, contacts - 1)))},
+         {"position", {0, 0.05}}});
   }
   WriteFile(env.File(name + ".urdf"), urdf);
   WriteFile(env.File(name + ".contacts.json"), json{{"contacts", list}}.dump());
@@ -84,7 +87,8 @@ void WriteChain(const CliDaemon& env, int joints, int contacts) {
 RunResult AddChain(const CliDaemon& env, int joints, int contacts = 3) {
   WriteChain(env, joints, contacts);
   const std::string name = "chain" + std::to_string(joints) + "_" + std::to_string(contacts);
-  return env.Cli({"robots", "add", env.File(name + ".urdf"), "--contacts", env.File(name + ".contacts.json")});
+  return env.Cli(
+      {"robots", "add", env.File(name + ".urdf"), "--contacts", env.File(name + ".contacts.json")});
 }
 
 std::string MapState(const CliDaemon& env, const std::string& map) {
@@ -105,7 +109,8 @@ double SecondsUntilNot(const CliDaemon& env, const std::string& map, const std::
 
 void ExpectServing(const CliDaemon& env) {
   RunResult health = env.Cli({"health"});
-  EXPECT_EQ(health.exit_code, 0) << health.err << "\n" << const_cast<CliDaemon&>(env).daemon().log();
+  EXPECT_EQ(health.exit_code, 0) << health.err << "\n"
+                                 << const_cast<CliDaemon&>(env).daemon().log();
 }
 
 // Defect 1: a link of 1e308 (or 2e307) kg was registered, and the next build of that robot
@@ -114,11 +119,11 @@ TEST(HardeningCli, AnOverflowingMassIsRefusedAtRegistration) {
   CliDaemon env("harden-mass");
   for (const char* mass : {"1e308", "2e307", "nan"}) {
     WriteRobot(env, "heavy", mass);
-    RunResult added = env.Cli({"robots", "add", env.File("heavy.urdf"), "--contacts",
-                               env.File("heavy.contacts.json")});
+    RunResult added = env.Cli(
+        {"robots", "add", env.File("heavy.urdf"), "--contacts", env.File("heavy.contacts.json")});
     ExpectOneErrorLine(added, 1, "link 'shin'");
     EXPECT_THAT(added.err, HasSubstr(std::string(mass) == "nan" ? "'nan' is not a finite number"
-                                                               : "[1e-06, 10000] kg"));
+                                                                : "[1e-06, 10000] kg"));
   }
   RunResult list = env.Cli({"robots", "list"});
   EXPECT_THAT(list.out, Not(HasSubstr("heavy")));
@@ -132,7 +137,8 @@ TEST(HardeningCli, AStoredRobotThatNoLongerParsesIsRefusedNotBuilt) {
   std::string urdf, contacts;
   WriteRobot(env, "heavy", "1e308", &urdf, &contacts);
   env.Restart([&] {
-    absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(env.File("foothold.db"));
+    absl::StatusOr<std::unique_ptr<storage::Store>> store =
+        storage::Store::Open(env.File("foothold.db"));
     ASSERT_TRUE(store.ok()) << store.status();
     ASSERT_TRUE((*store)->PutRobot("heavy", urdf, contacts).ok());
   });
@@ -154,8 +160,8 @@ TEST(HardeningCli, AStoredRobotThatNoLongerParsesIsRefusedNotBuilt) {
 TEST(HardeningCli, AHugeBuildLimitIsRefusedBeforeBuilding) {
   CliDaemon& env = Shared();
   auto build = [&](std::vector<std::string> limits) {
-    std::vector<std::string> args = {"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
-                                     "--surface", "flat", "--name", "useless"};
+    std::vector<std::string> args = {"maps",      "build",     "--kind", "recovery", "--robot",
+                                     "skeleton5", "--surface", "flat",   "--name",   "useless"};
     for (const std::string& l : limits) args.insert(args.end(), {"--build-limit", l});
     return env.Cli(args);
   };
@@ -184,9 +190,13 @@ TEST(HardeningCli, ManyJointChainsAreRefusedOrCancelledAtOnce) {
   // With three it is accepted (93 s measured): cancel it mid-build, with a build queued behind.
   ASSERT_EQ(AddChain(env, 32).exit_code, 0);
   ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "chain32_3", "--surface",
-                     "flat", "--name", "long", "--detach"}).exit_code, 0);
+                     "flat", "--name", "long", "--detach"})
+                .exit_code,
+            0);
   ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
-                     "flat", "--name", "next", "--step", "0.4", "--detach"}).exit_code, 0);
+                     "flat", "--name", "next", "--step", "0.4", "--detach"})
+                .exit_code,
+            0);
   SecondsUntilNot(env, "long", "queued");
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ASSERT_EQ(MapState(env, "long"), "building");
@@ -206,13 +216,16 @@ TEST(HardeningCli, ShutdownDuringALongBuildIsWithinTheGracePeriod) {
   CliDaemon env("harden-chain-term", {"--grace-seconds", "2"});
   ASSERT_EQ(AddChain(env, 32).exit_code, 0);
   ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "chain32_3", "--surface",
-                     "flat", "--name", "long", "--detach"}).exit_code, 0);
+                     "flat", "--name", "long", "--detach"})
+                .exit_code,
+            0);
   SecondsUntilNot(env, "long", "queued");
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   const auto t0 = std::chrono::steady_clock::now();
   const int code = env.daemon().Stop(SIGTERM, std::chrono::seconds(10));
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "SIGTERM during a 32-joint build: exit " << code << " after " << took * 1e3 << " ms\n";
+  std::cout << "SIGTERM during a 32-joint build: exit " << code << " after " << took * 1e3
+            << " ms\n";
   EXPECT_EQ(code, 0) << env.daemon().log();
   EXPECT_LT(took, 3.0);
 }
@@ -244,7 +257,9 @@ TEST(HardeningCli, LongUserTextIsEchoedBounded) {
   EXPECT_LT(r.err.size(), 400u);
   // A batch line naming a start pose of 500 kB: one bounded answer, one bounded log line.
   ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
-                     "flat", "--name", "getup", "--step", "0.4"}).exit_code, 0);
+                     "flat", "--name", "getup", "--step", "0.4"})
+                .exit_code,
+            0);
   const std::size_t before = LogBytes(env);
   RunResult batch = env.Cli({"plan-batch", "--map", "getup"},
                             R"({"id": 1, "start": ")" + std::string(500000, 'p') + "\"}\n");
@@ -290,10 +305,13 @@ TEST(HardeningCli, EndlessInputsAreRefusedAtTheirLimit) {
   refused({"plan", "--map", "any", "--start", "/dev/zero"}, "--start: '/dev/zero' is over 1 MiB");
   refused({"--tls-ca", "/dev/zero", "health"}, "--tls-ca '/dev/zero' is over 1 MiB");
   ASSERT_EQ(env.Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
-                     "flat", "--name", "zero", "--step", "0.4"}).exit_code, 0);
+                     "flat", "--name", "zero", "--step", "0.4"})
+                .exit_code,
+            0);
   RunResult batch = env.Cli({"plan-batch", "--map", "zero", "/dev/zero"}, "", limit);
   EXPECT_EQ(batch.exit_code, 1);
-  EXPECT_THAT(batch.out, HasSubstr("line 1 is longer than 1 MiB; the rest of the input is not read"));
+  EXPECT_THAT(batch.out,
+              HasSubstr("line 1 is longer than 1 MiB; the rest of the input is not read"));
   ExpectServing(env);
 }
 
@@ -304,10 +322,12 @@ TEST(HardeningCli, SmallerItems) {
   RunResult port = testing::Run({FOOTHOLD_CLI_PATH, "--server", "127.0.0.1:99999", "health"});
   ExpectOneErrorLine(port, 2, "the port must be 1 to 65535");
   // `--torque-limit elbow=1e-320` said "must be a finite number".
-  ExpectOneErrorLine(env.Cli({"plan", "--map", "m", "--start", "prone", "--torque-limit", "elbow=1e-320"}),
-                     2, "'1e-320' is too close to zero to be a double");
+  ExpectOneErrorLine(
+      env.Cli({"plan", "--map", "m", "--start", "prone", "--torque-limit", "elbow=1e-320"}), 2,
+      "'1e-320' is too close to zero to be a double");
   // Unknown keys in a contacts sidecar were ignored (surfaces refuse them).
-  WriteFile(env.File("typo.contacts.json"), R"({"robot": "skeleton5", "frction": 0.6, "contacts": []})");
+  WriteFile(env.File("typo.contacts.json"),
+            R"({"robot": "skeleton5", "frction": 0.6, "contacts": []})");
   ExpectOneErrorLine(env.Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts",
                               env.File("typo.contacts.json")}),
                      1, "contacts sidecar has unknown field 'frction'");
@@ -323,7 +343,8 @@ TEST(HardeningCli, SmallerItems) {
 // Validation at the boundary: surface and K-step numbers have physical ranges too.
 TEST(HardeningCli, SurfaceAndKStepNumbersHaveRanges) {
   CliDaemon& env = Shared();
-  WriteFile(env.File("sticky.json"), R"({"name": "sticky", "loops": [{"profile": [[0, 0], [1, 0]]}], "friction": 50})");
+  WriteFile(env.File("sticky.json"),
+            R"({"name": "sticky", "loops": [{"profile": [[0, 0], [1, 0]]}], "friction": 50})");
   ExpectOneErrorLine(env.Cli({"surfaces", "add", env.File("sticky.json")}), 1,
                      "loops[0].friction must be in [0, 10], got 50");
   ASSERT_EQ(env.Cli({"surfaces", "add", Deploy("surfaces/thesis-room.json")}).exit_code, 0);
@@ -332,8 +353,10 @@ TEST(HardeningCli, SurfaceAndKStepNumbersHaveRanges) {
                     "--goal", goal, "--name", "k"});
   };
   ExpectOneErrorLine(kstep("1e-9", "8.5,1,0.5"), 1, "would need about");
-  ExpectOneErrorLine(kstep("1e9", "8.5,1,0.5"), 1, "spec.kstep.ds must be in (0, 100] m, got 1000000000");
-  ExpectOneErrorLine(kstep("0.5", "8.5,1,1e300"), 1, "spec.kstep.goal.radius must be in [0.001, 1000000] m");
+  ExpectOneErrorLine(kstep("1e9", "8.5,1,0.5"), 1,
+                     "spec.kstep.ds must be in (0, 100] m, got 1000000000");
+  ExpectOneErrorLine(kstep("0.5", "8.5,1,1e300"), 1,
+                     "spec.kstep.goal.radius must be in [0.001, 1000000] m");
 }
 
 // `--db /dev/null` created files in /dev.
@@ -366,11 +389,12 @@ TEST(HardeningCli, ATlsMismatchIsOneLine) {
   if (::access("/usr/bin/openssl", X_OK) != 0) GTEST_SKIP() << "no openssl to make a certificate";
   CliDaemon& env = Shared();
   const std::string cert = env.File("cert.pem"), key = env.File("key.pem");
-  ASSERT_EQ(testing::Run({"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout",
-                          key, "-out", cert, "-days", "2", "-subj", "/CN=localhost"})
+  ASSERT_EQ(testing::Run({"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes",
+                          "-keyout", key, "-out", cert, "-days", "2", "-subj", "/CN=localhost"})
                 .exit_code,
             0);
-  ExpectOneErrorLine(env.Cli({"--tls-ca", cert, "--timeout", "2", "health"}), 1, "cannot reach footholdd");
+  ExpectOneErrorLine(env.Cli({"--tls-ca", cert, "--timeout", "2", "health"}), 1,
+                     "cannot reach footholdd");
 }
 
 }  // namespace

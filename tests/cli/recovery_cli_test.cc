@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -18,13 +18,14 @@
 namespace foothold {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
 using testing::CliJson;
 using testing::ExpectOneErrorLine;
+using ::testing::HasSubstr;
 using testing::RunResult;
 
-const std::vector<std::string> kContacts = {"heel", "toe", "knee", "hip", "shoulder", "elbow", "hand"};
+const std::vector<std::string> kContacts = {"heel",     "toe",   "knee", "hip",
+                                            "shoulder", "elbow", "hand"};
 const std::vector<std::string> kJoints = {"knee", "hip", "shoulder", "elbow"};
 
 class RecoveryCliTest : public ::testing::Test {
@@ -48,7 +49,8 @@ class RecoveryCliTest : public ::testing::Test {
   }
   // Every waypoint within the limits, in equilibrium-shaped output: named points, torques by
   // joint, a force per active contact.
-  static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit, double margin = 0.02) {
+  static void CheckPlanJson(const json& plan, double elbow_limit, double other_limit,
+                            double margin = 0.02) {
     ASSERT_TRUE(plan["feasible"].get<bool>()) << plan.dump().substr(0, 400);
     // The map's margin (0.02 m by default), kept by every waypoint.
     EXPECT_EQ(plan["stability_margin"], margin);
@@ -72,8 +74,8 @@ class RecoveryCliTest : public ::testing::Test {
       // joints (each the contact of its name), the hand (distal end), the heel and the toe.
       std::vector<std::string> names;
       for (const auto& [name, p] : w["points"].items()) names.push_back(name);
-      EXPECT_THAT(names, ::testing::UnorderedElementsAre("foot", "knee", "hip", "shoulder",
-                                                         "elbow", "hand", "heel", "toe"));
+      EXPECT_THAT(names, ::testing::UnorderedElementsAre("foot", "knee", "hip", "shoulder", "elbow",
+                                                         "hand", "heel", "toe"));
       EXPECT_EQ(w["points"]["foot"], w["points"]["heel"]);
       ASSERT_EQ(w["tau"].size(), 4u);
       for (const std::string& j : kJoints) {
@@ -118,7 +120,7 @@ TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
   EXPECT_EQ(names, (std::vector<std::string>{"curved", "flat", "incline10"}));
   // Adding the same files again is idempotent, with the same hash.
   json again = CliJson(Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts",
-                         Deploy("robots/skeleton5.contacts.json"), "--json"}));
+                            Deploy("robots/skeleton5.contacts.json"), "--json"}));
   EXPECT_EQ(again["created"], false);
   EXPECT_EQ(again["content_hash"], r["content_hash"]);
 }
@@ -126,12 +128,15 @@ TEST_F(RecoveryCliTest, DefaultRobotAndGroundsAreRegistered) {
 TEST_F(RecoveryCliTest, BadRobotsAreOneLineWithTheParsersMessage) {
   const std::string urdf = env_->File("bad.urdf");
   testing::WriteFile(urdf, "<robot name=\"broken\"><link name=\"a\"/></robot>");
-  RunResult bad = Cli({"robots", "add", urdf, "--contacts", Deploy("robots/skeleton5.contacts.json")});
+  RunResult bad =
+      Cli({"robots", "add", urdf, "--contacts", Deploy("robots/skeleton5.contacts.json")});
   ExpectOneErrorLine(bad, 1, "INVALID_ARGUMENT");
   EXPECT_THAT(bad.err, HasSubstr("robot: "));
   const std::string contacts = env_->File("bad.contacts.json");
-  testing::WriteFile(contacts, R"({"contacts": [{"name": "heel", "link": "no_such_link", "position": [0, 0]}]})");
-  RunResult bad_contacts = Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", contacts});
+  testing::WriteFile(
+      contacts, R"({"contacts": [{"name": "heel", "link": "no_such_link", "position": [0, 0]}]})");
+  RunResult bad_contacts =
+      Cli({"robots", "add", Deploy("robots/skeleton5.urdf"), "--contacts", contacts});
   ExpectOneErrorLine(bad_contacts, 1, "no_such_link");
   ExpectOneErrorLine(Cli({"robots", "add", Deploy("robots/skeleton5.urdf")}), 2, "--contacts");
   EXPECT_EQ(CliJson(Cli({"robots", "list", "--json"}))["robots"].size(), 3u);  // the defaults only
@@ -144,7 +149,8 @@ TEST_F(RecoveryCliTest, RobotsAddSaysWhichPosesExistAndWhetherItCanStand) {
                             Deploy("robots/ankle6.contacts.json"), "--json"}));
   EXPECT_EQ(ankle["fallen_poses"], json({"prone", "supine", "curled"}));
   EXPECT_EQ(ankle["can_stand"], true);
-  RunResult text = Cli({"robots", "add", Deploy("robots/ankle6.urdf"), "--contacts", Deploy("robots/ankle6.contacts.json")});
+  RunResult text = Cli({"robots", "add", Deploy("robots/ankle6.urdf"), "--contacts",
+                        Deploy("robots/ankle6.contacts.json")});
   EXPECT_EQ(text.exit_code, 0);
   EXPECT_THAT(text.out, HasSubstr("fallen poses: prone, supine, curled"));
   EXPECT_THAT(text.out, HasSubstr("it can stand"));
@@ -157,7 +163,8 @@ TEST_F(RecoveryCliTest, RobotsAddSaysWhichPosesExistAndWhetherItCanStand) {
   contacts.replace(contacts.find("\"skeleton5\""), 11, "\"weak-hip5\"");
   testing::WriteFile(env_->File("weak.urdf"), urdf);
   testing::WriteFile(env_->File("weak.contacts.json"), contacts);
-  RunResult weak = Cli({"robots", "add", env_->File("weak.urdf"), "--contacts", env_->File("weak.contacts.json"), "--json"});
+  RunResult weak = Cli({"robots", "add", env_->File("weak.urdf"), "--contacts",
+                        env_->File("weak.contacts.json"), "--json"});
   ASSERT_EQ(weak.exit_code, 0) << weak.err;
   EXPECT_EQ(json::parse(weak.out)["can_stand"], false);
   EXPECT_THAT(weak.err, HasSubstr("warning: robot 'weak-hip5' cannot stand"));
@@ -177,8 +184,8 @@ TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
   EXPECT_GT((*build_)["stats"]["num_edges"].get<int>(), 100);
   EXPECT_GT((*build_)["blob_bytes"].get<int64_t>(), 0);
   // Same inputs under another name: the existing map, no second build.
-  json again = CliJson(Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
-                         "flat", "--name", "other", "--json"}));
+  json again = CliJson(Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
+                            "--surface", "flat", "--name", "other", "--json"}));
   EXPECT_EQ(again["existing"], true);
   EXPECT_EQ(again["name"], "getup");
   EXPECT_EQ(again["id"], (*build_)["id"]);
@@ -201,19 +208,24 @@ TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
                      "single ground profile");
   ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--step", "0"}), 1,
                      "lattice_step");
-  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "wrist=5"}),
-                     1, "wrist");
-  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "knee=-5"}),
-                     1, "build_limits[knee]");
+  ExpectOneErrorLine(
+      build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "wrist=5"}), 1, "wrist");
+  ExpectOneErrorLine(
+      build({"--robot", "skeleton5", "--surface", "flat", "--build-limit", "knee=-5"}), 1,
+      "build_limits[knee]");
   ExpectOneErrorLine(build({"--robot", "skeleton5"}), 2, "--surface");
-  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "-0.01"}),
-                     "stability_margin");
-  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "0.3"}),
-                     "stability_margin");
-  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "nan"}),
-                     "stability");
+  ExpectOneErrorLine(
+      build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "-0.01"}),
+      "stability_margin");
+  ExpectOneErrorLine(
+      build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "0.3"}),
+      "stability_margin");
+  ExpectOneErrorLine(
+      build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "nan"}),
+      "stability");
   // Nothing was recorded for the refused builds.
-  for (const json& m : CliJson(Cli({"maps", "list", "--json"}))["maps"]) EXPECT_NE(m["name"], "bad");
+  for (const json& m : CliJson(Cli({"maps", "list", "--json"}))["maps"])
+    EXPECT_NE(m["name"], "bad");
 }
 
 TEST_F(RecoveryCliTest, ExportIsASummaryPerContactState) {
@@ -239,7 +251,8 @@ TEST_F(RecoveryCliTest, ExportIsASummaryPerContactState) {
 }
 
 TEST_F(RecoveryCliTest, ProneGetsUpAtFullTorque) {
-  json plan = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", "standing", "--json"}));
+  json plan =
+      CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", "standing", "--json"}));
   CheckPlanJson(plan, 100.0, 100.0);
   RunResult human = Cli({"plan", "--map", "getup", "--start", "prone"});
   EXPECT_EQ(human.exit_code, 0) << human.err;
@@ -262,13 +275,14 @@ TEST_F(RecoveryCliTest, AWeakElbowIsAMaskOnTheSameMap) {
 TEST_F(RecoveryCliTest, ABindingMaskChangesThePlan) {
   auto max_elbow = [](const json& plan) {
     double m = 0;
-    for (const json& w : plan["waypoints"]) m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
+    for (const json& w : plan["waypoints"])
+      m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
     return m;
   };
   json full = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
   ASSERT_GT(max_elbow(full), 11.0);
-  json masked = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit",
-                          "elbow=11", "--json"}));
+  json masked = CliJson(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=11", "--json"}));
   CheckPlanJson(masked, 11.0, 100.0);
   EXPECT_LE(max_elbow(masked), 11.0 * (1 + 1e-9));
 }
@@ -281,27 +295,30 @@ TEST_F(RecoveryCliTest, TooWeakIsAnAnswerWithAReason) {
   EXPECT_THAT(r.out, HasSubstr("with hip at the build limit it would plan"));  // what blocks
   // Every joint weak: no single one is to blame, and the reason does not pretend one is.
   json all = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "hip=10",
-                          "--torque-limit", "knee=10", "--torque-limit", "shoulder=10", "--torque-limit",
-                          "elbow=10", "--json"}));
+                          "--torque-limit", "knee=10", "--torque-limit", "shoulder=10",
+                          "--torque-limit", "elbow=10", "--json"}));
   EXPECT_FALSE(all["feasible"].get<bool>());
   EXPECT_THAT(all["reason"].get<std::string>(), ::testing::Not(HasSubstr("would plan")));
 }
 
 TEST_F(RecoveryCliTest, BadMasksNameTheJoint) {
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "wrist=3"}),
-                     1, "wrist");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=150"}),
-                     1, "build limit");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=-1"}),
-                     1, "torque_limits[elbow]");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "wrist=3"}), 1, "wrist");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=150"}), 1,
+      "build limit");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=-1"}), 1,
+      "torque_limits[elbow]");
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow"}),
                      2, "JOINT=NM");
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "sideways"}), 1, "sideways");
   // An unreadable input file is exit 1 (README), as for plan-batch and surfaces add.
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", env_->File("missing.json")}), 1,
                      "missing.json");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", env_->File("missing.json")}), 1,
-                     "missing.json");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--goal", env_->File("missing.json")}), 1,
+      "missing.json");
 }
 
 TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
@@ -319,18 +336,20 @@ TEST_F(RecoveryCliTest, SupineIsAnHonestNo) {
 // centre of mass exactly over a support point on toe+hand; docs/margins.md): the user asks for
 // that map, sees the plan's margin of 0, and a query for a margin is refused naming it.
 TEST_F(RecoveryCliTest, SupineGetsUpOnTheDeepKneeRobotOnlyWithoutAMargin) {
-  RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5-deep-knee",
-                         "--surface", "flat", "--name", "deep-knee", "--step", "0.05",
-                         "--stability-margin", "0", "--json"});
+  RunResult build =
+      Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5-deep-knee", "--surface",
+           "flat", "--name", "deep-knee", "--step", "0.05", "--stability-margin", "0", "--json"});
   ASSERT_EQ(build.exit_code, 0) << build.err;
   json plan = CliJson(Cli({"plan", "--map", "deep-knee", "--start", "supine", "--json"}));
   CheckPlanJson(plan, 100, 100, 0.0);
   EXPECT_LT(plan["min_margin"].get<double>(), 1e-6);
   double deepest_knee = 0;
-  for (const json& w : plan["waypoints"]) deepest_knee = std::max(deepest_knee, w["q"][3].get<double>());
+  for (const json& w : plan["waypoints"])
+    deepest_knee = std::max(deepest_knee, w["q"][3].get<double>());
   EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
-  ExpectOneErrorLine(Cli({"plan", "--map", "deep-knee", "--start", "supine", "--stability-margin", "0.01"}),
-                     1, "stability_margin");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "deep-knee", "--start", "supine", "--stability-margin", "0.01"}), 1,
+      "stability_margin");
   std::vector<std::string> below = {"plan", "--map", "deep-knee", "--start", "supine", "--json"};
   for (const std::string& j : kJoints) {
     below.push_back("--torque-limit");
@@ -370,31 +389,35 @@ TEST_F(RecoveryCliTest, ThesisExperimentsFromOneStoredMap) {
   CheckPlanJson(damaged, 0.4 * hi, hi);
   auto peak_elbow = [](const json& plan) {
     double m = 0;
-    for (const json& w : plan["waypoints"]) m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
+    for (const json& w : plan["waypoints"])
+      m = std::max(m, std::abs(w["tau"]["elbow"].get<double>()));
     return m;
   };
   EXPECT_LT(peak_elbow(damaged), peak_elbow(frontier));
   json below = CliJson(Cli(uniform(0.9 * lo, 0.9 * lo)));
   EXPECT_FALSE(below["feasible"].get<bool>());
   EXPECT_EQ(below["failure"], "no path") << below.dump();
-  std::cout << "frontier over RPC: " << hi << " Nm; elbow peak " << peak_elbow(frontier) << " Nm, damaged "
-            << peak_elbow(damaged) << " Nm\n";
+  std::cout << "frontier over RPC: " << hi << " Nm; elbow peak " << peak_elbow(frontier)
+            << " Nm, damaged " << peak_elbow(damaged) << " Nm\n";
 }
 
 TEST_F(RecoveryCliTest, CurledGetsUpAndSideIsRefusedWithTheReason) {
   CheckPlanJson(CliJson(Cli({"plan", "--map", "getup", "--start", "curled", "--json"})), 100, 100);
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "side"}), 1, "cannot lie on its side");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "side"}), 1,
+                     "cannot lie on its side");
 }
 
 // JSON typed by people: the error says where, and names NaN, which JSON cannot spell.
 TEST_F(RecoveryCliTest, MalformedJsonSaysWhere) {
   const std::string nan = env_->File("nan.json");
   testing::WriteFile(nan, "{\"q\": [0, 0, NaN, 0, 0, 0, 0]}");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", nan}), 2, "NaN and Infinity are not JSON numbers");
+  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", nan}), 2,
+                     "NaN and Infinity are not JSON numbers");
   const std::string broken = env_->File("broken.json");
   testing::WriteFile(broken, "{\n  \"q\": [0, 0,\n  ]\n}");
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", broken}), 2, "line 3, column");
-  RunResult batch = Cli({"plan-batch", "--map", "getup", "-"}, "{\"id\": 1, \"start\": [0, 0, Infinity, 0, 0, 0, 0]}\n");
+  RunResult batch = Cli({"plan-batch", "--map", "getup", "-"},
+                        "{\"id\": 1, \"start\": [0, 0, Infinity, 0, 0, 0, 0]}\n");
   EXPECT_EQ(batch.exit_code, 1);
   EXPECT_THAT(batch.out, HasSubstr("NaN and Infinity are not JSON numbers"));
 }
@@ -408,7 +431,8 @@ TEST_F(RecoveryCliTest, StartFromAConfigurationFile) {
   // A goal configuration: the prone plan's standing pose, reached exactly.
   const std::string goal = env_->File("goal.json");
   testing::WriteFile(goal, json{{"q", prone["waypoints"].back()["q"]}}.dump());
-  json to_goal = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
+  json to_goal =
+      CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
   ASSERT_TRUE(to_goal["feasible"].get<bool>());
   const json& end = to_goal["waypoints"].back()["q"];
   for (std::size_t i = 0; i < end.size(); ++i) {
@@ -430,7 +454,8 @@ TEST_F(RecoveryCliTest, PlansReplayInMuJoCo) {
   EXPECT_FALSE(sim["fell"].get<bool>());
   EXPECT_EQ(sim["waypoint_times"].size(), plan["waypoints"].size());
   EXPECT_GT(sim["simulated_seconds"].get<double>(), sim["waypoint_times"].back().get<double>());
-  for (const std::string& j : kJoints) EXPECT_LE(sim["peak_torque"][j].get<double>(), 100.0 + 1e-6) << j;
+  for (const std::string& j : kJoints)
+    EXPECT_LE(sim["peak_torque"][j].get<double>(), 100.0 + 1e-6) << j;
   ASSERT_FALSE(sim["samples"].empty());
   EXPECT_EQ(sim["samples"][0]["q"].size(), 7u);
   EXPECT_EQ(plan["upright_tolerance_deg"], 10.0);
@@ -439,7 +464,8 @@ TEST_F(RecoveryCliTest, PlansReplayInMuJoCo) {
   json without = plan;
   without.erase("simulation");
   testing::WriteFile(saved, without.dump());
-  RunResult human = Cli({"simulate", "--map", "getup", "--plan", saved, "--html", env_->File("sim.html")});
+  RunResult human =
+      Cli({"simulate", "--map", "getup", "--plan", saved, "--html", env_->File("sim.html")});
   EXPECT_EQ(human.exit_code, 0) << human.err;
   EXPECT_THAT(human.out, HasSubstr("in MuJoCo: stands"));
   EXPECT_THAT(testing::ReadFile(env_->File("sim.html")), HasSubstr("simframe"));
@@ -457,7 +483,8 @@ TEST_F(RecoveryCliTest, PlansReplayInMuJoCo) {
   json fell = CliJson(Cli({"simulate", "--map", "getup", "--plan", cut, "--json"}));
   EXPECT_TRUE(fell["fell"].get<bool>()) << fell["summary"];
   EXPECT_FALSE(fell["stays_standing"].get<bool>());
-  for (const std::string& j : kJoints) EXPECT_LE(fell["peak_torque"][j].get<double>(), 10.0 + 1e-6) << j;
+  for (const std::string& j : kJoints)
+    EXPECT_LE(fell["peak_torque"][j].get<double>(), 10.0 + 1e-6) << j;
 
   // Bad plans name what is wrong; a missing file or map is exit 1, a malformed one 2.
   ExpectOneErrorLine(Cli({"simulate", "--map", "getup", "--plan", env_->File("missing.json")}), 1,
@@ -481,14 +508,18 @@ TEST_F(RecoveryCliTest, PlansReplayInMuJoCo) {
 // beyond the tolerance, or with a bad tolerance or margin, one line naming the field. Batch
 // lines take the same keys.
 TEST_F(RecoveryCliTest, MarginsAndSettlingNameTheirFields) {
-  json less = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.01", "--json"}));
+  json less = CliJson(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.01", "--json"}));
   CheckPlanJson(less, 100, 100, 0.01);
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.05"}), 1,
-                     "stability_margin");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "-1"}), 1,
-                     "stability_margin");
-  ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", "prone", "--settle-tolerance", "0.5"}), 1,
-                     "settle");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "0.05"}), 1,
+      "stability_margin");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--stability-margin", "-1"}), 1,
+      "stability_margin");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "getup", "--start", "prone", "--settle-tolerance", "0.5"}), 1,
+      "settle");
 
   json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
   json q = prone["waypoints"][0]["q"];
@@ -506,7 +537,8 @@ TEST_F(RecoveryCliTest, MarginsAndSettlingNameTheirFields) {
   const std::string far = env_->File("far.json");
   testing::WriteFile(far, json{{"q", q}}.dump());
   ExpectOneErrorLine(Cli({"plan", "--map", "getup", "--start", far}), 1, "settle tolerance");
-  json wide = CliJson(Cli({"plan", "--map", "getup", "--start", far, "--settle-tolerance", "0.1", "--json"}));
+  json wide = CliJson(
+      Cli({"plan", "--map", "getup", "--start", far, "--settle-tolerance", "0.1", "--json"}));
   EXPECT_TRUE(wide["feasible"].get<bool>());
   EXPECT_NEAR(wide["start_settle"]["max_move"].get<double>(), 0.05, 0.01);
 
@@ -515,14 +547,16 @@ TEST_F(RecoveryCliTest, MarginsAndSettlingNameTheirFields) {
   stand[1] = stand[1].get<double>() + 0.003;
   const std::string goal = env_->File("goal-above.json");
   testing::WriteFile(goal, json{{"q", stand}}.dump());
-  json to_goal = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
+  json to_goal =
+      CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--goal", goal, "--json"}));
   EXPECT_TRUE(to_goal["feasible"].get<bool>()) << to_goal.dump().substr(0, 300);
   ASSERT_TRUE(to_goal.contains("goal_settle"));
   EXPECT_NEAR(to_goal["goal_settle"]["max_move"].get<double>(), 0.003, 0.002);
 
   const std::string lines = json{{"id", 1}, {"start", q}, {"settle_tolerance", 0.1}}.dump() + "\n" +
                             json{{"id", 2}, {"start", q}}.dump() + "\n" +
-                            json{{"id", 3}, {"start", "prone"}, {"stability_margin", 0.5}}.dump() + "\n";
+                            json{{"id", 3}, {"start", "prone"}, {"stability_margin", 0.5}}.dump() +
+                            "\n";
   RunResult batch = Cli({"plan-batch", "--map", "getup", "-"}, lines);
   EXPECT_EQ(batch.exit_code, 1);  // some lines failed
   std::vector<json> answers;
@@ -537,14 +571,21 @@ TEST_F(RecoveryCliTest, MarginsAndSettlingNameTheirFields) {
 TEST_F(RecoveryCliTest, BatchWithGoodAndBadLines) {
   json prone = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--json"}));
   const std::string input =
-      R"({"id":"a","start":"prone"})" "\n"
-      R"({"id":"b","start":"prone","torque_limits":{"elbow":12.5,"knee":50,"hip":50,"shoulder":50}})" "\n"
-      R"({"id":"c","start":"prone","torque_limits":{"wrist":3}})" "\n"
+      R"({"id":"a","start":"prone"})"
+      "\n"
+      R"({"id":"b","start":"prone","torque_limits":{"elbow":12.5,"knee":50,"hip":50,"shoulder":50}})"
+      "\n"
+      R"({"id":"c","start":"prone","torque_limits":{"wrist":3}})"
+      "\n"
       "not json\n"
-      R"({"id":"e","start":)" + prone["waypoints"][0]["q"].dump() + "}\n" +
-      R"({"id":"f","start":"supine"})" "\n"
-      R"({"id":"g","start":[1,1]})" "\n"
-      R"({"start":"curled"})" "\n";
+      R"({"id":"e","start":)" +
+      prone["waypoints"][0]["q"].dump() + "}\n" +
+      R"({"id":"f","start":"supine"})"
+      "\n"
+      R"({"id":"g","start":[1,1]})"
+      "\n"
+      R"({"start":"curled"})"
+      "\n";
   RunResult r = Cli({"plan-batch", "--map", "getup", "-"}, input);
   EXPECT_EQ(r.exit_code, 1);
   std::vector<json> lines;
@@ -578,30 +619,34 @@ TEST_F(RecoveryCliTest, InclineNeedsALeaningStandingGoal) {
   EXPECT_FALSE(upright["feasible"].get<bool>());
   // The answer says what would help: the tolerance, not the torque.
   EXPECT_THAT(upright["reason"].get<std::string>(), HasSubstr("larger upright tolerance"));
-  json leaning = CliJson(Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance",
-                           "35", "--json"}));
+  json leaning = CliJson(
+      Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance", "35", "--json"}));
   ASSERT_TRUE(leaning["feasible"].get<bool>()) << leaning.dump().substr(0, 300);
   EXPECT_EQ(leaning["waypoints"].back()["contacts"], json({"heel", "toe"}));
-  ExpectOneErrorLine(Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance", "90"}),
-                     1, "upright_tolerance_deg");
+  ExpectOneErrorLine(
+      Cli({"plan", "--map", "slope", "--start", "prone", "--upright-tolerance", "90"}), 1,
+      "upright_tolerance_deg");
 }
 
 // Last: it restarts the suite's daemon on the same database.
 TEST_F(RecoveryCliTest, ZRestartServesTheSamePlanWithoutARebuild) {
   const std::string before =
-      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"}).out;
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"})
+          .out;
   ASSERT_FALSE(before.empty());
   ASSERT_EQ(env_->Restart(), 0);
   json show = CliJson(Cli({"maps", "show", "getup", "--json"}));
   EXPECT_EQ(show["state"], "ready");
   EXPECT_EQ(show["id"], (*build_)["id"]);
   const std::string after =
-      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"}).out;
+      Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=12.5", "--json"})
+          .out;
   EXPECT_EQ(after, before);
   EXPECT_THAT(env_->daemon().log(), HasSubstr("loaded from the store"));
   EXPECT_THAT(env_->daemon().log(), ::testing::Not(HasSubstr("build ready")));
   // The defaults are not registered twice.
-  EXPECT_THAT(env_->daemon().log(), ::testing::Not(HasSubstr("default robot 'skeleton5' registered")));
+  EXPECT_THAT(env_->daemon().log(),
+              ::testing::Not(HasSubstr("default robot 'skeleton5' registered")));
 }
 
 }  // namespace

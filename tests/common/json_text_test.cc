@@ -36,7 +36,8 @@ TEST(JsonText, TheLastTokenReadIsQuotedBounded) {
   EXPECT_THAT(Refusal("[1, tru]"), HasSubstr("last read: '1, tru]'"));  // a short one stays whole
   // A token holding the text that follows it in nlohmann's message, unterminated
   // (tests/fuzz/regressions/fuzz_cli_inputs/unterminated-token-quoting-its-suffix).
-  const std::string tricky = Refusal("{\"" + std::string(3000, '6') + "'; expected" + std::string(3000, 'x'));
+  const std::string tricky =
+      Refusal("{\"" + std::string(3000, '6') + "'; expected" + std::string(3000, 'x'));
   EXPECT_LT(tricky.size(), 600u) << tricky.substr(0, 600);
   EXPECT_THAT(tricky, HasSubstr("missing closing quote"));
 }

@@ -21,10 +21,10 @@ TEST(Utf8, FirstNonUtf8FindsTheFirstBadByte) {
   EXPECT_TRUE(IsUtf8(""));
   EXPECT_TRUE(IsUtf8("genou\xc3\xa9 \xf0\x9f\xa6\xb6"));
   EXPECT_EQ(FirstNonUtf8("ab\xff"), 2u);
-  EXPECT_EQ(FirstNonUtf8("upper=\"2\xf0"), 8u);        // a 4-byte lead with nothing after it
-  EXPECT_EQ(FirstNonUtf8("a\xc0\xaf"), 1u);            // overlong '/'
-  EXPECT_EQ(FirstNonUtf8("\xed\xa0\x80"), 0u);         // a surrogate
-  EXPECT_EQ(FirstNonUtf8("\xc3\xa9\xc3"), 2u);          // cut after a whole character
+  EXPECT_EQ(FirstNonUtf8("upper=\"2\xf0"), 8u);  // a 4-byte lead with nothing after it
+  EXPECT_EQ(FirstNonUtf8("a\xc0\xaf"), 1u);      // overlong '/'
+  EXPECT_EQ(FirstNonUtf8("\xed\xa0\x80"), 0u);   // a surrogate
+  EXPECT_EQ(FirstNonUtf8("\xc3\xa9\xc3"), 2u);   // cut after a whole character
 }
 
 TEST(QuoteText, ShortTextIsQuotedWhole) {
@@ -55,7 +55,7 @@ TEST(QuoteText, EscapesWhatWouldBreakALine) {
   EXPECT_EQ(QuoteText("it's"), "'it\\'s'");
   EXPECT_EQ(QuoteText("a\\b"), "'a\\\\b'");
   EXPECT_EQ(QuoteText(std::string("\xff\xfe", 2)), "'\\xff\\xfe'");
-  EXPECT_EQ(QuoteText("\xc3"), "'\\xc3'");           // a cut-off sequence
+  EXPECT_EQ(QuoteText("\xc3"), "'\\xc3'");                    // a cut-off sequence
   EXPECT_EQ(QuoteText("\xed\xa0\x80"), "'\\xed\\xa0\\x80'");  // a surrogate
   EXPECT_EQ(QuoteText(std::string("a\0b", 3)), "'a\\x00b'");
 }

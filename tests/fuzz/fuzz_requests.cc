@@ -47,19 +47,22 @@ const World& TheWorld() {
         *geometry::ParseSurfaceJson(Read(FOOTHOLD_DEPLOY_DIR "/surfaces/thesis-room.json")));
     w->flat = std::make_shared<const geometry::Surface>(
         *geometry::ParseSurfaceJson(Read(FOOTHOLD_DEPLOY_DIR "/surfaces/flat.json")));
-    w->robot = std::make_shared<const robot::RobotModel>(*robot::skeleton5::Load(FOOTHOLD_DEPLOY_DIR));
+    w->robot =
+        std::make_shared<const robot::RobotModel>(*robot::skeleton5::Load(FOOTHOLD_DEPLOY_DIR));
     kstep::MapParams k;
     k.ds = 1.0;
     k.goal.center = geometry::Vec2(8.5, 1.0);
     k.goal.radius = 0.5;
-    w->kstep = std::make_unique<server::AnyMap>(std::in_place_type<kstep::Map>, *kstep::Map::Build(*w->room, k));
+    w->kstep = std::make_unique<server::AnyMap>(std::in_place_type<kstep::Map>,
+                                                *kstep::Map::Build(*w->room, k));
     // The recovery map is the seed of fuzz_recovery_blob (a real skeleton5 map on flat, cut
     // down by make_seeds.cc): building one under the sanitizers takes 15 s of a 20 s smoke run.
-    absl::StatusOr<pim::Roadmap> roadmap =
-        pim::Roadmap::Deserialize(Read(FOOTHOLD_FUZZ_CORPUS_DIR "/fuzz_recovery_blob/skeleton5_small"));
+    absl::StatusOr<pim::Roadmap> roadmap = pim::Roadmap::Deserialize(
+        Read(FOOTHOLD_FUZZ_CORPUS_DIR "/fuzz_recovery_blob/skeleton5_small"));
     if (!roadmap.ok()) std::abort();
-    w->recovery = std::make_unique<server::AnyMap>(std::in_place_type<server::RecoveryMap>,
-                                                   server::RecoveryMap{*std::move(roadmap), w->robot, w->flat});
+    w->recovery = std::make_unique<server::AnyMap>(
+        std::in_place_type<server::RecoveryMap>,
+        server::RecoveryMap{*std::move(roadmap), w->robot, w->flat});
     return w;
   }();
   return *world;
@@ -79,12 +82,14 @@ void Plan(const World& w, const v1::PlanRequest& request) {
 }
 
 void Build(const World& w, const v1::BuildMapRequest& request) {
-  server::KindInputs inputs{request.surface() == "flat" ? w.flat : w.room,
-                            [&w](std::string_view name) -> absl::StatusOr<std::shared_ptr<const robot::RobotModel>> {
-                              if (name == "skeleton5") return w.robot;
-                              return absl::NotFoundError("robot is not registered");
-                            }};
-  Answered(server::SpecFromProto(request.spec(), inputs, server::MapLimits{64 << 20, 600.0}).status());
+  server::KindInputs inputs{
+      request.surface() == "flat" ? w.flat : w.room,
+      [&w](std::string_view name) -> absl::StatusOr<std::shared_ptr<const robot::RobotModel>> {
+        if (name == "skeleton5") return w.robot;
+        return absl::NotFoundError("robot is not registered");
+      }};
+  Answered(
+      server::SpecFromProto(request.spec(), inputs, server::MapLimits{64 << 20, 600.0}).status());
 }
 
 }  // namespace
@@ -92,7 +97,8 @@ void Build(const World& w, const v1::BuildMapRequest& request) {
 // protobuf logs every string field that is not UTF-8 as it refuses the message; footholdd's
 // interceptor answers those (server/undecodable.h), here they are only noise.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  google::protobuf::SetLogHandler([](google::protobuf::LogLevel, const char*, int, const std::string&) {});
+  google::protobuf::SetLogHandler(
+      [](google::protobuf::LogLevel, const char*, int, const std::string&) {});
   return 0;
 }
 
@@ -116,7 +122,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (!request.ParseFromString(bytes)) break;
       absl::StatusOr<geometry::Surface> s = geometry::ParseSurfaceJson(request.json());
       Answered(s.status());
-      if (s.ok() && !request.name().empty()) Answered(geometry::MakeSurface(request.name(), s->loops()).status());
+      if (s.ok() && !request.name().empty())
+        Answered(geometry::MakeSurface(request.name(), s->loops()).status());
       break;
     }
     default: {

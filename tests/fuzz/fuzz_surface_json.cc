@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   const std::string canonical = foothold::geometry::SurfaceToJson(*surface);
-  absl::StatusOr<foothold::geometry::Surface> again = foothold::geometry::ParseSurfaceJson(canonical);
+  absl::StatusOr<foothold::geometry::Surface> again =
+      foothold::geometry::ParseSurfaceJson(canonical);
   if (!again.ok() || foothold::geometry::SurfaceToJson(*again) != canonical) std::abort();
   return 0;
 }

@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path corpus = argv[1];
-  const geometry::Surface room = *geometry::ParseSurfaceJson(Read(FOOTHOLD_DEPLOY_DIR "/surfaces/thesis-room.json"));
+  const geometry::Surface room =
+      *geometry::ParseSurfaceJson(Read(FOOTHOLD_DEPLOY_DIR "/surfaces/thesis-room.json"));
   for (double ds : {2.0, 1.0}) {
     kstep::MapParams p;
     p.ds = ds;
@@ -126,7 +127,8 @@ int main(int argc, char** argv) {
   }
   // A small recovery map of skeleton5 (few samples per state, one posture each), cut down.
   const robot::RobotModel model = *robot::skeleton5::Load(FOOTHOLD_DEPLOY_DIR);
-  const geometry::Surface flat = *geometry::ParseSurfaceJson(Read(FOOTHOLD_DEPLOY_DIR "/surfaces/flat.json"));
+  const geometry::Surface flat =
+      *geometry::ParseSurfaceJson(Read(FOOTHOLD_DEPLOY_DIR "/surfaces/flat.json"));
   pim::RecoveryBuildParams p;
   p.sampling.step = 2.0;
   p.sampling.max_per_state = 2;

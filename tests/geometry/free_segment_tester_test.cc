@@ -85,7 +85,8 @@ std::vector<std::pair<std::string, Surface>> Surfaces() {
     std::vector<Vec2> obstacle;
     for (int c = 0; c < 3; ++c) {
       const double a = 2 * kPi * (c + 0.2 * unit(rng)) / 3;
-      obstacle.push_back(Vec2(0.3, -0.2) + (0.5 + 0.5 * unit(rng)) * Vec2(std::cos(a), std::sin(a)));
+      obstacle.push_back(Vec2(0.3, -0.2) +
+                         (0.5 + 0.5 * unit(rng)) * Vec2(std::cos(a), std::sin(a)));
     }
     out.emplace_back("random room " + std::to_string(room),
                      Parse(R"({"name": "random", "loops": [{"polygon": )" + Polygon(outer) +
@@ -113,7 +114,8 @@ std::vector<Vec2> TestPoints(const Surface& surface, int per_loop, uint32_t seed
     }
   }
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> x(lo.x() - 0.5, hi.x() + 0.5), y(lo.y() - 0.5, hi.y() + 0.5);
+  std::uniform_real_distribution<double> x(lo.x() - 0.5, hi.x() + 0.5),
+      y(lo.y() - 0.5, hi.y() + 0.5);
   for (int r = 0; r < per_loop / 2; ++r) points.emplace_back(x(rng), y(rng));
   return points;
 }
@@ -154,21 +156,21 @@ TEST(FreeSegmentTester, GrazingAndDegenerateSegments) {
   const Surface room = Surfaces()[0].second;
   const FreeSegmentTester tester(room);
   const std::vector<std::pair<Vec2, Vec2>> cases = {
-      {Vec2(1, 1.0), Vec2(9, 1.0)},                // tangent to the circle
+      {Vec2(1, 1.0), Vec2(9, 1.0)},                  // tangent to the circle
       {Vec2(1, 1.0 - 1e-10), Vec2(9, 1.0 - 1e-10)},  // within the touch distance
       {Vec2(1, 1.0 - 2e-9), Vec2(9, 1.0 - 2e-9)},    // just beyond it
-      {Vec2(1, 0), Vec2(4, 0)},                    // along the wall
-      {Vec2(0, 0), Vec2(10, 5)},                   // corner to corner through the circle
-      {Vec2(0, 0), Vec2(10, 0.5)},                 // from a corner, grazing the floor
-      {Vec2(2, 2), Vec2(2, 2)},                    // a point
-      {Vec2(2, 2), Vec2(2 + 1e-6, 2)},             // too short to trim
-      {Vec2(2, 0), Vec2(2, 5)},                    // vertical, wall to wall
+      {Vec2(1, 0), Vec2(4, 0)},                      // along the wall
+      {Vec2(0, 0), Vec2(10, 5)},                     // corner to corner through the circle
+      {Vec2(0, 0), Vec2(10, 0.5)},                   // from a corner, grazing the floor
+      {Vec2(2, 2), Vec2(2, 2)},                      // a point
+      {Vec2(2, 2), Vec2(2 + 1e-6, 2)},               // too short to trim
+      {Vec2(2, 0), Vec2(2, 5)},                      // vertical, wall to wall
       {Vec2(std::nan(""), 1), Vec2(2, 2)},
       {Vec2(1, 1), Vec2(INFINITY, 2)},
   };
   for (const auto& [a, b] : cases) {
-    EXPECT_EQ(tester.Free(a, b), room.SegmentInFreeSpace(a, b)) << a.transpose() << " -> "
-                                                                 << b.transpose();
+    EXPECT_EQ(tester.Free(a, b), room.SegmentInFreeSpace(a, b))
+        << a.transpose() << " -> " << b.transpose();
     EXPECT_EQ(tester.Free(b, a), room.SegmentInFreeSpace(b, a));
   }
 }

@@ -1,11 +1,11 @@
 #include "core/geometry/surface_json.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <iostream>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 namespace foothold::geometry {
 namespace {
@@ -27,7 +27,8 @@ constexpr char kBox[] = R"({"polygon":[[0,0],[10,0],[10,5],[0,5]],"free":"inside
 
 TEST(SurfaceJson, AcceptsTheThesisRoomWithDefaultsAndOverrides) {
   absl::StatusOr<Surface> s = ParseSurfaceJson(Doc(
-      std::string(kBox) + R"(,{"circle":{"center":[5,2.5],"radius":1.5},"free":"outside","friction":0.2,"theta_max_deg":5})",
+      std::string(kBox) +
+          R"(,{"circle":{"center":[5,2.5],"radius":1.5},"free":"outside","friction":0.2,"theta_max_deg":5})",
       R"(,"friction":0.6,"theta_max_deg":15)"));
   ASSERT_TRUE(s.ok()) << s.status();
   EXPECT_DOUBLE_EQ(s->friction(0), 0.6);
@@ -60,8 +61,9 @@ TEST(SurfaceJson, RejectsMalformedDocuments) {
   // at any depth; the same key in two objects is fine.
   ExpectError(R"({"name":"s","name":"t","loops":[)" + std::string(kBox) + "]}",
               "the key 'name' appears twice in one object");
-  ExpectError(R"({"name":"s","loops":[{"polygon":[[0,0],[1,0],[1,1]],"free":"inside","free":"outside"}]})",
-              "the key 'free' appears twice");
+  ExpectError(
+      R"({"name":"s","loops":[{"polygon":[[0,0],[1,0],[1,1]],"free":"inside","free":"outside"}]})",
+      "the key 'free' appears twice");
   ExpectError(R"({"loops":[]})", "name is missing");
   ExpectError(R"({"name":"s"})", "loops is missing");
   ExpectError(R"({"name":"s","loops":[]})", "loops must not be empty");
@@ -71,8 +73,10 @@ TEST(SurfaceJson, RejectsMalformedDocuments) {
   ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,1]]})"), "loops[0].free is missing");
   ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,1]],"free":"up"})"), "loops[0].free must be");
   ExpectError(Doc(R"({"free":"inside"})"), "exactly one of");
-  ExpectError(Doc(R"({"polygon":[[0,0],[1,0],"x"],"free":"inside"})"), "loops[0].polygon[2] must be a point");
-  ExpectError(Doc(R"({"circle":{"center":[0,0]},"free":"inside"})"), "loops[0].circle.radius is missing");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1,0],"x"],"free":"inside"})"),
+              "loops[0].polygon[2] must be a point");
+  ExpectError(Doc(R"({"circle":{"center":[0,0]},"free":"inside"})"),
+              "loops[0].circle.radius is missing");
   ExpectError(Doc(kBox, R"(,"friction":"high")"), "surface.friction must be a number");
 }
 
@@ -81,19 +85,25 @@ TEST(SurfaceJson, RejectsBadGeometry) {
   ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[1,0],[0,1]],"free":"inside"})"), "zero length");
   ExpectError(Doc(R"({"polygon":[[0,0],[1,0],[2,0]],"free":"inside"})"), "loops[0]");
   ExpectError(Doc(R"({"polygon":[[0,0],[2,2],[2,0],[0,2]],"free":"inside"})"), "self-intersecting");
-  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":0},"free":"inside"})"), "radius must be positive");
-  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":-1},"free":"inside"})"), "radius must be positive");
-  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":1e400},"free":"inside"})"), "not valid JSON");
-  ExpectError(Doc(R"({"polygon":[[0,0],[1e300,0],[1e300,1e300]],"free":"inside"})"), "farther than");
+  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":0},"free":"inside"})"),
+              "radius must be positive");
+  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":-1},"free":"inside"})"),
+              "radius must be positive");
+  ExpectError(Doc(R"({"circle":{"center":[0,0],"radius":1e400},"free":"inside"})"),
+              "not valid JSON");
+  ExpectError(Doc(R"({"polygon":[[0,0],[1e300,0],[1e300,1e300]],"free":"inside"})"),
+              "farther than");
   ExpectError(Doc(kBox, R"(,"theta_max_deg":90)"), "theta_max_deg must be in [0, 90)");
   ExpectError(Doc(kBox, R"(,"friction":-0.1)"), "friction must be");
 }
 
 TEST(SurfaceJson, RejectsLoopsThatCrossOrTouch) {
-  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[1,1],"radius":1.5},"free":"outside"})"),
-              "loops[0] and loops[1] cross or touch");
-  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[1,1],"radius":1},"free":"outside"})"),
-              "cross or touch");
+  ExpectError(
+      Doc(std::string(kBox) + R"(,{"circle":{"center":[1,1],"radius":1.5},"free":"outside"})"),
+      "loops[0] and loops[1] cross or touch");
+  ExpectError(
+      Doc(std::string(kBox) + R"(,{"circle":{"center":[1,1],"radius":1},"free":"outside"})"),
+      "cross or touch");
 }
 
 // The simplicity checks compare every pair of edges: a 20 000-vertex profile (340 kB of JSON)
@@ -103,14 +113,16 @@ TEST(SurfaceJson, VerticesAreBoundedSoTheirChecksAreQuick) {
   auto zigzag = [](int n) {
     std::string points;
     for (int i = 0; i < n; ++i) {
-      points += (i ? "," : "") + std::string("[") + std::to_string(0.01 * i) + (i % 2 ? ",0.001]" : ",0]");
+      points += (i ? "," : "") + std::string("[") + std::to_string(0.01 * i) +
+                (i % 2 ? ",0.001]" : ",0]");
     }
     return Doc(R"({"profile":[)" + points + "]}");
   };
   ExpectError(zigzag(4001), "the surface has 4001 vertices; at most 4000 are supported");
   const auto start = std::chrono::steady_clock::now();
   absl::StatusOr<Surface> s = ParseSurfaceJson(zigzag(4000));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_TRUE(s.ok()) << s.status();
   std::cout << "a 4000-vertex profile is checked in " << seconds << " s\n";
   EXPECT_LT(seconds, 5.0);  // loose: 0.9 s measured on the shared 2-core VM, under load
@@ -118,14 +130,16 @@ TEST(SurfaceJson, VerticesAreBoundedSoTheirChecksAreQuick) {
 
 TEST(SurfaceJson, RejectsEmptyFreeSpace) {
   // An obstacle that swallows the room.
-  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[5,2.5],"radius":50},"free":"outside"})"),
-              "does not border the free space");
+  ExpectError(
+      Doc(std::string(kBox) + R"(,{"circle":{"center":[5,2.5],"radius":50},"free":"outside"})"),
+      "does not border the free space");
   // Two rooms side by side share no free space.
   ExpectError(Doc(std::string(kBox) + R"(,{"polygon":[[20,0],[30,0],[30,5]],"free":"inside"})"),
               "does not border the free space");
   // An obstacle outside the room is not on the boundary of free space either.
-  ExpectError(Doc(std::string(kBox) + R"(,{"circle":{"center":[50,2.5],"radius":1},"free":"outside"})"),
-              "loops[1] does not border the free space: it lies outside the room loops[0]");
+  ExpectError(
+      Doc(std::string(kBox) + R"(,{"circle":{"center":[50,2.5],"radius":1},"free":"outside"})"),
+      "loops[1] does not border the free space: it lies outside the room loops[0]");
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include "core/geometry/surface.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/geometry/surface_json.h"
 
@@ -43,8 +43,8 @@ TEST(Surface, ThesisRoomArcLength) {
 
 TEST(Surface, LoopStartsAtFirstListedVertexWhateverTheOrder) {
   for (const char* polygon : {"[[0,0],[10,0],[10,5],[0,5]]", "[[0,0],[0,5],[10,5],[10,0]]"}) {
-    const std::string doc = std::string(R"({"name":"r","loops":[{"polygon":)") + polygon +
-                            R"(,"free":"inside"}]})";
+    const std::string doc =
+        std::string(R"({"name":"r","loops":[{"polygon":)") + polygon + R"(,"free":"inside"}]})";
     absl::StatusOr<Surface> s = ParseSurfaceJson(doc);
     ASSERT_TRUE(s.ok()) << s.status();
     ExpectNear(s->PointAt(0.0).position, Vec2(0, 0));
@@ -123,8 +123,8 @@ TEST(Surface, RandomRayCastsHitTheSurfaceFirst) {
     // Independent check: marching along the ray stays free until the hit.
     for (double t = 0.0; t < hit->distance - 1e-6; t += 0.01) {
       ASSERT_GT(room.SignedDistance(origin + t * dir), -1e-12)
-          << "origin " << origin.transpose() << " dir " << dir.transpose() << " t " << t
-          << " hit " << hit->distance;
+          << "origin " << origin.transpose() << " dir " << dir.transpose() << " t " << t << " hit "
+          << hit->distance;
     }
     EXPECT_LT(hit->point.normal.dot(dir), 0.0);  // we hit it from the free side
     ++checked;

@@ -1,10 +1,10 @@
 #include "core/ik/ik.h"
 
-#include <numbers>
-#include <random>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
 
 #include "core/kinematics/kinematics.h"
 #include "tests/ik/test_robot.h"
@@ -75,18 +75,20 @@ TEST(Ik, ConvergesOnReachableSamplesFromNearbySeeds) {
 TEST(Ik, FailsCleanlyWhenUnreachable) {
   const auto m = testing::Skeleton();
   // Farther apart than the whole body is long: rejected before iterating.
-  const auto far = SolveIk(m, {{s5::kHeel, Vec2(0, 0)}, {s5::kHandContact, Vec2(3, 0)}}, Q(0, 0, 0, 0, 0, 0, 0));
+  const auto far =
+      SolveIk(m, {{s5::kHeel, Vec2(0, 0)}, {s5::kHandContact, Vec2(3, 0)}}, Q(0, 0, 0, 0, 0, 0, 0));
   EXPECT_FALSE(far.converged);
   EXPECT_EQ(far.iterations, 0);
   EXPECT_THAT(far.reason, HasSubstr("unreachable: targets of heel and hand are 3.0000 m apart"));
   // Heel and toe are one rigid sole.
-  const auto sole = SolveIk(m, {{s5::kHeel, Vec2(0, 0)}, {s5::kToe, Vec2(0.2, 0)}}, Q(0, 0, 0, 0, 0, 0, 0));
+  const auto sole =
+      SolveIk(m, {{s5::kHeel, Vec2(0, 0)}, {s5::kToe, Vec2(0.2, 0)}}, Q(0, 0, 0, 0, 0, 0, 0));
   EXPECT_FALSE(sole.converged);
   EXPECT_THAT(sole.reason, HasSubstr("on one link"));
   // Within reach but only with a hyperextended knee (hip in front of an upright shin).
-  const auto knee = SolveIk(m, {{s5::kHeel, Vec2(0, 0)}, {s5::kToe, Vec2(0.12, 0)},
-                                {s5::kHipContact, Vec2(0.2, 0.4)}},
-                            Q(0, 0, 0, 0.3, 0, 0, 0));
+  const auto knee = SolveIk(
+      m, {{s5::kHeel, Vec2(0, 0)}, {s5::kToe, Vec2(0.12, 0)}, {s5::kHipContact, Vec2(0.2, 0.4)}},
+      Q(0, 0, 0, 0.3, 0, 0, 0));
   EXPECT_FALSE(knee.converged);
   EXPECT_FALSE(knee.reason.empty());
   EXPECT_TRUE(WithinLimits(m, knee.q));
@@ -115,9 +117,11 @@ TEST(Ik, PlacesContactsAtArcLengthsOnAProfileAndOnARoom) {
   EXPECT_NEAR(k.ContactPosition(s5::kToe).x(), 0.12, 1e-9);
   // In the thesis room (10 x 5, counter-clockwise from (0,0)): lying on the floor with the heel
   // at s = 2 and the hand at s = 0.6, seeded roughly lying on the back.
-  const auto room = testing::Surface(R"({"name": "room", "loops": [{"polygon": [[0,0],[10,0],[10,5],[0,5]], "free": "inside"}]})");
-  const auto lie = SolveIkOnSurface(m, room, {{s5::kHeel, 2.0}, {s5::kHandContact, 0.6}},
-                                    AnchorSeed(m, Q(0, 0, kPi / 2, 0.1, 0.1, 3.0, 0.1), s5::kHeel, Vec2(2, 0)));
+  const auto room = testing::Surface(
+      R"({"name": "room", "loops": [{"polygon": [[0,0],[10,0],[10,5],[0,5]], "free": "inside"}]})");
+  const auto lie =
+      SolveIkOnSurface(m, room, {{s5::kHeel, 2.0}, {s5::kHandContact, 0.6}},
+                       AnchorSeed(m, Q(0, 0, kPi / 2, 0.1, 0.1, 3.0, 0.1), s5::kHeel, Vec2(2, 0)));
   ASSERT_TRUE(lie.converged) << lie.reason;
   kinematics::Kinematics kl(m, lie.q);
   EXPECT_NEAR((kl.ContactPosition(s5::kHandContact) - Vec2(0.6, 0)).norm(), 0.0, 1e-9);
@@ -125,7 +129,8 @@ TEST(Ik, PlacesContactsAtArcLengthsOnAProfileAndOnARoom) {
 
 TEST(Ik, AnchorSeedMovesTheBaseOnly) {
   const auto m = testing::Skeleton();
-  const Eigen::VectorXd q = AnchorSeed(m, Q(0, 0, 0.4, 0.5, -0.2, 1.0, 0.3), s5::kHandContact, Vec2(1, 2));
+  const Eigen::VectorXd q =
+      AnchorSeed(m, Q(0, 0, 0.4, 0.5, -0.2, 1.0, 0.3), s5::kHandContact, Vec2(1, 2));
   kinematics::Kinematics k(m, q);
   EXPECT_NEAR((k.ContactPosition(s5::kHandContact) - Vec2(1, 2)).norm(), 0.0, 1e-12);
   EXPECT_EQ(q[2], 0.4);
@@ -148,13 +153,15 @@ TEST(Ik, HandsOnACircleAcrossItsSeam) {
   const double hoop = s.loop_length(1);
   // The hand 0.02 m before the hoop's seam, the heel and toe on the floor at x = 0 and 0.12.
   const geometry::SurfacePoint hand = s.PointOnLoop(1, hoop - 0.02);
-  const auto r = SolveIkOnSurface(m, s, {{robot::skeleton5::kHeel, 3.0},
-                                         {robot::skeleton5::kToe, 3.12},
-                                         {robot::skeleton5::kHandContact, hand.s}},
+  const auto r = SolveIkOnSurface(m, s,
+                                  {{robot::skeleton5::kHeel, 3.0},
+                                   {robot::skeleton5::kToe, 3.12},
+                                   {robot::skeleton5::kHandContact, hand.s}},
                                   testing::Q(0, 0, 0, 0, 0, 1.8, 0.5));
   ASSERT_TRUE(r.converged) << r.reason;
   kinematics::Kinematics k(m, r.q);
-  EXPECT_NEAR((k.ContactPosition(robot::skeleton5::kHandContact) - hand.position).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((k.ContactPosition(robot::skeleton5::kHandContact) - hand.position).norm(), 0.0,
+              1e-9);
 }
 
 }  // namespace

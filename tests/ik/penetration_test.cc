@@ -1,10 +1,10 @@
 #include "core/ik/penetration.h"
 
-#include <numbers>
-#include <random>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
 
 #include "tests/ik/test_robot.h"
 
@@ -30,8 +30,9 @@ TEST(Penetration, StandingOnHeelAndToeIsClear) {
 TEST(Penetration, LyingFlatTouchesOnlyBetweenActiveContacts) {
   const auto m = testing::Skeleton();
   kinematics::Kinematics k(m, Q(0, 0, kPi / 2, 0, 0, kPi, 0));
-  const std::vector<int> all = {s5::kHeel, s5::kKneeContact, s5::kHipContact,
-                                s5::kShoulderContact, s5::kElbowContact, s5::kHandContact};
+  const std::vector<int> all = {s5::kHeel,         s5::kKneeContact,
+                                s5::kHipContact,   s5::kShoulderContact,
+                                s5::kElbowContact, s5::kHandContact};
   EXPECT_TRUE(CheckBodyAgainstSurface(k, testing::FlatGround(), all).ok);
   // Only heel and hand active: the knee, hip, ... lie on the floor without being contacts.
   const auto r = CheckBodyAgainstSurface(k, testing::FlatGround(), {s5::kHeel, s5::kHandContact});
@@ -48,7 +49,8 @@ TEST(Penetration, SinkingAndFloatingAreReported) {
   EXPECT_THAT(sunk.reason, HasSubstr("inside an obstacle"));
   // An active contact must be on the surface.
   kinematics::Kinematics up(m, Q(0, 0, 0, 0, 0, 0, 0));
-  const auto off = CheckBodyAgainstSurface(up, testing::FlatGround(), {s5::kHeel, s5::kToe, s5::kHandContact});
+  const auto off =
+      CheckBodyAgainstSurface(up, testing::FlatGround(), {s5::kHeel, s5::kToe, s5::kHandContact});
   EXPECT_FALSE(off.ok);
   EXPECT_THAT(off.reason, HasSubstr("active contact hand is 0.5 m off the surface"));
 }
@@ -104,12 +106,14 @@ TEST(Penetration, AgreesWithDenseSamplingOnRandomPoses) {
   for (int trial = 0; trial < 3000; ++trial) {
     Eigen::VectorXd q(7);
     q << 2.4 * u(rng) - 1.2, 1.6 * u(rng) - 0.4, 2 * kPi * u(rng), 0, 0, 0, 0;
-    for (int j = 0; j < 4; ++j) q[3 + j] = m.joints()[j].lower + u(rng) * (m.joints()[j].upper - m.joints()[j].lower);
+    for (int j = 0; j < 4; ++j)
+      q[3 + j] = m.joints()[j].lower + u(rng) * (m.joints()[j].upper - m.joints()[j].lower);
     kinematics::Kinematics k(m, q);
     double min_d = 1e9;
     for (const robot::BodySegment& seg : m.body_segments()) {
       const robot::Vec2 a = k.Point(seg.link, seg.a), b = k.Point(seg.link, seg.b);
-      for (int i = 0; i <= 400; ++i) min_d = std::min(min_d, s.SignedDistance(a + (b - a) * (i / 400.0)));
+      for (int i = 0; i <= 400; ++i)
+        min_d = std::min(min_d, s.SignedDistance(a + (b - a) * (i / 400.0)));
     }
     const auto r = CheckBodyAgainstSurface(k, s, {});
     if (min_d < -1e-3) {

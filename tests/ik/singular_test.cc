@@ -1,8 +1,8 @@
 #include "core/ik/singular.h"
 
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "core/kinematics/kinematics.h"
 #include "tests/ik/test_robot.h"

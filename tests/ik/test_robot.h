@@ -15,8 +15,8 @@ inline robot::RobotModel Skeleton() {
   return *m;
 }
 
-inline Eigen::VectorXd Q(double x, double z, double pitch, double knee, double hip,
-                         double shoulder, double elbow) {
+inline Eigen::VectorXd Q(double x, double z, double pitch, double knee, double hip, double shoulder,
+                         double elbow) {
   Eigen::VectorXd q(7);
   q << x, z, pitch, knee, hip, shoulder, elbow;
   return q;
@@ -28,7 +28,9 @@ inline geometry::Surface Surface(const std::string& json) {
   return *s;
 }
 
-inline geometry::Surface FlatGround() { return Surface(R"({"name": "flat", "loops": [{"profile": [[-5, 0], [5, 0]]}]})"); }
+inline geometry::Surface FlatGround() {
+  return Surface(R"({"name": "flat", "loops": [{"profile": [[-5, 0], [5, 0]]}]})");
+}
 
 }  // namespace foothold::ik::testing
 

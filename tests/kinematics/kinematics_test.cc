@@ -1,9 +1,9 @@
 #include "core/kinematics/kinematics.h"
 
+#include <gtest/gtest.h>
+
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/robot/skeleton5.h"
 #include "core/robot/urdf_import.h"
@@ -85,7 +85,8 @@ TEST(Kinematics, JacobiansMatchFiniteDifferences) {
         Eigen::VectorXd qp = q, qm = q;
         qp[i] += h;
         qm[i] -= h;
-        const Vec2 fd = (Kinematics(m, qp).ContactPosition(c) - Kinematics(m, qm).ContactPosition(c)) / (2 * h);
+        const Vec2 fd =
+            (Kinematics(m, qp).ContactPosition(c) - Kinematics(m, qm).ContactPosition(c)) / (2 * h);
         EXPECT_NEAR((J.col(i) - fd).norm(), 0.0, 1e-8) << "contact " << c << " dof " << i;
       }
     }
@@ -95,7 +96,8 @@ TEST(Kinematics, JacobiansMatchFiniteDifferences) {
       Eigen::VectorXd qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;
-      const Vec2 fd = (Kinematics(m, qp).CenterOfMass() - Kinematics(m, qm).CenterOfMass()) / (2 * h);
+      const Vec2 fd =
+          (Kinematics(m, qp).CenterOfMass() - Kinematics(m, qm).CenterOfMass()) / (2 * h);
       EXPECT_NEAR((Jc.col(i) - fd).norm(), 0.0, 1e-8) << "com dof " << i;
       const double gfd = (Potential(m, qp) - Potential(m, qm)) / (2 * h);
       EXPECT_NEAR(G[i], gfd, 1e-6) << "gravity dof " << i;
@@ -121,7 +123,8 @@ TEST(Kinematics, GravityShiftRateIsTheGravityOfHorizontallyDisplacedMasses) {
         // World (delta, 0) in link i's frame.
         links[i].com += Vec2(f.cos * delta, -f.sin * delta);
       }
-      auto shifted = robot::MakeRobotModel(m.name(), links, m.joints(), m.contacts(), m.default_friction());
+      auto shifted =
+          robot::MakeRobotModel(m.name(), links, m.joints(), m.contacts(), m.default_friction());
       ASSERT_TRUE(shifted.ok()) << shifted.status();
       const Kinematics ks(*shifted, q);
       EXPECT_NEAR((ks.CenterOfMass() - k.CenterOfMass() - Vec2(delta, 0)).norm(), 0.0, 1e-12);
@@ -147,7 +150,8 @@ TEST(Kinematics, ClockwiseJointsAndOffsetsMatchFiniteDifferences) {
     <joint name="j2" type="continuous"><parent link="b"/><child link="c"/>
       <origin xyz="0 0 0.6" rpy="0 -0.7 0"/><axis xyz="0 -1 0"/>
       <limit effort="10" velocity="1"/></joint></robot>)";
-  auto m = robot::ParseRobot(urdf, R"({"contacts": [{"name": "t", "link": "c", "position": [0.2, 0.3]}]})");
+  auto m = robot::ParseRobot(
+      urdf, R"({"contacts": [{"name": "t", "link": "c", "position": [0.2, 0.3]}]})");
   ASSERT_TRUE(m.ok()) << m.status();
   std::mt19937_64 rng(11);
   const double h = 1e-6;
@@ -160,7 +164,8 @@ TEST(Kinematics, ClockwiseJointsAndOffsetsMatchFiniteDifferences) {
       Eigen::VectorXd qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;
-      const Vec2 fd = (Kinematics(*m, qp).ContactPosition(0) - Kinematics(*m, qm).ContactPosition(0)) / (2 * h);
+      const Vec2 fd =
+          (Kinematics(*m, qp).ContactPosition(0) - Kinematics(*m, qm).ContactPosition(0)) / (2 * h);
       EXPECT_NEAR((J.col(i) - fd).norm(), 0.0, 1e-8);
       EXPECT_NEAR(G[i], (Potential(*m, qp) - Potential(*m, qm)) / (2 * h), 1e-6);
     }

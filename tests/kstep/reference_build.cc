@@ -76,8 +76,7 @@ int32_t Gallop(const std::vector<double>& values, int32_t from, int32_t end, Pre
 
 class Arrivals {
  public:
-  Arrivals(const BounceLimits& bounce, const TrajectorySet& set,
-           const std::vector<int32_t>& rank) {
+  Arrivals(const BounceLimits& bounce, const TrajectorySet& set, const std::vector<int32_t>& rank) {
     const int n = set.num_points();
     const int32_t size = set.size();
     begin_.assign(n + 1, 0);
@@ -317,8 +316,8 @@ absl::StatusOr<ReferenceMap> BuildReference(const geometry::Surface& surface,
     const Trajectory& t = set.trajectories[id];
     out.best_successor[id] = -1;
     if (t.k <= 0) continue;
-    const double angle = DirectionAngle(prepared.points[t.to].position -
-                                        prepared.points[t.from].position);
+    const double angle =
+        DirectionAngle(prepared.points[t.to].position - prepared.points[t.from].position);
     out.best_successor[id] = successors.Best(t.to, ArrivalWindow(prepared.bounce, t, angle));
   }
   out.trajectories = std::move(set.trajectories);

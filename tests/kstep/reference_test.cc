@@ -43,16 +43,18 @@ geometry::Surface WavyRoom() {
                                 0.3 + 0.5 * std::sin(a));
   }
   return testing::ParseOrDie(R"({"name": "wavy", "theta_max_deg": 12, "loops": [
-      {"polygon": [)" + room + R"(], "free": "inside"},
-      {"polygon": [)" + obstacle + R"(], "free": "outside", "theta_max_deg": 25},
+      {"polygon": [)" + room +
+                             R"(], "free": "inside"},
+      {"polygon": [)" + obstacle +
+                             R"(], "free": "outside", "theta_max_deg": 25},
       {"circle": {"center": [2.2, -0.4], "radius": 0.6}, "free": "outside"}]})");
 }
 
 std::vector<Instance> Instances() {
   std::vector<Instance> out;
   for (double ds : {1.0, 0.5, 0.25, 0.1}) {
-    out.push_back({"thesis ds=" + std::to_string(ds), testing::ThesisRoom(),
-                   testing::ThesisParams(ds)});
+    out.push_back(
+        {"thesis ds=" + std::to_string(ds), testing::ThesisRoom(), testing::ThesisParams(ds)});
   }
   MapParams narrow = testing::ThesisParams(0.3);
   narrow.theta_max_rad = 4.0 * kPi / 180.0;
@@ -110,8 +112,8 @@ void ExpectSameStages(const Instance& instance, int threads) {
     ASSERT_EQ(links.arrival_position[slot], static_cast<int32_t>(x));
     ASSERT_TRUE(SameBits(links.arrival_angle[slot], set.by_angle_value[x]));
   }
-  absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
-      d.points, d.bounce, instance.params.goal, set, links, team, progress, 0, 1);
+  absl::StatusOr<AssignmentResult> assignment =
+      AssignKSteps(d.points, d.bounce, instance.params.goal, set, links, team, progress, 0, 1);
   ASSERT_TRUE(assignment.ok()) << assignment.status();
   EXPECT_EQ(assignment->k_max, ref->k_max);
   EXPECT_EQ(assignment->num_unreachable, ref->num_unreachable);

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <iostream>
+#include <random>
 #include <thread>
 
 #include "core/kstep/angles.h"
@@ -133,7 +133,8 @@ void ExpectSameAsFirstKind(const geometry::Surface& surface, const kstep::MapPar
     ASSERT_EQ(a.to, b.to);
     ASSERT_EQ(a.k, b.k) << "trajectory " << id;
     ASSERT_EQ(a.cost_to_go, static_cast<float>(b.cost_to_go)) << "trajectory " << id;
-    ASSERT_EQ(first->BestSuccessor(static_cast<int>(id)), second.BestSuccessor(static_cast<int>(id)))
+    ASSERT_EQ(first->BestSuccessor(static_cast<int>(id)),
+              second.BestSuccessor(static_cast<int>(id)))
         << "trajectory " << id;
   }
   int feasible = 0;
@@ -247,9 +248,7 @@ TEST(Gravity, SerializeRoundTripsAndBadBlobsAreErrors) {
 }
 
 TEST(Gravity, BadParametersNameTheField) {
-  auto message = [](MapParams p) {
-    return std::string(Map::Check(ThesisRoom(), p).message());
-  };
+  auto message = [](MapParams p) { return std::string(Map::Check(ThesisRoom(), p).message()); };
   MapParams p = GravityParams(0.5, 4);
   EXPECT_TRUE(Map::Check(ThesisRoom(), p).ok());
   p.speed_min = NAN;
@@ -281,7 +280,8 @@ TEST(Gravity, PlansFromManyThreadsAgree) {
   const Map map = BuildOrDie(ThesisRoom(), GravityParams(0.5, 4));
   const auto starts = RandomStarts(ThesisRoom(), 40, 4.0, 10.0, 5);
   std::vector<double> times(starts.size());
-  for (size_t i = 0; i < starts.size(); ++i) times[i] = map.PlanFrom(starts[i].first, starts[i].second)->time;
+  for (size_t i = 0; i < starts.size(); ++i)
+    times[i] = map.PlanFrom(starts[i].first, starts[i].second)->time;
   std::vector<std::thread> threads;
   std::atomic<int> mismatches{0};
   for (int t = 0; t < 4; ++t) {

@@ -19,8 +19,11 @@ struct State {
 // One classical RK4 step of x' = v, v' = g.
 State Rk4Step(const State& s, const Vec2& g, double h) {
   auto f = [&](const State& y) { return State{y.v, g}; };
-  auto add = [](const State& y, const State& k, double a) { return State{y.x + a * k.x, y.v + a * k.v}; };
-  const State k1 = f(s), k2 = f(add(s, k1, h / 2)), k3 = f(add(s, k2, h / 2)), k4 = f(add(s, k3, h));
+  auto add = [](const State& y, const State& k, double a) {
+    return State{y.x + a * k.x, y.v + a * k.v};
+  };
+  const State k1 = f(s), k2 = f(add(s, k1, h / 2)), k3 = f(add(s, k2, h / 2)),
+              k4 = f(add(s, k3, h));
   return State{s.x + h / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
                s.v + h / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v)};
 }
@@ -69,8 +72,7 @@ OdeFlight Integrate(const geometry::Surface& surface, const MapParams& params, c
     const State next = Rk4Step(s, g, h);
     const double t1 = t0 + h;
     if (out.goal_time < 0.0 && goal(next.x) <= 0.0) out.goal_time = Locate(s, t0, t1, g, goal);
-    if (out.contact_time < 0.0 && t1 > ignore && clearance(next.x) < 0.0 &&
-        clearance(s.x) >= 0.0) {
+    if (out.contact_time < 0.0 && t1 > ignore && clearance(next.x) < 0.0 && clearance(s.x) >= 0.0) {
       out.contact_time = Locate(s, t0, t1, g, [&](const Vec2& x) { return clearance(x); });
     }
     const double end_speed = std::max(next.v.norm(), 1e-9);
@@ -103,8 +105,8 @@ double AngleBetween(const Vec2& a, const Vec2& b) {
   return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
 }
 
-std::string CheckContact(const Map& map, const Vec2& where, const Vec2& arrival,
-                         const Vec2& launch, int index) {
+std::string CheckContact(const Map& map, const Vec2& where, const Vec2& arrival, const Vec2& launch,
+                         int index) {
   const MapParams& p = map.params();
   const Vec2 n = NormalAt(map, where);
   const Vec2 reflected = arrival - 2.0 * arrival.dot(n) * n;
@@ -122,17 +124,19 @@ std::string CheckContact(const Map& map, const Vec2& where, const Vec2& arrival,
   for (int b = 0; b < p.speed_bins; ++b) {
     on_bin = on_bin || std::abs(launch.norm() - map.speed(b)) <= 1e-9 * (1.0 + map.speed(b));
   }
-  if (!on_bin) return absl::StrFormat("contact %d launches at %g, not a bin speed", index, launch.norm());
+  if (!on_bin)
+    return absl::StrFormat("contact %d launches at %g, not a bin speed", index, launch.norm());
   if (launch.dot(n) <= 0.0) return absl::StrFormat("contact %d launches into the wall", index);
   if (std::abs(map.surface().SignedDistance(where)) > 1e-7) {
-    return absl::StrFormat("contact %d at (%g, %g) is not on the surface", index, where.x(), where.y());
+    return absl::StrFormat("contact %d at (%g, %g) is not on the surface", index, where.x(),
+                           where.y());
   }
   return "";
 }
 
 std::string CheckFlight(const Map& map, const Flight& f, bool last, int index) {
-  const OdeFlight ode = Integrate(map.surface(), map.params(), f.from, f.launch_velocity,
-                                  f.duration);
+  const OdeFlight ode =
+      Integrate(map.surface(), map.params(), f.from, f.launch_velocity, f.duration);
   const double scale = 1.0 + f.launch_velocity.norm() * f.duration;
   if ((ode.end - f.to).norm() > 1e-6 * scale) {
     return absl::StrFormat("flight %d ends at (%.9g, %.9g) by RK4, the plan says (%.9g, %.9g)",
@@ -198,15 +202,15 @@ std::string CheckTrajectoryByOde(const Map& map, int id) {
   if (std::abs(t.launch_velocity.norm() - map.speed(t.speed_bin)) > 1e-9 * map.speed(t.speed_bin)) {
     return absl::StrFormat("trajectory %d launches off its bin speed", id);
   }
-  const OdeFlight ode = Integrate(map.surface(), map.params(), from, t.launch_velocity,
-                                  t.flight_time);
+  const OdeFlight ode =
+      Integrate(map.surface(), map.params(), from, t.launch_velocity, t.flight_time);
   if ((ode.end - to).norm() > 1e-6) return absl::StrFormat("trajectory %d misses its target", id);
   if ((ode.end_velocity - t.arrival_velocity).norm() > 1e-6 * (1.0 + t.arrival_velocity.norm())) {
     return absl::StrFormat("trajectory %d arrives with another velocity by RK4", id);
   }
   if (ode.contact_time >= 0.0 && ode.contact_time < t.flight_time - 1e-6) {
-    return absl::StrFormat("trajectory %d leaves free space at %.9g of %.9g", id,
-                           ode.contact_time, t.flight_time);
+    return absl::StrFormat("trajectory %d leaves free space at %.9g of %.9g", id, ode.contact_time,
+                           t.flight_time);
   }
   if (ode.min_clearance < -1e-9) return absl::StrFormat("trajectory %d penetrates", id);
   const bool meets_goal = ode.goal_time >= 0.0 && ode.goal_time <= t.flight_time;

@@ -52,11 +52,13 @@ TEST(BuildCheck, EveryParameterHasARange) {
     EXPECT_FALSE(s.ok()) << mention;
     EXPECT_THAT(std::string(s.message()), HasSubstr(mention));
   };
-  refused([](RecoveryBuildParams& p) { p.sampling.step = 1e-9; }, "lattice step (m) must be in [0.001, 10]");
+  refused([](RecoveryBuildParams& p) { p.sampling.step = 1e-9; },
+          "lattice step (m) must be in [0.001, 10]");
   refused([](RecoveryBuildParams& p) { p.sampling.step = 1e300; }, "lattice step");
   refused([](RecoveryBuildParams& p) { p.reach.resolution = 0; }, "reach.resolution");
   refused([](RecoveryBuildParams& p) { p.select.per_sample = 100000; }, "select.per_sample");
-  refused([](RecoveryBuildParams& p) { p.select.random_candidates = -1; }, "select.random_candidates");
+  refused([](RecoveryBuildParams& p) { p.select.random_candidates = -1; },
+          "select.random_candidates");
   refused([](RecoveryBuildParams& p) { p.transition_links = 1 << 30; }, "transition_links");
   refused([](RecoveryBuildParams& p) { p.build_limits = Eigen::VectorXd::Ones(2); },
           "build limits: expected 4 values, got 2");

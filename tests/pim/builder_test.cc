@@ -1,8 +1,8 @@
 #include "core/pim/builder.h"
 
-#include <atomic>
-
 #include <gtest/gtest.h>
+
+#include <atomic>
 
 #include "tests/pim/test_data.h"
 
@@ -51,7 +51,8 @@ TEST(Builder, ReportsProgressAndCanBeCancelled) {
   options.progress = [&](double f, const std::string&) {
     if (f > 0.1) cancel = true;
   };
-  EXPECT_EQ(BuildRoadmap(model, flat, params, options).status().code(), absl::StatusCode::kCancelled);
+  EXPECT_EQ(BuildRoadmap(model, flat, params, options).status().code(),
+            absl::StatusCode::kCancelled);
 }
 
 }  // namespace

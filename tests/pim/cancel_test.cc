@@ -46,7 +46,8 @@ double CancelLatency(const robot::RobotModel& model, std::chrono::milliseconds a
   std::atomic<bool> cancel{false};
   RecoveryBuildOptions options;
   options.cancel = &cancel;
-  auto build = std::async(std::launch::async, [&] { return BuildRoadmap(model, flat, params, options); });
+  auto build =
+      std::async(std::launch::async, [&] { return BuildRoadmap(model, flat, params, options); });
   if (build.wait_for(after) == std::future_status::ready) {
     ADD_FAILURE() << "the build ended before the cancel at " << after.count() << " ms";
     return 0.0;
@@ -54,7 +55,8 @@ double CancelLatency(const robot::RobotModel& model, std::chrono::milliseconds a
   const auto t0 = std::chrono::steady_clock::now();
   cancel = true;
   absl::StatusOr<Roadmap> map = build.get();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(map.status().code(), absl::StatusCode::kCancelled) << map.status();
   return seconds;
 }
@@ -73,7 +75,8 @@ TEST(BuildCancel, TheMostContactsStopWithinASecond) {
   const robot::RobotModel many = Chain(12, robot::kMaxContacts);
   for (int ms : {50, 1500}) {
     const double s = CancelLatency(many, std::chrono::milliseconds(ms));
-    std::cout << "12 joints, 16 contacts, cancelled at " << ms << " ms: stopped in " << s * 1e3 << " ms\n";
+    std::cout << "12 joints, 16 contacts, cancelled at " << ms << " ms: stopped in " << s * 1e3
+              << " ms\n";
     EXPECT_LT(s, 1.0);
   }
 }
@@ -112,11 +115,14 @@ TEST(BuildEstimate, AnswersFastOnTheBiggestRobot) {
   const geometry::Surface flat = LoadGround("flat");
   RecoveryBuildParams params;
   params.sampling.step = 0.05;
-  for (const auto& [bytes, seconds] : {std::pair{std::size_t{2} << 30, 3600.0}, std::pair{std::size_t{0}, 3600.0}}) {
+  for (const auto& [bytes, seconds] :
+       {std::pair{std::size_t{2} << 30, 3600.0}, std::pair{std::size_t{0}, 3600.0}}) {
     const auto t0 = std::chrono::steady_clock::now();
     const absl::Status s = CheckBuildSize(many, flat, params, bytes, seconds);
-    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << "32 joints, 16 contacts, step 0.05: refused in " << took * 1e3 << " ms: " << s.message() << "\n";
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "32 joints, 16 contacts, step 0.05: refused in " << took * 1e3
+              << " ms: " << s.message() << "\n";
     EXPECT_EQ(s.code(), absl::StatusCode::kResourceExhausted);
     EXPECT_LT(took, 1.0);
   }
@@ -148,7 +154,8 @@ TEST(BuildEstimate, CoversTheJointCount) {
   EXPECT_LT(large.seconds, 10 * 93.0);
   EXPECT_TRUE(CheckBuildSize(LoadSkeleton5(), flat, params, std::size_t{2} << 30, 3600).ok());
   params.sampling.step = 0.05;
-  const absl::Status refused = CheckBuildSize(Chain(32, 7), flat, params, std::size_t{1} << 40, 3600);
+  const absl::Status refused =
+      CheckBuildSize(Chain(32, 7), flat, params, std::size_t{1} << 40, 3600);
   EXPECT_EQ(refused.code(), absl::StatusCode::kResourceExhausted);
   EXPECT_THAT(std::string(refused.message()), ::testing::HasSubstr("32-joint robot 'chain'"));
   EXPECT_THAT(std::string(refused.message()), ::testing::HasSubstr("over the 60 minute limit"));

@@ -1,9 +1,9 @@
 // StaticsProblem::MinimumTorque checked against bisection on FeasibleUnderLimits, which it must
 // agree with by definition, on random skeleton5 poses on flat ground.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/kinematics/kinematics.h"
 #include "core/robot/skeleton5.h"
@@ -39,7 +39,8 @@ TEST(MinimumTorque, AgreesWithBisectionOnFeasibility) {
     }
     const StaticsProblem problem(k, contacts);
     const int joint = static_cast<int>(unit(rng) * model->num_joints());
-    Eigen::VectorXd limits = Eigen::VectorXd::Constant(model->num_joints(), 10.0 + 90.0 * unit(rng));
+    Eigen::VectorXd limits =
+        Eigen::VectorXd::Constant(model->num_joints(), 10.0 + 90.0 * unit(rng));
     const double need = problem.MinimumTorque(joint, limits);
     const double need_clp = problem.MinimumTorque(joint, limits, LpBackend::kClp);
     if (std::isinf(need)) {

@@ -1,11 +1,11 @@
 #include "tests/pim/plan_checker.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/ik/penetration.h"
 #include "core/kinematics/kinematics.h"
@@ -17,7 +17,8 @@ namespace foothold::pim {
 namespace {
 
 // The most any named point moves between two poses (the checker's own Travel).
-double Travel(const kinematics::NamedPoints& points, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+double Travel(const kinematics::NamedPoints& points, const Eigen::VectorXd& a,
+              const Eigen::VectorXd& b) {
   const std::vector<Eigen::Vector2d> pa = points.Positions(a), pb = points.Positions(b);
   double most = 0.0;
   for (std::size_t i = 0; i < pa.size(); ++i) most = std::max(most, (pa[i] - pb[i]).norm());
@@ -37,11 +38,13 @@ void ExpectStaticEquation(const robot::RobotModel& model, const geometry::Surfac
     EXPECT_LT((p.position - k.ContactPosition(w.contacts[c])).norm(), 1e-6) << "waypoint " << i;
     const double fn = w.forces[c].dot(p.normal), ft = w.forces[c].dot(p.tangent);
     EXPECT_GE(fn, -1e-6) << "waypoint " << i << ": the ground pulls";
-    EXPECT_LE(std::abs(ft), ground.friction(p.loop) * fn + 1e-6) << "waypoint " << i << ": outside the cone";
+    EXPECT_LE(std::abs(ft), ground.friction(p.loop) * fn + 1e-6)
+        << "waypoint " << i << ": outside the cone";
   }
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-6) << "waypoint " << i << " is not in equilibrium";
   for (int j = 0; j < model.num_joints(); ++j) {
-    EXPECT_LE(std::abs(w.torque[j]), limits[j] * (1 + 1e-9) + 1e-9) << "waypoint " << i << " joint " << j;
+    EXPECT_LE(std::abs(w.torque[j]), limits[j] * (1 + 1e-9) + 1e-9)
+        << "waypoint " << i << " joint " << j;
   }
   std::vector<int> touching;
   for (int c = 0; c < model.num_contacts(); ++c) {
@@ -56,7 +59,8 @@ void ExpectStanding(const robot::RobotModel& model, const geometry::Surface& gro
   const StandingGoal& s = claims.standing;
   const kinematics::Kinematics k(model, last.q);
   EXPECT_EQ(last.state, s.feet) << "the plan does not end on the feet alone";
-  EXPECT_LE(std::abs(std::remainder(k.link_frame(s.upright_link).angle - s.upright_angle, 2 * std::numbers::pi)),
+  EXPECT_LE(std::abs(std::remainder(k.link_frame(s.upright_link).angle - s.upright_angle,
+                                    2 * std::numbers::pi)),
             s.upright_tolerance + 1e-12);
   EXPECT_GE(ground.SignedDistance(k.ContactPosition(s.height_point)), s.min_height);
   double lo = INFINITY, hi = -INFINITY;
@@ -65,8 +69,10 @@ void ExpectStanding(const robot::RobotModel& model, const geometry::Surface& gro
     hi = std::max(hi, k.ContactPosition(c).x());
   }
   const double com = k.CenterOfMass().x();
-  EXPECT_GE(com - lo, claims.margin - 1e-9) << "the centre of mass is not inside the feet by the margin";
-  EXPECT_GE(hi - com, claims.margin - 1e-9) << "the centre of mass is not inside the feet by the margin";
+  EXPECT_GE(com - lo, claims.margin - 1e-9)
+      << "the centre of mass is not inside the feet by the margin";
+  EXPECT_GE(hi - com, claims.margin - 1e-9)
+      << "the centre of mass is not inside the feet by the margin";
 }
 
 }  // namespace
@@ -79,13 +85,14 @@ bool HoldsDisplaced(const robot::RobotModel& model, const geometry::Surface& gro
     const kinematics::Frame& f = k.link_frame(i);
     links[i].com += Eigen::Vector2d(f.cos * shift, -f.sin * shift);  // world (shift, 0) in link i
   }
-  absl::StatusOr<robot::RobotModel> displaced =
-      robot::MakeRobotModel(model.name(), links, model.joints(), model.contacts(), model.default_friction());
+  absl::StatusOr<robot::RobotModel> displaced = robot::MakeRobotModel(
+      model.name(), links, model.joints(), model.contacts(), model.default_friction());
   EXPECT_TRUE(displaced.ok()) << displaced.status();
   if (!displaced.ok()) return false;
   const kinematics::Kinematics kd(*displaced, w.q);
   std::vector<statics::ActiveContact> contacts = statics::ContactsOnSurface(kd, ground, w.contacts);
-  for (statics::ActiveContact& c : contacts) c.slide = Has(w.slide.contacts, c.contact) ? w.slide.direction : 0;
+  for (statics::ActiveContact& c : contacts)
+    c.slide = Has(w.slide.contacts, c.contact) ? w.slide.direction : 0;
   statics::EquilibriumOptions clp;
   clp.backend = statics::LpBackend::kClp;
   return statics::CheckEquilibrium(kd, contacts, limits, clp).feasible;
@@ -105,14 +112,18 @@ void ExpectValidPlan(const RecoveryPlan& plan, const robot::RobotModel& model,
     ExpectStaticEquation(model, ground, w, claims.limits, i);
     // Kept with the margin (a little less than claimed would be rounding, not a margin).
     const double m = claims.margin * (1 - 1e-6);
-    EXPECT_GE(w.margin, claims.margin - 1e-9) << "waypoint " << i << " reports less than the margin";
+    EXPECT_GE(w.margin, claims.margin - 1e-9)
+        << "waypoint " << i << " reports less than the margin";
     if (claims.margin > 0.0) {
-      EXPECT_TRUE(HoldsDisplaced(model, ground, w, claims.limits, +m)) << "waypoint " << i << " tips forward";
-      EXPECT_TRUE(HoldsDisplaced(model, ground, w, claims.limits, -m)) << "waypoint " << i << " tips back";
+      EXPECT_TRUE(HoldsDisplaced(model, ground, w, claims.limits, +m))
+          << "waypoint " << i << " tips forward";
+      EXPECT_TRUE(HoldsDisplaced(model, ground, w, claims.limits, -m))
+          << "waypoint " << i << " tips back";
     }
     if (i == 0) continue;
     const Waypoint& prev = plan.waypoints[i - 1];
-    EXPECT_TRUE(prev.state != w.state || (prev.q - w.q).norm() > 0.0) << "waypoint " << i << " repeats the one before";
+    EXPECT_TRUE(prev.state != w.state || (prev.q - w.q).norm() > 0.0)
+        << "waypoint " << i << " repeats the one before";
     if (prev.state == w.state) {
       EXPECT_LE(Travel(points, prev.q, w.q), claims.resolution * (1 + 1e-9)) << "waypoint " << i;
     } else {

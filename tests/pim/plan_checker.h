@@ -16,10 +16,10 @@
 namespace foothold::pim {
 
 struct PlanClaims {
-  Eigen::VectorXd limits;      // the query's torque limits
-  double resolution = 0.02;    // m
-  double margin = 0.0;         // the stability margin every waypoint must hold, m
-  StandingGoal standing;       // the end pose (support_margin is taken from `margin`)
+  Eigen::VectorXd limits;    // the query's torque limits
+  double resolution = 0.02;  // m
+  double margin = 0.0;       // the stability margin every waypoint must hold, m
+  StandingGoal standing;     // the end pose (support_margin is taken from `margin`)
 };
 
 // GoogleTest expectations on `plan` from `start` (the pose asked, before settling: the plan's

@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
     std::cout << standing.status() << "\n";
   } else {
     std::cout << "standing: upright link " << model.links()[standing->upright_link].name << " at "
-              << standing->upright_angle << " rad, " << model.contacts()[standing->height_point].name
-              << " at least " << standing->min_height << " m high\n";
+              << standing->upright_angle << " rad, "
+              << model.contacts()[standing->height_point].name << " at least "
+              << standing->min_height << " m high\n";
   }
   const absl::StatusOr<Eigen::VectorXd> q = pim::NamedPose(model, ground, argv[1]);
   if (!q.ok()) {
@@ -35,12 +36,13 @@ int main(int argc, char** argv) {
   std::cout << "q = [" << q->transpose() << "]\n";
   const kinematics::Kinematics k(model, *q);
   for (int c = 0; c < model.num_contacts(); ++c) {
-    std::cout << "  " << model.contacts()[c].name << " at (" << k.ContactPosition(c).transpose() << "), "
-              << ground.SignedDistance(k.ContactPosition(c)) << " m above the ground\n";
+    std::cout << "  " << model.contacts()[c].name << " at (" << k.ContactPosition(c).transpose()
+              << "), " << ground.SignedDistance(k.ContactPosition(c)) << " m above the ground\n";
   }
   const pim::PoseChecker poses(model, ground, model.torque_limits());
   const pim::ContactState touching = poses.Touching(*q);
   std::string why;
-  std::cout << (poses.Feasible(*q, touching, {}, nullptr, &why) ? "rests" : "does not rest: " + why) << "\n";
+  std::cout << (poses.Feasible(*q, touching, {}, nullptr, &why) ? "rests" : "does not rest: " + why)
+            << "\n";
   return 0;
 }

@@ -2,10 +2,10 @@
 // field, answered on the shared step-0.3 flat map; a "no path" names the joints that block it.
 #include "core/pim/recovery_query.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/pim/named_poses.h"
 #include "tests/pim/test_data.h"
@@ -58,7 +58,8 @@ TEST_F(RecoveryQueryTest, ANoPathNamesTheJointsThatBlockIt) {
   EXPECT_EQ(a->plan.failure, Failure::kNoPath);
   ASSERT_EQ(a->blocking_joints.size(), 1u);
   EXPECT_EQ(a->blocking_joints[0], 1);
-  EXPECT_NE(a->plan.reason.find("with hip at the build limit it would plan"), std::string::npos) << a->plan.reason;
+  EXPECT_NE(a->plan.reason.find("with hip at the build limit it would plan"), std::string::npos)
+      << a->plan.reason;
 }
 
 TEST_F(RecoveryQueryTest, EveryBadFieldIsNamed) {

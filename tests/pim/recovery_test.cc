@@ -2,27 +2,27 @@
 // uses only kinematics (plan_checker.h): the static equation with the plan's own torques and
 // forces, friction cones, torque limits, contacts on the ground, no penetration, one contact
 // change at a time, the stated resolution and the stability margin.
-#include <algorithm>
+#include <gtest/gtest.h>
 #include <time.h>
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <iostream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/ik/ik.h"
 #include "core/ik/penetration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/pim/builder.h"
 #include "core/pim/frontier.h"
-#include "core/pim/pose_check.h"
 #include "core/pim/named_poses.h"
+#include "core/pim/pose_check.h"
 #include "core/pim/query.h"
 #include "core/pim/standing.h"
 #include "tests/pim/plan_checker.h"
@@ -57,7 +57,8 @@ TEST(NamedPoses, EveryRobotLiesOnFlatInclinedAndCurvedGround) {
         ASSERT_TRUE(q.ok()) << robot << " " << ground << " " << name << ": " << q.status();
         const ContactState touching = poses.Touching(*q);
         int missing = 0;
-        for (const std::string& c : lying_on.at(name)) missing += !Has(touching, *model.FindContact(c));
+        for (const std::string& c : lying_on.at(name))
+          missing += !Has(touching, *model.FindContact(c));
         // A curved ground may leave inner contacts off the ground (the knee cannot bend into a
         // valley, the arm lies along the body instead of overhead); straight ones none.
         EXPECT_LE(missing, ground == "curved" ? 3 : 0) << robot << " " << ground << " " << name;
@@ -66,7 +67,8 @@ TEST(NamedPoses, EveryRobotLiesOnFlatInclinedAndCurvedGround) {
     }
   }
   const robot::RobotModel model = LoadSkeleton5();
-  EXPECT_EQ(NamedPose(model, LoadGround("flat"), "sideways").status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(NamedPose(model, LoadGround("flat"), "sideways").status().code(),
+            absl::StatusCode::kInvalidArgument);
   // A planar robot has no side to lie on: a clear error that names the nearest pose it has.
   const absl::Status side = NamedPose(model, LoadGround("flat"), "side").status();
   EXPECT_EQ(side.code(), absl::StatusCode::kInvalidArgument);
@@ -113,8 +115,9 @@ TEST(NamedPoses, AnyChainHasAStandingGoalAndFallenPoses) {
 
 // The independent checker (plan_checker.h) with the standing goal of skeleton5 and the map's
 // default stability margin.
-void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model, const geometry::Surface& ground,
-               const Eigen::VectorXd& start, const Eigen::VectorXd& limits, double resolution,
+void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model,
+               const geometry::Surface& ground, const Eigen::VectorXd& start,
+               const Eigen::VectorXd& limits, double resolution,
                double upright_tolerance = 10.0 * std::numbers::pi / 180.0,
                double margin = statics::kDefaultMargin) {
   PlanClaims claims;
@@ -134,10 +137,12 @@ class RecoveryOnFlat : public ::testing::Test {
     flat_ = &world.ground;
     map_ = &world.map;
   }
-  absl::StatusOr<RecoveryPlan> Plan(const Eigen::VectorXd& start, const Eigen::VectorXd& limits) const {
+  absl::StatusOr<RecoveryPlan> Plan(const Eigen::VectorXd& start,
+                                    const Eigen::VectorXd& limits) const {
     QueryParams q;
     q.limits = limits;
-    return RecoveryPlanner(*map_, *model_, *flat_).Plan(start, std::nullopt, *StandingFor(*model_), q);
+    return RecoveryPlanner(*map_, *model_, *flat_)
+        .Plan(start, std::nullopt, *StandingFor(*model_), q);
   }
   const robot::RobotModel* model_ = nullptr;
   const geometry::Surface* flat_ = nullptr;
@@ -166,7 +171,8 @@ TEST_F(RecoveryOnFlat, TooWeakToStandIsAnAnswerWithAReason) {
   const Eigen::VectorXd prone = Prone(*model_, *flat_);
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<RecoveryPlan> plan = Plan(prone, Eigen::VectorXd::Constant(4, 5.0));
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(plan.ok()) << plan.status();
   EXPECT_FALSE(plan->feasible);
   EXPECT_NE(plan->failure, Failure::kNone);
@@ -181,8 +187,8 @@ TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAl
   const RecoveryPlanner planner(*map_, *model_, *flat_);
   const StandingGoal standing = *StandingFor(*model_);
   const double tolerance = 0.0025;
-  absl::StatusOr<UniformFrontier> f =
-      FindUniformFrontier(planner, map_->info().build_limits, prone, std::nullopt, standing, {}, tolerance);
+  absl::StatusOr<UniformFrontier> f = FindUniformFrontier(planner, map_->info().build_limits, prone,
+                                                          std::nullopt, standing, {}, tolerance);
   ASSERT_TRUE(f.ok()) << f.status();
   ASSERT_TRUE(f->exists) << f->at.reason;
   // Well below the 100 Nm build limits, well above nothing (this robot must lift its torso).
@@ -220,8 +226,10 @@ TEST_F(RecoveryOnFlat, TheFrontierIsTheLowestUniformLimitAndTheBottleneckNeedsAl
   ASSERT_TRUE(damaged.ok()) << damaged.status();
   CheckPlan(*damaged, *model_, *flat_, prone, weak, 0.02);
   double elbow_peak = 0.0, elbow_peak_before = 0.0;
-  for (const Waypoint& w : damaged->waypoints) elbow_peak = std::max(elbow_peak, std::abs(w.torque[3]));
-  for (const Waypoint& w : f->at.waypoints) elbow_peak_before = std::max(elbow_peak_before, std::abs(w.torque[3]));
+  for (const Waypoint& w : damaged->waypoints)
+    elbow_peak = std::max(elbow_peak, std::abs(w.torque[3]));
+  for (const Waypoint& w : f->at.waypoints)
+    elbow_peak_before = std::max(elbow_peak_before, std::abs(w.torque[3]));
   EXPECT_LE(elbow_peak, weak[3] * (1 + 1e-9));
   EXPECT_LT(elbow_peak, elbow_peak_before);
 }
@@ -236,12 +244,13 @@ TEST_F(RecoveryOnFlat, BlockingJointsNameTheWeakMotorThatStopsIt) {
   absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
   ASSERT_TRUE(plan.ok());
   ASSERT_FALSE(plan->feasible);
-  absl::StatusOr<std::vector<int>> blocking =
-      BlockingJoints(planner, map_->info().build_limits, prone, std::nullopt, *StandingFor(*model_), q);
+  absl::StatusOr<std::vector<int>> blocking = BlockingJoints(
+      planner, map_->info().build_limits, prone, std::nullopt, *StandingFor(*model_), q);
   ASSERT_TRUE(blocking.ok()) << blocking.status();
   EXPECT_EQ(*blocking, std::vector<int>{1});
   q.limits = Eigen::VectorXd::Constant(4, 10.0);  // all weak: raising any one alone is not enough
-  blocking = BlockingJoints(planner, map_->info().build_limits, prone, std::nullopt, *StandingFor(*model_), q);
+  blocking = BlockingJoints(planner, map_->info().build_limits, prone, std::nullopt,
+                            *StandingFor(*model_), q);
   ASSERT_TRUE(blocking.ok());
   EXPECT_TRUE(blocking->empty());
 }
@@ -259,7 +268,8 @@ TEST_F(RecoveryOnFlat, CurledGetsUpAndSupineFindsNoPath) {
   ASSERT_TRUE(supine.ok()) << supine.status();
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<RecoveryPlan> none = Plan(*supine, limits);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(none.ok()) << none.status();
   EXPECT_FALSE(none->feasible);
   EXPECT_EQ(none->failure, Failure::kNoPath) << none->reason;
@@ -312,11 +322,13 @@ TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
   const Eigen::VectorXd prone = Prone(*model_, *flat_);
   Eigen::VectorXd nan = prone;
   nan[4] = std::nan("");
-  EXPECT_EQ(Plan(nan, Eigen::VectorXd::Constant(4, 100.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(Plan(nan, Eigen::VectorXd::Constant(4, 100.0)).status().code(),
+            absl::StatusCode::kInvalidArgument);
   absl::StatusOr<RecoveryPlan> above = Plan(prone, Eigen::VectorXd::Constant(4, 150.0));
   ASSERT_EQ(above.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(std::string(above.status().message()).find("knee"), std::string::npos);
-  EXPECT_EQ(Plan(prone, Eigen::VectorXd::Constant(3, 50.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(Plan(prone, Eigen::VectorXd::Constant(3, 50.0)).status().code(),
+            absl::StatusCode::kInvalidArgument);
   // Off the ground, the message says which way: floating, or sunk (not "nothing touches").
   Eigen::VectorXd floating = prone;
   floating[1] += 1.0;
@@ -335,7 +347,8 @@ TEST_F(RecoveryOnFlat, BadRequestsAreErrorsNamingTheField) {
 // the ground and kept only if it is a real resting pose (contacts down, in equilibrium, nothing
 // through the floor). The success rate is the share of them the planner gets up.
 TEST_F(RecoveryOnFlat, SuccessRateFromPerturbedProneStarts) {
-  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(*model_, *flat_, Prone(*model_, *flat_), 60, 2026);
+  const std::vector<Eigen::VectorXd> starts =
+      PerturbedProneStarts(*model_, *flat_, Prone(*model_, *flat_), 60, 2026);
   ASSERT_GE(starts.size(), 50u) << "could not make 50 resting poses";
   int planned = 0;
   for (const Eigen::VectorXd& start : starts) {
@@ -347,7 +360,8 @@ TEST_F(RecoveryOnFlat, SuccessRateFromPerturbedProneStarts) {
     }
   }
   const double rate = static_cast<double>(planned) / starts.size();
-  std::cout << "success rate from perturbed prone starts: " << planned << " / " << starts.size() << " = " << rate << "\n";
+  std::cout << "success rate from perturbed prone starts: " << planned << " / " << starts.size()
+            << " = " << rate << "\n";
   EXPECT_GE(rate, 0.9);  // measured: 60 of 60 on the step-0.3 map
 }
 
@@ -449,13 +463,16 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
     absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
     ASSERT_TRUE(plan.ok()) << plan.status();
     ASSERT_TRUE(plan->feasible) << pose << ": " << plan->reason;
-    CheckPlan(*plan, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance, 0.0);
+    CheckPlan(*plan, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance,
+              0.0);
     EXPECT_LT(TightestBeforeStanding(*plan), 0.001) << pose;
   }
   // A margin the map was not built for is refused, not approximated.
   QueryParams with_margin = q;
   with_margin.stability_margin = 0.02;
-  EXPECT_EQ(planner.Plan(Prone(world.model, world.ground), std::nullopt, standing, with_margin).status().code(),
+  EXPECT_EQ(planner.Plan(Prone(world.model, world.ground), std::nullopt, standing, with_margin)
+                .status()
+                .code(),
             absl::StatusCode::kInvalidArgument);
 
   const std::vector<Eigen::VectorXd> starts =
@@ -467,7 +484,8 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
     ASSERT_TRUE(p.ok()) << p.status();
     if (!p->feasible) continue;
     ++planned;
-    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance, 0.0);
+    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance,
+              0.0);
   }
   std::cout << "curved ground, margin 0, perturbed prone starts: " << planned << " of 40 planned\n";
   EXPECT_GE(planned, 28);
@@ -498,7 +516,8 @@ TEST(Recovery, SupineGetsUpWhenTheKneeFoldsTo170DegreesOnlyThroughAKnifeEdge) {
   ASSERT_TRUE(plan->feasible) << plan->reason;
   CheckPlan(*plan, model, flat, supine, q.limits, 0.02, 10.0 * std::numbers::pi / 180.0, 0.0);
   double deepest_knee = 0.0;
-  for (const Waypoint& w : plan->waypoints) deepest_knee = std::max(deepest_knee, w.q[robot::kBaseDofs]);
+  for (const Waypoint& w : plan->waypoints)
+    deepest_knee = std::max(deepest_knee, w.q[robot::kBaseDofs]);
   EXPECT_GT(deepest_knee, 150.0 * std::numbers::pi / 180.0);
   EXPECT_LT(TightestBeforeStanding(*plan), 1e-6);
 }

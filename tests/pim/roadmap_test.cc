@@ -1,13 +1,14 @@
 // Properties of a built recovery map that must hold whatever the sampling: determinism, a
 // faithful binary form, every edge re-verified independently, and sound torque-limit masks.
-#include <random>
+#include "core/pim/roadmap.h"
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "core/kinematics/kinematics.h"
 #include "core/pim/builder.h"
 #include "core/pim/pose_check.h"
-#include "core/pim/roadmap.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::pim {
@@ -108,7 +109,8 @@ TEST_F(SmallMap, EveryVertexAndEdgeReverifies) {
 // infeasible is infeasible, checked with the exact LP on random masks.
 TEST_F(SmallMap, MasksAreSound) {
   // The needs are what holding the map's build margin asks.
-  const PoseChecker poses(*model_, *flat_, map_->info().build_limits, map_->info().stability_margin);
+  const PoseChecker poses(*model_, *flat_, map_->info().build_limits,
+                          map_->info().stability_margin);
   ASSERT_GT(map_->info().stability_margin, 0.0);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

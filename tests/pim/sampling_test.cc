@@ -1,11 +1,11 @@
 #include "core/pim/sampling.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "core/geometry/surface_json.h"
 #include "core/robot/skeleton5.h"
@@ -47,7 +47,7 @@ TEST(ContactGeometry, RigidPairsOfSkeleton5) {
   EXPECT_NEAR(*g.RigidDistance(kHeel, kToe), 0.12, 1e-12);
   EXPECT_NEAR(*g.RigidDistance(kHeel, kKneeContact), 0.25, 1e-12);
   EXPECT_NEAR(*g.RigidDistance(kToe, kKneeContact), std::hypot(0.12, 0.25), 1e-12);
-  EXPECT_NEAR(*g.RigidDistance(kKneeContact, kHipContact), 0.25, 1e-12);   // the thigh
+  EXPECT_NEAR(*g.RigidDistance(kKneeContact, kHipContact), 0.25, 1e-12);     // the thigh
   EXPECT_NEAR(*g.RigidDistance(kHipContact, kShoulderContact), 0.5, 1e-12);  // the torso
   EXPECT_FALSE(g.RigidDistance(kHeel, kHipContact).has_value());
   EXPECT_NEAR(g.Reach(kHeel, kHandContact), 1.5, 1e-12);
@@ -62,7 +62,8 @@ TEST(Sampling, StraightProfilesAreTranslationInvariant) {
 
 TEST(Sampling, StandingOnFlatGroundIsOneSamplePerFootOrientation) {
   const geometry::Surface flat = LoadSurface("flat");
-  const std::vector<Sample> feet = SampleState(StateOf({kHeel, kToe}), ContactGeometry(Skeleton()), flat, {});
+  const std::vector<Sample> feet =
+      SampleState(StateOf({kHeel, kToe}), ContactGeometry(Skeleton()), flat, {});
   ASSERT_EQ(feet.size(), 2u);  // toe in front of or behind the heel
   for (const Sample& s : feet) {
     EXPECT_DOUBLE_EQ(s.s[0], 10.0);
@@ -73,9 +74,10 @@ TEST(Sampling, StandingOnFlatGroundIsOneSamplePerFootOrientation) {
 
 TEST(Sampling, LyingFlatIsSampledExactly) {
   // Supine: every joint point on the ground, links end to end: a chain of dependents.
-  const ContactState supine = StateOf({kHeel, kKneeContact, kHipContact, kShoulderContact,
-                                       kElbowContact, kHandContact});
-  const std::vector<Sample> samples = SampleState(supine, ContactGeometry(Skeleton()), LoadSurface("flat"), {});
+  const ContactState supine =
+      StateOf({kHeel, kKneeContact, kHipContact, kShoulderContact, kElbowContact, kHandContact});
+  const std::vector<Sample> samples =
+      SampleState(supine, ContactGeometry(Skeleton()), LoadSurface("flat"), {});
   bool stretched = false;
   for (const Sample& s : samples) {
     const double d = s.s[3] - s.s[0];  // shoulder from heel
@@ -101,13 +103,15 @@ TEST(Sampling, SampledContactsStayWithinReachOnTheLattice) {
   EXPECT_LE(samples.size(), 122u);
   const LatticeIndex index(samples);
   int with_two = 0;
-  for (int i = 0; i < static_cast<int>(samples.size()); ++i) with_two += index.Neighbours(i).size() == 2;
+  for (int i = 0; i < static_cast<int>(samples.size()); ++i)
+    with_two += index.Neighbours(i).size() == 2;
   EXPECT_GT(with_two, 90);
 }
 
 TEST(Sampling, CurvedProfileRunsTheAnchorOverTheLattice) {
   const geometry::Surface curved = LoadSurface("curved");
-  const std::vector<Sample> samples = SampleState(StateOf({kHeel, kToe}), ContactGeometry(Skeleton()), curved, {});
+  const std::vector<Sample> samples =
+      SampleState(StateOf({kHeel, kToe}), ContactGeometry(Skeleton()), curved, {});
   EXPECT_GT(samples.size(), 200u);
   for (const Sample& s : samples) {
     const Eigen::Vector2d a = curved.PointAt(s.s[0]).position, b = curved.PointAt(s.s[1]).position;
@@ -118,8 +122,9 @@ TEST(Sampling, CurvedProfileRunsTheAnchorOverTheLattice) {
 TEST(Sampling, StepDoublesWhenAStateWouldHaveTooManySamples) {
   SamplingParams params;
   params.max_per_state = 50;
-  const std::vector<Sample> samples = SampleState(StateOf({kHeel, kToe, kHandContact}), ContactGeometry(Skeleton()),
-                                                  LoadSurface("flat"), params);
+  const std::vector<Sample> samples =
+      SampleState(StateOf({kHeel, kToe, kHandContact}), ContactGeometry(Skeleton()),
+                  LoadSurface("flat"), params);
   ASSERT_FALSE(samples.empty());
   EXPECT_LE(samples.size(), 50u);
   EXPECT_DOUBLE_EQ(samples[0].step, 0.2);
@@ -154,7 +159,8 @@ TEST(Sampling, CountsOverAllStates) {
   const ContactGeometry g(m);
   const geometry::Surface flat = LoadSurface("flat");
   std::size_t total = 0;
-  for (ContactState s = 1; s < (1u << m.num_contacts()); ++s) total += SampleState(s, g, flat, {}).size();
+  for (ContactState s = 1; s < (1u << m.num_contacts()); ++s)
+    total += SampleState(s, g, flat, {}).size();
   std::cout << "flat ground, h = 0.05 m: " << total << " samples over all 127 states\n";
   EXPECT_GT(total, 1000u);
 }

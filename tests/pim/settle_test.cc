@@ -3,10 +3,10 @@
 // the tolerance.
 #include "core/pim/settle.h"
 
+#include <gtest/gtest.h>
+
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/kinematics/kinematics.h"
 #include "core/pim/named_poses.h"
@@ -26,7 +26,9 @@ class Settle : public ::testing::Test {
     flat_ = LoadGround("flat");
     prone_ = *NamedPose(model_, flat_, "prone");
   }
-  PoseChecker Poses(double margin = 0.0) const { return PoseChecker(model_, flat_, model_.torque_limits(), margin); }
+  PoseChecker Poses(double margin = 0.0) const {
+    return PoseChecker(model_, flat_, model_.torque_limits(), margin);
+  }
   Eigen::VectorXd Raised(double dz) const {
     Eigen::VectorXd q = prone_;
     q[1] += dz;
@@ -70,7 +72,8 @@ TEST_F(Settle, BeyondTheToleranceIsAnErrorThatSaysByHowMuch) {
   EXPECT_NE(below.message().find("below the ground"), std::string_view::npos) << below;
   EXPECT_NE(below.message().find("goal:"), std::string_view::npos) << below;
   // Tolerance 0: it must rest as given.
-  EXPECT_EQ(SettleOnGround(Poses(), Raised(0.0002), 0.0, "start").status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SettleOnGround(Poses(), Raised(0.0002), 0.0, "start").status().code(),
+            absl::StatusCode::kInvalidArgument);
 }
 
 TEST_F(Settle, BadTolerancesAndPosesAreRefusedNamingTheField) {
@@ -81,8 +84,10 @@ TEST_F(Settle, BadTolerancesAndPosesAreRefusedNamingTheField) {
   }
   Eigen::VectorXd nan = prone_;
   nan[4] = std::nan("");
-  EXPECT_EQ(SettleOnGround(Poses(), nan, 0.02, "start").status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(SettleOnGround(Poses(), prone_.head(5), 0.02, "start").status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SettleOnGround(Poses(), nan, 0.02, "start").status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SettleOnGround(Poses(), prone_.head(5), 0.02, "start").status().code(),
+            absl::StatusCode::kInvalidArgument);
 }
 
 // The measurement: starts perturbed by up to 1 cm in height and 3 degrees per joint
@@ -107,12 +112,15 @@ TEST_F(Settle, PerturbedStartsSettleAndPlanWithinTheirTolerance) {
       for (const double tolerance : {kDefaultSettleTolerance, kMaxSettleTolerance}) {
         QueryParams params;
         params.settle_tolerance = tolerance;
-        absl::StatusOr<RecoveryPlan> plan = planner.Plan(q, std::nullopt, *StandingFor(world.model), params);
+        absl::StatusOr<RecoveryPlan> plan =
+            planner.Plan(q, std::nullopt, *StandingFor(world.model), params);
         if (!plan.ok()) {
           // Beyond the tolerance: an error saying by how much.
           EXPECT_EQ(plan.status().code(), absl::StatusCode::kInvalidArgument);
-          refused_deep += plan.status().message().find("below the ground") != std::string_view::npos;
-          refused_move += plan.status().message().find("more than the settle tolerance") != std::string_view::npos;
+          refused_deep +=
+              plan.status().message().find("below the ground") != std::string_view::npos;
+          refused_move += plan.status().message().find("more than the settle tolerance") !=
+                          std::string_view::npos;
           continue;
         }
         if (!plan->start_settle.rests) continue;

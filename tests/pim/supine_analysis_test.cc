@@ -12,12 +12,12 @@
 //     change family with its feet flat and the hand down.
 // These are necessary conditions on poses, not a proof that no motion exists; the backward roll
 // over the shoulder, the other way round, needs a balance on the shoulder point alone.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "core/kinematics/kinematics.h"
 #include "core/robot/skeleton5.h"
@@ -44,7 +44,8 @@ void SweepUpperBody(const robot::RobotModel& model, double pitch, double knee, V
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.num_dofs());
   q[2] = pitch;
   for (double hip = s5::kHipLower; hip <= s5::kHipUpper + 1e-9; hip += 2 * kDeg) {
-    for (double shoulder = s5::kShoulderLower; shoulder <= s5::kShoulderUpper + 1e-9; shoulder += 2 * kDeg) {
+    for (double shoulder = s5::kShoulderLower; shoulder <= s5::kShoulderUpper + 1e-9;
+         shoulder += 2 * kDeg) {
       for (double elbow = s5::kElbowLower; elbow <= s5::kElbowUpper + 1e-9; elbow += 3 * kDeg) {
         q.tail(4) << knee, hip, shoulder, elbow;
         const kinematics::Kinematics k(model, q);
@@ -62,13 +63,15 @@ TEST(SupineAnalysis, SittingKeepsTheWeightBehindTheHeel) {
   long poses = 0;
   double max_com_x = -std::numeric_limits<double>::infinity();
   for (double knee = s5::kKneeLower; knee <= s5::kKneeUpper + 1e-9; knee += 6 * kDeg) {
-    SweepUpperBody(model, std::numbers::pi / 2 - knee / 2, knee, [&](const kinematics::Kinematics& k) {
-      EXPECT_NEAR(k.ContactPosition(s5::kHipContact).y(), 0.0, 1e-9);
-      ++poses;
-      max_com_x = std::max(max_com_x, k.CenterOfMass().x());
-    });
+    SweepUpperBody(model, std::numbers::pi / 2 - knee / 2, knee,
+                   [&](const kinematics::Kinematics& k) {
+                     EXPECT_NEAR(k.ContactPosition(s5::kHipContact).y(), 0.0, 1e-9);
+                     ++poses;
+                     max_com_x = std::max(max_com_x, k.CenterOfMass().x());
+                   });
   }
-  std::cout << poses << " sitting poses; the centre of mass at most " << max_com_x << " m from the heel\n";
+  std::cout << poses << " sitting poses; the centre of mass at most " << max_com_x
+            << " m from the heel\n";
   ASSERT_GT(poses, 100000);  // measured: 7.3 million
   EXPECT_LT(max_com_x, -0.15);
 }
@@ -94,7 +97,8 @@ TEST(SupineAnalysis, FlatFeetWithTheHandBehindSplitIntoTwoFamilies) {
     });
   }
   for (const auto& [knee, band] : bands) {
-    std::cout << "knee " << knee << ": " << band.poses << " poses, centre of mass at most " << band.max_com_x << "\n";
+    std::cout << "knee " << knee << ": " << band.poses << " poses, centre of mass at most "
+              << band.max_com_x << "\n";
     if (knee <= 30) {
       ASSERT_GT(band.poses, 0) << knee;
       EXPECT_GT(band.max_com_x, 0.05) << knee;  // jack-knifed: over the sole, the hand can go

@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
   const double lean_step = argc > 1 ? std::atof(argv[1]) : 2.0;
   const double step = argc > 2 ? std::atof(argv[2]) : 4.0;
   const robot::RobotModel model = pim::LoadRobotForTools();
-  const int n[5] = {static_cast<int>((90.0 - kLeanLow) / lean_step) + 1, static_cast<int>(150 / step) + 1,
-                    static_cast<int>(170 / step) + 1, static_cast<int>(240 / step) + 1, 2};
+  const int n[5] = {static_cast<int>((90.0 - kLeanLow) / lean_step) + 1,
+                    static_cast<int>(150 / step) + 1, static_cast<int>(170 / step) + 1,
+                    static_cast<int>(240 / step) + 1, 2};
   long stride[5];
   stride[4] = 1;
   for (int d = 3; d >= 0; --d) stride[d] = stride[d + 1] * n[d + 1];
@@ -46,61 +47,70 @@ int main(int argc, char** argv) {
   std::vector<std::uint8_t> cell(total, 0);
   std::vector<float> elbow(total, -1.0f);
   long feasible = 0, sitting = 0, releasing = 0;
-  for (int l = 0; l < n[0]; ++l) for (int k = 0; k < n[1]; ++k) for (int h = 0; h < n[2]; ++h) for (int s = 0; s < n[3]; ++s) {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
-    q[2] = (kLeanLow + l * lean_step) * kDeg;
-    q[3] = k * step * kDeg;
-    q[4] = s5::kHipLower + h * step * kDeg;
-    q[5] = s5::kShoulderLower + s * step * kDeg;
-    const bool flat = std::abs(q[2]) < 1e-9;
-    {
-      const kinematics::Kinematics k0(model, q);
-      q[1] = -std::min(k0.ContactPosition(s5::kHeel).y(), k0.ContactPosition(s5::kToe).y());
-    }
-    const kinematics::Kinematics k0(model, q);
-    // hand = elbow + L (cos(a + e), sin(a + e)): the elbow angles that put it on the ground.
-    const Eigen::Vector2d el = k0.ContactPosition(s5::kElbowContact), h0 = k0.ContactPosition(s5::kHandContact);
-    const double length = (h0 - el).norm(), a = std::atan2(h0.y() - el.y(), h0.x() - el.x());
-    const double sine = -el.y() / length;
-    if (std::abs(sine) > 1.0) continue;
-    const double roots[2] = {std::asin(sine), std::numbers::pi - std::asin(sine)};
-    for (int b = 0; b < 2; ++b) {
-      const double e = std::remainder(roots[b] - a, 2 * std::numbers::pi);
-      if (e < s5::kElbowLower || e > s5::kElbowUpper) continue;
-      q[6] = e;
-      const kinematics::Kinematics kk(model, q);
-      bool below = false;
-      for (int c = 0; c < model.num_contacts(); ++c) below = below || kk.ContactPosition(c).y() < -1e-9;
-      if (below) continue;
-      const double com = kk.CenterOfMass().x();
-      const double hand = kk.ContactPosition(s5::kHandContact).x();
-      const double heel = kk.ContactPosition(s5::kHeel).x(), toe = kk.ContactPosition(s5::kToe).x();
-      const Eigen::Vector2d hip = kk.ContactPosition(s5::kHipContact), knee = kk.ContactPosition(s5::kKneeContact);
-      // On the ground: the heel when the shin leans back, the toe when it leans forward, both flat.
-      double lo = hand, hi = hand;
-      if (q[2] >= 0) lo = std::min(lo, heel), hi = std::max(hi, heel);
-      if (q[2] <= 0) lo = std::min(lo, toe), hi = std::max(hi, toe);
-      const bool kneel = q[2] < 0 && knee.y() < kNear;
-      if (kneel) lo = std::min(lo, knee.x()), hi = std::max(hi, knee.x());
-      const bool sits = q[2] > 0 && hip.y() < kNear;
-      if (sits) lo = std::min(lo, hip.x()), hi = std::max(hi, hip.x());
-      if (com < lo || com > hi) continue;
-      std::uint8_t v = kFeasible;
-      if ((flat && com >= heel && com <= toe) ||
-          (kneel && com >= std::min(toe, knee.x()) && com <= std::max(toe, knee.x()))) {
-        v |= kReleases;
-      }
-      if (sits) v |= kSitting;
-      const long c = l * stride[0] + k * stride[1] + h * stride[2] + s * stride[3] + b;
-      cell[c] = v;
-      elbow[c] = static_cast<float>(e);
-      ++feasible;
-      sitting += (v & kSitting) != 0;
-      releasing += (v & kReleases) != 0;
-    }
-  }
-  std::cout << total << " grid cells (lean " << lean_step << " deg, joints " << step << " deg): " << feasible
-            << " poses pass, " << sitting << " sit, " << releasing << " could let go of the hand\n";
+  for (int l = 0; l < n[0]; ++l)
+    for (int k = 0; k < n[1]; ++k)
+      for (int h = 0; h < n[2]; ++h)
+        for (int s = 0; s < n[3]; ++s) {
+          Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+          q[2] = (kLeanLow + l * lean_step) * kDeg;
+          q[3] = k * step * kDeg;
+          q[4] = s5::kHipLower + h * step * kDeg;
+          q[5] = s5::kShoulderLower + s * step * kDeg;
+          const bool flat = std::abs(q[2]) < 1e-9;
+          {
+            const kinematics::Kinematics k0(model, q);
+            q[1] = -std::min(k0.ContactPosition(s5::kHeel).y(), k0.ContactPosition(s5::kToe).y());
+          }
+          const kinematics::Kinematics k0(model, q);
+          // hand = elbow + L (cos(a + e), sin(a + e)): the elbow angles that put it on the ground.
+          const Eigen::Vector2d el = k0.ContactPosition(s5::kElbowContact),
+                                h0 = k0.ContactPosition(s5::kHandContact);
+          const double length = (h0 - el).norm(), a = std::atan2(h0.y() - el.y(), h0.x() - el.x());
+          const double sine = -el.y() / length;
+          if (std::abs(sine) > 1.0) continue;
+          const double roots[2] = {std::asin(sine), std::numbers::pi - std::asin(sine)};
+          for (int b = 0; b < 2; ++b) {
+            const double e = std::remainder(roots[b] - a, 2 * std::numbers::pi);
+            if (e < s5::kElbowLower || e > s5::kElbowUpper) continue;
+            q[6] = e;
+            const kinematics::Kinematics kk(model, q);
+            bool below = false;
+            for (int c = 0; c < model.num_contacts(); ++c)
+              below = below || kk.ContactPosition(c).y() < -1e-9;
+            if (below) continue;
+            const double com = kk.CenterOfMass().x();
+            const double hand = kk.ContactPosition(s5::kHandContact).x();
+            const double heel = kk.ContactPosition(s5::kHeel).x(),
+                         toe = kk.ContactPosition(s5::kToe).x();
+            const Eigen::Vector2d hip = kk.ContactPosition(s5::kHipContact),
+                                  knee = kk.ContactPosition(s5::kKneeContact);
+            // On the ground: the heel when the shin leans back, the toe when it leans forward, both
+            // flat.
+            double lo = hand, hi = hand;
+            if (q[2] >= 0) lo = std::min(lo, heel), hi = std::max(hi, heel);
+            if (q[2] <= 0) lo = std::min(lo, toe), hi = std::max(hi, toe);
+            const bool kneel = q[2] < 0 && knee.y() < kNear;
+            if (kneel) lo = std::min(lo, knee.x()), hi = std::max(hi, knee.x());
+            const bool sits = q[2] > 0 && hip.y() < kNear;
+            if (sits) lo = std::min(lo, hip.x()), hi = std::max(hi, hip.x());
+            if (com < lo || com > hi) continue;
+            std::uint8_t v = kFeasible;
+            if ((flat && com >= heel && com <= toe) ||
+                (kneel && com >= std::min(toe, knee.x()) && com <= std::max(toe, knee.x()))) {
+              v |= kReleases;
+            }
+            if (sits) v |= kSitting;
+            const long c = l * stride[0] + k * stride[1] + h * stride[2] + s * stride[3] + b;
+            cell[c] = v;
+            elbow[c] = static_cast<float>(e);
+            ++feasible;
+            sitting += (v & kSitting) != 0;
+            releasing += (v & kReleases) != 0;
+          }
+        }
+  std::cout << total << " grid cells (lean " << lean_step << " deg, joints " << step
+            << " deg): " << feasible << " poses pass, " << sitting << " sit, " << releasing
+            << " could let go of the hand\n";
   std::vector<std::uint8_t> seen(total, 0);
   std::queue<long> open;
   for (long c = 0; c < total; ++c) {

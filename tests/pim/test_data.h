@@ -2,20 +2,20 @@
 #ifndef FOOTHOLD_TESTS_PIM_TEST_DATA_H_
 #define FOOTHOLD_TESTS_PIM_TEST_DATA_H_
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <random>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
-#include <tuple>
+#include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/geometry/surface_json.h"
 #include "core/ik/ik.h"
@@ -43,13 +43,15 @@ inline geometry::Surface LoadGround(const std::string& name) {
 // `model` with other ranges for some joints, "knee=0:178,hip=-178:178" (degrees):
 // to ask which joint range a result depends on. Dev tools read it from PIM_JOINT_RANGE
 // (LoadRobotForTools).
-inline robot::RobotModel WithJointRanges(const robot::RobotModel& model, const std::string& ranges) {
+inline robot::RobotModel WithJointRanges(const robot::RobotModel& model,
+                                         const std::string& ranges) {
   std::vector<robot::Joint> joints = model.joints();
   std::stringstream in(ranges);
   std::string item;
   while (std::getline(in, item, ',')) {
     const std::size_t eq = item.find('='), colon = item.find(':', eq);
-    EXPECT_TRUE(eq != std::string::npos && colon != std::string::npos) << "bad joint range " << item;
+    EXPECT_TRUE(eq != std::string::npos && colon != std::string::npos)
+        << "bad joint range " << item;
     if (eq == std::string::npos || colon == std::string::npos) continue;
     const std::optional<int> j = model.FindJoint(item.substr(0, eq));
     EXPECT_TRUE(j.has_value()) << "no joint " << item.substr(0, eq);
@@ -57,8 +59,8 @@ inline robot::RobotModel WithJointRanges(const robot::RobotModel& model, const s
     joints[*j].lower = std::stod(item.substr(eq + 1, colon - eq - 1)) * std::numbers::pi / 180.0;
     joints[*j].upper = std::stod(item.substr(colon + 1)) * std::numbers::pi / 180.0;
   }
-  absl::StatusOr<robot::RobotModel> m = robot::MakeRobotModel(model.name(), model.links(), joints,
-                                                              model.contacts(), model.default_friction());
+  absl::StatusOr<robot::RobotModel> m = robot::MakeRobotModel(
+      model.name(), model.links(), joints, model.contacts(), model.default_friction());
   EXPECT_TRUE(m.ok()) << m.status();
   return *std::move(m);
 }
@@ -110,11 +112,11 @@ inline const World& SharedWorld(const std::string& ground, double step, int per_
     params.threads = 2;
     absl::StatusOr<Roadmap> map = BuildRoadmap(model, surface, params);
     EXPECT_TRUE(map.ok()) << map.status();
-    world.reset(new World{std::move(model), std::move(surface), map.ok() ? *std::move(map) : Roadmap()});
+    world.reset(
+        new World{std::move(model), std::move(surface), map.ok() ? *std::move(map) : Roadmap()});
   }
   return *world;
 }
-
 
 // Fallen poses around prone, settled on the ground by IK and checked to rest under the
 // robot's limits: toe, knee and hip stay down (the legs lie; their spacing is fixed by the

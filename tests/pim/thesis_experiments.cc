@@ -12,10 +12,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
-#include <numbers>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -38,7 +38,8 @@ std::vector<std::string> ContactNames(const robot::RobotModel& model) {
   return names;
 }
 
-void Print(const std::string& label, const robot::RobotModel& model, const RecoveryPlan& plan, double ms) {
+void Print(const std::string& label, const robot::RobotModel& model, const RecoveryPlan& plan,
+           double ms) {
   std::cout << "  " << std::left << std::setw(34) << label << std::right;
   if (!plan.feasible) {
     std::cout << "infeasible in " << std::setprecision(3) << ms << " ms: " << plan.reason << "\n";
@@ -58,8 +59,8 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
       lo = std::min(lo, w.q[robot::kBaseDofs + j]);
       hi = std::max(hi, w.q[robot::kBaseDofs + j]);
     }
-    std::cout << " " << model.joints()[j].name << " " << std::setprecision(3) << lo * 180 / std::numbers::pi
-              << ".." << hi * 180 / std::numbers::pi;
+    std::cout << " " << model.joints()[j].name << " " << std::setprecision(3)
+              << lo * 180 / std::numbers::pi << ".." << hi * 180 / std::numbers::pi;
   }
   // Where the plan is closest to tipping: its smallest margin (m), overall and before the
   // final contact state (standing), to compare across margins.
@@ -75,7 +76,8 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
         << StateName(plan.waypoints[*at].state, ContactNames(model)) << "]";
     return out.str();
   };
-  std::cout << "\n    smallest margin " << tightest(false) << "; before standing " << tightest(true);
+  std::cout << "\n    smallest margin " << tightest(false) << "; before standing "
+            << tightest(true);
   std::cout << "\n    states:";
   for (ContactState s : plan.states) std::cout << " [" << StateName(s, ContactNames(model)) << "]";
   std::cout << "\n";
@@ -117,12 +119,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << ground_name << ", step " << params.sampling.step << ", margin "
-            << map->info().stability_margin << " m: " << map->vertices().size()
-            << " vertices, " << map->edges().size() << " edges, built in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+            << map->info().stability_margin << " m: " << map->vertices().size() << " vertices, "
+            << map->edges().size() << " edges, built in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+            << " s\n";
   const RecoveryPlanner planner(*map, model, ground);
   StandingGoal standing = *StandingFor(model);
-  if (const char* tilt = std::getenv("PIM_TILT_DEG")) standing.upright_tolerance = std::atof(tilt) * std::numbers::pi / 180;
+  if (const char* tilt = std::getenv("PIM_TILT_DEG"))
+    standing.upright_tolerance = std::atof(tilt) * std::numbers::pi / 180;
   const Eigen::VectorXd build = map->info().build_limits;
   // PIM_PERTURBED=N: the success rate over N perturbed prone starts at the build limits.
   if (const char* n = std::getenv("PIM_PERTURBED")) {
@@ -131,18 +135,21 @@ int main(int argc, char** argv) {
       std::cerr << prone.status() << "\n";
       return 1;
     }
-    const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(model, ground, *prone, std::atoi(n), 2026);
+    const std::vector<Eigen::VectorXd> starts =
+        PerturbedProneStarts(model, ground, *prone, std::atoi(n), 2026);
     int planned = 0, not_steerable = 0;
     for (const Eigen::VectorXd& start : starts) {
       QueryParams q = BaseQuery();
       q.limits = build;
       const auto t = std::chrono::steady_clock::now();
       absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
       if (plan.ok() && plan->feasible) ++planned;
       if (plan.ok() && plan->failure == Failure::kStart) {
         ++not_steerable;
-        if (std::getenv("PIM_VERBOSE")) std::cout << "  not steerable in " << ms << " ms: " << plan->reason << "\n";
+        if (std::getenv("PIM_VERBOSE"))
+          std::cout << "  not steerable in " << ms << " ms: " << plan->reason << "\n";
       }
     }
     std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
@@ -151,7 +158,8 @@ int main(int argc, char** argv) {
   // PIM_SETTLE=N: N starts per fallen pose as a state estimator reports them (height off by up
   // to 1 cm, every joint by up to PIM_SETTLE_DEG degrees, default 3), at three settle tolerances.
   if (const char* n = std::getenv("PIM_SETTLE")) {
-    const double deg = std::getenv("PIM_SETTLE_DEG") ? std::atof(std::getenv("PIM_SETTLE_DEG")) : 3.0;
+    const double deg =
+        std::getenv("PIM_SETTLE_DEG") ? std::atof(std::getenv("PIM_SETTLE_DEG")) : 3.0;
     for (const std::string& name : PoseNames()) {
       absl::StatusOr<Eigen::VectorXd> fallen = NamedPose(model, ground, name);
       if (!fallen.ok()) continue;
@@ -163,7 +171,8 @@ int main(int argc, char** argv) {
         for (int i = 0; i < std::atoi(n); ++i) {
           Eigen::VectorXd q = *fallen;
           q[1] += 0.01 * unit(rng);
-          for (int d = robot::kBaseDofs; d < q.size(); ++d) q[d] += deg * std::numbers::pi / 180 * unit(rng);
+          for (int d = robot::kBaseDofs; d < q.size(); ++d)
+            q[d] += deg * std::numbers::pi / 180 * unit(rng);
           QueryParams query = BaseQuery();
           query.settle_tolerance = tolerance;
           absl::StatusOr<RecoveryPlan> plan = planner.Plan(q, std::nullopt, standing, query);
@@ -175,9 +184,9 @@ int main(int argc, char** argv) {
           worst_move = std::max(worst_move, plan->start_settle.max_move);
           planned += plan->feasible;
         }
-        std::cout << name << " +-1 cm, +-" << deg << " deg, settle tolerance " << tolerance << " m: " << settled
-                  << " settle (largest move " << std::setprecision(3) << worst_move << " m), " << planned
-                  << " plan, " << refused << " refused\n";
+        std::cout << name << " +-1 cm, +-" << deg << " deg, settle tolerance " << tolerance
+                  << " m: " << settled << " settle (largest move " << std::setprecision(3)
+                  << worst_move << " m), " << planned << " plan, " << refused << " refused\n";
       }
     }
   }
@@ -193,27 +202,34 @@ int main(int argc, char** argv) {
       q.limits = limits;
       const auto t = std::chrono::steady_clock::now();
       absl::StatusOr<RecoveryPlan> plan = planner.Plan(*start, std::nullopt, standing, q);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-      if (!plan.ok()) std::cout << "  " << label << ": error " << plan.status() << "\n";
-      else Print(label, model, *plan, ms);
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+      if (!plan.ok())
+        std::cout << "  " << label << ": error " << plan.status() << "\n";
+      else
+        Print(label, model, *plan, ms);
     };
     timed(build, "build limits (100 Nm)");
     const auto tf = std::chrono::steady_clock::now();
-    absl::StatusOr<UniformFrontier> frontier = FindUniformFrontier(planner, build, *start, std::nullopt, standing, {});
-    const double fms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tf).count();
+    absl::StatusOr<UniformFrontier> frontier =
+        FindUniformFrontier(planner, build, *start, std::nullopt, standing, {});
+    const double fms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tf).count();
     if (!frontier.ok() || !frontier->exists) {
-      std::cout << "  no frontier: " << (frontier.ok() ? frontier->at.reason : std::string(frontier.status().message())) << "\n";
+      std::cout << "  no frontier: "
+                << (frontier.ok() ? frontier->at.reason : std::string(frontier.status().message()))
+                << "\n";
       continue;
     }
     const Waypoint& worst = frontier->at.waypoints[frontier->bottleneck_waypoint];
-    std::cout << "  frontier " << std::setprecision(4) << frontier->limits[0] << " Nm (" << frontier->probes
-              << " queries, " << std::setprecision(3) << fms << " ms); bottleneck: "
-              << model.joints()[frontier->bottleneck_joint].name << " at "
+    std::cout << "  frontier " << std::setprecision(4) << frontier->limits[0] << " Nm ("
+              << frontier->probes << " queries, " << std::setprecision(3) << fms
+              << " ms); bottleneck: " << model.joints()[frontier->bottleneck_joint].name << " at "
               << std::setprecision(3) << frontier->bottleneck_ratio << " of its limit holding the "
-              << frontier->at.stability_margin << " m margin (" << std::abs(worst.torque[frontier->bottleneck_joint])
-              << " Nm undisplaced) in ["
-              << StateName(worst.state, ContactNames(model)) << "], waypoint " << frontier->bottleneck_waypoint
-              << " of " << frontier->at.waypoints.size() << "\n";
+              << frontier->at.stability_margin << " m margin ("
+              << std::abs(worst.torque[frontier->bottleneck_joint]) << " Nm undisplaced) in ["
+              << StateName(worst.state, ContactNames(model)) << "], waypoint "
+              << frontier->bottleneck_waypoint << " of " << frontier->at.waypoints.size() << "\n";
     timed(frontier->limits, "at the frontier");
     Eigen::VectorXd weak = frontier->limits;
     weak[3] /= 4.0;
@@ -240,7 +256,8 @@ int main(int argc, char** argv) {
     timed(weak, "frontier, weakest elbow " + std::to_string(weak[3]).substr(0, 5) + " Nm");
     Eigen::VectorXd weak_at_build = build;
     weak_at_build[3] = weakest_elbow(build);
-    timed(weak_at_build, "100 Nm, weakest elbow " + std::to_string(weak_at_build[3]).substr(0, 5) + " Nm");
+    timed(weak_at_build,
+          "100 Nm, weakest elbow " + std::to_string(weak_at_build[3]).substr(0, 5) + " Nm");
     Eigen::VectorXd weak_elbow = build;
     weak_elbow[3] /= 4.0;
     timed(weak_elbow, "100 Nm, elbow at 25 Nm");

@@ -13,11 +13,11 @@
 namespace foothold {
 namespace {
 
-using ::testing::Contains;
-using ::testing::HasSubstr;
 using nlohmann::json;
 using testing::CliJson;
+using ::testing::Contains;
 using testing::ExpectOneErrorLine;
+using ::testing::HasSubstr;
 using testing::RunResult;
 using testing::XmlError;
 using testing::XPathValues;
@@ -60,8 +60,8 @@ TEST_F(RenderCliTest, KStepPlanPictureShowsTheBouncesAndTheGoal) {
   EXPECT_THAT(r.out, HasSubstr("feasible"));
   EXPECT_THAT(r.out, HasSubstr("wrote SVG " + svg));
   EXPECT_THAT(r.out, HasSubstr("wrote HTML " + html));
-  const json plan = CliJson(Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3",
-                                 "--json"}));
+  const json plan =
+      CliJson(Cli({"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3", "--json"}));
   ASSERT_TRUE(plan["feasible"].get<bool>());
   const std::string picture = Picture(svg);
   EXPECT_EQ(XPathValues(picture, "//svg:circle[@class='bounce']").size(),
@@ -100,8 +100,8 @@ TEST_F(RenderCliTest, KStepMapRenderColoursEveryPointByItsKStepNumber) {
 
 TEST_F(RenderCliTest, RecoveryPlanStripAndPlayer) {
   const std::string svg = File("getup.svg"), html = File("getup.html");
-  RunResult r = Cli({"plan", "--map", "getup", "--start", "prone", "--json", "--svg", svg,
-                     "--html", html});
+  RunResult r =
+      Cli({"plan", "--map", "getup", "--start", "prone", "--json", "--svg", svg, "--html", html});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // With --json stdout stays one document: the plan.
   const json plan = CliJson(r);
@@ -112,7 +112,8 @@ TEST_F(RenderCliTest, RecoveryPlanStripAndPlayer) {
   const std::string strip = Picture(svg);
   const std::vector<std::string> said = XPathValues(strip, "/svg:svg/@data-waypoints");
   ASSERT_EQ(said.size(), 1u);
-  const std::vector<std::string> drawn = XPathValues(strip, "//svg:g[@class='frame']/@data-waypoint");
+  const std::vector<std::string> drawn =
+      XPathValues(strip, "//svg:g[@class='frame']/@data-waypoint");
   std::string joined;
   std::set<int> drawn_indices;
   for (const std::string& d : drawn) {
@@ -129,7 +130,8 @@ TEST_F(RenderCliTest, RecoveryPlanStripAndPlayer) {
       EXPECT_TRUE(drawn_indices.count(static_cast<int>(i))) << "change at waypoint " << i;
     }
   }
-  const std::vector<std::string> frame_states = XPathValues(strip, "//svg:g[@class='frame']/@data-state");
+  const std::vector<std::string> frame_states =
+      XPathValues(strip, "//svg:g[@class='frame']/@data-state");
   for (const json& s : plan["states"]) EXPECT_THAT(frame_states, Contains(s.get<std::string>()));
   for (std::size_t f = 0; f < drawn.size(); ++f) {
     EXPECT_EQ(frame_states[f], waypoints[std::stoi(drawn[f])]["state"]) << drawn[f];
@@ -137,7 +139,9 @@ TEST_F(RenderCliTest, RecoveryPlanStripAndPlayer) {
   EXPECT_THAT(XPathValues(strip, "//svg:text[@class='state']"), Contains("heel+toe"));
   EXPECT_EQ(XPathValues(strip, "//svg:text[@class='ratio']").size(), drawn.size());
   // The last frame stands on heel and toe: two contacts marked.
-  EXPECT_EQ(XPathValues(strip, "//svg:g[@class='frame'][last()]//svg:circle[@class='contact']").size(), 2u);
+  EXPECT_EQ(
+      XPathValues(strip, "//svg:g[@class='frame'][last()]//svg:circle[@class='contact']").size(),
+      2u);
 
   const std::string page = Picture(html);
   const std::vector<std::string> frames = XPathValues(page, "//svg:g[@class='frame']/@data-state");
@@ -150,8 +154,8 @@ TEST_F(RenderCliTest, RecoveryPlanStripAndPlayer) {
 
 TEST_F(RenderCliTest, MaskedRecoveryPlanSaysItsMaskInTheTitle) {
   const std::string svg = File("masked.svg");
-  RunResult r = Cli({"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=50",
-                     "--svg", svg});
+  RunResult r = Cli(
+      {"plan", "--map", "getup", "--start", "prone", "--torque-limit", "elbow=50", "--svg", svg});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("waypoints drawn"));
   EXPECT_THAT(XPathValues(Picture(svg), "//svg:title")[0], HasSubstr("elbow 50 Nm"));
@@ -171,7 +175,8 @@ TEST_F(RenderCliTest, RecoveryMapRenderIsABarPerContactState) {
 
 TEST_F(RenderCliTest, BadOutputPathsAreOneLineAndWriteNothing) {
   const std::string dir = env_->dir().path().string();
-  const std::vector<std::string> plan = {"plan", "--map", "room", "--start", "1,1", "--direction", "1,0.3"};
+  const std::vector<std::string> plan = {"plan", "--map",       "room", "--start",
+                                         "1,1",  "--direction", "1,0.3"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = plan;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -185,9 +190,12 @@ TEST_F(RenderCliTest, BadOutputPathsAreOneLineAndWriteNothing) {
   ExpectOneErrorLine(with({"--svg", File("same"), "--html", File("same")}), 1, "the same file");
   EXPECT_FALSE(std::filesystem::exists(File("same")));
   // Two spellings of one file that does not exist yet.
-  ExpectOneErrorLine(with({"--svg", File("new.svg"), "--html", dir + "/./new.svg"}), 1, "the same file");
-  ExpectOneErrorLine(with({"--svg", File("new.svg"), "--html", dir + "/../" +
-                           std::filesystem::path(dir).filename().string() + "/new.svg"}), 1, "the same file");
+  ExpectOneErrorLine(with({"--svg", File("new.svg"), "--html", dir + "/./new.svg"}), 1,
+                     "the same file");
+  ExpectOneErrorLine(
+      with({"--svg", File("new.svg"), "--html",
+            dir + "/../" + std::filesystem::path(dir).filename().string() + "/new.svg"}),
+      1, "the same file");
   EXPECT_FALSE(std::filesystem::exists(File("new.svg")));
   // A symbolic link is written through, not replaced.
   std::filesystem::create_symlink(File("target.svg"), File("link.svg"));
@@ -200,7 +208,8 @@ TEST_F(RenderCliTest, BadOutputPathsAreOneLineAndWriteNothing) {
   ExpectOneErrorLine(Cli({"maps", "render", "nosuch", "--svg", File("x.svg")}), 1, "NOT_FOUND");
   EXPECT_FALSE(std::filesystem::exists(File("x.svg")));
   ExpectOneErrorLine(Cli({"maps", "render", "room", "--svg", dir}), 1, "is a directory");
-  ExpectOneErrorLine(Cli({"maps", "render", "room", "--svg", File("y.svg"), "--color"}), 2, "--color");
+  ExpectOneErrorLine(Cli({"maps", "render", "room", "--svg", File("y.svg"), "--color"}), 2,
+                     "--color");
 }
 
 }  // namespace

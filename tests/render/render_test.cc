@@ -154,8 +154,10 @@ TEST(RecoveryStrip, IsWellFormedAndDrawsTheFramesItNames) {
   EXPECT_THAT(XPathValues(*svg, "//svg:text[@class='ratio']")[0],
               HasSubstr("0.8 (" + kNastyJoint + ")"));
   // Contacts marked: two in the lying frames, one sitting.
-  EXPECT_EQ(XPathValues(*svg, "//svg:g[@data-waypoint='0']//svg:circle[@class='contact']").size(), 2u);
-  EXPECT_EQ(XPathValues(*svg, "//svg:g[@data-waypoint='100']//svg:circle[@class='contact']").size(), 1u);
+  EXPECT_EQ(XPathValues(*svg, "//svg:g[@data-waypoint='0']//svg:circle[@class='contact']").size(),
+            2u);
+  EXPECT_EQ(XPathValues(*svg, "//svg:g[@data-waypoint='100']//svg:circle[@class='contact']").size(),
+            1u);
 }
 
 TEST(RecoveryStrip, MissingChainPointIsAnErrorNamingIt) {
@@ -171,7 +173,8 @@ TEST(RecoveryPlayer, OneFramePerWaypointAndAScriptThatCannotBreakOut) {
   absl::StatusOr<std::string> html = RecoveryPlayerHtml(Flat(), plan);
   ASSERT_TRUE(html.ok()) << html.status();
   ASSERT_EQ(XmlError(*html), "") << *html;
-  const std::vector<std::string> frames = XPathValues(*html, "//svg:g[@class='frame']/@data-waypoint");
+  const std::vector<std::string> frames =
+      XPathValues(*html, "//svg:g[@class='frame']/@data-waypoint");
   ASSERT_EQ(frames.size(), 37u);
   for (int i = 0; i < 37; ++i) EXPECT_EQ(frames[i], std::to_string(i));
   // Only the first frame shows before the script runs.
@@ -232,10 +235,12 @@ TEST(KStepFigures, PlanAndMapAreWellFormedWithTheirParts) {
   traj(0, 2, 1);
   traj(1, 0, std::nullopt);
   traj(2, 0, 0);
-  EXPECT_THAT(PointKNumbers(e), ElementsAre(std::optional<int>(1), std::nullopt, std::optional<int>(0)));
+  EXPECT_THAT(PointKNumbers(e),
+              ElementsAre(std::optional<int>(1), std::nullopt, std::optional<int>(0)));
   const std::string map = KStepMapSvg(Room(), e);
   ASSERT_EQ(XmlError(map), "") << map;
-  EXPECT_THAT(XPathValues(map, "//svg:circle[@class='point']/@data-k"), ElementsAre("1", "none", "0"));
+  EXPECT_THAT(XPathValues(map, "//svg:circle[@class='point']/@data-k"),
+              ElementsAre("1", "none", "0"));
   EXPECT_THAT(XPathValues(map, "//svg:text[@class='legend']"),
               ElementsAre(HasSubstr("cannot reach"), HasSubstr("k = 0"), HasSubstr("k = 1")));
   ASSERT_EQ(XmlError(KStepMapHtml(Room(), e)), "");
@@ -252,7 +257,8 @@ TEST(RecoveryMapFigure, OneBarGroupPerState) {
   }
   const std::string svg = RecoveryMapSvg("map <x>", e);
   ASSERT_EQ(XmlError(svg), "") << svg;
-  EXPECT_THAT(XPathValues(svg, "//svg:g[@class='state']/@data-state"), ElementsAre("heel+toe", "toe+hand"));
+  EXPECT_THAT(XPathValues(svg, "//svg:g[@class='state']/@data-state"),
+              ElementsAre("heel+toe", "toe+hand"));
   const std::string html = RecoveryMapHtml("map <x>", e);
   ASSERT_EQ(XmlError(html), "") << html;
   EXPECT_EQ(XPathValues(html, "//h:td").size(), 6u);

@@ -17,7 +17,8 @@ struct DocDeleter {
 using Doc = std::unique_ptr<xmlDoc, DocDeleter>;
 
 Doc Parse(const std::string& text) {
-  return Doc(xmlReadMemory(text.data(), static_cast<int>(text.size()), "test.xml", "UTF-8", kOptions));
+  return Doc(
+      xmlReadMemory(text.data(), static_cast<int>(text.size()), "test.xml", "UTF-8", kOptions));
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include "core/robot/model.h"
 
-#include <limits>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
 
 #include "core/robot/skeleton5.h"
 
@@ -124,11 +124,13 @@ TEST(MakeRobotModel, RefusesNumbersOutsideTheirPhysicalRange) {
               HasSubstr("link 'b' centre of mass must be finite and within 100 m"));
   Joint far = j;
   far.origin = Vec2(1e9, 0);
-  EXPECT_THAT(message(with_joint(far)), HasSubstr("joint 'j' origin must be finite and within 100 m"));
+  EXPECT_THAT(message(with_joint(far)),
+              HasSubstr("joint 'j' origin must be finite and within 100 m"));
   for (double limit : {1e-320, 1e-4, 1e5, 1e20, inf, nan}) {
     Joint t = j;
     t.torque_limit = limit;
-    EXPECT_THAT(message(with_joint(t)), HasSubstr("joint 'j' torque limit must be in [0.001, 10000] Nm"))
+    EXPECT_THAT(message(with_joint(t)),
+                HasSubstr("joint 'j' torque limit must be in [0.001, 10000] Nm"))
         << limit;
   }
   Joint wide = j;
@@ -152,9 +154,12 @@ TEST(MakeRobotModel, BoundsTheRobotsSize) {
     std::vector<Link> links;
     std::vector<Joint> js;
     std::vector<ContactPoint> cs;
-    for (int i = 0; i <= joints; ++i) links.push_back({"l" + std::to_string(i), 1.0, Vec2(0, 0.05), 0.0});
-    for (int i = 0; i < joints; ++i) js.push_back({"j" + std::to_string(i), Vec2(0, 0.1), 0, 1, -1, 1, 10});
-    for (int i = 0; i < contacts; ++i) cs.push_back({"c" + std::to_string(i), 0, Vec2(0.01 * i, 0)});
+    for (int i = 0; i <= joints; ++i)
+      links.push_back({"l" + std::to_string(i), 1.0, Vec2(0, 0.05), 0.0});
+    for (int i = 0; i < joints; ++i)
+      js.push_back({"j" + std::to_string(i), Vec2(0, 0.1), 0, 1, -1, 1, 10});
+    for (int i = 0; i < contacts; ++i)
+      cs.push_back({"c" + std::to_string(i), 0, Vec2(0.01 * i, 0)});
     return MakeRobotModel("chain", links, js, cs, 0.5);
   };
   EXPECT_TRUE(chain(kMaxJoints, kMaxContacts).ok());
@@ -176,7 +181,8 @@ TEST(MakeRobotModel, NamesAreShortPrintableAndQuotedBounded) {
   absl::StatusOr<RobotModel> m = MakeRobotModel("r", links, {j}, {}, 0.5);
   ASSERT_FALSE(m.ok());
   EXPECT_LT(m.status().message().size(), 300u) << m.status().message().substr(0, 300);
-  EXPECT_THAT(std::string(m.status().message()), HasSubstr("(1048576 bytes) must be 1 to 64 bytes"));
+  EXPECT_THAT(std::string(m.status().message()),
+              HasSubstr("(1048576 bytes) must be 1 to 64 bytes"));
   Joint tab = j;
   tab.name = "kn\nee";
   tab.name[2] = '\n';

@@ -1,9 +1,9 @@
 #include "core/robot/urdf_import.h"
 
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace foothold::robot {
 namespace {
@@ -21,8 +21,8 @@ std::string JointXml(const std::string& name, const std::string& parent, const s
                      const std::string& axis = "0 -1 0", const std::string& type = "revolute",
                      const std::string& origin = "0 0 0.5") {
   return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
-         "\"/><child link=\"" + child + "\"/><origin xyz=\"" + origin + "\"/><axis xyz=\"" +
-         axis + "\"/><limit lower=\"-1\" upper=\"1\" effort=\"50\" velocity=\"1\"/></joint>";
+         "\"/><child link=\"" + child + "\"/><origin xyz=\"" + origin + "\"/><axis xyz=\"" + axis +
+         "\"/><limit lower=\"-1\" upper=\"1\" effort=\"50\" velocity=\"1\"/></joint>";
 }
 
 std::string Robot(const std::string& body) { return "<robot name=\"r\">" + body + "</robot>"; }
@@ -36,7 +36,8 @@ std::string Error(const std::string& urdf, const std::string& contacts = kContac
 }
 
 TEST(UrdfImport, ParsesAPlanarChain) {
-  auto m = ParseRobot(Robot(LinkXml("a", 1) + LinkXml("b", 2) + JointXml("j", "a", "b")), kContacts);
+  auto m =
+      ParseRobot(Robot(LinkXml("a", 1) + LinkXml("b", 2) + JointXml("j", "a", "b")), kContacts);
   ASSERT_TRUE(m.ok()) << m.status();
   EXPECT_EQ(m->num_joints(), 1);
   EXPECT_DOUBLE_EQ(m->joints()[0].torque_limit, 50);
@@ -55,9 +56,10 @@ TEST(UrdfImport, AxisPlusYTurnsClockwise) {
 }
 
 TEST(UrdfImport, OriginPitchBecomesPlanarOffset) {
-  std::string j = "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                  "<origin xyz=\"0 0 0.5\" rpy=\"0 0.3 0\"/><axis xyz=\"0 -1 0\"/>"
-                  "<limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/></joint>";
+  std::string j =
+      "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+      "<origin xyz=\"0 0 0.5\" rpy=\"0 0.3 0\"/><axis xyz=\"0 -1 0\"/>"
+      "<limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/></joint>";
   auto m = ParseRobot(Robot(LinkXml("a", 1) + LinkXml("b", 2) + j), kContacts);
   ASSERT_TRUE(m.ok()) << m.status();
   EXPECT_NEAR(m->joints()[0].offset, -0.3, 1e-12);
@@ -69,8 +71,9 @@ TEST(UrdfImport, OriginPitchBecomesPlanarOffset) {
 
 TEST(UrdfImport, FixedJointsAreMerged) {
   // b (2 kg, centre at 0.25) carries a fixed 1 kg tip 0.5 up: the merged link has 3 kg.
-  std::string fixed = "<joint name=\"f\" type=\"fixed\"><parent link=\"b\"/><child link=\"tip\"/>"
-                      "<origin xyz=\"0 0 0.5\"/></joint>";
+  std::string fixed =
+      "<joint name=\"f\" type=\"fixed\"><parent link=\"b\"/><child link=\"tip\"/>"
+      "<origin xyz=\"0 0 0.5\"/></joint>";
   auto m = ParseRobot(Robot(LinkXml("a", 1) + LinkXml("b", 2) + LinkXml("tip", 1, 0.0) +
                             JointXml("j", "a", "b") + fixed),
                       R"({"contacts": [{"name": "end", "link": "tip", "position": [0.1, 0]}]})");
@@ -78,7 +81,8 @@ TEST(UrdfImport, FixedJointsAreMerged) {
   ASSERT_EQ(m->num_links(), 2);
   EXPECT_DOUBLE_EQ(m->links()[1].mass, 3.0);
   EXPECT_NEAR(m->links()[1].com.y(), (2 * 0.25 + 1 * 0.5) / 3, 1e-12);
-  EXPECT_NEAR(m->links()[1].inertia, 0.02 + 2 * std::pow(0.25 - 1.0 / 3, 2) + std::pow(0.5 - 1.0 / 3, 2), 1e-12);
+  EXPECT_NEAR(m->links()[1].inertia,
+              0.02 + 2 * std::pow(0.25 - 1.0 / 3, 2) + std::pow(0.5 - 1.0 / 3, 2), 1e-12);
   EXPECT_EQ(m->contacts()[0].link, 1);
   EXPECT_NEAR(m->contacts()[0].local.x(), 0.1, 1e-12);
   EXPECT_NEAR(m->contacts()[0].local.y(), 0.5, 1e-12);
@@ -113,16 +117,18 @@ TEST(UrdfImport, Errors) {
               HasSubstr("contact 'tip' is on link 'palm', which does not exist"));
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")), "{\"contacts\": ["),
               HasSubstr("contacts sidecar is not valid JSON"));
-  EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")), R"({"friction": 0.6, "friction": 0.1, "contacts": []})"),
-              HasSubstr("contacts sidecar is ambiguous JSON: the key 'friction' appears twice"));
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")),
-                    R"({"robot": "other", "contacts": []})"),
-              HasSubstr("sidecar is for robot 'other'"));
+                    R"({"friction": 0.6, "friction": 0.1, "contacts": []})"),
+              HasSubstr("contacts sidecar is ambiguous JSON: the key 'friction' appears twice"));
+  EXPECT_THAT(
+      Error(Robot(a + b + JointXml("j", "a", "b")), R"({"robot": "other", "contacts": []})"),
+      HasSubstr("sidecar is for robot 'other'"));
   EXPECT_THAT(Error(Robot(a + b + JointXml("j", "a", "b")),
                     R"({"contacts": [{"name": "tip", "link": "b"}]})"),
               HasSubstr("contact 'tip' needs 'position'"));
-  std::string no_effort = "<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/>"
-                          "<child link=\"b\"/><axis xyz=\"0 1 0\"/></joint>";
+  std::string no_effort =
+      "<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/>"
+      "<child link=\"b\"/><axis xyz=\"0 1 0\"/></joint>";
   EXPECT_THAT(Error(Robot(a + b + no_effort)), HasSubstr("joint 'j' needs <limit effort"));
 }
 
@@ -156,8 +162,9 @@ TEST(UrdfImport, SidecarRefusesUnknownKeys) {
   EXPECT_THAT(Error(urdf, R"({"contacts": [], "frction": 0.6})"),
               HasSubstr("contacts sidecar has unknown field 'frction' (expected one of: robot, "
                         "friction, contacts)"));
-  EXPECT_THAT(Error(urdf, R"({"contacts": [{"name": "tip", "link": "b", "position": [0, 0], "pos": 1}]})"),
-              HasSubstr("contacts[0] has unknown field 'pos'"));
+  EXPECT_THAT(
+      Error(urdf, R"({"contacts": [{"name": "tip", "link": "b", "position": [0, 0], "pos": 1}]})"),
+      HasSubstr("contacts[0] has unknown field 'pos'"));
   const std::string long_key = std::string(1 << 20, 'x');
   const std::string message = Error(urdf, "{\"contacts\": [], \"" + long_key + "\": 1}");
   EXPECT_LT(message.size(), 300u);

@@ -17,21 +17,23 @@ namespace foothold {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using nlohmann::json;
 using testing::CliDaemon;
 using testing::CliJson;
 using testing::ExpectOneErrorLine;
+using ::testing::HasSubstr;
 using testing::ReadFile;
 using testing::RunResult;
 using testing::WriteFile;
 
-const std::vector<std::string> kRecoveryPlan = {"plan", "--map", "getup", "--start", "prone",
-                                                "--torque-limit", "elbow=25", "--json"};
-const std::vector<std::string> kKStepPlan = {"plan", "--map", "room", "--start", "1,1",
-                                             "--direction", "1,0.3", "--json"};
+const std::vector<std::string> kRecoveryPlan = {"plan",  "--map",          "getup",    "--start",
+                                                "prone", "--torque-limit", "elbow=25", "--json"};
+const std::vector<std::string> kKStepPlan = {"plan", "--map",       "room",  "--start",
+                                             "1,1",  "--direction", "1,0.3", "--json"};
 
-std::string Deploy(const std::string& file) { return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file; }
+std::string Deploy(const std::string& file) {
+  return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file;
+}
 
 class ArtifactCliTest : public ::testing::Test {
  protected:
@@ -42,12 +44,13 @@ class ArtifactCliTest : public ::testing::Test {
                                    "--ds", "0.25", "--theta-max", "15", "--goal", "8.5,1,0.5",
                                    "--name", "room", "--json"});
     ASSERT_EQ(room.exit_code, 0) << room.err;
-    RunResult getup = source_->Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
-                                    "--surface", "flat", "--name", "getup", "--step", "0.4",
-                                    "--json"});
+    RunResult getup =
+        source_->Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+                      "flat", "--name", "getup", "--step", "0.4", "--json"});
     ASSERT_EQ(getup.exit_code, 0) << getup.err;
     for (const char* map : {"room", "getup"}) {
-      RunResult e = source_->Cli({"maps", "export", map, "--file", source_->File(std::string(map) + ".fhm")});
+      RunResult e =
+          source_->Cli({"maps", "export", map, "--file", source_->File(std::string(map) + ".fhm")});
       ASSERT_EQ(e.exit_code, 0) << e.err;
     }
   }
@@ -56,7 +59,8 @@ class ArtifactCliTest : public ::testing::Test {
   // The target's map names, for "nothing was imported".
   static json MapNames(const CliDaemon& d) {
     json names = json::array();
-    for (const json& m : CliJson(d.Cli({"maps", "list", "--json"}))["maps"]) names.push_back(m["name"]);
+    for (const json& m : CliJson(d.Cli({"maps", "list", "--json"}))["maps"])
+      names.push_back(m["name"]);
     return names;
   }
   static CliDaemon* source_;
@@ -85,17 +89,20 @@ TEST_F(ArtifactCliTest, ExportImportPlanIsByteIdentical) {
     EXPECT_EQ(again["content_id"], record["content_id"]);
   }
   // The target's own export of an imported map is the same file (content-addressed, stable).
-  ASSERT_EQ(target.Cli({"maps", "export", "getup", "--file", target.File("again.fhm")}).exit_code, 0);
+  ASSERT_EQ(target.Cli({"maps", "export", "getup", "--file", target.File("again.fhm")}).exit_code,
+            0);
   EXPECT_EQ(ReadFile(target.File("again.fhm")), ReadFile(Artifact("getup")));
   // Under another name: the same map is already here, whatever it is called.
-  const json renamed = CliJson(target.Cli({"maps", "import", Artifact("room"), "--name", "other", "--json"}));
+  const json renamed =
+      CliJson(target.Cli({"maps", "import", Artifact("room"), "--name", "other", "--json"}));
   EXPECT_TRUE(renamed["existing"].get<bool>());
   EXPECT_EQ(renamed["name"], "room");
 }
 
 TEST_F(ArtifactCliTest, ImportUnderAnotherNameOnAFreshDaemon) {
   CliDaemon target("artifact-rename");
-  const json record = CliJson(target.Cli({"maps", "import", Artifact("room"), "--name", "hall", "--json"}));
+  const json record =
+      CliJson(target.Cli({"maps", "import", Artifact("room"), "--name", "hall", "--json"}));
   EXPECT_EQ(record["name"], "hall");
   std::vector<std::string> plan = kKStepPlan;
   plan[2] = "hall";
@@ -125,7 +132,8 @@ TEST_F(ArtifactCliTest, CorruptTruncatedAndForeignFilesAreRefused) {
   a->robot_urdf.clear();
   a->robot_contacts_json.clear();
   WriteFile(target.File("robotless.fhm"), storage::EncodeArtifact(*a));
-  ExpectOneErrorLine(target.Cli({"maps", "import", target.File("robotless.fhm")}), 1, "robot 'skeleton5'");
+  ExpectOneErrorLine(target.Cli({"maps", "import", target.File("robotless.fhm")}), 1,
+                     "robot 'skeleton5'");
   EXPECT_EQ(MapNames(target), json::array());
 }
 
@@ -152,10 +160,11 @@ TEST_F(ArtifactCliTest, ConflictingSurfaceOrRobotIsRefused) {
 }
 
 TEST_F(ArtifactCliTest, ExportRefusesABadFileOrAMissingMap) {
-  ExpectOneErrorLine(source_->Cli({"maps", "export", "nope", "--file", source_->File("nope.fhm")}), 1, "nope");
+  ExpectOneErrorLine(source_->Cli({"maps", "export", "nope", "--file", source_->File("nope.fhm")}),
+                     1, "nope");
   EXPECT_FALSE(fs::exists(source_->File("nope.fhm")));
-  ExpectOneErrorLine(source_->Cli({"maps", "export", "room", "--file", source_->dir().path().string()}),
-                     "--file");
+  ExpectOneErrorLine(
+      source_->Cli({"maps", "export", "room", "--file", source_->dir().path().string()}), "--file");
 }
 
 TEST_F(ArtifactCliTest, ReadOnlyDaemonServesACopyAndRefusesChanges) {
@@ -176,10 +185,11 @@ TEST_F(ArtifactCliTest, ReadOnlyDaemonServesACopyAndRefusesChanges) {
       return testing::Run(args);
     };
     EXPECT_EQ(cli(kRecoveryPlan).out, source_->Cli(kRecoveryPlan).out);
-    ExpectOneErrorLine(cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
-                            "flat", "--name", "x", "--step", "0.5"}),
+    ExpectOneErrorLine(cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
+                            "--surface", "flat", "--name", "x", "--step", "0.5"}),
                        1, "read-only");
-    ExpectOneErrorLine(cli({"surfaces", "add", Deploy("surfaces/thesis-room.json")}), 1, "FAILED_PRECONDITION");
+    ExpectOneErrorLine(cli({"surfaces", "add", Deploy("surfaces/thesis-room.json")}), 1,
+                       "FAILED_PRECONDITION");
     ExpectOneErrorLine(cli({"maps", "delete", "getup"}), 1, "read-only");
     ExpectOneErrorLine(cli({"maps", "import", Artifact("room")}), 1, "read-only");
     EXPECT_EQ(cli({"maps", "export", "getup", "--file", dir.File("out.fhm")}).exit_code, 0);
@@ -191,7 +201,8 @@ TEST_F(ArtifactCliTest, ReadOnlyDaemonServesACopyAndRefusesChanges) {
   EXPECT_FALSE(fs::exists(db + "-shm"));
   // A database with a write-ahead log may still have a writer: refused, with the reason.
   WriteFile(db + "-wal", "x");
-  RunResult refused = testing::Run({FOOTHOLDD_PATH, "--db", db, "--read-only", "--listen", "127.0.0.1:0"});
+  RunResult refused =
+      testing::Run({FOOTHOLDD_PATH, "--db", db, "--read-only", "--listen", "127.0.0.1:0"});
   EXPECT_EQ(refused.exit_code, 1);
   EXPECT_THAT(refused.err, HasSubstr("write-ahead log"));
   fs::remove(db + "-wal");

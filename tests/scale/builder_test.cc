@@ -20,13 +20,15 @@ namespace foothold {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using testing::CliDaemon;
 using testing::ExpectOneErrorLine;
+using ::testing::HasSubstr;
 using testing::ReadFile;
 using testing::RunResult;
 
-std::string Deploy(const std::string& file) { return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file; }
+std::string Deploy(const std::string& file) {
+  return std::string(FOOTHOLD_DEPLOY_DIR) + "/" + file;
+}
 
 RunResult Build(std::vector<std::string> args) {
   args.insert(args.begin(), FOOTHOLD_BUILD_PATH);
@@ -34,9 +36,17 @@ RunResult Build(std::vector<std::string> args) {
 }
 
 std::vector<std::string> Recovery(const std::string& out, const std::string& step) {
-  return {"recovery", "--urdf", Deploy("robots/skeleton5.urdf"), "--contacts",
-          Deploy("robots/skeleton5.contacts.json"), "--surface", Deploy("surfaces/flat.json"),
-          "--step", step, "--out", out};
+  return {"recovery",
+          "--urdf",
+          Deploy("robots/skeleton5.urdf"),
+          "--contacts",
+          Deploy("robots/skeleton5.contacts.json"),
+          "--surface",
+          Deploy("surfaces/flat.json"),
+          "--step",
+          step,
+          "--out",
+          out};
 }
 
 storage::MapArtifact Decode(const std::string& path) {
@@ -51,9 +61,13 @@ TEST(Builder, SameMapAsTheDaemonAndItPlansTheSame) {
   RunResult b = Build(Recovery(built, "0.4"));
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_THAT(b.out, HasSubstr("wrote " + built));
-  ASSERT_EQ(daemon.Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
-                        "flat", "--step", "0.4", "--name", "served"}).exit_code, 0);
-  ASSERT_EQ(daemon.Cli({"maps", "export", "served", "--file", daemon.File("served.fhm")}).exit_code, 0);
+  ASSERT_EQ(daemon
+                .Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface",
+                      "flat", "--step", "0.4", "--name", "served"})
+                .exit_code,
+            0);
+  ASSERT_EQ(daemon.Cli({"maps", "export", "served", "--file", daemon.File("served.fhm")}).exit_code,
+            0);
   const storage::MapArtifact mine = Decode(built), theirs = Decode(daemon.File("served.fhm"));
   EXPECT_EQ(mine.blob, theirs.blob);
   EXPECT_EQ(storage::ContentId(mine), storage::ContentId(theirs));
@@ -61,7 +75,8 @@ TEST(Builder, SameMapAsTheDaemonAndItPlansTheSame) {
 
   CliDaemon fresh("builder-import");
   ASSERT_EQ(fresh.Cli({"maps", "import", built}).exit_code, 0);
-  const std::vector<std::string> plan = {"plan", "--start", "prone", "--torque-limit", "hip=40", "--json", "--map"};
+  const std::vector<std::string> plan = {"plan",   "--start", "prone", "--torque-limit",
+                                         "hip=40", "--json",  "--map"};
   std::vector<std::string> a = plan, c = plan;
   a.push_back("getup");
   c.push_back("served");
@@ -72,10 +87,15 @@ TEST(Builder, SameMapAsTheDaemonAndItPlansTheSame) {
   // K-step too.
   const std::string room = daemon.File("room.fhm");
   ASSERT_EQ(Build({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25",
-                   "--theta-max", "15", "--goal", "8.5,1,0.5", "--out", room}).exit_code, 0);
+                   "--theta-max", "15", "--goal", "8.5,1,0.5", "--out", room})
+                .exit_code,
+            0);
   ASSERT_EQ(daemon.Cli({"surfaces", "add", Deploy("surfaces/thesis-room.json")}).exit_code, 0);
-  ASSERT_EQ(daemon.Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds", "0.25",
-                        "--theta-max", "15", "--goal", "8.5,1,0.5", "--name", "hall"}).exit_code, 0);
+  ASSERT_EQ(daemon
+                .Cli({"maps", "build", "--kind", "kstep", "--surface", "thesis-room", "--ds",
+                      "0.25", "--theta-max", "15", "--goal", "8.5,1,0.5", "--name", "hall"})
+                .exit_code,
+            0);
   ASSERT_EQ(daemon.Cli({"maps", "export", "hall", "--file", daemon.File("hall.fhm")}).exit_code, 0);
   EXPECT_EQ(Decode(room).blob, Decode(daemon.File("hall.fhm")).blob);
 }
@@ -98,7 +118,8 @@ TEST(Builder, SigtermStopsTheBuildAndLeavesNoFile) {
   int status = 0;
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   EXPECT_LT(seconds, 10.0);
@@ -114,13 +135,27 @@ TEST(Builder, BadCommandLinesAreOneLineAndWriteNothing) {
   };
   expect_usage({}, "recovery, kstep or merge");
   expect_usage({"bake", "--out", out}, "unknown kind 'bake'");
-  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--out", out}, "--goal");
-  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "nan", "--goal", "1,1,1", "--out", out}, "--ds");
-  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal", "1,1", "--out", out}, "--goal");
-  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal", "1,1,1", "--out", dir.path().string()}, "is a directory");
-  expect_usage({"kstep", "--surface", dir.File("none.json"), "--ds", "0.25", "--goal", "1,1,1", "--out", out}, "none.json");
-  expect_usage({"kstep", "--surface", Deploy("robots/skeleton5.urdf"), "--ds", "0.25", "--goal", "1,1,1", "--out", out}, "--surface");
-  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal", "1,1,1", "--out", out, "--shard", "0/3"}, "unknown option '--shard' for kstep");
+  expect_usage(
+      {"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--out", out},
+      "--goal");
+  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "nan", "--goal",
+                "1,1,1", "--out", out},
+               "--ds");
+  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal",
+                "1,1", "--out", out},
+               "--goal");
+  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal",
+                "1,1,1", "--out", dir.path().string()},
+               "is a directory");
+  expect_usage({"kstep", "--surface", dir.File("none.json"), "--ds", "0.25", "--goal", "1,1,1",
+                "--out", out},
+               "none.json");
+  expect_usage({"kstep", "--surface", Deploy("robots/skeleton5.urdf"), "--ds", "0.25", "--goal",
+                "1,1,1", "--out", out},
+               "--surface");
+  expect_usage({"kstep", "--surface", Deploy("surfaces/thesis-room.json"), "--ds", "0.25", "--goal",
+                "1,1,1", "--out", out, "--shard", "0/3"},
+               "unknown option '--shard' for kstep");
   std::vector<std::string> r = Recovery(out, "0.4");
   r.insert(r.end(), {"--build-limit", "elbow=-3"});
   expect_usage(r, "elbow");
@@ -139,9 +174,11 @@ TEST(Builder, ShardedBuildIsByteIdenticalToOneProcess) {
   for (int n : {1, 2, 3, 7}) {
     std::vector<std::string> merge = {"merge"};
     for (int i = n - 1; i >= 0; --i) {
-      const std::string shard = dir.File("s" + std::to_string(i) + "of" + std::to_string(n) + ".fhs");
+      const std::string shard =
+          dir.File("s" + std::to_string(i) + "of" + std::to_string(n) + ".fhs");
       std::vector<std::string> args = Recovery(shard, "0.5");
-      args.insert(args.end(), {"--shard", std::to_string(i) + "/" + std::to_string(n), "--name", "one"});
+      args.insert(args.end(),
+                  {"--shard", std::to_string(i) + "/" + std::to_string(n), "--name", "one"});
       RunResult r = Build(args);
       ASSERT_EQ(r.exit_code, 0) << r.err;
       merge.push_back(shard);
@@ -151,14 +188,16 @@ TEST(Builder, ShardedBuildIsByteIdenticalToOneProcess) {
     RunResult m = Build(merge);
     ASSERT_EQ(m.exit_code, 0) << m.err;
     const storage::MapArtifact a = Decode(merged);
-    EXPECT_TRUE(a.blob == one.blob) << n << " shards: the merged map differs from the one-process map";
+    EXPECT_TRUE(a.blob == one.blob)
+        << n << " shards: the merged map differs from the one-process map";
     EXPECT_EQ(storage::ContentId(a), storage::ContentId(one)) << n;
   }
 }
 
 TEST(Builder, ShardsThatDoNotBelongTogetherAreRefused) {
   testing::TempDir dir("builder-shard-bad");
-  auto shard = [&](const std::string& name, const std::string& which, std::vector<std::string> extra = {}) {
+  auto shard = [&](const std::string& name, const std::string& which,
+                   std::vector<std::string> extra = {}) {
     std::vector<std::string> args = Recovery(dir.File(name), "0.5");
     args.insert(args.end(), {"--shard", which, "--name", "m"});
     args.insert(args.end(), extra.begin(), extra.end());
@@ -193,7 +232,8 @@ TEST(Builder, ShardsThatDoNotBelongTogetherAreRefused) {
   ASSERT_EQ(Build({"merge", dir.File("a0.fhs"), dir.File("a1.fhs"), "--out", good}).exit_code, 0);
   refused({"merge", good}, "not a foothold build shard");
   CliDaemon daemon("builder-shard-import");
-  ExpectOneErrorLine(daemon.Cli({"maps", "import", dir.File("a0.fhs")}), 1, "not a foothold map artifact");
+  ExpectOneErrorLine(daemon.Cli({"maps", "import", dir.File("a0.fhs")}), 1,
+                     "not a foothold map artifact");
   EXPECT_EQ(daemon.Cli({"maps", "import", good}).exit_code, 0);
 }
 

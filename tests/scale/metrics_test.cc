@@ -95,8 +95,8 @@ TEST(Metrics, AnAddressInUseStopsTheStart) {
   testing::TempDir dir("metrics-busy");
   const std::string metrics = "127.0.0.1:" + std::to_string(testing::FreePort());
   testing::Daemon daemon(dir.File("a.db"), dir.path().string(), {"--metrics-listen", metrics});
-  testing::RunResult second = testing::Run(
-      {FOOTHOLDD_PATH, "--db", dir.File("b.db"), "--listen", "127.0.0.1:0", "--metrics-listen", metrics});
+  testing::RunResult second = testing::Run({FOOTHOLDD_PATH, "--db", dir.File("b.db"), "--listen",
+                                            "127.0.0.1:0", "--metrics-listen", metrics});
   EXPECT_EQ(second.exit_code, 1);
   EXPECT_THAT(second.err, HasSubstr("--metrics-listen " + metrics));
   testing::RunResult bad = testing::Run({FOOTHOLDD_PATH, "--metrics-listen", "nowhere"});

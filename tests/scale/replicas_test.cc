@@ -36,8 +36,9 @@ struct Replica {
   void Start(const std::string& dir) {
     daemon = std::make_unique<testing::Daemon>(
         db, dir,
-        std::vector<std::string>{"--listen", "127.0.0.1:" + std::to_string(port), "--metrics-listen",
-                                 metrics, "--max-connection-age-seconds", "3", "--grace-seconds", "2"});
+        std::vector<std::string>{"--listen", "127.0.0.1:" + std::to_string(port),
+                                 "--metrics-listen", metrics, "--max-connection-age-seconds", "3",
+                                 "--grace-seconds", "2"});
   }
   double Served() const { return testing::Sample(Scrape(metrics), kPlanned); }
 };
@@ -131,10 +132,11 @@ TEST(Replicas, KillAndRestartUnderLoadLoseNoPlan) {
   EXPECT_GT(killed_served, 0);
   EXPECT_GT(served0, 0);
   EXPECT_GT(served1, 0);
-  std::printf("plans: %d in %d s (%.0f/s); replica 0 served %.0f, replica 1 (since its restart) "
-              "%.0f, replica 2 (before SIGKILL at %d s) %.0f\n",
-              ok.load(), total, ok.load() / static_cast<double>(total), served0, served1,
-              total / 5, killed_served);
+  std::printf(
+      "plans: %d in %d s (%.0f/s); replica 0 served %.0f, replica 1 (since its restart) "
+      "%.0f, replica 2 (before SIGKILL at %d s) %.0f\n",
+      ok.load(), total, ok.load() / static_cast<double>(total), served0, served1, total / 5,
+      killed_served);
 }
 
 }  // namespace

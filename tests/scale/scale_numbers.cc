@@ -45,12 +45,14 @@ void FirstPlan(const std::string& artifact_bytes) {
   absl::StatusOr<v1::PlanResponse> second = (*client)->Plan(Query());
   const auto t4 = Clock::now();
   if (!imported.ok() || !first.ok() || !second.ok()) {
-    std::fprintf(stderr, "failed: %s\n", (!imported.ok() ? imported.status() : first.status()).ToString().c_str());
+    std::fprintf(stderr, "failed: %s\n",
+                 (!imported.ok() ? imported.status() : first.status()).ToString().c_str());
     std::exit(1);
   }
-  std::printf("new replica: start %.0f ms, import %.0f ms (%zu bytes), first plan %.1f ms, second %.1f ms; "
-              "to the first plan %.0f ms\n",
-              Ms(t0, t1), Ms(t1, t2), artifact_bytes.size(), Ms(t2, t3), Ms(t3, t4), Ms(t0, t3));
+  std::printf(
+      "new replica: start %.0f ms, import %.0f ms (%zu bytes), first plan %.1f ms, second %.1f ms; "
+      "to the first plan %.0f ms\n",
+      Ms(t0, t1), Ms(t1, t2), artifact_bytes.size(), Ms(t2, t3), Ms(t3, t4), Ms(t0, t3));
 }
 
 void Throughput(const std::string& artifact_bytes, int replicas, int seconds) {
@@ -86,9 +88,9 @@ void Throughput(const std::string& artifact_bytes, int replicas, int seconds) {
   std::vector<double> all;
   for (const auto& l : latencies) all.insert(all.end(), l.begin(), l.end());
   std::sort(all.begin(), all.end());
-  std::printf("%d replica(s), 8 clients, %d s: %.0f plans/s, p50 %.1f ms, p99 %.1f ms, %d failed\n", replicas,
-              seconds, all.size() / static_cast<double>(seconds), all[all.size() / 2], all[all.size() * 99 / 100],
-              failed.load());
+  std::printf("%d replica(s), 8 clients, %d s: %.0f plans/s, p50 %.1f ms, p99 %.1f ms, %d failed\n",
+              replicas, seconds, all.size() / static_cast<double>(seconds), all[all.size() / 2],
+              all[all.size() * 99 / 100], failed.load());
 }
 
 }  // namespace

@@ -46,10 +46,12 @@ std::string Scrape(const std::string& address) {
   }
   std::string response;
   char buf[8192];
-  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) response.append(buf, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;)
+    response.append(buf, static_cast<std::size_t>(n));
   ::close(fd);
   const std::size_t body = response.find("\r\n\r\n");
-  if (response.rfind("HTTP/1.", 0) != 0 || response.find(" 200 ") > 12 || body == std::string::npos) {
+  if (response.rfind("HTTP/1.", 0) != 0 || response.find(" 200 ") > 12 ||
+      body == std::string::npos) {
     return "";
   }
   return response.substr(body + 4);

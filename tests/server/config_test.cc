@@ -89,7 +89,8 @@ TEST(ConfigTest, OneDaemonPerDatabase) {
   testing::Daemon first(db, dir.path().string());
   testing::RunResult second = testing::Run({FOOTHOLDD_PATH, "--db", db, "--listen", "127.0.0.1:0"});
   EXPECT_EQ(second.exit_code, 1);
-  EXPECT_THAT(second.err, HasSubstr("already served by another footholdd (pid " + std::to_string(first.pid())));
+  EXPECT_THAT(second.err,
+              HasSubstr("already served by another footholdd (pid " + std::to_string(first.pid())));
 }
 
 TEST(ConfigTest, APortInUseIsNotShared) {

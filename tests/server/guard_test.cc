@@ -2,9 +2,9 @@
 // empty UNIMPLEMENTED.
 #include "server/guard.h"
 
+#include <functional>
 #include <new>
 #include <stdexcept>
-#include <functional>
 #include <string>
 
 #include "gmock/gmock.h"
@@ -21,15 +21,18 @@ absl::Status Guarded(const std::function<absl::Status()>& body) {
 
 TEST(CatchAll, ExceptionsBecomeStatusesNamingTheRpc) {
   EXPECT_TRUE(Guarded([] { return absl::OkStatus(); }).ok());
-  const absl::Status thrown = Guarded([]() -> absl::Status { throw std::runtime_error("vector::_M_range_check"); });
+  const absl::Status thrown =
+      Guarded([]() -> absl::Status { throw std::runtime_error("vector::_M_range_check"); });
   EXPECT_EQ(thrown.code(), absl::StatusCode::kInternal);
-  EXPECT_THAT(std::string(thrown.message()), HasSubstr("GetMap failed inside footholdd: vector::_M_range_check"));
+  EXPECT_THAT(std::string(thrown.message()),
+              HasSubstr("GetMap failed inside footholdd: vector::_M_range_check"));
   const absl::Status memory = Guarded([]() -> absl::Status { throw std::bad_alloc(); });
   EXPECT_EQ(memory.code(), absl::StatusCode::kResourceExhausted);
   EXPECT_THAT(std::string(memory.message()), HasSubstr("out of memory"));
   const absl::Status odd = Guarded([]() -> absl::Status { throw 42; });
   EXPECT_EQ(odd.code(), absl::StatusCode::kInternal);
-  const absl::Status longer = Guarded([]() -> absl::Status { throw std::runtime_error(std::string(1 << 20, 'x')); });
+  const absl::Status longer =
+      Guarded([]() -> absl::Status { throw std::runtime_error(std::string(1 << 20, 'x')); });
   EXPECT_LT(longer.message().size(), 700u);
 }
 

@@ -1,7 +1,8 @@
 // Issue 15 through the client library against a real footholdd: what the CLI cannot send (raw
 // bytes, invalid UTF-8, streams held open) and what a stored blob can do to the daemon.
+#include <grpcpp/generic/generic_stub.h>
+#include <grpcpp/grpcpp.h>
 #include <signal.h>
-
 #include <sqlite3.h>
 
 #include <algorithm>
@@ -9,13 +10,10 @@
 #include <condition_variable>
 #include <filesystem>
 #include <functional>
-#include <mutex>
 #include <iostream>
+#include <mutex>
 #include <string>
 #include <thread>
-
-#include <grpcpp/generic/generic_stub.h>
-#include <grpcpp/grpcpp.h>
 
 #include "core/common/byte_io.h"
 #include "foothold/client.h"
@@ -26,8 +24,8 @@
 namespace foothold {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Daemon;
+using ::testing::HasSubstr;
 using testing::TempDir;
 
 std::unique_ptr<Client> Connect(const Daemon& d) {
@@ -100,7 +98,8 @@ TEST(HardeningServer, ABusyBatchStreamIsServedThroughTheGracePeriod) {
   std::thread stop([&] { EXPECT_EQ(d.Stop(SIGTERM, std::chrono::seconds(20)), 0); });
   int answered = 0;
   v1::PlanBatchResult result;
-  for (int i = 0; i < 1000 && stream->Send(Item(std::to_string(i))) && stream->Receive(&result); ++i) {
+  for (int i = 0; i < 1000 && stream->Send(Item(std::to_string(i))) && stream->Receive(&result);
+       ++i) {
     EXPECT_TRUE(result.has_plan());
     ++answered;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -199,8 +198,10 @@ TEST(HardeningServer, ARequestThatDoesNotDecodeIsInvalidArgument) {
   bytes += json;
   const grpc::Status s = RawCall(d, "/foothold.v1.Registry/AddSurface", bytes);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
-  EXPECT_THAT(s.error_message(), HasSubstr("/foothold.v1.Registry/AddSurface: the request is not a valid message"));
-  const grpc::Status garbage = RawCall(d, "/foothold.v1.Maps/GetMap", std::string("\xff\xff\xff\xff", 4));
+  EXPECT_THAT(s.error_message(),
+              HasSubstr("/foothold.v1.Registry/AddSurface: the request is not a valid message"));
+  const grpc::Status garbage =
+      RawCall(d, "/foothold.v1.Maps/GetMap", std::string("\xff\xff\xff\xff", 4));
   EXPECT_EQ(garbage.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << garbage.error_message();
   EXPECT_TRUE(Connect(d)->Health().ok());
 }
@@ -212,14 +213,18 @@ void TamperWithBlob(const std::string& db, const std::string& name,
   ASSERT_EQ(sqlite3_open(db.c_str(), &conn), SQLITE_OK);
   auto query = [&](const std::string& sql) {
     sqlite3_stmt* st = nullptr;
-    EXPECT_EQ(sqlite3_prepare_v2(conn, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << sqlite3_errmsg(conn);
+    EXPECT_EQ(sqlite3_prepare_v2(conn, sql.c_str(), -1, &st, nullptr), SQLITE_OK)
+        << sqlite3_errmsg(conn);
     return st;
   };
-  sqlite3_stmt* read = query("SELECT b.data FROM map_blobs b JOIN maps m ON m.id = b.map_id WHERE m.name = ?1 ORDER BY b.seq");
+  sqlite3_stmt* read = query(
+      "SELECT b.data FROM map_blobs b JOIN maps m ON m.id = b.map_id WHERE m.name = ?1 ORDER BY "
+      "b.seq");
   sqlite3_bind_text(read, 1, name.c_str(), -1, SQLITE_TRANSIENT);
   std::string blob;
   while (sqlite3_step(read) == SQLITE_ROW) {
-    blob.append(static_cast<const char*>(sqlite3_column_blob(read, 0)), sqlite3_column_bytes(read, 0));
+    blob.append(static_cast<const char*>(sqlite3_column_blob(read, 0)),
+                sqlite3_column_bytes(read, 0));
   }
   sqlite3_finalize(read);
   ASSERT_GT(blob.size(), 8u);
@@ -227,11 +232,13 @@ void TamperWithBlob(const std::string& db, const std::string& name,
   ByteWriter sum;
   sum.U64(Fnv1a64(std::string_view(blob).substr(0, blob.size() - 8)));
   blob.replace(blob.size() - 8, 8, sum.bytes());
-  sqlite3_stmt* drop = query("DELETE FROM map_blobs WHERE map_id = (SELECT id FROM maps WHERE name = ?1)");
+  sqlite3_stmt* drop =
+      query("DELETE FROM map_blobs WHERE map_id = (SELECT id FROM maps WHERE name = ?1)");
   sqlite3_bind_text(drop, 1, name.c_str(), -1, SQLITE_TRANSIENT);
   EXPECT_EQ(sqlite3_step(drop), SQLITE_DONE);
   sqlite3_finalize(drop);
-  sqlite3_stmt* put = query("INSERT INTO map_blobs (map_id, seq, data) SELECT id, 0, ?2 FROM maps WHERE name = ?1");
+  sqlite3_stmt* put =
+      query("INSERT INTO map_blobs (map_id, seq, data) SELECT id, 0, ?2 FROM maps WHERE name = ?1");
   sqlite3_bind_text(put, 1, name.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_blob(put, 2, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT);
   EXPECT_EQ(sqlite3_step(put), SQLITE_DONE);
@@ -283,7 +290,8 @@ TEST(HardeningServer, AnInconsistentStoredMapIsDataLossNamingIt) {
   for (int attempt = 0; attempt < 2; ++attempt) {
     absl::StatusOr<v1::PlanResponse> answer = c->Plan(plan);
     EXPECT_EQ(answer.status().code(), absl::StatusCode::kDataLoss) << answer.status();
-    EXPECT_THAT(std::string(answer.status().message()), HasSubstr("stored map 'getup' does not load"));
+    EXPECT_THAT(std::string(answer.status().message()),
+                HasSubstr("stored map 'getup' does not load"));
     EXPECT_THAT(std::string(answer.status().message()), HasSubstr("contact state"));
   }
   EXPECT_TRUE(c->Health().ok());
@@ -310,7 +318,8 @@ mkdir -p "$out/copy" && cp "$mnt"/f.db* "$out/copy/"
 echo done > "$out/finished"
 )";
 
-std::string WaitForFile(const std::string& path, std::chrono::seconds limit = std::chrono::seconds(60)) {
+std::string WaitForFile(const std::string& path,
+                        std::chrono::seconds limit = std::chrono::seconds(60)) {
   const auto deadline = std::chrono::steady_clock::now() + limit;
   while (std::chrono::steady_clock::now() < deadline) {
     std::string text = testing::ReadFile(path);
@@ -357,8 +366,9 @@ TEST(HardeningServer, DeletingWorksOnAFullDisk) {
   std::filesystem::create_directories(out);
   testing::WriteFile(dir.File("full.sh"), kFullDiskScript);
   std::thread wrapper([&] {
-    testing::RunResult r = testing::Run({"/usr/bin/unshare", "-r", "-m", "/bin/sh", dir.File("full.sh"), mnt,
-                                         out, FOOTHOLDD_PATH, "32m"}, "", {}, std::chrono::minutes(5));
+    testing::RunResult r = testing::Run({"/usr/bin/unshare", "-r", "-m", "/bin/sh",
+                                         dir.File("full.sh"), mnt, out, FOOTHOLDD_PATH, "32m"},
+                                        "", {}, std::chrono::minutes(5));
     EXPECT_EQ(r.exit_code, 0) << r.err;
   });
   // Whatever fails below, the wrapper is told to finish and is joined.
@@ -406,14 +416,17 @@ TEST(HardeningServer, DeletingWorksOnAFullDisk) {
   auto text = [&](const char* sql) {
     sqlite3_stmt* st = nullptr;
     std::string value;
-    if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) {
+    if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK &&
+        sqlite3_step(st) == SQLITE_ROW) {
       value = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
     }
     sqlite3_finalize(st);
     return value;
   };
   EXPECT_EQ(text("PRAGMA integrity_check"), "ok");
-  EXPECT_EQ(text("SELECT COUNT(*) FROM map_blobs WHERE map_id NOT IN (SELECT id FROM maps WHERE state = 'ready')"), "0");
+  EXPECT_EQ(text("SELECT COUNT(*) FROM map_blobs WHERE map_id NOT IN (SELECT id FROM maps WHERE "
+                 "state = 'ready')"),
+            "0");
   EXPECT_EQ(text("SELECT COUNT(*) FROM maps WHERE state = 'building'"), "0");
   sqlite3_close(db);
 }

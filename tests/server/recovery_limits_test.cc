@@ -68,7 +68,8 @@ class RecoveryLimitsTest : public ::testing::Test {
   // A daemon with a step-0.3 flat map "getup" built.
   std::unique_ptr<testing::Daemon> WithMap(std::vector<std::string> args) {
     auto d = std::make_unique<testing::Daemon>(db_, dir_.path().string(), std::move(args));
-    absl::StatusOr<v1::BuildMapEvent> built = Connect(*d)->BuildMap(testing::RecoveryBuild("getup", 0.3));
+    absl::StatusOr<v1::BuildMapEvent> built =
+        Connect(*d)->BuildMap(testing::RecoveryBuild("getup", 0.3));
     EXPECT_TRUE(built.ok()) << built.status();
     return d;
   }
@@ -151,7 +152,9 @@ TEST_F(RecoveryLimitsTest, AFullPlanningQueueIsResourceExhausted) {
     *items[i].mutable_request() = Prone(10.0 + i);
   }
   std::vector<v1::PlanBatchResult> results;
-  ASSERT_TRUE(Connect(*d)->PlanBatch(items, [&](const v1::PlanBatchResult& r) { results.push_back(r); }).ok());
+  ASSERT_TRUE(Connect(*d)
+                  ->PlanBatch(items, [&](const v1::PlanBatchResult& r) { results.push_back(r); })
+                  .ok());
   ASSERT_EQ(results.size(), 5u);
   for (const v1::PlanBatchResult& r : results) EXPECT_TRUE(r.has_plan()) << r.ShortDebugString();
 }

@@ -12,7 +12,8 @@ namespace {
 
 using ::testing::ElementsAre;
 
-Eigen::Vector2d At(const google::protobuf::Map<std::string, v1::Vec2>& points, const std::string& name) {
+Eigen::Vector2d At(const google::protobuf::Map<std::string, v1::Vec2>& points,
+                   const std::string& name) {
   return {points.at(name).x(), points.at(name).y()};
 }
 
@@ -50,7 +51,8 @@ TEST(RecoveryPointsTest, ChainPointsGiveWayToContactsOfTheirNameElsewhere) {
   bend.torque_limit = 10;
   const std::vector<robot::ContactPoint> contacts = {
       {"bend", 0, {0, 0.2}}, {"tip", 1, {0, 0.4}}, {"foot", 0, {0, 0.1}}};
-  absl::StatusOr<robot::RobotModel> model = robot::MakeRobotModel("arm", links, {bend}, contacts, 0.5);
+  absl::StatusOr<robot::RobotModel> model =
+      robot::MakeRobotModel("arm", links, {bend}, contacts, 0.5);
   ASSERT_TRUE(model.ok()) << model.status();
   const RecoveryPoints points(*model);
   // The distal end is the tip contact's place, but not its name.

@@ -1,6 +1,8 @@
 // Robots and recovery maps through the client library against a real footholdd: the registry's
 // robot RPCs, start-up with the deploy directory, and masked replans over RPC (their latency
 // is printed: the replan-after-failure number).
+#include <signal.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -12,8 +14,6 @@
 #include <thread>
 #include <vector>
 
-#include <signal.h>
-
 #include "foothold/client.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -23,8 +23,8 @@
 namespace foothold {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Daemon;
+using ::testing::HasSubstr;
 using testing::TempDir;
 
 std::string DeployFile(const std::string& name) {
@@ -69,7 +69,7 @@ TEST_F(RecoveryServerTest, RobotRegistry) {
   absl::StatusOr<std::vector<v1::Robot>> list = c->ListRobots();
   ASSERT_TRUE(list.ok());
   ASSERT_EQ(list->size(), 3u);
-  EXPECT_EQ((*list)[0].name(), "ankle6");               // a robot with an ankle
+  EXPECT_EQ((*list)[0].name(), "ankle6");  // a robot with an ankle
   EXPECT_EQ((*list)[1].name(), "skeleton5");
   EXPECT_EQ((*list)[2].name(), "skeleton5-deep-knee");  // the supine experiments' robot
   EXPECT_NE((*list)[2].content_hash(), robot->content_hash());
@@ -84,8 +84,10 @@ TEST_F(RecoveryServerTest, AddRobotNeedsTheToken) {
   EXPECT_EQ(refused.status().code(), absl::StatusCode::kUnauthenticated) << refused.status();
   ClientOptions right;
   right.token = "s3cret";
-  EXPECT_TRUE(Connect(d, right)->AddRobot(DeployFile("robots/skeleton5.urdf"),
-                                         DeployFile("robots/skeleton5.contacts.json")).ok());
+  EXPECT_TRUE(Connect(d, right)
+                  ->AddRobot(DeployFile("robots/skeleton5.urdf"),
+                             DeployFile("robots/skeleton5.contacts.json"))
+                  .ok());
 }
 
 TEST_F(RecoveryServerTest, AnExplicitDeployDirMustHoldTheDefaults) {
@@ -121,7 +123,8 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
     (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = elbow;
     const auto t0 = std::chrono::steady_clock::now();
     absl::StatusOr<v1::PlanResponse> plan = c->Plan(request);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ASSERT_TRUE(plan.ok()) << plan.status();
     ASSERT_TRUE(plan->has_recovery());
     if (plan->recovery().feasible()) {
@@ -162,7 +165,8 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
         v1::PlanRequest request;
         request.set_map("getup");
         request.mutable_recovery()->set_start_named("prone");
-        (*request.mutable_recovery()->mutable_torque_limits())["elbow"] = 11.0 + (k * each + i) % 89;
+        (*request.mutable_recovery()->mutable_torque_limits())["elbow"] =
+            11.0 + (k * each + i) % 89;
         absl::StatusOr<v1::PlanResponse> plan = (*client)->Plan(request);
         if (plan.ok() && plan->recovery().feasible()) {
           ++ok;
@@ -174,8 +178,10 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
     });
   }
   for (std::thread& t : threads) t.join();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(ok.load(), clients * each) << "first failure: " << (failures.empty() ? "" : failures[0]);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(ok.load(), clients * each)
+      << "first failure: " << (failures.empty() ? "" : failures[0]);
   std::cout << "8 clients: " << clients * each / seconds << " recovery plans/s\n";
 
   // A deadline already passed is DEADLINE_EXCEEDED, not a plan.
@@ -215,7 +221,8 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
   EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(refused.status().message()), HasSubstr("upright_tolerance_deg"));
   EXPECT_EQ(c->Simulate("nosuch", plan).status().code(), absl::StatusCode::kNotFound);
-  EXPECT_EQ(c->Simulate("getup", v1::RecoveryPlan()).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(c->Simulate("getup", v1::RecoveryPlan()).status().code(),
+            absl::StatusCode::kInvalidArgument);
 
   // A kstep query on a recovery map names the kind.
   v1::PlanRequest wrong;
@@ -233,10 +240,12 @@ TEST_F(RecoveryServerTest, BuildStreamsProgressAndReloadsQuickly) {
     Daemon d(db_, dir_.path().string());
     auto c = Connect(d);
     std::vector<double> progress;
-    absl::StatusOr<v1::BuildMapEvent> built = c->BuildMap(
-        testing::RecoveryBuild("getup", 0.3), [&](const v1::BuildMapEvent& e) { progress.push_back(e.map().progress()); });
+    absl::StatusOr<v1::BuildMapEvent> built =
+        c->BuildMap(testing::RecoveryBuild("getup", 0.3),
+                    [&](const v1::BuildMapEvent& e) { progress.push_back(e.map().progress()); });
     ASSERT_TRUE(built.ok()) << built.status();
-    EXPECT_TRUE(std::any_of(progress.begin(), progress.end(), [](double p) { return p > 0 && p < 1; }))
+    EXPECT_TRUE(
+        std::any_of(progress.begin(), progress.end(), [](double p) { return p > 0 && p < 1; }))
         << progress.size() << " events";
     EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
     ASSERT_EQ(d.Stop(SIGTERM), 0);

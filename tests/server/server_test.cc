@@ -1,5 +1,7 @@
 // footholdd integration: a real daemon on an ephemeral loopback port with a real database
 // file, driven through the client library.
+#include <grpcpp/generic/generic_stub.h>
+#include <grpcpp/grpcpp.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -10,9 +12,6 @@
 #include <limits>
 #include <thread>
 
-#include <grpcpp/generic/generic_stub.h>
-#include <grpcpp/grpcpp.h>
-
 #include "foothold/client.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -21,8 +20,8 @@
 namespace foothold {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Daemon;
+using ::testing::HasSubstr;
 using testing::TempDir;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -112,8 +111,8 @@ TEST_F(ServerTest, ReflectionListsServices) {
   grpc::CompletionQueue cq;
   grpc::ClientContext ctx;
   ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
-  auto call = stub.PrepareCall(
-      &ctx, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
+  auto call =
+      stub.PrepareCall(&ctx, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
   auto await = [&](intptr_t want) {
     void* tag = nullptr;
     bool ok = false;
@@ -140,7 +139,8 @@ TEST_F(ServerTest, ReflectionListsServices) {
   std::vector<grpc::Slice> slices;
   ASSERT_TRUE(in.Dump(&slices).ok());
   std::string text;
-  for (const grpc::Slice& s : slices) text.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  for (const grpc::Slice& s : slices)
+    text.append(reinterpret_cast<const char*>(s.begin()), s.size());
   for (const char* service : {"foothold.v1.Registry", "foothold.v1.Maps", "foothold.v1.Planner",
                               "grpc.health.v1.Health"}) {
     EXPECT_THAT(text, HasSubstr(service));
@@ -430,7 +430,8 @@ TEST_F(ServerTest, BatchAnswersInOrderWithPerItemErrors) {
     items.push_back(item);
   }
   std::vector<v1::PlanBatchResult> results;
-  ASSERT_TRUE(c->PlanBatch(items, [&](const v1::PlanBatchResult& r) { results.push_back(r); }).ok());
+  ASSERT_TRUE(
+      c->PlanBatch(items, [&](const v1::PlanBatchResult& r) { results.push_back(r); }).ok());
   ASSERT_EQ(results.size(), items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
     EXPECT_EQ(results[i].id(), items[i].id());
@@ -558,7 +559,8 @@ TEST_F(ServerTest, CacheBudgetEvictsAndReloads) {
   }
   const std::string log = d.log();
   std::size_t loads = 0;
-  for (std::size_t at = 0; (at = log.find("loaded from the store", at)) != std::string::npos; ++at) {
+  for (std::size_t at = 0; (at = log.find("loaded from the store", at)) != std::string::npos;
+       ++at) {
     ++loads;
   }
   EXPECT_GE(loads, 4u) << log;
@@ -567,10 +569,10 @@ TEST_F(ServerTest, CacheBudgetEvictsAndReloads) {
 TEST_F(ServerTest, ServesTlsWhenConfigured) {
   if (::access("/usr/bin/openssl", X_OK) != 0) GTEST_SKIP() << "no openssl to make a certificate";
   const std::string cert = dir_.File("cert.pem"), key = dir_.File("key.pem");
-  testing::RunResult made = testing::Run(
-      {"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", key, "-out",
-       cert, "-days", "2", "-subj", "/CN=localhost", "-addext",
-       "subjectAltName=IP:127.0.0.1,DNS:localhost"});
+  testing::RunResult made =
+      testing::Run({"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout",
+                    key, "-out", cert, "-days", "2", "-subj", "/CN=localhost", "-addext",
+                    "subjectAltName=IP:127.0.0.1,DNS:localhost"});
   ASSERT_EQ(made.exit_code, 0) << made.err;
   Daemon d(db_, dir_.path().string(), {"--tls-cert", cert, "--tls-key", key});
   ClientOptions tls;
@@ -613,9 +615,10 @@ TEST_F(ServerTest, RetriesUntilTheServerIsUp) {
   const auto t0 = std::chrono::steady_clock::now();
   const absl::Status back = (*client)->Health();
   EXPECT_TRUE(back.ok()) << back;
-  std::cout << "first call after the restart answered in "
-            << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()
-            << " ms\n";
+  std::cout
+      << "first call after the restart answered in "
+      << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()
+      << " ms\n";
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Off-plan contact changes as intervals: made, broken, links; chatter merged.
+#include "sim/contact_watch.h"
+
 #include <gtest/gtest.h>
 
-#include "sim/contact_watch.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::sim {

@@ -1,12 +1,12 @@
 // MuJoCo's process-wide error and warning handlers, routed per thread, and replays running
 // concurrently: each gets exactly the answer it gets alone.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
 
 #include "sim/mjcf.h"
 #include "sim/mujoco_guard.h"
@@ -77,26 +77,31 @@ TEST(Guard, ConcurrentReplaysGiveTheLoneAnswers) {
   const pim::World& w = pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample);
   pim::RecoveryPlan plan = PlanFrom(w, "curled", 100.0);
   plan.waypoints.resize(std::min<std::size_t>(plan.waypoints.size(), 80));
-  const Eigen::VectorXd full = Eigen::VectorXd::Constant(4, 100.0), weak = Eigen::VectorXd::Constant(4, 10.0);
+  const Eigen::VectorXd full = Eigen::VectorXd::Constant(4, 100.0),
+                        weak = Eigen::VectorXd::Constant(4, 10.0);
   auto replay = [&](const Eigen::VectorXd& limits) {
-    absl::StatusOr<ReplayReport> r = Replay(w.model, w.ground, plan.waypoints, limits, *pim::StandingFor(w.model));
+    absl::StatusOr<ReplayReport> r =
+        Replay(w.model, w.ground, plan.waypoints, limits, *pim::StandingFor(w.model));
     EXPECT_TRUE(r.ok()) << r.status();
     return r.ok() ? *std::move(r) : ReplayReport{};
   };
   const ReplayReport lone_full = replay(full), lone_weak = replay(weak);
   Print("curled, 100 Nm", plan, lone_full, w.model);
   Print("curled, 10 Nm", plan, lone_weak, w.model);
-  ASSERT_FALSE(SameReport(lone_full, lone_weak)) << "the two replays must differ for this test to mean anything";
+  ASSERT_FALSE(SameReport(lone_full, lone_weak))
+      << "the two replays must differ for this test to mean anything";
   std::vector<ReplayReport> got(4);
   std::vector<std::thread> threads;
-  for (int i = 0; i < 4; ++i) threads.emplace_back([&, i] { got[i] = replay(i % 2 ? weak : full); });
+  for (int i = 0; i < 4; ++i)
+    threads.emplace_back([&, i] { got[i] = replay(i % 2 ? weak : full); });
   for (int i = 0; i < 20; ++i) {
     absl::StatusOr<std::string> xml = MjcfFor(w.model, w.ground);
     ASSERT_TRUE(xml.ok());
     EXPECT_TRUE(MujocoModel::FromMjcf(*xml).ok());
   }
   for (std::thread& t : threads) t.join();
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(SameReport(got[i], i % 2 ? lone_weak : lone_full)) << "replay " << i;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_TRUE(SameReport(got[i], i % 2 ? lone_weak : lone_full)) << "replay " << i;
 }
 
 }  // namespace

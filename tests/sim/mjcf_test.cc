@@ -1,17 +1,18 @@
 // The MJCF model against the core's, independently: MuJoCo computes mass, centre of mass,
 // point positions and the gravity generalised force from the MJCF alone, and each must equal
 // what core/kinematics computes from the RobotModel.
-#include <cmath>
-#include <random>
-#include <string>
+#include "sim/mjcf.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <cmath>
+#include <random>
+#include <string>
+
 #include "core/geometry/surface_json.h"
 #include "core/kinematics/kinematics.h"
 #include "core/pim/named_poses.h"
-#include "sim/mjcf.h"
 #include "sim/mujoco_model.h"
 #include "tests/pim/test_data.h"
 
@@ -22,7 +23,8 @@ using pim::LoadDeployRobot;
 using pim::LoadGround;
 using pim::LoadSkeleton5;
 
-MujocoModel Load(const robot::RobotModel& model, const geometry::Surface& ground, MjcfOptions options = {}) {
+MujocoModel Load(const robot::RobotModel& model, const geometry::Surface& ground,
+                 MjcfOptions options = {}) {
   absl::StatusOr<std::string> xml = MjcfFor(model, ground, options);
   EXPECT_TRUE(xml.ok()) << xml.status();
   absl::StatusOr<MujocoModel> sim = MujocoModel::FromMjcf(xml.ok() ? *xml : "");
@@ -63,7 +65,8 @@ void ExpectAgrees(const robot::RobotModel& model) {
     for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0.0;
     mj_forward(m, d);
     const kinematics::Kinematics k(model, q);
-    EXPECT_LT((Planar(d->subtree_com + 3 * root) - k.CenterOfMass()).norm(), 1e-12) << "trial " << trial;
+    EXPECT_LT((Planar(d->subtree_com + 3 * root) - k.CenterOfMass()).norm(), 1e-12)
+        << "trial " << trial;
     EXPECT_NEAR(d->subtree_com[3 * root + 1], 0.0, 1e-15);
     for (int c = 0; c < model.num_contacts(); ++c) {
       const std::string name = PointName(model.contacts()[c].name);
@@ -77,14 +80,17 @@ void ExpectAgrees(const robot::RobotModel& model) {
     // the core's G(q), with the same sign, dof by dof (base x, z, pitch, then the joints).
     const Eigen::VectorXd G = k.GravityVector();
     for (int i = 0; i < m->nv; ++i) {
-      EXPECT_NEAR(d->qfrc_bias[i], G[i], 1e-9 * (1.0 + std::abs(G[i]))) << "trial " << trial << " dof " << i;
+      EXPECT_NEAR(d->qfrc_bias[i], G[i], 1e-9 * (1.0 + std::abs(G[i])))
+          << "trial " << trial << " dof " << i;
     }
   }
 }
 
 TEST(Mjcf, AgreesWithTheCoreModelOnSkeleton5) { ExpectAgrees(LoadSkeleton5()); }
 
-TEST(Mjcf, AgreesWithTheCoreModelOnTheDeepKneeRobot) { ExpectAgrees(LoadDeployRobot("skeleton5-deep-knee")); }
+TEST(Mjcf, AgreesWithTheCoreModelOnTheDeepKneeRobot) {
+  ExpectAgrees(LoadDeployRobot("skeleton5-deep-knee"));
+}
 
 TEST(Mjcf, CapsulesFollowTheBodySegments) {
   const robot::RobotModel model = LoadSkeleton5();
@@ -126,20 +132,25 @@ void ExpectRestsWithoutPenetration(const std::string& ground_name, const std::st
     for (int i = 0; i < sim.data()->ncon; ++i) {
       const mjContact& c = sim.data()->contact[i];
       const std::string name1 = mj_id2name(sim.model(), mjOBJ_GEOM, c.geom1);
-      const std::string name = name1.rfind("ground:", 0) == 0 ? mj_id2name(sim.model(), mjOBJ_GEOM, c.geom2) : name1;
-      ASSERT_EQ(name.rfind("point:", 0), 0u) << ground_name << " " << pose << ": " << name << " touches";
+      const std::string name =
+          name1.rfind("ground:", 0) == 0 ? mj_id2name(sim.model(), mjOBJ_GEOM, c.geom2) : name1;
+      ASSERT_EQ(name.rfind("point:", 0), 0u)
+          << ground_name << " " << pose << ": " << name << " touches";
       in_sim = pim::With(in_sim, *model.FindContact(name.substr(6)));
       const int contact = *model.FindContact(name.substr(6));
-      const double gap = ground.SignedDistance(kinematics::Kinematics(model, *q).ContactPosition(contact));
+      const double gap =
+          ground.SignedDistance(kinematics::Kinematics(model, *q).ContactPosition(contact));
       EXPECT_NEAR(c.dist, lift + gap, 2e-6) << ground_name << " " << pose << " " << name;
-      EXPECT_EQ(c.exclude, lift + gap > 0 ? 1 : 0) << ground_name << " " << pose << " " << name << " lift " << lift;
+      EXPECT_EQ(c.exclude, lift + gap > 0 ? 1 : 0)
+          << ground_name << " " << pose << " " << name << " lift " << lift;
     }
     // Listed: the points within MjcfOptions::touch_distance of the ground (a named pose may
     // rest with a point a fraction of a millimetre above it).
     pim::ContactState near = 0;
     const kinematics::Kinematics lifted(model, *q + lift * Eigen::VectorXd::Unit(q->size(), 1));
     for (int c = 0; c < model.num_contacts(); ++c) {
-      if (ground.SignedDistance(lifted.ContactPosition(c)) < MjcfOptions{}.touch_distance) near = pim::With(near, c);
+      if (ground.SignedDistance(lifted.ContactPosition(c)) < MjcfOptions{}.touch_distance)
+        near = pim::With(near, c);
     }
     EXPECT_TRUE((touching & ~near) == 0 || lift > 1e-3) << ground_name << " " << pose;
     EXPECT_EQ(in_sim, near) << ground_name << " " << pose << " lift " << lift;
@@ -186,8 +197,8 @@ TEST(Mjcf, NamesAreEscaped) {
   const robot::RobotModel s5 = LoadSkeleton5();
   std::vector<robot::ContactPoint> contacts = s5.contacts();
   contacts[6].name = "hand \"<&>'";
-  absl::StatusOr<robot::RobotModel> odd =
-      robot::MakeRobotModel("odd <robot>", s5.links(), s5.joints(), contacts, s5.default_friction());
+  absl::StatusOr<robot::RobotModel> odd = robot::MakeRobotModel(
+      "odd <robot>", s5.links(), s5.joints(), contacts, s5.default_friction());
   ASSERT_TRUE(odd.ok()) << odd.status();
   const MujocoModel sim = Load(*odd, LoadGround("flat"));
   EXPECT_GE(sim.Id(mjOBJ_GEOM, PointName("hand \"<&>'")), 0);

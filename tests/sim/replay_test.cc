@@ -1,14 +1,15 @@
 // Replays in MuJoCo (the real engine): plans from the real planner, standing poses with and
 // without balance, torque limits cut below need, bad input.
+#include "sim/replay.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "core/kinematics/kinematics.h"
-#include "sim/replay.h"
 #include "tests/sim/sim_test_util.h"
 
 namespace foothold::sim {
@@ -17,7 +18,9 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // The map, for the tests that plan (each test binary process builds it once, about 2 s).
-const pim::World& FlatMap() { return pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample); }
+const pim::World& FlatMap() {
+  return pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample);
+}
 
 // The robot and ground alone, for the tests that do not.
 struct Scene {
@@ -29,15 +32,18 @@ const Scene& Flat() {
   return scene;
 }
 
-absl::StatusOr<ReplayReport> ReplayOnFlat(const std::vector<pim::Waypoint>& waypoints, const Eigen::VectorXd& limits,
-                                 const ReplayOptions& options = {}) {
-  return Replay(Flat().model, Flat().ground, waypoints, limits, *pim::StandingFor(Flat().model), options);
+absl::StatusOr<ReplayReport> ReplayOnFlat(const std::vector<pim::Waypoint>& waypoints,
+                                          const Eigen::VectorXd& limits,
+                                          const ReplayOptions& options = {}) {
+  return Replay(Flat().model, Flat().ground, waypoints, limits, *pim::StandingFor(Flat().model),
+                options);
 }
 
 // What every report must hold, whatever the robot did.
 void ExpectWellFormed(const ReplayReport& r, const std::vector<pim::Waypoint>& waypoints) {
   ASSERT_EQ(r.waypoint_times.size(), waypoints.size());
-  for (std::size_t i = 1; i < r.waypoint_times.size(); ++i) EXPECT_GE(r.waypoint_times[i], r.waypoint_times[i - 1]);
+  for (std::size_t i = 1; i < r.waypoint_times.size(); ++i)
+    EXPECT_GE(r.waypoint_times[i], r.waypoint_times[i - 1]);
   EXPECT_DOUBLE_EQ(r.waypoint_times.front(), r.plan_start);
   EXPECT_DOUBLE_EQ(r.waypoint_times.back(), r.plan_end);
   EXPECT_TRUE(std::isfinite(r.worst.distance));
@@ -45,13 +51,15 @@ void ExpectWellFormed(const ReplayReport& r, const std::vector<pim::Waypoint>& w
   EXPECT_FALSE(r.worst.point.empty());
   ASSERT_EQ(r.peak_torque.size(), r.torque_limits.size());
   for (int j = 0; j < r.peak_torque.size(); ++j) {
-    EXPECT_LE(r.peak_torque[j], r.torque_limits[j] * (1 + 1e-12)) << "joint " << j << " beyond its limit";
+    EXPECT_LE(r.peak_torque[j], r.torque_limits[j] * (1 + 1e-12))
+        << "joint " << j << " beyond its limit";
     EXPECT_LE(r.peak_torque_in_plan[j], r.peak_torque[j]);
   }
   ASSERT_GE(r.samples.size(), 2u);
   EXPECT_NEAR(r.samples[1].time - r.samples[0].time, 1.0 / 30.0, r.timestep);
   EXPECT_NEAR(r.samples.back().time, r.simulated_seconds, 1e-9);
-  for (const TrajectorySample& s : r.samples) EXPECT_TRUE(s.q.allFinite() && s.planned_q.allFinite());
+  for (const TrajectorySample& s : r.samples)
+    EXPECT_TRUE(s.q.allFinite() && s.planned_q.allFinite());
   if (!r.aborted) {
     EXPECT_NEAR(r.simulated_seconds, r.plan_end + 2.0, r.timestep);
   }
@@ -62,7 +70,8 @@ void ExpectWellFormed(const ReplayReport& r, const std::vector<pim::Waypoint>& w
 double HighestHip(const robot::RobotModel& model, const ReplayReport& r) {
   double highest = -1.0;
   for (const TrajectorySample& s : r.samples) {
-    highest = std::max(highest, kinematics::Kinematics(model, s.q).ContactPosition(*model.FindContact("hip")).y());
+    highest = std::max(
+        highest, kinematics::Kinematics(model, s.q).ContactPosition(*model.FindContact("hip")).y());
   }
   return highest;
 }
@@ -76,7 +85,8 @@ TEST(Replay, ProneAt100NmWithItsMarginStands) {
   const pim::World& w = FlatMap();
   ASSERT_EQ(w.map.info().stability_margin, statics::kDefaultMargin);
   const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
-  absl::StatusOr<ReplayReport> r = ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
+  absl::StatusOr<ReplayReport> r =
+      ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
   ASSERT_TRUE(r.ok()) << r.status();
   Print("prone, 100 Nm, margin 0.02 m", plan, *r, w.model);
   ExpectWellFormed(*r, plan.waypoints);
@@ -93,7 +103,8 @@ TEST(Replay, ProneAt100NmWithItsMarginStands) {
 TEST(Replay, ProneWithoutAMarginTipsBackwardsAtTheKnifeEdgeEnd) {
   const pim::World& w = pim::SharedWorld("flat", 0.4, pim::SelectParams{}.per_sample, 0.0);
   const pim::RecoveryPlan plan = PlanFrom(w, "prone", 100.0);
-  absl::StatusOr<ReplayReport> r = ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
+  absl::StatusOr<ReplayReport> r =
+      ReplayOnFlat(plan.waypoints, Eigen::VectorXd::Constant(4, 100.0));
   ASSERT_TRUE(r.ok()) << r.status();
   Print("prone, 100 Nm, margin 0", plan, *r, w.model);
   ExpectWellFormed(*r, plan.waypoints);
@@ -103,7 +114,8 @@ TEST(Replay, ProneWithoutAMarginTipsBackwardsAtTheKnifeEdgeEnd) {
   EXPECT_GT(HighestHip(w.model, *r), 0.45) << "it got up before it fell";
   bool tipped_back = false;
   for (const OffPlanContact& e : r->off_plan) {
-    tipped_back |= e.kind == OffPlanKind::kBroken && e.name == "toe" && e.waypoint + 3 >= static_cast<int>(plan.waypoints.size());
+    tipped_back |= e.kind == OffPlanKind::kBroken && e.name == "toe" &&
+                   e.waypoint + 3 >= static_cast<int>(plan.waypoints.size());
   }
   EXPECT_TRUE(tipped_back) << "the toe lifts at the end: it falls over the heel";
   std::vector<pim::Waypoint> shorter(plan.waypoints.begin(), plan.waypoints.end() - 1);
@@ -111,7 +123,8 @@ TEST(Replay, ProneWithoutAMarginTipsBackwardsAtTheKnifeEdgeEnd) {
   const double ahead = k.CenterOfMass().x() - k.ContactPosition(*w.model.FindContact("heel")).x();
   absl::StatusOr<ReplayReport> held = ReplayOnFlat(shorter, Eigen::VectorXd::Constant(4, 100.0));
   ASSERT_TRUE(held.ok()) << held.status();
-  std::cout << "  without the last waypoint (centre of mass " << ahead << " m ahead of the heel): " << held->summary << "\n";
+  std::cout << "  without the last waypoint (centre of mass " << ahead
+            << " m ahead of the heel): " << held->summary << "\n";
   EXPECT_GT(ahead, 0.003);
   EXPECT_TRUE(held->stays_standing) << held->summary;
 }
@@ -129,7 +142,8 @@ TEST(Replay, TorqueLimitsCutBelowThePlansNeedDoNotStand) {
   ExpectWellFormed(*r, plan.waypoints);
   EXPECT_FALSE(r->ends_standing);
   EXPECT_FALSE(r->stays_standing);
-  EXPECT_TRUE(r->summary.rfind("fell", 0) == 0 || r->summary.rfind("does not stand", 0) == 0) << r->summary;
+  EXPECT_TRUE(r->summary.rfind("fell", 0) == 0 || r->summary.rfind("does not stand", 0) == 0)
+      << r->summary;
   int saturated = 0;
   for (int j = 0; j < 4; ++j) saturated += r->peak_torque[j] >= cut[j] * (1 - 1e-9);
   EXPECT_GE(saturated, 1) << "some joint ran at its limit";
@@ -182,7 +196,8 @@ TEST(Replay, StandingWithTheCentreOfMassBehindTheHeelFalls) {
   EXPECT_FALSE(r->ends_standing);
   EXPECT_FALSE(r->stays_standing);
   bool toe_lifts = false;
-  for (const OffPlanContact& e : r->off_plan) toe_lifts |= e.kind == OffPlanKind::kBroken && e.name == "toe";
+  for (const OffPlanContact& e : r->off_plan)
+    toe_lifts |= e.kind == OffPlanKind::kBroken && e.name == "toe";
   EXPECT_TRUE(toe_lifts);
 }
 
@@ -193,7 +208,8 @@ TEST(Replay, StandingWithTooWeakAHipFolds) {
   limits[1] = 0.3 * std::abs(pose[0].torque[1]);
   absl::StatusOr<ReplayReport> r = ReplayOnFlat(pose, limits);
   ASSERT_TRUE(r.ok()) << r.status();
-  std::cout << "standing, hip at " << limits[1] << " Nm of " << pose[0].torque[1] << ": " << r->summary << "\n";
+  std::cout << "standing, hip at " << limits[1] << " Nm of " << pose[0].torque[1] << ": "
+            << r->summary << "\n";
   ExpectWellFormed(*r, pose);
   EXPECT_FALSE(r->stays_standing);
   EXPECT_NEAR(r->peak_torque[1], limits[1], 1e-9);
@@ -216,7 +232,8 @@ TEST(Replay, CurledRestsOnCurvedGround) {
   w.torque = eq.torque;
   w.contacts = pim::ActiveContacts(w.state);
   w.forces = eq.forces;
-  absl::StatusOr<ReplayReport> r = Replay(model, curved, {w}, model.torque_limits(), *pim::StandingFor(model));
+  absl::StatusOr<ReplayReport> r =
+      Replay(model, curved, {w}, model.torque_limits(), *pim::StandingFor(model));
   ASSERT_TRUE(r.ok()) << r.status();
   std::cout << "curled on curved ground, held: " << r->summary << "\n";
   ExpectWellFormed(*r, {w});
@@ -251,8 +268,9 @@ TEST(Replay, AnInterruptEndsTheReplayWithItsStatus) {
   o.interrupt = [&polls]() -> absl::Status {
     return ++polls < 5 ? absl::OkStatus() : absl::DeadlineExceededError("past the deadline");
   };
-  absl::StatusOr<ReplayReport> r = Replay(Flat().model, Flat().ground, pose, Eigen::VectorXd::Constant(4, 100.0),
-                                          *pim::StandingFor(Flat().model), o);
+  absl::StatusOr<ReplayReport> r =
+      Replay(Flat().model, Flat().ground, pose, Eigen::VectorXd::Constant(4, 100.0),
+             *pim::StandingFor(Flat().model), o);
   EXPECT_EQ(r.status().code(), absl::StatusCode::kDeadlineExceeded) << r.status();
   EXPECT_EQ(polls, 5) << "every 0.1 simulated s: the fifth poll is at 0.4 s of 2.5 s";
 }
@@ -262,10 +280,12 @@ TEST(Replay, BadInputIsInvalidArgumentNamingTheField) {
   const std::vector<pim::Waypoint> good = StandingPose(-6.5 * kDeg, 90 * kDeg);
   const Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 100.0);
   const pim::StandingGoal standing = *pim::StandingFor(w.model);
-  auto expect = [&](const std::string& field, const std::vector<pim::Waypoint>& wp, const Eigen::VectorXd& lim,
-                    const ReplayOptions& o = {}, const geometry::Surface* ground = nullptr,
+  auto expect = [&](const std::string& field, const std::vector<pim::Waypoint>& wp,
+                    const Eigen::VectorXd& lim, const ReplayOptions& o = {},
+                    const geometry::Surface* ground = nullptr,
                     const pim::StandingGoal* goal = nullptr) {
-    absl::StatusOr<ReplayReport> r = Replay(w.model, ground ? *ground : w.ground, wp, lim, goal ? *goal : standing, o);
+    absl::StatusOr<ReplayReport> r =
+        Replay(w.model, ground ? *ground : w.ground, wp, lim, goal ? *goal : standing, o);
     EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument) << field << ": " << r.status();
     EXPECT_NE(r.status().message().find(field), std::string::npos) << r.status();
   };

@@ -1,11 +1,12 @@
 // The plan in time: leg timing, the cycloid's ends at rest, dwells, holds, unwrapped angles.
+#include "sim/schedule.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "sim/schedule.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::sim {

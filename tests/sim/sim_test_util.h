@@ -2,10 +2,10 @@
 #ifndef FOOTHOLD_TESTS_SIM_SIM_TEST_UTIL_H_
 #define FOOTHOLD_TESTS_SIM_SIM_TEST_UTIL_H_
 
+#include <gtest/gtest.h>
+
 #include <iostream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/pim/named_poses.h"
 #include "core/pim/query.h"
@@ -21,8 +21,9 @@ inline pim::RecoveryPlan PlanFrom(const pim::World& world, const std::string& st
   EXPECT_TRUE(q.ok()) << q.status();
   pim::QueryParams params;
   params.limits = Eigen::VectorXd::Constant(world.model.num_joints(), limit);
-  absl::StatusOr<pim::RecoveryPlan> plan = pim::RecoveryPlanner(world.map, world.model, world.ground)
-                                               .Plan(*q, std::nullopt, *pim::StandingFor(world.model), params);
+  absl::StatusOr<pim::RecoveryPlan> plan =
+      pim::RecoveryPlanner(world.map, world.model, world.ground)
+          .Plan(*q, std::nullopt, *pim::StandingFor(world.model), params);
   EXPECT_TRUE(plan.ok()) << plan.status();
   EXPECT_TRUE(plan->feasible) << plan->reason;
   return *std::move(plan);
@@ -31,14 +32,17 @@ inline pim::RecoveryPlan PlanFrom(const pim::World& world, const std::string& st
 inline void Print(const std::string& what, const pim::RecoveryPlan& plan, const ReplayReport& r,
                   const robot::RobotModel& model) {
   std::cout << what << ": " << plan.waypoints.size() << " waypoints, " << plan.contact_changes
-            << " contact changes, length " << plan.length << " m\n  " << r.summary << "\n  peak torque";
+            << " contact changes, length " << plan.length << " m\n  " << r.summary
+            << "\n  peak torque";
   for (int j = 0; j < r.peak_torque.size(); ++j) {
-    std::cout << " " << model.joints()[j].name << " " << r.peak_torque[j] << "/" << r.torque_limits[j];
+    std::cout << " " << model.joints()[j].name << " " << r.peak_torque[j] << "/"
+              << r.torque_limits[j];
   }
-  std::cout << "\n  timestep " << r.timestep << " s (smallest joint inertia " << r.smallest_joint_inertia << " kg m^2)\n";
+  std::cout << "\n  timestep " << r.timestep << " s (smallest joint inertia "
+            << r.smallest_joint_inertia << " kg m^2)\n";
   for (const OffPlanContact& e : r.off_plan) {
-    std::cout << "  off-plan " << OffPlanKindName(e.kind) << " " << e.name << " " << e.start << "-" << e.end
-              << " s near waypoint " << e.waypoint << "\n";
+    std::cout << "  off-plan " << OffPlanKindName(e.kind) << " " << e.name << " " << e.start << "-"
+              << e.end << " s near waypoint " << e.waypoint << "\n";
   }
 }
 

@@ -1,15 +1,15 @@
 #include "core/statics/equilibrium.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
+#include "core/geometry/surface_json.h"
 #include "core/robot/skeleton5.h"
 #include "core/robot/urdf_import.h"
-#include "core/geometry/surface_json.h"
 #include "core/statics/surface_contacts.h"
 
 namespace foothold::statics {
@@ -45,10 +45,11 @@ class Skeleton5Statics : public ::testing::Test {
 TEST_F(Skeleton5Statics, LyingFlatIsFeasibleWithZeroTorque) {
   kinematics::Kinematics k(model_, Q(0, 0, kPi / 2, 0, 0, kPi, 0));
   for (LpBackend b : {LpBackend::kDenseSimplex, LpBackend::kClp}) {
-    const auto r = CheckEquilibrium(
-        k, Contacts({s5::kHeel, s5::kKneeContact, s5::kHipContact, s5::kShoulderContact,
-                     s5::kElbowContact, s5::kHandContact}),
-        model_.torque_limits(), {b});
+    const auto r =
+        CheckEquilibrium(k,
+                         Contacts({s5::kHeel, s5::kKneeContact, s5::kHipContact,
+                                   s5::kShoulderContact, s5::kElbowContact, s5::kHandContact}),
+                         model_.torque_limits(), {b});
     ASSERT_TRUE(r.feasible) << r.reason;
     EXPECT_EQ(r.verdict, Verdict::kFeasible);
     EXPECT_NEAR(r.max_torque_ratio, 0.0, 1e-9);
@@ -99,7 +100,8 @@ TEST(UniformArm, HorizontalArmNeedsMglOverTwo) {
   // With a limit just below m g l / 2 the arm cannot be held, and the shoulder is named.
   Eigen::VectorXd weak(1);
   weak << m * g * l / 2 * 0.99;
-  const auto w = CheckEquilibrium(k, {{0, Vec2::UnitY(), 0.5, 0}, {1, Vec2::UnitY(), 0.5, 0}}, weak);
+  const auto w =
+      CheckEquilibrium(k, {{0, Vec2::UnitY(), 0.5, 0}, {1, Vec2::UnitY(), 0.5, 0}}, weak);
   EXPECT_FALSE(w.feasible);
   EXPECT_EQ(w.verdict, Verdict::kTorque);
   EXPECT_THAT(w.reason, HasSubstr("torque limit of shoulder exceeded"));
@@ -146,8 +148,9 @@ TEST_F(Skeleton5Statics, TorqueMaskNamesTheWeakJoint) {
 TEST_F(Skeleton5Statics, FrictionConeEdgeOnASlope) {
   // Lying on the back along a slope of angle a: feasible iff tan a <= mu.
   const double mu = 0.6;
-  const std::vector<int> ids = {s5::kHeel, s5::kKneeContact, s5::kHipContact,
-                                s5::kShoulderContact, s5::kElbowContact, s5::kHandContact};
+  const std::vector<int> ids = {s5::kHeel,         s5::kKneeContact,
+                                s5::kHipContact,   s5::kShoulderContact,
+                                s5::kElbowContact, s5::kHandContact};
   // Exactly on the edge the forces lie on the cone edges; the dense solver accepts it, Clp's
   // tolerances may go either way there, so Clp is checked just inside and just outside.
   for (double delta : {-1e-6, 0.0, 1e-6}) {
@@ -169,7 +172,8 @@ TEST_F(Skeleton5Statics, FrictionConeEdgeOnASlope) {
   // Frictionless ground still holds an upright stance (vertical forces only)...
   kinematics::Kinematics up(model_, Q(0, 0, 0, 0, 0, kPi / 2, 0));
   EXPECT_TRUE(CheckEquilibrium(up, Contacts({s5::kHeel, s5::kToe}, Vec2::UnitY(), 0.0),
-                               model_.torque_limits()).feasible);
+                               model_.torque_limits())
+                  .feasible);
   // ...and every force stays inside its cone.
   const auto r = CheckEquilibrium(up, Contacts({s5::kHeel, s5::kToe}, Vec2::UnitY(), 0.3),
                                   model_.torque_limits());
@@ -191,8 +195,8 @@ TEST_F(Skeleton5Statics, SlidingTheToeForwardNeedsTheCentreOfMassOverTheRearHalf
     if (xc < 0.0 || xc > s5::kSole || std::abs(xc - s5::kSole / 2) < 1e-3) continue;
     const auto stand = CheckEquilibrium(k, Contacts({s5::kHeel, s5::kToe}), model_.torque_limits());
     ASSERT_TRUE(stand.feasible) << stand.reason;
-    const auto slide = CheckSlidable(k, Contacts({s5::kHeel, s5::kToe}), 1, Vec2(1, 0),
-                                     model_.torque_limits());
+    const auto slide =
+        CheckSlidable(k, Contacts({s5::kHeel, s5::kToe}), 1, Vec2(1, 0), model_.torque_limits());
     EXPECT_EQ(slide.feasible, xc <= s5::kSole / 2) << "x_com " << xc << " " << slide.reason;
     if (slide.feasible) {
       ++checked_yes;
@@ -206,8 +210,8 @@ TEST_F(Skeleton5Statics, SlidingTheToeForwardNeedsTheCentreOfMassOverTheRearHalf
   EXPECT_GT(checked_yes, 0);
   EXPECT_GT(checked_no, 0);
   kinematics::Kinematics k(model_, Q(0, 0, 0, 0, 0, kPi / 2, 0));
-  EXPECT_EQ(CheckSlidable(k, Contacts({s5::kHeel, s5::kToe}), 1, Vec2(0, 1),
-                          model_.torque_limits()).verdict,
+  EXPECT_EQ(CheckSlidable(k, Contacts({s5::kHeel, s5::kToe}), 1, Vec2(0, 1), model_.torque_limits())
+                .verdict,
             Verdict::kInvalid);
 }
 

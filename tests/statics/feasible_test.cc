@@ -1,10 +1,10 @@
 #include "core/statics/feasible.h"
 
-#include <memory>
-#include <numbers>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <memory>
+#include <numbers>
 
 #include "core/geometry/surface_json.h"
 #include "core/ik/ik.h"
@@ -23,7 +23,8 @@ class Feasible : public ::testing::Test {
     auto m = s5::Load(FOOTHOLD_DEPLOY_DIR);
     ASSERT_TRUE(m.ok()) << m.status();
     model_ = *m;
-    auto g = geometry::ParseSurfaceJson(R"({"name": "flat", "loops": [{"profile": [[-5, 0], [5, 0]]}]})");
+    auto g = geometry::ParseSurfaceJson(
+        R"({"name": "flat", "loops": [{"profile": [[-5, 0], [5, 0]]}]})");
     ASSERT_TRUE(g.ok()) << g.status();
     ground_ = std::make_unique<geometry::Surface>(*g);
   }
@@ -83,7 +84,8 @@ TEST_F(Feasible, IkPlacedPosesInTheThesisRoomAreFeasible) {
   // Standing at x = 2 with the arms forward.
   Eigen::VectorXd seed = Q(0.1, 0.1, -0.1, 1.4, 0.2);
   seed.head<2>() << 2.1, 0.05;
-  const auto stand = ik::SolveIkOnSurface(model_, *room, {{s5::kHeel, 2.0}, {s5::kToe, 2.12}}, seed);
+  const auto stand =
+      ik::SolveIkOnSurface(model_, *room, {{s5::kHeel, 2.0}, {s5::kToe, 2.12}}, seed);
   ASSERT_TRUE(stand.converged) << stand.reason;
   kinematics::Kinematics ks(model_, stand.q);
   const auto fs = CheckFeasible(ks, *room, {s5::kHeel, s5::kToe}, model_.torque_limits());
@@ -92,8 +94,9 @@ TEST_F(Feasible, IkPlacedPosesInTheThesisRoomAreFeasible) {
   Eigen::VectorXd lie_seed = Q(kPi / 2 + 0.05, 0.05, 0.05, 3.0, 0.05);
   lie_seed.head<2>() << 8.0, 0.02;
   const std::vector<ik::SurfaceTarget> lying = {
-      {s5::kHeel, 8.0}, {s5::kKneeContact, 7.75}, {s5::kHipContact, 7.5},
-      {s5::kShoulderContact, 7.0}, {s5::kElbowContact, 6.75}, {s5::kHandContact, 6.5}};
+      {s5::kHeel, 8.0},          {s5::kKneeContact, 7.75},
+      {s5::kHipContact, 7.5},    {s5::kShoulderContact, 7.0},
+      {s5::kElbowContact, 6.75}, {s5::kHandContact, 6.5}};
   const auto lie = ik::SolveIkOnSurface(model_, *room, lying, lie_seed);
   ASSERT_TRUE(lie.converged) << lie.reason;
   kinematics::Kinematics kl(model_, lie.q);

@@ -1,11 +1,11 @@
 // The dense simplex against Clp on random statics LPs of skeleton5: random poses, contact sets,
 // normals, friction, slides and torque limits (including unlimited and zero).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/robot/skeleton5.h"
 #include "core/statics/equilibrium.h"
@@ -43,7 +43,9 @@ TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnTenThousandStaticsProblems) {
     Eigen::VectorXd limits(4);
     for (int j = 0; j < 4; ++j) {
       const double r = u(rng);
-      limits[j] = r < 0.05 ? 0.0 : r < 0.1 ? std::numeric_limits<double>::infinity() : 1 + 150 * u(rng);
+      limits[j] = r < 0.05  ? 0.0
+                  : r < 0.1 ? std::numeric_limits<double>::infinity()
+                            : 1 + 150 * u(rng);
     }
     StaticsProblem p(k, contacts);
     const auto dense = p.Solve(limits, {LpBackend::kDenseSimplex, false, false});
@@ -72,7 +74,8 @@ TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnTenThousandStaticsProblems) {
       return sum;
     };
     ASSERT_EQ(fine.feasible, dense.feasible) << "trial " << trial;
-    ASSERT_NEAR(fine.max_torque_ratio, dense.max_torque_ratio, 1e-7 * std::max(1.0, dense.max_torque_ratio));
+    ASSERT_NEAR(fine.max_torque_ratio, dense.max_torque_ratio,
+                1e-7 * std::max(1.0, dense.max_torque_ratio));
     ASSERT_LE(ratio_sum(fine), ratio_sum(dense) + 1e-7);
     refined_lower += ratio_sum(fine) < ratio_sum(dense) - 1e-6;
     ASSERT_NEAR(ratio_sum(fine), ratio_sum(fine_clp), 1e-6 * std::max(1.0, ratio_sum(fine_clp)))
@@ -134,7 +137,8 @@ TEST(LpCrossCheck, DenseSimplexAgreesWithClpOnRandomSmallLps) {
     ASSERT_EQ(d.status, c.status) << "trial " << trial;
     ++counts[static_cast<int>(d.status)];
     if (d.status != LpStatus::kOptimal) continue;
-    ASSERT_NEAR(d.objective, c.objective, 1e-7 * std::max(1.0, std::abs(c.objective))) << "trial " << trial;
+    ASSERT_NEAR(d.objective, c.objective, 1e-7 * std::max(1.0, std::abs(c.objective)))
+        << "trial " << trial;
     ASSERT_GE(d.x.minCoeff(), 0.0);
     if (me > 0) {
       ASSERT_LT((lp.a_eq * d.x - lp.b_eq).cwiseAbs().maxCoeff(), 1e-8);

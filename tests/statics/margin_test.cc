@@ -4,11 +4,11 @@
 // displacement in between (the convexity the margin check relies on).
 #include "core/statics/margin.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/kinematics/kinematics.h"
 #include "core/robot/skeleton5.h"
@@ -77,8 +77,8 @@ TEST(Margin, TheLargestShiftAgreesWithBisectionOnDisplacedEquilibria) {
     // Lying on the front on flat ground with the torso propped on the hand: several contacts,
     // torques that matter, limits from generous to tight.
     Eigen::VectorXd q(7);
-    q << 0, 0.05 + 0.1 * std::abs(u(rng)), -kPi / 2 + 0.4 * u(rng), 1.2 + u(rng), -0.5 + 0.5 * u(rng),
-        2.0 + 0.8 * u(rng), 0.5 + 0.5 * u(rng);
+    q << 0, 0.05 + 0.1 * std::abs(u(rng)), -kPi / 2 + 0.4 * u(rng), 1.2 + u(rng),
+        -0.5 + 0.5 * u(rng), 2.0 + 0.8 * u(rng), 0.5 + 0.5 * u(rng);
     const kinematics::Kinematics k(model, q);
     // Whatever the pose, use the contacts it would rest on if they were on the ground: the test
     // is about the LP, so the contacts carry upward normals wherever they are.
@@ -122,15 +122,21 @@ TEST(Margin, BothEndsHoldingMeansEveryDisplacementBetweenHolds) {
     const Eigen::VectorXd limits = Eigen::VectorXd::Constant(4, 40.0);
     const double m = 0.02;
     bool ends = true;
-    for (const StaticsProblem& end : MarginEnds(problem, m)) ends = ends && end.FeasibleUnderLimits(limits);
+    for (const StaticsProblem& end : MarginEnds(problem, m))
+      ends = ends && end.FeasibleUnderLimits(limits);
     if (!ends) continue;
     ++held;
     for (int i = 0; i < 10; ++i) {
-      EXPECT_TRUE(problem.WithComShift(m * frac(rng)).FeasibleUnderLimits(limits)) << "trial " << trial;
+      EXPECT_TRUE(problem.WithComShift(m * frac(rng)).FeasibleUnderLimits(limits))
+          << "trial " << trial;
     }
   }
   EXPECT_GT(held, 20);
-  EXPECT_EQ(MarginEnds(StaticsProblem(kinematics::Kinematics(model, Eigen::VectorXd::Zero(7)), Flat({0})), 0.0).size(), 1u);
+  EXPECT_EQ(
+      MarginEnds(StaticsProblem(kinematics::Kinematics(model, Eigen::VectorXd::Zero(7)), Flat({0})),
+                 0.0)
+          .size(),
+      1u);
 }
 
 }  // namespace

@@ -5,12 +5,12 @@
 // joint -1: std::bad_alloc) until robot::MakeRobotModel refused such masses; it now skips,
 // saying so. The two DISABLED_ tests fail today: a NaN configuration or NaN limits are
 // reported feasible. Enable them with the statics change that decides on a finite ratio.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "core/robot/skeleton5.h"
 #include "core/robot/urdf_import.h"

@@ -1,10 +1,10 @@
 #include "core/statics/two_link_leg.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace foothold::statics::two_link {
 namespace {
@@ -125,7 +125,8 @@ TEST(TwoLinkLeg, MomentumBoundsAndStrokes) {
   for (double s : {0.1, 0.5, 1.0, 2.0, 3.0}) {
     const double sl = StrokeLength(l / 2, l / 2, s);
     EXPECT_NEAR(sl, l * (1 - std::sqrt((1 + std::cos(s)) / 2)), 1e-12);
-    EXPECT_NEAR(CollinearStrokeMomentumFromLength(m, tk, l, sl), CollinearStrokeMomentum(m, tk, s), 1e-9);
+    EXPECT_NEAR(CollinearStrokeMomentumFromLength(m, tk, l, sl), CollinearStrokeMomentum(m, tk, s),
+                1e-9);
     EXPECT_LE(CollinearStrokeMomentum(m, tk, s), MomentumUpperBound(m, {tk, th}));
   }
   // Full stroke with the knee alone reaches the bound for one joint.

@@ -153,8 +153,7 @@ TEST_F(StoreTest, BuildKeyIsIdempotent) {
   ASSERT_FALSE(c.ok());
   EXPECT_EQ(c.status().code(), absl::StatusCode::kAlreadyExists);
   EXPECT_NE(c.status().message().find("m1"), std::string::npos);
-  EXPECT_EQ(store->BeginBuild("m3", "nope", Spec()).status().code(),
-            absl::StatusCode::kNotFound);
+  EXPECT_EQ(store->BeginBuild("m3", "nope", Spec()).status().code(), absl::StatusCode::kNotFound);
 }
 
 TEST_F(StoreTest, RobotContentHashAndIdempotentAdd) {
@@ -254,8 +253,7 @@ TEST_F(StoreTest, PublishIsAtomicAndChunked) {
   EXPECT_EQ(*store->ReadMapBlob(id), blob);
   EXPECT_EQ(Peek("SELECT count(*) FROM map_blobs"), std::to_string((blob.size() + 6) / 7));
   // Publishing twice is refused and leaves the first blob.
-  EXPECT_EQ(store->PublishMap(id, "other", "{}", 1).code(),
-            absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(store->PublishMap(id, "other", "{}", 1).code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(*store->ReadMapBlob(id), blob);
 }
 
@@ -312,7 +310,8 @@ TEST_F(StoreTest, ManyThreadsShareOneStore) {
     threads.emplace_back([&, t] {
       for (int i = 0; i < 20; ++i) {
         const std::string name = "m" + std::to_string(t) + "-" + std::to_string(i);
-        absl::StatusOr<BeginBuildResult> b = store->BeginBuild(name, "room", Spec(0.1 + t + i * 0.01));
+        absl::StatusOr<BeginBuildResult> b =
+            store->BeginBuild(name, "room", Spec(0.1 + t + i * 0.01));
         ASSERT_TRUE(b.ok()) << b.status();
         ASSERT_TRUE(store->PublishMap(b->map.id, std::string(100 + i, 'b'), "{}", 0.1).ok());
         ASSERT_TRUE(store->ReadMapBlob(b->map.id).ok());

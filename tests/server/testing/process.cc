@@ -89,8 +89,8 @@ Daemon::Daemon(const std::string& db, const std::string& dir, std::vector<std::s
   const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
   const std::string port_file = dir + "/port-" + tag;
   log_path_ = dir + "/footholdd-" + tag + ".log";
-  std::vector<std::string> argv = {FOOTHOLDD_PATH, "--db", db, "--listen", "127.0.0.1:0",
-                                   "--port-file", port_file};
+  std::vector<std::string> argv = {FOOTHOLDD_PATH, "--db",        db,       "--listen",
+                                   "127.0.0.1:0",  "--port-file", port_file};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   pid_ = Spawn(argv, "/dev/null", dir + "/footholdd-" + tag + ".out", log_path_, {});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -158,6 +158,8 @@ RunResult Run(const std::vector<std::string>& argv, const std::string& input,
   return RunResult{ExitCode(status), ReadFile(out), ReadFile(err)};
 }
 
-std::string ThesisRoomJson() { return ReadFile(std::string(FOOTHOLD_DEPLOY_DIR) + "/surfaces/thesis-room.json"); }
+std::string ThesisRoomJson() {
+  return ReadFile(std::string(FOOTHOLD_DEPLOY_DIR) + "/surfaces/thesis-room.json");
+}
 
 }  // namespace foothold::testing
