@@ -24,14 +24,7 @@ option(FOOTHOLD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FootholdDefaults)
 
-find_package(Threads REQUIRED)
-find_package(absl CONFIG REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
-# Physics: LP solver (COIN-OR Clp) and the URDF parser.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CLP REQUIRED IMPORTED_TARGET GLOBAL clp)
-find_package(urdfdom CONFIG REQUIRED)
+include(FootholdCoreDependencies)
 # Service: wire API, store, daemon.
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)

@@ -22,24 +22,24 @@ add_library(foothold_render STATIC
   render/stick_figure.cc
   render/surface_shape.cc
   render/svg.cc)
-target_include_directories(foothold_render PUBLIC ${PROJECT_SOURCE_DIR})
+foothold_include_own_folder(foothold_render)
 target_link_libraries(foothold_render PUBLIC foothold_proto nlohmann_json::nlohmann_json absl::status
                                              absl::statusor)
 foothold_strict(foothold_render)
 
 # What the CLI parses from people (arguments, files, batch lines): a library of its own so that
-# the fuzzers (tests/fuzz) run the same code. Header-only helpers shared with the core
-# (core/common/quote.h) come from the source root: nothing of the core is linked.
+# the fuzzers (tests/fuzz) run the same code. It shares only core/common's header-only helpers
+# (foothold::common, quoting user text): nothing of the core is linked.
 add_library(foothold_cli_parsers STATIC
   cli/args.cc
   cli/batch_line.cc
   cli/json_text.cc
   cli/recovery_query.cc
   cli/text.cc)
-target_include_directories(foothold_cli_parsers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli
-                                                PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(foothold_cli_parsers PUBLIC foothold_proto nlohmann_json::nlohmann_json
-                                                  absl::status absl::statusor)
+target_include_directories(foothold_cli_parsers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(foothold_cli_parsers PUBLIC foothold_proto foothold::common
+                                                  nlohmann_json::nlohmann_json absl::status
+                                                  absl::statusor)
 foothold_strict(foothold_cli_parsers)
 
 add_executable(foothold
@@ -58,7 +58,6 @@ add_executable(foothold
   cli/simulation.cc)
 target_link_libraries(foothold PRIVATE foothold_cli_parsers foothold_client foothold_render
                                        nlohmann_json::nlohmann_json Threads::Threads)
-target_include_directories(foothold PRIVATE ${PROJECT_SOURCE_DIR})
 foothold_strict(foothold)
 
 # Package: headers, libraries, CLI, and footholdConfig.cmake.

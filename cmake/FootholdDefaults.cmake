@@ -1,4 +1,9 @@
 # Shared compile settings for Foothold's own targets (never applied to generated code).
+# The source root; core/ also configures on its own (cmake -S core), where this is its parent.
+get_filename_component(FOOTHOLD_ROOT "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+# __FILE__ (assertions, log locations) names sources relative to the root: no absolute source
+# path is compiled into a binary.
+add_compile_options("-fmacro-prefix-map=${FOOTHOLD_ROOT}/=")
 if(FOOTHOLD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "FOOTHOLD_FUZZ needs clang (libFuzzer): use the fuzz preset")
@@ -47,4 +52,40 @@ function(foothold_bench name)
   foothold_strict(${name})
   add_test(NAME ${name}.smoke COMMAND ${name} --benchmark_min_time=0.001 ${ARG_SMOKE_ARGS})
   set_tests_properties(${name}.smoke PROPERTIES LABELS "bench-smoke")
+endfunction()
+
+# foothold_include_own_folder(<target>): the target's include directory holds its own folder
+# only: "core/geometry/surface.h" resolves through build/include/<target>/core/geometry, a link
+# to the folder. A target therefore sees its own headers and those of the libraries it links,
+# nothing else: core cannot include server/, storage/ or client/, even by accident.
+function(foothold_include_own_folder target)
+  file(RELATIVE_PATH folder "${FOOTHOLD_ROOT}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  set(include_dir "${CMAKE_BINARY_DIR}/include/${target}")
+  get_filename_component(link_parent "${include_dir}/${folder}" DIRECTORY)
+  file(MAKE_DIRECTORY "${link_parent}")
+  file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}" "${include_dir}/${folder}" SYMBOLIC)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE "$<BUILD_INTERFACE:${include_dir}>")
+  else()
+    target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${include_dir}>")
+  endif()
+endfunction()
+
+# foothold_library(<target> [INTERFACE] [SOURCES ...] [PUBLIC ...] [PRIVATE ...]): a library of
+# ours with our warnings, its own folder as include directory, and the alias
+# foothold::<target without foothold_>.
+function(foothold_library target)
+  cmake_parse_arguments(ARG "INTERFACE" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  if(ARG_INTERFACE)
+    add_library(${target} INTERFACE)
+    target_link_libraries(${target} INTERFACE ${ARG_PUBLIC})
+  else()
+    add_library(${target} ${ARG_SOURCES})
+    target_link_libraries(${target} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+    foothold_strict(${target})
+  endif()
+  foothold_include_own_folder(${target})
+  string(REGEX REPLACE "^foothold_" "" alias "${target}")
+  add_library(foothold::${alias} ALIAS ${target})
 endfunction()

@@ -12,6 +12,7 @@ add_library(foothold_server STATIC
   config.cc
   daemon.cc
   db_lock.cc
+  default_deploy_dir.cc
   kstep_gravity_kind.cc
   heap_trim.cc
   kstep_kind.cc
@@ -31,18 +32,23 @@ add_library(foothold_server STATIC
   simulate.cc
   undecodable.cc
   validate.cc)
-target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
+foothold_include_own_folder(foothold_server)
 target_link_libraries(foothold_server
   PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep foothold::kstep_gravity foothold::pim
          foothold::robot foothold::kinematics foothold::sim
          gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json prometheus-cpp::pull prometheus-cpp::core)
 # Boost.Asio headers only; no separately built Boost.System needed.
-target_compile_definitions(foothold_server PUBLIC BOOST_ASIO_NO_DEPRECATED
-  FOOTHOLD_DEFAULT_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+target_compile_definitions(foothold_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
 foothold_strict(foothold_server)
 
 add_executable(footholdd main.cc)
 target_link_libraries(footholdd PRIVATE foothold_server)
 foothold_strict(footholdd)
 install(TARGETS footholdd RUNTIME DESTINATION bin)
+# The default robots and surfaces, where DefaultDeployDir() looks (bin/../share/foothold): a
+# link to deploy/ in the build tree, a copy when installed.
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/share")
+file(CREATE_LINK "${FOOTHOLD_ROOT}/deploy" "${CMAKE_BINARY_DIR}/share/foothold" SYMBOLIC)
+install(DIRECTORY "${FOOTHOLD_ROOT}/deploy/robots" "${FOOTHOLD_ROOT}/deploy/surfaces"
+        DESTINATION share/foothold)

@@ -152,7 +152,7 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --listen HOST:PORT      address to bind; port 0 picks a free port  [127.0.0.1:50051]
   --port-file PATH        write the bound HOST:PORT here once listening
   --deploy-dir DIR        default robot (skeleton5) and surfaces (flat, incline10, curved)
-                          registered on start if absent     [the source tree's deploy/]
+                          registered on start if absent      [bin/../share/foothold]
   --config FILE           read `key = value` lines (keys as the long flags) first
   --build-threads N       concurrent map builds                      [1]
   --max-queued-builds N   builds waiting beyond those; then RESOURCE_EXHAUSTED [4]

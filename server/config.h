@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "server/default_deploy_dir.h"
 
 namespace foothold::server {
 
@@ -16,7 +17,7 @@ struct Config {
   std::string listen = "127.0.0.1:50051";
   std::string port_file;
   // Default robots and surfaces registered on start if absent (robots/, surfaces/ under it).
-  std::string deploy_dir = FOOTHOLD_DEFAULT_DEPLOY_DIR;
+  std::string deploy_dir = DefaultDeployDir();
   // Given explicitly: then a missing default input stops the start (else it is a warning).
   bool deploy_dir_given = false;  // written with the bound address once listening
   int build_threads = 1;

@@ -89,78 +89,93 @@ absl::Status CheckDbPath(const std::string& db) {
 
 absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   std::unique_ptr<Daemon> d(new Daemon());
+  if (absl::Status s = d->OpenStore(config); !s.ok()) return s;
+  if (absl::Status s = d->RegisterDefaultInputs(config); !s.ok()) return s;
+  if (absl::Status s = d->StartServices(config); !s.ok()) return s;
+  if (absl::Status s = d->Listen(config); !s.ok()) return s;
+  d->LogServing(config);
+  return d;
+}
+
+absl::Status Daemon::OpenStore(const Config& config) {
   if (!config.token_file.empty()) {
     absl::StatusOr<std::string> token = ReadToken(config.token_file);
     if (!token.ok()) return token.status();
-    d->auth_ = Authorizer(*std::move(token));
+    auth_ = Authorizer(*std::move(token));
   }
-  d->auth_.set_read_only(config.read_only);
+  auth_.set_read_only(config.read_only);
   if (absl::Status path = CheckDbPath(config.db); !path.ok()) return path;
   if (config.read_only) {
     // Readers share the file (and it may sit on a read-only volume): no lock file, and no
     // disk-full reserve (a reader never writes).
     absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::OpenReadOnly(config.db);
     if (!store.ok()) return store.status();
-    d->store_ = *std::move(store);
+    store_ = *std::move(store);
   } else {
     absl::StatusOr<std::unique_ptr<DbLock>> lock = DbLock::Acquire(config.db);
     if (!lock.ok()) return lock.status();
-    d->lock_ = *std::move(lock);
+    lock_ = *std::move(lock);
     absl::StatusOr<std::unique_ptr<storage::Store>> store = storage::Store::Open(config.db);
     if (!store.ok()) return store.status();
-    d->store_ = *std::move(store);
-    if (!d->store_->reserve_held()) {
+    store_ = *std::move(store);
+    if (!store_->reserve_held()) {
       spdlog::warn(
           "no room for the disk-full reserve next to {}: deleting maps may fail until "
           "space is freed",
           config.db);
     }
   }
-  if (d->store_->recovered_builds() > 0) {
+  if (store_->recovered_builds() > 0) {
     spdlog::warn("{} build(s) left unfinished by a previous run were marked failed",
-                 d->store_->recovered_builds());
+                 store_->recovered_builds());
   }
+  return absl::OkStatus();
+}
 
-  absl::Status defaults =
-      config.read_only ? absl::OkStatus() : RegisterDefaults(*d->store_, config.deploy_dir);
-  if (!defaults.ok()) {
-    if (config.deploy_dir_given) {
-      return absl::Status(defaults.code(), fmt::format("--deploy-dir {}: {}", config.deploy_dir,
-                                                       defaults.message()));
-    }
-    // The built-in default is the source tree, which an installed binary may not have.
-    spdlog::warn("default robot and surfaces not registered ({}); pass --deploy-dir",
-                 defaults.message());
+absl::Status Daemon::RegisterDefaultInputs(const Config& config) {
+  if (config.read_only) return absl::OkStatus();
+  const absl::Status defaults = RegisterDefaults(*store_, config.deploy_dir);
+  if (defaults.ok()) return defaults;
+  if (config.deploy_dir_given) {
+    return absl::Status(defaults.code(),
+                        fmt::format("--deploy-dir {}: {}", config.deploy_dir, defaults.message()));
   }
+  // The default (bin/../share/foothold) may be missing from a binary copied elsewhere.
+  spdlog::warn("default robot and surfaces not registered ({}); pass --deploy-dir",
+               defaults.message());
+  return absl::OkStatus();
+}
 
+absl::Status Daemon::StartServices(const Config& config) {
   MapManagerOptions options;
   options.build_threads = config.build_threads;
   options.max_queued_builds = config.max_queued_builds;
   options.cache_bytes = config.cache_mb << 20;
   options.map_max_bytes = config.map_max_mb << 20;
   options.map_max_build_seconds = 60.0 * config.map_max_minutes;
-  d->maps_ = std::make_unique<MapManager>(*d->store_, options);
-  absl::Status init = d->maps_->Init();
-  if (!init.ok()) return init;
+  maps_ = std::make_unique<MapManager>(*store_, options);
+  if (absl::Status init = maps_->Init(); !init.ok()) return init;
 
-  d->registry_service_ =
-      std::make_unique<RegistryService>(*d->store_, *d->maps_, d->gate_, d->auth_);
-  d->maps_service_ = std::make_unique<MapsService>(*d->maps_, d->gate_, d->auth_);
-  d->artifacts_service_ = std::make_unique<ArtifactsService>(
-      *d->store_, *d->maps_, d->gate_, d->auth_, (config.map_max_mb + 64) << 20);
-  const int plan_threads =
-      config.plan_threads > 0 ? config.plan_threads
-                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  d->plan_pool_ = std::make_unique<PlanPool>(plan_threads, config.max_queued_plans);
-  d->planner_service_ = std::make_unique<PlannerService>(*d->maps_, d->gate_, *d->plan_pool_);
+  registry_service_ = std::make_unique<RegistryService>(*store_, *maps_, gate_, auth_);
+  maps_service_ = std::make_unique<MapsService>(*maps_, gate_, auth_);
+  artifacts_service_ = std::make_unique<ArtifactsService>(*store_, *maps_, gate_, auth_,
+                                                          (config.map_max_mb + 64) << 20);
+  plan_threads_ = config.plan_threads > 0
+                      ? config.plan_threads
+                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  plan_pool_ = std::make_unique<PlanPool>(plan_threads_, config.max_queued_plans);
+  planner_service_ = std::make_unique<PlannerService>(*maps_, gate_, *plan_pool_);
 
   if (!config.metrics_listen.empty()) {
     absl::StatusOr<std::unique_ptr<Metrics>> metrics =
-        Metrics::Start(config.metrics_listen, *d->maps_);
+        Metrics::Start(config.metrics_listen, *maps_);
     if (!metrics.ok()) return metrics.status();
-    d->metrics_ = *std::move(metrics);
+    metrics_ = *std::move(metrics);
   }
+  return absl::OkStatus();
+}
 
+absl::Status Daemon::Listen(const Config& config) {
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
@@ -175,18 +190,15 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
   // big maps). Status messages are bounded to 2 KiB (server/status.h).
   builder.SetMaxReceiveMessageSize(kMaxRequestBytes);
   builder.SetMaxSendMessageSize(kMaxResponseBytes);
+  // One list: SetInterceptorCreators replaces whatever an earlier call set.
   std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
   interceptors.push_back(std::make_unique<UndecodableRequestFactory>());
+  if (metrics_) interceptors.push_back(metrics_->PlanInterceptor());
   builder.experimental().SetInterceptorCreators(std::move(interceptors));
-  builder.RegisterService(d->registry_service_.get());
-  builder.RegisterService(d->maps_service_.get());
-  builder.RegisterService(d->planner_service_.get());
-  builder.RegisterService(d->artifacts_service_.get());
-  if (d->metrics_) {
-    std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> creators;
-    creators.push_back(d->metrics_->PlanInterceptor());
-    builder.experimental().SetInterceptorCreators(std::move(creators));
-  }
+  builder.RegisterService(registry_service_.get());
+  builder.RegisterService(maps_service_.get());
+  builder.RegisterService(planner_service_.get());
+  builder.RegisterService(artifacts_service_.get());
   if (config.max_connection_age_seconds > 0) {
     // Long-lived clients reconnect now and then, and their balancer then sees new replicas.
     builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_MS,
@@ -196,28 +208,32 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(const Config& config) {
     builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS,
                                std::numeric_limits<int>::max());
   }
-  d->server_ = builder.BuildAndStart();
-  if (!d->server_ || port == 0) {
+  server_ = builder.BuildAndStart();
+  if (!server_ || port == 0) {
     return absl::UnavailableError(fmt::format("cannot listen on {}", config.listen));
   }
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
-  d->address_ = fmt::format("{}:{}", host, port);
-  d->server_->GetHealthCheckService()->SetServingStatus(true);
-  if (d->metrics_) spdlog::info("metrics on http://{}/metrics", d->metrics_->address());
+  address_ = fmt::format("{}:{}", host, port);
+  server_->GetHealthCheckService()->SetServingStatus(true);
+  return absl::OkStatus();
+}
+
+void Daemon::LogServing(const Config& config) const {
+  if (metrics_) spdlog::info("metrics on http://{}/metrics", metrics_->address());
+  const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   const bool loopback = host == "localhost" || host.rfind("127.", 0) == 0 || host == "[::1]";
-  if (d->auth_.enabled() && config.tls_cert.empty() && !loopback) {
+  if (auth_.enabled() && config.tls_cert.empty() && !loopback) {
     spdlog::warn(
         "the token travels in plaintext to {}: serve TLS (--tls-cert, --tls-key) or listen "
         "on loopback",
-        d->address_);
+        address_);
   }
   spdlog::info(
       "footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s), {} planning "
       "thread(s){}{}{})",
-      config.db, d->address_, d->store_->schema_version(), config.cache_mb, config.build_threads,
-      plan_threads, d->auth_.enabled() ? ", token required to change state" : "",
+      config.db, address_, store_->schema_version(), config.cache_mb, config.build_threads,
+      plan_threads_, auth_.enabled() ? ", token required to change state" : "",
       config.tls_cert.empty() ? "" : ", TLS", config.read_only ? ", read-only" : "");
-  return d;
 }
 
 void Daemon::Shutdown(std::chrono::milliseconds grace) {

@@ -35,6 +35,12 @@ class Daemon {
 
  private:
   Daemon() = default;
+  // Start's steps, in order; each leaves the daemon half built on error (then destroyed).
+  absl::Status OpenStore(const Config& config);  // token, lock, SQLite file
+  absl::Status RegisterDefaultInputs(const Config& config);
+  absl::Status StartServices(const Config& config);  // map manager, services, pools, metrics
+  absl::Status Listen(const Config& config);         // gRPC server bound and serving
+  void LogServing(const Config& config) const;
 
   std::unique_ptr<DbLock> lock_;  // first in, last out: held while the store is open
   std::unique_ptr<storage::Store> store_;
@@ -51,6 +57,7 @@ class Daemon {
   std::unique_ptr<PlannerService> planner_service_;
   std::unique_ptr<grpc::Server> server_;
   std::string address_;
+  int plan_threads_ = 0;
   bool stopped_ = false;
 };
 

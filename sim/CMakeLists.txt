@@ -11,7 +11,7 @@ add_library(foothold_sim
   replayer.cc
   replay.cc)
 add_library(foothold::sim ALIAS foothold_sim)
-target_include_directories(foothold_sim PUBLIC ${PROJECT_SOURCE_DIR})
+foothold_include_own_folder(foothold_sim)
 target_link_libraries(foothold_sim
   PUBLIC foothold::robot foothold::geometry foothold::kinematics foothold::pim mujoco::mujoco
          Eigen3::Eigen absl::status absl::statusor absl::function_ref

@@ -10,8 +10,8 @@ add_library(foothold_storage STATIC
   store_import.cc
   store_read_only.cc)
 add_library(foothold::storage ALIAS foothold_storage)
-target_include_directories(foothold_storage PUBLIC ${PROJECT_SOURCE_DIR})
+foothold_include_own_folder(foothold_storage)
 target_link_libraries(foothold_storage
   PUBLIC absl::status absl::statusor
-  PRIVATE SQLite::SQLite3 OpenSSL::Crypto absl::strings nlohmann_json::nlohmann_json)
+  PRIVATE foothold::common SQLite::SQLite3 OpenSSL::Crypto absl::strings nlohmann_json::nlohmann_json)
 foothold_strict(foothold_storage)

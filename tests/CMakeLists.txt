@@ -1,7 +1,9 @@
-# Tests by module; every directory owns its CMakeLists.txt.
+# Tests by module; every directory owns its CMakeLists.txt. Tests may include any header of the
+# tree (internal ones too) and their helpers under tests/; the libraries see only their own.
+include_directories(${PROJECT_SOURCE_DIR})
 set(FOOTHOLD_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 set(FOOTHOLD_DEPLOY_DIR ${PROJECT_SOURCE_DIR}/deploy)
-foreach(module common geometry kstep kstep_gravity robot kinematics statics ik pim storage render server cli sim crash scale deploy)
+foreach(module common geometry kstep kstep_gravity robot kinematics statics ik pim storage render server cli sim crash scale deploy layering)
   add_subdirectory(${module})
 endforeach()
 if(FOOTHOLD_BUILD_BENCHMARKS)

@@ -25,7 +25,7 @@ add_library(foothold_pim
   abilities.cc
   recovery_query.cc)
 add_library(foothold::pim ALIAS foothold_pim)
-target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
+foothold_include_own_folder(foothold_pim)
 target_link_libraries(foothold_pim
   PUBLIC foothold::geometry foothold::robot foothold::kinematics foothold::statics foothold::ik
          Eigen3::Eigen absl::status absl::statusor Threads::Threads

@@ -3,17 +3,9 @@
 find_library(FOOTHOLD_TINYXML_LIBRARY tinyxml REQUIRED)
 # urdfdom reports to console_bridge; the import silences it (it would echo user text to stderr).
 find_library(FOOTHOLD_CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
-add_library(foothold_robot
-  model.cc
-  skeleton5.cc
-  urdf_import.cc
-  urdf_numbers.cc
-  urdf_structure.cc)
-add_library(foothold::robot ALIAS foothold_robot)
-target_include_directories(foothold_robot PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(foothold_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(foothold_robot
-  PUBLIC Eigen3::Eigen absl::status absl::statusor
+foothold_library(foothold_robot
+  SOURCES model.cc skeleton5.cc urdf_import.cc urdf_numbers.cc urdf_structure.cc
+  PUBLIC foothold::common Eigen3::Eigen absl::status absl::statusor
   PRIVATE absl::strings nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES}
           ${FOOTHOLD_TINYXML_LIBRARY} ${FOOTHOLD_CONSOLE_BRIDGE_LIBRARY})
-foothold_strict(foothold_robot)
+target_include_directories(foothold_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

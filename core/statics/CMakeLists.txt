@@ -2,18 +2,8 @@
 # Slidable test, Feasible(q) (with the body check of core/ik), and the chapter-2 two-link leg
 # analysis. Clp is the reference LP solver; a
 # dense simplex sized for these tiny LPs is the fast path, cross-checked against Clp in tests.
-add_library(foothold_statics
-  equilibrium.cc
-  feasible.cc
-  lp_clp.cc
-  lp_dense.cc
-  surface_contacts.cc
-  minimum_torque.cc
-  margin.cc
-  two_link_leg.cc)
-add_library(foothold::statics ALIAS foothold_statics)
-target_include_directories(foothold_statics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foothold_statics
+foothold_library(foothold_statics
+  SOURCES equilibrium.cc feasible.cc lp_clp.cc lp_dense.cc surface_contacts.cc minimum_torque.cc
+          margin.cc two_link_leg.cc
   PUBLIC foothold::kinematics foothold::geometry foothold::ik Eigen3::Eigen
   PRIVATE PkgConfig::CLP absl::strings absl::str_format)
-foothold_strict(foothold_statics)
