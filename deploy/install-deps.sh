@@ -11,7 +11,7 @@ packages=(
   coinor-libclp-dev liburdfdom-dev nlohmann-json3-dev
   libmujoco-dev
   libxml2-dev
-  libssl-dev prometheus-cpp-dev
+  libssl-dev prometheus-cpp-dev libcli11-dev
   python3 python3-yaml
   clang-14 libclang-rt-14-dev llvm-14   # the fuzz preset: libFuzzer, sanitizers, symbolizer
 )

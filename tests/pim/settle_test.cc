@@ -94,7 +94,7 @@ TEST_F(Settle, BadTolerancesAndPosesAreRefusedNamingTheField) {
 // from each fallen pose. Three degrees at every joint of a body lying flat put its hand up to
 // 10 cm into the ground or above it: at the default tolerance most such starts are refused
 // (saying by how much), at the largest (0.1 m) most settle and plan. The README gives the
-// shares (pim_experiments, PIM_SETTLE).
+// shares (recovery_experiments --settle).
 TEST_F(Settle, PerturbedStartsSettleAndPlanWithinTheirTolerance) {
   const World& world = SharedWorld("flat", 0.3, SelectParams{}.per_sample);
   const RecoveryPlanner planner(world.map, world.model, world.ground);

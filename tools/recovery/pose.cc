@@ -1,5 +1,5 @@
-// A named fallen pose of a robot on a ground, printed: pim_pose NAME [ROBOT] [GROUND]
-// (ROBOT of deploy/robots, default skeleton5; GROUND of deploy/surfaces, default flat): its
+// A named fallen pose of a robot on a ground, printed: recovery_pose NAME [--robot R]
+// [--ground G] (R of deploy/robots, default skeleton5; G of deploy/surfaces, default flat): its
 // configuration, every contact's position and height above the ground, the standing goal the
 // pose is derived from, and whether it rests.
 #include <iostream>
@@ -8,17 +8,19 @@
 #include "core/pim/named_poses.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/standing.h"
-#include "tests/pim/test_data.h"
+#include "tools/recovery/tool_inputs.h"
 
 using namespace foothold;
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: pim_pose prone|supine|curled [ROBOT] [GROUND]\n";
-    return 2;
-  }
-  const robot::RobotModel model = argc > 2 ? pim::LoadDeployRobot(argv[2]) : pim::LoadSkeleton5();
-  const geometry::Surface ground = pim::LoadGround(argc > 3 ? argv[3] : "flat");
+  std::string name;
+  tools::ToolInputs inputs;
+  CLI::App app("A named fallen pose, contact by contact, and whether it rests.", "recovery_pose");
+  app.add_option("pose", name, "prone, supine or curled")->required();
+  tools::AddInputFlags(app, inputs);
+  CLI11_PARSE(app, argc, argv);
+  const robot::RobotModel model = tools::OrExit(tools::LoadRobot(inputs), "robot");
+  const geometry::Surface ground = tools::OrExit(tools::LoadGround(inputs), "ground");
   const absl::StatusOr<pim::StandingGoal> standing = pim::StandingFor(model);
   if (!standing.ok()) {
     std::cout << standing.status() << "\n";
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
               << model.contacts()[standing->height_point].name << " at least "
               << standing->min_height << " m high\n";
   }
-  const absl::StatusOr<Eigen::VectorXd> q = pim::NamedPose(model, ground, argv[1]);
+  const absl::StatusOr<Eigen::VectorXd> q = pim::NamedPose(model, ground, name);
   if (!q.ok()) {
     std::cout << q.status() << "\n";
     return 1;

@@ -1,0 +1,310 @@
+// The thesis's recovery experiments (4.4), reproduced on one map per ground:
+//   recovery_experiments [--ground flat] [--step 0.2] [--margin M] [--robot NAME] ...
+// (--help lists every flag). For every named fallen pose: a plan at the build limits (100 Nm),
+// the lowest uniform limit at which the map plans (the frontier) with the pose that needs it,
+// that limit with the elbow at a quarter of it (from the same map, by masking), and the answer
+// just below the frontier. Each line gives the contact-state sequence, the peak torque ratio
+// per joint, the plan length and the query time. Not a test: docs/recovery.md quotes the
+// numbers; tests/pim/recovery_test.cc asserts their shape.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <iterator>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "core/pim/builder.h"
+#include "core/pim/frontier.h"
+#include "core/pim/named_poses.h"
+#include "core/pim/query.h"
+#include "core/pim/standing.h"
+#include "core/statics/margin.h"
+#include "tools/recovery/perturbed_starts.h"
+#include "tools/recovery/tool_inputs.h"
+
+using namespace foothold;
+using namespace foothold::pim;
+
+namespace {
+
+std::vector<std::string> ContactNames(const robot::RobotModel& model) {
+  std::vector<std::string> names;
+  for (const auto& c : model.contacts()) names.push_back(c.name);
+  return names;
+}
+
+void Print(const std::string& label, const robot::RobotModel& model, const RecoveryPlan& plan,
+           double ms) {
+  std::cout << "  " << std::left << std::setw(34) << label << std::right;
+  if (!plan.feasible) {
+    std::cout << "infeasible in " << std::setprecision(3) << ms << " ms: " << plan.reason << "\n";
+    return;
+  }
+  std::cout << "plan in " << std::setprecision(3) << ms << " ms, " << plan.contact_changes
+            << " contact changes, length " << std::setprecision(3) << plan.length << " m, "
+            << plan.waypoints.size() << " waypoints; peak ratio";
+  for (int j = 0; j < plan.peak_ratio.size(); ++j) {
+    std::cout << " " << model.joints()[j].name << " " << std::setprecision(2) << plan.peak_ratio[j];
+  }
+  // The joint range the plan uses, to compare with the model's (see --joint-range).
+  std::cout << "\n    joints used (deg):";
+  for (int j = 0; j < model.num_joints(); ++j) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Waypoint& w : plan.waypoints) {
+      lo = std::min(lo, w.q[robot::kBaseDofs + j]);
+      hi = std::max(hi, w.q[robot::kBaseDofs + j]);
+    }
+    std::cout << " " << model.joints()[j].name << " " << std::setprecision(3)
+              << lo * 180 / std::numbers::pi << ".." << hi * 180 / std::numbers::pi;
+  }
+  // Where the plan is closest to tipping: its smallest margin (m), overall and before the
+  // final contact state (standing), to compare across margins.
+  auto tightest = [&](bool before_end) {
+    std::optional<std::size_t> at;
+    for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
+      if (before_end && plan.waypoints[i].state == plan.waypoints.back().state) continue;
+      if (!at || plan.waypoints[i].margin < plan.waypoints[*at].margin) at = i;
+    }
+    if (!at) return std::string("-");
+    std::ostringstream out;
+    out << std::setprecision(3) << plan.waypoints[*at].margin << " m at waypoint " << *at << " ["
+        << StateName(plan.waypoints[*at].state, ContactNames(model)) << "]";
+    return out.str();
+  };
+  std::cout << "\n    smallest margin " << tightest(false) << "; before standing "
+            << tightest(true);
+  std::cout << "\n    states:";
+  for (ContactState s : plan.states) std::cout << " [" << StateName(s, ContactNames(model)) << "]";
+  std::cout << "\n";
+}
+
+struct Flags {
+  tools::ToolInputs inputs;
+  double step = 0.2;
+  int per_sample = RecoveryBuildParams{}.select.per_sample;
+  double margin = statics::kDefaultMargin;
+  std::string cache;       // load the map from here if it is there, else build it and save it here
+  double tilt_deg = -1.0;  // < 0: the standing goal's own upright tolerance
+  int steer_candidates = QueryParams{}.steer_candidates;
+  int perturbed = 0;  // success rate over this many perturbed prone starts
+  bool verbose = false;
+  int settle = 0;  // starts per fallen pose as a state estimator reports them
+  double settle_deg = 3.0;
+};
+
+QueryParams BaseQuery(const Flags& flags) {
+  QueryParams q;
+  q.steer_candidates = flags.steer_candidates;
+  return q;
+}
+
+Roadmap BuildOrLoad(const Flags& flags, const robot::RobotModel& model,
+                    const geometry::Surface& ground) {
+  RecoveryBuildParams params;
+  params.sampling.step = flags.step;
+  params.select.per_sample = flags.per_sample;
+  params.stability_margin = flags.margin;
+  params.threads = 2;
+  const auto t0 = std::chrono::steady_clock::now();
+  absl::StatusOr<Roadmap> map = absl::NotFoundError("no cache");
+  if (!flags.cache.empty()) {
+    std::ifstream in(flags.cache, std::ios::binary);
+    if (in) map = Roadmap::Deserialize(std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  if (!map.ok()) {
+    map = BuildRoadmap(model, ground, params);
+    if (map.ok() && !flags.cache.empty()) {
+      std::ofstream(flags.cache, std::ios::binary) << map->Serialize();
+    }
+  }
+  Roadmap built = tools::OrExit(std::move(map), "map");
+  std::cout << flags.inputs.ground << ", step " << flags.step << ", margin "
+            << built.info().stability_margin << " m: " << built.vertices().size() << " vertices, "
+            << built.edges().size() << " edges, built in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+            << " s\n";
+  return built;
+}
+
+// The share of perturbed prone starts that plan at the build limits.
+void PerturbedStarts(const Flags& flags, const robot::RobotModel& model,
+                     const geometry::Surface& ground, const RecoveryPlanner& planner,
+                     const StandingGoal& standing, const Eigen::VectorXd& build) {
+  const Eigen::VectorXd prone = tools::OrExit(NamedPose(model, ground, "prone"), "prone");
+  const std::vector<Eigen::VectorXd> starts =
+      PerturbedProneStarts(model, ground, prone, flags.perturbed, 2026);
+  int planned = 0, not_steerable = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    QueryParams q = BaseQuery(flags);
+    q.limits = build;
+    const auto t = std::chrono::steady_clock::now();
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    if (plan.ok() && plan->feasible) ++planned;
+    if (plan.ok() && plan->failure == Failure::kStart) {
+      ++not_steerable;
+      if (flags.verbose)
+        std::cout << "  not steerable in " << ms << " ms: " << plan->reason << "\n";
+    }
+  }
+  std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
+            << not_steerable << " not steerable\n";
+}
+
+// Starts per fallen pose as a state estimator reports them (height off by up to 1 cm, every
+// joint by up to --settle-deg), at three settle tolerances.
+void EstimatorStarts(const Flags& flags, const robot::RobotModel& model,
+                     const geometry::Surface& ground, const RecoveryPlanner& planner,
+                     const StandingGoal& standing) {
+  const double deg = flags.settle_deg;
+  for (const std::string& name : PoseNames()) {
+    absl::StatusOr<Eigen::VectorXd> fallen = NamedPose(model, ground, name);
+    if (!fallen.ok()) continue;
+    for (const double tolerance : {0.02, 0.05, 0.1}) {
+      std::mt19937 rng(10);
+      std::uniform_real_distribution<double> unit(-1.0, 1.0);
+      int settled = 0, planned = 0, refused = 0;
+      double worst_move = 0.0;
+      for (int i = 0; i < flags.settle; ++i) {
+        Eigen::VectorXd q = *fallen;
+        q[1] += 0.01 * unit(rng);
+        for (int d = robot::kBaseDofs; d < q.size(); ++d)
+          q[d] += deg * std::numbers::pi / 180 * unit(rng);
+        QueryParams query = BaseQuery(flags);
+        query.settle_tolerance = tolerance;
+        absl::StatusOr<RecoveryPlan> plan = planner.Plan(q, std::nullopt, standing, query);
+        if (!plan.ok()) {
+          ++refused;
+          continue;
+        }
+        ++settled;
+        worst_move = std::max(worst_move, plan->start_settle.max_move);
+        planned += plan->feasible;
+      }
+      std::cout << name << " +-1 cm, +-" << deg << " deg, settle tolerance " << tolerance
+                << " m: " << settled << " settle (largest move " << std::setprecision(3)
+                << worst_move << " m), " << planned << " plan, " << refused << " refused\n";
+    }
+  }
+}
+
+// One named pose: the plans and frontiers the thesis reports.
+void NamedPoseExperiments(const Flags& flags, const std::string& name,
+                          const robot::RobotModel& model, const geometry::Surface& ground,
+                          const RecoveryPlanner& planner, const StandingGoal& standing,
+                          const Eigen::VectorXd& build) {
+  absl::StatusOr<Eigen::VectorXd> start = NamedPose(model, ground, name);
+  std::cout << name << ":\n";
+  if (!start.ok()) {
+    std::cout << "  no such pose on this ground: " << start.status().message() << "\n";
+    return;
+  }
+  auto timed = [&](const Eigen::VectorXd& limits, const std::string& label) {
+    QueryParams q = BaseQuery(flags);
+    q.limits = limits;
+    const auto t = std::chrono::steady_clock::now();
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(*start, std::nullopt, standing, q);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    if (!plan.ok())
+      std::cout << "  " << label << ": error " << plan.status() << "\n";
+    else
+      Print(label, model, *plan, ms);
+  };
+  timed(build, "build limits (100 Nm)");
+  const auto tf = std::chrono::steady_clock::now();
+  absl::StatusOr<UniformFrontier> frontier =
+      FindUniformFrontier(planner, build, *start, std::nullopt, standing, {});
+  const double fms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tf).count();
+  if (!frontier.ok() || !frontier->exists) {
+    std::cout << "  no frontier: "
+              << (frontier.ok() ? frontier->at.reason : std::string(frontier.status().message()))
+              << "\n";
+    return;
+  }
+  const Waypoint& worst = frontier->at.waypoints[frontier->bottleneck_waypoint];
+  std::cout << "  frontier " << std::setprecision(4) << frontier->limits[0] << " Nm ("
+            << frontier->probes << " queries, " << std::setprecision(3) << fms
+            << " ms); bottleneck: " << model.joints()[frontier->bottleneck_joint].name << " at "
+            << std::setprecision(3) << frontier->bottleneck_ratio << " of its limit holding the "
+            << frontier->at.stability_margin << " m margin ("
+            << std::abs(worst.torque[frontier->bottleneck_joint]) << " Nm undisplaced) in ["
+            << StateName(worst.state, ContactNames(model)) << "], waypoint "
+            << frontier->bottleneck_waypoint << " of " << frontier->at.waypoints.size() << "\n";
+  timed(frontier->limits, "at the frontier");
+  Eigen::VectorXd weak = frontier->limits;
+  weak[3] /= 4.0;
+  timed(weak, "frontier, elbow at a quarter");
+  auto plans = [&](const Eigen::VectorXd& limits) {
+    QueryParams q = BaseQuery(flags);
+    q.limits = limits;
+    absl::StatusOr<RecoveryPlan> p = planner.Plan(*start, std::nullopt, standing, q);
+    return p.ok() && p->feasible;
+  };
+  // The weakest elbow that plans with the other joints at `others` (bisection, 1 %).
+  auto weakest_elbow = [&](const Eigen::VectorXd& others) {
+    double ok = others[3], fails = 0.0;
+    while (ok - fails > 0.01 * others[3]) {
+      Eigen::VectorXd probe = others;
+      probe[3] = 0.5 * (ok + fails);
+      (plans(probe) ? ok : fails) = probe[3];
+    }
+    return ok;
+  };
+  weak[3] = weakest_elbow(frontier->limits);
+  timed(weak, "frontier, weakest elbow " + std::to_string(weak[3]).substr(0, 5) + " Nm");
+  Eigen::VectorXd weak_at_build = build;
+  weak_at_build[3] = weakest_elbow(build);
+  timed(weak_at_build,
+        "100 Nm, weakest elbow " + std::to_string(weak_at_build[3]).substr(0, 5) + " Nm");
+  Eigen::VectorXd weak_elbow = build;
+  weak_elbow[3] /= 4.0;
+  timed(weak_elbow, "100 Nm, elbow at 25 Nm");
+  timed(frontier->limits * 0.9, "90% of the frontier");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Flags flags;
+  CLI::App app("The thesis's recovery experiments (4.4) on one recovery map per ground.",
+               "recovery_experiments");
+  tools::AddInputFlags(app, flags.inputs);
+  app.add_option("--step", flags.step, "lattice step of the map (m)")->capture_default_str();
+  app.add_option("--per-sample", flags.per_sample, "postures kept per sample")
+      ->capture_default_str();
+  app.add_option("--margin", flags.margin, "the map's stability margin (m)")->capture_default_str();
+  app.add_option("--cache", flags.cache, "load the map from FILE if there, else build and save it");
+  app.add_option("--tilt-deg", flags.tilt_deg, "standing goal's upright tolerance (degrees)");
+  app.add_option("--steer-candidates", flags.steer_candidates, "map vertices steering tries")
+      ->capture_default_str();
+  app.add_option("--perturbed", flags.perturbed, "success rate over N perturbed prone starts");
+  app.add_flag("--verbose", flags.verbose, "say why each perturbed start is not steerable");
+  app.add_option("--settle", flags.settle, "N estimator-like starts per fallen pose");
+  app.add_option("--settle-deg", flags.settle_deg, "joint noise of those starts (degrees)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  const robot::RobotModel model = tools::OrExit(tools::LoadRobot(flags.inputs), "robot");
+  const geometry::Surface ground = tools::OrExit(tools::LoadGround(flags.inputs), "ground");
+  const Roadmap map = BuildOrLoad(flags, model, ground);
+  const RecoveryPlanner planner(map, model, ground);
+  StandingGoal standing = tools::OrExit(StandingFor(model), "standing goal");
+  if (flags.tilt_deg >= 0) standing.upright_tolerance = flags.tilt_deg * std::numbers::pi / 180;
+  const Eigen::VectorXd build = map.info().build_limits;
+  if (flags.perturbed > 0) PerturbedStarts(flags, model, ground, planner, standing, build);
+  if (flags.settle > 0) EstimatorStarts(flags, model, ground, planner, standing);
+  for (const std::string& name : PoseNames()) {
+    NamedPoseExperiments(flags, name, model, ground, planner, standing, build);
+  }
+  return 0;
+}

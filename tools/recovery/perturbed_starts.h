@@ -1,0 +1,57 @@
+// Fallen poses around prone for experiments and tests: how a map copes with starts a robot
+// really lies in, not only the named poses.
+#ifndef FOOTHOLD_TOOLS_RECOVERY_PERTURBED_STARTS_H_
+#define FOOTHOLD_TOOLS_RECOVERY_PERTURBED_STARTS_H_
+
+#include <cmath>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "core/geometry/surface.h"
+#include "core/ik/ik.h"
+#include "core/pim/pose_check.h"
+#include "core/pim/sampling.h"
+#include "core/robot/model.h"
+
+namespace foothold::pim {
+
+// Fallen poses around prone, settled on the ground by IK and checked to rest under the
+// robot's limits: toe, knee and hip stay down (the legs lie; their spacing is fixed by the
+// links), the torso lies too or is propped on the hand somewhere ahead of the hip, and the
+// joints are perturbed by up to 0.6 rad. Deterministic for a seed.
+inline std::vector<Eigen::VectorXd> PerturbedProneStarts(const robot::RobotModel& model,
+                                                         const geometry::Surface& ground,
+                                                         const Eigen::VectorXd& prone, int count,
+                                                         unsigned seed, int max_tries = 2000) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const PoseChecker poses(model, ground, model.torque_limits());
+  // Rigid pairs (toe-knee on the shin, knee-hip on the thigh, hip-shoulder on the torso) sit at
+  // their chord distance along the ground, so that the layout also fits a curved one.
+  const double s0 = 0.5 * ground.total_length(), knee_toe = std::hypot(0.12, 0.25);
+  const std::optional<double> knee = ChordPoint(ground, s0, knee_toe, 1);
+  const std::optional<double> hip = knee ? ChordPoint(ground, *knee, 0.25, 1) : std::nullopt;
+  const std::optional<double> shoulder = hip ? ChordPoint(ground, *hip, 0.5, 1) : std::nullopt;
+  std::vector<Eigen::VectorXd> starts;
+  if (!shoulder) return starts;
+  for (int tried = 0; static_cast<int>(starts.size()) < count && tried < max_tries; ++tried) {
+    std::vector<ik::SurfaceTarget> targets = {{1, s0}, {2, *knee}, {3, *hip}};
+    if (unit(rng) > 0.0) {
+      targets.push_back({4, *shoulder});
+    } else {
+      targets.push_back({6, *hip + 0.6 + 0.35 * unit(rng)});
+    }
+    Eigen::VectorXd q = prone;
+    for (int d = robot::kBaseDofs; d < model.num_dofs(); ++d) q[d] += 0.6 * unit(rng);
+    const ik::IkResult r = ik::SolveIkOnSurface(model, ground, targets, q);
+    if (!r.converged) continue;
+    if (!poses.Feasible(r.q, poses.Touching(r.q))) continue;
+    starts.push_back(r.q);
+  }
+  return starts;
+}
+
+}  // namespace foothold::pim
+
+#endif  // FOOTHOLD_TOOLS_RECOVERY_PERTURBED_STARTS_H_
