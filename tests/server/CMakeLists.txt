@@ -29,5 +29,5 @@ foothold_test(recovery_limits_test SOURCES recovery_limits_test.cc
               LIBS foothold_client foothold_test_process)
 # Issue 15: raw requests, streams held open, stored blobs that lie.
 foothold_test(hardening_server_test SOURCES hardening_server_test.cc
-              LIBS foothold_client foothold_test_process SQLite::SQLite3)
+              LIBS foothold_client foothold_test_process foothold_test_scrape SQLite::SQLite3)
 target_include_directories(hardening_server_test PRIVATE ${PROJECT_SOURCE_DIR})

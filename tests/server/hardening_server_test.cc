@@ -19,6 +19,7 @@
 #include "foothold/client.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "scrape.h"
 #include "testing/process.h"
 
 namespace foothold {
@@ -204,6 +205,18 @@ TEST(HardeningServer, ARequestThatDoesNotDecodeIsInvalidArgument) {
       RawCall(d, "/foothold.v1.Maps/GetMap", std::string("\xff\xff\xff\xff", 4));
   EXPECT_EQ(garbage.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << garbage.error_message();
   EXPECT_TRUE(Connect(d)->Health().ok());
+}
+
+// With metrics on, the plan interceptor joins the undecodable-request one instead of replacing
+// it (a second SetInterceptorCreators call replaced the first: UNIMPLEMENTED came back).
+TEST(HardeningServer, ARequestThatDoesNotDecodeIsInvalidArgumentWithMetricsOn) {
+  TempDir dir("harden-utf8-metrics");
+  const std::string metrics = "127.0.0.1:" + std::to_string(testing::FreePort());
+  Daemon d(dir.File("foothold.db"), dir.path().string(), {"--metrics-listen", metrics});
+  const grpc::Status garbage =
+      RawCall(d, "/foothold.v1.Maps/GetMap", std::string("\xff\xff\xff\xff", 4));
+  EXPECT_EQ(garbage.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << garbage.error_message();
+  EXPECT_THAT(garbage.error_message(), HasSubstr("the request is not a valid message"));
 }
 
 // Rewrites the stored blob of map `name` in `db` with `edit` applied, its checksum made right.
