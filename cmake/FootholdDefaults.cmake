@@ -28,14 +28,18 @@ function(foothold_strict target)
   endif()
 endfunction()
 
-# foothold_test(<name> SOURCES ... LIBS ...): a GoogleTest binary registered with ctest.
+# foothold_test(<name> SOURCES ... LIBS ... [NO_DISCOVER]): a GoogleTest binary registered
+# with ctest, a ctest test per case (NO_DISCOVER: the caller registers its cases itself, e.g.
+# with fixtures).
 function(foothold_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_DISCOVER" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   foothold_strict(${name})
   include(GoogleTest)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
+  if(NOT ARG_NO_DISCOVER)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
+  endif()
 endfunction()
 
 # foothold_bench(<name> SOURCES ... LIBS ... [SMOKE_ARGS ...] [OWN_MAIN]): a Google Benchmark

@@ -2,8 +2,17 @@
 // database: the default robot and grounds, a recovery map built on flat ground, plans from
 // prone at full torque and under a torque mask, bad masks, a batch with good and bad lines,
 // and a restart that serves the same plan without a rebuild.
+//
+// The step-0.3 map every case plans on is built once per test run (a build is most of a case's
+// time): RecoveryCliSeed builds it through the CLI and leaves the stopped daemon's database at
+// $FOOTHOLD_TEST_SEED_DB (a ctest fixture, tests/cli/CMakeLists.txt); each RecoveryCliTest case
+// starts its daemon on a copy, where the same `maps build` answers with the ready map. Without
+// the variable (the binary run by hand) every case builds the map itself.
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -28,12 +37,37 @@ const std::vector<std::string> kContacts = {"heel",     "toe",   "knee", "hip",
                                             "shoulder", "elbow", "hand"};
 const std::vector<std::string> kJoints = {"knee", "hip", "shoulder", "elbow"};
 
+const std::vector<std::string> kBuildGetup = {
+    "maps", "build",  "--kind", "recovery", "--robot", "skeleton5", "--surface",
+    "flat", "--name", "getup",  "--step",   "0.3",     "--json"};
+
+// The shared database (see the top of the file); "" when not run under ctest's fixture.
+std::string SeedDb() {
+  const char* path = std::getenv("FOOTHOLD_TEST_SEED_DB");
+  return path == nullptr ? "" : path;
+}
+
+TEST(RecoveryCliSeed, BuildsTheMapEveryCaseShares) {
+  if (SeedDb().empty()) GTEST_SKIP() << "FOOTHOLD_TEST_SEED_DB is not set";
+  std::filesystem::remove(SeedDb());
+  testing::CliDaemon env("recovery-cli-seed");
+  const RunResult build = env.Cli(kBuildGetup);
+  ASSERT_EQ(build.exit_code, 0) << build.err;
+  EXPECT_EQ(CliJson(build)["state"], "ready");
+  ASSERT_EQ(env.daemon().Stop(SIGTERM), 0);
+  // Drained: the last connection folded the write-ahead log into the file, which is whole.
+  const std::string wal = env.File("foothold.db-wal");
+  ASSERT_TRUE(!std::filesystem::exists(wal) || std::filesystem::file_size(wal) == 0);
+  std::filesystem::copy_file(env.File("foothold.db"), SeedDb());
+}
+
 class RecoveryCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    env_ = new testing::CliDaemon("recovery-cli");
-    RunResult build = Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5",
-                           "--surface", "flat", "--name", "getup", "--step", "0.3", "--json"});
+    const std::string seed = SeedDb();
+    env_ = new testing::CliDaemon("recovery-cli", {},
+                                  std::filesystem::exists(seed) ? seed : std::string());
+    RunResult build = Cli(kBuildGetup);
     ASSERT_EQ(build.exit_code, 0) << build.err;
     build_ = new json(json::parse(build.out));
   }

@@ -3,14 +3,19 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
 namespace foothold::testing {
 
-CliDaemon::CliDaemon(const std::string& tag, std::vector<std::string> daemon_args)
+CliDaemon::CliDaemon(const std::string& tag, std::vector<std::string> daemon_args,
+                     const std::string& seed_db)
     : dir_(tag), args_(std::move(daemon_args)) {
+  if (!seed_db.empty()) {
+    std::filesystem::copy_file(seed_db, dir_.File("foothold.db"));
+  }
   daemon_ = std::make_unique<Daemon>(dir_.File("foothold.db"), dir_.path().string(), args_);
 }
 

@@ -17,8 +17,10 @@ namespace foothold::testing {
 class CliDaemon {
  public:
   // Starts footholdd --db <dir>/foothold.db in a new temp dir named after `tag`, with
-  // `daemon_args` added (e.g. {"--token-file", ...}).
-  explicit CliDaemon(const std::string& tag, std::vector<std::string> daemon_args = {});
+  // `daemon_args` added (e.g. {"--token-file", ...}). A `seed_db` (a database a stopped
+  // daemon left) is copied there first, so the daemon starts with its robots and maps.
+  explicit CliDaemon(const std::string& tag, std::vector<std::string> daemon_args = {},
+                     const std::string& seed_db = "");
 
   // Runs `foothold --server ADDRESS args...` with `input` on stdin (killed after `timeout`).
   RunResult Cli(std::vector<std::string> args, const std::string& input = "",
