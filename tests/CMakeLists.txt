@@ -3,6 +3,9 @@
 include_directories(${PROJECT_SOURCE_DIR})
 set(FOOTHOLD_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 set(FOOTHOLD_DEPLOY_DIR ${PROJECT_SOURCE_DIR}/deploy)
+# The database with skeleton5's step-0.3 flat map that CLI test cases start from, built once
+# per run by RecoveryCliSeed (the ctest fixture recovery_cli_seed, tests/cli).
+set(FOOTHOLD_RECOVERY_SEED_ENV "FOOTHOLD_TEST_SEED_DB=${CMAKE_BINARY_DIR}/tests/recovery_cli_seed.db")
 foreach(module common geometry kstep kstep_gravity robot kinematics statics ik pim storage render server cli sim crash scale deploy layering)
   add_subdirectory(${module})
 endforeach()

@@ -15,13 +15,12 @@ set_tests_properties(client_package_test PROPERTIES LABELS "package" TIMEOUT 300
 # Recovery maps end to end (robots, recovery build, masked plans, batch, restart). The map its
 # cases plan on is built once per run by RecoveryCliSeed (a ctest fixture), not once per case.
 foothold_test(recovery_cli_test SOURCES recovery_cli_test.cc LIBS foothold_test_cli NO_DISCOVER)
-set(recovery_cli_seed "FOOTHOLD_TEST_SEED_DB=${CMAKE_CURRENT_BINARY_DIR}/recovery_cli_seed.db")
 gtest_discover_tests(recovery_cli_test TEST_FILTER "RecoveryCliSeed.*" DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS recovery_cli_test FIXTURES_SETUP recovery_cli_seed
-             ENVIRONMENT "${recovery_cli_seed}")
+             ENVIRONMENT "${FOOTHOLD_RECOVERY_SEED_ENV}")
 gtest_discover_tests(recovery_cli_test TEST_FILTER "RecoveryCliTest.*" DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS recovery_cli_test FIXTURES_REQUIRED recovery_cli_seed
-             ENVIRONMENT "${recovery_cli_seed}")
+             ENVIRONMENT "${FOOTHOLD_RECOVERY_SEED_ENV}")
 
 # kstep-gravity maps end to end (build, plan with pictures, export, batch, restart, bad input).
 foothold_test(gravity_cli_test SOURCES gravity_cli_test.cc LIBS foothold_test_cli)

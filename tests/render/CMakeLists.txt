@@ -9,5 +9,10 @@ foothold_test(render_test SOURCES render_test.cc LIBS foothold_render foothold_t
 
 # The pictures end to end: the real CLI against a real footholdd.
 if(TARGET footholdd)
-  foothold_test(render_cli_test SOURCES render_cli_test.cc LIBS foothold_test_cli foothold_test_xml)
+  # It starts from the database with the recovery map the CLI tests share (tests/CMakeLists.txt).
+  foothold_test(render_cli_test SOURCES render_cli_test.cc LIBS foothold_test_cli foothold_test_xml
+                NO_DISCOVER)
+  gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS render_cli_test FIXTURES_REQUIRED recovery_cli_seed
+               ENVIRONMENT "${FOOTHOLD_RECOVERY_SEED_ENV}")
 endif()

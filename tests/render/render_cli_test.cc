@@ -1,6 +1,7 @@
 // Pictures through the real `foothold` binary and a real footholdd: --svg and --html of K-step
 // and recovery plans, `maps render` of both map kinds, checked with a real XML parser against
 // the plan the same CLI prints as JSON; and bad output paths refused in one line.
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -25,7 +26,11 @@ using testing::XPathValues;
 class RenderCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    env_ = new testing::CliDaemon("render-cli");
+    // Started on the CLI tests' database when there is one: its recovery map is the one built
+    // below, which then answers at once (tests/cli/recovery_cli_test.cc, RecoveryCliSeed).
+    const char* seed = std::getenv("FOOTHOLD_TEST_SEED_DB");
+    env_ = new testing::CliDaemon("render-cli", {},
+                                  seed != nullptr && std::filesystem::exists(seed) ? seed : "");
     const std::string room = env_->File("room.json");
     testing::WriteFile(room, testing::ThesisRoomJson());
     ASSERT_EQ(Cli({"surfaces", "add", room}).exit_code, 0);
