@@ -95,10 +95,13 @@ TEST(HardeningServer, ABusyBatchStreamIsServedThroughTheGracePeriod) {
   ASSERT_TRUE(c->AddSurface(testing::ThesisRoomJson()).ok());
   ASSERT_TRUE(c->BuildMap(Room("room")).ok());
   std::unique_ptr<PlanBatchStream> stream = c->OpenPlanBatch();
+  // The stream is open on the daemon before SIGTERM (else it races the shutdown and is
+  // refused UNAVAILABLE at once, as any new call is then): one item answered first.
+  v1::PlanBatchResult result;
+  ASSERT_TRUE(stream->Send(Item("first")) && stream->Receive(&result));
   const auto t0 = std::chrono::steady_clock::now();
   std::thread stop([&] { EXPECT_EQ(d.Stop(SIGTERM, std::chrono::seconds(20)), 0); });
   int answered = 0;
-  v1::PlanBatchResult result;
   for (int i = 0; i < 1000 && stream->Send(Item(std::to_string(i))) && stream->Receive(&result);
        ++i) {
     EXPECT_TRUE(result.has_plan());

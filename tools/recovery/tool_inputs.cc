@@ -10,6 +10,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "absl/strings/string_view.h"
 #include "core/geometry/surface_json.h"
 #include "core/robot/urdf_import.h"
 
@@ -68,11 +69,11 @@ absl::StatusOr<geometry::Surface> LoadGround(const ToolInputs& inputs) {
 absl::StatusOr<robot::RobotModel> WithJointRanges(const robot::RobotModel& model,
                                                   const std::string& spec) {
   std::vector<robot::Joint> joints = model.joints();
-  for (std::string_view item : absl::StrSplit(spec, ',', absl::SkipEmpty())) {
-    const std::vector<std::string_view> name_range = absl::StrSplit(item, '=');
-    const std::vector<std::string_view> bounds = name_range.size() == 2
+  for (absl::string_view item : absl::StrSplit(spec, ',', absl::SkipEmpty())) {
+    const std::vector<absl::string_view> name_range = absl::StrSplit(item, '=');
+    const std::vector<absl::string_view> bounds = name_range.size() == 2
                                                      ? absl::StrSplit(name_range[1], ':')
-                                                     : std::vector<std::string_view>{};
+                                                     : std::vector<absl::string_view>{};
     double lower = 0.0, upper = 0.0;
     if (bounds.size() != 2 || !absl::SimpleAtod(bounds[0], &lower) ||
         !absl::SimpleAtod(bounds[1], &upper)) {
