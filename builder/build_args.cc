@@ -1,44 +1,20 @@
 #include "builder/build_args.h"
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
-#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <set>
 #include <tuple>
 #include <utility>
 
+#include "text/numbers.h"
+#include "text/quote.h"
+
 namespace foothold::builder {
 namespace {
-
-absl::StatusOr<double> Number(const std::string& flag, const std::string& text) {
-  double v = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(v)) {
-    return absl::InvalidArgumentError(flag + " must be a finite number, got '" + text + "'");
-  }
-  return v;
-}
-
-absl::StatusOr<std::vector<double>> Tuple(const std::string& flag, const std::string& text,
-                                          std::size_t n) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    absl::StatusOr<double> v = Number(flag, text.substr(start, comma - start));
-    if (!v.ok()) return v.status();
-    out.push_back(*v);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (out.size() != n) {
-    return absl::InvalidArgumentError(flag + " takes " + std::to_string(n) +
-                                      " comma-separated numbers, got '" + text + "'");
-  }
-  return out;
-}
 
 // "I/N" with 0 <= I < N <= 1024.
 absl::StatusOr<std::pair<int, int>> ParseShard(const std::string& text) {
@@ -74,23 +50,20 @@ absl::Status FillSpec(const std::multimap<std::string, std::string>& flags, Buil
   if (a.kind == "recovery") {
     v1::RecoveryParams* p = a.spec.mutable_recovery();
     if (flags.count("step")) {
-      absl::StatusOr<double> v = Number("--step", one("step"));
+      absl::StatusOr<double> v = ParseNumber("--step", one("step"));
       if (!v.ok()) return v.status();
       p->set_lattice_step(*v);
     }
     if (flags.count("stability-margin")) {
-      absl::StatusOr<double> v = Number("--stability-margin", one("stability-margin"));
+      absl::StatusOr<double> v = ParseNumber("--stability-margin", one("stability-margin"));
       if (!v.ok()) return v.status();
       p->set_stability_margin(*v);
     }
     if (flags.count("seed")) {
-      const std::string s = one("seed");
-      std::uint64_t seed = 0;
-      auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), seed);
-      if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) {
-        return absl::InvalidArgumentError("--seed must be a whole number >= 0, got '" + s + "'");
-      }
-      p->set_seed(seed);
+      absl::StatusOr<std::uint64_t> seed =
+          ParseInteger<std::uint64_t>("--seed", one("seed"), 0, UINT64_MAX);
+      if (!seed.ok()) return seed.status();
+      p->set_seed(*seed);
     }
     auto [lo, hi] = flags.equal_range("build-limit");
     for (auto it = lo; it != hi; ++it) {
@@ -99,22 +72,22 @@ absl::Status FillSpec(const std::multimap<std::string, std::string>& flags, Buil
         return absl::InvalidArgumentError("--build-limit takes JOINT=NM, got '" + it->second + "'");
       }
       absl::StatusOr<double> v =
-          Number("--build-limit " + it->second.substr(0, eq), it->second.substr(eq + 1));
+          ParseNumber("--build-limit " + it->second.substr(0, eq), it->second.substr(eq + 1));
       if (!v.ok()) return v.status();
       (*p->mutable_build_limits())[it->second.substr(0, eq)] = *v;
     }
     return absl::OkStatus();
   }
   v1::KStepParams* k = a.spec.mutable_kstep();
-  absl::StatusOr<double> ds = Number("--ds", one("ds"));
+  absl::StatusOr<double> ds = ParseNumber("--ds", one("ds"));
   if (!ds.ok()) return ds.status();
   k->set_ds(*ds);
   if (flags.count("theta-max")) {
-    absl::StatusOr<double> t = Number("--theta-max", one("theta-max"));
+    absl::StatusOr<double> t = ParseNumber("--theta-max", one("theta-max"));
     if (!t.ok()) return t.status();
     k->set_theta_max_deg(*t);
   }
-  absl::StatusOr<std::vector<double>> goal = Tuple("--goal", one("goal"), 3);
+  absl::StatusOr<std::vector<double>> goal = ParseTuple("--goal", one("goal"), 3);
   if (!goal.ok()) return goal.status();
   k->mutable_goal()->mutable_center()->set_x((*goal)[0]);
   k->mutable_goal()->mutable_center()->set_y((*goal)[1]);
@@ -144,47 +117,90 @@ inputs give the same map bytes as `foothold maps build`. Progress goes to stderr
 written, 1 when the build failed or was stopped, 2 for a bad command line or input file.
 )";
 
+namespace {
+
+// CLI11's refusal as one line naming the flag: an unknown kind, flag or word; a flag left
+// without its value ("--out: 1 required TEXT missing" in CLI11's words).
+absl::Status CommandLineError(const CLI::App& app, const std::string& kind,
+                              const std::string& first_word, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    if (kind.empty()) {
+      return absl::InvalidArgumentError("unknown kind " + QuoteText(first_word) +
+                                        ": recovery, kstep or merge (see --help)");
+    }
+    const std::vector<std::string> extras = app.remaining(true);
+    // A flag rather than the word after it ("--shard 0/3": both are left over).
+    auto flag = std::find_if(extras.begin(), extras.end(),
+                             [](const std::string& a) { return a.rfind("--", 0) == 0; });
+    const std::string first = flag != extras.end() ? *flag : extras.empty() ? "" : extras.front();
+    if (first.rfind("--", 0) == 0) {
+      return absl::InvalidArgumentError("unknown option " +
+                                        QuoteText(first.substr(0, first.find('='))) + " for " +
+                                        kind + " (see --help)");
+    }
+    return absl::InvalidArgumentError("unexpected argument " + QuoteText(first));
+  }
+  const std::string what = e.what();
+  if (e.get_name() == "ArgumentMismatch" && what.find(" missing") != std::string::npos) {
+    return absl::InvalidArgumentError(what.substr(0, what.find(": ")) + " needs a value");
+  }
+  return absl::InvalidArgumentError(what);
+}
+
+// The flags given to the kind's command, each once but --build-limit.
+absl::StatusOr<std::multimap<std::string, std::string>> GivenFlags(
+    const CLI::App& command, const std::set<std::string>& names) {
+  std::multimap<std::string, std::string> flags;
+  for (const std::string& flag : names) {
+    const CLI::Option* option = command.get_option("--" + flag);
+    if (flag != "build-limit" && option->count() > 1) {
+      return absl::InvalidArgumentError("--" + flag + " is given twice");
+    }
+    for (const std::string& value : option->results()) flags.emplace(flag, value);
+  }
+  return flags;
+}
+
+}  // namespace
+
 absl::StatusOr<BuildArgs> ParseBuildArgs(const std::vector<std::string>& args) {
   BuildArgs a;
   if (args.empty())
     return absl::InvalidArgumentError("give a kind: recovery, kstep or merge (see --help)");
-  if (args[0] == "--help" || args[0] == "-h") {
-    a.help = true;
-    return a;
+  CLI::App app{"foothold-build"};
+  app.set_help_flag();  // kUsage is the help
+  app.add_flag("-h,--help", a.help);
+  app.require_subcommand(0, 1);
+  std::map<std::string, CLI::App*> commands;
+  for (const auto& [kind, names] : KindFlags()) {
+    CLI::App* command = app.add_subcommand(kind)->fallthrough();
+    for (const std::string& flag : names) {
+      command->add_option("--" + flag)->allow_extra_args(false)->take_all();
+    }
+    command->add_flag("--quiet", a.quiet);
+    if (kind == "merge") command->add_option("shards", a.shard_paths);
+    commands[kind] = command;
   }
-  a.kind = args[0];
-  auto kind = KindFlags().find(a.kind);
-  if (kind == KindFlags().end()) {
-    return absl::InvalidArgumentError("unknown kind '" + a.kind +
-                                      "': recovery, kstep or merge (see --help)");
+  try {
+    app.parse(std::vector<std::string>(args.rbegin(), args.rend()));  // CLI11 takes them reversed
+  } catch (const CLI::ParseError& e) {
+    if (a.help) return a;
+    for (const auto& [kind, command] : commands) {
+      if (command->parsed()) a.kind = kind;
+    }
+    return CommandLineError(app, a.kind, args.front(), e);
   }
-  std::multimap<std::string, std::string> flags;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--help" || args[i] == "-h") {
-      a.help = true;
-      return a;
-    }
-    if (args[i] == "--quiet") {
-      a.quiet = true;
-      continue;
-    }
-    if (args[i].rfind("--", 0) != 0) {
-      if (a.kind != "merge")
-        return absl::InvalidArgumentError("unexpected argument '" + args[i] + "'");
-      a.shard_paths.push_back(args[i]);
-      continue;
-    }
-    const std::string flag = args[i].substr(2);
-    if (!kind->second.count(flag)) {
-      return absl::InvalidArgumentError("unknown option '--" + flag + "' for " + a.kind +
-                                        " (see --help)");
-    }
-    if (i + 1 >= args.size()) return absl::InvalidArgumentError("--" + flag + " needs a value");
-    if (flag != "build-limit" && flags.count(flag)) {
-      return absl::InvalidArgumentError("--" + flag + " is given twice");
-    }
-    flags.emplace(flag, args[++i]);
+  if (a.help) return a;
+  for (const auto& [kind, command] : commands) {
+    if (command->parsed()) a.kind = kind;
   }
+  if (a.kind.empty()) {
+    return absl::InvalidArgumentError("give a kind: recovery, kstep or merge (see --help)");
+  }
+  absl::StatusOr<std::multimap<std::string, std::string>> given =
+      GivenFlags(*commands.at(a.kind), KindFlags().at(a.kind));
+  if (!given.ok()) return given.status();
+  const std::multimap<std::string, std::string>& flags = *given;
   const std::vector<std::string> required =
       a.kind == "recovery" ? std::vector<std::string>{"urdf", "contacts", "surface", "out"}
       : a.kind == "kstep"  ? std::vector<std::string>{"surface", "ds", "goal", "out"}

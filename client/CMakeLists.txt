@@ -23,23 +23,21 @@ add_library(foothold_render STATIC
   render/surface_shape.cc
   render/svg.cc)
 target_include_directories(foothold_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foothold_render PUBLIC foothold_proto nlohmann_json::nlohmann_json absl::status
-                                             absl::statusor)
+target_link_libraries(foothold_render PUBLIC foothold_proto foothold_text absl::status absl::statusor)
 foothold_strict(foothold_render)
 
 # What the CLI parses from people (arguments, files, batch lines): a library of its own so that
-# the fuzzers (tests/fuzz) run the same code. Header-only helpers shared with the core
-# (core/common/quote.h) come from the source root: nothing of the core is linked.
+# the fuzzers (tests/fuzz) run the same code. The helpers it shares with the server and the core
+# are text/'s headers: nothing of the core is linked.
 add_library(foothold_cli_parsers STATIC
   cli/args.cc
   cli/batch_line.cc
-  cli/json_text.cc
+  cli/command_line.cc
   cli/recovery_query.cc
   cli/text.cc)
 target_include_directories(foothold_cli_parsers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli
                                                 PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(foothold_cli_parsers PUBLIC foothold_proto nlohmann_json::nlohmann_json
-                                                  absl::status absl::statusor)
+target_link_libraries(foothold_cli_parsers PUBLIC foothold_proto foothold_text PRIVATE CLI11::CLI11)
 foothold_strict(foothold_cli_parsers)
 
 add_executable(foothold

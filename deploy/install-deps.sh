@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3 libspdlog-dev libfmt-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libclp-dev liburdfdom-dev nlohmann-json3-dev
+  libcli11-dev                          # the command lines of foothold, footholdd, foothold-build
   libmujoco-dev
   libxml2-dev
   libssl-dev prometheus-cpp-dev

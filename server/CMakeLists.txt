@@ -33,10 +33,10 @@ add_library(foothold_server STATIC
   validate.cc)
 target_include_directories(foothold_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_server
-  PUBLIC foothold_proto foothold_storage foothold::geometry foothold::kstep foothold::kstep_gravity foothold::pim
+  PUBLIC foothold_proto foothold_text foothold_storage foothold::geometry foothold::kstep foothold::kstep_gravity foothold::pim
          foothold::robot foothold::kinematics foothold::sim
          gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog Boost::headers Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json prometheus-cpp::pull prometheus-cpp::core)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json prometheus-cpp::pull prometheus-cpp::core)
 # Boost.Asio headers only; no separately built Boost.System needed.
 target_compile_definitions(foothold_server PUBLIC BOOST_ASIO_NO_DEPRECATED
   FOOTHOLD_DEFAULT_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")

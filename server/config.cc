@@ -2,12 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cmath>
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <string_view>
+#include <type_traits>
 
 #include "server/fmt_absl.h"
+#include "text/numbers.h"
 
 namespace foothold::server {
 namespace {
@@ -19,16 +23,17 @@ std::string Trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// A number of `key` in [min, max] into `out` (text/numbers.h reads it).
 template <typename T>
-absl::Status ParseNumber(const std::string& key, const std::string& value, T min, T max, T* out) {
-  T v{};
-  const char* end = value.data() + value.size();
-  auto [ptr, ec] = std::from_chars(value.data(), end, v);
-  if (ec != std::errc() || ptr != end || value.empty() || !(v >= min && v <= max)) {
-    return absl::InvalidArgumentError(
-        fmt::format("{} must be a number in [{}, {}], got '{}'", key, min, max, value));
+absl::Status SetNumber(const std::string& key, const std::string& value, T min, T max, T* out) {
+  absl::StatusOr<T> v;
+  if constexpr (std::is_floating_point_v<T>) {
+    v = ParseNumberIn(key, value, min, max);
+  } else {
+    v = ParseInteger<T>(key, value, min, max);
   }
-  *out = v;
+  if (!v.ok()) return v.status();
+  *out = *v;
   return absl::OkStatus();
 }
 
@@ -62,27 +67,21 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
   } else if (key == "port-file") {
     c.port_file = value;
   } else if (key == "build-threads") {
-    return ParseNumber(key, value, 1, 64, &c.build_threads);
+    return SetNumber(key, value, 1, 64, &c.build_threads);
   } else if (key == "max-queued-builds") {
-    return ParseNumber(key, value, 0, 1000, &c.max_queued_builds);
+    return SetNumber(key, value, 0, 1000, &c.max_queued_builds);
   } else if (key == "plan-threads") {
-    return ParseNumber(key, value, 0, 256, &c.plan_threads);
+    return SetNumber(key, value, 0, 256, &c.plan_threads);
   } else if (key == "max-queued-plans") {
-    return ParseNumber(key, value, 0, 100000, &c.max_queued_plans);
+    return SetNumber(key, value, 0, 100000, &c.max_queued_plans);
   } else if (key == "cache-mb") {
-    return ParseNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.cache_mb);
+    return SetNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.cache_mb);
   } else if (key == "map-max-mb") {
-    return ParseNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.map_max_mb);
+    return SetNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.map_max_mb);
   } else if (key == "map-max-minutes") {
-    double m = 0;
-    absl::Status st = ParseNumber(key, value, 0.1, 10080.0, &m);
-    if (st.ok()) c.map_max_minutes = m;
-    return st;
+    return SetNumber(key, value, 0.1, 10080.0, &c.map_max_minutes);
   } else if (key == "grace-seconds") {
-    double g = 0;
-    absl::Status st = ParseNumber(key, value, 0.0, 3600.0, &g);
-    if (st.ok()) c.grace_seconds = g;
-    return st;
+    return SetNumber(key, value, 0.0, 3600.0, &c.grace_seconds);
   } else if (key == "read-only") {
     if (value != "true" && value != "false") {
       return absl::InvalidArgumentError(
@@ -90,7 +89,7 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     }
     c.read_only = value == "true";
   } else if (key == "max-connection-age-seconds") {
-    return ParseNumber(key, value, 0.0, 1e6, &c.max_connection_age_seconds);
+    return SetNumber(key, value, 0.0, 1e6, &c.max_connection_age_seconds);
   } else if (key == "metrics-listen") {
     if (value.rfind(':') == std::string::npos || value.back() == ':') {
       return absl::InvalidArgumentError(
@@ -184,52 +183,80 @@ On start footholdd prints one line `listening HOST:PORT` to stdout.
 )";
 }
 
-absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
-  Config c;
-  // The config file first, wherever --config appears, so that flags override it.
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string value;
-    if (args[i] == "--config") {
-      if (i + 1 >= args.size()) return absl::InvalidArgumentError("--config needs a FILE");
-      value = args[i + 1];
-    } else if (args[i].rfind("--config=", 0) == 0) {
-      value = args[i].substr(9);
-    } else {
-      continue;
+namespace {
+
+// Every key, as a --flag and in a config file (Set knows what each means).
+constexpr const char* kKeys[] = {"db",
+                                 "listen",
+                                 "port-file",
+                                 "deploy-dir",
+                                 "build-threads",
+                                 "max-queued-builds",
+                                 "plan-threads",
+                                 "max-queued-plans",
+                                 "cache-mb",
+                                 "map-max-mb",
+                                 "map-max-minutes",
+                                 "grace-seconds",
+                                 "log-level",
+                                 "token-file",
+                                 "tls-cert",
+                                 "tls-key",
+                                 "read-only",
+                                 "max-connection-age-seconds",
+                                 "metrics-listen"};
+
+// CLI11's refusal as one line naming the flag: an unknown flag or word, a flag left without
+// its value ("--db: 1 required TEXT missing" in CLI11's words).
+absl::Status CommandLineError(const CLI::App& app, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    // A flag rather than the word after it ("--frobnicate 1": both are left over).
+    const std::vector<std::string> extras = app.remaining();
+    auto flag = std::find_if(extras.begin(), extras.end(),
+                             [](const std::string& a) { return a.rfind("--", 0) == 0; });
+    const std::string first = flag != extras.end() ? *flag : extras.empty() ? "" : extras.front();
+    if (first.rfind("--", 0) == 0) {
+      return FlagError(first.substr(2, first.find('=') - 2), absl::NotFoundError(""));
     }
-    absl::Status st = LoadFile(c, value);
-    if (!st.ok()) return st;
+    return absl::InvalidArgumentError(fmt::format("unexpected argument '{}' (see --help)", first));
   }
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      c.help = true;
-      continue;
+  const std::string what = e.what();
+  if (e.get_name() == "ArgumentMismatch" && what.find(" missing") != std::string::npos) {
+    return absl::InvalidArgumentError(what.substr(0, what.find(": ")) + " needs a value");
+  }
+  return absl::InvalidArgumentError(what);
+}
+
+}  // namespace
+
+absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
+  CLI::App app{"footholdd"};
+  app.set_help_flag();  // Usage() is the help
+  Config c;
+  app.add_flag("-h,--help", c.help);
+  std::map<std::string, std::vector<std::string>> given;  // key -> values, in order
+  std::vector<std::string> config_files;
+  app.add_option("--config", config_files)->allow_extra_args(false)->take_all();
+  for (const char* key : kKeys) {
+    CLI::Option* flag =
+        std::string_view(key) == "read-only"
+            ? app.add_flag("--read-only{true}", given[key])  // a switch, or --read-only=false
+            : app.add_option(std::string("--") + key, given[key]);
+    flag->allow_extra_args(false)->take_all();
+  }
+  try {
+    app.parse(std::vector<std::string>(args.rbegin(), args.rend()));  // CLI11 takes them reversed
+  } catch (const CLI::ParseError& e) {
+    return CommandLineError(app, e);
+  }
+  // The config files first, so that flags override them.
+  for (const std::string& path : config_files) {
+    if (absl::Status st = LoadFile(c, path); !st.ok()) return st;
+  }
+  for (const auto& [key, values] : given) {
+    for (const std::string& value : values) {
+      if (absl::Status st = Set(c, key, value); !st.ok()) return FlagError(key, st);
     }
-    if (a.rfind("--", 0) != 0) {
-      return absl::InvalidArgumentError(fmt::format("unexpected argument '{}' (see --help)", a));
-    }
-    std::string key = a.substr(2);
-    std::string value;
-    const auto eq = key.find('=');
-    if (eq != std::string::npos) {
-      value = key.substr(eq + 1);
-      key = key.substr(0, eq);
-    } else if (key == "read-only") {
-      value = "true";  // a switch: `--read-only`, or `--read-only=false`
-    } else {
-      if (i + 1 >= args.size()) {
-        // The last word: an unknown flag is reported as unknown, not as missing its value.
-        Config scratch;
-        if (absl::Status known = Set(scratch, key, ""); absl::IsNotFound(known))
-          return FlagError(key, known);
-        return absl::InvalidArgumentError(fmt::format("{} needs a value", a));
-      }
-      value = args[++i];
-    }
-    if (key == "config") continue;
-    absl::Status st = Set(c, key, value);
-    if (!st.ok()) return FlagError(key, st);
   }
   if (c.tls_cert.empty() != c.tls_key.empty()) {
     return absl::InvalidArgumentError("tls-cert and tls-key go together: give both or neither");

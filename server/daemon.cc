@@ -13,10 +13,10 @@
 #include <sstream>
 #include <thread>
 
-#include "core/common/quote.h"
 #include "server/fmt_absl.h"
 #include "server/robots.h"
 #include "server/undecodable.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 namespace {

@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "absl/status/status.h"
-#include "core/common/quote.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 

@@ -7,13 +7,13 @@
 #include <chrono>
 #include <new>
 
-#include "core/common/quote.h"
 #include "core/geometry/surface_json.h"
 #include "core/robot/urdf_import.h"
 #include "server/fmt_absl.h"
 #include "server/map_kinds.h"
 #include "server/records.h"
 #include "server/validate.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 namespace {

@@ -6,13 +6,13 @@
 #include <mutex>
 #include <variant>
 
-#include "core/common/quote.h"
 #include "server/guard.h"
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
 #include "server/simulate.h"
 #include "server/status.h"
 #include "server/validate.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 namespace {

@@ -8,8 +8,8 @@
 #include <string_view>
 
 #include "absl/status/status.h"
-#include "core/common/quote.h"
 #include "server/fmt_absl.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 

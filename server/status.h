@@ -8,12 +8,12 @@
 #include <string>
 
 #include "absl/status/status.h"
-#include "core/common/quote.h"
 #include "server/fmt_absl.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 
-// The message is bounded (core/common/quote.h): it travels in trailing metadata, which gRPC
+// The message is bounded (text/quote.h): it travels in trailing metadata, which gRPC
 // limits to 8 KiB ("received initial metadata size exceeds limit" otherwise).
 inline grpc::Status ToGrpc(const absl::Status& status) {
   if (status.ok()) return grpc::Status::OK;

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "core/common/quote.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 

@@ -17,7 +17,7 @@ absl::Status ValidateName(std::string_view field, std::string_view value);
 // A finite number.
 absl::Status ValidateFinite(std::string_view field, double value);
 absl::Status ValidateVec2(std::string_view field, const v1::Vec2& v);
-// A value for an error message: QuoteText (core/common/quote.h), the one helper for user text.
+// A value for an error message: QuoteText (text/quote.h), the one helper for user text.
 std::string Quote(std::string_view value);
 
 }  // namespace foothold::server

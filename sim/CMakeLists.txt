@@ -15,5 +15,5 @@ target_include_directories(foothold_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_sim
   PUBLIC foothold::robot foothold::geometry foothold::kinematics foothold::pim mujoco::mujoco
          Eigen3::Eigen absl::status absl::statusor absl::function_ref
-  PRIVATE absl::strings absl::str_format)
+  PRIVATE foothold_text absl::strings absl::str_format)
 foothold_strict(foothold_sim)

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "text/xml_escape.h"
 
 namespace foothold::sim {
 namespace {
@@ -19,32 +20,6 @@ std::string Num(double v) { return absl::StrFormat("%.17g", v); }
 std::string Pos(const Vec2& p) { return absl::StrCat(Num(p.x()), " 0 ", Num(p.y())); }
 // A planar rotation by `angle` (counter-clockwise in x-z) as an MJCF orientation.
 std::string Turn(double angle) { return absl::StrCat("0 -1 0 ", Num(angle)); }
-
-std::string Escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
 
@@ -184,16 +159,16 @@ std::string LinkContentXml(const robot::RobotModel& model, int link, const MjcfO
   const std::string robot_geom = " contype=\"1\" conaffinity=\"0\" condim=\"3\"";
   for (const robot::ContactPoint& c : model.contacts()) {
     if (c.link != link) continue;
-    absl::StrAppend(&out, indent, "<geom name=\"", Escape(PointName(c.name)),
+    absl::StrAppend(&out, indent, "<geom name=\"", XmlEscape(PointName(c.name)),
                     "\" type=\"sphere\" size=\"", Num(o.contact_radius), "\" pos=\"", Pos(c.local),
                     "\"", robot_geom, " rgba=\"0.9 0.3 0.2 1\"/>\n", indent, "<site name=\"",
-                    Escape(PointName(c.name)), "\" pos=\"", Pos(c.local), "\" size=\"",
+                    XmlEscape(PointName(c.name)), "\" pos=\"", Pos(c.local), "\" size=\"",
                     Num(0.5 * o.contact_radius), "\"/>\n");
   }
   int k = 0;
   for (const robot::BodySegment& s : model.body_segments()) {
     if (s.link != link) continue;
-    absl::StrAppend(&out, indent, "<geom name=\"", Escape(LinkCapsuleName(l.name, k++)),
+    absl::StrAppend(&out, indent, "<geom name=\"", XmlEscape(LinkCapsuleName(l.name, k++)),
                     "\" type=\"capsule\" size=\"", Num(o.link_radius), "\" fromto=\"", Pos(s.a),
                     " ", Pos(s.b), "\"", robot_geom, " rgba=\"0.3 0.4 0.8 1\"/>\n");
   }
@@ -202,7 +177,7 @@ std::string LinkContentXml(const robot::RobotModel& model, int link, const MjcfO
 
 std::string BodiesXml(const robot::RobotModel& model, const MjcfOptions& o) {
   std::string out = absl::StrCat(
-      "    <body name=\"", Escape(LinkBodyName(model.links()[0].name)), "\">\n",
+      "    <body name=\"", XmlEscape(LinkBodyName(model.links()[0].name)), "\">\n",
       "      <joint name=\"base:x\" type=\"slide\" axis=\"1 0 0\" limited=\"false\"/>\n",
       "      <joint name=\"base:z\" type=\"slide\" axis=\"0 0 1\" limited=\"false\"/>\n",
       "      <joint name=\"base:pitch\" type=\"hinge\" axis=\"0 -1 0\" limited=\"false\"/>\n",
@@ -211,9 +186,10 @@ std::string BodiesXml(const robot::RobotModel& model, const MjcfOptions& o) {
   for (int j = 0; j < model.num_joints(); ++j) {
     const robot::Joint& joint = model.joints()[j];
     const std::string indent(6 + 2 * j, ' ');
-    absl::StrAppend(&out, indent, "<body name=\"", Escape(LinkBodyName(model.links()[j + 1].name)),
-                    "\" pos=\"", Pos(joint.origin), "\" axisangle=\"", Turn(joint.offset), "\">\n",
-                    indent, "  <joint name=\"", Escape(JointName(joint.name)),
+    absl::StrAppend(&out, indent, "<body name=\"",
+                    XmlEscape(LinkBodyName(model.links()[j + 1].name)), "\" pos=\"",
+                    Pos(joint.origin), "\" axisangle=\"", Turn(joint.offset), "\">\n", indent,
+                    "  <joint name=\"", XmlEscape(JointName(joint.name)),
                     "\" type=\"hinge\" axis=\"0 ", Num(-joint.direction), " 0\" ", RangeXml(joint),
                     "/>\n", LinkContentXml(model, j + 1, o, indent + "  "));
     closing = absl::StrCat(indent, "</body>\n", closing);
@@ -229,8 +205,8 @@ std::string ActuatorsXml(const robot::RobotModel& model, const Eigen::VectorXd& 
                                   ? absl::StrCat("ctrllimited=\"true\" ctrlrange=\"",
                                                  Num(-limits[j]), " ", Num(limits[j]), "\"")
                                   : "ctrllimited=\"false\"";
-    absl::StrAppend(&out, "    <motor name=\"", Escape(MotorName(name)), "\" joint=\"",
-                    Escape(JointName(name)), "\" gear=\"1\" ", range, "/>\n");
+    absl::StrAppend(&out, "    <motor name=\"", XmlEscape(MotorName(name)), "\" joint=\"",
+                    XmlEscape(JointName(name)), "\" gear=\"1\" ", range, "/>\n");
   }
   return out + "  </actuator>\n";
 }
@@ -252,7 +228,7 @@ absl::StatusOr<std::string> MjcfFor(const robot::RobotModel& model, const geomet
   if (absl::Status s = CheckGround(ground); !s.ok()) return s;
   const Eigen::VectorXd limits =
       options.torque_limits.size() ? options.torque_limits : model.torque_limits();
-  return absl::StrCat("<mujoco model=\"", Escape(model.name()), "\">\n",
+  return absl::StrCat("<mujoco model=\"", XmlEscape(model.name()), "\">\n",
                       "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n",
                       "  <option timestep=\"", Num(options.timestep), "\" gravity=\"0 0 ",
                       Num(-robot::kGravity), "\" integrator=\"Euler\" cone=\"elliptic\"/>\n",

@@ -13,5 +13,5 @@ add_library(foothold::storage ALIAS foothold_storage)
 target_include_directories(foothold_storage PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_storage
   PUBLIC absl::status absl::statusor
-  PRIVATE SQLite::SQLite3 OpenSSL::Crypto absl::strings nlohmann_json::nlohmann_json)
+  PRIVATE foothold_text SQLite::SQLite3 OpenSSL::Crypto absl::strings nlohmann_json::nlohmann_json)
 foothold_strict(foothold_storage)

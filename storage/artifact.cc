@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
-#include "storage/cat.h"
+#include "absl/strings/str_cat.h"
 
 namespace foothold::storage {
 namespace {
@@ -51,7 +51,7 @@ json HeaderJson(const MapArtifact& a) {
 // The header's field as a string; DataLoss naming it otherwise.
 absl::StatusOr<std::string> Text(const json& j, const char* key) {
   if (!j.is_object() || !j.contains(key) || !j.at(key).is_string()) {
-    return absl::DataLossError(Cat("artifact header: '", key, "' is missing or not text"));
+    return absl::DataLossError(absl::StrCat("artifact header: '", key, "' is missing or not text"));
   }
   return j.at(key).get<std::string>();
 }
@@ -67,7 +67,8 @@ absl::StatusOr<MapArtifact> FromHeader(const json& h) {
     return absl::DataLossError("artifact header: params, surface or robot missing");
   }
   absl::StatusOr<MapSpec> spec = SpecFromJson(*kind, h.at("params").dump());
-  if (!spec.ok()) return absl::DataLossError(Cat("artifact header: ", spec.status().message()));
+  if (!spec.ok())
+    return absl::DataLossError(absl::StrCat("artifact header: ", spec.status().message()));
   absl::StatusOr<std::string> sname = Text(h.at("surface"), "name"),
                               sjson = Text(h.at("surface"), "json"),
                               rname = Text(h.at("robot"), "name"),
@@ -90,8 +91,9 @@ absl::StatusOr<MapArtifact> FromHeader(const json& h) {
   a.robot_contacts_json = *contacts;
   a.build_seconds = h.at("build_seconds").get<double>();
   if (RobotOf(a.spec) != a.robot_name) {
-    return absl::DataLossError(Cat("artifact header: the parameters name robot '", RobotOf(a.spec),
-                                   "' but the artifact carries '", a.robot_name, "'"));
+    return absl::DataLossError(absl::StrCat("artifact header: the parameters name robot '",
+                                            RobotOf(a.spec), "' but the artifact carries '",
+                                            a.robot_name, "'"));
   }
   return a;
 }
@@ -116,11 +118,12 @@ std::string SurfaceHash(const MapArtifact& a) { return Sha256Of(a.surface_json);
 
 std::string RobotHash(const MapArtifact& a) {
   if (a.robot_name.empty()) return "";
-  return Sha256Of(Cat(a.robot_urdf, "\n", a.robot_contacts_json));
+  return Sha256Of(absl::StrCat(a.robot_urdf, "\n", a.robot_contacts_json));
 }
 
 std::string ContentId(const MapArtifact& a) {
-  return Sha256Of(Cat(BuildKey(a.spec, SurfaceHash(a), RobotHash(a)), "\n", Sha256Of(a.blob)));
+  return Sha256Of(
+      absl::StrCat(BuildKey(a.spec, SurfaceHash(a), RobotHash(a)), "\n", Sha256Of(a.blob)));
 }
 
 namespace {
@@ -136,7 +139,7 @@ std::string Encode(const MapArtifact& a, std::string_view magic, const json& ext
   out += header;
   out += a.blob;
   const std::string digest = Sha256Of(out);
-  out += Cat(kTrailerTag, digest, "\n");
+  out += absl::StrCat(std::string(kTrailerTag), digest, "\n");
   return out;
 }
 
@@ -146,35 +149,40 @@ absl::StatusOr<MapArtifact> Decode(std::string_view bytes, std::string_view magi
   const std::string_view prefix = magic.substr(0, magic.find(' ') + 1);
   if (bytes.substr(0, prefix.size()) != prefix) {
     if (bytes.substr(0, 9) == "FOOTHOLD-") {
-      return absl::InvalidArgumentError(Cat("not a foothold ", what, " (a file of another kind: ",
-                                            bytes.substr(0, bytes.find(' ')), ")"));
+      return absl::InvalidArgumentError(absl::StrCat(
+          "not a foothold ", std::string(what),
+          " (a file of another kind: ", std::string(bytes.substr(0, bytes.find(' '))), ")"));
     }
-    return absl::InvalidArgumentError(
-        Cat("not a foothold ", what, " (no ", prefix.substr(0, prefix.size() - 1), " header)"));
+    return absl::InvalidArgumentError(absl::StrCat("not a foothold ", std::string(what), " (no ",
+                                                   std::string(prefix.substr(0, prefix.size() - 1)),
+                                                   " header)"));
   }
   if (bytes.substr(0, magic.size()) != magic) {
     return absl::InvalidArgumentError(
-        Cat(what, " of another format version; this build reads version 1"));
+        absl::StrCat(std::string(what), " of another format version; this build reads version 1"));
   }
   const std::size_t fixed = magic.size() + kLengthBytes;
   if (bytes.size() < fixed + kTrailerBytes) {
-    return absl::DataLossError(Cat(what, " is truncated: ", bytes.size(), " bytes"));
+    return absl::DataLossError(
+        absl::StrCat(std::string(what), " is truncated: ", bytes.size(), " bytes"));
   }
   const uint64_t header_bytes = GetU64(bytes.substr(magic.size(), kLengthBytes));
   if (header_bytes > kMaxHeaderBytes || fixed + header_bytes + kTrailerBytes > bytes.size()) {
-    return absl::DataLossError(Cat(what, " is truncated or corrupt: its header claims ",
-                                   header_bytes, " bytes, the file has ", bytes.size()));
+    return absl::DataLossError(absl::StrCat(std::string(what),
+                                            " is truncated or corrupt: its header claims ",
+                                            header_bytes, " bytes, the file has ", bytes.size()));
   }
   const std::string_view body = bytes.substr(0, bytes.size() - kTrailerBytes);
   const std::string_view trailer = bytes.substr(bytes.size() - kTrailerBytes);
   if (trailer.substr(0, kTrailerTag.size()) != kTrailerTag || trailer.back() != '\n') {
-    return absl::DataLossError(Cat(what, " is truncated or corrupt: no checksum at its end"));
+    return absl::DataLossError(
+        absl::StrCat(std::string(what), " is truncated or corrupt: no checksum at its end"));
   }
   const std::string_view stored = trailer.substr(kTrailerTag.size(), 64);
   if (Sha256Of(body) != stored) {
-    return absl::DataLossError(Cat(what, " is corrupt: its SHA-256 is ",
-                                   Sha256Of(body).substr(0, 12), ", the file says ",
-                                   stored.substr(0, 12)));
+    return absl::DataLossError(absl::StrCat(std::string(what), " is corrupt: its SHA-256 is ",
+                                            Sha256Of(body).substr(0, 12), ", the file says ",
+                                            std::string(stored.substr(0, 12))));
   }
   json header = json::parse(body.substr(fixed, header_bytes), nullptr, false);
   if (header.is_discarded() || !header.is_object()) {
@@ -186,7 +194,7 @@ absl::StatusOr<MapArtifact> Decode(std::string_view bytes, std::string_view magi
   if (!header.contains("blob_bytes") || !header.at("blob_bytes").is_number_unsigned() ||
       header.at("blob_bytes").get<uint64_t>() != blob.size()) {
     return absl::DataLossError(
-        Cat("artifact blob has ", blob.size(), " bytes, the header says otherwise"));
+        absl::StrCat("artifact blob has ", blob.size(), " bytes, the header says otherwise"));
   }
   a->blob = std::string(blob);
   absl::StatusOr<std::string> id = Text(header, "content_id");

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "storage/cat.h"
+#include "absl/strings/str_cat.h"
 
 namespace foothold::storage {
 namespace {
@@ -30,7 +30,7 @@ absl::StatusOr<KStepSpec> KStepFromJson(const json& j) {
     s.goal_radius = goal.at("radius").get<double>();
     return s;
   } catch (const json::exception& e) {
-    return absl::DataLossError(Cat("stored kstep parameters are malformed: ", e.what()));
+    return absl::DataLossError(absl::StrCat("stored kstep parameters are malformed: ", e.what()));
   }
 }
 
@@ -62,7 +62,8 @@ absl::StatusOr<KStepGravitySpec> KStepGravityFromJson(const json& j) {
     s.gravity_y = j.at("gravity").at("y").get<double>();
     return s;
   } catch (const json::exception& e) {
-    return absl::DataLossError(Cat("stored kstep-gravity parameters are malformed: ", e.what()));
+    return absl::DataLossError(
+        absl::StrCat("stored kstep-gravity parameters are malformed: ", e.what()));
   }
 }
 
@@ -87,7 +88,8 @@ absl::StatusOr<RecoverySpec> RecoveryFromJson(const json& j) {
         j.contains("stability_margin") ? j.at("stability_margin").get<double>() : 0.0;
     return s;
   } catch (const json::exception& e) {
-    return absl::DataLossError(Cat("stored recovery parameters are malformed: ", e.what()));
+    return absl::DataLossError(
+        absl::StrCat("stored recovery parameters are malformed: ", e.what()));
   }
 }
 
@@ -114,7 +116,8 @@ std::string SpecToJson(const MapSpec& spec) {
 absl::StatusOr<MapSpec> SpecFromJson(std::string_view kind, std::string_view text) {
   json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) {
-    return absl::DataLossError(Cat("stored ", kind, " parameters are not a JSON object"));
+    return absl::DataLossError(
+        absl::StrCat("stored ", std::string(kind), " parameters are not a JSON object"));
   }
   if (kind == "kstep") {
     absl::StatusOr<KStepSpec> s = KStepFromJson(j);
@@ -131,7 +134,7 @@ absl::StatusOr<MapSpec> SpecFromJson(std::string_view kind, std::string_view tex
     if (!s.ok()) return s.status();
     return MapSpec(*s);
   }
-  return absl::DataLossError(Cat("unknown stored map kind '", kind, "'"));
+  return absl::DataLossError(absl::StrCat("unknown stored map kind '", std::string(kind), "'"));
 }
 
 std::string BuildKey(const MapSpec& spec, std::string_view surface_hash,
@@ -139,10 +142,11 @@ std::string BuildKey(const MapSpec& spec, std::string_view surface_hash,
   if (const auto* r = std::get_if<RecoverySpec>(&spec)) {
     json params = ToJson(*r);
     params.erase("robot");  // the robot enters by content
-    return Cat(KindName(spec), ";robot=", robot_hash, ";surface=", surface_hash,
-               ";params=", params.dump());
+    return absl::StrCat(std::string(KindName(spec)), ";robot=", std::string(robot_hash),
+                        ";surface=", std::string(surface_hash), ";params=", params.dump());
   }
-  return Cat(KindName(spec), ";surface=", surface_hash, ";params=", SpecToJson(spec));
+  return absl::StrCat(std::string(KindName(spec)), ";surface=", std::string(surface_hash),
+                      ";params=", SpecToJson(spec));
 }
 
 }  // namespace foothold::storage

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "storage/cat.h"
+#include "absl/strings/str_cat.h"
 
 namespace foothold::storage {
 
@@ -17,7 +17,8 @@ absl::Status SpaceReserve::Ensure() {
   if (path_.empty() || bytes_ == 0) return absl::OkStatus();
   const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
   if (fd < 0)
-    return absl::FailedPreconditionError(Cat("cannot create ", path_, ": ", std::strerror(errno)));
+    return absl::FailedPreconditionError(
+        absl::StrCat("cannot create ", path_, ": ", std::strerror(errno)));
   struct stat st {};
   std::size_t size = ::fstat(fd, &st) == 0 ? static_cast<std::size_t>(st.st_size) : 0;
   // Tops the file up from where it ends: on a nearly full disk it keeps what there was room
@@ -35,10 +36,10 @@ absl::Status SpaceReserve::Ensure() {
   held_ = size > 0;
   if (error == 0) return absl::OkStatus();
   return error == ENOSPC || error == EDQUOT
-             ? absl::ResourceExhaustedError(
-                   Cat("room for only ", size, " of ", bytes_, " reserved bytes in ", path_))
-             : absl::InternalError(
-                   Cat("cannot reserve ", bytes_, " bytes in ", path_, ": ", std::strerror(error)));
+             ? absl::ResourceExhaustedError(absl::StrCat("room for only ", size, " of ", bytes_,
+                                                         " reserved bytes in ", path_))
+             : absl::InternalError(absl::StrCat("cannot reserve ", bytes_, " bytes in ", path_,
+                                                ": ", std::strerror(error)));
 }
 
 bool SpaceReserve::Release() {

@@ -4,12 +4,13 @@
 
 #include <utility>
 
-#include "storage/cat.h"
+#include "absl/strings/str_cat.h"
 
 namespace foothold::storage {
 
 absl::Status SqliteError(sqlite3* db, int rc, std::string_view what) {
-  const std::string msg = Cat(what, ": ", db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
+  const std::string msg = absl::StrCat(std::string(what), ": ",
+                                       db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
   switch (rc & 0xff) {
     case SQLITE_BUSY:
     case SQLITE_LOCKED:
@@ -127,7 +128,7 @@ absl::StatusOr<Db> Db::Open(const std::string& path) {
       sqlite3_open_v2(path.c_str(), &raw,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
-    absl::Status status = SqliteError(raw, rc, Cat("open ", path));
+    absl::Status status = SqliteError(raw, rc, absl::StrCat("open ", path));
     sqlite3_close(raw);
     return status;
   }
@@ -153,7 +154,7 @@ absl::StatusOr<Db> Db::OpenImmutable(const std::string& path) {
   const int rc = sqlite3_open_v2(
       uri.c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
-    absl::Status status = SqliteError(raw, rc, Cat("open read-only ", path));
+    absl::Status status = SqliteError(raw, rc, absl::StrCat("open read-only ", path));
     sqlite3_close(raw);
     return status;
   }
@@ -177,7 +178,8 @@ absl::StatusOr<Stmt> Db::Prepare(std::string_view sql) {
   sqlite3_stmt* stmt = nullptr;
   const int rc = sqlite3_prepare_v3(db_, sql.data(), static_cast<int>(sql.size()),
                                     SQLITE_PREPARE_PERSISTENT, &stmt, nullptr);
-  if (rc != SQLITE_OK) return SqliteError(db_, rc, Cat("prepare `", sql, "`"));
+  if (rc != SQLITE_OK)
+    return SqliteError(db_, rc, absl::StrCat("prepare `", std::string(sql), "`"));
   return Stmt(db_, stmt);
 }
 
@@ -186,7 +188,8 @@ absl::Status Db::Exec(std::string_view sql) {
   char* err = nullptr;
   const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &err);
   if (rc != SQLITE_OK) {
-    absl::Status status = SqliteError(db_, rc, Cat("exec `", sql.substr(0, 60), "`"));
+    absl::Status status =
+        SqliteError(db_, rc, absl::StrCat("exec `", std::string(sql.substr(0, 60)), "`"));
     sqlite3_free(err);
     return status;
   }
@@ -198,7 +201,7 @@ absl::StatusOr<std::string> Db::QueryText(std::string_view sql) {
   if (!stmt.ok()) return stmt.status();
   absl::StatusOr<bool> row = stmt->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::InternalError(Cat("`", sql, "` returned no row"));
+  if (!*row) return absl::InternalError(absl::StrCat("`", std::string(sql), "` returned no row"));
   return stmt->ColumnText(0);
 }
 

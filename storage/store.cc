@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "absl/strings/numbers.h"
-#include "core/common/quote.h"
-#include "storage/cat.h"
+#include "absl/strings/str_cat.h"
 #include "storage/sha256.h"
+#include "text/quote.h"
 
 namespace foothold::storage {
 namespace {
@@ -24,7 +24,7 @@ absl::StatusOr<MapState> ParseState(std::string_view text) {
   if (text == "ready") return MapState::kReady;
   if (text == "failed") return MapState::kFailed;
   if (text == "cancelled") return MapState::kCancelled;
-  return absl::DataLossError(Cat("unknown stored map state ", QuoteText(text), ""));
+  return absl::DataLossError(absl::StrCat("unknown stored map state ", QuoteText(text), ""));
 }
 
 constexpr std::string_view kMapColumns =
@@ -94,7 +94,8 @@ absl::StatusOr<std::pair<Row, bool>> PutByName(Db& db, const NamedTable<Row>& ta
                                                std::string_view name, const std::string& hash) {
   absl::StatusOr<Transaction> txn = Transaction::Begin(db);
   if (!txn.ok()) return txn.status();
-  absl::StatusOr<Stmt> find = db.Prepare(Cat(table.columns, "WHERE name = ?1"));
+  absl::StatusOr<Stmt> find =
+      db.Prepare(absl::StrCat(std::string(table.columns), "WHERE name = ?1"));
   if (!find.ok()) return find.status();
   find->Bind(1, name);
   absl::StatusOr<bool> row = find->Step();
@@ -102,10 +103,10 @@ absl::StatusOr<std::pair<Row, bool>> PutByName(Db& db, const NamedTable<Row>& ta
   if (*row) {
     Row existing = table.read(*find);
     if (existing.content_hash != hash) {
-      return absl::AlreadyExistsError(Cat(table.what, " name ", QuoteText(name),
-                                          " is taken by a different ", table.what,
-                                          " (content hash ", existing.content_hash.substr(0, 12),
-                                          ", this one ", hash.substr(0, 12), ")"));
+      return absl::AlreadyExistsError(absl::StrCat(
+          std::string(table.what), " name ", QuoteText(name), " is taken by a different ",
+          std::string(table.what), " (content hash ", existing.content_hash.substr(0, 12),
+          ", this one ", hash.substr(0, 12), ")"));
     }
     return std::pair{std::move(existing), false};
   }
@@ -163,12 +164,12 @@ absl::StatusOr<std::unique_ptr<Store>> Store::OpenOnce(const std::string& path,
 
 absl::Status Store::Configure() {
   // busy_timeout first, so that a concurrent reader does not fail the pragmas below.
-  FH_RETURN_IF_ERROR(db_.Exec(Cat("PRAGMA busy_timeout = ", options_.busy_timeout_ms)));
+  FH_RETURN_IF_ERROR(db_.Exec(absl::StrCat("PRAGMA busy_timeout = ", options_.busy_timeout_ms)));
   absl::StatusOr<std::string> mode = db_.QueryText("PRAGMA journal_mode = WAL");
   if (!mode.ok()) return mode.status();
   if (*mode != "wal") {
     return absl::FailedPreconditionError(
-        Cat("database refuses WAL journal mode (got '", *mode, "')"));
+        absl::StrCat("database refuses WAL journal mode (got '", *mode, "')"));
   }
   // NORMAL is crash-safe in WAL mode (a power cut may lose the last commits, never
   // consistency).
@@ -180,7 +181,7 @@ absl::Status Store::Configure() {
   absl::StatusOr<std::string> integrity = db_.QueryText("PRAGMA integrity_check");
   if (!integrity.ok()) return integrity.status();
   if (*integrity != "ok") {
-    return absl::DataLossError(Cat("database integrity check failed: ", *integrity));
+    return absl::DataLossError(absl::StrCat("database integrity check failed: ", *integrity));
   }
   return absl::OkStatus();
 }
@@ -192,21 +193,21 @@ absl::Status Store::Migrate() {
   if (!absl::SimpleAtoi(*text, &version)) return absl::DataLossError("unreadable user_version");
   const int latest = static_cast<int>(options_.migrations.size());
   if (version > latest) {
-    return absl::FailedPreconditionError(Cat("database schema version ", version,
-                                             " is newer than this build supports (", latest,
-                                             "); upgrade footholdd"));
+    return absl::FailedPreconditionError(absl::StrCat("database schema version ", version,
+                                                      " is newer than this build supports (",
+                                                      latest, "); upgrade footholdd"));
   }
   for (int v = version; v < latest; ++v) {
     absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
     if (!txn.ok()) return txn.status();
     absl::Status status = db_.Exec(options_.migrations[v].sql);
     if (!status.ok()) {
-      return absl::Status(status.code(),
-                          Cat("migration ", v + 1, " (", options_.migrations[v].description,
-                              ") failed: ", status.message()));
+      return absl::Status(
+          status.code(), absl::StrCat("migration ", v + 1, " (", options_.migrations[v].description,
+                                      ") failed: ", status.message()));
     }
     // A pragma takes no bound parameters; the value is an integer we produced.
-    FH_RETURN_IF_ERROR(db_.Exec(Cat("PRAGMA user_version = ", v + 1)));
+    FH_RETURN_IF_ERROR(db_.Exec(absl::StrCat("PRAGMA user_version = ", v + 1)));
     FH_RETURN_IF_ERROR(txn->Commit());
   }
   schema_version_ = latest;
@@ -280,18 +281,21 @@ absl::StatusOr<PutSurfaceResult> Store::PutSurface(std::string_view name,
 
 absl::StatusOr<SurfaceRow> Store::GetSurface(std::string_view name) {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> find = db_.Prepare(Cat(kSurfaceColumns, "WHERE name = ?1"));
+  absl::StatusOr<Stmt> find =
+      db_.Prepare(absl::StrCat(std::string(kSurfaceColumns), "WHERE name = ?1"));
   if (!find.ok()) return find.status();
   find->Bind(1, name);
   absl::StatusOr<bool> row = find->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::NotFoundError(Cat("surface ", QuoteText(name), " is not registered"));
+  if (!*row)
+    return absl::NotFoundError(absl::StrCat("surface ", QuoteText(name), " is not registered"));
   return ReadSurfaceRow(*find);
 }
 
 absl::StatusOr<std::vector<SurfaceRow>> Store::ListSurfaces() {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> list = db_.Prepare(Cat(kSurfaceColumns, "ORDER BY name"));
+  absl::StatusOr<Stmt> list =
+      db_.Prepare(absl::StrCat(std::string(kSurfaceColumns), "ORDER BY name"));
   if (!list.ok()) return list.status();
   std::vector<SurfaceRow> out;
   while (true) {
@@ -328,25 +332,29 @@ absl::StatusOr<PutRobotResult> Store::PutRobot(std::string_view name, std::strin
                         now};
       }};
   absl::StatusOr<std::pair<RobotRow, bool>> put =
-      PutByName(db_, table, name, Sha256Hex(Cat(urdf, "\n", contacts_json)));
+      PutByName(db_, table, name,
+                Sha256Hex(absl::StrCat(std::string(urdf), "\n", std::string(contacts_json))));
   if (!put.ok()) return put.status();
   return PutRobotResult{std::move(put->first), put->second};
 }
 
 absl::StatusOr<RobotRow> Store::GetRobot(std::string_view name) {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> find = db_.Prepare(Cat(kRobotColumns, "WHERE name = ?1"));
+  absl::StatusOr<Stmt> find =
+      db_.Prepare(absl::StrCat(std::string(kRobotColumns), "WHERE name = ?1"));
   if (!find.ok()) return find.status();
   find->Bind(1, name);
   absl::StatusOr<bool> row = find->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::NotFoundError(Cat("robot ", QuoteText(name), " is not registered"));
+  if (!*row)
+    return absl::NotFoundError(absl::StrCat("robot ", QuoteText(name), " is not registered"));
   return ReadRobotRow(*find);
 }
 
 absl::StatusOr<std::vector<RobotRow>> Store::ListRobots() {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> list = db_.Prepare(Cat(kRobotColumns, "ORDER BY name"));
+  absl::StatusOr<Stmt> list =
+      db_.Prepare(absl::StrCat(std::string(kRobotColumns), "ORDER BY name"));
   if (!list.ok()) return list.status();
   std::vector<RobotRow> out;
   while (true) {
@@ -366,13 +374,15 @@ absl::StatusOr<std::string> Store::RobotHashLocked(const MapSpec& spec) {
   find->Bind(1, std::string_view(robot));
   absl::StatusOr<bool> row = find->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::NotFoundError(Cat("robot ", QuoteText(robot), " is not registered"));
+  if (!*row)
+    return absl::NotFoundError(absl::StrCat("robot ", QuoteText(robot), " is not registered"));
   return find->ColumnText(0);
 }
 
 absl::StatusOr<MapRow> Store::QueryOneMap(std::string_view where, int64_t id,
                                           std::string_view name) {
-  absl::StatusOr<Stmt> find = db_.Prepare(Cat("SELECT ", kMapColumns, where));
+  absl::StatusOr<Stmt> find =
+      db_.Prepare(absl::StrCat("SELECT ", std::string(kMapColumns), std::string(where)));
   if (!find.ok()) return find.status();
   if (name.empty()) {
     find->Bind(1, id);
@@ -382,8 +392,9 @@ absl::StatusOr<MapRow> Store::QueryOneMap(std::string_view where, int64_t id,
   absl::StatusOr<bool> row = find->Step();
   if (!row.ok()) return row.status();
   if (!*row) {
-    return absl::NotFoundError(name.empty() ? Cat("map id ", id, " does not exist")
-                                            : Cat("map ", QuoteText(name), " does not exist"));
+    return absl::NotFoundError(name.empty()
+                                   ? absl::StrCat("map id ", id, " does not exist")
+                                   : absl::StrCat("map ", QuoteText(name), " does not exist"));
   }
   return ReadMapRow(*find);
 }
@@ -402,7 +413,8 @@ absl::StatusOr<BeginBuildResult> Store::BeginBuild(std::string_view name,
   absl::StatusOr<bool> found = surface->Step();
   if (!found.ok()) return found.status();
   if (!*found) {
-    return absl::NotFoundError(Cat("surface ", QuoteText(surface_name), " is not registered"));
+    return absl::NotFoundError(
+        absl::StrCat("surface ", QuoteText(surface_name), " is not registered"));
   }
   const int64_t surface_id = surface->ColumnInt(0);
   absl::StatusOr<std::string> robot_hash = RobotHashLocked(spec);
@@ -418,10 +430,10 @@ absl::StatusOr<BeginBuildResult> Store::BeginBuild(std::string_view name,
   absl::StatusOr<MapRow> named = QueryOneMap("WHERE m.name = ?1", 0, name);
   if (named.ok()) {
     if (named->state == MapState::kBuilding || named->state == MapState::kReady) {
-      return absl::AlreadyExistsError(
-          Cat("map name ", QuoteText(name), " is taken by a map with other inputs (surface '",
-              named->surface_name, "', ", KindName(named->spec), " ", SpecToJson(named->spec),
-              "); delete it first or pick another name"));
+      return absl::AlreadyExistsError(absl::StrCat(
+          "map name ", QuoteText(name), " is taken by a map with other inputs (surface '",
+          named->surface_name, "', ", std::string(KindName(named->spec)), " ",
+          SpecToJson(named->spec), "); delete it first or pick another name"));
     }
     absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE id = ?1");
     if (!drop.ok()) return drop.status();
@@ -460,7 +472,7 @@ absl::Status Store::PublishMap(int64_t map_id, std::string_view blob, std::strin
   if (!row.ok()) return row.status();
   if (!*row || state->ColumnText(0) != "building") {
     return absl::FailedPreconditionError(
-        Cat("map id ", map_id, " is no longer building; not published"));
+        absl::StrCat("map id ", map_id, " is no longer building; not published"));
   }
   absl::StatusOr<Stmt> insert =
       db_.Prepare("INSERT INTO map_blobs (map_id, seq, data) VALUES (?1, ?2, ?3)");
@@ -486,7 +498,7 @@ absl::Status Store::PublishMap(int64_t map_id, std::string_view blob, std::strin
   if (db_.Changes() != 1) {
     // The transaction rolls back: no blob rows survive for a map that is not building.
     return absl::FailedPreconditionError(
-        Cat("map id ", map_id, " is no longer building; not published"));
+        absl::StrCat("map id ", map_id, " is no longer building; not published"));
   }
   return txn->Commit();
 }
@@ -533,7 +545,8 @@ absl::StatusOr<MapRow> Store::GetMapById(int64_t map_id) {
 
 absl::StatusOr<std::vector<MapRow>> Store::ListMaps() {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> list = db_.Prepare(Cat("SELECT ", kMapColumns, "ORDER BY m.name"));
+  absl::StatusOr<Stmt> list =
+      db_.Prepare(absl::StrCat("SELECT ", std::string(kMapColumns), "ORDER BY m.name"));
   if (!list.ok()) return list.status();
   std::vector<MapRow> out;
   while (true) {
@@ -554,10 +567,10 @@ absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id) {
   state->Bind(1, map_id);
   absl::StatusOr<bool> row = state->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return absl::NotFoundError(Cat("map id ", map_id, " does not exist"));
+  if (!*row) return absl::NotFoundError(absl::StrCat("map id ", map_id, " does not exist"));
   if (state->ColumnText(0) != "ready") {
     return absl::FailedPreconditionError(
-        Cat("map id ", map_id, " is ", state->ColumnText(0), ", not ready"));
+        absl::StrCat("map id ", map_id, " is ", state->ColumnText(0), ", not ready"));
   }
   const int64_t expected = state->ColumnInt(1);
   absl::StatusOr<Stmt> chunks =
@@ -574,7 +587,7 @@ absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id) {
   }
   if (static_cast<int64_t>(blob.size()) != expected) {
     return absl::DataLossError(
-        Cat("map id ", map_id, " blob has ", blob.size(), " bytes, expected ", expected));
+        absl::StrCat("map id ", map_id, " blob has ", blob.size(), " bytes, expected ", expected));
   }
   return blob;
 }
@@ -590,7 +603,8 @@ absl::Status Store::DeleteMap(std::string_view name) {
     changes = db_.Changes();
     return absl::OkStatus();
   }));
-  if (changes == 0) return absl::NotFoundError(Cat("map ", QuoteText(name), " does not exist"));
+  if (changes == 0)
+    return absl::NotFoundError(absl::StrCat("map ", QuoteText(name), " does not exist"));
   RestoreReserveLocked();  // a reserve spent earlier comes back once deletes free room
   return absl::OkStatus();
 }

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "storage/cat.h"
+#include "absl/strings/str_cat.h"
 #include "storage/store.h"
 
 namespace foothold::storage {
@@ -25,8 +25,8 @@ struct Input {
 // holds other content.
 template <typename Insert>
 absl::StatusOr<int64_t> EnsureInput(Db& db, const Input& input, const Insert& insert) {
-  absl::StatusOr<Stmt> find =
-      db.Prepare(Cat("SELECT id, content_hash FROM ", input.table, " WHERE name = ?1"));
+  absl::StatusOr<Stmt> find = db.Prepare(
+      absl::StrCat("SELECT id, content_hash FROM ", std::string(input.table), " WHERE name = ?1"));
   if (!find.ok()) return find.status();
   find->Bind(1, input.name);
   absl::StatusOr<bool> row = find->Step();
@@ -34,9 +34,10 @@ absl::StatusOr<int64_t> EnsureInput(Db& db, const Input& input, const Insert& in
   if (*row) {
     if (find->ColumnText(1) != input.hash) {
       return absl::AlreadyExistsError(
-          Cat("the artifact's ", input.what, " '", input.name, "' differs from the ", input.what,
-              " of that name here (content hash ", input.hash.substr(0, 12), " against ",
-              find->ColumnText(1).substr(0, 12), "); nothing imported"));
+          absl::StrCat("the artifact's ", std::string(input.what), " '", std::string(input.name),
+                       "' differs from the ", std::string(input.what),
+                       " of that name here (content hash ", input.hash.substr(0, 12), " against ",
+                       find->ColumnText(1).substr(0, 12), "); nothing imported"));
     }
     return find->ColumnInt(0);
   }
@@ -102,15 +103,16 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
   if (same.ok()) {
     if (same->state == MapState::kReady) return ImportMapResult{*std::move(same), true};
     return absl::AlreadyExistsError(
-        Cat("map '", same->name, "' with these inputs is building here; import it later"));
+        absl::StrCat("map '", same->name, "' with these inputs is building here; import it later"));
   }
   if (!absl::IsNotFound(same.status())) return same.status();
   absl::StatusOr<MapRow> named = QueryOneMap("WHERE m.name = ?1", 0, name);
   if (named.ok()) {
     if (named->state == MapState::kBuilding || named->state == MapState::kReady) {
-      return absl::AlreadyExistsError(Cat(
-          "map name '", name, "' is taken here by a map with other inputs (surface '",
-          named->surface_name, "', ", KindName(named->spec), "); delete it or import with --name"));
+      return absl::AlreadyExistsError(absl::StrCat(
+          "map name '", std::string(name), "' is taken here by a map with other inputs (surface '",
+          named->surface_name, "', ", std::string(KindName(named->spec)),
+          "); delete it or import with --name"));
     }
     absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM maps WHERE id = ?1");
     if (!drop.ok()) return drop.status();

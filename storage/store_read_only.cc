@@ -3,7 +3,7 @@
 #include <system_error>
 
 #include "absl/strings/numbers.h"
-#include "storage/cat.h"
+#include "absl/strings/str_cat.h"
 #include "storage/store.h"
 
 namespace foothold::storage {
@@ -12,15 +12,16 @@ absl::StatusOr<std::unique_ptr<Store>> Store::OpenReadOnly(const std::string& pa
                                                            const StoreOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    return absl::NotFoundError(Cat("read-only database ", path, " is not an existing file"));
+    return absl::NotFoundError(
+        absl::StrCat("read-only database ", path, " is not an existing file"));
   }
   // Immutable mode ignores a write-ahead log: commits still in one would be invisible.
   const std::string wal = path + "-wal";
   if (std::filesystem::exists(wal, ec) && std::filesystem::file_size(wal, ec) > 0) {
-    return absl::FailedPreconditionError(
-        Cat("database ", path, " has a write-ahead log (", wal,
-            "): stop the daemon that writes it (a clean stop folds the log in) before serving it "
-            "read-only"));
+    return absl::FailedPreconditionError(absl::StrCat(
+        "database ", path, " has a write-ahead log (", wal,
+        "): stop the daemon that writes it (a clean stop folds the log in) before serving it "
+        "read-only"));
   }
   absl::StatusOr<Db> db = Db::OpenImmutable(path);
   if (!db.ok()) return db.status();
@@ -32,14 +33,14 @@ absl::StatusOr<std::unique_ptr<Store>> Store::OpenReadOnly(const std::string& pa
   if (!absl::SimpleAtoi(*text, &version)) return absl::DataLossError("unreadable user_version");
   const int latest = static_cast<int>(options.migrations.size());
   if (version != latest) {
-    return absl::FailedPreconditionError(Cat("read-only database ", path, " is at schema version ",
-                                             version, ", this build needs ", latest,
-                                             " (open it once without --read-only to migrate it)"));
+    return absl::FailedPreconditionError(absl::StrCat(
+        "read-only database ", path, " is at schema version ", version, ", this build needs ",
+        latest, " (open it once without --read-only to migrate it)"));
   }
   absl::StatusOr<std::string> integrity = store->db_.QueryText("PRAGMA integrity_check");
   if (!integrity.ok()) return integrity.status();
   if (*integrity != "ok") {
-    return absl::DataLossError(Cat("database integrity check failed: ", *integrity));
+    return absl::DataLossError(absl::StrCat("database integrity check failed: ", *integrity));
   }
   store->schema_version_ = latest;
   return store;

@@ -1,5 +1,5 @@
-// Command-line arguments of the foothold CLI: positionals and --flags in any order
-// (`--flag value` or `--flag=value`), plus strict number and tuple parsing.
+// The arguments of one foothold command as the command line gave them (command_line.h parses
+// them): its positionals after the command's words, and every flag given with its values.
 #ifndef FOOTHOLD_CLIENT_CLI_ARGS_H_
 #define FOOTHOLD_CLIENT_CLI_ARGS_H_
 
@@ -7,41 +7,35 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "absl/status/statusor.h"
+#include "absl/status/status.h"
+#include "text/numbers.h"  // ParseNumber, ParseTuple: what the commands read their numbers with
 
 namespace foothold::cli {
 
 class Args {
  public:
-  // `boolean_flags` take no value.
-  static absl::StatusOr<Args> Parse(const std::vector<std::string>& argv,
-                                    const std::set<std::string>& boolean_flags);
+  Args() = default;
+  // `flags`: flag name (without "--") -> its values in order; a switch has one empty value.
+  Args(std::vector<std::string> positionals, std::map<std::string, std::vector<std::string>> flags)
+      : positionals_(std::move(positionals)), flags_(std::move(flags)) {}
 
   const std::vector<std::string>& positionals() const { return positionals_; }
-  // The same arguments without the first `n` positionals (the command's words).
-  Args Shifted(std::size_t n) const;
   bool Has(const std::string& flag) const { return flags_.count(flag) > 0; }
+  // The value of a flag given (the last when repeated).
   std::optional<std::string> Get(const std::string& flag) const;
-  // Every value of a flag given more than once, in order (Get gives the last).
+  // Every value of a flag given more than once, in order.
   std::vector<std::string> GetAll(const std::string& flag) const;
-  // Flags given that are not in `known`: each command calls this to reject typos. It also
-  // reports a last flag left without its value.
+  // A flag given that is not in `known` ("unknown option --goal"): a command whose variants take
+  // different flags (plan on a kstep or a recovery map) checks the variant's own.
   absl::Status CheckKnown(const std::set<std::string>& known) const;
 
  private:
-  std::string dangling_;  // a last --flag with no value after it
   std::vector<std::string> positionals_;
-  std::map<std::string, std::string> flags_;
-  std::map<std::string, std::vector<std::string>> all_;
+  std::map<std::string, std::vector<std::string>> flags_;
 };
-
-// A finite number, the whole text ("1e3", "-2.5"); the message names `what`.
-absl::StatusOr<double> ParseNumber(const std::string& what, const std::string& text);
-// Exactly `n` comma-separated finite numbers ("X,Y", "X,Y,R").
-absl::StatusOr<std::vector<double>> ParseTuple(const std::string& what, const std::string& text,
-                                               std::size_t n);
 
 }  // namespace foothold::cli
 

@@ -12,13 +12,13 @@
 
 #include "batch_line.h"
 #include "commands.h"
-#include "core/common/quote.h"
 #include "gravity_output.h"
-#include "json_text.h"
 #include "output.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
 #include "text.h"
+#include "text/json_text.h"
+#include "text/quote.h"
 
 namespace foothold::cli {
 namespace {
@@ -59,17 +59,100 @@ class Queue {
 
 void PrintLine(const ordered& j) { std::cout << j.dump() << "\n"; }
 
+// The reader: each line of `in` parsed and sent on the stream as it is read, or answered here
+// when it is bad; in input order into `queue`, then the end. A line too long to find where the
+// next starts stops the batch there.
+void ReadAndSend(std::istream& in, const std::string& map, PlanBatchStream& stream, Queue& queue) {
+  std::string line;
+  std::size_t lineno = 0;
+  bool stream_ok = true;
+  for (LineRead read; (read = ReadLine(in, line, kMaxLineBytes)) != LineRead::kEnd;) {
+    ++lineno;
+    if (read == LineRead::kTooLong) {
+      // Where the next line starts is unknown without reading on (/dev/zero never ends).
+      Pending p;
+      p.error = "line " + std::to_string(lineno) +
+                " is longer than 1 MiB; the rest of the input is not read";
+      queue.Push(std::move(p));
+      break;
+    }
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
+    Pending p;
+    v1::PlanBatchItem item;
+    absl::Status parsed = IsUtf8(line)
+                              ? ParseBatchLine(line, map, lineno, &item, &p.id)
+                              : absl::InvalidArgumentError("line " + std::to_string(lineno) +
+                                                           " is not valid UTF-8 text");
+    if (!parsed.ok()) {
+      p.error = std::string(parsed.message());
+    } else if (stream_ok && stream.Send(item)) {
+      p.sent = true;
+    } else {
+      stream_ok = false;
+      p.error = "not sent: the batch stream to the server is closed";
+    }
+    queue.Push(std::move(p));
+  }
+  stream.CloseSend();
+  Pending end;
+  end.end = true;
+  queue.Push(std::move(end));
+}
+
+// The plan's JSON fields into `out`; false, with `error` set, when the answer is no plan.
+bool PlanFields(const v1::PlanBatchResult& result, ordered& out) {
+  if (result.has_error()) {
+    out["error"] = result.error().message();
+    return false;
+  }
+  json plan;
+  if (result.plan().has_kstep()) {
+    plan = KStepPlanJson(result.plan().kstep());
+  } else if (result.plan().has_kstep_gravity()) {
+    plan = GravityPlanJson(result.plan().kstep_gravity());
+  } else if (result.plan().has_recovery()) {
+    plan = RecoveryPlanJson(result.plan().recovery());
+  } else {
+    out["error"] = "the server answered with another plan kind";
+    return false;
+  }
+  for (const auto& [key, value] : plan.items()) out[key] = value;
+  return true;
+}
+
+// The writer: one output line per input line, in order (the server's answer for a sent line,
+// the local error for a bad one). Returns how many lines got no plan.
+int AnswerInOrder(PlanBatchStream& stream, Queue& queue) {
+  int bad = 0;
+  bool stream_broken = false;
+  for (Pending p = queue.Pop(); !p.end; p = queue.Pop()) {
+    ordered out;
+    out["id"] = p.id;
+    v1::PlanBatchResult result;
+    if (!p.sent) {
+      out["error"] = p.error;
+      ++bad;
+    } else if (stream_broken || !stream.Receive(&result)) {
+      stream_broken = true;
+      out["error"] = "no answer: the batch stream to the server ended early";
+      ++bad;
+    } else if (!PlanFields(result, out)) {
+      ++bad;
+    }
+    PrintLine(out);
+  }
+  return bad;
+}
+
 }  // namespace
 
 int PlanBatch(Context& ctx, const Args& args) {
-  absl::Status known =
-      args.CheckKnown({"server", "json", "timeout", "help", "token", "tls-ca", "map"});
+  absl::Status known = args.CheckKnown(
+      {"server", "json", "timeout", "help", "token", "tls-ca", "load-balancing", "map"});
   if (!known.ok() || args.positionals().size() > 1 || !args.Has("map")) {
-    std::cerr << "foothold: "
-              << (known.ok() ? "usage: foothold plan-batch --map NAME [FILE|-]"
-                             : std::string(known.message()))
-              << "\n";
-    return kUsage;
+    return UsageError(
+        known.ok() ? absl::InvalidArgumentError("usage: foothold plan-batch --map NAME [FILE|-]")
+                   : known);
   }
   const std::string path = args.positionals().empty() ? "-" : args.positionals()[0];
   std::ifstream file;
@@ -84,80 +167,10 @@ int PlanBatch(Context& ctx, const Args& args) {
   if (absl::StatusOr<v1::MapRecord> record = ctx.client->GetMap(map); !record.ok()) {
     return ReportError(record.status());
   }
-
   std::unique_ptr<PlanBatchStream> stream = ctx.client->OpenPlanBatch();
   Queue queue;
-  std::thread reader([&] {
-    std::string line;
-    std::size_t lineno = 0;
-    bool stream_ok = true;
-    for (LineRead read; (read = ReadLine(in, line, kMaxLineBytes)) != LineRead::kEnd;) {
-      ++lineno;
-      if (read == LineRead::kTooLong) {
-        // Where the next line starts is unknown without reading on (/dev/zero never ends):
-        // this line is answered and the batch stops here.
-        Pending p;
-        p.error = "line " + std::to_string(lineno) +
-                  " is longer than 1 MiB; the rest of the input is not read";
-        queue.Push(std::move(p));
-        break;
-      }
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
-      Pending p;
-      v1::PlanBatchItem item;
-      absl::Status parsed = IsUtf8(line)
-                                ? ParseBatchLine(line, map, lineno, &item, &p.id)
-                                : absl::InvalidArgumentError("line " + std::to_string(lineno) +
-                                                             " is not valid UTF-8 text");
-      if (!parsed.ok()) {
-        p.error = std::string(parsed.message());
-      } else if (stream_ok && stream->Send(item)) {
-        p.sent = true;
-      } else {
-        stream_ok = false;
-        p.error = "not sent: the batch stream to the server is closed";
-      }
-      queue.Push(std::move(p));
-    }
-    stream->CloseSend();
-    Pending end;
-    end.end = true;
-    queue.Push(std::move(end));
-  });
-
-  int bad = 0;
-  bool stream_broken = false;
-  while (true) {
-    Pending p = queue.Pop();
-    if (p.end) break;
-    ordered out;
-    out["id"] = p.id;
-    v1::PlanBatchResult result;
-    if (!p.sent) {
-      out["error"] = p.error;
-      ++bad;
-    } else if (stream_broken || !stream->Receive(&result)) {
-      stream_broken = true;
-      out["error"] = "no answer: the batch stream to the server ended early";
-      ++bad;
-    } else if (result.has_error()) {
-      out["error"] = result.error().message();
-      ++bad;
-    } else if (result.plan().has_kstep()) {
-      const json plan = KStepPlanJson(result.plan().kstep());
-      for (const auto& [key, value] : plan.items()) out[key] = value;
-    } else if (result.plan().has_kstep_gravity()) {
-      const json plan = GravityPlanJson(result.plan().kstep_gravity());
-      for (const auto& [key, value] : plan.items()) out[key] = value;
-    } else if (result.plan().has_recovery()) {
-      const json plan = RecoveryPlanJson(result.plan().recovery());
-      for (const auto& [key, value] : plan.items()) out[key] = value;
-    } else {
-      out["error"] = "the server answered with another plan kind";
-      ++bad;
-    }
-    PrintLine(out);
-  }
+  std::thread reader([&] { ReadAndSend(in, map, *stream, queue); });
+  const int bad = AnswerInOrder(*stream, queue);
   reader.join();
   std::cout.flush();
   absl::Status finished = stream->Finish();

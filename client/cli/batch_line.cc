@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "core/common/quote.h"
-#include "json_text.h"
 #include "recovery_query.h"
+#include "text/json_text.h"
+#include "text/quote.h"
 
 namespace foothold::cli {
 namespace {

@@ -5,11 +5,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/common/quote.h"
 #include "output.h"
 #include "pictures.h"
 #include "progress.h"
 #include "text.h"
+#include "text/quote.h"
 
 namespace foothold::cli {
 namespace {

@@ -19,22 +19,14 @@ std::string Missing(const Args& args, const std::string& usage,
   return "";
 }
 
-absl::StatusOr<int> ParseInteger(const std::string& what, const std::string& text) {
-  absl::StatusOr<double> v = ParseNumber(what, text);
-  if (!v.ok()) return v.status();
-  if (*v != std::floor(*v) || std::abs(*v) > 1e9) {
-    return absl::InvalidArgumentError(what + " must be an integer, got '" + text.substr(0, 40) +
-                                      "'");
-  }
-  return static_cast<int>(*v);
-}
-
 // The numbers of the build request, each named by its flag.
 absl::Status FillParams(const Args& args, v1::KStepGravityParams* p) {
   absl::StatusOr<double> ds = ParseNumber("--ds", args.Get("ds").value_or("0.25"));
   if (!ds.ok()) return ds.status();
   p->set_ds(*ds);
-  absl::StatusOr<int> bins = ParseInteger("--speed-bins", *args.Get("speed-bins"));
+  // Any whole number: footholdd checks its range (and says so naming speed_bins).
+  absl::StatusOr<int> bins =
+      ParseInteger("--speed-bins", *args.Get("speed-bins"), -1000000000, 1000000000);
   if (!bins.ok()) return bins.status();
   p->set_speed_bins(*bins);
   for (const auto& [flag, setter] :

@@ -7,10 +7,10 @@
 #include <map>
 #include <sstream>
 
-#include "args.h"
+#include "command_line.h"
 #include "commands.h"
-#include "core/common/quote.h"
 #include "text.h"
+#include "text/quote.h"
 
 namespace {
 
@@ -70,6 +70,27 @@ command line.
 
 using Command = int (*)(foothold::cli::Context&, const foothold::cli::Args&);
 
+const std::map<std::string, Command>& Commands() {
+  using namespace foothold::cli;
+  static const std::map<std::string, Command> commands = {{"health", Health},
+                                                          {"plan", Plan},
+                                                          {"plan-batch", PlanBatch},
+                                                          {"simulate", Simulate},
+                                                          {"surfaces add", SurfacesAdd},
+                                                          {"surfaces list", SurfacesList},
+                                                          {"maps build", MapsBuild},
+                                                          {"maps list", MapsList},
+                                                          {"maps show", MapsShow},
+                                                          {"maps delete", MapsDelete},
+                                                          {"maps cancel", MapsCancel},
+                                                          {"maps export", MapsExport},
+                                                          {"maps render", MapsRender},
+                                                          {"maps import", MapsImport},
+                                                          {"robots add", RobotsAdd},
+                                                          {"robots list", RobotsList}};
+  return commands;
+}
+
 // gRPC logs its own view of a failure (four handshake lines for a TLS client against a
 // plaintext server) before the CLI's one line; it speaks only when GRPC_VERBOSITY asks it to.
 void QuietGrpc(gpr_log_func_args*) {}
@@ -84,91 +105,72 @@ bool IsLoopback(const std::string& address) {
          address.rfind("unix:", 0) == 0;
 }
 
-}  // namespace
+// The flag, else the environment variable (when set and, if `nonempty`, not empty), else
+// `fallback`.
+std::string FlagOrEnv(const foothold::cli::Args& args, const char* flag, const char* env,
+                      std::string fallback, bool nonempty) {
+  if (args.Has(flag)) return *args.Get(flag);
+  const char* value = std::getenv(env);
+  if (value != nullptr && (!nonempty || *value != '\0')) return value;
+  return fallback;
+}
 
-int main(int argc, char** argv) {
-  using namespace foothold::cli;
-  if (std::getenv("GRPC_VERBOSITY") == nullptr) gpr_set_log_function(QuietGrpc);
-  std::vector<std::string> argv_vec(argv + 1, argv + argc);
-  for (std::size_t i = 0; i < argv_vec.size(); ++i) {
-    if (!foothold::cli::IsUtf8(argv_vec[i])) {
-      std::cerr << "foothold: argument " << i + 1 << " is not valid UTF-8 text\n";
-      return 2;
-    }
-  }
-  absl::StatusOr<Args> parsed = Args::Parse(argv_vec, {"json", "help", "detach", "simulate"});
-  if (!parsed.ok()) {
-    std::cerr << "foothold: " << foothold::BoundMessage(parsed.status().message()) << "\n";
-    return kUsage;
-  }
-  const Args& args = *parsed;
-  const std::vector<std::string>& pos = args.positionals();
-  if (args.Has("help") || pos.empty()) {
-    (pos.empty() && !args.Has("help") ? std::cerr : std::cout) << kHelp;
-    return pos.empty() && !args.Has("help") ? kUsage : kOk;
-  }
-
-  static const std::map<std::string, Command> kOne = {
-      {"health", Health}, {"plan", Plan}, {"plan-batch", PlanBatch}, {"simulate", Simulate}};
-  static const std::map<std::string, Command> kTwo = {
-      {"surfaces add", SurfacesAdd}, {"surfaces list", SurfacesList}, {"maps build", MapsBuild},
-      {"maps list", MapsList},       {"maps show", MapsShow},         {"maps delete", MapsDelete},
-      {"maps cancel", MapsCancel},   {"maps export", MapsExport},     {"maps render", MapsRender},
-      {"maps import", MapsImport},   {"robots add", RobotsAdd},       {"robots list", RobotsList}};
-  Command command = nullptr;
-  std::size_t words = 0;
-  if (auto it = kOne.find(pos[0]); it != kOne.end()) {
-    command = it->second;
-    words = 1;
-  } else if (pos.size() >= 2) {
-    if (auto it2 = kTwo.find(pos[0] + " " + pos[1]); it2 != kTwo.end()) {
-      command = it2->second;
-      words = 2;
-    }
-  }
-  if (command == nullptr) {
-    std::cerr << "foothold: unknown command "
-              << foothold::QuoteText(pos[0] + (pos.size() > 1 ? " " + pos[1] : ""))
-              << " (see foothold --help)\n";
-    return kUsage;
-  }
-
-  std::string server = "127.0.0.1:50051";
-  if (const char* env = std::getenv("FOOTHOLD_SERVER"); env != nullptr && *env != '\0')
-    server = env;
-  if (args.Has("server")) server = *args.Get("server");
-  foothold::ClientOptions options;
-  if (const char* env = std::getenv("FOOTHOLD_TOKEN"); env != nullptr) options.token = env;
-  if (args.Has("token")) options.token = *args.Get("token");
-  std::string tls_ca;
-  if (const char* env = std::getenv("FOOTHOLD_TLS_CA"); env != nullptr) tls_ca = env;
-  if (args.Has("tls-ca")) tls_ca = *args.Get("tls-ca");
-  if (!tls_ca.empty()) {
-    absl::StatusOr<std::string> pem = ReadInputFile("--tls-ca ", tls_ca, 1 << 20);
-    if (!pem.ok()) {
-      std::cerr << "foothold: " << pem.status().message() << "\n";
-      return kUsage;
-    }
+// Where and how to connect: --server, --token, --tls-ca, --load-balancing, --timeout (each
+// flag before its environment variable). A bad one is a usage error naming it.
+absl::Status ConnectionFromFlags(const foothold::cli::Args& args, std::string& server,
+                                 foothold::ClientOptions& options) {
+  server = FlagOrEnv(args, "server", "FOOTHOLD_SERVER", "127.0.0.1:50051", true);
+  options.token = FlagOrEnv(args, "token", "FOOTHOLD_TOKEN", "", false);
+  if (const std::string tls_ca = FlagOrEnv(args, "tls-ca", "FOOTHOLD_TLS_CA", "", false);
+      !tls_ca.empty()) {
+    absl::StatusOr<std::string> pem = foothold::cli::ReadInputFile("--tls-ca ", tls_ca, 1 << 20);
+    if (!pem.ok()) return pem.status();
     options.tls_root_pem = *std::move(pem);
   }
   if (args.Has("load-balancing")) {
     options.load_balancing = *args.Get("load-balancing");
     if (options.load_balancing != "round_robin" && options.load_balancing != "pick_first") {
-      std::cerr << "foothold: --load-balancing must be round_robin or pick_first\n";
-      return kUsage;
+      return absl::InvalidArgumentError("--load-balancing must be round_robin or pick_first");
     }
   }
   if (args.Has("timeout")) {
-    absl::StatusOr<double> t = ParseNumber("--timeout", *args.Get("timeout"));
+    absl::StatusOr<double> t = foothold::ParseNumber("--timeout", *args.Get("timeout"));
     if (!t.ok() || *t <= 0 || *t > 86400) {
-      std::cerr << "foothold: --timeout must be seconds in (0, 86400]\n";
-      return kUsage;
+      return absl::InvalidArgumentError("--timeout must be seconds in (0, 86400]");
     }
     options.timeout = std::chrono::milliseconds(static_cast<long>(*t * 1000));
   }
-  if (absl::Status address = foothold::CheckServerAddress(server); !address.ok()) {
-    std::cerr << "foothold: " << address.message() << "\n";
-    return kUsage;
+  return foothold::CheckServerAddress(server);
+}
+
+// One line on stderr, exit code 2.
+int RefuseCommandLine(const std::string& message) {
+  std::cerr << "foothold: " << foothold::BoundMessage(message) << "\n";
+  return foothold::cli::kUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace foothold::cli;
+  if (std::getenv("GRPC_VERBOSITY") == nullptr) gpr_set_log_function(QuietGrpc);
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (!IsUtf8(words[i])) {
+      return RefuseCommandLine("argument " + std::to_string(i + 1) + " is not valid UTF-8 text");
+    }
+  }
+  absl::StatusOr<CommandLine> line = ParseCommandLine(words);
+  if (!line.ok()) return RefuseCommandLine(std::string(line.status().message()));
+  if (line->help || line->command.empty()) {
+    (line->help ? std::cout : std::cerr) << kHelp;
+    return line->help ? kOk : kUsage;
+  }
+  const Args& args = line->args;
+  std::string server;
+  foothold::ClientOptions options;
+  if (absl::Status st = ConnectionFromFlags(args, server, options); !st.ok()) {
+    return RefuseCommandLine(std::string(st.message()));
   }
   if (!options.token.empty() && options.tls_root_pem.empty() && !IsLoopback(server)) {
     std::cerr << "foothold: warning: the token goes in plaintext to " << server
@@ -177,8 +179,6 @@ int main(int argc, char** argv) {
   absl::StatusOr<std::unique_ptr<foothold::Client>> client =
       foothold::Client::Connect(server, options);
   if (!client.ok()) return ReportError(client.status());
-
-  // The command sees its own words stripped off.
   Context ctx{client->get(), args.Has("json"), server};
-  return command(ctx, args.Shifted(words));
+  return Commands().at(line->command)(ctx, args);
 }

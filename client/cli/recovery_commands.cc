@@ -1,15 +1,16 @@
 // foothold robots add/list, maps build --kind recovery, and plan on a recovery map.
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "commands.h"
-#include "core/common/quote.h"
 #include "pictures.h"
 #include "recovery_output.h"
 #include "recovery_query.h"
 #include "simulation.h"
 #include "text.h"
+#include "text/quote.h"
 
 namespace foothold::cli {
 namespace {
@@ -105,13 +106,10 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
     params->set_stability_margin(*margin);
   }
   if (args.Has("seed")) {
-    const std::string text = *args.Get("seed");
-    if (text.empty() || text.size() > 19 ||
-        text.find_first_not_of("0123456789") != std::string::npos) {
-      return UsageError(absl::InvalidArgumentError("--seed must be a non-negative integer, got " +
-                                                   QuoteText(text)));
-    }
-    params->set_seed(std::stoull(text));
+    absl::StatusOr<std::uint64_t> seed =
+        ParseInteger<std::uint64_t>("--seed", *args.Get("seed"), 0, UINT64_MAX);
+    if (!seed.ok()) return UsageError(seed.status());
+    params->set_seed(*seed);
   }
   for (const std::string& b : args.GetAll("build-limit")) {
     const std::size_t eq = b.find('=');

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "args.h"
-#include "core/common/quote.h"
-#include "json_text.h"
 #include "text.h"
+#include "text/json_text.h"
+#include "text/quote.h"
 
 namespace foothold::cli {
 namespace {

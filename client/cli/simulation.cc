@@ -5,11 +5,11 @@
 #include <map>
 #include <sstream>
 
-#include "json_text.h"
 #include "output.h"
 #include "pictures.h"
 #include "recovery_output.h"
 #include "text.h"
+#include "text/json_text.h"
 
 namespace foothold::cli {
 namespace {

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/common/quote.h"
+#include "text/quote.h"
 
 namespace foothold::cli {
 

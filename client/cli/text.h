@@ -15,7 +15,7 @@ namespace foothold::cli {
 
 bool IsUtf8(std::string_view text);
 
-// A path in a message: quoted (core/common/quote.h), up to kMaxPathChars characters of it.
+// A path in a message: quoted (text/quote.h), up to kMaxPathChars characters of it.
 inline constexpr std::size_t kMaxPathChars = 200;
 std::string QuotePath(const std::string& path);
 

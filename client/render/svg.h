@@ -9,11 +9,12 @@
 #include <utility>
 #include <vector>
 
+#include "text/xml_escape.h"
+
 namespace foothold::render {
 
-// Text safe as XML character data and as a quoted attribute value: & < > " ' become entities,
-// and control characters XML 1.0 forbids (everything below U+0020 but tab, LF, CR) are dropped.
-std::string XmlEscape(std::string_view text);
+// Text safe as XML character data and as a quoted attribute value (text/xml_escape.h).
+using foothold::XmlEscape;
 
 // A coordinate or length: at most `decimals` decimals, no trailing zeros, never "-0".
 std::string Num(double v, int decimals = 2);

@@ -8,5 +8,5 @@ add_library(foothold::geometry ALIAS foothold_geometry)
 target_include_directories(foothold_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_geometry
   PUBLIC Eigen3::Eigen absl::status absl::statusor
-  PRIVATE absl::strings nlohmann_json::nlohmann_json)
+  PRIVATE foothold_text absl::strings nlohmann_json::nlohmann_json)
 foothold_strict(foothold_geometry)

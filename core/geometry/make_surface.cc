@@ -6,9 +6,9 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
-#include "core/common/quote.h"
 #include "core/geometry/primitives.h"
 #include "core/geometry/surface_json.h"
+#include "text/quote.h"
 
 namespace foothold::geometry {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "core/common/json_text.h"
-#include "core/common/quote.h"
+#include "text/json_text.h"
+#include "text/quote.h"
 
 namespace foothold::geometry {
 namespace {

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
-#include "core/common/quote.h"
 #include "core/pim/contact_state.h"
 #include "core/statics/margin.h"
+#include "text/quote.h"
 
 static_assert(foothold::robot::kMaxContacts <= foothold::pim::kMaxContacts,
               "contact states are a bit mask of the robot's contacts");

@@ -4,11 +4,11 @@
 #include <atomic>
 
 #include "absl/strings/str_format.h"
-#include "core/common/quote.h"
 #include "core/pim/contact_state.h"
 #include "core/pim/roadmap.h"
 #include "core/pim/sampling.h"
 #include "core/pim/torque_need.h"
+#include "text/quote.h"
 
 namespace foothold::pim {
 namespace {

@@ -9,11 +9,11 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
-#include "core/common/quote.h"
 #include "core/pim/frontier.h"
 #include "core/pim/named_poses.h"
 #include "core/pim/settle.h"
 #include "core/statics/margin.h"
+#include "text/quote.h"
 
 namespace foothold::pim {
 namespace {

@@ -14,6 +14,6 @@ target_include_directories(foothold_robot PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(foothold_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(foothold_robot
   PUBLIC Eigen3::Eigen absl::status absl::statusor
-  PRIVATE absl::strings nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES}
+  PRIVATE foothold_text absl::strings nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES}
           ${FOOTHOLD_TINYXML_LIBRARY} ${FOOTHOLD_CONSOLE_BRIDGE_LIBRARY})
 foothold_strict(foothold_robot)

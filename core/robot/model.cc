@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "core/common/quote.h"
+#include "text/quote.h"
 
 namespace foothold::robot {
 namespace {

@@ -14,9 +14,9 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "core/common/json_text.h"
-#include "core/common/quote.h"
 #include "core/robot/urdf_structure.h"
+#include "text/json_text.h"
+#include "text/quote.h"
 
 namespace foothold::robot {
 namespace {

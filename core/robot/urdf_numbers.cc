@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "core/common/quote.h"
+#include "text/quote.h"
 
 namespace foothold::robot {
 namespace {

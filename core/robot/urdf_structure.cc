@@ -7,8 +7,8 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
-#include "core/common/quote.h"
 #include "core/robot/urdf_numbers.h"
+#include "text/quote.h"
 
 namespace foothold::robot {
 namespace {

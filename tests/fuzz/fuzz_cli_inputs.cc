@@ -5,11 +5,11 @@
 #include <cstdlib>
 #include <string>
 
-#include "args.h"
 #include "batch_line.h"
-#include "json_text.h"
 #include "recovery_query.h"
 #include "text.h"
+#include "text/json_text.h"
+#include "text/numbers.h"
 
 namespace {
 
@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       break;
     }
     case 2: {
-      absl::StatusOr<nlohmann::json> doc = cli::ParseJsonText(text);
+      absl::StatusOr<nlohmann::json> doc = foothold::ParseJsonText(text);
       CheckRefusal(doc.status());
       if (doc.ok()) {
         foothold::v1::RecoveryQuery query;
@@ -46,8 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       break;
     }
     default: {
-      CheckRefusal(cli::ParseNumber("--step", text).status());
-      CheckRefusal(cli::ParseTuple("--goal", text, 3).status());
+      CheckRefusal(foothold::ParseNumber("--step", text).status());
+      CheckRefusal(foothold::ParseTuple("--goal", text, 3).status());
       break;
     }
   }

@@ -1,5 +1,5 @@
 // QuoteText and BoundMessage: user text in errors and logs stays short, printable UTF-8.
-#include "core/common/quote.h"
+#include "text/quote.h"
 
 #include <string>
 

@@ -5,8 +5,8 @@
 //
 // Header-only and standard C++ only, so that the CLI (which links only the proto and the
 // client library) uses the same helper as the core and the server.
-#ifndef FOOTHOLD_CORE_COMMON_QUOTE_H_
-#define FOOTHOLD_CORE_COMMON_QUOTE_H_
+#ifndef FOOTHOLD_TEXT_QUOTE_H_
+#define FOOTHOLD_TEXT_QUOTE_H_
 
 #include <cstddef>
 #include <cstdio>
@@ -140,4 +140,4 @@ std::string BoundMessage(const S& message, std::size_t max_bytes = kMaxMessageBy
 
 }  // namespace foothold
 
-#endif  // FOOTHOLD_CORE_COMMON_QUOTE_H_
+#endif  // FOOTHOLD_TEXT_QUOTE_H_

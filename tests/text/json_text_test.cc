@@ -1,5 +1,5 @@
-// ParseJsonText (core/common/json_text.h): refusals say where and why, in a bounded message.
-#include "core/common/json_text.h"
+// ParseJsonText (text/json_text.h): refusals say where and why, in a bounded message.
+#include "text/json_text.h"
 
 #include <string>
 

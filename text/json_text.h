@@ -2,8 +2,8 @@
 // 3, column 14: ..."), names NaN and Infinity, which people write and JSON cannot spell, and
 // refuses a key given twice in one object, whose first value nlohmann would drop without a
 // word. Header-only: the CLI uses it too (client/cli/json_text.h), and links only the proto.
-#ifndef FOOTHOLD_CORE_COMMON_JSON_TEXT_H_
-#define FOOTHOLD_CORE_COMMON_JSON_TEXT_H_
+#ifndef FOOTHOLD_TEXT_JSON_TEXT_H_
+#define FOOTHOLD_TEXT_JSON_TEXT_H_
 
 #include <nlohmann/json.hpp>
 #include <set>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "core/common/quote.h"
+#include "text/quote.h"
 
 namespace foothold {
 namespace json_text_internal {
@@ -97,4 +97,4 @@ inline absl::StatusOr<nlohmann::json> ParseJsonText(std::string_view text) {
 
 }  // namespace foothold
 
-#endif  // FOOTHOLD_CORE_COMMON_JSON_TEXT_H_
+#endif  // FOOTHOLD_TEXT_JSON_TEXT_H_
