@@ -37,6 +37,35 @@ v1::MapRecord RecordFromRow(const storage::MapRow& row) {
   return r;
 }
 
+void GeometryToProto(const geometry::Surface& surface, v1::SurfaceGeometry* out) {
+  auto points = [](const std::vector<geometry::Vec2>& vertices, v1::Polyline* line) {
+    for (const geometry::Vec2& v : vertices) {
+      v1::Vec2* p = line->add_points();
+      p->set_x(v.x());
+      p->set_y(v.y());
+    }
+  };
+  for (const geometry::Loop& loop : surface.loops()) {
+    v1::SurfaceLoop* l = out->add_loops();
+    switch (loop.shape) {
+      case geometry::LoopShape::kPolygon:
+        points(loop.vertices, l->mutable_polygon());
+        break;
+      case geometry::LoopShape::kProfile:
+        points(loop.vertices, l->mutable_profile());
+        break;
+      case geometry::LoopShape::kCircle:
+        l->mutable_circle()->mutable_center()->set_x(loop.center.x());
+        l->mutable_circle()->mutable_center()->set_y(loop.center.y());
+        l->mutable_circle()->set_radius(loop.radius);
+        break;
+    }
+    l->set_free_inside(loop.free_inside);
+    l->set_friction(loop.friction);
+    l->set_theta_max_deg(loop.theta_max_deg);
+  }
+}
+
 v1::Surface SurfaceFromRow(const storage::SurfaceRow& row, const geometry::Surface& surface) {
   v1::Surface s;
   s.set_name(row.name);
@@ -45,6 +74,7 @@ v1::Surface SurfaceFromRow(const storage::SurfaceRow& row, const geometry::Surfa
   s.set_num_loops(surface.num_loops());
   s.set_total_length(surface.total_length());
   s.set_created_unix_ms(row.created_ms);
+  GeometryToProto(surface, s.mutable_geometry());
   return s;
 }
 

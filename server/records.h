@@ -10,7 +10,10 @@
 namespace foothold::server {
 
 v1::MapRecord RecordFromRow(const storage::MapRow& row);
+// The record, its geometry from `surface` (the row's JSON, parsed).
 v1::Surface SurfaceFromRow(const storage::SurfaceRow& row, const geometry::Surface& surface);
+// Every loop as the planners see it: clients draw this, they need not parse the JSON.
+void GeometryToProto(const geometry::Surface& surface, v1::SurfaceGeometry* out);
 
 }  // namespace foothold::server
 

@@ -55,18 +55,24 @@ pim::RecoveryQuery CoreQuery(const v1::RecoveryQuery& query,
   return out;
 }
 
-std::string FailureName(pim::Failure f) {
+v1::RecoveryFailure FailureKind(pim::Failure f) {
   switch (f) {
     case pim::Failure::kNone:
-      return "";
+      return v1::RECOVERY_FAILURE_NONE;
     case pim::Failure::kStart:
-      return "start";
+      return v1::RECOVERY_FAILURE_START;
     case pim::Failure::kGoal:
-      return "goal";
+      return v1::RECOVERY_FAILURE_GOAL;
     case pim::Failure::kNoPath:
-      return "no path";
+      return v1::RECOVERY_FAILURE_NO_PATH;
   }
-  return "unknown";
+  return v1::RECOVERY_FAILURE_NONE;
+}
+
+// The deprecated RecoveryPlan.failure, for clients that predate failure_kind.
+std::string LegacyFailureName(pim::Failure f) {
+  static const char* kNames[] = {"", "start", "goal", "no path"};
+  return kNames[static_cast<int>(f)];
 }
 
 void SetSettle(const pim::Settled& settled, const std::vector<std::string>& contact_names,
@@ -94,7 +100,12 @@ v1::PlanResponse ToProto(const pim::RecoveryAnswer& answer, const robot::RobotMo
   v1::PlanResponse response;
   v1::RecoveryPlan* out = response.mutable_recovery();
   out->set_feasible(plan->feasible);
-  out->set_failure(FailureName(plan->failure));
+  out->set_failure_kind(FailureKind(plan->failure));
+  // The deprecated field, still filled for older clients (its accessors are marked deprecated).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  out->set_failure(LegacyFailureName(plan->failure));
+#pragma GCC diagnostic pop
   out->set_reason(plan->reason);
   out->set_contact_changes(plan->contact_changes);
   for (pim::ContactState s : plan->states) out->add_states(pim::StateName(s, contact_names));

@@ -21,7 +21,7 @@ std::string Coord(double v) { return render::Num(v, 3); }
 absl::StatusOr<render::SurfaceShape> FetchSurface(Context& ctx, const std::string& name) {
   absl::StatusOr<v1::Surface> surface = ctx.client->GetSurface(name);
   if (!surface.ok()) return surface.status();
-  absl::StatusOr<render::SurfaceShape> shape = render::ParseSurfaceShape(surface->json());
+  absl::StatusOr<render::SurfaceShape> shape = render::SurfaceShapeFromProto(*surface);
   if (!shape.ok()) {
     return absl::InternalError("surface '" + name + "' from the server cannot be drawn: " +
                                std::string(shape.status().message()));
@@ -120,15 +120,26 @@ absl::Status WriteRecoveryPictures(Context& ctx, const PictureFiles& files, cons
       std::to_string(plan.waypoints_size()) + " waypoints animated");
 }
 
+namespace {
+
+// The scene of a plan from `start` on a K-step map, titled with the start and `motion` ("along
+// (dx, dy)", "at (vx, vy) m/s").
+absl::StatusOr<render::KStepScene> KStepPlanScene(Context& ctx, const std::string& map,
+                                                  Point2 start, const std::string& motion) {
+  absl::StatusOr<v1::MapRecord> record = ctx.client->GetMap(map);
+  if (!record.ok()) return record.status();
+  return KStepSceneOf(ctx, *record,
+                      "map '" + map + "' on " + record->surface() + ": from (" + Coord(start.x) +
+                          ", " + Coord(start.y) + ") " + motion);
+}
+
+}  // namespace
+
 absl::Status WriteKStepPlanPictures(Context& ctx, const PictureFiles& files, const std::string& map,
                                     Point2 start, Point2 direction, const v1::KStepPlan& plan) {
   if (!files.any()) return absl::OkStatus();
-  absl::StatusOr<v1::MapRecord> record = ctx.client->GetMap(map);
-  if (!record.ok()) return record.status();
-  absl::StatusOr<render::KStepScene> scene = KStepSceneOf(
-      ctx, *record,
-      "map '" + map + "' on " + record->surface() + ": from (" + Coord(start.x) + ", " +
-          Coord(start.y) + ") along (" + Coord(direction.x) + ", " + Coord(direction.y) + ")");
+  absl::StatusOr<render::KStepScene> scene = KStepPlanScene(
+      ctx, map, start, "along (" + Coord(direction.x) + ", " + Coord(direction.y) + ")");
   if (!scene.ok()) return scene.status();
   v1::KStepPlan drawn = plan;
   // An infeasible plan carries no points: draw the start and the direction anyway.
@@ -148,12 +159,8 @@ absl::Status WriteGravityPlanPictures(Context& ctx, const PictureFiles& files,
                                       const std::string& map, Point2 start, Point2 velocity,
                                       const v1::KStepGravityPlan& plan) {
   if (!files.any()) return absl::OkStatus();
-  absl::StatusOr<v1::MapRecord> record = ctx.client->GetMap(map);
-  if (!record.ok()) return record.status();
-  absl::StatusOr<render::KStepScene> scene = KStepSceneOf(
-      ctx, *record,
-      "map '" + map + "' on " + record->surface() + ": from (" + Coord(start.x) + ", " +
-          Coord(start.y) + ") at (" + Coord(velocity.x) + ", " + Coord(velocity.y) + ") m/s");
+  absl::StatusOr<render::KStepScene> scene = KStepPlanScene(
+      ctx, map, start, "at (" + Coord(velocity.x) + ", " + Coord(velocity.y) + ") m/s");
   if (!scene.ok()) return scene.status();
   const render::Point s{start.x, start.y}, v{velocity.x, velocity.y};
   const std::string detail = plan.feasible()

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "client/render/recovery_failure.h"
 #include "output.h"
 
 namespace foothold::cli {
@@ -108,7 +109,7 @@ json RecoveryPlanJson(const v1::RecoveryPlan& p) {
          {"peak_ratio", NamedMap(p.peak_ratio(), [](double v) { return json(Clean(v)); })},
          {"torque_limits", NamedMap(p.torque_limits(), [](double v) { return json(v); })}};
   if (!p.feasible()) {
-    j["failure"] = p.failure();
+    j["failure"] = render::RecoveryFailureName(p.failure_kind());
     j["reason"] = p.reason();
   } else {
     j["min_margin"] = Clean(p.min_margin());
@@ -137,7 +138,8 @@ json RecoveryPlanJson(const v1::RecoveryPlan& p) {
 std::string RecoveryPlanText(const v1::RecoveryPlan& p) {
   std::ostringstream out;
   if (!p.feasible()) {
-    out << "infeasible (" << p.failure() << "): " << p.reason() << "\n";
+    out << "infeasible (" << render::RecoveryFailureName(p.failure_kind()) << "): " << p.reason()
+        << "\n";
     return out.str();
   }
   out << "feasible: " << p.contact_changes() << " contact change"

@@ -9,7 +9,6 @@ namespace {
 
 constexpr double kLegendWidth = 230;
 constexpr const char* kPathColour = "#e07b00";
-constexpr const char* kGoalColour = "#2a8f3a";
 constexpr const char* kStartColour = "#1f4e8c";
 // One colour per k (contacts still needed); k past the end shares the last.
 // Neighbouring k must be told apart at a glance, so a categorical palette, not a ramp.
@@ -24,20 +23,13 @@ double PictureHeight(const KStepScene& scene) {
 }
 
 void Goal(XmlWriter& svg, const Viewport& view, const KStepScene& scene) {
-  svg.Empty("circle", {{"class", "goal"},
-                       {"cx", Num(view.X(scene.goal.x))},
-                       {"cy", Num(view.Y(scene.goal.y))},
-                       {"r", Num(view.Length(scene.goal_radius))},
-                       {"fill", kGoalColour},
-                       {"fill-opacity", "0.3"},
-                       {"stroke", kGoalColour},
-                       {"stroke-width", "2"}});
+  DrawGoalDisc(svg, view, scene);
   svg.Leaf("text",
            {{"x", Num(view.X(scene.goal.x))},
             {"y", Num(view.Y(scene.goal.y) + view.Length(scene.goal_radius) + 13)},
             {"font-size", "12"},
             {"text-anchor", "middle"},
-            {"fill", kGoalColour}},
+            {"fill", kKStepGoalColour}},
            "goal");
 }
 
@@ -81,6 +73,17 @@ std::string KLabel(int k, int points) {
 }
 
 }  // namespace
+
+void DrawGoalDisc(XmlWriter& svg, const Viewport& view, const KStepScene& scene) {
+  svg.Empty("circle", {{"class", "goal"},
+                       {"cx", Num(view.X(scene.goal.x))},
+                       {"cy", Num(view.Y(scene.goal.y))},
+                       {"r", Num(view.Length(scene.goal_radius))},
+                       {"fill", kKStepGoalColour},
+                       {"fill-opacity", "0.3"},
+                       {"stroke", kKStepGoalColour},
+                       {"stroke-width", "2"}});
+}
 
 Viewport KStepViewport(const KStepScene& scene, double width, double left, double top) {
   Box world = Bounds(scene.surface);
@@ -151,7 +154,7 @@ std::string KStepPlanSvgElement(const KStepScene& scene, const v1::KStepPlan& pl
                          {"cx", Num(view.X(path.back().x))},
                          {"cy", Num(view.Y(path.back().y))},
                          {"r", "4"},
-                         {"fill", kGoalColour}});
+                         {"fill", kKStepGoalColour}});
   }
   Arrow(svg, view, path[0], direction, 0.6);
   svg.Empty("circle", {{"class", "start"},

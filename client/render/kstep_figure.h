@@ -25,6 +25,10 @@ struct KStepScene {
 Viewport KStepViewport(const KStepScene& scene, double width, double left = 0, double top = 0);
 inline constexpr double kKStepWidth = 800;
 inline constexpr double kKStepHeader = 50;
+inline constexpr const char* kKStepGoalColour = "#2a8f3a";
+
+// The goal disc (class "goal"), shared by the K-step and K-step-gravity pictures.
+void DrawGoalDisc(XmlWriter& svg, const Viewport& view, const KStepScene& scene);
 
 // Per surface point: the fewest contacts still needed after leaving it (its best departure's
 // k; 0: it sees the goal), nullopt when no departure reaches the goal.

@@ -12,7 +12,6 @@ using nlohmann::json;
 
 constexpr int kSamplesPerFlight = 48;
 constexpr const char* kPathColour = "#e07b00";
-constexpr const char* kGoalColour = "#2a8f3a";
 constexpr const char* kStartColour = "#1f4e8c";
 
 double Height(const KStepScene& scene) {
@@ -78,14 +77,7 @@ std::string GravityPlanSvgElement(const KStepScene& scene, const v1::KStepGravit
   svg.Leaf("text", {{"x", "12"}, {"y", "38"}, {"font-size", "11"}, {"fill", "#333333"}},
            Summary(plan));
   DrawSurface(svg, view, scene.surface, 1.0);
-  svg.Empty("circle", {{"class", "goal"},
-                       {"cx", Num(view.X(scene.goal.x))},
-                       {"cy", Num(view.Y(scene.goal.y))},
-                       {"r", Num(view.Length(scene.goal_radius))},
-                       {"fill", kGoalColour},
-                       {"fill-opacity", "0.3"},
-                       {"stroke", kGoalColour},
-                       {"stroke-width", "2"}});
+  DrawGoalDisc(svg, view, scene);
   if (plan.feasible()) {
     for (const v1::BallisticFlight& f : plan.flights()) {
       svg.Empty("polyline",
@@ -101,7 +93,7 @@ std::string GravityPlanSvgElement(const KStepScene& scene, const v1::KStepGravit
                          {"cx", Num(view.X(end.x()))},
                          {"cy", Num(view.Y(end.y()))},
                          {"r", "4"},
-                         {"fill", kGoalColour}});
+                         {"fill", kKStepGoalColour}});
   }
   // The start velocity as a line a tenth of a second long (at least 0.3 m).
   const double speed = std::max(std::hypot(velocity.x, velocity.y), 1e-12);
@@ -146,10 +138,8 @@ namespace {
 constexpr std::string_view kScript = R"(
 const robot = document.getElementById('robot');
 const slider = document.getElementById('slider');
-const play = document.getElementById('play');
 const info = document.getElementById('info');
 const last = PATH.t.length - 1;
-let timer = null;
 function show(i) {
   slider.value = String(i);
   robot.setAttribute('cx', String(PATH.px[i][0]));
@@ -158,15 +148,7 @@ function show(i) {
       ' s, ' + PATH.contacts[i] + ' of ' + PATH.total + ' contacts made' +
       (i === last ? ', in the goal' : '');
 }
-function stop() { clearInterval(timer); timer = null; play.textContent = 'play'; }
-slider.addEventListener('input', () => { stop(); show(Number(slider.value)); });
-play.addEventListener('click', () => {
-  if (timer !== null) { stop(); return; }
-  let i = Number(slider.value);
-  if (i >= last) i = 0;
-  play.textContent = 'pause';
-  timer = setInterval(() => { show(i); if (++i > last) stop(); }, 1000 * PATH.dt);
-});
+playerControls(last, 1000 * PATH.dt);
 show(0);
 )";
 
@@ -211,7 +193,8 @@ std::string GravityPlanHtml(const KStepScene& scene, const v1::KStepGravityPlan&
   const json path = {
       {"px", px}, {"t", t}, {"contacts", contacts}, {"total", plan.contacts()}, {"dt", dt}};
   return HtmlPage(scene.title, body.Finish(),
-                  "const PATH = " + ScriptJson(path) + ";\n" + std::string(kScript));
+                  "const PATH = " + ScriptJson(path) + ";\n" + std::string(kPlayerControlsScript) +
+                      std::string(kScript));
 }
 
 }  // namespace foothold::render

@@ -15,7 +15,6 @@ constexpr int kSteps = 400;
 constexpr std::string_view kPlanScript = R"(
 const robot = document.getElementById('robot');
 const slider = document.getElementById('slider');
-const play = document.getElementById('play');
 const info = document.getElementById('info');
 const legs = [];
 let total = 0;
@@ -26,7 +25,6 @@ for (let i = 0; i + 1 < PATH.px.length; ++i) {
   legs.push({a, b, metres, start: total});
   total += metres;
 }
-let timer = null;
 function show(step) {
   slider.value = String(step);
   const d = total * step / STEPS;
@@ -40,19 +38,10 @@ function show(step) {
   info.textContent = 'flown ' + d.toFixed(2) + ' m of ' + total.toFixed(2) + ' m, ' + contacts +
       ' of ' + PATH.contacts + ' contacts made' + (step === STEPS ? ', in the goal' : '');
 }
-function stop() { clearInterval(timer); timer = null; play.textContent = 'play'; }
-slider.addEventListener('input', () => { stop(); show(Number(slider.value)); });
-play.addEventListener('click', () => {
-  if (timer !== null) { stop(); return; }
-  let step = Number(slider.value);
-  if (step >= STEPS) step = 0;
-  play.textContent = 'pause';
-  timer = setInterval(() => {
-    show(step);
-    if (++step > STEPS) stop();
-  }, 20);
-});
-if (legs.length > 0) show(0);
+if (legs.length > 0) {
+  playerControls(STEPS, 20);
+  show(0);
+}
 )";
 
 constexpr std::string_view kMapScript = R"(
@@ -107,7 +96,7 @@ std::string KStepPlanHtml(const KStepScene& scene, const v1::KStepPlan& plan, Po
   const json path = {{"px", px}, {"world", world}, {"contacts", plan.contacts()}};
   const std::string script = "const STEPS = " + std::to_string(kSteps) +
                              ";\nconst PATH = " + ScriptJson(path) + ";\n" +
-                             std::string(kPlanScript);
+                             std::string(kPlayerControlsScript) + std::string(kPlanScript);
   return HtmlPage(scene.title, body.Finish(), script);
 }
 

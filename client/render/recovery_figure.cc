@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "recovery_failure.h"
 #include "stick_figure.h"
 
 namespace foothold::render {
@@ -81,6 +82,80 @@ std::string RatioLabel(const v1::RecoveryWaypoint& w, const v1::RecoveryPlan& pl
   return "\xcf\x84/limit " + Num(w.torque_ratio(), 2) + (joint.empty() ? "" : " (" + joint + ")");
 }
 
+// The line under the title: what the plan does and which waypoints are drawn, or why none.
+std::string StripSummary(const v1::RecoveryPlan& plan, const std::vector<int>& frames) {
+  if (!plan.feasible()) {
+    return "infeasible (" + RecoveryFailureName(plan.failure_kind()) + "): " + plan.reason();
+  }
+  return std::to_string(plan.contact_changes()) + " contact changes, " +
+         std::to_string(plan.waypoints_size()) + " waypoints; drawn: " +
+         (static_cast<int>(frames.size()) == plan.waypoints_size()
+              ? std::string("all")
+              : "waypoints " + JoinIndices(frames));
+}
+
+// A plan without waypoints: nothing to draw but the ground under the would-be start.
+void DrawGroundOnly(XmlWriter& svg, const RecoveryScene& scene, double panel_height) {
+  svg.Open("svg", {{"x", Num(kMargin)},
+                   {"y", Num(kHeaderHeight)},
+                   {"width", Num(kPanelWidth)},
+                   {"height", Num(panel_height)}});
+  Box around;
+  around.Add(Point{-1, -0.3});
+  around.Add(Point{1, 1.2});
+  Viewport view(around, 0, 0, kPanelWidth, panel_height);
+  DrawSurface(svg, view, scene.ground, 5.0);
+  svg.Close();
+}
+
+// One key frame's panel at (x, y): the robot in waypoint `i` on the ground, one scale for all
+// (`world`), and its labels below (waypoint, contact state, torque ratio).
+void DrawFramePanel(XmlWriter& svg, const RecoveryScene& scene, const v1::RecoveryPlan& plan,
+                    const Box& world, int i, const std::vector<Point>& chain, double x, double y,
+                    double panel_height) {
+  const v1::RecoveryWaypoint& w = plan.waypoints(i);
+  svg.Open("g",
+           {{"class", "frame"}, {"data-waypoint", std::to_string(i)}, {"data-state", w.state()}});
+  // A nested svg clips its content to the panel.
+  svg.Open(
+      "svg",
+      {{"x", Num(x)}, {"y", Num(y)}, {"width", Num(kPanelWidth)}, {"height", Num(panel_height)}});
+  const Viewport view(world, 0, 0, kPanelWidth, panel_height);
+  svg.Empty("rect",
+            {{"width", Num(kPanelWidth)}, {"height", Num(panel_height)}, {"fill", "#f4f7fb"}});
+  DrawSurface(svg, view, scene.ground, world.height() + world.width());
+  DrawStickFigure(svg, view, w, chain, {});
+  svg.Close();
+  svg.Empty("rect", {{"x", Num(x)},
+                     {"y", Num(y)},
+                     {"width", Num(kPanelWidth)},
+                     {"height", Num(panel_height)},
+                     {"fill", "none"},
+                     {"stroke", "#9aa5b1"}});
+  double ty = y + panel_height + 13;
+  svg.Leaf("text",
+           {{"class", "label"},
+            {"x", Num(x + 2)},
+            {"y", Num(ty)},
+            {"font-size", "11"},
+            {"font-weight", "bold"}},
+           "#" + std::to_string(i) +
+               (i == 0 ? " start" : (i + 1 == plan.waypoints_size() ? " end" : "")));
+  for (const std::string& line : WrapState(w.state())) {
+    ty += 12;
+    svg.Leaf("text", {{"class", "state"}, {"x", Num(x + 2)}, {"y", Num(ty)}, {"font-size", "10"}},
+             line);
+  }
+  svg.Leaf("text",
+           {{"class", "ratio"},
+            {"x", Num(x + 2)},
+            {"y", Num(y + panel_height + kLabelHeight - 2)},
+            {"font-size", "10"},
+            {"fill", w.torque_ratio() > 0.999 ? "#b00000" : "#333333"}},
+           RatioLabel(w, plan));
+  svg.Close();
+}
+
 absl::StatusOr<std::string> RecoveryStripSvg(const RecoveryScene& scene,
                                              const v1::RecoveryPlan& plan, int max_frames) {
   const std::vector<int> frames = KeyFrames(plan, max_frames);
@@ -110,83 +185,18 @@ absl::StatusOr<std::string> RecoveryStripSvg(const RecoveryScene& scene,
            "Recovery plan, " + std::to_string(frames.size()) + " of " +
                std::to_string(plan.waypoints_size()) + " waypoints drawn: " + JoinIndices(frames));
   svg.Empty("rect", {{"width", Num(width)}, {"height", Num(height)}, {"fill", "#ffffff"}});
-  std::string summary;
-  if (plan.feasible()) {
-    summary = std::to_string(plan.contact_changes()) + " contact changes, " +
-              std::to_string(plan.waypoints_size()) + " waypoints; drawn: " +
-              (static_cast<int>(frames.size()) == plan.waypoints_size()
-                   ? std::string("all")
-                   : "waypoints " + JoinIndices(frames));
-  } else {
-    summary = "infeasible (" + plan.failure() + "): " + plan.reason();
-  }
   svg.Leaf("text", {{"x", Num(kMargin)}, {"y", "22"}, {"font-size", "15"}, {"font-weight", "bold"}},
            scene.title);
   svg.Leaf("text", {{"x", Num(kMargin)}, {"y", "40"}, {"font-size", "11"}, {"fill", "#333333"}},
-           summary);
+           StripSummary(plan, frames));
   svg.Leaf("text", {{"x", Num(kMargin)}, {"y", "53"}, {"font-size", "10"}, {"fill", "#666666"}},
            "red dots: contacts of the state; one scale for every frame, y up; label: waypoint, "
            "contact state, peak |torque|/limit");
-
-  if (frames.empty()) {
-    // Nothing to draw but the ground under the would-be start.
-    svg.Open("svg", {{"x", Num(kMargin)},
-                     {"y", Num(kHeaderHeight)},
-                     {"width", Num(kPanelWidth)},
-                     {"height", Num(panel_height)}});
-    Box around;
-    around.Add(Point{-1, -0.3});
-    around.Add(Point{1, 1.2});
-    Viewport view(around, 0, 0, kPanelWidth, panel_height);
-    DrawSurface(svg, view, scene.ground, 5.0);
-    svg.Close();
-    return std::string(kXmlDeclaration) + svg.Finish();
-  }
+  if (frames.empty()) DrawGroundOnly(svg, scene, panel_height);
   for (std::size_t f = 0; f < frames.size(); ++f) {
-    const int i = frames[f];
-    const v1::RecoveryWaypoint& w = plan.waypoints(i);
     const double x = kMargin + static_cast<double>(f % columns) * (kPanelWidth + kGap);
     const double y = kHeaderHeight + static_cast<double>(f / columns) * cell_height;
-    svg.Open("g",
-             {{"class", "frame"}, {"data-waypoint", std::to_string(i)}, {"data-state", w.state()}});
-    // A nested svg clips its content to the panel.
-    svg.Open(
-        "svg",
-        {{"x", Num(x)}, {"y", Num(y)}, {"width", Num(kPanelWidth)}, {"height", Num(panel_height)}});
-    const Viewport view(world, 0, 0, kPanelWidth, panel_height);
-    svg.Empty("rect",
-              {{"width", Num(kPanelWidth)}, {"height", Num(panel_height)}, {"fill", "#f4f7fb"}});
-    DrawSurface(svg, view, scene.ground, world.height() + world.width());
-    DrawStickFigure(svg, view, w, chains[f], {});
-    svg.Close();
-    svg.Empty("rect", {{"x", Num(x)},
-                       {"y", Num(y)},
-                       {"width", Num(kPanelWidth)},
-                       {"height", Num(panel_height)},
-                       {"fill", "none"},
-                       {"stroke", "#9aa5b1"}});
-    double ty = y + panel_height + 13;
-    svg.Leaf("text",
-             {{"class", "label"},
-              {"x", Num(x + 2)},
-              {"y", Num(ty)},
-              {"font-size", "11"},
-              {"font-weight", "bold"}},
-             "#" + std::to_string(i) +
-                 (i == 0 ? " start" : (i + 1 == plan.waypoints_size() ? " end" : "")));
-    for (const std::string& line : WrapState(w.state())) {
-      ty += 12;
-      svg.Leaf("text", {{"class", "state"}, {"x", Num(x + 2)}, {"y", Num(ty)}, {"font-size", "10"}},
-               line);
-    }
-    svg.Leaf("text",
-             {{"class", "ratio"},
-              {"x", Num(x + 2)},
-              {"y", Num(y + panel_height + kLabelHeight - 2)},
-              {"font-size", "10"},
-              {"fill", w.torque_ratio() > 0.999 ? "#b00000" : "#333333"}},
-             RatioLabel(w, plan));
-    svg.Close();
+    DrawFramePanel(svg, scene, plan, world, frames[f], chains[f], x, y, panel_height);
   }
   return std::string(kXmlDeclaration) + svg.Finish();
 }

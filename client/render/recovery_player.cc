@@ -5,6 +5,7 @@
 #include <map>
 
 #include "html_page.h"
+#include "recovery_failure.h"
 #include "stick_figure.h"
 
 namespace foothold::render {
@@ -19,11 +20,9 @@ constexpr double kLongestArrow = 0.3;
 constexpr std::string_view kScript = R"(
 const frames = document.querySelectorAll('svg.player g.frame');
 const slider = document.getElementById('slider');
-const play = document.getElementById('play');
 const counter = document.getElementById('counter');
 const info = document.getElementById('info');
 let current = 0;
-let timer = null;
 
 function cell(row, tag, text, cls) {
   const c = document.createElement(tag);
@@ -83,22 +82,7 @@ function show(i) {
   describe(i);
 }
 
-function stop() {
-  clearInterval(timer);
-  timer = null;
-  play.textContent = 'play';
-}
-
-slider.addEventListener('input', () => { stop(); show(Number(slider.value)); });
-play.addEventListener('click', () => {
-  if (timer !== null) { stop(); return; }
-  if (current === frames.length - 1) show(0);
-  play.textContent = 'pause';
-  timer = setInterval(() => {
-    if (current + 1 >= frames.length) { stop(); return; }
-    show(current + 1);
-  }, 40);
-});
+playerControls(frames.length - 1, 40);
 show(0);
 )";
 
@@ -146,66 +130,57 @@ std::vector<v1::RecoveryWaypoint> SimulatedAtWaypoints(const v1::RecoveryPlan& p
   return out;
 }
 
-}  // namespace
-
-absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
-                                               const v1::RecoveryPlan& plan) {
+// Every waypoint's chain of points (the same order as scene.joints).
+absl::StatusOr<std::vector<std::vector<Point>>> Chains(
+    const std::vector<v1::RecoveryWaypoint>& waypoints, const RecoveryScene& scene) {
   std::vector<std::vector<Point>> chains;
-  for (int i = 0; i < plan.waypoints_size(); ++i) {
-    absl::StatusOr<std::vector<Point>> chain = ChainPoints(plan.waypoints(i), i, scene.joints);
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    absl::StatusOr<std::vector<Point>> chain =
+        ChainPoints(waypoints[i], static_cast<int>(i), scene.joints);
     if (!chain.ok()) return chain.status();
     chains.push_back(std::move(*chain));
   }
-  const std::vector<v1::RecoveryWaypoint> simulated = SimulatedAtWaypoints(plan);
-  std::vector<std::vector<Point>> simulated_chains;
-  Box world = PlanBounds(plan);
-  for (std::size_t i = 0; i < simulated.size(); ++i) {
-    absl::StatusOr<std::vector<Point>> chain =
-        ChainPoints(simulated[i], static_cast<int>(i), scene.joints);
-    if (!chain.ok()) return chain.status();
-    simulated_chains.push_back(std::move(*chain));
-    Box b = WaypointBounds(simulated[i]).Padded(0.1);
-    world.Add(b);
-  }
-  const double height = std::clamp(kWidth * world.height() / world.width(), 260.0, 520.0);
-  const Viewport view(world, 0, 0, kWidth, height);
-  const double largest = LargestForce(plan);
-  StickStyle style{
-      .line_px = 4, .contact_px = 5, .force_scale = largest > 0 ? kLongestArrow / largest : 0};
+  return chains;
+}
 
-  XmlWriter body;
-  body.Leaf("h1", {}, scene.title);
-  std::string summary = plan.feasible()
-                            ? std::to_string(plan.contact_changes()) + " contact changes, " +
-                                  std::to_string(plan.waypoints_size()) +
-                                  " waypoints, every one animated. Red: " +
-                                  "contacts of the state; green arrows: contact forces (longest " +
-                                  Num(largest, 0) + " N)."
-                            : "infeasible (" + plan.failure() + "): " + plan.reason();
-  body.Leaf("p", {{"class", "summary"}}, summary);
-  if (!simulated.empty()) {
-    body.Leaf("p", {{"class", "simulation"}},
-              "Orange: the robot replayed in MuJoCo when the replay reached the waypoint: " +
-                  plan.simulation().summary());
+std::string PlayerSummary(const v1::RecoveryPlan& plan, double largest_force) {
+  if (!plan.feasible()) {
+    return "infeasible (" + RecoveryFailureName(plan.failure_kind()) + "): " + plan.reason();
   }
-  if (!plan.feasible() || plan.waypoints_size() == 0) {
-    return HtmlPage(scene.title, body.Finish(), "");
-  }
+  return std::to_string(plan.contact_changes()) + " contact changes, " +
+         std::to_string(plan.waypoints_size()) + " waypoints, every one animated. Red: " +
+         "contacts of the state; green arrows: contact forces (longest " + Num(largest_force, 0) +
+         " N).";
+}
+
+void DrawControls(XmlWriter& body, int waypoints) {
   body.Open("div", {{"class", "controls"}});
   body.Leaf("button", {{"id", "play"}, {"type", "button"}}, "play");
   body.Empty("input", {{"id", "slider"},
                        {"type", "range"},
                        {"min", "0"},
-                       {"max", std::to_string(plan.waypoints_size() - 1)},
+                       {"max", std::to_string(waypoints - 1)},
                        {"step", "1"},
                        {"value", "0"}});
   body.Leaf("span", {{"id", "counter"}}, "waypoint 0");
   body.Close();
+}
 
-  XmlWriter svg;
-  Attrs root = SvgRootAttrs(kWidth, height);
-  root.push_back({"class", "player picture"});
-  svg.Open("svg", root);
+// One group per pose, all but the first hidden (the script shows one at a time).
+void DrawFrames(XmlWriter& svg, const Viewport& view, const char* cls,
+                const std::vector<v1::RecoveryWaypoint>& poses,
+                const std::vector<std::vector<Point>>& chains, const StickStyle& style) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    Attrs frame = {{"class", cls}, {"data-waypoint", std::to_string(i)}};
+    if (std::string_view(cls) == "frame") frame.push_back({"data-state", poses[i].state()});
+    if (i > 0) frame.push_back({"display", "none"});
+    svg.Open("g", frame);
+    DrawStickFigure(svg, view, poses[i], chains[i], style);
+    svg.Close();
+  }
+}
+
+void DrawForceArrowHead(XmlWriter& svg) {
   svg.Open("defs");
   svg.Open("marker", {{"id", "force-head"},
                       {"markerWidth", "8"},
@@ -217,39 +192,67 @@ absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
   svg.Empty("path", {{"d", "M0,0 L6,3 L0,6 z"}, {"fill", "#2a8f3a"}});
   svg.Close();
   svg.Close();
-  svg.Empty("rect", {{"width", Num(kWidth)}, {"height", Num(height)}, {"fill", "#f4f7fb"}});
-  DrawSurface(svg, view, scene.ground, world.height() + world.width());
-  for (int i = 0; i < plan.waypoints_size(); ++i) {
-    Attrs frame = {{"class", "frame"},
-                   {"data-waypoint", std::to_string(i)},
-                   {"data-state", plan.waypoints(i).state()}};
-    if (i > 0) frame.push_back({"display", "none"});
-    svg.Open("g", frame);
-    DrawStickFigure(svg, view, plan.waypoints(i), chains[i], style);
-    svg.Close();
-  }
-  StickStyle replayed = style;
-  replayed.colour = "#e07b00";
-  replayed.line_px = 2.5;
-  for (std::size_t i = 0; i < simulated.size(); ++i) {
-    Attrs frame = {{"class", "simframe"}, {"data-waypoint", std::to_string(i)}};
-    if (i > 0) frame.push_back({"display", "none"});
-    svg.Open("g", frame);
-    DrawStickFigure(svg, view, simulated[i], simulated_chains[i], replayed);
-    svg.Close();
-  }
-  body.Raw(svg.Finish());
-  body.Leaf("div", {{"id", "info"}, {"class", "info"}}, "");
+}
 
+// What the script shows beside a waypoint: its torques against the limits, its forces.
+std::string PlanScript(const RecoveryScene& scene, const v1::RecoveryPlan& plan) {
   json data;
   data["joints"] = scene.joints;
   data["limits"] = json::object();
   for (const auto& [joint, limit] : plan.torque_limits()) data["limits"][joint] = limit;
   data["waypoints"] = json::array();
-  for (const v1::RecoveryWaypoint& w : plan.waypoints())
+  for (const v1::RecoveryWaypoint& w : plan.waypoints()) {
     data["waypoints"].push_back(WaypointData(w, plan));
-  const std::string script = "const PLAN = " + ScriptJson(data) + ";\n" + std::string(kScript);
-  return HtmlPage(scene.title, body.Finish(), script);
+  }
+  return "const PLAN = " + ScriptJson(data) + ";\n" + std::string(kPlayerControlsScript) +
+         std::string(kScript);
+}
+
+}  // namespace
+
+absl::StatusOr<std::string> RecoveryPlayerHtml(const RecoveryScene& scene,
+                                               const v1::RecoveryPlan& plan) {
+  const std::vector<v1::RecoveryWaypoint> planned(plan.waypoints().begin(), plan.waypoints().end());
+  absl::StatusOr<std::vector<std::vector<Point>>> chains = Chains(planned, scene);
+  if (!chains.ok()) return chains.status();
+  const std::vector<v1::RecoveryWaypoint> simulated = SimulatedAtWaypoints(plan);
+  absl::StatusOr<std::vector<std::vector<Point>>> simulated_chains = Chains(simulated, scene);
+  if (!simulated_chains.ok()) return simulated_chains.status();
+  Box world = PlanBounds(plan);
+  for (const v1::RecoveryWaypoint& w : simulated) world.Add(WaypointBounds(w).Padded(0.1));
+  const double height = std::clamp(kWidth * world.height() / world.width(), 260.0, 520.0);
+  const Viewport view(world, 0, 0, kWidth, height);
+  const double largest = LargestForce(plan);
+  StickStyle style{
+      .line_px = 4, .contact_px = 5, .force_scale = largest > 0 ? kLongestArrow / largest : 0};
+
+  XmlWriter body;
+  body.Leaf("h1", {}, scene.title);
+  body.Leaf("p", {{"class", "summary"}}, PlayerSummary(plan, largest));
+  if (!simulated.empty()) {
+    body.Leaf("p", {{"class", "simulation"}},
+              "Orange: the robot replayed in MuJoCo when the replay reached the waypoint: " +
+                  plan.simulation().summary());
+  }
+  if (!plan.feasible() || plan.waypoints_size() == 0) {
+    return HtmlPage(scene.title, body.Finish(), "");
+  }
+  DrawControls(body, plan.waypoints_size());
+  XmlWriter svg;
+  Attrs root = SvgRootAttrs(kWidth, height);
+  root.push_back({"class", "player picture"});
+  svg.Open("svg", root);
+  DrawForceArrowHead(svg);
+  svg.Empty("rect", {{"width", Num(kWidth)}, {"height", Num(height)}, {"fill", "#f4f7fb"}});
+  DrawSurface(svg, view, scene.ground, world.height() + world.width());
+  DrawFrames(svg, view, "frame", planned, *chains, style);
+  StickStyle replayed = style;
+  replayed.colour = "#e07b00";
+  replayed.line_px = 2.5;
+  DrawFrames(svg, view, "simframe", simulated, *simulated_chains, replayed);
+  body.Raw(svg.Finish());
+  body.Leaf("div", {{"id", "info"}, {"class", "info"}}, "");
+  return HtmlPage(scene.title, body.Finish(), PlanScript(scene, plan));
 }
 
 }  // namespace foothold::render

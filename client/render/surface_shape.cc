@@ -1,69 +1,55 @@
 #include "surface_shape.h"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
+
+#include "text/quote.h"
 
 namespace foothold::render {
 namespace {
-
-using nlohmann::json;
 
 constexpr const char* kSolidFill = "#b9b4a8";
 constexpr const char* kFreeFill = "#fbfaf6";
 constexpr const char* kLineColour = "#3b3a36";
 
-absl::StatusOr<Point> ParsePoint(const json& v, const std::string& where) {
-  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-    return absl::InvalidArgumentError(where + " must be a point [x, y]");
-  }
-  return Point{v[0].get<double>(), v[1].get<double>()};
+std::vector<Point> Points(const v1::Polyline& line) {
+  std::vector<Point> points;
+  for (const v1::Vec2& p : line.points()) points.push_back({p.x(), p.y()});
+  return points;
 }
 
-absl::StatusOr<std::vector<Point>> ParsePoints(const json& v, const std::string& where,
-                                               std::size_t min) {
-  if (!v.is_array() || v.size() < min) {
-    return absl::InvalidArgumentError(where + " must be a list of at least " + std::to_string(min) +
-                                      " points");
-  }
-  std::vector<Point> pts;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    absl::StatusOr<Point> p = ParsePoint(v[i], where + "[" + std::to_string(i) + "]");
-    if (!p.ok()) return p.status();
-    pts.push_back(*p);
-  }
-  return pts;
-}
-
-absl::StatusOr<SurfaceLoop> ParseLoop(const json& v, const std::string& where) {
-  if (!v.is_object()) return absl::InvalidArgumentError(where + " must be an object");
-  SurfaceLoop loop;
-  const std::string free =
-      v.contains("free") && v["free"].is_string() ? v["free"].get<std::string>() : "inside";
-  loop.free_inside = free != "outside";
-  if (v.contains("profile")) {
-    loop.kind = SurfaceLoop::Kind::kProfile;
-    absl::StatusOr<std::vector<Point>> pts = ParsePoints(v["profile"], where + ".profile", 2);
-    if (!pts.ok()) return pts.status();
-    loop.points = std::move(*pts);
-  } else if (v.contains("polygon")) {
-    loop.kind = SurfaceLoop::Kind::kPolygon;
-    absl::StatusOr<std::vector<Point>> pts = ParsePoints(v["polygon"], where + ".polygon", 3);
-    if (!pts.ok()) return pts.status();
-    loop.points = std::move(*pts);
-  } else if (v.contains("circle") && v["circle"].is_object()) {
-    loop.kind = SurfaceLoop::Kind::kCircle;
-    const json& c = v["circle"];
-    absl::StatusOr<Point> centre = ParsePoint(c.value("center", json()), where + ".circle.center");
-    if (!centre.ok()) return centre.status();
-    if (!c.contains("radius") || !c["radius"].is_number() || !(c["radius"].get<double>() > 0)) {
-      return absl::InvalidArgumentError(where + ".circle.radius must be a positive number");
-    }
-    loop.center = *centre;
-    loop.radius = c["radius"].get<double>();
-  } else {
-    return absl::InvalidArgumentError(where + " has no polygon, circle or profile");
+// A polygon or profile: at least `min` points.
+absl::StatusOr<SurfaceLoop> LineLoop(SurfaceLoop loop, const v1::Polyline& line, std::size_t min,
+                                     const std::string& where) {
+  loop.points = Points(line);
+  if (loop.points.size() < min) {
+    return absl::InvalidArgumentError(where + " has fewer than " + std::to_string(min) + " points");
   }
   return loop;
+}
+
+// The loop, or InvalidArgument naming it (`where`) when it cannot be drawn.
+absl::StatusOr<SurfaceLoop> LoopFromProto(const v1::SurfaceLoop& l, const std::string& where) {
+  SurfaceLoop loop;
+  loop.free_inside = l.free_inside();
+  switch (l.shape_case()) {
+    case v1::SurfaceLoop::kPolygon:
+      loop.kind = SurfaceLoop::Kind::kPolygon;
+      return LineLoop(loop, l.polygon(), 3, where + ".polygon");
+    case v1::SurfaceLoop::kProfile:
+      loop.kind = SurfaceLoop::Kind::kProfile;
+      return LineLoop(loop, l.profile(), 2, where + ".profile");
+    case v1::SurfaceLoop::kCircle:
+      loop.kind = SurfaceLoop::Kind::kCircle;
+      loop.center = {l.circle().center().x(), l.circle().center().y()};
+      loop.radius = l.circle().radius();
+      if (!(loop.radius > 0)) {
+        return absl::InvalidArgumentError(where + ".circle.radius must be positive");
+      }
+      return loop;
+    case v1::SurfaceLoop::SHAPE_NOT_SET:
+      break;
+  }
+  return absl::InvalidArgumentError(where + " has no polygon, circle or profile");
 }
 
 // Unit normal to the right of the direction a -> b (a profile's solid side).
@@ -83,19 +69,16 @@ bool SurfaceShape::HasProfile() const {
   return false;
 }
 
-absl::StatusOr<SurfaceShape> ParseSurfaceShape(std::string_view text) {
-  const json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded() || !doc.is_object()) {
-    return absl::InvalidArgumentError("surface document is not a JSON object");
-  }
-  if (!doc.contains("loops") || !doc["loops"].is_array() || doc["loops"].empty()) {
-    return absl::InvalidArgumentError("surface document has no loops");
+absl::StatusOr<SurfaceShape> SurfaceShapeFromProto(const v1::Surface& surface) {
+  if (surface.geometry().loops().empty()) {
+    return absl::InvalidArgumentError("surface " + QuoteText(surface.name()) +
+                                      " came without its geometry (from an older footholdd?)");
   }
   SurfaceShape shape;
-  if (doc.contains("name") && doc["name"].is_string()) shape.name = doc["name"];
-  for (std::size_t i = 0; i < doc["loops"].size(); ++i) {
+  shape.name = surface.name();
+  for (int i = 0; i < surface.geometry().loops_size(); ++i) {
     absl::StatusOr<SurfaceLoop> loop =
-        ParseLoop(doc["loops"][i], "loops[" + std::to_string(i) + "]");
+        LoopFromProto(surface.geometry().loops(i), "geometry.loops[" + std::to_string(i) + "]");
     if (!loop.ok()) return loop.status();
     shape.loops.push_back(std::move(*loop));
   }

@@ -1,6 +1,6 @@
-// A registered surface as the client draws it, read from its JSON (the registry's canonical
-// document, core/geometry/surface_json.h format) without the core geometry library: polygons,
-// circles (each with its free side) and open ground profiles (free space on the left).
+// A registered surface as the client draws it, read from the geometry the server sends with it
+// (v1::SurfaceGeometry; the client parses no surface JSON): polygons, circles (each with its
+// free side) and open ground profiles (free space on the left).
 #ifndef FOOTHOLD_CLIENT_RENDER_SURFACE_SHAPE_H_
 #define FOOTHOLD_CLIENT_RENDER_SURFACE_SHAPE_H_
 
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "foothold/v1/registry.pb.h"
 #include "svg.h"
 
 namespace foothold::render {
@@ -28,8 +29,9 @@ struct SurfaceShape {
   bool HasProfile() const;
 };
 
-// InvalidArgument naming the loop when the document is not a surface.
-absl::StatusOr<SurfaceShape> ParseSurfaceShape(std::string_view json);
+// InvalidArgument naming the loop ("geometry.loops[1].circle.radius ...") when one cannot be
+// drawn, or naming the surface when it came without geometry.
+absl::StatusOr<SurfaceShape> SurfaceShapeFromProto(const v1::Surface& surface);
 
 // The box around every loop (circles whole, profiles by their vertices).
 Box Bounds(const SurfaceShape& s);

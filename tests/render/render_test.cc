@@ -65,9 +65,39 @@ v1::RecoveryPlan SittingUp(int n) {
   return plan;
 }
 
+// A surface as footholdd sends it (v1::Surface.geometry).
+void AddPoints(v1::Polyline* line, std::initializer_list<std::pair<double, double>> points) {
+  for (auto [x, y] : points) {
+    v1::Vec2* p = line->add_points();
+    p->set_x(x);
+    p->set_y(y);
+  }
+}
+
+v1::SurfaceLoop* AddCircle(v1::Surface& s, double x, double y, double r) {
+  v1::SurfaceLoop* loop = s.mutable_geometry()->add_loops();
+  loop->mutable_circle()->mutable_center()->set_x(x);
+  loop->mutable_circle()->mutable_center()->set_y(y);
+  loop->mutable_circle()->set_radius(r);
+  return loop;
+}
+
+// A 10 x 5 room with a round obstacle of radius 1.5 in its middle.
+v1::Surface RoomSurface(const std::string& name) {
+  v1::Surface s;
+  s.set_name(name);
+  v1::SurfaceLoop* room = s.mutable_geometry()->add_loops();
+  AddPoints(room->mutable_polygon(), {{0, 0}, {10, 0}, {10, 5}, {0, 5}});
+  room->set_free_inside(true);
+  AddCircle(s, 5, 2.5, 1.5)->set_free_inside(false);
+  return s;
+}
+
 RecoveryScene Flat() {
-  absl::StatusOr<SurfaceShape> ground =
-      ParseSurfaceShape(R"({"name": "fl<a>t", "loops": [{"profile": [[-10, 0], [10, 0]]}]})");
+  v1::Surface flat;
+  flat.set_name("fl<a>t");
+  AddPoints(flat.mutable_geometry()->add_loops()->mutable_profile(), {{-10, 0}, {10, 0}});
+  absl::StatusOr<SurfaceShape> ground = SurfaceShapeFromProto(flat);
   EXPECT_TRUE(ground.ok()) << ground.status();
   return {"sitting <up> & \"down\"", *ground, {kNastyJoint}};
 }
@@ -103,20 +133,31 @@ TEST(SvgWriter, NumbersAndTheYAxis) {
   EXPECT_DOUBLE_EQ(view.Y(0), 150);  // y up: higher world y, smaller pixel y
 }
 
-TEST(SurfaceShape, ParsesTheRegistryFormatAndNamesBadLoops) {
-  absl::StatusOr<SurfaceShape> room = ParseSurfaceShape(
-      R"({"name": "thesis-room", "loops": [{"polygon": [[0,0],[10,0],[10,5],[0,5]], "free": "inside"},
-          {"circle": {"center": [5,2.5], "radius": 1.5}, "free": "outside"}]})");
+TEST(SurfaceShape, ReadsTheWireGeometryAndNamesBadLoops) {
+  absl::StatusOr<SurfaceShape> room = SurfaceShapeFromProto(RoomSurface("thesis-room"));
   ASSERT_TRUE(room.ok()) << room.status();
   ASSERT_EQ(room->loops.size(), 2u);
+  EXPECT_EQ(room->loops[0].kind, SurfaceLoop::Kind::kPolygon);
+  EXPECT_TRUE(room->loops[0].free_inside);
   EXPECT_EQ(room->loops[1].kind, SurfaceLoop::Kind::kCircle);
   EXPECT_FALSE(room->loops[1].free_inside);
   EXPECT_EQ(Bounds(*room).xmax, 10);
-  absl::StatusOr<SurfaceShape> bad = ParseSurfaceShape(
-      R"({"loops": [{"profile": [[0,0],[1,0]]}, {"circle": {"center": [0,0], "radius": -1}}]})");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_THAT(bad.status().message(), HasSubstr("loops[1].circle.radius"));
-  EXPECT_FALSE(ParseSurfaceShape("not json").ok());
+  v1::Surface bad;
+  AddPoints(bad.mutable_geometry()->add_loops()->mutable_profile(), {{0, 0}, {1, 0}});
+  AddCircle(bad, 0, 0, -1);
+  absl::StatusOr<SurfaceShape> refused = SurfaceShapeFromProto(bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_THAT(refused.status().message(), HasSubstr("loops[1].circle.radius"));
+  v1::Surface one_point;
+  AddPoints(one_point.mutable_geometry()->add_loops()->mutable_polygon(), {{0, 0}, {1, 0}});
+  EXPECT_THAT(SurfaceShapeFromProto(one_point).status().message(), HasSubstr("loops[0].polygon"));
+  bad.mutable_geometry()->add_loops();  // no shape
+  EXPECT_FALSE(SurfaceShapeFromProto(bad).ok());
+  // A surface from a footholdd that sends only the JSON: refused, not drawn empty.
+  v1::Surface old;
+  old.set_name("old");
+  old.set_json(R"({"name": "old", "loops": [{"profile": [[0,0],[1,0]]}]})");
+  EXPECT_THAT(SurfaceShapeFromProto(old).status().message(), HasSubstr("without its geometry"));
 }
 
 TEST(KeyFrames, KeepEveryContactChangeAndFillTheGaps) {
@@ -195,9 +236,7 @@ TEST(ScriptJson, EscapesMarkupCharacters) {
 }
 
 KStepScene Room() {
-  absl::StatusOr<SurfaceShape> room = ParseSurfaceShape(
-      R"({"name": "room", "loops": [{"polygon": [[0,0],[10,0],[10,5],[0,5]], "free": "inside"},
-          {"circle": {"center": [5,2.5], "radius": 1.5}, "free": "outside"}]})");
+  absl::StatusOr<SurfaceShape> room = SurfaceShapeFromProto(RoomSurface("room"));
   EXPECT_TRUE(room.ok());
   return {"room & <obstacle>", *room, {8.5, 1}, 0.5};
 }

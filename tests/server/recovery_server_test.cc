@@ -8,6 +8,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -135,6 +136,25 @@ TEST_F(RecoveryServerTest, MaskedReplansOverRpc) {
     }
   }
   EXPECT_EQ(feasible, n);
+  // Too weak an elbow: an answer that says why, as an enum for programs and a sentence for
+  // people; the deprecated word stays filled for older clients.
+  v1::PlanRequest weak;
+  weak.set_map("getup");
+  weak.mutable_recovery()->set_start_named("prone");
+  (*weak.mutable_recovery()->mutable_torque_limits())["elbow"] = 0.5;
+  absl::StatusOr<v1::PlanResponse> too_weak = c->Plan(weak);
+  ASSERT_TRUE(too_weak.ok()) << too_weak.status();
+  EXPECT_FALSE(too_weak->recovery().feasible());
+  EXPECT_NE(too_weak->recovery().failure_kind(), v1::RECOVERY_FAILURE_NONE);
+  EXPECT_FALSE(too_weak->recovery().reason().empty());
+  const std::map<v1::RecoveryFailure, std::string> words = {
+      {v1::RECOVERY_FAILURE_START, "start"},
+      {v1::RECOVERY_FAILURE_GOAL, "goal"},
+      {v1::RECOVERY_FAILURE_NO_PATH, "no path"}};
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  EXPECT_EQ(too_weak->recovery().failure(), words.at(too_weak->recovery().failure_kind()));
+#pragma GCC diagnostic pop
   std::sort(ms.begin(), ms.end());
   const double median = ms[n / 2], p99 = ms[(n * 99) / 100];
   std::cout << "masked replan over RPC (prone, elbow 11..100 Nm, " << n << " plans): median "

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -227,6 +228,37 @@ TEST_F(ServerTest, BuildWhileEightClientsKeepPlanning) {
   EXPECT_EQ(second->map().state(), v1::MAP_STATE_READY);
   EXPECT_EQ(errors.load(), 0);
   EXPECT_GT(during_build, 100) << "plans answered while the build ran";
+}
+
+// A surface reaches clients as geometry (its loops as the planners see them), not only as JSON.
+TEST_F(ServerTest, SurfacesCarryTheirGeometry) {
+  Daemon d(db_, dir_.path().string());
+  auto c = Connect(d);
+  AddRoom(*c);
+  absl::StatusOr<v1::Surface> room = c->GetSurface("thesis-room");
+  ASSERT_TRUE(room.ok()) << room.status();
+  ASSERT_EQ(room->geometry().loops_size(), 2);
+  EXPECT_EQ(room->num_loops(), 2);
+  const v1::SurfaceLoop& walls = room->geometry().loops(0);
+  ASSERT_TRUE(walls.has_polygon());
+  EXPECT_EQ(walls.polygon().points_size(), 4);
+  EXPECT_TRUE(walls.free_inside());
+  EXPECT_DOUBLE_EQ(walls.friction(), 0.6);
+  EXPECT_DOUBLE_EQ(walls.theta_max_deg(), 15);
+  double xmax = 0;
+  for (const v1::Vec2& p : walls.polygon().points()) xmax = std::max(xmax, p.x());
+  EXPECT_DOUBLE_EQ(xmax, 10);
+  const v1::SurfaceLoop& pillar = room->geometry().loops(1);
+  ASSERT_TRUE(pillar.has_circle());
+  EXPECT_DOUBLE_EQ(pillar.circle().center().x(), 5);
+  EXPECT_DOUBLE_EQ(pillar.circle().center().y(), 2.5);
+  EXPECT_DOUBLE_EQ(pillar.circle().radius(), 1.5);
+  EXPECT_FALSE(pillar.free_inside());
+  absl::StatusOr<std::vector<v1::Surface>> all = c->ListSurfaces();
+  ASSERT_TRUE(all.ok()) << all.status();
+  for (const v1::Surface& s : *all) {
+    EXPECT_EQ(s.geometry().loops_size(), s.num_loops()) << s.name();
+  }
 }
 
 TEST_F(ServerTest, BadSurfaceInputs) {
