@@ -5,18 +5,11 @@
 #include "server/map_kinds.h"
 #include "server/rpc_log.h"
 #include "server/status.h"
+#include "server/unary_rpc.h"
 #include "server/validate.h"
 
 namespace foothold::server {
 namespace {
-
-grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* ctx, std::string_view rpc,
-                                const absl::Status& status) {
-  LogRpcError(rpc, status);
-  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
-  reactor->Finish(ToGrpc(status));
-  return reactor;
-}
 
 // A write reactor that only reports an error.
 class ErrorWriter final : public grpc::ServerWriteReactor<v1::BuildMapEvent> {
@@ -67,103 +60,77 @@ grpc::ServerWriteReactor<v1::BuildMapEvent>* MapsService::WatchMap(grpc::Callbac
 
 grpc::ServerUnaryReactor* MapsService::GetMap(grpc::CallbackServerContext* ctx,
                                               const v1::MapRef* request, v1::MapRecord* response) {
-  return CatchAll(
-      "GetMap",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "GetMap", RpcGate::ClosedStatus());
-        absl::Status name = ValidateName("name", request->name());
-        if (!name.ok()) return Reply(ctx, "GetMap", name);
-        absl::StatusOr<v1::MapRecord> record = maps_.Get(request->name());
-        if (!record.ok()) return Reply(ctx, "GetMap", record.status());
-        *response = *std::move(record);
-        return Reply(ctx, "GetMap", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "GetMap", error); });
+  return ServeUnary(ctx, "GetMap", gate_, [&]() -> absl::Status {
+    absl::Status name = ValidateName("name", request->name());
+    if (!name.ok()) return name;
+    absl::StatusOr<v1::MapRecord> record = maps_.Get(request->name());
+    if (!record.ok()) return record.status();
+    *response = *std::move(record);
+    return absl::OkStatus();
+  });
 }
 
 grpc::ServerUnaryReactor* MapsService::ListMaps(grpc::CallbackServerContext* ctx,
                                                 const v1::ListMapsRequest*,
                                                 v1::ListMapsResponse* response) {
-  return CatchAll(
-      "ListMaps",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "ListMaps", RpcGate::ClosedStatus());
-        absl::StatusOr<std::vector<v1::MapRecord>> records = maps_.List();
-        if (!records.ok()) return Reply(ctx, "ListMaps", records.status());
-        for (v1::MapRecord& r : *records) *response->add_maps() = std::move(r);
-        return Reply(ctx, "ListMaps", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "ListMaps", error); });
+  return ServeUnary(ctx, "ListMaps", gate_, [&]() -> absl::Status {
+    absl::StatusOr<std::vector<v1::MapRecord>> records = maps_.List();
+    if (!records.ok()) return records.status();
+    for (v1::MapRecord& r : *records) *response->add_maps() = std::move(r);
+    return absl::OkStatus();
+  });
 }
 
 grpc::ServerUnaryReactor* MapsService::ExportMap(grpc::CallbackServerContext* ctx,
                                                  const v1::MapRef* request,
                                                  v1::ExportMapResponse* response) {
-  return CatchAll(
-      "ExportMap",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "ExportMap", RpcGate::ClosedStatus());
-        absl::Status name = ValidateName("name", request->name());
-        if (!name.ok()) return Reply(ctx, "ExportMap", name);
-        absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request->name());
-        if (!map.ok()) return Reply(ctx, "ExportMap", map.status());
-        absl::StatusOr<v1::MapRecord> record = maps_.Get(request->name());
-        if (!record.ok()) return Reply(ctx, "ExportMap", record.status());
-        *response->mutable_map() = *std::move(record);
-        Export((*map)->map, response);
-        // The parameters exactly as given (the map itself keeps theta in radians).
-        if (response->has_kstep() && response->map().spec().has_kstep()) {
-          *response->mutable_kstep()->mutable_params() = response->map().spec().kstep();
-        }
-        if (response->has_kstep_gravity() && response->map().spec().has_kstep_gravity()) {
-          *response->mutable_kstep_gravity()->mutable_params() =
-              response->map().spec().kstep_gravity();
-        }
-        return Reply(ctx, "ExportMap", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "ExportMap", error); });
+  return ServeUnary(ctx, "ExportMap", gate_, [&]() -> absl::Status {
+    absl::Status name = ValidateName("name", request->name());
+    if (!name.ok()) return name;
+    absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request->name());
+    if (!map.ok()) return map.status();
+    absl::StatusOr<v1::MapRecord> record = maps_.Get(request->name());
+    if (!record.ok()) return record.status();
+    *response->mutable_map() = *std::move(record);
+    Export((*map)->map, response);
+    // The parameters exactly as given (the map itself keeps theta in radians).
+    if (response->has_kstep() && response->map().spec().has_kstep()) {
+      *response->mutable_kstep()->mutable_params() = response->map().spec().kstep();
+    }
+    if (response->has_kstep_gravity() && response->map().spec().has_kstep_gravity()) {
+      *response->mutable_kstep_gravity()->mutable_params() = response->map().spec().kstep_gravity();
+    }
+    return absl::OkStatus();
+  });
 }
 
 grpc::ServerUnaryReactor* MapsService::DeleteMap(grpc::CallbackServerContext* ctx,
                                                  const v1::MapRef* request,
                                                  v1::DeleteMapResponse*) {
-  return CatchAll(
-      "DeleteMap",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "DeleteMap", RpcGate::ClosedStatus());
-        if (absl::Status auth = auth_.Check(*ctx, "DeleteMap"); !auth.ok()) {
-          return Reply(ctx, "DeleteMap", auth);
-        }
-        absl::Status name = ValidateName("name", request->name());
-        if (!name.ok()) return Reply(ctx, "DeleteMap", name);
-        return Reply(ctx, "DeleteMap", maps_.Delete(request->name()));
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "DeleteMap", error); });
+  return ServeUnary(ctx, "DeleteMap", gate_, [&]() -> absl::Status {
+    if (absl::Status auth = auth_.Check(*ctx, "DeleteMap"); !auth.ok()) {
+      return auth;
+    }
+    absl::Status name = ValidateName("name", request->name());
+    if (!name.ok()) return name;
+    return maps_.Delete(request->name());
+  });
 }
 
 grpc::ServerUnaryReactor* MapsService::CancelBuild(grpc::CallbackServerContext* ctx,
                                                    const v1::MapRef* request,
                                                    v1::MapRecord* response) {
-  return CatchAll(
-      "CancelBuild",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "CancelBuild", RpcGate::ClosedStatus());
-        if (absl::Status auth = auth_.Check(*ctx, "CancelBuild"); !auth.ok()) {
-          return Reply(ctx, "CancelBuild", auth);
-        }
-        absl::Status name = ValidateName("name", request->name());
-        if (!name.ok()) return Reply(ctx, "CancelBuild", name);
-        absl::StatusOr<v1::MapRecord> record = maps_.Cancel(request->name());
-        if (!record.ok()) return Reply(ctx, "CancelBuild", record.status());
-        *response = *std::move(record);
-        return Reply(ctx, "CancelBuild", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "CancelBuild", error); });
+  return ServeUnary(ctx, "CancelBuild", gate_, [&]() -> absl::Status {
+    if (absl::Status auth = auth_.Check(*ctx, "CancelBuild"); !auth.ok()) {
+      return auth;
+    }
+    absl::Status name = ValidateName("name", request->name());
+    if (!name.ok()) return name;
+    absl::StatusOr<v1::MapRecord> record = maps_.Cancel(request->name());
+    if (!record.ok()) return record.status();
+    *response = *std::move(record);
+    return absl::OkStatus();
+  });
 }
 
 }  // namespace foothold::server

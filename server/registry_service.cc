@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "core/common/quote.h"
 #include "core/geometry/surface_json.h"
 #include "core/pim/abilities.h"
 #include "core/statics/margin.h"
@@ -12,17 +11,18 @@
 #include "server/robots.h"
 #include "server/rpc_log.h"
 #include "server/status.h"
+#include "server/unary_rpc.h"
 #include "server/validate.h"
+#include "text/quote.h"
 
 namespace foothold::server {
 namespace {
 
-grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* ctx, std::string_view rpc,
-                                const absl::Status& status) {
-  LogRpcError(rpc, status);
-  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
-  reactor->Finish(ToGrpc(status));
-  return reactor;
+// The wire record of a stored surface, with its geometry (parsed once, cached by `maps`).
+absl::StatusOr<v1::Surface> SurfaceRecord(MapManager& maps, const storage::SurfaceRow& row) {
+  absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = maps.SurfaceFor(row.name);
+  if (!surface.ok()) return surface.status();
+  return SurfaceFromRow(row, **surface);
 }
 
 }  // namespace
@@ -30,168 +30,132 @@ grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* ctx, std::string_vi
 grpc::ServerUnaryReactor* RegistryService::AddSurface(grpc::CallbackServerContext* ctx,
                                                       const v1::AddSurfaceRequest* request,
                                                       v1::AddSurfaceResponse* response) {
-  return CatchAll(
-      "AddSurface",
-      [&]() -> grpc::ServerUnaryReactor* {
-        const std::string rpc = "AddSurface";
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, rpc, RpcGate::ClosedStatus());
-        if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return Reply(ctx, rpc, auth);
-        if (request->json().empty())
-          return Reply(ctx, rpc, absl::InvalidArgumentError("json is empty"));
-        absl::StatusOr<geometry::Surface> surface = geometry::ParseSurfaceJson(request->json());
-        if (!surface.ok()) {
-          return Reply(ctx, rpc,
-                       absl::Status(surface.status().code(),
-                                    fmt::format("json: {}", surface.status().message())));
-        }
-        if (!request->name().empty()) {
-          absl::Status name = ValidateName("name", request->name());
-          if (!name.ok()) return Reply(ctx, rpc, name);
-          surface = geometry::MakeSurface(request->name(), surface->loops());
-          if (!surface.ok()) return Reply(ctx, rpc, surface.status());
-        } else {
-          absl::Status name = ValidateName("json.name", surface->name());
-          if (!name.ok()) return Reply(ctx, rpc, name);
-        }
-        absl::StatusOr<storage::PutSurfaceResult> put =
-            store_.PutSurface(surface->name(), geometry::SurfaceToJson(*surface));
-        if (!put.ok()) return Reply(ctx, rpc, put.status());
-        *response->mutable_surface() = SurfaceFromRow(put->surface, *surface);
-        response->set_created(put->created);
-        if (put->created) {
-          spdlog::info("surface '{}' registered (sha256 {})", put->surface.name,
-                       put->surface.content_hash.substr(0, 12));
-        }
-        return Reply(ctx, rpc, absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "AddSurface", error); });
+  return ServeUnary(ctx, "AddSurface", gate_, [&]() -> absl::Status {
+    const std::string rpc = "AddSurface";
+    if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return auth;
+    if (request->json().empty()) return absl::InvalidArgumentError("json is empty");
+    absl::StatusOr<geometry::Surface> surface = geometry::ParseSurfaceJson(request->json());
+    if (!surface.ok()) {
+      return absl::Status(surface.status().code(),
+                          fmt::format("json: {}", surface.status().message()));
+    }
+    if (!request->name().empty()) {
+      absl::Status name = ValidateName("name", request->name());
+      if (!name.ok()) return name;
+      surface = geometry::MakeSurface(request->name(), surface->loops());
+      if (!surface.ok()) return surface.status();
+    } else {
+      absl::Status name = ValidateName("json.name", surface->name());
+      if (!name.ok()) return name;
+    }
+    absl::StatusOr<storage::PutSurfaceResult> put =
+        store_.PutSurface(surface->name(), geometry::SurfaceToJson(*surface));
+    if (!put.ok()) return put.status();
+    *response->mutable_surface() = SurfaceFromRow(put->surface, *surface);
+    response->set_created(put->created);
+    if (put->created) {
+      spdlog::info("surface '{}' registered (sha256 {})", put->surface.name,
+                   put->surface.content_hash.substr(0, 12));
+    }
+    return absl::OkStatus();
+  });
 }
 
 grpc::ServerUnaryReactor* RegistryService::GetSurface(grpc::CallbackServerContext* ctx,
                                                       const v1::GetSurfaceRequest* request,
                                                       v1::Surface* response) {
-  return CatchAll(
-      "GetSurface",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "GetSurface", RpcGate::ClosedStatus());
-        absl::Status name = ValidateName("name", request->name());
-        if (!name.ok()) return Reply(ctx, "GetSurface", name);
-        absl::StatusOr<storage::SurfaceRow> row = store_.GetSurface(request->name());
-        if (!row.ok()) return Reply(ctx, "GetSurface", row.status());
-        absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface =
-            maps_.SurfaceFor(row->name);
-        if (!surface.ok()) return Reply(ctx, "GetSurface", surface.status());
-        *response = SurfaceFromRow(*row, **surface);
-        return Reply(ctx, "GetSurface", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "GetSurface", error); });
+  return ServeUnary(ctx, "GetSurface", gate_, [&]() -> absl::Status {
+    absl::Status name = ValidateName("name", request->name());
+    if (!name.ok()) return name;
+    absl::StatusOr<storage::SurfaceRow> row = store_.GetSurface(request->name());
+    if (!row.ok()) return row.status();
+    absl::StatusOr<v1::Surface> surface = SurfaceRecord(maps_, *row);
+    if (surface.ok()) *response = *std::move(surface);
+    return surface.status();
+  });
 }
 
 grpc::ServerUnaryReactor* RegistryService::ListSurfaces(grpc::CallbackServerContext* ctx,
                                                         const v1::ListSurfacesRequest*,
                                                         v1::ListSurfacesResponse* response) {
-  return CatchAll(
-      "ListSurfaces",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "ListSurfaces", RpcGate::ClosedStatus());
-        absl::StatusOr<std::vector<storage::SurfaceRow>> rows = store_.ListSurfaces();
-        if (!rows.ok()) return Reply(ctx, "ListSurfaces", rows.status());
-        for (const storage::SurfaceRow& row : *rows) {
-          absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface =
-              maps_.SurfaceFor(row.name);
-          if (!surface.ok()) return Reply(ctx, "ListSurfaces", surface.status());
-          *response->add_surfaces() = SurfaceFromRow(row, **surface);
-        }
-        return Reply(ctx, "ListSurfaces", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "ListSurfaces", error); });
+  return ServeUnary(ctx, "ListSurfaces", gate_, [&]() -> absl::Status {
+    absl::StatusOr<std::vector<storage::SurfaceRow>> rows = store_.ListSurfaces();
+    if (!rows.ok()) return rows.status();
+    for (const storage::SurfaceRow& row : *rows) {
+      absl::StatusOr<v1::Surface> surface = SurfaceRecord(maps_, row);
+      if (!surface.ok()) return surface.status();
+      *response->add_surfaces() = *std::move(surface);
+    }
+    return absl::OkStatus();
+  });
 }
 
 grpc::ServerUnaryReactor* RegistryService::AddRobot(grpc::CallbackServerContext* ctx,
                                                     const v1::AddRobotRequest* request,
                                                     v1::AddRobotResponse* response) {
-  return CatchAll(
-      "AddRobot",
-      [&]() -> grpc::ServerUnaryReactor* {
-        const std::string rpc = "AddRobot";
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, rpc, RpcGate::ClosedStatus());
-        if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return Reply(ctx, rpc, auth);
-        absl::StatusOr<RegisteredRobot> added =
-            RegisterRobot(store_, request->urdf(), request->contacts_json());
-        if (!added.ok()) return Reply(ctx, rpc, added.status());
-        *response->mutable_robot() = RobotFromRow(added->put.robot, added->model);
-        response->set_created(added->put.created);
-        const pim::Abilities abilities =
-            pim::AssessOnFlatGround(added->model, statics::kDefaultMargin);
-        for (const std::string& p : abilities.fallen_poses) response->add_fallen_poses(p);
-        for (const std::string& p : abilities.missing_poses) response->add_missing_poses(p);
-        response->set_can_stand(abilities.can_stand);
-        if (!abilities.can_stand) {
-          response->set_warning("robot " + QuoteText(added->put.robot.name) +
-                                " cannot stand: " + abilities.cannot_stand);
-        }
-        if (added->put.created) {
-          spdlog::info("robot '{}' registered (sha256 {})", added->put.robot.name,
-                       added->put.robot.content_hash.substr(0, 12));
-        }
-        return Reply(ctx, rpc, absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "AddRobot", error); });
+  return ServeUnary(ctx, "AddRobot", gate_, [&]() -> absl::Status {
+    const std::string rpc = "AddRobot";
+    if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return auth;
+    absl::StatusOr<RegisteredRobot> added =
+        RegisterRobot(store_, request->urdf(), request->contacts_json());
+    if (!added.ok()) return added.status();
+    *response->mutable_robot() = RobotFromRow(added->put.robot, added->model);
+    response->set_created(added->put.created);
+    const pim::Abilities abilities = pim::AssessOnFlatGround(added->model, statics::kDefaultMargin);
+    for (const std::string& p : abilities.fallen_poses) response->add_fallen_poses(p);
+    for (const std::string& p : abilities.missing_poses) response->add_missing_poses(p);
+    response->set_can_stand(abilities.can_stand);
+    if (!abilities.can_stand) {
+      response->set_warning("robot " + QuoteText(added->put.robot.name) +
+                            " cannot stand: " + abilities.cannot_stand);
+    }
+    if (added->put.created) {
+      spdlog::info("robot '{}' registered (sha256 {})", added->put.robot.name,
+                   added->put.robot.content_hash.substr(0, 12));
+    }
+    return absl::OkStatus();
+  });
 }
 
 grpc::ServerUnaryReactor* RegistryService::GetRobot(grpc::CallbackServerContext* ctx,
                                                     const v1::GetRobotRequest* request,
                                                     v1::Robot* response) {
-  return CatchAll(
-      "GetRobot",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "GetRobot", RpcGate::ClosedStatus());
-        absl::Status name = ValidateName("name", request->name());
-        if (!name.ok()) return Reply(ctx, "GetRobot", name);
-        absl::StatusOr<storage::RobotRow> row = store_.GetRobot(request->name());
-        if (!row.ok()) return Reply(ctx, "GetRobot", row.status());
-        absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = maps_.RobotFor(row->name);
-        if (!model.ok()) return Reply(ctx, "GetRobot", model.status());
-        *response = RobotFromRow(*row, **model);
-        return Reply(ctx, "GetRobot", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "GetRobot", error); });
+  return ServeUnary(ctx, "GetRobot", gate_, [&]() -> absl::Status {
+    absl::Status name = ValidateName("name", request->name());
+    if (!name.ok()) return name;
+    absl::StatusOr<storage::RobotRow> row = store_.GetRobot(request->name());
+    if (!row.ok()) return row.status();
+    absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = maps_.RobotFor(row->name);
+    if (!model.ok()) return model.status();
+    *response = RobotFromRow(*row, **model);
+    return absl::OkStatus();
+  });
 }
 
 grpc::ServerUnaryReactor* RegistryService::ListRobots(grpc::CallbackServerContext* ctx,
                                                       const v1::ListRobotsRequest*,
                                                       v1::ListRobotsResponse* response) {
-  return CatchAll(
-      "ListRobots",
-      [&]() -> grpc::ServerUnaryReactor* {
-        GatePass pass(gate_);
-        if (!pass.entered()) return Reply(ctx, "ListRobots", RpcGate::ClosedStatus());
-        absl::StatusOr<std::vector<storage::RobotRow>> rows = store_.ListRobots();
-        if (!rows.ok()) return Reply(ctx, "ListRobots", rows.status());
-        for (const storage::RobotRow& row : *rows) {
-          absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = maps_.RobotFor(row.name);
-          if (model.ok()) {
-            *response->add_robots() = RobotFromRow(row, **model);
-            continue;
-          }
-          // One stored robot that no longer parses must not hide the others: listed without its
-          // joints and contacts (its builds say why).
-          spdlog::error("rpc ListRobots: {}", BoundMessage(model.status().message()));
-          v1::Robot* r = response->add_robots();
-          r->set_name(row.name);
-          r->set_content_hash(row.content_hash);
-          r->set_urdf(row.urdf);
-          r->set_contacts_json(row.contacts_json);
-          r->set_created_unix_ms(row.created_ms);
-        }
-        return Reply(ctx, "ListRobots", absl::OkStatus());
-      },
-      [&](const absl::Status& error) { return Reply(ctx, "ListRobots", error); });
+  return ServeUnary(ctx, "ListRobots", gate_, [&]() -> absl::Status {
+    absl::StatusOr<std::vector<storage::RobotRow>> rows = store_.ListRobots();
+    if (!rows.ok()) return rows.status();
+    for (const storage::RobotRow& row : *rows) {
+      absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = maps_.RobotFor(row.name);
+      if (model.ok()) {
+        *response->add_robots() = RobotFromRow(row, **model);
+        continue;
+      }
+      // One stored robot that no longer parses must not hide the others: listed without its
+      // joints and contacts (its builds say why).
+      spdlog::error("rpc ListRobots: {}", BoundMessage(model.status().message()));
+      v1::Robot* r = response->add_robots();
+      r->set_name(row.name);
+      r->set_content_hash(row.content_hash);
+      r->set_urdf(row.urdf);
+      r->set_contacts_json(row.contacts_json);
+      r->set_created_unix_ms(row.created_ms);
+    }
+    return absl::OkStatus();
+  });
 }
 
 }  // namespace foothold::server
