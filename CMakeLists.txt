@@ -25,6 +25,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FootholdDefaults)
 
 include(FootholdCoreDependencies)
+find_package(CLI11 2.1 CONFIG REQUIRED)  # the command lines (header-only)
 # Service: wire API, store, daemon.
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
@@ -55,6 +56,7 @@ if(FOOTHOLD_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+add_subdirectory(text)
 add_subdirectory(core)
 add_subdirectory(storage)
 add_subdirectory(proto)

@@ -9,6 +9,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/../cmake")
   include(FootholdDefaults)
   include(FootholdCoreDependencies)
+  add_subdirectory(../text text)  # header-only helpers the core shares with the client
 endif()
 
 foreach(module common geometry kstep kstep_gravity robot kinematics statics ik pim)

@@ -5,4 +5,4 @@ foothold_library(foothold_sim
           step_size.cc replayer.cc replay.cc
   PUBLIC foothold::robot foothold::geometry foothold::kinematics foothold::pim mujoco::mujoco
          Eigen3::Eigen absl::status absl::statusor absl::function_ref
-  PRIVATE absl::strings absl::str_format)
+  PRIVATE foothold::text absl::strings absl::str_format)

@@ -3,5 +3,5 @@ foothold_library(foothold_storage
   SOURCES artifact.cc map_spec.cc reserve.cc schema.cc sha256.cc sqlite.cc store.cc store_import.cc
           store_read_only.cc
   PUBLIC absl::status absl::statusor
-  PRIVATE foothold::common SQLite::SQLite3 OpenSSL::Crypto absl::strings
+  PRIVATE foothold::text SQLite::SQLite3 OpenSSL::Crypto absl::strings
           nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-# core/common: small header-only helpers every core module may use (byte order, cancellation,
-# bounded quoting of user text, JSON text positions).
+# core/common: small header-only helpers every core module may use (byte order, stopping long
+# computations), with text/'s helpers for what people write.
 foothold_library(foothold_common INTERFACE
-  PUBLIC absl::status absl::statusor absl::strings nlohmann_json::nlohmann_json)
+  PUBLIC foothold::text absl::status absl::statusor absl::strings)

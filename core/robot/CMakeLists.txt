@@ -6,6 +6,6 @@ find_library(FOOTHOLD_CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
 foothold_library(foothold_robot
   SOURCES model.cc skeleton5.cc urdf_import.cc urdf_numbers.cc urdf_structure.cc
   PUBLIC foothold::common Eigen3::Eigen absl::status absl::statusor
-  PRIVATE absl::strings nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES}
+  PRIVATE foothold::text absl::strings nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES}
           ${FOOTHOLD_TINYXML_LIBRARY} ${FOOTHOLD_CONSOLE_BRIDGE_LIBRARY})
 target_include_directories(foothold_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
