@@ -12,7 +12,7 @@
 #include "core/geometry/surface.h"
 #include "core/kstep/map.h"
 #include "core/kstep_gravity/map.h"
-#include "core/pim/roadmap.h"
+#include "core/pim/internal/roadmap.h"
 #include "core/robot/model.h"
 #include "storage/map_spec.h"
 

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/pim/build_check.h"
-#include "core/pim/build_estimate.h"
-#include "core/pim/builder.h"
-#include "core/pim/roadmap_check.h"
+#include "core/pim/internal/build_check.h"
+#include "core/pim/internal/build_estimate.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/roadmap_check.h"
 #include "core/statics/margin.h"
 #include "server/fmt_absl.h"
 #include "server/validate.h"

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "core/pim/contact_state.h"
-#include "core/pim/named_poses.h"
-#include "core/pim/query.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
 #include "core/pim/recovery_query.h"
-#include "core/pim/settle.h"
+#include "core/pim/internal/settle.h"
 #include "core/statics/margin.h"
 #include "server/fmt_absl.h"
 #include "server/recovery_kind.h"

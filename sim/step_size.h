@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "core/pim/query.h"
+#include "core/pim/internal/query.h"
 
 namespace foothold::sim {
 

@@ -1,29 +1,29 @@
 # core/pim: the global pseudo-inverse map and the recovery planner (thesis chapters 3 and 4).
 add_library(foothold_pim
   contact_state.cc
-  torque_need.cc
-  roadmap.cc
-  roadmap_check.cc
-  sampling.cc
-  placement.cc
-  pose_check.cc
-  reachable.cc
-  pseudo_inverse.cc
-  balance.cc
-  builder.cc
-  build_check.cc
-  shard_codec.cc
-  build_estimate.cc
-  densify.cc
-  frontier.cc
-  masked_map.cc
-  query.cc
-  standing.cc
-  steering.cc
-  named_poses.cc
-  settle.cc
-  abilities.cc
-  recovery_query.cc)
+  internal/torque_need.cc
+  internal/roadmap.cc
+  internal/roadmap_check.cc
+  internal/sampling.cc
+  internal/placement.cc
+  internal/pose_check.cc
+  internal/reachable.cc
+  internal/pseudo_inverse.cc
+  internal/balance.cc
+  internal/builder.cc
+  internal/build_check.cc
+  internal/shard_codec.cc
+  internal/build_estimate.cc
+  internal/densify.cc
+  internal/frontier.cc
+  internal/masked_map.cc
+  internal/query.cc
+  internal/standing.cc
+  internal/steering.cc
+  internal/named_poses.cc
+  internal/settle.cc
+  internal/abilities.cc
+  internal/answer.cc)
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim

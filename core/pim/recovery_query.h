@@ -18,9 +18,9 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
-#include "core/pim/query.h"
-#include "core/pim/roadmap.h"
-#include "core/pim/standing.h"
+#include "core/pim/internal/query.h"
+#include "core/pim/internal/roadmap.h"
+#include "core/pim/internal/standing.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {

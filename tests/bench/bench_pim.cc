@@ -15,10 +15,10 @@
 #include <sstream>
 
 #include "core/geometry/surface_json.h"
-#include "core/pim/builder.h"
-#include "core/pim/named_poses.h"
-#include "core/pim/query.h"
-#include "core/pim/sampling.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
+#include "core/pim/internal/sampling.h"
 #include "core/robot/skeleton5.h"
 
 namespace foothold::pim {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "core/pim/roadmap.h"
-#include "core/pim/roadmap_check.h"
+#include "core/pim/internal/roadmap.h"
+#include "core/pim/internal/roadmap_check.h"
 #include "core/robot/skeleton5.h"
 #include "fuzz_blob.h"
 

@@ -13,7 +13,7 @@
 
 #include "core/geometry/surface_json.h"
 #include "core/kstep/map.h"
-#include "core/pim/roadmap.h"
+#include "core/pim/internal/roadmap.h"
 #include "core/robot/skeleton5.h"
 #include "core/robot/urdf_import.h"
 #include "foothold/v1/maps.pb.h"

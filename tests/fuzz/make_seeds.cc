@@ -11,7 +11,7 @@
 
 #include "core/geometry/surface_json.h"
 #include "core/kstep/map.h"
-#include "core/pim/builder.h"
+#include "core/pim/internal/builder.h"
 #include "core/robot/skeleton5.h"
 #include "foothold/v1/maps.pb.h"
 #include "foothold/v1/planner.pb.h"

@@ -1,6 +1,6 @@
 // Issue 15, defect 4: `--build-limit elbow=1e20` built 64 vertices instead of about 1 133 and
 // prone had no path. Build parameters have ranges, checked before anything is built.
-#include "core/pim/build_check.h"
+#include "core/pim/internal/build_check.h"
 
 #include <limits>
 

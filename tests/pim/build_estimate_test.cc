@@ -1,7 +1,7 @@
-// The pre-build size estimate of a recovery map (core/pim/build_estimate.h) against the maps
+// The pre-build size estimate of a recovery map (core/pim/internal/build_estimate.h) against the maps
 // the builder really makes: it stays above their vertices, edges and memory but within 20x of
 // the memory, and it grows as the lattice gets finer.
-#include "core/pim/build_estimate.h"
+#include "core/pim/internal/build_estimate.h"
 
 #include <iostream>
 

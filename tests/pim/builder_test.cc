@@ -1,4 +1,4 @@
-#include "core/pim/builder.h"
+#include "core/pim/internal/builder.h"
 
 #include <gtest/gtest.h>
 

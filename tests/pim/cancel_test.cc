@@ -8,8 +8,8 @@
 #include <string>
 #include <thread>
 
-#include "core/pim/build_estimate.h"
-#include "core/pim/builder.h"
+#include "core/pim/internal/build_estimate.h"
+#include "core/pim/internal/builder.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "test_data.h"

@@ -8,9 +8,9 @@
 #include <iomanip>
 #include <iostream>
 
-#include "core/pim/builder.h"
-#include "core/pim/named_poses.h"
-#include "core/pim/query.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
 #include "tests/pim/test_data.h"
 
 using namespace foothold;

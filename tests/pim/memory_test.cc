@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "core/kstep/map.h"
-#include "core/pim/builder.h"
+#include "core/pim/internal/builder.h"
 #include "gtest/gtest.h"
 #include "test_data.h"
 

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/geometry/surface.h"
-#include "core/pim/query.h"
+#include "core/pim/internal/query.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {

@@ -5,9 +5,9 @@
 #include <iostream>
 
 #include "core/kinematics/kinematics.h"
-#include "core/pim/named_poses.h"
-#include "core/pim/pose_check.h"
-#include "core/pim/standing.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/pose_check.h"
+#include "core/pim/internal/standing.h"
 #include "tests/pim/test_data.h"
 
 using namespace foothold;

@@ -12,12 +12,12 @@
 
 #include "core/ik/ik.h"
 #include "core/kinematics/kinematics.h"
-#include "core/pim/builder.h"
-#include "core/pim/placement.h"
-#include "core/pim/pose_check.h"
-#include "core/pim/query.h"
-#include "core/pim/reachable.h"
-#include "core/pim/standing.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/placement.h"
+#include "core/pim/internal/pose_check.h"
+#include "core/pim/internal/query.h"
+#include "core/pim/internal/reachable.h"
+#include "core/pim/internal/standing.h"
 #include "tests/pim/test_data.h"
 
 using namespace foothold;

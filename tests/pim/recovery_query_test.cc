@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/pim/named_poses.h"
+#include "core/pim/internal/named_poses.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::pim {

@@ -1,14 +1,14 @@
 // Properties of a built recovery map that must hold whatever the sampling: determinism, a
 // faithful binary form, every edge re-verified independently, and sound torque-limit masks.
-#include "core/pim/roadmap.h"
+#include "core/pim/internal/roadmap.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "core/kinematics/kinematics.h"
-#include "core/pim/builder.h"
-#include "core/pim/pose_check.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/pose_check.h"
 #include "tests/pim/test_data.h"
 
 namespace foothold::pim {

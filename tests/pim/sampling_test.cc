@@ -1,4 +1,4 @@
-#include "core/pim/sampling.h"
+#include "core/pim/internal/sampling.h"
 
 #include <gtest/gtest.h>
 

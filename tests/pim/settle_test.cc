@@ -1,7 +1,7 @@
 // Settling a reported pose onto the ground (settle.h): a state estimator's pose a fraction of a
 // millimetre off the ground, a pose perturbed by centimetres and degrees, and the errors beyond
 // the tolerance.
-#include "core/pim/settle.h"
+#include "core/pim/internal/settle.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 
 #include "core/kinematics/kinematics.h"
-#include "core/pim/named_poses.h"
-#include "core/pim/query.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
 #include "tests/pim/plan_checker.h"
 #include "tests/pim/test_data.h"
 

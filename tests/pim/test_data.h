@@ -19,10 +19,10 @@
 
 #include "core/geometry/surface_json.h"
 #include "core/ik/ik.h"
-#include "core/pim/builder.h"
-#include "core/pim/pose_check.h"
-#include "core/pim/roadmap.h"
-#include "core/pim/sampling.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/pose_check.h"
+#include "core/pim/internal/roadmap.h"
+#include "core/pim/internal/sampling.h"
 #include "core/robot/skeleton5.h"
 #include "core/robot/urdf_import.h"
 

@@ -21,10 +21,10 @@
 #include <sstream>
 #include <string>
 
-#include "core/pim/builder.h"
-#include "core/pim/frontier.h"
-#include "core/pim/named_poses.h"
-#include "core/pim/query.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/frontier.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
 #include "tests/pim/test_data.h"
 
 using namespace foothold;

@@ -1,4 +1,4 @@
-#include "core/pim/torque_need.h"
+#include "core/pim/internal/torque_need.h"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 
 #include "core/geometry/surface_json.h"
 #include "core/kinematics/kinematics.h"
-#include "core/pim/named_poses.h"
+#include "core/pim/internal/named_poses.h"
 #include "sim/mujoco_model.h"
 #include "tests/pim/test_data.h"
 

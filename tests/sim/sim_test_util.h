@@ -7,8 +7,8 @@
 #include <iostream>
 #include <string>
 
-#include "core/pim/named_poses.h"
-#include "core/pim/query.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
 #include "sim/replay.h"
 #include "tests/pim/test_data.h"
 

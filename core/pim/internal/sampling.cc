@@ -1,0 +1,263 @@
+#include "core/pim/internal/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace foothold::pim {
+
+double AnchorHome(const geometry::Surface& surface) { return 0.5 * surface.total_length(); }
+
+namespace {
+
+constexpr double kSamePoint = 1e-9;
+
+// Arc-length origin of the lattice: the middle of a straight profile (the anchor's home), or
+// the start of a curved one.
+double LatticeOrigin(const geometry::Surface& surface, bool straight) {
+  return straight ? AnchorHome(surface) : 0.0;
+}
+
+}  // namespace
+
+ContactGeometry::ContactGeometry(const robot::RobotModel& model) {
+  const int n = model.num_contacts();
+  const auto& joints = model.joints();
+  links_.resize(n);
+  local_.resize(n);
+  for (int c = 0; c < n; ++c) {
+    const robot::ContactPoint& k = model.contacts()[c];
+    links_[c].push_back(k.link);
+    local_[c].push_back(k.local);
+    // A contact at a joint is fixed to both links the joint joins.
+    if (k.link < model.num_joints() && (k.local - joints[k.link].origin).norm() <= kSamePoint) {
+      links_[c].push_back(k.link + 1);
+      local_[c].push_back(Eigen::Vector2d::Zero());
+    }
+    if (k.link > 0 && k.local.norm() <= kSamePoint) {
+      links_[c].push_back(k.link - 1);
+      local_[c].push_back(joints[k.link - 1].origin);
+    }
+  }
+  // Reach: along the chain, the sum of straight pieces between the two points.
+  auto chain_point = [&](int c) {
+    return std::pair{model.contacts()[c].link, model.contacts()[c].local};
+  };
+  reach_.assign(n, std::vector<double>(n, 0.0));
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      auto [la, pa] = chain_point(a);
+      auto [lb, pb] = chain_point(b);
+      if (la > lb) {
+        std::swap(la, lb);
+        std::swap(pa, pb);
+      }
+      double r = 0.0;
+      if (la == lb) {
+        r = (pa - pb).norm();
+      } else {
+        r = (joints[la].origin - pa).norm();
+        for (int l = la + 1; l < lb; ++l) r += joints[l].origin.norm();
+        r += pb.norm();
+      }
+      reach_[a][b] = r;
+    }
+  }
+}
+
+std::optional<double> ContactGeometry::RigidDistance(int a, int b) const {
+  for (std::size_t i = 0; i < links_[a].size(); ++i) {
+    for (std::size_t j = 0; j < links_[b].size(); ++j) {
+      if (links_[a][i] == links_[b][j]) return (local_[a][i] - local_[b][j]).norm();
+    }
+  }
+  return std::nullopt;
+}
+
+double ContactGeometry::Reach(int a, int b) const { return reach_[a][b]; }
+
+bool IsStraightProfile(const geometry::Surface& surface) {
+  if (surface.num_loops() != 1 || surface.loops()[0].shape != geometry::LoopShape::kProfile) {
+    return false;
+  }
+  const auto& v = surface.loops()[0].vertices;
+  const Eigen::Vector2d dir = (v.back() - v.front()).normalized();
+  for (const auto& p : v) {
+    const Eigen::Vector2d w = p - v.front();
+    if (std::abs(w.x() * dir.y() - w.y() * dir.x()) > 1e-9) return false;
+  }
+  return true;
+}
+
+std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, double d, int side) {
+  const double length = surface.total_length();
+  if (!std::isfinite(s0) || !std::isfinite(d)) return std::nullopt;
+  const Eigen::Vector2d p0 = surface.PointAt(s0).position;
+  auto dist = [&](double s) { return (surface.PointAt(s).position - p0).norm(); };
+  // March out until the chord reaches d (chords grow along a gently curved ground), then bisect.
+  // The march is counted, not trusted to end: it crosses the whole profile at most once.
+  const double step = std::max(1e-3, d / 16.0);
+  const double marches = std::ceil(length / step) + 2.0;
+  double inner = s0, outer = s0;
+  for (double n = 0.0;; n += 1.0) {
+    if (n > marches) return std::nullopt;
+    outer = inner + side * step;
+    if (outer < 0.0 || outer > length) {
+      outer = std::clamp(outer, 0.0, length);
+      if (dist(outer) < d) return std::nullopt;
+      break;
+    }
+    if (dist(outer) >= d) break;
+    inner = outer;
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (inner + outer);
+    (dist(mid) < d ? inner : outer) = mid;
+  }
+  return 0.5 * (inner + outer);
+}
+
+namespace {
+
+struct Enumerator {
+  const ContactGeometry& geometry;
+  const geometry::Surface& surface;
+  std::vector<int> contacts;
+  double origin = 0.0;
+  double step = 0.0;
+  bool straight = false;
+  std::size_t limit = 0;
+  CancelFlag cancel = nullptr;
+  std::vector<Sample> out;
+  bool overflow = false;
+  bool stopped = false;
+  std::size_t visits = 0;
+
+  Sample current;
+
+  bool ChordsWithinReach(int i, const Eigen::Vector2d& p) const {
+    for (int j = 0; j < i; ++j) {
+      const Eigen::Vector2d q = surface.PointAt(current.s[j]).position;
+      if ((p - q).norm() > geometry.Reach(contacts[j], contacts[i]) + 1e-9) return false;
+    }
+    return true;
+  }
+
+  void Place(int i) {
+    if (overflow || stopped) return;
+    if (++visits % 1024 == 0 && Cancelled(cancel)) {
+      stopped = true;
+      return;
+    }
+    if (i == static_cast<int>(contacts.size())) {
+      if (out.size() >= limit) {
+        overflow = true;
+        return;
+      }
+      out.push_back(current);
+      return;
+    }
+    const int c = contacts[i];
+    // Dependent: fixed on one link with an earlier active contact.
+    for (int j = 0; j < i; ++j) {
+      const std::optional<double> d = geometry.RigidDistance(contacts[j], c);
+      if (!d) continue;
+      for (int side : {-1, +1}) {
+        const std::optional<double> s = ChordPoint(surface, current.s[j], *d, side);
+        if (!s || !ChordsWithinReach(i, surface.PointAt(*s).position)) continue;
+        current.s[i] = *s;
+        current.lattice[i] = kDependent;
+        current.side[i] = static_cast<std::int8_t>(side);
+        Place(i + 1);
+      }
+      return;
+    }
+    const double length = surface.total_length();
+    int lo = 0, hi = 0;
+    if (i == 0) {
+      if (!straight) {
+        lo = 0;
+        hi = static_cast<int>(std::floor(length / step));
+      }
+    } else {
+      // Within reach of the previous active contact (arc length >= chord on a profile, so
+      // this window is only a superset; ChordsWithinReach decides).
+      const double prev = current.s[i - 1];
+      const double reach = geometry.Reach(contacts[i - 1], c);
+      lo = static_cast<int>(std::ceil((std::max(0.0, prev - 2.0 * reach) - origin) / step));
+      hi = static_cast<int>(std::floor((std::min(length, prev + 2.0 * reach) - origin) / step));
+    }
+    for (int k = lo; k <= hi; ++k) {
+      const double s = origin + k * step;
+      if (s < 0.0 || s > length) continue;
+      if (!ChordsWithinReach(i, surface.PointAt(s).position)) continue;
+      // Two contacts at one place is not a pose of a chain with non-zero links.
+      bool clash = false;
+      for (int j = 0; j < i; ++j) clash = clash || std::abs(current.s[j] - s) < 1e-9;
+      if (clash) continue;
+      current.s[i] = s;
+      current.lattice[i] = k;
+      current.side[i] = 0;
+      Place(i + 1);
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geometry,
+                                const geometry::Surface& surface, const SamplingParams& params,
+                                CancelFlag cancel) {
+  const bool straight = IsStraightProfile(surface);
+  for (double step = params.step;; step *= 2.0) {
+    // Once a lattice step spans the whole ground, a coarser one holds the same samples (the
+    // dependents' sides alone can outnumber max_per_state): these are the fewest there are.
+    const bool coarsest = step > surface.total_length();
+    Enumerator e{geometry, surface, ActiveContacts(state)};
+    e.origin = LatticeOrigin(surface, straight);
+    e.step = step;
+    e.straight = straight;
+    e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
+                       : static_cast<std::size_t>(params.max_per_state);
+    e.cancel = cancel;
+    const std::size_t n = e.contacts.size();
+    e.current.state = state;
+    e.current.contacts = e.contacts;
+    e.current.s.assign(n, 0.0);
+    e.current.lattice.assign(n, 0);
+    e.current.side.assign(n, 0);
+    e.current.step = step;
+    if (straight && n > 0) e.current.s[0] = e.origin;
+    e.Place(0);
+    if (!e.overflow || e.stopped) return std::move(e.out);
+  }
+}
+
+LatticeIndex::LatticeIndex(const std::vector<Sample>& samples) : samples_(&samples) {
+  for (int i = 0; i < static_cast<int>(samples.size()); ++i) {
+    index_[{samples[i].lattice, samples[i].side}] = i;
+  }
+}
+
+int LatticeIndex::Find(const std::vector<int>& lattice,
+                       const std::vector<std::int8_t>& side) const {
+  auto it = index_.find({lattice, side});
+  return it == index_.end() ? -1 : it->second;
+}
+
+std::vector<std::pair<int, int>> LatticeIndex::Neighbours(int a) const {
+  std::vector<std::pair<int, int>> out;
+  const Sample& s = (*samples_)[a];
+  for (int i = 0; i < static_cast<int>(s.lattice.size()); ++i) {
+    if (s.lattice[i] == kDependent) continue;
+    for (int delta : {-1, +1}) {
+      std::vector<int> key = s.lattice;
+      key[i] += delta;
+      auto it = index_.find({key, s.side});
+      if (it != index_.end()) out.emplace_back(it->second, i);
+    }
+  }
+  return out;
+}
+
+}  // namespace foothold::pim
