@@ -1,7 +1,9 @@
 // Dense two-phase tableau simplex for small LPs. Dantzig pricing, switching to Bland's rule
 // after a number of pivots so degenerate problems (common in statics: many zero right-hand
 // sides) cannot cycle.
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/statics/lp.h"
@@ -88,15 +90,19 @@ class Simplex {
   int forbidden_;  // columns from here on are artificial
 };
 
-}  // namespace
+// The problem in standard form with a starting basis: each <= row with b >= 0 starts with its
+// slack in the basis, every other row with an artificial (columns from `art0` on).
+struct Start {
+  Simplex simplex;
+  int num_art = 0;
+  double b_norm = 0.0;  // |b|_1: the scale phase 1's infeasibility is judged against
+};
 
-LpSolution SolveLpDense(const DenseLp& lp) {
+Start InitialTableau(const DenseLp& lp) {
   const int n = static_cast<int>(lp.c.size());
   const int m_eq = static_cast<int>(lp.b_eq.size());
   const int m_ub = static_cast<int>(lp.b_ub.size());
   const int m = m_eq + m_ub;
-
-  // Which rows start with a slack in the basis (a <= row with b >= 0); the rest get artificials.
   std::vector<bool> needs_artificial(m);
   int num_art = 0;
   for (int i = 0; i < m; ++i) {
@@ -129,39 +135,45 @@ LpSolution SolveLpDense(const DenseLp& lp) {
       basis[i] = n + i - m_eq;
     }
   }
-  Simplex s(std::move(t), std::move(basis), art0);
-  LpSolution out;
+  return Start{Simplex(std::move(t), std::move(basis), art0), num_art, b_norm};
+}
 
-  if (num_art > 0) {
-    Eigen::VectorXd phase1 = Eigen::VectorXd::Zero(cols);
-    phase1.tail(num_art).setOnes();
-    s.Price(phase1);
-    if (s.Run(cols) != Outcome::kOptimal) return out;  // phase 1 is bounded: only a stall
-    const double infeasibility = -s.t()(m, cols);
-    if (infeasibility > 1e-9 * (1.0 + b_norm)) {
-      out.status = LpStatus::kInfeasible;
-      return out;
+enum class Phase1 { kFeasible, kInfeasible, kStalled };
+
+// Phase 1: minimise the sum of the artificials; the problem is feasible when it reaches zero.
+// Then pivot the artificials (at zero) out of the basis where a real column can replace them.
+Phase1 FindFeasibleBasis(Start& start) {
+  Simplex& s = start.simplex;
+  const int m = s.rows(), cols = s.rhs(), art0 = s.forbidden();
+  Eigen::VectorXd phase1 = Eigen::VectorXd::Zero(cols);
+  phase1.tail(start.num_art).setOnes();
+  s.Price(phase1);
+  if (s.Run(cols) != Outcome::kOptimal) return Phase1::kStalled;  // bounded: only a stall
+  const double infeasibility = -s.t()(m, cols);
+  if (infeasibility > 1e-9 * (1.0 + start.b_norm)) return Phase1::kInfeasible;
+  for (int i = 0; i < m; ++i) {
+    if (s.basis()[i] < art0) continue;
+    int best = -1;
+    for (int j = 0; j < art0; ++j) {
+      if (std::abs(s.t()(i, j)) > 1e-9 &&
+          (best < 0 || std::abs(s.t()(i, j)) > std::abs(s.t()(i, best))))
+        best = j;
     }
-    // Pivot artificials (at zero) out of the basis where a real column can replace them.
-    for (int i = 0; i < m; ++i) {
-      if (s.basis()[i] < art0) continue;
-      int best = -1;
-      for (int j = 0; j < art0; ++j) {
-        if (std::abs(s.t()(i, j)) > 1e-9 &&
-            (best < 0 || std::abs(s.t()(i, j)) > std::abs(s.t()(i, best))))
-          best = j;
-      }
-      if (best >= 0) s.Pivot(i, best);  // else the row is redundant
-    }
+    if (best >= 0) s.Pivot(i, best);  // else the row is redundant
   }
+  return Phase1::kFeasible;
+}
+
+// Phase 2: minimise c over the real columns from a feasible basis.
+LpSolution Optimise(Simplex& s, const DenseLp& lp) {
+  const int n = static_cast<int>(lp.c.size());
+  const int m = s.rows(), cols = s.rhs();
   Eigen::VectorXd phase2 = Eigen::VectorXd::Zero(cols);
   phase2.head(n) = lp.c;
   s.Price(phase2);
-  const Outcome o = s.Run(art0);
-  if (o == Outcome::kUnbounded) {
-    out.status = LpStatus::kUnbounded;
-    return out;
-  }
+  LpSolution out;
+  const Outcome o = s.Run(s.forbidden());
+  if (o == Outcome::kUnbounded) out.status = LpStatus::kUnbounded;
   if (o != Outcome::kOptimal) return out;
   out.status = LpStatus::kOptimal;
   out.x = Eigen::VectorXd::Zero(n);
@@ -170,6 +182,25 @@ LpSolution SolveLpDense(const DenseLp& lp) {
   }
   out.objective = lp.c.dot(out.x);
   return out;
+}
+
+}  // namespace
+
+LpSolution SolveLpDense(const DenseLp& lp) {
+  Start start = InitialTableau(lp);
+  if (start.num_art > 0) {
+    LpSolution out;
+    switch (FindFeasibleBasis(start)) {
+      case Phase1::kFeasible:
+        break;
+      case Phase1::kInfeasible:
+        out.status = LpStatus::kInfeasible;
+        return out;
+      case Phase1::kStalled:
+        return out;  // kFailed: SolveLp hands it to Clp
+    }
+  }
+  return Optimise(start.simplex, lp);
 }
 
 }  // namespace foothold::statics
