@@ -1,23 +1,17 @@
 #include "storage/store.h"
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <utility>
 
 #include "absl/strings/numbers.h"
 #include "core/common/quote.h"
 #include "storage/cat.h"
+#include "storage/clock.h"
 #include "storage/sha256.h"
 
 namespace foothold::storage {
 namespace {
-
-int64_t NowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 absl::StatusOr<MapState> ParseState(std::string_view text) {
   if (text == "building") return MapState::kBuilding;

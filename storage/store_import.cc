@@ -1,18 +1,12 @@
 // Store::ImportMap: a map artifact published in one transaction (see store.h).
 #include <algorithm>
-#include <chrono>
 
 #include "storage/cat.h"
+#include "storage/clock.h"
 #include "storage/store.h"
 
 namespace foothold::storage {
 namespace {
-
-int64_t NowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 struct Input {
   std::string_view what;   // "surface", "robot"
