@@ -1,6 +1,8 @@
 // Serialises a shard's part of a recovery build (build_work.h). Bit-exact (raw little-endian
 // doubles and floats), so that the merge sees the very numbers the shard computed and the
 // merged map equals a one-process build byte for byte. Read with bounds checks throughout.
+#include <algorithm>
+#include <concepts>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -13,77 +15,94 @@ namespace {
 
 constexpr std::string_view kMagic = "FHPIMSHARD1";
 
+// Writes each field as raw little-endian bytes; a vector as its u64 length, then its items.
 class Writer {
  public:
   template <typename T>
-  void Put(T v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  void Field(const T& v) {
+    if constexpr (std::is_trivially_copyable_v<T>) {
+      out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+    } else {
+      Fields(*this, v);  // a record: its fields in order (below)
+    }
   }
   template <typename T>
-  void PutVector(const std::vector<T>& v) {
-    Put<std::uint64_t>(v.size());
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  void Field(const std::vector<T>& v) {
+    Count(v.size());
+    if constexpr (std::is_trivially_copyable_v<T>) {
+      out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    } else {
+      for (const T& item : v) Field(item);
+    }
   }
-  void PutQ(const Eigen::VectorXd& q) {
-    Put<std::uint64_t>(static_cast<std::uint64_t>(q.size()));
+  void Field(const Eigen::VectorXd& q) {
+    Count(static_cast<std::uint64_t>(q.size()));
     out_.append(reinterpret_cast<const char*>(q.data()),
                 static_cast<std::size_t>(q.size()) * sizeof(double));
   }
-  void PutNeed(const TorqueNeed& n) {
-    Put(n.ratio);
-    PutVector(n.sufficient);
-    PutVector(n.necessary);
+  std::uint64_t Count(std::uint64_t n) {
+    Field(n);
+    return n;
   }
+  void Raw(std::string_view bytes) { out_.append(bytes); }
+  bool ok() const { return true; }
   std::string Take() { return std::move(out_); }
+
+ private:
   std::string out_;
 };
 
+// Reads what Writer writes, bounds-checked: past the end (or a count larger than the bytes
+// left) it stops and ok() turns false.
 class Reader {
  public:
   explicit Reader(std::string_view in) : in_(in) {}
   template <typename T>
-  T Get() {
-    T v{};
-    if (Need(sizeof v)) std::memcpy(&v, in_.data() + pos_, sizeof v);
-    pos_ += sizeof v;
-    return v;
+  void Field(T& v) {
+    if constexpr (std::is_trivially_copyable_v<T>) {
+      v = T{};
+      if (Need(sizeof v)) std::memcpy(&v, in_.data() + pos_, sizeof v);
+      pos_ += sizeof v;
+    } else {
+      Fields(*this, v);
+    }
   }
   template <typename T>
-  std::vector<T> GetVector() {
-    const std::uint64_t n = Get<std::uint64_t>();
-    std::vector<T> v;
-    if (!ok_ || n > (in_.size() - std::min(pos_, in_.size())) / sizeof(T)) {
-      ok_ = false;
-      return v;
+  void Field(std::vector<T>& v) {
+    v.clear();
+    if constexpr (std::is_trivially_copyable_v<T>) {
+      std::uint64_t n = 0;
+      Field(n);
+      if (!ok_ || n > Left() / sizeof(T)) {
+        ok_ = false;
+        return;
+      }
+      v.resize(n);
+      std::memcpy(v.data(), in_.data() + pos_, n * sizeof(T));
+      pos_ += n * sizeof(T);
+    } else {
+      const std::uint64_t n = Count(0);
+      for (std::uint64_t i = 0; i < n && ok_; ++i) Field(v.emplace_back());
     }
-    v.resize(n);
-    std::memcpy(v.data(), in_.data() + pos_, n * sizeof(T));
-    pos_ += n * sizeof(T);
-    return v;
   }
-  Eigen::VectorXd GetQ() {
-    const std::vector<double> v = GetVector<double>();
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  void Field(Eigen::VectorXd& q) {
+    std::vector<double> v;
+    Field(v);
+    q = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   }
-  TorqueNeed GetNeed() {
-    TorqueNeed n;
-    n.ratio = Get<float>();
-    n.sufficient = GetVector<float>();
-    n.necessary = GetVector<float>();
-    return n;
-  }
-  // A count of items each at least `min_bytes` long: bounded by what is left.
-  std::uint64_t Count(std::size_t min_bytes) {
-    const std::uint64_t n = Get<std::uint64_t>();
-    if (!ok_ || n > (in_.size() - std::min(pos_, in_.size())) / std::max<std::size_t>(1, min_bytes))
-      ok_ = false;
+  // A count of items each at least 8 bytes long: bounded by what is left (the argument is
+  // Writer's, the count it writes).
+  std::uint64_t Count(std::uint64_t) {
+    std::uint64_t n = 0;
+    Field(n);
+    if (!ok_ || n > Left() / 8) ok_ = false;
     return ok_ ? n : 0;
   }
   bool ok() const { return ok_; }
   bool done() const { return ok_ && pos_ == in_.size(); }
 
  private:
+  std::size_t Left() const { return in_.size() - std::min(pos_, in_.size()); }
   bool Need(std::size_t n) {
     if (pos_ + n > in_.size()) ok_ = false;
     return ok_;
@@ -93,105 +112,84 @@ class Reader {
   bool ok_ = true;
 };
 
-void PutPlacement(Writer& w, const Placement& p) {
-  w.Put(p.state);
-  w.PutVector(p.contacts);
-  w.PutVector(p.s);
-  w.PutVector(p.parent);
-  w.PutVector(p.chord);
-  w.PutVector(p.side);
+// The records' fields in their order in the bytes: one list for writing (Io = Writer, R const)
+// and reading (Io = Reader).
+template <typename R, typename T>
+concept RecordOf = std::same_as<std::remove_const_t<R>, T>;
+
+template <typename Io, RecordOf<TorqueNeed> R>
+void Fields(Io& io, R& n) {
+  io.Field(n.ratio);
+  io.Field(n.sufficient);
+  io.Field(n.necessary);
 }
 
-Placement GetPlacement(Reader& r) {
-  Placement p;
-  p.state = r.Get<ContactState>();
-  p.contacts = r.GetVector<int>();
-  p.s = r.GetVector<double>();
-  p.parent = r.GetVector<int>();
-  p.chord = r.GetVector<double>();
-  p.side = r.GetVector<std::int8_t>();
-  return p;
+template <typename Io, RecordOf<Placement> R>
+void Fields(Io& io, R& p) {
+  io.Field(p.state);
+  io.Field(p.contacts);
+  io.Field(p.s);
+  io.Field(p.parent);
+  io.Field(p.chord);
+  io.Field(p.side);
 }
 
-void PutEdge(Writer& w, const LocalEdge& e) {
-  w.Put(e.from);
-  w.Put(e.to);
-  w.Put(e.kind);
-  w.Put(e.contact);
-  w.Put(e.slide.contacts);
-  w.Put(e.slide.direction);
-  w.Put(e.shift);
-  w.Put<std::uint64_t>(e.motion.path.size());
-  for (const Eigen::VectorXd& q : e.motion.path) w.PutQ(q);
-  w.PutNeed(e.motion.need);
-  w.Put(e.motion.travel);
+template <typename Io, RecordOf<LocalEdge> R>
+void Fields(Io& io, R& e) {
+  io.Field(e.from);
+  io.Field(e.to);
+  io.Field(e.kind);
+  io.Field(e.contact);
+  io.Field(e.slide.contacts);
+  io.Field(e.slide.direction);
+  io.Field(e.shift);
+  io.Field(e.motion.path);
+  io.Field(e.motion.need);
+  io.Field(e.motion.travel);
 }
 
-LocalEdge GetEdge(Reader& r) {
-  LocalEdge e;
-  e.from = r.Get<int>();
-  e.to = r.Get<int>();
-  e.kind = r.Get<EdgeKind>();
-  e.contact = r.Get<int>();
-  e.slide.contacts = r.Get<ContactState>();
-  e.slide.direction = r.Get<int>();
-  e.shift = r.Get<double>();
-  const std::uint64_t n = r.Count(8);
-  for (std::uint64_t i = 0; i < n && r.ok(); ++i) e.motion.path.push_back(r.GetQ());
-  e.motion.need = r.GetNeed();
-  e.motion.travel = r.Get<double>();
-  return e;
+template <typename Io, RecordOf<Transition> R>
+void Fields(Io& io, R& t) {
+  io.Field(t.state_index);
+  io.Field(t.from_state);
+  io.Field(t.from_vertex);
+  io.Field(t.contact);
+  io.Field(t.shift);
+  io.Field(t.q);
+  io.Field(t.need);
 }
 
-void PutWork(Writer& w, const StateWork& s) {
-  w.Put(s.state);
-  w.Put<std::uint64_t>(s.q.size());
-  for (std::size_t v = 0; v < s.q.size(); ++v) {
-    w.PutQ(s.q[v]);
-    PutPlacement(w, s.placements[v]);
-    w.PutNeed(s.needs[v]);
+// A state's vertices go one by one (pose, placement, need), then its samples and edges.
+template <typename Io, RecordOf<StateWork> R>
+void Fields(Io& io, R& s) {
+  io.Field(s.state);
+  const std::uint64_t n = io.Count(s.q.size());
+  for (std::size_t v = 0; v < n && io.ok(); ++v) {
+    if constexpr (!std::is_const_v<R>) {  // grown as read: a count that lies allocates nothing
+      s.q.emplace_back();
+      s.placements.emplace_back();
+      s.needs.emplace_back();
+    }
+    io.Field(s.q[v]);
+    io.Field(s.placements[v]);
+    io.Field(s.needs[v]);
   }
-  w.PutVector(s.sample_of);
-  w.Put<std::uint64_t>(s.edges.size());
-  for (const LocalEdge& e : s.edges) PutEdge(w, e);
-}
-
-StateWork GetWork(Reader& r) {
-  StateWork s;
-  s.state = r.Get<ContactState>();
-  const std::uint64_t n = r.Count(8);
-  for (std::uint64_t v = 0; v < n && r.ok(); ++v) {
-    s.q.push_back(r.GetQ());
-    s.placements.push_back(GetPlacement(r));
-    s.needs.push_back(r.GetNeed());
-  }
-  s.sample_of = r.GetVector<int>();
-  const std::uint64_t m = r.Count(8);
-  for (std::uint64_t e = 0; e < m && r.ok(); ++e) s.edges.push_back(GetEdge(r));
-  return s;
+  io.Field(s.sample_of);
+  io.Field(s.edges);
 }
 
 }  // namespace
 
 std::string EncodeShardPart(const ShardPart& part) {
   Writer w;
-  w.out_ += kMagic;
-  w.Put(part.shard);
-  w.Put(part.num_shards);
-  w.Put(part.num_states);
-  w.PutVector(part.states);
+  w.Raw(kMagic);
+  w.Field(part.shard);
+  w.Field(part.num_shards);
+  w.Field(part.num_states);
+  w.Field(part.states);
   for (std::size_t i = 0; i < part.states.size(); ++i) {
-    PutWork(w, part.work[i]);
-    w.Put<std::uint64_t>(part.found[i].size());
-    for (const Transition& t : part.found[i]) {
-      w.Put(t.state_index);
-      w.Put(t.from_state);
-      w.Put(t.from_vertex);
-      w.Put(t.contact);
-      w.Put(t.shift);
-      w.PutQ(t.q);
-      w.PutNeed(t.need);
-    }
+    w.Field(part.work[i]);
+    w.Field(part.found[i]);
   }
   return w.Take();
 }
@@ -201,26 +199,13 @@ absl::StatusOr<ShardPart> DecodeShardPart(std::string_view bytes) {
     return absl::DataLossError("not a recovery build shard");
   Reader r(bytes.substr(kMagic.size()));
   ShardPart part;
-  part.shard = r.Get<int>();
-  part.num_shards = r.Get<int>();
-  part.num_states = r.Get<int>();
-  part.states = r.GetVector<int>();
+  r.Field(part.shard);
+  r.Field(part.num_shards);
+  r.Field(part.num_states);
+  r.Field(part.states);
   for (std::size_t i = 0; i < part.states.size() && r.ok(); ++i) {
-    part.work.push_back(GetWork(r));
-    const std::uint64_t n = r.Count(8);
-    std::vector<Transition> found;
-    for (std::uint64_t k = 0; k < n && r.ok(); ++k) {
-      Transition t;
-      t.state_index = r.Get<int>();
-      t.from_state = r.Get<int>();
-      t.from_vertex = r.Get<int>();
-      t.contact = r.Get<int>();
-      t.shift = r.Get<double>();
-      t.q = r.GetQ();
-      t.need = r.GetNeed();
-      found.push_back(std::move(t));
-    }
-    part.found.push_back(std::move(found));
+    r.Field(part.work.emplace_back());
+    r.Field(part.found.emplace_back());
   }
   if (!r.done()) return absl::DataLossError("recovery build shard is truncated or malformed");
   for (std::size_t i = 0; i < part.states.size(); ++i) {
