@@ -12,19 +12,14 @@
 #include "core/geometry/surface.h"
 #include "core/kstep/map.h"
 #include "core/kstep_gravity/map.h"
-#include "core/pim/internal/roadmap.h"
+#include "core/pim/recovery_map.h"
 #include "core/robot/model.h"
 #include "storage/map_spec.h"
 
 namespace foothold::server {
 
-// A recovery map with what planning on it needs: the robot and the ground it was built for.
-struct RecoveryMap {
-  pim::Roadmap roadmap;
-  std::shared_ptr<const robot::RobotModel> model;
-  std::shared_ptr<const geometry::Surface> surface;
-  std::size_t memory_bytes() const { return roadmap.memory_bytes() + 4096; }
-};
+// A recovery map holds its own copies of the robot and the ground it was built for.
+using RecoveryMap = pim::RecoveryMap;
 
 using AnyMap = std::variant<kstep::Map, RecoveryMap, kstep_gravity::Map>;
 

@@ -33,7 +33,7 @@ struct KindInputs {
 // What the service builds at most (0: no limit): refused before any record is made.
 struct MapLimits {
   std::size_t max_bytes = 0;       // a map's memory
-  double max_build_seconds = 0.0;  // a recovery build's estimated time (core/pim/build_estimate.h)
+  double max_build_seconds = 0.0;  // a recovery build's estimated time (pim::RecoveryMap::Check)
 };
 
 // Validates the wire parameters against the inputs they will be built from.

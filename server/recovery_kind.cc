@@ -5,10 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/pim/internal/build_check.h"
-#include "core/pim/internal/build_estimate.h"
-#include "core/pim/internal/builder.h"
-#include "core/pim/internal/roadmap_check.h"
+#include "core/pim/recovery_map.h"
 #include "core/statics/margin.h"
 #include "server/fmt_absl.h"
 #include "server/validate.h"
@@ -16,11 +13,10 @@
 namespace foothold::server::recovery_kind {
 namespace {
 
-// The core's build parameters for a spec (shared by the size check and the build).
-pim::RecoveryBuildParams BuildParams(const storage::RecoverySpec& spec,
-                                     const robot::RobotModel& m) {
-  pim::RecoveryBuildParams params;
-  params.sampling.step = spec.lattice_step;
+// The core's build parameters for a spec (shared by the check and the build).
+pim::RecoveryMapParams BuildParams(const storage::RecoverySpec& spec, const robot::RobotModel& m) {
+  pim::RecoveryMapParams params;
+  params.lattice_step = spec.lattice_step;
   params.seed = spec.seed;
   params.stability_margin = spec.stability_margin;
   params.build_limits = m.torque_limits();
@@ -31,12 +27,13 @@ pim::RecoveryBuildParams BuildParams(const storage::RecoverySpec& spec,
   return params;
 }
 
-int NumStates(const pim::Roadmap& map, int num_contacts) {
-  int n = 0;
-  for (pim::ContactState s = 0; s < (pim::ContactState{1} << num_contacts); ++s) {
-    if (!map.VerticesIn(s).empty()) ++n;
+pim::RecoveryBuildOptions BuildOptions(const BuildControl& control) {
+  pim::RecoveryBuildOptions options;
+  if (control.progress) {
+    options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
-  return n;
+  options.cancel = control.cancel;
+  return options;
 }
 
 }  // namespace
@@ -90,21 +87,19 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
     }
     spec.stability_margin = m;
   }
-  // The rest of what BuildRoadmap would refuse (the limits' spread), before any record exists.
-  if (absl::Status check = pim::CheckBuildParams(**model, surface, BuildParams(spec, **model));
-      !check.ok()) {
-    return absl::InvalidArgumentError(fmt::format("spec.recovery: {}", check.message()));
-  }
-  // Before any record exists: a too-fine step or too large a robot is refused with the size
-  // and time it could reach.
-  if (absl::Status size = pim::CheckBuildSize(**model, surface, BuildParams(spec, **model),
-                                              limits.max_bytes, limits.max_build_seconds);
-      !size.ok()) {
-    const bool slow = size.message().find("minute limit") != absl::string_view::npos;
-    return absl::Status(size.code(),
+  // Before any record exists: the rest of what a build would refuse (the limits' spread), and
+  // a too-fine step or too large a robot with the size and time it could reach.
+  absl::Status check = pim::RecoveryMap::Check(**model, surface, BuildParams(spec, **model),
+                                               limits.max_bytes, limits.max_build_seconds);
+  if (check.code() == absl::StatusCode::kResourceExhausted) {
+    const bool slow = check.message().find("minute limit") != absl::string_view::npos;
+    return absl::Status(check.code(),
                         fmt::format("spec.recovery.lattice_step: {}, or start footholdd with a "
                                     "larger {}",
-                                    size.message(), slow ? "--map-max-minutes" : "--map-max-mb"));
+                                    check.message(), slow ? "--map-max-minutes" : "--map-max-mb"));
+  }
+  if (!check.ok()) {
+    return absl::InvalidArgumentError(fmt::format("spec.recovery: {}", check.message()));
   }
   return spec;
 }
@@ -129,31 +124,24 @@ absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::R
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
   if (!model.ok()) return model.status();
   const robot::RobotModel& m = **model;
-  const pim::RecoveryBuildParams params = BuildParams(spec, m);
-  pim::RecoveryBuildOptions options;
-  if (control.progress) {
-    options.progress = [&control](double f, const std::string&) { control.progress(f); };
-  }
-  options.cancel = control.cancel;
-  absl::StatusOr<pim::Roadmap> roadmap =
-      parts == nullptr ? pim::BuildRoadmap(m, *inputs.surface, params, options)
-                       : pim::MergeShards(m, *inputs.surface, params, *parts, options);
-  if (!roadmap.ok()) return roadmap.status();
-  if (control.max_bytes > 0 && roadmap->memory_bytes() > control.max_bytes) {
+  const pim::RecoveryMapParams params = BuildParams(spec, m);
+  const pim::RecoveryBuildOptions options = BuildOptions(control);
+  absl::StatusOr<pim::RecoveryMap> map =
+      parts == nullptr ? pim::RecoveryMap::Build(m, *inputs.surface, params, options)
+                       : pim::RecoveryMap::MergeShards(m, *inputs.surface, params, *parts, options);
+  if (!map.ok()) return map.status();
+  if (control.max_bytes > 0 && map->memory_bytes() > control.max_bytes) {
     return absl::ResourceExhaustedError(fmt::format(
         "the recovery map needs {} bytes in memory, over the {} byte limit; use a larger "
         "lattice_step, or start footholdd with a larger --map-max-mb",
-        roadmap->memory_bytes(), control.max_bytes));
+        map->memory_bytes(), control.max_bytes));
   }
-  nlohmann::json stats = {{"num_vertices", roadmap->vertices().size()},
-                          {"num_edges", roadmap->edges().size()},
-                          {"num_states", NumStates(*roadmap, m.num_contacts())},
-                          {"lattice_step", spec.lattice_step},
-                          {"build_limits", spec.build_limits},
-                          {"stability_margin", spec.stability_margin}};
-  std::string blob = roadmap->Serialize();
-  RecoveryMap map{*std::move(roadmap), *model, inputs.surface};
-  return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, std::move(map)), std::move(blob),
+  nlohmann::json stats = {
+      {"num_vertices", map->num_vertices()}, {"num_edges", map->num_edges()},
+      {"num_states", map->states().size()},  {"lattice_step", spec.lattice_step},
+      {"build_limits", spec.build_limits},   {"stability_margin", spec.stability_margin}};
+  std::string blob = map->Serialize();
+  return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, *std::move(map)), std::move(blob),
                   stats.dump()};
 }
 
@@ -161,30 +149,22 @@ absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::
                                        const BuildControl& control, int shard, int num_shards) {
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
   if (!model.ok()) return model.status();
-  pim::RecoveryBuildOptions options;
-  if (control.progress) {
-    options.progress = [&control](double f, const std::string&) { control.progress(f); };
-  }
-  options.cancel = control.cancel;
-  return pim::BuildShard(**model, *inputs.surface, BuildParams(spec, **model), shard, num_shards,
-                         options);
+  return pim::RecoveryMap::BuildShard(**model, *inputs.surface, BuildParams(spec, **model), shard,
+                                      num_shards, BuildOptions(control));
 }
 
 absl::StatusOr<RecoveryMap> Load(std::string_view blob, const storage::RecoverySpec& spec,
                                  const KindInputs& inputs) {
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> model = inputs.robot(spec.robot);
   if (!model.ok()) return model.status();
-  absl::StatusOr<pim::Roadmap> roadmap = pim::Roadmap::Deserialize(blob);
-  if (!roadmap.ok()) return roadmap.status();
-  if (absl::Status fits = pim::CheckRoadmapFits(*roadmap, **model); !fits.ok()) return fits;
-  return RecoveryMap{*std::move(roadmap), *model, inputs.surface};
+  return pim::RecoveryMap::Deserialize(blob, **model, *inputs.surface);
 }
 
 void Export(const RecoveryMap& map, v1::RecoveryExport* out) {
-  const pim::RoadmapInfo& info = map.roadmap.info();
-  const robot::RobotModel& model = *map.model;
+  const pim::RecoveryMapInfo& info = map.info();
+  const robot::RobotModel& model = map.model();
   out->set_robot(model.name());
-  out->set_surface(map.surface->name());
+  out->set_surface(map.surface().name());
   out->set_lattice_step(info.lattice_step);
   out->set_seed(info.seed);
   for (int j = 0; j < model.num_joints() && j < info.build_limits.size(); ++j) {
@@ -193,22 +173,15 @@ void Export(const RecoveryMap& map, v1::RecoveryExport* out) {
   out->set_resolution(info.resolution);
   out->set_translation_invariant(info.translation_invariant);
   out->set_stability_margin(info.stability_margin);
-  out->set_num_vertices(static_cast<int>(map.roadmap.vertices().size()));
-  out->set_num_edges(static_cast<int>(map.roadmap.edges().size()));
+  out->set_num_vertices(map.num_vertices());
+  out->set_num_edges(map.num_edges());
   std::vector<std::string> names;
   for (const robot::ContactPoint& c : model.contacts()) names.push_back(c.name);
-  for (pim::ContactState s = 0; s < (pim::ContactState{1} << model.num_contacts()); ++s) {
-    const std::vector<int>& vertices = map.roadmap.VerticesIn(s);
-    if (vertices.empty()) continue;
-    int edges = 0;
-    for (int v : vertices) {
-      const auto [begin, end] = map.roadmap.OutEdges(v);
-      edges += end - begin;
-    }
+  for (const pim::StateSummary& summary : map.states()) {
     v1::RecoveryStateSummary* state = out->add_states();
-    state->set_state(pim::StateName(s, names));
-    state->set_vertices(static_cast<int>(vertices.size()));
-    state->set_edges(edges);
+    state->set_state(pim::StateName(summary.state, names));
+    state->set_vertices(summary.vertices);
+    state->set_edges(summary.edges);
   }
 }
 

@@ -1,4 +1,4 @@
-// The recovery map (global pseudo-inverse map, core/pim) as a server map kind: parameters,
+// The recovery map (core/pim/recovery_map.h) as a server map kind: parameters,
 // build, load, statistics (this file) and the plan RPC (recovery_plan.cc).
 #ifndef FOOTHOLD_SERVER_RECOVERY_KIND_H_
 #define FOOTHOLD_SERVER_RECOVERY_KIND_H_
@@ -21,17 +21,17 @@ inline constexpr double kDefaultStep = 0.3;
 inline constexpr double kMinStep = 0.05, kMaxStep = 2.0;
 
 // Unknown robot: NotFound naming it. The surface must be one open profile, the step in
-// [kMinStep, kMaxStep], build limits named by joint and in range (the rest: the robot's;
-// core/pim/build_check.h), and the map's estimated size and build time
-// (core/pim/build_estimate.h) within `limits`, else RESOURCE_EXHAUSTED with the estimate.
+// [kMinStep, kMaxStep], build limits named by joint and in range (the rest: the robot's), and
+// the map's estimated size and build time within `limits` (pim::RecoveryMap::Check), else
+// RESOURCE_EXHAUSTED with the estimate.
 absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& params,
                                                     const KindInputs& inputs,
                                                     const MapLimits& limits);
 void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out);
 absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
                                const BuildControl& control);
-// Sharded builds (foothold-build --shard, pim::BuildShard): one shard's opaque part, and the
-// map from every part (`parts` null: a one-process build, as Build).
+// Sharded builds (foothold-build --shard, pim::RecoveryMap::BuildShard): one shard's opaque
+// part, and the map from every part (`parts` null: a one-process build, as Build).
 absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::RecoverySpec& spec,
                                        const BuildControl& control, int shard, int num_shards);
 absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::RecoverySpec& spec,

@@ -1,5 +1,5 @@
 // The recovery plan RPC: a RecoveryQuery checked field by field, answered by
-// pim::RecoveryPlanner on the cached map, every waypoint given with named points, torques and
+// the cached pim::RecoveryMap, every waypoint given with named points, torques and
 // forces so that a client can draw or check it without the robot model.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -10,10 +10,8 @@
 #include <vector>
 
 #include "core/pim/contact_state.h"
-#include "core/pim/internal/named_poses.h"
-#include "core/pim/internal/query.h"
+#include "core/pim/recovery_map.h"
 #include "core/pim/recovery_query.h"
-#include "core/pim/internal/settle.h"
 #include "core/statics/margin.h"
 #include "server/fmt_absl.h"
 #include "server/recovery_kind.h"
@@ -145,12 +143,11 @@ absl::StatusOr<v1::PlanResponse> Plan(
         request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
   }
   const v1::RecoveryQuery& query = request.recovery();
-  const robot::RobotModel& model = *map.model;
+  const robot::RobotModel& model = map.model();
   if (query.start_case() == v1::RecoveryQuery::START_NOT_SET) {
     return absl::InvalidArgumentError("recovery.start is missing (start_named or start_q)");
   }
-  absl::StatusOr<pim::RecoveryAnswer> answer =
-      pim::AnswerRecoveryQuery(map.roadmap, model, *map.surface, CoreQuery(query, deadline));
+  absl::StatusOr<pim::RecoveryAnswer> answer = map.Plan(CoreQuery(query, deadline));
   if (!answer.ok()) {
     // The core names the query's field; on the wire it is a field of `recovery`.
     if (pim::IsQueryFieldError(answer.status())) {

@@ -5,7 +5,7 @@
 
 #include "core/common/quote.h"
 #include "core/geometry/surface_json.h"
-#include "core/pim/internal/abilities.h"
+#include "core/pim/recovery_query.h"
 #include "core/statics/margin.h"
 #include "server/guard.h"
 #include "server/records.h"

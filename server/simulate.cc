@@ -153,14 +153,14 @@ absl::StatusOr<v1::Simulation> SimulateWaypoints(const RecoveryMap& map,
     return absl::OkStatus();
   };
   absl::StatusOr<sim::ReplayReport> report =
-      sim::Replay(*map.model, *map.surface, waypoints, limits, standing, options);
+      sim::Replay(map.model(), map.surface(), waypoints, limits, standing, options);
   if (!report.ok()) return report.status();
-  return ToProto(*report, *map.model);
+  return ToProto(*report, map.model());
 }
 
 absl::StatusOr<v1::Simulation> SimulatePlan(const RecoveryMap& map, const v1::RecoveryPlan& plan,
                                             const ReplayStop& stop) {
-  const robot::RobotModel& model = *map.model;
+  const robot::RobotModel& model = map.model();
   if (!plan.feasible()) {
     return absl::InvalidArgumentError(
         "plan.feasible is false: only a feasible plan can be replayed");
@@ -179,7 +179,7 @@ absl::StatusOr<v1::Simulation> SimulatePlan(const RecoveryMap& map, const v1::Re
     if (!w.ok()) return w.status();
     waypoints.push_back(*std::move(w));
   }
-  const Eigen::VectorXd& build = map.roadmap.info().build_limits;
+  const Eigen::VectorXd& build = map.info().build_limits;
   Eigen::VectorXd limits = build;
   for (const auto& [joint, limit] : plan.torque_limits()) {
     const std::optional<int> j = model.FindJoint(joint);

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "core/pim/internal/query.h"
+#include "core/pim/recovery_query.h"
 #include "foothold/v1/planner.pb.h"
 #include "server/any_map.h"
 

@@ -36,7 +36,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
-#include "core/pim/internal/query.h"
+#include "core/pim/recovery_query.h"
 #include "core/robot/model.h"
 #include "sim/contact_watch.h"
 #include "sim/mjcf.h"

@@ -7,7 +7,7 @@
 
 #include "absl/status/status.h"
 #include "core/geometry/surface.h"
-#include "core/pim/internal/query.h"
+#include "core/pim/recovery_query.h"
 #include "core/robot/model.h"
 #include "sim/replay.h"
 

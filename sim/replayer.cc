@@ -5,7 +5,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
-#include "core/pim/internal/standing.h"
+#include "core/pim/recovery_query.h"
 #include "sim/mjcf.h"
 #include "sim/step_size.h"
 

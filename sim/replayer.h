@@ -11,7 +11,7 @@
 #include "core/geometry/surface.h"
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/named_points.h"
-#include "core/pim/internal/query.h"
+#include "core/pim/recovery_query.h"
 #include "core/robot/model.h"
 #include "sim/contact_watch.h"
 #include "sim/mujoco_model.h"

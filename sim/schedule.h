@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "core/pim/contact_state.h"
-#include "core/pim/internal/query.h"
+#include "core/pim/recovery_query.h"
 #include "core/robot/model.h"
 
 namespace foothold::sim {

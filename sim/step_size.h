@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "core/pim/internal/query.h"
+#include "core/pim/recovery_query.h"
 
 namespace foothold::sim {
 

@@ -1,6 +1,9 @@
-# core/pim: the global pseudo-inverse map and the recovery planner (thesis chapters 3 and 4).
+# core/pim: the recovery map and its planner (thesis chapters 3 and 4). Public: recovery_map.h,
+# recovery_query.h, contact_state.h; the rest is internal/ (README.md).
 add_library(foothold_pim
   contact_state.cc
+  recovery_map.cc
+  internal/model_fingerprint.cc
   internal/torque_need.cc
   internal/roadmap.cc
   internal/roadmap_check.cc

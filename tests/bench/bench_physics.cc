@@ -1,4 +1,4 @@
-// The calls the pseudo-inverse map builder makes millions of times, on skeleton5.
+// The calls the recovery map builder makes millions of times, on skeleton5.
 #include <benchmark/benchmark.h>
 
 #include <numbers>

@@ -50,7 +50,7 @@ foothold_fuzzer(fuzz_surface_json LIBS foothold::geometry)
 foothold_fuzzer(fuzz_robot LIBS foothold::robot)
 foothold_fuzzer(fuzz_cli_inputs LIBS foothold_cli_parsers)
 foothold_fuzzer(fuzz_kstep_blob LIBS foothold::kstep foothold::geometry)
-foothold_fuzzer(fuzz_recovery_blob LIBS foothold::pim foothold::robot)
+foothold_fuzzer(fuzz_recovery_blob LIBS foothold::pim foothold::robot foothold::geometry)
 foothold_fuzzer(fuzz_requests LIBS foothold_server)
 # What the fuzz preset and deploy/test.sh build: the fuzzers, not the whole tree under clang.
 add_custom_target(fuzzers DEPENDS fuzz_surface_json fuzz_robot fuzz_cli_inputs fuzz_kstep_blob

@@ -13,7 +13,7 @@
 
 #include "core/geometry/surface_json.h"
 #include "core/kstep/map.h"
-#include "core/pim/internal/roadmap.h"
+#include "core/pim/recovery_map.h"
 #include "core/robot/skeleton5.h"
 #include "core/robot/urdf_import.h"
 #include "foothold/v1/maps.pb.h"
@@ -57,12 +57,11 @@ const World& TheWorld() {
                                                 *kstep::Map::Build(*w->room, k));
     // The recovery map is the seed of fuzz_recovery_blob (a real skeleton5 map on flat, cut
     // down by make_seeds.cc): building one under the sanitizers takes 15 s of a 20 s smoke run.
-    absl::StatusOr<pim::Roadmap> roadmap = pim::Roadmap::Deserialize(
-        Read(FOOTHOLD_FUZZ_CORPUS_DIR "/fuzz_recovery_blob/skeleton5_small"));
-    if (!roadmap.ok()) std::abort();
-    w->recovery = std::make_unique<server::AnyMap>(
-        std::in_place_type<server::RecoveryMap>,
-        server::RecoveryMap{*std::move(roadmap), w->robot, w->flat});
+    absl::StatusOr<pim::RecoveryMap> map = pim::RecoveryMap::Deserialize(
+        Read(FOOTHOLD_FUZZ_CORPUS_DIR "/fuzz_recovery_blob/skeleton5_small"), *w->robot, *w->flat);
+    if (!map.ok()) std::abort();
+    w->recovery =
+        std::make_unique<server::AnyMap>(std::in_place_type<pim::RecoveryMap>, *std::move(map));
     return w;
   }();
   return *world;

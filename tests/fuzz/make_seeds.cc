@@ -1,7 +1,8 @@
 // Writes the binary seeds of tests/fuzz/corpus (map blobs and request protos), from the real
 // code: `build/bin/fuzz_make_seeds tests/fuzz/corpus`. Text seeds (JSON, URDF) are files of
-// the repository, copied by hand; fuzz_recovery_blob/skeleton5_small_v1 is the same map in
-// the format before the stability margin (version 1, still read).
+// the repository, copied by hand; fuzz_recovery_blob/skeleton5_small_v1 and _v2 are the same
+// map in the formats before the stability margin (version 1) and before the robot's
+// fingerprint (version 2), both still read.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "core/geometry/surface_json.h"
 #include "core/kstep/map.h"
 #include "core/pim/internal/builder.h"
+#include "core/pim/internal/recovery_map_data.h"
 #include "core/robot/skeleton5.h"
 #include "foothold/v1/maps.pb.h"
 #include "foothold/v1/planner.pb.h"
@@ -136,7 +138,8 @@ int main(int argc, char** argv) {
   p.select.random_candidates = 0;
   p.threads = 1;
   const pim::Roadmap part = Part(*pim::BuildRoadmap(model, flat, p), 12);
-  const std::string blob = part.Serialize();
+  // Through the facade, as a service stores it: with skeleton5's fingerprint.
+  const std::string blob = pim::internal::RecoveryMapData::Wrap(part, model, flat).Serialize();
   Write(corpus / "fuzz_recovery_blob", "skeleton5_small", blob);
   Requests(corpus / "fuzz_requests");
   std::cout << "seeds written; the recovery blob is " << blob.size() << " bytes ("

@@ -1,12 +1,11 @@
 // The core recovery query (recovery_query.h): a query as a user states it, checked field by
 // field, answered on the shared step-0.3 flat map; a "no path" names the joints that block it.
-#include "core/pim/recovery_query.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include "core/pim/internal/answer.h"
 #include "core/pim/internal/named_poses.h"
 #include "tests/pim/test_data.h"
 

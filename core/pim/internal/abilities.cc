@@ -1,9 +1,8 @@
-#include "core/pim/internal/abilities.h"
-
 #include "absl/strings/str_format.h"
 #include "core/geometry/surface_json.h"
 #include "core/pim/internal/named_poses.h"
 #include "core/pim/internal/standing.h"
+#include "core/pim/recovery_query.h"
 
 namespace foothold::pim {
 

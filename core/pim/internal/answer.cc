@@ -1,4 +1,4 @@
-#include "core/pim/recovery_query.h"
+#include "core/pim/internal/answer.h"
 
 #include <cmath>
 #include <numbers>

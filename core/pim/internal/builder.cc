@@ -43,15 +43,6 @@ void ParallelFor(int n, int threads, const std::vector<int>& order,
   for (std::thread& t : pool) t.join();
 }
 
-std::vector<double> ContactArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
-                                      ContactState state) {
-  const kinematics::Kinematics k(poses.model(), q);
-  std::vector<double> s;
-  for (int c : ActiveContacts(state))
-    s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
-  return s;
-}
-
 std::vector<int> LongestFirst(const std::vector<std::size_t>& sizes) {
   std::vector<int> order(sizes.size());
   for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
@@ -335,7 +326,7 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
           if (!poses_.Feasible(q, small)) continue;
           double shift = 0.0;
           if (straight_) {
-            shift = ContactArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
+            shift = ArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
           }
           Transition t{static_cast<int>(small) - 1,         i, v, c, shift,
                        TranslateAlong(surface_, q, -shift), {}};
@@ -461,7 +452,7 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
         StateWork& small = work[t.state_index];
         small.q.push_back(t.q);
         small.placements.push_back(
-            PlacementAt(small.state, ContactArcLengths(poses_, t.q, small.state), geometry_));
+            PlacementAt(small.state, ArcLengths(poses_, t.q, small.state), geometry_));
         small.needs.push_back(t.need);
         small.sample_of.push_back(-1);
         TorqueNeed need = t.need;
@@ -478,13 +469,13 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
       const ContactState state = poses_.Touching(pose);
       if (state == 0) continue;
       const double shift =
-          straight_ ? ContactArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
+          straight_ ? ArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
       const Eigen::VectorXd q = TranslateAlong(surface_, pose, -shift);
       const PoseVerdict verdict = poses_.Check(q, state);
       if (!verdict.feasible) continue;
       StateWork& w = work[state - 1];
       w.q.push_back(q);
-      w.placements.push_back(PlacementAt(state, ContactArcLengths(poses_, q, state), geometry_));
+      w.placements.push_back(PlacementAt(state, ArcLengths(poses_, q, state), geometry_));
       w.needs.push_back(verdict.need);
       w.sample_of.push_back(-1);
     }
@@ -538,7 +529,7 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
       edges.push_back(to_edge(small, big, EdgeKind::kMake, c.contact, -c.shift, 0.0, c.need, {}));
     }
 
-    RoadmapInfo info;
+    RecoveryMapInfo info;
     info.robot = model_.name();
     info.surface = surface_.name();
     info.build_limits = poses_.build_limits();

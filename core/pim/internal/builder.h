@@ -1,4 +1,4 @@
-// Building the global pseudo-inverse map of a robot on a ground profile (thesis chapter 3,
+// Building a recovery map (its graph: roadmap.h) of a robot on a ground profile (thesis chapter 3,
 // specialised for recovery in chapter 4):
 //
 //  1. Per contact state (in parallel): sample it (sampling.h) and solve its pseudo-inverse
@@ -32,6 +32,7 @@
 #include "core/pim/internal/reachable.h"
 #include "core/pim/internal/roadmap.h"
 #include "core/pim/internal/sampling.h"
+#include "core/pim/recovery_map.h"
 #include "core/robot/model.h"
 #include "core/statics/margin.h"
 
@@ -54,11 +55,6 @@ struct RecoveryBuildParams {
   int threads = 0;  // 0: every hardware thread
 };
 
-struct RecoveryBuildOptions {
-  std::function<void(double fraction, const std::string& stage)> progress;
-  const std::atomic<bool>* cancel = nullptr;
-};
-
 absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
                                      const geometry::Surface& surface,
                                      const RecoveryBuildParams& params,
@@ -70,7 +66,6 @@ absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,
 // shard's bytes (any order, each state exactly once), finishes step 3 and returns the map
 // BuildRoadmap would, byte for byte. The same model, surface and params go to every call; the
 // caller checks that the parts belong to one build (the bytes say only which states they hold).
-inline constexpr int kMaxShards = 1024;
 absl::StatusOr<std::string> BuildShard(const robot::RobotModel& model,
                                        const geometry::Surface& surface,
                                        const RecoveryBuildParams& params, int shard, int num_shards,

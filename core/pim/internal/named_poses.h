@@ -33,11 +33,10 @@
 
 #include "absl/status/statusor.h"
 #include "core/geometry/surface.h"
+#include "core/pim/recovery_query.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {
-
-std::vector<std::string> PoseNames();
 
 // INVALID_ARGUMENT for an unknown name or "side"; FAILED_PRECONDITION when the robot has no
 // standing goal (standing.h) or the pose cannot rest on this ground (with the reason).

@@ -199,4 +199,13 @@ ContactState PoseChecker::Touching(const Eigen::VectorXd& q) const {
   return state;
 }
 
+std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
+                               ContactState state) {
+  const kinematics::Kinematics k(poses.model(), q);
+  std::vector<double> s;
+  for (int c : ActiveContacts(state))
+    s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
+  return s;
+}
+
 }  // namespace foothold::pim

@@ -16,19 +16,11 @@
 #include "core/kinematics/named_points.h"
 #include "core/pim/contact_state.h"
 #include "core/pim/internal/torque_need.h"
+#include "core/pim/recovery_query.h"
 #include "core/robot/model.h"
 #include "core/statics/equilibrium.h"
 
 namespace foothold::pim {
-
-// A contact sliding along the surface during a motion (kinetic friction, thesis Alg. 2).
-// Several contacts slide together when they are fixed on one link (the heel and toe of a foot).
-struct Slide {
-  ContactState contacts = 0;  // 0: nothing slides
-  int direction = 0;          // +1: towards increasing arc length, -1: decreasing
-
-  Slide Reversed() const { return {contacts, -direction}; }
-};
 
 // The statics of one waypoint: what the robot applies, and how much margin it keeps.
 struct PoseStatics {
@@ -107,6 +99,10 @@ class PoseChecker {
   double margin_ = 0.0;
   kinematics::NamedPoints points_;
 };
+
+// Arc length along the surface of each active contact of q in `state`, in chain order.
+std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
+                               ContactState state);
 
 }  // namespace foothold::pim
 

@@ -27,7 +27,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The caller's mistakes, not infeasibility: INVALID_ARGUMENT naming the field.
-absl::Status ValidateQuery(const robot::RobotModel& model, const RoadmapInfo& info,
+absl::Status ValidateQuery(const robot::RobotModel& model, const RecoveryMapInfo& info,
                            const Eigen::VectorXd& start,
                            const std::optional<Eigen::VectorXd>& goal_configuration,
                            const Eigen::VectorXd& limits, const QueryParams& params) {
@@ -133,7 +133,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
                                                    const std::optional<Eigen::VectorXd>& goal_pose,
                                                    const StandingGoal& standing_goal,
                                                    const QueryParams& params) const {
-  const RoadmapInfo& info = map_->info();
+  const RecoveryMapInfo& info = map_->info();
   const Eigen::VectorXd limits = params.limits.size() == 0 ? info.build_limits : params.limits;
   if (absl::Status valid = ValidateQuery(*model_, info, start_pose, goal_pose, limits, params);
       !valid.ok()) {

@@ -29,6 +29,7 @@
 #include "core/pim/internal/roadmap.h"
 #include "core/pim/internal/settle.h"
 #include "core/pim/internal/standing.h"
+#include "core/pim/recovery_query.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {
@@ -51,37 +52,6 @@ struct QueryParams {
   // settled onto it (settle.h); unset: kDefaultSettleTolerance (0.02 m), 0: it must rest as
   // given.
   std::optional<double> settle_tolerance;
-};
-
-struct Waypoint {
-  Eigen::VectorXd q;
-  ContactState state = 0;
-  Eigen::VectorXd torque;               // per joint, Nm
-  std::vector<int> contacts;            // active contacts, as in `forces`
-  std::vector<Eigen::Vector2d> forces;  // world force on the robot at each active contact, N
-  double torque_ratio = 0.0;            // max_j |torque_j| / limit_j
-  Slide slide;  // contacts sliding into the next waypoint (kinetic friction)
-  // The largest horizontal displacement of the centre of mass (m) this pose survives in
-  // equilibrium under the plan's limits (capped at PoseChecker::kMarginCap).
-  double margin = 0.0;
-};
-
-enum class Failure { kNone, kStart, kGoal, kNoPath };
-
-struct RecoveryPlan {
-  bool feasible = false;
-  Failure failure = Failure::kNone;
-  std::string reason;
-  std::vector<Waypoint> waypoints;
-  std::vector<ContactState> states;  // the contact-state sequence, repeats removed
-  int contact_changes = 0;
-  double length = 0.0;                 // sum of the most-travelled point's moves, m
-  Eigen::VectorXd peak_ratio;          // per joint, max over waypoints of |tau_j| / limit_j
-  double stability_margin = 0.0;       // the margin the plan was made to hold, m
-  double min_margin = 0.0;             // the smallest waypoint margin, m (>= stability_margin)
-  int exact_checks = 0;                // mask decisions that needed an LP
-  Settled start_settle;                // how the start was settled (the plan starts from its q)
-  std::optional<Settled> goal_settle;  // likewise for a goal configuration
 };
 
 class RecoveryPlanner {

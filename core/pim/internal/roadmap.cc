@@ -13,8 +13,9 @@ namespace {
 
 constexpr char kMagic[] = "FHPIM";  // + format version byte
 // Version 2 adds the build's stability margin after the seed; version 1 maps were built
-// without one (margin 0) and still load.
-constexpr std::uint8_t kVersion = 2;
+// without one (margin 0) and still load. Version 3 adds the robot's fingerprint after the
+// margin (model_fingerprint.h); older maps load with none recorded (0).
+constexpr std::uint8_t kVersion = 3;
 constexpr std::uint8_t kOldestVersion = 1;
 constexpr std::uint32_t kMaxCount = 1u << 28;
 
@@ -62,9 +63,134 @@ bool ReadString(ByteReader& r, std::string& s) {
   return true;
 }
 
+absl::Status Corrupt(const char* what) {
+  return absl::DataLossError(absl::StrCat("recovery map bytes are corrupt: ", what));
+}
+
+// The magic, a version this build reads and the checksum over everything before it.
+absl::StatusOr<std::uint8_t> CheckFraming(std::string_view bytes) {
+  if (bytes.size() < 6 + 8 || bytes.substr(0, 5) != std::string_view(kMagic, 5)) {
+    return Corrupt("not a recovery map (bad magic)");
+  }
+  const std::uint8_t version = static_cast<std::uint8_t>(bytes[5]);
+  if (version < kOldestVersion || version > kVersion) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "recovery map format version ", static_cast<int>(version),
+        " is not supported (this build reads versions ", kOldestVersion, " to ", kVersion, ")"));
+  }
+  const std::string_view body = bytes.substr(0, bytes.size() - 8);
+  ByteReader tail(bytes.substr(bytes.size() - 8));
+  std::uint64_t checksum = 0;
+  if (!tail.U64(checksum) || checksum != Fnv1a64(body)) return Corrupt("checksum mismatch");
+  return version;
+}
+
+// What the map was built with, and the sizes every pose and need in the tables have.
+struct Header {
+  RecoveryMapInfo info;
+  std::uint32_t joints = 0;  // entries of each build limit and torque need
+  std::uint32_t dofs = 0;    // values of each pose
+};
+
+absl::StatusOr<Header> ReadHeader(ByteReader& r, std::uint8_t version) {
+  Header h;
+  {
+    // The joint count sizes the build limits that precede it: read it ahead.
+    ByteReader peek = r;
+    std::string skip;
+    if (!ReadString(peek, skip) || !ReadString(peek, skip) || !peek.U32(h.joints) ||
+        h.joints > 64) {
+      return Corrupt("header");
+    }
+  }
+  RecoveryMapInfo& info = h.info;
+  std::uint8_t invariant = 0;
+  if (!ReadString(r, info.robot) || !ReadString(r, info.surface) ||
+      !ReadVector(r, info.build_limits, h.joints) || !r.F64(info.lattice_step) ||
+      !r.F64(info.resolution) || !r.U8(invariant) || !r.U64(info.seed) ||
+      (version >= 2 && !r.F64(info.stability_margin)) ||
+      (version >= 3 && !r.U64(info.model_fingerprint))) {
+    return Corrupt("header");
+  }
+  if (!(info.stability_margin >= 0.0 && info.stability_margin <= 1.0)) {
+    return Corrupt("stability margin");
+  }
+  info.translation_invariant = invariant != 0;
+  if (!r.U32(h.dofs) || h.dofs > 64) return Corrupt("vertex table");
+  return h;
+}
+
+bool ReadPose(ByteReader& r, Eigen::VectorXd& q, std::uint32_t dofs) {
+  q.resize(dofs);
+  for (std::uint32_t i = 0; i < dofs; ++i) {
+    if (!r.F64(q[i])) return false;
+  }
+  return true;
+}
+
+absl::StatusOr<std::vector<Vertex>> ReadVertices(ByteReader& r, const Header& h) {
+  const int joints = static_cast<int>(h.joints);
+  std::uint32_t count = 0;
+  if (!r.U32(count) || count > kMaxCount) return Corrupt("vertex table");
+  if (count > r.remaining() / MinVertexBytes(static_cast<int>(h.dofs), joints)) {
+    return Corrupt("more vertices than bytes");
+  }
+  std::vector<Vertex> vertices(count);
+  for (Vertex& v : vertices) {
+    std::uint8_t lattice = 0;
+    if (!r.U32(v.state) || !r.U8(lattice) || !ReadPose(r, v.q, h.dofs) ||
+        !ReadNeed(r, v.need, joints)) {
+      return Corrupt("vertex");
+    }
+    v.lattice = lattice != 0;
+  }
+  return vertices;
+}
+
+absl::StatusOr<Edge> ReadEdge(ByteReader& r, const Header& h, std::uint32_t num_vertices) {
+  Edge e;
+  std::uint32_t from = 0, to = 0, steps = 0;
+  std::uint8_t kind = 0, contact = 0, direction = 0;
+  if (!r.U32(from) || !r.U32(to) || !r.U8(kind) || !r.U8(contact) || !r.U32(e.sliding) ||
+      !r.U8(direction) || !r.F32(e.travel) || !r.F64(e.shift) ||
+      !ReadNeed(r, e.need, static_cast<int>(h.joints)) || !r.U32(steps)) {
+    return Corrupt("edge");
+  }
+  if (from >= num_vertices || to >= num_vertices || kind > 3 || steps > 4096) {
+    return Corrupt("edge refers outside the map");
+  }
+  e.from = static_cast<std::int32_t>(from);
+  e.to = static_cast<std::int32_t>(to);
+  e.kind = static_cast<EdgeKind>(kind);
+  e.contact = static_cast<std::int8_t>(contact);
+  e.direction = static_cast<std::int8_t>(direction);
+  e.path.resize(steps);
+  for (Eigen::VectorXd& q : e.path) {
+    if (!ReadPose(r, q, h.dofs)) return Corrupt("edge path");
+  }
+  return e;
+}
+
+absl::StatusOr<std::vector<Edge>> ReadEdges(ByteReader& r, const Header& h,
+                                            std::uint32_t num_vertices) {
+  std::uint32_t count = 0;
+  if (!r.U32(count) || count > kMaxCount) return Corrupt("edge table");
+  if (count > r.remaining() / MinEdgeBytes(static_cast<int>(h.joints))) {
+    return Corrupt("more edges than bytes");
+  }
+  std::vector<Edge> edges;
+  edges.reserve(count);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    absl::StatusOr<Edge> e = ReadEdge(r, h, num_vertices);
+    if (!e.ok()) return e.status();
+    edges.push_back(*std::move(e));
+  }
+  return edges;
+}
+
 }  // namespace
 
-Roadmap::Roadmap(RoadmapInfo info, std::vector<Vertex> vertices, std::vector<Edge> edges)
+Roadmap::Roadmap(RecoveryMapInfo info, std::vector<Vertex> vertices, std::vector<Edge> edges)
     : info_(std::move(info)), vertices_(std::move(vertices)), edges_(std::move(edges)) {
   std::stable_sort(edges_.begin(), edges_.end(), [](const Edge& a, const Edge& b) {
     return std::tie(a.from, a.to, a.kind) < std::tie(b.from, b.to, b.kind);
@@ -119,6 +245,7 @@ std::string Roadmap::Serialize() const {
   w.U8(info_.translation_invariant ? 1 : 0);
   w.U64(info_.seed);
   w.F64(info_.stability_margin);
+  w.U64(info_.model_fingerprint);
   const auto dofs = vertices_.empty() ? 0u : static_cast<std::uint32_t>(vertices_[0].q.size());
   w.U32(dofs);
   w.U32(static_cast<std::uint32_t>(vertices_.size()));
@@ -150,94 +277,22 @@ std::string Roadmap::Serialize() const {
 }
 
 absl::StatusOr<Roadmap> Roadmap::Deserialize(std::string_view bytes) {
-  auto corrupt = [](const char* what) {
-    return absl::DataLossError(absl::StrCat("recovery map bytes are corrupt: ", what));
-  };
-  if (bytes.size() < 6 + 8 || bytes.substr(0, 5) != std::string_view(kMagic, 5)) {
-    return corrupt("not a recovery map (bad magic)");
+  absl::StatusOr<std::uint8_t> version = CheckFraming(bytes);
+  if (!version.ok()) return version.status();
+  // The body between the version byte and the checksum.
+  ByteReader r(bytes.substr(6, bytes.size() - 6 - 8));
+  absl::StatusOr<Header> header = ReadHeader(r, *version);
+  if (!header.ok()) return header.status();
+  absl::StatusOr<std::vector<Vertex>> vertices = ReadVertices(r, *header);
+  if (!vertices.ok()) return vertices.status();
+  absl::StatusOr<std::vector<Edge>> edges =
+      ReadEdges(r, *header, static_cast<std::uint32_t>(vertices->size()));
+  if (!edges.ok()) return edges.status();
+  if (r.remaining() != 0) return Corrupt("trailing bytes");
+  if (absl::Status parts = CheckRoadmapParts(header->info, *vertices, *edges); !parts.ok()) {
+    return parts;
   }
-  const std::uint8_t version = static_cast<std::uint8_t>(bytes[5]);
-  if (version < kOldestVersion || version > kVersion) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "recovery map format version ", static_cast<int>(version),
-        " is not supported (this build reads versions ", kOldestVersion, " to ", kVersion, ")"));
-  }
-  const std::string_view body = bytes.substr(0, bytes.size() - 8);
-  ByteReader tail(bytes.substr(bytes.size() - 8));
-  std::uint64_t checksum = 0;
-  if (!tail.U64(checksum) || checksum != Fnv1a64(body)) return corrupt("checksum mismatch");
-
-  ByteReader r(body.substr(6));
-  RoadmapInfo info;
-  std::uint32_t joints = 0;
-  {
-    ByteReader peek = r;
-    std::string skip;
-    if (!ReadString(peek, skip) || !ReadString(peek, skip) || !peek.U32(joints) || joints > 64) {
-      return corrupt("header");
-    }
-  }
-  std::uint8_t invariant = 0;
-  if (!ReadString(r, info.robot) || !ReadString(r, info.surface) ||
-      !ReadVector(r, info.build_limits, joints) || !r.F64(info.lattice_step) ||
-      !r.F64(info.resolution) || !r.U8(invariant) || !r.U64(info.seed) ||
-      (version >= 2 && !r.F64(info.stability_margin))) {
-    return corrupt("header");
-  }
-  if (!(info.stability_margin >= 0.0 && info.stability_margin <= 1.0))
-    return corrupt("stability margin");
-  info.translation_invariant = invariant != 0;
-  std::uint32_t dofs = 0, num_vertices = 0;
-  if (!r.U32(dofs) || dofs > 64 || !r.U32(num_vertices) || num_vertices > kMaxCount) {
-    return corrupt("vertex table");
-  }
-  if (num_vertices >
-      r.remaining() / MinVertexBytes(static_cast<int>(dofs), static_cast<int>(joints))) {
-    return corrupt("more vertices than bytes");
-  }
-  std::vector<Vertex> vertices(num_vertices);
-  for (Vertex& v : vertices) {
-    std::uint8_t lattice = 0;
-    if (!r.U32(v.state) || !r.U8(lattice)) return corrupt("vertex");
-    v.lattice = lattice != 0;
-    v.q.resize(dofs);
-    for (std::uint32_t i = 0; i < dofs; ++i) {
-      if (!r.F64(v.q[i])) return corrupt("vertex");
-    }
-    if (!ReadNeed(r, v.need, static_cast<int>(joints))) return corrupt("vertex");
-  }
-  std::uint32_t num_edges = 0;
-  if (!r.U32(num_edges) || num_edges > kMaxCount) return corrupt("edge table");
-  if (num_edges > r.remaining() / MinEdgeBytes(static_cast<int>(joints)))
-    return corrupt("more edges than bytes");
-  std::vector<Edge> edges(num_edges);
-  for (Edge& e : edges) {
-    std::uint32_t from = 0, to = 0, steps = 0;
-    std::uint8_t kind = 0, contact = 0, direction = 0;
-    if (!r.U32(from) || !r.U32(to) || !r.U8(kind) || !r.U8(contact) || !r.U32(e.sliding) ||
-        !r.U8(direction) || !r.F32(e.travel) || !r.F64(e.shift) ||
-        !ReadNeed(r, e.need, static_cast<int>(joints)) || !r.U32(steps)) {
-      return corrupt("edge");
-    }
-    if (from >= num_vertices || to >= num_vertices || kind > 3 || steps > 4096) {
-      return corrupt("edge refers outside the map");
-    }
-    e.from = static_cast<std::int32_t>(from);
-    e.to = static_cast<std::int32_t>(to);
-    e.kind = static_cast<EdgeKind>(kind);
-    e.contact = static_cast<std::int8_t>(contact);
-    e.direction = static_cast<std::int8_t>(direction);
-    e.path.resize(steps);
-    for (Eigen::VectorXd& q : e.path) {
-      q.resize(dofs);
-      for (std::uint32_t i = 0; i < dofs; ++i) {
-        if (!r.F64(q[i])) return corrupt("edge path");
-      }
-    }
-  }
-  if (r.remaining() != 0) return corrupt("trailing bytes");
-  if (absl::Status parts = CheckRoadmapParts(info, vertices, edges); !parts.ok()) return parts;
-  return Roadmap(std::move(info), std::move(vertices), std::move(edges));
+  return Roadmap(std::move(header->info), *std::move(vertices), *std::move(edges));
 }
 
 }  // namespace foothold::pim

@@ -1,6 +1,5 @@
-// The global pseudo-inverse map of one robot on one ground profile (thesis chapter 3): a graph
-// whose vertices are statically feasible configurations in some contact state and whose edges
-// are checked quasi-static motions between them.
+// The graph inside a RecoveryMap (recovery_map.h): vertices are statically feasible
+// configurations in some contact state, edges checked quasi-static motions between them.
 //
 // The roadmap is plain data: building it is builder.h's job, searching it query.h's. Every
 // vertex and edge carries the TorqueNeed of its poses so a query can mask it (torque_need.h).
@@ -16,6 +15,7 @@
 #include "absl/status/statusor.h"
 #include "core/pim/contact_state.h"
 #include "core/pim/internal/torque_need.h"
+#include "core/pim/recovery_map.h"
 
 namespace foothold::pim {
 
@@ -49,25 +49,14 @@ struct Edge {
   std::vector<Eigen::VectorXd> path;
 };
 
-struct RoadmapInfo {
-  std::string robot;
-  std::string surface;
-  Eigen::VectorXd build_limits;  // per joint, Nm
-  double lattice_step = 0.0;     // m
-  double resolution = 0.0;       // m: the most a designated point moves between checked poses
-  bool translation_invariant = false;
-  std::uint64_t seed = 0;
-  // m: every vertex and edge holds it under the build limits, and their TorqueNeeds are the
-  // needs to hold it (core/statics/margin.h). A query may ask for this margin or less.
-  double stability_margin = 0.0;
-};
-
 class Roadmap {
  public:
   Roadmap() = default;
-  Roadmap(RoadmapInfo info, std::vector<Vertex> vertices, std::vector<Edge> edges);
+  Roadmap(RecoveryMapInfo info, std::vector<Vertex> vertices, std::vector<Edge> edges);
 
-  const RoadmapInfo& info() const { return info_; }
+  const RecoveryMapInfo& info() const { return info_; }
+  // Set by RecoveryMap to the fingerprint of the robot it is built for (the builder leaves 0).
+  void set_model_fingerprint(std::uint64_t fingerprint) { info_.model_fingerprint = fingerprint; }
   const std::vector<Vertex>& vertices() const { return vertices_; }
   const std::vector<Edge>& edges() const { return edges_; }
   // Edges leaving vertex v, as indices into edges() (edges are sorted by (from, to, kind)).
@@ -77,14 +66,16 @@ class Roadmap {
 
   std::size_t memory_bytes() const;
 
-  // Deterministic little-endian binary form (same roadmap, same bytes).
+  // Deterministic little-endian binary form (same roadmap, same bytes; core/pim/README.md).
+  // Deserialize checks the framing, the checksum and that the parts are consistent
+  // (roadmap_check.h), not which robot they are for (RecoveryMap::Deserialize does).
   std::string Serialize() const;
   static absl::StatusOr<Roadmap> Deserialize(std::string_view bytes);
 
  private:
   void Index();
 
-  RoadmapInfo info_;
+  RecoveryMapInfo info_;
   std::vector<Vertex> vertices_;
   std::vector<Edge> edges_;
   std::vector<int> offsets_;  // CSR: edges of vertex v are [offsets_[v], offsets_[v+1])

@@ -30,7 +30,7 @@ bool SoundNeed(const TorqueNeed& need, int joints) {
   return true;
 }
 
-absl::Status CheckInfo(const RoadmapInfo& info) {
+absl::Status CheckInfo(const RecoveryMapInfo& info) {
   if (!(info.lattice_step > 0.0) || !std::isfinite(info.lattice_step)) return Lie("lattice step");
   if (!(info.resolution > 0.0) || !std::isfinite(info.resolution)) return Lie("resolution");
   if (info.build_limits.size() < 1 || info.build_limits.size() > robot::kMaxJoints) {
@@ -76,7 +76,7 @@ std::size_t MinEdgeBytes(int joints) {
          4 * (1 + static_cast<std::size_t>(joints) * (1 + kNumCaps)) + 4;
 }
 
-absl::Status CheckRoadmapParts(const RoadmapInfo& info, const std::vector<Vertex>& vertices,
+absl::Status CheckRoadmapParts(const RecoveryMapInfo& info, const std::vector<Vertex>& vertices,
                                const std::vector<Edge>& edges) {
   if (absl::Status s = CheckInfo(info); !s.ok()) return s;
   const int joints = static_cast<int>(info.build_limits.size());

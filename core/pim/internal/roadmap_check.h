@@ -26,7 +26,7 @@ std::size_t MinEdgeBytes(int joints);
 // none NaN or negative; edges between existing vertices, of a known kind, direction -1, 0 or
 // +1, contact -1 or within kMaxContacts, finite shift and travel; a positive finite lattice
 // step, resolution and build limit per joint. DATA_LOSS naming the first part that is not so.
-absl::Status CheckRoadmapParts(const RoadmapInfo& info, const std::vector<Vertex>& vertices,
+absl::Status CheckRoadmapParts(const RecoveryMapInfo& info, const std::vector<Vertex>& vertices,
                                const std::vector<Edge>& edges);
 
 // That the map fits `model`: its dofs and joints, every state and contact within its contacts.

@@ -21,18 +21,6 @@
 
 namespace foothold::pim {
 
-inline constexpr double kDefaultSettleTolerance = 0.02;  // m
-inline constexpr double kMaxSettleTolerance = 0.1;       // m: beyond it, it is another pose
-
-struct Settled {
-  bool rests = false;  // false: within the tolerance, but no resting pose (see reason)
-  std::string reason;
-  Eigen::VectorXd q;          // the resting pose (the input when it already rested)
-  ContactState state = 0;     // its contacts on the ground
-  double max_move = 0.0;      // m: the most any named point moved
-  std::vector<double> moves;  // per kinematics::NamedPoints name, m
-};
-
 // `what` names the pose in messages ("start", "goal"). Errors (INVALID_ARGUMENT, naming `what`
 // and the distance): a tolerance outside [0, kMaxSettleTolerance], a pose of the wrong size or
 // not finite, no contact within the tolerance of the ground, a point deeper below it than the

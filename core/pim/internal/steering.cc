@@ -28,15 +28,6 @@ Eigen::VectorXd MovedOnto(const robot::RobotModel& model, const Eigen::VectorXd&
 
 }  // namespace
 
-std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
-                               ContactState state) {
-  const kinematics::Kinematics k(poses.model(), q);
-  std::vector<double> s;
-  for (int c : ActiveContacts(state))
-    s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
-  return s;
-}
-
 std::vector<int> Steering::NearestFirst(const Eigen::VectorXd& q, ContactState state) const {
   const Roadmap& map = mask_->map();
   std::vector<std::pair<double, int>> nearest;

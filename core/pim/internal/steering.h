@@ -31,10 +31,6 @@ struct Connection {
   double cost = 0.0;  // m of travel
 };
 
-// Arc length along the surface of each active contact of q in `state`.
-std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
-                               ContactState state);
-
 class Steering {
  public:
   // `candidates`: how many of the nearest admissible vertices to try. All must outlive this.

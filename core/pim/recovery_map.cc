@@ -1,0 +1,147 @@
+#include "core/pim/recovery_map.h"
+
+#include <utility>
+
+#include "absl/strings/str_format.h"
+#include "core/pim/internal/answer.h"
+#include "core/pim/internal/build_check.h"
+#include "core/pim/internal/build_estimate.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/model_fingerprint.h"
+#include "core/pim/internal/recovery_map_data.h"
+#include "core/pim/internal/roadmap_check.h"
+
+namespace foothold::pim {
+namespace {
+
+// The model and the ground copied next to the graph: a few kB for any robot kMaxJoints allows
+// and any profile a service accepts (the server counted 4096 bytes before the facade).
+constexpr std::size_t kCopiesBytes = 4096;
+
+// The builder's full parameters for the facade's: the finer settings keep their defaults.
+RecoveryBuildParams BuilderParams(const RecoveryMapParams& params) {
+  RecoveryBuildParams out;
+  out.sampling.step = params.lattice_step;
+  out.build_limits = params.build_limits;
+  out.stability_margin = params.stability_margin;
+  out.seed = params.seed;
+  out.threads = params.threads;
+  return out;
+}
+
+absl::StatusOr<RecoveryMap> Wrapped(absl::StatusOr<Roadmap> roadmap, const robot::RobotModel& model,
+                                    const geometry::Surface& surface) {
+  if (!roadmap.ok()) return roadmap.status();
+  return internal::RecoveryMapData::Wrap(*std::move(roadmap), model, surface);
+}
+
+// That bytes which passed their own checks were made for `model`: its name in every format,
+// its fingerprint from format 3 on.
+absl::Status CheckBuiltFor(const Roadmap& roadmap, const robot::RobotModel& model) {
+  const RecoveryMapInfo& info = roadmap.info();
+  if (info.robot != model.name()) {
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "the recovery map was built for robot '%s', not for robot '%s'", info.robot, model.name()));
+  }
+  const std::uint64_t given = ModelFingerprint(model);
+  if (info.model_fingerprint != 0 && info.model_fingerprint != given) {
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "the recovery map was built for another model of robot '%s' (fingerprint %016x, the "
+        "robot given has %016x): its links, joints, contacts or limits have changed since; "
+        "build the map again",
+        model.name(), info.model_fingerprint, given));
+  }
+  return CheckRoadmapFits(roadmap, model);
+}
+
+}  // namespace
+
+namespace internal {
+
+RecoveryMap RecoveryMapData::Wrap(Roadmap roadmap, const robot::RobotModel& model,
+                                  const geometry::Surface& surface) {
+  roadmap.set_model_fingerprint(ModelFingerprint(model));
+  return RecoveryMap(
+      std::make_shared<const RecoveryMapData>(RecoveryMapData{std::move(roadmap), model, surface}));
+}
+
+}  // namespace internal
+
+RecoveryMap::RecoveryMap(std::shared_ptr<const internal::RecoveryMapData> data)
+    : data_(std::move(data)) {}
+
+absl::StatusOr<RecoveryMap> RecoveryMap::Build(const robot::RobotModel& model,
+                                               const geometry::Surface& surface,
+                                               const RecoveryMapParams& params,
+                                               const RecoveryBuildOptions& options) {
+  return Wrapped(BuildRoadmap(model, surface, BuilderParams(params), options), model, surface);
+}
+
+absl::Status RecoveryMap::Check(const robot::RobotModel& model, const geometry::Surface& surface,
+                                const RecoveryMapParams& params, std::size_t max_bytes,
+                                double max_build_seconds) {
+  const RecoveryBuildParams builder = BuilderParams(params);
+  if (absl::Status check = CheckBuildParams(model, surface, builder); !check.ok()) return check;
+  return CheckBuildSize(model, surface, builder, max_bytes, max_build_seconds);
+}
+
+absl::StatusOr<std::string> RecoveryMap::BuildShard(const robot::RobotModel& model,
+                                                    const geometry::Surface& surface,
+                                                    const RecoveryMapParams& params, int shard,
+                                                    int num_shards,
+                                                    const RecoveryBuildOptions& options) {
+  return pim::BuildShard(model, surface, BuilderParams(params), shard, num_shards, options);
+}
+
+absl::StatusOr<RecoveryMap> RecoveryMap::MergeShards(const robot::RobotModel& model,
+                                                     const geometry::Surface& surface,
+                                                     const RecoveryMapParams& params,
+                                                     const std::vector<std::string>& parts,
+                                                     const RecoveryBuildOptions& options) {
+  return Wrapped(pim::MergeShards(model, surface, BuilderParams(params), parts, options), model,
+                 surface);
+}
+
+absl::StatusOr<RecoveryAnswer> RecoveryMap::Plan(const RecoveryQuery& query) const {
+  return AnswerRecoveryQuery(data_->roadmap, data_->model, data_->surface, query);
+}
+
+const RecoveryMapInfo& RecoveryMap::info() const { return data_->roadmap.info(); }
+const robot::RobotModel& RecoveryMap::model() const { return data_->model; }
+const geometry::Surface& RecoveryMap::surface() const { return data_->surface; }
+int RecoveryMap::num_vertices() const { return static_cast<int>(data_->roadmap.vertices().size()); }
+int RecoveryMap::num_edges() const { return static_cast<int>(data_->roadmap.edges().size()); }
+
+std::vector<StateSummary> RecoveryMap::states() const {
+  const Roadmap& roadmap = data_->roadmap;
+  std::vector<StateSummary> out;
+  for (ContactState s = 0; s < (ContactState{1} << data_->model.num_contacts()); ++s) {
+    const std::vector<int>& vertices = roadmap.VerticesIn(s);
+    if (vertices.empty()) continue;
+    StateSummary summary{s, static_cast<int>(vertices.size()), 0};
+    for (int v : vertices) {
+      const auto [begin, end] = roadmap.OutEdges(v);
+      summary.edges += end - begin;
+    }
+    out.push_back(summary);
+  }
+  return out;
+}
+
+std::size_t RecoveryMap::memory_bytes() const {
+  return data_->roadmap.memory_bytes() + kCopiesBytes;
+}
+
+std::string RecoveryMap::Serialize() const { return data_->roadmap.Serialize(); }
+
+absl::StatusOr<RecoveryMap> RecoveryMap::Deserialize(std::string_view bytes,
+                                                     const robot::RobotModel& model,
+                                                     const geometry::Surface& surface) {
+  absl::StatusOr<Roadmap> roadmap = Roadmap::Deserialize(bytes);
+  if (!roadmap.ok()) return roadmap.status();
+  if (absl::Status fits = CheckBuiltFor(*roadmap, model); !fits.ok()) return fits;
+  return RecoveryMap(std::make_shared<const internal::RecoveryMapData>(
+      internal::RecoveryMapData{*std::move(roadmap), model, surface}));
+}
+
+}  // namespace foothold::pim
