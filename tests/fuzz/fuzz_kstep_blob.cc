@@ -2,30 +2,14 @@
 // status, never a crash; a map that loads plans from a point in the room.
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
-#include "core/geometry/surface_json.h"
 #include "core/kstep/map.h"
 #include "fuzz_blob.h"
 
-namespace {
-
-const foothold::geometry::Surface& Room() {
-  static const foothold::geometry::Surface* room = [] {
-    std::ifstream in(FOOTHOLD_DEPLOY_DIR "/surfaces/thesis-room.json");
-    std::stringstream text;
-    text << in.rdbuf();
-    return new foothold::geometry::Surface(*foothold::geometry::ParseSurfaceJson(text.str()));
-  }();
-  return *room;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const foothold::geometry::Surface room = foothold::fuzz::DeploySurface("thesis-room");
   const std::string blob = foothold::fuzz::BlobFrom(data, size);
-  absl::StatusOr<foothold::kstep::Map> map = foothold::kstep::Map::Deserialize(blob, Room());
+  absl::StatusOr<foothold::kstep::Map> map = foothold::kstep::Map::Deserialize(blob, room);
   if (!map.ok()) {
     if (map.status().message().empty()) std::abort();
     return 0;

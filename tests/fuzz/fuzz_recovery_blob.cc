@@ -4,35 +4,19 @@
 // and state by state.
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
-#include "core/geometry/surface_json.h"
 #include "core/pim/internal/recovery_map_data.h"
 #include "core/pim/recovery_map.h"
 #include "core/robot/skeleton5.h"
 #include "fuzz_blob.h"
 
-namespace {
-
-const foothold::geometry::Surface& Flat() {
-  static const foothold::geometry::Surface* flat = [] {
-    std::ifstream in(FOOTHOLD_DEPLOY_DIR "/surfaces/flat.json");
-    std::stringstream json;
-    json << in.rdbuf();
-    return new foothold::geometry::Surface(*foothold::geometry::ParseSurfaceJson(json.str()));
-  }();
-  return *flat;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const foothold::robot::RobotModel* model =
       new foothold::robot::RobotModel(*foothold::robot::skeleton5::Load(FOOTHOLD_DEPLOY_DIR));
+  static const foothold::geometry::Surface flat = foothold::fuzz::DeploySurface("flat");
   const std::string blob = foothold::fuzz::BlobFrom(data, size);
   absl::StatusOr<foothold::pim::RecoveryMap> loaded =
-      foothold::pim::RecoveryMap::Deserialize(blob, *model, Flat());
+      foothold::pim::RecoveryMap::Deserialize(blob, *model, flat);
   if (!loaded.ok()) {
     if (loaded.status().message().empty()) std::abort();
     return 0;

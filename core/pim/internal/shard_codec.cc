@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/byte_io.h"
 #include "core/pim/internal/build_work.h"
 
 namespace foothold::pim::build {
@@ -15,13 +16,14 @@ namespace {
 
 constexpr std::string_view kMagic = "FHPIMSHARD1";
 
-// Writes each field as raw little-endian bytes; a vector as its u64 length, then its items.
+// Writes each field as its raw bytes (little-endian on every platform we build for); a vector as
+// its u64 length, then its items.
 class Writer {
  public:
   template <typename T>
   void Field(const T& v) {
     if constexpr (std::is_trivially_copyable_v<T>) {
-      out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+      Bytes(&v, sizeof v);
     } else {
       Fields(*this, v);  // a record: its fields in order (below)
     }
@@ -30,26 +32,32 @@ class Writer {
   void Field(const std::vector<T>& v) {
     Count(v.size());
     if constexpr (std::is_trivially_copyable_v<T>) {
-      out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+      Bytes(v.data(), v.size() * sizeof(T));
     } else {
       for (const T& item : v) Field(item);
     }
   }
   void Field(const Eigen::VectorXd& q) {
     Count(static_cast<std::uint64_t>(q.size()));
-    out_.append(reinterpret_cast<const char*>(q.data()),
-                static_cast<std::size_t>(q.size()) * sizeof(double));
+    Bytes(q.data(), static_cast<std::size_t>(q.size()) * sizeof(double));
+  }
+  template <typename... T>
+  void All(const T&... fields) {
+    (Field(fields), ...);
   }
   std::uint64_t Count(std::uint64_t n) {
     Field(n);
     return n;
   }
-  void Raw(std::string_view bytes) { out_.append(bytes); }
+  void Raw(std::string_view bytes) { out_.Raw(bytes); }
   bool ok() const { return true; }
-  std::string Take() { return std::move(out_); }
+  std::string Take() { return out_.Take(); }
 
  private:
-  std::string out_;
+  void Bytes(const void* data, std::size_t n) {
+    out_.Raw(std::string_view(static_cast<const char*>(data), n));
+  }
+  ByteWriter out_;
 };
 
 // Reads what Writer writes, bounds-checked: past the end (or a count larger than the bytes
@@ -61,8 +69,7 @@ class Reader {
   void Field(T& v) {
     if constexpr (std::is_trivially_copyable_v<T>) {
       v = T{};
-      if (Need(sizeof v)) std::memcpy(&v, in_.data() + pos_, sizeof v);
-      pos_ += sizeof v;
+      Bytes(&v, sizeof v);
     } else {
       Fields(*this, v);
     }
@@ -78,8 +85,7 @@ class Reader {
         return;
       }
       v.resize(n);
-      std::memcpy(v.data(), in_.data() + pos_, n * sizeof(T));
-      pos_ += n * sizeof(T);
+      Bytes(v.data(), n * sizeof(T));
     } else {
       const std::uint64_t n = Count(0);
       for (std::uint64_t i = 0; i < n && ok_; ++i) Field(v.emplace_back());
@@ -90,6 +96,10 @@ class Reader {
     Field(v);
     q = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   }
+  template <typename... T>
+  void All(T&... fields) {
+    (Field(fields), ...);
+  }
   // A count of items each at least 8 bytes long: bounded by what is left (the argument is
   // Writer's, the count it writes).
   std::uint64_t Count(std::uint64_t) {
@@ -99,16 +109,19 @@ class Reader {
     return ok_ ? n : 0;
   }
   bool ok() const { return ok_; }
-  bool done() const { return ok_ && pos_ == in_.size(); }
+  bool done() const { return ok_ && in_.remaining() == 0; }
 
  private:
-  std::size_t Left() const { return in_.size() - std::min(pos_, in_.size()); }
-  bool Need(std::size_t n) {
-    if (pos_ + n > in_.size()) ok_ = false;
-    return ok_;
+  std::size_t Left() const { return in_.remaining(); }
+  void Bytes(void* data, std::size_t n) {
+    std::string_view raw;
+    if (ok_ && in_.Raw(n, raw)) {
+      if (n > 0) std::memcpy(data, raw.data(), n);  // an empty vector's data() may be null
+    } else {
+      ok_ = false;
+    }
   }
-  std::string_view in_;
-  std::size_t pos_ = 0;
+  ByteReader in_;
   bool ok_ = true;
 };
 
@@ -119,44 +132,23 @@ concept RecordOf = std::same_as<std::remove_const_t<R>, T>;
 
 template <typename Io, RecordOf<TorqueNeed> R>
 void Fields(Io& io, R& n) {
-  io.Field(n.ratio);
-  io.Field(n.sufficient);
-  io.Field(n.necessary);
+  io.All(n.ratio, n.sufficient, n.necessary);
 }
 
 template <typename Io, RecordOf<Placement> R>
 void Fields(Io& io, R& p) {
-  io.Field(p.state);
-  io.Field(p.contacts);
-  io.Field(p.s);
-  io.Field(p.parent);
-  io.Field(p.chord);
-  io.Field(p.side);
+  io.All(p.state, p.contacts, p.s, p.parent, p.chord, p.side);
 }
 
 template <typename Io, RecordOf<LocalEdge> R>
 void Fields(Io& io, R& e) {
-  io.Field(e.from);
-  io.Field(e.to);
-  io.Field(e.kind);
-  io.Field(e.contact);
-  io.Field(e.slide.contacts);
-  io.Field(e.slide.direction);
-  io.Field(e.shift);
-  io.Field(e.motion.path);
-  io.Field(e.motion.need);
-  io.Field(e.motion.travel);
+  io.All(e.from, e.to, e.kind, e.contact, e.slide.contacts, e.slide.direction, e.shift,
+         e.motion.path, e.motion.need, e.motion.travel);
 }
 
 template <typename Io, RecordOf<Transition> R>
 void Fields(Io& io, R& t) {
-  io.Field(t.state_index);
-  io.Field(t.from_state);
-  io.Field(t.from_vertex);
-  io.Field(t.contact);
-  io.Field(t.shift);
-  io.Field(t.q);
-  io.Field(t.need);
+  io.All(t.state_index, t.from_state, t.from_vertex, t.contact, t.shift, t.q, t.need);
 }
 
 // A state's vertices go one by one (pose, placement, need), then its samples and edges.
@@ -183,10 +175,7 @@ void Fields(Io& io, R& s) {
 std::string EncodeShardPart(const ShardPart& part) {
   Writer w;
   w.Raw(kMagic);
-  w.Field(part.shard);
-  w.Field(part.num_shards);
-  w.Field(part.num_states);
-  w.Field(part.states);
+  w.All(part.shard, part.num_shards, part.num_states, part.states);
   for (std::size_t i = 0; i < part.states.size(); ++i) {
     w.Field(part.work[i]);
     w.Field(part.found[i]);
@@ -199,10 +188,7 @@ absl::StatusOr<ShardPart> DecodeShardPart(std::string_view bytes) {
     return absl::DataLossError("not a recovery build shard");
   Reader r(bytes.substr(kMagic.size()));
   ShardPart part;
-  r.Field(part.shard);
-  r.Field(part.num_shards);
-  r.Field(part.num_states);
-  r.Field(part.states);
+  r.All(part.shard, part.num_shards, part.num_states, part.states);
   for (std::size_t i = 0; i < part.states.size() && r.ok(); ++i) {
     r.Field(part.work.emplace_back());
     r.Field(part.found.emplace_back());
