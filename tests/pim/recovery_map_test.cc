@@ -184,11 +184,13 @@ TEST_F(RecoveryMapTest, MapsStoredBeforeTheFingerprintStillLoadAndPlan) {
             absl::StatusCode::kFailedPrecondition);
 }
 
-TEST_F(RecoveryMapTest, TheStoredSeedsOfFormats1And2StillLoad) {
-  // tests/fuzz/corpus: a cut-down skeleton5 map stored before the stability margin (format 1)
-  // and before the fingerprint (format 2).
-  for (const auto& [name, version] :
-       {std::pair{"skeleton5_small_v1", 1}, {"skeleton5_small_v2", 2}}) {
+TEST_F(RecoveryMapTest, TheStoredSeedsOfEveryFormatLoad) {
+  // tests/fuzz/corpus: a cut-down skeleton5 map stored before the stability margin (format 1),
+  // before the fingerprint (format 2) and now (format 3: make_seeds.cc writes it again when the
+  // robot changes, which this test would show).
+  const std::pair<const char*, int> seeds[] = {
+      {"skeleton5_small_v1", 1}, {"skeleton5_small_v2", 2}, {"skeleton5_small", 3}};
+  for (const auto& [name, version] : seeds) {
     std::ifstream in(
         std::string(FOOTHOLD_DEPLOY_DIR) + "/../tests/fuzz/corpus/fuzz_recovery_blob/" + name,
         std::ios::binary);
@@ -199,7 +201,8 @@ TEST_F(RecoveryMapTest, TheStoredSeedsOfFormats1And2StillLoad) {
     absl::StatusOr<RecoveryMap> old =
         RecoveryMap::Deserialize(bytes.str(), map_->model(), map_->surface());
     ASSERT_TRUE(old.ok()) << name << ": " << old.status();
-    EXPECT_EQ(old->info().model_fingerprint, 0u) << name;
+    EXPECT_EQ(old->info().model_fingerprint, version >= 3 ? map_->info().model_fingerprint : 0u)
+        << name;
     if (version == 1) {
       EXPECT_EQ(old->info().stability_margin, 0.0);
     }

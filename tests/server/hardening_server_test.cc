@@ -246,8 +246,9 @@ void TamperWithBlob(const std::string& db, const std::string& name,
   sqlite3_close(conn);
 }
 
-// Where the first vertex's contact state sits in a recovery map's bytes (roadmap.cc's format).
+// Where the first vertex's contact state sits in a recovery map's bytes (core/pim/README.md).
 std::size_t FirstVertexState(const std::string& blob) {
+  const int version = static_cast<unsigned char>(blob[5]);
   ByteReader r(std::string_view(blob).substr(6));
   uint32_t n = 0;
   std::string_view skip;
@@ -256,8 +257,9 @@ std::size_t FirstVertexState(const std::string& blob) {
   r.U32(n);
   r.Raw(n, skip);
   r.U32(n);  // build limits
-  // limits, step, resolution, invariant, seed, stability margin (format 2), dofs, count
-  r.Raw(8 * n + 8 + 8 + 1 + 8 + 8 + 4 + 4, skip);
+  // limits, step, resolution, invariant, seed, stability margin (format 2), the robot's
+  // fingerprint (format 3), dofs, count
+  r.Raw(8 * n + 8 + 8 + 1 + 8 + 8 + (version >= 3 ? 8 : 0) + 4 + 4, skip);
   return 6 + r.position();
 }
 
