@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_format.h"
+#include "core/common/quote.h"
 #include "core/pim/internal/answer.h"
 #include "core/pim/internal/build_check.h"
 #include "core/pim/internal/build_estimate.h"
@@ -40,16 +41,18 @@ absl::StatusOr<RecoveryMap> Wrapped(absl::StatusOr<Roadmap> roadmap, const robot
 absl::Status CheckBuiltFor(const Roadmap& roadmap, const robot::RobotModel& model) {
   const RecoveryMapInfo& info = roadmap.info();
   if (info.robot != model.name()) {
-    return absl::FailedPreconditionError(absl::StrFormat(
-        "the recovery map was built for robot '%s', not for robot '%s'", info.robot, model.name()));
+    // The stored name is whatever the bytes say: quoted, as any text from outside.
+    return absl::FailedPreconditionError(
+        absl::StrFormat("the recovery map was built for robot %s, not for robot %s",
+                        QuoteText(info.robot), QuoteText(model.name())));
   }
   const std::uint64_t given = ModelFingerprint(model);
   if (info.model_fingerprint != 0 && info.model_fingerprint != given) {
     return absl::FailedPreconditionError(absl::StrFormat(
-        "the recovery map was built for another model of robot '%s' (fingerprint %016x, the "
+        "the recovery map was built for another model of robot %s (fingerprint %016x, the "
         "robot given has %016x): its links, joints, contacts or limits have changed since; "
         "build the map again",
-        model.name(), info.model_fingerprint, given));
+        QuoteText(model.name()), info.model_fingerprint, given));
   }
   return CheckRoadmapFits(roadmap, model);
 }
