@@ -4,7 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/geometry/surface_json.h"
-#include "core/pim/abilities.h"
+#include "core/pim/recovery_query.h"
 #include "core/statics/margin.h"
 #include "server/guard.h"
 #include "server/records.h"

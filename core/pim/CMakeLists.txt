@@ -1,33 +1,14 @@
-# core/pim: the global pseudo-inverse map and the recovery planner (thesis chapters 3 and 4).
-add_library(foothold_pim
-  contact_state.cc
-  torque_need.cc
-  roadmap.cc
-  roadmap_check.cc
-  sampling.cc
-  placement.cc
-  pose_check.cc
-  reachable.cc
-  pseudo_inverse.cc
-  balance.cc
-  builder.cc
-  build_check.cc
-  shard_codec.cc
-  build_estimate.cc
-  densify.cc
-  frontier.cc
-  masked_map.cc
-  query.cc
-  standing.cc
-  steering.cc
-  named_poses.cc
-  settle.cc
-  abilities.cc
-  recovery_query.cc)
-add_library(foothold::pim ALIAS foothold_pim)
-foothold_include_own_folder(foothold_pim)
-target_link_libraries(foothold_pim
+# core/pim: the recovery map and its planner (thesis chapters 3 and 4). Public: recovery_map.h,
+# recovery_query.h, contact_state.h; the rest is internal/ (README.md).
+foothold_library(foothold_pim
+  SOURCES contact_state.cc recovery_map.cc
+          internal/abilities.cc internal/answer.cc internal/balance.cc internal/build_check.cc
+          internal/build_estimate.cc internal/builder.cc internal/densify.cc internal/frontier.cc
+          internal/masked_map.cc internal/model_fingerprint.cc internal/named_poses.cc
+          internal/placement.cc internal/pose_check.cc internal/pseudo_inverse.cc
+          internal/query.cc internal/reachable.cc internal/roadmap.cc internal/roadmap_check.cc
+          internal/sampling.cc internal/settle.cc internal/shard_codec.cc internal/standing.cc
+          internal/steering.cc internal/torque_need.cc
   PUBLIC foothold::geometry foothold::robot foothold::kinematics foothold::statics foothold::ik
          Eigen3::Eigen absl::status absl::statusor Threads::Threads
-  PRIVATE absl::strings absl::str_format)
-foothold_strict(foothold_pim)
+  PRIVATE foothold::text absl::strings absl::str_format)

@@ -20,11 +20,11 @@
 #include <sstream>
 #include <string>
 
-#include "core/pim/builder.h"
-#include "core/pim/frontier.h"
-#include "core/pim/named_poses.h"
-#include "core/pim/query.h"
-#include "core/pim/standing.h"
+#include "core/pim/internal/builder.h"
+#include "core/pim/internal/frontier.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
+#include "core/pim/internal/standing.h"
 #include "core/statics/margin.h"
 #include "tools/recovery/perturbed_starts.h"
 #include "tools/recovery/tool_inputs.h"

@@ -10,8 +10,8 @@
 
 #include "core/geometry/surface.h"
 #include "core/ik/ik.h"
-#include "core/pim/pose_check.h"
-#include "core/pim/sampling.h"
+#include "core/pim/internal/pose_check.h"
+#include "core/pim/internal/sampling.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {
