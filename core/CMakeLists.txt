@@ -1,4 +1,4 @@
 # core/: pure computation. No gRPC, no SQLite, no logging sinks (see DESIGN.md).
-foreach(module geometry kstep kstep_gravity robot kinematics statics ik pim)
+foreach(module common geometry kstep kstep_gravity robot kinematics statics ik pim)
   add_subdirectory(${module})
 endforeach()
