@@ -31,3 +31,5 @@ foothold_test(recovery_limits_test SOURCES recovery_limits_test.cc
 foothold_test(hardening_server_test SOURCES hardening_server_test.cc
               LIBS foothold_client foothold_test_process SQLite::SQLite3)
 target_include_directories(hardening_server_test PRIVATE ${PROJECT_SOURCE_DIR})
+# Issue 12: a plan whose client cancels stops on the server and frees its planning thread.
+foothold_test(plan_cancel_test SOURCES plan_cancel_test.cc LIBS foothold_client foothold_test_process)
