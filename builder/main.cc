@@ -284,7 +284,7 @@ int main(int argc, char** argv) {
   const bool terminal = !args->quiet && ::isatty(STDERR_FILENO);
   foothold::server::BuildControl control;
   control.progress = ProgressLine(terminal);
-  control.cancel = &g_stop;
+  control.stop.WithPredicate([] { return g_stop.load(); }, "a signal");
   control.max_bytes = std::size_t{2} << 30;
   const auto t0 = std::chrono::steady_clock::now();
   absl::StatusOr<std::string> bytes = Run(*args, *in, parts, control);

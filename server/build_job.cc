@@ -77,7 +77,7 @@ void BuildJob::RequestCancel(std::string reason) {
     std::lock_guard<std::mutex> lock(mu_);
     if (cancel_reason_.empty()) cancel_reason_ = std::move(reason);
   }
-  cancel_.store(true);
+  cancel_.Cancel();
 }
 
 std::string BuildJob::cancel_reason() const {

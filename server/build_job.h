@@ -13,6 +13,7 @@
 #include <string>
 
 #include "absl/status/status.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "foothold/v1/maps.pb.h"
 #include "storage/map_spec.h"
@@ -51,8 +52,8 @@ class BuildJob {
   void Finish(v1::MapRecord record, absl::Status status);
 
   void RequestCancel(std::string reason);
-  bool cancel_requested() const { return cancel_.load(); }
-  const std::atomic<bool>* cancel_flag() const { return &cancel_; }
+  bool cancel_requested() const { return cancel_.cancelled(); }
+  const CancelFlag& cancel_flag() const { return cancel_; }
   std::string cancel_reason() const;
 
  private:
@@ -62,7 +63,7 @@ class BuildJob {
   const std::string name_;
   const std::shared_ptr<const geometry::Surface> surface_;
   const storage::MapSpec spec_;
-  std::atomic<bool> cancel_{false};
+  CancelFlag cancel_;
 
   mutable std::mutex mu_;
   v1::MapRecord record_;

@@ -111,7 +111,7 @@ absl::StatusOr<BuiltMap> Build(const geometry::Surface& surface,
                                const storage::KStepGravitySpec& spec, const BuildControl& control) {
   kstep_gravity::BuildOptions options;
   options.progress = control.progress;
-  options.cancel = control.cancel;
+  options.stop = control.stop;
   if (control.max_bytes > 0) options.max_bytes = control.max_bytes;
   absl::StatusOr<kstep_gravity::Map> map =
       kstep_gravity::Map::Build(surface, ToParams(spec), options);

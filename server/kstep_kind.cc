@@ -86,7 +86,7 @@ absl::StatusOr<BuiltMap> Build(const geometry::Surface& surface, const storage::
                                const BuildControl& control) {
   kstep::BuildOptions options;
   options.progress = control.progress;
-  options.cancel = control.cancel;
+  options.stop = control.stop;
   if (control.max_bytes > 0) options.max_bytes = control.max_bytes;
   absl::StatusOr<kstep::Map> map = kstep::Map::Build(surface, ToParams(spec), options);
   if (!map.ok()) return map.status();

@@ -90,23 +90,23 @@ std::size_t MemoryBytes(const AnyMap& map) {
   return std::visit([](const auto& m) { return m.memory_bytes(); }, map);
 }
 
-absl::StatusOr<v1::PlanResponse> Plan(
-    const AnyMap& map, const v1::PlanRequest& request,
-    std::optional<std::chrono::steady_clock::time_point> deadline) {
+absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request,
+                                      const Termination& stop) {
+  if (stop.ShouldStop()) return stop.Status("plan");
   struct Visitor {
     const v1::PlanRequest& request;
-    std::optional<std::chrono::steady_clock::time_point> deadline;
+    const Termination& stop;
     absl::StatusOr<v1::PlanResponse> operator()(const kstep::Map& m) const {
       return kstep_kind::Plan(m, request);
     }
     absl::StatusOr<v1::PlanResponse> operator()(const RecoveryMap& m) const {
-      return recovery_kind::Plan(m, request, deadline);
+      return recovery_kind::Plan(m, request, stop);
     }
     absl::StatusOr<v1::PlanResponse> operator()(const kstep_gravity::Map& m) const {
       return kstep_gravity_kind::Plan(m, request);
     }
   };
-  return std::visit(Visitor{request, deadline}, map);
+  return std::visit(Visitor{request, stop}, map);
 }
 
 void Export(const AnyMap& map, v1::ExportMapResponse* out) {

@@ -3,16 +3,14 @@
 #ifndef FOOTHOLD_SERVER_MAP_KINDS_H_
 #define FOOTHOLD_SERVER_MAP_KINDS_H_
 
-#include <atomic>
-#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/robot/model.h"
 #include "foothold/v1/maps.pb.h"
@@ -43,7 +41,7 @@ void SpecToProto(const storage::MapSpec& spec, v1::MapSpec* out);
 
 struct BuildControl {
   std::function<void(double)> progress;
-  const std::atomic<bool>* cancel = nullptr;
+  Termination stop;  // the build's: `maps cancel`, deletion, shutdown
   std::size_t max_bytes = 0;
 };
 
@@ -59,11 +57,11 @@ absl::StatusOr<AnyMap> LoadMap(const storage::MapSpec& spec, std::string_view bl
                                const KindInputs& inputs);
 std::size_t MemoryBytes(const AnyMap& map);
 
-// Bad queries are InvalidArgument naming the field; an infeasible plan is a value.
-// `deadline`: the caller's (kinds that can run long honour it).
-absl::StatusOr<v1::PlanResponse> Plan(
-    const AnyMap& map, const v1::PlanRequest& request,
-    std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+// Bad queries are InvalidArgument naming the field; an infeasible plan is a value. `stop`: the
+// caller's deadline and cancellation (a plan not started once it says stop is its status;
+// kinds that can run long poll it). `stop` must outlive the call.
+absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request,
+                                      const Termination& stop = Termination::Never());
 void Export(const AnyMap& map, v1::ExportMapResponse* out);
 // Fills the record's stats oneof from the stored statistics.
 void StatsToRecord(const storage::MapSpec& spec, std::string_view stats_json, v1::MapRecord* out);

@@ -154,7 +154,7 @@ void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
   job->SetBuilding();
   BuildControl control;
   control.progress = [job](double f) { job->SetProgress(f); };
-  control.cancel = job->cancel_flag();
+  control.stop.WithFlag(job->cancel_flag());
   control.max_bytes = options_.map_max_bytes;
   absl::StatusOr<BuiltMap> built = absl::InternalError("build did not run");
   try {

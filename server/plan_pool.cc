@@ -17,8 +17,7 @@ PlanPool::~PlanPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-absl::Status PlanPool::Submit(Job job, Deadline deadline, std::function<bool()> cancelled,
-                              bool unbounded) {
+absl::Status PlanPool::Submit(Job job, Termination stop, bool unbounded) {
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (stopping_) return absl::UnavailableError("footholdd is shutting down");
@@ -30,8 +29,7 @@ absl::Status PlanPool::Submit(Job job, Deadline deadline, std::function<bool()> 
                       "--max-queued-plans); retry later",
                       workers_.size(), max_queued_));
     }
-    queue_.push_back(
-        Item{std::move(job), deadline, std::move(cancelled), std::chrono::steady_clock::now()});
+    queue_.push_back(Item{std::move(job), std::move(stop), std::chrono::steady_clock::now()});
   }
   ready_.notify_one();
   return absl::OkStatus();
@@ -59,12 +57,13 @@ void PlanPool::Work() {
     const auto now = std::chrono::steady_clock::now();
     const double waited_ms =
         std::chrono::duration<double, std::milli>(now - item.queued_at).count();
+    const StopReason why = stopping ? StopReason::kNone : item.stop.Why();
     if (stopping) {
       item.job(absl::CancelledError("footholdd is shutting down"));
-    } else if (item.deadline && now >= *item.deadline) {
+    } else if (why == StopReason::kDeadline) {
       item.job(absl::DeadlineExceededError(fmt::format(
           "the deadline passed while the plan waited {:.0f} ms for a planning thread", waited_ms)));
-    } else if (item.cancelled && item.cancelled()) {
+    } else if (why != StopReason::kNone) {
       item.job(absl::CancelledError("the client cancelled the plan while it was queued"));
     } else {
       item.job(absl::OkStatus());

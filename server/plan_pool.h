@@ -3,8 +3,9 @@
 // CPU load every other call (health checks, K-step plans, the next read) waits behind them and
 // latency grows without bound. Instead: a fixed number of worker threads (about the cores:
 // more cannot plan faster) and a bounded queue in front of them. A full queue refuses at once
-// with RESOURCE_EXHAUSTED (the client can back off or go elsewhere); a job whose deadline
-// passes while queued, or whose caller gave up, is answered without planning.
+// with RESOURCE_EXHAUSTED (the client can back off or go elsewhere); a job whose termination
+// says stop while it is queued (its deadline passed, its client went away) is answered without
+// planning, and one that is running polls the same termination (core/common/termination.h).
 #ifndef FOOTHOLD_SERVER_PLAN_POOL_H_
 #define FOOTHOLD_SERVER_PLAN_POOL_H_
 
@@ -13,17 +14,16 @@
 #include <deque>
 #include <functional>
 #include <mutex>
-#include <optional>
 #include <thread>
 #include <vector>
 
 #include "absl/status/status.h"
+#include "core/common/termination.h"
 
 namespace foothold::server {
 
 class PlanPool {
  public:
-  using Deadline = std::optional<std::chrono::steady_clock::time_point>;
   // Runs on a worker: `admitted` is OK to plan, or DEADLINE_EXCEEDED / CANCELLED (say so and
   // do not plan).
   using Job = std::function<void(absl::Status admitted)>;
@@ -36,9 +36,8 @@ class PlanPool {
 
   // Queues `job`, or RESOURCE_EXHAUSTED naming the limit when the queue is full (`job` is
   // then not run). `unbounded` jobs skip the limit: a batch stream has at most one item in
-  // flight and should wait its turn, not fail. `cancelled` is polled when the job comes up.
-  absl::Status Submit(Job job, Deadline deadline, std::function<bool()> cancelled,
-                      bool unbounded = false);
+  // flight and should wait its turn, not fail. `stop` is polled when the job comes up.
+  absl::Status Submit(Job job, Termination stop, bool unbounded = false);
 
   int threads() const { return static_cast<int>(workers_.size()); }
   int max_queued() const { return max_queued_; }
@@ -47,8 +46,7 @@ class PlanPool {
  private:
   struct Item {
     Job job;
-    Deadline deadline;
-    std::function<bool()> cancelled;
+    Termination stop;
     std::chrono::steady_clock::time_point queued_at;
   };
   void Work();

@@ -29,6 +29,25 @@ std::chrono::steady_clock::time_point SteadyDeadline(const grpc::ServerContextBa
   return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(left);
 }
 
+// What a plan for the call of `ctx` polls: the client's deadline (at most kMaxPlanTime away)
+// and `flag`, which the call's reactor sets when the call ends early.
+Termination RpcTermination(const grpc::ServerContextBase& ctx, const CancelFlag& flag) {
+  return Termination().WithDeadline(SteadyDeadline(ctx)).WithFlag(flag);
+}
+
+// A unary call whose end before its answer (the client cancelled or went away, its deadline
+// passed, the server cancelled it at shutdown) sets `flag()`: the plan or replay it started
+// on a planning thread then stops there and frees the thread.
+class CancellableReactor final : public grpc::ServerUnaryReactor {
+ public:
+  const CancelFlag& flag() const { return flag_; }
+  void OnCancel() override { flag_.Cancel(); }
+  void OnDone() override { delete this; }
+
+ private:
+  CancelFlag flag_;
+};
+
 // Reads an item, answers it, writes the answer, reads the next: answers stay in order and
 // at most one item is buffered per stream (backpressure for huge batches). When the daemon
 // shuts down, the stream goes on while items keep coming and ends with the daemon's "shutting
@@ -57,7 +76,8 @@ class PlanBatchReactor final
     result_.set_id(item_.id());
     // The answer may come from a planning thread; the next read waits for its write.
     planner_.PlanOne(
-        item_.request(), ctx_, /*unbounded=*/true, [this](absl::StatusOr<v1::PlanResponse> plan) {
+        item_.request(), RpcTermination(*ctx_, cancelled_), /*unbounded=*/true,
+        [this](absl::StatusOr<v1::PlanResponse> plan) {
           if (plan.ok()) {
             *result_.mutable_plan() = *std::move(plan);
           } else {
@@ -77,6 +97,9 @@ class PlanBatchReactor final
     if (forced_) return FinishLocked(ToGrpc(RpcGate::ClosedStatus()));
     StartRead(&item_);
   }
+
+  // The client went away: the item being planned stops (the stream then ends).
+  void OnCancel() override { cancelled_.Cancel(); }
 
   void OnDone() override {
     RpcGate& gate = planner_.gate();
@@ -104,6 +127,7 @@ class PlanBatchReactor final
 
   PlannerService& planner_;
   grpc::CallbackServerContext* ctx_;
+  CancelFlag cancelled_;
   v1::PlanBatchItem item_;
   v1::PlanBatchResult result_;
   std::mutex mu_;
@@ -148,7 +172,7 @@ absl::Status ValidateQueryText(const v1::PlanRequest& request) {
 
 }  // namespace
 
-void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServerContext* ctx,
+void PlannerService::PlanOne(const v1::PlanRequest& request, const Termination& stop,
                              bool unbounded, Done done) {
   // `done` is called outside every try: what throws is the planning, never the answer.
   using Answer = absl::StatusOr<v1::PlanResponse>;
@@ -164,9 +188,9 @@ void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServe
       },
       error);
   if (!map.ok()) return done(map.status());
-  auto plan = [map = *map, &request, ctx] {
+  auto plan = [map = *map, &request, stop] {
     return CatchAll(
-        "Plan", [&] { return server::Plan(map->map, request, SteadyDeadline(*ctx)); },
+        "Plan", [&] { return server::Plan(map->map, request, stop); },
         [](absl::Status status) { return Answer(status); });
   };
   if (!std::holds_alternative<RecoveryMap>((*map)->map)) return done(plan());
@@ -174,21 +198,20 @@ void PlannerService::PlanOne(const v1::PlanRequest& request, grpc::CallbackServe
     if (!admitted.ok()) return done(admitted);
     done(plan());
   };
-  absl::Status queued = pool_.Submit(
-      std::move(job), SteadyDeadline(*ctx), [ctx] { return ctx->IsCancelled(); }, unbounded);
+  absl::Status queued = pool_.Submit(std::move(job), stop, unbounded);
   if (!queued.ok()) done(queued);
 }
 
 grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
                                                const v1::PlanRequest* request,
                                                v1::PlanResponse* response) {
-  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
+  auto* reactor = new CancellableReactor();
   if (!gate_.Enter()) {
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
   }
   // The gate stays entered until the answer is sent, wherever it is computed.
-  PlanOne(*request, ctx, /*unbounded=*/false,
+  PlanOne(*request, RpcTermination(*ctx, reactor->flag()), /*unbounded=*/false,
           [this, reactor, response](absl::StatusOr<v1::PlanResponse> plan) {
             if (plan.ok()) {
               *response = *std::move(plan);
@@ -205,7 +228,7 @@ grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
 grpc::ServerUnaryReactor* PlannerService::Simulate(grpc::CallbackServerContext* ctx,
                                                    const v1::SimulateRequest* request,
                                                    v1::SimulateResponse* response) {
-  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
+  auto* reactor = new CancellableReactor();
   if (!gate_.Enter()) {
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
@@ -229,17 +252,15 @@ grpc::ServerUnaryReactor* PlannerService::Simulate(grpc::CallbackServerContext* 
                                       "' is not a recovery map: only recovery plans are replayed"));
     return reactor;
   }
-  auto job = [map = *map, request, response, finish, ctx](absl::Status admitted) {
+  const Termination stop = RpcTermination(*ctx, reactor->flag());
+  auto job = [map = *map, request, response, finish, stop](absl::Status admitted) {
     if (!admitted.ok()) return finish(admitted);
-    const ReplayStop stop{SteadyDeadline(*ctx), [ctx] { return ctx->IsCancelled(); }};
     absl::StatusOr<v1::Simulation> simulation =
         SimulatePlan(std::get<RecoveryMap>(map->map), request->plan(), stop);
     if (simulation.ok()) *response->mutable_simulation() = *std::move(simulation);
     finish(simulation.status());
   };
-  absl::Status queued = pool_.Submit(
-      std::move(job), SteadyDeadline(*ctx), [ctx] { return ctx->IsCancelled(); },
-      /*unbounded=*/false);
+  absl::Status queued = pool_.Submit(std::move(job), stop, /*unbounded=*/false);
   if (!queued.ok()) finish(queued);
   return reactor;
 }

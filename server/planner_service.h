@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "foothold/v1/planner.grpc.pb.h"
 #include "server/map_manager.h"
 #include "server/plan_pool.h"
@@ -31,11 +32,11 @@ class PlannerService final : public v1::Planner::CallbackService {
                                      v1::SimulateResponse* response) override;
 
   using Done = std::function<void(absl::StatusOr<v1::PlanResponse>)>;
-  // Answers `request` (with the deadline of `ctx`) and calls `done` exactly once: inline for a
-  // K-step map or an error found at once, else from a planning thread. `ctx` and `request`
-  // must stay valid until then. `unbounded`: wait in the pool's queue even when it is full.
-  void PlanOne(const v1::PlanRequest& request, grpc::CallbackServerContext* ctx, bool unbounded,
-               Done done);
+  // Answers `request` and calls `done` exactly once: inline for a K-step map or an error found
+  // at once, else from a planning thread, which polls `stop` (the call's deadline and its
+  // cancellation) while it plans. `request` must stay valid until then. `unbounded`: wait in
+  // the pool's queue even when it is full.
+  void PlanOne(const v1::PlanRequest& request, const Termination& stop, bool unbounded, Done done);
 
  private:
   MapManager& maps_;

@@ -134,7 +134,7 @@ absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::R
   if (control.progress) {
     options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
-  options.cancel = control.cancel;
+  options.stop = control.stop;
   absl::StatusOr<pim::Roadmap> roadmap =
       parts == nullptr ? pim::BuildRoadmap(m, *inputs.surface, params, options)
                        : pim::MergeShards(m, *inputs.surface, params, *parts, options);
@@ -165,7 +165,7 @@ absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::
   if (control.progress) {
     options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
-  options.cancel = control.cancel;
+  options.stop = control.stop;
   return pim::BuildShard(**model, *inputs.surface, BuildParams(spec, **model), shard, num_shards,
                          options);
 }

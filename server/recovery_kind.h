@@ -43,9 +43,9 @@ void StatsToRecord(std::string_view stats_json, v1::MapRecord* out);
 void Export(const RecoveryMap& map, v1::RecoveryExport* out);
 
 // recovery_plan.cc
-absl::StatusOr<v1::PlanResponse> Plan(
-    const RecoveryMap& map, const v1::PlanRequest& request,
-    std::optional<std::chrono::steady_clock::time_point> deadline);
+// `stop` is polled by the query and its replay.
+absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
+                                      const Termination& stop);
 
 }  // namespace foothold::server::recovery_kind
 

@@ -32,8 +32,7 @@ std::vector<std::string> ContactNames(const robot::RobotModel& model) {
 
 // The proto's query as the core states it; a configuration keeps its values as sent (the core
 // checks them and names the field).
-pim::RecoveryQuery CoreQuery(const v1::RecoveryQuery& query,
-                             std::optional<std::chrono::steady_clock::time_point> deadline) {
+pim::RecoveryQuery CoreQuery(const v1::RecoveryQuery& query, const Termination& stop) {
   pim::RecoveryQuery out;
   auto vector = [](const v1::Configuration& c) {
     Eigen::VectorXd q(c.q_size());
@@ -51,7 +50,7 @@ pim::RecoveryQuery CoreQuery(const v1::RecoveryQuery& query,
   if (query.has_upright_tolerance_deg()) out.upright_tolerance_deg = query.upright_tolerance_deg();
   if (query.has_stability_margin()) out.stability_margin = query.stability_margin();
   if (query.has_settle_tolerance()) out.settle_tolerance = query.settle_tolerance();
-  out.deadline = deadline;
+  out.stop = stop;
   return out;
 }
 
@@ -136,9 +135,8 @@ v1::PlanResponse ToProto(const pim::RecoveryAnswer& answer, const robot::RobotMo
 
 }  // namespace
 
-absl::StatusOr<v1::PlanResponse> Plan(
-    const RecoveryMap& map, const v1::PlanRequest& request,
-    std::optional<std::chrono::steady_clock::time_point> deadline) {
+absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
+                                      const Termination& stop) {
   if (request.query_case() != v1::PlanRequest::kRecovery) {
     return absl::InvalidArgumentError(fmt::format(
         "query must be recovery for map '{}' (a recovery map), got {}", request.map(),
@@ -150,7 +148,7 @@ absl::StatusOr<v1::PlanResponse> Plan(
     return absl::InvalidArgumentError("recovery.start is missing (start_named or start_q)");
   }
   absl::StatusOr<pim::RecoveryAnswer> answer =
-      pim::AnswerRecoveryQuery(map.roadmap, model, *map.surface, CoreQuery(query, deadline));
+      pim::AnswerRecoveryQuery(map.roadmap, model, *map.surface, CoreQuery(query, stop));
   if (!answer.ok()) {
     // The core names the query's field; on the wire it is a field of `recovery`.
     if (pim::IsQueryFieldError(answer.status())) {
@@ -165,8 +163,7 @@ absl::StatusOr<v1::PlanResponse> Plan(
   v1::PlanResponse response = ToProto(*answer, model);
   if (query.simulate() && answer->plan.feasible) {
     absl::StatusOr<v1::Simulation> simulation =
-        SimulateWaypoints(map, answer->plan.waypoints, answer->limits, answer->standing,
-                          ReplayStop{deadline, nullptr});
+        SimulateWaypoints(map, answer->plan.waypoints, answer->limits, answer->standing, stop);
     if (!simulation.ok()) return simulation.status();
     *response.mutable_recovery()->mutable_simulation() = *std::move(simulation);
   }

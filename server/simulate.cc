@@ -142,16 +142,9 @@ absl::StatusOr<v1::Simulation> SimulateWaypoints(const RecoveryMap& map,
                                                  const std::vector<pim::Waypoint>& waypoints,
                                                  const Eigen::VectorXd& limits,
                                                  const pim::StandingGoal& standing,
-                                                 const ReplayStop& stop) {
+                                                 const Termination& stop) {
   sim::ReplayOptions options;
-  options.interrupt = [&stop]() -> absl::Status {
-    if (stop.deadline && std::chrono::steady_clock::now() > *stop.deadline) {
-      return absl::DeadlineExceededError(
-          "the deadline passed while the plan was replayed in MuJoCo");
-    }
-    if (stop.cancelled && stop.cancelled()) return absl::CancelledError("the replay was cancelled");
-    return absl::OkStatus();
-  };
+  options.stop = stop;
   absl::StatusOr<sim::ReplayReport> report =
       sim::Replay(*map.model, *map.surface, waypoints, limits, standing, options);
   if (!report.ok()) return report.status();
@@ -159,7 +152,7 @@ absl::StatusOr<v1::Simulation> SimulateWaypoints(const RecoveryMap& map,
 }
 
 absl::StatusOr<v1::Simulation> SimulatePlan(const RecoveryMap& map, const v1::RecoveryPlan& plan,
-                                            const ReplayStop& stop) {
+                                            const Termination& stop) {
   const robot::RobotModel& model = *map.model;
   if (!plan.feasible()) {
     return absl::InvalidArgumentError(

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/query.h"
 #include "core/robot/model.h"
@@ -57,9 +58,9 @@ struct ReplayOptions {
   // mass, not a point, so that an arm that drops is not a fall; its height, not its place, so
   // that a robot that slides along the ground is played to the end. Infinity: never.
   double abort_com_height_deviation = 0.2;
-  // Polled every 0.1 simulated s; a non-OK status ends the replay with that status (the
-  // caller's deadline or cancellation). Empty: never interrupted.
-  std::function<absl::Status()> interrupt;
+  // Polled every 0.1 simulated s; once it says stop the replay ends with its status (the
+  // caller's deadline or cancellation). Default: never stops.
+  Termination stop;
 };
 
 struct Deviation {

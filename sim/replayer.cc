@@ -188,8 +188,8 @@ absl::Status Replayer::Run() {
   Eigen::VectorXd q(model_.num_dofs());
   long n = 0;
   for (; n < steps && !report_.aborted; ++n) {
-    if (options_.interrupt && n % poll_every == 0) {
-      if (absl::Status stop = options_.interrupt(); !stop.ok()) return stop;
+    if (n % poll_every == 0 && options_.stop.ShouldStop()) {
+      return options_.stop.Status("MuJoCo replay");
     }
     const double t = n * dt;
     schedule_.At(t, target);

@@ -60,7 +60,7 @@ std::vector<Eigen::VectorXd> SingularCandidates(const robot::RobotModel& model,
   std::vector<Eigen::VectorXd> out;
   for (const Eigen::VectorXd& seed : seeds) {
     for (const std::vector<int>& set : sets) {
-      if (Cancelled(options.cancel)) return out;
+      if (options.stop->ShouldStop()) return out;
       Eigen::VectorXd q = seed;
       IkOptions ik = options.ik;
       for (int j : set) {

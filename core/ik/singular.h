@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/common/cancel.h"
+#include "core/common/termination.h"
 #include "core/ik/ik.h"
 
 namespace foothold::ik {
@@ -24,8 +24,9 @@ struct CandidateOptions {
   int max_straight = 2;  // at most this many joints straightened at once
   // Two candidates closer than this (max-norm in q) are one.
   double duplicate_distance = 1e-6;
-  // Polled before every solve: once set, the candidates found so far are returned.
-  CancelFlag cancel = nullptr;
+  // Polled before every solve: once it says stop, the candidates found so far are returned.
+  // Must outlive the call.
+  const Termination* stop = &Termination::Never();
 };
 
 // For each seed and each set of 1..max_straight straightenable joints: set them straight, lock

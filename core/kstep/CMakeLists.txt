@@ -15,6 +15,6 @@ add_library(foothold_kstep
 )
 add_library(foothold::kstep ALIAS foothold_kstep)
 target_include_directories(foothold_kstep PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foothold_kstep PUBLIC foothold::geometry absl::status absl::statusor
+target_link_libraries(foothold_kstep PUBLIC foothold::common foothold::geometry absl::status absl::statusor
                                             absl::str_format Eigen3::Eigen Threads::Threads)
 foothold_strict(foothold_kstep)

@@ -238,7 +238,7 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
   Array<Label> label(size);
   Clear(set, label, team);
   Arrivals arrivals(bounce, set, std::move(links), team);
-  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+  if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
 
   LayerBits next_layer(team.size(), size);
   const Sweep sweep{points, set, arrivals, label, next_layer};
@@ -248,7 +248,7 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
   int64_t assigned = static_cast<int64_t>(layer.size());
   std::vector<Scratch> scratch(team.size());
   for (int at = 0; !layer.empty(); ++at) {
-    if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+    if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
     result.k_max = at;
     assigned += AssignLayer(sweep, layer, at, team, scratch);
     progress.Report(begin, end, size > 0 ? static_cast<double>(assigned) / size : 1.0);

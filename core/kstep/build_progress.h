@@ -1,9 +1,8 @@
-// Progress reporting and cancellation for a map build (BuildOptions), shared by its stages.
+// Progress reporting and termination for a map build (BuildOptions), shared by its stages.
 #ifndef FOOTHOLD_CORE_KSTEP_BUILD_PROGRESS_H_
 #define FOOTHOLD_CORE_KSTEP_BUILD_PROGRESS_H_
 
 #include <algorithm>
-#include <atomic>
 #include <mutex>
 
 #include "absl/status/status.h"
@@ -29,12 +28,8 @@ class BuildProgress {
     options_.progress(overall);
   }
 
-  absl::Status CheckCancelled() const {
-    if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed)) {
-      return absl::CancelledError("k-step map build cancelled");
-    }
-    return absl::OkStatus();
-  }
+  // OK, or the status of BuildOptions::stop once it says stop.
+  absl::Status CheckStop() const { return options_.stop.Status("k-step map build"); }
 
  private:
   const BuildOptions& options_;

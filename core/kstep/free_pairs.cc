@@ -66,7 +66,7 @@ absl::StatusOr<FreePairs> FindFreePairs(const geometry::Surface& surface,
   std::atomic<int64_t> chunks_done{0};
   std::atomic<bool> cancelled{false};
   team.Run(num_chunks, [&](int64_t chunk, int) {
-    if (cancelled.load(std::memory_order_relaxed) || !progress.CheckCancelled().ok()) {
+    if (cancelled.load(std::memory_order_relaxed) || !progress.CheckStop().ok()) {
       cancelled = true;
       return;
     }
@@ -89,7 +89,7 @@ absl::StatusOr<FreePairs> FindFreePairs(const geometry::Surface& surface,
     const int64_t done = chunks_done.fetch_add(1) + 1;
     progress.Report(begin, end, static_cast<double>(done) / num_chunks);
   });
-  if (cancelled) return progress.CheckCancelled();
+  if (cancelled) return progress.CheckStop();
   return pairs;
 }
 

@@ -97,7 +97,7 @@ absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
   data.pairs = std::move(pairs);
   TrajectoryLinks links;
   data.set = MakeTrajectorySet(data.points, data.pairs, team, &links);
-  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+  if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
   absl::StatusOr<AssignmentResult> assignment =
       AssignKSteps(data.points, data.bounce, data.params.goal, data.set, std::move(links), team,
                    progress, begin, end);
@@ -130,7 +130,7 @@ absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams
   absl::StatusOr<std::unique_ptr<internal::MapData>> data =
       internal::PrepareMapData(surface, params, options.max_bytes);
   if (!data.ok()) return data.status();
-  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+  if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
   progress.Report(0.0, 1.0, 0.0);
   const int64_t num_points = static_cast<int64_t>((*data)->points.size());
   WorkerTeam team(WorkerTeam::ThreadsFor(options.threads, FreePairs::NumPairs(num_points)));

@@ -10,7 +10,6 @@
 #ifndef FOOTHOLD_CORE_KSTEP_MAP_H_
 #define FOOTHOLD_CORE_KSTEP_MAP_H_
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -21,6 +20,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 
 namespace foothold::kstep {
@@ -47,8 +47,9 @@ struct BuildOptions {
   // Called now and then with the fraction done, in [0, 1], increasing; may be empty. Called
   // from any of the build's threads, never from two at once.
   std::function<void(double fraction)> progress;
-  // Polled during the build; when it becomes true the build stops with kCancelled.
-  const std::atomic<bool>* cancel = nullptr;
+  // Polled during the build; once it says stop the build ends with its status (kCancelled or
+  // kDeadlineExceeded).
+  Termination stop;
   // Refuse to build a map that would need more than this many bytes (ResourceExhausted,
   // saying how much it would need).
   std::size_t max_bytes = std::size_t{4} << 30;

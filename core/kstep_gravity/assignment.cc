@@ -65,7 +65,7 @@ int32_t MapData::BestSuccessor(int32_t id) const {
   return BestDeparture(t.to, arrival_angle[id], arrival_speed[id]).id;
 }
 
-absl::Status AssignKSteps(MapData& data, const CancelCheck& check) {
+absl::Status AssignKSteps(MapData& data, const StopCheck& check) {
   const int32_t n = static_cast<int32_t>(data.trajectories.size());
   std::vector<int32_t> group_of(static_cast<size_t>(n));
   for (int32_t id = 0; id < n; ++id) {

@@ -119,10 +119,10 @@ std::size_t MemoryOf(const internal::MapData& d) {
          d.points.size() * (sizeof(geometry::SurfacePoint) + 2 * sizeof(double));
 }
 
-internal::CancelCheck MakeCheck(const BuildOptions& options) {
+internal::StopCheck MakeCheck(const BuildOptions& options) {
   return [&options](double fraction) -> absl::Status {
-    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-      return absl::CancelledError("map build cancelled");
+    if (absl::Status stop = options.stop.Status("k-step gravity map build"); !stop.ok()) {
+      return stop;
     }
     if (options.progress) options.progress(std::min(1.0, fraction));
     return absl::OkStatus();
@@ -136,7 +136,7 @@ absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams
   absl::StatusOr<std::unique_ptr<internal::MapData>> data =
       internal::PrepareMapData(surface, params, options.max_bytes);
   if (!data.ok()) return data.status();
-  const internal::CancelCheck check = MakeCheck(options);
+  const internal::StopCheck check = MakeCheck(options);
   if (absl::Status s = internal::FindFreeFlights(**data, check); !s.ok()) return s;
   if (absl::Status s = internal::MakeTrajectories(**data); !s.ok()) return s;
   if (absl::Status s = internal::AssignKSteps(**data, check); !s.ok()) return s;

@@ -15,7 +15,6 @@
 #ifndef FOOTHOLD_CORE_KSTEP_GRAVITY_MAP_H_
 #define FOOTHOLD_CORE_KSTEP_GRAVITY_MAP_H_
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -58,8 +57,9 @@ struct MapParams {
 struct BuildOptions {
   // Called now and then with the fraction done, in [0, 1], increasing; may be empty.
   std::function<void(double fraction)> progress;
-  // Polled during the build; when it becomes true the build stops with kCancelled.
-  const std::atomic<bool>* cancel = nullptr;
+  // Polled during the build; once it says stop the build ends with its status (kCancelled or
+  // kDeadlineExceeded).
+  Termination stop;
   // Refuse to build a map that would need more than this many bytes (ResourceExhausted).
   std::size_t max_bytes = std::size_t{4} << 30;
 };

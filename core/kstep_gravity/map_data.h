@@ -3,7 +3,6 @@
 #ifndef FOOTHOLD_CORE_KSTEP_GRAVITY_MAP_DATA_H_
 #define FOOTHOLD_CORE_KSTEP_GRAVITY_MAP_DATA_H_
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -69,7 +68,8 @@ struct MapData {
   int32_t BestSuccessor(int32_t id) const;
 };
 
-using CancelCheck = std::function<absl::Status(double fraction)>;
+// Reports the fraction done and answers the build's termination status (BuildOptions::stop).
+using StopCheck = std::function<absl::Status(double fraction)>;
 
 // Validates the parameters (naming the field), the goal and the memory bound; discretises.
 absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface& surface,
@@ -77,13 +77,13 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
                                                         std::size_t max_bytes);
 
 // Finds which candidates fly free (data.valid), reporting fractions in [0, 0.8].
-absl::Status FindFreeFlights(MapData& data, const CancelCheck& check);
+absl::Status FindFreeFlights(MapData& data, const StopCheck& check);
 
 // Trajectories, angles and speeds from data.valid; DataLoss if a bit names no launch.
 absl::Status MakeTrajectories(MapData& data);
 
 // Layered k-step assignment with cost-to-go (contacts, then flight time), then the index.
-absl::Status AssignKSteps(MapData& data, const CancelCheck& check);
+absl::Status AssignKSteps(MapData& data, const StopCheck& check);
 
 }  // namespace foothold::kstep_gravity::internal
 

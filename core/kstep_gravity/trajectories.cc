@@ -20,7 +20,7 @@ bool GetBit(const std::vector<uint64_t>& bits, int64_t index) {
 
 // Without gravity the flight is the straight segment and its freedom that of the first kind
 // (the same tester, asked about the pair in the same order), the same for every speed.
-void FreeStraightFlights(MapData& data, const CancelCheck& check, absl::Status& status) {
+void FreeStraightFlights(MapData& data, const StopCheck& check, absl::Status& status) {
   const int n = static_cast<int>(data.points.size());
   const geometry::FreeSegmentTester tester(data.surface);
   for (int i = 0; i < n && status.ok(); ++i) {
@@ -35,7 +35,7 @@ void FreeStraightFlights(MapData& data, const CancelCheck& check, absl::Status& 
   }
 }
 
-void FreeBallisticFlights(MapData& data, const CancelCheck& check, absl::Status& status) {
+void FreeBallisticFlights(MapData& data, const StopCheck& check, absl::Status& status) {
   const int n = static_cast<int>(data.points.size());
   const Vec2& g = data.params.gravity;
   for (int i = 0; i < n && status.ok(); ++i) {
@@ -60,7 +60,7 @@ void FreeBallisticFlights(MapData& data, const CancelCheck& check, absl::Status&
 
 }  // namespace
 
-absl::Status FindFreeFlights(MapData& data, const CancelCheck& check) {
+absl::Status FindFreeFlights(MapData& data, const StopCheck& check) {
   data.valid.assign(static_cast<size_t>((data.num_candidates() + 63) / 64), 0);
   absl::Status status;
   if (data.zero_gravity()) {

@@ -27,7 +27,8 @@ add_library(foothold_pim
 add_library(foothold::pim ALIAS foothold_pim)
 target_include_directories(foothold_pim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foothold_pim
-  PUBLIC foothold::geometry foothold::robot foothold::kinematics foothold::statics foothold::ik
+  PUBLIC foothold::common foothold::geometry foothold::robot foothold::kinematics foothold::statics
+         foothold::ik
          Eigen3::Eigen absl::status absl::statusor Threads::Threads
   PRIVATE absl::strings absl::str_format)
 foothold_strict(foothold_pim)

@@ -1,7 +1,6 @@
 #include "core/pim/build_estimate.h"
 
 #include <algorithm>
-#include <atomic>
 
 #include "absl/strings/str_format.h"
 #include "core/common/quote.h"
@@ -52,14 +51,12 @@ BuildEstimate EstimateBuild(const robot::RobotModel& model, const geometry::Surf
   const double per_solve = (4.0 + std::max(0, params.select.random_candidates)) *
                            (1.0 + JointSets(model.num_joints(), params.select.max_straight)) *
                            model.num_dofs();
-  // The deadline stops the enumeration inside a state too (through its cancel flag).
-  std::atomic<bool> late{false};
   BuildEstimate e;
   e.vertices = params.extra_poses.size();
   for (ContactState state = 1; state < (ContactState{1} << model.num_contacts()); ++state) {
-    if (stop.deadline && std::chrono::steady_clock::now() > *stop.deadline) late = true;
-    const std::size_t n = SampleState(state, geometry, surface, params.sampling, &late).size();
-    if (late) {
+    // `stop` ends the enumeration inside a state too.
+    const std::size_t n = SampleState(state, geometry, surface, params.sampling, stop.stop).size();
+    if (stop.stop.ShouldStop()) {
       e.complete = false;
       e.timed_out = true;
       break;
@@ -84,7 +81,7 @@ absl::Status CheckBuildSize(const robot::RobotModel& model, const geometry::Surf
                             const RecoveryBuildParams& params, std::size_t max_bytes,
                             double max_seconds) {
   if (max_bytes == 0 && max_seconds == 0) return absl::OkStatus();
-  EstimateStop stop{max_bytes, max_seconds, std::chrono::steady_clock::now() + kMaxEstimateTime};
+  EstimateStop stop{max_bytes, max_seconds, Termination().WithTimeout(kMaxEstimateTime)};
   const BuildEstimate e = EstimateBuild(model, surface, params, stop);
   const std::size_t all_states = (std::size_t{1} << model.num_contacts()) - 1;
   const std::string counted = absl::StrFormat(

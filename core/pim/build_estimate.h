@@ -35,9 +35,9 @@
 
 #include <chrono>
 #include <cstddef>
-#include <optional>
 
 #include "absl/status/status.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/builder.h"
 #include "core/robot/model.h"
@@ -66,11 +66,11 @@ struct BuildEstimate {
 };
 
 // When EstimateBuild may stop counting: as soon as the estimate is over a limit (0: none), or
-// at the deadline.
+// when `stop` says so (a deadline: the figures are then what was counted, timed_out is set).
 struct EstimateStop {
   std::size_t max_bytes = 0;
   double max_seconds = 0.0;
-  std::optional<std::chrono::steady_clock::time_point> deadline;
+  Termination stop;
 };
 
 BuildEstimate EstimateBuild(const robot::RobotModel& model, const geometry::Surface& surface,

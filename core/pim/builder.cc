@@ -9,9 +9,9 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "core/kinematics/kinematics.h"
 #include "core/pim/build_check.h"
 #include "core/pim/build_work.h"
+#include "core/pim/steering.h"
 
 namespace foothold::pim {
 namespace {
@@ -23,13 +23,13 @@ using build::Transition;
 // Runs fn(i) for every i in [0, n) on `threads` threads, the longest items first when `order`
 // is given. fn must not touch shared state except through its own index.
 void ParallelFor(int n, int threads, const std::vector<int>& order,
-                 const std::function<void(int)>& fn, const std::atomic<bool>* cancel,
+                 const std::function<void(int)>& fn, const Termination& stop,
                  const std::function<void()>& tick) {
   std::atomic<int> next{0};
   std::mutex tick_mutex;
   auto worker = [&] {
     for (;;) {
-      if (cancel && cancel->load()) return;
+      if (stop.ShouldStop()) return;
       const int k = next.fetch_add(1);
       if (k >= n) return;
       fn(order.empty() ? k : order[k]);
@@ -41,15 +41,6 @@ void ParallelFor(int n, int threads, const std::vector<int>& order,
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-}
-
-std::vector<double> ContactArcLengths(const PoseChecker& poses, const Eigen::VectorXd& q,
-                                      ContactState state) {
-  const kinematics::Kinematics k(poses.model(), q);
-  std::vector<double> s;
-  for (int c : ActiveContacts(state))
-    s.push_back(poses.surface().ClosestPoint(k.ContactPosition(c)).s);
-  return s;
 }
 
 std::vector<int> LongestFirst(const std::vector<std::size_t>& sizes) {
@@ -70,8 +61,8 @@ class Builder {
         options_(options),
         geometry_(model),
         poses_(model, surface, std::move(limits), params.stability_margin),
-        motions_(poses_, params.reach, options.cancel),
-        inverse_(poses_, geometry_, params.select, params.seed, options.cancel),
+        motions_(poses_, params.reach, options.stop),
+        inverse_(poses_, geometry_, params.select, params.seed, options.stop),
         straight_(IsStraightProfile(surface)),
         threads_(params.threads > 0 ? params.threads
                                     : std::max(1u, std::thread::hardware_concurrency())) {}
@@ -99,7 +90,8 @@ class Builder {
   void Progress(double fraction, const std::string& stage) const {
     if (options_.progress) options_.progress(fraction, stage);
   }
-  bool cancelled() const { return options_.cancel && options_.cancel->load(); }
+  bool stopped() const { return options_.stop.ShouldStop(); }
+  absl::Status StopStatus() const { return options_.stop.Status("recovery map build"); }
 
   const robot::RobotModel& model_;
   const geometry::Surface& surface_;
@@ -114,7 +106,7 @@ class Builder {
 };
 
 void Builder::SolveState(StateWork& work) const {
-  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling, options_.cancel);
+  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling, options_.stop);
   const std::vector<std::vector<Eigen::VectorXd>> solved = inverse_.Solve(work.samples);
   for (int i = 0; i < static_cast<int>(solved.size()); ++i) {
     for (const Eigen::VectorXd& q : solved[i]) {
@@ -138,7 +130,7 @@ void Builder::LatticeEdges(StateWork& work) const {
                  const Placement& b, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                  double shift) {
     LocalEdge e;
-    if (cancelled() || !motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
+    if (stopped() || !motions_.Reachable(a, b, qa, qb, slide, &e.motion)) return false;
     e.from = from;
     e.to = to;
     e.kind = kind;
@@ -150,7 +142,7 @@ void Builder::LatticeEdges(StateWork& work) const {
   };
 
   for (int i = 0; i < static_cast<int>(work.samples.size()); ++i) {
-    if (cancelled()) return;  // Run() reports it
+    if (stopped()) return;  // Run() reports it
     const std::vector<int>& here = vertices_of[i];
     if (here.empty()) continue;
     const Placement& pi = work.placements[here[0]];
@@ -215,7 +207,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
   const double step = params_.sampling.step * 1.01;
   constexpr double kSame = 1e-6;
   for (int u = first_transition; u < count; ++u) {
-    if (cancelled()) return;  // Run() reports it
+    if (stopped()) return;  // Run() reports it
     const Placement& pu = work.placements[u];
     struct Partner {
       double distance;
@@ -224,7 +216,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
     };
     std::vector<Partner> partners;
     for (int w = 0; w < count; ++w) {
-      if (w % 256 == 0 && cancelled()) return;
+      if (w % 256 == 0 && stopped()) return;
       // Pairs of transition vertices are checked once, from the lower index.
       if (w == u || (w >= first_transition && w < u)) continue;
       const Placement& pw = work.placements[w];
@@ -240,7 +232,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
       partners.resize(params_.transition_links);
     }
     for (const Partner& p : partners) {
-      if (cancelled()) return;
+      if (stopped()) return;
       const Placement& pw = work.placements[p.w];
       if (p.coordinate < 0) {
         LocalEdge e;
@@ -285,9 +277,9 @@ std::vector<StateWork> Builder::FreshWork() const {
 std::vector<std::size_t> Builder::SampleCounts() const {
   std::vector<std::size_t> sizes(num_states());
   for (int i = 0; i < num_states(); ++i) {
-    if (cancelled()) break;  // the caller reports it
+    if (stopped()) break;  // the caller reports it
     sizes[i] = SampleState(static_cast<ContactState>(i + 1), geometry_, surface_, params_.sampling,
-                           options_.cancel)
+                           options_.stop)
                    .size();
   }
   return sizes;
@@ -296,10 +288,9 @@ std::vector<std::size_t> Builder::SampleCounts() const {
 absl::Status Builder::SolveStates(std::vector<StateWork>& work,
                                   std::vector<std::vector<Transition>>& found,
                                   const std::vector<int>& states) {
-  const absl::Status cancelled_status = absl::CancelledError("recovery map build cancelled");
   // 1 + 2: every state on its own, the largest first.
   const std::vector<std::size_t> all_sizes = SampleCounts();
-  if (cancelled()) return cancelled_status;
+  if (stopped()) return StopStatus();
   std::vector<std::size_t> sizes;
   for (int i : states) sizes.push_back(all_sizes[i]);
   std::vector<int> order = LongestFirst(sizes);
@@ -312,8 +303,8 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
         SolveState(work[i]);
         LatticeEdges(work[i]);
       },
-      options_.cancel, [&] { Progress(0.7 * ++done / num, "contact states"); });
-  if (cancelled()) return cancelled_status;
+      options_.stop, [&] { Progress(0.7 * ++done / num, "contact states"); });
+  if (stopped()) return StopStatus();
 
   // 3a: which lattice poses stay feasible with one contact unloaded.
   std::vector<std::pair<int, int>> lattice_vertices;
@@ -335,7 +326,7 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
           if (!poses_.Feasible(q, small)) continue;
           double shift = 0.0;
           if (straight_) {
-            shift = ContactArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
+            shift = ArcLengths(poses_, q, small)[0] - AnchorHome(surface_);
           }
           Transition t{static_cast<int>(small) - 1,         i, v, c, shift,
                        TranslateAlong(surface_, q, -shift), {}};
@@ -345,11 +336,11 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
           per_vertex[k].push_back(std::move(t));
         }
       },
-      options_.cancel,
+      options_.stop,
       [&] {
         if (++done % 256 == 0) Progress(0.7 + 0.1 * done / lattice_vertices.size(), "transitions");
       });
-  if (cancelled()) return cancelled_status;
+  if (stopped()) return StopStatus();
   // By the larger state, in lattice order: the order in which 3b consumes them.
   for (std::size_t k = 0; k < lattice_vertices.size(); ++k) {
     for (Transition& t : per_vertex[k]) found[lattice_vertices[k].first].push_back(std::move(t));
@@ -444,7 +435,6 @@ absl::StatusOr<Roadmap> Builder::Merge(std::vector<build::ShardPart> parts) {
 absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
                                         const std::vector<std::vector<Transition>>& found) {
   const int num_states = this->num_states();
-  const absl::Status cancelled_status = absl::CancelledError("recovery map build cancelled");
   int done = 0;
   {
     // 3b: transition vertices join their smaller state (deterministic: lattice order).
@@ -461,7 +451,7 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
         StateWork& small = work[t.state_index];
         small.q.push_back(t.q);
         small.placements.push_back(
-            PlacementAt(small.state, ContactArcLengths(poses_, t.q, small.state), geometry_));
+            PlacementAt(small.state, ArcLengths(poses_, t.q, small.state), geometry_));
         small.needs.push_back(t.need);
         small.sample_of.push_back(-1);
         TorqueNeed need = t.need;
@@ -478,13 +468,13 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
       const ContactState state = poses_.Touching(pose);
       if (state == 0) continue;
       const double shift =
-          straight_ ? ContactArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
+          straight_ ? ArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
       const Eigen::VectorXd q = TranslateAlong(surface_, pose, -shift);
       const PoseVerdict verdict = poses_.Check(q, state);
       if (!verdict.feasible) continue;
       StateWork& w = work[state - 1];
       w.q.push_back(q);
-      w.placements.push_back(PlacementAt(state, ContactArcLengths(poses_, q, state), geometry_));
+      w.placements.push_back(PlacementAt(state, ArcLengths(poses_, q, state), geometry_));
       w.needs.push_back(verdict.need);
       w.sample_of.push_back(-1);
     }
@@ -496,9 +486,9 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
     done = 0;
     ParallelFor(
         num_states, threads_, LongestFirst(transition_counts),
-        [&](int i) { ConnectTransitions(work[i], first_transition[i]); }, options_.cancel,
+        [&](int i) { ConnectTransitions(work[i], first_transition[i]); }, options_.stop,
         [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
-    if (cancelled()) return cancelled_status;
+    if (stopped()) return StopStatus();
 
     // Assemble with global ids: states in order, lattice vertices then transition vertices.
     std::vector<Vertex> vertices;

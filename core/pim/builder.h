@@ -20,13 +20,13 @@
 #define FOOTHOLD_CORE_PIM_BUILDER_H_
 
 #include <Eigen/Core>
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/pseudo_inverse.h"
 #include "core/pim/reachable.h"
@@ -56,7 +56,9 @@ struct RecoveryBuildParams {
 
 struct RecoveryBuildOptions {
   std::function<void(double fraction, const std::string& stage)> progress;
-  const std::atomic<bool>* cancel = nullptr;
+  // Polled throughout; once it says stop the build ends with its status (CANCELLED or
+  // DEADLINE_EXCEEDED), within a second whatever the input.
+  Termination stop;
 };
 
 absl::StatusOr<Roadmap> BuildRoadmap(const robot::RobotModel& model,

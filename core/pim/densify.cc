@@ -35,20 +35,23 @@ bool AddWaypoint(const PoseChecker& poses, const Step& s, std::vector<Waypoint>&
 }  // namespace
 
 Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
-                  const ContactGeometry& geometry, double resolution,
-                  const std::function<bool()>& give_up) {
-  const MotionChecker dense(poses, ReachParams{resolution, 0.9, 12, false});
+                  const ContactGeometry& geometry, double resolution, const Termination& stop) {
+  const MotionChecker dense(poses, ReachParams{resolution, 0.9, 12, false}, stop);
   Densified out;
-  if (steps.empty()) return out;
-  if (!AddWaypoint(poses, steps[0], out.waypoints)) {
-    out.failed_edge = Densified::kStartFails;
-    return out;
-  }
-  for (std::size_t i = 1; i < steps.size(); ++i) {
-    if (give_up()) {
-      out.failed_edge = Densified::kGaveUp;
-      return out;
+  // A steering step (edge -1) that fails is the start's failure, as its first pose is.
+  auto fail = [&](int edge) {
+    if (stop.ShouldStop()) {
+      out.outcome = Densified::Outcome::kStopped;
+    } else {
+      out.outcome = edge >= 0 ? Densified::Outcome::kEdgeFails : Densified::Outcome::kStartFails;
+      out.failed_edge = edge;
     }
+    return out;
+  };
+  if (steps.empty()) return out;
+  if (!AddWaypoint(poses, steps[0], out.waypoints)) return fail(-1);
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    if (stop.ShouldStop()) return fail(-1);
     const Step& a = steps[i - 1];
     const Step& b = steps[i];
     // A start that is already a vertex's pose, or a goal already reached: one waypoint, not two
@@ -58,21 +61,12 @@ Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
       Motion motion;
       const Placement pa = PlacementAt(a.state, ArcLengths(poses, a.q, a.state), geometry);
       const Placement pb = PlacementAt(a.state, ArcLengths(poses, b.q, a.state), geometry);
-      if (!dense.Reachable(pa, pb, a.q, b.q, b.slide, &motion)) {
-        out.failed_edge = b.edge;
-        return out;
-      }
+      if (!dense.Reachable(pa, pb, a.q, b.q, b.slide, &motion)) return fail(b.edge);
       for (const Eigen::VectorXd& q : motion.path) {
-        if (!AddWaypoint(poses, {q, a.state, b.slide, b.edge}, out.waypoints)) {
-          out.failed_edge = b.edge;
-          return out;
-        }
+        if (!AddWaypoint(poses, {q, a.state, b.slide, b.edge}, out.waypoints)) return fail(b.edge);
       }
     }
-    if (!AddWaypoint(poses, b, out.waypoints)) {
-      out.failed_edge = b.edge;
-      return out;
-    }
+    if (!AddWaypoint(poses, b, out.waypoints)) return fail(b.edge);
   }
   return out;
 }

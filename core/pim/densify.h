@@ -5,9 +5,9 @@
 #ifndef FOOTHOLD_CORE_PIM_DENSIFY_H_
 #define FOOTHOLD_CORE_PIM_DENSIFY_H_
 
-#include <functional>
 #include <vector>
 
+#include "core/common/termination.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/query.h"
 #include "core/pim/sampling.h"
@@ -16,18 +16,21 @@
 namespace foothold::pim {
 
 struct Densified {
-  static constexpr int kOk = -2;
-  static constexpr int kStartFails = -1;
-  static constexpr int kGaveUp = -3;  // `give_up` said stop (a deadline)
-  // kOk, kStartFails, kGaveUp, or the map edge whose motion failed at this resolution.
-  int failed_edge = kOk;
+  enum class Outcome {
+    kOk,          // `waypoints` is the plan
+    kStartFails,  // the start (or a steering step) fails its statics at this resolution
+    kEdgeFails,   // the motion of map edge `failed_edge` fails at this resolution
+    kStopped,     // `stop` said stop: the caller answers with its status
+  };
+  Outcome outcome = Outcome::kOk;
+  int failed_edge = -1;  // with kEdgeFails
   std::vector<Waypoint> waypoints;
 };
 
-// `poses` checks under the query's limits; `give_up` is polled between steps.
+// `poses` checks under the query's limits; `stop` is polled between steps and inside each
+// motion's bisection. `stop` must outlive the call.
 Densified Densify(const std::vector<Step>& steps, const PoseChecker& poses,
-                  const ContactGeometry& geometry, double resolution,
-                  const std::function<bool()>& give_up);
+                  const ContactGeometry& geometry, double resolution, const Termination& stop);
 
 // The plan's summary from its waypoints: the contact-state sequence, contact changes, length,
 // peak torque ratio per joint under `limits` and the smallest waypoint margin.

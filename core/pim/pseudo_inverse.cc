@@ -61,7 +61,7 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
   options.max_iterations = params_.ik_iterations;
   std::vector<Eigen::VectorXd> candidates;
   for (const Eigen::VectorXd& seed : seeds) {
-    if (Cancelled(cancel_)) return {};
+    if (stop_->ShouldStop()) return {};
     const ik::IkResult r = ik::SolveIk(model, points, seed, options);
     if (r.converged) candidates.push_back(r.q);
   }
@@ -69,7 +69,7 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
   ik::CandidateOptions singular;
   singular.ik = options;
   singular.max_straight = params_.max_straight;
-  singular.cancel = cancel_;
+  singular.stop = stop_;
   const std::vector<Eigen::VectorXd> reached = candidates;
   for (Eigen::VectorXd& q : ik::SingularCandidates(model, points, reached, singular)) {
     candidates.push_back(std::move(q));
@@ -88,7 +88,7 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
           BalanceWindow(lo, hi, poses_->margin());
       if (!window) continue;
       for (const Eigen::VectorXd& from : reached) {
-        if (Cancelled(cancel_)) return {};
+        if (stop_->ShouldStop()) return {};
         if (std::optional<Eigen::VectorXd> q =
                 BalanceOver(model, points, from, window->first, window->second)) {
           candidates.push_back(*std::move(q));
@@ -99,7 +99,7 @@ std::vector<Eigen::VectorXd> PseudoInverse::SelectOptimal(const Placement& place
 
   std::vector<std::pair<double, int>> ranked;
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
-    if (Cancelled(cancel_)) return {};
+    if (stop_->ShouldStop()) return {};
     double ratio = 0.0;
     if (poses_->Feasible(candidates[i], placement.state, {}, &ratio)) ranked.emplace_back(ratio, i);
   }
@@ -141,7 +141,7 @@ std::vector<std::vector<Eigen::VectorXd>> PseudoInverse::Solve(
   const LatticeIndex index(samples);
   std::vector<std::vector<Eigen::VectorXd>> q(samples.size());
   for (int i = 0; i < static_cast<int>(samples.size()); ++i) {
-    if (Cancelled(cancel_)) break;
+    if (stop_->ShouldStop()) break;
     const Placement placement = PlacementOf(samples[i], *geometry_);
     // Alg. 1 lines 3-7: IK seeded by the neighbours solved so far. The thesis keeps the first
     // feasible one; we keep every distinct one (up to per_sample), so that each branch of the

@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/common/cancel.h"
+#include "core/common/termination.h"
 #include "core/pim/placement.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/sampling.h"
@@ -33,11 +33,11 @@ struct SelectParams {
 
 class PseudoInverse {
  public:
-  // `cancel`, when set, stops Solve and SelectOptimal early (their results are then partial and
-  // the caller, which owns the flag, discards them).
+  // `stop` ends Solve and SelectOptimal early (their results are then partial and the caller,
+  // which checks `stop`, discards them). Everything passed by reference must outlive this.
   PseudoInverse(const PoseChecker& poses, const ContactGeometry& geometry, SelectParams params,
-                std::uint64_t seed, CancelFlag cancel = nullptr)
-      : poses_(&poses), geometry_(&geometry), params_(params), seed_(seed), cancel_(cancel) {}
+                std::uint64_t seed, const Termination& stop = Termination::Never())
+      : poses_(&poses), geometry_(&geometry), params_(params), seed_(seed), stop_(&stop) {}
 
   // Up to `per_sample` configurations per sample (none for an infeasible one), in sample order.
   // Deterministic for a given seed.
@@ -60,7 +60,7 @@ class PseudoInverse {
   const ContactGeometry* geometry_;
   SelectParams params_;
   std::uint64_t seed_;
-  CancelFlag cancel_;
+  const Termination* stop_;
 };
 
 // A reproducible 64-bit mix of the build seed and a position in the build.

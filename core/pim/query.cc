@@ -73,10 +73,10 @@ absl::Status ValidateQuery(const robot::RobotModel& model, const RoadmapInfo& in
 
 // Dijkstra over the masked map from one entry vertex to the cheapest goal (vertex cost + exit
 // cost); the map edges of the path in order, or nullopt.
-// Polls `give_up` every few hundred vertices (a deadline); gives up with nullopt.
+// Polls `stop` every few hundred vertices; gives up with nullopt (the caller checks `stop`).
 std::optional<std::vector<int>> CheapestPath(MaskedMap& mask, const Connection& entry,
                                              const std::vector<double>& goal_cost,
-                                             const std::function<bool()>& give_up) {
+                                             const Termination& stop) {
   const Roadmap& map = mask.map();
   const int nv = static_cast<int>(map.vertices().size());
   std::vector<double> dist(nv, kInf);
@@ -90,7 +90,7 @@ std::optional<std::vector<int>> CheapestPath(MaskedMap& mask, const Connection& 
   int reached = -1;
   double best = kInf;
   for (int popped = 0; !open.empty(); ++popped) {
-    if (popped % 256 == 255 && give_up()) return std::nullopt;
+    if (popped % 256 == 255 && stop.ShouldStop()) return std::nullopt;
     const auto [d, v] = open.top();
     open.pop();
     if (d > dist[v]) continue;
@@ -148,9 +148,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
   const MotionChecker motions(poses, ReachParams{params.resolution, 0.9, 10, false});
   MaskedMap mask(*map_, poses, {params.contact_change_cost, params.effort_weight});
   Steering steering(mask, motions, geometry, params.steer_candidates);
-  auto deadline_passed = [&] {
-    return params.deadline && std::chrono::steady_clock::now() > *params.deadline;
-  };
+  const Termination& stop = params.stop;
 
   RecoveryPlan plan;
   plan.stability_margin = margin;
@@ -188,7 +186,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
                        std::vector<std::pair<double, Connection>>& out) {
     const double offset = frame_of(q, state);
     const Eigen::VectorXd canonical = TranslateAlong(*surface_, q, -offset);
-    if (std::optional<Connection> c = steering.Steer(canonical, state, forward, deadline_passed)) {
+    if (std::optional<Connection> c = steering.Steer(canonical, state, forward, stop)) {
       out.emplace_back(offset, *std::move(c));
       return true;
     }
@@ -209,9 +207,8 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
       }
     }
   }
-  // A steering cut short by the deadline says nothing about feasibility.
-  const absl::Status late = absl::DeadlineExceededError("recovery query deadline exceeded");
-  if (deadline_passed()) return late;
+  // A steering cut short by `stop` says nothing about feasibility.
+  if (stop.ShouldStop()) return stop.Status("recovery query");
   if (starts.empty()) {
     std::vector<std::string> names;
     for (const robot::ContactPoint& c : model_->contacts()) names.push_back(c.name);
@@ -239,7 +236,7 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
     goal_configuration = settled_goal->q;
     const ContactState goal_state = settled_goal->state;
     try_steer(*goal_configuration, goal_state, false, goals);
-    if (deadline_passed()) return late;
+    if (stop.ShouldStop()) return stop.Status("recovery query");
     if (goals.empty())
       return fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
     goal_cost[goals[0].second.vertex] = goals[0].second.cost;
@@ -272,10 +269,9 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
   // the mask and the search repeated.
   const Connection& entry = starts[0].second;
   for (int attempt = 0; attempt < 32; ++attempt) {
-    if (deadline_passed()) return late;
-    const std::optional<std::vector<int>> chain =
-        CheapestPath(mask, entry, goal_cost, deadline_passed);
-    if (deadline_passed()) return late;
+    if (stop.ShouldStop()) return stop.Status("recovery query");
+    const std::optional<std::vector<int>> chain = CheapestPath(mask, entry, goal_cost, stop);
+    if (stop.ShouldStop()) return stop.Status("recovery query");
     if (!chain) {
       return fail(
           Failure::kNoPath,
@@ -315,13 +311,13 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
                        -1});
     }
 
-    Densified dense = Densify(steps, poses, geometry, params.resolution, deadline_passed);
-    if (dense.failed_edge == Densified::kGaveUp) return late;
-    if (dense.failed_edge >= 0) {
+    Densified dense = Densify(steps, poses, geometry, params.resolution, stop);
+    if (dense.outcome == Densified::Outcome::kStopped) return stop.Status("recovery query");
+    if (dense.outcome == Densified::Outcome::kEdgeFails) {
       mask.Reject(dense.failed_edge);
       continue;
     }
-    if (dense.failed_edge == Densified::kStartFails) {
+    if (dense.outcome == Densified::Outcome::kStartFails) {
       return fail(Failure::kStart,
                   "start not steerable: the start pose fails its statics under these limits");
     }

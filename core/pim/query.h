@@ -17,13 +17,13 @@
 #define FOOTHOLD_CORE_PIM_QUERY_H_
 
 #include <Eigen/Core>
-#include <chrono>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/roadmap.h"
@@ -42,7 +42,9 @@ struct QueryParams {
   // ground (curled on a 4 m valley needs more). A start none reaches is answered in 43-61 ms
   // on the curved map (11-37 ms with 8): about 1.5 ms a candidate.
   int steer_candidates = 32;
-  std::optional<std::chrono::steady_clock::time_point> deadline;
+  // Polled between steps; once it says stop the query ends with its status (DEADLINE_EXCEEDED
+  // or CANCELLED), never with an answer.
+  Termination stop;
   // Every waypoint, the start and the standing goal included, must hold this stability margin
   // (m, core/statics/margin.h); unset: the map's build margin. Above it is INVALID_ARGUMENT:
   // the map's poses and needs were recorded at the build margin.

@@ -43,7 +43,7 @@ bool MotionChecker::Bisect(const Placement& a, const Placement& b, const Eigen::
                            Motion* motion) const {
   const double d = poses_->Travel(qa, qb);
   if (d <= params_.resolution) return true;
-  if (depth >= params_.max_depth || Cancelled(cancel_)) return false;
+  if (depth >= params_.max_depth || stop_->ShouldStop()) return false;
   const std::optional<Placement> m = Midpoint(a, b, poses_->surface());
   if (!m) return false;
   const ik::IkResult ik =

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/common/cancel.h"
+#include "core/common/termination.h"
 #include "core/pim/placement.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/torque_need.h"
@@ -38,10 +38,11 @@ Eigen::VectorXd Halfway(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
 class MotionChecker {
  public:
-  // Once `cancel` is set, Reachable answers false at once (the caller owns the flag and
-  // discards what it built).
-  MotionChecker(const PoseChecker& poses, ReachParams params, CancelFlag cancel = nullptr)
-      : poses_(&poses), params_(params), cancel_(cancel) {}
+  // Once `stop` says stop, Reachable answers false at once (the caller checks `stop` and
+  // discards what it built). `poses` and `stop` must outlive this.
+  MotionChecker(const PoseChecker& poses, ReachParams params,
+                const Termination& stop = Termination::Never())
+      : poses_(&poses), params_(params), stop_(&stop) {}
 
   const PoseChecker& poses() const { return *poses_; }
   const ReachParams& params() const { return params_; }
@@ -58,7 +59,7 @@ class MotionChecker {
 
   const PoseChecker* poses_;
   ReachParams params_;
-  CancelFlag cancel_;
+  const Termination* stop_;
 };
 
 }  // namespace foothold::pim

@@ -162,7 +162,7 @@ absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map,
   answer.limits = *limits;
   QueryParams params;
   params.limits = answer.limits;
-  params.deadline = query.deadline;
+  params.stop = query.stop;
   if (absl::Status s = Tolerances(query, map, params); !s.ok()) return s;
   absl::StatusOr<StandingGoal> standing = Standing(query, model);
   if (!standing.ok()) return standing.status();
@@ -173,8 +173,8 @@ absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map,
   if (!plan.ok()) return plan.status();
   answer.plan = *std::move(plan);
   if (answer.plan.failure == Failure::kNoPath) {
-    // Which weak joints stop it: a few more queries, only on this answer; past the deadline
-    // the answer goes without.
+    // Which weak joints stop it: a few more queries, only on this answer; once `stop` says
+    // stop the answer goes without.
     absl::StatusOr<std::vector<int>> blocking = BlockingJoints(
         planner, map.info().build_limits, *start, query.goal, answer.standing, params);
     if (blocking.ok()) answer.blocking_joints = *blocking;

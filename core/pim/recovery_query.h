@@ -9,7 +9,6 @@
 #define FOOTHOLD_CORE_PIM_RECOVERY_QUERY_H_
 
 #include <Eigen/Core>
-#include <chrono>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/query.h"
 #include "core/pim/roadmap.h"
@@ -37,7 +37,7 @@ struct RecoveryQuery {
   std::optional<double> upright_tolerance_deg;  // in (0, 90); unset: the robot's standing goal's
   std::optional<double> stability_margin;  // m, in [0, the map's build margin]; unset: the build's
   std::optional<double> settle_tolerance;  // m, in [0, kMaxSettleTolerance]; unset 0.02
-  std::optional<std::chrono::steady_clock::time_point> deadline;
+  Termination stop;  // when to give up: the deadline, the caller's cancel (termination.h)
 };
 
 struct RecoveryAnswer {
@@ -50,8 +50,8 @@ struct RecoveryAnswer {
 // The query checked field by field against the map and the robot: InvalidArgument naming the
 // field ("start_named", "start_q[2]", "goal_q", "torque_limits[elbow]", "resolution",
 // "upright_tolerance_deg", "stability_margin", "settle_tolerance"), FailedPrecondition when
-// the robot has no standing goal. On success the answer, with DeadlineExceeded past the
-// deadline and the planner's errors (a start or goal that cannot be settled) as they are.
+// the robot has no standing goal. On success the answer; DeadlineExceeded or Cancelled once
+// `stop` says stop; the planner's errors (a start or goal that cannot be settled) as they are.
 // Preconditions: `map` was built for `model` on `ground`.
 absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map,
                                                    const robot::RobotModel& model,

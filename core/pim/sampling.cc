@@ -127,7 +127,7 @@ struct Enumerator {
   double step = 0.0;
   bool straight = false;
   std::size_t limit = 0;
-  CancelFlag cancel = nullptr;
+  const Termination* stop = &Termination::Never();
   std::vector<Sample> out;
   bool overflow = false;
   bool stopped = false;
@@ -145,7 +145,7 @@ struct Enumerator {
 
   void Place(int i) {
     if (overflow || stopped) return;
-    if (++visits % 1024 == 0 && Cancelled(cancel)) {
+    if (++visits % 1024 == 0 && stop->ShouldStop()) {
       stopped = true;
       return;
     }
@@ -207,7 +207,7 @@ struct Enumerator {
 
 std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geometry,
                                 const geometry::Surface& surface, const SamplingParams& params,
-                                CancelFlag cancel) {
+                                const Termination& stop) {
   const bool straight = IsStraightProfile(surface);
   for (double step = params.step;; step *= 2.0) {
     // Once a lattice step spans the whole ground, a coarser one holds the same samples (the
@@ -219,7 +219,7 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
     e.straight = straight;
     e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
                        : static_cast<std::size_t>(params.max_per_state);
-    e.cancel = cancel;
+    e.stop = &stop;
     const std::size_t n = e.contacts.size();
     e.current.state = state;
     e.current.contacts = e.contacts;

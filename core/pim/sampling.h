@@ -23,7 +23,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/common/cancel.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/contact_state.h"
 #include "core/robot/model.h"
@@ -73,11 +73,11 @@ std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, do
 // Arc length of the anchor's home on a straight profile (the lattice origin there).
 double AnchorHome(const geometry::Surface& surface);
 
-// Every sample of one contact state, in a deterministic order. Once `cancel` is set it returns
-// early with some of them (the caller checks the flag).
+// Every sample of one contact state, in a deterministic order. Once `stop` says stop it returns
+// early with some of them (the caller checks `stop`).
 std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geometry,
                                 const geometry::Surface& surface, const SamplingParams& params,
-                                CancelFlag cancel = nullptr);
+                                const Termination& stop = Termination::Never());
 
 // Lattice neighbours within one state's samples: those that differ by +1 or -1 in exactly one
 // sampled coordinate (same dependent sides).

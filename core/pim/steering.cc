@@ -37,6 +37,18 @@ std::vector<double> ArcLengths(const PoseChecker& poses, const Eigen::VectorXd& 
   return s;
 }
 
+std::optional<Connection> Steering::Steer(const Eigen::VectorXd& q, ContactState state,
+                                          bool forward, const Termination& stop) {
+  int tried = 0;
+  for (int v : NearestFirst(q, state)) {
+    if (tried >= candidates_ || stop.ShouldStop()) break;
+    if (!mask_->VertexOk(v)) continue;
+    ++tried;
+    if (std::optional<Connection> c = SteerTo(q, state, v, forward)) return c;
+  }
+  return std::nullopt;
+}
+
 std::vector<int> Steering::NearestFirst(const Eigen::VectorXd& q, ContactState state) const {
   const Roadmap& map = mask_->map();
   std::vector<std::pair<double, int>> nearest;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/common/termination.h"
 #include "core/pim/masked_map.h"
 #include "core/pim/pose_check.h"
 #include "core/pim/reachable.h"
@@ -43,20 +44,10 @@ class Steering {
       : mask_(&mask), motions_(&motions), geometry_(&geometry), candidates_(candidates) {}
 
   // From pose q in `state` onto a vertex of that state. Forward: the motion goes from q to the
-  // vertex; backward: from the vertex to q (slides checked that way). `give_up` is polled
-  // between candidates (a deadline).
-  template <typename GiveUp>
+  // vertex; backward: from the vertex to q (slides checked that way). `stop` is polled
+  // between candidates: once it says stop, nullopt (the caller checks `stop`).
   std::optional<Connection> Steer(const Eigen::VectorXd& q, ContactState state, bool forward,
-                                  GiveUp give_up) {
-    int tried = 0;
-    for (int v : NearestFirst(q, state)) {
-      if (tried >= candidates_ || give_up()) break;
-      if (!mask_->VertexOk(v)) continue;
-      ++tried;
-      if (std::optional<Connection> c = SteerTo(q, state, v, forward)) return c;
-    }
-    return std::nullopt;
-  }
+                                  const Termination& stop);
 
  private:
   std::vector<int> NearestFirst(const Eigen::VectorXd& q, ContactState state) const;

@@ -76,7 +76,8 @@ void Plan(const World& w, const v1::PlanRequest& request) {
   Answered(server::ValidateName("map", request.map()));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
   const server::AnyMap& map = request.map() == "room" ? *w.kstep : *w.recovery;
-  absl::StatusOr<v1::PlanResponse> plan = server::Plan(map, request, deadline);
+  absl::StatusOr<v1::PlanResponse> plan =
+      server::Plan(map, request, Termination().WithDeadline(deadline));
   Answered(plan.status());
   if (std::chrono::steady_clock::now() > deadline + std::chrono::seconds(1)) std::abort();
 }

@@ -108,22 +108,29 @@ TEST(kstepBuild, ProgressIsMonotoneAndEndsAtOne) {
 }
 
 TEST(kstepBuild, CancellationStopsTheBuild) {
-  std::atomic<bool> cancel{true};
+  const CancelFlag cancel;
+  cancel.Cancel();
   BuildOptions before;
-  before.cancel = &cancel;
+  before.stop.WithFlag(cancel);
   EXPECT_EQ(BuildStatus(testing::ThesisParams(0.25), before).code(), absl::StatusCode::kCancelled);
 
   // Cancelled from the progress callback part way through.
-  std::atomic<bool> midway{false};
+  const CancelFlag midway;
   double last = 0.0;
   BuildOptions during;
-  during.cancel = &midway;
+  during.stop.WithFlag(midway);
   during.progress = [&](double f) {
     last = f;
-    if (f > 0.3) midway = true;
+    if (f > 0.3) midway.Cancel();
   };
   EXPECT_EQ(BuildStatus(testing::ThesisParams(0.1), during).code(), absl::StatusCode::kCancelled);
   EXPECT_LT(last, 0.5);
+
+  // A deadline that passed is DEADLINE_EXCEEDED.
+  BuildOptions late;
+  late.stop.WithDeadline(std::chrono::steady_clock::now());
+  EXPECT_EQ(BuildStatus(testing::ThesisParams(0.25), late).code(),
+            absl::StatusCode::kDeadlineExceeded);
 }
 
 }  // namespace

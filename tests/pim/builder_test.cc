@@ -46,10 +46,10 @@ TEST(Builder, ReportsProgressAndCanBeCancelled) {
   EXPECT_TRUE(monotone);
   EXPECT_DOUBLE_EQ(last, 1.0);
 
-  std::atomic<bool> cancel{false};
-  options.cancel = &cancel;
+  const CancelFlag cancel;
+  options.stop.WithFlag(cancel);
   options.progress = [&](double f, const std::string&) {
-    if (f > 0.1) cancel = true;
+    if (f > 0.1) cancel.Cancel();
   };
   EXPECT_EQ(BuildRoadmap(model, flat, params, options).status().code(),
             absl::StatusCode::kCancelled);

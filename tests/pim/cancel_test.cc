@@ -43,9 +43,9 @@ double CancelLatency(const robot::RobotModel& model, std::chrono::milliseconds a
   RecoveryBuildParams params;
   params.sampling.step = 0.1;
   params.threads = 2;
-  std::atomic<bool> cancel{false};
+  const CancelFlag cancel;
   RecoveryBuildOptions options;
-  options.cancel = &cancel;
+  options.stop.WithFlag(cancel);
   auto build =
       std::async(std::launch::async, [&] { return BuildRoadmap(model, flat, params, options); });
   if (build.wait_for(after) == std::future_status::ready) {
@@ -53,7 +53,7 @@ double CancelLatency(const robot::RobotModel& model, std::chrono::milliseconds a
     return 0.0;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  cancel = true;
+  cancel.Cancel();
   absl::StatusOr<Roadmap> map = build.get();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -90,14 +90,14 @@ TEST(BuildCancel, EveryStageOfARealBuildStopsWithinASecond) {
     RecoveryBuildParams params;
     params.sampling.step = 0.3;
     params.threads = 2;
-    std::atomic<bool> cancel{false};
+    const CancelFlag cancel;
     std::chrono::steady_clock::time_point t0;
     RecoveryBuildOptions options;
-    options.cancel = &cancel;
+    options.stop.WithFlag(cancel);
     options.progress = [&](double, const std::string& at) {
-      if (at == stage && !cancel) {
+      if (at == stage && !cancel.cancelled()) {
         t0 = std::chrono::steady_clock::now();
-        cancel = true;
+        cancel.Cancel();
       }
     };
     absl::StatusOr<Roadmap> map = BuildRoadmap(model, flat, params, options);
@@ -127,7 +127,7 @@ TEST(BuildEstimate, AnswersFastOnTheBiggestRobot) {
     EXPECT_LT(took, 1.0);
   }
   EstimateStop stop;
-  stop.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+  stop.stop.WithTimeout(std::chrono::milliseconds(100));
   const auto t0 = std::chrono::steady_clock::now();
   const BuildEstimate e = EstimateBuild(many, flat, params, stop);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

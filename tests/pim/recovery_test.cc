@@ -289,9 +289,18 @@ TEST_F(RecoveryOnFlat, APassedDeadlineIsAnErrorNotAnAnswer) {
   const Eigen::VectorXd prone = Prone(*model_, *flat_);
   const RecoveryPlanner planner(*map_, *model_, *flat_);
   QueryParams q;
-  q.deadline = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
+  q.stop.WithDeadline(std::chrono::steady_clock::now() - std::chrono::milliseconds(1));
   absl::StatusOr<RecoveryPlan> late = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
   EXPECT_EQ(late.status().code(), absl::StatusCode::kDeadlineExceeded) << late.status();
+  // A caller that cancelled is told so, not answered.
+  const CancelFlag gone;
+  gone.Cancel();
+  QueryParams cancelled;
+  cancelled.stop.WithFlag(gone);
+  absl::StatusOr<RecoveryPlan> dropped =
+      planner.Plan(prone, std::nullopt, *StandingFor(*model_), cancelled);
+  EXPECT_EQ(dropped.status().code(), absl::StatusCode::kCancelled) << dropped.status();
+  EXPECT_EQ(dropped.status().message(), "recovery query cancelled");
   // What a whole plan costs, to compare the late answers with (CPU time, so that a loaded
   // machine descheduling the thread does not count).
   double full = INFINITY;
@@ -302,7 +311,7 @@ TEST_F(RecoveryOnFlat, APassedDeadlineIsAnErrorNotAnAnswer) {
   }
   int late_answers = 0;
   for (int i = 0; i < 20; ++i) {
-    q.deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(50 * i);
+    q.stop = Termination().WithTimeout(std::chrono::microseconds(50 * i));
     const double c0 = ThreadCpuSeconds();
     absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, *StandingFor(*model_), q);
     const double cpu = ThreadCpuSeconds() - c0;

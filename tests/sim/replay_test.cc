@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -261,18 +262,27 @@ TEST(Replay, ZeroAndHugeLimitsAreReplayed) {
 }
 
 // The caller's deadline or cancel ends a replay with its status, polled as the replay runs.
-TEST(Replay, AnInterruptEndsTheReplayWithItsStatus) {
+TEST(Replay, ItsTerminationEndsTheReplayWithItsStatus) {
   const std::vector<pim::Waypoint> pose = StandingPose(-6.5 * kDeg, 90 * kDeg);
+  auto replay = [&](const ReplayOptions& o) {
+    return Replay(Flat().model, Flat().ground, pose, Eigen::VectorXd::Constant(4, 100.0),
+                  *pim::StandingFor(Flat().model), o);
+  };
   ReplayOptions o;
   int polls = 0;
-  o.interrupt = [&polls]() -> absl::Status {
-    return ++polls < 5 ? absl::OkStatus() : absl::DeadlineExceededError("past the deadline");
-  };
-  absl::StatusOr<ReplayReport> r =
-      Replay(Flat().model, Flat().ground, pose, Eigen::VectorXd::Constant(4, 100.0),
-             *pim::StandingFor(Flat().model), o);
-  EXPECT_EQ(r.status().code(), absl::StatusCode::kDeadlineExceeded) << r.status();
+  o.stop.WithPredicate([&polls] { return ++polls >= 5; }, "the fifth poll");
+  absl::StatusOr<ReplayReport> r = replay(o);
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kCancelled) << r.status();
+  EXPECT_EQ(r.status().message(), "MuJoCo replay stopped: the fifth poll");
   EXPECT_EQ(polls, 5) << "every 0.1 simulated s: the fifth poll is at 0.4 s of 2.5 s";
+  ReplayOptions late;
+  late.stop.WithDeadline(std::chrono::steady_clock::now());
+  EXPECT_EQ(replay(late).status().code(), absl::StatusCode::kDeadlineExceeded);
+  const CancelFlag flag;
+  flag.Cancel();
+  ReplayOptions cancelled;
+  cancelled.stop.WithFlag(flag);
+  EXPECT_EQ(replay(cancelled).status().code(), absl::StatusCode::kCancelled);
 }
 
 TEST(Replay, BadInputIsInvalidArgumentNamingTheField) {
