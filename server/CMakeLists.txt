@@ -15,6 +15,7 @@ add_library(foothold_server STATIC
   kstep_gravity_kind.cc
   heap_trim.cc
   kstep_kind.cc
+  kstep_shared.cc
   map_cache.cc
   map_kinds.cc
   map_manager.cc

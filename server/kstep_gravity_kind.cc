@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "server/kstep_shared.h"
 #include "server/validate.h"
 
 namespace foothold::server::kstep_gravity_kind {
@@ -109,20 +109,8 @@ void SpecToProto(const storage::KStepGravitySpec& spec, v1::KStepGravityParams* 
 
 absl::StatusOr<BuiltMap> Build(const geometry::Surface& surface,
                                const storage::KStepGravitySpec& spec, const BuildControl& control) {
-  kstep_gravity::BuildOptions options;
-  options.progress = control.progress;
-  options.stop = control.stop;
-  if (control.max_bytes > 0) options.max_bytes = control.max_bytes;
-  absl::StatusOr<kstep_gravity::Map> map =
-      kstep_gravity::Map::Build(surface, ToParams(spec), options);
-  if (!map.ok()) return map.status();
-  nlohmann::json stats = {{"num_points", map->points().size()},
-                          {"num_trajectories", map->trajectories().size()},
-                          {"num_unreachable", map->num_unreachable()},
-                          {"k_max", map->k_max()}};
-  std::string blob = map->Serialize();
-  return BuiltMap{AnyMap(std::in_place_type<kstep_gravity::Map>, *std::move(map)), std::move(blob),
-                  stats.dump()};
+  return BuildKStepMap<kstep_gravity::Map, kstep_gravity::BuildOptions>(surface, ToParams(spec),
+                                                                        control);
 }
 
 absl::StatusOr<kstep_gravity::Map> Load(std::string_view blob, const geometry::Surface& surface) {
@@ -131,16 +119,11 @@ absl::StatusOr<kstep_gravity::Map> Load(std::string_view blob, const geometry::S
 
 absl::StatusOr<v1::PlanResponse> Plan(const kstep_gravity::Map& map,
                                       const v1::PlanRequest& request) {
-  if (request.query_case() != v1::PlanRequest::kKstepGravity) {
-    return absl::InvalidArgumentError(fmt::format(
-        "query must be kstep_gravity for map '{}' (a kstep-gravity map), got {}", request.map(),
-        request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
-  }
+  absl::Status ok = CheckQueryKind(request, v1::PlanRequest::kKstepGravity, "kstep_gravity",
+                                   "a kstep-gravity map");
   const v1::KStepGravityQuery& q = request.kstep_gravity();
-  if (!q.has_start()) return absl::InvalidArgumentError("kstep_gravity.start is missing");
-  if (!q.has_velocity()) return absl::InvalidArgumentError("kstep_gravity.velocity is missing");
-  absl::Status ok = ValidateVec2("kstep_gravity.start", q.start());
-  if (ok.ok()) ok = ValidateVec2("kstep_gravity.velocity", q.velocity());
+  if (ok.ok()) ok = CheckVec2("kstep_gravity.start", q.has_start(), q.start());
+  if (ok.ok()) ok = CheckVec2("kstep_gravity.velocity", q.has_velocity(), q.velocity());
   if (!ok.ok()) return ok;
   const geometry::Vec2 v(q.velocity().x(), q.velocity().y());
   if (!(v.norm() > 1e-12) || !(v.norm() < 1e6)) {
@@ -176,22 +159,14 @@ void Export(const kstep_gravity::Map& map, v1::KStepGravityExport* out) {
   v1::KStepGravityParams* params = out->mutable_params();
   params->set_ds(p.ds);
   if (p.theta_max_rad) params->set_theta_max_deg(*p.theta_max_rad / kDeg);
-  params->mutable_goal()->mutable_center()->set_x(p.goal.center.x());
-  params->mutable_goal()->mutable_center()->set_y(p.goal.center.y());
-  params->mutable_goal()->set_radius(p.goal.radius);
+  ExportGoal(p.goal, params->mutable_goal());
   params->set_speed_bins(p.speed_bins);
   params->set_speed_min(p.speed_min);
   params->set_speed_max(p.speed_max);
   params->set_dv_max(p.dv_max);
   SetVec2(p.gravity, params->mutable_gravity());
   for (int b = 0; b < p.speed_bins; ++b) out->add_speeds(map.speed(b));
-  for (const geometry::SurfacePoint& sp : map.points()) {
-    v1::KStepPoint* pt = out->add_points();
-    pt->set_x(sp.position.x());
-    pt->set_y(sp.position.y());
-    pt->set_nx(sp.normal.x());
-    pt->set_ny(sp.normal.y());
-  }
+  ExportPoints(map.points(), out->mutable_points());
   out->mutable_trajectories()->Reserve(static_cast<int>(map.trajectories().size()));
   for (const kstep_gravity::Trajectory& t : map.trajectories()) {
     v1::KStepGravityTrajectory* tr = out->add_trajectories();
@@ -206,13 +181,9 @@ void Export(const kstep_gravity::Map& map, v1::KStepGravityExport* out) {
 }
 
 void StatsToRecord(std::string_view stats_json, v1::MapRecord* out) {
-  nlohmann::json j = nlohmann::json::parse(stats_json, nullptr, /*allow_exceptions=*/false);
-  if (!j.is_object()) return;
-  v1::KStepStats* s = out->mutable_kstep_gravity_stats();
-  s->set_num_points(j.value("num_points", 0));
-  s->set_num_trajectories(j.value("num_trajectories", 0));
-  s->set_num_unreachable(j.value("num_unreachable", 0));
-  s->set_k_max(j.value("k_max", 0));
+  if (std::optional<v1::KStepStats> stats = KStepStatsFromJson(stats_json)) {
+    *out->mutable_kstep_gravity_stats() = *std::move(stats);
+  }
 }
 
 }  // namespace foothold::server::kstep_gravity_kind

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "server/kstep_shared.h"
 #include "server/validate.h"
 
 namespace foothold::server::kstep_kind {
@@ -84,19 +84,7 @@ void SpecToProto(const storage::KStepSpec& spec, v1::KStepParams* out) {
 
 absl::StatusOr<BuiltMap> Build(const geometry::Surface& surface, const storage::KStepSpec& spec,
                                const BuildControl& control) {
-  kstep::BuildOptions options;
-  options.progress = control.progress;
-  options.stop = control.stop;
-  if (control.max_bytes > 0) options.max_bytes = control.max_bytes;
-  absl::StatusOr<kstep::Map> map = kstep::Map::Build(surface, ToParams(spec), options);
-  if (!map.ok()) return map.status();
-  nlohmann::json stats = {{"num_points", map->points().size()},
-                          {"num_trajectories", map->trajectories().size()},
-                          {"num_unreachable", map->num_unreachable()},
-                          {"k_max", map->k_max()}};
-  std::string blob = map->Serialize();
-  return BuiltMap{AnyMap(std::in_place_type<kstep::Map>, *std::move(map)), std::move(blob),
-                  stats.dump()};
+  return BuildKStepMap<kstep::Map, kstep::BuildOptions>(surface, ToParams(spec), control);
 }
 
 absl::StatusOr<kstep::Map> Load(std::string_view blob, const geometry::Surface& surface) {
@@ -104,16 +92,10 @@ absl::StatusOr<kstep::Map> Load(std::string_view blob, const geometry::Surface& 
 }
 
 absl::StatusOr<v1::PlanResponse> Plan(const kstep::Map& map, const v1::PlanRequest& request) {
-  if (request.query_case() != v1::PlanRequest::kKstep) {
-    return absl::InvalidArgumentError(fmt::format(
-        "query must be kstep for map '{}' (a kstep map), got {}", request.map(),
-        request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
-  }
+  absl::Status ok = CheckQueryKind(request, v1::PlanRequest::kKstep, "kstep", "a kstep map");
   const v1::KStepQuery& q = request.kstep();
-  if (!q.has_start()) return absl::InvalidArgumentError("kstep.start is missing");
-  if (!q.has_direction()) return absl::InvalidArgumentError("kstep.direction is missing");
-  absl::Status ok = ValidateVec2("kstep.start", q.start());
-  if (ok.ok()) ok = ValidateVec2("kstep.direction", q.direction());
+  if (ok.ok()) ok = CheckVec2("kstep.start", q.has_start(), q.start());
+  if (ok.ok()) ok = CheckVec2("kstep.direction", q.has_direction(), q.direction());
   if (!ok.ok()) return ok;
   const geometry::Vec2 dir(q.direction().x(), q.direction().y());
   if (!(dir.norm() > 1e-12)) {
@@ -142,17 +124,8 @@ void Export(const kstep::Map& map, v1::KStepExport* out) {
   v1::KStepParams* params = out->mutable_params();
   params->set_ds(p.ds);
   if (p.theta_max_rad) params->set_theta_max_deg(*p.theta_max_rad / kDeg);
-  params->mutable_goal()->mutable_center()->set_x(p.goal.center.x());
-  params->mutable_goal()->mutable_center()->set_y(p.goal.center.y());
-  params->mutable_goal()->set_radius(p.goal.radius);
-  out->mutable_points()->Reserve(static_cast<int>(map.points().size()));
-  for (const geometry::SurfacePoint& sp : map.points()) {
-    v1::KStepPoint* pt = out->add_points();
-    pt->set_x(sp.position.x());
-    pt->set_y(sp.position.y());
-    pt->set_nx(sp.normal.x());
-    pt->set_ny(sp.normal.y());
-  }
+  ExportGoal(p.goal, params->mutable_goal());
+  ExportPoints(map.points(), out->mutable_points());
   out->mutable_trajectories()->Reserve(static_cast<int>(map.trajectories().size()));
   for (const kstep::Trajectory& t : map.trajectories()) {
     v1::KStepTrajectory* tr = out->add_trajectories();
@@ -163,13 +136,9 @@ void Export(const kstep::Map& map, v1::KStepExport* out) {
 }
 
 void StatsToRecord(std::string_view stats_json, v1::MapRecord* out) {
-  nlohmann::json j = nlohmann::json::parse(stats_json, nullptr, /*allow_exceptions=*/false);
-  if (!j.is_object()) return;
-  v1::KStepStats* s = out->mutable_kstep_stats();
-  s->set_num_points(j.value("num_points", 0));
-  s->set_num_trajectories(j.value("num_trajectories", 0));
-  s->set_num_unreachable(j.value("num_unreachable", 0));
-  s->set_k_max(j.value("k_max", 0));
+  if (std::optional<v1::KStepStats> stats = KStepStatsFromJson(stats_json)) {
+    *out->mutable_kstep_stats() = *std::move(stats);
+  }
 }
 
 }  // namespace foothold::server::kstep_kind

@@ -8,6 +8,7 @@
 #include "core/kstep/assignment.h"
 #include "core/kstep/discretize.h"
 #include "core/kstep/goal_disc.h"
+#include "core/kstep/human_bytes.h"
 #include "core/kstep/map_data.h"
 #include "core/kstep/plan_query.h"
 
@@ -22,16 +23,6 @@ namespace {
 // room for the sort buffers and the allocator.
 constexpr double kBuildBytesPerTrajectory = 104.0;
 constexpr double kBytesPerPoint = 128.0;
-
-std::string HumanBytes(double bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int unit = 0;
-  while (bytes >= 1024.0 && unit < 6) {
-    bytes /= 1024.0;
-    ++unit;
-  }
-  return absl::StrFormat("%.3g %s", bytes, units[unit]);
-}
 
 absl::Status ValidateTheta(const MapParams& params) {
   if (!params.theta_max_rad) return absl::OkStatus();

@@ -7,11 +7,14 @@
 #include "absl/strings/str_format.h"
 #include "core/kstep/discretize.h"
 #include "core/kstep/goal_disc.h"
+#include "core/kstep/human_bytes.h"
 #include "core/kstep_gravity/map_data.h"
 #include "core/kstep_gravity/plan_query.h"
 
 namespace foothold::kstep_gravity {
 namespace internal {
+using kstep::internal::HumanBytes;
+
 namespace {
 
 // Bytes per candidate (from, bin, to, branch) at the peak of a build, an upper bound: the
@@ -19,16 +22,6 @@ namespace {
 // open list (8), the candidate bit; vector growth doubles the trajectory arrays at worst.
 constexpr double kBytesPerCandidate = 240.0;
 constexpr int kMaxSpeedBins = 64;
-
-std::string HumanBytes(double bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int unit = 0;
-  while (bytes >= 1024.0 && unit < 6) {
-    bytes /= 1024.0;
-    ++unit;
-  }
-  return absl::StrFormat("%.3g %s", bytes, units[unit]);
-}
 
 absl::Status ValidateParams(const MapParams& p) {
   if (p.theta_max_rad && (!std::isfinite(*p.theta_max_rad) || *p.theta_max_rad < 0.0 ||

@@ -10,15 +10,15 @@
 #include "absl/strings/str_format.h"
 #include "core/kstep/goal_directions.h"
 #include "core/kstep/goal_disc.h"
+#include "core/kstep/query_steps.h"
 #include "core/kstep_gravity/ballistic.h"
 #include "core/kstep_gravity/flight.h"
 
 namespace foothold::kstep_gravity::internal {
 namespace {
 
-constexpr double kSamePoint = 1e-10;  // as core/kstep: a contact this close is the point
-
-bool IsFinite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+using kstep::internal::IsFinite;
+using kstep::internal::kSamePoint;
 
 struct Continuation {
   enum class Kind { kIntoGoal, kFromContactPoint, kViaPoint };
@@ -86,26 +86,20 @@ void AddIntoGoal(const MapData& map, const Arrival& a, const kstep::AngleWindow&
   }
 }
 
-// Follows best successors from `id`, appending a flight per trajectory.
-absl::Status Descend(const MapData& map, int32_t id, std::vector<Flight>& flights) {
+// A flight per trajectory of a descent of the map from `id`, appended to `flights`.
+absl::Status DescendToGoal(const MapData& map, int32_t id, std::vector<Flight>& flights) {
   const Vec2& g = map.params.gravity;
-  while (true) {
-    const Trajectory& t = map.trajectories[id];
+  return kstep::internal::Descend(map, map.trajectories, id, [&](const Trajectory& t) {
     const Vec2& from = map.points[t.from].position;
     if (t.k == 0) {
       flights.push_back(MakeFlight(from, t.launch_velocity, g, t.cost_to_go));
-      return absl::OkStatus();
+    } else {
+      Flight f = MakeFlight(from, t.launch_velocity, g, t.flight_time);
+      f.to = map.points[t.to].position;  // exactly the point the flight was solved for
+      flights.push_back(f);
     }
-    Flight f = MakeFlight(from, t.launch_velocity, g, t.flight_time);
-    f.to = map.points[t.to].position;  // exactly the point the flight was solved for
-    flights.push_back(f);
-    const int32_t next = map.BestSuccessor(id);
-    if (next < 0 || map.trajectories[next].k != t.k - 1) {
-      return absl::InternalError(
-          absl::StrFormat("map trajectory %d (k = %d) has no successor with k - 1", id, t.k));
-    }
-    id = next;
-  }
+    return absl::OkStatus();
+  });
 }
 
 Plan Finish(std::vector<Flight> flights) {
@@ -117,28 +111,14 @@ Plan Finish(std::vector<Flight> flights) {
   return plan;
 }
 
-Plan Infeasible(std::string reason) {
-  Plan plan;
-  plan.reason = std::move(reason);
-  return plan;
-}
-
 absl::Status CheckInput(const MapData& map, const Vec2& start, const Vec2& velocity) {
-  if (!IsFinite(start)) {
-    return absl::InvalidArgumentError(
-        absl::StrFormat("start must be finite, got (%g, %g)", start.x(), start.y()));
-  }
+  if (!IsFinite(start)) return kstep::internal::CheckStart(map.surface, start);  // the start first
   if (!IsFinite(velocity) || !std::isfinite(velocity.squaredNorm()) ||
       !(velocity.squaredNorm() > 0.0)) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "velocity must be a finite non-zero vector, got (%g, %g)", velocity.x(), velocity.y()));
   }
-  if (!map.surface.InFreeSpace(start)) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "start (%g, %g) is not in free space: it is inside an obstacle or on the surface",
-        start.x(), start.y()));
-  }
-  return absl::OkStatus();
+  return kstep::internal::CheckStart(map.surface, start);
 }
 
 // Candidates through the discretised points, as exact continuations (the contact is a point)
@@ -215,100 +195,113 @@ void AddThroughPoints(const MapData& map, const Vec2& start, const Arrival& a,
   }
 }
 
+// The start's flight into the goal when it gets there before meeting the surface.
+std::optional<Plan> StraightIntoGoal(const MapData& map, const Vec2& start, const Vec2& velocity,
+                                     const std::optional<FlightHit>& hit) {
+  const Vec2& g = map.params.gravity;
+  const double speed = velocity.norm();
+  std::optional<double> goal_time;
+  if (map.zero_gravity()) {
+    if (const auto entry = kstep::RayEntryDistance(start, velocity / speed, map.params.goal)) {
+      goal_time = *entry / speed;
+    }
+  } else if (hit) {
+    goal_time = GoalEntryTime(start, velocity, g, hit->time, map.params.goal);
+  }
+  if (goal_time && (!hit || *goal_time <= hit->time)) {
+    return Finish({MakeFlight(start, velocity, g, *goal_time)});
+  }
+  return std::nullopt;
+}
+
+// Where and how the start's flight meets the surface.
+Arrival ArrivalOf(const MapData& map, const Vec2& start, const Vec2& velocity,
+                  const FlightHit& hit) {
+  const Vec2& g = map.params.gravity;
+  Arrival a;
+  a.point = hit.point;
+  a.p = map.zero_gravity() ? hit.point.position : PositionAt(start, velocity, g, hit.time);
+  a.time = hit.time;
+  a.velocity = VelocityAt(velocity, g, hit.time);
+  a.angle =
+      map.zero_gravity() ? kstep::DirectionAngle(a.p - start) : kstep::DirectionAngle(a.velocity);
+  a.speed = std::sqrt(std::max(0.0, velocity.squaredNorm() + 2.0 * g.dot(a.p - start)));
+  return a;
+}
+
+// A bound made exact: the best departure from its point after the leg's arrival.
+bool MakeExact(const MapData& map, const Arrival& a, Continuation& c) {
+  const Label best = map.BestDeparture(c.point, c.leg_arrival_angle, c.leg_arrival_speed);
+  if (!best.assigned()) return false;
+  c.contacts = 2 + best.k;
+  c.time = a.time + c.leg.time + best.cost;
+  c.trajectory = best.id;
+  return true;
+}
+
+// The plan through `c` after `first_flight`, or nullopt when its leg from the contact is
+// blocked.
+std::optional<absl::StatusOr<Plan>> TryContinuation(const MapData& map, const Arrival& a,
+                                                    const Flight& first_flight,
+                                                    const Continuation& c) {
+  const Vec2& g = map.params.gravity;
+  std::vector<Flight> flights = {first_flight};
+  flights.back().to = a.p;
+  auto leg_free = [&](const Vec2& to) {
+    return map.zero_gravity() ? map.surface.SegmentInFreeSpace(a.p, to)
+                              : FlightInFreeSpace(map.surface, a.p, c.leg.velocity, g, c.leg.time);
+  };
+  switch (c.kind) {
+    case Continuation::Kind::kIntoGoal: {
+      const Flight leg = MakeFlight(a.p, c.leg.velocity, g, c.leg.time);
+      if (!leg_free(leg.to)) return std::nullopt;
+      flights.push_back(leg);
+      return Finish(std::move(flights));
+    }
+    case Continuation::Kind::kFromContactPoint:
+      flights.back().to = map.points[c.point].position;
+      break;
+    case Continuation::Kind::kViaPoint: {
+      const Vec2& xj = map.points[c.point].position;
+      if (!leg_free(xj)) return std::nullopt;
+      Flight leg = MakeFlight(a.p, c.leg.velocity, g, c.leg.time);
+      leg.to = xj;
+      flights.push_back(leg);
+      break;
+    }
+  }
+  if (absl::Status status = DescendToGoal(map, c.trajectory, flights); !status.ok()) return status;
+  return Finish(std::move(flights));
+}
+
 }  // namespace
 
 absl::StatusOr<Plan> PlanFromMap(const MapData& map, const Vec2& start, const Vec2& velocity) {
   if (absl::Status status = CheckInput(map, start, velocity); !status.ok()) return status;
   const Vec2& g = map.params.gravity;
-  const kstep::Goal& goal = map.params.goal;
-  const double speed = velocity.norm();
-  const std::optional<FlightHit> hit = FirstContact(map.surface, start, velocity, g, 1e-9 / speed);
-  std::optional<double> goal_time;
-  if (map.zero_gravity()) {
-    if (const auto entry = kstep::RayEntryDistance(start, velocity / speed, goal)) {
-      goal_time = *entry / speed;
-    }
-  } else if (hit) {
-    goal_time = GoalEntryTime(start, velocity, g, hit->time, goal);
-  }
-  if (goal_time && (!hit || *goal_time <= hit->time)) {
-    return Finish({MakeFlight(start, velocity, g, *goal_time)});
-  }
+  const std::optional<FlightHit> hit =
+      FirstContact(map.surface, start, velocity, g, 1e-9 / velocity.norm());
+  if (std::optional<Plan> direct = StraightIntoGoal(map, start, velocity, hit)) return *direct;
   if (!hit) {
-    return Infeasible(absl::StrFormat(
+    return kstep::internal::Infeasible<Plan>(absl::StrFormat(
         "the start flight from (%g, %g) with velocity (%g, %g) never meets the surface nor the "
         "goal",
         start.x(), start.y(), velocity.x(), velocity.y()));
   }
-  Arrival a;
-  a.point = hit->point;
-  a.p = map.zero_gravity() ? hit->point.position : PositionAt(start, velocity, g, hit->time);
-  a.time = hit->time;
-  a.velocity = VelocityAt(velocity, g, hit->time);
-  a.angle =
-      map.zero_gravity() ? kstep::DirectionAngle(a.p - start) : kstep::DirectionAngle(a.velocity);
-  a.speed = std::sqrt(std::max(0.0, velocity.squaredNorm() + 2.0 * g.dot(a.p - start)));
+  const Arrival a = ArrivalOf(map, start, velocity, *hit);
   const double theta_p = map.ThetaOfLoop(hit->point.loop);
   const kstep::AngleWindow cone =
       kstep::ReachWindow(a.angle, kstep::MirrorAngle(hit->point.normal), theta_p);
-
   std::vector<Continuation> candidates, bounds;
   AddIntoGoal(map, a, cone, candidates);
   AddThroughPoints(map, start, a, cone, candidates, bounds);
-
-  auto worse = [](const Continuation& x, const Continuation& y) { return y < x; };
-  std::make_heap(candidates.begin(), candidates.end(), worse);
-  // Bounds come off a heap too: most are never looked at.
-  std::make_heap(bounds.begin(), bounds.end(), worse);
   const Flight first_flight = MakeFlight(start, velocity, g, hit->time);
-  while (true) {
-    while (!bounds.empty() && (candidates.empty() || bounds.front() < candidates.front())) {
-      std::pop_heap(bounds.begin(), bounds.end(), worse);
-      Continuation c = bounds.back();
-      bounds.pop_back();
-      const Label best = map.BestDeparture(c.point, c.leg_arrival_angle, c.leg_arrival_speed);
-      if (!best.assigned()) continue;
-      c.contacts = 2 + best.k;
-      c.time = a.time + c.leg.time + best.cost;
-      c.trajectory = best.id;
-      candidates.push_back(c);
-      std::push_heap(candidates.begin(), candidates.end(), worse);
-    }
-    if (candidates.empty()) break;
-    std::pop_heap(candidates.begin(), candidates.end(), worse);
-    const Continuation c = candidates.back();
-    candidates.pop_back();
-    std::vector<Flight> flights = {first_flight};
-    flights.back().to = a.p;
-    switch (c.kind) {
-      case Continuation::Kind::kIntoGoal: {
-        const Flight leg = MakeFlight(a.p, c.leg.velocity, g, c.leg.time);
-        const bool free = map.zero_gravity()
-                              ? map.surface.SegmentInFreeSpace(a.p, leg.to)
-                              : FlightInFreeSpace(map.surface, a.p, c.leg.velocity, g, c.leg.time);
-        if (!free) continue;
-        flights.push_back(leg);
-        return Finish(std::move(flights));
-      }
-      case Continuation::Kind::kFromContactPoint:
-        flights.back().to = map.points[c.point].position;
-        break;
-      case Continuation::Kind::kViaPoint: {
-        const Vec2& xj = map.points[c.point].position;
-        const bool free = map.zero_gravity()
-                              ? map.surface.SegmentInFreeSpace(a.p, xj)
-                              : FlightInFreeSpace(map.surface, a.p, c.leg.velocity, g, c.leg.time);
-        if (!free) continue;
-        Flight leg = MakeFlight(a.p, c.leg.velocity, g, c.leg.time);
-        leg.to = xj;
-        flights.push_back(leg);
-        break;
-      }
-    }
-    if (absl::Status status = Descend(map, c.trajectory, flights); !status.ok()) return status;
-    return Finish(std::move(flights));
-  }
-  return Infeasible(absl::StrFormat(
+  std::optional<absl::StatusOr<Plan>> plan = kstep::internal::FirstUnblocked(
+      std::move(candidates), std::move(bounds),
+      [&](Continuation& c) { return MakeExact(map, a, c); },
+      [&](const Continuation& c) { return TryContinuation(map, a, first_flight, c); });
+  if (plan) return *std::move(plan);
+  return kstep::internal::Infeasible<Plan>(absl::StrFormat(
       "no flight from the first contact at (%.4g, %.4g) (arriving at speed %.4g) reaches the "
       "goal within theta_max=%g° and dv_max=%g",
       a.p.x(), a.p.y(), a.speed, theta_p * 180.0 / kstep::kPi, map.params.dv_max));
