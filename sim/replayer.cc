@@ -188,8 +188,8 @@ absl::Status Replayer::Run() {
   Eigen::VectorXd q(model_.num_dofs());
   long n = 0;
   for (; n < steps && !report_.aborted; ++n) {
-    if (n % poll_every == 0 && options_.stop.ShouldStop()) {
-      return options_.stop.Status("MuJoCo replay");
+    if (n % poll_every == 0) {
+      if (absl::Status stop = options_.stop.Status("MuJoCo replay"); !stop.ok()) return stop;
     }
     const double t = n * dt;
     schedule_.At(t, target);
