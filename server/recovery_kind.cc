@@ -32,7 +32,7 @@ pim::RecoveryBuildOptions BuildOptions(const BuildControl& control) {
   if (control.progress) {
     options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
-  options.cancel = control.cancel;
+  options.stop = control.stop;
   return options;
 }
 

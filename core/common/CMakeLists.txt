@@ -1,4 +1,5 @@
-# core/common: small header-only helpers every core module may use (byte order, stopping long
-# computations), with text/'s helpers for what people write.
-foothold_library(foothold_common INTERFACE
+# core/common: small helpers every core module may use: one termination condition for long
+# computations (deadline, cancel flag, predicate), byte order, and text/'s helpers.
+foothold_library(foothold_common
+  SOURCES termination.cc
   PUBLIC foothold::text absl::status absl::statusor absl::strings)

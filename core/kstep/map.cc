@@ -8,6 +8,7 @@
 #include "core/kstep/assignment.h"
 #include "core/kstep/discretize.h"
 #include "core/kstep/goal_disc.h"
+#include "core/kstep/human_bytes.h"
 #include "core/kstep/map_data.h"
 #include "core/kstep/plan_query.h"
 
@@ -22,16 +23,6 @@ namespace {
 // room for the sort buffers and the allocator.
 constexpr double kBuildBytesPerTrajectory = 104.0;
 constexpr double kBytesPerPoint = 128.0;
-
-std::string HumanBytes(double bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int unit = 0;
-  while (bytes >= 1024.0 && unit < 6) {
-    bytes /= 1024.0;
-    ++unit;
-  }
-  return absl::StrFormat("%.3g %s", bytes, units[unit]);
-}
 
 absl::Status ValidateTheta(const MapParams& params) {
   if (!params.theta_max_rad) return absl::OkStatus();
@@ -97,7 +88,7 @@ absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
   data.pairs = std::move(pairs);
   TrajectoryLinks links;
   data.set = MakeTrajectorySet(data.points, data.pairs, team, &links);
-  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+  if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
   absl::StatusOr<AssignmentResult> assignment =
       AssignKSteps(data.points, data.bounce, data.params.goal, data.set, std::move(links), team,
                    progress, begin, end);
@@ -130,7 +121,7 @@ absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams
   absl::StatusOr<std::unique_ptr<internal::MapData>> data =
       internal::PrepareMapData(surface, params, options.max_bytes);
   if (!data.ok()) return data.status();
-  if (absl::Status status = progress.CheckCancelled(); !status.ok()) return status;
+  if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
   progress.Report(0.0, 1.0, 0.0);
   const int64_t num_points = static_cast<int64_t>((*data)->points.size());
   WorkerTeam team(WorkerTeam::ThreadsFor(options.threads, FreePairs::NumPairs(num_points)));

@@ -7,11 +7,14 @@
 #include "absl/strings/str_format.h"
 #include "core/kstep/discretize.h"
 #include "core/kstep/goal_disc.h"
+#include "core/kstep/human_bytes.h"
 #include "core/kstep_gravity/map_data.h"
 #include "core/kstep_gravity/plan_query.h"
 
 namespace foothold::kstep_gravity {
 namespace internal {
+using kstep::internal::HumanBytes;
+
 namespace {
 
 // Bytes per candidate (from, bin, to, branch) at the peak of a build, an upper bound: the
@@ -19,16 +22,6 @@ namespace {
 // open list (8), the candidate bit; vector growth doubles the trajectory arrays at worst.
 constexpr double kBytesPerCandidate = 240.0;
 constexpr int kMaxSpeedBins = 64;
-
-std::string HumanBytes(double bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int unit = 0;
-  while (bytes >= 1024.0 && unit < 6) {
-    bytes /= 1024.0;
-    ++unit;
-  }
-  return absl::StrFormat("%.3g %s", bytes, units[unit]);
-}
 
 absl::Status ValidateParams(const MapParams& p) {
   if (p.theta_max_rad && (!std::isfinite(*p.theta_max_rad) || *p.theta_max_rad < 0.0 ||
@@ -119,10 +112,10 @@ std::size_t MemoryOf(const internal::MapData& d) {
          d.points.size() * (sizeof(geometry::SurfacePoint) + 2 * sizeof(double));
 }
 
-internal::CancelCheck MakeCheck(const BuildOptions& options) {
+internal::StopCheck MakeCheck(const BuildOptions& options) {
   return [&options](double fraction) -> absl::Status {
-    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-      return absl::CancelledError("map build cancelled");
+    if (absl::Status stop = options.stop.Status("k-step gravity map build"); !stop.ok()) {
+      return stop;
     }
     if (options.progress) options.progress(std::min(1.0, fraction));
     return absl::OkStatus();
@@ -136,7 +129,7 @@ absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams
   absl::StatusOr<std::unique_ptr<internal::MapData>> data =
       internal::PrepareMapData(surface, params, options.max_bytes);
   if (!data.ok()) return data.status();
-  const internal::CancelCheck check = MakeCheck(options);
+  const internal::StopCheck check = MakeCheck(options);
   if (absl::Status s = internal::FindFreeFlights(**data, check); !s.ok()) return s;
   if (absl::Status s = internal::MakeTrajectories(**data); !s.ok()) return s;
   if (absl::Status s = internal::AssignKSteps(**data, check); !s.ok()) return s;

@@ -25,6 +25,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/contact_state.h"
 #include "core/pim/recovery_query.h"
@@ -52,8 +53,9 @@ struct RecoveryMapParams {
 struct RecoveryBuildOptions {
   // Called now and then with the fraction done, in [0, 1], and the stage's name; may be empty.
   std::function<void(double fraction, const std::string& stage)> progress;
-  // Polled during the build; when it becomes true the build stops with kCancelled.
-  const std::atomic<bool>* cancel = nullptr;
+  // Polled throughout; once it says stop the build ends with its status (CANCELLED or
+  // DEADLINE_EXCEEDED), within a second whatever the input.
+  Termination stop;
 };
 
 // What a map was built with, as its bytes record it.
@@ -86,7 +88,7 @@ inline constexpr int kMaxShards = 1024;
 class RecoveryMap {
  public:
   // Builds the map (minutes for a fine lattice). Errors: what Check refuses (but not size),
-  // kCancelled when options.cancel becomes true.
+  // options.stop's status once it says stop.
   static absl::StatusOr<RecoveryMap> Build(const robot::RobotModel& model,
                                            const geometry::Surface& surface,
                                            const RecoveryMapParams& params,
@@ -116,7 +118,7 @@ class RecoveryMap {
 
   // Answers a query on this map for its robot on its ground. A bad query is InvalidArgument
   // naming the field (IsQueryFieldError); "no path" is a value (plan.feasible false, with the
-  // reason and the joints that block it); DeadlineExceeded past query.deadline.
+  // reason and the joints that block it); DeadlineExceeded or Cancelled once query.stop says stop.
   absl::StatusOr<RecoveryAnswer> Plan(const RecoveryQuery& query) const;
 
   const RecoveryMapInfo& info() const;

@@ -10,7 +10,6 @@
 #define FOOTHOLD_CORE_PIM_RECOVERY_QUERY_H_
 
 #include <Eigen/Core>
-#include <chrono>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -20,6 +19,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/contact_state.h"
 #include "core/robot/model.h"
@@ -150,7 +150,7 @@ struct RecoveryQuery {
   std::optional<double> upright_tolerance_deg;  // in (0, 90); unset: the robot's standing goal's
   std::optional<double> stability_margin;  // m, in [0, the map's build margin]; unset: the build's
   std::optional<double> settle_tolerance;  // m, in [0, kMaxSettleTolerance]; unset 0.02
-  std::optional<std::chrono::steady_clock::time_point> deadline;
+  Termination stop;  // when to give up: the deadline, the caller's cancel (termination.h)
 };
 
 struct RecoveryAnswer {

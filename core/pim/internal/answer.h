@@ -17,8 +17,8 @@ namespace foothold::pim {
 // The query checked field by field against the map and the robot: InvalidArgument naming the
 // field ("start_named", "start_q[2]", "goal_q", "torque_limits[elbow]", "resolution",
 // "upright_tolerance_deg", "stability_margin", "settle_tolerance"), FailedPrecondition when
-// the robot has no standing goal. On success the answer, with DeadlineExceeded past the
-// deadline and the planner's errors (a start or goal that cannot be settled) as they are.
+// the robot has no standing goal. On success the answer; DeadlineExceeded or Cancelled once
+// `stop` says stop; the planner's errors (a start or goal that cannot be settled) as they are.
 // Preconditions: `map` was built for `model` on `ground`.
 absl::StatusOr<RecoveryAnswer> AnswerRecoveryQuery(const Roadmap& map,
                                                    const robot::RobotModel& model,

@@ -20,13 +20,13 @@
 #define FOOTHOLD_CORE_PIM_INTERNAL_BUILDER_H_
 
 #include <Eigen/Core>
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/internal/pseudo_inverse.h"
 #include "core/pim/internal/reachable.h"
