@@ -89,6 +89,34 @@ std::string CheckReach(const robot::RobotModel& model, const std::vector<PointTa
   return "";
 }
 
+namespace {
+
+// The damped least-squares step dq for residual e with Jacobian J (modified: columns of
+// joints it would push past a limit are zeroed). Two passes: the second drops joints that sit
+// on a limit and would be pushed past it. A and dq are the caller's workspace.
+void DampedStep(const Eigen::VectorXd& q, const Eigen::VectorXd& e, const Eigen::VectorXd& lower,
+                const Eigen::VectorXd& upper, double lambda, Eigen::MatrixXd& J, Eigen::MatrixXd& A,
+                Eigen::VectorXd& dq) {
+  const int n = static_cast<int>(q.size());
+  for (int pass = 0; pass < 2; ++pass) {
+    A.noalias() = J * J.transpose();
+    A.diagonal().array() += lambda * lambda;
+    dq.noalias() = J.transpose() * A.ldlt().solve(e);
+    bool blocked = false;
+    for (int i = robot::kBaseDofs; i < n; ++i) {
+      const bool out_low = q[i] <= lower[i] && dq[i] < 0.0;
+      const bool out_high = q[i] >= upper[i] && dq[i] > 0.0;
+      if ((out_low || out_high) && J.col(i).squaredNorm() > 0.0) {
+        J.col(i).setZero();
+        blocked = true;
+      }
+    }
+    if (!blocked) return;
+  }
+}
+
+}  // namespace
+
 IkResult SolveIk(const robot::RobotModel& model, const std::vector<PointTarget>& targets,
                  const Eigen::VectorXd& seed, const IkOptions& options) {
   IkResult out;
@@ -126,22 +154,7 @@ IkResult SolveIk(const robot::RobotModel& model, const std::vector<PointTarget>&
       moved = false;
     }
     J = J_here;
-    // Two passes: the second drops joints that sit on a limit and would be pushed past it.
-    for (int pass = 0; pass < 2; ++pass) {
-      A.noalias() = J * J.transpose();
-      A.diagonal().array() += lambda * lambda;
-      dq.noalias() = J.transpose() * A.ldlt().solve(e);
-      bool blocked = false;
-      for (int i = robot::kBaseDofs; i < n; ++i) {
-        const bool out_low = out.q[i] <= lower[i] && dq[i] < 0.0;
-        const bool out_high = out.q[i] >= upper[i] && dq[i] > 0.0;
-        if ((out_low || out_high) && J.col(i).squaredNorm() > 0.0) {
-          J.col(i).setZero();
-          blocked = true;
-        }
-      }
-      if (!blocked) break;
-    }
+    DampedStep(out.q, e, lower, upper, lambda, J, A, dq);
     const double norm = dq.norm();
     if (norm > options.max_step) dq *= options.max_step / norm;
     candidate = out.q + dq;

@@ -62,6 +62,25 @@ void LoopHits(const Loop& loop, const Vec2& a, const Vec2& b, double tolerance,
   }
 }
 
+// Every active contact lies on the surface (within `tolerance`): "" if so, else why not.
+// Marks them in `active` and collects their positions.
+std::string ActiveContactsOnSurface(const kinematics::Kinematics& k,
+                                    const geometry::Surface& surface,
+                                    const std::vector<int>& active_contacts, double tolerance,
+                                    std::vector<bool>& active, std::vector<Vec2>& points) {
+  for (int c : active_contacts) {
+    active[c] = true;
+    const Vec2 p = k.ContactPosition(c);
+    points.push_back(p);
+    const double d = surface.SignedDistance(p);
+    if (std::abs(d) > tolerance) {
+      return absl::StrFormat("active contact %s is %.3g m %s the surface",
+                             k.model().contacts()[c].name, std::abs(d), d > 0 ? "off" : "inside");
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k, const geometry::Surface& surface,
@@ -70,17 +89,11 @@ BodyCheck CheckBodyAgainstSurface(const kinematics::Kinematics& k, const geometr
   std::vector<bool> active(model.num_contacts(), false);
   std::vector<Vec2> active_points;
   BodyCheck out;
-  for (int c : active_contacts) {
-    active[c] = true;
-    const Vec2 p = k.ContactPosition(c);
-    active_points.push_back(p);
-    const double d = surface.SignedDistance(p);
-    if (std::abs(d) > tolerance) {
-      out.ok = false;
-      out.reason = absl::StrFormat("active contact %s is %.3g m %s the surface",
-                                   model.contacts()[c].name, std::abs(d), d > 0 ? "off" : "inside");
-      return out;
-    }
+  out.reason =
+      ActiveContactsOnSurface(k, surface, active_contacts, tolerance, active, active_points);
+  if (!out.reason.empty()) {
+    out.ok = false;
+    return out;
   }
   auto near_active = [&](const Vec2& p) {
     for (const Vec2& a : active_points) {

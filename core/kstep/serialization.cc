@@ -61,21 +61,25 @@ std::string Map::Serialize() const {
   return out.Take();
 }
 
-absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Surface& surface,
-                                     int threads) {
+namespace {
+
+// The magic, the length and the checksum: the bytes are whole and ours.
+absl::Status CheckEnvelope(std::string_view bytes) {
   if (bytes.size() < kMagic.size() || bytes.substr(0, kMagic.size()) != kMagic) {
     return absl::InvalidArgumentError("not a k-step map: the bytes do not start with FHKSTEP");
   }
   if (bytes.size() < kMagic.size() + 4 + 8) return absl::DataLossError("k-step map is truncated");
-  {
-    ByteReader tail(bytes.substr(bytes.size() - 8));
-    uint64_t stored = 0;
-    tail.U64(stored);
-    if (stored != Fnv1a64(bytes.substr(0, bytes.size() - 8))) {
-      return absl::DataLossError("k-step map bytes are corrupt: checksum mismatch");
-    }
+  ByteReader tail(bytes.substr(bytes.size() - 8));
+  uint64_t stored = 0;
+  tail.U64(stored);
+  if (stored != Fnv1a64(bytes.substr(0, bytes.size() - 8))) {
+    return absl::DataLossError("k-step map bytes are corrupt: checksum mismatch");
   }
-  ByteReader in(bytes.substr(0, bytes.size() - 8));
+  return absl::OkStatus();
+}
+
+// The format version and the map's parameters (ds, theta, goal).
+absl::StatusOr<MapParams> ReadParams(ByteReader& in) {
   std::string_view magic;
   in.Raw(kMagic.size(), magic);
   uint32_t version = 0;
@@ -93,13 +97,11 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
   if (has_theta) params.theta_max_rad = theta;
   if (!in.F64(gx) || !in.F64(gy) || !in.F64(params.goal.radius)) return Truncated(in, "goal");
   params.goal.center = Vec2(gx, gy);
+  return params;
+}
 
-  // Validates ds, theta and the goal against this surface, and rediscretises it.
-  absl::StatusOr<std::unique_ptr<internal::MapData>> data =
-      internal::PrepareMapData(surface, params, BuildOptions{}.max_bytes);
-  if (!data.ok()) return data.status();
-  const internal::MapData& prepared = **data;
-
+// The stored discretisation is the one `prepared` made of this surface: loops, counts, points.
+absl::Status CheckSameSurface(ByteReader& in, const internal::MapData& prepared) {
   uint32_t num_loops = 0;
   if (!in.U32(num_loops)) return Truncated(in, "loop count");
   if (num_loops != prepared.loop_counts.size()) {
@@ -133,10 +135,14 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
           i, x, y, here.x(), here.y()));
     }
   }
+  return absl::OkStatus();
+}
 
+// The trajectory set T: its bit words, which must fill the rest of the bytes exactly.
+absl::StatusOr<FreePairs> ReadTrajectorySet(ByteReader& in, int num_points) {
   uint64_t num_free = 0, num_words = 0;
   if (!in.U64(num_free) || !in.U64(num_words)) return Truncated(in, "trajectory set size");
-  FreePairs pairs(static_cast<int>(num_points));
+  FreePairs pairs(num_points);
   if (num_words != pairs.words().size()) {
     return absl::DataLossError(
         absl::StrFormat("k-step map trajectory set has %d words, %d points need %d", num_words,
@@ -152,12 +158,30 @@ absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Sur
   if (!pairs.PaddingIsClear() || static_cast<uint64_t>(pairs.num_free_pairs()) != num_free) {
     return absl::DataLossError("k-step map trajectory set is corrupt");
   }
+  return pairs;
+}
+
+}  // namespace
+
+absl::StatusOr<Map> Map::Deserialize(std::string_view bytes, const geometry::Surface& surface,
+                                     int threads) {
+  if (absl::Status whole = CheckEnvelope(bytes); !whole.ok()) return whole;
+  ByteReader in(bytes.substr(0, bytes.size() - 8));
+  absl::StatusOr<MapParams> params = ReadParams(in);
+  if (!params.ok()) return params.status();
+  // Validates ds, theta and the goal against this surface, and rediscretises it.
+  absl::StatusOr<std::unique_ptr<internal::MapData>> data =
+      internal::PrepareMapData(surface, *params, BuildOptions{}.max_bytes);
+  if (!data.ok()) return data.status();
+  if (absl::Status same = CheckSameSurface(in, **data); !same.ok()) return same;
+  absl::StatusOr<FreePairs> pairs = ReadTrajectorySet(in, static_cast<int>((*data)->points.size()));
+  if (!pairs.ok()) return pairs.status();
 
   BuildOptions no_options;
   BuildProgress progress(no_options);
-  WorkerTeam team(WorkerTeam::ThreadsFor(threads, static_cast<int64_t>(num_free)));
+  WorkerTeam team(WorkerTeam::ThreadsFor(threads, static_cast<int64_t>(pairs->num_free_pairs())));
   if (absl::Status status =
-          internal::CompleteMapData(**data, std::move(pairs), team, progress, 0.0, 1.0);
+          internal::CompleteMapData(**data, *std::move(pairs), team, progress, 0.0, 1.0);
       !status.ok()) {
     return status;
   }

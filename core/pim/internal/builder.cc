@@ -81,9 +81,23 @@ class Builder {
   absl::Status SolveStates(std::vector<StateWork>& work,
                            std::vector<std::vector<Transition>>& found,
                            const std::vector<int>& states);
+  // A transition's pair of edges between a vertex of the bigger state and its new vertex in
+  // the smaller one (indices within their states).
+  struct CrossEdge {
+    int big_state, big_vertex, small_state, small_vertex, contact;
+    double shift;
+    TorqueNeed need;
+  };
   // Steps 3b and 3c over every state, then the roadmap with global ids.
   absl::StatusOr<Roadmap> Finish(std::vector<StateWork>& work,
                                  const std::vector<std::vector<Transition>>& found);
+  // 3b: transition vertices join their smaller state (deterministic: lattice order).
+  std::vector<CrossEdge> JoinTransitions(std::vector<StateWork>& work,
+                                         const std::vector<std::vector<Transition>>& found) const;
+  // The caller's extra poses (e.g. standing ones) join their states the same way.
+  void JoinExtraPoses(std::vector<StateWork>& work) const;
+  // States in order, lattice vertices then transition vertices; edges with global ids.
+  Roadmap Assemble(std::vector<StateWork>& work, const std::vector<CrossEdge>& cross) const;
   void SolveState(StateWork& work) const;
   void LatticeEdges(StateWork& work) const;
   void ConnectTransitions(StateWork& work, int first_transition) const;
@@ -435,111 +449,111 @@ absl::StatusOr<Roadmap> Builder::Merge(std::vector<build::ShardPart> parts) {
 absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
                                         const std::vector<std::vector<Transition>>& found) {
   const int num_states = this->num_states();
+  std::vector<int> first_transition(num_states);
+  for (int i = 0; i < num_states; ++i) first_transition[i] = static_cast<int>(work[i].q.size());
+  const std::vector<CrossEdge> cross = JoinTransitions(work, found);
+  JoinExtraPoses(work);
+
+  // 3c: transition (and extra) vertices into their state's graph.
+  std::vector<std::size_t> transition_counts(num_states);
+  for (int i = 0; i < num_states; ++i)
+    transition_counts[i] = work[i].q.size() - first_transition[i];
   int done = 0;
-  {
-    // 3b: transition vertices join their smaller state (deterministic: lattice order).
-    std::vector<int> first_transition(num_states);
-    for (int i = 0; i < num_states; ++i) first_transition[i] = static_cast<int>(work[i].q.size());
-    struct CrossEdge {
-      int big_state, big_vertex, small_state, small_vertex, contact;
-      double shift;
-      TorqueNeed need;
-    };
-    std::vector<CrossEdge> cross;
-    for (const std::vector<Transition>& list : found) {
-      for (const Transition& t : list) {
-        StateWork& small = work[t.state_index];
-        small.q.push_back(t.q);
-        small.placements.push_back(
-            PlacementAt(small.state, ArcLengths(poses_, t.q, small.state), geometry_));
-        small.needs.push_back(t.need);
-        small.sample_of.push_back(-1);
-        TorqueNeed need = t.need;
-        need.Absorb(work[t.from_state].needs[t.from_vertex]);
-        cross.push_back({t.from_state, t.from_vertex, t.state_index,
-                         static_cast<int>(small.q.size()) - 1, t.contact, t.shift,
-                         std::move(need)});
-      }
-    }
+  ParallelFor(
+      num_states, threads_, LongestFirst(transition_counts),
+      [&](int i) { ConnectTransitions(work[i], first_transition[i]); }, options_.stop,
+      [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
+  if (stopped()) return StopStatus();
+  Roadmap map = Assemble(work, cross);
+  Progress(1.0, "done");
+  return map;
+}
 
-    // Extra poses join their states the same way.
-    for (const Eigen::VectorXd& pose : params_.extra_poses) {
-      if (pose.size() != model_.num_dofs() || !pose.allFinite()) continue;
-      const ContactState state = poses_.Touching(pose);
-      if (state == 0) continue;
-      const double shift =
-          straight_ ? ArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
-      const Eigen::VectorXd q = TranslateAlong(surface_, pose, -shift);
-      const PoseVerdict verdict = poses_.Check(q, state);
-      if (!verdict.feasible) continue;
-      StateWork& w = work[state - 1];
-      w.q.push_back(q);
-      w.placements.push_back(PlacementAt(state, ArcLengths(poses_, q, state), geometry_));
-      w.needs.push_back(verdict.need);
-      w.sample_of.push_back(-1);
+std::vector<Builder::CrossEdge> Builder::JoinTransitions(
+    std::vector<StateWork>& work, const std::vector<std::vector<Transition>>& found) const {
+  std::vector<CrossEdge> cross;
+  for (const std::vector<Transition>& list : found) {
+    for (const Transition& t : list) {
+      StateWork& small = work[t.state_index];
+      small.q.push_back(t.q);
+      small.placements.push_back(
+          PlacementAt(small.state, ArcLengths(poses_, t.q, small.state), geometry_));
+      small.needs.push_back(t.need);
+      small.sample_of.push_back(-1);
+      TorqueNeed need = t.need;
+      need.Absorb(work[t.from_state].needs[t.from_vertex]);
+      cross.push_back({t.from_state, t.from_vertex, t.state_index,
+                       static_cast<int>(small.q.size()) - 1, t.contact, t.shift, std::move(need)});
     }
-
-    // 3c: transition (and extra) vertices into their state's graph.
-    std::vector<std::size_t> transition_counts(num_states);
-    for (int i = 0; i < num_states; ++i)
-      transition_counts[i] = work[i].q.size() - first_transition[i];
-    done = 0;
-    ParallelFor(
-        num_states, threads_, LongestFirst(transition_counts),
-        [&](int i) { ConnectTransitions(work[i], first_transition[i]); }, options_.stop,
-        [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
-    if (stopped()) return StopStatus();
-
-    // Assemble with global ids: states in order, lattice vertices then transition vertices.
-    std::vector<Vertex> vertices;
-    for (StateWork& w : work) {
-      w.first_vertex = static_cast<int>(vertices.size());
-      for (std::size_t v = 0; v < w.q.size(); ++v) {
-        vertices.push_back({w.state, w.q[v], w.needs[v], w.sample_of[v] >= 0});
-      }
-    }
-    std::vector<Edge> edges;
-    auto to_edge = [](int from, int to, EdgeKind kind, int contact, double shift, double travel,
-                      TorqueNeed need, std::vector<Eigen::VectorXd> path) {
-      Edge e;
-      e.from = from;
-      e.to = to;
-      e.kind = kind;
-      e.contact = static_cast<std::int8_t>(contact);
-      e.shift = shift;
-      e.travel = RoundUp(travel);
-      e.need = std::move(need);
-      e.path = std::move(path);
-      return e;
-    };
-    for (StateWork& w : work) {
-      for (LocalEdge& e : w.edges) {
-        Edge& out = edges.emplace_back(to_edge(w.first_vertex + e.from, w.first_vertex + e.to,
-                                               e.kind, e.contact, e.shift, e.motion.travel,
-                                               std::move(e.motion.need), std::move(e.motion.path)));
-        out.sliding = e.slide.contacts;
-        out.direction = static_cast<std::int8_t>(e.slide.direction);
-      }
-    }
-    for (const CrossEdge& c : cross) {
-      const int big = work[c.big_state].first_vertex + c.big_vertex;
-      const int small = work[c.small_state].first_vertex + c.small_vertex;
-      edges.push_back(to_edge(big, small, EdgeKind::kBreak, c.contact, c.shift, 0.0, c.need, {}));
-      edges.push_back(to_edge(small, big, EdgeKind::kMake, c.contact, -c.shift, 0.0, c.need, {}));
-    }
-
-    RecoveryMapInfo info;
-    info.robot = model_.name();
-    info.surface = surface_.name();
-    info.build_limits = poses_.build_limits();
-    info.lattice_step = params_.sampling.step;
-    info.resolution = params_.reach.resolution;
-    info.translation_invariant = straight_;
-    info.seed = params_.seed;
-    info.stability_margin = params_.stability_margin;
-    Progress(1.0, "done");
-    return Roadmap(std::move(info), std::move(vertices), std::move(edges));
   }
+  return cross;
+}
+
+void Builder::JoinExtraPoses(std::vector<StateWork>& work) const {
+  for (const Eigen::VectorXd& pose : params_.extra_poses) {
+    if (pose.size() != model_.num_dofs() || !pose.allFinite()) continue;
+    const ContactState state = poses_.Touching(pose);
+    if (state == 0) continue;
+    const double shift =
+        straight_ ? ArcLengths(poses_, pose, state)[0] - AnchorHome(surface_) : 0.0;
+    const Eigen::VectorXd q = TranslateAlong(surface_, pose, -shift);
+    const PoseVerdict verdict = poses_.Check(q, state);
+    if (!verdict.feasible) continue;
+    StateWork& w = work[state - 1];
+    w.q.push_back(q);
+    w.placements.push_back(PlacementAt(state, ArcLengths(poses_, q, state), geometry_));
+    w.needs.push_back(verdict.need);
+    w.sample_of.push_back(-1);
+  }
+}
+
+Roadmap Builder::Assemble(std::vector<StateWork>& work, const std::vector<CrossEdge>& cross) const {
+  std::vector<Vertex> vertices;
+  for (StateWork& w : work) {
+    w.first_vertex = static_cast<int>(vertices.size());
+    for (std::size_t v = 0; v < w.q.size(); ++v) {
+      vertices.push_back({w.state, w.q[v], w.needs[v], w.sample_of[v] >= 0});
+    }
+  }
+  std::vector<Edge> edges;
+  auto to_edge = [](int from, int to, EdgeKind kind, int contact, double shift, double travel,
+                    TorqueNeed need, std::vector<Eigen::VectorXd> path) {
+    Edge e;
+    e.from = from;
+    e.to = to;
+    e.kind = kind;
+    e.contact = static_cast<std::int8_t>(contact);
+    e.shift = shift;
+    e.travel = RoundUp(travel);
+    e.need = std::move(need);
+    e.path = std::move(path);
+    return e;
+  };
+  for (StateWork& w : work) {
+    for (LocalEdge& e : w.edges) {
+      Edge& out = edges.emplace_back(to_edge(w.first_vertex + e.from, w.first_vertex + e.to, e.kind,
+                                             e.contact, e.shift, e.motion.travel,
+                                             std::move(e.motion.need), std::move(e.motion.path)));
+      out.sliding = e.slide.contacts;
+      out.direction = static_cast<std::int8_t>(e.slide.direction);
+    }
+  }
+  for (const CrossEdge& c : cross) {
+    const int big = work[c.big_state].first_vertex + c.big_vertex;
+    const int small = work[c.small_state].first_vertex + c.small_vertex;
+    edges.push_back(to_edge(big, small, EdgeKind::kBreak, c.contact, c.shift, 0.0, c.need, {}));
+    edges.push_back(to_edge(small, big, EdgeKind::kMake, c.contact, -c.shift, 0.0, c.need, {}));
+  }
+  RecoveryMapInfo info;
+  info.robot = model_.name();
+  info.surface = surface_.name();
+  info.build_limits = poses_.build_limits();
+  info.lattice_step = params_.sampling.step;
+  info.resolution = params_.reach.resolution;
+  info.translation_invariant = straight_;
+  info.seed = params_.seed;
+  info.stability_margin = params_.stability_margin;
+  return Roadmap(std::move(info), std::move(vertices), std::move(edges));
 }
 
 }  // namespace

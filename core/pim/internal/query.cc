@@ -129,6 +129,252 @@ bool RecoveryPlanner::IsStanding(int v, const StandingGoal& standing) const {
          CentredOverFeet(*model_, standing, x.q);
 }
 
+namespace {
+
+// One query's workspace over a const planner (the map, the robot, the ground): the checkers
+// under the query's limits and margin, the masked map, and what the steps below find. A step
+// returns std::nullopt to go on, or the query's answer (a plan, feasible or not, or an error).
+class PlanRun {
+ public:
+  using Answer = std::optional<absl::StatusOr<RecoveryPlan>>;
+
+  PlanRun(const RecoveryPlanner& planner, const Eigen::VectorXd& limits, double margin,
+          const StandingGoal& standing, const QueryParams& params)
+      : planner_(planner),
+        map_(planner.map()),
+        surface_(planner.surface()),
+        params_(params),
+        limits_(limits),
+        standing_(standing),
+        poses_(planner.model(), planner.surface(), limits, margin),
+        geometry_(planner.model()),
+        motions_(poses_, ReachParams{params.resolution, 0.9, 10, false}),
+        mask_(map_, poses_, {params.contact_change_cost, params.effort_weight}),
+        steering_(mask_, motions_, geometry_, params.steer_candidates),
+        stop_(params.stop),
+        goal_cost_(map_.vertices().size(), kInf) {
+    standing_.support_margin = margin;
+    plan_.stability_margin = margin;
+  }
+
+  // The start, settled onto the ground (a state estimator's pose is never exact), steered onto
+  // the map in its own contact state or after letting one contact go.
+  Answer SteerStart(const Eigen::VectorXd& start_pose) {
+    absl::StatusOr<Settled> settled = SettleOnGround(poses_, start_pose, Tolerance(), "start");
+    if (!settled.ok()) return settled.status();
+    plan_.start_settle = *settled;
+    if (!settled->rests) {
+      return Fail(Failure::kStart,
+                  absl::StrCat("start not steerable: the start pose is not in equilibrium "
+                               "under these limits (",
+                               settled->reason, ")"));
+    }
+    start_ = settled->q;
+    start_state_ = settled->state;
+    if (!TrySteer(start_, start_state_, /*forward=*/true, starts_)) SteerLettingOneGo();
+    // A steering cut short by `stop` says nothing about feasibility.
+    if (stop_.ShouldStop()) return stop_.Status("recovery query");
+    if (!starts_.empty()) return std::nullopt;
+    std::vector<std::string> names;
+    for (const robot::ContactPoint& c : planner_.model().contacts()) names.push_back(c.name);
+    return Fail(Failure::kStart,
+                absl::StrCat("start not steerable: no map vertex of contact state ",
+                             StateName(start_state_, names),
+                             " (or of a state with one contact let go) can be reached from the "
+                             "start pose under these limits"));
+  }
+
+  // The goal set: the given goal pose steered onto the map, or every standing vertex.
+  Answer ChooseGoal(const std::optional<Eigen::VectorXd>& goal_pose) {
+    return goal_pose ? SteerGoal(*goal_pose) : StandingGoals();
+  }
+
+  // Search, unroll and densify; an edge that fails at the output's resolution is dropped from
+  // the mask and the search repeated.
+  absl::StatusOr<RecoveryPlan> SearchAndDensify() {
+    const Connection& entry = starts_[0].second;
+    for (int attempt = 0; attempt < 32; ++attempt) {
+      if (stop_.ShouldStop()) return stop_.Status("recovery query");
+      const std::optional<std::vector<int>> chain = CheapestPath(mask_, entry, goal_cost_, stop_);
+      if (stop_.ShouldStop()) return stop_.Status("recovery query");
+      if (!chain) {
+        return Fail(
+            Failure::kNoPath,
+            "no path under these limits: the start connects to the map but no standing pose is "
+            "reachable from it through poses and motions in equilibrium");
+      }
+      Densified dense = Densify(Unroll(*chain), poses_, geometry_, params_.resolution, stop_);
+      switch (dense.outcome) {
+        case Densified::Outcome::kStopped:
+          return stop_.Status("recovery query");
+        case Densified::Outcome::kEdgeFails:
+          mask_.Reject(dense.failed_edge);
+          continue;
+        case Densified::Outcome::kStartFails:
+          return Fail(Failure::kStart,
+                      "start not steerable: the start pose fails its statics under these limits");
+        case Densified::Outcome::kOk:
+          break;
+      }
+      plan_.waypoints = std::move(dense.waypoints);
+      plan_.feasible = true;
+      plan_.failure = Failure::kNone;
+      Summarize(poses_, limits_, plan_);
+      plan_.exact_checks = mask_.exact_checks();
+      return plan_;
+    }
+    return Fail(Failure::kNoPath,
+                "no path under these limits: every candidate path failed its exact checks");
+  }
+
+ private:
+  using Entries = std::vector<std::pair<double, Connection>>;  // (frame offset, connection)
+
+  double Tolerance() const { return params_.settle_tolerance.value_or(kDefaultSettleTolerance); }
+
+  RecoveryPlan Fail(Failure f, std::string reason) {
+    plan_.feasible = false;
+    plan_.failure = f;
+    plan_.reason = std::move(reason);
+    plan_.exact_checks = mask_.exact_checks();
+    return plan_;
+  }
+
+  // Where pose q sits along a straight profile (the map stores poses modulo translation).
+  double FrameOf(const Eigen::VectorXd& q, ContactState state) const {
+    return map_.info().translation_invariant
+               ? ArcLengths(poses_, q, state)[0] - AnchorHome(surface_)
+               : 0.0;
+  }
+
+  bool TrySteer(const Eigen::VectorXd& q, ContactState state, bool forward, Entries& out) {
+    const double offset = FrameOf(q, state);
+    const Eigen::VectorXd canonical = TranslateAlong(surface_, q, -offset);
+    if (std::optional<Connection> c = steering_.Steer(canonical, state, forward, stop_)) {
+      out.emplace_back(offset, *std::move(c));
+      return true;
+    }
+    return false;
+  }
+
+  // The contact is broken at the start, before anything moves.
+  void SteerLettingOneGo() {
+    for (int c : ActiveContacts(start_state_)) {
+      const ContactState fewer = Without(start_state_, c);
+      if (fewer == 0 || !poses_.Feasible(start_, fewer)) continue;
+      if (!TrySteer(start_, fewer, /*forward=*/true, starts_)) continue;
+      Connection& conn = starts_.back().second;
+      conn.steps.insert(
+          conn.steps.begin(),
+          Step{TranslateAlong(surface_, start_, -starts_.back().first), fewer, {}, -1});
+      conn.cost += params_.contact_change_cost;
+      return;
+    }
+  }
+
+  Answer SteerGoal(const Eigen::VectorXd& goal_pose) {
+    absl::StatusOr<Settled> settled = SettleOnGround(poses_, goal_pose, Tolerance(), "goal");
+    if (!settled.ok()) return settled.status();
+    plan_.goal_settle = *settled;
+    if (!settled->rests) {
+      return Fail(Failure::kGoal,
+                  absl::StrCat("goal not steerable: the goal pose is not in equilibrium "
+                               "under these limits (",
+                               settled->reason, ")"));
+    }
+    goal_configuration_ = settled->q;
+    TrySteer(*goal_configuration_, settled->state, /*forward=*/false, goals_);
+    if (stop_.ShouldStop()) return stop_.Status("recovery query");
+    if (goals_.empty()) {
+      return Fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
+    }
+    goal_cost_[goals_[0].second.vertex] = goals_[0].second.cost;
+    return std::nullopt;
+  }
+
+  Answer StandingGoals() {
+    bool any = false, upright = false;
+    for (int v : map_.VerticesIn(standing_.feet)) {
+      if (!planner_.IsStanding(v, standing_)) continue;
+      upright = true;
+      if (mask_.VertexOk(v)) {
+        goal_cost_[v] = 0.0;
+        any = true;
+      }
+    }
+    if (!upright) {
+      return Fail(
+          Failure::kGoal,
+          absl::StrCat("goal not steerable: no pose of the map stands with the torso within ",
+                       standing_.upright_tolerance * 180.0 / std::numbers::pi,
+                       " degrees of upright on this ground "
+                       "(a larger upright tolerance may find one)"));
+    }
+    if (!any) {
+      return Fail(Failure::kGoal,
+                  "goal not steerable: no standing pose of the map is in equilibrium "
+                  "under these limits");
+    }
+    return std::nullopt;
+  }
+
+  // The steps of a map path in the absolute frame: start, steering, map edges, the goal's exit.
+  std::vector<Step> Unroll(const std::vector<int>& chain) const {
+    const Connection& entry = starts_[0].second;
+    std::vector<Step> steps;
+    double offset = starts_[0].first;
+    steps.push_back({start_, start_state_, {}, -1});
+    for (const Step& s : entry.steps)
+      steps.push_back({TranslateAlong(surface_, s.q, offset), s.state, s.slide, -1});
+    const Vertex& first = map_.vertices()[entry.vertex];
+    steps.push_back({TranslateAlong(surface_, first.q, offset), first.state, {}, -1});
+    for (int ei : chain) {
+      const Edge& e = map_.edges()[ei];
+      const Slide slide = MaskedMap::SlideOf(e);
+      const ContactState state = map_.vertices()[e.from].state;
+      if (slide.contacts) steps.back().slide = slide;  // it starts sliding from there
+      for (const Eigen::VectorXd& q : e.path)
+        steps.push_back({TranslateAlong(surface_, q, offset), state, slide, ei});
+      offset += e.shift;
+      const Vertex& to = map_.vertices()[e.to];
+      steps.push_back({TranslateAlong(surface_, to.q, offset),
+                       e.kind == EdgeKind::kSlide ? state : to.state, slide, ei});
+    }
+    if (goal_configuration_) {
+      // On a straight profile the goal is reached translated to where the path arrives.
+      for (const Step& s : goals_[0].second.steps)
+        steps.push_back({TranslateAlong(surface_, s.q, offset), s.state, s.slide, -1});
+      steps.push_back({TranslateAlong(surface_, *goal_configuration_, offset - goals_[0].first),
+                       poses_.Touching(*goal_configuration_),
+                       {},
+                       -1});
+    }
+    return steps;
+  }
+
+  const RecoveryPlanner& planner_;
+  const Roadmap& map_;
+  const geometry::Surface& surface_;
+  const QueryParams& params_;
+  const Eigen::VectorXd limits_;
+  StandingGoal standing_;
+  // Everything below checks under the query's limits and margin.
+  const PoseChecker poses_;
+  const ContactGeometry geometry_;
+  const MotionChecker motions_;
+  MaskedMap mask_;
+  Steering steering_;
+  const Termination& stop_;
+  RecoveryPlan plan_;
+  Eigen::VectorXd start_;
+  ContactState start_state_ = 0;
+  Entries starts_, goals_;
+  std::vector<double> goal_cost_;
+  std::optional<Eigen::VectorXd> goal_configuration_;
+};
+
+}  // namespace
+
 absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_pose,
                                                    const std::optional<Eigen::VectorXd>& goal_pose,
                                                    const StandingGoal& standing_goal,
@@ -140,196 +386,10 @@ absl::StatusOr<RecoveryPlan> RecoveryPlanner::Plan(const Eigen::VectorXd& start_
     return valid;
   }
   const double margin = params.stability_margin.value_or(info.stability_margin);
-  StandingGoal standing = standing_goal;
-  standing.support_margin = margin;
-  // Everything below checks under the query's limits and margin.
-  const PoseChecker poses(*model_, *surface_, limits, margin);
-  const ContactGeometry geometry(*model_);
-  const MotionChecker motions(poses, ReachParams{params.resolution, 0.9, 10, false});
-  MaskedMap mask(*map_, poses, {params.contact_change_cost, params.effort_weight});
-  Steering steering(mask, motions, geometry, params.steer_candidates);
-  const Termination& stop = params.stop;
-
-  RecoveryPlan plan;
-  plan.stability_margin = margin;
-  auto fail = [&](Failure f, std::string reason) {
-    plan.feasible = false;
-    plan.failure = f;
-    plan.reason = std::move(reason);
-    plan.exact_checks = mask.exact_checks();
-    return plan;
-  };
-
-  // The start, settled onto the ground (a state estimator's pose is never exact): its contact
-  // state and its equilibrium with the margin.
-  const double tolerance = params.settle_tolerance.value_or(kDefaultSettleTolerance);
-  absl::StatusOr<Settled> settled_start = SettleOnGround(poses, start_pose, tolerance, "start");
-  if (!settled_start.ok()) return settled_start.status();
-  plan.start_settle = *settled_start;
-  if (!settled_start->rests) {
-    return fail(Failure::kStart,
-                absl::StrCat("start not steerable: the start pose is not in equilibrium "
-                             "under these limits (",
-                             settled_start->reason, ")"));
-  }
-  const Eigen::VectorXd& start = settled_start->q;
-  const ContactState start_state = settled_start->state;
-  std::string why;
-  auto frame_of = [&](const Eigen::VectorXd& q, ContactState state) {
-    return info.translation_invariant ? ArcLengths(poses, q, state)[0] - AnchorHome(*surface_)
-                                      : 0.0;
-  };
-
-  // Steer the start onto the map in its own state, or after breaking one contact.
-  std::vector<std::pair<double, Connection>> starts;  // (frame offset, connection)
-  auto try_steer = [&](const Eigen::VectorXd& q, ContactState state, bool forward,
-                       std::vector<std::pair<double, Connection>>& out) {
-    const double offset = frame_of(q, state);
-    const Eigen::VectorXd canonical = TranslateAlong(*surface_, q, -offset);
-    if (std::optional<Connection> c = steering.Steer(canonical, state, forward, stop)) {
-      out.emplace_back(offset, *std::move(c));
-      return true;
-    }
-    return false;
-  };
-  if (!try_steer(start, start_state, true, starts)) {
-    for (int c : ActiveContacts(start_state)) {
-      const ContactState fewer = Without(start_state, c);
-      if (fewer == 0 || !poses.Feasible(start, fewer)) continue;
-      if (try_steer(start, fewer, true, starts)) {
-        // The contact is broken at the start, before anything moves.
-        Connection& conn = starts.back().second;
-        conn.steps.insert(
-            conn.steps.begin(),
-            Step{TranslateAlong(*surface_, start, -starts.back().first), fewer, {}, -1});
-        conn.cost += params.contact_change_cost;
-        break;
-      }
-    }
-  }
-  // A steering cut short by `stop` says nothing about feasibility.
-  if (stop.ShouldStop()) return stop.Status("recovery query");
-  if (starts.empty()) {
-    std::vector<std::string> names;
-    for (const robot::ContactPoint& c : model_->contacts()) names.push_back(c.name);
-    return fail(Failure::kStart,
-                absl::StrCat("start not steerable: no map vertex of contact state ",
-                             StateName(start_state, names),
-                             " (or of a state with one contact "
-                             "let go) can be reached from the start pose under these limits"));
-  }
-
-  // The goal set.
-  std::vector<double> goal_cost(map_->vertices().size(), kInf);
-  std::vector<std::pair<double, Connection>> goals;
-  std::optional<Eigen::VectorXd> goal_configuration;
-  if (goal_pose) {
-    absl::StatusOr<Settled> settled_goal = SettleOnGround(poses, *goal_pose, tolerance, "goal");
-    if (!settled_goal.ok()) return settled_goal.status();
-    plan.goal_settle = *settled_goal;
-    if (!settled_goal->rests) {
-      return fail(Failure::kGoal,
-                  absl::StrCat("goal not steerable: the goal pose is not in equilibrium "
-                               "under these limits (",
-                               settled_goal->reason, ")"));
-    }
-    goal_configuration = settled_goal->q;
-    const ContactState goal_state = settled_goal->state;
-    try_steer(*goal_configuration, goal_state, false, goals);
-    if (stop.ShouldStop()) return stop.Status("recovery query");
-    if (goals.empty())
-      return fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
-    goal_cost[goals[0].second.vertex] = goals[0].second.cost;
-  } else {
-    bool any = false, upright = false;
-    for (int v : map_->VerticesIn(standing.feet)) {
-      if (!IsStanding(v, standing)) continue;
-      upright = true;
-      if (mask.VertexOk(v)) {
-        goal_cost[v] = 0.0;
-        any = true;
-      }
-    }
-    if (!upright) {
-      return fail(
-          Failure::kGoal,
-          absl::StrCat("goal not steerable: no pose of the map stands with the torso within ",
-                       standing.upright_tolerance * 180.0 / std::numbers::pi,
-                       " degrees of upright on this ground "
-                       "(a larger upright tolerance may find one)"));
-    }
-    if (!any) {
-      return fail(Failure::kGoal,
-                  "goal not steerable: no standing pose of the map is in equilibrium "
-                  "under these limits");
-    }
-  }
-
-  // Search, unroll and densify; an edge that fails at the output's resolution is dropped from
-  // the mask and the search repeated.
-  const Connection& entry = starts[0].second;
-  for (int attempt = 0; attempt < 32; ++attempt) {
-    if (stop.ShouldStop()) return stop.Status("recovery query");
-    const std::optional<std::vector<int>> chain = CheapestPath(mask, entry, goal_cost, stop);
-    if (stop.ShouldStop()) return stop.Status("recovery query");
-    if (!chain) {
-      return fail(
-          Failure::kNoPath,
-          "no path under these limits: the start connects to the map but no standing pose is "
-          "reachable from it through poses and motions in equilibrium");
-    }
-    // The steps in the absolute frame: start, steering, map edges, the goal's exit.
-    std::vector<Step> steps;
-    double offset = starts[0].first;
-    steps.push_back({start, start_state, {}, -1});
-    for (const Step& s : entry.steps)
-      steps.push_back({TranslateAlong(*surface_, s.q, offset), s.state, s.slide, -1});
-    steps.push_back({TranslateAlong(*surface_, map_->vertices()[entry.vertex].q, offset),
-                     map_->vertices()[entry.vertex].state,
-                     {},
-                     -1});
-    for (int ei : *chain) {
-      const Edge& e = map_->edges()[ei];
-      const Slide slide = MaskedMap::SlideOf(e);
-      const ContactState state = map_->vertices()[e.from].state;
-      if (slide.contacts) steps.back().slide = slide;  // it starts sliding from there
-      for (const Eigen::VectorXd& q : e.path)
-        steps.push_back({TranslateAlong(*surface_, q, offset), state, slide, ei});
-      offset += e.shift;
-      const Vertex& to = map_->vertices()[e.to];
-      steps.push_back({TranslateAlong(*surface_, to.q, offset),
-                       e.kind == EdgeKind::kSlide ? state : to.state, slide, ei});
-    }
-    if (goal_configuration) {
-      // On a straight profile the goal is reached translated to where the path arrives.
-      const Connection& exit = goals[0].second;
-      for (const Step& s : exit.steps)
-        steps.push_back({TranslateAlong(*surface_, s.q, offset), s.state, s.slide, -1});
-      steps.push_back({TranslateAlong(*surface_, *goal_configuration, offset - goals[0].first),
-                       poses.Touching(*goal_configuration),
-                       {},
-                       -1});
-    }
-
-    Densified dense = Densify(steps, poses, geometry, params.resolution, stop);
-    if (dense.outcome == Densified::Outcome::kStopped) return stop.Status("recovery query");
-    if (dense.outcome == Densified::Outcome::kEdgeFails) {
-      mask.Reject(dense.failed_edge);
-      continue;
-    }
-    if (dense.outcome == Densified::Outcome::kStartFails) {
-      return fail(Failure::kStart,
-                  "start not steerable: the start pose fails its statics under these limits");
-    }
-    plan.waypoints = std::move(dense.waypoints);
-    plan.feasible = true;
-    plan.failure = Failure::kNone;
-    Summarize(poses, limits, plan);
-    plan.exact_checks = mask.exact_checks();
-    return plan;
-  }
-  return fail(Failure::kNoPath,
-              "no path under these limits: every candidate path failed its exact checks");
+  PlanRun run(*this, limits, margin, standing_goal, params);
+  if (PlanRun::Answer answer = run.SteerStart(start_pose)) return *std::move(answer);
+  if (PlanRun::Answer answer = run.ChooseGoal(goal_pose)) return *std::move(answer);
+  return run.SearchAndDensify();
 }
 
 }  // namespace foothold::pim
