@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -150,7 +151,13 @@ TEST_F(RecoveryMapTest, BytesForAnotherRobotAreRefusedNamingIt) {
 
 TEST_F(RecoveryMapTest, BytesForARobotThatHasChangedSinceAreRefused) {
   // The same name, a knee that bends less: the map's poses are not this robot's.
-  const robot::RobotModel changed = WithJointRanges(map_->model(), "knee=0:90");
+  const robot::RobotModel& model = map_->model();
+  std::vector<robot::Joint> joints = model.joints();
+  joints[*model.FindJoint("knee")].upper = std::numbers::pi / 2;
+  absl::StatusOr<robot::RobotModel> changed_or = robot::MakeRobotModel(
+      model.name(), model.links(), joints, model.contacts(), model.default_friction());
+  ASSERT_TRUE(changed_or.ok()) << changed_or.status();
+  const robot::RobotModel& changed = *changed_or;
   absl::StatusOr<RecoveryMap> back =
       RecoveryMap::Deserialize(map_->Serialize(), changed, map_->surface());
   EXPECT_EQ(back.status().code(), absl::StatusCode::kFailedPrecondition) << back.status();
