@@ -205,13 +205,16 @@ void PlannerService::PlanOne(const v1::PlanRequest& request, const Termination& 
 grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
                                                const v1::PlanRequest* request,
                                                v1::PlanResponse* response) {
-  auto* reactor = new CancellableReactor();
+  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
   if (!gate_.Enter()) {
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
   }
-  // The gate stays entered until the answer is sent, wherever it is computed.
-  PlanOne(*request, RpcTermination(*ctx, reactor->flag()), /*unbounded=*/false,
+  // The gate stays entered until the answer is sent, wherever it is computed. The plan polls
+  // the call's cancellation (a client that went away frees its planning thread).
+  Termination stop = RpcTermination(*ctx, CancelFlag());
+  stop.WithPredicate([ctx] { return ctx->IsCancelled(); }, "the client cancelled the call");
+  PlanOne(*request, std::move(stop), /*unbounded=*/false,
           [this, reactor, response](absl::StatusOr<v1::PlanResponse> plan) {
             if (plan.ok()) {
               *response = *std::move(plan);

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<std::string, Eigen::VectorXd>> cases = LimitCases();
   std::cout << "step " << step << ", " << starts.size() << " starts, full map "
             << full.vertices().size() << " vertices\n";
-  int total_both = 0, total_miss = 0, total_gain = 0, total_rebuilt = 0;
+  int total_miss = 0, total_gain = 0, total_rebuilt = 0;
   for (const auto& [label, l] : cases) {
     RecoveryBuildParams p = params;
     p.build_limits = l;
@@ -96,7 +96,6 @@ int main(int argc, char** argv) {
       gain += a && !b;
       neither += !a && !b;
     }
-    total_both += both;
     total_miss += miss;
     total_gain += gain;
     total_rebuilt += both + miss;
