@@ -205,16 +205,13 @@ void PlannerService::PlanOne(const v1::PlanRequest& request, const Termination& 
 grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
                                                const v1::PlanRequest* request,
                                                v1::PlanResponse* response) {
-  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
+  auto* reactor = new CancellableReactor();
   if (!gate_.Enter()) {
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
   }
-  // The gate stays entered until the answer is sent, wherever it is computed. The plan polls
-  // the call's cancellation (a client that went away frees its planning thread).
-  Termination stop = RpcTermination(*ctx, CancelFlag());
-  stop.WithPredicate([ctx] { return ctx->IsCancelled(); }, "the client cancelled the call");
-  PlanOne(*request, std::move(stop), /*unbounded=*/false,
+  // The gate stays entered until the answer is sent, wherever it is computed.
+  PlanOne(*request, RpcTermination(*ctx, reactor->flag()), /*unbounded=*/false,
           [this, reactor, response](absl::StatusOr<v1::PlanResponse> plan) {
             if (plan.ok()) {
               *response = *std::move(plan);
