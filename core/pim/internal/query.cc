@@ -160,17 +160,11 @@ class PlanRun {
   // The start, settled onto the ground (a state estimator's pose is never exact), steered onto
   // the map in its own contact state or after letting one contact go.
   Answer SteerStart(const Eigen::VectorXd& start_pose) {
-    absl::StatusOr<Settled> settled = SettleOnGround(poses_, start_pose, Tolerance(), "start");
-    if (!settled.ok()) return settled.status();
-    plan_.start_settle = *settled;
-    if (!settled->rests) {
-      return Fail(Failure::kStart,
-                  absl::StrCat("start not steerable: the start pose is not in equilibrium "
-                               "under these limits (",
-                               settled->reason, ")"));
+    if (Answer answer = Settle(start_pose, "start", Failure::kStart, plan_.start_settle)) {
+      return answer;
     }
-    start_ = settled->q;
-    start_state_ = settled->state;
+    start_ = plan_.start_settle.q;
+    start_state_ = plan_.start_settle.state;
     if (!TrySteer(start_, start_state_, /*forward=*/true, starts_)) SteerLettingOneGo();
     // A steering cut short by `stop` says nothing about feasibility.
     if (stop_.ShouldStop()) return stop_.Status("recovery query");
@@ -232,6 +226,18 @@ class PlanRun {
 
   double Tolerance() const { return params_.settle_tolerance.value_or(kDefaultSettleTolerance); }
 
+  // `pose` settled onto the ground as the query's `end` ("start" or "goal") into `settled`
+  // (the plan's record of it); the query's answer when it cannot settle or does not rest.
+  Answer Settle(const Eigen::VectorXd& pose, const char* end, Failure failure, Settled& settled) {
+    absl::StatusOr<Settled> s = SettleOnGround(poses_, pose, Tolerance(), end);
+    if (!s.ok()) return s.status();
+    settled = *std::move(s);
+    if (settled.rests) return std::nullopt;
+    return Fail(failure, absl::StrCat(end, " not steerable: the ", end,
+                                      " pose is not in equilibrium under these limits (",
+                                      settled.reason, ")"));
+  }
+
   RecoveryPlan Fail(Failure f, std::string reason) {
     plan_.feasible = false;
     plan_.failure = f;
@@ -273,17 +279,10 @@ class PlanRun {
   }
 
   Answer SteerGoal(const Eigen::VectorXd& goal_pose) {
-    absl::StatusOr<Settled> settled = SettleOnGround(poses_, goal_pose, Tolerance(), "goal");
-    if (!settled.ok()) return settled.status();
-    plan_.goal_settle = *settled;
-    if (!settled->rests) {
-      return Fail(Failure::kGoal,
-                  absl::StrCat("goal not steerable: the goal pose is not in equilibrium "
-                               "under these limits (",
-                               settled->reason, ")"));
-    }
-    goal_configuration_ = settled->q;
-    TrySteer(*goal_configuration_, settled->state, /*forward=*/false, goals_);
+    Settled& settled = plan_.goal_settle.emplace();
+    if (Answer answer = Settle(goal_pose, "goal", Failure::kGoal, settled)) return answer;
+    goal_configuration_ = settled.q;
+    TrySteer(*goal_configuration_, settled.state, /*forward=*/false, goals_);
     if (stop_.ShouldStop()) return stop_.Status("recovery query");
     if (goals_.empty()) {
       return Fail(Failure::kGoal, "goal not steerable: no map vertex connects to the goal pose");
