@@ -168,6 +168,8 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
     }
     return answer.status();
   }
+  // A plan densified to 1 mm has thousands of waypoints: not written for a call that is over.
+  if (stop.ShouldStop()) return stop.Status("recovery plan");
   v1::PlanResponse response = ToProto(*answer, model);
   if (query.simulate() && answer->plan.feasible) {
     absl::StatusOr<v1::Simulation> simulation =

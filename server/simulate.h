@@ -16,7 +16,7 @@
 namespace foothold::server {
 
 // Replays `waypoints` of `map`'s robot on its ground under `limits`, judged by `standing`.
-// `stop` (the caller's deadline and cancellation) is polled every 0.1 simulated s and ends the
+// `stop` (the caller's deadline and cancellation) is polled every 16 engine steps and ends the
 // replay with its status; it must outlive the call.
 absl::StatusOr<v1::Simulation> SimulateWaypoints(const RecoveryMap& map,
                                                  const std::vector<pim::Waypoint>& waypoints,

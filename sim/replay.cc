@@ -69,12 +69,15 @@ absl::StatusOr<ReplayReport> Replay(const robot::RobotModel& model, const geomet
       !s.ok()) {
     return s;
   }
+  // Between the stages that do not poll (writing and compiling the model: tens of ms).
+  if (options.stop.ShouldStop()) return options.stop.Status("MuJoCo replay");
   MjcfOptions mjcf = options.mjcf;
   mjcf.torque_limits = torque_limits;
   absl::StatusOr<std::string> xml = MjcfFor(model, ground, mjcf);
   if (!xml.ok()) return xml.status();
   absl::StatusOr<MujocoModel> sim = MujocoModel::FromMjcf(*xml);
   if (!sim.ok()) return sim.status();
+  if (options.stop.ShouldStop()) return options.stop.Status("MuJoCo replay");
   Replayer replayer(model, ground, waypoints, torque_limits, standing, options, *sim);
   if (absl::Status s = replayer.Bind(); !s.ok()) return s;
   absl::Status run;

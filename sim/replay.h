@@ -58,8 +58,9 @@ struct ReplayOptions {
   // mass, not a point, so that an arm that drops is not a fall; its height, not its place, so
   // that a robot that slides along the ground is played to the end. Infinity: never.
   double abort_com_height_deviation = 0.2;
-  // Polled every 0.1 simulated s; once it says stop the replay ends with its status (the
-  // caller's deadline or cancellation). Default: never stops.
+  // Polled every 16 engine steps (and every 256 waypoints while the step is chosen); once it
+  // says stop the replay ends with its status (the caller's deadline or cancellation). Default:
+  // never stops.
   Termination stop;
 };
 

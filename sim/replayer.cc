@@ -70,8 +70,11 @@ absl::Status Replayer::Bind() {
   return absl::OkStatus();
 }
 
-void Replayer::Start() {
-  report_.smallest_joint_inertia = SmallestJointInertia(m_, d_, waypoints_, robot::kBaseDofs);
+absl::Status Replayer::Start() {
+  absl::StatusOr<double> inertia =
+      SmallestJointInertia(m_, d_, waypoints_, robot::kBaseDofs, options_.stop);
+  if (!inertia.ok()) return inertia.status();
+  report_.smallest_joint_inertia = *inertia;
   m_->opt.timestep = report_.timestep =
       StableTimestep(options_.mjcf.timestep, options_.kd, report_.smallest_joint_inertia);
   mj_resetData(m_, d_);
@@ -83,6 +86,7 @@ void Replayer::Start() {
   report_.plan_start = schedule_.plan_start();
   report_.plan_end = schedule_.plan_end();
   report_.worst = report_.worst_in_plan = Deviation{0.0, points_.names().front(), 0.0, 0};
+  return absl::OkStatus();
 }
 
 void Replayer::Control(const Target& target) {
@@ -179,16 +183,18 @@ void Replayer::Observe(double t, const Eigen::VectorXd& q, const Target& target,
 }
 
 absl::Status Replayer::Run() {
-  Start();
+  if (absl::Status started = Start(); !started.ok()) return started;
   const double dt = m_->opt.timestep;
   const long steps = std::lround(schedule_.end() / dt);
   const long sample_every = std::max(1L, std::lround(1.0 / (options_.sample_rate * dt)));
-  const long poll_every = std::max(1L, std::lround(0.1 / dt));
+  // Polled by steps, not simulated time: the step shrinks for light links (sim/step_size.h),
+  // and 0.1 simulated s at the shortest steps was 50-100 ms of a cancelled call's thread.
+  constexpr long kPollEvery = 16;
   Target target;
   Eigen::VectorXd q(model_.num_dofs());
   long n = 0;
   for (; n < steps && !report_.aborted; ++n) {
-    if (n % poll_every == 0) {
+    if (n % kPollEvery == 0) {
       if (absl::Status stop = options_.stop.Status("MuJoCo replay"); !stop.ok()) return stop;
     }
     const double t = n * dt;

@@ -41,7 +41,7 @@ class Replayer {
     pim::ContactState points = 0;  // designated contacts touching the ground
     std::uint64_t links = 0;       // links whose capsules touch it
   };
-  void Start();
+  absl::Status Start();
   void Control(const Target& target);
   Touch Touching() const;
   absl::Status CheckEngine(double t, int waypoint) const;

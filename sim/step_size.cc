@@ -5,13 +5,22 @@
 
 namespace foothold::sim {
 
-double SmallestJointInertia(const mjModel* m, mjData* d,
-                            const std::vector<pim::Waypoint>& waypoints, int first_dof) {
+absl::StatusOr<double> SmallestJointInertia(const mjModel* m, mjData* d,
+                                            const std::vector<pim::Waypoint>& waypoints,
+                                            int first_dof, const Termination& stop) {
+  // Polled every so many waypoints: one costs a few microseconds.
+  constexpr std::size_t kPollEvery = 256;
   double smallest = std::numeric_limits<double>::infinity();
   std::vector<mjtNum> unit(m->nv), column(m->nv);
-  for (const pim::Waypoint& w : waypoints) {
-    for (int i = 0; i < m->nq; ++i) d->qpos[i] = w.q[i];
-    mj_forward(m, d);
+  for (std::size_t w = 0; w < waypoints.size(); ++w) {
+    if ((w + 1) % kPollEvery == 0 && stop.ShouldStop()) return stop.Status("MuJoCo replay");
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = waypoints[w].q[i];
+    // Only the mass matrix and its factor: collisions and constraints (most of mj_forward,
+    // which this used to call) do not change M.
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_crb(m, d);
+    mj_factorM(m, d);
     for (int j = first_dof; j < m->nv; ++j) {
       std::fill(unit.begin(), unit.end(), 0.0);
       unit[j] = 1.0;

@@ -12,14 +12,18 @@
 
 #include <vector>
 
+#include "absl/status/statusor.h"
+#include "core/common/termination.h"
 #include "core/pim/recovery_query.h"
 
 namespace foothold::sim {
 
 // The smallest 1 / (M^-1)_jj over the joints (dofs from `first_dof` on) and the waypoints' q.
-// Overwrites d's state.
-double SmallestJointInertia(const mjModel* m, mjData* d,
-                            const std::vector<pim::Waypoint>& waypoints, int first_dof);
+// Overwrites d's state. A plan densified to 1 mm has thousands of waypoints, so `stop` is
+// polled as it goes: its status when it fires.
+absl::StatusOr<double> SmallestJointInertia(const mjModel* m, mjData* d,
+                                            const std::vector<pim::Waypoint>& waypoints,
+                                            int first_dof, const Termination& stop);
 
 // `timestep` halved until kd * dt <= inertia (at least 1e-6 s).
 double StableTimestep(double timestep, double kd, double inertia);

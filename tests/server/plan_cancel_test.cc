@@ -1,7 +1,8 @@
 // A plan whose client goes away stops on the server, through a real daemon on loopback: with
 // one planning thread, a plan sent right after another client cancels its slow call (a plan,
 // a replay, a batch item) is answered as fast as if the thread had been idle: within 50 ms
-// plus its own time.
+// plus its own time (the median of three cancels, each at another stage of the slow call; each
+// one within 500 ms, where the uncancelled call held the thread for over 2 s).
 #include <grpcpp/grpcpp.h>
 
 #include <algorithm>
@@ -137,23 +138,38 @@ class PlanCancelTest : public ::testing::Test {
     return ms[ms.size() / 2];
   }
 
-  // Starts the slow call, cancels it once it is running, sends a fast plan at once: the time
-  // from the cancel to the fast plan's answer is within 50 ms of the fast plan's own.
+  // Starts the slow call, cancels it `after_ms` later (it is running by then), sends a fast
+  // plan at once: the time from the cancel to the fast plan's answer.
+  static double CancelToNextAnswerMs(Client& c, const char* what, int after_ms,
+                                     const PendingCall::Start& start) {
+    PendingCall slow(daemon_->address(), start);
+    std::this_thread::sleep_for(std::chrono::milliseconds(after_ms));
+    EXPECT_FALSE(slow.done()) << what << " ended before the cancel at " << after_ms << " ms";
+    const auto t0 = Clock::now();
+    slow.Cancel();
+    absl::StatusOr<v1::PlanResponse> next = c.Plan(Fast());
+    const double freed_ms = MsSince(t0);
+    EXPECT_TRUE(next.ok()) << next.status();
+    EXPECT_EQ(slow.Wait().error_code(), grpc::StatusCode::CANCELLED) << what;
+    return freed_ms;
+  }
+
+  // Three cancels, in three stages of the slow call (planning, writing, replaying): their
+  // median within 50 ms of a fast plan's own time, each within 500 ms. The median, because on
+  // a loaded machine (CI runs two tests at once on two cores) one cancel can wait on the
+  // scheduler; a stage that does not poll shows in every run.
   static void ExpectCancelFreesTheThread(const char* what, const PendingCall::Start& start) {
     auto c = Connect();
     const double fast_ms = FastMs(*c);
-    PendingCall slow(daemon_->address(), start);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // planning by now
-    ASSERT_FALSE(slow.done()) << what << " ended before the cancel";
-    const auto t0 = Clock::now();
-    slow.Cancel();
-    absl::StatusOr<v1::PlanResponse> next = c->Plan(Fast());
-    const double freed_ms = MsSince(t0);
-    ASSERT_TRUE(next.ok()) << next.status();
-    EXPECT_EQ(slow.Wait().error_code(), grpc::StatusCode::CANCELLED);
-    std::cout << what << ": cancel to the next plan's answer " << freed_ms << " ms (a plan alone "
-              << fast_ms << " ms)\n";
-    EXPECT_LT(freed_ms, 50.0 + fast_ms) << what;
+    std::vector<double> freed;
+    for (int after_ms : {200, 300, 400}) {
+      freed.push_back(CancelToNextAnswerMs(*c, what, after_ms, start));
+      std::cout << what << ": cancelled at " << after_ms << " ms, the next plan's answer "
+                << freed.back() << " ms later (a plan alone " << fast_ms << " ms)\n";
+      EXPECT_LT(freed.back(), 500.0) << what << " cancelled at " << after_ms << " ms";
+    }
+    std::sort(freed.begin(), freed.end());
+    EXPECT_LT(freed[1], 50.0 + fast_ms) << what << ": the median of three";
   }
 
   static testing::TempDir* dir_;

@@ -274,7 +274,7 @@ TEST(Replay, ItsTerminationEndsTheReplayWithItsStatus) {
   absl::StatusOr<ReplayReport> r = replay(o);
   EXPECT_EQ(r.status().code(), absl::StatusCode::kCancelled) << r.status();
   EXPECT_EQ(r.status().message(), "MuJoCo replay stopped: the fifth poll");
-  EXPECT_EQ(polls, 5) << "every 0.1 simulated s: the fifth poll is at 0.4 s of 2.5 s";
+  EXPECT_EQ(polls, 5) << "every 16 steps: the fifth is at step 64 of thousands";
   ReplayOptions late;
   late.stop.WithDeadline(std::chrono::steady_clock::now());
   EXPECT_EQ(replay(late).status().code(), absl::StatusCode::kDeadlineExceeded);
