@@ -137,8 +137,13 @@ void Client::Prepare(grpc::ClientContext& ctx) const {
 }
 
 template <typename Call>
-absl::Status Client::WithRetries(const Call& call,
-                                 std::optional<std::chrono::milliseconds> timeout) {
+absl::Status Client::WithRetries(const Call& call, std::optional<std::chrono::milliseconds> timeout,
+                                 RetryOn retry_on) {
+  auto retried = [retry_on](const grpc::Status& s) {
+    return s.error_code() == grpc::StatusCode::UNAVAILABLE ||
+           (retry_on == RetryOn::kUnavailableOrCancelled &&
+            s.error_code() == grpc::StatusCode::CANCELLED);
+  };
   std::chrono::milliseconds backoff = options_.initial_backoff;
   grpc::Status status;
   for (int attempt = 1;; ++attempt) {
@@ -147,9 +152,7 @@ absl::Status Client::WithRetries(const Call& call,
     SetDeadline(ctx, timeout.value_or(options_.timeout));
     const std::shared_ptr<const Stubs> stubs = Current();
     status = call(ctx, *stubs);
-    if (status.error_code() != grpc::StatusCode::UNAVAILABLE || attempt >= options_.max_attempts) {
-      break;
-    }
+    if (!retried(status) || attempt >= options_.max_attempts) break;
     Reconnect(stubs.get());
     std::this_thread::sleep_for(backoff);
     backoff *= 2;
@@ -172,7 +175,7 @@ absl::Status Client::Health() {
         grpc::health::v1::HealthCheckRequest request;
         return s.health->Check(&ctx, request, &response);
       },
-      std::nullopt);
+      std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   if (response.status() != grpc::health::v1::HealthCheckResponse::SERVING) {
     return absl::UnavailableError("footholdd at " + address_ + " is not serving");
@@ -201,7 +204,7 @@ absl::StatusOr<v1::Surface> Client::GetSurface(const std::string& name) {
   absl::Status status =
       WithRetries([&](grpc::ClientContext& ctx,
                       const Stubs& s) { return s.registry->GetSurface(&ctx, request, &response); },
-                  std::nullopt);
+                  std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return response;
 }
@@ -212,7 +215,7 @@ absl::StatusOr<std::vector<v1::Surface>> Client::ListSurfaces() {
       [&](grpc::ClientContext& ctx, const Stubs& s) {
         return s.registry->ListSurfaces(&ctx, v1::ListSurfacesRequest(), &response);
       },
-      std::nullopt);
+      std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return std::vector<v1::Surface>(response.surfaces().begin(), response.surfaces().end());
 }
@@ -238,7 +241,7 @@ absl::StatusOr<v1::Robot> Client::GetRobot(const std::string& name) {
   absl::Status status =
       WithRetries([&](grpc::ClientContext& ctx,
                       const Stubs& s) { return s.registry->GetRobot(&ctx, request, &response); },
-                  std::nullopt);
+                  std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return response;
 }
@@ -249,7 +252,7 @@ absl::StatusOr<std::vector<v1::Robot>> Client::ListRobots() {
       [&](grpc::ClientContext& ctx, const Stubs& s) {
         return s.registry->ListRobots(&ctx, v1::ListRobotsRequest(), &response);
       },
-      std::nullopt);
+      std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return std::vector<v1::Robot>(response.robots().begin(), response.robots().end());
 }
@@ -330,7 +333,7 @@ absl::StatusOr<v1::MapRecord> Client::GetMap(const std::string& name) {
   absl::Status status =
       WithRetries([&](grpc::ClientContext& ctx,
                       const Stubs& s) { return s.maps->GetMap(&ctx, ref, &response); },
-                  std::nullopt);
+                  std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return response;
 }
@@ -341,7 +344,7 @@ absl::StatusOr<std::vector<v1::MapRecord>> Client::ListMaps() {
       [&](grpc::ClientContext& ctx, const Stubs& s) {
         return s.maps->ListMaps(&ctx, v1::ListMapsRequest(), &response);
       },
-      std::nullopt);
+      std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return std::vector<v1::MapRecord>(response.maps().begin(), response.maps().end());
 }
@@ -353,7 +356,7 @@ absl::StatusOr<v1::ExportMapResponse> Client::ExportMap(const std::string& name)
   absl::Status status =
       WithRetries([&](grpc::ClientContext& ctx,
                       const Stubs& s) { return s.maps->ExportMap(&ctx, ref, &response); },
-                  std::nullopt);
+                  std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return response;
 }
@@ -399,7 +402,7 @@ absl::StatusOr<Client::Artifact> Client::ExportArtifact(const std::string& name)
         }
         return reader->Finish();
       },
-      std::nullopt);
+      std::nullopt, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   if (total != static_cast<int64_t>(artifact.bytes.size())) {
     return absl::DataLossError("the export of map '" + name + "' arrived with " +
@@ -439,7 +442,7 @@ absl::StatusOr<v1::PlanResponse> Client::Plan(const v1::PlanRequest& request,
   absl::Status status =
       WithRetries([&](grpc::ClientContext& ctx,
                       const Stubs& s) { return s.planner->Plan(&ctx, request, &response); },
-                  timeout);
+                  timeout, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return response;
 }
@@ -454,7 +457,7 @@ absl::StatusOr<v1::Simulation> Client::Simulate(const std::string& map,
   absl::Status status =
       WithRetries([&](grpc::ClientContext& ctx,
                       const Stubs& s) { return s.planner->Simulate(&ctx, request, &response); },
-                  timeout);
+                  timeout, RetryOn::kUnavailableOrCancelled);
   if (!status.ok()) return status;
   return response.simulation();
 }

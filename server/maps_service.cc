@@ -58,9 +58,9 @@ grpc::ServerWriteReactor<v1::BuildMapEvent>* MapsService::WatchMap(grpc::Callbac
           [](absl::Status error) -> absl::StatusOr<MapManager::Started> { return error; }));
 }
 
-grpc::ServerUnaryReactor* MapsService::GetMap(grpc::CallbackServerContext* ctx,
+grpc::ServerUnaryReactor* MapsService::GetMap(grpc::CallbackServerContext*,
                                               const v1::MapRef* request, v1::MapRecord* response) {
-  return ServeUnary(ctx, "GetMap", gate_, [&]() -> absl::Status {
+  return ServeUnary("GetMap", gate_, [&]() -> absl::Status {
     absl::Status name = ValidateName("name", request->name());
     if (!name.ok()) return name;
     absl::StatusOr<v1::MapRecord> record = maps_.Get(request->name());
@@ -70,10 +70,10 @@ grpc::ServerUnaryReactor* MapsService::GetMap(grpc::CallbackServerContext* ctx,
   });
 }
 
-grpc::ServerUnaryReactor* MapsService::ListMaps(grpc::CallbackServerContext* ctx,
+grpc::ServerUnaryReactor* MapsService::ListMaps(grpc::CallbackServerContext*,
                                                 const v1::ListMapsRequest*,
                                                 v1::ListMapsResponse* response) {
-  return ServeUnary(ctx, "ListMaps", gate_, [&]() -> absl::Status {
+  return ServeUnary("ListMaps", gate_, [&]() -> absl::Status {
     absl::StatusOr<std::vector<v1::MapRecord>> records = maps_.List();
     if (!records.ok()) return records.status();
     for (v1::MapRecord& r : *records) *response->add_maps() = std::move(r);
@@ -81,10 +81,10 @@ grpc::ServerUnaryReactor* MapsService::ListMaps(grpc::CallbackServerContext* ctx
   });
 }
 
-grpc::ServerUnaryReactor* MapsService::ExportMap(grpc::CallbackServerContext* ctx,
+grpc::ServerUnaryReactor* MapsService::ExportMap(grpc::CallbackServerContext*,
                                                  const v1::MapRef* request,
                                                  v1::ExportMapResponse* response) {
-  return ServeUnary(ctx, "ExportMap", gate_, [&]() -> absl::Status {
+  return ServeUnary("ExportMap", gate_, [&]() -> absl::Status {
     absl::Status name = ValidateName("name", request->name());
     if (!name.ok()) return name;
     absl::StatusOr<std::shared_ptr<const LoadedMap>> map = maps_.Acquire(request->name());
@@ -107,7 +107,7 @@ grpc::ServerUnaryReactor* MapsService::ExportMap(grpc::CallbackServerContext* ct
 grpc::ServerUnaryReactor* MapsService::DeleteMap(grpc::CallbackServerContext* ctx,
                                                  const v1::MapRef* request,
                                                  v1::DeleteMapResponse*) {
-  return ServeUnary(ctx, "DeleteMap", gate_, [&]() -> absl::Status {
+  return ServeUnary("DeleteMap", gate_, [&]() -> absl::Status {
     if (absl::Status auth = auth_.Check(*ctx, "DeleteMap"); !auth.ok()) {
       return auth;
     }
@@ -120,7 +120,7 @@ grpc::ServerUnaryReactor* MapsService::DeleteMap(grpc::CallbackServerContext* ct
 grpc::ServerUnaryReactor* MapsService::CancelBuild(grpc::CallbackServerContext* ctx,
                                                    const v1::MapRef* request,
                                                    v1::MapRecord* response) {
-  return ServeUnary(ctx, "CancelBuild", gate_, [&]() -> absl::Status {
+  return ServeUnary("CancelBuild", gate_, [&]() -> absl::Status {
     if (absl::Status auth = auth_.Check(*ctx, "CancelBuild"); !auth.ok()) {
       return auth;
     }

@@ -11,6 +11,7 @@
 #include "server/rpc_log.h"
 #include "server/simulate.h"
 #include "server/status.h"
+#include "server/unary_reactor.h"
 #include "server/validate.h"
 #include "text/quote.h"
 
@@ -34,19 +35,6 @@ std::chrono::steady_clock::time_point SteadyDeadline(const grpc::ServerContextBa
 Termination RpcTermination(const grpc::ServerContextBase& ctx, const CancelFlag& flag) {
   return Termination().WithDeadline(SteadyDeadline(ctx)).WithFlag(flag);
 }
-
-// A unary call whose end before its answer (the client cancelled or went away, its deadline
-// passed, the server cancelled it at shutdown) sets `flag()`: the plan or replay it started
-// on a planning thread then stops there and frees the thread.
-class CancellableReactor final : public grpc::ServerUnaryReactor {
- public:
-  const CancelFlag& flag() const { return flag_; }
-  void OnCancel() override { flag_.Cancel(); }
-  void OnDone() override { delete this; }
-
- private:
-  CancelFlag flag_;
-};
 
 // Reads an item, answers it, writes the answer, reads the next: answers stay in order and
 // at most one item is buffered per stream (backpressure for huge batches). When the daemon
@@ -205,14 +193,14 @@ void PlannerService::PlanOne(const v1::PlanRequest& request, const Termination& 
 grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
                                                const v1::PlanRequest* request,
                                                v1::PlanResponse* response) {
-  auto* reactor = new CancellableReactor();
-  if (!gate_.Enter()) {
+  auto* reactor = new UnaryReactor(gate_);
+  if (!reactor->entered()) {
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
   }
-  // The gate stays entered until the answer is sent, wherever it is computed.
+  // The reactor holds the gate until the answer is sent, wherever it is computed.
   PlanOne(*request, RpcTermination(*ctx, reactor->flag()), /*unbounded=*/false,
-          [this, reactor, response](absl::StatusOr<v1::PlanResponse> plan) {
+          [reactor, response](absl::StatusOr<v1::PlanResponse> plan) {
             if (plan.ok()) {
               *response = *std::move(plan);
               reactor->Finish(grpc::Status::OK);
@@ -220,7 +208,6 @@ grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
               LogRpcError("Plan", plan.status());
               reactor->Finish(ToGrpc(plan.status()));
             }
-            gate_.Exit();
           });
   return reactor;
 }
@@ -228,15 +215,14 @@ grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* ctx,
 grpc::ServerUnaryReactor* PlannerService::Simulate(grpc::CallbackServerContext* ctx,
                                                    const v1::SimulateRequest* request,
                                                    v1::SimulateResponse* response) {
-  auto* reactor = new CancellableReactor();
-  if (!gate_.Enter()) {
+  auto* reactor = new UnaryReactor(gate_);
+  if (!reactor->entered()) {
     reactor->Finish(ToGrpc(RpcGate::ClosedStatus()));
     return reactor;
   }
-  auto finish = [this, reactor](const absl::Status& status) {
+  auto finish = [reactor](const absl::Status& status) {
     if (!status.ok()) LogRpcError("Simulate", status);
     reactor->Finish(ToGrpc(status));
-    gate_.Exit();
   };
   if (absl::Status name = ValidateName("map", request->map()); !name.ok()) {
     finish(name);

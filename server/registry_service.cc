@@ -30,7 +30,7 @@ absl::StatusOr<v1::Surface> SurfaceRecord(MapManager& maps, const storage::Surfa
 grpc::ServerUnaryReactor* RegistryService::AddSurface(grpc::CallbackServerContext* ctx,
                                                       const v1::AddSurfaceRequest* request,
                                                       v1::AddSurfaceResponse* response) {
-  return ServeUnary(ctx, "AddSurface", gate_, [&]() -> absl::Status {
+  return ServeUnary("AddSurface", gate_, [&]() -> absl::Status {
     const std::string rpc = "AddSurface";
     if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return auth;
     if (request->json().empty()) return absl::InvalidArgumentError("json is empty");
@@ -61,10 +61,10 @@ grpc::ServerUnaryReactor* RegistryService::AddSurface(grpc::CallbackServerContex
   });
 }
 
-grpc::ServerUnaryReactor* RegistryService::GetSurface(grpc::CallbackServerContext* ctx,
+grpc::ServerUnaryReactor* RegistryService::GetSurface(grpc::CallbackServerContext*,
                                                       const v1::GetSurfaceRequest* request,
                                                       v1::Surface* response) {
-  return ServeUnary(ctx, "GetSurface", gate_, [&]() -> absl::Status {
+  return ServeUnary("GetSurface", gate_, [&]() -> absl::Status {
     absl::Status name = ValidateName("name", request->name());
     if (!name.ok()) return name;
     absl::StatusOr<storage::SurfaceRow> row = store_.GetSurface(request->name());
@@ -75,10 +75,10 @@ grpc::ServerUnaryReactor* RegistryService::GetSurface(grpc::CallbackServerContex
   });
 }
 
-grpc::ServerUnaryReactor* RegistryService::ListSurfaces(grpc::CallbackServerContext* ctx,
+grpc::ServerUnaryReactor* RegistryService::ListSurfaces(grpc::CallbackServerContext*,
                                                         const v1::ListSurfacesRequest*,
                                                         v1::ListSurfacesResponse* response) {
-  return ServeUnary(ctx, "ListSurfaces", gate_, [&]() -> absl::Status {
+  return ServeUnary("ListSurfaces", gate_, [&]() -> absl::Status {
     absl::StatusOr<std::vector<storage::SurfaceRow>> rows = store_.ListSurfaces();
     if (!rows.ok()) return rows.status();
     for (const storage::SurfaceRow& row : *rows) {
@@ -93,7 +93,7 @@ grpc::ServerUnaryReactor* RegistryService::ListSurfaces(grpc::CallbackServerCont
 grpc::ServerUnaryReactor* RegistryService::AddRobot(grpc::CallbackServerContext* ctx,
                                                     const v1::AddRobotRequest* request,
                                                     v1::AddRobotResponse* response) {
-  return ServeUnary(ctx, "AddRobot", gate_, [&]() -> absl::Status {
+  return ServeUnary("AddRobot", gate_, [&]() -> absl::Status {
     const std::string rpc = "AddRobot";
     if (absl::Status auth = auth_.Check(*ctx, rpc); !auth.ok()) return auth;
     absl::StatusOr<RegisteredRobot> added =
@@ -117,10 +117,10 @@ grpc::ServerUnaryReactor* RegistryService::AddRobot(grpc::CallbackServerContext*
   });
 }
 
-grpc::ServerUnaryReactor* RegistryService::GetRobot(grpc::CallbackServerContext* ctx,
+grpc::ServerUnaryReactor* RegistryService::GetRobot(grpc::CallbackServerContext*,
                                                     const v1::GetRobotRequest* request,
                                                     v1::Robot* response) {
-  return ServeUnary(ctx, "GetRobot", gate_, [&]() -> absl::Status {
+  return ServeUnary("GetRobot", gate_, [&]() -> absl::Status {
     absl::Status name = ValidateName("name", request->name());
     if (!name.ok()) return name;
     absl::StatusOr<storage::RobotRow> row = store_.GetRobot(request->name());
@@ -132,10 +132,10 @@ grpc::ServerUnaryReactor* RegistryService::GetRobot(grpc::CallbackServerContext*
   });
 }
 
-grpc::ServerUnaryReactor* RegistryService::ListRobots(grpc::CallbackServerContext* ctx,
+grpc::ServerUnaryReactor* RegistryService::ListRobots(grpc::CallbackServerContext*,
                                                       const v1::ListRobotsRequest*,
                                                       v1::ListRobotsResponse* response) {
-  return ServeUnary(ctx, "ListRobots", gate_, [&]() -> absl::Status {
+  return ServeUnary("ListRobots", gate_, [&]() -> absl::Status {
     absl::StatusOr<std::vector<storage::RobotRow>> rows = store_.ListRobots();
     if (!rows.ok()) return rows.status();
     for (const storage::RobotRow& row : *rows) {

@@ -85,22 +85,6 @@ class RpcGate {
   int next_token_ = 0;
 };
 
-// Scoped Enter/Exit for a handler that finishes before it returns.
-class GatePass {
- public:
-  explicit GatePass(RpcGate& gate) : gate_(gate), entered_(gate.Enter()) {}
-  ~GatePass() {
-    if (entered_) gate_.Exit();
-  }
-  bool entered() const { return entered_; }
-  GatePass(const GatePass&) = delete;
-  GatePass& operator=(const GatePass&) = delete;
-
- private:
-  RpcGate& gate_;
-  const bool entered_;
-};
-
 }  // namespace foothold::server
 
 #endif  // FOOTHOLD_SERVER_RPC_GATE_H_

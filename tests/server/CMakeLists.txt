@@ -33,3 +33,4 @@ foothold_test(hardening_server_test SOURCES hardening_server_test.cc
 target_include_directories(hardening_server_test PRIVATE ${PROJECT_SOURCE_DIR})
 # Issue 12: a plan whose client cancels stops on the server and frees its planning thread.
 foothold_test(plan_cancel_test SOURCES plan_cancel_test.cc LIBS foothold_client foothold_test_process)
+foothold_test(drain_test SOURCES drain_test.cc LIBS foothold_client foothold_test_process)

@@ -30,7 +30,10 @@ namespace foothold {
 struct ClientOptions {
   // Deadline of each unary call (each attempt of it). Builds have none unless set per call.
   std::chrono::milliseconds timeout{10000};
-  // Attempts for a call that fails with UNAVAILABLE (the server restarting, not yet up).
+  // Attempts for a call that fails with UNAVAILABLE (the server restarting, not yet up), and
+  // for a call that changes nothing (a plan, a replay, a read) that the server cancelled: gRPC
+  // ends a call its stopping server had received but not yet handed to a handler with
+  // CANCELLED (grpc/grpc#41785). This client never cancels its own unary calls.
   int max_attempts = 4;
   std::chrono::milliseconds initial_backoff{100};
   // Sent with every call (`authorization: Bearer ...`) when not empty: a footholdd started with
@@ -152,8 +155,15 @@ class Client {
   void Reconnect(const Stubs* failed);
 
   void Prepare(grpc::ClientContext& ctx) const;
+  // Which failures a call is tried again after.
+  enum class RetryOn {
+    kUnavailable,             // the server was not reached or refused the call: any call
+    kUnavailableOrCancelled,  // and a CANCELLED this client did not ask for: calls that
+                              // change nothing, so a second try cannot do anything twice
+  };
   template <typename Call>
-  absl::Status WithRetries(const Call& call, std::optional<std::chrono::milliseconds> timeout);
+  absl::Status WithRetries(const Call& call, std::optional<std::chrono::milliseconds> timeout,
+                           RetryOn retry_on = RetryOn::kUnavailable);
   absl::StatusOr<v1::BuildMapEvent> Follow(
       const std::function<std::unique_ptr<grpc::ClientReader<v1::BuildMapEvent>>(
           grpc::ClientContext*, const Stubs&)>& open,
