@@ -49,10 +49,11 @@ void WriteRobot(const CliDaemon& env, const std::string& name, const std::string
   if (contacts_out) *contacts_out = json::parse(contacts).dump();
 }
 
-// One daemon for the tests that need no daemon of their own (destroyed at exit: SIGKILL).
+// One daemon for the tests that need no daemon of their own, destroyed at exit (SIGKILL): a
+// leaked pointer left it running after the test binary had ended.
 CliDaemon& Shared() {
-  static CliDaemon* env = new CliDaemon("harden-shared");
-  return *env;
+  static CliDaemon env("harden-shared");
+  return env;
 }
 
 // chain<joints>_<contacts>: a planar chain of 10 cm links with `contacts` contacts spread from
