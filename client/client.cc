@@ -161,6 +161,11 @@ absl::Status Client::WithRetries(const Call& call, std::optional<std::chrono::mi
     return absl::UnavailableError("cannot reach footholdd at " + address_ + ": " +
                                   status.error_message());
   }
+  // Still cancelled by the server on the last try: it was stopping, and nothing was done.
+  if (retried(status)) {
+    return absl::UnavailableError("footholdd at " + address_ +
+                                  " was stopping and cancelled the call before answering");
+  }
   if (status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED) {
     return absl::DeadlineExceededError("footholdd at " + address_ +
                                        " did not answer before the deadline");

@@ -33,7 +33,8 @@ struct ClientOptions {
   // Attempts for a call that fails with UNAVAILABLE (the server restarting, not yet up), and
   // for a call that changes nothing (a plan, a replay, a read) that the server cancelled: gRPC
   // ends a call its stopping server had received but not yet handed to a handler with
-  // CANCELLED (grpc/grpc#41785). This client never cancels its own unary calls.
+  // CANCELLED (grpc/grpc#41785). This client never cancels its own unary calls; when the
+  // last attempt is still cancelled, the call fails with UNAVAILABLE.
   int max_attempts = 4;
   std::chrono::milliseconds initial_backoff{100};
   // Sent with every call (`authorization: Bearer ...`) when not empty: a footholdd started with
