@@ -8,7 +8,7 @@ foothold_library(foothold_pim
           internal/placement.cc internal/pose_check.cc internal/pseudo_inverse.cc
           internal/query.cc internal/reachable.cc internal/roadmap.cc internal/roadmap_check.cc
           internal/sampling.cc internal/settle.cc internal/shard_codec.cc internal/standing.cc
-          internal/steering.cc internal/torque_need.cc
+          internal/grower.cc internal/steering.cc internal/torque_need.cc
   PUBLIC foothold::geometry foothold::robot foothold::kinematics foothold::statics foothold::ik
          Eigen3::Eigen absl::status absl::statusor Threads::Threads
   PRIVATE foothold::text absl::strings absl::str_format)

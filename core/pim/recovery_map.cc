@@ -3,14 +3,15 @@
 #include <utility>
 
 #include "absl/strings/str_format.h"
-#include "text/quote.h"
 #include "core/pim/internal/answer.h"
 #include "core/pim/internal/build_check.h"
 #include "core/pim/internal/build_estimate.h"
 #include "core/pim/internal/builder.h"
+#include "core/pim/internal/grower.h"
 #include "core/pim/internal/model_fingerprint.h"
 #include "core/pim/internal/recovery_map_data.h"
 #include "core/pim/internal/roadmap_check.h"
+#include "text/quote.h"
 
 namespace foothold::pim {
 namespace {
@@ -107,6 +108,32 @@ absl::StatusOr<RecoveryMap> RecoveryMap::MergeShards(const robot::RobotModel& mo
 
 absl::StatusOr<RecoveryAnswer> RecoveryMap::Plan(const RecoveryQuery& query) const {
   return AnswerRecoveryQuery(data_->roadmap, data_->model, data_->surface, query);
+}
+
+absl::StatusOr<RecoveryMap::GrownAnswer> RecoveryMap::PlanGrowing(
+    const RecoveryQuery& query, const RecoveryGrowParams& params) const {
+  GrownAnswer out;
+  absl::StatusOr<RecoveryAnswer> first = Plan(query);
+  if (!first.ok()) return first.status();
+  out.answer = *std::move(first);
+  const RecoveryPlan& plan = out.answer.plan;
+  if (plan.feasible || plan.failure != Failure::kStart || !plan.start_settle.rests) return out;
+  absl::StatusOr<Growth> growth =
+      GrowAround(data_->roadmap, data_->model, data_->surface, plan.start_settle.q,
+                 plan.start_settle.state, GrowParams{params.max_samples, params.links}, query.stop);
+  // A start that does not hold the build's margin under the build limits cannot join the map.
+  if (absl::IsFailedPrecondition(growth.status())) return out;
+  if (!growth.ok()) return growth.status();
+  if (growth->vertices_added == 0) return out;
+  auto grown = std::make_shared<const RecoveryMap>(
+      internal::RecoveryMapData::Wrap(std::move(growth->map), data_->model, data_->surface));
+  absl::StatusOr<RecoveryAnswer> again = grown->Plan(query);
+  if (!again.ok()) return again.status();
+  if (!again->plan.feasible) return out;
+  out.answer = *std::move(again);
+  out.growth = {true, growth->state, growth->vertices_added, growth->edges_added};
+  out.map = std::move(grown);
+  return out;
 }
 
 const RecoveryMapInfo& RecoveryMap::info() const { return data_->roadmap.info(); }

@@ -82,6 +82,20 @@ struct StateSummary {
   int edges = 0;
 };
 
+// How far one growth may reach (thesis 6.1, incremental maps; PlanGrowing).
+struct RecoveryGrowParams {
+  int max_samples = 24;  // lattice samples of the start's contact state solved around it
+  int links = 6;         // map vertices each new vertex is joined to, nearest first
+};
+
+// What growing a map for a start did.
+struct RecoveryGrowth {
+  bool grew = false;       // the map grew and the start then planned
+  ContactState state = 0;  // the contact state it grew in
+  int vertices_added = 0;
+  int edges_added = 0;
+};
+
 // Sharded builds split the contact states over at most this many parts.
 inline constexpr int kMaxShards = 1024;
 
@@ -120,6 +134,21 @@ class RecoveryMap {
   // naming the field (IsQueryFieldError); "no path" is a value (plan.feasible false, with the
   // reason and the joints that block it); DeadlineExceeded or Cancelled once query.stop says stop.
   absl::StatusOr<RecoveryAnswer> Plan(const RecoveryQuery& query) const;
+
+  // Plan(query), and when its start could not be steered onto the map although it rests under
+  // the build limits, this map grown around the start (the start's contact state solved again
+  // near it, seeded from it, and joined with the build's checks: core/pim/internal/grower.h)
+  // and the query planned again on it. The grown map is returned only when that plan is
+  // feasible (so a map grows only where growing answered a query, by at most
+  // max_samples + 1 vertices and their copies per growth); this map is unchanged either way.
+  // Same map and query, same grown bytes.
+  struct GrownAnswer {
+    RecoveryAnswer answer;                   // on the grown map when it grew
+    RecoveryGrowth growth;                   // growth.grew: `map` holds the grown map
+    std::shared_ptr<const RecoveryMap> map;  // set when it grew
+  };
+  absl::StatusOr<GrownAnswer> PlanGrowing(const RecoveryQuery& query,
+                                          const RecoveryGrowParams& params = {}) const;
 
   const RecoveryMapInfo& info() const;
   const robot::RobotModel& model() const;  // the map's copy of the robot it was built for

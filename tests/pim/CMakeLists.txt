@@ -4,6 +4,9 @@ foothold_test(pim_tests
           recovery_query_test.cc recovery_map_test.cc
   LIBS foothold::pim foothold::statics)
 target_compile_definitions(pim_tests PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
+# Maps that grow where a query fails (issue 13).
+foothold_test(pim_grow_test SOURCES grow_test.cc LIBS foothold::pim)
+target_compile_definitions(pim_grow_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")
 # The pre-build size estimate against real maps (two small builds).
 foothold_test(pim_build_estimate_test SOURCES build_estimate_test.cc LIBS foothold::pim)
 target_compile_definitions(pim_build_estimate_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")

@@ -19,11 +19,12 @@ namespace foothold::pim {
 // Fallen poses around prone, settled on the ground by IK and checked to rest under the
 // robot's limits: toe, knee and hip stay down (the legs lie; their spacing is fixed by the
 // links), the torso lies too or is propped on the hand somewhere ahead of the hip, and the
-// joints are perturbed by up to 0.6 rad. Deterministic for a seed.
+// joints are perturbed by up to `amplitude` rad (0.6 by default). Deterministic for a seed.
 inline std::vector<Eigen::VectorXd> PerturbedProneStarts(const robot::RobotModel& model,
                                                          const geometry::Surface& ground,
                                                          const Eigen::VectorXd& prone, int count,
-                                                         unsigned seed, int max_tries = 2000) {
+                                                         unsigned seed, int max_tries = 2000,
+                                                         double amplitude = 0.6) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const PoseChecker poses(model, ground, model.torque_limits());
@@ -43,7 +44,7 @@ inline std::vector<Eigen::VectorXd> PerturbedProneStarts(const robot::RobotModel
       targets.push_back({6, *hip + 0.6 + 0.35 * unit(rng)});
     }
     Eigen::VectorXd q = prone;
-    for (int d = robot::kBaseDofs; d < model.num_dofs(); ++d) q[d] += 0.6 * unit(rng);
+    for (int d = robot::kBaseDofs; d < model.num_dofs(); ++d) q[d] += amplitude * unit(rng);
     const ik::IkResult r = ik::SolveIkOnSurface(model, ground, targets, q);
     if (!r.converged) continue;
     if (!poses.Feasible(r.q, poses.Touching(r.q))) continue;

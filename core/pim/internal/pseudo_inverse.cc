@@ -128,6 +128,19 @@ std::optional<Eigen::VectorXd> PseudoInverse::BalanceInside(const Placement& pla
   return BalanceOver(poses_->model(), points, q, window->first, window->second);
 }
 
+std::optional<Eigen::VectorXd> PseudoInverse::Continue(const Placement& placement,
+                                                       const Eigen::VectorXd& seed) const {
+  const ik::IkResult r =
+      ik::SolveIkOnSurface(poses_->model(), poses_->surface(), placement.Targets(), seed);
+  if (!r.converged) return std::nullopt;
+  if (poses_->Feasible(r.q, placement.state)) return r.q;
+  // The branch continues, but the support moved under it: shift the centre of mass back
+  // inside the support, contacts held, and try again.
+  std::optional<Eigen::VectorXd> balanced = BalanceInside(placement, r.q);
+  if (!balanced || !poses_->Feasible(*balanced, placement.state)) return std::nullopt;
+  return balanced;
+}
+
 bool PseudoInverse::IsDistinct(const Eigen::VectorXd& q,
                                const std::vector<Eigen::VectorXd>& others) const {
   for (const Eigen::VectorXd& o : others) {
@@ -150,18 +163,8 @@ std::vector<std::vector<Eigen::VectorXd>> PseudoInverse::Solve(
       if (n >= i) continue;
       for (const Eigen::VectorXd& seed : q[n]) {
         if (static_cast<int>(q[i].size()) >= params_.per_sample) break;
-        const ik::IkResult r =
-            ik::SolveIkOnSurface(poses_->model(), poses_->surface(), placement.Targets(), seed);
-        if (!r.converged) continue;
-        Eigen::VectorXd next = r.q;
-        if (!poses_->Feasible(next, placement.state)) {
-          // The branch continues, but the support moved under it: shift the centre of mass
-          // back inside the support, contacts held, and try again.
-          std::optional<Eigen::VectorXd> balanced = BalanceInside(placement, next);
-          if (!balanced || !poses_->Feasible(*balanced, placement.state)) continue;
-          next = *std::move(balanced);
-        }
-        if (IsDistinct(next, q[i])) q[i].push_back(std::move(next));
+        std::optional<Eigen::VectorXd> next = Continue(placement, seed);
+        if (next && IsDistinct(*next, q[i])) q[i].push_back(*std::move(next));
       }
     }
     // Line 8, SelectOptimal, for the first configuration when no neighbour gave one, and for

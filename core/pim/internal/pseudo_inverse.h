@@ -43,6 +43,15 @@ class PseudoInverse {
   // Deterministic for a given seed.
   std::vector<std::vector<Eigen::VectorXd>> Solve(const std::vector<Sample>& samples) const;
 
+  // Alg. 1's continuation step: the IK of `placement` from `seed` (a solved neighbour's pose),
+  // its centre of mass moved back over the support if the support moved under it; nullopt
+  // when that is not feasible.
+  std::optional<Eigen::VectorXd> Continue(const Placement& placement,
+                                          const Eigen::VectorXd& seed) const;
+
+  // Whether q is more than `distinct` (m of travel) from each of `others`.
+  bool IsDistinct(const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& others) const;
+
   // SelectOptimal(w): the feasible candidates by increasing torque ratio, mutually distinct
   // and distinct from `kept`, at most `count` of them.
   std::vector<Eigen::VectorXd> SelectOptimal(const Placement& placement, std::uint64_t stream,
@@ -53,7 +62,6 @@ class PseudoInverse {
   // q with its centre of mass moved inside the horizontal extent of the placement's contacts.
   std::optional<Eigen::VectorXd> BalanceInside(const Placement& placement,
                                                const Eigen::VectorXd& q) const;
-  bool IsDistinct(const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& others) const;
   std::vector<Eigen::VectorXd> Seeds(const Placement& placement, std::uint64_t stream) const;
 
   const PoseChecker* poses_;

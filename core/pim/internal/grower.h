@@ -1,0 +1,59 @@
+// Growing a recovery map where a query failed (thesis 6.1, first paragraph: "incremental"
+// maps). A start that no vertex of its contact state can be steered to lies where the build's
+// samples did not reach: the lattice samples of that state nearest to it are solved again by
+// Alg. 1's continuation, seeded from the start itself (the build seeded them from their
+// neighbours, which may lie on another branch or none), and joined to the map with the build's
+// own checks:
+//
+//  1. The start (in the map's frame) becomes a vertex of its state, like a pose the build
+//     must hold (builder.h, extra poses).
+//  2. The `max_samples` samples of that state nearest to it, in order of distance, are solved
+//     from the start or from a neighbour solved before them; a pose distinct from the vertices
+//     already at its sample becomes a vertex.
+//  3. Each new vertex is joined to the vertices of its state at the same contacts (a posture
+//     change) or with one contact moved at most a lattice step (a slide), the `links` nearest
+//     in configuration, every motion Reachable (Alg. 2) both ways under the build limits with
+//     the map's margin; and, where it stays feasible with a contact unloaded, copied into the
+//     smaller state (a break/make pair) and joined there the same way (builder.h, step 3).
+//
+// The grown map is a new Roadmap: the old vertices and edges, unchanged and in order, then
+// the new ones. Deterministic: the same map and start give the same bytes.
+#ifndef FOOTHOLD_CORE_PIM_INTERNAL_GROWER_H_
+#define FOOTHOLD_CORE_PIM_INTERNAL_GROWER_H_
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "core/common/termination.h"
+#include "core/geometry/surface.h"
+#include "core/pim/contact_state.h"
+#include "core/pim/internal/roadmap.h"
+#include "core/robot/model.h"
+
+namespace foothold::pim {
+
+struct GrowParams {
+  int max_samples = 24;  // lattice samples solved around the start
+  int links = 6;         // partners each new vertex is joined to, nearest first
+};
+
+struct Growth {
+  Roadmap map;
+  ContactState state = 0;  // where it grew
+  int vertices_added = 0;
+  int edges_added = 0;
+};
+
+// Grows `map` (built for `model` on `surface`) around `start`, a pose resting in `state`
+// (settled: settle.h). Preconditions: `start` is feasible in `state` under the map's build
+// limits and margin (FailedPrecondition otherwise, with the reason). `stop` is polled between
+// samples and motions: its status once it says stop. A growth that adds nothing is not an
+// error (vertices_added == 0: the start could not be joined to anything).
+absl::StatusOr<Growth> GrowAround(const Roadmap& map, const robot::RobotModel& model,
+                                  const geometry::Surface& surface, const Eigen::VectorXd& start,
+                                  ContactState state, const GrowParams& params,
+                                  const Termination& stop);
+
+}  // namespace foothold::pim
+
+#endif  // FOOTHOLD_CORE_PIM_INTERNAL_GROWER_H_

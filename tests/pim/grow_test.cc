@@ -1,0 +1,137 @@
+// Growing a recovery map around a start (internal/grower.h, RecoveryMap::PlanGrowing): what
+// it keeps, what it adds, its checks at the boundary, its determinism. Growth where a start
+// really fails is tested on the curved ground's map (recovery_test.cc), whose build the
+// knife-edge test already pays for.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "core/pim/internal/grower.h"
+#include "core/pim/internal/named_poses.h"
+#include "core/pim/internal/query.h"
+#include "core/pim/internal/recovery_map_data.h"
+#include "tests/pim/test_data.h"
+#include "tools/recovery/perturbed_starts.h"
+
+namespace foothold::pim {
+namespace {
+
+const World& Flat() { return SharedWorld("flat", 0.3, SelectParams{}.per_sample); }
+
+// A resting fallen pose off the map's postures (perturbed_starts.h).
+Eigen::VectorXd OffLatticeStart(const World& w) {
+  const Eigen::VectorXd prone = *NamedPose(w.model, w.ground, "prone");
+  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(w.model, w.ground, prone, 3, 11);
+  EXPECT_EQ(starts.size(), 3u);
+  return starts.back();
+}
+
+absl::StatusOr<Growth> GrowOn(const World& w, const Eigen::VectorXd& start,
+                              const Termination& stop = {}) {
+  const PoseChecker poses(w.model, w.ground, w.map.info().build_limits,
+                          w.map.info().stability_margin);
+  return GrowAround(w.map, w.model, w.ground, start, poses.Touching(start), {}, stop);
+}
+
+TEST(Grow, KeepsTheMapAndAddsVerticesAroundTheStart) {
+  const World& w = Flat();
+  const Eigen::VectorXd start = OffLatticeStart(w);
+  absl::StatusOr<Growth> g = GrowOn(w, start);
+  ASSERT_TRUE(g.ok()) << g.status();
+  ASSERT_GT(g->vertices_added, 0);
+  std::cout << "grew " << g->vertices_added << " vertices and " << g->edges_added << " edges onto "
+            << w.map.vertices().size() << " and " << w.map.edges().size() << "\n";
+  const Roadmap& grown = g->map;
+  const int n = static_cast<int>(w.map.vertices().size());
+  ASSERT_EQ(grown.vertices().size(), w.map.vertices().size() + g->vertices_added);
+  ASSERT_EQ(grown.edges().size(), w.map.edges().size() + g->edges_added);
+  for (int v = 0; v < n; ++v) {
+    EXPECT_EQ(grown.vertices()[v].state, w.map.vertices()[v].state);
+    EXPECT_EQ(grown.vertices()[v].q, w.map.vertices()[v].q);
+  }
+  // Every old edge is still there, unchanged; every new one touches a new vertex.
+  std::vector<const Edge*> old_edges;
+  for (const Edge& e : grown.edges()) {
+    if (e.from < n && e.to < n) {
+      old_edges.push_back(&e);
+    } else {
+      EXPECT_TRUE(e.from >= n || e.to >= n);
+    }
+  }
+  ASSERT_EQ(old_edges.size(), w.map.edges().size());
+  for (std::size_t i = 0; i < old_edges.size(); ++i) {
+    EXPECT_EQ(old_edges[i]->from, w.map.edges()[i].from);
+    EXPECT_EQ(old_edges[i]->to, w.map.edges()[i].to);
+    EXPECT_EQ(old_edges[i]->kind, w.map.edges()[i].kind);
+  }
+  // Every new vertex rests in its state under the build limits with the map's margin.
+  const PoseChecker poses(w.model, w.ground, w.map.info().build_limits,
+                          w.map.info().stability_margin);
+  for (int v = n; v < static_cast<int>(grown.vertices().size()); ++v) {
+    EXPECT_TRUE(poses.Feasible(grown.vertices()[v].q, grown.vertices()[v].state)) << v;
+  }
+  // The grown bytes read back as the same map.
+  absl::StatusOr<Roadmap> back = Roadmap::Deserialize(grown.Serialize());
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->Serialize(), grown.Serialize());
+}
+
+TEST(Grow, TheSameMapAndStartGiveTheSameBytes) {
+  const World& w = Flat();
+  const Eigen::VectorXd start = OffLatticeStart(w);
+  absl::StatusOr<Growth> a = GrowOn(w, start);
+  absl::StatusOr<Growth> b = GrowOn(w, start);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->map.Serialize(), b->map.Serialize());
+}
+
+TEST(Grow, ThePlanFromTheStartStillPassesOnTheGrownMap) {
+  const World& w = Flat();
+  const Eigen::VectorXd start = OffLatticeStart(w);
+  absl::StatusOr<Growth> g = GrowOn(w, start);
+  ASSERT_TRUE(g.ok()) << g.status();
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, 100.0);
+  absl::StatusOr<RecoveryPlan> plan = RecoveryPlanner(g->map, w.model, w.ground)
+                                          .Plan(start, std::nullopt, *StandingFor(w.model), q);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_TRUE(plan->feasible) << plan->reason;
+}
+
+TEST(Grow, ChecksItsStartAndHonoursItsTermination) {
+  const World& w = Flat();
+  const Eigen::VectorXd start = OffLatticeStart(w);
+  Eigen::VectorXd nan = start;
+  nan[3] = std::nan("");
+  EXPECT_EQ(GrowOn(w, nan).status().code(), absl::StatusCode::kInvalidArgument);
+  Eigen::VectorXd floating = start;
+  floating[1] += 0.2;  // in the air: it rests on nothing
+  EXPECT_EQ(GrowAround(w.map, w.model, w.ground, floating, 1, {}, {}).status().code(),
+            absl::StatusCode::kFailedPrecondition);
+  const CancelFlag flag;
+  flag.Cancel();
+  EXPECT_EQ(GrowOn(w, start, Termination().WithFlag(flag)).status().code(),
+            absl::StatusCode::kCancelled);
+}
+
+// The facade plans first and grows only for a start that cannot be steered onto the map: a
+// start that plans leaves the map as it is.
+TEST(Grow, PlanGrowingLeavesAMapThatAnswersAlone) {
+  const World& w = Flat();
+  const RecoveryMap map = internal::RecoveryMapData::Wrap(w.map, w.model, w.ground);
+  RecoveryQuery query;
+  query.start = OffLatticeStart(w);
+  absl::StatusOr<RecoveryMap::GrownAnswer> a = map.PlanGrowing(query);
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_TRUE(a->answer.plan.feasible) << a->answer.plan.reason;
+  EXPECT_FALSE(a->growth.grew);
+  EXPECT_EQ(a->map, nullptr);
+  query.start = std::string("supine");  // no way up on flat: "no path", not a growth case
+  absl::StatusOr<RecoveryMap::GrownAnswer> b = map.PlanGrowing(query);
+  ASSERT_TRUE(b.ok()) << b.status();
+  EXPECT_FALSE(b->answer.plan.feasible);
+  EXPECT_FALSE(b->growth.grew);
+}
+
+}  // namespace
+}  // namespace foothold::pim
