@@ -456,9 +456,10 @@ double TightestBeforeStanding(const RecoveryPlan& plan) {
 // on toe+hand and toe+elbow+hand), poses a robot cannot hold. This test keeps the curved
 // ground's machinery honest on the margin-0 map (anchors over the profile, sliding starts) and
 // asserts that knife edge; the margin map's "no" costs 16 minutes and is not rebuilt in CI.
-// Off the lattice, a start must slide onto it; of perturbed prone starts 29 of 40 planned
-// before margins existed; the rest lie on toe+knee+hip+hand and no slide reaches a vertex of
-// that state or of one with a contact fewer.
+// Off the lattice, a start must slide onto it: 40 of 40 perturbed prone starts plan, each plan
+// passing the independent checker. (28 of 40 while steering slid the free contacts only in
+// chain order: the 12 others lie on toe+knee+hip+hand, and with the hand held where it was the
+// legs' IK does not converge; the hand slides first, then the legs.)
 TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
   const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample, /*margin=*/0.0);
   EXPECT_FALSE(world.map.info().translation_invariant);
@@ -497,7 +498,7 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
               0.0);
   }
   std::cout << "curved ground, margin 0, perturbed prone starts: " << planned << " of 40 planned\n";
-  EXPECT_GE(planned, 28);
+  EXPECT_GE(planned, 38);
 }
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same

@@ -54,12 +54,20 @@ std::vector<int> Steering::NearestFirst(const Eigen::VectorXd& q, ContactState s
 
 std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
                                             bool forward) const {
-  if (std::optional<Connection> c = SteerTo(q, state, v, forward, false)) return c;
-  return SteerTo(q, state, v, forward, true);
+  // The free contacts slide in chain order, then in the reverse order: on curved ground a
+  // pose propped on its hand may slide the hand first and then the legs, not the other way
+  // round (the legs' IK, the hand held where it was, does not converge: docs/recovery.md).
+  for (bool posture_first : {false, true}) {
+    for (bool reversed : {false, true}) {
+      if (std::optional<Connection> c = SteerTo(q, state, v, forward, posture_first, reversed))
+        return c;
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
-                                            bool forward, bool posture_first) const {
+                                            bool forward, bool posture_first, bool reversed) const {
   const PoseChecker& poses = mask_->poses();
   const Vertex& target = mask_->map().vertices()[v];
   const Placement goal = PlacementAt(state, ArcLengths(poses, target.q, state), *geometry_);
@@ -94,8 +102,14 @@ std::optional<Connection> Steering::SteerTo(const Eigen::VectorXd& q, ContactSta
     current = ik.q;
   }
   // Slide the free contacts onto the vertex's placement one at a time.
+  std::vector<std::size_t> order;
   for (std::size_t i = 0; i < here.contacts.size(); ++i) {
-    if (here.parent[i] >= 0 || std::abs(here.s[i] - goal.s[i]) <= kSamePlace) continue;
+    if (here.parent[i] < 0 && std::abs(here.s[i] - goal.s[i]) > kSamePlace) order.push_back(i);
+  }
+  // A reversed order that is the same order is not tried twice.
+  if (reversed && order.size() < 2) return std::nullopt;
+  if (reversed) std::reverse(order.begin(), order.end());
+  for (const std::size_t i : order) {
     Placement next = here;
     next.s[i] = goal.s[i];
     for (std::size_t j = i + 1; j < next.contacts.size(); ++j) {

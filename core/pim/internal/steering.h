@@ -47,11 +47,12 @@ class Steering {
 
  private:
   std::vector<int> NearestFirst(const Eigen::VectorXd& q, ContactState state) const;
-  // Slides first, then the posture change; failing that, the posture change first.
+  // Slides first, then the posture change; failing that, the posture change first. The free
+  // contacts slide in chain order, or failing that in the reverse order.
   std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
                                     bool forward) const;
   std::optional<Connection> SteerTo(const Eigen::VectorXd& q, ContactState state, int v,
-                                    bool forward, bool posture_first) const;
+                                    bool forward, bool posture_first, bool reversed) const;
 
   MaskedMap* mask_;
   const MotionChecker* motions_;
