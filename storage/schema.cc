@@ -51,6 +51,30 @@ CREATE TABLE robots (
   created_ms    INTEGER NOT NULL
 );
 )sql"},
+      {"map versions (recovery maps grown by queries)",
+       R"sql(
+-- The version the map's blob holds now; a growth publishes the next one (store_versions.cc).
+ALTER TABLE maps ADD COLUMN version INTEGER NOT NULL DEFAULT 1;
+-- A ready map's history, a row per published version. Only the newest version's blob is kept
+-- (map_blobs); its size and SHA-256 are recorded for every version.
+CREATE TABLE map_versions (
+  map_id         INTEGER NOT NULL REFERENCES maps(id) ON DELETE CASCADE,
+  version        INTEGER NOT NULL,
+  origin         TEXT NOT NULL CHECK (origin IN ('built', 'imported', 'grown')),
+  note           TEXT NOT NULL DEFAULT '',
+  blob_bytes     INTEGER NOT NULL,
+  blob_sha256    TEXT NOT NULL,   -- '' for versions published before this migration
+  stats_json     TEXT NOT NULL DEFAULT '{}',
+  vertices_added INTEGER NOT NULL DEFAULT 0,
+  edges_added    INTEGER NOT NULL DEFAULT 0,
+  created_ms     INTEGER NOT NULL,
+  PRIMARY KEY (map_id, version)
+);
+INSERT INTO map_versions (map_id, version, origin, blob_bytes, blob_sha256, stats_json,
+                          created_ms)
+  SELECT id, 1, 'built', blob_bytes, '', stats_json, finished_ms FROM maps
+  WHERE state = 'ready';
+)sql"},
   };
   return *migrations;
 }

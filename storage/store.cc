@@ -7,6 +7,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "storage/clock.h"
+#include "storage/map_rows.h"
 #include "storage/sha256.h"
 #include "text/quote.h"
 
@@ -23,7 +24,8 @@ absl::StatusOr<MapState> ParseState(std::string_view text) {
 
 constexpr std::string_view kMapColumns =
     "m.id, m.name, s.name, s.content_hash, m.kind, m.params_json, m.build_key, m.state, "
-    "m.error, m.stats_json, m.build_seconds, m.blob_bytes, m.created_ms, m.finished_ms "
+    "m.error, m.stats_json, m.build_seconds, m.blob_bytes, m.created_ms, m.finished_ms, "
+    "m.version "
     "FROM maps m JOIN surfaces s ON s.id = m.surface_id ";
 
 absl::StatusOr<MapRow> ReadMapRow(const Stmt& st) {
@@ -45,6 +47,7 @@ absl::StatusOr<MapRow> ReadMapRow(const Stmt& st) {
   row.blob_bytes = st.ColumnInt(11);
   row.created_ms = st.ColumnInt(12);
   row.finished_ms = st.ColumnInt(13);
+  row.version = st.ColumnInt(14);
   return row;
 }
 
@@ -468,17 +471,7 @@ absl::Status Store::PublishMap(int64_t map_id, std::string_view blob, std::strin
     return absl::FailedPreconditionError(
         absl::StrCat("map id ", map_id, " is no longer building; not published"));
   }
-  absl::StatusOr<Stmt> insert =
-      db_.Prepare("INSERT INTO map_blobs (map_id, seq, data) VALUES (?1, ?2, ?3)");
-  if (!insert.ok()) return insert.status();
-  const std::size_t chunk = std::max<std::size_t>(1, options_.blob_chunk_bytes);
-  int64_t seq = 0;
-  for (std::size_t off = 0; off < blob.size() || (blob.empty() && seq == 0); off += chunk) {
-    insert->Reset();
-    insert->Bind(1, map_id).Bind(2, seq++).BindBlob(3, blob.substr(off, chunk));
-    FH_RETURN_IF_ERROR(insert->Run());
-    if (blob.empty()) break;
-  }
+  FH_RETURN_IF_ERROR(internal::InsertBlobChunks(db_, map_id, blob, options_.blob_chunk_bytes));
   absl::StatusOr<Stmt> flip = db_.Prepare(
       "UPDATE maps SET state = 'ready', stats_json = ?2, build_seconds = ?3, blob_bytes = ?4, "
       "finished_ms = ?5, error = '' WHERE id = ?1 AND state = 'building'");
@@ -494,6 +487,9 @@ absl::Status Store::PublishMap(int64_t map_id, std::string_view blob, std::strin
     return absl::FailedPreconditionError(
         absl::StrCat("map id ", map_id, " is no longer building; not published"));
   }
+  FH_RETURN_IF_ERROR(internal::InsertVersionRow(
+      db_, map_id, blob,
+      {.version = 1, .origin = "built", .stats_json = stats_json, .created_ms = NowMs()}));
   return txn->Commit();
 }
 
@@ -554,9 +550,10 @@ absl::StatusOr<std::vector<MapRow>> Store::ListMaps() {
   return out;
 }
 
-absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id) {
+absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id, int64_t* version) {
   std::lock_guard<std::mutex> lock(mu_);
-  absl::StatusOr<Stmt> state = db_.Prepare("SELECT state, blob_bytes FROM maps WHERE id = ?1");
+  absl::StatusOr<Stmt> state =
+      db_.Prepare("SELECT state, blob_bytes, version FROM maps WHERE id = ?1");
   if (!state.ok()) return state.status();
   state->Bind(1, map_id);
   absl::StatusOr<bool> row = state->Step();
@@ -567,6 +564,7 @@ absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id) {
         absl::StrCat("map id ", map_id, " is ", state->ColumnText(0), ", not ready"));
   }
   const int64_t expected = state->ColumnInt(1);
+  if (version != nullptr) *version = state->ColumnInt(2);
   absl::StatusOr<Stmt> chunks =
       db_.Prepare("SELECT data FROM map_blobs WHERE map_id = ?1 ORDER BY seq");
   if (!chunks.ok()) return chunks.status();

@@ -3,7 +3,9 @@
 // Maps are published atomically: BeginBuild inserts a row in state 'building' (no blob);
 // PublishMap writes the blob and flips the row to 'ready' in one transaction. A crash before
 // that commit leaves only a 'building' row, which the next Open marks failed, so a partial
-// map is never visible. Thread-safe: one connection behind a mutex (footholdd is the only
+// map is never visible. A ready map may then gain versions (a recovery map grown by queries):
+// PublishVersion swaps its blob for the next version's in one transaction, so a crash leaves
+// the version before it, whole. Thread-safe: one connection behind a mutex (footholdd is the only
 // writer; WAL lets the sqlite3 shell read alongside).
 #ifndef FOOTHOLD_STORAGE_STORE_H_
 #define FOOTHOLD_STORAGE_STORE_H_
@@ -66,6 +68,30 @@ struct MapRow {
   int64_t blob_bytes = 0;
   int64_t created_ms = 0;
   int64_t finished_ms = 0;
+  int64_t version = 1;  // the version its blob holds (1 until a growth: PublishVersion)
+};
+
+// One published version of a map (map_versions): only the newest one's blob is kept.
+struct MapVersionRow {
+  int64_t version = 1;
+  std::string origin;  // "built", "imported" or "grown"
+  std::string note;    // for people: what changed
+  int64_t blob_bytes = 0;
+  std::string blob_sha256;  // "" for versions published before versions were recorded
+  std::string stats_json = "{}";
+  int64_t vertices_added = 0;
+  int64_t edges_added = 0;
+  int64_t created_ms = 0;
+};
+
+// The next version of a ready map, grown from its newest.
+struct GrownVersion {
+  int64_t grown_from = 0;  // the version it was grown from
+  std::string_view blob;
+  std::string_view stats_json = "{}";
+  std::string_view note;
+  int64_t vertices_added = 0;
+  int64_t edges_added = 0;
 };
 
 struct PutSurfaceResult {
@@ -144,8 +170,17 @@ class Store {
   absl::StatusOr<MapRow> GetMap(std::string_view name);
   absl::StatusOr<MapRow> GetMapById(int64_t map_id);
   absl::StatusOr<std::vector<MapRow>> ListMaps();
-  // The published blob of a ready map.
-  absl::StatusOr<std::string> ReadMapBlob(int64_t map_id);
+  // The published blob of a ready map, and (when `version` is set) the version it holds, read
+  // together.
+  absl::StatusOr<std::string> ReadMapBlob(int64_t map_id, int64_t* version = nullptr);
+
+  // Publishes the next version of a ready map (store_versions.cc): its blob and statistics
+  // replaced and the version recorded in one transaction; the updated row. FailedPrecondition
+  // when the map is not ready or no longer at `grown.grown_from` (deleted, rebuilt or grown
+  // meanwhile): nothing is written.
+  absl::StatusOr<MapRow> PublishVersion(int64_t map_id, const GrownVersion& grown);
+  // The versions of a map, oldest first (empty for a map that was never ready).
+  absl::StatusOr<std::vector<MapVersionRow>> ListMapVersions(int64_t map_id);
   absl::Status DeleteMap(std::string_view name);
 
   // Publishes an artifact's map as ready under `name` in one transaction (store_import.cc):

@@ -3,6 +3,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "storage/clock.h"
+#include "storage/map_rows.h"
 #include "storage/store.h"
 
 namespace foothold::storage {
@@ -38,22 +39,6 @@ absl::StatusOr<int64_t> EnsureInput(Db& db, const Input& input, const Insert& in
   absl::Status inserted = insert();
   if (!inserted.ok()) return inserted;
   return db.LastInsertId();
-}
-
-absl::Status InsertBlob(Db& db, int64_t map_id, std::string_view blob, std::size_t chunk) {
-  absl::StatusOr<Stmt> insert =
-      db.Prepare("INSERT INTO map_blobs (map_id, seq, data) VALUES (?1, ?2, ?3)");
-  if (!insert.ok()) return insert.status();
-  chunk = std::max<std::size_t>(1, chunk);
-  int64_t seq = 0;
-  std::size_t off = 0;
-  do {
-    insert->Reset();
-    insert->Bind(1, map_id).Bind(2, seq++).BindBlob(3, blob.substr(off, chunk));
-    if (absl::Status st = insert->Run(); !st.ok()) return st;
-    off += chunk;
-  } while (off < blob.size());
-  return absl::OkStatus();
 }
 
 }  // namespace
@@ -131,7 +116,16 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
       .Bind(9, now);
   if (absl::Status st = insert->Run(); !st.ok()) return st;
   const int64_t id = db_.LastInsertId();
-  if (absl::Status st = InsertBlob(db_, id, a.blob, options_.blob_chunk_bytes); !st.ok()) return st;
+  if (absl::Status st = internal::InsertBlobChunks(db_, id, a.blob, options_.blob_chunk_bytes);
+      !st.ok()) {
+    return st;
+  }
+  if (absl::Status st = internal::InsertVersionRow(
+          db_, id, a.blob,
+          {.version = 1, .origin = "imported", .stats_json = a.stats_json, .created_ms = now});
+      !st.ok()) {
+    return st;
+  }
   absl::StatusOr<MapRow> created = QueryOneMap("WHERE m.id = ?1", id, "");
   if (!created.ok()) return created.status();
   if (absl::Status st = txn->Commit(); !st.ok()) return st;

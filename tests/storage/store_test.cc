@@ -2,10 +2,14 @@
 // hashes, the idempotent build key, and atomic publish.
 #include "storage/store.h"
 
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -229,7 +233,7 @@ TEST_F(StoreTest, MigrationTwoAddsRobotsToAnOldFile) {
   }
   EXPECT_EQ(Peek("PRAGMA user_version"), "1");
   auto store = OpenOrDie();
-  EXPECT_EQ(store->schema_version(), 2);
+  EXPECT_EQ(store->schema_version(), static_cast<int>(DefaultMigrations().size()));
   EXPECT_TRUE(store->GetSurface("room").ok());
   EXPECT_TRUE(store->PutRobot("bot", "<robot/>", "{}").ok());
 }
@@ -255,6 +259,140 @@ TEST_F(StoreTest, PublishIsAtomicAndChunked) {
   // Publishing twice is refused and leaves the first blob.
   EXPECT_EQ(store->PublishMap(id, "other", "{}", 1).code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(*store->ReadMapBlob(id), blob);
+}
+
+// A database made before versions existed: its ready maps become version 1 with their history
+// line (no digest: it was not recorded then), and they grow from there.
+TEST_F(StoreTest, MigrationThreeGivesReadyMapsTheirFirstVersion) {
+  {
+    StoreOptions v2;
+    v2.migrations = {DefaultMigrations()[0], DefaultMigrations()[1]};
+    ASSERT_NE(OpenOrDie(v2), nullptr);
+  }
+  // A ready map as that schema held it (this build's queries name the new column).
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+  const std::string sql =
+      "INSERT INTO surfaces (name, content_hash, json, created_ms) VALUES ('room', 'h', '{}', 1);"
+      "INSERT INTO maps (name, surface_id, kind, params_json, build_key, state, stats_json, "
+      "blob_bytes, created_ms, finished_ms) VALUES ('old', 1, 'kstep', '" +
+      SpecToJson(MapSpec(Spec())) +
+      "', 'key', 'ready', '{}', 8, 1, 2);"
+      "INSERT INTO map_blobs (map_id, seq, data) VALUES (1, 0, CAST('old-blob' AS BLOB));";
+  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+      << sqlite3_errmsg(db);
+  sqlite3_close(db);
+  EXPECT_EQ(Peek("PRAGMA user_version"), "2");
+  auto store = OpenOrDie();
+  absl::StatusOr<MapRow> row = store->GetMap("old");
+  ASSERT_TRUE(row.ok()) << row.status();
+  EXPECT_EQ(row->version, 1);
+  absl::StatusOr<std::vector<MapVersionRow>> versions = store->ListMapVersions(row->id);
+  ASSERT_TRUE(versions.ok()) << versions.status();
+  ASSERT_EQ(versions->size(), 1u);
+  EXPECT_EQ((*versions)[0].origin, "built");
+  EXPECT_EQ((*versions)[0].blob_bytes, 8);
+  EXPECT_EQ((*versions)[0].blob_sha256, "");
+  EXPECT_EQ(*store->ReadMapBlob(row->id), "old-blob");
+  absl::StatusOr<MapRow> grown = store->PublishVersion(row->id, {.grown_from = 1, .blob = "v2"});
+  ASSERT_TRUE(grown.ok()) << grown.status();
+  EXPECT_EQ(grown->version, 2);
+}
+
+TEST_F(StoreTest, VersionsReplaceTheBlobAtomicallyAndKeepTheirHistory) {
+  StoreOptions options;
+  options.blob_chunk_bytes = 5;
+  auto store = OpenOrDie(options);
+  ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+  const int64_t id = store->BeginBuild("m", "room", Spec())->map.id;
+  // Not ready yet: nothing to grow.
+  EXPECT_EQ(store->PublishVersion(id, {.grown_from = 1, .blob = "x"}).status().code(),
+            absl::StatusCode::kFailedPrecondition);
+  ASSERT_TRUE(store->PublishMap(id, "first-blob", "{\"n\":1}", 1).ok());
+  int64_t version = 0;
+  EXPECT_EQ(*store->ReadMapBlob(id, &version), "first-blob");
+  EXPECT_EQ(version, 1);
+  const std::string second = "the-second-version-blob";
+  absl::StatusOr<MapRow> row = store->PublishVersion(id, {.grown_from = 1,
+                                                          .blob = second,
+                                                          .stats_json = "{\"n\":2}",
+                                                          .note = "grown in hip",
+                                                          .vertices_added = 9,
+                                                          .edges_added = 40});
+  ASSERT_TRUE(row.ok()) << row.status();
+  EXPECT_EQ(row->version, 2);
+  EXPECT_EQ(row->blob_bytes, static_cast<int64_t>(second.size()));
+  EXPECT_EQ(row->stats_json, "{\"n\":2}");
+  EXPECT_EQ(*store->ReadMapBlob(id, &version), second);
+  EXPECT_EQ(version, 2);
+  // Only the newest blob is kept.
+  EXPECT_EQ(Peek("SELECT count(*) FROM map_blobs"), std::to_string((second.size() + 4) / 5));
+  // A growth from a version that is no longer the newest writes nothing.
+  EXPECT_EQ(store->PublishVersion(id, {.grown_from = 1, .blob = "stale"}).status().code(),
+            absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(*store->ReadMapBlob(id), second);
+  absl::StatusOr<std::vector<MapVersionRow>> versions = store->ListMapVersions(id);
+  ASSERT_TRUE(versions.ok()) << versions.status();
+  ASSERT_EQ(versions->size(), 2u);
+  EXPECT_EQ((*versions)[0].version, 1);
+  EXPECT_EQ((*versions)[0].origin, "built");
+  EXPECT_EQ((*versions)[0].blob_sha256, Sha256Hex("first-blob"));
+  EXPECT_EQ((*versions)[1].version, 2);
+  EXPECT_EQ((*versions)[1].origin, "grown");
+  EXPECT_EQ((*versions)[1].note, "grown in hip");
+  EXPECT_EQ((*versions)[1].blob_sha256, Sha256Hex(second));
+  EXPECT_EQ((*versions)[1].vertices_added, 9);
+  EXPECT_EQ((*versions)[1].edges_added, 40);
+  // Deleting the map takes its history with it.
+  ASSERT_TRUE(store->DeleteMap("m").ok());
+  EXPECT_EQ(Peek("SELECT count(*) FROM map_versions"), "0");
+  EXPECT_EQ(Peek("SELECT count(*) FROM map_blobs"), "0");
+}
+
+// A writer killed with SIGKILL at random moments while it publishes versions of a large map:
+// each reopened file holds one whole version, its blob the one its history line describes.
+TEST_F(StoreTest, KillDuringPublishVersionLeavesAWholeVersion) {
+  {
+    auto store = OpenOrDie();
+    ASSERT_TRUE(store->PutSurface("room", "{}").ok());
+    const int64_t id = store->BeginBuild("m", "room", Spec())->map.id;
+    ASSERT_TRUE(store->PublishMap(id, std::string(3 << 20, '1'), "{}", 1).ok());
+  }
+  for (int round = 0; round < 6; ++round) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      absl::StatusOr<std::unique_ptr<Store>> store = Store::Open(path_);
+      if (!store.ok()) ::_exit(3);
+      absl::StatusOr<MapRow> row = (*store)->GetMap("m");
+      if (!row.ok()) ::_exit(4);
+      for (int64_t v = row->version;; ++v) {
+        // 3 MB per version, a different byte each: a torn write would show.
+        const std::string blob(3 << 20, static_cast<char>('a' + v % 26));
+        if (!(*store)->PublishVersion(row->id, {.grown_from = v, .blob = blob}).ok()) ::_exit(5);
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(40 + 37 * round));
+    ASSERT_EQ(::kill(child, SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the writer stopped by itself: " << status;
+
+    auto store = OpenOrDie();
+    ASSERT_NE(store, nullptr);
+    EXPECT_EQ(*store->IntegrityCheck(), "ok");
+    absl::StatusOr<MapRow> row = store->GetMap("m");
+    ASSERT_TRUE(row.ok()) << row.status();
+    int64_t version = 0;
+    absl::StatusOr<std::string> blob = store->ReadMapBlob(row->id, &version);
+    ASSERT_TRUE(blob.ok()) << blob.status();
+    EXPECT_EQ(version, row->version);
+    absl::StatusOr<std::vector<MapVersionRow>> versions = store->ListMapVersions(row->id);
+    ASSERT_TRUE(versions.ok()) << versions.status();
+    ASSERT_EQ(static_cast<int64_t>(versions->size()), row->version);
+    EXPECT_EQ(versions->back().blob_sha256, Sha256Hex(*blob)) << "round " << round;
+    std::cout << "round " << round << ": killed at version " << row->version << "\n";
+  }
 }
 
 TEST_F(StoreTest, CancelledBuildCannotPublishAndNameIsReusable) {
