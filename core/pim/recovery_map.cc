@@ -31,6 +31,12 @@ RecoveryBuildParams BuilderParams(const RecoveryMapParams& params) {
   return out;
 }
 
+std::vector<std::string> ContactNames(const robot::RobotModel& model) {
+  std::vector<std::string> names;
+  for (const robot::ContactPoint& c : model.contacts()) names.push_back(c.name);
+  return names;
+}
+
 absl::StatusOr<RecoveryMap> Wrapped(absl::StatusOr<Roadmap> roadmap, const robot::RobotModel& model,
                                     const geometry::Surface& surface) {
   if (!roadmap.ok()) return roadmap.status();
@@ -110,6 +116,11 @@ absl::StatusOr<RecoveryAnswer> RecoveryMap::Plan(const RecoveryQuery& query) con
   return AnswerRecoveryQuery(data_->roadmap, data_->model, data_->surface, query);
 }
 
+// Growth joins a resting start to the map; it cannot help a goal or a missing way up.
+bool GrowthCouldHelp(const RecoveryPlan& plan) {
+  return !plan.feasible && plan.failure == Failure::kStart && plan.start_settle.rests;
+}
+
 absl::StatusOr<RecoveryMap::GrownAnswer> RecoveryMap::PlanGrowing(
     const RecoveryQuery& query, const RecoveryGrowParams& params) const {
   GrownAnswer out;
@@ -117,22 +128,39 @@ absl::StatusOr<RecoveryMap::GrownAnswer> RecoveryMap::PlanGrowing(
   if (!first.ok()) return first.status();
   out.answer = *std::move(first);
   const RecoveryPlan& plan = out.answer.plan;
-  if (plan.feasible || plan.failure != Failure::kStart || !plan.start_settle.rests) return out;
-  absl::StatusOr<Growth> growth =
+  if (!GrowthCouldHelp(plan)) return out;
+  RecoveryGrowth& growth = out.growth;
+  growth.tried = true;
+  growth.state = plan.start_settle.state;
+  const std::string state = StateName(growth.state, ContactNames(data_->model));
+  absl::StatusOr<Growth> grown =
       GrowAround(data_->roadmap, data_->model, data_->surface, plan.start_settle.q,
                  plan.start_settle.state, GrowParams{params.max_samples, params.links}, query.stop);
   // A start that does not hold the build's margin under the build limits cannot join the map.
-  if (absl::IsFailedPrecondition(growth.status())) return out;
-  if (!growth.ok()) return growth.status();
-  if (growth->vertices_added == 0) return out;
-  auto grown = std::make_shared<const RecoveryMap>(
-      internal::RecoveryMapData::Wrap(std::move(growth->map), data_->model, data_->surface));
-  absl::StatusOr<RecoveryAnswer> again = grown->Plan(query);
+  if (absl::IsFailedPrecondition(grown.status())) {
+    growth.reason = "the start cannot join the map: " + std::string(grown.status().message());
+    return out;
+  }
+  if (!grown.ok()) return grown.status();
+  growth.vertices_added = grown->vertices_added;
+  growth.edges_added = grown->edges_added;
+  if (grown->vertices_added == 0) {
+    growth.reason = "no pose of " + state + " around the start could be joined to the map";
+    return out;
+  }
+  auto map = std::make_shared<const RecoveryMap>(
+      internal::RecoveryMapData::Wrap(std::move(grown->map), data_->model, data_->surface));
+  absl::StatusOr<RecoveryAnswer> again = map->Plan(query);
   if (!again.ok()) return again.status();
-  if (!again->plan.feasible) return out;
+  if (!again->plan.feasible) {
+    growth.reason = "grown by " + std::to_string(growth.vertices_added) + " vertices in " + state +
+                    ", the start still does not plan (" + again->plan.reason +
+                    "); the growth is not kept";
+    return out;
+  }
   out.answer = *std::move(again);
-  out.growth = {true, growth->state, growth->vertices_added, growth->edges_added};
-  out.map = std::move(grown);
+  growth.grew = true;
+  out.map = std::move(map);
   return out;
 }
 

@@ -90,11 +90,18 @@ struct RecoveryGrowParams {
 
 // What growing a map for a start did.
 struct RecoveryGrowth {
+  // Growth was needed and tried: the start rests but could not be steered onto the map.
+  bool tried = false;
   bool grew = false;       // the map grew and the start then planned
-  ContactState state = 0;  // the contact state it grew in
-  int vertices_added = 0;
+  ContactState state = 0;  // the contact state it grew (or tried to grow) in
+  int vertices_added = 0;  // on the grown map; also when it was not kept
   int edges_added = 0;
+  std::string reason;  // tried and not grown: why, for people
 };
+
+// Whether growing the map could answer a query that got `plan`: its start rests but could not
+// be steered onto the map (a goal, or a start that does not rest, is not a growth case).
+bool GrowthCouldHelp(const RecoveryPlan& plan);
 
 // Sharded builds split the contact states over at most this many parts.
 inline constexpr int kMaxShards = 1024;
@@ -141,7 +148,8 @@ class RecoveryMap {
   // and the query planned again on it. The grown map is returned only when that plan is
   // feasible (so a map grows only where growing answered a query, by at most
   // max_samples + 1 vertices and their copies per growth); this map is unchanged either way.
-  // Same map and query, same grown bytes.
+  // Same map and query, same grown bytes. Tried and not grown, the answer is Plan(query)'s
+  // and growth.reason says why.
   struct GrownAnswer {
     RecoveryAnswer answer;                   // on the grown map when it grew
     RecoveryGrowth growth;                   // growth.grew: `map` holds the grown map

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -24,6 +25,7 @@
 #include "core/pim/internal/named_poses.h"
 #include "core/pim/internal/pose_check.h"
 #include "core/pim/internal/query.h"
+#include "core/pim/internal/recovery_map_data.h"
 #include "core/pim/internal/standing.h"
 #include "tests/pim/plan_checker.h"
 #include "tests/pim/test_data.h"
@@ -447,6 +449,57 @@ double TightestBeforeStanding(const RecoveryPlan& plan) {
   return tightest;
 }
 
+// Growth where a batch map's samples did not reach (issue 13), on the curved margin-0 map with
+// the vertices near a perturbed prone start removed: every vertex of its contact state and of
+// the states one contact smaller whose base lies within 0.4 m of it. Steering then fails at the
+// start; growth re-solves the start's state around it and joins the new vertices to the map,
+// but the way up left through the removed smaller states, so the start still has no path: the
+// growth is not kept, and the answer says what it added and why. Measured (docs/recovery.md):
+// 12 of 12 such starts alike, 12 to 24 vertices each; solving the smaller states again too (a
+// second ring, 40 to 69 vertices, 1.6 s) did not find the way either.
+// (Called from the curved test below: ctest runs every case in a process of its own, and the
+// map is four minutes of building.)
+void ExpectGrowthSaysWhyItWasNotKept(const World& world) {
+  const Eigen::VectorXd start =
+      PerturbedProneStarts(world.model, world.ground, Prone(world.model, world.ground), 1, 2026)
+          .front();
+  const PoseChecker poses(world.model, world.ground, world.map.info().build_limits, 0.0);
+  const ContactState state = poses.Touching(start);
+  std::vector<int> index(world.map.vertices().size(), -1);
+  std::vector<Vertex> vertices;
+  for (std::size_t v = 0; v < world.map.vertices().size(); ++v) {
+    const Vertex& x = world.map.vertices()[v];
+    const bool near = std::abs(x.q[0] - start[0]) < 0.4;
+    const bool smaller = (x.state & state) == x.state && std::popcount(state ^ x.state) == 1;
+    if (near && (x.state == state || smaller)) continue;
+    index[v] = static_cast<int>(vertices.size());
+    vertices.push_back(x);
+  }
+  std::vector<Edge> edges;
+  for (Edge e : world.map.edges()) {
+    if (index[e.from] < 0 || index[e.to] < 0) continue;
+    e.from = index[e.from];
+    e.to = index[e.to];
+    edges.push_back(std::move(e));
+  }
+  ASSERT_LT(vertices.size(), world.map.vertices().size());
+  const RecoveryMap map = internal::RecoveryMapData::Wrap(
+      Roadmap(world.map.info(), std::move(vertices), std::move(edges)), world.model, world.ground);
+  RecoveryQuery query;
+  query.start = start;
+  absl::StatusOr<RecoveryMap::GrownAnswer> a = map.PlanGrowing(query);
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_FALSE(a->answer.plan.feasible);
+  EXPECT_EQ(a->answer.plan.failure, Failure::kStart) << a->answer.plan.reason;
+  EXPECT_TRUE(a->growth.tried);
+  EXPECT_FALSE(a->growth.grew);
+  EXPECT_EQ(a->growth.state, state);
+  EXPECT_GT(a->growth.vertices_added, 0);
+  EXPECT_NE(a->growth.reason.find("the growth is not kept"), std::string::npos) << a->growth.reason;
+  EXPECT_EQ(a->map, nullptr);
+  std::cout << "growth around a start the map no longer reaches: " << a->growth.reason << "\n";
+}
+
 // The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
 // invariance, so the anchor runs over the whole profile). Measured (docs/margins.md): at step
 // 0.3 the map that keeps the 0.02 m margin (14 390 vertices) has no way up from prone or
@@ -499,6 +552,7 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
   }
   std::cout << "curved ground, margin 0, perturbed prone starts: " << planned << " of 40 planned\n";
   EXPECT_GE(planned, 38);
+  ExpectGrowthSaysWhyItWasNotKept(world);
 }
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same
