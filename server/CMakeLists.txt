@@ -18,6 +18,7 @@ add_library(foothold_server STATIC
   kstep_kind.cc
   kstep_shared.cc
   map_cache.cc
+  map_growth.cc
   map_kinds.cc
   map_manager.cc
   maps_service.cc

@@ -30,6 +30,7 @@ struct LoadedMap {
   std::shared_ptr<const geometry::Surface> surface;
   AnyMap map;
   std::size_t bytes = 0;  // what the cache charges for it
+  int64_t version = 1;    // of the stored map (storage::MapRow::version)
   // (No default member for `map`: a map kind need not be default-constructible.)
 };
 

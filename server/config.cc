@@ -82,12 +82,14 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     return SetNumber(key, value, 0.1, 10080.0, &c.map_max_minutes);
   } else if (key == "grace-seconds") {
     return SetNumber(key, value, 0.0, 3600.0, &c.grace_seconds);
-  } else if (key == "read-only") {
+  } else if (key == "read-only" || key == "grow") {
     if (value != "true" && value != "false") {
       return absl::InvalidArgumentError(
-          fmt::format("read-only must be true or false, got '{}'", value));
+          fmt::format("{} must be true or false, got '{}'", key, value));
     }
-    c.read_only = value == "true";
+    (key == "grow" ? c.grow : c.read_only) = value == "true";
+  } else if (key == "grow-max-vertices") {
+    return SetNumber(key, value, 0, 10000000, &c.grow_max_vertices);
   } else if (key == "max-connection-age-seconds") {
     return SetNumber(key, value, 0.0, 1e6, &c.max_connection_age_seconds);
   } else if (key == "metrics-listen") {
@@ -170,6 +172,10 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --read-only             serve the database without writing it (opened immutable; the file
                           must not change meanwhile): builds, deletes, imports and registry
                           additions are FAILED_PRECONDITION; defaults are not registered
+  --grow                  recovery queries may grow their map where the start cannot be
+                          steered onto it (RecoveryQuery.grow overrides; needs a writable
+                          database): the grown map is stored as the map's next version
+  --grow-max-vertices N   a map grows no more once its growths added N vertices  [5000]
   --max-connection-age-seconds S
                           after S seconds a client connection takes no new calls (its calls
                           in flight finish), so clients reconnect, spreading onto new
@@ -203,6 +209,8 @@ constexpr const char* kKeys[] = {"db",
                                  "tls-cert",
                                  "tls-key",
                                  "read-only",
+                                 "grow",
+                                 "grow-max-vertices",
                                  "max-connection-age-seconds",
                                  "metrics-listen"};
 
@@ -238,10 +246,10 @@ absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
   std::vector<std::string> config_files;
   app.add_option("--config", config_files)->allow_extra_args(false)->take_all();
   for (const char* key : kKeys) {
-    CLI::Option* flag =
-        std::string_view(key) == "read-only"
-            ? app.add_flag("--read-only{true}", given[key])  // a switch, or --read-only=false
-            : app.add_option(std::string("--") + key, given[key]);
+    const std::string_view k(key);
+    CLI::Option* flag = k == "read-only" || k == "grow"  // a switch, or --read-only=false
+                            ? app.add_flag(std::string("--") + key + "{true}", given[key])
+                            : app.add_option(std::string("--") + key, given[key]);
     flag->allow_extra_args(false)->take_all();
   }
   try {
@@ -257,6 +265,10 @@ absl::StatusOr<Config> ParseConfig(const std::vector<std::string>& args) {
     for (const std::string& value : values) {
       if (absl::Status st = Set(c, key, value); !st.ok()) return FlagError(key, st);
     }
+  }
+  if (c.grow && c.read_only) {
+    return absl::InvalidArgumentError(
+        "--grow needs a writable database: a read-only daemon cannot store grown maps");
   }
   if (c.tls_cert.empty() != c.tls_key.empty()) {
     return absl::InvalidArgumentError("tls-cert and tls-key go together: give both or neither");

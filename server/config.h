@@ -38,6 +38,10 @@ struct Config {
   // Prometheus metrics over HTTP on this HOST:PORT ("" : off).
   bool read_only = false;
   double max_connection_age_seconds = 0.0;
+  // Recovery queries may grow their maps unless they say otherwise (RecoveryQuery.grow); a
+  // map stops growing once its growths added this many vertices.
+  bool grow = false;
+  int grow_max_vertices = 5000;
   std::string metrics_listen;
   bool help = false;
 };

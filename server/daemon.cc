@@ -164,7 +164,12 @@ absl::Status Daemon::StartServices(const Config& config) {
                       ? config.plan_threads
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   plan_pool_ = std::make_unique<PlanPool>(plan_threads_, config.max_queued_plans);
-  planner_service_ = std::make_unique<PlannerService>(*maps_, gate_, *plan_pool_);
+  growth_ = std::make_unique<MapGrowth>(
+      *maps_, GrowthOptions{.default_on = config.grow,
+                            .max_vertices_added = config.grow_max_vertices,
+                            .read_only = config.read_only,
+                            .map_max_bytes = options.map_max_bytes});
+  planner_service_ = std::make_unique<PlannerService>(*maps_, *growth_, gate_, *plan_pool_);
 
   if (!config.metrics_listen.empty()) {
     absl::StatusOr<std::unique_ptr<Metrics>> metrics =

@@ -52,6 +52,8 @@ class Daemon {
   std::unique_ptr<RegistryService> registry_service_;
   std::unique_ptr<MapsService> maps_service_;
   std::unique_ptr<ArtifactsService> artifacts_service_;
+  // Outlives the plan pool, whose plans grow maps through it.
+  std::unique_ptr<MapGrowth> growth_;
   // Outlives the server (declared before it): Shutdown's Wait needs queued plans answered.
   std::unique_ptr<PlanPool> plan_pool_;
   std::unique_ptr<PlannerService> planner_service_;

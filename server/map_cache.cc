@@ -16,6 +16,9 @@ std::shared_ptr<const LoadedMap> MapCache::Get(int64_t id) {
 
 void MapCache::Put(std::shared_ptr<const LoadedMap> map) {
   std::lock_guard<std::mutex> lock(mu_);
+  auto it = index_.find(map->id);
+  // A load that read the store before a growth finished must not undo the growth.
+  if (it != index_.end() && (*it->second)->version > map->version) return;
   EraseLocked(map->id);
   bytes_ += map->bytes;
   lru_.push_front(std::move(map));

@@ -22,7 +22,8 @@ class MapCache {
 
   std::shared_ptr<const LoadedMap> Get(int64_t id);
   // Inserts (or replaces) and evicts down to the budget; the newest entry always stays, even
-  // if it alone is over budget, so that a big map still serves.
+  // if it alone is over budget, so that a big map still serves. An entry never replaces a
+  // newer version of its map (LoadedMap::version).
   void Put(std::shared_ptr<const LoadedMap> map);
   void Erase(int64_t id);
 

@@ -91,22 +91,23 @@ std::size_t MemoryBytes(const AnyMap& map) {
 }
 
 absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request,
-                                      const Termination& stop) {
+                                      const Termination& stop, const GrowHook& grow) {
   if (stop.ShouldStop()) return stop.Status("plan");
   struct Visitor {
     const v1::PlanRequest& request;
     const Termination& stop;
+    const GrowHook& grow;
     absl::StatusOr<v1::PlanResponse> operator()(const kstep::Map& m) const {
       return kstep_kind::Plan(m, request);
     }
     absl::StatusOr<v1::PlanResponse> operator()(const RecoveryMap& m) const {
-      return recovery_kind::Plan(m, request, stop);
+      return recovery_kind::Plan(m, request, stop, grow);
     }
     absl::StatusOr<v1::PlanResponse> operator()(const kstep_gravity::Map& m) const {
       return kstep_gravity_kind::Plan(m, request);
     }
   };
-  return std::visit(Visitor{request, stop}, map);
+  return std::visit(Visitor{request, stop, grow}, map);
 }
 
 void Export(const AnyMap& map, v1::ExportMapResponse* out) {

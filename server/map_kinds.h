@@ -16,6 +16,7 @@
 #include "foothold/v1/maps.pb.h"
 #include "foothold/v1/planner.pb.h"
 #include "server/any_map.h"
+#include "server/recovery_growth.h"
 #include "storage/map_spec.h"
 
 namespace foothold::server {
@@ -59,9 +60,11 @@ std::size_t MemoryBytes(const AnyMap& map);
 
 // Bad queries are InvalidArgument naming the field; an infeasible plan is a value. `stop`: the
 // caller's deadline and cancellation (a plan not started once it says stop is its status;
-// kinds that can run long poll it). `stop` must outlive the call.
+// kinds that can run long poll it). `stop` must outlive the call. `grow`: how a recovery map
+// may grow for the query (recovery_growth.h); other kinds never grow.
 absl::StatusOr<v1::PlanResponse> Plan(const AnyMap& map, const v1::PlanRequest& request,
-                                      const Termination& stop = Termination::Never());
+                                      const Termination& stop = Termination::Never(),
+                                      const GrowHook& grow = {});
 void Export(const AnyMap& map, v1::ExportMapResponse* out);
 // Fills the record's stats oneof from the stored statistics.
 void StatsToRecord(const storage::MapSpec& spec, std::string_view stats_json, v1::MapRecord* out);

@@ -264,7 +264,45 @@ absl::StatusOr<MapManager::Started> MapManager::Watch(std::string_view name) {
 absl::StatusOr<v1::MapRecord> MapManager::Get(std::string_view name) {
   absl::StatusOr<Started> w = Watch(name);
   if (!w.ok()) return w.status();
+  if (w->record.state() == v1::MAP_STATE_READY) {
+    absl::StatusOr<std::vector<storage::MapVersionRow>> versions = Versions(w->record.id());
+    if (!versions.ok()) return versions.status();
+    VersionsToRecord(*versions, &w->record);
+  }
   return w->record;
+}
+
+absl::StatusOr<storage::MapRow> MapManager::Row(int64_t id) { return store_.GetMapById(id); }
+
+absl::StatusOr<std::vector<storage::MapVersionRow>> MapManager::Versions(int64_t id) {
+  return store_.ListMapVersions(id);
+}
+
+absl::StatusOr<std::shared_ptr<const LoadedMap>> MapManager::PublishVersion(const LoadedMap& base,
+                                                                            BuiltMap grown,
+                                                                            std::string_view note,
+                                                                            int vertices_added,
+                                                                            int edges_added) {
+  absl::StatusOr<storage::MapRow> row =
+      store_.PublishVersion(base.id, storage::GrownVersion{.grown_from = base.version,
+                                                           .blob = grown.blob,
+                                                           .stats_json = grown.stats_json,
+                                                           .note = note,
+                                                           .vertices_added = vertices_added,
+                                                           .edges_added = edges_added});
+  if (!row.ok()) return row.status();
+  const std::size_t bytes = MemoryBytes(grown.map) + base.surface->loops().size() * 64;
+  auto loaded = std::make_shared<const LoadedMap>(
+      LoadedMap{base.id, base.name, base.surface, std::move(grown.map), bytes, row->version});
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = ready_.find(base.name);
+    if (it != ready_.end() && it->second == base.id) cache_.Put(loaded);
+  }
+  trimmer_.Note();  // what the cache evicted
+  spdlog::info("map '{}' (id {}) grown to version {}: {} ({} bytes stored)", base.name, base.id,
+               row->version, note, row->blob_bytes);
+  return loaded;
 }
 
 absl::StatusOr<std::vector<v1::MapRecord>> MapManager::List() {
@@ -404,7 +442,8 @@ MapManager::LoadResult MapManager::LoadFromStoreUnguarded(int64_t id, const std:
   if (!row.ok()) return row.status();
   absl::StatusOr<std::shared_ptr<const geometry::Surface>> surface = SurfaceFor(row->surface_name);
   if (!surface.ok()) return surface.status();
-  absl::StatusOr<std::string> blob = store_.ReadMapBlob(id);
+  int64_t version = 1;
+  absl::StatusOr<std::string> blob = store_.ReadMapBlob(id, &version);
   if (!blob.ok()) return blob.status();
   absl::StatusOr<AnyMap> map = LoadMap(row->spec, *blob, Inputs(*surface));
   if (!map.ok()) {
@@ -414,8 +453,8 @@ MapManager::LoadResult MapManager::LoadFromStoreUnguarded(int64_t id, const std:
         fmt::format("stored map '{}' does not load: {}", name, map.status().message()));
   }
   const std::size_t bytes = MemoryBytes(*map) + (*surface)->loops().size() * 64;
-  auto loaded =
-      std::make_shared<const LoadedMap>(LoadedMap{id, name, *surface, *std::move(map), bytes});
+  auto loaded = std::make_shared<const LoadedMap>(
+      LoadedMap{id, name, *surface, *std::move(map), bytes, version});
   spdlog::info("map '{}' (id {}) loaded from the store in {:.1f} ms ({} bytes stored)", name, id,
                1e3 * SecondsSince(t0), blob->size());
   return loaded;

@@ -67,6 +67,18 @@ class MapManager {
   // Registered robots, parsed once (immutable once registered).
   absl::StatusOr<std::shared_ptr<const robot::RobotModel>> RobotFor(std::string_view name);
 
+  // A stored map's row by id (its spec and version), and its version history, oldest first.
+  absl::StatusOr<storage::MapRow> Row(int64_t id);
+  absl::StatusOr<std::vector<storage::MapVersionRow>> Versions(int64_t id);
+  // Stores `grown` (a map grown from `base`, which must be the newest version) as the next
+  // version and serves it from now on; plans holding `base` finish on it. FailedPrecondition
+  // when `base` is no longer the newest (deleted, rebuilt or grown meanwhile).
+  absl::StatusOr<std::shared_ptr<const LoadedMap>> PublishVersion(const LoadedMap& base,
+                                                                  BuiltMap grown,
+                                                                  std::string_view note,
+                                                                  int vertices_added,
+                                                                  int edges_added);
+
   // Indexes a map published ready behind the manager's back (an imported artifact).
   void AddReady(const std::string& name, int64_t id);
 

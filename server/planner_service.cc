@@ -176,9 +176,9 @@ void PlannerService::PlanOne(const v1::PlanRequest& request, const Termination& 
       },
       error);
   if (!map.ok()) return done(map.status());
-  auto plan = [map = *map, &request, stop] {
+  auto plan = [this, map = *map, &request, stop] {
     return CatchAll(
-        "Plan", [&] { return server::Plan(map->map, request, stop); },
+        "Plan", [&] { return server::Plan(map->map, request, stop, growth_.HookFor(*map, stop)); },
         [](absl::Status status) { return Answer(status); });
   };
   if (!std::holds_alternative<RecoveryMap>((*map)->map)) return done(plan());

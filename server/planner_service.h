@@ -10,6 +10,7 @@
 #include "absl/status/statusor.h"
 #include "core/common/termination.h"
 #include "foothold/v1/planner.grpc.pb.h"
+#include "server/map_growth.h"
 #include "server/map_manager.h"
 #include "server/plan_pool.h"
 #include "server/rpc_gate.h"
@@ -18,8 +19,8 @@ namespace foothold::server {
 
 class PlannerService final : public v1::Planner::CallbackService {
  public:
-  PlannerService(MapManager& maps, RpcGate& gate, PlanPool& pool)
-      : maps_(maps), gate_(gate), pool_(pool) {}
+  PlannerService(MapManager& maps, MapGrowth& growth, RpcGate& gate, PlanPool& pool)
+      : maps_(maps), growth_(growth), gate_(gate), pool_(pool) {}
   RpcGate& gate() { return gate_; }
 
   grpc::ServerUnaryReactor* Plan(grpc::CallbackServerContext* ctx, const v1::PlanRequest* request,
@@ -40,6 +41,7 @@ class PlannerService final : public v1::Planner::CallbackService {
 
  private:
   MapManager& maps_;
+  MapGrowth& growth_;
   RpcGate& gate_;
   PlanPool& pool_;
 };

@@ -30,11 +30,26 @@ v1::MapRecord RecordFromRow(const storage::MapRow& row) {
   r.set_blob_bytes(row.blob_bytes);
   r.set_error(row.error);
   r.set_created_unix_ms(row.created_ms);
+  r.set_version(row.version);
   if (row.state == storage::MapState::kReady) {
     r.set_ready_unix_ms(row.finished_ms);
     StatsToRecord(row.spec, row.stats_json, &r);
   }
   return r;
+}
+
+void VersionsToRecord(const std::vector<storage::MapVersionRow>& versions, v1::MapRecord* out) {
+  for (const storage::MapVersionRow& row : versions) {
+    v1::MapVersion* v = out->add_versions();
+    v->set_version(row.version);
+    v->set_origin(row.origin);
+    v->set_note(row.note);
+    v->set_blob_bytes(row.blob_bytes);
+    v->set_blob_sha256(row.blob_sha256);
+    v->set_vertices_added(static_cast<int32_t>(row.vertices_added));
+    v->set_edges_added(static_cast<int32_t>(row.edges_added));
+    v->set_created_unix_ms(row.created_ms);
+  }
 }
 
 void GeometryToProto(const geometry::Surface& surface, v1::SurfaceGeometry* out) {

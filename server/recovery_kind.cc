@@ -118,6 +118,28 @@ absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::Recovery
   return BuildOrMerge(inputs, spec, control, nullptr);
 }
 
+namespace {
+
+// A map as storage keeps it, refused (ResourceExhausted, with `advice`) over `max_bytes` in
+// memory (0: no limit).
+absl::StatusOr<BuiltMap> Stored(RecoveryMap map, const storage::RecoverySpec& spec,
+                                std::size_t max_bytes, std::string_view advice) {
+  if (max_bytes > 0 && map.memory_bytes() > max_bytes) {
+    return absl::ResourceExhaustedError(
+        fmt::format("the recovery map needs {} bytes in memory, over the {} byte limit; {}",
+                    map.memory_bytes(), max_bytes, advice));
+  }
+  nlohmann::json stats = {
+      {"num_vertices", map.num_vertices()}, {"num_edges", map.num_edges()},
+      {"num_states", map.states().size()},  {"lattice_step", spec.lattice_step},
+      {"build_limits", spec.build_limits},  {"stability_margin", spec.stability_margin}};
+  std::string blob = map.Serialize();
+  return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, std::move(map)), std::move(blob),
+                  stats.dump()};
+}
+
+}  // namespace
+
 absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::RecoverySpec& spec,
                                       const BuildControl& control,
                                       const std::vector<std::string>* parts) {
@@ -130,19 +152,13 @@ absl::StatusOr<BuiltMap> BuildOrMerge(const KindInputs& inputs, const storage::R
       parts == nullptr ? pim::RecoveryMap::Build(m, *inputs.surface, params, options)
                        : pim::RecoveryMap::MergeShards(m, *inputs.surface, params, *parts, options);
   if (!map.ok()) return map.status();
-  if (control.max_bytes > 0 && map->memory_bytes() > control.max_bytes) {
-    return absl::ResourceExhaustedError(fmt::format(
-        "the recovery map needs {} bytes in memory, over the {} byte limit; use a larger "
-        "lattice_step, or start footholdd with a larger --map-max-mb",
-        map->memory_bytes(), control.max_bytes));
-  }
-  nlohmann::json stats = {
-      {"num_vertices", map->num_vertices()}, {"num_edges", map->num_edges()},
-      {"num_states", map->states().size()},  {"lattice_step", spec.lattice_step},
-      {"build_limits", spec.build_limits},   {"stability_margin", spec.stability_margin}};
-  std::string blob = map->Serialize();
-  return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, *std::move(map)), std::move(blob),
-                  stats.dump()};
+  return Stored(*std::move(map), spec, control.max_bytes,
+                "use a larger lattice_step, or start footholdd with a larger --map-max-mb");
+}
+
+absl::StatusOr<BuiltMap> Grown(const RecoveryMap& map, const storage::RecoverySpec& spec,
+                               std::size_t max_bytes) {
+  return Stored(map, spec, max_bytes, "the map does not grow past --map-max-mb");
 }
 
 absl::StatusOr<std::string> BuildShard(const KindInputs& inputs, const storage::RecoverySpec& spec,

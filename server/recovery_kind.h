@@ -13,6 +13,7 @@
 #include "foothold/v1/maps.pb.h"
 #include "foothold/v1/planner.pb.h"
 #include "server/map_kinds.h"
+#include "server/recovery_growth.h"
 #include "storage/map_spec.h"
 
 namespace foothold::server::recovery_kind {
@@ -43,9 +44,15 @@ void StatsToRecord(std::string_view stats_json, v1::MapRecord* out);
 void Export(const RecoveryMap& map, v1::RecoveryExport* out);
 
 // recovery_plan.cc
-// `stop` is polled by the query and its replay.
+// `stop` is polled by the query and its replay. A start that rests but cannot be steered onto
+// the map grows it through `grow` when the query (or grow.default_on) allows it.
 absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
-                                      const Termination& stop);
+                                      const Termination& stop, const GrowHook& grow = {});
+
+// A grown map as the next version to store (the statistics Build stores, the blob); over
+// `max_bytes` in memory (0: no limit) it is ResourceExhausted.
+absl::StatusOr<BuiltMap> Grown(const RecoveryMap& map, const storage::RecoverySpec& spec,
+                               std::size_t max_bytes);
 
 }  // namespace foothold::server::recovery_kind
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -142,40 +143,72 @@ v1::PlanResponse ToProto(const pim::RecoveryAnswer& answer, const robot::RobotMo
   return response;
 }
 
+// The core's error on the wire: a field error names the field of `recovery`.
+absl::Status WireError(const absl::Status& status, const v1::PlanRequest& request) {
+  if (!pim::IsQueryFieldError(status)) return status;
+  std::string message = "recovery." + std::string(status.message());
+  if (request.recovery().has_stability_margin() &&
+      message.find("build margin") != std::string::npos) {
+    message += fmt::format(" (map {})", Quote(request.map()));
+  }
+  return absl::InvalidArgumentError(message);
+}
+
+void SetGrowth(const GrownPlan& grown, const robot::RobotModel& model, v1::MapGrowth* out) {
+  const pim::RecoveryGrowth& g = grown.growth;
+  out->set_tried(g.tried);
+  out->set_grew(g.grew);
+  out->set_stored(grown.stored);
+  if (g.tried) out->set_state(pim::StateName(g.state, ContactNames(model)));
+  out->set_vertices_added(g.vertices_added);
+  out->set_edges_added(g.edges_added);
+  out->set_reason(!grown.reason.empty() ? grown.reason : g.reason);
+}
+
 }  // namespace
 
 absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
-                                      const Termination& stop) {
+                                      const Termination& stop, const GrowHook& grow) {
   if (request.query_case() != v1::PlanRequest::kRecovery) {
     return absl::InvalidArgumentError(fmt::format(
         "query must be recovery for map '{}' (a recovery map), got {}", request.map(),
         request.query_case() == v1::PlanRequest::QUERY_NOT_SET ? "no query" : "another kind"));
   }
   const v1::RecoveryQuery& query = request.recovery();
-  const robot::RobotModel& model = map.model();
   if (query.start_case() == v1::RecoveryQuery::START_NOT_SET) {
     return absl::InvalidArgumentError("recovery.start is missing (start_named or start_q)");
   }
-  absl::StatusOr<pim::RecoveryAnswer> answer = map.Plan(CoreQuery(query, stop));
-  if (!answer.ok()) {
-    // The core names the query's field; on the wire it is a field of `recovery`.
-    if (pim::IsQueryFieldError(answer.status())) {
-      std::string message = "recovery." + std::string(answer.status().message());
-      if (query.has_stability_margin() && message.find("build margin") != std::string::npos) {
-        message += fmt::format(" (map {})", Quote(request.map()));
-      }
-      return absl::InvalidArgumentError(message);
+  const pim::RecoveryQuery core = CoreQuery(query, stop);
+  absl::StatusOr<pim::RecoveryAnswer> answer = map.Plan(core);
+  if (!answer.ok()) return WireError(answer.status(), request);
+  const bool may_grow = query.has_grow() ? query.grow() : grow.default_on;
+  const RecoveryMap* planned_on = &map;
+  int64_t version = grow.version;
+  std::optional<GrownPlan> grown;
+  if (may_grow && pim::GrowthCouldHelp(answer->plan)) {
+    if (!grow.refused.empty() || !grow.grow) {
+      grown = GrownPlan{.version = version,
+                        .reason = grow.refused.empty() ? "maps do not grow here" : grow.refused};
+    } else {
+      absl::StatusOr<GrownPlan> g = grow.grow(core);
+      if (!g.ok()) return WireError(g.status(), request);
+      grown = *std::move(g);
+      answer = std::move(grown->answer);
+      if (grown->map) planned_on = &*grown->map;
+      version = grown->version;
     }
-    return answer.status();
   }
   // A plan densified to 1 mm has thousands of waypoints: not written for a call that is over.
   if (stop.ShouldStop()) return stop.Status("recovery plan");
-  v1::PlanResponse response = ToProto(*answer, model);
+  v1::PlanResponse response = ToProto(*answer, planned_on->model());
+  v1::RecoveryPlan* out = response.mutable_recovery();
+  out->set_map_version(version);
+  if (grown) SetGrowth(*grown, planned_on->model(), out->mutable_growth());
   if (query.simulate() && answer->plan.feasible) {
-    absl::StatusOr<v1::Simulation> simulation =
-        SimulateWaypoints(map, answer->plan.waypoints, answer->limits, answer->standing, stop);
+    absl::StatusOr<v1::Simulation> simulation = SimulateWaypoints(
+        *planned_on, answer->plan.waypoints, answer->limits, answer->standing, stop);
     if (!simulation.ok()) return simulation.status();
-    *response.mutable_recovery()->mutable_simulation() = *std::move(simulation);
+    *out->mutable_simulation() = *std::move(simulation);
   }
   return response;
 }

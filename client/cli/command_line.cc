@@ -42,7 +42,7 @@ const std::vector<CommandFlags>& Commands() {
       {"plan",
        {"map", "start", "direction", "velocity", "goal", "torque-limit", "resolution",
         "upright-tolerance", "stability-margin", "settle-tolerance", "svg", "html"},
-       {"simulate"}},
+       {"simulate", "grow", "no-grow"}},
       {"simulate", {"map", "plan", "svg", "html"}, {}},
       {"plan-batch", {"map"}, {}},
   };

@@ -39,7 +39,7 @@ constexpr const char* kHelp =
   plan --map NAME --start X,Y --velocity VX,VY [--svg FILE] [--html FILE]    (kstep-gravity map)
   plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE]
        [--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG]
-       [--stability-margin M] [--settle-tolerance M] [--simulate]
+       [--stability-margin M] [--settle-tolerance M] [--simulate] [--grow|--no-grow]
        [--svg FILE] [--html FILE]                                  (recovery map)
   simulate --map NAME --plan FILE.json [--svg FILE] [--html FILE]  (replay a plan in MuJoCo)
   plan-batch --map NAME [FILE|-]       JSON lines in and out (kstep, kstep-gravity or recovery)
@@ -55,6 +55,11 @@ goal FILE within --settle-tolerance (default 0.02 m) of the ground is settled on
 PD tracking with the plan's torques as feed-forward, clipped to its limits, then a 2 s hold;
 it says whether the robot ends and stays standing, how far it strayed and which contacts it
 made or broke that the plan did not. --html then shows the replay beside the plan.
+
+--grow lets a recovery plan grow its map where the start rests but cannot be steered onto it
+(--no-grow forbids it; neither: footholdd's --grow default): the start's contact state is solved
+again around it and, if it then plans, the grown map is stored as the map's next version (the
+plan says so; `maps show` lists the versions).
 
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).

@@ -89,8 +89,23 @@ json MapRecordJson(const v1::MapRecord& r) {
          {"build_seconds", r.build_seconds()},
          {"blob_bytes", r.blob_bytes()},
          {"created_unix_ms", r.created_unix_ms()},
-         {"ready_unix_ms", r.ready_unix_ms()}};
+         {"ready_unix_ms", r.ready_unix_ms()},
+         {"version", r.version()}};
   if (!r.error().empty()) j["error"] = r.error();
+  if (r.versions_size() > 0) {
+    json versions = json::array();
+    for (const v1::MapVersion& v : r.versions()) {
+      versions.push_back({{"version", v.version()},
+                          {"origin", v.origin()},
+                          {"note", v.note()},
+                          {"blob_bytes", v.blob_bytes()},
+                          {"blob_sha256", v.blob_sha256()},
+                          {"vertices_added", v.vertices_added()},
+                          {"edges_added", v.edges_added()},
+                          {"created_unix_ms", v.created_unix_ms()}});
+    }
+    j["versions"] = std::move(versions);
+  }
   if (r.spec().has_kstep()) {
     j["kind"] = "kstep";
     j["params"] = KStepParamsJson(r.spec().kstep());
@@ -204,6 +219,16 @@ std::string MapDetails(const v1::MapRecord& r) {
   }
   if (!r.error().empty()) out << "error:       " << r.error() << "\n";
   out << "id:          " << r.id() << "\n";
+  if (r.versions_size() > 1) {
+    out << "versions:\n";
+    for (const v1::MapVersion& v : r.versions()) {
+      out << "  " << v.version() << "  " << v.origin() << ", " << v.blob_bytes() << " bytes"
+          << (v.blob_sha256().empty() ? "" : ", sha256 " + v.blob_sha256().substr(0, 12))
+          << (v.note().empty() ? "" : ": " + v.note()) << "\n";
+    }
+  } else if (r.state() == v1::MAP_STATE_READY) {
+    out << "version:     " << r.version() << "\n";
+  }
   return out.str();
 }
 

@@ -129,14 +129,17 @@ int PlanRecovery(Context& ctx, const Args& args) {
   const std::string usage =
       "plan --map NAME --start prone|supine|curled|FILE [--goal standing|FILE] "
       "[--torque-limit JOINT=NM ...] [--resolution M] [--upright-tolerance DEG] "
-      "[--stability-margin M] [--settle-tolerance M] [--simulate] [--json] [--svg FILE] "
-      "[--html FILE]";
-  if (absl::Status s =
-          Expect(args, 0, usage,
-                 {"map", "start", "goal", "torque-limit", "resolution", "upright-tolerance",
-                  "stability-margin", "settle-tolerance", "simulate", "svg", "html"});
+      "[--stability-margin M] [--settle-tolerance M] [--simulate] [--grow|--no-grow] [--json] "
+      "[--svg FILE] [--html FILE]";
+  if (absl::Status s = Expect(
+          args, 0, usage,
+          {"map", "start", "goal", "torque-limit", "resolution", "upright-tolerance",
+           "stability-margin", "settle-tolerance", "simulate", "grow", "no-grow", "svg", "html"});
       !s.ok()) {
     return UsageError(s);
+  }
+  if (args.Has("grow") && args.Has("no-grow")) {
+    return UsageError(absl::InvalidArgumentError("--grow and --no-grow: give one or neither"));
   }
   if (std::string missing = Required(args, usage, {"map", "start"}); !missing.empty()) {
     return UsageError(absl::InvalidArgumentError(missing));
@@ -158,6 +161,8 @@ int PlanRecovery(Context& ctx, const Args& args) {
   flags.settle_tolerance = args.Get("settle-tolerance");
   absl::Status parsed = RecoveryQueryFromFlags(flags, request.mutable_recovery());
   request.mutable_recovery()->set_simulate(args.Has("simulate"));
+  if (args.Has("grow") || args.Has("no-grow"))
+    request.mutable_recovery()->set_grow(args.Has("grow"));
   if (!parsed.ok()) return absl::IsNotFound(parsed) ? ReportError(parsed) : UsageError(parsed);
   absl::StatusOr<PictureFiles> pictures = PictureFilesFromFlags(args);
   if (!pictures.ok()) return ReportError(pictures.status());

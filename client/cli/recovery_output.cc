@@ -114,6 +114,17 @@ json RecoveryPlanJson(const v1::RecoveryPlan& p) {
   } else {
     j["min_margin"] = Clean(p.min_margin());
   }
+  j["map_version"] = p.map_version();
+  if (p.has_growth()) {
+    const v1::MapGrowth& g = p.growth();
+    j["growth"] = {{"tried", g.tried()},
+                   {"grew", g.grew()},
+                   {"stored", g.stored()},
+                   {"state", g.state()},
+                   {"vertices_added", g.vertices_added()},
+                   {"edges_added", g.edges_added()},
+                   {"reason", g.reason()}};
+  }
   if (p.has_start_settle()) j["start_settle"] = SettleJson(p.start_settle());
   if (p.has_goal_settle()) j["goal_settle"] = SettleJson(p.goal_settle());
   json waypoints = json::array();
@@ -135,8 +146,27 @@ json RecoveryPlanJson(const v1::RecoveryPlan& p) {
   return j;
 }
 
+namespace {
+
+// One line on what the query did to grow its map, when it could have.
+std::string GrowthText(const v1::RecoveryPlan& p) {
+  if (!p.has_growth()) return "";
+  const v1::MapGrowth& g = p.growth();
+  if (g.grew()) {
+    return "map grown in " + g.state() + ": +" + std::to_string(g.vertices_added()) +
+           " vertices, +" + std::to_string(g.edges_added()) + " edges" +
+           (g.stored() ? ", stored as version " + std::to_string(p.map_version())
+                       : " (not stored: " + g.reason() + ")") +
+           "\n";
+  }
+  return "map not grown: " + g.reason() + "\n";
+}
+
+}  // namespace
+
 std::string RecoveryPlanText(const v1::RecoveryPlan& p) {
   std::ostringstream out;
+  out << GrowthText(p);
   if (!p.feasible()) {
     out << "infeasible (" << render::RecoveryFailureName(p.failure_kind()) << "): " << p.reason()
         << "\n";

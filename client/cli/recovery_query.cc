@@ -112,12 +112,16 @@ absl::Status RecoveryQueryFromJson(const json& doc, v1::RecoveryQuery* out) {
   for (const auto& [key, value] : doc.items()) {
     if (key != "id" && key != "start" && key != "goal" && key != "torque_limits" &&
         key != "resolution" && key != "upright_tolerance_deg" && key != "stability_margin" &&
-        key != "settle_tolerance") {
+        key != "settle_tolerance" && key != "grow") {
       return absl::InvalidArgumentError(
           "unknown field " + QuoteText(key) +
           " (expected id, start, goal, torque_limits, resolution, upright_tolerance_deg, "
-          "stability_margin, settle_tolerance)");
+          "stability_margin, settle_tolerance, grow)");
     }
+  }
+  if (doc.contains("grow")) {
+    if (!doc["grow"].is_boolean()) return absl::InvalidArgumentError("grow must be true or false");
+    out->set_grow(doc["grow"].get<bool>());
   }
   if (!doc.contains("start")) return absl::InvalidArgumentError("start is missing");
   const json& start = doc["start"];

@@ -35,7 +35,7 @@ absl::Status ConfigurationFromText(const std::string& flag, const std::string& w
 
 // {"id":..,"start":"prone"|[q...],"goal":"standing"|[q...],"torque_limits":{"elbow":5},
 //  "resolution":0.02,"upright_tolerance_deg":35,"stability_margin":0.02,
-//  "settle_tolerance":0.02}; `id` is handled by the caller.
+//  "settle_tolerance":0.02,"grow":true}; `id` is handled by the caller.
 absl::Status RecoveryQueryFromJson(const nlohmann::json& doc, v1::RecoveryQuery* out);
 
 }  // namespace foothold::cli

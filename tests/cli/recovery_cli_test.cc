@@ -226,6 +226,36 @@ TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
   EXPECT_THAT(Cli({"maps", "show", "getup"}).out, HasSubstr("contact states"));
 }
 
+// Issue 13: a map's versions and the grow switches. Prone plans on the map as built, so
+// even with --grow nothing grows; the answer says which version it was planned on.
+TEST_F(RecoveryCliTest, VersionsAndTheGrowSwitches) {
+  json shown = CliJson(Cli({"maps", "show", "getup", "--json"}));
+  EXPECT_EQ(shown["version"], 1);
+  ASSERT_EQ(shown["versions"].size(), 1u) << shown.dump();
+  EXPECT_EQ(shown["versions"][0]["origin"], "built");
+  EXPECT_EQ(shown["versions"][0]["blob_bytes"], shown["blob_bytes"]);
+  EXPECT_EQ(shown["versions"][0]["blob_sha256"].get<std::string>().size(), 64u);
+  EXPECT_THAT(Cli({"maps", "show", "getup"}).out, HasSubstr("version:     1"));
+  json grown = CliJson(Cli({"plan", "--map", "getup", "--start", "prone", "--grow", "--json"}));
+  EXPECT_TRUE(grown["feasible"].get<bool>());
+  EXPECT_EQ(grown["map_version"], 1);
+  EXPECT_FALSE(grown.contains("growth")) << "nothing to grow for a start that plans";
+  RunResult both = Cli({"plan", "--map", "getup", "--start", "prone", "--grow", "--no-grow"});
+  EXPECT_EQ(both.exit_code, 2);
+  ExpectOneErrorLine(both, "--grow and --no-grow");
+  RunResult batch =
+      Cli({"plan-batch", "--map", "getup", "-"}, R"({"id":"a","start":"prone","grow":false})"
+                                                 "\n"
+                                                 R"({"id":"b","start":"prone","grow":"yes"})"
+                                                 "\n");
+  std::vector<json> lines;
+  std::istringstream out(batch.out);
+  for (std::string line; std::getline(out, line);) lines.push_back(json::parse(line));
+  ASSERT_EQ(lines.size(), 2u) << batch.out;
+  EXPECT_TRUE(lines[0]["feasible"].get<bool>());
+  EXPECT_THAT(lines[1]["error"].get<std::string>(), HasSubstr("grow must be true or false"));
+}
+
 TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
   auto build = [](std::vector<std::string> extra) {
     std::vector<std::string> args = {"maps", "build", "--kind", "recovery", "--name", "bad"};

@@ -34,3 +34,8 @@ target_include_directories(hardening_server_test PRIVATE ${PROJECT_SOURCE_DIR})
 # Issue 12: a plan whose client cancels stops on the server and frees its planning thread.
 foothold_test(plan_cancel_test SOURCES plan_cancel_test.cc LIBS foothold_client foothold_test_process)
 foothold_test(drain_test SOURCES drain_test.cc LIBS foothold_client foothold_test_process)
+# Issue 13: grown recovery maps stored as versions, served, and kept across a restart.
+foothold_test(server_map_growth_test SOURCES map_growth_test.cc
+              LIBS foothold_server foothold_test_process foothold::pim)
+target_include_directories(server_map_growth_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(server_map_growth_test PRIVATE FOOTHOLD_DEPLOY_DIR="${FOOTHOLD_DEPLOY_DIR}")

@@ -17,6 +17,21 @@ TEST(ConfigTest, Defaults) {
   ASSERT_TRUE(c.ok());
   EXPECT_EQ(c->listen, "127.0.0.1:50051");
   EXPECT_EQ(c->build_threads, 1);
+  EXPECT_FALSE(c->grow);  // a query grows a map only when it or the operator says so
+  EXPECT_EQ(c->grow_max_vertices, 5000);
+}
+
+TEST(ConfigTest, GrowIsASwitchOrAKey) {
+  absl::StatusOr<Config> c = ParseConfig({"--grow", "--grow-max-vertices", "200"});
+  ASSERT_TRUE(c.ok()) << c.status();
+  EXPECT_TRUE(c->grow);
+  EXPECT_EQ(c->grow_max_vertices, 200);
+  testing::TempDir dir("config-grow");
+  const std::string path = dir.File("footholdd.conf");
+  testing::WriteFile(path, "grow = true\n");
+  c = ParseConfig({"--config", path, "--grow=false"});
+  ASSERT_TRUE(c.ok()) << c.status();
+  EXPECT_FALSE(c->grow);  // the flag wins over the file
 }
 
 TEST(ConfigTest, FileThenFlags) {
@@ -51,6 +66,9 @@ TEST(ConfigTest, BadValuesNameTheKey) {
       {{"--config", "/nonexistent.conf"}, "/nonexistent.conf"},
       {{"--token-file", ""}, "token-file"},
       {{"--tls-cert", "c.pem"}, "tls-key"},
+      {{"--grow=maybe"}, "grow must be true or false"},
+      {{"--grow-max-vertices", "-1"}, "grow-max-vertices"},
+      {{"--grow", "--read-only"}, "--grow needs a writable database"},
   };
   for (const Case& k : cases) {
     absl::StatusOr<Config> c = ParseConfig(k.args);

@@ -29,9 +29,10 @@ class MapCacheTest : public ::testing::Test {
   }
 
   // The cache charges what LoadedMap::bytes says, so the same small map can stand for any size.
-  static std::shared_ptr<const LoadedMap> Entry(int64_t id, std::size_t bytes) {
+  static std::shared_ptr<const LoadedMap> Entry(int64_t id, std::size_t bytes,
+                                                int64_t version = 1) {
     return std::make_shared<const LoadedMap>(
-        LoadedMap{id, "m" + std::to_string(id), *surface_, AnyMap(*map_), bytes});
+        LoadedMap{id, "m" + std::to_string(id), *surface_, AnyMap(*map_), bytes, version});
   }
 
   static std::shared_ptr<const geometry::Surface>* surface_;
@@ -40,6 +41,18 @@ class MapCacheTest : public ::testing::Test {
 
 std::shared_ptr<const geometry::Surface>* MapCacheTest::surface_ = nullptr;
 kstep::Map* MapCacheTest::map_ = nullptr;
+
+// A load that read version 1 before a growth stored version 2 must not put 1 back.
+TEST_F(MapCacheTest, AnOlderVersionNeverReplacesANewerOne) {
+  MapCache cache(1000);
+  cache.Put(Entry(1, 10, 2));
+  cache.Put(Entry(1, 20, 1));
+  EXPECT_EQ(cache.Get(1)->version, 2);
+  EXPECT_EQ(cache.bytes(), 10u);
+  cache.Put(Entry(1, 30, 3));
+  EXPECT_EQ(cache.Get(1)->version, 3);
+  EXPECT_EQ(cache.bytes(), 30u);
+}
 
 TEST_F(MapCacheTest, EvictsLeastRecentlyUsedOverBudget) {
   MapCache cache(250);

@@ -1,0 +1,40 @@
+// What a recovery plan needs to grow its map (RecoveryQuery.grow; thesis 6.1, incremental
+// maps): recovery_kind::Plan asks the hook, the daemon's MapGrowth (map_growth.h) grows the
+// newest stored version of the map and stores what grew.
+#ifndef FOOTHOLD_SERVER_RECOVERY_GROWTH_H_
+#define FOOTHOLD_SERVER_RECOVERY_GROWTH_H_
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "core/pim/recovery_map.h"
+#include "core/pim/recovery_query.h"
+
+namespace foothold::server {
+
+// A plan made by growing the map.
+struct GrownPlan {
+  pim::RecoveryAnswer answer;
+  pim::RecoveryGrowth growth;
+  std::optional<pim::RecoveryMap> map;  // set when it grew: the map `answer` was made on
+  int64_t version = 0;                  // the stored version `answer` was made on
+  bool stored = false;                  // the grown map is that version
+  std::string reason;                   // why it did not grow or was not stored
+};
+
+struct GrowHook {
+  int64_t version = 1;      // of the map being planned on
+  bool default_on = false;  // grow when the query does not say
+  // Set: this daemon does not grow maps, and why (it serves a read-only database).
+  std::string refused;
+  // Plans the query again on the newest version of the map, growing it where its start
+  // cannot be steered onto it, and stores what grew. Empty: maps cannot grow here.
+  std::function<absl::StatusOr<GrownPlan>(const pim::RecoveryQuery&)> grow;
+};
+
+}  // namespace foothold::server
+
+#endif  // FOOTHOLD_SERVER_RECOVERY_GROWTH_H_
