@@ -24,7 +24,9 @@
 #include "core/pim/internal/frontier.h"
 #include "core/pim/internal/named_poses.h"
 #include "core/pim/internal/query.h"
+#include "core/pim/internal/recovery_map_data.h"
 #include "core/pim/internal/standing.h"
+#include "core/pim/recovery_map.h"
 #include "core/statics/margin.h"
 #include "tools/recovery/perturbed_starts.h"
 #include "tools/recovery/tool_inputs.h"
@@ -94,6 +96,10 @@ struct Flags {
   double tilt_deg = -1.0;  // < 0: the standing goal's own upright tolerance
   int steer_candidates = QueryParams{}.steer_candidates;
   int perturbed = 0;  // success rate over this many perturbed prone starts
+  bool grow = false;  // and grow the map for those that cannot be steered onto it
+  bool skip_named = false;
+  double amplitude = 0.6;  // rad: joint perturbation of the perturbed starts
+  double at = 0.5;         // where along the ground they lie (fraction of its length)
   bool verbose = false;
   int settle = 0;  // starts per fallen pose as a state estimator reports them
   double settle_deg = 3.0;
@@ -138,8 +144,8 @@ void PerturbedStarts(const Flags& flags, const robot::RobotModel& model,
                      const geometry::Surface& ground, const RecoveryPlanner& planner,
                      const StandingGoal& standing, const Eigen::VectorXd& build) {
   const Eigen::VectorXd prone = tools::OrExit(NamedPose(model, ground, "prone"), "prone");
-  const std::vector<Eigen::VectorXd> starts =
-      PerturbedProneStarts(model, ground, prone, flags.perturbed, 2026);
+  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(
+      model, ground, prone, flags.perturbed, 2026, 2000, flags.amplitude, flags.at);
   int planned = 0, not_steerable = 0;
   for (const Eigen::VectorXd& start : starts) {
     QueryParams q = BaseQuery(flags);
@@ -157,6 +163,54 @@ void PerturbedStarts(const Flags& flags, const robot::RobotModel& model,
   }
   std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
             << not_steerable << " not steerable\n";
+}
+
+// The perturbed prone starts again, each query growing the map where its start cannot be
+// steered onto it (RecoveryMap::PlanGrowing), in order, as a daemon with --grow would: the
+// share that plans before and after growth, the growing queries' times, the vertices added.
+void GrowingStarts(const Flags& flags, const robot::RobotModel& model,
+                   const geometry::Surface& ground, const Roadmap& built) {
+  const Eigen::VectorXd prone = tools::OrExit(NamedPose(model, ground, "prone"), "prone");
+  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(
+      model, ground, prone, flags.perturbed, 2026, 2000, flags.amplitude, flags.at);
+  RecoveryMap map = internal::RecoveryMapData::Wrap(built, model, ground);
+  const int vertices_before = map.num_vertices();
+  int planned = 0, tried = 0, grew = 0;
+  std::vector<double> growing_ms;
+  for (const Eigen::VectorXd& start : starts) {
+    RecoveryQuery query;
+    query.start = start;
+    const auto t = std::chrono::steady_clock::now();
+    absl::StatusOr<RecoveryMap::GrownAnswer> a = map.PlanGrowing(query);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    if (!a.ok()) {
+      std::cout << "  error: " << a.status() << "\n";
+      continue;
+    }
+    if (a->answer.plan.feasible) ++planned;
+    if (!a->growth.tried) continue;
+    ++tried;
+    growing_ms.push_back(ms);
+    if (a->growth.grew) {
+      ++grew;
+      map = *a->map;
+    }
+    if (flags.verbose) {
+      std::cout << "  growing query, " << ms << " ms: "
+                << (a->growth.grew
+                        ? "grew +" + std::to_string(a->growth.vertices_added) + " vertices"
+                        : a->growth.reason)
+                << "\n";
+    }
+  }
+  std::sort(growing_ms.begin(), growing_ms.end());
+  const double median = growing_ms.empty() ? 0.0 : growing_ms[growing_ms.size() / 2];
+  std::cout << "with growth: " << planned << " of " << starts.size() << " planned; " << tried
+            << " queries grew the map, " << grew << " of them kept (+"
+            << map.num_vertices() - vertices_before << " vertices), growing queries' median "
+            << median << " ms, slowest " << (growing_ms.empty() ? 0.0 : growing_ms.back())
+            << " ms\n";
 }
 
 // Starts per fallen pose as a state estimator reports them (height off by up to 1 cm, every
@@ -288,6 +342,13 @@ int main(int argc, char** argv) {
   app.add_option("--steer-candidates", flags.steer_candidates, "map vertices steering tries")
       ->capture_default_str();
   app.add_option("--perturbed", flags.perturbed, "success rate over N perturbed prone starts");
+  app.add_flag("--grow", flags.grow, "then plan them again growing the map (thesis 6.1)");
+  app.add_flag("--skip-named", flags.skip_named, "skip the named poses' experiments");
+  app.add_option("--amplitude", flags.amplitude, "joint perturbation of those starts (rad)")
+      ->capture_default_str();
+  app.add_option("--at", flags.at, "where they lie: a fraction of the ground's length")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_flag("--verbose", flags.verbose, "say why each perturbed start is not steerable");
   app.add_option("--settle", flags.settle, "N estimator-like starts per fallen pose");
   app.add_option("--settle-deg", flags.settle_deg, "joint noise of those starts (degrees)")
@@ -302,7 +363,9 @@ int main(int argc, char** argv) {
   if (flags.tilt_deg >= 0) standing.upright_tolerance = flags.tilt_deg * std::numbers::pi / 180;
   const Eigen::VectorXd build = map.info().build_limits;
   if (flags.perturbed > 0) PerturbedStarts(flags, model, ground, planner, standing, build);
+  if (flags.perturbed > 0 && flags.grow) GrowingStarts(flags, model, ground, map);
   if (flags.settle > 0) EstimatorStarts(flags, model, ground, planner, standing);
+  if (flags.skip_named) return 0;
   for (const std::string& name : PoseNames()) {
     NamedPoseExperiments(flags, name, model, ground, planner, standing, build);
   }

@@ -19,18 +19,19 @@ namespace foothold::pim {
 // Fallen poses around prone, settled on the ground by IK and checked to rest under the
 // robot's limits: toe, knee and hip stay down (the legs lie; their spacing is fixed by the
 // links), the torso lies too or is propped on the hand somewhere ahead of the hip, and the
-// joints are perturbed by up to `amplitude` rad (0.6 by default). Deterministic for a seed.
+// joints are perturbed by up to `amplitude` rad (0.6 by default). The toe lies at `at` of the
+// ground's length (the middle by default). Deterministic for a seed.
 inline std::vector<Eigen::VectorXd> PerturbedProneStarts(const robot::RobotModel& model,
                                                          const geometry::Surface& ground,
                                                          const Eigen::VectorXd& prone, int count,
                                                          unsigned seed, int max_tries = 2000,
-                                                         double amplitude = 0.6) {
+                                                         double amplitude = 0.6, double at = 0.5) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const PoseChecker poses(model, ground, model.torque_limits());
   // Rigid pairs (toe-knee on the shin, knee-hip on the thigh, hip-shoulder on the torso) sit at
   // their chord distance along the ground, so that the layout also fits a curved one.
-  const double s0 = 0.5 * ground.total_length(), knee_toe = std::hypot(0.12, 0.25);
+  const double s0 = at * ground.total_length(), knee_toe = std::hypot(0.12, 0.25);
   const std::optional<double> knee = ChordPoint(ground, s0, knee_toe, 1);
   const std::optional<double> hip = knee ? ChordPoint(ground, *knee, 0.25, 1) : std::nullopt;
   const std::optional<double> shoulder = hip ? ChordPoint(ground, *hip, 0.5, 1) : std::nullopt;
