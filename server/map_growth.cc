@@ -103,17 +103,22 @@ absl::StatusOr<GrownPlan> MapGrowth::GrowLocked(const std::string& name,
   if (!grown.ok()) return grown.status();
   out.answer = std::move(grown->answer);
   out.growth = grown->growth;
-  if (!grown->growth.grew) return out;  // growth.reason says why
+  if (!grown->growth.grew) {
+    if (out.growth.tried) maps_.CountGrowth(MapManager::GrowthOutcome::kNotKept);
+    return out;  // growth.reason says why
+  }
   out.map = *grown->map;
 
   // The plan stands on the grown map whatever happens next; storing it is for later queries.
   absl::StatusOr<std::shared_ptr<const LoadedMap>> published = Store(base, out);
   if (!published.ok()) {
+    maps_.CountGrowth(MapManager::GrowthOutcome::kNotStored);
     spdlog::warn("map '{}': a growth was not stored: {}", name, published.status().message());
     out.reason = fmt::format("the grown map was not stored ({}); the plan was made on it",
                              published.status().message());
     return out;
   }
+  maps_.CountGrowth(MapManager::GrowthOutcome::kStored);
   out.stored = true;
   out.version = (*published)->version;
   return out;

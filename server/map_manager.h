@@ -4,8 +4,10 @@
 #ifndef FOOTHOLD_SERVER_MAP_MANAGER_H_
 #define FOOTHOLD_SERVER_MAP_MANAGER_H_
 
+#include <atomic>
 #include <boost/asio/thread_pool.hpp>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <future>
 #include <memory>
@@ -87,6 +89,14 @@ class MapManager {
   void Join();
 
   const MapCache& cache() const { return cache_; }
+  // Growths of recovery maps (map_growth.h), by how they ended (metrics).
+  enum class GrowthOutcome { kStored, kNotKept, kNotStored, kCount };
+  void CountGrowth(GrowthOutcome outcome) {
+    growths_[static_cast<int>(outcome)].fetch_add(1, std::memory_order_relaxed);
+  }
+  std::uint64_t growths(GrowthOutcome outcome) const {
+    return growths_[static_cast<int>(outcome)].load(std::memory_order_relaxed);
+  }
   // Builds accepted and not yet finished (running or waiting for a thread).
   std::size_t builds_in_flight();
   // Called once at the end of every build, from its thread: kind, "ready", "failed" or
@@ -118,6 +128,7 @@ class MapManager {
   std::unordered_map<std::string, std::shared_ptr<const geometry::Surface>> surfaces_;
   std::unordered_map<std::string, std::shared_ptr<const robot::RobotModel>> robots_;
   BuildObserver build_observer_;
+  std::atomic<std::uint64_t> growths_[static_cast<int>(GrowthOutcome::kCount)] = {};
 };
 
 }  // namespace foothold::server

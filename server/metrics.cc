@@ -65,10 +65,22 @@ class StateCollector final : public prometheus::Collectable {
         Family("foothold_build_queue_length",
                "Map builds accepted and not finished (running or queued)", MetricType::Gauge,
                static_cast<double>(maps_.builds_in_flight())),
+        Family("foothold_map_growths_stored_total",
+               "Recovery maps grown by a query and stored as a new version", MetricType::Counter,
+               Growths(MapManager::GrowthOutcome::kStored)),
+        Family("foothold_map_growths_not_kept_total",
+               "Growths tried for a query and dropped (the start still did not plan)",
+               MetricType::Counter, Growths(MapManager::GrowthOutcome::kNotKept)),
+        Family("foothold_map_growths_not_stored_total",
+               "Growths that answered their query but could not be stored", MetricType::Counter,
+               Growths(MapManager::GrowthOutcome::kNotStored)),
     };
   }
 
  private:
+  double Growths(MapManager::GrowthOutcome outcome) const {
+    return static_cast<double>(maps_.growths(outcome));
+  }
   MapManager& maps_;
 };
 

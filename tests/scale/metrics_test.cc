@@ -71,6 +71,10 @@ TEST(Metrics, ScrapedCountsMatchTheWorkDone) {
   EXPECT_EQ(Sample(page, "foothold_build_seconds_count{kind=\"recovery\"}"), 1);
   EXPECT_GT(Sample(page, "foothold_build_seconds_sum{kind=\"recovery\"}"), 0.1);
   EXPECT_EQ(Sample(page, "foothold_build_queue_length"), 0);
+  // No plan here needed its map to grow (flat ground's starts all plan as built).
+  EXPECT_EQ(Sample(page, "foothold_map_growths_stored_total"), 0);
+  EXPECT_EQ(Sample(page, "foothold_map_growths_not_kept_total"), 0);
+  EXPECT_EQ(Sample(page, "foothold_map_growths_not_stored_total"), 0);
   // Built maps go straight into the cache: every map lookup of a plan hit it.
   EXPECT_EQ(Sample(page, "foothold_map_cache_hits_total"), 8);
   EXPECT_EQ(Sample(page, "foothold_map_cache_misses_total"), 0);

@@ -148,6 +148,12 @@ TEST_F(MapGrowthTest, GrowthAnswersWithItsReasonsWhenItMayNotGrow) {
   EXPECT_TRUE(plain->answer.plan.feasible);
   EXPECT_FALSE(plain->growth.tried);
   EXPECT_EQ(plain->version, 1);
+  // Nothing was tried, so nothing is counted (metrics read these).
+  for (MapManager::GrowthOutcome o :
+       {MapManager::GrowthOutcome::kStored, MapManager::GrowthOutcome::kNotKept,
+        MapManager::GrowthOutcome::kNotStored}) {
+    EXPECT_EQ(maps_->growths(o), 0u);
+  }
 
   // Past the vertex bound the map does not grow, and the answer is still given.
   const pim::RecoveryMap& built = std::get<RecoveryMap>((*map)->map);
