@@ -24,12 +24,11 @@ int64_t VerticesAdded(const std::vector<storage::MapVersionRow>& versions) {
 
 // "grown in toe+knee+hip+hand: +9 vertices, +48 edges" for the version's history line.
 std::string Note(const pim::RecoveryMap& map, const pim::RecoveryGrowth& growth) {
-  std::vector<std::string> names;
-  for (const robot::ContactPoint& c : map.model().contacts()) names.push_back(c.name);
   return fmt::format(
       "grown in {} for a start that could not be steered onto the map: "
       "+{} vertices, +{} edges",
-      pim::StateName(growth.state, names), growth.vertices_added, growth.edges_added);
+      pim::StateName(growth.state, map.model().contact_names()), growth.vertices_added,
+      growth.edges_added);
 }
 
 }  // namespace
@@ -42,8 +41,9 @@ GrowHook MapGrowth::HookFor(const LoadedMap& map, const Termination& stop) {
     hook.refused = "this footholdd serves a read-only database: its maps do not grow";
     return hook;
   }
-  hook.grow = [this, name = map.name, &stop](const pim::RecoveryQuery& query) {
-    return Grow(name, query, stop);
+  hook.grow = [this, seen = Seen{map.name, map.id, map.version}, &stop](
+                  const pim::RecoveryQuery& query, pim::RecoveryAnswer planned) {
+    return Grow(seen, query, std::move(planned), stop);
   };
   return hook;
 }
@@ -55,14 +55,15 @@ std::shared_ptr<std::timed_mutex> MapGrowth::LockFor(const std::string& name) {
   return m;
 }
 
-absl::StatusOr<GrownPlan> MapGrowth::Grow(const std::string& name, const pim::RecoveryQuery& query,
-                                          const Termination& stop) {
+absl::StatusOr<GrownPlan> MapGrowth::Grow(const Seen& seen, const pim::RecoveryQuery& query,
+                                          pim::RecoveryAnswer planned, const Termination& stop) {
+  const std::string& name = seen.name;
   const std::shared_ptr<std::timed_mutex> growing = LockFor(name);
   std::unique_lock<std::timed_mutex> lock(*growing, std::defer_lock);
   while (!lock.try_lock_for(kLockPoll)) {
     if (stop.ShouldStop()) return stop.Status("waiting to grow map '" + name + "'");
   }
-  return GrowLocked(name, query);
+  return GrowLocked(seen, query, std::move(planned));
 }
 
 absl::StatusOr<std::shared_ptr<const LoadedMap>> MapGrowth::Store(const LoadedMap& base,
@@ -77,29 +78,34 @@ absl::StatusOr<std::shared_ptr<const LoadedMap>> MapGrowth::Store(const LoadedMa
                               plan.growth.vertices_added, plan.growth.edges_added);
 }
 
-absl::StatusOr<GrownPlan> MapGrowth::GrowLocked(const std::string& name,
-                                                const pim::RecoveryQuery& query) {
+absl::StatusOr<GrownPlan> MapGrowth::GrowLocked(const Seen& seen, const pim::RecoveryQuery& query,
+                                                pim::RecoveryAnswer planned) {
+  const std::string& name = seen.name;
   absl::StatusOr<std::shared_ptr<const LoadedMap>> newest = maps_.Acquire(name);
   if (!newest.ok()) return newest.status();
   const LoadedMap& base = **newest;
   const auto* map = std::get_if<RecoveryMap>(&base.map);
   if (map == nullptr) return absl::FailedPreconditionError("map '" + name + "' was rebuilt");
+  // A growth stored (or a rebuild) while this query waited may answer it: plan again.
+  if (base.id != seen.id || base.version != seen.version) {
+    absl::StatusOr<pim::RecoveryAnswer> again = map->Plan(query);
+    if (!again.ok()) return again.status();
+    planned = *std::move(again);
+  }
   GrownPlan out;
   out.version = base.version;
   absl::StatusOr<std::vector<storage::MapVersionRow>> versions = maps_.Versions(base.id);
   if (!versions.ok()) return versions.status();
   const int64_t added = VerticesAdded(*versions);
   if (added >= options_.max_vertices_added) {
-    absl::StatusOr<pim::RecoveryAnswer> answer = map->Plan(query);
-    if (!answer.ok()) return answer.status();
-    out.answer = *std::move(answer);
+    out.answer = std::move(planned);
     out.reason = fmt::format(
         "map '{}' does not grow any more: its growths added {} vertices, the most "
         "footholdd --grow-max-vertices allows ({})",
         name, added, options_.max_vertices_added);
     return out;
   }
-  absl::StatusOr<pim::RecoveryMap::GrownAnswer> grown = map->PlanGrowing(query);
+  absl::StatusOr<pim::RecoveryMap::GrownAnswer> grown = map->GrowAfter(query, std::move(planned));
   if (!grown.ok()) return grown.status();
   out.answer = std::move(grown->answer);
   out.growth = grown->growth;

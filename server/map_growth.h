@@ -38,10 +38,17 @@ class MapGrowth {
   GrowHook HookFor(const LoadedMap& map, const Termination& stop);
 
  private:
-  absl::StatusOr<GrownPlan> Grow(const std::string& name, const pim::RecoveryQuery& query,
-                                 const Termination& stop);
+  // The map a plan was made on: `planned`, the query's answer, is its.
+  struct Seen {
+    std::string name;
+    int64_t id = 0;
+    int64_t version = 0;
+  };
+  absl::StatusOr<GrownPlan> Grow(const Seen& seen, const pim::RecoveryQuery& query,
+                                 pim::RecoveryAnswer planned, const Termination& stop);
   // The newest version, grown for `query` and stored, with the map's growth lock held.
-  absl::StatusOr<GrownPlan> GrowLocked(const std::string& name, const pim::RecoveryQuery& query);
+  absl::StatusOr<GrownPlan> GrowLocked(const Seen& seen, const pim::RecoveryQuery& query,
+                                       pim::RecoveryAnswer planned);
   // Stores the grown map of `plan` as the version after `base`.
   absl::StatusOr<std::shared_ptr<const LoadedMap>> Store(const LoadedMap& base,
                                                          const GrownPlan& plan);

@@ -30,9 +30,12 @@ struct GrowHook {
   bool default_on = false;  // grow when the query does not say
   // Set: this daemon does not grow maps, and why (it serves a read-only database).
   std::string refused;
-  // Plans the query again on the newest version of the map, growing it where its start
-  // cannot be steered onto it, and stores what grew. Empty: maps cannot grow here.
-  std::function<absl::StatusOr<GrownPlan>(const pim::RecoveryQuery&)> grow;
+  // Grows the newest version of the map for the query, whose start could not be steered onto
+  // it, and stores what grew. `planned` is the query's answer on version `version` (used as it
+  // is while that is still the newest; a newer one is planned again). Empty: maps cannot grow
+  // here.
+  std::function<absl::StatusOr<GrownPlan>(const pim::RecoveryQuery&, pim::RecoveryAnswer planned)>
+      grow;
 };
 
 }  // namespace foothold::server

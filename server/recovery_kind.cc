@@ -191,8 +191,7 @@ void Export(const RecoveryMap& map, v1::RecoveryExport* out) {
   out->set_stability_margin(info.stability_margin);
   out->set_num_vertices(map.num_vertices());
   out->set_num_edges(map.num_edges());
-  std::vector<std::string> names;
-  for (const robot::ContactPoint& c : model.contacts()) names.push_back(c.name);
+  const std::vector<std::string> names = model.contact_names();
   for (const pim::StateSummary& summary : map.states()) {
     v1::RecoveryStateSummary* state = out->add_states();
     state->set_state(pim::StateName(summary.state, names));

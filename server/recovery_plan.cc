@@ -23,12 +23,6 @@
 namespace foothold::server::recovery_kind {
 namespace {
 
-std::vector<std::string> ContactNames(const robot::RobotModel& model) {
-  std::vector<std::string> names;
-  for (const robot::ContactPoint& c : model.contacts()) names.push_back(c.name);
-  return names;
-}
-
 // The proto's query as the core states it; a configuration keeps its values as sent (the core
 // checks them and names the field).
 pim::RecoveryQuery CoreQuery(const v1::RecoveryQuery& query, const Termination& stop) {
@@ -93,7 +87,7 @@ v1::PlanResponse ToProto(const pim::RecoveryAnswer& answer, const robot::RobotMo
   const Eigen::VectorXd* limits = &answer.limits;
   const pim::StandingGoal* standing = &answer.standing;
 
-  const std::vector<std::string> contact_names = ContactNames(model);
+  const std::vector<std::string> contact_names = model.contact_names();
   const RecoveryPoints points(model);
   v1::PlanResponse response;
   v1::RecoveryPlan* out = response.mutable_recovery();
@@ -159,7 +153,7 @@ void SetGrowth(const GrownPlan& grown, const robot::RobotModel& model, v1::MapGr
   out->set_tried(g.tried);
   out->set_grew(g.grew);
   out->set_stored(grown.stored);
-  if (g.tried) out->set_state(pim::StateName(g.state, ContactNames(model)));
+  if (g.tried) out->set_state(pim::StateName(g.state, model.contact_names()));
   out->set_vertices_added(g.vertices_added);
   out->set_edges_added(g.edges_added);
   out->set_reason(!grown.reason.empty() ? grown.reason : g.reason);
@@ -190,7 +184,7 @@ absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequ
       grown = GrownPlan{.version = version,
                         .reason = grow.refused.empty() ? "maps do not grow here" : grow.refused};
     } else {
-      absl::StatusOr<GrownPlan> g = grow.grow(core);
+      absl::StatusOr<GrownPlan> g = grow.grow(core, *std::move(answer));
       if (!g.ok()) return WireError(g.status(), request);
       grown = *std::move(g);
       answer = std::move(grown->answer);

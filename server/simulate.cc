@@ -164,8 +164,7 @@ absl::StatusOr<v1::Simulation> SimulatePlan(const RecoveryMap& map, const v1::Re
         fmt::format("plan.waypoints has {} entries, more than the {} a replay takes",
                     plan.waypoints_size(), kMaxSimulatedWaypoints));
   }
-  std::vector<std::string> contacts;
-  for (const robot::ContactPoint& c : model.contacts()) contacts.push_back(c.name);
+  const std::vector<std::string> contacts = model.contact_names();
   std::vector<pim::Waypoint> waypoints;
   for (int i = 0; i < plan.waypoints_size(); ++i) {
     absl::StatusOr<pim::Waypoint> w = WaypointFromProto(plan.waypoints(i), i, model, contacts);

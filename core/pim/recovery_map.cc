@@ -31,12 +31,6 @@ RecoveryBuildParams BuilderParams(const RecoveryMapParams& params) {
   return out;
 }
 
-std::vector<std::string> ContactNames(const robot::RobotModel& model) {
-  std::vector<std::string> names;
-  for (const robot::ContactPoint& c : model.contacts()) names.push_back(c.name);
-  return names;
-}
-
 absl::StatusOr<RecoveryMap> Wrapped(absl::StatusOr<Roadmap> roadmap, const robot::RobotModel& model,
                                     const geometry::Surface& surface) {
   if (!roadmap.ok()) return roadmap.status();
@@ -123,16 +117,21 @@ bool GrowthCouldHelp(const RecoveryPlan& plan) {
 
 absl::StatusOr<RecoveryMap::GrownAnswer> RecoveryMap::PlanGrowing(
     const RecoveryQuery& query, const RecoveryGrowParams& params) const {
-  GrownAnswer out;
   absl::StatusOr<RecoveryAnswer> first = Plan(query);
   if (!first.ok()) return first.status();
-  out.answer = *std::move(first);
+  return GrowAfter(query, *std::move(first), params);
+}
+
+absl::StatusOr<RecoveryMap::GrownAnswer> RecoveryMap::GrowAfter(
+    const RecoveryQuery& query, RecoveryAnswer planned, const RecoveryGrowParams& params) const {
+  GrownAnswer out;
+  out.answer = std::move(planned);
   const RecoveryPlan& plan = out.answer.plan;
   if (!GrowthCouldHelp(plan)) return out;
   RecoveryGrowth& growth = out.growth;
   growth.tried = true;
   growth.state = plan.start_settle.state;
-  const std::string state = StateName(growth.state, ContactNames(data_->model));
+  const std::string state = StateName(growth.state, data_->model.contact_names());
   absl::StatusOr<Growth> grown =
       GrowAround(data_->roadmap, data_->model, data_->surface, plan.start_settle.q,
                  plan.start_settle.state, GrowParams{params.max_samples, params.links}, query.stop);

@@ -157,6 +157,10 @@ class RecoveryMap {
   };
   absl::StatusOr<GrownAnswer> PlanGrowing(const RecoveryQuery& query,
                                           const RecoveryGrowParams& params = {}) const;
+  // PlanGrowing for a caller that has planned already. Precondition: `planned` is what
+  // Plan(query) answered on this map (a caller holding it saves planning the query again).
+  absl::StatusOr<GrownAnswer> GrowAfter(const RecoveryQuery& query, RecoveryAnswer planned,
+                                        const RecoveryGrowParams& params = {}) const;
 
   const RecoveryMapInfo& info() const;
   const robot::RobotModel& model() const;  // the map's copy of the robot it was built for

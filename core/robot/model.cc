@@ -246,4 +246,11 @@ absl::StatusOr<RobotModel> MakeRobotModel(std::string name, std::vector<Link> li
   return m;
 }
 
+std::vector<std::string> RobotModel::contact_names() const {
+  std::vector<std::string> names;
+  names.reserve(contacts_.size());
+  for (const ContactPoint& c : contacts_) names.push_back(c.name);
+  return names;
+}
+
 }  // namespace foothold::robot

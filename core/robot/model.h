@@ -100,6 +100,8 @@ class RobotModel {
   std::optional<int> FindLink(std::string_view name) const;
   std::optional<int> FindJoint(std::string_view name) const;
   std::optional<int> FindContact(std::string_view name) const;
+  // The contacts' names in index order (what pim::StateName takes).
+  std::vector<std::string> contact_names() const;
 
   // Per-joint torque limits (size num_joints) and per-dof position bounds (size num_dofs; the
   // base dofs are unbounded).

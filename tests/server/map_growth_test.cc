@@ -143,7 +143,8 @@ TEST_F(MapGrowthTest, GrowthAnswersWithItsReasonsWhenItMayNotGrow) {
   MapGrowth growth(*maps_, GrowthOptions{.default_on = true});
   const GrowHook hook = growth.HookFor(**map, never);
   EXPECT_TRUE(hook.default_on);
-  absl::StatusOr<GrownPlan> plain = hook.grow(query);
+  const pim::RecoveryMap& v1_map = std::get<RecoveryMap>((*map)->map);
+  absl::StatusOr<GrownPlan> plain = hook.grow(query, *v1_map.Plan(query));
   ASSERT_TRUE(plain.ok()) << plain.status();
   EXPECT_TRUE(plain->answer.plan.feasible);
   EXPECT_FALSE(plain->growth.tried);
@@ -155,7 +156,8 @@ TEST_F(MapGrowthTest, GrowthAnswersWithItsReasonsWhenItMayNotGrow) {
     EXPECT_EQ(maps_->growths(o), 0u);
   }
 
-  // Past the vertex bound the map does not grow, and the answer is still given.
+  // Past the vertex bound the map does not grow, and the answer is still given, planned again
+  // on the newest version (the empty answer from version 1 is not reused).
   const pim::RecoveryMap& built = std::get<RecoveryMap>((*map)->map);
   const pim::RecoveryMap grown = GrownAround(built, std::get<Eigen::VectorXd>(query.start));
   const storage::RecoverySpec spec = std::get<storage::RecoverySpec>(maps_->Row((*map)->id)->spec);
@@ -164,7 +166,7 @@ TEST_F(MapGrowthTest, GrowthAnswersWithItsReasonsWhenItMayNotGrow) {
                                    grown.num_vertices() - built.num_vertices(), 1)
                   .ok());
   MapGrowth bounded(*maps_, GrowthOptions{.default_on = true, .max_vertices_added = 1});
-  absl::StatusOr<GrownPlan> full = bounded.HookFor(**map, never).grow(query);
+  absl::StatusOr<GrownPlan> full = bounded.HookFor(**map, never).grow(query, pim::RecoveryAnswer{});
   ASSERT_TRUE(full.ok()) << full.status();
   EXPECT_THAT(full->reason, HasSubstr("--grow-max-vertices"));
   EXPECT_EQ(full->version, 2);  // planned on the newest version
@@ -176,7 +178,8 @@ TEST_F(MapGrowthTest, GrowthAnswersWithItsReasonsWhenItMayNotGrow) {
   const Termination cancelled = Termination().WithFlag(flag);
   pim::RecoveryQuery gone = query;
   gone.stop = cancelled;
-  absl::StatusOr<GrownPlan> stopped = growth.HookFor(**map, cancelled).grow(gone);
+  absl::StatusOr<GrownPlan> stopped =
+      growth.HookFor(**map, cancelled).grow(gone, pim::RecoveryAnswer{});
   EXPECT_EQ(stopped.status().code(), absl::StatusCode::kCancelled) << stopped.status();
 }
 

@@ -36,12 +36,6 @@ using namespace foothold::pim;
 
 namespace {
 
-std::vector<std::string> ContactNames(const robot::RobotModel& model) {
-  std::vector<std::string> names;
-  for (const auto& c : model.contacts()) names.push_back(c.name);
-  return names;
-}
-
 void Print(const std::string& label, const robot::RobotModel& model, const RecoveryPlan& plan,
            double ms) {
   std::cout << "  " << std::left << std::setw(34) << label << std::right;
@@ -77,13 +71,14 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
     if (!at) return std::string("-");
     std::ostringstream out;
     out << std::setprecision(3) << plan.waypoints[*at].margin << " m at waypoint " << *at << " ["
-        << StateName(plan.waypoints[*at].state, ContactNames(model)) << "]";
+        << StateName(plan.waypoints[*at].state, model.contact_names()) << "]";
     return out.str();
   };
   std::cout << "\n    smallest margin " << tightest(false) << "; before standing "
             << tightest(true);
   std::cout << "\n    states:";
-  for (ContactState s : plan.states) std::cout << " [" << StateName(s, ContactNames(model)) << "]";
+  for (ContactState s : plan.states)
+    std::cout << " [" << StateName(s, model.contact_names()) << "]";
   std::cout << "\n";
 }
 
@@ -292,7 +287,7 @@ void NamedPoseExperiments(const Flags& flags, const std::string& name,
             << std::setprecision(3) << frontier->bottleneck_ratio << " of its limit holding the "
             << frontier->at.stability_margin << " m margin ("
             << std::abs(worst.torque[frontier->bottleneck_joint]) << " Nm undisplaced) in ["
-            << StateName(worst.state, ContactNames(model)) << "], waypoint "
+            << StateName(worst.state, model.contact_names()) << "], waypoint "
             << frontier->bottleneck_waypoint << " of " << frontier->at.waypoints.size() << "\n";
   timed(frontier->limits, "at the frontier");
   Eigen::VectorXd weak = frontier->limits;

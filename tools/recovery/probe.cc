@@ -66,7 +66,7 @@ Probe BuildProbe(Flags& flags) {
             << " edges in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
             << " s, " << p.map.memory_bytes() / 1e6 << " MB\n";
-  for (const auto& c : p.model.contacts()) p.names.push_back(c.name);
+  p.names = p.model.contact_names();
   for (int v = 0; v < static_cast<int>(p.map.vertices().size()); ++v)
     p.members[p.map.vertices()[v].state].push_back(v);
   return p;

@@ -169,11 +169,9 @@ class PlanRun {
     // A steering cut short by `stop` says nothing about feasibility.
     if (stop_.ShouldStop()) return stop_.Status("recovery query");
     if (!starts_.empty()) return std::nullopt;
-    std::vector<std::string> names;
-    for (const robot::ContactPoint& c : planner_.model().contacts()) names.push_back(c.name);
     return Fail(Failure::kStart,
                 absl::StrCat("start not steerable: no map vertex of contact state ",
-                             StateName(start_state_, names),
+                             StateName(start_state_, planner_.model().contact_names()),
                              " (or of a state with one contact let go) can be reached from the "
                              "start pose under these limits"));
   }
