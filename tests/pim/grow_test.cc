@@ -1,7 +1,7 @@
 // Growing a recovery map around a start (internal/grower.h, RecoveryMap::PlanGrowing): what
 // it keeps, what it adds, its checks at the boundary, its determinism. Growth where a start
 // really fails is tested on the curved ground's map (recovery_test.cc), whose build the
-// knife-edge test already pays for.
+// curved-ground test already pays for.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -83,6 +83,38 @@ TEST(Grow, TheSameMapAndStartGiveTheSameBytes) {
   absl::StatusOr<Growth> b = GrowOn(w, start);
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->map.Serialize(), b->map.Serialize());
+}
+
+// A sequence of growths, each on the map the one before grew (as the service stores them, one
+// version after another), gives the same bytes every time it is replayed: issue 13's
+// determinism, over more than one step.
+TEST(Grow, TheSameSequenceOfStartsGivesTheSameBytes) {
+  const World& w = Flat();
+  const Eigen::VectorXd prone = *NamedPose(w.model, w.ground, "prone");
+  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(w.model, w.ground, prone, 3, 11);
+  ASSERT_EQ(starts.size(), 3u);
+  const PoseChecker poses(w.model, w.ground, w.map.info().build_limits,
+                          w.map.info().stability_margin);
+  auto grow_all = [&] {
+    Roadmap map = w.map;
+    std::vector<std::string> versions;
+    for (const Eigen::VectorXd& start : starts) {
+      absl::StatusOr<Growth> g =
+          GrowAround(map, w.model, w.ground, start, poses.Touching(start), {}, {});
+      EXPECT_TRUE(g.ok()) << g.status();
+      if (!g.ok()) break;
+      map = std::move(g->map);
+      versions.push_back(map.Serialize());
+    }
+    return versions;
+  };
+  const std::vector<std::string> first = grow_all();
+  const std::vector<std::string> second = grow_all();
+  ASSERT_EQ(first.size(), 3u);
+  EXPECT_EQ(first, second);
+  // Each growth added something: the sequence is not three copies of one map.
+  EXPECT_LT(first[0].size(), first[1].size());
+  EXPECT_LT(first[1].size(), first[2].size());
 }
 
 TEST(Grow, ThePlanFromTheStartStillPassesOnTheGrownMap) {

@@ -501,22 +501,17 @@ void ExpectGrowthSaysWhyItWasNotKept(const World& world) {
 }
 
 // The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
-// invariance, so the anchor runs over the whole profile). Measured (docs/margins.md): at step
-// 0.3 the map that keeps the 0.02 m margin (14 390 vertices) has no way up from prone or
-// curled, nor at 0.01 m. The margin-0 map of the same lattice (14 864 vertices, ~4 min to build
-// on 2 busy threads) plans, and shows why the margins refuse: its plans move from the valley to
-// where it is flat enough to stand through poses that hold less than a millimetre (0.05-0.3 mm
-// on toe+hand and toe+elbow+hand), poses a robot cannot hold. This test keeps the curved
-// ground's machinery honest on the margin-0 map (anchors over the profile, sliding starts) and
-// asserts that knife edge; the margin map's "no" costs 16 minutes and is not rebuilt in CI.
-// Off the lattice, a start must slide onto it: 40 of 40 perturbed prone starts plan, each plan
-// passing the independent checker. (28 of 40 while steering slid the free contacts only in
-// chain order: the 12 others lie on toe+knee+hip+hand, and with the hand held where it was the
-// legs' IK does not converge; the hand slides first, then the legs.)
-TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
-  const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample, /*margin=*/0.0);
+// invariance, so the anchor runs over the whole profile), on the step-0.3 map that keeps the
+// default 0.02 m margin (about 27 000 vertices, 4 minutes on two threads). Measured
+// (docs/recovery.md): prone and curled get up out of the middle valley holding at least 0.025 m
+// of margin, 60 of 60 perturbed prone starts plan. Until every member of a rigid group took
+// its turn on the lattice and one posture per sample stayed SelectOptimal's (sampling.h,
+// pseudo_inverse.cc), this map had no way up at all and only the margin-0 map planned, through
+// poses that held 0.05-0.3 mm: knife edges. Off the lattice, a start must slide onto it.
+TEST(Recovery, OnCurvedGroundProneAndCurledGetUpKeepingTheMargin) {
+  const World& world = SharedWorld("curved", 0.3, SelectParams{}.per_sample);
   EXPECT_FALSE(world.map.info().translation_invariant);
-  EXPECT_EQ(world.map.info().stability_margin, 0.0);
+  EXPECT_EQ(world.map.info().stability_margin, statics::kDefaultMargin);
   const StandingGoal standing = *StandingFor(world.model);
   QueryParams q;
   q.limits = Eigen::VectorXd::Constant(4, 100.0);
@@ -526,13 +521,12 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
     absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
     ASSERT_TRUE(plan.ok()) << plan.status();
     ASSERT_TRUE(plan->feasible) << pose << ": " << plan->reason;
-    CheckPlan(*plan, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance,
-              0.0);
-    EXPECT_LT(TightestBeforeStanding(*plan), 0.001) << pose;
+    CheckPlan(*plan, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance);
+    EXPECT_GE(TightestBeforeStanding(*plan), statics::kDefaultMargin) << pose;
   }
   // A margin the map was not built for is refused, not approximated.
   QueryParams with_margin = q;
-  with_margin.stability_margin = 0.02;
+  with_margin.stability_margin = 0.03;
   EXPECT_EQ(planner.Plan(Prone(world.model, world.ground), std::nullopt, standing, with_margin)
                 .status()
                 .code(),
@@ -547,12 +541,56 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpOnlyThroughKnifeEdges) {
     ASSERT_TRUE(p.ok()) << p.status();
     if (!p->feasible) continue;
     ++planned;
-    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance,
-              0.0);
+    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance);
   }
-  std::cout << "curved ground, margin 0, perturbed prone starts: " << planned << " of 40 planned\n";
+  std::cout << "curved ground, perturbed prone starts: " << planned << " of 40 planned\n";
   EXPECT_GE(planned, 38);
   ExpectGrowthSaysWhyItWasNotKept(world);
+}
+
+// Level ground with a 0.5 mm kink in its middle (3 m): flat to the eye, but not one straight
+// line, so its map keeps absolute placements, as curved ground does. Until every member of a
+// rigid group took its turn on the lattice (sampling.h) and one posture of each sample stayed
+// SelectOptimal's (pseudo_inverse.cc), such a map had no way up at all: 0 of 30 perturbed
+// prone starts, where the translation-invariant flat map plans 60 of 60 (docs/recovery.md).
+// Measured now: 30 of 30, and the named prone and curled poses, every plan holding the 0.02 m
+// margin; about 21 000 vertices in 45 s on two threads.
+TEST(Recovery, OnLevelGroundWithAKinkProneGetsUpKeepingTheMargin) {
+  const robot::RobotModel model = LoadSkeleton5();
+  absl::StatusOr<geometry::Surface> ground = geometry::ParseSurfaceJson(
+      R"({"name": "level-kink", "loops": [{"profile": [[-1.5, 0.0], [0.0, 0.0005], [1.5, 0.0]]}],
+          "friction": 0.6, "theta_max_deg": 15})");
+  ASSERT_TRUE(ground.ok()) << ground.status();
+  RecoveryBuildParams params;
+  params.sampling.step = 0.3;
+  params.threads = 2;
+  absl::StatusOr<Roadmap> map = BuildRoadmap(model, *ground, params);
+  ASSERT_TRUE(map.ok()) << map.status();
+  EXPECT_FALSE(map->info().translation_invariant);
+  const StandingGoal standing = *StandingFor(model);
+  const RecoveryPlanner planner(*map, model, *ground);
+  QueryParams q;
+  q.limits = Eigen::VectorXd::Constant(4, 100.0);
+  for (const std::string pose : {"prone", "curled"}) {
+    const Eigen::VectorXd start = *NamedPose(model, *ground, pose);
+    absl::StatusOr<RecoveryPlan> plan = planner.Plan(start, std::nullopt, standing, q);
+    ASSERT_TRUE(plan.ok()) << plan.status();
+    ASSERT_TRUE(plan->feasible) << pose << ": " << plan->reason;
+    CheckPlan(*plan, model, *ground, start, q.limits, 0.02);
+  }
+  const std::vector<Eigen::VectorXd> starts =
+      PerturbedProneStarts(model, *ground, Prone(model, *ground), 20, 2026);
+  ASSERT_EQ(starts.size(), 20u);
+  int planned = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    absl::StatusOr<RecoveryPlan> p = planner.Plan(start, std::nullopt, standing, q);
+    ASSERT_TRUE(p.ok()) << p.status();
+    if (!p->feasible) continue;
+    ++planned;
+    CheckPlan(*p, model, *ground, start, q.limits, 0.02);
+  }
+  std::cout << "level ground with a kink, perturbed prone starts: " << planned << " of 20\n";
+  EXPECT_GE(planned, 19);
 }
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same

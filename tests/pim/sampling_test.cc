@@ -5,9 +5,11 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "core/geometry/surface_json.h"
+#include "core/pim/internal/placement.h"
 #include "core/robot/skeleton5.h"
 
 namespace foothold::pim {
@@ -117,6 +119,67 @@ TEST(Sampling, CurvedProfileRunsTheAnchorOverTheLattice) {
     const Eigen::Vector2d a = curved.PointAt(s.s[0]).position, b = curved.PointAt(s.s[1]).position;
     EXPECT_NEAR((a - b).norm(), 0.12, 1e-9);
   }
+}
+
+// On a curved profile each member of a rigid group takes its turn on the lattice: a foot put
+// down from toe+hand (toe on the lattice) must find heel+toe samples with the toe there, not
+// only ones with the heel there and the toe 0.12 m on. Without it a level ground with a 0.5 mm
+// kink had no way up at all (docs/recovery.md).
+TEST(Sampling, OnACurvedProfileEveryMemberOfARigidGroupLeadsInTurn) {
+  const geometry::Surface curved = LoadSurface("curved");
+  const double step = SamplingParams{}.step;
+  const std::vector<Sample> samples =
+      SampleState(StateOf({kHeel, kToe}), ContactGeometry(Skeleton()), curved, {});
+  int heel_led = 0, toe_led = 0;
+  for (const Sample& s : samples) {
+    ASSERT_NE(s.lattice[0] == kDependent, s.lattice[1] == kDependent) << "one leader per group";
+    const int leader = s.lattice[0] == kDependent ? 1 : 0;
+    (leader == 0 ? heel_led : toe_led)++;
+    EXPECT_NEAR(s.s[leader], s.lattice[leader] * step, 1e-9);
+    const Eigen::Vector2d a = curved.PointAt(s.s[0]).position, b = curved.PointAt(s.s[1]).position;
+    EXPECT_NEAR((a - b).norm(), 0.12, 1e-9);
+  }
+  // Every heel-led sample first (the samples of a map built before every member led keep
+  // their order), then the toe-led ones, about as many.
+  ASSERT_GT(heel_led, 200);
+  EXPECT_NEAR(toe_led, heel_led, 4);
+  for (int i = 0; i < heel_led; ++i) EXPECT_NE(samples[i].lattice[0], kDependent);
+
+  // A three-member group (heel, toe, knee on the shin) and a group of one (the hand).
+  const std::vector<Sample> three = SampleState(StateOf({kHeel, kToe, kKneeContact, kHandContact}),
+                                                ContactGeometry(Skeleton()), curved, {});
+  std::set<int> leaders;
+  for (const Sample& s : three) {
+    EXPECT_NE(s.lattice[3], kDependent) << "the hand alone is always its own leader";
+    for (int i = 0; i < 3; ++i)
+      if (s.lattice[i] != kDependent) leaders.insert(i);
+  }
+  EXPECT_EQ(leaders, (std::set<int>{0, 1, 2}));
+}
+
+// A straight profile keeps its translation-invariant sampling: the anchor's group is led by its
+// first member only (its translates are the other placements).
+TEST(Sampling, OnAStraightProfileOnlyTheFirstMemberLeads) {
+  const std::vector<Sample> samples = SampleState(
+      StateOf({kHeel, kToe, kHandContact}), ContactGeometry(Skeleton()), LoadSurface("flat"), {});
+  ASSERT_FALSE(samples.empty());
+  for (const Sample& s : samples) {
+    EXPECT_NE(s.lattice[0], kDependent);
+    EXPECT_EQ(s.lattice[1], kDependent);
+  }
+}
+
+// The contacts that slide with a moving leader are its whole group, whichever member leads.
+TEST(Placement, TheMovingGroupIsTheWholeRigidGroup) {
+  const ContactGeometry g(Skeleton());
+  const ContactState state = StateOf({kHeel, kToe, kHandContact});
+  const Placement p = PlacementAt(state, {2.0, 2.12, 3.0}, g);
+  EXPECT_EQ(MovingGroup(p, 0), StateOf({kHeel, kToe}));
+  EXPECT_EQ(MovingGroup(p, 1), StateOf({kHeel, kToe}));
+  EXPECT_EQ(MovingGroup(p, 2), StateOf({kHandContact}));
+  const ContactState leg = StateOf({kHeel, kKneeContact, kHipContact, kHandContact});
+  const Placement q = PlacementAt(leg, {1.0, 1.25, 1.5, 2.5}, g);
+  EXPECT_EQ(MovingGroup(q, 2), StateOf({kHeel, kKneeContact, kHipContact}));
 }
 
 TEST(Sampling, StepDoublesWhenAStateWouldHaveTooManySamples) {

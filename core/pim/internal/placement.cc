@@ -71,10 +71,17 @@ std::optional<Placement> Midpoint(const Placement& a, const Placement& b,
 }
 
 ContactState MovingGroup(const Placement& p, int coordinate) {
+  // The contacts joined to it through parents, both ways: a sample may hold a group on the
+  // lattice by a member that is not the group's first (sampling.h), and the whole group moves.
   ContactState group = With(0, p.contacts[coordinate]);
-  // Parents come before their dependents, so one pass in order closes the group.
-  for (std::size_t i = coordinate + 1; i < p.contacts.size(); ++i) {
-    if (p.parent[i] >= 0 && Has(group, p.contacts[p.parent[i]])) group = With(group, p.contacts[i]);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+      const int j = p.parent[i];
+      if (j < 0 || Has(group, p.contacts[i]) == Has(group, p.contacts[j])) continue;
+      group = With(With(group, p.contacts[i]), p.contacts[j]);
+      grew = true;
+    }
   }
   return group;
 }

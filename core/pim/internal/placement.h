@@ -46,7 +46,8 @@ std::optional<Placement> NearestPlacement(ContactState state, const kinematics::
 std::optional<Placement> Midpoint(const Placement& a, const Placement& b,
                                   const geometry::Surface& surface);
 
-// The contacts that move with independent contact `coordinate`: itself and its dependents.
+// The contacts that move with contact `coordinate`: every contact fixed with it on one link,
+// directly or through others (its rigid group; an independent contact and its dependents).
 ContactState MovingGroup(const Placement& p, int coordinate);
 
 // The independent contact that moves from a to b when exactly one does (by more than tol),

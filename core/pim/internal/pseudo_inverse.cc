@@ -157,12 +157,16 @@ std::vector<std::vector<Eigen::VectorXd>> PseudoInverse::Solve(
     if (stop_->ShouldStop()) break;
     const Placement placement = PlacementOf(samples[i], *geometry_);
     // Alg. 1 lines 3-7: IK seeded by the neighbours solved so far. The thesis keeps the first
-    // feasible one; we keep every distinct one (up to per_sample), so that each branch of the
-    // redundancy resolution continues across the lattice instead of only the first.
+    // feasible one; we keep every distinct one, so that each branch of the redundancy
+    // resolution continues across the lattice instead of only the first, but one place of
+    // per_sample (when it has more than one) stays SelectOptimal's: branches that filled every
+    // place carried a crouch from the edge of a step along the whole level above it, where no
+    // sample then held an upright pose.
+    const int continued = params_.per_sample > 1 ? params_.per_sample - 1 : params_.per_sample;
     for (const auto& [n, coordinate] : index.Neighbours(i)) {
       if (n >= i) continue;
       for (const Eigen::VectorXd& seed : q[n]) {
-        if (static_cast<int>(q[i].size()) >= params_.per_sample) break;
+        if (static_cast<int>(q[i].size()) >= continued) break;
         std::optional<Eigen::VectorXd> next = Continue(placement, seed);
         if (next && IsDistinct(*next, q[i])) q[i].push_back(*std::move(next));
       }

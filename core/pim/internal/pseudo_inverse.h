@@ -22,9 +22,11 @@ struct SelectParams {
   int random_candidates = 6;  // random seeds besides the model's zero pose at four pitches
   int max_straight = 2;       // singular candidates straighten up to this many joints
   int ik_iterations = 40;     // per candidate: DLS converges in a handful when it converges
-  // Configurations kept per sample (our extension of Alg. 1, which keeps one): the first comes
-  // from the neighbours or SelectOptimal as in the thesis, the others are SelectOptimal's next
-  // best candidates that differ from every kept one by more than `distinct` (m of travel).
+  // Configurations kept per sample (our extension of Alg. 1, which keeps one): up to
+  // per_sample - 1 continue the branches of the solved neighbours (the thesis's line 3-7, for
+  // every branch), and the rest, at least one, are SelectOptimal's best candidates that differ
+  // from every kept one by more than `distinct` (m of travel); with per_sample 1, the thesis:
+  // the neighbours' branch, else SelectOptimal.
   // Several postures at the same contacts are what lets the map change posture without moving
   // a contact (to shift the weight onto the feet before letting go of the hands).
   int per_sample = 3;

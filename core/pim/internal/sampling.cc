@@ -119,89 +119,165 @@ std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, do
 
 namespace {
 
+// The rigid groups of a state's active contacts (indices into them): contacts joined, directly
+// or through others, by being fixed on one link. Groups in the order of their first member.
+std::vector<std::vector<int>> RigidGroups(const std::vector<int>& contacts,
+                                          const ContactGeometry& geometry) {
+  const int n = static_cast<int>(contacts.size());
+  std::vector<int> group(n, -1);
+  std::vector<std::vector<int>> groups;
+  for (int i = 0; i < n; ++i) {
+    if (group[i] >= 0) continue;
+    group[i] = static_cast<int>(groups.size());
+    groups.push_back({i});
+    // Flood the rigid relation; members kept in chain order.
+    for (std::size_t k = 0; k < groups.back().size(); ++k) {
+      for (int j = 0; j < n; ++j) {
+        if (group[j] < 0 && geometry.RigidDistance(contacts[groups.back()[k]], contacts[j])) {
+          group[j] = group[i];
+          groups.back().push_back(j);
+        }
+      }
+    }
+    std::sort(groups.back().begin(), groups.back().end());
+  }
+  return groups;
+}
+
+// Where each contact is placed from, for one choice of leader per group: the order of placement
+// (group by group, the leader first, then its members as they join the ones placed) and each
+// member's parent, the first placed contact it is fixed on one link with (-1: the leader).
+struct Layout {
+  std::vector<int> order;
+  std::vector<int> parent;
+};
+
+Layout LayoutFor(const std::vector<std::vector<int>>& groups, const std::vector<int>& leaders,
+                 const std::vector<int>& contacts, const ContactGeometry& geometry) {
+  Layout layout;
+  layout.parent.assign(contacts.size(), -1);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::size_t first = layout.order.size();
+    layout.order.push_back(groups[g][leaders[g]]);
+    while (layout.order.size() - first < groups[g].size()) {
+      // The next member in chain order that is fixed with one already placed.
+      for (int m : groups[g]) {
+        if (std::find(layout.order.begin() + first, layout.order.end(), m) != layout.order.end())
+          continue;
+        int parent = -1;
+        for (std::size_t k = first; k < layout.order.size() && parent < 0; ++k) {
+          if (geometry.RigidDistance(contacts[layout.order[k]], contacts[m]))
+            parent = layout.order[k];
+        }
+        if (parent < 0) continue;
+        layout.parent[m] = parent;
+        layout.order.push_back(m);
+        break;
+      }
+    }
+  }
+  return layout;
+}
+
 struct Enumerator {
   const ContactGeometry& geometry;
   const geometry::Surface& surface;
   std::vector<int> contacts;
+  Layout layout;
   double origin = 0.0;
   double step = 0.0;
   bool straight = false;
   std::size_t limit = 0;
   const Termination* stop = &Termination::Never();
-  std::vector<Sample> out;
+  std::vector<Sample>* out = nullptr;
   bool overflow = false;
   bool stopped = false;
   std::size_t visits = 0;
 
   Sample current;
 
-  bool ChordsWithinReach(int i, const Eigen::Vector2d& p) const {
-    for (int j = 0; j < i; ++j) {
+  // Whether contact `i`, at p, is within reach of every contact placed before it.
+  bool ChordsWithinReach(int position, int i, const Eigen::Vector2d& p) const {
+    for (int k = 0; k < position; ++k) {
+      const int j = layout.order[k];
       const Eigen::Vector2d q = surface.PointAt(current.s[j]).position;
       if ((p - q).norm() > geometry.Reach(contacts[j], contacts[i]) + 1e-9) return false;
     }
     return true;
   }
 
-  void Place(int i) {
+  // Places the contact at `position` in the layout's order, then the rest.
+  void Place(int position) {
     if (overflow || stopped) return;
     if (++visits % 1024 == 0 && stop->ShouldStop()) {
       stopped = true;
       return;
     }
-    if (i == static_cast<int>(contacts.size())) {
-      if (out.size() >= limit) {
+    if (position == static_cast<int>(contacts.size())) {
+      if (out->size() >= limit) {
         overflow = true;
         return;
       }
-      out.push_back(current);
+      out->push_back(current);
       return;
     }
+    const int i = layout.order[position];
     const int c = contacts[i];
-    // Dependent: fixed on one link with an earlier active contact.
-    for (int j = 0; j < i; ++j) {
-      const std::optional<double> d = geometry.RigidDistance(contacts[j], c);
-      if (!d) continue;
+    // Dependent: fixed on one link with a contact placed before it.
+    if (const int j = layout.parent[i]; j >= 0) {
+      const double d = *geometry.RigidDistance(contacts[j], c);
       for (int side : {-1, +1}) {
-        const std::optional<double> s = ChordPoint(surface, current.s[j], *d, side);
-        if (!s || !ChordsWithinReach(i, surface.PointAt(*s).position)) continue;
+        const std::optional<double> s = ChordPoint(surface, current.s[j], d, side);
+        if (!s || !ChordsWithinReach(position, i, surface.PointAt(*s).position)) continue;
         current.s[i] = *s;
         current.lattice[i] = kDependent;
         current.side[i] = static_cast<std::int8_t>(side);
-        Place(i + 1);
+        Place(position + 1);
       }
       return;
     }
     const double length = surface.total_length();
     int lo = 0, hi = 0;
-    if (i == 0) {
+    if (position == 0) {
       if (!straight) {
         lo = 0;
         hi = static_cast<int>(std::floor(length / step));
       }
     } else {
-      // Within reach of the previous active contact (arc length >= chord on a profile, so
-      // this window is only a superset; ChordsWithinReach decides).
-      const double prev = current.s[i - 1];
-      const double reach = geometry.Reach(contacts[i - 1], c);
+      // Within reach of the contact placed last (arc length >= chord on a profile, so this
+      // window is only a superset; ChordsWithinReach decides).
+      const int prev_index = layout.order[position - 1];
+      const double prev = current.s[prev_index];
+      const double reach = geometry.Reach(contacts[prev_index], c);
       lo = static_cast<int>(std::ceil((std::max(0.0, prev - 2.0 * reach) - origin) / step));
       hi = static_cast<int>(std::floor((std::min(length, prev + 2.0 * reach) - origin) / step));
     }
     for (int k = lo; k <= hi; ++k) {
       const double s = origin + k * step;
       if (s < 0.0 || s > length) continue;
-      if (!ChordsWithinReach(i, surface.PointAt(s).position)) continue;
+      if (!ChordsWithinReach(position, i, surface.PointAt(s).position)) continue;
       // Two contacts at one place is not a pose of a chain with non-zero links.
       bool clash = false;
-      for (int j = 0; j < i; ++j) clash = clash || std::abs(current.s[j] - s) < 1e-9;
+      for (int q = 0; q < position; ++q)
+        clash = clash || std::abs(current.s[layout.order[q]] - s) < 1e-9;
       if (clash) continue;
       current.s[i] = s;
       current.lattice[i] = k;
       current.side[i] = 0;
-      Place(i + 1);
+      Place(position + 1);
     }
   }
 };
+
+// The next choice of leaders (odometer order, the first member of every group first), or false
+// after the last.
+bool NextLeaders(const std::vector<std::vector<int>>& groups, std::vector<int>& leaders) {
+  for (std::size_t g = groups.size(); g-- > 0;) {
+    if (++leaders[g] < static_cast<int>(groups[g].size())) return true;
+    leaders[g] = 0;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -209,27 +285,39 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
                                 const geometry::Surface& surface, const SamplingParams& params,
                                 const Termination& stop) {
   const bool straight = IsStraightProfile(surface);
+  const std::vector<int> contacts = ActiveContacts(state);
+  const std::vector<std::vector<int>> groups = RigidGroups(contacts, geometry);
   for (double step = params.step;; step *= 2.0) {
     // Once a lattice step spans the whole ground, a coarser one holds the same samples (the
     // dependents' sides alone can outnumber max_per_state): these are the fewest there are.
     const bool coarsest = step > surface.total_length();
-    Enumerator e{geometry, surface, ActiveContacts(state)};
-    e.origin = LatticeOrigin(surface, straight);
-    e.step = step;
-    e.straight = straight;
-    e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
-                       : static_cast<std::size_t>(params.max_per_state);
-    e.stop = &stop;
-    const std::size_t n = e.contacts.size();
-    e.current.state = state;
-    e.current.contacts = e.contacts;
-    e.current.s.assign(n, 0.0);
-    e.current.lattice.assign(n, 0);
-    e.current.side.assign(n, 0);
-    e.current.step = step;
-    if (straight && n > 0) e.current.s[0] = e.origin;
-    e.Place(0);
-    if (!e.overflow || e.stopped) return std::move(e.out);
+    std::vector<Sample> out;
+    bool overflow = false, stopped = false;
+    std::vector<int> leaders(groups.size(), 0);
+    do {
+      Enumerator e{geometry, surface, contacts, LayoutFor(groups, leaders, contacts, geometry)};
+      e.origin = LatticeOrigin(surface, straight);
+      e.step = step;
+      e.straight = straight;
+      e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
+                         : static_cast<std::size_t>(params.max_per_state);
+      e.stop = &stop;
+      e.out = &out;
+      const std::size_t n = contacts.size();
+      e.current.state = state;
+      e.current.contacts = contacts;
+      e.current.s.assign(n, 0.0);
+      e.current.lattice.assign(n, 0);
+      e.current.side.assign(n, 0);
+      e.current.step = step;
+      if (straight && n > 0) e.current.s[0] = e.origin;
+      e.Place(0);
+      overflow = e.overflow;
+      stopped = e.stopped;
+      // A straight profile's map is translation invariant: its anchor group slides freely, so
+      // only the first choice of leaders is sampled there (see sampling.h).
+    } while (!straight && !overflow && !stopped && NextLeaders(groups, leaders));
+    if (!overflow || stopped) return out;
   }
 }
 

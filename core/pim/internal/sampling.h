@@ -8,11 +8,20 @@
 //    runs over a lattice of step h along the whole profile.
 //  * Two contacts fixed on one rigid link (heel, toe and knee on the shin; knee and hip on the
 //    thigh, since a joint point belongs to both links it joins; ...) are a fixed distance apart,
-//    so a 1-D ground pins the later one to the two points at that chord distance from the
-//    earlier one: it is "dependent" and contributes a sign, not a lattice coordinate. This is
-//    what keeps over-constrained states (lying flat: every link on the ground) exactly sampled.
-//  * Every other active contact is "sampled": s = s_anchor + k h over every integer k whose
-//    chord to each earlier active contact is within the chain's reach between them.
+//    so a 1-D ground pins one to the two points at that chord distance from the other. Contacts
+//    joined so, directly or through others, form a rigid group: one member (its leader) is
+//    placed on the lattice, the others are "dependent" and contribute a sign, not a lattice
+//    coordinate. This is what keeps over-constrained states (lying flat: every link on the
+//    ground) exactly sampled.
+//  * On a curved profile every member of every group leads in turn (odometer order, the first
+//    members first), so that a contact a neighbouring state holds on the lattice is on the
+//    lattice here too and making or breaking a contact lands on this state's samples. Without
+//    it a foot put down from toe+hand had its heel off the lattice of heel+toe+hand, and the
+//    feet that heel+toe+hand leaves standing their toe off heel+toe's heel-led lattice: a
+//    level ground with a 0.5 mm kink had no way up at all. On a straight profile the anchor's
+//    group slides freely (translation invariance) and only the first members lead.
+//  * A leader after the anchor's is "sampled": s = s_anchor + k h over every integer k whose
+//    chord to each contact placed before it is within the chain's reach between them.
 //  * A state with more than `max_per_state` samples has its step doubled until it fits, or
 //    until the step spans the whole ground (its dependents alone may outnumber the limit).
 #ifndef FOOTHOLD_CORE_PIM_INTERNAL_SAMPLING_H_
@@ -37,7 +46,8 @@ struct Sample {
   std::vector<int> contacts;  // ActiveContacts(state)
   std::vector<double> s;      // arc length of each active contact
   // Per active contact: the lattice index k (anchor: its own lattice index, 0 on straight
-  // ground), or kDependent; and for dependents the chord side, +1 or -1.
+  // ground), or kDependent; and for dependents the chord side (+1 or -1) from the contact it
+  // was placed from.
   std::vector<int> lattice;
   std::vector<std::int8_t> side;
   double step = 0.0;  // lattice step used for this state
