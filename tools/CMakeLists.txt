@@ -16,6 +16,7 @@ function(recovery_tool name source)
 endfunction()
 
 recovery_tool(recovery_experiments experiments.cc)  # the thesis's 4.4 experiments, one map per ground
+target_link_libraries(recovery_experiments PRIVATE foothold::sim)  # --replay: plans in MuJoCo
 recovery_tool(recovery_probe probe.cc)              # map connectivity, supine reachability
 recovery_tool(recovery_mask_completeness mask_completeness.cc)  # masked against rebuilt maps
 recovery_tool(recovery_supine_flood supine_flood.cc)  # flood fill from sitting, foot and hand down

@@ -28,6 +28,7 @@
 #include "core/pim/internal/standing.h"
 #include "core/pim/recovery_map.h"
 #include "core/statics/margin.h"
+#include "sim/replay.h"
 #include "tools/recovery/perturbed_starts.h"
 #include "tools/recovery/tool_inputs.h"
 
@@ -96,7 +97,8 @@ struct Flags {
   double amplitude = 0.6;  // rad: joint perturbation of the perturbed starts
   double at = 0.5;         // where along the ground they lie (fraction of its length)
   bool verbose = false;
-  int settle = 0;  // starts per fallen pose as a state estimator reports them
+  bool replay = false;  // replay the named poses' plans in MuJoCo
+  int settle = 0;       // starts per fallen pose as a state estimator reports them
   double settle_deg = 3.0;
 };
 
@@ -263,10 +265,16 @@ void NamedPoseExperiments(const Flags& flags, const std::string& name,
     absl::StatusOr<RecoveryPlan> plan = planner.Plan(*start, std::nullopt, standing, q);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-    if (!plan.ok())
+    if (!plan.ok()) {
       std::cout << "  " << label << ": error " << plan.status() << "\n";
-    else
-      Print(label, model, *plan, ms);
+      return;
+    }
+    Print(label, model, *plan, ms);
+    if (!flags.replay || !plan->feasible) return;
+    absl::StatusOr<sim::ReplayReport> r =
+        sim::Replay(model, ground, plan->waypoints, limits, standing);
+    std::cout << "    MuJoCo: " << (r.ok() ? r->summary : std::string(r.status().message()))
+              << "\n";
   };
   timed(build, "build limits (100 Nm)");
   const auto tf = std::chrono::steady_clock::now();
@@ -339,6 +347,7 @@ int main(int argc, char** argv) {
   app.add_option("--perturbed", flags.perturbed, "success rate over N perturbed prone starts");
   app.add_flag("--grow", flags.grow, "then plan them again growing the map (thesis 6.1)");
   app.add_flag("--skip-named", flags.skip_named, "skip the named poses' experiments");
+  app.add_flag("--replay", flags.replay, "replay the named poses' plans in MuJoCo (sim/replay.h)");
   app.add_option("--amplitude", flags.amplitude, "joint perturbation of those starts (rad)")
       ->capture_default_str();
   app.add_option("--at", flags.at, "where they lie: a fraction of the ground's length")

@@ -3,9 +3,11 @@
 // queries at several uniform limits. `recovery_probe --help` lists the build parameters it
 // overrides.
 #include <CLI/CLI.hpp>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -15,6 +17,7 @@
 #include "core/ik/ik.h"
 #include "core/kinematics/kinematics.h"
 #include "core/pim/internal/builder.h"
+#include "core/pim/internal/named_poses.h"
 #include "core/pim/internal/placement.h"
 #include "core/pim/internal/pose_check.h"
 #include "core/pim/internal/query.h"
@@ -33,6 +36,9 @@ struct Flags {
   double tilt_deg = -1.0;  // < 0: the standing goal's own upright tolerance
   bool no_standing = false;
   bool make_contacts = false;
+  std::string from_state;  // flood from every vertex of this state instead of supine's
+  std::string cache;       // load the map from here if it is there, else build it and save it
+  std::string list_state;  // with from_state: list every vertex of this state
 };
 
 // Everything the reports share.
@@ -61,9 +67,20 @@ Probe BuildProbe(Flags& flags) {
     std::cout << params.extra_poses.size() << " upright standing poses added\n";
   }
   const auto t0 = std::chrono::steady_clock::now();
-  p.map = tools::OrExit(BuildRoadmap(p.model, p.flat, params), "map");
-  std::cout << "built " << p.map.vertices().size() << " vertices, " << p.map.edges().size()
-            << " edges in "
+  absl::StatusOr<Roadmap> map = absl::NotFoundError("no cache");
+  if (!flags.cache.empty()) {
+    std::ifstream in(flags.cache, std::ios::binary);
+    if (in) map = Roadmap::Deserialize(std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  if (!map.ok()) {
+    map = BuildRoadmap(p.model, p.flat, params);
+    if (map.ok() && !flags.cache.empty()) {
+      std::ofstream(flags.cache, std::ios::binary) << map->Serialize();
+    }
+  }
+  p.map = tools::OrExit(std::move(map), "map");
+  std::cout << "map: " << p.map.vertices().size() << " vertices, " << p.map.edges().size()
+            << " edges, built or loaded in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
             << " s, " << p.map.memory_bytes() / 1e6 << " MB\n";
   p.names = p.model.contact_names();
@@ -265,6 +282,63 @@ void ReportReach(const Flags& flags, const Probe& p, const PoseChecker& poses,
   }
 }
 
+// Which vertices any vertex of `from` reaches and which reach standing, per state: where a
+// way up breaks, along the states a plan on another map goes through.
+void ReportReachFromState(const Probe& p, const RecoveryPlanner& planner, ContactState from,
+                          ContactState list_state) {
+  std::vector<int> goals;
+  for (int v : p.map.VerticesIn(p.standing.feet)) {
+    if (planner.IsStanding(v, p.standing)) goals.push_back(v);
+  }
+  const std::vector<char> from_start = Flood(p.map, p.map.VerticesIn(from), true);
+  const std::vector<char> to_goal = Flood(p.map, goals, false);
+  for (const auto& [st, vs] : p.members) {
+    int f = 0, r = 0, both = 0;
+    for (int v : vs) {
+      f += from_start[v];
+      r += to_goal[v];
+      both += from_start[v] && to_goal[v];
+    }
+    const std::vector<Sample> samples = SampleState(st, ContactGeometry(p.model), p.flat,
+                                                    SamplingParams{p.map.info().lattice_step});
+    std::cout << "reach " << StateName(st, p.names) << " (" << samples.size() << " samples, step "
+              << (samples.empty() ? 0.0 : samples[0].step) << "): from " << StateName(from, p.names)
+              << " " << f << ", to standing " << r << ", both " << both << " of " << vs.size()
+              << "\n";
+    // Where along the ground (the base's x, 0.5 m bins): from / to / both.
+    std::map<int, std::array<int, 3>> bins;
+    for (int v : vs) {
+      std::array<int, 3>& b = bins[static_cast<int>(std::floor(p.map.vertices()[v].q[0] / 0.5))];
+      b[0] += from_start[v];
+      b[1] += to_goal[v];
+      b[2] += from_start[v] && to_goal[v];
+    }
+    if (st == list_state) {
+      // Every vertex of this state: where its contacts are, how upright, how high the standing
+      // goal's height point, and which floods reach it.
+      const PoseChecker poses(p.model, p.flat, p.map.info().build_limits,
+                              p.map.info().stability_margin);
+      for (int v : vs) {
+        const kinematics::Kinematics k(p.model, p.map.vertices()[v].q);
+        std::cout << "   vertex " << v << " (lattice " << p.map.vertices()[v].lattice << ") at s";
+        for (double x : ArcLengths(poses, p.map.vertices()[v].q, st)) std::cout << " " << x;
+        std::cout << ", tilt "
+                  << std::remainder(k.link_frame(p.standing.upright_link).angle,
+                                    2 * std::numbers::pi) *
+                         180 / std::numbers::pi
+                  << " deg, height "
+                  << p.flat.SignedDistance(k.ContactPosition(p.standing.height_point))
+                  << " m; from " << int(from_start[v]) << ", to standing " << int(to_goal[v])
+                  << (planner.IsStanding(v, p.standing) ? ", standing" : "") << "\n";
+      }
+    }
+    std::cout << "   by x:";
+    for (const auto& [bin, b] : bins)
+      std::cout << " [" << bin * 0.5 << "] " << b[0] << "/" << b[1] << "/" << b[2];
+    std::cout << "\n";
+  }
+}
+
 // Supine and prone at uniform limits; a negative limit: that limit with the elbow at a quarter.
 void ReportQueries(const Probe& p, const RecoveryPlanner& planner, const Eigen::VectorXd& supine,
                    const Eigen::VectorXd& prone) {
@@ -318,6 +392,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-standing", flags.no_standing, "do not add upright standing poses to the map");
   app.add_flag("--make-contacts", flags.make_contacts,
                "grow contact-making moves from every vertex supine reaches");
+  app.add_option("--from-state", flags.from_state,
+                 "flood from every vertex of this contact state (e.g. toe+knee+hip, or prone: the "
+                 "state a named pose lies in) instead");
+  app.add_option("--list-state", flags.list_state,
+                 "with --from-state: every vertex of this contact state, where and how upright");
+  app.add_option("--margin", flags.params.stability_margin, "the map's stability margin (m)")
+      ->capture_default_str();
+  app.add_option("--cache", flags.cache, "load the map from FILE if there, else build and save it");
   CLI11_PARSE(app, argc, argv);
 
   const Probe p = BuildProbe(flags);
@@ -326,6 +408,28 @@ int main(int argc, char** argv) {
   const Eigen::VectorXd supine = Supine(p);
   ReportStates(p);
   ReportFeet(p, planner);
+  if (!flags.from_state.empty()) {
+    std::optional<ContactState> from = StateFromName(flags.from_state, p.names);
+    if (!from) {  // a named pose: the state it lies in
+      absl::StatusOr<Eigen::VectorXd> pose = NamedPose(p.model, p.flat, flags.from_state);
+      if (pose.ok()) from = poses.Touching(*pose);
+    }
+    if (!from) {
+      std::cerr << "--from-state: no contact state '" << flags.from_state << "'\n";
+      return 2;
+    }
+    ContactState list_state = 0;
+    if (!flags.list_state.empty()) {
+      const std::optional<ContactState> listed = StateFromName(flags.list_state, p.names);
+      if (!listed) {
+        std::cerr << "--list-state: no contact state '" << flags.list_state << "'\n";
+        return 2;
+      }
+      list_state = *listed;
+    }
+    ReportReachFromState(p, planner, *from, list_state);
+    return 0;
+  }
   ReportReach(flags, p, poses, planner, supine);
   ReportQueries(p, planner, supine, Prone(p, poses));
   return 0;
