@@ -25,7 +25,9 @@ struct Config {
   int plan_threads = 0;       // recovery planning threads; 0: one per core
   int max_queued_plans = 64;  // recovery plans waiting for a thread; then RESOURCE_EXHAUSTED
   std::size_t cache_mb = 512;
-  std::size_t map_max_mb = 2048;
+  // The recovery estimate is a bound (samples x postures, build_estimate.h), 15-30x the map
+  // on ground that is not one straight line: curved at step 0.3 bounds 4.6-5 GiB for 140 MB.
+  std::size_t map_max_mb = 8192;
   double map_max_minutes = 60.0;  // refuse recovery builds estimated to take longer
   double grace_seconds = 10.0;
   std::string log_level = "info";

@@ -121,7 +121,8 @@ TEST(Sampling, CurvedProfileRunsTheAnchorOverTheLattice) {
   }
 }
 
-// On a curved profile each member of a rigid group takes its turn on the lattice: a foot put
+// On a curved profile each member of a rigid group takes its turn on the lattice, one group at
+// a time: a foot put
 // down from toe+hand (toe on the lattice) must find heel+toe samples with the toe there, not
 // only ones with the heel there and the toe 0.12 m on. Without it a level ground with a 0.5 mm
 // kink had no way up at all (docs/recovery.md).
@@ -139,8 +140,8 @@ TEST(Sampling, OnACurvedProfileEveryMemberOfARigidGroupLeadsInTurn) {
     const Eigen::Vector2d a = curved.PointAt(s.s[0]).position, b = curved.PointAt(s.s[1]).position;
     EXPECT_NEAR((a - b).norm(), 0.12, 1e-9);
   }
-  // Every heel-led sample first (the samples of a map built before every member led keep
-  // their order), then the toe-led ones, about as many.
+  // Every heel-led sample first (the first members' samples keep the order they had before
+  // the other members led), then the toe-led ones, about as many.
   ASSERT_GT(heel_led, 200);
   EXPECT_NEAR(toe_led, heel_led, 4);
   for (int i = 0; i < heel_led; ++i) EXPECT_NE(samples[i].lattice[0], kDependent);
@@ -155,6 +156,21 @@ TEST(Sampling, OnACurvedProfileEveryMemberOfARigidGroupLeadsInTurn) {
       if (s.lattice[i] != kDependent) leaders.insert(i);
   }
   EXPECT_EQ(leaders, (std::set<int>{0, 1, 2}));
+
+  // Two groups of two (the foot; the forearm): each group's second member leads with the other
+  // group led by its first, never both at once.
+  const std::vector<Sample> two = SampleState(StateOf({kHeel, kToe, kElbowContact, kHandContact}),
+                                              ContactGeometry(Skeleton()), curved, {});
+  int toe_only = 0, hand_only = 0, both = 0;
+  for (const Sample& s : two) {
+    const bool toe = s.lattice[0] == kDependent, hand = s.lattice[2] == kDependent;
+    toe_only += toe && !hand;
+    hand_only += hand && !toe;
+    both += toe && hand;
+  }
+  EXPECT_GT(toe_only, 0);
+  EXPECT_GT(hand_only, 0);
+  EXPECT_EQ(both, 0);
 }
 
 // A straight profile keeps its translation-invariant sampling: the anchor's group is led by its

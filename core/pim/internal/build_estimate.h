@@ -16,8 +16,10 @@
 // with allowances above the maps we have built (flat ground, steps 0.05-0.4 m: every vertex,
 // transitions included, within samples x per_sample; 4.4-6.1 edges per vertex; the curved
 // 0.3 m map has 4.4). Conservative: 8x the real memory at steps 0.3-0.4 (a test holds it above
-// them and within 20x), 21x at 0.05 (882 MiB against 42 MB). The build is still checked
-// against the limit once it is done.
+// them and within 20x), 21x at 0.05 (882 MiB against 42 MB). On ground that is not one
+// straight line, where every member of a rigid group leads the lattice in turn (sampling.h),
+// most samples hold no feasible pose: the curved 0.3 m map (26 384 vertices, 140 MB) is bounded
+// by 4.6-5 GiB, over 30x. The build is still checked against the limit once it is done.
 //
 // Time grows with the joint count much faster than memory: per sample SelectOptimal solves
 // the IK from every seed with every set of up to max_straight joints straightened, each solve

@@ -269,12 +269,26 @@ struct Enumerator {
   }
 };
 
-// The next choice of leaders (odometer order, the first member of every group first), or false
-// after the last.
+// The next choice of leaders, or false after the last: first every group led by its first
+// member, then each group in turn led by each of its other members, the rest by their first.
+// One group at a time is enough: making or breaking a contact changes one group, so a
+// transition lands on the first members' samples of its neighbour from a choice that differs
+// in that group alone (sampling.h), and the samples add up over the groups instead of
+// multiplying.
 bool NextLeaders(const std::vector<std::vector<int>>& groups, std::vector<int>& leaders) {
-  for (std::size_t g = groups.size(); g-- > 0;) {
-    if (++leaders[g] < static_cast<int>(groups[g].size())) return true;
-    leaders[g] = 0;
+  std::size_t g = 0;
+  while (g < groups.size() && leaders[g] == 0) ++g;
+  if (g == groups.size())
+    g = 0;  // all first: start with group 0's second member
+  else if (++leaders[g] < static_cast<int>(groups[g].size()))
+    return true;
+  else
+    leaders[g++] = 0;
+  for (; g < groups.size(); ++g) {
+    if (groups[g].size() > 1) {
+      leaders[g] = 1;
+      return true;
+    }
   }
   return false;
 }

@@ -13,13 +13,15 @@
 //    placed on the lattice, the others are "dependent" and contribute a sign, not a lattice
 //    coordinate. This is what keeps over-constrained states (lying flat: every link on the
 //    ground) exactly sampled.
-//  * On a curved profile every member of every group leads in turn (odometer order, the first
-//    members first), so that a contact a neighbouring state holds on the lattice is on the
-//    lattice here too and making or breaking a contact lands on this state's samples. Without
-//    it a foot put down from toe+hand had its heel off the lattice of heel+toe+hand, and the
-//    feet that heel+toe+hand leaves standing their toe off heel+toe's heel-led lattice: a
-//    level ground with a 0.5 mm kink had no way up at all. On a straight profile the anchor's
-//    group slides freely (translation invariance) and only the first members lead.
+//  * On a curved profile the other members of each group lead in turn, one group at a time
+//    (the rest led by their first members; those samples first), so that a contact a
+//    neighbouring state holds on the lattice is on the lattice here too and making or breaking
+//    a contact lands on this state's samples. Without it a foot put down from toe+hand had its
+//    heel off the lattice of heel+toe+hand, and the feet that heel+toe+hand leaves standing
+//    their toe off heel+toe's heel-led lattice: a level ground with a 0.5 mm kink had no way
+//    up at all. A contact change alters one group, so one group at a time is enough, and the
+//    samples add up over the groups instead of multiplying. On a straight profile the
+//    anchor's group slides freely (translation invariance) and only the first members lead.
 //  * A leader after the anchor's is "sampled": s = s_anchor + k h over every integer k whose
 //    chord to each contact placed before it is within the chain's reach between them.
 //  * A state with more than `max_per_state` samples has its step doubled until it fits, or
