@@ -33,6 +33,7 @@ pim::RecoveryBuildOptions BuildOptions(const BuildControl& control) {
     options.progress = [&control](double f, const std::string&) { control.progress(f); };
   }
   options.stop = control.stop;
+  options.max_bytes = control.max_bytes;  // --map-max-mb holds the build, not only its estimate
   return options;
 }
 

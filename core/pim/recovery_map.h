@@ -56,6 +56,11 @@ struct RecoveryBuildOptions {
   // Polled throughout; once it says stop the build ends with its status (CANCELLED or
   // DEADLINE_EXCEEDED), within a second whatever the input.
   Termination stop;
+  // Once the vertices and edges solved so far take more than this (bytes, counted as
+  // memory_bytes() counts a map), the build stops with RESOURCE_EXHAUSTED naming the limit;
+  // 0: no limit. It holds the build's memory to the limit whatever the size estimate said
+  // (the estimate is a bound, far above most maps: internal/build_estimate.h).
+  std::size_t max_bytes = 0;
 };
 
 // What a map was built with, as its bytes record it.

@@ -55,5 +55,35 @@ TEST(Builder, ReportsProgressAndCanBeCancelled) {
             absl::StatusCode::kCancelled);
 }
 
+// The memory limit holds the build itself: a map bigger than it stops while its states are
+// solved, with RESOURCE_EXHAUSTED naming the limit; under a limit it would not reach the map is
+// the same bytes as without one, and a deadline still reads as a deadline.
+TEST(Builder, StopsOnceWhatItBuiltPassesItsMemoryLimit) {
+  const robot::RobotModel model = LoadSkeleton5();
+  const geometry::Surface flat = LoadGround("flat");
+  RecoveryBuildParams params;
+  params.sampling.step = 0.4;
+  params.select.per_sample = 1;
+  params.threads = 2;
+  absl::StatusOr<Roadmap> free = BuildRoadmap(model, flat, params);
+  ASSERT_TRUE(free.ok()) << free.status();
+  ASSERT_GT(free->memory_bytes(), std::size_t{1} << 20);
+
+  RecoveryBuildOptions options;
+  options.max_bytes = std::size_t{1} << 20;
+  const absl::Status over = BuildRoadmap(model, flat, params, options).status();
+  EXPECT_EQ(over.code(), absl::StatusCode::kResourceExhausted) << over;
+  EXPECT_NE(over.message().find("limit of 1.0 MiB"), std::string_view::npos) << over;
+
+  options.max_bytes = 4 * free->memory_bytes();
+  absl::StatusOr<Roadmap> held = BuildRoadmap(model, flat, params, options);
+  ASSERT_TRUE(held.ok()) << held.status();
+  EXPECT_EQ(held->Serialize(), free->Serialize());
+
+  options.stop = Termination().WithDeadline(Termination::Clock::now());
+  EXPECT_EQ(BuildRoadmap(model, flat, params, options).status().code(),
+            absl::StatusCode::kDeadlineExceeded);
+}
+
 }  // namespace
 }  // namespace foothold::pim

@@ -19,7 +19,8 @@
 // them and within 20x), 21x at 0.05 (882 MiB against 42 MB). On ground that is not one
 // straight line, where every member of a rigid group leads the lattice in turn (sampling.h),
 // most samples hold no feasible pose: the curved 0.3 m map (26 384 vertices, 140 MB) is bounded
-// by 4.6-5 GiB, over 30x. The build is still checked against the limit once it is done.
+// by 4.6-5 GiB, over 30x. So the build itself stops once what it has solved passes the limit
+// (RecoveryBuildOptions::max_bytes), and the map is checked against it once it is done.
 //
 // Time grows with the joint count much faster than memory: per sample SelectOptimal solves
 // the IK from every seed with every set of up to max_straight joints straightened, each solve

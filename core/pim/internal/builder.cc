@@ -1,6 +1,7 @@
 #include "core/pim/internal/builder.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <map>
@@ -9,6 +10,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "core/kinematics/kinematics.h"
 #include "core/pim/internal/build_check.h"
 #include "core/pim/internal/build_work.h"
@@ -61,8 +63,9 @@ class Builder {
         options_(options),
         geometry_(model),
         poses_(model, surface, std::move(limits), params.stability_margin),
-        motions_(poses_, params.reach, options.stop),
-        inverse_(poses_, geometry_, params.select, params.seed, options.stop),
+        stop_(Guarded(options, over_)),
+        motions_(poses_, params.reach, stop_),
+        inverse_(poses_, geometry_, params.select, params.seed, stop_),
         straight_(IsStraightProfile(surface)),
         threads_(params.threads > 0 ? params.threads
                                     : std::max(1u, std::thread::hardware_concurrency())) {}
@@ -104,8 +107,14 @@ class Builder {
   void Progress(double fraction, const std::string& stage) const {
     if (options_.progress) options_.progress(fraction, stage);
   }
-  bool stopped() const { return options_.stop.ShouldStop(); }
-  absl::Status StopStatus() const { return options_.stop.Status("recovery map build"); }
+  bool stopped() const { return stop_.ShouldStop(); }
+  absl::Status StopStatus() const;
+  // The caller's termination, and the memory limit when there is one (`over`: it was passed).
+  static Termination Guarded(const RecoveryBuildOptions& options, const std::atomic<bool>& over);
+  // Counts a state's vertices and edges against options_.max_bytes (what it holds beyond what
+  // was counted for it before): once solved, and once its transitions have joined it. Only the
+  // thread working on the state calls it.
+  void Account(const StateWork& work);
 
   const robot::RobotModel& model_;
   const geometry::Surface& surface_;
@@ -113,14 +122,62 @@ class Builder {
   const RecoveryBuildOptions& options_;
   const ContactGeometry geometry_;
   const PoseChecker poses_;
+  std::atomic<bool> over_{false};
+  std::atomic<std::size_t> bytes_{0};
+  std::vector<std::size_t> accounted_ = std::vector<std::size_t>(num_states(), 0);
+  const Termination stop_;
   const MotionChecker motions_;
   const PseudoInverse inverse_;
   const bool straight_;
   const int threads_;
 };
 
+Termination Builder::Guarded(const RecoveryBuildOptions& options, const std::atomic<bool>& over) {
+  if (options.max_bytes == 0) return options.stop;
+  Termination guarded;
+  guarded.WithPredicate(
+      [outer = options.stop, &over] {
+        return over.load(std::memory_order_relaxed) || outer.ShouldStop();
+      },
+      "the memory limit");
+  return guarded;
+}
+
+absl::Status Builder::StopStatus() const {
+  if (over_.load()) {
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "the recovery map passed its limit of %.1f MiB while it was built (%.1f MiB so far); "
+        "use a larger lattice step",
+        options_.max_bytes / 1048576.0, bytes_.load() / 1048576.0));
+  }
+  return options_.stop.Status("recovery map build");
+}
+
+void Builder::Account(const StateWork& work) {
+  if (options_.max_bytes == 0) return;
+  // As Roadmap::memory_bytes counts them (its malloc allowance included).
+  constexpr std::size_t kBlock = 8;
+  std::size_t bytes = 0;
+  for (std::size_t v = 0; v < work.q.size(); ++v) {
+    bytes +=
+        sizeof(Vertex) + work.q[v].size() * sizeof(double) + 3 * kBlock +
+        (work.needs[v].sufficient.capacity() + work.needs[v].necessary.capacity()) * sizeof(float);
+  }
+  for (const LocalEdge& e : work.edges) {
+    bytes +=
+        sizeof(Edge) + 3 * kBlock +
+        (e.motion.need.sufficient.capacity() + e.motion.need.necessary.capacity()) * sizeof(float);
+    for (const Eigen::VectorXd& q : e.motion.path)
+      bytes += sizeof(q) + q.size() * sizeof(double) + kBlock;
+  }
+  std::size_t& before = accounted_[work.state - 1];
+  const std::size_t more = bytes > before ? bytes - before : 0;
+  before = bytes;
+  if (bytes_.fetch_add(more) + more > options_.max_bytes) over_.store(true);
+}
+
 void Builder::SolveState(StateWork& work) const {
-  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling, options_.stop);
+  work.samples = SampleState(work.state, geometry_, surface_, params_.sampling, stop_);
   const std::vector<std::vector<Eigen::VectorXd>> solved = inverse_.Solve(work.samples);
   for (int i = 0; i < static_cast<int>(solved.size()); ++i) {
     for (const Eigen::VectorXd& q : solved[i]) {
@@ -292,9 +349,9 @@ std::vector<std::size_t> Builder::SampleCounts() const {
   std::vector<std::size_t> sizes(num_states());
   for (int i = 0; i < num_states(); ++i) {
     if (stopped()) break;  // the caller reports it
-    sizes[i] = SampleState(static_cast<ContactState>(i + 1), geometry_, surface_, params_.sampling,
-                           options_.stop)
-                   .size();
+    sizes[i] =
+        SampleState(static_cast<ContactState>(i + 1), geometry_, surface_, params_.sampling, stop_)
+            .size();
   }
   return sizes;
 }
@@ -316,8 +373,9 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
       [&](int i) {
         SolveState(work[i]);
         LatticeEdges(work[i]);
+        Account(work[i]);
       },
-      options_.stop, [&] { Progress(0.7 * ++done / num, "contact states"); });
+      stop_, [&] { Progress(0.7 * ++done / num, "contact states"); });
   if (stopped()) return StopStatus();
 
   // 3a: which lattice poses stay feasible with one contact unloaded.
@@ -350,7 +408,7 @@ absl::Status Builder::SolveStates(std::vector<StateWork>& work,
           per_vertex[k].push_back(std::move(t));
         }
       },
-      options_.stop,
+      stop_,
       [&] {
         if (++done % 256 == 0) Progress(0.7 + 0.1 * done / lattice_vertices.size(), "transitions");
       });
@@ -461,8 +519,11 @@ absl::StatusOr<Roadmap> Builder::Finish(std::vector<StateWork>& work,
   int done = 0;
   ParallelFor(
       num_states, threads_, LongestFirst(transition_counts),
-      [&](int i) { ConnectTransitions(work[i], first_transition[i]); }, options_.stop,
-      [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
+      [&](int i) {
+        ConnectTransitions(work[i], first_transition[i]);
+        Account(work[i]);
+      },
+      stop_, [&] { Progress(0.8 + 0.2 * ++done / num_states, "connectivity"); });
   if (stopped()) return StopStatus();
   Roadmap map = Assemble(work, cross);
   Progress(1.0, "done");
