@@ -161,8 +161,8 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --max-queued-plans N    recovery plans waiting beyond those; then
                           RESOURCE_EXHAUSTED                         [64]
   --cache-mb N            memory budget for loaded maps (LRU)        [512]
-  --map-max-mb N          refuse to build a map whose size estimate (a bound)
-                          is bigger than this, and a built map bigger [8192]
+  --map-max-mb N          refuse a map whose size bound is over this, and
+                          stop a build once its map grows past it    [8192]
   --map-max-minutes M     refuse a recovery map estimated to take longer
                           to build (the estimate grows with the robot's
                           joints; measured on a 2-core VM)           [60]
