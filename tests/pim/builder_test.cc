@@ -28,13 +28,19 @@ TEST(Builder, RejectsWhatItCannotBuild) {
   EXPECT_EQ(BuildRoadmap(model, flat, params).status().code(), absl::StatusCode::kInvalidArgument);
 }
 
-TEST(Builder, ReportsProgressAndCanBeCancelled) {
-  const robot::RobotModel model = LoadSkeleton5();
-  const geometry::Surface flat = LoadGround("flat");
+// A coarse, quick build: lattice step 0.4, one posture per sample, two threads.
+RecoveryBuildParams CoarseParams() {
   RecoveryBuildParams params;
   params.sampling.step = 0.4;
   params.select.per_sample = 1;
   params.threads = 2;
+  return params;
+}
+
+TEST(Builder, ReportsProgressAndCanBeCancelled) {
+  const robot::RobotModel model = LoadSkeleton5();
+  const geometry::Surface flat = LoadGround("flat");
+  const RecoveryBuildParams params = CoarseParams();
   double last = -1.0;
   bool monotone = true;
   RecoveryBuildOptions options;
@@ -61,10 +67,7 @@ TEST(Builder, ReportsProgressAndCanBeCancelled) {
 TEST(Builder, StopsOnceWhatItBuiltPassesItsMemoryLimit) {
   const robot::RobotModel model = LoadSkeleton5();
   const geometry::Surface flat = LoadGround("flat");
-  RecoveryBuildParams params;
-  params.sampling.step = 0.4;
-  params.select.per_sample = 1;
-  params.threads = 2;
+  const RecoveryBuildParams params = CoarseParams();
   absl::StatusOr<Roadmap> free = BuildRoadmap(model, flat, params);
   ASSERT_TRUE(free.ok()) << free.status();
   ASSERT_GT(free->memory_bytes(), std::size_t{1} << 20);

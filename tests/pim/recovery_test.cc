@@ -131,6 +131,22 @@ void CheckPlan(const RecoveryPlan& plan, const robot::RobotModel& model,
   ExpectValidPlan(plan, model, ground, start, claims);
 }
 
+// How many of `starts` plan under `q`, each plan that does passing the independent checker
+// (the standing goal's upright tolerance, the default margin).
+int PlannedAndChecked(const RecoveryPlanner& planner, const std::vector<Eigen::VectorXd>& starts,
+                      const StandingGoal& standing, const QueryParams& q) {
+  int planned = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    absl::StatusOr<RecoveryPlan> p = planner.Plan(start, std::nullopt, standing, q);
+    EXPECT_TRUE(p.ok()) << p.status();
+    if (!p.ok() || !p->feasible) continue;
+    ++planned;
+    CheckPlan(*p, planner.model(), planner.surface(), start, q.limits, 0.02,
+              standing.upright_tolerance);
+  }
+  return planned;
+}
+
 class RecoveryOnFlat : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -535,14 +551,7 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpKeepingTheMargin) {
   const std::vector<Eigen::VectorXd> starts =
       PerturbedProneStarts(world.model, world.ground, Prone(world.model, world.ground), 40, 2026);
   ASSERT_EQ(starts.size(), 40u);
-  int planned = 0;
-  for (const Eigen::VectorXd& start : starts) {
-    absl::StatusOr<RecoveryPlan> p = planner.Plan(start, std::nullopt, standing, q);
-    ASSERT_TRUE(p.ok()) << p.status();
-    if (!p->feasible) continue;
-    ++planned;
-    CheckPlan(*p, world.model, world.ground, start, q.limits, 0.02, standing.upright_tolerance);
-  }
+  const int planned = PlannedAndChecked(planner, starts, standing, q);
   std::cout << "curved ground, perturbed prone starts: " << planned << " of 40 planned\n";
   EXPECT_GE(planned, 38);
   ExpectGrowthSaysWhyItWasNotKept(world);
@@ -581,14 +590,7 @@ TEST(Recovery, OnLevelGroundWithAKinkProneGetsUpKeepingTheMargin) {
   const std::vector<Eigen::VectorXd> starts =
       PerturbedProneStarts(model, *ground, Prone(model, *ground), 20, 2026);
   ASSERT_EQ(starts.size(), 20u);
-  int planned = 0;
-  for (const Eigen::VectorXd& start : starts) {
-    absl::StatusOr<RecoveryPlan> p = planner.Plan(start, std::nullopt, standing, q);
-    ASSERT_TRUE(p.ok()) << p.status();
-    if (!p->feasible) continue;
-    ++planned;
-    CheckPlan(*p, model, *ground, start, q.limits, 0.02);
-  }
+  const int planned = PlannedAndChecked(planner, starts, standing, q);
   std::cout << "level ground with a kink, perturbed prone starts: " << planned << " of 20\n";
   EXPECT_GE(planned, 19);
 }

@@ -3,7 +3,6 @@
 // queries at several uniform limits. `recovery_probe --help` lists the build parameters it
 // overrides.
 #include <CLI/CLI.hpp>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -187,6 +186,22 @@ std::vector<char> Flood(const Roadmap& map, std::vector<int> open, bool forward)
   return seen;
 }
 
+// Of `vertices`: how many the start reaches, how many reach the goal, and how many both.
+struct ReachCount {
+  int from = 0, to = 0, both = 0;
+};
+
+ReachCount CountReach(const std::vector<int>& vertices, const std::vector<char>& from_start,
+                      const std::vector<char>& to_goal) {
+  ReachCount n;
+  for (int v : vertices) {
+    n.from += from_start[v];
+    n.to += to_goal[v];
+    n.both += from_start[v] && to_goal[v];
+  }
+  return n;
+}
+
 // Does a vertex of `more` that reaches the goal share pose `q`'s placement and join it?
 bool JoinsGoalSide(const Probe& p, const MotionChecker& motions, const Placement& placement,
                    ContactState more, const std::vector<double>& at, const Eigen::VectorXd& q,
@@ -271,14 +286,9 @@ void ReportReach(const Flags& flags, const Probe& p, const PoseChecker& poses,
   const std::vector<char> to_goal = Flood(p.map, goals, false);
   if (flags.make_contacts) ReportContactMaking(p, poses, from_start, to_goal);
   for (const auto& [st, vs] : p.members) {
-    int f = 0, r = 0, both = 0;
-    for (int v : vs) {
-      f += from_start[v];
-      r += to_goal[v];
-      both += from_start[v] && to_goal[v];
-    }
-    std::cout << "reach " << StateName(st, p.names) << ": from supine " << f << ", to standing "
-              << r << ", both " << both << " of " << vs.size() << "\n";
+    const ReachCount n = CountReach(vs, from_start, to_goal);
+    std::cout << "reach " << StateName(st, p.names) << ": from supine " << n.from
+              << ", to standing " << n.to << ", both " << n.both << " of " << vs.size() << "\n";
   }
 }
 
@@ -293,26 +303,17 @@ void ReportReachFromState(const Probe& p, const RecoveryPlanner& planner, Contac
   const std::vector<char> from_start = Flood(p.map, p.map.VerticesIn(from), true);
   const std::vector<char> to_goal = Flood(p.map, goals, false);
   for (const auto& [st, vs] : p.members) {
-    int f = 0, r = 0, both = 0;
-    for (int v : vs) {
-      f += from_start[v];
-      r += to_goal[v];
-      both += from_start[v] && to_goal[v];
-    }
+    const ReachCount n = CountReach(vs, from_start, to_goal);
     const std::vector<Sample> samples = SampleState(st, ContactGeometry(p.model), p.flat,
                                                     SamplingParams{p.map.info().lattice_step});
     std::cout << "reach " << StateName(st, p.names) << " (" << samples.size() << " samples, step "
               << (samples.empty() ? 0.0 : samples[0].step) << "): from " << StateName(from, p.names)
-              << " " << f << ", to standing " << r << ", both " << both << " of " << vs.size()
-              << "\n";
+              << " " << n.from << ", to standing " << n.to << ", both " << n.both << " of "
+              << vs.size() << "\n";
     // Where along the ground (the base's x, 0.5 m bins): from / to / both.
-    std::map<int, std::array<int, 3>> bins;
-    for (int v : vs) {
-      std::array<int, 3>& b = bins[static_cast<int>(std::floor(p.map.vertices()[v].q[0] / 0.5))];
-      b[0] += from_start[v];
-      b[1] += to_goal[v];
-      b[2] += from_start[v] && to_goal[v];
-    }
+    std::map<int, std::vector<int>> bins;
+    for (int v : vs)
+      bins[static_cast<int>(std::floor(p.map.vertices()[v].q[0] / 0.5))].push_back(v);
     if (st == list_state) {
       // Every vertex of this state: where its contacts are, how upright, how high the standing
       // goal's height point, and which floods reach it.
@@ -333,8 +334,10 @@ void ReportReachFromState(const Probe& p, const RecoveryPlanner& planner, Contac
       }
     }
     std::cout << "   by x:";
-    for (const auto& [bin, b] : bins)
-      std::cout << " [" << bin * 0.5 << "] " << b[0] << "/" << b[1] << "/" << b[2];
+    for (const auto& [bin, in_bin] : bins) {
+      const ReachCount b = CountReach(in_bin, from_start, to_goal);
+      std::cout << " [" << bin * 0.5 << "] " << b.from << "/" << b.to << "/" << b.both;
+    }
     std::cout << "\n";
   }
 }

@@ -155,21 +155,9 @@ absl::Status Builder::StopStatus() const {
 
 void Builder::Account(const StateWork& work) {
   if (options_.max_bytes == 0) return;
-  // As Roadmap::memory_bytes counts them (its malloc allowance included).
-  constexpr std::size_t kBlock = 8;
   std::size_t bytes = 0;
-  for (std::size_t v = 0; v < work.q.size(); ++v) {
-    bytes +=
-        sizeof(Vertex) + work.q[v].size() * sizeof(double) + 3 * kBlock +
-        (work.needs[v].sufficient.capacity() + work.needs[v].necessary.capacity()) * sizeof(float);
-  }
-  for (const LocalEdge& e : work.edges) {
-    bytes +=
-        sizeof(Edge) + 3 * kBlock +
-        (e.motion.need.sufficient.capacity() + e.motion.need.necessary.capacity()) * sizeof(float);
-    for (const Eigen::VectorXd& q : e.motion.path)
-      bytes += sizeof(q) + q.size() * sizeof(double) + kBlock;
-  }
+  for (std::size_t v = 0; v < work.q.size(); ++v) bytes += VertexBytes(work.q[v], work.needs[v]);
+  for (const LocalEdge& e : work.edges) bytes += EdgeBytes(e.motion.need, e.motion.path);
   std::size_t& before = accounted_[work.state - 1];
   const std::size_t more = bytes > before ? bytes - before : 0;
   before = bytes;

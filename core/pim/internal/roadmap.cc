@@ -215,20 +215,26 @@ const std::vector<int>& Roadmap::VerticesIn(ContactState state) const {
   return state < by_state_.size() ? by_state_[state] : kNone;
 }
 
+// Each heap block costs malloc's header and rounding too (about 8 bytes in glibc): leaving it
+// out undercounted a map by 12 % (measured with mallinfo2; now within 2 %).
+constexpr std::size_t kBlock = 8;
+
+std::size_t VertexBytes(const Eigen::VectorXd& q, const TorqueNeed& need) {
+  return sizeof(Vertex) + q.size() * sizeof(double) + 3 * kBlock +
+         (need.sufficient.capacity() + need.necessary.capacity()) * sizeof(float);
+}
+
+std::size_t EdgeBytes(const TorqueNeed& need, const std::vector<Eigen::VectorXd>& path) {
+  std::size_t bytes = sizeof(Edge) + (path.empty() ? 2 : 3) * kBlock +
+                      (need.sufficient.capacity() + need.necessary.capacity()) * sizeof(float);
+  for (const Eigen::VectorXd& q : path) bytes += sizeof(q) + q.size() * sizeof(double) + kBlock;
+  return bytes;
+}
+
 std::size_t Roadmap::memory_bytes() const {
-  // Each heap block costs malloc's header and rounding too (about 8 bytes in glibc): leaving
-  // it out undercounted a map by 12 % (measured with mallinfo2; now within 2 %).
-  constexpr std::size_t kBlock = 8;
   std::size_t bytes = sizeof(*this) + offsets_.capacity() * sizeof(int);
-  for (const Vertex& v : vertices_) {
-    bytes += sizeof(Vertex) + v.q.size() * sizeof(double) + 3 * kBlock +
-             (v.need.sufficient.capacity() + v.need.necessary.capacity()) * sizeof(float);
-  }
-  for (const Edge& e : edges_) {
-    bytes += sizeof(Edge) + (e.path.empty() ? 2 : 3) * kBlock +
-             (e.need.sufficient.capacity() + e.need.necessary.capacity()) * sizeof(float);
-    for (const Eigen::VectorXd& q : e.path) bytes += sizeof(q) + q.size() * sizeof(double) + kBlock;
-  }
+  for (const Vertex& v : vertices_) bytes += VertexBytes(v.q, v.need);
+  for (const Edge& e : edges_) bytes += EdgeBytes(e.need, e.path);
   for (const auto& list : by_state_) bytes += sizeof(list) + list.capacity() * sizeof(int);
   return bytes;
 }

@@ -49,6 +49,12 @@ struct Edge {
   std::vector<Eigen::VectorXd> path;
 };
 
+// What one vertex (its pose and torque need) and one edge (its need and path) take in memory,
+// malloc's overhead included: the parts Roadmap::memory_bytes adds up, which the builder also
+// counts its work in against its memory limit.
+std::size_t VertexBytes(const Eigen::VectorXd& q, const TorqueNeed& need);
+std::size_t EdgeBytes(const TorqueNeed& need, const std::vector<Eigen::VectorXd>& path);
+
 class Roadmap {
  public:
   Roadmap() = default;
