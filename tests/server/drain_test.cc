@@ -87,7 +87,9 @@ class SlowProxy {
     while (true) {
       const ssize_t n = read(from, buf, sizeof buf);
       if (n <= 0) break;
-      if (write(to, buf, static_cast<size_t>(n)) != n) break;
+      // MSG_NOSIGNAL: a peer that closed is an error here, not a SIGPIPE that kills the test
+      // (seen once on a fresh clone, the daemon's side closing while a pump still wrote).
+      if (send(to, buf, static_cast<size_t>(n), MSG_NOSIGNAL) != n) break;
       total += n;
       if (rate > 0)
         std::this_thread::sleep_until(t0 + std::chrono::microseconds(total * 1000000L / rate));
