@@ -39,6 +39,9 @@ class Arrivals {
 
   void MarkAssigned(int32_t x) { next_unassigned_[x] = x + 1; }
 
+  // The array of window centres (one double per trajectory), for reuse once the sweep is over.
+  Array<double> TakeWindowCentres() && { return std::move(reflected_); }
+
   // The first position in [from, end(point)) whose window reaches `angle` (hi >= angle), or
   // end(point): galloping, O(log distance).
   int32_t FirstReaching(int point, int32_t from, double angle) const;

@@ -23,7 +23,7 @@ class LayerBits {
     words_[worker][position >> 6] |= uint64_t{1} << (position & 63);
   }
   // Stores the set positions in order in `out` and clears them.
-  void MoveTo(std::vector<int32_t>& out) {
+  void MoveTo(Array<int32_t>& out) {
     out.clear();
     for (size_t w = 0; w < words_[0].size(); ++w) {
       uint64_t bits = 0;
@@ -41,20 +41,14 @@ class LayerBits {
   std::vector<std::vector<uint64_t>> words_;
 };
 
-// What the sweep has found for a trajectory; together, so that assigning one writes one
-// cache line.
-struct Label {
-  double cost;
-  int32_t k;
-};
-
 // The sweep's state. It works on by_angle positions, where a point's departures lie side by
-// side; labels go back to trajectory ids at the end.
+// side; costs go back to trajectory ids at the end. A trajectory's k is its layer's, written
+// to the trajectory when the layer is complete, so the sweep keeps only costs.
 struct Sweep {
   const std::vector<geometry::SurfacePoint>& points;
   const TrajectorySet& set;
   Arrivals& arrivals;
-  Array<Label>& label;  // per position
+  Array<double>& cost;  // per position; written once a trajectory is assigned
   LayerBits& next_layer;
 };
 
@@ -86,18 +80,19 @@ void UnrollDepartures(const Sweep& c, int point, int32_t first_open, const int32
         first, group + m, [&](int32_t x) { return UnrolledAngle(angles[x], copy) <= span_hi; });
     for (const int32_t* g = first; g < last; ++g) {
       s.unrolled_angle.push_back(UnrolledAngle(angles[*g], copy));
-      s.unrolled_cost.push_back(c.label[*g].cost);
+      s.unrolled_cost.push_back(c.cost[*g]);
     }
   }
 }
 
-// Assigns k + 1 to the unassigned arrivals at `point` reachable from the m departures of
-// layer k at that point (`group`). Open arrivals are visited in window order; the departures
-// up to the window's top enter a sliding minimum and those below its bottom leave it, so a
-// non-empty window gives the least successor cost. Its contents depend only on the window's
-// ends, not on which arrivals were visited before: an arrival whose window is empty is
-// jumped over together with every one whose window ends below the next departure.
-void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32_t m, int worker,
+// Assigns the next layer: the unassigned arrivals at `point` reachable from the m departures
+// of this layer at that point (`group`), with their costs. Open arrivals are visited in
+// window order; the departures up to the window's top enter a sliding minimum and those below
+// its bottom leave it, so a non-empty window gives the least successor cost. Its contents
+// depend only on the window's ends, not on which arrivals were visited before: an arrival
+// whose window is empty is jumped over together with every one whose window ends below the
+// next departure.
+void AssignAtPoint(const Sweep& c, int point, const int32_t* group, int32_t m, int worker,
                    Scratch& s) {
   Arrivals& arrivals = c.arrivals;
   const int32_t end = arrivals.end(point);
@@ -122,9 +117,8 @@ void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32
     while (head < s.window_min.size() && s.unrolled_angle[s.window_min[head]] < lo) ++head;
     if (head < s.window_min.size()) {
       const int32_t position = arrivals.position(x);
-      c.label[position] = {
-          (here - c.points[arrivals.from(x)].position).norm() + s.unrolled_cost[s.window_min[head]],
-          k + 1};
+      c.cost[position] =
+          (here - c.points[arrivals.from(x)].position).norm() + s.unrolled_cost[s.window_min[head]];
       arrivals.MarkAssigned(x);
       c.next_layer.Set(worker, position);
       ++s.assigned;
@@ -139,7 +133,7 @@ void AssignAtPoint(const Sweep& c, int k, int point, const int32_t* group, int32
 }
 
 // One layer on the team; returns the number assigned.
-int64_t AssignLayer(const Sweep& c, const std::vector<int32_t>& layer, int k, WorkerTeam& team,
+int64_t AssignLayer(const Sweep& c, const Array<int32_t>& layer, WorkerTeam& team,
                     std::vector<Scratch>& scratch) {
   const int n = c.set.num_points();
   for (Scratch& s : scratch) s.assigned = 0;
@@ -150,7 +144,7 @@ int64_t AssignLayer(const Sweep& c, const std::vector<int32_t>& layer, int k, Wo
       auto group_end = group;
       while (group_end != layer.end() && *group_end < c.set.out_begin[point + 1]) ++group_end;
       const int32_t m = static_cast<int32_t>(group_end - group);
-      if (m > 0) AssignAtPoint(c, k, point, &*group, m, worker, scratch[worker]);
+      if (m > 0) AssignAtPoint(c, point, &*group, m, worker, scratch[worker]);
       group = group_end;
     }
   });
@@ -190,7 +184,7 @@ void AssignLayerZero(const Sweep& c, const Goal& goal, WorkerTeam& team) {
         const std::optional<double> entry = SegmentEntryDistance(a, b, goal);
         if (!entry) continue;
         const int32_t position = c.arrivals.position(x);
-        c.label[position] = {*entry, 0};
+        c.cost[position] = *entry;
         c.arrivals.MarkAssigned(x);
         c.next_layer.Set(worker, position);
       }
@@ -198,30 +192,31 @@ void AssignLayerZero(const Sweep& c, const Goal& goal, WorkerTeam& team) {
   });
 }
 
-// Nothing assigned yet (k unreachable, cost 0), point by point on the team.
-void Clear(const TrajectorySet& set, Array<Label>& label, WorkerTeam& team) {
-  const int n = set.num_points();
-  team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
-    const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
-    for (int32_t x = set.out_begin[range.first]; x < set.out_begin[range.last]; ++x) {
-      label[x] = {0.0, kUnreachable};
+// k of a complete layer into its trajectories (by_angle positions, ascending), on the team.
+void StoreLayerK(const Array<int32_t>& layer, int k, TrajectorySet& set, WorkerTeam& team) {
+  constexpr int64_t kPerChunk = 4096;
+  const int64_t size = static_cast<int64_t>(layer.size());
+  team.Run((size + kPerChunk - 1) / kPerChunk, [&](int64_t chunk, int) {
+    const int64_t last = std::min(size, (chunk + 1) * kPerChunk);
+    for (int64_t i = chunk * kPerChunk; i < last; ++i) {
+      set.trajectories[set.by_angle[layer[i]]].k = k;
     }
   });
 }
 
-// Labels from by_angle positions to trajectory ids (a permutation within each point's
-// range): k and the rounded cost into the trajectories, the exact cost into cost_by_id.
-void StoreById(const Array<Label>& label, TrajectorySet& set, WorkerTeam& team,
-               Array<double>& cost_by_id) {
+// Costs from by_angle positions to trajectory ids (a permutation within each point's
+// range): rounded into the trajectories, exact into cost_by_id (size |T|); 0 where
+// unreachable, whose cost the sweep never wrote.
+void StoreCostsById(const Array<double>& cost, TrajectorySet& set, WorkerTeam& team,
+                    Array<double>& cost_by_id) {
   const int n = set.num_points();
-  cost_by_id.resize(label.size());
   team.Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
     const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
     for (int32_t x = set.out_begin[range.first]; x < set.out_begin[range.last]; ++x) {
       const int32_t id = set.by_angle[x];
-      set.trajectories[id].k = label[x].k;
-      set.trajectories[id].cost_to_go = static_cast<float>(label[x].cost);
-      cost_by_id[id] = label[x].cost;
+      const double c = set.trajectories[id].k == kUnreachable ? 0.0 : cost[x];
+      set.trajectories[id].cost_to_go = static_cast<float>(c);
+      cost_by_id[id] = c;
     }
   });
 }
@@ -235,27 +230,30 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
                                               double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
-  Array<Label> label(size);
-  Clear(set, label, team);
+  Array<double> cost(size);
   Arrivals arrivals(bounce, set, std::move(links), team);
   if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
 
   LayerBits next_layer(team.size(), size);
-  const Sweep sweep{points, set, arrivals, label, next_layer};
+  const Sweep sweep{points, set, arrivals, cost, next_layer};
   AssignLayerZero(sweep, goal, team);
-  std::vector<int32_t> layer;
+  Array<int32_t> layer;
+  layer.reserve(size);  // once: growing it would fault fresh memory in layer after layer
   next_layer.MoveTo(layer);
   int64_t assigned = static_cast<int64_t>(layer.size());
   std::vector<Scratch> scratch(team.size());
   for (int at = 0; !layer.empty(); ++at) {
     if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
     result.k_max = at;
-    assigned += AssignLayer(sweep, layer, at, team, scratch);
+    StoreLayerK(layer, at, set, team);
+    assigned += AssignLayer(sweep, layer, team, scratch);
     progress.Report(begin, end, size > 0 ? static_cast<double>(assigned) / size : 1.0);
     next_layer.MoveTo(layer);
   }
   result.num_unreachable = static_cast<int>(size - assigned);
-  StoreById(label, set, team, result.cost_to_go);
+  // The arrivals' window centres are done with: their memory takes the costs by id.
+  result.cost_to_go = std::move(arrivals).TakeWindowCentres();
+  StoreCostsById(cost, set, team, result.cost_to_go);
   return result;
 }
 

@@ -18,9 +18,10 @@ namespace {
 
 // Bytes per potential trajectory at the peak of a build, an upper bound: the trajectory set
 // (16 + 4 + 8), its links (reverse, arrival slots: 16, which become the arrivals, with a
-// skip list: 4), labels (cost and k: 16) and the layers (about 5) come to about 70; the
+// skip list: 4), costs by position (8) and the layers (about 5) come to about 60; the
 // successor index (8) replaces the arrivals. The bound kept from the previous layout leaves
-// room for the sort buffers and the allocator.
+// room for the sort buffers and the allocator (arrays from 512 KiB on are rounded up to
+// whole 2 MiB pages: array.h).
 constexpr double kBuildBytesPerTrajectory = 104.0;
 constexpr double kBytesPerPoint = 128.0;
 

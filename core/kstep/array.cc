@@ -1,0 +1,59 @@
+#include "core/kstep/array.h"
+
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <new>
+
+namespace foothold::kstep {
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+std::size_t MappedBytes(std::size_t bytes) {
+  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
+}  // namespace
+
+void* AllocateArrayBytes(std::size_t bytes) {
+  if (bytes < kLargeArrayBytes) return ::operator new(bytes);
+  const std::size_t size = MappedBytes(bytes);
+  // Map one huge page more than needed and keep the 2 MiB-aligned part: a huge page must be
+  // aligned to its size.
+  void* mapped =
+      mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (mapped == MAP_FAILED) throw std::bad_alloc();
+  const auto begin = reinterpret_cast<std::uintptr_t>(mapped);
+  const std::uintptr_t aligned = (begin + kHugePage - 1) / kHugePage * kHugePage;
+  if (aligned > begin) munmap(mapped, aligned - begin);
+  munmap(reinterpret_cast<void*>(aligned + size), begin + kHugePage - aligned);  // > 0
+  void* p = reinterpret_cast<void*>(aligned);
+#ifdef MADV_HUGEPAGE
+  madvise(p, size, MADV_HUGEPAGE);  // advice only: without it, 4 KiB pages
+#endif
+  return p;
+}
+
+void FreeArrayBytes(void* p, std::size_t bytes) noexcept {
+  if (p == nullptr) return;
+  if (bytes < kLargeArrayBytes) {
+    ::operator delete(p);
+    return;
+  }
+  munmap(p, MappedBytes(bytes));
+}
+
+void AdviseHugePages(void* p, std::size_t bytes) noexcept {
+#ifdef MADV_HUGEPAGE
+  const auto begin = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
+  const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
+  if (first < last) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+}  // namespace foothold::kstep
