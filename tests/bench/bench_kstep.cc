@@ -6,9 +6,12 @@
 // single-threaded build (tests/kstep/reference_build.h) in the same run. Times are wall
 // clock (the build is multi-threaded). At the end the growth exponent of build time in N,
 // fitted over ds = 0.25 ... 0.02, is printed for every thread count and the reference.
+// BM_Stages/<ds>/<threads> runs the stages of Map::Build one by one and reports each one's
+// wall time per build (counters in ms).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +23,13 @@
 #include <vector>
 
 #include "core/geometry/surface_json.h"
+#include "core/kstep/assignment.h"
+#include "core/kstep/free_pairs.h"
 #include "core/kstep/map.h"
+#include "core/kstep/map_data.h"
+#include "core/kstep/successor_index.h"
+#include "core/kstep/trajectory_set.h"
+#include "core/kstep/worker_team.h"
 #include "tests/kstep/reference_build.h"
 
 namespace foothold::kstep {
@@ -101,6 +110,65 @@ void BM_Reference(benchmark::State& state) {
   state.counters["N"] = static_cast<double>(points);
   state.counters["T"] = static_cast<double>(trajectories);
 }
+
+// Map::Build's stages (as internal::CompleteMapData runs them), each timed on its own.
+void BM_Stages(benchmark::State& state) {
+  const MapParams params = Params(Ds(state));
+  BuildOptions options;
+  BuildProgress progress(options);
+  using Clock = std::chrono::steady_clock;
+  double prepare = 0, pairs_ms = 0, set_ms = 0, assign_ms = 0, index_ms = 0, free_ms = 0;
+  auto ms_since = [](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  };
+  for (auto _ : state) {
+    Clock::time_point t = Clock::now();
+    auto data = internal::PrepareMapData(Room(), params, options.max_bytes);
+    if (!data.ok()) {
+      state.SkipWithError(std::string(data.status().message()).c_str());
+      return;
+    }
+    internal::MapData& d = **data;
+    WorkerTeam team(
+        WorkerTeam::ThreadsFor(static_cast<int>(state.range(1)),
+                               FreePairs::NumPairs(static_cast<int64_t>(d.points.size()))));
+    prepare += ms_since(t);
+    t = Clock::now();
+    absl::StatusOr<FreePairs> pairs = FindFreePairs(d.surface, d.points, team, progress, 0, 1);
+    pairs_ms += ms_since(t);
+    t = Clock::now();
+    d.pairs = *std::move(pairs);
+    TrajectoryLinks links;
+    d.set = MakeTrajectorySet(d.points, d.pairs, team, &links);
+    set_ms += ms_since(t);
+    t = Clock::now();
+    absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
+        d.points, d.bounce, params.goal, d.set, std::move(links), team, progress, 0, 1);
+    d.cost_to_go = std::move(assignment->cost_to_go);
+    assign_ms += ms_since(t);
+    t = Clock::now();
+    d.successors = SuccessorIndex(d.set, d.cost_to_go, &team);
+    index_ms += ms_since(t);
+    t = Clock::now();
+    data->reset();
+    free_ms += ms_since(t);
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["prepare_ms"] = prepare / runs;
+  state.counters["pairs_ms"] = pairs_ms / runs;
+  state.counters["set_ms"] = set_ms / runs;
+  state.counters["assign_ms"] = assign_ms / runs;
+  state.counters["index_ms"] = index_ms / runs;
+  state.counters["free_ms"] = free_ms / runs;
+}
+BENCHMARK(BM_Stages)
+    ->Args({250, 1})
+    ->Args({50, 1})
+    ->Args({20, 1})
+    ->Args({250, 2})
+    ->Args({50, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BuildArgs(benchmark::internal::Benchmark* b) {
   for (int ds : {1000, 500, 250, 100, 50, 20}) {
