@@ -14,13 +14,9 @@ std::size_t MappedBytes(std::size_t bytes) {
   return (bytes + kHugePage - 1) / kHugePage * kHugePage;
 }
 
-}  // namespace
-
-void* AllocateArrayBytes(std::size_t bytes) {
-  if (bytes < kLargeArrayBytes) return ::operator new(bytes);
-  const std::size_t size = MappedBytes(bytes);
-  // Map one huge page more than needed and keep the 2 MiB-aligned part: a huge page must be
-  // aligned to its size.
+// `size` (whole 2 MiB pages) advised as huge pages. One page more is mapped and only its
+// 2 MiB-aligned part kept: a huge page must be aligned to its size.
+void* MapHugePages(std::size_t size) {
   void* mapped =
       mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (mapped == MAP_FAILED) throw std::bad_alloc();
@@ -35,6 +31,13 @@ void* AllocateArrayBytes(std::size_t bytes) {
   return p;
 }
 
+}  // namespace
+
+void* AllocateArrayBytes(std::size_t bytes) {
+  if (bytes < kLargeArrayBytes) return ::operator new(bytes);
+  return MapHugePages(MappedBytes(bytes));
+}
+
 void FreeArrayBytes(void* p, std::size_t bytes) noexcept {
   if (p == nullptr) return;
   if (bytes < kLargeArrayBytes) {
@@ -42,6 +45,32 @@ void FreeArrayBytes(void* p, std::size_t bytes) noexcept {
     return;
   }
   munmap(p, MappedBytes(bytes));
+}
+
+ScratchArena::ScratchArena(std::size_t bytes) : capacity_(bytes) {
+  if (bytes >= kMinHugeBytes) {
+    mapped_ = MappedBytes(bytes);
+    capacity_ = mapped_;
+    begin_ = MapHugePages(mapped_);
+  } else if (bytes > 0) {
+    begin_ = ::operator new (bytes, std::align_val_t{64});
+  }
+}
+
+ScratchArena::~ScratchArena() {
+  if (mapped_ > 0) {
+    munmap(begin_, mapped_);
+  } else if (begin_ != nullptr) {
+    ::operator delete (begin_, std::align_val_t{64});
+  }
+}
+
+void* ScratchArena::Take(std::size_t bytes) noexcept {
+  const std::size_t aligned = (bytes + 63) / 64 * 64;
+  if (bytes == 0 || aligned > capacity_ - used_) return nullptr;
+  void* p = static_cast<char*>(begin_) + used_;
+  used_ += aligned;
+  return p;
 }
 
 void AdviseHugePages(void* p, std::size_t bytes) noexcept {

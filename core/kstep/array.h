@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <memory>
 #include <new>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -36,18 +37,67 @@ void FreeArrayBytes(void* p, std::size_t bytes) noexcept;
 // std::vector's), as transparent huge pages before its first touch. Advice only.
 void AdviseHugePages(void* p, std::size_t bytes) noexcept;
 
+// One region for the temporary arrays of a build, freed together. From kMinHugeBytes on it
+// is whole huge pages, so the arrays share their rounding (at ds 0.05, 6 MB in 3 huge pages
+// instead of five arrays of 1-2 MB in 2 MiB each); below, one operator new, whose memory the
+// heap can give to the next build or to the successor index after it (huge pages there lost:
+// zeroing 2 MiB costs about 30 faults of 4 KiB here). Arrays taken from it must not outlive
+// it. Not thread-safe: the build allocates on its calling thread.
+class ScratchArena {
+ public:
+  static constexpr std::size_t kMinHugeBytes = std::size_t{2} << 20;
+  explicit ScratchArena(std::size_t bytes);
+  ~ScratchArena();
+  ScratchArena(const ScratchArena&) = delete;
+  ScratchArena& operator=(const ScratchArena&) = delete;
+
+  // `bytes` of the region (64-byte aligned), or nullptr when they do not fit.
+  void* Take(std::size_t bytes) noexcept;
+  bool Holds(const void* p) const noexcept {
+    return p >= begin_ && p < static_cast<const char*>(begin_) + capacity_;
+  }
+
+ private:
+  void* begin_ = nullptr;
+  std::size_t capacity_ = 0;  // what Take may hand out
+  std::size_t mapped_ = 0;    // the region's size when it is huge pages, else 0
+  std::size_t used_ = 0;
+};
+
+// An Array allocator; one built with an arena takes its memory there while it fits (freeing
+// it is then a no-op), otherwise AllocateArrayBytes.
 template <typename T>
 struct DefaultInitAllocator : std::allocator<T> {
   using value_type = T;
+  using is_always_equal = std::false_type;
+  using propagate_on_container_copy_assignment = std::true_type;
+  using propagate_on_container_move_assignment = std::true_type;
+  using propagate_on_container_swap = std::true_type;
   DefaultInitAllocator() = default;
+  explicit DefaultInitAllocator(ScratchArena* arena_in) noexcept : arena(arena_in) {}
   template <typename U>
-  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}  // NOLINT: rebinding
+  DefaultInitAllocator(const DefaultInitAllocator<U>& other) noexcept  // NOLINT: rebinding
+      : arena(other.arena) {}
   template <typename U>
   struct rebind {
     using other = DefaultInitAllocator<U>;
   };
-  T* allocate(std::size_t n) { return static_cast<T*>(AllocateArrayBytes(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t n) noexcept { FreeArrayBytes(p, n * sizeof(T)); }
+  T* allocate(std::size_t n) {
+    if (arena != nullptr) {
+      if (void* p = arena->Take(n * sizeof(T))) return static_cast<T*>(p);
+    }
+    return static_cast<T*>(AllocateArrayBytes(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (arena != nullptr && arena->Holds(p)) return;
+    FreeArrayBytes(p, n * sizeof(T));
+  }
+  friend bool operator==(const DefaultInitAllocator& a, const DefaultInitAllocator& b) noexcept {
+    return a.arena == b.arena;
+  }
+  friend bool operator!=(const DefaultInitAllocator& a, const DefaultInitAllocator& b) noexcept {
+    return a.arena != b.arena;
+  }
   template <typename U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
@@ -56,10 +106,18 @@ struct DefaultInitAllocator : std::allocator<T> {
   void construct(U* p, Args&&... args) {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
+
+  ScratchArena* arena = nullptr;
 };
 
 template <typename T>
 using Array = std::vector<T, DefaultInitAllocator<T>>;
+
+// An empty Array whose memory will come from `arena` (nullptr: its own allocations).
+template <typename T>
+Array<T> ScratchArray(ScratchArena* arena) {
+  return Array<T>(DefaultInitAllocator<T>(arena));
+}
 
 }  // namespace foothold::kstep
 

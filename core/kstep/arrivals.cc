@@ -59,7 +59,8 @@ Arrivals::Arrivals(const BounceLimits& bounce, const TrajectorySet& set, Traject
       // Built in place of the links, a point's range at a time: no fresh memory to fault in.
       position_(std::move(links.arrival_position)),
       from_(std::move(links.reverse)),
-      reflected_(std::move(links.arrival_angle)) {
+      reflected_(std::move(links.arrival_angle)),
+      next_unassigned_(ScratchArray<int32_t>(links.scratch)) {
   const int n = set.num_points();
   const int32_t size = set.size();
   next_unassigned_.resize(size + 1);

@@ -230,14 +230,16 @@ absl::StatusOr<AssignmentResult> AssignKSteps(const std::vector<geometry::Surfac
                                               double begin, double end) {
   const int32_t size = set.size();
   AssignmentResult result;
-  Array<double> cost(size);
+  ScratchArena* arena = links.scratch;
+  Array<double> cost = ScratchArray<double>(arena);
+  cost.resize(size);
   Arrivals arrivals(bounce, set, std::move(links), team);
   if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
 
   LayerBits next_layer(team.size(), size);
   const Sweep sweep{points, set, arrivals, cost, next_layer};
   AssignLayerZero(sweep, goal, team);
-  Array<int32_t> layer;
+  Array<int32_t> layer = ScratchArray<int32_t>(arena);
   layer.reserve(size);  // once: growing it would fault fresh memory in layer after layer
   next_layer.MoveTo(layer);
   int64_t assigned = static_cast<int64_t>(layer.size());

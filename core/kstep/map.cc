@@ -87,16 +87,21 @@ absl::StatusOr<std::unique_ptr<MapData>> PrepareMapData(const geometry::Surface&
 absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
                              BuildProgress& progress, double begin, double end) {
   data.pairs = std::move(pairs);
-  TrajectoryLinks links;
-  data.set = MakeTrajectorySet(data.points, data.pairs, team, &links);
-  if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
-  absl::StatusOr<AssignmentResult> assignment =
-      AssignKSteps(data.points, data.bounce, data.params.goal, data.set, std::move(links), team,
-                   progress, begin, end);
-  if (!assignment.ok()) return assignment.status();
-  data.cost_to_go = std::move(assignment->cost_to_go);
-  data.k_max = assignment->k_max;
-  data.num_unreachable = assignment->num_unreachable;
+  {
+    // The links and the assignment's temporary arrays share one region, gone before the
+    // successor index is allocated.
+    ScratchArena scratch(TrajectoryLinks::ScratchBytes(2 * data.pairs.num_free_pairs()));
+    TrajectoryLinks links(&scratch);
+    data.set = MakeTrajectorySet(data.points, data.pairs, team, &links);
+    if (absl::Status status = progress.CheckStop(); !status.ok()) return status;
+    absl::StatusOr<AssignmentResult> assignment =
+        AssignKSteps(data.points, data.bounce, data.params.goal, data.set, std::move(links), team,
+                     progress, begin, end);
+    if (!assignment.ok()) return assignment.status();
+    data.cost_to_go = std::move(assignment->cost_to_go);
+    data.k_max = assignment->k_max;
+    data.num_unreachable = assignment->num_unreachable;
+  }
   data.successors = SuccessorIndex(data.set, data.cost_to_go, &team);
   data.memory_bytes =
       sizeof(MapData) + data.loop_counts.capacity() * sizeof(int64_t) +

@@ -36,6 +36,13 @@ std::size_t TrajectorySet::memory_bytes() const {
          by_angle.capacity() * sizeof(int32_t) + by_angle_value.capacity() * sizeof(double);
 }
 
+std::size_t TrajectoryLinks::ScratchBytes(int64_t trajectories) {
+  // reverse and arrival_position, then the arrivals' skip list (one more), the costs by
+  // position and the layer list (assignment.cc); 64 bytes of alignment each.
+  const std::size_t per_trajectory = 4 + 4 + 4 + 8 + 4;
+  return static_cast<std::size_t>(trajectories) * per_trajectory + 4 + 5 * 64;
+}
+
 TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& points,
                                 const FreePairs& pairs, WorkerTeam& team, TrajectoryLinks* links) {
   const int n = static_cast<int>(points.size());

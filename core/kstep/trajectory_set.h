@@ -45,11 +45,24 @@ inline AngleWindow ArrivalWindow(const BounceLimits& bounce, const Trajectory& t
 
 // What the assignment needs about T besides the set; kept only while building.
 struct TrajectoryLinks {
+  TrajectoryLinks() = default;
+  // Links in `scratch`, where the assignment also takes its temporary arrays.
+  explicit TrajectoryLinks(ScratchArena* scratch_in)
+      : scratch(scratch_in),
+        reverse(ScratchArray<int32_t>(scratch_in)),
+        arrival_position(ScratchArray<int32_t>(scratch_in)) {}
+
+  // The build's region for temporary arrays (nullptr: each array its own allocation).
+  ScratchArena* scratch = nullptr;
   Array<int32_t> reverse;  // per id: the id of the same pair flown the other way
   // Per id r = (j -> i): the by_angle position and angle of reverse[r] = (i -> j), the
-  // arrival at j. Indexed so that a point's arrivals lie in its own id range.
+  // arrival at j. Indexed so that a point's arrivals lie in its own id range. The angles'
+  // array ends up as the map's costs (assignment.h), so it is never in `scratch`.
   Array<int32_t> arrival_position;
   Array<double> arrival_angle;
+
+  // Bytes of scratch for the links and the assignment of `trajectories` trajectories.
+  static std::size_t ScratchBytes(int64_t trajectories);
 };
 
 // Both directions of every free pair, and their links. Angles are computed and sorted point

@@ -138,13 +138,16 @@ void BM_Stages(benchmark::State& state) {
     pairs_ms += ms_since(t);
     t = Clock::now();
     d.pairs = *std::move(pairs);
-    TrajectoryLinks links;
-    d.set = MakeTrajectorySet(d.points, d.pairs, team, &links);
-    set_ms += ms_since(t);
-    t = Clock::now();
-    absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
-        d.points, d.bounce, params.goal, d.set, std::move(links), team, progress, 0, 1);
-    d.cost_to_go = std::move(assignment->cost_to_go);
+    {
+      ScratchArena scratch(TrajectoryLinks::ScratchBytes(2 * d.pairs.num_free_pairs()));
+      TrajectoryLinks links(&scratch);
+      d.set = MakeTrajectorySet(d.points, d.pairs, team, &links);
+      set_ms += ms_since(t);
+      t = Clock::now();
+      absl::StatusOr<AssignmentResult> assignment = AssignKSteps(
+          d.points, d.bounce, params.goal, d.set, std::move(links), team, progress, 0, 1);
+      d.cost_to_go = std::move(assignment->cost_to_go);
+    }
     assign_ms += ms_since(t);
     t = Clock::now();
     d.successors = SuccessorIndex(d.set, d.cost_to_go, &team);
