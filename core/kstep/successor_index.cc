@@ -1,6 +1,8 @@
 #include "core/kstep/successor_index.h"
 
 #include <algorithm>
+#include <limits>
+#include <vector>
 
 namespace foothold::kstep {
 
@@ -9,28 +11,52 @@ SuccessorIndex::SuccessorIndex(const TrajectorySet& set, std::span<const double>
     : set_(&set), cost_(cost_to_go), tree_(2 * set.trajectories.size()) {
   const int n = set.num_points();
   if (team == nullptr) {
-    for (int point = 0; point < n; ++point) BuildTree(point);
+    std::vector<NodeKey> keys;
+    for (int point = 0; point < n; ++point) BuildTree(point, keys);
     return;
   }
   constexpr int kPointsPerChunk = 8;
   team->Run(NumPointChunks(n, kPointsPerChunk), [&](int64_t chunk, int) {
     const PointRange range = PointChunk(chunk, n, kPointsPerChunk);
-    for (int point = range.first; point < range.last; ++point) BuildTree(point);
+    std::vector<NodeKey> keys;
+    for (int point = range.first; point < range.last; ++point) BuildTree(point, keys);
   });
 }
 
-void SuccessorIndex::BuildTree(int point) {
+// A tree node's (k, cost, id) next to it while building, so that comparing two children
+// reads neither the trajectories nor the costs. Unreachable: k = INT32_MAX, id -1 (loses to
+// any reachable one, as in Better).
+struct SuccessorIndex::NodeKey {
+  int32_t k;
+  int32_t id;
+  double cost;
+  bool operator<(const NodeKey& o) const {
+    if (k != o.k) return k < o.k;
+    if (cost != o.cost) return cost < o.cost;
+    return id < o.id;
+  }
+};
+
+void SuccessorIndex::BuildTree(int point, std::vector<NodeKey>& keys) {
   const TrajectorySet& set = *set_;
   const int32_t base = set.out_begin[point];
   const int32_t m = set.out_begin[point + 1] - base;
   int32_t* tree = tree_.data() + 2 * base;
   if (m > 0) tree[0] = -1;  // unused
+  keys.resize(2 * static_cast<size_t>(m));
   for (int32_t x = 0; x < m; ++x) {
     const int32_t id = set.by_angle[base + x];
-    tree[m + x] = set.trajectories[id].k == kUnreachable ? -1 : id;
+    const bool reachable = set.trajectories[id].k != kUnreachable;
+    tree[m + x] = reachable ? id : -1;
+    keys[m + x] = reachable ? NodeKey{set.trajectories[id].k, id, cost_[id]}
+                            : NodeKey{std::numeric_limits<int32_t>::max(), -1, 0.0};
   }
+  // Better's order, on the copies: the same winner at every node.
   for (int32_t node = m - 1; node >= 1; --node) {
-    tree[node] = Better(tree[2 * node], tree[2 * node + 1]);
+    const NodeKey& left = keys[2 * node];
+    const NodeKey& right = keys[2 * node + 1];
+    keys[node] = right < left ? right : left;
+    tree[node] = keys[node].id;
   }
 }
 

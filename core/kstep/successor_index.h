@@ -37,7 +37,8 @@ class SuccessorIndex {
 
  private:
   int32_t Better(int32_t a, int32_t b) const;
-  void BuildTree(int point);
+  struct NodeKey;  // successor_index.cc
+  void BuildTree(int point, std::vector<NodeKey>& keys);
   // Best over by_angle positions [first, last) of `point` (local positions).
   int32_t BestInRange(int point, int32_t first, int32_t last) const;
 
