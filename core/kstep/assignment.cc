@@ -153,16 +153,23 @@ int64_t AssignLayer(const Sweep& c, const Array<int32_t>& layer, WorkerTeam& tea
   return assigned;
 }
 
-// Whether the segment's bounding box keeps clear of the disc by more than rounding could
-// blur: then SegmentEntryDistance finds no entry, and need not be asked. (Its square root
-// of a near-zero discriminant, a ray almost tangent to the disc, can move the entry by
-// about sqrt(epsilon) times the coordinates' size; `slack` is far above that.)
+// Whether the segment's bounding box, or else its line, keeps clear of the disc by more than
+// rounding could blur: then SegmentEntryDistance finds no entry, and need not be asked. (Its
+// square root of a near-zero discriminant, a ray almost tangent to the disc, can move the
+// entry by about sqrt(epsilon) times the coordinates' size; `slack` is far above that. A line
+// farther than radius + slack from the centre makes that discriminant, r^2 minus the squared
+// distance, negative by more than 2 r slack + slack^2, far beyond its rounding.)
 bool ClearOfGoal(const geometry::Vec2& a, const geometry::Vec2& b, const Goal& goal, double slack) {
   const double reach = goal.radius + slack;
-  return std::min(a.x(), b.x()) > goal.center.x() + reach ||
-         std::max(a.x(), b.x()) < goal.center.x() - reach ||
-         std::min(a.y(), b.y()) > goal.center.y() + reach ||
-         std::max(a.y(), b.y()) < goal.center.y() - reach;
+  if (std::min(a.x(), b.x()) > goal.center.x() + reach ||
+      std::max(a.x(), b.x()) < goal.center.x() - reach ||
+      std::min(a.y(), b.y()) > goal.center.y() + reach ||
+      std::max(a.y(), b.y()) < goal.center.y() - reach) {
+    return true;
+  }
+  const geometry::Vec2 d = b - a, to_centre = goal.center - a;
+  const double cross = d.x() * to_centre.y() - d.y() * to_centre.x();  // distance times |d|
+  return cross * cross > reach * reach * d.squaredNorm();
 }
 
 // Layer 0: the trajectories that enter the goal, k = 0 and cost the entry distance; visited
