@@ -31,10 +31,34 @@ void* MapHugePages(std::size_t size) {
   return p;
 }
 
+// Below this, prefaulting is not worth its system call.
+constexpr std::size_t kMinPopulateBytes = std::size_t{16} << 10;
+
+// Faults in the pages of [p, p + bytes) in one system call (Linux 5.14 on; elsewhere a no-op):
+// on the VM a fault taken page by page at first touch costs several times more, and pages
+// the heap still holds are only looked up. Every page is written by the build anyway.
+void Populate(void* p, std::size_t bytes) noexcept {
+#ifdef MADV_POPULATE_WRITE
+  if (bytes < kMinPopulateBytes) return;
+  constexpr std::uintptr_t kPage = 4096;
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t begin = at / kPage * kPage;
+  const std::uintptr_t end = (at + bytes + kPage - 1) / kPage * kPage;
+  madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 }  // namespace
 
 void* AllocateArrayBytes(std::size_t bytes) {
-  if (bytes < kLargeArrayBytes) return ::operator new(bytes);
+  if (bytes < kLargeArrayBytes) {
+    void* p = ::operator new(bytes);
+    Populate(p, bytes);
+    return p;
+  }
   return MapHugePages(MappedBytes(bytes));
 }
 
@@ -54,6 +78,7 @@ ScratchArena::ScratchArena(std::size_t bytes) : capacity_(bytes) {
     begin_ = MapHugePages(mapped_);
   } else if (bytes > 0) {
     begin_ = ::operator new (bytes, std::align_val_t{64});
+    Populate(begin_, bytes);
   }
 }
 
@@ -73,16 +98,14 @@ void* ScratchArena::Take(std::size_t bytes) noexcept {
   return p;
 }
 
-void AdviseHugePages(void* p, std::size_t bytes) noexcept {
+void PrepareFreshMemory(void* p, std::size_t bytes) noexcept {
 #ifdef MADV_HUGEPAGE
   const auto begin = reinterpret_cast<std::uintptr_t>(p);
   const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
   const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
   if (first < last) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
 #endif
+  Populate(p, bytes);
 }
 
 }  // namespace foothold::kstep

@@ -1,16 +1,15 @@
 // Large arrays of a build that their stage fills on its threads.
 //
-// std::vector's resize() value-initialises: one thread writes every byte, and takes every
-// page fault of a fresh allocation, before the parallel stage writes the bytes again. An
-// Array default-initialises instead (for the trivial types used here: leaves the memory
-// as it is), so the first touch happens in the stage, on all its threads. Every element
-// must be written before it is read.
+// std::vector's resize() value-initialises: one thread writes every byte before the parallel
+// stage writes the bytes again. An Array default-initialises instead (for the trivial types
+// used here: leaves the memory as it is). Every element must be written before it is read.
 //
-// Faulting fresh memory in is the other cost: on the 2-core VM a 4 KiB page fault costs
-// microseconds, and a build at ds 0.05 touches about 20 MB, so 4 KiB pages took more than
-// half of its time (bench_kstep, page-faults in the profile). Arrays of at least
+// Faulting fresh memory in is the other cost: on the 2-core VM a 4 KiB page fault taken at
+// first touch costs microseconds, and a build at ds 0.05 touches about 20 MB, so those faults
+// were more than half of its time (bench_kstep, page-faults in the profile). Arrays of at least
 // kLargeArrayBytes therefore get whole 2 MiB pages of their own, advised as transparent huge
-// pages: one fault per 2 MiB. Where the kernel gives no huge pages they fault as before.
+// pages (one fault per 2 MiB; where the kernel gives none, 4 KiB pages as before), and smaller
+// ones have their pages faulted in with one system call when they are allocated.
 #ifndef FOOTHOLD_CORE_KSTEP_ARRAY_H_
 #define FOOTHOLD_CORE_KSTEP_ARRAY_H_
 
@@ -28,14 +27,16 @@ namespace foothold::kstep {
 // arrays are 0.95 MiB), under a tenth of those at ds 0.02.
 inline constexpr std::size_t kLargeArrayBytes = std::size_t{512} << 10;
 
-// Memory for an Array: operator new, or huge-page-advised anonymous memory from
-// kLargeArrayBytes on; freed with the same byte count. Throws std::bad_alloc.
+// Memory for an Array: operator new (its pages faulted in with one system call, array.cc), or
+// huge-page-advised anonymous memory from kLargeArrayBytes on; freed with the same byte count.
+// Throws std::bad_alloc.
 void* AllocateArrayBytes(std::size_t bytes);
 void FreeArrayBytes(void* p, std::size_t bytes) noexcept;
 
-// Advises the whole 2 MiB pages inside [p, p + bytes), memory not allocated here (a
-// std::vector's), as transparent huge pages before its first touch. Advice only.
-void AdviseHugePages(void* p, std::size_t bytes) noexcept;
+// For memory not allocated here (a std::vector's), before its first touch: advises the whole
+// 2 MiB pages inside [p, p + bytes) as transparent huge pages and faults all of it in with one
+// system call. Advice only.
+void PrepareFreshMemory(void* p, std::size_t bytes) noexcept;
 
 // One region for the temporary arrays of a build, freed together. From kMinHugeBytes on it
 // is whole huge pages, so the arrays share their rounding (at ds 0.05, 6 MB in 3 huge pages

@@ -56,7 +56,7 @@ TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& point
   for (int i = 0; i < n; ++i) set.out_begin[i + 1] = set.out_begin[i] + degree[i];
   const int32_t size = set.out_begin[n];
   set.trajectories.reserve(size);  // the map's largest array (16 bytes per trajectory)
-  AdviseHugePages(set.trajectories.data(), size * sizeof(Trajectory));
+  PrepareFreshMemory(set.trajectories.data(), size * sizeof(Trajectory));
   set.trajectories.resize(size);
   links->reverse.resize(size);
   std::vector<int32_t> fill(set.out_begin.begin(), set.out_begin.end() - 1);
