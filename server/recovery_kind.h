@@ -44,8 +44,9 @@ void StatsToRecord(std::string_view stats_json, v1::MapRecord* out);
 void Export(const RecoveryMap& map, v1::RecoveryExport* out);
 
 // recovery_plan.cc
-// `stop` is polled by the query and its replay. A start that rests but cannot be steered onto
-// the map grows it through `grow` when the query (or grow.default_on) allows it.
+// `stop` is polled by the query and its replay. A start that rests but does not plan (it cannot
+// be steered onto the map, or what it reaches leads to no standing pose: GrowthCouldHelp) grows
+// the map through `grow` when the query (or grow.default_on) allows it.
 absl::StatusOr<v1::PlanResponse> Plan(const RecoveryMap& map, const v1::PlanRequest& request,
                                       const Termination& stop, const GrowHook& grow = {});
 

@@ -56,10 +56,10 @@ PD tracking with the plan's torques as feed-forward, clipped to its limits, then
 it says whether the robot ends and stays standing, how far it strayed and which contacts it
 made or broke that the plan did not. --html then shows the replay beside the plan.
 
---grow lets a recovery plan grow its map where the start rests but cannot be steered onto it
-(--no-grow forbids it; neither: footholdd's --grow default): the start's contact state is solved
-again around it and, if it then plans, the grown map is stored as the map's next version (the
-plan says so; `maps show` lists the versions).
+--grow lets a recovery plan grow its map where the start rests but does not plan (--no-grow
+forbids it; neither: footholdd's --grow default): the start's contact state and the states next
+to it are solved again around it and, if it then plans, the grown map is stored as the map's
+next version (the plan says so; `maps show` lists the versions).
 
 `maps build` shows a progress bar on a terminal; Ctrl-C stops watching, not the build (that
 goes on in footholdd; stop it with `maps cancel NAME`).

@@ -110,9 +110,12 @@ absl::StatusOr<RecoveryAnswer> RecoveryMap::Plan(const RecoveryQuery& query) con
   return AnswerRecoveryQuery(data_->roadmap, data_->model, data_->surface, query);
 }
 
-// Growth joins a resting start to the map; it cannot help a goal or a missing way up.
+// Growth joins a resting start to the map: where it could not be steered onto it, or where
+// what it was steered onto leads nowhere (the way up may pass by the start, where the samples
+// did not reach). It cannot help a goal.
 bool GrowthCouldHelp(const RecoveryPlan& plan) {
-  return !plan.feasible && plan.failure == Failure::kStart && plan.start_settle.rests;
+  return !plan.feasible && plan.start_settle.rests &&
+         (plan.failure == Failure::kStart || plan.failure == Failure::kNoPath);
 }
 
 absl::StatusOr<RecoveryMap::GrownAnswer> RecoveryMap::PlanGrowing(
@@ -132,9 +135,9 @@ absl::StatusOr<RecoveryMap::GrownAnswer> RecoveryMap::GrowAfter(
   growth.tried = true;
   growth.state = plan.start_settle.state;
   const std::string state = StateName(growth.state, data_->model.contact_names());
-  absl::StatusOr<Growth> grown =
-      GrowAround(data_->roadmap, data_->model, data_->surface, plan.start_settle.q,
-                 plan.start_settle.state, GrowParams{params.max_samples, params.links}, query.stop);
+  absl::StatusOr<Growth> grown = GrowAround(
+      data_->roadmap, data_->model, data_->surface, plan.start_settle.q, plan.start_settle.state,
+      GrowParams{params.max_samples, params.links, params.rings}, query.stop);
   // A start that does not hold the build's margin under the build limits cannot join the map.
   if (absl::IsFailedPrecondition(grown.status())) {
     growth.reason = "the start cannot join the map: " + std::string(grown.status().message());

@@ -89,13 +89,15 @@ struct StateSummary {
 
 // How far one growth may reach (thesis 6.1, incremental maps; PlanGrowing).
 struct RecoveryGrowParams {
-  int max_samples = 24;  // lattice samples of the start's contact state solved around it
+  int max_samples = 24;  // lattice samples of each grown contact state solved around the start
   int links = 6;         // map vertices each new vertex is joined to, nearest first
+  // 1: the start's own contact state; 2: also each state one contact smaller it can let go into.
+  int rings = 2;
 };
 
 // What growing a map for a start did.
 struct RecoveryGrowth {
-  // Growth was needed and tried: the start rests but could not be steered onto the map.
+  // Growth was needed and tried: the start rests but did not plan (GrowthCouldHelp).
   bool tried = false;
   bool grew = false;       // the map grew and the start then planned
   ContactState state = 0;  // the contact state it grew (or tried to grow) in
@@ -105,7 +107,8 @@ struct RecoveryGrowth {
 };
 
 // Whether growing the map could answer a query that got `plan`: its start rests but could not
-// be steered onto the map (a goal, or a start that does not rest, is not a growth case).
+// be steered onto the map, or what it was steered onto leads to no standing pose (a goal, or a
+// start that does not rest, is not a growth case).
 bool GrowthCouldHelp(const RecoveryPlan& plan);
 
 // Sharded builds split the contact states over at most this many parts.
@@ -147,14 +150,14 @@ class RecoveryMap {
   // reason and the joints that block it); DeadlineExceeded or Cancelled once query.stop says stop.
   absl::StatusOr<RecoveryAnswer> Plan(const RecoveryQuery& query) const;
 
-  // Plan(query), and when its start could not be steered onto the map although it rests under
-  // the build limits, this map grown around the start (the start's contact state solved again
-  // near it, seeded from it, and joined with the build's checks: core/pim/internal/grower.h)
-  // and the query planned again on it. The grown map is returned only when that plan is
-  // feasible (so a map grows only where growing answered a query, by at most
-  // max_samples + 1 vertices and their copies per growth); this map is unchanged either way.
-  // Same map and query, same grown bytes. Tried and not grown, the answer is Plan(query)'s
-  // and growth.reason says why.
+  // Plan(query), and when it failed at a start that rests under the build limits
+  // (GrowthCouldHelp), this map grown around the start (the start's contact state and, with
+  // rings 2, the states next to it solved again near it, seeded from it, and joined with the
+  // build's checks: core/pim/internal/grower.h) and the query planned again on it. The grown
+  // map is returned only when that plan is feasible (so a map grows only where growing
+  // answered a query, by at most max_samples lattice poses and a few others per grown state,
+  // and their copies); this map is unchanged either way. Same map and query, same grown bytes.
+  // Tried and not grown, the answer is Plan(query)'s and growth.reason says why.
   struct GrownAnswer {
     RecoveryAnswer answer;                   // on the grown map when it grew
     RecoveryGrowth growth;                   // growth.grew: `map` holds the grown map

@@ -146,8 +146,8 @@ TEST(Grow, ChecksItsStartAndHonoursItsTermination) {
             absl::StatusCode::kCancelled);
 }
 
-// The facade plans first and grows only for a start that cannot be steered onto the map: a
-// start that plans leaves the map as it is.
+// The facade plans first and grows only for a start that failed (GrowthCouldHelp): a start
+// that plans leaves the map as it is, and growth that does not make a start plan is not kept.
 TEST(Grow, PlanGrowingLeavesAMapThatAnswersAlone) {
   const World& w = Flat();
   const RecoveryMap map = internal::RecoveryMapData::Wrap(w.map, w.model, w.ground);
@@ -158,11 +158,17 @@ TEST(Grow, PlanGrowingLeavesAMapThatAnswersAlone) {
   EXPECT_TRUE(a->answer.plan.feasible) << a->answer.plan.reason;
   EXPECT_FALSE(a->growth.grew);
   EXPECT_EQ(a->map, nullptr);
-  query.start = std::string("supine");  // no way up on flat: "no path", not a growth case
+  EXPECT_FALSE(a->growth.tried);
+  // Supine has no way up on this map (skeleton5's knee: recovery_test.cc): growth around it is
+  // tried, finds none either, and is not kept.
+  query.start = std::string("supine");
   absl::StatusOr<RecoveryMap::GrownAnswer> b = map.PlanGrowing(query);
   ASSERT_TRUE(b.ok()) << b.status();
   EXPECT_FALSE(b->answer.plan.feasible);
+  EXPECT_EQ(b->answer.plan.failure, Failure::kNoPath);
+  EXPECT_TRUE(b->growth.tried);
   EXPECT_FALSE(b->growth.grew);
+  EXPECT_EQ(b->map, nullptr);
 }
 
 }  // namespace

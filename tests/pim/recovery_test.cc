@@ -29,6 +29,7 @@
 #include "core/pim/internal/standing.h"
 #include "tests/pim/plan_checker.h"
 #include "tests/pim/test_data.h"
+#include "tools/recovery/map_cut.h"
 
 namespace foothold::pim {
 namespace {
@@ -465,55 +466,53 @@ double TightestBeforeStanding(const RecoveryPlan& plan) {
   return tightest;
 }
 
-// Growth where a batch map's samples did not reach (issue 13), on the curved margin-0 map with
-// the vertices near a perturbed prone start removed: every vertex of its contact state and of
-// the states one contact smaller whose base lies within 0.4 m of it. Steering then fails at the
-// start; growth re-solves the start's state around it and joins the new vertices to the map,
-// but the way up left through the removed smaller states, so the start still has no path: the
-// growth is not kept, and the answer says what it added and why. Measured (docs/recovery.md):
-// 12 of 12 such starts alike, 12 to 24 vertices each; solving the smaller states again too (a
-// second ring, 40 to 69 vertices, 1.6 s) did not find the way either.
+// Growth where a batch map's samples did not reach (issue 13), on the curved map with a hole
+// around each of 10 perturbed prone starts (map_cut.h: every vertex of the start's contact
+// state and of the states one contact smaller whose contacts lie within 0.7 m of the start's).
+// Measured (docs/recovery.md): 9 of the 10 then do not plan (steering cannot reach past the
+// hole), and growth, solving the start's state and the states next to it around it
+// (grower.h), answers all 9, each plan through the independent checker at the map's margin;
+// 56 of 60 over 60 starts. Growing the start's own state alone (rings 1) answered none, and
+// until growth dropped the vertices that lead nowhere, the start steered onto its own copy, a
+// dead end, and none planned either.
 // (Called from the curved test below: ctest runs every case in a process of its own, and the
 // map is four minutes of building.)
-void ExpectGrowthSaysWhyItWasNotKept(const World& world) {
-  const Eigen::VectorXd start =
-      PerturbedProneStarts(world.model, world.ground, Prone(world.model, world.ground), 1, 2026)
-          .front();
-  const PoseChecker poses(world.model, world.ground, world.map.info().build_limits, 0.0);
-  const ContactState state = poses.Touching(start);
-  std::vector<int> index(world.map.vertices().size(), -1);
-  std::vector<Vertex> vertices;
-  for (std::size_t v = 0; v < world.map.vertices().size(); ++v) {
-    const Vertex& x = world.map.vertices()[v];
-    const bool near = std::abs(x.q[0] - start[0]) < 0.4;
-    const bool smaller = (x.state & state) == x.state && std::popcount(state ^ x.state) == 1;
-    if (near && (x.state == state || smaller)) continue;
-    index[v] = static_cast<int>(vertices.size());
-    vertices.push_back(x);
+void ExpectGrowthAnswersStartsTheMapNoLongerReaches(const World& world) {
+  const std::vector<Eigen::VectorXd> starts =
+      PerturbedProneStarts(world.model, world.ground, Prone(world.model, world.ground), 10, 2026);
+  ASSERT_EQ(starts.size(), 10u);
+  const PoseChecker touching(world.model, world.ground, world.map.info().build_limits, 0.0);
+  const StandingGoal standing = *StandingFor(world.model);
+  int unanswered = 0, rescued = 0;
+  for (const Eigen::VectorXd& start : starts) {
+    const RecoveryMap map = internal::RecoveryMapData::Wrap(
+        WithoutVerticesNear(world.map, touching, start, touching.Touching(start), 0.7), world.model,
+        world.ground);
+    RecoveryQuery query;
+    query.start = start;
+    absl::StatusOr<RecoveryAnswer> before = map.Plan(query);
+    ASSERT_TRUE(before.ok()) << before.status();
+    if (before->plan.feasible) continue;  // a way around the hole: not a growth case
+    ++unanswered;
+    absl::StatusOr<RecoveryMap::GrownAnswer> a = map.GrowAfter(query, *before);
+    ASSERT_TRUE(a.ok()) << a.status();
+    EXPECT_TRUE(a->growth.tried);
+    if (!a->growth.grew) {
+      EXPECT_FALSE(a->growth.reason.empty());
+      std::cout << "not answered after growth: " << a->growth.reason << "\n";
+      continue;
+    }
+    ++rescued;
+    ASSERT_NE(a->map, nullptr);
+    EXPECT_EQ(a->map->num_vertices(), map.num_vertices() + a->growth.vertices_added);
+    ASSERT_TRUE(a->answer.plan.feasible);
+    CheckPlan(a->answer.plan, world.model, world.ground, start, a->answer.limits, 0.02,
+              standing.upright_tolerance);
   }
-  std::vector<Edge> edges;
-  for (Edge e : world.map.edges()) {
-    if (index[e.from] < 0 || index[e.to] < 0) continue;
-    e.from = index[e.from];
-    e.to = index[e.to];
-    edges.push_back(std::move(e));
-  }
-  ASSERT_LT(vertices.size(), world.map.vertices().size());
-  const RecoveryMap map = internal::RecoveryMapData::Wrap(
-      Roadmap(world.map.info(), std::move(vertices), std::move(edges)), world.model, world.ground);
-  RecoveryQuery query;
-  query.start = start;
-  absl::StatusOr<RecoveryMap::GrownAnswer> a = map.PlanGrowing(query);
-  ASSERT_TRUE(a.ok()) << a.status();
-  EXPECT_FALSE(a->answer.plan.feasible);
-  EXPECT_EQ(a->answer.plan.failure, Failure::kStart) << a->answer.plan.reason;
-  EXPECT_TRUE(a->growth.tried);
-  EXPECT_FALSE(a->growth.grew);
-  EXPECT_EQ(a->growth.state, state);
-  EXPECT_GT(a->growth.vertices_added, 0);
-  EXPECT_NE(a->growth.reason.find("the growth is not kept"), std::string::npos) << a->growth.reason;
-  EXPECT_EQ(a->map, nullptr);
-  std::cout << "growth around a start the map no longer reaches: " << a->growth.reason << "\n";
+  std::cout << "starts a 0.7 m hole leaves unanswered: " << unanswered << " of 10, answered after "
+            << "growth: " << rescued << "\n";
+  EXPECT_GE(unanswered, 7);
+  EXPECT_GE(rescued, unanswered - 1);
 }
 
 // The curved ground (deploy/surfaces/curved.json: valleys and crests, no translation
@@ -554,7 +553,7 @@ TEST(Recovery, OnCurvedGroundProneAndCurledGetUpKeepingTheMargin) {
   const int planned = PlannedAndChecked(planner, starts, standing, q);
   std::cout << "curved ground, perturbed prone starts: " << planned << " of 40 planned\n";
   EXPECT_GE(planned, 38);
-  ExpectGrowthSaysWhyItWasNotKept(world);
+  ExpectGrowthAnswersStartsTheMapNoLongerReaches(world);
 }
 
 // Level ground with a 0.5 mm kink in its middle (3 m): flat to the eye, but not one straight

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -54,12 +55,21 @@ class Grower {
   int AddVertex(ContactState state, Eigen::VectorXd q, TorqueNeed need, bool lattice);
   void AddEdge(int from, int to, EdgeKind kind, int contact, Slide slide, double shift,
                Motion motion);
-  // The new lattice vertices around the start, nearest sample first.
-  void SolveAround(int start_vertex, ContactState state);
+  // The new lattice vertices of `state` around `seed` (a pose in the map's frame of `state`),
+  // nearest sample first, each solved from the seed or a neighbour solved before; with
+  // `alternatives`, other postures at the seed's own contacts too.
+  // Returns the map's own vertices at those samples.
+  std::vector<int> SolveAround(const Eigen::VectorXd& seed, ContactState state, bool alternatives);
   // u joined to the `links` nearest vertices of its state at its contacts or one moved a step.
   void Join(int u);
-  // u copied into each smaller state it stays feasible in (a break/make pair).
-  void Unload(int u);
+  // u copied into each smaller state it stays feasible in (a break/make pair); only into
+  // `only` when that is set.
+  void Unload(int u, ContactState only = 0);
+  bool HasBreak(int old_vertex, int contact) const;
+  // Removes the new vertices with no way onto the old map. The planner steers a start onto
+  // the nearest vertex that it reaches and searches from there: a dead end there would hide
+  // the way that the rest of the growth opened.
+  void DropDeadEnds();
 
   const Roadmap& map_;
   const geometry::Surface& surface_;
@@ -113,8 +123,10 @@ void Grower::AddEdge(int from, int to, EdgeKind kind, int contact, Slide slide, 
   new_edges_.push_back(std::move(e));
 }
 
-void Grower::SolveAround(int start_vertex, ContactState state) {
-  const Placement& from = PlacementOfVertex(start_vertex);
+std::vector<int> Grower::SolveAround(const Eigen::VectorXd& seed, ContactState state,
+                                     bool alternatives) {
+  // Where the seed's contacts of `state` are, touching or not: the samples nearest it first.
+  const Placement from = PlacementAt(state, ArcLengths(poses_, seed, state), geometry_);
   const std::vector<Sample> samples =
       SampleState(state, geometry_, surface_, SamplingParams{map_.info().lattice_step}, stop_);
   // Nearest first: the largest distance any contact would move, ties in sample order.
@@ -131,10 +143,13 @@ void Grower::SolveAround(int start_vertex, ContactState state) {
   // Other postures at the start's own contacts (SelectOptimal, its balanced candidates among
   // them): a posture change that shifts the weight off a contact, which can then let go.
   const Placement at_start = from;
-  for (Eigen::VectorXd& q :
-       inverse_.SelectOptimal(at_start, MixSeed(state, kStartStream), {vertices_[start_vertex].q},
-                              SelectParams{}.per_sample)) {
-    if (stop_.ShouldStop()) return;
+  std::vector<Eigen::VectorXd> others;
+  if (alternatives) {
+    others = inverse_.SelectOptimal(at_start, MixSeed(state, kStartStream), {seed},
+                                    SelectParams{}.per_sample);
+  }
+  for (Eigen::VectorXd& q : others) {
+    if (stop_.ShouldStop()) return {};
     const PoseVerdict verdict = poses_.Check(q, state);
     if (!verdict.feasible) continue;
     const int v = AddVertex(state, std::move(q), verdict.need, /*lattice=*/false);
@@ -142,24 +157,26 @@ void Grower::SolveAround(int start_vertex, ContactState state) {
   }
 
   const std::vector<int> old_here = map_.VerticesIn(state);
+  std::vector<int> old_at_samples;
   std::map<int, int> solved;  // sample -> its new vertex
   const LatticeIndex index(samples);
   for (const auto& [distance, i] : nearest) {
-    if (stop_.ShouldStop()) return;
+    if (stop_.ShouldStop()) return {};
     const Placement placement = PlacementOf(samples[i], geometry_);
     std::vector<Eigen::VectorXd> at_sample;
     for (int v : old_here) {
-      if (MovingContact(PlacementOfVertex(v), placement, kSame) == -1)
-        at_sample.push_back(vertices_[v].q);
+      if (MovingContact(PlacementOfVertex(v), placement, kSame) != -1) continue;
+      at_sample.push_back(vertices_[v].q);
+      old_at_samples.push_back(v);
     }
     // Seeds: the start, then the new vertices of lattice neighbours solved before.
-    std::vector<const Eigen::VectorXd*> seeds = {&vertices_[start_vertex].q};
+    std::vector<const Eigen::VectorXd*> seeds = {&seed};
     for (const auto& [n, coordinate] : index.Neighbours(i)) {
       auto it = solved.find(n);
       if (it != solved.end()) seeds.push_back(&vertices_[it->second].q);
     }
-    for (const Eigen::VectorXd* seed : seeds) {
-      std::optional<Eigen::VectorXd> q = inverse_.Continue(placement, *seed);
+    for (const Eigen::VectorXd* from_pose : seeds) {
+      std::optional<Eigen::VectorXd> q = inverse_.Continue(placement, *from_pose);
       if (!q || !inverse_.IsDistinct(*q, at_sample)) continue;
       const PoseVerdict verdict = poses_.Check(*q, state);
       if (!verdict.feasible) continue;
@@ -169,6 +186,7 @@ void Grower::SolveAround(int start_vertex, ContactState state) {
       break;
     }
   }
+  return old_at_samples;
 }
 
 void Grower::Join(int u) {
@@ -219,12 +237,58 @@ void Grower::Join(int u) {
   }
 }
 
-void Grower::Unload(int u) {
+void Grower::DropDeadEnds() {
+  // Which new vertices lead to an old one: from the edges into the map, backwards.
+  const int added = static_cast<int>(vertices_.size()) - old_count_;
+  std::vector<char> leads(added, 0);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const Edge& e : new_edges_) {
+      if (e.from < old_count_ || leads[e.from - old_count_]) continue;
+      if (e.to < old_count_ || leads[e.to - old_count_]) {
+        leads[e.from - old_count_] = 1;
+        changed = true;
+      }
+    }
+  }
+  std::vector<int> index(vertices_.size(), -1);
+  for (int v = 0; v < old_count_; ++v) index[v] = v;
+  std::vector<Vertex> kept(std::make_move_iterator(vertices_.begin()),
+                           std::make_move_iterator(vertices_.begin() + old_count_));
+  for (int k = 0; k < added; ++k) {
+    if (!leads[k]) continue;
+    index[old_count_ + k] = static_cast<int>(kept.size());
+    kept.push_back(std::move(vertices_[old_count_ + k]));
+  }
+  std::vector<Edge> edges;
+  for (Edge& e : new_edges_) {
+    if (index[e.from] < 0 || index[e.to] < 0) continue;
+    e.from = index[e.from];
+    e.to = index[e.to];
+    edges.push_back(std::move(e));
+  }
+  vertices_ = std::move(kept);
+  new_edges_ = std::move(edges);
+  placements_.clear();
+}
+
+bool Grower::HasBreak(int old_vertex, int contact) const {
+  const auto [begin, end] = map_.OutEdges(old_vertex);
+  for (int i = begin; i < end; ++i) {
+    const Edge& e = map_.edges()[i];
+    if (e.kind == EdgeKind::kBreak && e.contact == contact) return true;
+  }
+  return false;
+}
+
+void Grower::Unload(int u, ContactState only) {
   const ContactState big = vertices_[u].state;
   if (NumActive(big) < 2) return;
   for (int c : ActiveContacts(big)) {
     if (stop_.ShouldStop()) return;
     const ContactState small = Without(big, c);
+    if (only != 0 && small != only) continue;
+    if (u < old_count_ && HasBreak(u, c)) continue;  // the map copied it there already
     const Eigen::VectorXd q = vertices_[u].q;
     if (!poses_.Feasible(q, small)) continue;
     const double shift = FrameOf(q, small);
@@ -253,17 +317,48 @@ absl::StatusOr<Growth> Grower::Run(const Eigen::VectorXd& start, ContactState st
         absl::StrCat("the start does not rest under the map's build limits: ", verdict.reason));
   }
   const int start_vertex = AddVertex(state, q, std::move(verdict.need), /*lattice=*/false);
-  SolveAround(start_vertex, state);
+  SolveAround(q, state, /*alternatives=*/true);
   if (stop_.ShouldStop()) return Stopped();
   // Every vertex first (the copies too), then the joins: pairs of new vertices are then
   // checked once whichever came first.
   const int solved = static_cast<int>(vertices_.size());
   for (int u = start_vertex; u < solved; ++u) Unload(u);
+  if (params_.rings >= 2) {
+    // The second ring: where the samples did not reach the start's state, they did not reach
+    // the states next to it either. Each state it lets go into is solved around the start's
+    // copy there, and its new poses let go in turn, onto the map's own vertices.
+    std::vector<int> start_copies;
+    for (const Edge& e : new_edges_) {
+      if (e.from == start_vertex && e.kind == EdgeKind::kBreak) start_copies.push_back(e.to);
+    }
+    for (int copy : start_copies) {
+      const int first = static_cast<int>(vertices_.size());
+      SolveAround(Eigen::VectorXd(vertices_[copy].q), vertices_[copy].state,
+                  /*alternatives=*/true);
+      if (stop_.ShouldStop()) return Stopped();
+      for (int u = first; u < static_cast<int>(vertices_.size()); ++u) Unload(u);
+    }
+    // Each state one contact larger that the map holds is solved around the start with that
+    // contact put down (seeded from the start), and its new poses let go of it again: the
+    // make that leaves the start's state.
+    for (int d = 0; d < poses_.model().num_contacts(); ++d) {
+      const ContactState big = state | (ContactState{1} << d);
+      if (big == state || map_.VerticesIn(big).empty()) continue;
+      const int first = static_cast<int>(vertices_.size());
+      const std::vector<int> old_there = SolveAround(
+          TranslateAlong(surface_, start, -FrameOf(start, big)), big, /*alternatives=*/false);
+      if (stop_.ShouldStop()) return Stopped();
+      const int last = static_cast<int>(vertices_.size());
+      for (int u : old_there) Unload(u, state);
+      for (int u = first; u < last; ++u) Unload(u, state);
+    }
+  }
   for (int u = start_vertex; u < static_cast<int>(vertices_.size()); ++u) {
     Join(u);
     if (stop_.ShouldStop()) return Stopped();
   }
   if (stop_.ShouldStop()) return Stopped();
+  DropDeadEnds();
   Growth growth;
   growth.state = state;
   // New vertices that touch no old one are no growth: the map is returned as it was.
