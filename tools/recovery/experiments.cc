@@ -29,6 +29,7 @@
 #include "core/pim/recovery_map.h"
 #include "core/statics/margin.h"
 #include "sim/replay.h"
+#include "tools/recovery/map_cut.h"
 #include "tools/recovery/perturbed_starts.h"
 #include "tools/recovery/tool_inputs.h"
 
@@ -91,8 +92,11 @@ struct Flags {
   std::string cache;       // load the map from here if it is there, else build it and save it here
   double tilt_deg = -1.0;  // < 0: the standing goal's own upright tolerance
   int steer_candidates = QueryParams{}.steer_candidates;
-  int perturbed = 0;  // success rate over this many perturbed prone starts
-  bool grow = false;  // and grow the map for those that cannot be steered onto it
+  int perturbed = 0;           // success rate over this many perturbed starts
+  std::string pose = "prone";  // the named pose they are perturbed from
+  bool grow = false;           // and grow the map for those whose start does not plan
+  double cut = 0.0;  // m: > 0, grow each start on the map with a hole of this radius around it
+  RecoveryGrowParams growth;  // how far one growth reaches
   bool skip_named = false;
   double amplitude = 0.6;  // rad: joint perturbation of the perturbed starts
   double at = 0.5;         // where along the ground they lie (fraction of its length)
@@ -136,13 +140,23 @@ Roadmap BuildOrLoad(const Flags& flags, const robot::RobotModel& model,
   return built;
 }
 
-// The share of perturbed prone starts that plan at the build limits.
-void PerturbedStarts(const Flags& flags, const robot::RobotModel& model,
-                     const geometry::Surface& ground, const RecoveryPlanner& planner,
-                     const StandingGoal& standing, const Eigen::VectorXd& build) {
-  const Eigen::VectorXd prone = tools::OrExit(NamedPose(model, ground, "prone"), "prone");
-  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(
-      model, ground, prone, flags.perturbed, 2026, 2000, flags.amplitude, flags.at);
+// The perturbed starts the flags ask for: around prone (at --at along the ground) or around
+// another named pose where it lies.
+std::vector<Eigen::VectorXd> PerturbedStarts(const Flags& flags, const robot::RobotModel& model,
+                                             const geometry::Surface& ground) {
+  const Eigen::VectorXd pose = tools::OrExit(NamedPose(model, ground, flags.pose), flags.pose);
+  if (flags.pose == "prone") {
+    return PerturbedProneStarts(model, ground, pose, flags.perturbed, 2026, 2000, flags.amplitude,
+                                flags.at);
+  }
+  return PerturbedStartsAround(model, ground, pose, flags.perturbed, 2026, 2000, flags.amplitude);
+}
+
+// The share of perturbed starts that plan at the build limits.
+void SuccessRate(const Flags& flags, const robot::RobotModel& model,
+                 const geometry::Surface& ground, const RecoveryPlanner& planner,
+                 const StandingGoal& standing, const Eigen::VectorXd& build) {
+  const std::vector<Eigen::VectorXd> starts = PerturbedStarts(flags, model, ground);
   int planned = 0, not_steerable = 0;
   for (const Eigen::VectorXd& start : starts) {
     QueryParams q = BaseQuery(flags);
@@ -158,18 +172,16 @@ void PerturbedStarts(const Flags& flags, const robot::RobotModel& model,
         std::cout << "  not steerable in " << ms << " ms: " << plan->reason << "\n";
     }
   }
-  std::cout << "perturbed prone starts: " << planned << " of " << starts.size() << " planned, "
-            << not_steerable << " not steerable\n";
+  std::cout << "perturbed " << flags.pose << " starts: " << planned << " of " << starts.size()
+            << " planned, " << not_steerable << " not steerable\n";
 }
 
-// The perturbed prone starts again, each query growing the map where its start cannot be
-// steered onto it (RecoveryMap::PlanGrowing), in order, as a daemon with --grow would: the
+// The perturbed starts again, each query growing the map where its start failed
+// (RecoveryMap::PlanGrowing), in order, as a daemon with --grow would: the
 // share that plans before and after growth, the growing queries' times, the vertices added.
 void GrowingStarts(const Flags& flags, const robot::RobotModel& model,
                    const geometry::Surface& ground, const Roadmap& built) {
-  const Eigen::VectorXd prone = tools::OrExit(NamedPose(model, ground, "prone"), "prone");
-  const std::vector<Eigen::VectorXd> starts = PerturbedProneStarts(
-      model, ground, prone, flags.perturbed, 2026, 2000, flags.amplitude, flags.at);
+  const std::vector<Eigen::VectorXd> starts = PerturbedStarts(flags, model, ground);
   RecoveryMap map = internal::RecoveryMapData::Wrap(built, model, ground);
   const int vertices_before = map.num_vertices();
   int planned = 0, tried = 0, grew = 0;
@@ -178,7 +190,7 @@ void GrowingStarts(const Flags& flags, const robot::RobotModel& model,
     RecoveryQuery query;
     query.start = start;
     const auto t = std::chrono::steady_clock::now();
-    absl::StatusOr<RecoveryMap::GrownAnswer> a = map.PlanGrowing(query);
+    absl::StatusOr<RecoveryMap::GrownAnswer> a = map.PlanGrowing(query, flags.growth);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
     if (!a.ok()) {
@@ -208,6 +220,62 @@ void GrowingStarts(const Flags& flags, const robot::RobotModel& model,
             << map.num_vertices() - vertices_before << " vertices), growing queries' median "
             << median << " ms, slowest " << (growing_ms.empty() ? 0.0 : growing_ms.back())
             << " ms\n";
+}
+
+// Each perturbed start on the map with a hole around it (map_cut.h: its own state and the
+// states one contact smaller, their contacts within --cut of the start's), so that no vertex
+// reaches it, then the same query growing that cut map: the share growth answers, its time and
+// what it added. Each start gets its own cut of the built map.
+void CutStarts(const Flags& flags, const robot::RobotModel& model, const geometry::Surface& ground,
+               const Roadmap& built) {
+  const std::vector<Eigen::VectorXd> starts = PerturbedStarts(flags, model, ground);
+  const PoseChecker touching(model, ground, built.info().build_limits, 0.0);
+  int planned_cut = 0, not_steerable = 0, planned_grown = 0;
+  std::vector<double> growing_ms, added;
+  for (const Eigen::VectorXd& start : starts) {
+    const RecoveryMap map = internal::RecoveryMapData::Wrap(
+        WithoutVerticesNear(built, touching, start, touching.Touching(start), flags.cut), model,
+        ground);
+    RecoveryQuery query;
+    query.start = start;
+    absl::StatusOr<RecoveryAnswer> before = map.Plan(query);
+    if (!before.ok()) {
+      std::cout << "  error: " << before.status() << "\n";
+      continue;
+    }
+    planned_cut += before->plan.feasible;
+    not_steerable += before->plan.failure == Failure::kStart;
+    const auto t = std::chrono::steady_clock::now();
+    absl::StatusOr<RecoveryMap::GrownAnswer> a = map.GrowAfter(query, *before, flags.growth);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    if (!a.ok()) {
+      std::cout << "  error: " << a.status() << "\n";
+      continue;
+    }
+    planned_grown += a->answer.plan.feasible;
+    if (!a->growth.tried) continue;
+    growing_ms.push_back(ms);
+    added.push_back(a->growth.vertices_added);
+    if (flags.verbose) {
+      std::cout << "  growing query, " << ms << " ms: "
+                << (a->growth.grew
+                        ? "grew +" + std::to_string(a->growth.vertices_added) + " vertices"
+                        : a->growth.reason)
+                << "\n";
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  std::cout << "with a hole of " << flags.cut << " m around each start: " << planned_cut << " of "
+            << starts.size() << " plan (" << not_steerable
+            << " not steerable); growing: " << planned_grown << " of " << starts.size() << " plan; "
+            << growing_ms.size() << " growing queries, median " << median(growing_ms)
+            << " ms, slowest "
+            << (growing_ms.empty() ? 0.0 : *std::max_element(growing_ms.begin(), growing_ms.end()))
+            << " ms, median +" << median(added) << " vertices\n";
 }
 
 // Starts per fallen pose as a state estimator reports them (height off by up to 1 cm, every
@@ -344,13 +412,29 @@ int main(int argc, char** argv) {
   app.add_option("--tilt-deg", flags.tilt_deg, "standing goal's upright tolerance (degrees)");
   app.add_option("--steer-candidates", flags.steer_candidates, "map vertices steering tries")
       ->capture_default_str();
-  app.add_option("--perturbed", flags.perturbed, "success rate over N perturbed prone starts");
+  app.add_option("--perturbed", flags.perturbed, "success rate over N perturbed starts");
+  app.add_option("--pose", flags.pose, "the named pose those starts are perturbed from")
+      ->capture_default_str();
   app.add_flag("--grow", flags.grow, "then plan them again growing the map (thesis 6.1)");
+  app.add_option("--cut", flags.cut,
+                 "then grow each start on the map without its vertices within R m (map_cut.h)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--grow-rings", flags.growth.rings,
+                 "contact states growth solves: 1, the start's; 2, also those next to it")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  app.add_option("--grow-samples", flags.growth.max_samples,
+                 "lattice samples growth solves per contact state")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--grow-links", flags.growth.links, "map vertices each new vertex is joined to")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--skip-named", flags.skip_named, "skip the named poses' experiments");
   app.add_flag("--replay", flags.replay, "replay the named poses' plans in MuJoCo (sim/replay.h)");
   app.add_option("--amplitude", flags.amplitude, "joint perturbation of those starts (rad)")
       ->capture_default_str();
-  app.add_option("--at", flags.at, "where they lie: a fraction of the ground's length")
+  app.add_option("--at", flags.at, "where prone starts lie: a fraction of the ground's length")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_flag("--verbose", flags.verbose, "say why each perturbed start is not steerable");
@@ -366,8 +450,9 @@ int main(int argc, char** argv) {
   StandingGoal standing = tools::OrExit(StandingFor(model), "standing goal");
   if (flags.tilt_deg >= 0) standing.upright_tolerance = flags.tilt_deg * std::numbers::pi / 180;
   const Eigen::VectorXd build = map.info().build_limits;
-  if (flags.perturbed > 0) PerturbedStarts(flags, model, ground, planner, standing, build);
+  if (flags.perturbed > 0) SuccessRate(flags, model, ground, planner, standing, build);
   if (flags.perturbed > 0 && flags.grow) GrowingStarts(flags, model, ground, map);
+  if (flags.perturbed > 0 && flags.cut > 0) CutStarts(flags, model, ground, map);
   if (flags.settle > 0) EstimatorStarts(flags, model, ground, planner, standing);
   if (flags.skip_named) return 0;
   for (const std::string& name : PoseNames()) {

@@ -1,5 +1,5 @@
-// Fallen poses around prone for experiments and tests: how a map copes with starts a robot
-// really lies in, not only the named poses.
+// Fallen poses around prone, curled or any resting pose, for experiments and tests: how a map
+// copes with starts a robot really lies in, not only the named poses.
 #ifndef FOOTHOLD_TOOLS_RECOVERY_PERTURBED_STARTS_H_
 #define FOOTHOLD_TOOLS_RECOVERY_PERTURBED_STARTS_H_
 
@@ -10,6 +10,7 @@
 
 #include "core/geometry/surface.h"
 #include "core/ik/ik.h"
+#include "core/kinematics/kinematics.h"
 #include "core/pim/internal/pose_check.h"
 #include "core/pim/internal/sampling.h"
 #include "core/robot/model.h"
@@ -45,6 +46,33 @@ inline std::vector<Eigen::VectorXd> PerturbedProneStarts(const robot::RobotModel
       targets.push_back({6, *hip + 0.6 + 0.35 * unit(rng)});
     }
     Eigen::VectorXd q = prone;
+    for (int d = robot::kBaseDofs; d < model.num_dofs(); ++d) q[d] += amplitude * unit(rng);
+    const ik::IkResult r = ik::SolveIkOnSurface(model, ground, targets, q);
+    if (!r.converged) continue;
+    if (!poses.Feasible(r.q, poses.Touching(r.q))) continue;
+    starts.push_back(r.q);
+  }
+  return starts;
+}
+
+// Fallen poses around `pose` (resting on `ground`, e.g. the named curled pose): its joints
+// perturbed by up to `amplitude` rad, then laid back by IK with the contacts it rests on at the
+// places they rest at, and checked to rest under the robot's limits. Deterministic for a seed.
+inline std::vector<Eigen::VectorXd> PerturbedStartsAround(const robot::RobotModel& model,
+                                                          const geometry::Surface& ground,
+                                                          const Eigen::VectorXd& pose, int count,
+                                                          unsigned seed, int max_tries = 2000,
+                                                          double amplitude = 0.6) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const PoseChecker poses(model, ground, model.torque_limits());
+  const kinematics::Kinematics at_rest(model, pose);
+  std::vector<ik::SurfaceTarget> targets;
+  for (int c : ActiveContacts(poses.Touching(pose)))
+    targets.push_back({c, ground.ClosestPoint(at_rest.ContactPosition(c)).s});
+  std::vector<Eigen::VectorXd> starts;
+  for (int tried = 0; static_cast<int>(starts.size()) < count && tried < max_tries; ++tried) {
+    Eigen::VectorXd q = pose;
     for (int d = robot::kBaseDofs; d < model.num_dofs(); ++d) q[d] += amplitude * unit(rng);
     const ik::IkResult r = ik::SolveIkOnSurface(model, ground, targets, q);
     if (!r.converged) continue;
