@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
+#include "storage/artifact.h"
 #include "storage/clock.h"
 #include "storage/map_rows.h"
 #include "storage/store.h"
@@ -39,6 +40,30 @@ absl::StatusOr<int64_t> EnsureInput(Db& db, const Input& input, const Insert& in
   absl::Status inserted = insert();
   if (!inserted.ok()) return inserted;
   return db.LastInsertId();
+}
+
+// The SHA-256 of map `map_id`'s stored blob: its newest version's record, or (for a version
+// recorded before versions kept one) the blob itself hashed.
+absl::StatusOr<std::string> StoredBlobSha(Db& db, int64_t map_id) {
+  absl::StatusOr<Stmt> newest = db.Prepare(
+      "SELECT blob_sha256 FROM map_versions WHERE map_id = ?1 ORDER BY version DESC LIMIT 1");
+  if (!newest.ok()) return newest.status();
+  newest->Bind(1, map_id);
+  absl::StatusOr<bool> row = newest->Step();
+  if (!row.ok()) return row.status();
+  if (*row && !newest->ColumnText(0).empty()) return std::string(newest->ColumnText(0));
+  absl::StatusOr<Stmt> chunks =
+      db.Prepare("SELECT data FROM map_blobs WHERE map_id = ?1 ORDER BY seq");
+  if (!chunks.ok()) return chunks.status();
+  chunks->Bind(1, map_id);
+  std::string blob;
+  while (true) {
+    absl::StatusOr<bool> next = chunks->Step();
+    if (!next.ok()) return next.status();
+    if (!*next) break;
+    blob += chunks->ColumnBlob(0);
+  }
+  return Sha256Of(blob);
 }
 
 }  // namespace
@@ -80,7 +105,16 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
   absl::StatusOr<MapRow> same =
       QueryOneMap("WHERE m.build_key = ?1 AND m.state IN ('building', 'ready')", 0, key);
   if (same.ok()) {
-    if (same->state == MapState::kReady) return ImportMapResult{*std::move(same), true};
+    if (same->state == MapState::kReady) {
+      // The same inputs are the same map only while neither side grew: a grown version
+      // silently answered "existing" would be lost.
+      absl::StatusOr<std::string> here = StoredBlobSha(db_, same->id);
+      if (!here.ok()) return here.status();
+      if (*here == Sha256Of(a.blob)) return ImportMapResult{*std::move(same), true};
+      return absl::AlreadyExistsError(absl::StrCat(
+          "map '", same->name, "' here has the artifact's inputs but other content (version ",
+          same->version, " here; a grown version on one side?); delete it to import this one"));
+    }
     return absl::AlreadyExistsError(
         absl::StrCat("map '", same->name, "' with these inputs is building here; import it later"));
   }
