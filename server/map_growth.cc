@@ -24,11 +24,9 @@ int64_t VerticesAdded(const std::vector<storage::MapVersionRow>& versions) {
 
 // "grown in toe+knee+hip+hand: +9 vertices, +48 edges" for the version's history line.
 std::string Note(const pim::RecoveryMap& map, const pim::RecoveryGrowth& growth) {
-  return fmt::format(
-      "grown in {} for a start that could not be steered onto the map: "
-      "+{} vertices, +{} edges",
-      pim::StateName(growth.state, map.model().contact_names()), growth.vertices_added,
-      growth.edges_added);
+  return fmt::format("grown in {} for a start that the map did not answer: +{} vertices, +{} edges",
+                     pim::StateName(growth.state, map.model().contact_names()),
+                     growth.vertices_added, growth.edges_added);
 }
 
 }  // namespace
@@ -105,6 +103,8 @@ absl::StatusOr<GrownPlan> MapGrowth::GrowLocked(const Seen& seen, const pim::Rec
         name, added, options_.max_vertices_added);
     return out;
   }
+  spdlog::info("map '{}' version {}: growing for a start it does not answer ({})", name,
+               base.version, planned.plan.reason);
   absl::StatusOr<pim::RecoveryMap::GrownAnswer> grown = map->GrowAfter(query, std::move(planned));
   if (!grown.ok()) return grown.status();
   out.answer = std::move(grown->answer);
@@ -127,6 +127,8 @@ absl::StatusOr<GrownPlan> MapGrowth::GrowLocked(const Seen& seen, const pim::Rec
   maps_.CountGrowth(MapManager::GrowthOutcome::kStored);
   out.stored = true;
   out.version = (*published)->version;
+  spdlog::info("map '{}': grown to version {} (+{} vertices)", name, out.version,
+               out.growth.vertices_added);
   return out;
 }
 

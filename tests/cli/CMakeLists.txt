@@ -26,3 +26,6 @@ gtest_discover_tests(recovery_cli_test TEST_FILTER "RecoveryCliTest.*" DISCOVERY
 foothold_test(gravity_cli_test SOURCES gravity_cli_test.cc LIBS foothold_test_cli)
 # Issue 15: the inputs that crashed or wedged footholdd, end to end.
 foothold_test(hardening_cli_test SOURCES hardening_cli_test.cc LIBS foothold_test_cli foothold_storage)
+# Issue 13: a start a holed map does not reach, answered after growth; a kill while growing.
+foothold_test(growth_cli_test SOURCES growth_cli_test.cc
+              LIBS foothold_test_cli foothold_server foothold_storage)
