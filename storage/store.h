@@ -185,9 +185,9 @@ class Store {
 
   // Publishes an artifact's map as ready under `name` in one transaction (store_import.cc):
   // registers its surface and robot if absent; AlreadyExists when either name holds other
-  // content, or `name` a live map with other inputs, or a live map with the same inputs holds
-  // another blob (one side grew); the live map with the same inputs and blob is returned as is.
-  // The caller has checked that the blob loads.
+  // content, or `name` a live map with other inputs, or the live map with the same inputs never
+  // held this blob (it grew elsewhere); the live map with the same inputs that holds or held it
+  // (an older version of it) is returned as is. The caller has checked that the blob loads.
   absl::StatusOr<ImportMapResult> ImportMap(std::string_view name, const MapArtifact& artifact);
 
   // PRAGMA integrity_check: "ok" when healthy.

@@ -2,9 +2,9 @@
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
-#include "storage/artifact.h"
 #include "storage/clock.h"
 #include "storage/map_rows.h"
+#include "storage/sha256.h"
 #include "storage/store.h"
 
 namespace foothold::storage {
@@ -42,16 +42,23 @@ absl::StatusOr<int64_t> EnsureInput(Db& db, const Input& input, const Insert& in
   return db.LastInsertId();
 }
 
-// The SHA-256 of map `map_id`'s stored blob: its newest version's record, or (for a version
-// recorded before versions kept one) the blob itself hashed.
-absl::StatusOr<std::string> StoredBlobSha(Db& db, int64_t map_id) {
-  absl::StatusOr<Stmt> newest = db.Prepare(
-      "SELECT blob_sha256 FROM map_versions WHERE map_id = ?1 ORDER BY version DESC LIMIT 1");
-  if (!newest.ok()) return newest.status();
-  newest->Bind(1, map_id);
-  absl::StatusOr<bool> row = newest->Step();
-  if (!row.ok()) return row.status();
-  if (*row && !newest->ColumnText(0).empty()) return std::string(newest->ColumnText(0));
+// Whether map `map_id` holds, or held, a blob of SHA-256 `sha`: one of its versions records it,
+// or its stored blob (of a version recorded before versions kept a hash) hashes to it.
+absl::StatusOr<bool> HeldBlob(Db& db, int64_t map_id, std::string_view sha) {
+  absl::StatusOr<Stmt> versions =
+      db.Prepare("SELECT blob_sha256 FROM map_versions WHERE map_id = ?1 ORDER BY version DESC");
+  if (!versions.ok()) return versions.status();
+  versions->Bind(1, map_id);
+  bool newest = true, newest_unhashed = false;
+  while (true) {
+    absl::StatusOr<bool> row = versions->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    if (versions->ColumnText(0) == sha) return true;
+    if (newest) newest_unhashed = versions->ColumnText(0).empty();
+    newest = false;
+  }
+  if (!newest_unhashed) return false;
   absl::StatusOr<Stmt> chunks =
       db.Prepare("SELECT data FROM map_blobs WHERE map_id = ?1 ORDER BY seq");
   if (!chunks.ok()) return chunks.status();
@@ -63,12 +70,13 @@ absl::StatusOr<std::string> StoredBlobSha(Db& db, int64_t map_id) {
     if (!*next) break;
     blob += chunks->ColumnBlob(0);
   }
-  return Sha256Of(blob);
+  return Sha256Hex(blob) == sha;
 }
 
 }  // namespace
 
 absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const MapArtifact& a) {
+  const std::string blob_sha = Sha256Hex(a.blob);  // before the lock: maps run to 100s of MB
   std::lock_guard<std::mutex> lock(mu_);
   absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
@@ -106,14 +114,16 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
       QueryOneMap("WHERE m.build_key = ?1 AND m.state IN ('building', 'ready')", 0, key);
   if (same.ok()) {
     if (same->state == MapState::kReady) {
-      // The same inputs are the same map only while neither side grew: a grown version
-      // silently answered "existing" would be lost.
-      absl::StatusOr<std::string> here = StoredBlobSha(db_, same->id);
-      if (!here.ok()) return here.status();
-      if (*here == Sha256Of(a.blob)) return ImportMapResult{*std::move(same), true};
+      // The same inputs are the same map, or an older version of it, only if it held this
+      // blob: a version grown elsewhere, answered "existing", would be lost.
+      absl::StatusOr<bool> held = HeldBlob(db_, same->id, blob_sha);
+      if (!held.ok()) return held.status();
+      if (*held) return ImportMapResult{*std::move(same), true};
       return absl::AlreadyExistsError(absl::StrCat(
           "map '", same->name, "' here has the artifact's inputs but other content (version ",
-          same->version, " here; a grown version on one side?); delete it to import this one"));
+          same->version,
+          " here, none of its versions this blob: grown elsewhere?); delete it "
+          "to import this one"));
     }
     return absl::AlreadyExistsError(
         absl::StrCat("map '", same->name, "' with these inputs is building here; import it later"));
