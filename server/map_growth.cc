@@ -103,8 +103,10 @@ absl::StatusOr<GrownPlan> MapGrowth::GrowLocked(const Seen& seen, const pim::Rec
         name, added, options_.max_vertices_added);
     return out;
   }
-  spdlog::info("map '{}' version {}: growing for a start it does not answer ({})", name,
-               base.version, planned.plan.reason);
+  if (pim::GrowthCouldHelp(planned.plan)) {
+    spdlog::info("map '{}' version {}: growing for a start it does not answer ({})", name,
+                 base.version, planned.plan.reason);
+  }
   absl::StatusOr<pim::RecoveryMap::GrownAnswer> grown = map->GrowAfter(query, std::move(planned));
   if (!grown.ok()) return grown.status();
   out.answer = std::move(grown->answer);

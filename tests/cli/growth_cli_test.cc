@@ -131,7 +131,9 @@ TEST(GrowthCli, AStartTheMapDoesNotReachIsAnsweredAfterGrowthAndAKillWhileGrowin
   EXPECT_FALSE(imported["existing"].get<bool>());
   const std::string start_file = env.File("start.json");
   testing::WriteFile(start_file, StartFile(start));
-  const std::vector<std::string> plan = {"plan", "--map", "holed", "--start", start_file, "--json"};
+  // A growth takes a second or so here, more on a loaded machine: well inside two minutes.
+  const std::vector<std::string> plan = {"--timeout", "120",     "plan",     "--map",
+                                         "holed",     "--start", start_file, "--json"};
   auto with = [&](const std::string& flag) {
     std::vector<std::string> args = plan;
     args.push_back(flag);
@@ -146,7 +148,8 @@ TEST(GrowthCli, AStartTheMapDoesNotReachIsAnsweredAfterGrowthAndAKillWhileGrowin
   const std::string v1_sha = shown["versions"][0]["blob_sha256"];
 
   // SIGKILL once the growth has begun (the daemon logs it), then a daemon on the same file.
-  std::thread growing([&] { env.Cli(with("--grow")); });
+  RunResult killed;
+  std::thread growing([&] { killed = env.Cli(with("--grow")); });
   const bool began = WaitForLog(env, "map 'holed' version 1: growing");
   env.daemon().Kill();
   growing.join();
@@ -159,6 +162,10 @@ TEST(GrowthCli, AStartTheMapDoesNotReachIsAnsweredAfterGrowthAndAKillWhileGrowin
   // Whichever version the kill left, it is whole: it loads and answers as that version does.
   const int left = after_kill["version"];
   std::cout << "the kill while growing left version " << left << "\n";
+  // A plan that was answered was answered on a stored version 2; one cut short left version 1.
+  if (killed.exit_code == 0) {
+    EXPECT_EQ(left, 2) << killed.out;
+  }
   json replanned = CliJson(env.Cli(with("--no-grow")));
   EXPECT_EQ(replanned["map_version"], left);
   EXPECT_EQ(replanned["feasible"].get<bool>(), left == 2) << replanned.dump();
