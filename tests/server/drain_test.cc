@@ -136,7 +136,10 @@ TEST(Drain, APlanAnsweredDuringTheDrainArrivesWholeAtASlowClient) {
   absl::StatusOr<v1::PlanResponse> plan;
   const auto t0 = Clock::now();
   std::thread call([&] { plan = (*c)->Plan(request); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // planning by now
+  // By then the call has reached the daemon even on a loaded machine (100 ms was not always
+  // enough under ctest -j2: the call then met a draining server, UNAVAILABLE), and its answer
+  // of more than 400 kB is still on its way: more than a second at the proxy's 400 kB/s.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_EQ(kill(daemon.pid(), SIGTERM), 0);
   call.join();
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
