@@ -91,7 +91,8 @@ struct StateSummary {
 struct RecoveryGrowParams {
   int max_samples = 24;  // lattice samples of each grown contact state solved around the start
   int links = 6;         // map vertices each new vertex is joined to, nearest first
-  // 1: the start's own contact state; 2: also each state one contact smaller it can let go into.
+  // 1: the start's own contact state; 2: also the states next to it (one contact smaller, and
+  // one larger where the map holds that state).
   int rings = 2;
 };
 

@@ -98,10 +98,11 @@ TEST(GrowthCli, AStartTheMapDoesNotReachIsAnsweredAfterGrowthAndAKillWhileGrowin
   std::optional<pim::RecoveryMap> holed;
   Eigen::VectorXd start;
   for (const Eigen::VectorXd& q : pim::PerturbedProneStarts(*model, *surface, prone, 10, 2026)) {
-    pim::RecoveryMap cut = pim::internal::RecoveryMapData::Wrap(
-        pim::WithoutVerticesNear(pim::internal::RecoveryMapData::RoadmapOf(*built), touching, q,
-                                 touching.Touching(q), 0.7),
-        *model, *surface);
+    absl::StatusOr<pim::Roadmap> roadmap = pim::WithoutVerticesNear(
+        pim::internal::RecoveryMapData::RoadmapOf(*built), touching, q, touching.Touching(q), 0.7);
+    ASSERT_TRUE(roadmap.ok()) << roadmap.status();
+    pim::RecoveryMap cut =
+        pim::internal::RecoveryMapData::Wrap(*std::move(roadmap), *model, *surface);
     pim::RecoveryQuery query;
     query.start = q;
     absl::StatusOr<pim::RecoveryMap::GrownAnswer> a = cut.PlanGrowing(query);

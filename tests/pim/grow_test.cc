@@ -11,6 +11,7 @@
 #include "core/pim/internal/query.h"
 #include "core/pim/internal/recovery_map_data.h"
 #include "tests/pim/test_data.h"
+#include "tools/recovery/map_cut.h"
 #include "tools/recovery/perturbed_starts.h"
 
 namespace foothold::pim {
@@ -169,6 +170,18 @@ TEST(Grow, PlanGrowingLeavesAMapThatAnswersAlone) {
   EXPECT_TRUE(b->growth.tried);
   EXPECT_FALSE(b->growth.grew);
   EXPECT_EQ(b->map, nullptr);
+}
+
+// The hole tests and experiments cut around a start (map_cut.h) is refused on a flat map: its
+// poses sit in frames of their own, where the hole would land elsewhere.
+TEST(Grow, AHoleAroundAStartNeedsAMapWithAbsolutePlacements) {
+  const World& w = Flat();
+  ASSERT_TRUE(w.map.info().translation_invariant);
+  const Eigen::VectorXd start = OffLatticeStart(w);
+  const PoseChecker touching(w.model, w.ground, w.map.info().build_limits, 0.0);
+  EXPECT_EQ(
+      WithoutVerticesNear(w.map, touching, start, touching.Touching(start), 0.7).status().code(),
+      absl::StatusCode::kInvalidArgument);
 }
 
 }  // namespace

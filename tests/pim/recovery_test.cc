@@ -485,9 +485,11 @@ void ExpectGrowthAnswersStartsTheMapNoLongerReaches(const World& world) {
   const StandingGoal standing = *StandingFor(world.model);
   int unanswered = 0, rescued = 0;
   for (const Eigen::VectorXd& start : starts) {
-    const RecoveryMap map = internal::RecoveryMapData::Wrap(
-        WithoutVerticesNear(world.map, touching, start, touching.Touching(start), 0.7), world.model,
-        world.ground);
+    absl::StatusOr<Roadmap> holed =
+        WithoutVerticesNear(world.map, touching, start, touching.Touching(start), 0.7);
+    ASSERT_TRUE(holed.ok()) << holed.status();
+    const RecoveryMap map =
+        internal::RecoveryMapData::Wrap(*std::move(holed), world.model, world.ground);
     RecoveryQuery query;
     query.start = start;
     absl::StatusOr<RecoveryAnswer> before = map.Plan(query);

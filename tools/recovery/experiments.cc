@@ -234,8 +234,10 @@ void CutStarts(const Flags& flags, const robot::RobotModel& model, const geometr
   std::vector<double> growing_ms, added;
   for (const Eigen::VectorXd& start : starts) {
     const RecoveryMap map = internal::RecoveryMapData::Wrap(
-        WithoutVerticesNear(built, touching, start, touching.Touching(start), flags.cut), model,
-        ground);
+        tools::OrExit(
+            WithoutVerticesNear(built, touching, start, touching.Touching(start), flags.cut),
+            "--cut"),
+        model, ground);
     RecoveryQuery query;
     query.start = start;
     absl::StatusOr<RecoveryAnswer> before = map.Plan(query);

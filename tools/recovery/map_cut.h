@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "absl/status/statusor.h"
 #include "core/pim/contact_state.h"
 #include "core/pim/internal/pose_check.h"
 #include "core/pim/internal/roadmap.h"
@@ -18,11 +19,16 @@ namespace foothold::pim {
 // `map` without the vertices of `state` and of the states one contact smaller whose contacts
 // all lie within `radius` (m, along the ground) of where `start`'s same contacts touch, and
 // without every edge that touched them. The others keep their order, so the cut map is
-// deterministic. For a map with absolute placements (not translation-invariant: a flat map
-// stores its poses in a frame of their own, and the hole would land elsewhere).
-inline Roadmap WithoutVerticesNear(const Roadmap& map, const PoseChecker& poses,
-                                   const Eigen::VectorXd& start, ContactState state,
-                                   double radius) {
+// deterministic. InvalidArgument for a translation-invariant map (a flat one): it stores its
+// poses in frames of their own, where the hole would land elsewhere.
+inline absl::StatusOr<Roadmap> WithoutVerticesNear(const Roadmap& map, const PoseChecker& poses,
+                                                   const Eigen::VectorXd& start, ContactState state,
+                                                   double radius) {
+  if (map.info().translation_invariant) {
+    return absl::InvalidArgumentError(
+        "a hole around a start needs a map with absolute placements, not a translation-invariant "
+        "one");
+  }
   const std::vector<double> at_start = ArcLengths(poses, start, state);
   const std::vector<int> contacts = ActiveContacts(state);
   std::vector<int> index(map.vertices().size(), -1);

@@ -55,11 +55,11 @@ class Grower {
   int AddVertex(ContactState state, Eigen::VectorXd q, TorqueNeed need, bool lattice);
   void AddEdge(int from, int to, EdgeKind kind, int contact, Slide slide, double shift,
                Motion motion);
-  // The new lattice vertices of `state` around `seed` (a pose in the map's frame of `state`),
-  // nearest sample first, each solved from the seed or a neighbour solved before; with
-  // `alternatives`, other postures at the seed's own contacts too.
-  // Returns the map's own vertices at those samples.
-  std::vector<int> SolveAround(const Eigen::VectorXd& seed, ContactState state, bool alternatives);
+  // The new lattice vertices of `state` around `seed` (a pose in the map's frame of `state`,
+  // taken by value: the vertices added may move the one it came from), nearest sample first,
+  // each solved from the seed or a neighbour solved before; with `alternatives`, other
+  // postures at the seed's own contacts too. Returns the map's own vertices at those samples.
+  std::vector<int> SolveAround(Eigen::VectorXd seed, ContactState state, bool alternatives);
   // u joined to the `links` nearest vertices of its state at its contacts or one moved a step.
   void Join(int u);
   // u copied into each smaller state it stays feasible in (a break/make pair); only into
@@ -123,8 +123,7 @@ void Grower::AddEdge(int from, int to, EdgeKind kind, int contact, Slide slide, 
   new_edges_.push_back(std::move(e));
 }
 
-std::vector<int> Grower::SolveAround(const Eigen::VectorXd& seed, ContactState state,
-                                     bool alternatives) {
+std::vector<int> Grower::SolveAround(Eigen::VectorXd seed, ContactState state, bool alternatives) {
   // Where the seed's contacts of `state` are, touching or not: the samples nearest it first.
   const Placement from = PlacementAt(state, ArcLengths(poses_, seed, state), geometry_);
   const std::vector<Sample> samples =
@@ -333,10 +332,11 @@ absl::StatusOr<Growth> Grower::Run(const Eigen::VectorXd& start, ContactState st
     }
     for (int copy : start_copies) {
       const int first = static_cast<int>(vertices_.size());
-      SolveAround(Eigen::VectorXd(vertices_[copy].q), vertices_[copy].state,
-                  /*alternatives=*/true);
+      SolveAround(vertices_[copy].q, vertices_[copy].state, /*alternatives=*/true);
       if (stop_.ShouldStop()) return Stopped();
-      for (int u = first; u < static_cast<int>(vertices_.size()); ++u) Unload(u);
+      // The poses it solved, not the copies they make in turn.
+      const int last = static_cast<int>(vertices_.size());
+      for (int u = first; u < last; ++u) Unload(u);
     }
     // Each state one contact larger that the map holds is solved around the start with that
     // contact put down (seeded from the start), and its new poses let go of it again: the

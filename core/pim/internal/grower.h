@@ -45,7 +45,7 @@ namespace foothold::pim {
 struct GrowParams {
   int max_samples = 24;  // lattice samples solved around the start, per grown state
   int links = 6;         // partners each new vertex is joined to, nearest first
-  int rings = 2;         // 1: the start's state; 2: also the states it lets go into (step 4)
+  int rings = 2;         // 1: the start's state; 2: also the states next to it (step 4)
 };
 
 struct Growth {
