@@ -176,6 +176,21 @@ void SuccessRate(const Flags& flags, const robot::RobotModel& model,
             << " planned, " << not_steerable << " not steerable\n";
 }
 
+// What a growing query did, for --verbose.
+std::string Said(const RecoveryGrowth& growth) {
+  return growth.grew ? "grew +" + std::to_string(growth.vertices_added) + " vertices"
+                     : growth.reason;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double Slowest(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
 // The perturbed starts again, each query growing the map where its start failed
 // (RecoveryMap::PlanGrowing), in order, as a daemon with --grow would: the
 // share that plans before and after growth, the growing queries' times, the vertices added.
@@ -205,21 +220,12 @@ void GrowingStarts(const Flags& flags, const robot::RobotModel& model,
       ++grew;
       map = *a->map;
     }
-    if (flags.verbose) {
-      std::cout << "  growing query, " << ms << " ms: "
-                << (a->growth.grew
-                        ? "grew +" + std::to_string(a->growth.vertices_added) + " vertices"
-                        : a->growth.reason)
-                << "\n";
-    }
+    if (flags.verbose) std::cout << "  growing query, " << ms << " ms: " << Said(a->growth) << "\n";
   }
-  std::sort(growing_ms.begin(), growing_ms.end());
-  const double median = growing_ms.empty() ? 0.0 : growing_ms[growing_ms.size() / 2];
   std::cout << "with growth: " << planned << " of " << starts.size() << " planned; " << tried
             << " queries grew the map, " << grew << " of them kept (+"
             << map.num_vertices() - vertices_before << " vertices), growing queries' median "
-            << median << " ms, slowest " << (growing_ms.empty() ? 0.0 : growing_ms.back())
-            << " ms\n";
+            << Median(growing_ms) << " ms, slowest " << Slowest(growing_ms) << " ms\n";
 }
 
 // Each perturbed start on the map with a hole around it (map_cut.h: its own state and the
@@ -259,25 +265,14 @@ void CutStarts(const Flags& flags, const robot::RobotModel& model, const geometr
     if (!a->growth.tried) continue;
     growing_ms.push_back(ms);
     added.push_back(a->growth.vertices_added);
-    if (flags.verbose) {
-      std::cout << "  growing query, " << ms << " ms: "
-                << (a->growth.grew
-                        ? "grew +" + std::to_string(a->growth.vertices_added) + " vertices"
-                        : a->growth.reason)
-                << "\n";
-    }
+    if (flags.verbose) std::cout << "  growing query, " << ms << " ms: " << Said(a->growth) << "\n";
   }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-  };
   std::cout << "with a hole of " << flags.cut << " m around each start: " << planned_cut << " of "
             << starts.size() << " plan (" << not_steerable
             << " not steerable); growing: " << planned_grown << " of " << starts.size() << " plan; "
-            << growing_ms.size() << " growing queries, median " << median(growing_ms)
-            << " ms, slowest "
-            << (growing_ms.empty() ? 0.0 : *std::max_element(growing_ms.begin(), growing_ms.end()))
-            << " ms, median +" << median(added) << " vertices\n";
+            << growing_ms.size() << " growing queries, median " << Median(growing_ms)
+            << " ms, slowest " << Slowest(growing_ms) << " ms, median +" << Median(added)
+            << " vertices\n";
 }
 
 // Starts per fallen pose as a state estimator reports them (height off by up to 1 cm, every
