@@ -3,7 +3,8 @@
 // there: tools/recovery/map_cut.h), imported as an artifact (refused while the map it was cut
 // from, same inputs and another blob, is there); the start does not plan on it; a growing plan
 // SIGKILLed while it grows leaves the map whole; the next growing plan answers the start and
-// stores the grown map as version 2, which a restarted daemon serves.
+// stores the grown map as version 2, which a restarted daemon serves, its plan standing in
+// MuJoCo.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -185,11 +186,19 @@ TEST(GrowthCli, AStartTheMapDoesNotReachIsAnsweredAfterGrowthAndAKillWhileGrowin
   EXPECT_EQ(history["versions"][1]["origin"], "grown");
   EXPECT_THAT(history["versions"][1]["note"].get<std::string>(), HasSubstr("grown in"));
 
-  // A restarted daemon serves version 2: the start plans without growing.
+  // A restarted daemon serves version 2: the start plans without growing, and the plan made
+  // on the grown map gets the robot up in MuJoCo.
   env.Restart();
-  json served = CliJson(env.Cli(with("--no-grow")));
-  EXPECT_TRUE(served["feasible"].get<bool>()) << served.dump();
+  std::vector<std::string> simulated = with("--no-grow");
+  simulated.push_back("--simulate");
+  json served = CliJson(env.Cli(simulated));
+  ASSERT_TRUE(served["feasible"].get<bool>()) << served.dump();
   EXPECT_EQ(served["map_version"], 2);
+  const json& sim = served["simulation"];
+  std::cout << "MuJoCo: " << sim["summary"].get<std::string>() << "\n";
+  EXPECT_TRUE(sim["ends_standing"].get<bool>()) << sim["summary"];
+  EXPECT_TRUE(sim["stays_standing"].get<bool>()) << sim["summary"];
+  EXPECT_FALSE(sim["fell"].get<bool>());
 }
 
 }  // namespace
