@@ -6,6 +6,20 @@
 
 namespace foothold::kstep {
 
+// A tree node's (k, cost, id) next to it while building, so that comparing two children
+// reads neither the trajectories nor the costs. Unreachable: k = INT32_MAX, id -1 (loses to
+// any reachable one, as in Better).
+struct SuccessorIndex::NodeKey {
+  int32_t k;
+  int32_t id;
+  double cost;
+  bool operator<(const NodeKey& o) const {
+    if (k != o.k) return k < o.k;
+    if (cost != o.cost) return cost < o.cost;
+    return id < o.id;
+  }
+};
+
 SuccessorIndex::SuccessorIndex(const TrajectorySet& set, std::span<const double> cost_to_go,
                                WorkerTeam* team)
     : set_(&set), cost_(cost_to_go), tree_(2 * set.trajectories.size()) {
@@ -22,20 +36,6 @@ SuccessorIndex::SuccessorIndex(const TrajectorySet& set, std::span<const double>
     for (int point = range.first; point < range.last; ++point) BuildTree(point, keys);
   });
 }
-
-// A tree node's (k, cost, id) next to it while building, so that comparing two children
-// reads neither the trajectories nor the costs. Unreachable: k = INT32_MAX, id -1 (loses to
-// any reachable one, as in Better).
-struct SuccessorIndex::NodeKey {
-  int32_t k;
-  int32_t id;
-  double cost;
-  bool operator<(const NodeKey& o) const {
-    if (k != o.k) return k < o.k;
-    if (cost != o.cost) return cost < o.cost;
-    return id < o.id;
-  }
-};
 
 void SuccessorIndex::BuildTree(int point, std::vector<NodeKey>& keys) {
   const TrajectorySet& set = *set_;
