@@ -1,13 +1,11 @@
 #include "storage/artifact.h"
 
-#include <openssl/evp.h>
-
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "absl/strings/str_cat.h"
+#include "storage/sha256.h"
 
 namespace foothold::storage {
 namespace {
@@ -44,7 +42,7 @@ json HeaderJson(const MapArtifact& a) {
       {"stats", a.stats_json},
       {"build_seconds", a.build_seconds},
       {"blob_bytes", a.blob.size()},
-      {"blob_sha256", Sha256Of(a.blob)},
+      {"blob_sha256", Sha256Hex(a.blob)},
       {"content_id", ContentId(a)}};
 }
 
@@ -100,30 +98,16 @@ absl::StatusOr<MapArtifact> FromHeader(const json& h) {
 
 }  // namespace
 
-std::string Sha256Of(std::string_view data) {
-  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
-  unsigned int size = 0;
-  EVP_Digest(data.data(), data.size(), digest.data(), &size, EVP_sha256(), nullptr);
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  hex.reserve(2 * size);
-  for (unsigned int i = 0; i < size; ++i) {
-    hex.push_back(kHex[digest[i] >> 4]);
-    hex.push_back(kHex[digest[i] & 0xf]);
-  }
-  return hex;
-}
-
-std::string SurfaceHash(const MapArtifact& a) { return Sha256Of(a.surface_json); }
+std::string SurfaceHash(const MapArtifact& a) { return Sha256Hex(a.surface_json); }
 
 std::string RobotHash(const MapArtifact& a) {
   if (a.robot_name.empty()) return "";
-  return Sha256Of(absl::StrCat(a.robot_urdf, "\n", a.robot_contacts_json));
+  return Sha256Hex(absl::StrCat(a.robot_urdf, "\n", a.robot_contacts_json));
 }
 
 std::string ContentId(const MapArtifact& a) {
-  return Sha256Of(
-      absl::StrCat(BuildKey(a.spec, SurfaceHash(a), RobotHash(a)), "\n", Sha256Of(a.blob)));
+  return Sha256Hex(
+      absl::StrCat(BuildKey(a.spec, SurfaceHash(a), RobotHash(a)), "\n", Sha256Hex(a.blob)));
 }
 
 namespace {
@@ -138,7 +122,7 @@ std::string Encode(const MapArtifact& a, std::string_view magic, const json& ext
   PutU64(out, header.size());
   out += header;
   out += a.blob;
-  const std::string digest = Sha256Of(out);
+  const std::string digest = Sha256Hex(out);
   out += absl::StrCat(std::string(kTrailerTag), digest, "\n");
   return out;
 }
@@ -179,9 +163,9 @@ absl::StatusOr<MapArtifact> Decode(std::string_view bytes, std::string_view magi
         absl::StrCat(std::string(what), " is truncated or corrupt: no checksum at its end"));
   }
   const std::string_view stored = trailer.substr(kTrailerTag.size(), 64);
-  if (Sha256Of(body) != stored) {
+  if (Sha256Hex(body) != stored) {
     return absl::DataLossError(absl::StrCat(std::string(what), " is corrupt: its SHA-256 is ",
-                                            Sha256Of(body).substr(0, 12), ", the file says ",
+                                            Sha256Hex(body).substr(0, 12), ", the file says ",
                                             std::string(stored.substr(0, 12))));
   }
   json header = json::parse(body.substr(fixed, header_bytes), nullptr, false);

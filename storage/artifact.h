@@ -34,9 +34,6 @@ struct MapArtifact {
   std::string blob;
 };
 
-// Lower-case hex SHA-256 (OpenSSL).
-std::string Sha256Of(std::string_view data);
-
 // The registered inputs' content hashes, as storage computes them.
 std::string SurfaceHash(const MapArtifact& artifact);
 std::string RobotHash(const MapArtifact& artifact);  // "" without a robot

@@ -1,5 +1,5 @@
-// SHA-256 (FIPS 180-4), for content hashes of registered inputs. Small enough to own rather
-// than pull a crypto library into storage/.
+// SHA-256 content hashes: of registered inputs, of map blobs and of artifacts. OpenSSL's, in
+// one place, so every hash the store keeps or compares is computed the same way.
 #ifndef FOOTHOLD_STORAGE_SHA256_H_
 #define FOOTHOLD_STORAGE_SHA256_H_
 
