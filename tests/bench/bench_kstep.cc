@@ -20,6 +20,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/geometry/surface_json.h"
@@ -294,10 +295,21 @@ class GrowthReporter : public benchmark::ConsoleReporter {
 }  // namespace foothold::kstep
 
 int main(int argc, char** argv) {
+  // The growth fit is printed with the console table; --benchmark_format=json or csv gets the
+  // library's own reporter (a display reporter given here would override the flag).
+  bool console = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.starts_with("--benchmark_format=")) console = arg == "--benchmark_format=console";
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  foothold::kstep::GrowthReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (console) {
+    foothold::kstep::GrowthReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+  } else {
+    benchmark::RunSpecifiedBenchmarks();
+  }
   benchmark::Shutdown();
   return 0;
 }
