@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 
+#include <atomic>
 #include <cstdint>
 #include <new>
 
@@ -14,6 +15,8 @@ std::size_t MappedBytes(std::size_t bytes) {
   return (bytes + kHugePage - 1) / kHugePage * kHugePage;
 }
 
+std::atomic<std::size_t> mapped_bytes{0};
+
 // `size` (whole 2 MiB pages) advised as huge pages. One page more is mapped and only its
 // 2 MiB-aligned part kept: a huge page must be aligned to its size.
 void* MapHugePages(std::size_t size) {
@@ -25,6 +28,7 @@ void* MapHugePages(std::size_t size) {
   if (aligned > begin) munmap(mapped, aligned - begin);
   munmap(reinterpret_cast<void*>(aligned + size), begin + kHugePage - aligned);  // > 0
   void* p = reinterpret_cast<void*>(aligned);
+  mapped_bytes.fetch_add(size, std::memory_order_relaxed);
 #ifdef MADV_HUGEPAGE
   madvise(p, size, MADV_HUGEPAGE);  // advice only: without it, 4 KiB pages
 #endif
@@ -51,7 +55,18 @@ void Populate(void* p, std::size_t bytes) noexcept {
 #endif
 }
 
+void UnmapHugePages(void* p, std::size_t size) noexcept {
+  munmap(p, size);
+  mapped_bytes.fetch_sub(size, std::memory_order_relaxed);
+}
+
 }  // namespace
+
+std::size_t HeldArrayBytes(std::size_t bytes) noexcept {
+  return bytes < kLargeArrayBytes ? bytes : MappedBytes(bytes);
+}
+
+std::size_t MappedArrayBytes() noexcept { return mapped_bytes.load(std::memory_order_relaxed); }
 
 void* AllocateArrayBytes(std::size_t bytes) {
   if (bytes < kLargeArrayBytes) {
@@ -68,7 +83,7 @@ void FreeArrayBytes(void* p, std::size_t bytes) noexcept {
     ::operator delete(p);
     return;
   }
-  munmap(p, MappedBytes(bytes));
+  UnmapHugePages(p, MappedBytes(bytes));
 }
 
 ScratchArena::ScratchArena(std::size_t bytes) : capacity_(bytes) {
@@ -84,7 +99,7 @@ ScratchArena::ScratchArena(std::size_t bytes) : capacity_(bytes) {
 
 ScratchArena::~ScratchArena() {
   if (mapped_ > 0) {
-    munmap(begin_, mapped_);
+    UnmapHugePages(begin_, mapped_);
   } else if (begin_ != nullptr) {
     ::operator delete (begin_, std::align_val_t{64});
   }

@@ -33,6 +33,13 @@ inline constexpr std::size_t kLargeArrayBytes = std::size_t{512} << 10;
 void* AllocateArrayBytes(std::size_t bytes);
 void FreeArrayBytes(void* p, std::size_t bytes) noexcept;
 
+// What an allocation of `bytes` holds: `bytes`, or whole 2 MiB pages from kLargeArrayBytes on.
+std::size_t HeldArrayBytes(std::size_t bytes) noexcept;
+
+// Bytes the process holds in arrays with pages of their own (not the heap's: malloc's
+// statistics do not see them), for accounting and tests. Thread-safe.
+std::size_t MappedArrayBytes() noexcept;
+
 // For memory not allocated here (a std::vector's), before its first touch: advises the whole
 // 2 MiB pages inside [p, p + bytes) as transparent huge pages and faults all of it in with one
 // system call. Advice only.
@@ -113,6 +120,13 @@ struct DefaultInitAllocator : std::allocator<T> {
 
 template <typename T>
 using Array = std::vector<T, DefaultInitAllocator<T>>;
+
+// Memory `array` holds, with the rounding of its pages (an array taken from a scratch arena
+// is counted as if it had its own).
+template <typename T>
+std::size_t HeldBytes(const Array<T>& array) noexcept {
+  return array.capacity() == 0 ? 0 : HeldArrayBytes(array.capacity() * sizeof(T));
+}
 
 // An empty Array whose memory will come from `arena` (nullptr: its own allocations).
 template <typename T>

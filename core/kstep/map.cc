@@ -108,7 +108,7 @@ absl::Status CompleteMapData(MapData& data, FreePairs pairs, WorkerTeam& team,
       data.points.capacity() * sizeof(geometry::SurfacePoint) +
       (data.bounce.mirror.capacity() + data.bounce.theta.capacity()) * sizeof(double) +
       data.pairs.words().capacity() * sizeof(uint64_t) + data.set.memory_bytes() +
-      data.cost_to_go.capacity() * sizeof(double) + data.successors.memory_bytes();
+      HeldBytes(data.cost_to_go) + data.successors.memory_bytes();
   return absl::OkStatus();
 }
 

@@ -33,7 +33,7 @@ class SuccessorIndex {
   // bound on what any window at the point can give.
   int32_t BestAnyDirection(int point) const;
 
-  std::size_t memory_bytes() const { return tree_.capacity() * sizeof(int32_t); }
+  std::size_t memory_bytes() const { return HeldBytes(tree_); }
 
  private:
   int32_t Better(int32_t a, int32_t b) const;

@@ -33,7 +33,7 @@ void ForEachFreePair(const FreePairs& pairs, Visit visit) {
 
 std::size_t TrajectorySet::memory_bytes() const {
   return trajectories.capacity() * sizeof(Trajectory) + out_begin.capacity() * sizeof(int32_t) +
-         by_angle.capacity() * sizeof(int32_t) + by_angle_value.capacity() * sizeof(double);
+         HeldBytes(by_angle) + HeldBytes(by_angle_value);
 }
 
 std::size_t TrajectoryLinks::ScratchBytes(int64_t trajectories) {
