@@ -6,9 +6,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "storage/sqlite.h"
 
 namespace foothold::storage::internal {
@@ -26,10 +28,21 @@ struct VersionFacts {
   int64_t vertices_added = 0;
   int64_t edges_added = 0;
   int64_t created_ms = 0;
+  // The blob's SHA-256 when the caller has it (hashed before taking the store's lock); empty:
+  // hashed here.
+  std::string_view blob_sha256;
 };
 // Records `facts` and the blob's size and SHA-256 as a version of map `map_id`.
 absl::Status InsertVersionRow(Db& db, int64_t map_id, std::string_view blob,
                               const VersionFacts& facts);
+
+// Map `map_id`'s stored blob, its chunks joined.
+absl::StatusOr<std::string> ReadBlob(Db& db, int64_t map_id);
+
+// Gives version `version` of map `map_id` the SHA-256 of the stored blob when its row has none
+// (versions recorded before hashes were kept, schema migration 3). Called before that blob is
+// replaced, so that an artifact of it is still recognised as held (store_import.cc).
+absl::Status HashUnhashedVersion(Db& db, int64_t map_id, int64_t version);
 
 }  // namespace foothold::storage::internal
 

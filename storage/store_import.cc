@@ -59,18 +59,9 @@ absl::StatusOr<bool> HeldBlob(Db& db, int64_t map_id, std::string_view sha) {
     newest = false;
   }
   if (!newest_unhashed) return false;
-  absl::StatusOr<Stmt> chunks =
-      db.Prepare("SELECT data FROM map_blobs WHERE map_id = ?1 ORDER BY seq");
-  if (!chunks.ok()) return chunks.status();
-  chunks->Bind(1, map_id);
-  std::string blob;
-  while (true) {
-    absl::StatusOr<bool> next = chunks->Step();
-    if (!next.ok()) return next.status();
-    if (!*next) break;
-    blob += chunks->ColumnBlob(0);
-  }
-  return Sha256Hex(blob) == sha;
+  absl::StatusOr<std::string> blob = internal::ReadBlob(db, map_id);
+  if (!blob.ok()) return blob.status();
+  return Sha256Hex(*blob) == sha;
 }
 
 }  // namespace
@@ -166,7 +157,11 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
   }
   if (absl::Status st = internal::InsertVersionRow(
           db_, id, a.blob,
-          {.version = 1, .origin = "imported", .stats_json = a.stats_json, .created_ms = now});
+          {.version = 1,
+           .origin = "imported",
+           .stats_json = a.stats_json,
+           .created_ms = now,
+           .blob_sha256 = blob_sha});
       !st.ok()) {
     return st;
   }

@@ -2,11 +2,13 @@
 #include "absl/strings/str_cat.h"
 #include "storage/clock.h"
 #include "storage/map_rows.h"
+#include "storage/sha256.h"
 #include "storage/store.h"
 
 namespace foothold::storage {
 
 absl::StatusOr<MapRow> Store::PublishVersion(int64_t map_id, const GrownVersion& grown) {
+  const std::string blob_sha = Sha256Hex(grown.blob);  // before the lock, as imports do
   std::lock_guard<std::mutex> lock(mu_);
   absl::StatusOr<Transaction> txn = Transaction::Begin(db_);
   if (!txn.ok()) return txn.status();
@@ -25,6 +27,10 @@ absl::StatusOr<MapRow> Store::PublishVersion(int64_t map_id, const GrownVersion&
         ", not ready at version ", grown.grown_from, "; its growth is not stored"));
   }
   const int64_t version = grown.grown_from + 1;
+  // The blob about to be replaced keeps a record of what it was, if its version has none yet.
+  if (absl::Status st = internal::HashUnhashedVersion(db_, map_id, grown.grown_from); !st.ok()) {
+    return st;
+  }
   absl::StatusOr<Stmt> drop = db_.Prepare("DELETE FROM map_blobs WHERE map_id = ?1");
   if (!drop.ok()) return drop.status();
   drop->Bind(1, map_id);
@@ -49,7 +55,8 @@ absl::StatusOr<MapRow> Store::PublishVersion(int64_t map_id, const GrownVersion&
                                                     .stats_json = grown.stats_json,
                                                     .vertices_added = grown.vertices_added,
                                                     .edges_added = grown.edges_added,
-                                                    .created_ms = NowMs()});
+                                                    .created_ms = NowMs(),
+                                                    .blob_sha256 = blob_sha});
       !st.ok()) {
     return st;
   }

@@ -262,7 +262,8 @@ TEST_F(StoreTest, PublishIsAtomicAndChunked) {
 }
 
 // A database made before versions existed: its ready maps become version 1 with their history
-// line (no digest: it was not recorded then), and they grow from there.
+// line (no digest: it was not recorded then), and they grow from there. The growth records the
+// digest of the blob it replaces, so an artifact of version 1 is still known as held.
 TEST_F(StoreTest, MigrationThreeGivesReadyMapsTheirFirstVersion) {
   {
     StoreOptions v2;
@@ -297,6 +298,11 @@ TEST_F(StoreTest, MigrationThreeGivesReadyMapsTheirFirstVersion) {
   absl::StatusOr<MapRow> grown = store->PublishVersion(row->id, {.grown_from = 1, .blob = "v2"});
   ASSERT_TRUE(grown.ok()) << grown.status();
   EXPECT_EQ(grown->version, 2);
+  versions = store->ListMapVersions(row->id);
+  ASSERT_TRUE(versions.ok()) << versions.status();
+  ASSERT_EQ(versions->size(), 2u);
+  EXPECT_EQ((*versions)[0].blob_sha256, Sha256Hex("old-blob"));
+  EXPECT_EQ((*versions)[1].blob_sha256, Sha256Hex("v2"));
 }
 
 TEST_F(StoreTest, VersionsReplaceTheBlobAtomicallyAndKeepTheirHistory) {
