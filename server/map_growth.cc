@@ -84,14 +84,16 @@ absl::StatusOr<GrownPlan> MapGrowth::GrowLocked(const Seen& seen, const pim::Rec
   const LoadedMap& base = **newest;
   const auto* map = std::get_if<RecoveryMap>(&base.map);
   if (map == nullptr) return absl::FailedPreconditionError("map '" + name + "' was rebuilt");
-  // A growth stored (or a rebuild) while this query waited may answer it: plan again.
+  GrownPlan out;
+  out.version = base.version;
+  // A growth stored (or a rebuild) while this query waited may answer it: plan again. The
+  // answer is then written out with that map (a rebuild may have another robot).
   if (base.id != seen.id || base.version != seen.version) {
     absl::StatusOr<pim::RecoveryAnswer> again = map->Plan(query);
     if (!again.ok()) return again.status();
     planned = *std::move(again);
+    out.map = *map;
   }
-  GrownPlan out;
-  out.version = base.version;
   absl::StatusOr<std::vector<storage::MapVersionRow>> versions = maps_.Versions(base.id);
   if (!versions.ok()) return versions.status();
   const int64_t added = VerticesAdded(*versions);
