@@ -155,6 +155,10 @@ std::vector<int> Grower::SolveAround(Eigen::VectorXd seed, ContactState state, b
     placements_.emplace(v, at_start);
   }
 
+  // Distinct from the map's poses at a sample, not from the copies this growth unloaded there:
+  // a copy is a transition vertex, and the lattice vertex solved beside it is what joins the
+  // sample to its neighbours (checking against the copies too answered 28 of 60 holed curved
+  // prone starts instead of 56, median +21 vertices instead of +51).
   const std::vector<int> old_here = map_.VerticesIn(state);
   std::vector<int> old_at_samples;
   std::map<int, int> solved;  // sample -> its new vertex
