@@ -77,7 +77,9 @@ struct MapVersionRow {
   std::string origin;  // "built", "imported" or "grown"
   std::string note;    // for people: what changed
   int64_t blob_bytes = 0;
-  std::string blob_sha256;  // "" for versions published before versions were recorded
+  // "" for a version published before versions were recorded, until a growth replaces its
+  // blob (PublishVersion records the digest of the blob it replaces).
+  std::string blob_sha256;
   std::string stats_json = "{}";
   int64_t vertices_added = 0;
   int64_t edges_added = 0;
