@@ -22,9 +22,9 @@ struct GrownPlan {
   // The map `answer` was made on, when it is not the one the query was first planned on: the
   // grown map, or a newer version (or a rebuild) stored while the query waited to grow.
   std::optional<pim::RecoveryMap> map;
-  int64_t version = 0;                  // the stored version `answer` was made on
-  bool stored = false;                  // the grown map is that version
-  std::string reason;                   // why it did not grow or was not stored
+  int64_t version = 0;  // the stored version `answer` was made on
+  bool stored = false;  // the grown map is that version
+  std::string reason;   // why it did not grow or was not stored
 };
 
 struct GrowHook {

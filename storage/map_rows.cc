@@ -73,8 +73,8 @@ absl::Status HashUnhashedVersion(Db& db, int64_t map_id, int64_t version) {
   if (!*found || !row->ColumnText(0).empty()) return absl::OkStatus();
   absl::StatusOr<std::string> blob = ReadBlob(db, map_id);
   if (!blob.ok()) return blob.status();
-  absl::StatusOr<Stmt> update = db.Prepare(
-      "UPDATE map_versions SET blob_sha256 = ?3 WHERE map_id = ?1 AND version = ?2");
+  absl::StatusOr<Stmt> update =
+      db.Prepare("UPDATE map_versions SET blob_sha256 = ?3 WHERE map_id = ?1 AND version = ?2");
   if (!update.ok()) return update.status();
   const std::string sha = Sha256Hex(*blob);
   update->Bind(1, map_id).Bind(2, version).Bind(3, std::string_view(sha));

@@ -155,13 +155,12 @@ absl::StatusOr<ImportMapResult> Store::ImportMap(std::string_view name, const Ma
       !st.ok()) {
     return st;
   }
-  if (absl::Status st = internal::InsertVersionRow(
-          db_, id, a.blob,
-          {.version = 1,
-           .origin = "imported",
-           .stats_json = a.stats_json,
-           .created_ms = now,
-           .blob_sha256 = blob_sha});
+  if (absl::Status st = internal::InsertVersionRow(db_, id, a.blob,
+                                                   {.version = 1,
+                                                    .origin = "imported",
+                                                    .stats_json = a.stats_json,
+                                                    .created_ms = now,
+                                                    .blob_sha256 = blob_sha});
       !st.ok()) {
     return st;
   }
