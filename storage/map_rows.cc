@@ -48,12 +48,13 @@ absl::Status InsertVersionRow(Db& db, int64_t map_id, std::string_view blob,
   return insert->Run();
 }
 
-absl::StatusOr<std::string> ReadBlob(Db& db, int64_t map_id) {
+absl::StatusOr<std::string> ReadBlob(Db& db, int64_t map_id, std::size_t size_hint) {
   absl::StatusOr<Stmt> chunks =
       db.Prepare("SELECT data FROM map_blobs WHERE map_id = ?1 ORDER BY seq");
   if (!chunks.ok()) return chunks.status();
   chunks->Bind(1, map_id);
   std::string blob;
+  blob.reserve(size_hint);
   while (true) {
     absl::StatusOr<bool> next = chunks->Step();
     if (!next.ok()) return next.status();

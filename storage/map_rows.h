@@ -36,8 +36,8 @@ struct VersionFacts {
 absl::Status InsertVersionRow(Db& db, int64_t map_id, std::string_view blob,
                               const VersionFacts& facts);
 
-// Map `map_id`'s stored blob, its chunks joined.
-absl::StatusOr<std::string> ReadBlob(Db& db, int64_t map_id);
+// Map `map_id`'s stored blob, its chunks joined (`size_hint`: the bytes expected, reserved).
+absl::StatusOr<std::string> ReadBlob(Db& db, int64_t map_id, std::size_t size_hint = 0);
 
 // Gives version `version` of map `map_id` the SHA-256 of the stored blob when its row has none
 // (versions recorded before hashes were kept, schema migration 3). Called before that blob is

@@ -565,21 +565,12 @@ absl::StatusOr<std::string> Store::ReadMapBlob(int64_t map_id, int64_t* version)
   }
   const int64_t expected = state->ColumnInt(1);
   if (version != nullptr) *version = state->ColumnInt(2);
-  absl::StatusOr<Stmt> chunks =
-      db_.Prepare("SELECT data FROM map_blobs WHERE map_id = ?1 ORDER BY seq");
-  if (!chunks.ok()) return chunks.status();
-  chunks->Bind(1, map_id);
-  std::string blob;
-  blob.reserve(static_cast<std::size_t>(std::max<int64_t>(0, expected)));
-  while (true) {
-    absl::StatusOr<bool> next = chunks->Step();
-    if (!next.ok()) return next.status();
-    if (!*next) break;
-    blob += chunks->ColumnBlob(0);
-  }
-  if (static_cast<int64_t>(blob.size()) != expected) {
+  absl::StatusOr<std::string> blob =
+      internal::ReadBlob(db_, map_id, static_cast<std::size_t>(std::max<int64_t>(0, expected)));
+  if (!blob.ok()) return blob.status();
+  if (static_cast<int64_t>(blob->size()) != expected) {
     return absl::DataLossError(
-        absl::StrCat("map id ", map_id, " blob has ", blob.size(), " bytes, expected ", expected));
+        absl::StrCat("map id ", map_id, " blob has ", blob->size(), " bytes, expected ", expected));
   }
   return blob;
 }
