@@ -1,8 +1,7 @@
 // The map cache charges maps what they say they occupy: memory_bytes() against the memory they
 // really take (glibc's mallinfo2, the blocks in use and those malloc mapped on its own, before
 // and after a map is read back, plus the K-step arrays' own 2 MiB pages, which malloc does not
-// see). Recovery maps undercounted
-// by 12 % (malloc's per-block cost left out); issue 15.
+// see). Recovery maps undercounted by 12 % (malloc's per-block cost left out); issue 15.
 #include <malloc.h>
 
 #include <iostream>
@@ -53,7 +52,8 @@ TEST(MapMemory, RecoveryMapsCountWhatTheyOccupy) {
 
 TEST(MapMemory, KStepMapsCountWhatTheyOccupy) {
   const geometry::Surface room = LoadGround("thesis-room");
-  // ds 0.1: the trajectories alone have 2 MiB pages of their own; ds 0.05: every large array.
+  // ds 0.1: the trajectories' vector is a block malloc maps on its own, the other arrays are
+  // under 512 KiB; ds 0.05: the large arrays have 2 MiB pages of their own as well.
   for (const double ds : {0.1, 0.05}) {
     kstep::MapParams params;
     params.ds = ds;
