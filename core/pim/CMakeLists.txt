@@ -2,8 +2,8 @@
 # recovery_query.h, contact_state.h; the rest is internal/ (README.md).
 foothold_library(foothold_pim
   SOURCES contact_state.cc recovery_map.cc
-          internal/abilities.cc internal/answer.cc internal/balance.cc internal/build_check.cc
-          internal/build_estimate.cc internal/builder.cc internal/densify.cc internal/frontier.cc
+          internal/abilities.cc internal/answer.cc internal/arc_lattice.cc internal/balance.cc
+          internal/build_check.cc internal/build_estimate.cc internal/builder.cc internal/densify.cc internal/frontier.cc
           internal/masked_map.cc internal/model_fingerprint.cc internal/named_poses.cc
           internal/placement.cc internal/pose_check.cc internal/pseudo_inverse.cc
           internal/query.cc internal/reachable.cc internal/roadmap.cc internal/roadmap_check.cc

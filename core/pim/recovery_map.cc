@@ -1,5 +1,6 @@
 #include "core/pim/recovery_map.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "absl/strings/str_format.h"
@@ -9,8 +10,10 @@
 #include "core/pim/internal/builder.h"
 #include "core/pim/internal/grower.h"
 #include "core/pim/internal/model_fingerprint.h"
+#include "core/pim/internal/pose_check.h"
 #include "core/pim/internal/recovery_map_data.h"
 #include "core/pim/internal/roadmap_check.h"
+#include "core/pim/internal/sampling.h"
 #include "text/quote.h"
 
 namespace foothold::pim {
@@ -24,6 +27,7 @@ constexpr std::size_t kCopiesBytes = 4096;
 RecoveryBuildParams BuilderParams(const RecoveryMapParams& params) {
   RecoveryBuildParams out;
   out.sampling.step = params.lattice_step;
+  out.sampling.coarsest_step = params.coarsest_step;
   out.build_limits = params.build_limits;
   out.stability_margin = params.stability_margin;
   out.seed = params.seed;
@@ -171,6 +175,27 @@ const robot::RobotModel& RecoveryMap::model() const { return data_->model; }
 const geometry::Surface& RecoveryMap::surface() const { return data_->surface; }
 int RecoveryMap::num_vertices() const { return static_cast<int>(data_->roadmap.vertices().size()); }
 int RecoveryMap::num_edges() const { return static_cast<int>(data_->roadmap.edges().size()); }
+
+GroundCoverage RecoveryMap::coverage() const {
+  const RecoveryMapInfo& info = data_->roadmap.info();
+  const ArcLattice lattice =
+      LatticeFor(data_->surface, SamplingParams{info.lattice_step, info.coarsest_step});
+  GroundCoverage out{lattice.positions(), std::vector<int>(lattice.positions().size(), 0)};
+  if (out.positions.empty()) return out;
+  const PoseChecker poses(data_->model, data_->surface, info.build_limits, info.stability_margin);
+  for (const Vertex& v : data_->roadmap.vertices()) {
+    for (double s : ArcLengths(poses, v.q, v.state)) {
+      const auto above = std::lower_bound(out.positions.begin(), out.positions.end(), s);
+      auto nearest = above == out.positions.end() ? above - 1 : above;
+      if (above != out.positions.begin() && above != out.positions.end() &&
+          s - *(above - 1) < *above - s) {
+        nearest = above - 1;
+      }
+      ++out.contacts[nearest - out.positions.begin()];
+    }
+  }
+  return out;
+}
 
 std::vector<StateSummary> RecoveryMap::states() const {
   const Roadmap& roadmap = data_->roadmap;

@@ -41,7 +41,11 @@ struct RecoveryMapData;  // core/pim/internal/recovery_map_data.h
 // What a map is built with. The planner's finer settings (IK seeds, sampling caps, the
 // Reachable resolution) keep their defaults here (core/pim/internal/builder.h).
 struct RecoveryMapParams {
-  double lattice_step = 0.3;     // m: spacing of the contact placements along the ground
+  double lattice_step = 0.3;  // m: spacing of the contact placements along the ground
+  // m: 0, a regular lattice; at least 2 * lattice_step, an adaptive one on ground that is not
+  // one straight line: lattice_step where the ground bends, widening by doublings up to this
+  // where it is straight (thesis 6.1; internal/arc_lattice.h has the rule).
+  double coarsest_step = 0.0;
   Eigen::VectorXd build_limits;  // per joint in the model's order, Nm; empty: the robot's
   // Every vertex and edge holds this stability margin (m, in [0, statics::kMaxMargin]) under
   // the build limits; a query may ask for this margin or less.
@@ -67,8 +71,10 @@ struct RecoveryBuildOptions {
 struct RecoveryMapInfo {
   std::string robot;
   std::string surface;
-  Eigen::VectorXd build_limits;        // per joint, Nm
-  double lattice_step = 0.0;           // m
+  Eigen::VectorXd build_limits;  // per joint, Nm
+  double lattice_step = 0.0;     // m
+  // m: 0, a regular lattice; otherwise the coarsest spacing of its adaptive lattice (format 4).
+  double coarsest_step = 0.0;
   double resolution = 0.0;             // m: the most a designated point moves between checked poses
   bool translation_invariant = false;  // a straight profile: poses stored modulo translation
   std::uint64_t seed = 0;
@@ -85,6 +91,16 @@ struct StateSummary {
   ContactState state = 0;
   int vertices = 0;
   int edges = 0;
+};
+
+// Where a map's contacts rest along its ground: how its samples follow the terrain (thesis
+// 3.2.2, 6.1), what `maps render` draws. The positions are the map's lattice (arc length from
+// the profile's start; an adaptive one where the map has one); each vertex's active contacts
+// are counted at the position nearest them. A straight profile's map stores its poses modulo
+// translation, around the middle of the profile (the anchor's home), and is counted there.
+struct GroundCoverage {
+  std::vector<double> positions;  // m, increasing
+  std::vector<int> contacts;      // per position: vertex contacts nearest it
 };
 
 // How far one growth may reach (thesis 6.1, incremental maps; PlanGrowing).
@@ -178,6 +194,8 @@ class RecoveryMap {
   int num_edges() const;
   // The contact states that hold at least one vertex, in increasing order.
   std::vector<StateSummary> states() const;
+  // Computed on each call: forward kinematics of every vertex (milliseconds per 10 000).
+  GroundCoverage coverage() const;
   // Bytes the map holds in memory: its graph (measured within 2 % of the heap it takes) and an
   // allowance for its copies of the robot and the ground.
   std::size_t memory_bytes() const;

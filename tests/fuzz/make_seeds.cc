@@ -2,7 +2,7 @@
 // code: `build/bin/fuzz_make_seeds tests/fuzz/corpus`. Text seeds (JSON, URDF) are files of
 // the repository, copied by hand; fuzz_recovery_blob/skeleton5_small_v1 and _v2 are the same
 // map in the formats before the stability margin (version 1) and before the robot's
-// fingerprint (version 2), both still read.
+// fingerprint (version 2), both still read; _adaptive is it in version 4 (an adaptive lattice).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -141,6 +141,13 @@ int main(int argc, char** argv) {
   // Through the facade, as a service stores it: with skeleton5's fingerprint.
   const std::string blob = pim::internal::RecoveryMapData::Wrap(part, model, flat).Serialize();
   Write(corpus / "fuzz_recovery_blob", "skeleton5_small", blob);
+  // The same graph recorded as on an adaptive lattice: format 4, with its coarsest step.
+  pim::RecoveryMapInfo adaptive = part.info();
+  adaptive.coarsest_step = 2.0 * p.sampling.step;
+  Write(corpus / "fuzz_recovery_blob", "skeleton5_small_adaptive",
+        pim::internal::RecoveryMapData::Wrap(pim::Roadmap(adaptive, part.vertices(), part.edges()),
+                                             model, flat)
+            .Serialize());
   Requests(corpus / "fuzz_requests");
   std::cout << "seeds written; the recovery blob is " << blob.size() << " bytes ("
             << part.vertices().size() << " vertices, " << part.edges().size() << " edges)\n";

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/pim/internal/build_estimate.h"
 #include "core/pim/internal/builder.h"
 #include "core/pim/internal/frontier.h"
 #include "core/pim/internal/named_poses.h"
@@ -87,6 +88,7 @@ void Print(const std::string& label, const robot::RobotModel& model, const Recov
 struct Flags {
   tools::ToolInputs inputs;
   double step = 0.2;
+  double coarsest_step = 0.0;  // m: > 0, an adaptive lattice (arc_lattice.h)
   int per_sample = RecoveryBuildParams{}.select.per_sample;
   double margin = statics::kDefaultMargin;
   std::string cache;       // load the map from here if it is there, else build it and save it here
@@ -116,6 +118,7 @@ Roadmap BuildOrLoad(const Flags& flags, const robot::RobotModel& model,
                     const geometry::Surface& ground) {
   RecoveryBuildParams params;
   params.sampling.step = flags.step;
+  params.sampling.coarsest_step = flags.coarsest_step;
   params.select.per_sample = flags.per_sample;
   params.stability_margin = flags.margin;
   params.threads = 2;
@@ -132,11 +135,16 @@ Roadmap BuildOrLoad(const Flags& flags, const robot::RobotModel& model,
     }
   }
   Roadmap built = tools::OrExit(std::move(map), "map");
-  std::cout << flags.inputs.ground << ", step " << flags.step << ", margin "
-            << built.info().stability_margin << " m: " << built.vertices().size() << " vertices, "
-            << built.edges().size() << " edges, built in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
-            << " s\n";
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Samples over every contact state: what coverage per sample is measured against.
+  const BuildEstimate counted = EstimateBuild(model, ground, params);
+  std::cout << flags.inputs.ground << ", step " << flags.step;
+  if (built.info().coarsest_step > 0.0)
+    std::cout << " (adaptive to " << built.info().coarsest_step << ")";
+  std::cout << ", margin " << built.info().stability_margin << " m: " << counted.samples
+            << " samples, " << built.vertices().size() << " vertices, " << built.edges().size()
+            << " edges, built in " << seconds << " s\n";
   return built;
 }
 
@@ -402,6 +410,8 @@ int main(int argc, char** argv) {
                "recovery_experiments");
   tools::AddInputFlags(app, flags.inputs);
   app.add_option("--step", flags.step, "lattice step of the map (m)")->capture_default_str();
+  app.add_option("--coarsest-step", flags.coarsest_step,
+                 "an adaptive lattice: spacing widens to this (m) where the ground is straight");
   app.add_option("--per-sample", flags.per_sample, "postures kept per sample")
       ->capture_default_str();
   app.add_option("--margin", flags.margin, "the map's stability margin (m)")->capture_default_str();

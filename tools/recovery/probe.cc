@@ -304,8 +304,9 @@ void ReportReachFromState(const Probe& p, const RecoveryPlanner& planner, Contac
   const std::vector<char> to_goal = Flood(p.map, goals, false);
   for (const auto& [st, vs] : p.members) {
     const ReachCount n = CountReach(vs, from_start, to_goal);
-    const std::vector<Sample> samples = SampleState(st, ContactGeometry(p.model), p.flat,
-                                                    SamplingParams{p.map.info().lattice_step});
+    const std::vector<Sample> samples =
+        SampleState(st, ContactGeometry(p.model), p.flat,
+                    SamplingParams{p.map.info().lattice_step, p.map.info().coarsest_step});
     std::cout << "reach " << StateName(st, p.names) << " (" << samples.size() << " samples, step "
               << (samples.empty() ? 0.0 : samples[0].step) << "): from " << StateName(from, p.names)
               << " " << n.from << ", to standing " << n.to << ", both " << n.both << " of "

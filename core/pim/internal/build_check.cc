@@ -85,6 +85,13 @@ absl::Status CheckBuildParams(const robot::RobotModel& model, const geometry::Su
       !s.ok()) {
     return s;
   }
+  // 0 (or any step up to the lattice step): regular; an adaptive lattice widens by doublings.
+  if (const double coarsest = params.sampling.coarsest_step;
+      coarsest != 0.0 && !(coarsest >= 2.0 * params.sampling.step && coarsest <= kMaxLatticeStep)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("coarsest step (m) must be 0 (a regular lattice) or in [2 x lattice step = ",
+                     2.0 * params.sampling.step, ", ", kMaxLatticeStep, "], got ", coarsest));
+  }
   if (absl::Status s =
           Range("stability margin (m)", params.stability_margin, 0.0, statics::kMaxMargin);
       !s.ok()) {

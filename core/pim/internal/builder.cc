@@ -67,6 +67,7 @@ class Builder {
         motions_(poses_, params.reach, stop_),
         inverse_(poses_, geometry_, params.select, params.seed, stop_),
         straight_(IsStraightProfile(surface)),
+        lattice_(LatticeFor(surface, params.sampling)),
         threads_(params.threads > 0 ? params.threads
                                     : std::max(1u, std::thread::hardware_concurrency())) {}
 
@@ -129,6 +130,7 @@ class Builder {
   const MotionChecker motions_;
   const PseudoInverse inverse_;
   const bool straight_;
+  const ArcLattice lattice_;  // level 0: how far one lattice step is, wherever on the ground
   const int threads_;
 };
 
@@ -263,7 +265,6 @@ void Builder::LatticeEdges(StateWork& work) const {
 // same but one moved at most a lattice step.
 void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
   const int count = static_cast<int>(work.q.size());
-  const double step = params_.sampling.step * 1.01;
   constexpr double kSame = 1e-6;
   for (int u = first_transition; u < count; ++u) {
     if (stopped()) return;  // Run() reports it
@@ -281,7 +282,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
       const Placement& pw = work.placements[w];
       const int moving = MovingContact(pu, pw, kSame);
       if (moving == -2) continue;
-      if (moving >= 0 && std::abs(pu.s[moving] - pw.s[moving]) > step) continue;
+      if (moving >= 0 && !lattice_.WithinOneSpacing(pu.s[moving], pw.s[moving])) continue;
       partners.push_back({poses_.Travel(work.q[u], work.q[w]), w, moving});
     }
     std::sort(partners.begin(), partners.end(), [](const Partner& a, const Partner& b) {
@@ -598,6 +599,7 @@ Roadmap Builder::Assemble(std::vector<StateWork>& work, const std::vector<CrossE
   info.surface = surface_.name();
   info.build_limits = poses_.build_limits();
   info.lattice_step = params_.sampling.step;
+  info.coarsest_step = lattice_.regular() ? 0.0 : params_.sampling.coarsest_step;
   info.resolution = params_.reach.resolution;
   info.translation_invariant = straight_;
   info.seed = params_.seed;

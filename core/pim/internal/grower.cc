@@ -37,6 +37,8 @@ class Grower {
         geometry_(model),
         motions_(poses_, ReachParams{map.info().resolution, 0.9, 10, true}, stop),
         inverse_(poses_, geometry_, SelectParams{}, map.info().seed, stop),
+        sampling_{map.info().lattice_step, map.info().coarsest_step},
+        lattice_(LatticeFor(surface, sampling_)),
         vertices_(map.vertices()),
         old_count_(static_cast<int>(map.vertices().size())) {}
 
@@ -79,6 +81,8 @@ class Grower {
   const ContactGeometry geometry_;
   const MotionChecker motions_;
   const PseudoInverse inverse_;
+  const SamplingParams sampling_;  // the map's lattice, as its build sampled it
+  const ArcLattice lattice_;
   std::vector<Vertex> vertices_;
   std::vector<Edge> new_edges_;
   std::map<int, Placement> placements_;  // computed on demand
@@ -126,8 +130,7 @@ void Grower::AddEdge(int from, int to, EdgeKind kind, int contact, Slide slide, 
 std::vector<int> Grower::SolveAround(Eigen::VectorXd seed, ContactState state, bool alternatives) {
   // Where the seed's contacts of `state` are, touching or not: the samples nearest it first.
   const Placement from = PlacementAt(state, ArcLengths(poses_, seed, state), geometry_);
-  const std::vector<Sample> samples =
-      SampleState(state, geometry_, surface_, SamplingParams{map_.info().lattice_step}, stop_);
+  const std::vector<Sample> samples = SampleState(state, geometry_, surface_, sampling_, stop_);
   // Nearest first: the largest distance any contact would move, ties in sample order.
   std::vector<std::pair<double, int>> nearest;
   for (int i = 0; i < static_cast<int>(samples.size()); ++i) {
@@ -194,7 +197,6 @@ std::vector<int> Grower::SolveAround(Eigen::VectorXd seed, ContactState state, b
 
 void Grower::Join(int u) {
   const Placement pu = PlacementOfVertex(u);
-  const double step = map_.info().lattice_step * 1.01;
   struct Partner {
     double distance;
     int w;
@@ -208,7 +210,7 @@ void Grower::Join(int u) {
     const Placement& pw = PlacementOfVertex(w);
     const int moving = MovingContact(pu, pw, kSame);
     if (moving == -2) continue;
-    if (moving >= 0 && std::abs(pu.s[moving] - pw.s[moving]) > step) continue;
+    if (moving >= 0 && !lattice_.WithinOneSpacing(pu.s[moving], pw.s[moving])) continue;
     partners.push_back({poses_.Travel(vertices_[u].q, vertices_[w].q), w, moving});
   }
   std::sort(partners.begin(), partners.end(), [](const Partner& a, const Partner& b) {

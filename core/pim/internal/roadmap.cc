@@ -14,8 +14,11 @@ namespace {
 constexpr char kMagic[] = "FHPIM";  // + format version byte
 // Version 2 adds the build's stability margin after the seed; version 1 maps were built
 // without one (margin 0) and still load. Version 3 adds the robot's fingerprint after the
-// margin (model_fingerprint.h); older maps load with none recorded (0).
-constexpr std::uint8_t kVersion = 3;
+// margin (model_fingerprint.h); older maps load with none recorded (0). Version 4 adds the
+// coarsest step of an adaptive lattice after the fingerprint; a map on a regular lattice is
+// still written as version 3, so its bytes are what they were.
+constexpr std::uint8_t kVersion = 4;
+constexpr std::uint8_t kRegularLatticeVersion = 3;
 constexpr std::uint8_t kOldestVersion = 1;
 constexpr std::uint32_t kMaxCount = 1u << 28;
 
@@ -109,7 +112,8 @@ absl::StatusOr<Header> ReadHeader(ByteReader& r, std::uint8_t version) {
       !ReadVector(r, info.build_limits, h.joints) || !r.F64(info.lattice_step) ||
       !r.F64(info.resolution) || !r.U8(invariant) || !r.U64(info.seed) ||
       (version >= 2 && !r.F64(info.stability_margin)) ||
-      (version >= 3 && !r.U64(info.model_fingerprint))) {
+      (version >= 3 && !r.U64(info.model_fingerprint)) ||
+      (version >= 4 && !r.F64(info.coarsest_step))) {
     return Corrupt("header");
   }
   if (!(info.stability_margin >= 0.0 && info.stability_margin <= 1.0)) {
@@ -242,7 +246,8 @@ std::size_t Roadmap::memory_bytes() const {
 std::string Roadmap::Serialize() const {
   ByteWriter w;
   w.Raw(std::string_view(kMagic, 5));
-  w.U8(kVersion);
+  const bool adaptive = info_.coarsest_step != 0.0;
+  w.U8(adaptive ? kVersion : kRegularLatticeVersion);
   WriteString(w, info_.robot);
   WriteString(w, info_.surface);
   WriteVector(w, info_.build_limits);
@@ -252,6 +257,7 @@ std::string Roadmap::Serialize() const {
   w.U64(info_.seed);
   w.F64(info_.stability_margin);
   w.U64(info_.model_fingerprint);
+  if (adaptive) w.F64(info_.coarsest_step);
   const auto dofs = vertices_.empty() ? 0u : static_cast<std::uint32_t>(vertices_[0].q.size());
   w.U32(dofs);
   w.U32(static_cast<std::uint32_t>(vertices_.size()));

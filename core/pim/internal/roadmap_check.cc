@@ -32,6 +32,10 @@ bool SoundNeed(const TorqueNeed& need, int joints) {
 
 absl::Status CheckInfo(const RecoveryMapInfo& info) {
   if (!(info.lattice_step > 0.0) || !std::isfinite(info.lattice_step)) return Lie("lattice step");
+  if (info.coarsest_step != 0.0 &&
+      !(info.coarsest_step >= 2.0 * info.lattice_step && std::isfinite(info.coarsest_step))) {
+    return Lie("coarsest step");
+  }
   if (!(info.resolution > 0.0) || !std::isfinite(info.resolution)) return Lie("resolution");
   if (info.build_limits.size() < 1 || info.build_limits.size() > robot::kMaxJoints) {
     return Lie("build limits");

@@ -3,20 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace foothold::pim {
 
 double AnchorHome(const geometry::Surface& surface) { return 0.5 * surface.total_length(); }
 
+ArcLattice LatticeFor(const geometry::Surface& surface, const SamplingParams& params) {
+  return ArcLattice(surface, params.step,
+                    IsStraightProfile(surface) ? params.step : params.coarsest_step);
+}
+
 namespace {
 
 constexpr double kSamePoint = 1e-9;
-
-// Arc-length origin of the lattice: the middle of a straight profile (the anchor's home), or
-// the start of a curved one.
-double LatticeOrigin(const geometry::Surface& surface, bool straight) {
-  return straight ? AnchorHome(surface) : 0.0;
-}
 
 }  // namespace
 
@@ -184,9 +184,11 @@ struct Enumerator {
   const geometry::Surface& surface;
   std::vector<int> contacts;
   Layout layout;
+  // A straight profile samples origin + k * step, the anchor at its home (origin); another one
+  // the positions of its lattice (arc_lattice.h).
   double origin = 0.0;
   double step = 0.0;
-  bool straight = false;
+  const std::vector<double>* positions = nullptr;
   std::size_t limit = 0;
   const Termination* stop = &Termination::Never();
   std::vector<Sample>* out = nullptr;
@@ -237,35 +239,45 @@ struct Enumerator {
       return;
     }
     const double length = surface.total_length();
-    int lo = 0, hi = 0;
-    if (position == 0) {
-      if (!straight) {
-        lo = 0;
-        hi = static_cast<int>(std::floor(length / step));
-      }
-    } else {
-      // Within reach of the contact placed last (arc length >= chord on a profile, so this
-      // window is only a superset; ChordsWithinReach decides).
+    // On a straight profile the anchor sits at its home (k = 0); later leaders within reach of
+    // the contact placed last (arc length >= chord on a profile, so this window is only a
+    // superset; ChordsWithinReach decides).
+    double from = 0.0, to = length;
+    if (position > 0) {
       const int prev_index = layout.order[position - 1];
       const double prev = current.s[prev_index];
       const double reach = geometry.Reach(contacts[prev_index], c);
-      lo = static_cast<int>(std::ceil((std::max(0.0, prev - 2.0 * reach) - origin) / step));
-      hi = static_cast<int>(std::floor((std::min(length, prev + 2.0 * reach) - origin) / step));
+      from = std::max(0.0, prev - 2.0 * reach);
+      to = std::min(length, prev + 2.0 * reach);
     }
-    for (int k = lo; k <= hi; ++k) {
-      const double s = origin + k * step;
-      if (s < 0.0 || s > length) continue;
-      if (!ChordsWithinReach(position, i, surface.PointAt(s).position)) continue;
-      // Two contacts at one place is not a pose of a chain with non-zero links.
-      bool clash = false;
-      for (int q = 0; q < position; ++q)
-        clash = clash || std::abs(current.s[layout.order[q]] - s) < 1e-9;
-      if (clash) continue;
-      current.s[i] = s;
-      current.lattice[i] = k;
-      current.side[i] = 0;
-      Place(position + 1);
+    if (positions == nullptr) {
+      int lo = 0, hi = 0;
+      if (position > 0) {
+        lo = static_cast<int>(std::ceil((from - origin) / step));
+        hi = static_cast<int>(std::floor((to - origin) / step));
+      }
+      for (int k = lo; k <= hi; ++k) TryLeader(position, i, k, origin + k * step);
+      return;
     }
+    const auto first = std::lower_bound(positions->begin(), positions->end(), from);
+    const auto last = std::upper_bound(positions->begin(), positions->end(), to);
+    for (auto it = first; it < last; ++it) {
+      TryLeader(position, i, static_cast<int>(it - positions->begin()), *it);
+    }
+  }
+
+  // Puts leader i (at `position` in the order) at lattice index k, arc length s, if it fits.
+  void TryLeader(int position, int i, int k, double s) {
+    if (s < 0.0 || s > surface.total_length()) return;
+    if (!ChordsWithinReach(position, i, surface.PointAt(s).position)) return;
+    // Two contacts at one place is not a pose of a chain with non-zero links.
+    for (int q = 0; q < position; ++q) {
+      if (std::abs(current.s[layout.order[q]] - s) < 1e-9) return;
+    }
+    current.s[i] = s;
+    current.lattice[i] = k;
+    current.side[i] = 0;
+    Place(position + 1);
   }
 };
 
@@ -301,18 +313,21 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
   const bool straight = IsStraightProfile(surface);
   const std::vector<int> contacts = ActiveContacts(state);
   const std::vector<std::vector<int>> groups = RigidGroups(contacts, geometry);
+  std::optional<ArcLattice> lattice;
+  if (!straight) lattice = LatticeFor(surface, params);
   for (double step = params.step;; step *= 2.0) {
     // Once a lattice step spans the whole ground, a coarser one holds the same samples (the
     // dependents' sides alone can outnumber max_per_state): these are the fewest there are.
-    const bool coarsest = step > surface.total_length();
+    const bool coarsest =
+        straight ? step > surface.total_length() : lattice->positions().size() <= 1;
     std::vector<Sample> out;
     bool overflow = false, stopped = false;
     std::vector<int> leaders(groups.size(), 0);
     do {
       Enumerator e{geometry, surface, contacts, LayoutFor(groups, leaders, contacts, geometry)};
-      e.origin = LatticeOrigin(surface, straight);
+      e.origin = straight ? AnchorHome(surface) : 0.0;
       e.step = step;
-      e.straight = straight;
+      e.positions = straight ? nullptr : &lattice->positions();
       e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
                          : static_cast<std::size_t>(params.max_per_state);
       e.stop = &stop;
@@ -332,6 +347,13 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
       // only the first choice of leaders is sampled there (see sampling.h).
     } while (!straight && !overflow && !stopped && NextLeaders(groups, leaders));
     if (!overflow || stopped) return out;
+    // Coarser where the lattice is finest first: an adaptive lattice keeps its coarsest
+    // spacing on the straight stretches until the doubled step reaches it.
+    if (lattice) {
+      const double coarsest =
+          params.coarsest_step > 0.0 ? std::max(params.coarsest_step, 2.0 * step) : 0.0;
+      lattice = LatticeFor(surface, SamplingParams{2.0 * step, coarsest});
+    }
   }
 }
 

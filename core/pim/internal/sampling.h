@@ -5,7 +5,8 @@
 //  * The first active contact in chain order is the anchor. On a straight profile (flat,
 //    incline) the map is translation invariant, so the anchor sits at one reference point and
 //    every pose stands for all its translates along the line; on a curved profile the anchor
-//    runs over a lattice of step h along the whole profile.
+//    runs over the lattice along the whole profile: positions every h, or adaptive ones, fine
+//    where the ground bends and coarse where it is straight (arc_lattice.h).
 //  * Two contacts fixed on one rigid link (heel, toe and knee on the shin; knee and hip on the
 //    thigh, since a joint point belongs to both links it joins; ...) are a fixed distance apart,
 //    so a 1-D ground pins one to the two points at that chord distance from the other. Contacts
@@ -22,10 +23,16 @@
 //    up at all. A contact change alters one group, so one group at a time is enough, and the
 //    samples add up over the groups instead of multiplying. On a straight profile the
 //    anchor's group slides freely (translation invariance) and only the first members lead.
-//  * A leader after the anchor's is "sampled": s = s_anchor + k h over every integer k whose
-//    chord to each contact placed before it is within the chain's reach between them.
+//  * A leader after the anchor's is "sampled": on a straight profile s = s_anchor + k h over
+//    every integer k, on another one every position of the lattice, whose chord to each
+//    contact placed before it is within the chain's reach between them.
 //  * A state with more than `max_per_state` samples has its step doubled until it fits, or
-//    until the step spans the whole ground (its dependents alone may outnumber the limit).
+//    until the step spans the whole ground (its dependents alone may outnumber the limit). An
+//    adaptive lattice doubles its finest spacing and keeps its coarsest, so the straight
+//    stretches lose nothing until the two meet (a regular lattice of the state's step from
+//    then on). Each doubled lattice's positions are positions of the one before: a rule-2
+//    split of an interval wider than the doubled step is the same in both, and rule 3 only
+//    adds positions to a finer partition (arc_lattice.h).
 #ifndef FOOTHOLD_CORE_PIM_INTERNAL_SAMPLING_H_
 #define FOOTHOLD_CORE_PIM_INTERNAL_SAMPLING_H_
 
@@ -37,6 +44,7 @@
 #include "core/common/termination.h"
 #include "core/geometry/surface.h"
 #include "core/pim/contact_state.h"
+#include "core/pim/internal/arc_lattice.h"
 #include "core/robot/model.h"
 
 namespace foothold::pim {
@@ -52,11 +60,15 @@ struct Sample {
   // was placed from.
   std::vector<int> lattice;
   std::vector<std::int8_t> side;
-  double step = 0.0;  // lattice step used for this state
+  // The lattice step used for this state (on an adaptive lattice, its finest spacing).
+  double step = 0.0;
 };
 
 struct SamplingParams {
-  double step = 0.05;  // m
+  double step = 0.05;  // m: the lattice step (of an adaptive lattice, its finest spacing)
+  // m: at least 2 * step, an adaptive lattice on profiles that are not straight, whose spacing
+  // widens up to this on straight stretches (arc_lattice.h); otherwise the regular lattice.
+  double coarsest_step = 0.0;
   int max_per_state = 4000;
 };
 
@@ -84,6 +96,11 @@ std::optional<double> ChordPoint(const geometry::Surface& surface, double s0, do
 
 // Arc length of the anchor's home on a straight profile (the lattice origin there).
 double AnchorHome(const geometry::Surface& surface);
+
+// The level-0 lattice of `params` on `surface`: adaptive when params ask for it and the profile
+// is not straight, otherwise regular (on a straight profile, for its spacing only: its samples
+// sit around the anchor's home).
+ArcLattice LatticeFor(const geometry::Surface& surface, const SamplingParams& params);
 
 // Every sample of one contact state, in a deterministic order. Once `stop` says stop it returns
 // early with some of them (the caller checks `stop`).
