@@ -37,8 +37,8 @@ absl::StatusOr<std::pair<int, int>> ParseShard(const std::string& text) {
 const std::map<std::string, std::set<std::string>>& KindFlags() {
   static const std::map<std::string, std::set<std::string>> flags = {
       {"recovery",
-       {"urdf", "contacts", "surface", "step", "seed", "build-limit", "stability-margin", "out",
-        "name", "shard"}},
+       {"urdf", "contacts", "surface", "step", "coarsest-step", "seed", "build-limit",
+        "stability-margin", "out", "name", "shard"}},
       {"merge", {"out"}},
       {"kstep", {"surface", "ds", "theta-max", "goal", "out", "name"}}};
   return flags;
@@ -53,6 +53,11 @@ absl::Status FillSpec(const std::multimap<std::string, std::string>& flags, Buil
       absl::StatusOr<double> v = ParseNumber("--step", one("step"));
       if (!v.ok()) return v.status();
       p->set_lattice_step(*v);
+    }
+    if (flags.count("coarsest-step")) {
+      absl::StatusOr<double> v = ParseNumber("--coarsest-step", one("coarsest-step"));
+      if (!v.ok()) return v.status();
+      p->set_coarsest_step(*v);
     }
     if (flags.count("stability-margin")) {
       absl::StatusOr<double> v = ParseNumber("--stability-margin", one("stability-margin"));
@@ -99,8 +104,8 @@ absl::Status FillSpec(const std::multimap<std::string, std::string>& flags, Buil
 
 const char kUsage[] =
     R"(usage: foothold-build recovery --urdf F.urdf --contacts F.json --surface F.json --out MAP.fhm
-                        [--step M] [--seed N] [--build-limit JOINT=NM ...] [--stability-margin M] [--name NAME]
-                        [--shard I/N]
+                        [--step M] [--coarsest-step M] [--seed N] [--build-limit JOINT=NM ...]
+                        [--stability-margin M] [--name NAME] [--shard I/N]
        foothold-build merge SHARD.fhs ... --out MAP.fhm
        foothold-build kstep --surface F.json --ds D [--theta-max DEG] --goal X,Y,R --out MAP.fhm [--name NAME]
 

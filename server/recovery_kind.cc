@@ -17,6 +17,7 @@ namespace {
 pim::RecoveryMapParams BuildParams(const storage::RecoverySpec& spec, const robot::RobotModel& m) {
   pim::RecoveryMapParams params;
   params.lattice_step = spec.lattice_step;
+  params.coarsest_step = spec.coarsest_step;
   params.seed = spec.seed;
   params.stability_margin = spec.stability_margin;
   params.build_limits = m.torque_limits();
@@ -78,6 +79,16 @@ absl::StatusOr<storage::RecoverySpec> SpecFromProto(const v1::RecoveryParams& pa
     }
     spec.build_limits[joint] = limit;
   }
+  if (params.has_coarsest_step() && params.coarsest_step() != 0.0) {
+    const double coarsest = params.coarsest_step();
+    if (!(coarsest >= 2.0 * spec.lattice_step && coarsest <= kMaxStep)) {  // false for NaN
+      return absl::InvalidArgumentError(fmt::format(
+          "spec.recovery.coarsest_step must be 0 (a regular lattice) or in [2 x lattice_step = "
+          "{}, {}] m, got {}",
+          2.0 * spec.lattice_step, kMaxStep, coarsest));
+    }
+    spec.coarsest_step = coarsest;
+  }
   spec.seed = params.has_seed() ? params.seed() : 1;
   spec.stability_margin = statics::kDefaultMargin;
   if (params.has_stability_margin()) {
@@ -112,6 +123,7 @@ void SpecToProto(const storage::RecoverySpec& spec, v1::RecoveryParams* out) {
     (*out->mutable_build_limits())[joint] = limit;
   out->set_seed(spec.seed);
   out->set_stability_margin(spec.stability_margin);
+  if (spec.coarsest_step != 0.0) out->set_coarsest_step(spec.coarsest_step);
 }
 
 absl::StatusOr<BuiltMap> Build(const KindInputs& inputs, const storage::RecoverySpec& spec,
@@ -134,6 +146,8 @@ absl::StatusOr<BuiltMap> Stored(RecoveryMap map, const storage::RecoverySpec& sp
       {"num_vertices", map.num_vertices()}, {"num_edges", map.num_edges()},
       {"num_states", map.states().size()},  {"lattice_step", spec.lattice_step},
       {"build_limits", spec.build_limits},  {"stability_margin", spec.stability_margin}};
+  // Only when adaptive: a regular map's stats are what they were.
+  if (map.info().coarsest_step != 0.0) stats["coarsest_step"] = map.info().coarsest_step;
   std::string blob = map.Serialize();
   return BuiltMap{AnyMap(std::in_place_type<RecoveryMap>, std::move(map)), std::move(blob),
                   stats.dump()};
@@ -190,6 +204,12 @@ void Export(const RecoveryMap& map, v1::RecoveryExport* out) {
   out->set_resolution(info.resolution);
   out->set_translation_invariant(info.translation_invariant);
   out->set_stability_margin(info.stability_margin);
+  out->set_coarsest_step(info.coarsest_step);
+  const pim::GroundCoverage coverage = map.coverage();
+  for (std::size_t i = 0; i < coverage.positions.size(); ++i) {
+    out->add_lattice_positions(coverage.positions[i]);
+    out->add_contacts_at(coverage.contacts[i]);
+  }
   out->set_num_vertices(map.num_vertices());
   out->set_num_edges(map.num_edges());
   const std::vector<std::string> names = model.contact_names();
@@ -210,6 +230,7 @@ void StatsToRecord(std::string_view stats_json, v1::MapRecord* out) {
   s->set_num_states(j.value("num_states", 0));
   s->set_lattice_step(j.value("lattice_step", 0.0));
   s->set_stability_margin(j.value("stability_margin", 0.0));
+  s->set_coarsest_step(j.value("coarsest_step", 0.0));
   if (j.contains("build_limits") && j["build_limits"].is_object()) {
     for (const auto& [joint, limit] : j["build_limits"].items()) {
       if (limit.is_number()) (*s->mutable_build_limits())[joint] = limit.get<double>();

@@ -74,6 +74,7 @@ json ToJson(const RecoverySpec& s) {
   j["build_limits"] = s.build_limits;
   j["seed"] = s.seed;
   j["stability_margin"] = s.stability_margin;
+  if (s.coarsest_step != 0.0) j["coarsest_step"] = s.coarsest_step;
   return j;
 }
 
@@ -86,6 +87,7 @@ absl::StatusOr<RecoverySpec> RecoveryFromJson(const json& j) {
     s.seed = j.at("seed").get<std::uint64_t>();
     s.stability_margin =
         j.contains("stability_margin") ? j.at("stability_margin").get<double>() : 0.0;
+    s.coarsest_step = j.contains("coarsest_step") ? j.at("coarsest_step").get<double>() : 0.0;
     return s;
   } catch (const json::exception& e) {
     return absl::DataLossError(

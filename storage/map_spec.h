@@ -33,6 +33,9 @@ struct RecoverySpec {
   std::uint64_t seed = 1;
   // m. Records stored before margins existed have none: their maps were built at 0.
   double stability_margin = 0.02;
+  // m: 0, a regular lattice; otherwise an adaptive one widening up to this. Stored only when
+  // set, so a regular map's record is what it was before adaptive lattices existed.
+  double coarsest_step = 0.0;
 
   bool operator==(const RecoverySpec&) const = default;
 };

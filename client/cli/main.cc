@@ -23,8 +23,9 @@ constexpr const char* kHelp =
   robots add FILE.urdf --contacts FILE.json
   robots list
   maps build --kind kstep --surface NAME --ds DS [--theta-max DEG] --goal X,Y,R --name NAME [--detach]
-  maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N]
-             [--build-limit JOINT=NM ...] [--stability-margin M] [--detach]
+  maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M]
+             [--coarsest-step M] [--seed N] [--build-limit JOINT=NM ...]
+             [--stability-margin M] [--detach]
   maps build --kind kstep-gravity --surface NAME --ds DS --speed-bins N --speed-min V
              --speed-max V --dv-max V [--theta-max DEG] [--gravity GX,GY] --goal X,Y,R --name NAME
   maps list
@@ -46,6 +47,10 @@ constexpr const char* kHelp =
 
 --svg writes a picture (a recovery plan: a strip of key frames), --html a self-contained page
 that animates the plan (every waypoint) or explores the map.
+
+--coarsest-step M samples a recovery map adaptively: on ground that is not one straight line the
+contact placements stay --step apart where the ground bends and widen, by doublings up to M
+(at least twice --step), where it is straight (0 or unset: every --step).
 
 A recovery map keeps a stability margin (--stability-margin, default 0.02 m): every pose stays
 in equilibrium with its centre of mass moved that far either way, and standing ends with it

@@ -78,11 +78,12 @@ int RobotsList(Context& ctx, const Args& args) {
 
 int MapsBuildRecovery(Context& ctx, const Args& args) {
   const std::string usage =
-      "maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] [--seed N] "
-      "[--build-limit JOINT=NM ...] [--stability-margin M] [--detach]";
+      "maps build --kind recovery --robot NAME --surface NAME --name NAME [--step M] "
+      "[--coarsest-step M] [--seed N] [--build-limit JOINT=NM ...] [--stability-margin M] "
+      "[--detach]";
   if (absl::Status s = Expect(args, 0, usage,
-                              {"kind", "robot", "surface", "name", "step", "seed", "build-limit",
-                               "stability-margin", "detach"});
+                              {"kind", "robot", "surface", "name", "step", "coarsest-step", "seed",
+                               "build-limit", "stability-margin", "detach"});
       !s.ok()) {
     return UsageError(s);
   }
@@ -98,6 +99,11 @@ int MapsBuildRecovery(Context& ctx, const Args& args) {
     absl::StatusOr<double> step = ParseNumber("--step", *args.Get("step"));
     if (!step.ok()) return UsageError(step.status());
     params->set_lattice_step(*step);
+  }
+  if (args.Has("coarsest-step")) {
+    absl::StatusOr<double> coarsest = ParseNumber("--coarsest-step", *args.Get("coarsest-step"));
+    if (!coarsest.ok()) return UsageError(coarsest.status());
+    params->set_coarsest_step(*coarsest);
   }
   if (args.Has("stability-margin")) {
     absl::StatusOr<double> margin =

@@ -61,7 +61,8 @@ json RecoveryParamsJson(const v1::RecoveryParams& p) {
               {"lattice_step", p.lattice_step()},
               {"build_limits", NamedMap(p.build_limits(), [](double v) { return json(v); })},
               {"seed", p.seed()},
-              {"stability_margin", p.stability_margin()}};
+              {"stability_margin", p.stability_margin()},
+              {"coarsest_step", p.coarsest_step()}};
 }
 
 json RecoveryStatsJson(const v1::RecoveryStats& s) {
@@ -70,7 +71,8 @@ json RecoveryStatsJson(const v1::RecoveryStats& s) {
               {"num_states", s.num_states()},
               {"lattice_step", s.lattice_step()},
               {"build_limits", NamedMap(s.build_limits(), [](double v) { return json(v); })},
-              {"stability_margin", s.stability_margin()}};
+              {"stability_margin", s.stability_margin()},
+              {"coarsest_step", s.coarsest_step()}};
 }
 
 json RecoveryExportJson(const std::string& name, const v1::RecoveryExport& e) {
@@ -78,19 +80,25 @@ json RecoveryExportJson(const std::string& name, const v1::RecoveryExport& e) {
   for (const v1::RecoveryStateSummary& s : e.states()) {
     states.push_back({{"state", s.state()}, {"vertices", s.vertices()}, {"edges", s.edges()}});
   }
-  return json{{"kind", "recovery"},
-              {"name", name},
-              {"robot", e.robot()},
-              {"surface", e.surface()},
-              {"lattice_step", e.lattice_step()},
-              {"seed", e.seed()},
-              {"build_limits", NamedMap(e.build_limits(), [](double v) { return json(v); })},
-              {"resolution", e.resolution()},
-              {"translation_invariant", e.translation_invariant()},
-              {"stability_margin", e.stability_margin()},
-              {"num_vertices", e.num_vertices()},
-              {"num_edges", e.num_edges()},
-              {"states", std::move(states)}};
+  return json{
+      {"kind", "recovery"},
+      {"name", name},
+      {"robot", e.robot()},
+      {"surface", e.surface()},
+      {"lattice_step", e.lattice_step()},
+      {"seed", e.seed()},
+      {"build_limits", NamedMap(e.build_limits(), [](double v) { return json(v); })},
+      {"resolution", e.resolution()},
+      {"translation_invariant", e.translation_invariant()},
+      {"stability_margin", e.stability_margin()},
+      {"coarsest_step", e.coarsest_step()},
+      {"num_vertices", e.num_vertices()},
+      {"num_edges", e.num_edges()},
+      {"states", std::move(states)},
+      {"coverage",
+       {{"positions",
+         json(std::vector<double>(e.lattice_positions().begin(), e.lattice_positions().end()))},
+        {"contacts", json(std::vector<int>(e.contacts_at().begin(), e.contacts_at().end()))}}}};
 }
 
 json SettleJson(const v1::Settle& s) {

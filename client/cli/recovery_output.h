@@ -17,8 +17,11 @@ std::string RobotTable(const std::vector<v1::Robot>& robots);
 nlohmann::json RecoveryParamsJson(const v1::RecoveryParams& p);
 nlohmann::json RecoveryStatsJson(const v1::RecoveryStats& s);
 // {"kind":"recovery","name":..,"robot":..,"surface":..,"lattice_step":..,"seed":..,
-//  "build_limits":{..},"resolution":..,"num_vertices":..,"num_edges":..,
-//  "states":[{"state":"heel+toe","vertices":..,"edges":..},..]}
+//  "build_limits":{..},"resolution":..,"translation_invariant":..,"stability_margin":..,
+//  "coarsest_step":.. (0: a regular lattice),"num_vertices":..,"num_edges":..,
+//  "states":[{"state":"heel+toe","vertices":..,"edges":..},..],
+//  "coverage":{"positions":[m,..],"contacts":[n,..]}} (where the map's contacts rest along the
+//  ground: RecoveryExport.lattice_positions and contacts_at)
 nlohmann::json RecoveryExportJson(const std::string& name, const v1::RecoveryExport& e);
 // {"feasible":..,"contact_changes":..,"states":[..],"length":..,"peak_ratio":{..},
 //  "waypoints":[{"q":[..],"state":..,"contacts":[..],"points":{name:[x,z]},"tau":{..},

@@ -15,12 +15,61 @@ constexpr double kRow = 22;
 constexpr double kTop = 78;
 constexpr const char* kVertexColour = "#1f4e8c";
 constexpr const char* kEdgeColour = "#e07b00";
+constexpr double kCoverageHeight = 60;  // the tallest bar of the ground strip
+constexpr double kCoverageBlock = kCoverageHeight + 56;
 
 std::string Limits(const v1::RecoveryExport& e) {
   std::map<std::string, double> sorted(e.build_limits().begin(), e.build_limits().end());
   std::string s;
   for (const auto& [joint, nm] : sorted) s += (s.empty() ? "" : ", ") + joint + " " + Num(nm, 1);
   return s.empty() ? "-" : s + " Nm";
+}
+
+// Below the states: the ground's arc length across, a tick at every lattice position and a bar
+// of the vertex contacts nearest it, so an adaptive lattice shows where it is fine.
+void CoverageStrip(XmlWriter& svg, const v1::RecoveryExport& e, double top) {
+  const int n = std::min(e.lattice_positions_size(), e.contacts_at_size());
+  if (n == 0) return;
+  const double length = std::max(e.lattice_positions(n - 1), 1e-9);
+  int most = 1;
+  for (int i = 0; i < n; ++i) most = std::max(most, e.contacts_at(i));
+  const double base = top + 18 + kCoverageHeight;
+  svg.Open("g", {{"class", "coverage"},
+                 {"data-positions", std::to_string(n)},
+                 {"data-coarsest-step", Num(e.coarsest_step(), 3)}});
+  svg.Leaf("text", {{"x", "12"}, {"y", Num(top + 12)}, {"font-size", "11"}},
+           std::string("vertex contacts along the ground, at each of ") + std::to_string(n) +
+               (e.coarsest_step() > 0.0
+                    ? " adaptive lattice positions (spacing " + Num(e.lattice_step(), 3) + " to " +
+                          Num(e.coarsest_step(), 3) + " m)"
+                    : " lattice positions (every " + Num(e.lattice_step(), 3) + " m)"));
+  for (int i = 0; i < n; ++i) {
+    const double x = kNameWidth + kBarWidth * e.lattice_positions(i) / length;
+    const double h = kCoverageHeight * e.contacts_at(i) / most;
+    svg.Empty("line", {{"x1", Num(x)},
+                       {"y1", Num(base)},
+                       {"x2", Num(x)},
+                       {"y2", Num(base + 5)},
+                       {"stroke", "#555555"},
+                       {"stroke-width", "0.6"}});
+    if (h > 0.0) {
+      svg.Empty("rect", {{"x", Num(x - 1)},
+                         {"y", Num(base - h)},
+                         {"width", "2"},
+                         {"height", Num(h)},
+                         {"fill", kVertexColour}});
+    }
+  }
+  for (const auto& [at, label] :
+       {std::pair{0.0, std::string("0 m")}, std::pair{length, Num(length, 2) + " m"}}) {
+    svg.Leaf("text",
+             {{"x", Num(kNameWidth + kBarWidth * at / length)},
+              {"y", Num(base + 16)},
+              {"font-size", "9"},
+              {"text-anchor", "middle"}},
+             label);
+  }
+  svg.Close();
 }
 
 }  // namespace
@@ -30,7 +79,8 @@ std::string RecoveryMapSvgElement(const std::string& title, const v1::RecoveryEx
   for (const v1::RecoveryStateSummary& s : e.states())
     most = std::max({most, s.vertices(), s.edges()});
   const double width = kNameWidth + kBarWidth + 90;
-  const double height = kTop + kRow * e.states_size() + 20;
+  const double strip = e.lattice_positions_size() > 0 ? kCoverageBlock : 0.0;
+  const double height = kTop + kRow * e.states_size() + 20 + strip;
   XmlWriter svg;
   Attrs root = SvgRootAttrs(width, height);
   root.push_back({"class", "recovery-map picture"});
@@ -91,6 +141,7 @@ std::string RecoveryMapSvgElement(const std::string& title, const v1::RecoveryEx
              std::to_string(s.vertices()) + " / " + std::to_string(s.edges()));
     svg.Close();
   }
+  CoverageStrip(svg, e, kTop + kRow * e.states_size() + 10);
   return svg.Finish();
 }
 
@@ -103,7 +154,8 @@ std::string RecoveryMapHtml(const std::string& title, const v1::RecoveryExport& 
   body.Leaf("h1", {}, title);
   body.Leaf("p", {},
             "A recovery map keeps its poses in the server; this is its summary per contact "
-            "state. Plans on it are drawn with foothold plan --svg/--html.");
+            "state, and where its contacts rest along the ground. Plans on it are drawn with "
+            "foothold plan --svg/--html.");
   body.Raw(RecoveryMapSvgElement(title, e));
   body.Open("table", {{"class", "info"}});
   body.Open("tr");

@@ -226,6 +226,49 @@ TEST_F(RecoveryCliTest, BuildRecordAndReuse) {
   EXPECT_THAT(Cli({"maps", "show", "getup"}).out, HasSubstr("contact states"));
 }
 
+// Issue 13, adaptive sampling: on ground with a step the lattice is fine at the step and coarse
+// on the levels; the record, the export, its coverage and the picture say so.
+TEST_F(RecoveryCliTest, AnAdaptiveLatticeIsFineWhereTheGroundBends) {
+  const std::string ground = env_->File("ledge.json");
+  testing::WriteFile(ground, R"({"name": "ledge", "friction": 0.6, "theta_max_deg": 15,
+      "loops": [{"profile": [[-1.5, 0.0], [-0.05, 0.0], [0.05, 0.1], [1.5, 0.1]]}]})");
+  ASSERT_EQ(Cli({"surfaces", "add", ground}).exit_code, 0);
+  json built = CliJson(
+      Cli({"maps", "build", "--kind", "recovery", "--robot", "skeleton5", "--surface", "ledge",
+           "--name", "ledge-adaptive", "--step", "0.3", "--coarsest-step", "1.2", "--json"}));
+  ASSERT_EQ(built["state"], "ready") << built.dump();
+  EXPECT_EQ(built["params"]["coarsest_step"], 1.2);
+  EXPECT_EQ(built["stats"]["coarsest_step"], 1.2);
+  json e = CliJson(Cli({"maps", "export", "ledge-adaptive", "--json"}));
+  EXPECT_EQ(e["coarsest_step"], 1.2);
+  EXPECT_FALSE(e["translation_invariant"].get<bool>());
+  const std::vector<double> positions = e["coverage"]["positions"].get<std::vector<double>>();
+  const std::vector<int> contacts = e["coverage"]["contacts"].get<std::vector<int>>();
+  ASSERT_EQ(contacts.size(), positions.size());
+  ASSERT_GE(positions.size(), 3u);
+  // Gaps of 0.3 m around the ledge (arc length 1.45 to 1.63), wider on the levels, none over
+  // 1.2 m; fewer positions than the regular 0.3 m lattice's 11.
+  double widest = 0.0, at_ledge = 10.0;
+  for (std::size_t i = 0; i + 1 < positions.size(); ++i) {
+    const double gap = positions[i + 1] - positions[i];
+    widest = std::max(widest, gap);
+    if (positions[i + 1] > 1.45 && positions[i] < 1.63) at_ledge = std::min(at_ledge, gap);
+  }
+  EXPECT_NEAR(at_ledge, 0.3, 1e-9);
+  EXPECT_GT(widest, 0.3 + 1e-9);
+  EXPECT_LE(widest, 1.2 + 1e-9);
+  EXPECT_LT(positions.size(), 11u);
+  int total = 0;
+  for (int n : contacts) total += n;
+  EXPECT_GE(total, e["num_vertices"].get<int>());  // every vertex has a contact
+  const std::string svg = env_->File("ledge.svg");
+  ASSERT_EQ(Cli({"maps", "render", "ledge-adaptive", "--svg", svg}).exit_code, 0);
+  EXPECT_THAT(testing::ReadFile(svg),
+              HasSubstr("adaptive lattice positions (spacing 0.3 to 1.2 m)"));
+  // The regular map of the shared fixture has no coarsest step.
+  EXPECT_EQ(CliJson(Cli({"maps", "export", "getup", "--json"}))["coarsest_step"], 0.0);
+}
+
 // Issue 13: a map's versions and the grow switches. Prone plans on the map as built, so
 // even with --grow nothing grows; the answer says which version it was planned on.
 TEST_F(RecoveryCliTest, VersionsAndTheGrowSwitches) {
@@ -287,6 +330,15 @@ TEST_F(RecoveryCliTest, BadBuildsAreRefusedNamingTheField) {
   ExpectOneErrorLine(
       build({"--robot", "skeleton5", "--surface", "flat", "--stability-margin", "nan"}),
       "stability");
+  // An adaptive lattice widens by doublings: its coarsest step is at least twice the step.
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--step", "0.3",
+                            "--coarsest-step", "0.5"}),
+                     1, "spec.recovery.coarsest_step must be 0 (a regular lattice) or in [2 x");
+  ExpectOneErrorLine(build({"--robot", "skeleton5", "--surface", "flat", "--coarsest-step", "nan"}),
+                     2, "--coarsest-step must be a finite number, got 'nan'");
+  ExpectOneErrorLine(
+      build({"--robot", "skeleton5", "--surface", "flat", "--coarsest-step", "1e300"}), 1,
+      "spec.recovery.coarsest_step");
   // Nothing was recorded for the refused builds.
   for (const json& m : CliJson(Cli({"maps", "list", "--json"}))["maps"])
     EXPECT_NE(m["name"], "bad");

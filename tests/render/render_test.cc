@@ -301,6 +301,31 @@ TEST(RecoveryMapFigure, OneBarGroupPerState) {
   const std::string html = RecoveryMapHtml("map <x>", e);
   ASSERT_EQ(XmlError(html), "") << html;
   EXPECT_EQ(XPathValues(html, "//h:td").size(), 6u);
+  // No lattice sent: no ground strip.
+  EXPECT_TRUE(XPathValues(svg, "//svg:g[@class='coverage']/@data-positions").empty());
+}
+
+TEST(RecoveryMapFigure, TheGroundStripTicksEveryLatticePositionAndBarsItsContacts) {
+  v1::RecoveryExport e;
+  e.set_lattice_step(0.1);
+  e.set_coarsest_step(0.4);
+  const double positions[] = {0.0, 0.4, 0.6, 0.7, 0.8, 1.2};
+  const int contacts[] = {3, 0, 7, 9, 2, 1};
+  for (int i = 0; i < 6; ++i) {
+    e.add_lattice_positions(positions[i]);
+    e.add_contacts_at(contacts[i]);
+  }
+  const std::string svg = RecoveryMapSvg("adaptive", e);
+  ASSERT_EQ(XmlError(svg), "") << svg;
+  EXPECT_THAT(XPathValues(svg, "//svg:g[@class='coverage']/@data-positions"), ElementsAre("6"));
+  EXPECT_EQ(XPathValues(svg, "//svg:g[@class='coverage']/svg:line/@x1").size(), 6u);
+  // A bar for each position holding contacts, the tallest for the most.
+  const std::vector<std::string> heights =
+      XPathValues(svg, "//svg:g[@class='coverage']/svg:rect/@height");
+  ASSERT_EQ(heights.size(), 5u);
+  EXPECT_EQ(heights[2], "60");
+  EXPECT_THAT(XPathValues(svg, "//svg:g[@class='coverage']/svg:text"),
+              ::testing::Contains(HasSubstr("adaptive lattice positions (spacing 0.1 to 0.4 m)")));
 }
 
 }  // namespace

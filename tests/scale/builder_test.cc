@@ -161,6 +161,9 @@ TEST(Builder, BadCommandLinesAreOneLineAndWriteNothing) {
   expect_usage(r, "elbow");
   r = Recovery(out, "0.01");
   expect_usage(r, "lattice_step");
+  r = Recovery(out, "0.4");
+  r.insert(r.end(), {"--coarsest-step", "0.5"});  // an adaptive lattice doubles: at least 0.8
+  expect_usage(r, "spec.recovery.coarsest_step");
   r = Recovery(dir.File("sub/m.fhm"), "0.4");
   expect_usage(r, "does not exist");
 }
