@@ -1,9 +1,13 @@
 #include "core/pim/internal/sampling.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
+#include <unordered_map>
 
 namespace foothold::pim {
 
@@ -179,6 +183,47 @@ Layout LayoutFor(const std::vector<std::vector<int>>& groups, const std::vector<
   return layout;
 }
 
+// A point of the profile: its arc length and where it is.
+struct OnGround {
+  double s = 0.0;
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+};
+
+// ChordPoint's answers within one SampleState call. Enumerating a state asks the same few
+// thousand questions again and again (a dependent from each position of its parent, for every
+// placement of the contacts after it); their marches and bisections were 84 % of the time of
+// counting the curved ground's samples at step 0.05 (5.0 s; 1.4 s with this memo and the
+// placed contacts' points kept, on the 2-core VM beside a build). Memoised on the exact bits,
+// so the samples are the ones ChordPoint gives.
+class ChordMemo {
+ public:
+  explicit ChordMemo(const geometry::Surface& surface) : surface_(surface) {}
+  const std::optional<OnGround>& Get(double s0, double d, int side) {
+    const Key key{std::bit_cast<std::uint64_t>(s0), std::bit_cast<std::uint64_t>(d), side};
+    auto [it, fresh] = answers_.try_emplace(key);
+    if (fresh) {
+      if (const std::optional<double> s = ChordPoint(surface_, s0, d, side))
+        it->second = OnGround{*s, surface_.PointAt(*s).position};
+    }
+    return it->second;
+  }
+
+ private:
+  struct Key {
+    std::uint64_t s0, d;
+    int side;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<std::uint64_t>()(k.s0 * 0x9e3779b97f4a7c15ull ^ k.d) ^
+             static_cast<std::size_t>(k.side);
+    }
+  };
+  const geometry::Surface& surface_;
+  std::unordered_map<Key, std::optional<OnGround>, Hash> answers_;
+};
+
 struct Enumerator {
   const ContactGeometry& geometry;
   const geometry::Surface& surface;
@@ -189,7 +234,9 @@ struct Enumerator {
   double origin = 0.0;
   double step = 0.0;
   const std::vector<double>* positions = nullptr;
+  const std::vector<Eigen::Vector2d>* position_points = nullptr;  // where each of them is
   std::size_t limit = 0;
+  ChordMemo* chords = nullptr;
   const Termination* stop = &Termination::Never();
   std::vector<Sample>* out = nullptr;
   bool overflow = false;
@@ -197,13 +244,13 @@ struct Enumerator {
   std::size_t visits = 0;
 
   Sample current;
+  std::vector<Eigen::Vector2d> at;  // per active contact placed: where current.s puts it
 
   // Whether contact `i`, at p, is within reach of every contact placed before it.
   bool ChordsWithinReach(int position, int i, const Eigen::Vector2d& p) const {
     for (int k = 0; k < position; ++k) {
       const int j = layout.order[k];
-      const Eigen::Vector2d q = surface.PointAt(current.s[j]).position;
-      if ((p - q).norm() > geometry.Reach(contacts[j], contacts[i]) + 1e-9) return false;
+      if ((p - at[j]).norm() > geometry.Reach(contacts[j], contacts[i]) + 1e-9) return false;
     }
     return true;
   }
@@ -229,9 +276,10 @@ struct Enumerator {
     if (const int j = layout.parent[i]; j >= 0) {
       const double d = *geometry.RigidDistance(contacts[j], c);
       for (int side : {-1, +1}) {
-        const std::optional<double> s = ChordPoint(surface, current.s[j], d, side);
-        if (!s || !ChordsWithinReach(position, i, surface.PointAt(*s).position)) continue;
-        current.s[i] = *s;
+        const std::optional<OnGround>& p = chords->Get(current.s[j], d, side);
+        if (!p || !ChordsWithinReach(position, i, p->at)) continue;
+        current.s[i] = p->s;
+        at[i] = p->at;
         current.lattice[i] = kDependent;
         current.side[i] = static_cast<std::int8_t>(side);
         Place(position + 1);
@@ -256,25 +304,30 @@ struct Enumerator {
         lo = static_cast<int>(std::ceil((from - origin) / step));
         hi = static_cast<int>(std::floor((to - origin) / step));
       }
-      for (int k = lo; k <= hi; ++k) TryLeader(position, i, k, origin + k * step);
+      for (int k = lo; k <= hi; ++k) {
+        const double s = origin + k * step;
+        if (s >= 0.0 && s <= length) TryLeader(position, i, k, s, surface.PointAt(s).position);
+      }
       return;
     }
     const auto first = std::lower_bound(positions->begin(), positions->end(), from);
     const auto last = std::upper_bound(positions->begin(), positions->end(), to);
     for (auto it = first; it < last; ++it) {
-      TryLeader(position, i, static_cast<int>(it - positions->begin()), *it);
+      const int k = static_cast<int>(it - positions->begin());
+      if (*it >= 0.0 && *it <= length) TryLeader(position, i, k, *it, (*position_points)[k]);
     }
   }
 
-  // Puts leader i (at `position` in the order) at lattice index k, arc length s, if it fits.
-  void TryLeader(int position, int i, int k, double s) {
-    if (s < 0.0 || s > surface.total_length()) return;
-    if (!ChordsWithinReach(position, i, surface.PointAt(s).position)) return;
+  // Puts leader i (at `position` in the order) at lattice index k, arc length s (at p), if it
+  // fits.
+  void TryLeader(int position, int i, int k, double s, const Eigen::Vector2d& p) {
+    if (!ChordsWithinReach(position, i, p)) return;
     // Two contacts at one place is not a pose of a chain with non-zero links.
     for (int q = 0; q < position; ++q) {
       if (std::abs(current.s[layout.order[q]] - s) < 1e-9) return;
     }
     current.s[i] = s;
+    at[i] = p;
     current.lattice[i] = k;
     current.side[i] = 0;
     Place(position + 1);
@@ -315,7 +368,13 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
   const std::vector<std::vector<int>> groups = RigidGroups(contacts, geometry);
   std::optional<ArcLattice> lattice;
   if (!straight) lattice = LatticeFor(surface, params);
+  ChordMemo chords(surface);
+  std::vector<Eigen::Vector2d> position_points;
   for (double step = params.step;; step *= 2.0) {
+    if (lattice) {
+      position_points.clear();
+      for (double x : lattice->positions()) position_points.push_back(surface.PointAt(x).position);
+    }
     // Once a lattice step spans the whole ground, a coarser one holds the same samples (the
     // dependents' sides alone can outnumber max_per_state): these are the fewest there are.
     const bool coarsest =
@@ -331,6 +390,8 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
       e.limit = coarsest ? std::numeric_limits<std::size_t>::max()
                          : static_cast<std::size_t>(params.max_per_state);
       e.stop = &stop;
+      e.chords = &chords;
+      e.position_points = &position_points;
       e.out = &out;
       const std::size_t n = contacts.size();
       e.current.state = state;
@@ -338,6 +399,7 @@ std::vector<Sample> SampleState(ContactState state, const ContactGeometry& geome
       e.current.s.assign(n, 0.0);
       e.current.lattice.assign(n, 0);
       e.current.side.assign(n, 0);
+      e.at.assign(n, Eigen::Vector2d::Zero());
       e.current.step = step;
       if (straight && n > 0) e.current.s[0] = e.origin;
       e.Place(0);
