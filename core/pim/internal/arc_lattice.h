@@ -17,8 +17,8 @@
 // the regular lattice exactly, and since every contact state samples these same positions, a
 // contact made or broken lands on the neighbouring state's samples.
 //
-// A straight profile has no lattice here: its maps are translation invariant and sample a
-// regular lattice around the anchor's home (sampling.h).
+// A straight profile's maps are translation invariant and sample a regular lattice around the
+// anchor's home (sampling.h); there this class gives only the spacing (sampling.h LatticeFor).
 //
 // Immutable once made; const methods are safe on many threads.
 #ifndef FOOTHOLD_CORE_PIM_INTERNAL_ARC_LATTICE_H_
@@ -39,12 +39,12 @@ inline constexpr double kStraightWithin = 0.005;
 
 class ArcLattice {
  public:
-  // Level 0 on `surface`. Preconditions: step > 0; coarsest_step is at most step (a regular
-  // lattice) or at least twice step. The surface is not empty.
+  // The lattice on `surface`. Preconditions: step > 0, and the surface is not empty.
+  // coarsest_step below twice step gives the regular lattice.
   ArcLattice(const geometry::Surface& surface, double step, double coarsest_step);
 
   const std::vector<double>& positions() const { return positions_; }
-  // The fine step times 2^level: the step a regular lattice of this level has.
+  // The step it was made with: the spacing of a regular lattice, the finest of an adaptive one.
   double nominal_step() const { return nominal_step_; }
   bool regular() const { return regular_; }
 
