@@ -310,11 +310,12 @@ struct Enumerator {
       }
       return;
     }
+    // Within [from, to], so on the profile.
     const auto first = std::lower_bound(positions->begin(), positions->end(), from);
     const auto last = std::upper_bound(positions->begin(), positions->end(), to);
     for (auto it = first; it < last; ++it) {
       const int k = static_cast<int>(it - positions->begin());
-      if (*it >= 0.0 && *it <= length) TryLeader(position, i, k, *it, (*position_points)[k]);
+      TryLeader(position, i, k, *it, (*position_points)[k]);
     }
   }
 
