@@ -5,7 +5,7 @@ foothold_library(foothold_pim
           internal/abilities.cc internal/answer.cc internal/arc_lattice.cc internal/balance.cc
           internal/build_check.cc internal/build_estimate.cc internal/builder.cc internal/densify.cc internal/frontier.cc
           internal/masked_map.cc internal/model_fingerprint.cc internal/named_poses.cc
-          internal/placement.cc internal/pose_check.cc internal/pseudo_inverse.cc
+          internal/partners.cc internal/placement.cc internal/pose_check.cc internal/pseudo_inverse.cc
           internal/query.cc internal/reachable.cc internal/roadmap.cc internal/roadmap_check.cc
           internal/sampling.cc internal/settle.cc internal/shard_codec.cc internal/standing.cc
           internal/grower.cc internal/steering.cc internal/torque_need.cc

@@ -1,5 +1,5 @@
 foothold_test(pim_tests
-  SOURCES sampling_test.cc arc_lattice_test.cc torque_need_test.cc minimum_torque_test.cc
+  SOURCES sampling_test.cc arc_lattice_test.cc partners_test.cc torque_need_test.cc minimum_torque_test.cc
           builder_test.cc roadmap_test.cc recovery_test.cc supine_analysis_test.cc plan_checker.cc settle_test.cc
           recovery_query_test.cc recovery_map_test.cc
   LIBS foothold::pim foothold::statics)

@@ -14,6 +14,7 @@
 #include "core/kinematics/kinematics.h"
 #include "core/pim/internal/build_check.h"
 #include "core/pim/internal/build_work.h"
+#include "core/pim/internal/partners.h"
 
 namespace foothold::pim {
 namespace {
@@ -269,11 +270,6 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
   for (int u = first_transition; u < count; ++u) {
     if (stopped()) return;  // Run() reports it
     const Placement& pu = work.placements[u];
-    struct Partner {
-      double distance;
-      int w;
-      int coordinate;  // -1: posture change at fixed contacts
-    };
     std::vector<Partner> partners;
     for (int w = 0; w < count; ++w) {
       if (w % 256 == 0 && stopped()) return;
@@ -285,12 +281,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
       if (moving >= 0 && !lattice_.WithinOneSpacing(pu.s[moving], pw.s[moving])) continue;
       partners.push_back({poses_.Travel(work.q[u], work.q[w]), w, moving});
     }
-    std::sort(partners.begin(), partners.end(), [](const Partner& a, const Partner& b) {
-      return a.distance < b.distance || (a.distance == b.distance && a.w < b.w);
-    });
-    if (static_cast<int>(partners.size()) > params_.transition_links) {
-      partners.resize(params_.transition_links);
-    }
+    KeepNearestOfEachKind(partners, params_.transition_links);
     for (const Partner& p : partners) {
       if (stopped()) return;
       const Placement& pw = work.placements[p.w];

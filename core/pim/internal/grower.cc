@@ -6,12 +6,12 @@
 #include <iterator>
 #include <map>
 #include <optional>
-#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "core/pim/internal/builder.h"
+#include "core/pim/internal/partners.h"
 #include "core/pim/internal/placement.h"
 #include "core/pim/internal/pose_check.h"
 #include "core/pim/internal/pseudo_inverse.h"
@@ -197,11 +197,6 @@ std::vector<int> Grower::SolveAround(Eigen::VectorXd seed, ContactState state, b
 
 void Grower::Join(int u) {
   const Placement pu = PlacementOfVertex(u);
-  struct Partner {
-    double distance;
-    int w;
-    int coordinate;  // -1: a posture change at fixed contacts
-  };
   std::vector<Partner> partners;
   for (int w : VerticesIn(vertices_[u].state)) {
     // Pairs of new vertices are checked once, from the lower index.
@@ -213,10 +208,7 @@ void Grower::Join(int u) {
     if (moving >= 0 && !lattice_.WithinOneSpacing(pu.s[moving], pw.s[moving])) continue;
     partners.push_back({poses_.Travel(vertices_[u].q, vertices_[w].q), w, moving});
   }
-  std::sort(partners.begin(), partners.end(), [](const Partner& a, const Partner& b) {
-    return std::tie(a.distance, a.w) < std::tie(b.distance, b.w);
-  });
-  if (static_cast<int>(partners.size()) > params_.links) partners.resize(params_.links);
+  KeepNearestOfEachKind(partners, params_.links);
   for (const Partner& p : partners) {
     if (stop_.ShouldStop()) return;
     const Placement pw = PlacementOfVertex(p.w);
