@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -77,11 +78,34 @@ double HighestHip(const robot::RobotModel& model, const ReplayReport& r) {
   return highest;
 }
 
+// How far the replay is from the plan during the plan, split in two: the shift along the flat
+// ground (base x), and the shape with that shift taken out (the most any contact point is off).
+struct Tracking {
+  double shift = 0.0;
+  double shape = 0.0;
+};
+Tracking TrackingOnFlat(const robot::RobotModel& model, const ReplayReport& r) {
+  Tracking t;
+  for (const TrajectorySample& s : r.samples) {
+    if (s.time > r.plan_end) break;
+    t.shift = std::max(t.shift, std::abs(s.q[0] - s.planned_q[0]));
+    Eigen::VectorXd unshifted = s.q;
+    unshifted[0] = s.planned_q[0];
+    const kinematics::Kinematics real(model, unshifted), planned(model, s.planned_q);
+    for (int c = 0; c < model.num_contacts(); ++c) {
+      t.shape = std::max(t.shape, (real.ContactPosition(c) - planned.ContactPosition(c)).norm());
+    }
+  }
+  return t;
+}
+
 // Prone to standing at 100 Nm on flat ground, planned with the default stability margin
-// (0.02 m): it gets up and stays standing through the hold. Measured (README): the shape is
-// tracked to a few millimetres but where the plan drags the arms back on toe+elbow+hand (the toe
-// held by friction at the cone's edge in the plan) the toe slips forward instead, which only
-// shifts the robot along the flat ground.
+// (0.02 m): it gets up and stays standing through the hold. Measured (docs/mujoco.md): where
+// the plan drags the arms back on toe+elbow+hand (the toe held by friction at the cone's edge in
+// the plan) the toe slips forward instead, which only shifts the robot along the flat ground
+// (0.31 m; 0.25 m on the map before transition vertices kept posture partners apart,
+// partners.h); the shape is tracked to 5 cm, the most while the heel lifts for 0.8 s in the
+// last rise (0.052 m on both maps).
 TEST(Replay, ProneAt100NmWithItsMarginStands) {
   const pim::World& w = FlatMap();
   ASSERT_EQ(w.map.info().stability_margin, statics::kDefaultMargin);
@@ -94,7 +118,10 @@ TEST(Replay, ProneAt100NmWithItsMarginStands) {
   EXPECT_TRUE(r->ends_standing) << r->summary;
   EXPECT_TRUE(r->stays_standing) << r->summary;
   EXPECT_GT(HighestHip(w.model, *r), 0.45);
-  EXPECT_LT(r->worst_in_plan.distance, 0.35);
+  const Tracking tracking = TrackingOnFlat(w.model, *r);
+  std::cout << "  along the ground " << tracking.shift << " m, shape " << tracking.shape << " m\n";
+  EXPECT_LT(tracking.shift, 0.35);
+  EXPECT_LT(tracking.shape, 0.07);
 }
 
 // The same query on a map built without a margin ends on a knife edge: the last pose has the
