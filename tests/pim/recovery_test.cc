@@ -14,7 +14,6 @@
 #include <map>
 #include <numbers>
 #include <random>
-#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -595,49 +594,6 @@ TEST(Recovery, OnLevelGroundWithAKinkProneGetsUpKeepingTheMargin) {
   const int planned = PlannedAndChecked(planner, starts, standing, q);
   std::cout << "level ground with a kink, perturbed prone starts: " << planned << " of 20\n";
   EXPECT_GE(planned, 19);
-}
-
-// Bumpy ground (docs/recovery.md, "bumps"): a 6 cm bump every metre. skeleton5 has no ankle,
-// so its feet lie along the slope, and it stands upright only where a foot rests nearly level.
-// There the map holds crouched feet poses reached from prone and upright ones, and the rise
-// between them at those contacts is feasible; but the builder joined each transition vertex
-// only to its four nearest partners of any kind, and the near slide partners crowded out every
-// posture change to the far, upright pose (partners.h). With one budget no perturbed prone start
-// planned on the 5 m bumps; counted apart, 53 of 60 (the other 7 are not steerable).
-TEST(Recovery, OnBumpyGroundProneRisesOverASlopedFootKeepingTheMargin) {
-  const robot::RobotModel model = LoadSkeleton5();
-  // tools/recovery/grounds/bumps.json, point for point: 5 m, crests at -2 ... 2 m.
-  std::ostringstream json;
-  json.precision(10);
-  json << R"({"name": "bumps", "loops": [{"profile": [)";
-  for (int i = 0; i <= 100; ++i) {
-    const double x = -2.5 + 0.05 * i;
-    json << (i ? ", [" : "[") << x << ", "
-         << 0.03 * (1.0 - std::cos(2.0 * std::numbers::pi * (x + 0.5))) << "]";
-  }
-  json << R"(]}], "friction": 0.6, "theta_max_deg": 15})";
-  absl::StatusOr<geometry::Surface> ground = geometry::ParseSurfaceJson(json.str());
-  ASSERT_TRUE(ground.ok()) << ground.status();
-  RecoveryBuildParams params;
-  params.sampling.step = 0.3;
-  params.threads = 2;
-  absl::StatusOr<Roadmap> map = BuildRoadmap(model, *ground, params);
-  ASSERT_TRUE(map.ok()) << map.status();
-  const StandingGoal standing = *StandingFor(model);
-  const RecoveryPlanner planner(*map, model, *ground);
-  QueryParams q;
-  q.limits = Eigen::VectorXd::Constant(4, 100.0);
-  const Eigen::VectorXd prone = *NamedPose(model, *ground, "prone");
-  absl::StatusOr<RecoveryPlan> plan = planner.Plan(prone, std::nullopt, standing, q);
-  ASSERT_TRUE(plan.ok()) << plan.status();
-  ASSERT_TRUE(plan->feasible) << plan->reason;
-  CheckPlan(*plan, model, *ground, prone, q.limits, 0.02);
-  const std::vector<Eigen::VectorXd> starts =
-      PerturbedProneStarts(model, *ground, Prone(model, *ground), 20, 2026);
-  ASSERT_EQ(starts.size(), 20u);
-  const int planned = PlannedAndChecked(planner, starts, standing, q);
-  std::cout << "bumpy ground, perturbed prone starts: " << planned << " of 20\n";
-  EXPECT_GE(planned, 15);
 }
 
 // Supine (README, "Supine"): skeleton5's human-like ranges allow no way up, but the same

@@ -103,9 +103,9 @@ Tracking TrackingOnFlat(const robot::RobotModel& model, const ReplayReport& r) {
 // (0.02 m): it gets up and stays standing through the hold. Measured (docs/mujoco.md): where
 // the plan drags the arms back on toe+elbow+hand (the toe held by friction at the cone's edge in
 // the plan) the toe slips forward instead, which only shifts the robot along the flat ground
-// (0.31 m; 0.25 m on the map before transition vertices kept posture partners apart,
-// partners.h); the shape is tracked to 5 cm, the most while the heel lifts for 0.8 s in the
-// last rise (0.052 m on both maps).
+// (0.25 m); the shape is tracked to 5 cm (0.052 m), the most while the heel lifts for 0.8 s in
+// the last rise. The two are bounded apart: a map that changed this plan slipped 0.31 m with the
+// same shape, and a bound on the report's worst deviation (their sum) read that as a failure.
 TEST(Replay, ProneAt100NmWithItsMarginStands) {
   const pim::World& w = FlatMap();
   ASSERT_EQ(w.map.info().stability_margin, statics::kDefaultMargin);

@@ -281,7 +281,7 @@ void Builder::ConnectTransitions(StateWork& work, int first_transition) const {
       if (moving >= 0 && !lattice_.WithinOneSpacing(pu.s[moving], pw.s[moving])) continue;
       partners.push_back({poses_.Travel(work.q[u], work.q[w]), w, moving});
     }
-    KeepNearestOfEachKind(partners, params_.transition_links);
+    KeepNearest(partners, params_.transition_links);
     for (const Partner& p : partners) {
       if (stopped()) return;
       const Placement& pw = work.placements[p.w];

@@ -12,7 +12,7 @@
 //     throughout because the equilibria of one pose form a convex set). Each transition vertex
 //     is then joined to the vertices of C that hold the same contacts (a posture change at fixed
 //     contacts, Reachable with w = w') or the same but one, at most one lattice step away (a
-//     slide), keeping the `transition_links` nearest in configuration of each kind (partners.h).
+//     slide), keeping the `transition_links` nearest in configuration (partners.h).
 //
 // Built with the build limits (the robot's unless given); every vertex and edge records its
 // TorqueNeed so queries mask instead of rebuilding. Same inputs and seed, same bytes.
@@ -47,7 +47,7 @@ struct RecoveryBuildParams {
   // the build limits, and records what holding it needs (core/statics/margin.h).
   double stability_margin = statics::kDefaultMargin;
   std::uint64_t seed = 1;
-  int transition_links = 4;  // partners of each kind per transition vertex (partners.h)
+  int transition_links = 4;  // partners per transition vertex, either kind (partners.h)
   // Poses the map must hold (for example the standing poses of standing.h): each becomes a
   // vertex of the contact state it touches (canonical frame on a straight profile) and is
   // joined to that state like a transition vertex. Infeasible ones are skipped.

@@ -208,7 +208,7 @@ void Grower::Join(int u) {
     if (moving >= 0 && !lattice_.WithinOneSpacing(pu.s[moving], pw.s[moving])) continue;
     partners.push_back({poses_.Travel(vertices_[u].q, vertices_[w].q), w, moving});
   }
-  KeepNearestOfEachKind(partners, params_.links);
+  KeepNearest(partners, params_.links);
   for (const Partner& p : partners) {
     if (stop_.ShouldStop()) return;
     const Placement pw = PlacementOfVertex(p.w);

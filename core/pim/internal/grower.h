@@ -20,8 +20,8 @@
 //     that leaves it).
 //  5. Each new vertex is joined to the vertices of its state at the same contacts (a posture
 //     change) or with one contact moved at most a lattice step (a slide), the `links` nearest
-//     in configuration of each kind (partners.h), every motion Reachable (Alg. 2) both ways
-//     under the build limits with the map's margin.
+//     in configuration (partners.h), every motion Reachable (Alg. 2) both ways under the build
+//     limits with the map's margin.
 //  6. New vertices with no way onto the old map are dropped: the planner steers a start onto
 //     the nearest vertex it reaches and searches from there, so a dead end would hide the way
 //     the rest of the growth opened.
@@ -44,7 +44,7 @@ namespace foothold::pim {
 
 struct GrowParams {
   int max_samples = 24;  // lattice samples solved around the start, per grown state
-  int links = 6;         // partners of each kind each new vertex is joined to, nearest first
+  int links = 6;         // partners each new vertex is joined to, nearest first
   int rings = 2;         // 1: the start's state; 2: also the states next to it (step 4)
 };
 
