@@ -18,9 +18,9 @@ struct Partner {
 // `partners` ordered by distance (ties by vertex) and cut to the `links` nearest, posture
 // changes and slides in one budget. Counting the two kinds apart (the `links` nearest of each)
 // was tried: it joins a crouch to a far upright pose at the same feet, and on 6 cm bumps took
-// perturbed prone starts from 0 to 53 of 60 planned; but in MuJoCo every bumps plan fell, and on
-// curved ground 4 of 6 prone plans that stood on the map built this way no longer did
-// (docs/recovery.md, "Bumps").
+// perturbed prone starts from 0 to 53 of 60 planned; but in MuJoCo every bumps plan fell, and
+// on curved ground 4 of 6 prone plans that stand on this rule's map did not stand on that one
+// (docs/recovery.md, "Bumps"; tests/sim/curved_replay_test.cc guards it).
 void KeepNearest(std::vector<Partner>& partners, int links);
 
 }  // namespace foothold::pim
