@@ -15,54 +15,30 @@
 #include "core/pim/internal/query.h"
 #include "sim/replay.h"
 #include "tests/pim/test_data.h"
+#include "tools/recovery/limit_cases.h"
 
 namespace foothold::sim {
 namespace {
 
-using Limits = Eigen::VectorXd;
-
-// The queries of `recovery_experiments --replay` for one named pose: the build limits, the
-// uniform frontier, the frontier with the elbow at a quarter, the weakest elbow that still plans
-// at the frontier and at the build limits, and the build limits with the elbow at 25 Nm.
-std::vector<std::pair<std::string, Limits>> Queries(const pim::RecoveryPlanner& planner,
-                                                    const Eigen::VectorXd& start,
-                                                    const pim::StandingGoal& standing) {
-  const Limits build = Limits::Constant(4, 100.0);
-  auto plans = [&](const Limits& limits) {
-    pim::QueryParams q;
-    q.limits = limits;
-    absl::StatusOr<pim::RecoveryPlan> p = planner.Plan(start, std::nullopt, standing, q);
-    return p.ok() && p->feasible;
-  };
-  auto weakest_elbow = [&](Limits limits) {  // bisection to 1 %
-    double ok = limits[3], fails = 0.0;
-    while (ok - fails > 0.01 * limits[3]) {
-      Limits probe = limits;
-      probe[3] = 0.5 * (ok + fails);
-      (plans(probe) ? ok : fails) = probe[3];
-    }
-    limits[3] = ok;
-    return limits;
-  };
-  std::vector<std::pair<std::string, Limits>> out = {{"build limits", build}};
+// recovery_experiments --replay's queries for one named pose: the build limits, then those
+// around the uniform frontier (tools/recovery/limit_cases.h).
+std::vector<pim::LimitCase> Queries(const pim::RecoveryPlanner& planner,
+                                    const Eigen::VectorXd& start,
+                                    const pim::StandingGoal& standing) {
+  const Eigen::VectorXd build = Eigen::VectorXd::Constant(4, 100.0);
+  std::vector<pim::LimitCase> out = {{"build limits", build}};
   absl::StatusOr<pim::UniformFrontier> frontier =
       pim::FindUniformFrontier(planner, build, start, std::nullopt, standing, {});
   EXPECT_TRUE(frontier.ok() && frontier->exists);
-  if (frontier.ok() && frontier->exists) {
-    Limits quarter = frontier->limits;
-    quarter[3] /= 4.0;
-    out.emplace_back("frontier", frontier->limits);
-    out.emplace_back("frontier, elbow at a quarter", quarter);
-    out.emplace_back("frontier, weakest elbow", weakest_elbow(frontier->limits));
+  if (!frontier.ok() || !frontier->exists) return out;
+  for (pim::LimitCase& c :
+       pim::LimitsAroundTheFrontier(planner, start, standing, {}, build, frontier->limits)) {
+    out.push_back(std::move(c));
   }
-  out.emplace_back("100 Nm, weakest elbow", weakest_elbow(build));
-  Limits elbow25 = build;
-  elbow25[3] = 25.0;
-  out.emplace_back("100 Nm, elbow at 25 Nm", elbow25);
   return out;
 }
 
-// Prone and curled, each under the six limits above: every plan ends standing and stays standing
+// Prone and curled, each under those six limits: every plan ends standing and stays standing
 // through MuJoCo's 2 s hold. Measured: 12 of 12 (the frontier 34.38 Nm for prone), on the
 // step-0.3 map with the 0.02 m margin (about 160 s to build on two threads).
 TEST(CurvedReplay, ProneAndCurledStandUnderEveryLimitTheExperimentsTry) {

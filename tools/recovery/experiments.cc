@@ -30,6 +30,7 @@
 #include "core/pim/recovery_map.h"
 #include "core/statics/margin.h"
 #include "sim/replay.h"
+#include "tools/recovery/limit_cases.h"
 #include "tools/recovery/map_cut.h"
 #include "tools/recovery/perturbed_starts.h"
 #include "tools/recovery/tool_inputs.h"
@@ -370,35 +371,10 @@ void NamedPoseExperiments(const Flags& flags, const std::string& name,
             << std::abs(worst.torque[frontier->bottleneck_joint]) << " Nm undisplaced) in ["
             << StateName(worst.state, model.contact_names()) << "], waypoint "
             << frontier->bottleneck_waypoint << " of " << frontier->at.waypoints.size() << "\n";
-  timed(frontier->limits, "at the frontier");
-  Eigen::VectorXd weak = frontier->limits;
-  weak[3] /= 4.0;
-  timed(weak, "frontier, elbow at a quarter");
-  auto plans = [&](const Eigen::VectorXd& limits) {
-    QueryParams q = BaseQuery(flags);
-    q.limits = limits;
-    absl::StatusOr<RecoveryPlan> p = planner.Plan(*start, std::nullopt, standing, q);
-    return p.ok() && p->feasible;
-  };
-  // The weakest elbow that plans with the other joints at `others` (bisection, 1 %).
-  auto weakest_elbow = [&](const Eigen::VectorXd& others) {
-    double ok = others[3], fails = 0.0;
-    while (ok - fails > 0.01 * others[3]) {
-      Eigen::VectorXd probe = others;
-      probe[3] = 0.5 * (ok + fails);
-      (plans(probe) ? ok : fails) = probe[3];
-    }
-    return ok;
-  };
-  weak[3] = weakest_elbow(frontier->limits);
-  timed(weak, "frontier, weakest elbow " + std::to_string(weak[3]).substr(0, 5) + " Nm");
-  Eigen::VectorXd weak_at_build = build;
-  weak_at_build[3] = weakest_elbow(build);
-  timed(weak_at_build,
-        "100 Nm, weakest elbow " + std::to_string(weak_at_build[3]).substr(0, 5) + " Nm");
-  Eigen::VectorXd weak_elbow = build;
-  weak_elbow[3] /= 4.0;
-  timed(weak_elbow, "100 Nm, elbow at 25 Nm");
+  for (const LimitCase& c : LimitsAroundTheFrontier(planner, *start, standing, BaseQuery(flags),
+                                                    build, frontier->limits)) {
+    timed(c.limits, c.label);
+  }
   timed(frontier->limits * 0.9, "90% of the frontier");
 }
 
