@@ -6,32 +6,21 @@
 #include <cstdint>
 #include <new>
 
+#include "core/kstep/huge_page_reserve.h"
+#include "core/kstep/huge_pages.h"
+
 namespace foothold::kstep {
 namespace {
 
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
-
-std::size_t MappedBytes(std::size_t bytes) {
-  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
-}
-
 std::atomic<std::size_t> mapped_bytes{0};
 
-// `size` (whole 2 MiB pages) advised as huge pages. One page more is mapped and only its
-// 2 MiB-aligned part kept: a huge page must be aligned to its size.
+// `size` (whole 2 MiB pages) from the reserve when one is kept and has them (faulted in
+// already), else fresh.
 void* MapHugePages(std::size_t size) {
-  void* mapped =
-      mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (mapped == MAP_FAILED) throw std::bad_alloc();
-  const auto begin = reinterpret_cast<std::uintptr_t>(mapped);
-  const std::uintptr_t aligned = (begin + kHugePage - 1) / kHugePage * kHugePage;
-  if (aligned > begin) munmap(mapped, aligned - begin);
-  munmap(reinterpret_cast<void*>(aligned + size), begin + kHugePage - aligned);  // > 0
-  void* p = reinterpret_cast<void*>(aligned);
+  void* p = internal::TakeFromHugePageReserve(size);
+  if (p == nullptr) p = internal::MapFreshHugePages(size);
+  if (p == nullptr) throw std::bad_alloc();
   mapped_bytes.fetch_add(size, std::memory_order_relaxed);
-#ifdef MADV_HUGEPAGE
-  madvise(p, size, MADV_HUGEPAGE);  // advice only: without it, 4 KiB pages
-#endif
   return p;
 }
 
@@ -56,14 +45,14 @@ void Populate(void* p, std::size_t bytes) noexcept {
 }
 
 void UnmapHugePages(void* p, std::size_t size) noexcept {
-  munmap(p, size);
+  if (!internal::ReturnToHugePageReserve(p, size)) munmap(p, size);
   mapped_bytes.fetch_sub(size, std::memory_order_relaxed);
 }
 
 }  // namespace
 
 std::size_t HeldArrayBytes(std::size_t bytes) noexcept {
-  return bytes < kLargeArrayBytes ? bytes : MappedBytes(bytes);
+  return bytes < kLargeArrayBytes ? bytes : WholeHugePages(bytes);
 }
 
 std::size_t MappedArrayBytes() noexcept { return mapped_bytes.load(std::memory_order_relaxed); }
@@ -74,7 +63,7 @@ void* AllocateArrayBytes(std::size_t bytes) {
     Populate(p, bytes);
     return p;
   }
-  return MapHugePages(MappedBytes(bytes));
+  return MapHugePages(WholeHugePages(bytes));
 }
 
 void FreeArrayBytes(void* p, std::size_t bytes) noexcept {
@@ -83,12 +72,12 @@ void FreeArrayBytes(void* p, std::size_t bytes) noexcept {
     ::operator delete(p);
     return;
   }
-  UnmapHugePages(p, MappedBytes(bytes));
+  UnmapHugePages(p, WholeHugePages(bytes));
 }
 
 ScratchArena::ScratchArena(std::size_t bytes) : capacity_(bytes) {
   if (bytes >= kMinHugeBytes) {
-    mapped_ = MappedBytes(bytes);
+    mapped_ = WholeHugePages(bytes);
     capacity_ = mapped_;
     begin_ = MapHugePages(mapped_);
   } else if (bytes > 0) {

@@ -148,7 +148,7 @@ absl::StatusOr<Map> Map::Build(const geometry::Surface& surface, const MapParams
 const MapParams& Map::params() const { return data_->params; }
 const geometry::Surface& Map::surface() const { return data_->surface; }
 const std::vector<geometry::SurfacePoint>& Map::points() const { return data_->points; }
-const std::vector<Trajectory>& Map::trajectories() const { return data_->set.trajectories; }
+std::span<const Trajectory> Map::trajectories() const { return data_->set.trajectories; }
 int Map::num_unreachable() const { return data_->num_unreachable; }
 int Map::k_max() const { return data_->k_max; }
 std::size_t Map::memory_bytes() const { return data_->memory_bytes; }

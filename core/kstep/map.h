@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -92,7 +93,7 @@ class Map {
   const geometry::Surface& surface() const;
   const std::vector<geometry::SurfacePoint>& points() const;
   // Every trajectory of T, sorted by (from, to).
-  const std::vector<Trajectory>& trajectories() const;
+  std::span<const Trajectory> trajectories() const;
   // Trajectories that cannot reach the goal through the map (k = kUnreachable).
   int num_unreachable() const;
   // The largest finite k; -1 when no trajectory reaches the goal.
@@ -121,6 +122,32 @@ class Map {
   // Immutable once built; copies of a Map share it.
   std::shared_ptr<const internal::MapData> data_;
 };
+
+// Huge pages kept faulted in for the next builds' large arrays (huge_page_reserve.cc).
+//
+// On a VM whose host takes back the memory its guest frees (virtio-balloon free page
+// reporting, docs/numbers.md), a 2 MiB page the process has not held for a few seconds costs
+// about 1.2 ms to fault, against 0.1 ms for one freed a moment ago. A benchmark that frees each
+// map gets its pages back at once; a daemon that keeps the maps it builds pays the slow fault
+// for every page of every new map, inside the build. The reserve moves that cost off the
+// build's path: a build carves its large arrays from pages the reserve holds, freed arrays go
+// back to it while it is below its target, and TopUpHugePageReserve() faults in what was taken.
+//
+// Off by default (target 0): builds then map fresh memory. Maps are the same bytes either way.
+// Thread-safe: every function may be called from any thread, during builds too.
+//
+// Sets how many bytes of faulted-in huge pages to keep (rounded up to whole 2 MiB pages).
+// Lowering it unmaps the excess at once; raising it takes effect at the next top-up.
+void SetHugePageReserveTarget(std::size_t bytes) noexcept;
+std::size_t HugePageReserveTarget() noexcept;
+// Maps and faults in pages until the reserve holds its target. Slow by design (the faults are
+// the point, about 1.2 ms per 2 MiB on the VM): call it off the latency path, e.g. on a
+// background thread after a build. Returns the bytes added; adds less when the system refuses
+// memory.
+std::size_t TopUpHugePageReserve() noexcept;
+// Bytes the reserve holds now, and the largest piece of them that one array can take.
+std::size_t HugePageReserveBytes() noexcept;
+std::size_t HugePageReserveLargestPiece() noexcept;
 
 }  // namespace foothold::kstep
 

@@ -32,8 +32,7 @@ void ForEachFreePair(const FreePairs& pairs, Visit visit) {
 }  // namespace
 
 std::size_t TrajectorySet::memory_bytes() const {
-  return trajectories.capacity() * sizeof(Trajectory) + out_begin.capacity() * sizeof(int32_t) +
-         HeldBytes(by_angle) + HeldBytes(by_angle_value);
+  return HeldBytes(trajectories) + out_begin.capacity() * sizeof(int32_t) + HeldBytes(by_angle) + HeldBytes(by_angle_value);
 }
 
 std::size_t TrajectoryLinks::ScratchBytes(int64_t trajectories) {
@@ -55,9 +54,7 @@ TrajectorySet MakeTrajectorySet(const std::vector<geometry::SurfacePoint>& point
   });
   for (int i = 0; i < n; ++i) set.out_begin[i + 1] = set.out_begin[i] + degree[i];
   const int32_t size = set.out_begin[n];
-  set.trajectories.reserve(size);  // the map's largest array (16 bytes per trajectory)
-  PrepareFreshMemory(set.trajectories.data(), size * sizeof(Trajectory));
-  set.trajectories.resize(size);
+  set.trajectories.resize(size);  // the map's largest array (16 bytes per trajectory)
   links->reverse.resize(size);
   std::vector<int32_t> fill(set.out_begin.begin(), set.out_begin.end() - 1);
   // Visiting rows in ascending i appends, to each point's list, first the lower partners

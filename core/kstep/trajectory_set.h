@@ -20,10 +20,10 @@
 namespace foothold::kstep {
 
 struct TrajectorySet {
-  std::vector<Trajectory> trajectories;  // k and cost_to_go are filled by the assignment
-  std::vector<int32_t> out_begin;        // size N + 1
-  Array<int32_t> by_angle;               // trajectory ids, per point sorted by angle
-  Array<double> by_angle_value;          // DirectionAngle(to - from) of by_angle[x]
+  Array<Trajectory> trajectories;  // k and cost_to_go are filled by the assignment
+  std::vector<int32_t> out_begin;  // size N + 1
+  Array<int32_t> by_angle;         // trajectory ids, per point sorted by angle
+  Array<double> by_angle_value;    // DirectionAngle(to - from) of by_angle[x]
 
   int num_points() const { return static_cast<int>(out_begin.size()) - 1; }
   int32_t size() const { return static_cast<int32_t>(trajectories.size()); }

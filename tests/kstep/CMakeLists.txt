@@ -9,6 +9,7 @@ foothold_test(kstep_test
     build_test.cc
     building_blocks_test.cc
     discretize_test.cc
+    huge_page_reserve_test.cc
     map_test.cc
     naive_map.cc
     plan_checker.cc

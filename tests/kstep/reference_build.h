@@ -18,7 +18,7 @@ namespace foothold::kstep::reference {
 
 struct ReferenceMap {
   FreePairs pairs;
-  std::vector<Trajectory> trajectories;  // sorted by (from, to), k and float cost filled
+  Array<Trajectory> trajectories;  // sorted by (from, to), k and float cost filled
   std::vector<int32_t> out_begin;
   Array<int32_t> by_angle;
   Array<double> by_angle_value;

@@ -187,7 +187,7 @@ TEST(kstepReference, ALargeMapIsTheSameOnOneThreadAndMany) {
     ASSERT_TRUE(map.ok()) << map.status();
     if (bytes.empty()) {
       bytes = map->Serialize();
-      trajectories = map->trajectories();
+      trajectories.assign(map->trajectories().begin(), map->trajectories().end());
       continue;
     }
     EXPECT_EQ(map->Serialize(), bytes) << threads << " threads";
