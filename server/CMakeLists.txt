@@ -14,7 +14,7 @@ add_library(foothold_server STATIC
   db_lock.cc
   default_deploy_dir.cc
   kstep_gravity_kind.cc
-  heap_trim.cc
+  memory_upkeep.cc
   kstep_kind.cc
   kstep_shared.cc
   map_cache.cc

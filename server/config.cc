@@ -76,6 +76,8 @@ absl::Status Set(Config& c, const std::string& key, const std::string& value) {
     return SetNumber(key, value, 0, 100000, &c.max_queued_plans);
   } else if (key == "cache-mb") {
     return SetNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.cache_mb);
+  } else if (key == "page-reserve-mb") {
+    return SetNumber<std::size_t>(key, value, 0, std::size_t{1} << 16, &c.page_reserve_mb);
   } else if (key == "map-max-mb") {
     return SetNumber<std::size_t>(key, value, 1, std::size_t{1} << 20, &c.map_max_mb);
   } else if (key == "map-max-minutes") {
@@ -161,6 +163,9 @@ Serves Foothold maps and plans over gRPC (foothold.v1, grpc.health.v1, reflectio
   --max-queued-plans N    recovery plans waiting beyond those; then
                           RESOURCE_EXHAUSTED                         [64]
   --cache-mb N            memory budget for loaded maps (LRU)        [512]
+  --page-reserve-mb N     huge pages kept faulted in, off the build's path, for the
+                          arrays of K-step builds (a new page can cost over 1 ms
+                          on a VM; docs/numbers.md); 0: none             [32]
   --map-max-mb N          refuse a map whose size bound is over this, and
                           stop a build once its map grows past it    [8192]
   --map-max-minutes M     refuse a recovery map estimated to take longer
@@ -202,6 +207,7 @@ constexpr const char* kKeys[] = {"db",
                                  "plan-threads",
                                  "max-queued-plans",
                                  "cache-mb",
+                                 "page-reserve-mb",
                                  "map-max-mb",
                                  "map-max-minutes",
                                  "grace-seconds",

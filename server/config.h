@@ -25,6 +25,8 @@ struct Config {
   int plan_threads = 0;       // recovery planning threads; 0: one per core
   int max_queued_plans = 64;  // recovery plans waiting for a thread; then RESOURCE_EXHAUSTED
   std::size_t cache_mb = 512;
+  // Huge pages kept faulted in for K-step builds (kstep::SetHugePageReserveTarget; 0: none).
+  std::size_t page_reserve_mb = 32;
   // The recovery estimate is a bound (samples x postures, build_estimate.h), 15-30x the map
   // on ground that is not one straight line: curved at step 0.3 bounds 4.6-5 GiB for 140 MB.
   std::size_t map_max_mb = 8192;

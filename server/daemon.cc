@@ -151,6 +151,7 @@ absl::Status Daemon::StartServices(const Config& config) {
   options.build_threads = config.build_threads;
   options.max_queued_builds = config.max_queued_builds;
   options.cache_bytes = config.cache_mb << 20;
+  options.page_reserve_bytes = config.page_reserve_mb << 20;
   options.map_max_bytes = config.map_max_mb << 20;
   options.map_max_build_seconds = 60.0 * config.map_max_minutes;
   maps_ = std::make_unique<MapManager>(*store_, options);
@@ -234,9 +235,10 @@ void Daemon::LogServing(const Config& config) const {
         address_);
   }
   spdlog::info(
-      "footholdd serving {} on {} (schema v{}, cache {} MiB, {} build thread(s), {} planning "
-      "thread(s){}{}{})",
-      config.db, address_, store_->schema_version(), config.cache_mb, config.build_threads,
+      "footholdd serving {} on {} (schema v{}, cache {} MiB, page reserve {} MiB, {} build "
+      "thread(s), {} planning thread(s){}{}{})",
+      config.db, address_, store_->schema_version(), config.cache_mb, config.page_reserve_mb,
+      config.build_threads,
       plan_threads_, auth_.enabled() ? ", token required to change state" : "",
       config.tls_cert.empty() ? "" : ", TLS", config.read_only ? ", read-only" : "");
 }

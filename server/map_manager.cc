@@ -33,6 +33,7 @@ std::string Describe(const BuildJob& job) {
 MapManager::MapManager(storage::Store& store, MapManagerOptions options)
     : store_(store),
       options_(options),
+      upkeep_(options.page_reserve_bytes),
       cache_(options.cache_bytes),
       pool_(static_cast<std::size_t>(std::max(1, options.build_threads))) {}
 
@@ -141,11 +142,12 @@ absl::StatusOr<MapManager::Started> MapManager::StartBuild(const v1::BuildMapReq
 }
 
 void MapManager::Run(const std::shared_ptr<BuildJob>& job) {
-  // However it ends, the build's working memory is freed: give it back.
-  struct Trim {
-    HeapTrimmer& trimmer;
-    ~Trim() { trimmer.Note(); }
-  } trim{trimmer_};
+  // However it ends, the build's working memory is freed and its map took pages of the
+  // reserve: give the one back, fault the other in again.
+  struct AfterBuild {
+    MemoryUpkeep& upkeep;
+    ~AfterBuild() { upkeep.Note(); }
+  } after_build{upkeep_};
   const auto t0 = std::chrono::steady_clock::now();
   if (job->cancel_requested()) {
     FinishUnsuccessful(job, absl::CancelledError("cancelled before it started"), 0.0);
@@ -299,7 +301,7 @@ absl::StatusOr<std::shared_ptr<const LoadedMap>> MapManager::PublishVersion(cons
     auto it = ready_.find(base.name);
     if (it != ready_.end() && it->second == base.id) cache_.Put(loaded);
   }
-  trimmer_.Note();  // what the cache evicted
+  upkeep_.Note();  // what the cache evicted
   spdlog::info("map '{}' (id {}) grown to version {}: {} ({} bytes stored)", base.name, base.id,
                row->version, note, row->blob_bytes);
   return loaded;
@@ -342,7 +344,7 @@ absl::Status MapManager::Delete(std::string_view name) {
     cache_.Erase(it->second);
     ready_.erase(it);
   }
-  trimmer_.Note();
+  upkeep_.Note();
   spdlog::info("map '{}' deleted", name);
   return absl::OkStatus();
 }
@@ -418,7 +420,7 @@ absl::StatusOr<std::shared_ptr<const LoadedMap>> MapManager::Acquire(std::string
       // Cache it only if it was not deleted meanwhile.
       if (result.ok() && it != ready_.end() && it->second == id) cache_.Put(*result);
     }
-    trimmer_.Note();  // the blob read and anything the cache evicted
+    upkeep_.Note();  // the blob read and anything the cache evicted
     promise.set_value(std::move(result));
   }
   return future.get();

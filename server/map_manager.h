@@ -23,9 +23,9 @@
 #include "foothold/v1/maps.pb.h"
 #include "server/any_map.h"
 #include "server/build_job.h"
-#include "server/heap_trim.h"
 #include "server/map_cache.h"
 #include "server/map_kinds.h"
+#include "server/memory_upkeep.h"
 #include "storage/store.h"
 
 namespace foothold::server {
@@ -37,6 +37,8 @@ struct MapManagerOptions {
   std::size_t cache_bytes = std::size_t{512} << 20;
   std::size_t map_max_bytes = std::size_t{2} << 30;
   double map_max_build_seconds = 3600.0;  // a recovery build's estimated time
+  // Huge pages kept faulted in for K-step builds (MemoryUpkeep; 0: none).
+  std::size_t page_reserve_bytes = 0;
 };
 
 class MapManager {
@@ -116,7 +118,7 @@ class MapManager {
 
   storage::Store& store_;
   const MapManagerOptions options_;
-  HeapTrimmer trimmer_;  // before the cache: the maps it frees are freed while it lives
+  MemoryUpkeep upkeep_;  // before the cache: the maps it frees are freed while it lives
   MapCache cache_;
   boost::asio::thread_pool pool_;
 

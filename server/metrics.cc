@@ -10,6 +10,7 @@
 #include <chrono>
 #include <exception>
 
+#include "core/kstep/map.h"
 #include "foothold/v1/planner.pb.h"
 
 namespace foothold::server {
@@ -62,6 +63,9 @@ class StateCollector final : public prometheus::Collectable {
                static_cast<double>(cache.size())),
         Family("foothold_map_cache_budget_bytes", "The cache's byte budget (--cache-mb)",
                MetricType::Gauge, static_cast<double>(cache.budget())),
+        Family("foothold_page_reserve_bytes",
+               "Huge pages held faulted in for K-step builds (--page-reserve-mb)",
+               MetricType::Gauge, static_cast<double>(kstep::HugePageReserveBytes())),
         Family("foothold_build_queue_length",
                "Map builds accepted and not finished (running or queued)", MetricType::Gauge,
                static_cast<double>(maps_.builds_in_flight())),

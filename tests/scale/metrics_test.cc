@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
+#include <thread>
 
 #include "foothold/client.h"
 #include "scrape.h"
@@ -93,6 +95,43 @@ TEST(Metrics, ScrapedCountsMatchTheWorkDone) {
   EXPECT_EQ(Sample(after, "foothold_map_cache_misses_total"), 1) << after;
   EXPECT_EQ(Sample(after, "foothold_map_cache_hits_total"), 1);
   EXPECT_EQ(Sample(after, "foothold_map_cache_maps"), 1);
+}
+
+// The huge-page reserve (--page-reserve-mb): full once the daemon is up, a fine K-step build
+// takes its arrays from it, and the upkeep after the build faults it full again.
+TEST(Metrics, TheHugePageReserveIsFullBeforeAndAfterABuild) {
+  testing::TempDir dir("reserve");
+  const std::string metrics = "127.0.0.1:" + std::to_string(testing::FreePort());
+  testing::Daemon daemon(dir.File("r.db"), dir.path().string(),
+                         {"--metrics-listen", metrics, "--page-reserve-mb", "7"});
+  auto client = Client::Connect(daemon.address());
+  ASSERT_TRUE(client.ok());
+  constexpr double kReserve = 8 << 20;  // 7 MiB in whole 2 MiB pages
+  auto reserve = [&] { return Sample(testing::Scrape(metrics), "foothold_page_reserve_bytes"); };
+  auto settles = [&] {  // the upkeep runs 200 ms after the event that noted it
+    for (int i = 0; i < 50 && reserve() != kReserve; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return reserve();
+  };
+  EXPECT_EQ(settles(), kReserve) << daemon.log();
+  ASSERT_TRUE((*client)->AddSurface(testing::ThesisRoomJson()).ok());
+  v1::BuildMapRequest room;
+  room.set_name("room");
+  room.set_surface("thesis-room");
+  room.mutable_spec()->mutable_kstep()->set_ds(0.05);  // arrays of 1-4 MiB
+  room.mutable_spec()->mutable_kstep()->mutable_goal()->mutable_center()->set_x(8.5);
+  room.mutable_spec()->mutable_kstep()->mutable_goal()->mutable_center()->set_y(1.0);
+  room.mutable_spec()->mutable_kstep()->mutable_goal()->set_radius(0.5);
+  ASSERT_TRUE((*client)->BuildMap(room, {}, std::chrono::minutes(10)).ok());
+  EXPECT_EQ(settles(), kReserve) << daemon.log();
+  EXPECT_TRUE((*client)->PlanKStep("room", {1, 1}, {1, 0.3}).ok());
+  EXPECT_THAT(daemon.log(), HasSubstr("page reserve 7 MiB"));
+
+  ASSERT_EQ(daemon.Stop(15), 0);
+  testing::Daemon off(dir.File("o.db"), dir.path().string(),
+                      {"--metrics-listen", metrics, "--page-reserve-mb", "0"});
+  EXPECT_EQ(Sample(testing::Scrape(metrics), "foothold_page_reserve_bytes"), 0);
 }
 
 TEST(Metrics, AnAddressInUseStopsTheStart) {

@@ -44,6 +44,7 @@ TEST(ConfigTest, FileThenFlags) {
   EXPECT_EQ(c->db, "/var/lib/x.db");
   EXPECT_EQ(c->listen, "127.0.0.1:0");  // the flag wins wherever it is
   EXPECT_EQ(c->cache_mb, 64u);
+  EXPECT_EQ(c->page_reserve_mb, 32u);  // the default
 }
 
 TEST(ConfigTest, BadValuesNameTheKey) {
@@ -55,6 +56,8 @@ TEST(ConfigTest, BadValuesNameTheKey) {
       {{"--build-threads", "0"}, "build-threads"},
       {{"--build-threads", "two"}, "build-threads"},
       {{"--cache-mb", "-5"}, "cache-mb"},
+      {{"--page-reserve-mb", "-1"}, "page-reserve-mb"},
+      {{"--page-reserve-mb", "1e9"}, "page-reserve-mb"},
       {{"--grace-seconds", "nan"}, "grace-seconds"},
       {{"--listen", "nowhere"}, "listen"},
       {{"--log-level", "loud"}, "log-level"},

@@ -1,8 +1,10 @@
-#include "server/heap_trim.h"
+#include "server/memory_upkeep.h"
 
 #include <malloc.h>
 
 #include <chrono>
+
+#include "core/kstep/map.h"
 
 namespace foothold::server {
 namespace {
@@ -13,18 +15,25 @@ constexpr std::chrono::milliseconds kDelay{200};
 
 }  // namespace
 
-HeapTrimmer::HeapTrimmer() : thread_([this] { Loop(); }) {}
+MemoryUpkeep::MemoryUpkeep(std::size_t reserve_bytes) : reserve_bytes_(reserve_bytes) {
+  if (reserve_bytes_ > 0) {
+    kstep::SetHugePageReserveTarget(reserve_bytes_);
+    noted_ = true;  // the first top-up, before any build needs it
+  }
+  thread_ = std::thread([this] { Loop(); });
+}
 
-HeapTrimmer::~HeapTrimmer() {
+MemoryUpkeep::~MemoryUpkeep() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     stopping_ = true;
   }
   wake_.notify_all();
   thread_.join();
+  if (reserve_bytes_ > 0) kstep::SetHugePageReserveTarget(0);
 }
 
-void HeapTrimmer::Note() {
+void MemoryUpkeep::Note() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     noted_ = true;
@@ -32,12 +41,12 @@ void HeapTrimmer::Note() {
   wake_.notify_all();
 }
 
-int HeapTrimmer::trims() const {
+int MemoryUpkeep::trims() const {
   std::lock_guard<std::mutex> lock(mu_);
   return trims_;
 }
 
-void HeapTrimmer::Loop() {
+void MemoryUpkeep::Loop() {
   std::unique_lock<std::mutex> lock(mu_);
   while (!stopping_) {
     wake_.wait(lock, [&] { return stopping_ || noted_; });
@@ -46,6 +55,8 @@ void HeapTrimmer::Loop() {
     noted_ = false;
     lock.unlock();
     malloc_trim(0);
+    // After the trim: the reserve maps fresh memory, it does not reuse what the heap gave back.
+    if (reserve_bytes_ > 0) kstep::TopUpHugePageReserve();
     lock.lock();
     ++trims_;
   }
