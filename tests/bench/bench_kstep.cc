@@ -7,8 +7,10 @@
 // clock (the build is multi-threaded). At the end the growth exponent of build time in N,
 // fitted over ds = 0.25 ... 0.02, is printed for every thread count and the reference.
 // BM_Stages/<ds>/<threads> runs the stages of Map::Build one by one and reports each one's
-// wall time per build (counters in ms).
+// wall time per build (counters in ms). BM_BuildAfterIdle/<ds>/<idle ms>/<reserve MiB>
+// builds as the daemon does: after idle, keeping its maps, with or without the reserve.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +23,7 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "core/geometry/surface_json.h"
@@ -63,6 +66,13 @@ MapParams Params(double ds) {
   return params;
 }
 
+// Page faults the process has taken so far (minor and major).
+double PageFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_minflt + usage.ru_majflt);
+}
+
 // ds in thousandths, so it can be a benchmark argument.
 double Ds(const benchmark::State& state) { return static_cast<double>(state.range(0)) / 1000.0; }
 
@@ -72,6 +82,7 @@ void BM_Build(benchmark::State& state) {
   options.threads = static_cast<int>(state.range(1));
   std::size_t trajectories = 0, points = 0, memory = 0, bytes = 0;
   int k_max = 0, unreachable = 0;
+  const double faults_before = PageFaults();
   for (auto _ : state) {
     absl::StatusOr<Map> map = Map::Build(Room(), params, options);
     if (!map.ok()) {
@@ -92,6 +103,8 @@ void BM_Build(benchmark::State& state) {
   state.counters["unreachable"] = unreachable;
   state.counters["MiB"] = static_cast<double>(memory) / (1 << 20);
   state.counters["serialized_KiB"] = static_cast<double>(bytes) / 1024;
+  state.counters["faults"] =
+      benchmark::Counter(PageFaults() - faults_before, benchmark::Counter::kAvgIterations);
 }
 
 void BM_Reference(benchmark::State& state) {
@@ -187,6 +200,51 @@ BENCHMARK(BM_Reference)
     ->Arg(100)
     ->Arg(50)
     ->Arg(20)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// Map::Build as footholdd runs it: after an idle pause, on the default threads, keeping every
+// map it builds (the daemon's cache), with or without the huge-page reserve (map.h) topped up
+// before each pause, as the daemon's upkeep thread does after a build. A build in a loop, as
+// BM_Build, finds warm caches, awake cores and the pages the map before it freed; this one
+// pays what a daemon's build pays: on the 2-core VM, freed memory goes back to the host within
+// about 2 s and costs about 1.2 ms per 2 MiB to fault again.
+// Args: ds in thousandths, idle before each build in ms, reserve in MiB (0: off).
+void BM_BuildAfterIdle(benchmark::State& state) {
+  const MapParams params = Params(Ds(state));
+  const auto idle = std::chrono::milliseconds(state.range(1));
+  SetHugePageReserveTarget(static_cast<std::size_t>(state.range(2)) << 20);
+  // A daemon has built before: the first build's one-time costs (the room's parse, code
+  // paged in) are not what this measures.
+  if (!Map::Build(Room(), params, BuildOptions{}).ok()) state.SkipWithError("warm-up failed");
+  std::vector<Map> kept;
+  double faults = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    TopUpHugePageReserve();
+    std::this_thread::sleep_for(idle);
+    state.ResumeTiming();
+    const double faults_before = PageFaults();
+    absl::StatusOr<Map> map = Map::Build(Room(), params, BuildOptions{});
+    faults += PageFaults() - faults_before;
+    if (!map.ok()) {
+      state.SkipWithError(std::string(map.status().message()).c_str());
+      break;
+    }
+    kept.push_back(*std::move(map));
+  }
+  SetHugePageReserveTarget(0);
+  state.counters["N"] = kept.empty() ? 0.0 : static_cast<double>(kept.front().points().size());
+  state.counters["faults"] = benchmark::Counter(faults, benchmark::Counter::kAvgIterations);
+}
+void AfterIdleArgs(benchmark::internal::Benchmark* b) {
+  for (int ds : {250, 50}) {
+    for (int reserve_mb : {0, 32}) b->Args({ds, 3000, reserve_mb});
+  }
+}
+BENCHMARK(BM_BuildAfterIdle)
+    ->Apply(AfterIdleArgs)
+    ->Iterations(10)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
