@@ -238,8 +238,8 @@ void Daemon::LogServing(const Config& config) const {
       "footholdd serving {} on {} (schema v{}, cache {} MiB, page reserve {} MiB, {} build "
       "thread(s), {} planning thread(s){}{}{})",
       config.db, address_, store_->schema_version(), config.cache_mb, config.page_reserve_mb,
-      config.build_threads,
-      plan_threads_, auth_.enabled() ? ", token required to change state" : "",
+      config.build_threads, plan_threads_,
+      auth_.enabled() ? ", token required to change state" : "",
       config.tls_cert.empty() ? "" : ", TLS", config.read_only ? ", read-only" : "");
 }
 

@@ -102,14 +102,4 @@ void* ScratchArena::Take(std::size_t bytes) noexcept {
   return p;
 }
 
-void PrepareFreshMemory(void* p, std::size_t bytes) noexcept {
-#ifdef MADV_HUGEPAGE
-  const auto begin = reinterpret_cast<std::uintptr_t>(p);
-  const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
-  const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
-  if (first < last) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#endif
-  Populate(p, bytes);
-}
-
 }  // namespace foothold::kstep

@@ -40,11 +40,6 @@ std::size_t HeldArrayBytes(std::size_t bytes) noexcept;
 // statistics do not see them), for accounting and tests. Thread-safe.
 std::size_t MappedArrayBytes() noexcept;
 
-// For memory not allocated here (a std::vector's), before its first touch: advises the whole
-// 2 MiB pages inside [p, p + bytes) as transparent huge pages and faults all of it in with one
-// system call. Advice only.
-void PrepareFreshMemory(void* p, std::size_t bytes) noexcept;
-
 // One region for the temporary arrays of a build, freed together. From kMinHugeBytes on it
 // is whole huge pages, so the arrays share their rounding (at ds 0.05, 6 MB in 3 huge pages
 // instead of five arrays of 1-2 MB in 2 MiB each); below, one operator new, whose memory the

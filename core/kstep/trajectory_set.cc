@@ -32,7 +32,8 @@ void ForEachFreePair(const FreePairs& pairs, Visit visit) {
 }  // namespace
 
 std::size_t TrajectorySet::memory_bytes() const {
-  return HeldBytes(trajectories) + out_begin.capacity() * sizeof(int32_t) + HeldBytes(by_angle) + HeldBytes(by_angle_value);
+  return HeldBytes(trajectories) + out_begin.capacity() * sizeof(int32_t) + HeldBytes(by_angle) +
+         HeldBytes(by_angle_value);
 }
 
 std::size_t TrajectoryLinks::ScratchBytes(int64_t trajectories) {
