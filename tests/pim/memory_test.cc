@@ -52,8 +52,8 @@ TEST(MapMemory, RecoveryMapsCountWhatTheyOccupy) {
 
 TEST(MapMemory, KStepMapsCountWhatTheyOccupy) {
   const geometry::Surface room = LoadGround("thesis-room");
-  // ds 0.1: the trajectories' vector is a block malloc maps on its own, the other arrays are
-  // under 512 KiB; ds 0.05: the large arrays have 2 MiB pages of their own as well.
+  // ds 0.1: the trajectories (990 KB) have 2 MiB pages of their own, the other arrays are
+  // under 512 KiB, on the heap; ds 0.05: every large array has pages of its own.
   for (const double ds : {0.1, 0.05}) {
     kstep::MapParams params;
     params.ds = ds;
