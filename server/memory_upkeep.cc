@@ -41,11 +41,6 @@ void MemoryUpkeep::Note() {
   wake_.notify_all();
 }
 
-int MemoryUpkeep::trims() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return trims_;
-}
-
 void MemoryUpkeep::Loop() {
   std::unique_lock<std::mutex> lock(mu_);
   while (!stopping_) {
@@ -58,7 +53,6 @@ void MemoryUpkeep::Loop() {
     // After the trim: the reserve maps fresh memory, it does not reuse what the heap gave back.
     if (reserve_bytes_ > 0) kstep::TopUpHugePageReserve();
     lock.lock();
-    ++trims_;
   }
 }
 

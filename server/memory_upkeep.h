@@ -31,7 +31,6 @@ class MemoryUpkeep {
 
   // Memory was (or is about to be) freed or taken: trim and top up soon, once.
   void Note();
-  int trims() const;
 
  private:
   void Loop();
@@ -41,7 +40,6 @@ class MemoryUpkeep {
   std::condition_variable wake_;
   bool noted_ = false;
   bool stopping_ = false;
-  int trims_ = 0;
   std::thread thread_;
 };
 

@@ -5,9 +5,11 @@
 namespace foothold::kstep {
 namespace {
 
-// Below this much work per thread, waking one costs more than it saves (measured: a stage
-// hand-off is some microseconds, a segment test some tens of nanoseconds).
-constexpr int64_t kMinWorkPerThread = 4096;
+// Below this much work per thread, a helper costs more than it saves. A helper is a new
+// thread on a core that may be asleep: in footholdd, where every build follows an idle
+// spell, the thesis room at ds 0.25 (12 403 pairs) built in 1.18 ms on one thread against
+// 1.45 ms on two (medians of 30), and ds 0.1 (77 815 pairs) in the same time either way.
+constexpr int64_t kMinWorkPerThread = 1 << 15;
 
 }  // namespace
 

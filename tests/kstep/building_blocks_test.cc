@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/kstep/free_pairs.h"
 #include "core/kstep/run_sort.h"
 #include "core/kstep/worker_team.h"
 
@@ -49,6 +50,9 @@ TEST(kstepWorkerTeam, ATaskExceptionReachesTheCallerAndTheTeamGoesOn) {
 
 TEST(kstepWorkerTeam, ThreadsForSmallWorkIsOne) {
   EXPECT_EQ(WorkerTeam::ThreadsFor(4, 100), 1);
+  // The thesis room: ds 0.25 (158 points) on one thread, ds 0.1 (395) on two (worker_team.cc).
+  EXPECT_EQ(WorkerTeam::ThreadsFor(2, FreePairs::NumPairs(158)), 1);
+  EXPECT_EQ(WorkerTeam::ThreadsFor(2, FreePairs::NumPairs(395)), 2);
   EXPECT_EQ(WorkerTeam::ThreadsFor(4, 1 << 30), 4);
   EXPECT_EQ(WorkerTeam::ThreadsFor(1, 1 << 30), 1);
   EXPECT_GE(WorkerTeam::ThreadsFor(0, 1 << 30), 1);  // one per hardware thread
