@@ -7,8 +7,9 @@ namespace {
 
 // Below this much work per thread, a helper costs more than it saves. A helper is a new
 // thread on a core that may be asleep: in footholdd, where every build follows an idle
-// spell, the thesis room at ds 0.25 (12 403 pairs) built in 1.18 ms on one thread against
-// 1.45 ms on two (medians of 30), and ds 0.1 (77 815 pairs) in the same time either way.
+// spell, the thesis room at ds 0.25 (12 403 pairs) built in about 1.2 ms on one thread
+// against 1.45 ms on two (30 builds each, docs/numbers.md), and ds 0.1 (77 815 pairs) in the
+// same time either way.
 constexpr int64_t kMinWorkPerThread = 1 << 15;
 
 }  // namespace
