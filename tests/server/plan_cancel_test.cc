@@ -33,7 +33,7 @@ double MsSince(Clock::time_point t0) {
 // From prone with every joint at the build limit: a few ms of planning.
 v1::PlanRequest Fast() { return testing::ProneReplan("getup", 25.0); }
 
-// The same plan densified to 1 mm and replayed in MuJoCo, all on the planning thread: seconds.
+// The same plan densified to 1 mm and replayed in MuJoCo, all on the planning thread: about 1 s.
 v1::PlanRequest Slow() {
   v1::PlanRequest request = Fast();
   request.mutable_recovery()->set_resolution(0.001);
@@ -179,7 +179,9 @@ class PlanCancelTest : public ::testing::Test {
 testing::TempDir* PlanCancelTest::dir_ = nullptr;
 testing::Daemon* PlanCancelTest::daemon_ = nullptr;
 
-// The slow calls really are slow: a cancel at 300 ms lands while they run.
+// The slow calls really are slow: the latest cancel (at 400 ms) lands while they run, with half
+// as much again to spare. (Measured 2026-12-24: 0.72 s alone, 0.96 s in CI beside another
+// test; 1 mm is the finest resolution a query may ask, so the plan cannot be made slower.)
 TEST_F(PlanCancelTest, TheSlowPlanTakesSeconds) {
   auto c = Connect();
   const auto t0 = Clock::now();
@@ -188,7 +190,7 @@ TEST_F(PlanCancelTest, TheSlowPlanTakesSeconds) {
   ASSERT_TRUE(slow.ok()) << slow.status();
   EXPECT_TRUE(slow->recovery().has_simulation());
   std::cout << "the slow plan alone: " << ms << " ms\n";
-  EXPECT_GT(ms, 1000.0);
+  EXPECT_GT(ms, 600.0);
 }
 
 TEST_F(PlanCancelTest, ACancelledRecoveryPlanFreesItsPlanningThread) {
