@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -23,6 +24,9 @@ namespace {
 
 constexpr int kMaxRequestBytes = 16 << 20;
 constexpr int kMaxResponseBytes = 512 << 20;
+// How long ended streams keep their connections at shutdown, for the clients to read their
+// status (Daemon::Shutdown): several round trips on any network a daemon serves.
+constexpr std::chrono::milliseconds kStatusLinger{200};
 
 absl::StatusOr<std::string> ReadAll(const std::string& what, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -252,20 +256,29 @@ void Daemon::Shutdown(std::chrono::milliseconds grace) {
   maps_->CancelAll("footholdd is shutting down");  // build streams end with CANCELLED
   // Batch streams that go idle end themselves (RpcGate::kStreamLinger); at the end of the
   // grace period every stream is told to end with the daemon's own status.
-  bool drained = false;
+  bool drained = false, swept = false;
   while (!drained && std::chrono::steady_clock::now() < t0 + grace) {
     drained = gate_.WaitIdle(
         std::min(t0 + grace, std::chrono::steady_clock::now() + RpcGate::kSweepInterval));
-    if (!drained) gate_.Sweep(/*force=*/false);
+    if (!drained) {
+      gate_.Sweep(/*force=*/false);
+      swept = true;
+    }
   }
   if (!drained) {
     gate_.Sweep(/*force=*/true);
+    swept = true;
     drained = gate_.WaitIdle(std::chrono::steady_clock::now() + std::chrono::milliseconds(300));
   }
   if (!drained) {
     spdlog::warn("{} RPC(s) still running after the {} ms grace period; cancelling them",
                  gate_.in_flight(), grace.count());
   }
+  // A stream a sweep ended has its status on the wire, and its client may still be writing.
+  // Closed at once, a connection with a client's bytes unread is reset, and the reset drops
+  // the status before the client reads it (the client saw "Broken pipe" in 1 of 15 busy
+  // shutdowns): the connections stay open a moment first.
+  if (swept) std::this_thread::sleep_for(kStatusLinger);
   // Nothing of ours is running now: close listeners and connections at once.
   server_->Shutdown(std::chrono::system_clock::now());
   maps_->Join();

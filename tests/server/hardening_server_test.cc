@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <filesystem>
 #include <functional>
@@ -133,8 +134,16 @@ TEST(HardeningServer, RssStaysWithinTheCacheBudgetPlusTheBaseline) {
   TempDir dir("harden-rss");
   Daemon d(dir.File("foothold.db"), dir.path().string(), {"--cache-mb", "16"});
   auto c = Connect(d);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const double idle = RssMiB(d.pid());
+  // Idle is where the started daemon settles (its threads up, the page reserve filled): on a
+  // loaded machine 300 ms after start it had 8 MiB still to come, and the bound came out short.
+  double idle = RssMiB(d.pid());
+  for (int i = 0; i < 30; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const double now = RssMiB(d.pid());
+    const bool settled = std::abs(now - idle) < 0.25;
+    idle = now;
+    if (settled) break;
+  }
   double largest = 0.0;
   for (int seed = 1; seed <= 8; ++seed) {
     v1::BuildMapRequest r;
