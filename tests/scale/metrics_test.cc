@@ -97,8 +97,10 @@ TEST(Metrics, ScrapedCountsMatchTheWorkDone) {
   EXPECT_EQ(Sample(after, "foothold_map_cache_maps"), 1);
 }
 
-// The huge-page reserve (--page-reserve-mb): full once the daemon is up, a fine K-step build
-// takes its arrays from it, and the upkeep after the build faults it full again.
+// The huge-page reserve (--page-reserve-mb) through the daemon: the gauge shows it full once
+// the daemon is up and full again after a fine K-step build (whose arrays take from it), and 0
+// when it is off. That a build takes from the reserve, and gives back, is checked in the core
+// (tests/kstep/huge_page_reserve_test.cc), where the moment between the two can be seen.
 TEST(Metrics, TheHugePageReserveIsFullBeforeAndAfterABuild) {
   testing::TempDir dir("reserve");
   const std::string metrics = "127.0.0.1:" + std::to_string(testing::FreePort());
